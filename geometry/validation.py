@@ -1,0 +1,55 @@
+"""Input checks shared by every layer: one clear message naming the offending field."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+
+class GeometryInputError(ValueError):
+    """Raised when user-supplied geometry is malformed; the message names the field."""
+
+
+def finite_float(value: Any, field: str) -> float:
+    """Return ``value`` as a finite float or raise naming ``field``."""
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise GeometryInputError(f"{field}: expected a number, got {value!r}") from None
+    if isinstance(value, bool) or not math.isfinite(number):
+        raise GeometryInputError(f"{field}: expected a finite number, got {value!r}")
+    return number
+
+
+def positive_float(value: Any, field: str) -> float:
+    """Return ``value`` as a finite float > 0 or raise naming ``field``."""
+    number = finite_float(value, field)
+    if number <= 0.0:
+        raise GeometryInputError(f"{field}: expected a positive number, got {value!r}")
+    return number
+
+
+def finite_array(value: Any, field: str, shape: Sequence[int | None]) -> NDArray[np.float64]:
+    """Return ``value`` as a float array of ``shape`` (None = any length), all finite.
+
+    Raises
+    ------
+    GeometryInputError
+        If the value is not numeric, has the wrong shape, or holds NaN/inf.
+    """
+    try:
+        array = np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        raise GeometryInputError(f"{field}: expected numbers, got {value!r}") from None
+    expected = "x".join("N" if n is None else str(n) for n in shape)
+    if array.ndim != len(shape) or any(n is not None and n != m for n, m in zip(shape, array.shape)):
+        raise GeometryInputError(
+            f"{field}: expected an array of shape ({expected}), got shape {array.shape}"
+        )
+    if not np.all(np.isfinite(array)):
+        raise GeometryInputError(f"{field}: expected finite numbers, found NaN or inf in {value!r}")
+    return array

@@ -1,0 +1,78 @@
+"""A robot's C-space for OMPL: its state space, its conversions, and its exact checks.
+
+``CSpace`` is what the OMPL adapters delegate to; one implementation exists per
+robot kind, found by ``cspace_for(scenario)``. Building a C-space validates the
+scenario's start and goal and names what collides.
+"""
+
+from __future__ import annotations
+
+from typing import Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+from geometry.validation import GeometryInputError
+from planning._ompl import ob
+from planning.disk_checker import DiskFleetChecker
+from planning.disk_space import DiskFleetStateSpace
+from planning.problem import Scenario
+from robots.disk_fleet import DiskFleet
+
+Array = NDArray[np.float64]
+
+
+class CSpace(Protocol):
+    """What planning needs from a robot's configuration space."""
+
+    space: ob.StateSpace
+    low: Array
+    high: Array
+
+    @property
+    def dimension(self) -> int: ...
+
+    def to_array(self, state: ob.State) -> Array: ...
+
+    def write_state(self, q: Array, state: ob.State) -> None: ...
+
+    def state_clearance(self, q: Array) -> Array: ...
+
+    def is_valid(self, q: Array) -> bool: ...
+
+    def is_motion_valid(self, q0: Array, q1: Array) -> bool: ...
+
+    def path_clearance(self, path: Array) -> float: ...
+
+    def explain_invalid(self, q: Array) -> str | None: ...
+
+
+class DiskFleetCSpace(DiskFleetStateSpace, DiskFleetChecker):
+    """The C-space of a disk fleet: compound R^2 x N state space plus exact batch checks."""
+
+    def __init__(self, scenario: Scenario) -> None:
+        if not isinstance(scenario.robot, DiskFleet):
+            raise TypeError("DiskFleetCSpace needs a DiskFleet robot")
+        DiskFleetStateSpace.__init__(self, scenario.workspace, scenario.robot)
+        DiskFleetChecker.__init__(self, scenario.workspace, scenario.robot, scenario.obstacles, scenario.obstacle_names)
+
+
+class ScenarioError(GeometryInputError):
+    """The scenario is well-formed but unusable, e.g. its start is in collision."""
+
+
+def cspace_for(scenario: Scenario) -> CSpace:
+    """Build the C-space of ``scenario`` and check that its start and goal are valid.
+
+    Raises
+    ------
+    ScenarioError
+        If the start or goal is in collision or outside the workspace; the
+        message names the disks and obstacles involved.
+    """
+    cspace = DiskFleetCSpace(scenario)
+    for field in ("start", "goal"):
+        reason = cspace.explain_invalid(getattr(scenario, field))
+        if reason is not None:
+            raise ScenarioError(f"scenario '{scenario.name}': {field} is invalid: {reason}")
+    return cspace

@@ -1,0 +1,142 @@
+"""Thin adapters at the OMPL boundary. They delegate to a ``CSpace`` and hold no geometry.
+
+Exceptions raised inside a callback are caught here, because letting them
+cross into OMPL's C++ frames would abort the process or be reported as an
+invalid state. The first one is kept in a ``CallbackErrorTrap``, the planner's
+termination condition fires, and ``plan`` re-raises it in the caller.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from planning._ompl import ob
+from planning.cspace import CSpace
+
+
+@dataclass
+class CheckCounters:
+    """How many configurations and edges were checked during one planning call."""
+
+    state_checks: int = 0
+    edge_checks: int = 0
+    sampled_states: int = 0
+
+
+@dataclass
+class CallbackErrorTrap:
+    """Holds the first exception raised inside an OMPL callback."""
+
+    error: BaseException | None = field(default=None)
+
+    def record(self, error: BaseException) -> None:
+        if self.error is None:
+            self.error = error
+
+    @property
+    def tripped(self) -> bool:
+        return self.error is not None
+
+    def reraise(self) -> None:
+        """Raise the recorded exception, if any, in the caller's frame."""
+        if self.error is not None:
+            raise self.error
+
+
+class CSpaceValidityChecker(ob.StateValidityChecker):
+    """``isValid`` delegates to ``CSpace.is_valid``."""
+
+    def __init__(self, si: ob.SpaceInformation, cspace: CSpace, counters: CheckCounters, trap: CallbackErrorTrap) -> None:
+        super().__init__(si)
+        self._cspace, self._counters, self._trap = cspace, counters, trap
+
+    def isValid(self, state: ob.State) -> bool:  # noqa: N802 (OMPL's name)
+        if self._trap.tripped:
+            return False
+        try:
+            self._counters.state_checks += 1
+            return self._cspace.is_valid(self._cspace.to_array(state))
+        except BaseException as error:  # noqa: BLE001 - must not cross into C++
+            self._trap.record(error)
+            return False
+
+
+class ExactMotionValidator(ob.MotionValidator):
+    """``checkMotion`` delegates to ``CSpace.is_motion_valid``: one exact check per edge."""
+
+    def __init__(self, si: ob.SpaceInformation, cspace: CSpace, counters: CheckCounters, trap: CallbackErrorTrap) -> None:
+        super().__init__(si)
+        self._cspace, self._counters, self._trap = cspace, counters, trap
+
+    def checkMotion(self, s1: ob.State, s2: ob.State, last_valid: object = None) -> bool:  # noqa: N802
+        if self._trap.tripped:
+            return False
+        try:
+            self._counters.edge_checks += 1
+            valid = self._cspace.is_motion_valid(self._cspace.to_array(s1), self._cspace.to_array(s2))
+            if not valid and last_valid is not None:
+                # Conservative answer for OMPL's (state, fraction) out-parameter: s1 is valid.
+                if last_valid.first is not None:
+                    self._cspace.write_state(self._cspace.to_array(s1), last_valid.first)
+                last_valid.second = 0.0
+            return valid
+        except BaseException as error:  # noqa: BLE001 - must not cross into C++
+            self._trap.record(error)
+            return False
+
+
+class FreeSpaceSampler(ob.StateSampler):
+    """Samples collision-free states in batches with numpy; randomness from a seeded Generator.
+
+    OMPL's default sampler draws uniformly in the bounds. In a cluttered C-space
+    most such draws collide, which starves planners that add unchecked samples
+    to their roadmap (LazyPRM*). This sampler rejects invalid draws with one
+    vectorized clearance call per batch, so every returned state is free.
+    """
+
+    def __init__(self, space: ob.StateSpace, cspace: CSpace, rng: np.random.Generator, counters: CheckCounters, trap: CallbackErrorTrap, batch: int = 256) -> None:
+        super().__init__(space)
+        self._cspace, self._rng, self._counters, self._trap = cspace, rng, counters, trap
+        self._batch = batch
+        self._buffer: list[np.ndarray] = []
+
+    def _refill(self) -> None:
+        for _ in range(1000):
+            draws = self._rng.uniform(self._cspace.low, self._cspace.high, size=(self._batch, len(self._cspace.low)))
+            self._counters.sampled_states += self._batch
+            free = draws[self._cspace.state_clearance(draws) >= 0.0]
+            if len(free):
+                self._buffer.extend(free)
+                return
+        raise RuntimeError("free-space sampler found no collision-free state in 256,000 draws")
+
+    def _emit(self, q: np.ndarray, state: ob.State) -> None:
+        self._cspace.write_state(q, state)
+
+    def sampleUniform(self, state: ob.State) -> None:  # noqa: N802
+        if self._trap.tripped:
+            return
+        try:
+            if not self._buffer:
+                self._refill()
+            self._emit(self._buffer.pop(), state)
+        except BaseException as error:  # noqa: BLE001
+            self._trap.record(error)
+
+    def sampleUniformNear(self, state: ob.State, near: ob.State, distance: float) -> None:  # noqa: N802
+        try:
+            centre = self._cspace.to_array(near)
+            q = np.clip(centre + self._rng.uniform(-distance, distance, size=centre.shape), self._cspace.low, self._cspace.high)
+            self._emit(q, state)
+        except BaseException as error:  # noqa: BLE001
+            self._trap.record(error)
+
+    def sampleGaussian(self, state: ob.State, mean: ob.State, std_dev: float) -> None:  # noqa: N802
+        try:
+            centre = self._cspace.to_array(mean)
+            q = np.clip(centre + self._rng.normal(0.0, std_dev, size=centre.shape), self._cspace.low, self._cspace.high)
+            self._emit(q, state)
+        except BaseException as error:  # noqa: BLE001
+            self._trap.record(error)

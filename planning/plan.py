@@ -1,0 +1,303 @@
+"""``plan``: solve a scenario with a registered OMPL planner and measure the result.
+
+Seeds and determinism
+---------------------
+OMPL seeds its random generators once per process: ``ompl.util.RNG.setSeed``
+only takes effect before the first sampler is created. ``plan`` therefore
+seeds OMPL the first time it is called in a process and refuses a different
+seed later (``SeedError``). Run each seeded plan in a fresh process, as the CLI
+and the benchmark runner do, or use ``plan_in_subprocess``. The batch
+free-space sampler draws from a ``numpy.random.Generator`` seeded with the
+same seed.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+from numpy.typing import NDArray
+
+from geometry.validation import GeometryInputError
+from planning._ompl import ob, og, ou
+from planning.cspace import CSpace, cspace_for
+from planning.ompl_adapters import (
+    CallbackErrorTrap,
+    CheckCounters,
+    CSpaceValidityChecker,
+    ExactMotionValidator,
+    FreeSpaceSampler,
+)
+from planning.path_metrics import fleet_path_length, fleet_turning_angle
+from planning.planners import PlannerSpec, planner_spec
+from planning.problem import Scenario
+from planning.result import PlannerGraph, PlanResult
+
+logger = logging.getLogger(__name__)
+
+MotionCheck = Literal["exact", "discrete"]
+
+
+@dataclass(frozen=True)
+class PlanOptions:
+    """Options for ``plan`` beyond planner, budget and seed.
+
+    Attributes
+    ----------
+    motion_check
+        ``"exact"``: one continuous check per edge (no tunnelling).
+        ``"discrete"``: OMPL's ``DiscreteMotionValidator`` checking states every ``resolution``.
+    resolution
+        Step between checked states of the discrete motion check, per robot (workspace units).
+    free_space_sampler
+        Sample only collision-free states (batch numpy rejection); None uses the planner's default.
+    allow_approximate
+        Return OMPL's approximate solutions (paths that end short of the goal) with ``exact=False``.
+    record_graph
+        Keep the planner's roadmap or tree in ``PlanResult.graph``.
+    progress_interval
+        Seconds between best-cost samples for optimizing planners.
+    """
+
+    motion_check: MotionCheck = "exact"
+    resolution: float = 0.01
+    free_space_sampler: bool | None = None
+    allow_approximate: bool = False
+    record_graph: bool = False
+    progress_interval: float = 0.05
+
+    def __post_init__(self) -> None:
+        if self.motion_check not in ("exact", "discrete"):
+            raise GeometryInputError(f"motion_check: expected 'exact' or 'discrete', got {self.motion_check!r}")
+        if not (isinstance(self.resolution, (int, float)) and math.isfinite(self.resolution) and self.resolution > 0):
+            raise GeometryInputError(f"resolution: expected a positive number of workspace units, got {self.resolution!r}")
+        if not (math.isfinite(self.progress_interval) and self.progress_interval > 0):
+            raise GeometryInputError(f"progress_interval: expected a positive number of seconds, got {self.progress_interval!r}")
+
+
+class SeedError(RuntimeError):
+    """A second, different seed was requested in a process whose OMPL RNG is already seeded."""
+
+
+_process_seed: list[int] = []
+
+
+def _seed_ompl_once(seed: int | None) -> None:
+    if seed is None:
+        return
+    if not _process_seed:
+        ou.RNG.setSeed(seed)
+        _process_seed.append(seed)
+    elif _process_seed[0] != seed:
+        raise SeedError(
+            f"seed: OMPL was seeded with {_process_seed[0]} in this process and cannot be reseeded to {seed}; "
+            "run each seeded plan in a fresh process (see planning.plan_in_subprocess)"
+        )
+
+
+def _validate_budget(time_limit: float, seed: int | None) -> None:
+    if isinstance(time_limit, bool) or not isinstance(time_limit, (int, float)) or not math.isfinite(time_limit) or time_limit <= 0:
+        raise GeometryInputError(f"time_limit: expected a positive number of seconds, got {time_limit!r}")
+    if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed < 2**32):
+        raise GeometryInputError(f"seed: expected an integer in [0, 2^32), got {seed!r}")
+
+
+class _Setup:
+    """The OMPL objects of one planning call, wired to a C-space."""
+
+    def __init__(self, scenario: Scenario, cspace: CSpace, spec: PlannerSpec, options: PlanOptions, seed: int | None) -> None:
+        self.counters = CheckCounters()
+        self.trap = CallbackErrorTrap()
+        self.cspace = cspace
+        self._samplers: list[FreeSpaceSampler] = []
+        use_sampler = spec.free_space_sampler if options.free_space_sampler is None else options.free_space_sampler
+        if use_sampler:
+            rng = np.random.default_rng(seed)
+            self._sampler_rng = rng
+            cspace.space.setStateSamplerAllocator(ob.StateSamplerAllocator(self._allocate_sampler))
+        self.si = ob.SpaceInformation(cspace.space)
+        self.validity = CSpaceValidityChecker(self.si, cspace, self.counters, self.trap)
+        self.si.setStateValidityChecker(self.validity)
+        self.motion_validator: ob.MotionValidator | None = None
+        if options.motion_check == "exact":
+            self.motion_validator = ExactMotionValidator(self.si, cspace, self.counters, self.trap)
+            self.si.setMotionValidator(self.motion_validator)
+        else:
+            extent = float(np.max(np.linalg.norm((cspace.high - cspace.low).reshape(-1, 2), axis=1)))
+            self.si.setStateValidityCheckingResolution(min(1.0, options.resolution / extent))
+        self.si.setup()
+        self.pdef = ob.ProblemDefinition(self.si)
+        start, goal = ob.State(cspace.space), ob.State(cspace.space)
+        cspace.write_state(scenario.start, start())
+        cspace.write_state(scenario.goal, goal())
+        self.pdef.setStartAndGoalStates(start, goal)
+        objective = ob.PathLengthOptimizationObjective(self.si)
+        if not spec.optimizing:
+            objective.setCostThreshold(ob.Cost(math.inf))
+        self.pdef.setOptimizationObjective(objective)
+        self.planner = spec.create(self.si)
+        self.planner.setProblemDefinition(self.pdef)
+        self.planner.setup()
+
+    def _allocate_sampler(self, space: ob.StateSpace) -> FreeSpaceSampler:
+        sampler = FreeSpaceSampler(space, self.cspace, self._sampler_rng, self.counters, self.trap)
+        self._samplers.append(sampler)  # OMPL holds a raw reference; keep the Python object alive
+        return sampler
+
+    def edge_checks(self) -> int:
+        if self.motion_validator is not None:
+            return self.counters.edge_checks
+        return int(self.si.getMotionValidator().getCheckedMotionCount())
+
+    def path_array(self, path: og.PathGeometric) -> NDArray[np.float64]:
+        return np.array([self.cspace.to_array(path.getState(i)) for i in range(path.getStateCount())]).reshape(-1, self.cspace.dimension)
+
+    def graph(self) -> tuple[int, int, PlannerGraph]:
+        data = ob.PlannerData(self.si)
+        self.planner.getPlannerData(data)
+        n = data.numVertices()
+        vertices = np.array([self.cspace.to_array(data.getVertex(v).getState()) for v in range(n)]).reshape(-1, self.cspace.dimension)
+        edges = []
+        for v in range(n):
+            out = ou.vectorUint()
+            data.getEdges(v, out)
+            edges.extend((v, int(w)) for w in out)
+        return n, len(edges), PlannerGraph(vertices, np.array(edges, dtype=np.int64).reshape(-1, 2))
+
+
+class _Stopwatch:
+    """The termination condition: budget, callback errors, and best-cost sampling."""
+
+    def __init__(self, setup: _Setup, time_limit: float, interval: float) -> None:
+        self._setup, self._limit, self._interval = setup, time_limit, interval
+        props = setup.planner.getPlannerProgressProperties()
+        self._best_cost = props["best cost REAL"] if "best cost REAL" in props else None
+        self.first: tuple[float, float] | None = None
+        self.samples: list[tuple[float, float]] = []
+        self._next_sample = 0.0
+        self.start = time.perf_counter()
+
+    def _poll(self, elapsed: float) -> None:
+        value = float(self._best_cost())
+        if math.isfinite(value):
+            if self.first is None:
+                self.first = (elapsed, value)
+            self.samples.append((elapsed, value))
+
+    def __call__(self) -> bool:
+        elapsed = time.perf_counter() - self.start
+        if self._best_cost is not None and elapsed >= self._next_sample:
+            self._next_sample = elapsed + self._interval
+            self._poll(elapsed)
+        return self._setup.trap.tripped or elapsed >= self._limit
+
+
+def _verify(cspace: CSpace, path: NDArray[np.float64]) -> bool:
+    return all(cspace.is_valid(q) for q in path) and all(
+        cspace.is_motion_valid(a, b) for a, b in zip(path[:-1], path[1:])
+    )
+
+
+def plan(
+    scenario: Scenario,
+    planner: str = "rrtconnect",
+    time_limit: float = 5.0,
+    seed: int | None = None,
+    shortcut: bool = False,
+    options: PlanOptions = PlanOptions(),
+) -> PlanResult:
+    """Plan a collision-free path for ``scenario`` with the registered ``planner``.
+
+    Parameters
+    ----------
+    scenario
+        The problem; its start and goal must be valid.
+    planner
+        A name from ``planning.PLANNERS``.
+    time_limit
+        Budget in seconds. Feasible planners stop at their first solution;
+        optimizing planners (``prmstar``, ``lazyprmstar``) use the whole budget.
+    seed
+        Seeds OMPL and the free-space sampler; see the module notes on determinism.
+    shortcut
+        Simplify the path with OMPL's ``PathSimplifier.simplifyMax`` and re-verify
+        it exactly; an unverifiable simplification is discarded (logged).
+    options
+        Motion checking, sampling and recording options.
+
+    Returns
+    -------
+    PlanResult
+        The path (empty when no exact solution was found) and its metrics.
+
+    Raises
+    ------
+    GeometryInputError
+        Bad budget, seed or options, or an invalid start/goal (the message says what collides).
+    UnknownPlannerError
+        ``planner`` is not registered.
+    Exception
+        Whatever a C-space callback raised during the solve, re-raised here.
+    """
+    spec = planner_spec(planner)
+    _validate_budget(time_limit, seed)
+    cspace = cspace_for(scenario)
+    _seed_ompl_once(seed)
+    setup = _Setup(scenario, cspace, spec, options, seed)
+    stopwatch = _Stopwatch(setup, float(time_limit), options.progress_interval)
+    status = setup.planner.solve(ob.PlannerTerminationCondition(ob.PlannerTerminationConditionFn(stopwatch)))
+    total = time.perf_counter() - stopwatch.start
+    setup.trap.reraise()
+
+    exact = bool(setup.pdef.hasExactSolution())
+    solved = bool(status) and (exact or options.allow_approximate)
+    empty = np.zeros((0, cspace.dimension))
+    raw_path, path, simplify_time = empty, empty, 0.0
+    if solved:
+        solution = setup.pdef.getSolutionPath()
+        raw_path = setup.path_array(solution)
+        path = raw_path
+        if shortcut:
+            t0 = time.perf_counter()
+            og.PathSimplifier(setup.si).simplifyMax(solution)
+            simplify_time = time.perf_counter() - t0
+            simplified = setup.path_array(solution)
+            setup.trap.reraise()
+            if _verify(cspace, simplified):
+                path = simplified
+            else:
+                logger.warning("%s: shortcut path failed exact re-verification; keeping the raw path", planner)
+        if not _verify(cspace, raw_path):
+            raise RuntimeError(f"{planner} returned a path that fails exact verification (motion checker mismatch)")
+    raw_length = fleet_path_length(raw_path) if solved else math.nan
+    first = stopwatch.first if stopwatch.first is not None else ((total, raw_length) if solved else (math.nan, math.nan))
+    vertices, edges, graph = setup.graph()
+    return PlanResult(
+        planner=planner,
+        scenario=scenario.name,
+        seed=seed,
+        path=path,
+        raw_path=raw_path,
+        solved=solved,
+        exact=exact and solved,
+        time_to_first_solution_s=first[0],
+        total_time_s=total,
+        simplify_time_s=simplify_time,
+        first_solution_cost=first[1],
+        final_cost=raw_length,
+        length=fleet_path_length(path) if solved else math.nan,
+        raw_length=raw_length,
+        min_clearance=cspace.path_clearance(path) if solved else math.nan,
+        smoothness_rad=fleet_turning_angle(path) if solved else math.nan,
+        roadmap_vertices=vertices,
+        roadmap_edges=edges,
+        state_checks=setup.counters.state_checks,
+        edge_checks=setup.edge_checks(),
+        sampled_states=setup.counters.sampled_states,
+        progress=tuple(stopwatch.samples),
+        graph=graph if options.record_graph else None,
+    )

@@ -1,0 +1,54 @@
+"""The planning problem: a workspace, a robot, named obstacles, a start and a goal."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from geometry.shapes import Rectangle, Shape
+from geometry.validation import GeometryInputError
+from robots.disk_fleet import DiskFleet
+
+Robot = DiskFleet
+"""Robot models ``plan`` accepts."""
+
+
+@dataclass(frozen=True, eq=False)
+class Scenario:
+    """A planning problem.
+
+    Attributes
+    ----------
+    name
+        Human-readable identifier.
+    workspace
+        The rectangle the robot must stay inside (workspace units).
+    robot
+        The robot model.
+    obstacles
+        Obstacle shapes.
+    obstacle_names
+        One unique name per obstacle, used in error messages and labels.
+    start, goal
+        Configurations as flat (d,) arrays in the robot's C-space coordinates.
+    """
+
+    name: str
+    workspace: Rectangle
+    robot: Robot
+    obstacles: tuple[Shape, ...]
+    obstacle_names: tuple[str, ...]
+    start: NDArray[np.float64]
+    goal: NDArray[np.float64]
+
+    def __post_init__(self) -> None:
+        if len(self.obstacle_names) != len(self.obstacles):
+            raise GeometryInputError("obstacle_names: expected one name per obstacle")
+        if len(set(self.obstacle_names)) != len(self.obstacle_names):
+            raise GeometryInputError("obstacle_names: names must be unique")
+        for field in ("start", "goal"):
+            q = self.robot.centers(getattr(self, field), field).reshape(-1)
+            q.setflags(write=False)
+            object.__setattr__(self, field, q)

@@ -1,0 +1,107 @@
+"""``PlanResult``: a path and the metrics of the planning call that produced it."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+
+@dataclass(frozen=True, eq=False)
+class PlannerGraph:
+    """A roadmap or tree as arrays: ``vertices`` (V, d) and ``edges`` (E, 2) vertex indices."""
+
+    vertices: NDArray[np.float64]
+    edges: NDArray[np.int64]
+
+
+@dataclass(frozen=True, eq=False)
+class PlanResult:
+    """The outcome of one ``plan`` call.
+
+    Times are wall-clock seconds; lengths and clearances are in workspace units.
+    ``length`` is the sum over robots of the distance each travels, which is
+    OMPL's path length in the compound space.
+
+    Attributes
+    ----------
+    path
+        (k, d) configurations from start to goal; (0, d) when not solved.
+    raw_path
+        The planner's path before shortcutting.
+    solved, exact
+        Whether a path is returned, and whether it reaches the goal exactly.
+    time_to_first_solution_s, total_time_s, simplify_time_s
+        When the first solution appeared, the whole ``solve`` call, and the shortcut step.
+    first_solution_cost, final_cost
+        Path length when first found and when the planner stopped (before shortcutting).
+    progress
+        (t, best cost) samples taken during the solve of optimizing planners.
+    length, raw_length
+        Length of ``path`` and ``raw_path``.
+    min_clearance
+        Exact minimum clearance along ``path`` (nan when not solved).
+    roadmap_vertices, roadmap_edges
+        Size of the planner's graph when it stopped.
+    state_checks, edge_checks, sampled_states
+        Per-state callback calls, per-edge callback calls (or OMPL's discrete
+        motion count), and states drawn by the batch free-space sampler.
+    graph
+        The planner graph, when requested.
+    """
+
+    planner: str
+    scenario: str
+    seed: int | None
+    path: NDArray[np.float64]
+    raw_path: NDArray[np.float64]
+    solved: bool
+    exact: bool
+    time_to_first_solution_s: float
+    total_time_s: float
+    simplify_time_s: float
+    first_solution_cost: float
+    final_cost: float
+    length: float
+    raw_length: float
+    min_clearance: float
+    smoothness_rad: float
+    roadmap_vertices: int
+    roadmap_edges: int
+    state_checks: int
+    edge_checks: int
+    sampled_states: int
+    progress: tuple[tuple[float, float], ...] = ()
+    graph: PlannerGraph | None = field(default=None, repr=False)
+
+    def to_json(self) -> dict[str, Any]:
+        """A JSON-ready dict; NaN and inf become None."""
+
+        def clean(value: float) -> float | None:
+            return float(value) if np.isfinite(value) else None
+
+        return {
+            "planner": self.planner,
+            "scenario": self.scenario,
+            "seed": self.seed,
+            "solved": self.solved,
+            "exact": self.exact,
+            "time_to_first_solution_s": clean(self.time_to_first_solution_s),
+            "total_time_s": self.total_time_s,
+            "simplify_time_s": self.simplify_time_s,
+            "first_solution_cost": clean(self.first_solution_cost),
+            "final_cost": clean(self.final_cost),
+            "length": clean(self.length),
+            "raw_length": clean(self.raw_length),
+            "min_clearance": clean(self.min_clearance),
+            "smoothness_rad": clean(self.smoothness_rad),
+            "roadmap_vertices": self.roadmap_vertices,
+            "roadmap_edges": self.roadmap_edges,
+            "state_checks": self.state_checks,
+            "edge_checks": self.edge_checks,
+            "sampled_states": self.sampled_states,
+            "progress": [list(sample) for sample in self.progress],
+            "path": self.path.tolist(),
+        }

@@ -1,0 +1,58 @@
+"""A fleet of N disk robots that translate in the plane.
+
+A configuration is an (N, 2) array of disk centres, flattened to a (2N,)
+vector ``[x0, y0, x1, y1, ...]`` at the planning boundary.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from geometry.shapes import Disk, Pose2
+from geometry.validation import GeometryInputError, finite_array
+
+
+@dataclass(frozen=True, eq=False)
+class DiskFleet:
+    """N disk robots with their own ``radii`` (N,), in workspace units."""
+
+    radii: NDArray[np.float64]
+
+    def __post_init__(self) -> None:
+        radii = finite_array(self.radii, "robot.radii", (None,))
+        if len(radii) == 0:
+            raise GeometryInputError("robot.radii: expected at least one disk")
+        bad = np.flatnonzero(radii <= 0.0)
+        if len(bad):
+            raise GeometryInputError(f"robot.radii[{bad[0]}]: expected a positive radius, got {radii[bad[0]]}")
+        radii.setflags(write=False)
+        object.__setattr__(self, "radii", radii)
+
+    @property
+    def count(self) -> int:
+        """Number of disks N."""
+        return len(self.radii)
+
+    @property
+    def dimension(self) -> int:
+        """C-space dimension 2N."""
+        return 2 * self.count
+
+    def centers(self, q: NDArray[np.float64] | Sequence[Sequence[float]], field: str = "configuration") -> NDArray[np.float64]:
+        """Validate a configuration given as (N, 2) or (2N,) and return it as (N, 2)."""
+        array = np.asarray(q, dtype=float) if not isinstance(q, np.ndarray) else q.astype(float)
+        if array.size != self.dimension:
+            raise GeometryInputError(
+                f"{field}: expected {self.count} points of 2 coordinates ({self.dimension} numbers), "
+                f"got {array.size} numbers"
+            )
+        return finite_array(array.reshape(self.count, 2), field, (self.count, 2))
+
+    def shapes(self, q: NDArray[np.float64]) -> list[Disk]:
+        """The disks placed at configuration ``q``."""
+        centers = self.centers(q)
+        return [Disk(float(r), Pose2(float(c[0]), float(c[1]))) for r, c in zip(self.radii, centers)]
