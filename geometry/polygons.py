@@ -1,0 +1,314 @@
+"""Simple polygons, convex or not: validation, point in polygon, polygon-polygon collision.
+
+A polygon is its vertex list around the perimeter, (k, 2), in either
+orientation; its edges join vertex i to vertex i + 1 and the last vertex back
+to the first. Polygons are *closed* sets: boundary points are inside, and
+polygons that only touch collide.
+
+Batches of polygons with different vertex counts are padded to a common
+``K``: ``vertices`` (N, K, 2) with ``counts`` (N,), where only the first
+``counts[n]`` rows of polygon n are used (the rest may hold anything finite).
+
+Point in polygon is ray-casting parity (Shimrat 1962, "Algorithm 112:
+position of point relative to polygon"; Haines 1994, "Point in polygon
+strategies", Graphics Gems IV) with the half-open crossing rule: an edge
+crosses the ray y = p_y, x > p_x only if exactly one endpoint has y > p_y.
+A ray through a vertex then counts the two edges meeting there once or
+twice as the polygon passes or only touches the ray, so the parity stays
+right, and horizontal edges never count.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from geometry.segments import cross2, segments_collide_kernel
+from geometry.validation import GeometryInputError, finite_array
+
+Array = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+AREA_TOLERANCE = 1e-12
+"""|area| below this times the squared bounding-box diagonal counts as zero area."""
+
+
+def padded_edges(vertices: Array, counts: IntArray) -> tuple[Array, Array, NDArray[np.bool_]]:
+    """Edge starts (..., K, 2), ends (..., K, 2) and a validity mask (..., K) of padded polygons."""
+    k = vertices.shape[-2]
+    index = np.arange(k)
+    valid = index < counts[..., None]
+    following = np.where(index + 1 < counts[..., None], index + 1, 0)
+    ends = np.take_along_axis(vertices, following[..., None], axis=-2)
+    return vertices, ends, valid
+
+
+def _signed_areas(starts: Array, ends: Array, valid: NDArray[np.bool_]) -> Array:
+    return 0.5 * np.sum(np.where(valid, cross2(starts, ends), 0.0), axis=-1)
+
+
+def _first_problem(vertices: Array, counts: IntArray) -> tuple[int, str] | None:
+    """(polygon index, reason) of the first non-simple polygon in a padded batch, or None."""
+    n, k = vertices.shape[:2]
+    few = np.flatnonzero(counts < 3)
+    if len(few):
+        return int(few[0]), f"expected at least 3 vertices, got {int(counts[few[0]])}"
+    starts, ends, valid = padded_edges(vertices, counts)
+    repeated = np.argwhere(valid & np.all(starts == ends, axis=-1))
+    if len(repeated):
+        p, i = repeated[0]
+        return int(p), f"vertex {int(i)} repeats the next vertex {starts[p, i].tolist()} (zero-length edge)"
+    i, j = np.triu_indices(k, 2)
+    last = counts[:, None] - 1
+    pair_ok = valid[:, i] & valid[:, j] & ~((i == 0) & (j == last))
+    hits = pair_ok & segments_collide_kernel(starts[:, i], ends[:, i], starts[:, j], ends[:, j])
+    crossing = np.argwhere(hits)
+    if len(crossing):
+        p, q = crossing[0]
+        return int(p), f"not simple: edges {int(i[q])} and {int(j[q])} intersect"
+    extent = np.ptp(np.where(valid[..., None], starts, starts[:, :1]), axis=1)
+    scale = np.einsum("nk,nk->n", extent, extent)
+    flat = np.flatnonzero(np.abs(_signed_areas(starts, ends, valid)) <= AREA_TOLERANCE * scale)
+    if len(flat):
+        return int(flat[0]), "vertices enclose zero area (all collinear)"
+    _, following, _ = padded_edges(ends, counts)  # end of the next edge
+    turn = cross2(ends - starts, following - ends)
+    back = _dot2(ends - starts, following - ends) < 0.0
+    folded = np.argwhere(valid & (turn == 0.0) & back)
+    if len(folded):
+        p, e = folded[0]
+        return int(p), f"not simple: edge {int(e)} folds back onto the next edge"
+    return None
+
+
+def _dot2(p: Array, q: Array) -> Array:
+    return p[..., 0] * q[..., 0] + p[..., 1] * q[..., 1]
+
+
+def _counter_clockwise(vertices: Array, counts: IntArray) -> Array:
+    """Reverse the used rows of every clockwise polygon so all are counter-clockwise."""
+    starts, ends, valid = padded_edges(vertices, counts)
+    clockwise = _signed_areas(starts, ends, valid) < 0.0
+    index = np.arange(vertices.shape[1])
+    reversed_index = np.where(index < counts[:, None], counts[:, None] - 1 - index, index)
+    order = np.where(clockwise[:, None], reversed_index, index)
+    return np.take_along_axis(vertices, order[..., None], axis=1)
+
+
+def validate_simple_polygons(vertices: Any, counts: Any = None, field: str = "polygons") -> tuple[Array, IntArray]:
+    """Check a padded batch of simple polygons; return them counter-clockwise with their counts.
+
+    Parameters
+    ----------
+    vertices
+        (N, K, 2) finite coordinates.
+    counts
+        (N,) vertex counts, 3 <= counts[n] <= K; None means every polygon uses all K rows.
+    field
+        Name used in error messages, e.g. ``"vehicles"``.
+
+    Returns
+    -------
+    (vertices, counts)
+        A float copy with the used rows of clockwise polygons reversed, and
+        the counts as int64.
+
+    Raises
+    ------
+    GeometryInputError
+        Naming ``field[n]`` for the first polygon with fewer than 3 vertices,
+        a zero-length edge, two intersecting edges (self-intersection), zero
+        area, or NaN/inf. Checking is O(N K^2).
+    """
+    array = finite_array(vertices, field, (None, None, 2))
+    n, k = array.shape[:2]
+    if counts is None:
+        count_array = np.full(n, k, dtype=np.int64)
+    else:
+        count_array = np.asarray(counts)
+        if count_array.shape != (n,) or not np.issubdtype(count_array.dtype, np.integer):
+            raise GeometryInputError(f"{field} counts: expected {n} integers, got {counts!r}")
+        if np.any(count_array > k):
+            raise GeometryInputError(f"{field} counts: expected at most {k} vertices per polygon, got {count_array.max()}")
+        count_array = count_array.astype(np.int64)
+    problem = _first_problem(array, count_array)
+    if problem is not None:
+        index, reason = problem
+        raise GeometryInputError(f"{field}[{index}]: {reason}")
+    return _counter_clockwise(array, count_array), count_array
+
+
+def validate_simple_polygon(vertices: Any, field: str = "polygon") -> Array:
+    """Check that ``vertices`` (k, 2) form a simple polygon; return them counter-clockwise.
+
+    Raises
+    ------
+    GeometryInputError
+        Naming ``field``, if there are fewer than 3 vertices, a repeated
+        consecutive vertex, two intersecting edges, zero area, or NaN/inf.
+    """
+    array = finite_array(vertices, field, (None, 2))
+    try:
+        checked, _ = validate_simple_polygons(array[None], None, field)
+    except GeometryInputError as error:
+        raise GeometryInputError(str(error).replace(f"{field}[0]", field, 1)) from None
+    return checked[0]
+
+
+def points_in_padded_polygons(points: Array, vertices: Array, counts: IntArray) -> NDArray[np.bool_]:
+    """Closed point-in-polygon for broadcast points (..., 2) and padded polygons (..., K, 2), no checks.
+
+    Ray-casting parity with the half-open rule (module docstring), OR a
+    boundary test, so boundary points count as inside. Exact when the cross
+    products are exactly representable (e.g. small integer coordinates).
+    """
+    starts, ends, valid = padded_edges(vertices, counts)
+    p = points[..., None, :]
+    side = cross2(ends - starts, p - starts)  # > 0: p left of the edge
+    above_start, above_end = starts[..., 1] > p[..., 1], ends[..., 1] > p[..., 1]
+    rising = ends[..., 1] > starts[..., 1]
+    crosses = valid & (above_start != above_end) & np.where(rising, side > 0.0, side < 0.0)
+    low, high = np.minimum(starts, ends), np.maximum(starts, ends)
+    on_edge = valid & (side == 0.0) & np.all((low <= p) & (p <= high), axis=-1)
+    return (np.count_nonzero(crosses, axis=-1) % 2 == 1) | np.any(on_edge, axis=-1)
+
+
+def point_in_polygon(points: Any, vertices: Any) -> NDArray[np.bool_]:
+    """Whether each point lies in the closed simple polygon ``vertices``.
+
+    Parameters
+    ----------
+    points
+        (2,) or (M, 2) finite coordinates.
+    vertices
+        (k, 2) simple polygon, convex or not, either orientation.
+
+    Returns
+    -------
+    ndarray of bool
+        Shape ``points.shape[:-1]``. Points on the boundary count as inside;
+        rays through vertices are handled by the half-open crossing rule.
+
+    Raises
+    ------
+    GeometryInputError
+        If the points are malformed or the polygon is not simple.
+    """
+    polygon = validate_simple_polygon(vertices, "vertices")
+    point_array = np.asarray(finite_array(points, "points", (None,) * np.ndim(points)))
+    if point_array.ndim not in (1, 2) or point_array.shape[-1] != 2:
+        raise GeometryInputError(f"points: expected shape (2,) or (M, 2), got {point_array.shape}")
+    return points_in_padded_polygons(point_array, polygon, np.asarray(len(polygon)))
+
+
+@dataclass(frozen=True)
+class PolygonCollision:
+    """Result of ``polygons_collide``.
+
+    Attributes
+    ----------
+    collides
+        Whether the closed polygons share a point.
+    segment_tests
+        Edge-pair tests made: always m * n (one vectorized pass).
+    containment_tests
+        Point-in-polygon tests made: 0 when an edge pair intersects, else 1 or 2.
+    """
+
+    collides: bool
+    segment_tests: int
+    containment_tests: int
+
+
+def polygons_collide(p: Any, q: Any) -> PolygonCollision:
+    """Whether two simple polygons (convex or not) collide, and how many tests it took.
+
+    Two closed simple polygons intersect iff some edge of P meets some edge
+    of Q, or one lies entirely inside the other. So: test all m * n edge
+    pairs (``segments_collide``); if none meet, test one vertex of P in Q and,
+    if that fails, one vertex of Q in P (ray-casting parity). The work is
+    bounded by **m * n segment tests plus at most 2 containment tests**
+    (each containment test is O(m) or O(n)).
+
+    Parameters
+    ----------
+    p
+        (m, 2) vertices of P around its perimeter.
+    q
+        (n, 2) vertices of Q around its perimeter.
+
+    Raises
+    ------
+    GeometryInputError
+        If either polygon is not a finite simple polygon.
+    """
+    p_array = validate_simple_polygon(p, "p")
+    q_array = validate_simple_polygon(q, "q")
+    m, n = len(p_array), len(q_array)
+    p_starts, p_ends = p_array[:, None], np.roll(p_array, -1, axis=0)[:, None]
+    q_starts, q_ends = q_array[None], np.roll(q_array, -1, axis=0)[None]
+    if np.any(segments_collide_kernel(p_starts, p_ends, q_starts, q_ends)):
+        return PolygonCollision(True, m * n, 0)
+    if points_in_padded_polygons(p_array[0], q_array, np.asarray(n)):
+        return PolygonCollision(True, m * n, 1)
+    return PolygonCollision(bool(points_in_padded_polygons(q_array[0], p_array, np.asarray(m))), m * n, 2)
+
+
+def padded_polygons_collide(p: Array, p_counts: IntArray, q: Array, q_counts: IntArray) -> NDArray[np.bool_]:
+    """Pairwise collision of padded polygon batches (N, K, 2) and (N, L, 2), no input checks.
+
+    The kernel behind ``polygons_collide_batch`` for polygons already known
+    simple (for example rigid motions of validated shapes).
+    """
+    p_starts, p_ends, p_valid = padded_edges(p, p_counts)
+    q_starts, q_ends, q_valid = padded_edges(q, q_counts)
+    edge_hits = segments_collide_kernel(
+        p_starts[:, :, None], p_ends[:, :, None], q_starts[:, None], q_ends[:, None]
+    )
+    edge_hits &= p_valid[:, :, None] & q_valid[:, None]
+    p_in_q = points_in_padded_polygons(p[:, 0], q, q_counts)
+    q_in_p = points_in_padded_polygons(q[:, 0], p, p_counts)
+    return np.any(edge_hits, axis=(1, 2)) | p_in_q | q_in_p
+
+
+def polygons_collide_batch(
+    p: Any, q: Any, p_counts: Any = None, q_counts: Any = None, *, check_input: bool = True
+) -> NDArray[np.bool_]:
+    """Whether polygon ``p[n]`` collides with ``q[n]``, for N pairs at once.
+
+    Same test as ``polygons_collide`` (m * n edge pairs plus containment),
+    vectorized over the batch; polygons are padded (module docstring).
+
+    Parameters
+    ----------
+    p, q
+        (N, K, 2) and (N, L, 2) padded vertex arrays.
+    p_counts, q_counts
+        (N,) vertex counts; None means all rows are used.
+    check_input
+        Validate that every polygon is finite and simple (O(N K^2)). Pass
+        False only for polygons already validated, such as rigid motions of
+        checked shapes.
+
+    Returns
+    -------
+    ndarray of bool, shape (N,)
+
+    Raises
+    ------
+    GeometryInputError
+        If ``check_input`` and a polygon is malformed, or the batch sizes differ.
+    """
+    if check_input:
+        p_array, p_count_array = validate_simple_polygons(p, p_counts, "p")
+        q_array, q_count_array = validate_simple_polygons(q, q_counts, "q")
+    else:
+        p_array, q_array = np.asarray(p, dtype=float), np.asarray(q, dtype=float)
+        p_count_array = np.full(len(p_array), p_array.shape[1]) if p_counts is None else np.asarray(p_counts)
+        q_count_array = np.full(len(q_array), q_array.shape[1]) if q_counts is None else np.asarray(q_counts)
+    if len(p_array) != len(q_array):
+        raise GeometryInputError(f"p, q: expected the same number of polygons, got {len(p_array)} and {len(q_array)}")
+    return padded_polygons_collide(p_array, p_count_array, q_array, q_count_array)

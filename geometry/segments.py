@@ -1,0 +1,210 @@
+"""Line-line intersection and closed segment-segment collision in the plane.
+
+Both lines are written parametrically, ``x = a + u (b - a) = c + v (d - c)``.
+Crossing the equation with ``s = d - c`` and with ``r = b - a`` gives
+
+    u = ((c - a) x s) / (r x s),        v = ((c - a) x r) / (r x s),
+
+where ``p x q = p_x q_y - p_y q_x`` is the planar cross product. When
+``r x s = 0`` the lines are parallel; they are coincident when, in addition,
+``(c - a) x r = 0`` (c lies on line 1).
+
+Segments ``[a, b]`` and ``[c, d]`` collide when the lines cross with both
+``u`` and ``v`` in the closed interval [0, 1]. The plain ``u, v`` test has no
+answer for collinear segments (``r x s = 0``), so that case is handled
+separately: the segments collide when the parameter intervals of ``c`` and
+``d`` along ``[a, b]`` overlap [0, 1]. Segments are *closed*: touching at an
+endpoint, an endpoint lying on the other segment, and collinear segments
+sharing only an endpoint all count as a collision.
+
+The collision test multiplies through by ``|r x s|`` instead of dividing, so
+it decides with the signs of exact cross products whenever those are exactly
+representable in float64 (for instance integer coordinates below 2**26).
+Lengths are in any consistent unit.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Literal
+
+import numpy as np
+from numpy.typing import NDArray
+
+from geometry.validation import GeometryInputError, finite_array
+
+Array = NDArray[np.float64]
+
+PARALLEL_TOLERANCE = 1e-12
+"""|sin| of the angle between two lines below which ``line_intersection`` calls them parallel."""
+
+
+def cross2(p: Array, q: Array) -> Array:
+    """Planar cross product ``p_x q_y - p_y q_x`` of (..., 2) arrays, broadcast."""
+    return p[..., 0] * q[..., 1] - p[..., 1] * q[..., 0]
+
+
+def _dot2(p: Array, q: Array) -> Array:
+    return p[..., 0] * q[..., 0] + p[..., 1] * q[..., 1]
+
+
+@dataclass(frozen=True)
+class LineIntersection:
+    """Where two lines meet.
+
+    Attributes
+    ----------
+    kind
+        ``"point"`` (one intersection), ``"parallel"`` (no intersection) or
+        ``"coincident"`` (the same line: every point is shared).
+    point
+        The intersection point, shape (2,), or None unless ``kind == "point"``.
+    u, v
+        Line parameters of the point, ``point = a + u (b - a) = c + v (d - c)``;
+        None unless ``kind == "point"``.
+    """
+
+    kind: Literal["point", "parallel", "coincident"]
+    point: Array | None
+    u: float | None
+    v: float | None
+
+
+def _point(value: Any, field: str) -> Array:
+    return finite_array(value, field, (2,))
+
+
+def line_intersection(a: Any, b: Any, c: Any, d: Any) -> LineIntersection:
+    """Intersect the line through ``a, b`` with the line through ``c, d``.
+
+    Parameters
+    ----------
+    a, b
+        Two distinct points (2,) on line 1.
+    c, d
+        Two distinct points (2,) on line 2.
+
+    Returns
+    -------
+    LineIntersection
+        ``kind == "point"`` with the point and its parameters ``u``, ``v``;
+        ``"parallel"`` when the lines never meet; ``"coincident"`` when they are
+        the same line. Lines whose angle has ``|sin| <= PARALLEL_TOLERANCE``
+        count as parallel, and as coincident when ``c`` is within
+        ``PARALLEL_TOLERANCE`` times the points' spread of line 1.
+
+    Raises
+    ------
+    GeometryInputError
+        If a point is not a finite (2,) array, or ``a == b`` or ``c == d``.
+    """
+    a, b, c, d = _point(a, "a"), _point(b, "b"), _point(c, "c"), _point(d, "d")
+    r, s, w = b - a, d - c, c - a
+    if not np.any(r):
+        raise GeometryInputError(f"b: expected a point different from a to define line 1, got a = b = {a.tolist()}")
+    if not np.any(s):
+        raise GeometryInputError(f"d: expected a point different from c to define line 2, got c = d = {c.tolist()}")
+    denom = float(cross2(r, s))
+    norm_r, norm_s = float(np.hypot(*r)), float(np.hypot(*s))
+    if abs(denom) <= PARALLEL_TOLERANCE * norm_r * norm_s:
+        offset = abs(float(cross2(w, r))) / norm_r  # distance from c to line 1
+        spread = norm_r + float(np.hypot(*w))
+        kind: Literal["parallel", "coincident"] = "coincident" if offset <= PARALLEL_TOLERANCE * spread else "parallel"
+        return LineIntersection(kind, None, None, None)
+    u = float(cross2(w, s)) / denom
+    v = float(cross2(w, r)) / denom
+    return LineIntersection("point", a + u * r, u, v)
+
+
+def segments_collide_kernel(a: Array, b: Array, c: Array, d: Array) -> NDArray[np.bool_]:
+    """Closed-segment collision of (..., 2) float arrays, broadcast, with no input checks.
+
+    The fast path behind ``segments_collide_batch`` for callers whose
+    segments are already known finite and of non-zero length.
+    """
+    r, s, w = b - a, d - c, c - a
+    denom = cross2(r, s)
+    num_u = cross2(w, s)  # u * denom
+    num_v = cross2(w, r)  # v * denom
+    sign = np.sign(denom)
+    scaled_u, scaled_v, size = num_u * sign, num_v * sign, np.abs(denom)
+    crossing = (denom != 0.0) & (scaled_u >= 0.0) & (scaled_u <= size) & (scaled_v >= 0.0) & (scaled_v <= size)
+    along_c, along_d = _dot2(w, r), _dot2(d - a, r)  # parameters of c and d along [a, b], times |r|^2
+    overlapping = (
+        (denom == 0.0)
+        & (num_v == 0.0)
+        & (np.maximum(along_c, along_d) >= 0.0)
+        & (np.minimum(along_c, along_d) <= _dot2(r, r))
+    )
+    return crossing | overlapping
+
+
+def _segment_array(value: Any, field: str) -> Array:
+    try:
+        array = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise GeometryInputError(f"{field}: expected an array of points (..., 2), got {value!r}") from None
+    if array.ndim == 0 or array.shape[-1] != 2:
+        raise GeometryInputError(f"{field}: expected an array of points with shape (..., 2), got shape {array.shape}")
+    if not np.all(np.isfinite(array)):
+        raise GeometryInputError(f"{field}: expected finite coordinates, found NaN or inf")
+    return array
+
+
+def segments_collide_batch(a: Any, b: Any, c: Any, d: Any) -> NDArray[np.bool_]:
+    """Whether closed segments ``[a, b]`` and ``[c, d]`` collide, for broadcast (..., 2) arrays.
+
+    Parameters
+    ----------
+    a, b
+        Endpoints of the first segments, (..., 2).
+    c, d
+        Endpoints of the second segments, (..., 2); all four broadcast together.
+
+    Returns
+    -------
+    ndarray of bool
+        The broadcast shape without the last axis. Touching endpoints and
+        collinear overlap count as a collision (see the module docstring).
+
+    Raises
+    ------
+    GeometryInputError
+        If an input is not a finite (..., 2) array, the shapes do not
+        broadcast, or a segment has zero length.
+    """
+    a, b = _segment_array(a, "a"), _segment_array(b, "b")
+    c, d = _segment_array(c, "c"), _segment_array(d, "d")
+    try:
+        a, b, c, d = np.broadcast_arrays(a, b, c, d)
+    except ValueError:
+        raise GeometryInputError(
+            f"a, b, c, d: shapes {a.shape}, {b.shape}, {c.shape}, {d.shape} do not broadcast together"
+        ) from None
+    for start, end, name in ((a, b, "[a, b]"), (c, d, "[c, d]")):
+        degenerate = np.all(start == end, axis=-1)
+        if np.any(degenerate):
+            index = tuple(int(i) for i in np.argwhere(degenerate)[0])
+            raise GeometryInputError(f"{name}: segment {index} has zero length (both endpoints {start[index].tolist()})")
+    return segments_collide_kernel(a, b, c, d)
+
+
+def segments_collide(a: Any, b: Any, c: Any, d: Any) -> bool:
+    """Whether the closed segments ``[a, b]`` and ``[c, d]`` share a point.
+
+    Decided from the line parameters ``u, v`` in [0, 1], plus the collinear
+    case that the ``u, v`` test misses (overlapping intervals on the common
+    line). Touching endpoints and collinear overlap count as a collision.
+
+    Parameters
+    ----------
+    a, b, c, d
+        Finite points (2,); ``a != b`` and ``c != d``.
+
+    Raises
+    ------
+    GeometryInputError
+        If a point is malformed or a segment has zero length.
+    """
+    points = [_point(p, name) for p, name in ((a, "a"), (b, "b"), (c, "c"), (d, "d"))]
+    return bool(segments_collide_batch(*points))
