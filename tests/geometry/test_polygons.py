@@ -1,0 +1,175 @@
+"""Simple-polygon validation, point in polygon and polygon collision against shapely."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import shapely
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from geometry.polygons import (
+    point_in_polygon,
+    polygons_collide,
+    polygons_collide_batch,
+    validate_simple_polygon,
+    validate_simple_polygons,
+)
+from geometry.validation import GeometryInputError
+
+MAX_VERTICES = 10
+
+
+def _star_polygons(rng: np.random.Generator, n: int, convex: bool) -> tuple[np.ndarray, np.ndarray]:
+    """n random star-shaped polygons (non-convex unless ``convex``), padded to MAX_VERTICES, around the origin."""
+    counts = rng.integers(3, MAX_VERTICES + 1, n)
+    gaps = rng.uniform(0.2, 1.0, (n, MAX_VERTICES)) * (np.arange(MAX_VERTICES) < counts[:, None])
+    angles = np.cumsum(gaps, axis=1) / gaps.sum(axis=1, keepdims=True) * 2 * np.pi  # every gap < pi
+    radii = np.ones((n, MAX_VERTICES)) if convex else rng.uniform(0.2, 1.0, (n, MAX_VERTICES))
+    vertices = np.stack([radii * np.cos(angles), radii * np.sin(angles)], axis=-1)
+    return vertices, counts
+
+
+def _integer_star_polygons(rng: np.random.Generator, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Star-shaped polygons with integer vertices in [-3, 3]^2 (exact touching and collinear edges)."""
+    counts = rng.integers(3, 7, n)
+    grid = np.array([(x, y) for x in range(-3, 4) for y in range(-3, 4) if (x, y) != (0, 0)], dtype=float)
+    picks = np.argsort(rng.random((n, len(grid))), axis=1)[:, :MAX_VERTICES]
+    points = grid[picks]
+    used = np.arange(MAX_VERTICES) < counts[:, None]
+    angles = np.where(used, np.arctan2(points[..., 1], points[..., 0]), 10.0)
+    order = np.argsort(angles, axis=1)
+    points = np.take_along_axis(points, order[..., None], axis=1)
+    sorted_angles = np.take_along_axis(angles, order, axis=1)
+    last = np.take_along_axis(sorted_angles, counts[:, None] - 1, axis=1)[:, 0]
+    steps = np.where(used[:, 1:], np.diff(sorted_angles, axis=1), 0.0)
+    wrap = sorted_angles[:, 0] + 2 * np.pi - last
+    ok = (np.min(np.where(used[:, 1:], steps, np.inf), axis=1) > 1e-9) & (np.max(steps, axis=1) < np.pi - 1e-9)
+    ok &= wrap < np.pi - 1e-9
+    return points[ok], counts[ok]
+
+
+def _shapely_polygons(vertices: np.ndarray, counts: np.ndarray) -> np.ndarray:
+    result = np.empty(len(counts), dtype=object)
+    for count in np.unique(counts):
+        mask = counts == count
+        result[mask] = shapely.polygons(vertices[mask, :count])
+    return result
+
+
+def _random_pairs(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """>= 100,000 polygon pairs: convex, non-convex, nested, touching (integer) and far apart."""
+    n = 36_000
+    p, p_counts = _star_polygons(rng, n, convex=False)
+    q, q_counts = _star_polygons(rng, n, convex=bool(rng.integers(2)))
+    q = q * rng.uniform(0.1, 1.5, (n, 1, 1)) + rng.uniform(-2.2, 2.2, (n, 1, 2))
+    convex_p, convex_p_counts = _star_polygons(rng, n // 3, convex=True)
+    nested = convex_p * 0.25 + rng.uniform(-0.2, 0.2, (n // 3, 1, 2))  # inside the unit-ish convex polygon
+    pool, pool_counts = _integer_star_polygons(rng, 200_000)
+    half = len(pool) // 2
+    grid_p, grid_p_counts, grid_q, grid_q_counts = pool[:half], pool_counts[:half], pool[half:2 * half], pool_counts[half:2 * half]
+    grid_q = grid_q + rng.integers(-6, 7, (len(grid_q), 1, 2))
+    grid_nested = grid_q[: len(grid_q) // 4] / 4.0 + grid_p[: len(grid_q) // 4, :1]  # dyadic, exact
+    first = np.concatenate([p, convex_p, grid_p, grid_p[: len(grid_nested)]])
+    first_counts = np.concatenate([p_counts, convex_p_counts, grid_p_counts, grid_p_counts[: len(grid_nested)]])
+    second = np.concatenate([q, nested, grid_q, grid_nested])
+    second_counts = np.concatenate([q_counts, convex_p_counts, grid_q_counts, grid_q_counts[: len(grid_nested)]])
+    return first, first_counts, second, second_counts
+
+
+def test_polygons_collide_batch_matches_shapely_on_100k_pairs() -> None:
+    p, p_counts, q, q_counts = _random_pairs(np.random.default_rng(11))
+    assert len(p) >= 100_000
+    assert np.all(shapely.is_valid(_shapely_polygons(p, p_counts)))
+    expected = shapely.intersects(_shapely_polygons(p, p_counts), _shapely_polygons(q, q_counts))
+    got = np.concatenate(
+        [
+            polygons_collide_batch(p[s], q[s], p_counts[s], q_counts[s])
+            for s in (slice(i, i + 20_000) for i in range(0, len(p), 20_000))
+        ]
+    )
+    np.testing.assert_array_equal(got, expected)
+    assert 0.2 < expected.mean() < 0.8
+
+
+def test_point_in_polygon_matches_shapely_on_boundary_vertex_rays_and_interior() -> None:
+    rng = np.random.default_rng(3)
+    polygons, counts = _integer_star_polygons(rng, 400)
+    points = np.array([(x / 2, y / 2) for x in range(-8, 9) for y in range(-8, 9)])  # rays through vertices
+    for vertices, count in zip(polygons, counts):
+        polygon = vertices[:count]
+        expected = shapely.covers(shapely.Polygon(polygon), shapely.points(points))
+        np.testing.assert_array_equal(point_in_polygon(points, polygon), expected)
+
+
+def test_point_in_polygon_non_convex_hand_cases() -> None:
+    comb = [(0, 0), (4, 0), (4, 3), (3, 3), (3, 1), (1, 1), (1, 3), (0, 3)]  # a U shape
+    points = [(2, 2), (0.5, 2), (2, 1), (3, 3), (2, 0.5), (5, 1), (2, 3)]
+    np.testing.assert_array_equal(point_in_polygon(points, comb), [False, True, True, True, True, False, False])
+    assert point_in_polygon((2, 1), comb).shape == ()
+
+
+def test_polygons_collide_counts_tests_within_the_bound() -> None:
+    square = [(0, 0), (4, 0), (4, 4), (0, 4)]
+    triangle = [(1, 1), (2, 1), (1, 2)]
+    crossing = polygons_collide(square, [(3, 3), (6, 3), (6, 6)])
+    assert crossing.collides and crossing.segment_tests == 12 and crossing.containment_tests == 0
+    nested = polygons_collide(triangle, square)  # triangle's vertex is inside the square
+    assert nested.collides and nested.containment_tests == 1
+    outer = polygons_collide(square, triangle)  # square's vertex is outside; the triangle's is inside
+    assert outer.collides and outer.segment_tests == 12 and outer.containment_tests == 2
+    apart = polygons_collide(square, [(5, 5), (6, 5), (6, 6)])
+    assert not apart.collides and apart.containment_tests == 2
+    touching = polygons_collide(square, [(4, 4), (5, 4), (5, 5)])
+    assert touching.collides and touching.containment_tests == 0
+
+
+coordinate = st.integers(-4, 4)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.tuples(coordinate, coordinate), min_size=3, max_size=6), st.tuples(coordinate, coordinate))
+def test_validate_simple_polygon_agrees_with_shapely_validity(vertices, offset) -> None:
+    polygon = shapely.Polygon(vertices)
+    repeated = any(vertices[i] == vertices[(i + 1) % len(vertices)] for i in range(len(vertices)))
+    simple = shapely.is_valid(polygon) and not repeated and polygon.area > 0
+    if not simple:
+        with pytest.raises(GeometryInputError, match="polygon"):
+            validate_simple_polygon(vertices)
+        return
+    checked = validate_simple_polygon(vertices)
+    assert shapely.Polygon(checked).equals(polygon)
+    assert shapely.Polygon(checked).exterior.is_ccw
+    square = np.array([(0, 0), (2, 0), (2, 2), (0, 2)]) + np.asarray(offset)
+    expected = polygon.intersects(shapely.Polygon(square))
+    assert polygons_collide(vertices, square).collides == expected
+
+
+@pytest.mark.parametrize(
+    ("vertices", "message"),
+    [
+        ([(0, 0), (1, 0)], "at least 3 vertices"),
+        ([(0, 0), (1, 0), (2, 0)], "zero area"),
+        ([(0, 0), (1, 1), (1, 0), (0, 1)], "edges 0 and 2 intersect"),
+        ([(0, 0), (2, 0), (1, 0), (1, 1)], "not simple"),
+        ([(0, 0), (1, 0), (1, 0), (0, 1)], "zero-length edge"),
+        ([(0, 0), (float("nan"), 0), (0, 1)], "finite"),
+        ([[0, 0, 0], [1, 0, 0], [0, 1, 0]], "shape"),
+    ],
+)
+def test_validate_simple_polygon_rejects_degenerate_input(vertices, message) -> None:
+    with pytest.raises(GeometryInputError, match=f"^wheel: .*{message}"):
+        validate_simple_polygon(vertices, field="wheel")
+
+
+def test_batch_validation_names_the_bad_polygon_and_counts() -> None:
+    good = [(0, 0), (1, 0), (0, 1), (9, 9)]
+    bowtie = [(0, 0), (1, 1), (1, 0), (0, 1)]
+    with pytest.raises(GeometryInputError, match=r"cars\[1\]: not simple"):
+        validate_simple_polygons([good, bowtie], [3, 4], field="cars")
+    with pytest.raises(GeometryInputError, match="at most 4 vertices"):
+        validate_simple_polygons([good], [5], field="cars")
+    with pytest.raises(GeometryInputError, match="same number of polygons"):
+        polygons_collide_batch([good], [good, good], [3], [3, 3])
+    with pytest.raises(GeometryInputError, match=r"q\[0\]: .*at least 3"):
+        polygons_collide_batch([good], [good], [3], [2])
