@@ -170,6 +170,8 @@ def self_collision_map(robot: Gripper, resolution: tuple[int, int, int]) -> NDAr
 
 def _first_hit(hits: NDArray[np.bool_], none: int) -> NDArray[np.int32]:
     """Index of the first True along the last axis, or ``none``."""
+    if hits.shape[-1] == 0:
+        return np.full(hits.shape[:-1], none, dtype=np.int32)
     first = np.argmax(hits, axis=-1).astype(np.int32)
     return np.where(np.any(hits, axis=-1), first, np.int32(none))
 
