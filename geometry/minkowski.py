@@ -1,0 +1,220 @@
+"""Minkowski sums for translating robots: C-obstacles in the plane.
+
+A robot ``A`` that translates (reference point at the origin of its own
+frame) collides with an obstacle ``O`` at position ``q`` iff ``(A + q)``
+meets ``O``, i.e. iff ``q`` lies in the C-obstacle ``O ⊕ (−A)`` (Lozano-Pérez,
+"Spatial planning: a configuration space approach", IEEE Trans. Computers,
+1983).
+
+* For a disk of radius ``R`` centred on its reference point, ``−A = A`` and
+  ``O ⊕ A`` is the polygon grown by ``R``: its edges pushed out by ``R`` and
+  joined by circular arcs of radius ``R`` at the convex corners. A point lies
+  in it iff its distance to the (closed, filled) polygon is at most ``R``, which
+  holds for any simple polygon, convex or not. ``DiskMinkowskiSum`` is that
+  exact shape.
+* For a convex polygon robot and a convex polygon obstacle the sum is the
+  convex polygon whose edges are both polygons' edges merged by angle, built in
+  O(m + n) by ``convex_minkowski_sum`` (de Berg et al., *Computational
+  Geometry*, 3rd ed., 2008, Sec. 13.3).
+
+Lengths are in workspace units, angles in radians.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from geometry.disk_kernels import point_segment_distance
+from geometry.polygons import points_in_padded_polygons, validate_simple_polygon
+from geometry.segments import cross2
+from geometry.shapes import ConvexPolygon
+from geometry.validation import GeometryInputError, finite_array, positive_float
+
+Array = NDArray[np.float64]
+
+
+def polygon_distance(points: Array, vertices: Array) -> Array:
+    """Distance from each point to a filled simple polygon (0 inside), vectorized.
+
+    Parameters
+    ----------
+    points
+        (k, 2) query points.
+    vertices
+        (n, 2) vertices of a simple polygon, either orientation (not re-validated).
+
+    Returns
+    -------
+    ndarray
+        (k,) distances in workspace units; 0 for points inside or on the boundary.
+    """
+    p = np.asarray(points, dtype=float).reshape(-1, 2)
+    start, end = vertices, np.roll(vertices, -1, axis=0)
+    edge = point_segment_distance(p[:, None, :], start[None], end[None]).min(axis=1)
+    return np.where(points_in_padded_polygons(p, vertices, np.asarray(len(vertices))), 0.0, edge)
+
+
+def _signed_area(vertices: Array) -> float:
+    x, y = vertices[:, 0], vertices[:, 1]
+    return 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
+
+
+@dataclass(frozen=True, eq=False)
+class DiskMinkowskiSum:
+    """The polygon ``vertices`` grown by ``radius``: the C-obstacle of a translating disk.
+
+    Exact for any simple polygon, convex or not (a narrow notch narrower than
+    ``2 radius`` simply fills in). Membership is the closed test
+    ``distance(point, polygon) <= radius``.
+
+    Parameters
+    ----------
+    vertices
+        (n, 2) simple polygon, n >= 3, either orientation; stored counter-clockwise.
+    radius
+        Disk radius R > 0, workspace units.
+
+    Raises
+    ------
+    GeometryInputError
+        For a degenerate polygon (fewer than 3 vertices, zero area,
+        self-intersecting), NaN/inf, or a radius that is not positive.
+    """
+
+    vertices: Array
+    radius: float
+
+    def __post_init__(self) -> None:
+        v = validate_simple_polygon(self.vertices, "minkowski.vertices")
+        if _signed_area(v) < 0.0:
+            v = v[::-1].copy()
+        v.setflags(write=False)
+        object.__setattr__(self, "vertices", v)
+        object.__setattr__(self, "radius", positive_float(self.radius, "minkowski.radius"))
+
+    def distance(self, points: Array) -> Array:
+        """(k,) distance from each (k, 2) point to the polygon (0 inside), workspace units."""
+        return polygon_distance(finite_array(points, "points", (None, 2)), self.vertices)
+
+    def contains(self, points: Array) -> NDArray[np.bool_]:
+        """(k,) whether each (k, 2) point lies in the grown polygon (closed set)."""
+        return self.distance(points) <= self.radius
+
+    def boundary(self, spacing: float) -> list[Array]:
+        """Sample the boundary for drawing: a list of (k, 2) polylines.
+
+        The raw offset curve (each edge pushed out by R, an arc of radius R
+        around each vertex from one edge normal to the next) is sampled every
+        ``spacing`` units; samples closer than R to the polygon (the loops the
+        offset curve makes at reflex corners and in narrow notches) are dropped,
+        which splits the curve into the pieces of the true boundary. A convex
+        polygon gives one closed polyline.
+
+        Parameters
+        ----------
+        spacing
+            Target distance between samples, workspace units (> 0).
+        """
+        step = positive_float(spacing, "spacing")
+        v, r = self.vertices, self.radius
+        edges = np.roll(v, -1, axis=0) - v
+        normals = np.column_stack([edges[:, 1], -edges[:, 0]]) / np.linalg.norm(edges, axis=1)[:, None]
+        pieces: list[Array] = []
+        n = len(v)
+        for i in range(n):
+            a_in = math.atan2(normals[i - 1, 1], normals[i - 1, 0])
+            turn = math.remainder(math.atan2(normals[i, 1], normals[i, 0]) - a_in, math.tau)
+            arc_count = max(2, int(math.ceil(abs(turn) * r / step)) + 1)
+            angles = a_in + np.linspace(0.0, turn, arc_count)
+            pieces.append(v[i] + r * np.column_stack([np.cos(angles), np.sin(angles)]))
+            length = float(np.linalg.norm(edges[i]))
+            u = np.linspace(0.0, 1.0, max(2, int(math.ceil(length / step)) + 1))
+            pieces.append(v[i] + r * normals[i] + u[:, None] * edges[i])
+        curve = np.vstack(pieces + [pieces[0][:1]])
+        keep = polygon_distance(curve, v) >= r * (1.0 - 1e-9)
+        breaks = np.flatnonzero(np.diff(keep.astype(np.int8)))
+        runs = np.split(np.arange(len(curve)), breaks + 1)
+        if len(runs) > 1 and keep[0] and keep[-1]:  # the curve is closed: join the run across its start
+            runs = [np.concatenate([runs[-1], runs[0][1:]])] + runs[1:-1]
+        return [curve[run] for run in runs if keep[run[0]] and len(run) > 1]
+
+
+def _bottom_index(vertices: Array) -> int:
+    order = np.lexsort((vertices[:, 0], vertices[:, 1]))
+    return int(order[0])
+
+
+def convex_minkowski_sum(p: ConvexPolygon, q: ConvexPolygon) -> ConvexPolygon:
+    """The Minkowski sum of two convex polygons by merging their edges by angle, O(m + n).
+
+    Both vertex rings are started at their lowest (then leftmost) vertex, where
+    every edge direction angle lies in [0, 2 pi); walking both rings and always
+    taking the edge of smaller angle (both when parallel) traces the sum's
+    boundary counter-clockwise. Parallel edges merge, so the result has at most
+    m + n vertices and no collinear ones.
+
+    Parameters
+    ----------
+    p, q
+        Convex polygons; their world-frame vertices are summed.
+
+    Returns
+    -------
+    ConvexPolygon
+        The sum, with world-frame vertices (identity pose).
+    """
+    a, b = p.vertices(), q.vertices()
+    a = np.roll(a, -_bottom_index(a), axis=0)
+    b = np.roll(b, -_bottom_index(b), axis=0)
+    m, n = len(a), len(b)
+    ea, eb = np.roll(a, -1, axis=0) - a, np.roll(b, -1, axis=0) - b
+    out = [a[0] + b[0]]
+    i = j = 0
+    while i < m or j < n:
+        if j == n:
+            turn = 1.0
+        elif i == m:
+            turn = -1.0
+        else:
+            turn = float(cross2(ea[i], eb[j]))
+        scale = max(1.0, float(np.abs(ea[i % m]).max()), float(np.abs(eb[j % n]).max()))
+        if abs(turn) <= 1e-12 * scale * scale:
+            step = ea[i] + eb[j]
+            i, j = i + 1, j + 1
+        elif turn > 0.0:
+            step = ea[i]
+            i += 1
+        else:
+            step = eb[j]
+            j += 1
+        out.append(out[-1] + step)
+    return ConvexPolygon(np.array(out[:-1]))
+
+
+def translating_cobstacle(obstacle: ConvexPolygon, robot: ConvexPolygon) -> ConvexPolygon:
+    """C-obstacle ``O ⊕ (−A)`` of a translating convex robot against a convex obstacle, O(m + n).
+
+    Parameters
+    ----------
+    obstacle
+        Convex obstacle ``O`` (world frame).
+    robot
+        Convex robot ``A``; its ``local_vertices`` are taken relative to its
+        reference point (its pose is ignored: the pose is what we solve for).
+
+    Returns
+    -------
+    ConvexPolygon
+        The set of reference-point positions at which ``A`` touches or
+        overlaps ``O`` (closed set), world frame.
+    """
+    if not isinstance(obstacle, ConvexPolygon) or not isinstance(robot, ConvexPolygon):
+        raise GeometryInputError(
+            f"translating_cobstacle: expected two ConvexPolygon, got {type(obstacle).__name__} "
+            f"and {type(robot).__name__}"
+        )
+    return convex_minkowski_sum(obstacle, ConvexPolygon(-robot.local_vertices))

@@ -1,0 +1,153 @@
+"""Exact geometry shared by the bug algorithms: straight moves and walks along obstacle boundaries.
+
+Every obstacle boundary is a *loop* stored in walking order: the robot
+follows boundaries "to the left" (it turns left on contact), so the obstacle
+is always on its right. Outer boundaries are therefore walked clockwise and
+hole boundaries counter-clockwise. A position on a loop is its arc length
+``s`` in [0, perimeter) from the loop's first vertex.
+
+A straight move from p to q is blocked where it first enters an obstacle's
+*interior*; sliding along an edge or grazing a vertex is free. That point is
+found exactly: every parameter t at which [p, q] meets a boundary edge or
+vertex is a candidate, and between consecutive candidates the segment is
+either wholly inside an obstacle or wholly outside, which one midpoint test
+decides.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from geometry.disk_kernels import point_segment_distance
+from geometry.segments import cross2
+from planning.bug.world import BugWorld
+
+Array = NDArray[np.float64]
+
+
+@dataclass(frozen=True, eq=False)
+class Contact:
+    """A point on a boundary loop: loop index, arc length ``s`` (workspace units) and the (2,) point."""
+
+    loop: int
+    s: float
+    point: Array
+
+
+class BoundaryGeometry:
+    """Boundary loops of a ``BugWorld`` with exact ray casting and boundary walking."""
+
+    def __init__(self, world: BugWorld) -> None:
+        self.world = world
+        self.tolerance = world.tolerance
+        loops: list[Array] = []
+        for obstacle in world.obstacles:
+            loops.append(obstacle.outer[::-1].copy())  # clockwise: obstacle on the right
+            loops.extend(hole.copy() for hole in obstacle.holes)  # counter-clockwise around a hole
+        self.loops = tuple(loops)
+        self.cumulative = tuple(
+            np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.roll(v, -1, axis=0) - v, axis=1))]) for v in loops
+        )
+        self.perimeters = tuple(float(c[-1]) for c in self.cumulative)
+        empty = np.zeros((0, 2))
+        self.edge_starts = np.vstack(loops) if loops else empty
+        self.edge_ends = np.vstack([np.roll(v, -1, axis=0) for v in loops]) if loops else empty
+        self.edge_loop = np.concatenate([np.full(len(v), i) for i, v in enumerate(loops)]) if loops else np.zeros(0, int)
+        self.edge_index = np.concatenate([np.arange(len(v)) for v in loops]) if loops else np.zeros(0, int)
+
+    def interior(self, points: Array) -> NDArray[np.bool_]:
+        """(k,) whether each (k, 2) point lies strictly inside some obstacle (beyond the tolerance)."""
+        points = np.atleast_2d(points)
+        covered = np.zeros(len(points), dtype=bool)
+        for obstacle in self.world.obstacles:
+            covered |= obstacle.covers(points)
+        if not np.any(covered):
+            return covered
+        gap = point_segment_distance(points[:, None], self.edge_starts[None], self.edge_ends[None]).min(axis=1)
+        return covered & (gap > self.tolerance)
+
+    def _candidates(self, p: Array, q: Array) -> Array:
+        """Sorted parameters t in [0, 1] where [p, q] may cross a boundary (a superset is harmless)."""
+        r = q - p
+        rr = float(r @ r)
+        a, b = self.edge_starts, self.edge_ends
+        s = b - a
+        w = a - p
+        denom = cross2(r[None], s)
+        safe = np.where(denom != 0.0, denom, 1.0)
+        t, u = cross2(w, s) / safe, cross2(w, r[None]) / safe
+        slack = 1e-9
+        crossing = (denom != 0.0) & (t >= -slack) & (t <= 1 + slack) & (u >= -slack) & (u <= 1 + slack)
+        near = point_segment_distance(a, p[None], q[None]) <= self.tolerance
+        along = (a - p) @ r / rr
+        values = np.concatenate([[0.0, 1.0], t[crossing], along[near]])
+        return np.unique(np.clip(values, 0.0, 1.0))
+
+    def first_entry(self, p: Array, q: Array) -> float | None:
+        """Parameter t in [0, 1) where the move p -> q first enters an obstacle interior, or None if free."""
+        if len(self.edge_starts) == 0 or np.array_equal(p, q):
+            return None
+        ts = self._candidates(p, q)
+        mids = 0.5 * (ts[:-1] + ts[1:])
+        inside = self.interior(p + mids[:, None] * (q - p))
+        hit = np.flatnonzero(inside)
+        return float(ts[hit[0]]) if len(hit) else None
+
+    def free_toward(self, p: Array, q: Array) -> bool:
+        """Whether the robot at ``p`` can move a positive distance toward ``q`` without entering an obstacle."""
+        t = self.first_entry(p, q)
+        return t is None or t * float(np.linalg.norm(q - p)) > self.tolerance
+
+    def locate(self, point: Array) -> Contact:
+        """The boundary contact at ``point`` (the nearest edge's loop and arc length)."""
+        gap = point_segment_distance(point[None], self.edge_starts, self.edge_ends)
+        e = int(np.argmin(gap))
+        loop, i = int(self.edge_loop[e]), int(self.edge_index[e])
+        start, end = self.edge_starts[e], self.edge_ends[e]
+        length = float(np.linalg.norm(end - start))
+        along = float(np.clip((point - start) @ (end - start) / length, 0.0, length))
+        s = (float(self.cumulative[loop][i]) + along) % self.perimeters[loop]
+        return Contact(loop, s, self.point_at(loop, s))
+
+    def point_at(self, loop: int, s: float) -> Array:
+        """The (2,) point at arc length ``s`` (any real; taken modulo the perimeter) on ``loop``."""
+        vertices, cumulative = self.loops[loop], self.cumulative[loop]
+        s = s % self.perimeters[loop]
+        i = min(int(np.searchsorted(cumulative, s, side="right")) - 1, len(vertices) - 1)
+        start, end = vertices[i], vertices[(i + 1) % len(vertices)]
+        return start + (s - cumulative[i]) / (cumulative[i + 1] - cumulative[i]) * (end - start)
+
+    def vertex_offsets(self, loop: int, s0: float) -> tuple[Array, NDArray[np.int64]]:
+        """Arc-length offsets in (0, perimeter] from ``s0`` to each vertex of ``loop`` ahead, sorted, and their indices."""
+        perimeter = self.perimeters[loop]
+        offsets = (self.cumulative[loop][:-1] - s0) % perimeter
+        offsets = np.where(offsets <= self.tolerance, offsets + perimeter, offsets)
+        order = np.argsort(offsets, kind="stable")
+        return offsets[order], order
+
+    def walk(self, loop: int, s0: float, distance: float, direction: int = 1) -> Array:
+        """The polyline (k, 2) walked along ``loop`` from ``s0`` over ``distance``.
+
+        ``direction`` +1 walks in walking order (obstacle on the right), -1 backwards.
+        The polyline starts at ``s0``, passes every vertex on the way and ends at
+        ``s0 + direction * distance``.
+        """
+        perimeter = self.perimeters[loop]
+        vertex_s = self.cumulative[loop][:-1]
+        laps = int(distance // perimeter) + 2
+        unwrapped = (vertex_s[None] + perimeter * np.arange(-laps, laps + 1)[:, None]).ravel()
+        relative = direction * (unwrapped - s0)
+        passed = np.sort(relative[(relative > self.tolerance) & (relative < distance - self.tolerance)])
+        positions = np.concatenate([[0.0], passed, [distance]])
+        return np.array([self.point_at(loop, s0 + direction * x) for x in positions])
+
+    def closest_to(self, loop: int, target: Array) -> tuple[Array, Array]:
+        """For each edge of ``loop``: its point closest to ``target`` (n, 2) and that point's arc length (n,)."""
+        start = self.loops[loop]
+        edge = np.roll(start, -1, axis=0) - start
+        length2 = np.einsum("ij,ij->i", edge, edge)
+        u = np.clip(np.einsum("ij,ij->i", target - start, edge) / length2, 0.0, 1.0)
+        return start + u[:, None] * edge, self.cumulative[loop][:-1] + u * np.sqrt(length2)

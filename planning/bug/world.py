@@ -1,0 +1,156 @@
+"""The world of the bug algorithms: a bounded plane, a start, a goal and polygonal obstacles.
+
+Obstacles are simple polygons, convex or not, optionally with holes (a ring
+with a hole is how a goal or a start gets enclosed). Obstacles must be
+pairwise disjoint and lie inside the bounds; start and goal must lie in free
+space (not on a boundary). Every check names the offending item by its
+``label`` (a file loader puts ``file:line`` there).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from geometry.disk_kernels import point_segment_distance
+from geometry.polygons import points_in_padded_polygons, polygons_collide, validate_simple_polygon
+from geometry.segments import segments_collide_kernel
+from geometry.shapes import Rectangle
+from geometry.validation import GeometryInputError, finite_array
+
+Array = NDArray[np.float64]
+
+RELATIVE_TOLERANCE = 1e-9
+"""Geometric tolerance of the bug algorithms, as a fraction of the bounds' diagonal."""
+
+
+def _inside(points: Array, vertices: Array) -> NDArray[np.bool_]:
+    return points_in_padded_polygons(np.atleast_2d(points), vertices, np.asarray(len(vertices)))
+
+
+def _edges_meet(p: Array, q: Array) -> bool:
+    return bool(np.any(segments_collide_kernel(
+        p[:, None], np.roll(p, -1, axis=0)[:, None], q[None], np.roll(q, -1, axis=0)[None]
+    )))
+
+
+@dataclass(frozen=True, eq=False)
+class BugObstacle:
+    """A simple polygon ``outer`` (k, 2) minus disjoint simple ``holes``, all stored counter-clockwise.
+
+    Parameters
+    ----------
+    name
+        Obstacle name, used in messages.
+    outer
+        Outer boundary vertices, either orientation.
+    holes
+        Hole boundaries strictly inside ``outer`` and pairwise disjoint.
+    label
+        Where the obstacle came from, for error messages; defaults to ``obstacle 'name'``.
+    """
+
+    name: str
+    outer: Array
+    holes: tuple[Array, ...] = ()
+    label: str = ""
+
+    def __post_init__(self) -> None:
+        label = self.label or f"obstacle {self.name!r}"
+        object.__setattr__(self, "label", label)
+        outer = validate_simple_polygon(self.outer, f"{label} outer boundary")
+        holes = tuple(validate_simple_polygon(h, f"{label} hole {i}") for i, h in enumerate(self.holes))
+        for i, hole in enumerate(holes):
+            if _edges_meet(hole, outer) or not np.all(_inside(hole, outer)):
+                raise GeometryInputError(f"{label} hole {i}: expected a hole strictly inside the outer boundary")
+            for j in range(i):
+                if polygons_collide(hole, holes[j]).collides:
+                    raise GeometryInputError(f"{label} hole {i}: overlaps or touches hole {j}")
+        for ring in (outer, *holes):
+            ring.setflags(write=False)
+        object.__setattr__(self, "outer", outer)
+        object.__setattr__(self, "holes", holes)
+
+    def covers(self, points: Array) -> NDArray[np.bool_]:
+        """(k,) whether each (k, 2) point lies in the closed obstacle (boundary included)."""
+        points = np.atleast_2d(points)
+        inside = _inside(points, self.outer)
+        for hole in self.holes:
+            on_hole_boundary = point_segment_distance(
+                points[:, None], hole[None], np.roll(hole, -1, axis=0)[None]
+            ).min(axis=1) == 0.0
+            inside &= ~_inside(points, hole) | on_hole_boundary
+        return inside
+
+    def rings(self) -> tuple[Array, ...]:
+        """Outer boundary then holes, counter-clockwise."""
+        return (self.outer, *self.holes)
+
+
+@dataclass(frozen=True, eq=False)
+class BugWorld:
+    """A bug-algorithm problem: ``bounds``, ``start``, ``goal`` and disjoint ``obstacles``.
+
+    Parameters
+    ----------
+    bounds
+        The world rectangle; obstacles lie inside it (touching its border is allowed).
+    start, goal
+        (2,) points in free space, at least the tolerance away from every obstacle.
+    obstacles
+        Pairwise disjoint obstacles.
+    start_label, goal_label
+        Names of the start and goal in error messages.
+
+    Raises
+    ------
+    GeometryInputError
+        Naming the offending item, for NaN, a point outside the bounds or not in free
+        space, an obstacle outside the bounds, or two obstacles that overlap or touch.
+    """
+
+    bounds: Rectangle
+    start: Array
+    goal: Array
+    obstacles: tuple[BugObstacle, ...] = ()
+    start_label: str = "start"
+    goal_label: str = "goal"
+    tolerance: float = field(init=False)
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.bounds, Rectangle):
+            raise GeometryInputError(f"bounds: expected a Rectangle, got {type(self.bounds).__name__}")
+        diagonal = float(np.hypot(self.bounds.xmax - self.bounds.xmin, self.bounds.ymax - self.bounds.ymin))
+        object.__setattr__(self, "tolerance", RELATIVE_TOLERANCE * diagonal)
+        obstacles = tuple(self.obstacles)
+        for obstacle in obstacles:
+            if not isinstance(obstacle, BugObstacle):
+                raise GeometryInputError(f"obstacles: expected BugObstacle items, got {type(obstacle).__name__}")
+            if not np.all(self.bounds.contains(obstacle.outer)):
+                raise GeometryInputError(f"{obstacle.label}: expected all vertices inside the bounds")
+        for i, obstacle in enumerate(obstacles):
+            for other in obstacles[:i]:
+                if polygons_collide(obstacle.outer, other.outer).collides:
+                    raise GeometryInputError(f"{obstacle.label}: overlaps or touches {other.label}")
+        object.__setattr__(self, "obstacles", obstacles)
+        for name, label in (("start", self.start_label), ("goal", self.goal_label)):
+            point = finite_array(getattr(self, name), label, (2,))
+            self._check_free(point, label)
+            point.setflags(write=False)
+            object.__setattr__(self, name, point)
+
+    def _check_free(self, point: Array, label: str) -> None:
+        if not self.bounds.contains(point[None])[0]:
+            raise GeometryInputError(f"{label}: {point.tolist()} lies outside the bounds")
+        for obstacle in self.obstacles:
+            if obstacle.covers(point)[0]:
+                raise GeometryInputError(f"{label}: {point.tolist()} lies inside {obstacle.label}")
+            for ring in obstacle.rings():
+                gap = float(point_segment_distance(point, ring, np.roll(ring, -1, axis=0)).min())
+                if gap <= self.tolerance:
+                    raise GeometryInputError(
+                        f"{label}: {point.tolist()} lies on the boundary of {obstacle.label}; "
+                        "expected a point in free space"
+                    )
