@@ -1,0 +1,308 @@
+"""Which of N vehicles collide: a uniform spatial grid, all pairs, and fcl's dynamic AABB tree.
+
+All three return the same ``CollisionPairs``: every pair (i, j), i < j, of
+vehicles whose closed polygons share a point, sorted. The grid and all-pairs
+methods share one narrow phase: a bounding-circle prefilter
+(|c_i - c_j| <= R_i + R_j) and then the exact polygon test of
+``geometry.polygons`` (edge pairs, then containment).
+
+Spatial grid (uniform hashing; Teschner et al. 2003, "Optimized spatial
+hashing for collision detection of deformable objects"). With spacing ``d``
+a reference point (x, y) falls in cell (i, j) = (round(x/d), round(y/d)),
+rounding halves up: i = floor(x/d + 1/2). Two vehicles can only touch when
+their reference points are at most 2R apart (R = the fleet's largest
+circumradius), and then their cell indices differ by at most
+k = ceil(2R/d) on each axis, so (2k + 1)^2 cells are checked per vehicle.
+The default d = 2R gives k = 1: the cell and its 8 neighbours.
+
+Bounds, with r the fleet's smallest inradius, when no vehicles collide:
+
+- *One vehicle per cell when d < r*sqrt(2).* Two reference points in one
+  cell are less than d*sqrt(2) apart; with d*sqrt(2) < 2r their inscribed
+  disks of radius r would overlap, so the vehicles would collide.
+- *Packing bound on a W x H section.* The inscribed disks are disjoint and
+  lie in the section grown by r on each side, so at most
+  (W + 2r)(H + 2r) / (pi r^2) ~ W*H / (pi r^2) vehicles have their
+  reference point in it. Applied to a (2k + 1)d square this bounds the
+  candidates per vehicle by a constant, so the grid's work is O(N) after an
+  O(N log N) sort.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import fcl
+import numpy as np
+from numpy.typing import NDArray
+
+from geometry.fcl_shapes import fcl_geometry
+from geometry.polygons import padded_polygons_collide
+from geometry.shapes import ConvexPolygon
+from geometry.validation import GeometryInputError, finite_array, positive_float
+from geometry.vehicles import Fleet
+
+IntArray = NDArray[np.int64]
+
+ALL_PAIRS_BLOCK = 4_000_000
+"""Pairs tested per vectorized block by ``all_pairs_collisions`` (bounds memory)."""
+
+
+@dataclass(frozen=True)
+class CollisionPairs:
+    """Colliding vehicle pairs and the work it took to find them.
+
+    Attributes
+    ----------
+    pairs
+        (P, 2) int64 rows (i, j) with i < j, sorted lexicographically.
+    candidates
+        Pairs the broadphase handed to the narrow phase.
+    exact_tests
+        Exact polygon tests made (candidates left after the circle prefilter;
+        for fcl, the pairs whose AABBs overlap).
+    """
+
+    pairs: IntArray
+    candidates: int
+    exact_tests: int
+
+    def as_set(self) -> set[tuple[int, int]]:
+        """The pairs as a set of (i, j) tuples."""
+        return {(int(i), int(j)) for i, j in self.pairs}
+
+
+def _sorted_pairs(first: IntArray, second: IntArray) -> IntArray:
+    pairs = np.stack([np.minimum(first, second), np.maximum(first, second)], axis=1).astype(np.int64)
+    return pairs[np.lexsort((pairs[:, 1], pairs[:, 0]))]
+
+
+def _narrow_phase(fleet: Fleet, poses: NDArray[np.float64], first: IntArray, second: IntArray) -> CollisionPairs:
+    """Circle prefilter, then the exact polygon test, on candidate pairs (first[p], second[p])."""
+    offset = poses[first, :2] - poses[second, :2]
+    reach = fleet.radii[first] + fleet.radii[second]
+    close = np.einsum("pk,pk->p", offset, offset) <= reach * reach
+    i, j = first[close], second[close]
+    polygons = fleet.polygons(poses)
+    hits = padded_polygons_collide(polygons[i], fleet.counts[i], polygons[j], fleet.counts[j])
+    return CollisionPairs(_sorted_pairs(i[hits], j[hits]), len(first), len(i))
+
+
+def _expand_ranges(lo: IntArray, hi: IntArray) -> tuple[IntArray, IntArray]:
+    """(owner, position) for every position in [lo[n], hi[n]) of every n, vectorized."""
+    counts = hi - lo
+    owner = np.repeat(np.arange(len(lo)), counts)
+    first = np.cumsum(counts) - counts
+    return owner, lo[owner] + np.arange(int(counts.sum())) - first[owner]
+
+
+@dataclass(frozen=True)
+class SpatialGrid:
+    """A uniform grid broadphase for vehicles (see the module docstring for the bounds).
+
+    Parameters
+    ----------
+    circumradius
+        R > 0: every vehicle lies within R of its reference point (m).
+    inradius
+        r, 0 < r <= R: every vehicle contains the disk of radius r about its
+        reference point (m).
+    spacing
+        Cell size d > 0 (m); None picks d = 2R (3 x 3 neighbourhood).
+
+    Raises
+    ------
+    GeometryInputError
+        If R or r is not positive, R < r, or d <= 0.
+    """
+
+    circumradius: float
+    inradius: float
+    spacing: float | None = None
+    reach: int = field(init=False)
+
+    def __post_init__(self) -> None:
+        circumradius = positive_float(self.circumradius, "grid.circumradius")
+        inradius = positive_float(self.inradius, "grid.inradius")
+        if circumradius < inradius:
+            raise GeometryInputError(
+                f"grid: circumradius R = {circumradius} is smaller than inradius r = {inradius}; "
+                "a vehicle inside a circle of radius R cannot contain a disk of radius r > R"
+            )
+        spacing = 2.0 * circumradius if self.spacing is None else positive_float(self.spacing, "grid.spacing (d)")
+        object.__setattr__(self, "circumradius", circumradius)
+        object.__setattr__(self, "inradius", inradius)
+        object.__setattr__(self, "spacing", spacing)
+        object.__setattr__(self, "reach", math.ceil(2.0 * circumradius / spacing))
+
+    @classmethod
+    def for_fleet(cls, fleet: Fleet, spacing: float | None = None) -> SpatialGrid:
+        """A grid sized from the fleet's largest circumradius and smallest inradius."""
+        return cls(fleet.circumradius, fleet.inradius, spacing)
+
+    @property
+    def cells_checked(self) -> int:
+        """(2 ceil(2R/d) + 1)^2: cells examined around each vehicle's own cell."""
+        return (2 * self.reach + 1) ** 2
+
+    @property
+    def single_occupancy(self) -> bool:
+        """Whether d < r sqrt(2), so a cell holds at most one vehicle when none collide."""
+        return bool(self.spacing < self.inradius * math.sqrt(2.0))
+
+    def max_vehicles(self, width: float, height: float) -> int:
+        """Most non-colliding vehicles with reference points on a ``width`` x ``height`` section (m).
+
+        floor((W + 2r)(H + 2r) / (pi r^2)): their inscribed disks are
+        disjoint and lie in the section grown by r.
+        """
+        w = positive_float(width, "width")
+        h = positive_float(height, "height")
+        r = self.inradius
+        return math.floor((w + 2 * r) * (h + 2 * r) / (math.pi * r * r))
+
+    def cells(self, centers: NDArray[np.float64]) -> IntArray:
+        """(N, 2) cell indices (floor(x/d + 1/2), floor(y/d + 1/2)) of reference points (N, 2)."""
+        scaled = np.floor(finite_array(centers, "centers", (None, 2)) / self.spacing + 0.5)
+        if len(scaled) and np.abs(scaled).max() > 2.0**30:
+            raise GeometryInputError(
+                f"centers: coordinates up to {np.abs(centers).max():g} m need more than 2^30 cells of "
+                f"d = {self.spacing:g} m; use a larger spacing"
+            )
+        return scaled.astype(np.int64)
+
+    def _candidates(self, centers: NDArray[np.float64]) -> tuple[IntArray, IntArray]:
+        """Unordered candidate pairs as two index arrays; each pair appears once."""
+        cells = self.cells(centers)
+        n, k = len(cells), self.reach
+        if n < 2:
+            return np.empty(0, dtype=np.int64), np.empty(0, dtype=np.int64)
+        rows = cells[:, 0] - cells[:, 0].min()
+        columns = cells[:, 1] - cells[:, 1].min() + k
+        stride = int(columns.max()) + k + 1  # neighbouring keys never wrap into another row
+        order = np.argsort(rows * stride + columns, kind="stable")
+        keys = (rows * stride + columns)[order]
+        first, second = [], []
+        for di in range(0, k + 1):
+            for dj in range(-k if di else 0, k + 1):
+                target = keys + (di * stride + dj)
+                hi = np.searchsorted(keys, target, side="right")
+                lo = np.arange(1, n + 1) if di == dj == 0 else np.searchsorted(keys, target, side="left")
+                owner, partner = _expand_ranges(lo, np.maximum(hi, lo))
+                first.append(order[owner])
+                second.append(order[partner])
+        return np.concatenate(first), np.concatenate(second)
+
+    def candidate_pairs(self, centers: NDArray[np.float64]) -> IntArray:
+        """(P, 2) sorted pairs (i, j), i < j, of reference points (N, 2) in cells at most ``reach`` apart.
+
+        Sort-based hashing: cells become integer keys, vehicles are sorted
+        by key, and each of the ((2k+1)^2 + 1)/2 half-neighbourhood offsets
+        is one ``searchsorted`` over all vehicles; no per-vehicle loop.
+        """
+        return _sorted_pairs(*self._candidates(centers))
+
+    def collisions(self, fleet: Fleet, poses: NDArray[np.float64]) -> CollisionPairs:
+        """Colliding pairs of ``fleet`` at ``poses`` (N, 3): grid, circle prefilter, exact polygons.
+
+        Raises
+        ------
+        GeometryInputError
+            If the poses are malformed or the fleet has a vehicle larger than
+            this grid's circumradius.
+        """
+        pose_array = fleet.check_poses(poses)
+        if fleet.circumradius > self.circumradius:
+            raise GeometryInputError(
+                f"grid: built for circumradius {self.circumradius} m but the fleet has a vehicle of "
+                f"circumradius {fleet.circumradius} m"
+            )
+        return _narrow_phase(fleet, pose_array, *self._candidates(pose_array[:, :2]))
+
+
+def all_pairs_collisions(fleet: Fleet, poses: NDArray[np.float64]) -> CollisionPairs:
+    """Colliding pairs by testing all N (N - 1) / 2 pairs (circle prefilter, exact polygons).
+
+    O(N^2); the baseline the grid is checked and timed against.
+    """
+    pose_array = fleet.check_poses(poses)
+    n = len(fleet)
+    i, j = np.triu_indices(n, 1)
+    parts = [
+        _narrow_phase(fleet, pose_array, i[s : s + ALL_PAIRS_BLOCK], j[s : s + ALL_PAIRS_BLOCK])
+        for s in range(0, len(i), ALL_PAIRS_BLOCK)
+    ]
+    if not parts:
+        return CollisionPairs(np.empty((0, 2), dtype=np.int64), 0, 0)
+    pairs = np.concatenate([part.pairs for part in parts])
+    return CollisionPairs(
+        _sorted_pairs(pairs[:, 0], pairs[:, 1]), len(i), sum(part.exact_tests for part in parts)
+    )
+
+
+class FclBroadphase:
+    """fcl's ``DynamicAABBTreeCollisionManager`` over a fleet of convex vehicles.
+
+    Each vehicle is an fcl ``Convex`` prism (``geometry.fcl_shapes``) with its
+    own geometry object, so contacts identify vehicles. Construction
+    registers the objects; ``collisions`` updates their transforms and the
+    tree and collides the manager with itself.
+
+    Raises
+    ------
+    GeometryInputError
+        If a vehicle shape is not strictly convex (fcl's ``Convex`` needs that).
+    """
+
+    def __init__(self, fleet: Fleet) -> None:
+        self.fleet = fleet
+        prisms = []
+        for shape in fleet.shapes:
+            try:
+                prisms.append(ConvexPolygon(shape.local_vertices))
+            except GeometryInputError as error:
+                raise GeometryInputError(f"{shape.name}: the fcl broadphase needs convex vehicles ({error})") from None
+        self._geometries = [fcl_geometry(prisms[kind])[0] for kind in fleet.kinds]
+        self._index = {id(geometry): n for n, geometry in enumerate(self._geometries)}
+        self.objects = [fcl.CollisionObject(geometry) for geometry in self._geometries]
+        self.manager = fcl.DynamicAABBTreeCollisionManager()
+        self.manager.registerObjects(self.objects)
+        self.manager.setup()
+
+    def collisions(self, poses: NDArray[np.float64]) -> CollisionPairs:
+        """Colliding pairs at ``poses`` (N, 3): update transforms and tree, then self-collide."""
+        pose_array = self.fleet.check_poses(poses)
+        cos, sin = np.cos(pose_array[:, 2]), np.sin(pose_array[:, 2])
+        rotations = np.zeros((len(pose_array), 3, 3))
+        rotations[:, 0, 0], rotations[:, 0, 1], rotations[:, 1, 0], rotations[:, 1, 1] = cos, -sin, sin, cos
+        rotations[:, 2, 2] = 1.0
+        translations = np.column_stack([pose_array[:, :2], np.zeros(len(pose_array))])
+        for obj, rotation, translation in zip(self.objects, rotations, translations):
+            obj.setTransform(fcl.Transform(rotation, translation))
+        self.manager.update()
+        request = fcl.CollisionRequest(num_max_contacts=1, enable_contact=True)
+        found: list[tuple[int, int]] = []
+        tested = 0
+
+        def record(o1: fcl.CollisionObject, o2: fcl.CollisionObject, _: object) -> bool:
+            nonlocal tested
+            tested += 1
+            result = fcl.CollisionResult()
+            if fcl.collide(o1, o2, request, result):
+                contact = result.contacts[0]
+                found.append((self._index[id(contact.o1)], self._index[id(contact.o2)]))
+            return False
+
+        self.manager.collide(None, record)
+        pairs = np.array(found, dtype=np.int64).reshape(-1, 2)
+        return CollisionPairs(_sorted_pairs(pairs[:, 0], pairs[:, 1]), tested, tested)
+
+
+def fcl_manager_collisions(fleet: Fleet, poses: NDArray[np.float64]) -> CollisionPairs:
+    """Colliding pairs by fcl's ``DynamicAABBTreeCollisionManager``: register, update, collide.
+
+    Builds a fresh ``FclBroadphase`` each call; keep one ``FclBroadphase``
+    to reuse the registered objects across time steps.
+    """
+    return FclBroadphase(fleet).collisions(poses)
