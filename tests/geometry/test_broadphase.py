@@ -1,0 +1,141 @@
+"""Spatial-grid broadphase: identical pair sets to all-pairs, fcl's manager and shapely; bounds; bad input."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import shapely
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from geometry.broadphase import FclBroadphase, SpatialGrid, all_pairs_collisions, fcl_manager_collisions
+from geometry.validation import GeometryInputError
+from geometry.vehicles import Fleet, VehicleShape
+
+CAR = VehicleShape.rectangle(4.5, 1.8, "car")
+TRUCK = VehicleShape.rectangle(12.0, 2.5, "truck")
+ARROW = VehicleShape(np.array([[-2.0, -1.0], [2.5, -1.0], [3.0, 0.0], [2.5, 1.0], [-2.0, 1.0], [-1.0, 0.0]]), "arrow")
+
+
+def _crowd(rng: np.random.Generator, n: int, shapes: list[VehicleShape], area: float) -> tuple[Fleet, np.ndarray]:
+    fleet = Fleet.of(shapes, rng.integers(0, len(shapes), n))
+    side = math.sqrt(area)
+    poses = np.column_stack([rng.uniform(0, side, (n, 2)), rng.uniform(-np.pi, np.pi, n)])
+    return fleet, poses
+
+
+def _shapely_pairs(fleet: Fleet, poses: np.ndarray) -> set[tuple[int, int]]:
+    polygons = fleet.polygons(poses)
+    geometries = [shapely.Polygon(p[:c]) for p, c in zip(polygons, fleet.counts)]
+    tree = shapely.STRtree(geometries)
+    left, right = tree.query(geometries, predicate="intersects")
+    return {(int(i), int(j)) for i, j in zip(left, right) if i < j}
+
+
+@pytest.mark.parametrize("spacing", [None, 1.0, 2.7, 30.0])
+@pytest.mark.parametrize("shapes", [[CAR], [CAR, TRUCK], [CAR, ARROW]], ids=["cars", "cars+trucks", "non-convex"])
+def test_grid_matches_all_pairs_and_shapely(shapes, spacing) -> None:
+    fleet, poses = _crowd(np.random.default_rng(5), 600, shapes, area=600 * 30.0)
+    grid = SpatialGrid.for_fleet(fleet, spacing).collisions(fleet, poses)
+    brute = all_pairs_collisions(fleet, poses)
+    assert grid.as_set() == brute.as_set() == _shapely_pairs(fleet, poses)
+    assert len(grid.pairs) > 50  # the crowd really collides
+    assert grid.candidates < brute.candidates
+    assert np.all(grid.pairs[:, 0] < grid.pairs[:, 1])
+    np.testing.assert_array_equal(grid.pairs, np.unique(grid.pairs, axis=0))
+
+
+@pytest.mark.parametrize("shapes", [[CAR], [CAR, TRUCK]], ids=["cars", "cars+trucks"])
+def test_grid_matches_fcl_manager(shapes) -> None:
+    fleet, poses = _crowd(np.random.default_rng(6), 800, shapes, area=800 * 40.0)
+    grid = SpatialGrid.for_fleet(fleet).collisions(fleet, poses)
+    assert grid.as_set() == fcl_manager_collisions(fleet, poses).as_set() == all_pairs_collisions(fleet, poses).as_set()
+
+
+def test_fcl_broadphase_reuses_objects_across_steps() -> None:
+    rng = np.random.default_rng(8)
+    fleet, poses = _crowd(rng, 300, [CAR], area=300 * 30.0)
+    manager = FclBroadphase(fleet)
+    for _ in range(3):
+        poses = poses + np.column_stack([rng.normal(0, 1.0, (300, 2)), rng.normal(0, 0.1, 300)])
+        assert manager.collisions(poses).as_set() == _shapely_pairs(fleet, poses)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.floats(0.3, 12.0))
+def test_candidates_cover_every_pair_within_twice_the_circumradius(seed, spacing) -> None:
+    rng = np.random.default_rng(seed)
+    centers = rng.uniform(-20, 20, (120, 2))
+    grid = SpatialGrid(2.5, 0.9, spacing)
+    candidates = {tuple(p) for p in grid.candidate_pairs(centers).tolist()}
+    i, j = np.triu_indices(len(centers), 1)
+    close = np.linalg.norm(centers[i] - centers[j], axis=1) <= 2 * grid.circumradius
+    assert {(int(a), int(b)) for a, b in zip(i[close], j[close])} <= candidates
+    cells = grid.cells(centers)
+    far = np.abs(cells[i] - cells[j]).max(axis=1) > grid.reach
+    assert not ({(int(a), int(b)) for a, b in zip(i[far], j[far])} & candidates)
+
+
+def test_reach_and_cells_checked() -> None:
+    assert SpatialGrid(2.0, 1.0).spacing == 4.0
+    assert SpatialGrid(2.0, 1.0).cells_checked == 9
+    assert SpatialGrid(2.0, 1.0, 1.0).cells_checked == (2 * 4 + 1) ** 2
+    assert SpatialGrid(2.0, 1.0, 3.0).reach == 2
+    np.testing.assert_array_equal(SpatialGrid(2.0, 1.0, 2.0).cells([[1.0, -1.0], [2.9, 3.0]]), [[1, 0], [1, 2]])
+
+
+def test_single_occupancy_bound_holds_for_collision_free_cars() -> None:
+    grid = SpatialGrid(CAR.circumradius, CAR.inradius, 0.99 * CAR.inradius * math.sqrt(2))
+    assert grid.single_occupancy and not SpatialGrid(CAR.circumradius, CAR.inradius).single_occupancy
+    rng = np.random.default_rng(2)
+    fleet, poses = _crowd(rng, 3000, [CAR], area=3000 * 12.0)
+    free = np.ones(len(fleet), dtype=bool)
+    free[all_pairs_collisions(fleet, poses).pairs.ravel()] = False  # keep only vehicles that touch nothing
+    _, per_cell = np.unique(grid.cells(poses[free, :2]), axis=0, return_counts=True)
+    assert per_cell.max() == 1
+
+
+def test_packing_bound_admits_bumper_to_bumper_lanes_and_matches_its_formula() -> None:
+    grid = SpatialGrid(CAR.circumradius, CAR.inradius)
+    width, height = 1000.0, 14.0
+    bumper_to_bumper = math.floor(width / np.ptp(CAR.local_vertices[:, 0])) * math.floor(height / 1.8)
+    assert bumper_to_bumper <= grid.max_vehicles(width, height)
+    r = CAR.inradius
+    assert grid.max_vehicles(width, height) == math.floor((width + 2 * r) * (height + 2 * r) / (math.pi * r * r))
+
+
+def test_vehicle_radii_against_closed_forms() -> None:
+    assert CAR.circumradius == pytest.approx(math.hypot(2.25, 0.9))
+    assert CAR.inradius == pytest.approx(0.9)
+    assert ARROW.inradius == pytest.approx(1.0)  # the notch at (-1, 0)
+    assert ARROW.circumradius == pytest.approx(3.0)
+    fleet = Fleet.of([CAR, TRUCK], [0, 1, 1])
+    assert fleet.circumradius == TRUCK.circumradius and fleet.inradius == CAR.inradius
+    np.testing.assert_array_equal(fleet.counts, [4, 4, 4])
+
+
+@pytest.mark.parametrize(
+    ("build", "message"),
+    [
+        (lambda: SpatialGrid(1.0, 2.0), "smaller than inradius"),
+        (lambda: SpatialGrid(2.0, 1.0, 0.0), r"spacing \(d\): expected a positive"),
+        (lambda: SpatialGrid(2.0, 1.0, -3.0), r"spacing \(d\)"),
+        (lambda: SpatialGrid(float("nan"), 1.0), "circumradius: expected a finite"),
+        (lambda: VehicleShape(np.array([[0, 0], [1, 0]])), "at least 3 vertices"),
+        (lambda: VehicleShape(np.array([[-1, -1], [1, 1], [1, -1], [-1, 1]])), "not simple"),
+        (lambda: VehicleShape(np.array([[1, 1], [2, 1], [1, 2]])), "strictly inside"),
+        (lambda: VehicleShape(np.column_stack([np.cos(np.arange(12) / 2), np.sin(np.arange(12) / 2)])), "at most 10"),
+        (lambda: VehicleShape.rectangle(float("nan"), 2.0), "car.length"),
+        (lambda: Fleet.of([CAR], [0, 1]), r"kinds: expected .* in \[0, 1\)"),
+        (lambda: Fleet.of([CAR], [0]).polygons([[0.0, np.nan, 0.0]]), "poses: expected finite"),
+        (lambda: Fleet.of([CAR], [0, 0]).polygons([[0.0, 0.0, 0.0]]), r"poses: expected an array of shape \(2x3\)"),
+        (lambda: FclBroadphase(Fleet.of([ARROW], [0])), "needs convex vehicles"),
+        (lambda: SpatialGrid(1.0, 0.5).collisions(Fleet.of([CAR], [0]), [[0, 0, 0]]), "circumradius"),
+        (lambda: SpatialGrid(3.0, 0.5, 1e-9).cells([[1e3, 0.0]]), "larger spacing"),
+    ],
+)
+def test_bad_input_gets_a_clear_error(build, message) -> None:
+    with pytest.raises(GeometryInputError, match=message):
+        build()
