@@ -17,6 +17,7 @@ from collections.abc import Sequence
 COMMAND_MODULES = (
     "scenarios.commands.plan",
     "scenarios.commands.list_scenarios",
+    "scenarios.commands.cspace",
 )
 
 
