@@ -25,7 +25,7 @@ import logging
 import math
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import psutil
@@ -102,7 +102,6 @@ class CSpaceGrid:
     resolution: tuple[int, int, int]
     self_collision: bool
     seconds: float
-    obstacle_names: tuple[str, ...] = field(default=())
 
     @property
     def free_fraction(self) -> float:
@@ -122,7 +121,7 @@ class CSpaceGrid:
 def grid_axes(resolution: tuple[int, int, int]) -> tuple[Array, Array, Array]:
     """Angles ``2 pi k / n`` (radians) of each grid axis."""
     n1, n2, n3 = resolution
-    return tuple(2.0 * math.pi * np.arange(n) / n for n in (n1, n2, n3))  # type: ignore[return-value]
+    return (2.0 * math.pi * np.arange(n1) / n1, 2.0 * math.pi * np.arange(n2) / n2, 2.0 * math.pi * np.arange(n3) / n3)
 
 
 def check_resolution(resolution: int | Sequence[int], bytes_per_cell: int = BYTES_PER_CELL) -> tuple[int, int, int]:
@@ -233,7 +232,7 @@ def cspace_grid(
     if self_collision:
         labels[(first == count) & self_collision_map(robot, res)[None, :, :]] = SELF
     seconds = time.perf_counter() - started
-    grid = CSpaceGrid(labels == FREE, labels, res, self_collision, seconds, env.obstacle_names)
+    grid = CSpaceGrid(labels == FREE, labels, res, self_collision, seconds)
     logger.info(
         "cspace grid %s of %s: free fraction %.4f in %.3f s (%.3g configs/s)",
         res, env.name, grid.free_fraction, seconds, grid.configs_per_s,

@@ -12,12 +12,18 @@ from geometry.fcl_shapes import to_fcl
 from geometry.obb import obb_overlap, shapes_from_boxes
 from geometry.validation import GeometryInputError
 from planning import cspace_grid as cspace_grid_module
-from planning.cspace_grid import FREE, SELF, GripperEnv, check_resolution, cspace_grid, self_collision_map
+from planning.cspace_grid import FREE, SELF, CSpaceGrid, GripperEnv, check_resolution, cspace_grid, self_collision_map
 from planning.gripper_fcl import FclGripperChecker
 from robots.gripper import GRIPPER_BOXES, Gripper
 from scenarios.gripper_env import load_gripper_env, sample_env_paths
 
 ENVS = {path.stem: load_gripper_env(path) for path in sample_env_paths()}
+
+
+def fcl_labels(checker: FclGripperChecker, grid: CSpaceGrid) -> np.ndarray:
+    """Brute force: the fcl label of every grid configuration, one at a time."""
+    a1, a2, a3 = grid.axes()
+    return np.array([[[checker.label([x, y, z]) for z in a3] for y in a2] for x in a1])
 
 
 def contested_pairs(env: GripperEnv, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -57,11 +63,23 @@ def test_grid_equals_brute_force_fcl_loop(name: str, self_collision: bool) -> No
     env = ENVS[name]
     grid = cspace_grid(env, (12, 13, 14), self_collision=self_collision)
     checker = FclGripperChecker(env, self_collision=self_collision)
-    a1, a2, a3 = grid.axes()
-    labels = np.array([[[checker.label([x, y, z]) for z in a3] for y in a2] for x in a1])
-    np.testing.assert_array_equal(grid.labels, labels)
-    free = np.array([[[checker.is_free([x, y, z]) for z in a3] for y in a2] for x in a1])
-    np.testing.assert_array_equal(grid.free, free)
+    np.testing.assert_array_equal(grid.labels, fcl_labels(checker, grid))
+    free = [checker.is_free(q) for q in np.stack(np.meshgrid(*grid.axes(), indexing="ij"), axis=-1).reshape(-1, 3)]
+    np.testing.assert_array_equal(grid.free.ravel(), free)
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_random_environments_label_like_fcl(seed: int) -> None:
+    """Random robots and obstacles (continuous values, so no exact contact at grid points)."""
+    rng = np.random.default_rng(seed)
+    count = int(rng.integers(0, 5))
+    rows = np.column_stack(
+        [rng.uniform(-4, 4, (count, 2)), rng.uniform(0.05, 1.0, (count, 2)), rng.uniform(-3.2, 3.2, count)]
+    )
+    env = GripperEnv(Gripper(*rng.uniform(-0.5, 0.5, 2), *rng.uniform(0.3, 2.5, 2)), rows)
+    grid = cspace_grid(env, (7, 6, 5))
+    checker = FclGripperChecker(env)
+    np.testing.assert_array_equal(grid.labels, fcl_labels(checker, grid))
 
 
 def test_random_configurations_label_like_fcl() -> None:
