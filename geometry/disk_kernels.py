@@ -1,9 +1,8 @@
-"""Vectorized distance kernels for disks: many states or many straight-line edges per call.
+"""Vectorized (numpy, broadcasting) point and segment distance primitives in the plane.
 
-All distances are planar and in the workspace's units. Obstacle distances are
-measured from a *point* (a disk centre) or a *segment* (the path of a disk
-centre along an edge); a disk of radius r collides when that distance is
-below r. Each function here is tested against python-fcl.
+Every function broadcasts over leading axes of (..., 2) point arrays, so a
+single call can check many states or many edges. Distances are in workspace
+units. The compiled per-fleet planning kernels are in ``disk_fleet_kernels``.
 """
 
 from __future__ import annotations
@@ -11,7 +10,6 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.obstacle_set import ObstacleSet
 
 Array = NDArray[np.float64]
 
@@ -58,74 +56,3 @@ def segment_segment_distance(a: Array, b: Array, c: Array, d: Array) -> Array:
         np.minimum(point_segment_distance(c, a, b), point_segment_distance(d, a, b)),
     )
     return np.where(segments_intersect(a, b, c, d), 0.0, endpoint)
-
-
-def _polygon_edges(polygons: Array) -> tuple[Array, Array]:
-    return polygons, np.roll(polygons, -1, axis=-2)
-
-
-def points_in_convex_polygons(points: Array, polygons: Array) -> NDArray[np.bool_]:
-    """(M, P) whether each of (M, 2) points lies in each of (P, K, 2) counter-clockwise polygons."""
-    start, end = _polygon_edges(polygons)
-    rel = points[:, None, None, :] - start[None]
-    return np.all(_cross2(end - start, rel) >= 0.0, axis=-1)
-
-
-def point_obstacle_distance(points: Array, obstacles: ObstacleSet) -> Array:
-    """(M, n_obstacles) signed distance from each point to each obstacle (negative inside).
-
-    Columns are circles first, then polygons, in ``ObstacleSet`` order.
-    """
-    points = np.asarray(points, dtype=float).reshape(-1, 2)
-    circles = obstacles.circles
-    circle_d = np.linalg.norm(points[:, None, :] - circles[None, :, :2], axis=-1) - circles[None, :, 2]
-    if len(obstacles.polygons) == 0:
-        return circle_d
-    start, end = _polygon_edges(obstacles.polygons)
-    edge_d = point_segment_distance(points[:, None, None, :], start[None], end[None]).min(axis=-1)
-    inside = points_in_convex_polygons(points, obstacles.polygons)
-    return np.concatenate([circle_d, np.where(inside, -edge_d, edge_d)], axis=1)
-
-
-def segment_obstacle_distance(a: Array, b: Array, obstacles: ObstacleSet) -> Array:
-    """(M, n_obstacles) distance from each segment [a_m, b_m] to each obstacle; 0 on contact.
-
-    Exact: a swept disk of radius r along [a, b] misses an obstacle iff this
-    distance is at least r (segment against the obstacle grown by r).
-    """
-    a = np.asarray(a, dtype=float).reshape(-1, 2)
-    b = np.asarray(b, dtype=float).reshape(-1, 2)
-    circles = obstacles.circles
-    circle_d = point_segment_distance(circles[None, :, :2], a[:, None, :], b[:, None, :]) - circles[None, :, 2]
-    circle_d = np.maximum(circle_d, 0.0)
-    if len(obstacles.polygons) == 0:
-        return circle_d
-    start, end = _polygon_edges(obstacles.polygons)
-    edge_d = segment_segment_distance(
-        a[:, None, None, :], b[:, None, None, :], start[None], end[None]
-    ).min(axis=-1)
-    inside = points_in_convex_polygons(a, obstacles.polygons)
-    return np.concatenate([circle_d, np.where(inside, 0.0, edge_d)], axis=1)
-
-
-def pairwise_disk_gaps(centers: Array, radii: Array) -> Array:
-    """(M, N*(N-1)/2) gaps |c_i - c_j| - (r_i + r_j) for i < j, for (M, N, 2) centres."""
-    i, j = np.triu_indices(len(radii), k=1)
-    return np.linalg.norm(centers[:, i] - centers[:, j], axis=-1) - (radii[i] + radii[j])
-
-
-def pairwise_disk_motion_gaps(start: Array, end: Array, radii: Array) -> Array:
-    """(M, pairs) minimum gap between disks i < j moving linearly from ``start`` to ``end``.
-
-    Both disks move at constant velocity over the same unit time, so their
-    offset is linear in t and its squared norm a quadratic whose minimum over
-    t in [0, 1] is at the clamped vertex.
-    """
-    i, j = np.triu_indices(len(radii), k=1)
-    d0 = start[:, i] - start[:, j]
-    velocity = (end[:, i] - end[:, j]) - d0
-    vv = np.einsum("...k,...k->...", velocity, velocity)
-    t = -np.einsum("...k,...k->...", d0, velocity) / np.where(vv > 0.0, vv, 1.0)
-    t = np.clip(np.where(vv > 0.0, t, 0.0), 0.0, 1.0)
-    closest = d0 + t[..., None] * velocity
-    return np.linalg.norm(closest, axis=-1) - (radii[i] + radii[j])

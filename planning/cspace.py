@@ -46,6 +46,8 @@ class CSpace(Protocol):
 
     def explain_invalid(self, q: Array) -> str | None: ...
 
+    def sample_free(self, rng: np.random.Generator, count: int) -> Array: ...
+
 
 class DiskFleetCSpace(DiskFleetStateSpace, DiskFleetChecker):
     """The C-space of a disk fleet: compound R^2 x N state space plus exact batch checks."""
@@ -61,6 +63,10 @@ class ScenarioError(GeometryInputError):
     """The scenario is well-formed but unusable, e.g. its start is in collision."""
 
 
+_CSPACE_BUILDERS: dict[type, type] = {DiskFleet: DiskFleetCSpace}
+"""Robot model type -> the CSpace class that plans for it."""
+
+
 def cspace_for(scenario: Scenario) -> CSpace:
     """Build the C-space of ``scenario`` and check that its start and goal are valid.
 
@@ -70,7 +76,10 @@ def cspace_for(scenario: Scenario) -> CSpace:
         If the start or goal is in collision or outside the workspace; the
         message names the disks and obstacles involved.
     """
-    cspace = DiskFleetCSpace(scenario)
+    builder = _CSPACE_BUILDERS.get(type(scenario.robot))
+    if builder is None:
+        raise TypeError(f"no C-space for robot type {type(scenario.robot).__name__}")
+    cspace = builder(scenario)
     for field in ("start", "goal"):
         reason = cspace.explain_invalid(getattr(scenario, field))
         if reason is not None:

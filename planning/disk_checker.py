@@ -1,12 +1,10 @@
-"""Exact validity and clearance for a disk fleet among obstacles, in batches.
+"""Exact validity and clearance for a disk fleet among obstacles.
 
 A configuration is valid when every disk lies inside the workspace, overlaps
-no obstacle, and overlaps no other disk. Touching (zero clearance) is valid.
-Straight-line motions are checked exactly: the workspace is convex, so a
-motion stays inside when its endpoints do; each disk sweeps a segment, which
-misses an obstacle when its distance to it is at least the disk's radius; and
-the offset between two disks is linear in time, so their closest approach is
-the minimum of a clamped quadratic.
+no obstacle, and overlaps no other disk; touching (zero clearance) is valid.
+Straight-line motions are checked exactly (see ``geometry.disk_fleet_kernels``):
+one compiled call per state or per edge, so nothing tunnels through a thin
+obstacle and no resolution has to be chosen.
 """
 
 from __future__ import annotations
@@ -16,12 +14,7 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.disk_kernels import (
-    pairwise_disk_gaps,
-    pairwise_disk_motion_gaps,
-    point_obstacle_distance,
-    segment_obstacle_distance,
-)
+from geometry import disk_fleet_kernels as kernels
 from geometry.obstacle_set import ObstacleSet
 from geometry.shapes import Rectangle, Shape
 from robots.disk_fleet import DiskFleet
@@ -29,97 +22,93 @@ from robots.disk_fleet import DiskFleet
 Array = NDArray[np.float64]
 
 
+def _rows(q: Array, dimension: int) -> Array:
+    return np.ascontiguousarray(np.asarray(q, dtype=float).reshape(-1, dimension))
+
+
 class DiskFleetChecker:
-    """Batch validity and clearance for ``fleet`` in ``workspace`` among named ``obstacles``."""
+    """Validity, clearance and free-space sampling for ``fleet`` in ``workspace`` among ``obstacles``."""
 
     def __init__(self, workspace: Rectangle, fleet: DiskFleet, obstacles: Sequence[Shape], obstacle_names: Sequence[str]) -> None:
         self.workspace = workspace
         self.fleet = fleet
-        self.obstacle_set = ObstacleSet.from_shapes(list(obstacles))
-        order = self.obstacle_set.circle_index + self.obstacle_set.polygon_index
-        self._column_names = [obstacle_names[i] for i in order]
-        self._pairs = np.triu_indices(fleet.count, k=1)
-
-    def _centers(self, q: Array) -> Array:
-        return np.asarray(q, dtype=float).reshape(-1, self.fleet.count, 2)
-
-    def _workspace_margin(self, centers: Array) -> Array:
-        ws, r = self.workspace, self.fleet.radii
-        margins = np.stack(
-            [
-                centers[..., 0] - ws.xmin - r,
-                ws.xmax - centers[..., 0] - r,
-                centers[..., 1] - ws.ymin - r,
-                ws.ymax - centers[..., 1] - r,
-            ],
-            axis=-1,
-        )
-        return margins.min(axis=(-1, -2))
-
-    def _obstacle_gaps(self, centers: Array) -> Array:
-        """(M, N, n_obstacles) gap between each disk and each obstacle."""
-        flat = centers.reshape(-1, 2)
-        d = point_obstacle_distance(flat, self.obstacle_set)
-        return d.reshape(centers.shape[0], self.fleet.count, -1) - self.fleet.radii[None, :, None]
+        packed = ObstacleSet.from_shapes(list(obstacles))
+        self._circles = np.ascontiguousarray(packed.circles)
+        self._polygons = np.ascontiguousarray(packed.polygons)
+        self._bounds = np.array([workspace.xmin, workspace.ymin, workspace.xmax, workspace.ymax])
+        self._radii = np.ascontiguousarray(fleet.radii, dtype=float)
+        self._column_names = [obstacle_names[i] for i in packed.circle_index + packed.polygon_index]
+        self._box_low = np.column_stack([self._bounds[0] + self._radii, self._bounds[1] + self._radii]).reshape(-1)
+        self._box_high = np.column_stack([self._bounds[2] - self._radii, self._bounds[3] - self._radii]).reshape(-1)
 
     def state_clearance(self, q: Array) -> Array:
-        """(M,) clearance of configurations (M, 2N) or (2N,): negative means a collision."""
-        centers = self._centers(q)
-        terms = [self._workspace_margin(centers)]
-        if len(self.obstacle_set):
-            terms.append(self._obstacle_gaps(centers).min(axis=(1, 2)))
-        if self.fleet.count > 1:
-            terms.append(pairwise_disk_gaps(centers, self.fleet.radii).min(axis=1))
-        return np.min(np.stack(terms), axis=0)
+        """(M,) exact clearance of configurations (M, 2N) or (2N,); negative means a collision."""
+        rows = _rows(q, self.fleet.dimension)
+        return kernels.state_clearance(rows, self._radii, self._bounds, self._circles, self._polygons, -np.inf)
 
     def motion_clearance(self, q0: Array, q1: Array) -> Array:
         """(M,) exact minimum clearance along straight-line motions q0 -> q1, each (M, 2N)."""
-        a, b = self._centers(q0), self._centers(q1)
-        terms = [np.minimum(self._workspace_margin(a), self._workspace_margin(b))]
-        if len(self.obstacle_set):
-            d = segment_obstacle_distance(a.reshape(-1, 2), b.reshape(-1, 2), self.obstacle_set)
-            gaps = d.reshape(a.shape[0], self.fleet.count, -1) - self.fleet.radii[None, :, None]
-            terms.append(gaps.min(axis=(1, 2)))
-        if self.fleet.count > 1:
-            terms.append(pairwise_disk_motion_gaps(a, b, self.fleet.radii).min(axis=1))
-        return np.min(np.stack(terms), axis=0)
+        d = self.fleet.dimension
+        return kernels.motion_clearance(_rows(q0, d), _rows(q1, d), self._radii, self._bounds, self._circles, self._polygons, -np.inf)
 
     def is_valid(self, q: Array) -> bool:
         """Whether one configuration (2N,) is collision-free and inside the workspace."""
-        return bool(self.state_clearance(q)[0] >= 0.0)
+        rows = _rows(q, self.fleet.dimension)
+        return bool(kernels.state_clearance(rows, self._radii, self._bounds, self._circles, self._polygons, 0.0)[0] >= 0.0)
 
     def is_motion_valid(self, q0: Array, q1: Array) -> bool:
         """Whether the straight-line motion q0 -> q1 is collision-free throughout (exact)."""
-        return bool(self.motion_clearance(q0, q1)[0] >= 0.0)
+        d = self.fleet.dimension
+        gap = kernels.motion_clearance(_rows(q0, d), _rows(q1, d), self._radii, self._bounds, self._circles, self._polygons, 0.0)
+        return bool(gap[0] >= 0.0)
 
     def path_clearance(self, path: Array) -> float:
         """Exact minimum clearance along a piecewise-linear path (k, 2N)."""
-        path = np.asarray(path, dtype=float)
+        path = _rows(path, self.fleet.dimension)
         if len(path) == 1:
             return float(self.state_clearance(path)[0])
         return float(self.motion_clearance(path[:-1], path[1:]).min())
 
+    def sample_free(self, rng: np.random.Generator, count: int) -> Array:
+        """Up to ``count`` collision-free configurations, uniform over the free space.
+
+        Each disk's position is drawn by rejection against the walls and the
+        obstacles alone, then whole configurations are rejected if two disks
+        overlap. Both steps are exact rejection, so the accepted samples are
+        uniform on the free space; drawing disks separately raises the
+        acceptance rate from the product of the per-disk rates to roughly
+        the rate of the disk-disk test.
+        """
+        columns = []
+        for k in range(self.fleet.count):
+            lo, hi = self._box_low[2 * k : 2 * k + 2], self._box_high[2 * k : 2 * k + 2]
+            draws = rng.uniform(lo, hi, size=(4 * count, 2))
+            gap = kernels.state_clearance(draws, self._radii[k : k + 1], self._bounds, self._circles, self._polygons, 0.0)
+            free = draws[gap >= 0.0]
+            if len(free) == 0:
+                return np.zeros((0, self.fleet.dimension))
+            columns.append(free[rng.integers(0, len(free), size=count)])
+        candidates = np.ascontiguousarray(np.concatenate(columns, axis=1))
+        return candidates[self.state_clearance(candidates) >= 0.0]
+
     def explain_invalid(self, q: Array) -> str | None:
         """Why a configuration is invalid, naming disks and obstacles; None if it is valid."""
-        centers = self._centers(q)
-        ws, r = self.workspace, self.fleet.radii
-        c = centers[0]
+        c = _rows(q, self.fleet.dimension).reshape(self.fleet.count, 2)
+        ws, r = self.workspace, self._radii
         for k in range(self.fleet.count):
             if not ws.contains(c[k : k + 1], margin=float(r[k]))[0]:
                 return (
                     f"disk {k} at ({c[k, 0]:g}, {c[k, 1]:g}) with radius {r[k]:g} leaves the workspace "
                     f"[{ws.xmin:g}, {ws.ymin:g}, {ws.xmax:g}, {ws.ymax:g}]"
                 )
-        if len(self.obstacle_set):
-            gaps = self._obstacle_gaps(centers)[0]
-            hit = np.argwhere(gaps < 0.0)
-            if len(hit):
-                k, o = hit[0]
-                return f"disk {k} at ({c[k, 0]:g}, {c[k, 1]:g}) collides with obstacle '{self._column_names[o]}'"
-        if self.fleet.count > 1:
-            gaps = pairwise_disk_gaps(centers, r)[0]
-            bad = np.flatnonzero(gaps < 0.0)
-            if len(bad):
-                i, j = self._pairs[0][bad[0]], self._pairs[1][bad[0]]
-                return f"disks {i} and {j} collide (centres {np.linalg.norm(c[i] - c[j]):g} apart, radii {r[i]:g} + {r[j]:g})"
+        gaps = kernels.disk_obstacle_gaps(np.ascontiguousarray(c), r, self._circles, self._polygons)
+        hit = np.argwhere(gaps < 0.0)
+        if len(hit):
+            k, o = hit[0]
+            return f"disk {k} at ({c[k, 0]:g}, {c[k, 1]:g}) collides with obstacle '{self._column_names[o]}'"
+        for i in range(self.fleet.count):
+            for j in range(i + 1, self.fleet.count):
+                apart = float(np.linalg.norm(c[i] - c[j]))
+                if apart < r[i] + r[j]:
+                    return f"disks {i} and {j} collide (centres {apart:g} apart, radii {r[i]:g} + {r[j]:g})"
         return None

@@ -8,6 +8,7 @@ termination condition fires, and ``plan`` re-raises it in the caller.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -88,12 +89,14 @@ class ExactMotionValidator(ob.MotionValidator):
 
 
 class FreeSpaceSampler(ob.StateSampler):
-    """Samples collision-free states in batches with numpy; randomness from a seeded Generator.
+    """Draws collision-free states in batches from ``CSpace.sample_free``; randomness from a seeded Generator.
 
     OMPL's default sampler draws uniformly in the bounds. In a cluttered C-space
     most such draws collide, which starves planners that add unchecked samples
-    to their roadmap (LazyPRM*). This sampler rejects invalid draws with one
-    vectorized clearance call per batch, so every returned state is free.
+    to their roadmap (LazyPRM*). This sampler hands out free states from a
+    batch buffer. If the free space is so small that a whole batch comes back
+    empty a few times in a row, it hands out a uniform draw instead, which the
+    planner then checks as usual.
     """
 
     def __init__(self, space: ob.StateSpace, cspace: CSpace, rng: np.random.Generator, counters: CheckCounters, trap: CallbackErrorTrap, batch: int = 256) -> None:
@@ -102,41 +105,37 @@ class FreeSpaceSampler(ob.StateSampler):
         self._batch = batch
         self._buffer: list[np.ndarray] = []
 
-    def _refill(self) -> None:
-        for _ in range(1000):
-            draws = self._rng.uniform(self._cspace.low, self._cspace.high, size=(self._batch, len(self._cspace.low)))
+    def _next_free(self) -> np.ndarray:
+        for _ in range(4):
+            if self._buffer:
+                break
             self._counters.sampled_states += self._batch
-            free = draws[self._cspace.state_clearance(draws) >= 0.0]
-            if len(free):
-                self._buffer.extend(free)
-                return
-        raise RuntimeError("free-space sampler found no collision-free state in 256,000 draws")
+            self._buffer.extend(self._cspace.sample_free(self._rng, self._batch))
+        if self._buffer:
+            return self._buffer.pop()
+        return self._rng.uniform(self._cspace.low, self._cspace.high)
 
-    def _emit(self, q: np.ndarray, state: ob.State) -> None:
-        self._cspace.write_state(q, state)
-
-    def sampleUniform(self, state: ob.State) -> None:  # noqa: N802
+    def _guarded(self, state: ob.State, draw: Callable[[], np.ndarray]) -> None:
         if self._trap.tripped:
             return
         try:
-            if not self._buffer:
-                self._refill()
-            self._emit(self._buffer.pop(), state)
-        except BaseException as error:  # noqa: BLE001
+            self._cspace.write_state(draw(), state)
+        except BaseException as error:  # noqa: BLE001 - must not cross into C++
             self._trap.record(error)
+
+    def sampleUniform(self, state: ob.State) -> None:  # noqa: N802
+        self._guarded(state, self._next_free)
 
     def sampleUniformNear(self, state: ob.State, near: ob.State, distance: float) -> None:  # noqa: N802
-        try:
+        def draw() -> np.ndarray:
             centre = self._cspace.to_array(near)
-            q = np.clip(centre + self._rng.uniform(-distance, distance, size=centre.shape), self._cspace.low, self._cspace.high)
-            self._emit(q, state)
-        except BaseException as error:  # noqa: BLE001
-            self._trap.record(error)
+            return np.clip(centre + self._rng.uniform(-distance, distance, size=centre.shape), self._cspace.low, self._cspace.high)
+
+        self._guarded(state, draw)
 
     def sampleGaussian(self, state: ob.State, mean: ob.State, std_dev: float) -> None:  # noqa: N802
-        try:
+        def draw() -> np.ndarray:
             centre = self._cspace.to_array(mean)
-            q = np.clip(centre + self._rng.normal(0.0, std_dev, size=centre.shape), self._cspace.low, self._cspace.high)
-            self._emit(q, state)
-        except BaseException as error:  # noqa: BLE001
-            self._trap.record(error)
+            return np.clip(centre + self._rng.normal(0.0, std_dev, size=centre.shape), self._cspace.low, self._cspace.high)
+
+        self._guarded(state, draw)

@@ -36,6 +36,7 @@ from planning.path_metrics import fleet_path_length, fleet_turning_angle
 from planning.planners import PlannerSpec, planner_spec
 from planning.problem import Scenario
 from planning.result import PlannerGraph, PlanResult
+from planning.timed_solve import timed_solve
 
 logger = logging.getLogger(__name__)
 
@@ -135,10 +136,10 @@ class _Setup:
         cspace.write_state(scenario.start, start())
         cspace.write_state(scenario.goal, goal())
         self.pdef.setStartAndGoalStates(start, goal)
-        objective = ob.PathLengthOptimizationObjective(self.si)
-        if not spec.optimizing:
-            objective.setCostThreshold(ob.Cost(math.inf))
-        self.pdef.setOptimizationObjective(objective)
+        # No objective is set from Python: a Python-constructed objective is a Boost.Python
+        # wrapper whose every cost call (thousands per graph search) looks up a Python
+        # override. Each planner then allocates OMPL's path-length objective in C++, with
+        # an infinite cost threshold (stop at the first solution) for the non-star planners.
         self.planner = spec.create(self.si)
         self.planner.setProblemDefinition(self.pdef)
         self.planner.setup()
@@ -167,33 +168,6 @@ class _Setup:
             data.getEdges(v, out)
             edges.extend((v, int(w)) for w in out)
         return n, len(edges), PlannerGraph(vertices, np.array(edges, dtype=np.int64).reshape(-1, 2))
-
-
-class _Stopwatch:
-    """The termination condition: budget, callback errors, and best-cost sampling."""
-
-    def __init__(self, setup: _Setup, time_limit: float, interval: float) -> None:
-        self._setup, self._limit, self._interval = setup, time_limit, interval
-        props = setup.planner.getPlannerProgressProperties()
-        self._best_cost = props["best cost REAL"] if "best cost REAL" in props else None
-        self.first: tuple[float, float] | None = None
-        self.samples: list[tuple[float, float]] = []
-        self._next_sample = 0.0
-        self.start = time.perf_counter()
-
-    def _poll(self, elapsed: float) -> None:
-        value = float(self._best_cost())
-        if math.isfinite(value):
-            if self.first is None:
-                self.first = (elapsed, value)
-            self.samples.append((elapsed, value))
-
-    def __call__(self) -> bool:
-        elapsed = time.perf_counter() - self.start
-        if self._best_cost is not None and elapsed >= self._next_sample:
-            self._next_sample = elapsed + self._interval
-            self._poll(elapsed)
-        return self._setup.trap.tripped or elapsed >= self._limit
 
 
 def _verify(cspace: CSpace, path: NDArray[np.float64]) -> bool:
@@ -248,17 +222,15 @@ def plan(
     cspace = cspace_for(scenario)
     _seed_ompl_once(seed)
     setup = _Setup(scenario, cspace, spec, options, seed)
-    stopwatch = _Stopwatch(setup, float(time_limit), options.progress_interval)
-    status = setup.planner.solve(ob.PlannerTerminationCondition(ob.PlannerTerminationConditionFn(stopwatch)))
-    total = time.perf_counter() - stopwatch.start
+    record = timed_solve(setup.planner, setup.pdef, spec.optimizing, float(time_limit), options.progress_interval, setup.trap)
     setup.trap.reraise()
 
-    exact = bool(setup.pdef.hasExactSolution())
-    solved = bool(status) and (exact or options.allow_approximate)
+    solution = setup.pdef.getSolutionPath() if setup.pdef.hasSolution() else None
+    exact = bool(setup.pdef.hasExactSolution()) and solution is not None
+    solved = solution is not None and (exact or options.allow_approximate)
     empty = np.zeros((0, cspace.dimension))
     raw_path, path, simplify_time = empty, empty, 0.0
     if solved:
-        solution = setup.pdef.getSolutionPath()
         raw_path = setup.path_array(solution)
         path = raw_path
         if shortcut:
@@ -274,7 +246,7 @@ def plan(
         if not _verify(cspace, raw_path):
             raise RuntimeError(f"{planner} returned a path that fails exact verification (motion checker mismatch)")
     raw_length = fleet_path_length(raw_path) if solved else math.nan
-    first = stopwatch.first if stopwatch.first is not None else ((total, raw_length) if solved else (math.nan, math.nan))
+    first = record.first if (solved and record.first is not None) else (math.nan, math.nan)
     vertices, edges, graph = setup.graph()
     return PlanResult(
         planner=planner,
@@ -285,7 +257,7 @@ def plan(
         solved=solved,
         exact=exact and solved,
         time_to_first_solution_s=first[0],
-        total_time_s=total,
+        total_time_s=record.total_s,
         simplify_time_s=simplify_time,
         first_solution_cost=first[1],
         final_cost=raw_length,
@@ -298,6 +270,6 @@ def plan(
         state_checks=setup.counters.state_checks,
         edge_checks=setup.edge_checks(),
         sampled_states=setup.counters.sampled_states,
-        progress=tuple(stopwatch.samples),
+        progress=record.samples if solved else (),
         graph=graph if options.record_graph else None,
     )

@@ -33,6 +33,8 @@ class Scenario:
         One unique name per obstacle, used in error messages and labels.
     start, goal
         Configurations as flat (d,) arrays in the robot's C-space coordinates.
+
+    Robot models provide ``validate_configuration(q, field) -> (d,) array``.
     """
 
     name: str
@@ -49,6 +51,6 @@ class Scenario:
         if len(set(self.obstacle_names)) != len(self.obstacle_names):
             raise GeometryInputError("obstacle_names: names must be unique")
         for field in ("start", "goal"):
-            q = self.robot.centers(getattr(self, field), field).reshape(-1)
+            q = self.robot.validate_configuration(getattr(self, field), field)
             q.setflags(write=False)
             object.__setattr__(self, field, q)

@@ -44,13 +44,20 @@ class DiskFleet:
 
     def centers(self, q: NDArray[np.float64] | Sequence[Sequence[float]], field: str = "configuration") -> NDArray[np.float64]:
         """Validate a configuration given as (N, 2) or (2N,) and return it as (N, 2)."""
-        array = np.asarray(q, dtype=float) if not isinstance(q, np.ndarray) else q.astype(float)
+        try:
+            array = np.asarray(q, dtype=float)
+        except (TypeError, ValueError):
+            raise GeometryInputError(f"{field}: expected {self.count} points of 2 numbers, got {q!r}") from None
         if array.size != self.dimension:
             raise GeometryInputError(
                 f"{field}: expected {self.count} points of 2 coordinates ({self.dimension} numbers), "
                 f"got {array.size} numbers"
             )
         return finite_array(array.reshape(self.count, 2), field, (self.count, 2))
+
+    def validate_configuration(self, q: object, field: str = "configuration") -> NDArray[np.float64]:
+        """Validate a configuration and return it flat, (2N,)."""
+        return self.centers(q, field).reshape(-1)  # type: ignore[arg-type]
 
     def shapes(self, q: NDArray[np.float64]) -> list[Disk]:
         """The disks placed at configuration ``q``."""

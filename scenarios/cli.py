@@ -41,6 +41,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (ValueError, FileNotFoundError, IsADirectoryError) as error:
         print(f"motionlab {args.command}: error: {error}", file=sys.stderr)
         return 2
+    except BrokenPipeError:
+        sys.stderr.close()  # the reader went away (e.g. `| head`); nothing left to report
+        return 0
     except KeyboardInterrupt:
         print(f"motionlab {args.command}: interrupted", file=sys.stderr)
         return 130

@@ -1,0 +1,1 @@
+"""Named problems, file loaders, benchmark scripts, the CLI and the meshcat viewer."""
