@@ -175,7 +175,9 @@ def _first_hit(hits: NDArray[np.bool_], none: int) -> NDArray[np.int32]:
     return np.where(np.any(hits, axis=-1), first, np.int32(none))
 
 
-def _gripper_first_hit(env: GripperEnv, resolution: tuple[int, int, int], first12: NDArray[np.int32]) -> NDArray[np.int32]:
+def _gripper_first_hit(
+    env: GripperEnv, resolution: tuple[int, int, int], first12: NDArray[np.int32]
+) -> NDArray[np.int32]:
     """Lowest obstacle index the gripper hits at each grid point (K where none), (n1, n2, n3)."""
     robot, obstacles = env.robot, env.obstacles
     count = len(obstacles)

@@ -5,7 +5,8 @@ index ``n`` is cell 0 again, angle 2 pi is angle 0) and then contoured at
 level ``LEVEL`` by marching cubes (Lorensen & Cline 1987, "Marching cubes: a high
 resolution 3D surface construction algorithm", SIGGRAPH; scikit-image's
 implementation follows Lewiner et al. 2003, "Efficient implementation of
-marching cubes' cases with topological guarantees", J. Graphics Tools). The mesh therefore lives in the cube [0, 2 pi]^3 and
+marching cubes' cases with topological guarantees", J. Graphics Tools). The
+mesh therefore lives in the cube [0, 2 pi]^3 and
 its pieces on opposite faces match: glued along the seams, it is closed.
 """
 

@@ -103,7 +103,9 @@ def torus_components(free: NDArray[np.bool_]) -> TorusComponents:
     return TorusComponents(out, len(order))
 
 
-def nearest_cell(q: Array | Sequence[float], resolution: Sequence[int], field: str = "configuration") -> tuple[int, int, int]:
+def nearest_cell(
+    q: Array | Sequence[float], resolution: Sequence[int], field: str = "configuration"
+) -> tuple[int, int, int]:
     """The grid cell nearest to configuration ``q`` (3,) in radians, on the torus."""
     angles = finite_array(q, field, (3,))
     n = np.asarray(resolution, dtype=int)

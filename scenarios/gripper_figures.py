@@ -25,7 +25,9 @@ from planning.cspace_grid import FREE, SELF, CSpaceGrid, GripperEnv, cspace_grid
 from robots.gripper import BOX_NAMES, FINGER_HALF_LENGTH, HALF_WIDTH, PALM_HALF_LENGTH, Gripper  # noqa: E402
 from scenarios.gripper_env import DATA_DIR, load_gripper_env  # noqa: E402
 
-BOX_COLORS = {"link1": "tab:blue", "link2": "tab:orange", "palm": "tab:green", "finger_left": "tab:olive", "finger_right": "tab:olive"}
+BOX_COLORS = {
+    "link1": "tab:blue", "link2": "tab:orange", "palm": "tab:green", "finger_left": "tab:olive", "finger_right": "tab:olive"
+}
 
 
 def draw_robot(ax: plt.Axes, robot: Gripper, q: Sequence[float], alpha: float = 0.8, labels: bool = True) -> None:
@@ -33,7 +35,8 @@ def draw_robot(ax: plt.Axes, robot: Gripper, q: Sequence[float], alpha: float = 
     legend = {"link1": "link 1", "link2": "link 2", "palm": "palm (on joint 3)", "finger_left": "fingers"}
     for name, shape in zip(BOX_NAMES, robot.shapes(q)):
         label = legend.get(name) if labels else None
-        ax.add_patch(Polygon(shape.vertices(), closed=True, fc=BOX_COLORS[name], ec="black", lw=0.8, alpha=alpha, label=label))
+        patch = Polygon(shape.vertices(), closed=True, fc=BOX_COLORS[name], ec="black", lw=0.8, alpha=alpha, label=label)
+        ax.add_patch(patch)
     joints = np.array([robot.base, robot.joint2(q[0]), robot.joint3(q[0], q[1])])
     ax.plot(*joints.T, "o", color="black", ms=5, zorder=5, label="joints 1, 2, 3" if labels else None)
 
@@ -82,7 +85,10 @@ def save_slices_figure(path: str | Path, env: GripperEnv, grid: CSpaceGrid, q3_i
     cmap = ListedColormap(["white", "tab:red", "0.45"])
     a3 = grid.axes()[2]
     for ax, k in zip(axes[1:], q3_indices):
-        ax.imshow(kinds[:, :, k].T, origin="lower", extent=(0, 2 * math.pi, 0, 2 * math.pi), cmap=cmap, vmin=0, vmax=2, interpolation="nearest")
+        turn = 2 * math.pi
+        ax.imshow(
+            kinds[:, :, k].T, origin="lower", extent=(0, turn, 0, turn), cmap=cmap, vmin=0, vmax=2, interpolation="nearest"
+        )
         ax.set_xlabel("q1 (rad)")
         ax.set_ylabel("q2 (rad)")
         ax.set_title(f"q3 = {a3[k]:.2f}: white free, red self, grey obstacle", fontsize=8)

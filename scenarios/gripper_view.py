@@ -31,7 +31,9 @@ SWEEP_FRAMES = 90
 
 FPS = 30
 OBSTACLE_COLOR = 0x888888
-ROBOT_COLORS = {"link1": 0x1F77B4, "link2": 0xFF7F0E, "palm": 0x2CA02C, "finger_left": 0xBCBD22, "finger_right": 0xBCBD22}
+ROBOT_COLORS = {
+    "link1": 0x1F77B4, "link2": 0xFF7F0E, "palm": 0x2CA02C, "finger_left": 0xBCBD22, "finger_right": 0xBCBD22
+}
 FREE_COLOR = 0x33AA33
 PATH_COLOR = 0xD62728
 
@@ -107,7 +109,8 @@ def gripper_scene(
     viewer.add_point_cloud("cspace/marker", np.zeros((1, 3)), np.array([[0.85, 0.1, 0.1]]), point_size=0.25)
     tracks["cspace/marker"] = _translations(frames)
     scale = 2.0 * robot.reach / turn
-    viewer.place_group("cspace", offset=(robot.base_x + 1.3 * robot.reach, robot.base_y - robot.reach, 0.0), scale=scale)
+    offset = (robot.base_x + 1.3 * robot.reach, robot.base_y - robot.reach, 0.0)
+    viewer.place_group("cspace", offset=offset, scale=scale)
     viewer.animate(tracks, fps=FPS)
     return viewer
 

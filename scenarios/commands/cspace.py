@@ -48,7 +48,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         "components; optionally write the grid, the free-space surface and a viewer page.",
     )
     parser.add_argument("envfile", type=Path, help="gripper environment file (see README, section gripper)")
-    parser.add_argument("--res", default="100,100,100", help="grid points per joint: n or n1,n2,n3 (default 100,100,100)")
+    parser.add_argument(
+        "--res", default="100,100,100", help="grid points per joint: n or n1,n2,n3 (default 100,100,100)"
+    )
     mode = parser.add_mutually_exclusive_group()
     mode.add_argument("--no-self", action="store_true", help="ignore self-collision (link 1 against the gripper)")
     mode.add_argument("--self-only", action="store_true", help="ignore obstacles: the self-collision-only map")
@@ -56,7 +58,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     parser.add_argument("--view", action="store_true", help="open view.html in a web browser")
     parser.add_argument("--json", action="store_true", help="print the summary as JSON")
     parser.add_argument(
-        "--connect", nargs=2, metavar=("Q1", "Q2"), help="two configurations a,b,c (radians): same free component? grid path"
+        "--connect",
+        nargs=2,
+        metavar=("Q1", "Q2"),
+        help="two configurations a,b,c (radians): same free component? then a grid path",
     )
     parser.set_defaults(handler=run)
 
@@ -84,7 +89,9 @@ def _summary(env: GripperEnv, grid: CSpaceGrid, components: TorusComponents, pat
     return summary
 
 
-def _write_outputs(out: Path, env: GripperEnv, grid: CSpaceGrid, components: TorusComponents, path: GridPath | None) -> Path:
+def _write_outputs(
+    out: Path, env: GripperEnv, grid: CSpaceGrid, components: TorusComponents, path: GridPath | None
+) -> Path:
     from scenarios.gripper_view import cspace_view_html
 
     out.mkdir(parents=True, exist_ok=True)
@@ -126,7 +133,9 @@ def run(args: argparse.Namespace) -> int:
             f"{grid.seconds:.3f} s ({grid.configs_per_s:.3g} configs/s)"
         )
         if path is not None:
-            verdict = f"connected by a {len(path.cells)}-cell grid path" if path.connected else f"not connected: {path.reason}"
+            verdict = f"not connected: {path.reason}"
+            if path.connected:
+                verdict = f"connected by a {len(path.cells)}-cell grid path"
             print(f"connect {path.start_cell} -> {path.goal_cell}: {verdict}")
         if html is not None:
             print(f"wrote {html.parent}")
