@@ -84,7 +84,8 @@ class Fleet:
     Attributes
     ----------
     local_vertices
-        (N, K, 2) padded vehicle-frame polygons, K = the largest vertex count.
+        (N, K, 2) padded vehicle-frame polygons, K = the largest vertex count;
+        padding rows repeat the last vertex.
     counts
         (N,) vertex counts.
     radii

@@ -1,0 +1,391 @@
+"""A multi-lane highway traffic simulator with collision detection every step.
+
+Vehicles (cars and trucks, ``geometry.vehicles``) drive along +x on a
+W x H section with ``lanes`` lanes, H = lanes * lane_width. Each keeps a
+desired speed and follows its leader in its lane with a constant time
+headway (it never drives closer than ``min_gap + time_headway * v`` to the
+vehicle ahead). Now and then a vehicle changes to a neighbouring lane along
+a smooth (half-cosine) lateral profile *without* checking the target lane,
+as careless drivers do; those merges are where collisions come from. The
+section is a ring in x for traffic flow (vehicles leaving at x = W re-enter
+at x = 0 and follow across the seam), while collision detection sees the
+straight W x H section, so two vehicles straddling the seam are not
+compared.
+
+Every step the colliding pairs are found by the spatial grid and, when
+asked, by fcl's dynamic AABB tree and by all pairs, timed separately.
+Lengths in metres, speeds in m/s, times in seconds, angles in radians.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+from tqdm import tqdm
+
+from geometry.broadphase import CollisionPairs, FclBroadphase, SpatialGrid, all_pairs_collisions
+from geometry.validation import GeometryInputError, finite_float, positive_float
+from geometry.vehicles import Fleet, VehicleShape
+
+LOGGER = logging.getLogger(__name__)
+
+CAR = VehicleShape(
+    np.array([[-2.25, -0.9], [1.75, -0.9], [2.25, -0.6], [2.25, 0.6], [1.75, 0.9], [-2.25, 0.9]]), "car"
+)
+"""A 4.5 m x 1.8 m car with a chamfered front, reference point at its centre."""
+
+TRUCK = VehicleShape.rectangle(12.0, 2.5, "truck")
+"""A 12 m x 2.5 m truck."""
+
+METHODS = ("grid", "fcl", "all_pairs")
+"""Collision-detection methods the simulator can run and time."""
+
+
+@dataclass(frozen=True)
+class HighwayOptions:
+    """Highway geometry and driver behaviour.
+
+    Attributes
+    ----------
+    lanes
+        Number of lanes (>= 1).
+    lane_width
+        Lane width (m).
+    density
+        Vehicles per km per lane; sets the section length W = N / (lanes * density) km.
+        20-30 is busy free flow, 40+ is dense traffic.
+    truck_share
+        Fraction of vehicles that are trucks, in [0, 1].
+    speed_range
+        (min, max) desired speeds (m/s), drawn uniformly per vehicle.
+    time_headway
+        Time gap a follower keeps to its leader (s).
+    min_gap
+        Standstill bumper-to-bumper gap (m).
+    acceleration
+        Largest speed gain per second (m/s^2).
+    braking
+        Largest speed loss per second (m/s^2); a vehicle cut off closer than
+        it can brake for hits the one in front.
+    lane_change_rate
+        Lane changes started per vehicle per second.
+    careless_share
+        Probability that a lane change skips the gap check, in [0, 1].
+    lane_change_time
+        Duration of one lane change at or above the lowest desired speed (s).
+    dt
+        Simulation time step (s).
+    """
+
+    lanes: int = 4
+    lane_width: float = 3.7
+    density: float = 30.0
+    truck_share: float = 0.15
+    speed_range: tuple[float, float] = (22.0, 36.0)
+    time_headway: float = 1.0
+    min_gap: float = 2.0
+    acceleration: float = 2.0
+    braking: float = 6.0
+    lane_change_rate: float = 0.05
+    careless_share: float = 0.1
+    lane_change_time: float = 3.0
+    dt: float = 0.1
+
+    def __post_init__(self) -> None:
+        if isinstance(self.lanes, bool) or not isinstance(self.lanes, int) or self.lanes < 1:
+            raise GeometryInputError(f"highway.lanes: expected an integer >= 1, got {self.lanes!r}")
+        for name in ("lane_width", "density", "time_headway", "acceleration", "braking", "lane_change_time", "dt"):
+            positive_float(getattr(self, name), f"highway.{name}")
+        for name in ("min_gap", "lane_change_rate"):
+            if finite_float(getattr(self, name), f"highway.{name}") < 0.0:
+                raise GeometryInputError(f"highway.{name}: expected a number >= 0, got {getattr(self, name)!r}")
+        for name in ("truck_share", "careless_share"):
+            if not 0.0 <= finite_float(getattr(self, name), f"highway.{name}") <= 1.0:
+                raise GeometryInputError(f"highway.{name}: expected a fraction in [0, 1], got {getattr(self, name)!r}")
+        low, high = (finite_float(v, "highway.speed_range") for v in self.speed_range)
+        if not 0.0 < low <= high:
+            raise GeometryInputError(f"highway.speed_range: expected 0 < min <= max, got {self.speed_range!r}")
+
+    @property
+    def height(self) -> float:
+        """Section height H = lanes * lane_width (m)."""
+        return self.lanes * self.lane_width
+
+    def length(self, n: int) -> float:
+        """Section length W (m) holding ``n`` vehicles at ``density``."""
+        return 1000.0 * n / (self.lanes * self.density)
+
+    def lane_center(self, lane: NDArray[np.float64]) -> NDArray[np.float64]:
+        """y (m) of the centre line of (possibly fractional) lane indices."""
+        return (np.asarray(lane) + 0.5) * self.lane_width
+
+
+@dataclass
+class TrafficState:
+    """Per-vehicle state arrays, all (N,): positions, lanes, speeds and lane-change progress."""
+
+    x: NDArray[np.float64]
+    lane_from: NDArray[np.int64]
+    lane_to: NDArray[np.int64]
+    progress: NDArray[np.float64]  # of the current lane change in [0, 1]; 1 when none
+    speed: NDArray[np.float64]
+    desired_speed: NDArray[np.float64]
+
+
+def _lengths(fleet: Fleet) -> NDArray[np.float64]:
+    """(N,) vehicle lengths along x (m); the fleet's padding repeats real vertices."""
+    return np.ptp(fleet.local_vertices[..., 0], axis=1)
+
+
+def initial_traffic(
+    n: int, options: HighwayOptions, rng: np.random.Generator
+) -> tuple[Fleet, TrafficState, float]:
+    """``n`` vehicles spread over the lanes without overlaps; returns (fleet, state, W in m).
+
+    Raises
+    ------
+    GeometryInputError
+        If ``n`` < 1 or the density leaves no room for a vehicle and its gap.
+    """
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
+        raise GeometryInputError(f"n: expected a positive number of vehicles, got {n!r}")
+    fleet = Fleet.of([CAR, TRUCK], (rng.random(n) < options.truck_share).astype(np.int64))
+    width = options.length(n)
+    lane = rng.permutation(np.arange(n) % options.lanes)
+    x = np.empty(n)
+    longest = _lengths(fleet).max()
+    for k in range(options.lanes):  # one iteration per lane, vectorized within
+        members = np.flatnonzero(lane == k)
+        slot = width / max(len(members), 1)
+        slack = slot - longest - options.min_gap
+        if slack < 0.0:
+            raise GeometryInputError(
+                f"highway.density: {options.density} vehicles/km/lane leaves {slot:.1f} m per vehicle, "
+                f"less than the longest vehicle ({longest:.1f} m) plus min_gap"
+            )
+        x[members] = np.arange(len(members)) * slot + rng.uniform(0.0, slack, len(members))
+    desired = rng.uniform(*options.speed_range, n)
+    state = TrafficState(x, lane, lane.copy(), np.ones(n), desired.copy(), desired)
+    return fleet, state, width
+
+
+def _leader_gaps(
+    state: TrafficState, lengths: NDArray[np.float64], width: float
+) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    """Bumper-to-bumper gap (m) to, and index of, the nearest vehicle ahead in each vehicle's lanes.
+
+    The road is a ring in x. A vehicle changing lanes occupies both its old
+    and its new lane, for itself and for the vehicles behind it. A vehicle
+    alone in its lanes has gap inf and itself as leader.
+    """
+    n = len(state.x)
+    changing = np.flatnonzero(state.lane_from != state.lane_to)
+    vehicle = np.concatenate([np.arange(n), changing])
+    lane = np.concatenate([state.lane_to, state.lane_from[changing]])
+    order = np.lexsort((state.x[vehicle], lane))
+    lane = lane[order]
+    following = np.roll(np.arange(len(order)), -1)
+    first_of_lane = np.r_[0, np.flatnonzero(np.diff(lane)) + 1]
+    following[np.r_[first_of_lane[1:], len(order)] - 1] = first_of_lane
+    me, leader = vehicle[order], vehicle[order[following]]
+    ahead = np.mod(state.x[leader] - state.x[me], width)
+    gap = np.where(leader == me, np.inf, ahead - 0.5 * (lengths[leader] + lengths[me]))
+    nearest = np.lexsort((gap, me))  # per vehicle, its smallest gap first
+    first = np.r_[True, me[nearest][1:] != me[nearest][:-1]]
+    gaps, leaders = np.empty(n), np.empty(n, dtype=np.int64)
+    gaps[me[nearest][first]], leaders[me[nearest][first]] = gap[nearest][first], leader[nearest][first]
+    return gaps, leaders
+
+
+def _lane_change_starts(
+    state: TrafficState, lengths: NDArray[np.float64], width: float, options: HighwayOptions, rng: np.random.Generator
+) -> NDArray[np.int64]:
+    """Target lane of every vehicle after drawing this step's lane-change starts (gap acceptance).
+
+    A change is attempted at ``lane_change_rate`` per second by vehicles not
+    already changing. It goes ahead if the gaps ahead in both lanes and the
+    gap of the new follower stay at least min_gap + time_headway * v, or
+    regardless of gaps for a ``careless_share`` of drivers.
+    """
+    n = len(state.x)
+    free = state.lane_from == state.lane_to
+    trying = free & (rng.random(n) < options.lane_change_rate * options.dt)
+    side = np.where(rng.random(n) < 0.5, -1, 1)
+    side = np.where((state.lane_to + side < 0) | (state.lane_to + side >= options.lanes), -side, side)
+    trying &= (state.lane_to + side >= 0) & (state.lane_to + side < options.lanes)
+    target = np.where(trying, state.lane_to + side, state.lane_to)
+    trial = TrafficState(state.x, state.lane_to, target, state.progress, state.speed, state.desired_speed)
+    gaps, leaders = _leader_gaps(trial, lengths, width)
+    short = gaps < options.min_gap + options.time_headway * state.speed
+    blocked = short.copy()
+    blocked[leaders[short & trying[leaders] & (leaders != np.arange(n))]] = True  # would cut off a follower
+    go = trying & (~blocked | (rng.random(n) < options.careless_share))
+    return np.where(go, target, state.lane_to)
+
+
+def advance(
+    state: TrafficState,
+    fleet: Fleet,
+    width: float,
+    options: HighwayOptions,
+    rng: np.random.Generator,
+    colliding: NDArray[np.int64] | None = None,
+) -> TrafficState:
+    """One time step ``options.dt``: car following, lane changes, motion along x.
+
+    ``colliding`` (P, 2) pairs found at this step: the rear vehicle of each
+    pair drops back (its speed becomes half the front vehicle's), so crashed
+    vehicles separate instead of driving on interlocked.
+    """
+    dt = options.dt
+    lengths = _lengths(fleet)
+    gaps, _ = _leader_gaps(state, lengths, width)
+    safe = np.maximum(0.0, (gaps - options.min_gap) / options.time_headway)
+    wanted = np.minimum.reduce([state.speed + options.acceleration * dt, state.desired_speed, safe])
+    speed = np.maximum(wanted, np.maximum(0.0, state.speed - options.braking * dt))
+    if colliding is not None and len(colliding):
+        first, second = colliding[:, 0], colliding[:, 1]
+        second_ahead = np.mod(state.x[second] - state.x[first], width) < 0.5 * width
+        rear, front = np.where(second_ahead, first, second), np.where(second_ahead, second, first)
+        np.minimum.at(speed, rear, 0.5 * state.speed[front])
+    progress = np.minimum(1.0, state.progress + dt * _change_rate(speed, options))
+    done = progress >= 1.0
+    settled = TrafficState(state.x, np.where(done, state.lane_to, state.lane_from), state.lane_to, progress, speed, state.desired_speed)
+    lane_to = _lane_change_starts(settled, lengths, width, options, rng)
+    lane_from = settled.lane_from
+    progress = np.where(lane_to != state.lane_to, 0.0, progress)
+    return TrafficState(np.mod(state.x + speed * dt, width), lane_from, lane_to, progress, speed, state.desired_speed)
+
+
+def _change_rate(speed: NDArray[np.float64], options: HighwayOptions) -> NDArray[np.float64]:
+    """Lane-change progress per second: 1 / lane_change_time, slower below the lowest desired speed.
+
+    Tying lateral motion to forward speed keeps the heading small (a car
+    stopped in a jam does not slide sideways).
+    """
+    return np.minimum(1.0, speed / options.speed_range[0]) / options.lane_change_time
+
+
+def poses(state: TrafficState, options: HighwayOptions) -> NDArray[np.float64]:
+    """(N, 3) poses (x, y, theta): y follows the half-cosine lane-change profile, theta its slope."""
+    blend = 0.5 * (1.0 - np.cos(np.pi * state.progress))
+    lateral = options.lane_width * (state.lane_to - state.lane_from)
+    y = options.lane_center(state.lane_from) + blend * lateral
+    y_rate = lateral * 0.5 * np.pi * np.sin(np.pi * state.progress) * _change_rate(state.speed, options)
+    return np.column_stack([state.x, y, np.arctan2(y_rate, np.maximum(state.speed, 1e-6))])
+
+
+@dataclass(frozen=True)
+class TrafficRun:
+    """A simulated run and its collision reports.
+
+    Attributes
+    ----------
+    fleet
+        The vehicles (shapes and kinds).
+    options
+        Highway options used.
+    width, height
+        Section size W x H (m).
+    poses
+        (steps, N, 3) vehicle poses per step.
+    pairs
+        Per step, the (P, 2) colliding pairs found by the grid.
+    seconds
+        Total collision-detection time (s) per method run ("grid", "fcl",
+        "all_pairs"); fcl includes registering the objects once.
+    agree
+        Whether every method reported the same pairs at every step.
+    grid
+        The spatial grid used.
+    """
+
+    fleet: Fleet
+    options: HighwayOptions
+    width: float
+    height: float
+    poses: NDArray[np.float64]
+    pairs: list[NDArray[np.int64]]
+    seconds: dict[str, float]
+    agree: bool
+    grid: SpatialGrid = field(repr=False)
+
+    @property
+    def pairs_per_step(self) -> list[int]:
+        """Number of colliding pairs at each step."""
+        return [len(p) for p in self.pairs]
+
+
+def simulate_traffic(
+    n: int,
+    steps: int,
+    *,
+    seed: int | None = None,
+    options: HighwayOptions | None = None,
+    spacing: float | None = None,
+    methods: Sequence[str] = ("grid", "fcl"),
+    progress: bool = False,
+) -> TrafficRun:
+    """Simulate ``steps`` steps of ``n`` vehicles, detecting collisions each step with ``methods``.
+
+    Parameters
+    ----------
+    n, steps
+        Vehicle count and number of steps (each ``options.dt`` seconds).
+    seed
+        Seed of the numpy generator that draws the traffic.
+    options
+        Highway options; None uses the defaults.
+    spacing
+        Grid cell size d (m); None picks 2R.
+    methods
+        Subset of ``METHODS``; "grid" always runs (it supplies ``pairs``).
+    progress
+        Show a tqdm progress bar.
+
+    Raises
+    ------
+    GeometryInputError
+        On a bad count, option, spacing or method name.
+    """
+    if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 1:
+        raise GeometryInputError(f"steps: expected a positive number of steps, got {steps!r}")
+    unknown = sorted(set(methods) - set(METHODS))
+    if unknown:
+        raise GeometryInputError(f"methods: unknown {unknown}; expected some of {list(METHODS)}")
+    options = options or HighwayOptions()
+    rng = np.random.default_rng(seed)
+    fleet, state, width = initial_traffic(n, options, rng)
+    grid = SpatialGrid.for_fleet(fleet, spacing)
+    chosen = ["grid", *(m for m in METHODS[1:] if m in methods)]
+    seconds = dict.fromkeys(chosen, 0.0)
+    fcl_manager = None
+    if "fcl" in chosen:
+        started = time.perf_counter()
+        fcl_manager = FclBroadphase(fleet)
+        seconds["fcl"] += time.perf_counter() - started
+    detectors = {
+        "grid": lambda p: grid.collisions(fleet, p),
+        "fcl": lambda p: fcl_manager.collisions(p),
+        "all_pairs": lambda p: all_pairs_collisions(fleet, p),
+    }
+    history, found, agree = [], [], True
+    for _ in tqdm(range(steps), disable=not progress, desc="traffic", unit="step"):
+        current = poses(state, options)
+        reports: dict[str, CollisionPairs] = {}
+        for method in chosen:
+            started = time.perf_counter()
+            reports[method] = detectors[method](current)
+            seconds[method] += time.perf_counter() - started
+        agree &= all(np.array_equal(reports[m].pairs, reports["grid"].pairs) for m in chosen)
+        history.append(current)
+        found.append(reports["grid"].pairs)
+        state = advance(state, fleet, width, options, rng, reports["grid"].pairs)
+    LOGGER.info("traffic: %d vehicles, %d steps, %d colliding pairs in total", n, steps, sum(map(len, found)))
+    return TrafficRun(fleet, options, width, options.height, np.array(history), found, seconds, agree, grid)

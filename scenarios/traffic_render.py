@@ -1,0 +1,121 @@
+"""Pictures of a traffic run: a PNG (one frame plus collisions per step) and a GIF animation.
+
+matplotlib with the Agg backend; files go where the caller says. Both show a
+``window`` metres long stretch of the highway, by default the one around
+the first collision, since a whole highway of thousands of vehicles is too
+long to read at once. Colliding vehicles are red.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.animation import FuncAnimation, PillowWriter  # noqa: E402
+from matplotlib.collections import PolyCollection  # noqa: E402
+from numpy.typing import NDArray  # noqa: E402
+
+from geometry.validation import GeometryInputError, positive_float  # noqa: E402
+from scenarios.traffic import TrafficRun  # noqa: E402
+
+KIND_COLORS = ("tab:blue", "tab:olive")
+"""Face colours of cars and trucks; colliding vehicles are drawn red."""
+
+
+def focus_step(run: TrafficRun) -> int:
+    """The step with the most colliding pairs (the first such step; 0 when nothing collides)."""
+    return int(np.argmax(run.pairs_per_step))
+
+
+def focus_window(run: TrafficRun, window: float) -> tuple[float, float]:
+    """(x0, x1) of a ``window`` m stretch centred on the first collision at ``focus_step``."""
+    length = min(positive_float(window, "window"), run.width)
+    step = focus_step(run)
+    pairs = run.pairs[step]
+    center = run.poses[step, pairs[0, 0], 0] if len(pairs) else 0.5 * length
+    x0 = float(np.clip(center - 0.5 * length, 0.0, run.width - length))
+    return x0, x0 + length
+
+
+def _colliding(run: TrafficRun, step: int) -> NDArray[np.bool_]:
+    hit = np.zeros(len(run.fleet), dtype=bool)
+    hit[run.pairs[step].ravel()] = True
+    return hit
+
+
+def _draw_road(ax: plt.Axes, run: TrafficRun, x0: float, x1: float) -> PolyCollection:
+    ax.axhspan(0.0, run.height, color="0.85", zorder=0)
+    for lane in range(1, run.options.lanes):
+        ax.axhline(lane * run.options.lane_width, color="white", lw=1, ls=(0, (6, 6)), zorder=1)
+    for edge in (0.0, run.height):
+        ax.axhline(edge, color="0.3", lw=1.5, zorder=1)
+    vehicles = PolyCollection([], edgecolors="0.1", linewidths=0.5, zorder=2)
+    ax.add_collection(vehicles)
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(-1.0, run.height + 1.0)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    return vehicles
+
+
+def _update_vehicles(vehicles: PolyCollection, run: TrafficRun, step: int, x0: float, x1: float) -> None:
+    polygons = run.fleet.polygons(run.poses[step])
+    shown = np.flatnonzero((run.poses[step, :, 0] > x0 - 10.0) & (run.poses[step, :, 0] < x1 + 10.0))
+    hit = _colliding(run, step)
+    vehicles.set_verts([polygons[n, : run.fleet.counts[n]] for n in shown])
+    vehicles.set_facecolors(["tab:red" if hit[n] else KIND_COLORS[run.fleet.kinds[n] % 2] for n in shown])
+
+
+def save_traffic_png(run: TrafficRun, path: str | Path, window: float = 160.0) -> Path:
+    """Write a PNG: the highway stretch at ``focus_step`` above the colliding pairs per step."""
+    x0, x1 = focus_window(run, window)
+    step = focus_step(run)
+    fig, (road, counts) = plt.subplots(2, 1, figsize=(10, 4.4), gridspec_kw={"height_ratios": [1, 1]})
+    _update_vehicles(_draw_road(road, run, x0, x1), run, step, x0, x1)
+    road.set_title(
+        f"{len(run.fleet)} vehicles on a {run.width / 1000:.1f} km x {run.height:.1f} m highway, "
+        f"t = {step * run.options.dt:.1f} s (red: colliding)"
+    )
+    time_axis = np.arange(len(run.pairs)) * run.options.dt
+    counts.step(time_axis, run.pairs_per_step, where="post", color="tab:red")
+    counts.set_xlabel("time (s)")
+    counts.set_ylabel("colliding pairs")
+    seconds = ", ".join(f"{m} {1000 * s / len(run.pairs):.2f} ms" for m, s in run.seconds.items())
+    counts.set_title(f"collision detection per step: {seconds}; methods agree: {run.agree}", fontsize=9)
+    fig.tight_layout()
+    out = Path(path)
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+    return out
+
+
+def save_traffic_gif(run: TrafficRun, path: str | Path, window: float = 160.0, fps: int = 10, max_frames: int = 120) -> Path:
+    """Write a GIF of the stretch around the first collision (matplotlib ``PillowWriter``).
+
+    At most ``max_frames`` frames, evenly subsampled from the run's steps.
+    """
+    if isinstance(fps, bool) or not isinstance(fps, int) or fps < 1:
+        raise GeometryInputError(f"fps: expected a positive integer, got {fps!r}")
+    if isinstance(max_frames, bool) or not isinstance(max_frames, int) or max_frames < 1:
+        raise GeometryInputError(f"max_frames: expected a positive integer, got {max_frames!r}")
+    x0, x1 = focus_window(run, window)
+    frames = np.unique(np.linspace(0, len(run.pairs) - 1, min(max_frames, len(run.pairs))).astype(int))
+    fig, ax = plt.subplots(figsize=(10, 2.0))
+    vehicles = _draw_road(ax, run, x0, x1)
+    title = ax.set_title("")
+    fig.tight_layout()
+
+    def draw(step: int) -> tuple:
+        _update_vehicles(vehicles, run, step, x0, x1)
+        title.set_text(f"t = {step * run.options.dt:5.1f} s, colliding pairs: {len(run.pairs[step])}")
+        return vehicles, title
+
+    out = Path(path)
+    FuncAnimation(fig, draw, frames=frames, blit=False).save(out, writer=PillowWriter(fps=fps), dpi=70)
+    plt.close(fig)
+    return out
