@@ -18,6 +18,7 @@ COMMAND_MODULES = (
     "scenarios.commands.plan",
     "scenarios.commands.list_scenarios",
     "scenarios.commands.cspace",
+    "scenarios.commands.traffic",
 )
 
 
