@@ -45,9 +45,13 @@ FREE = -1
 SELF = -2
 """Label of a configuration whose only collision is link 1 against the gripper."""
 
-BYTES_PER_CELL = 32
-"""Estimated peak memory per grid cell of the whole C-space pipeline (grid, labels,
-components, the marching-cubes field and the path graph), in bytes."""
+BYTES_PER_CELL = 128
+"""Peak memory per grid cell of the whole C-space pipeline, in bytes: the default of
+``check_resolution``. Measured at 128^3: the grid itself ~12, torus components ~32,
+marching cubes ~18, the breadth-first path graph ~110 (the peak)."""
+
+GRID_BYTES_PER_CELL = 16
+"""Peak memory per grid cell of ``cspace_grid`` alone, in bytes (measured ~12)."""
 
 _CHUNK = 1 << 18
 """Box pairs per vectorized batch in the angle-3 sweep (bounds temporary memory)."""
@@ -221,7 +225,7 @@ def cspace_grid(
     """
     if not isinstance(env, GripperEnv):
         raise GeometryInputError(f"env: expected a GripperEnv, got {type(env).__name__}")
-    res = check_resolution(resolution)
+    res = check_resolution(resolution, GRID_BYTES_PER_CELL)
     started = time.perf_counter()
     robot, obstacles = env.robot, env.obstacles
     count = len(obstacles)

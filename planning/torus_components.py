@@ -116,9 +116,8 @@ def nearest_cell(
 def _neighbour_graph(free: NDArray[np.bool_]) -> tuple[sparse.csr_matrix, NDArray[np.int64]]:
     """Free cells as graph nodes (node -> flat index) with one edge per free wrap-around neighbour pair."""
     flat_free = np.flatnonzero(free)
-    node = np.full(free.size, -1, dtype=np.int64)
-    node[flat_free] = np.arange(len(flat_free))
-    node_grid = node.reshape(free.shape)
+    node_grid = np.full(free.shape, -1, dtype=np.int32)
+    node_grid.ravel()[flat_free] = np.arange(len(flat_free), dtype=np.int32)
     rows, cols = [], []
     for axis in range(3):
         shifted = np.roll(node_grid, -1, axis=axis)

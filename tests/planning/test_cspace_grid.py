@@ -146,9 +146,11 @@ def test_memory_estimate_uses_available_ram(monkeypatch: pytest.MonkeyPatch) -> 
         available = 1_000_000  # bytes
 
     monkeypatch.setattr(cspace_grid_module.psutil, "virtual_memory", lambda: TinyMachine())
-    assert check_resolution((10, 10, 10)) == (10, 10, 10)  # 32 kB
+    assert check_resolution((10, 10, 10)) == (10, 10, 10)  # 128 kB
     with pytest.raises(GeometryInputError, match="GiB"):
-        check_resolution((100, 100, 100))  # 32 MB
+        check_resolution((100, 100, 100))  # 128 MB
+    with pytest.raises(GeometryInputError, match="GiB"):
+        cspace_grid(ENVS["gripper_empty"], (50, 50, 50))  # 2 MB for the grid alone
 
 
 def test_grid_points_are_at_2_pi_k_over_n() -> None:
