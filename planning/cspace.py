@@ -16,6 +16,7 @@ from geometry.validation import GeometryInputError
 from planning._ompl import ob
 from planning.disk_checker import DiskFleetChecker
 from planning.disk_space import DiskFleetStateSpace
+from planning.path_metrics import fleet_path_length, fleet_turning_angle
 from planning.problem import Scenario
 from robots.disk_fleet import DiskFleet
 
@@ -48,6 +49,12 @@ class CSpace(Protocol):
 
     def sample_free(self, rng: np.random.Generator, count: int) -> Array: ...
 
+    def path_length(self, path: Array) -> float: ...
+
+    def path_turning(self, path: Array) -> float: ...
+
+    def discrete_check_fraction(self, resolution: float) -> float: ...
+
 
 class DiskFleetCSpace(DiskFleetStateSpace, DiskFleetChecker):
     """The C-space of a disk fleet: compound R^2 x N state space plus exact batch checks."""
@@ -57,6 +64,24 @@ class DiskFleetCSpace(DiskFleetStateSpace, DiskFleetChecker):
             raise TypeError("DiskFleetCSpace needs a DiskFleet robot")
         DiskFleetStateSpace.__init__(self, scenario.workspace, scenario.robot)
         DiskFleetChecker.__init__(self, scenario.workspace, scenario.robot, scenario.obstacles, scenario.obstacle_names)
+
+    def path_length(self, path: Array) -> float:
+        """Sum over disks of the distance each travels (OMPL's compound path length)."""
+        return fleet_path_length(path)
+
+    def path_turning(self, path: Array) -> float:
+        """Sum over disks of the absolute turning angles along the path (rad)."""
+        return fleet_turning_angle(path)
+
+    def discrete_check_fraction(self, resolution: float) -> float:
+        """OMPL's longest-valid-segment fraction that checks every disk at least every ``resolution``.
+
+        OMPL counts the segments of a compound motion as the maximum over the
+        subspaces of (distance / (fraction * subspace extent)), so the largest
+        subspace extent sets the step.
+        """
+        extents = np.linalg.norm((self.high - self.low).reshape(-1, 2), axis=1)
+        return min(1.0, resolution / float(extents.max()))
 
 
 class ScenarioError(GeometryInputError):

@@ -32,7 +32,6 @@ from planning.ompl_adapters import (
     ExactMotionValidator,
     FreeSpaceSampler,
 )
-from planning.path_metrics import fleet_path_length, fleet_turning_angle
 from planning.planners import PlannerSpec, planner_spec
 from planning.problem import Scenario
 from planning.result import PlannerGraph, PlanResult
@@ -128,8 +127,7 @@ class _Setup:
             self.motion_validator = ExactMotionValidator(self.si, cspace, self.counters, self.trap)
             self.si.setMotionValidator(self.motion_validator)
         else:
-            extent = float(np.max(np.linalg.norm((cspace.high - cspace.low).reshape(-1, 2), axis=1)))
-            self.si.setStateValidityCheckingResolution(min(1.0, options.resolution / extent))
+            self.si.setStateValidityCheckingResolution(cspace.discrete_check_fraction(options.resolution))
         self.si.setup()
         self.pdef = ob.ProblemDefinition(self.si)
         start, goal = ob.State(cspace.space), ob.State(cspace.space)
@@ -152,7 +150,7 @@ class _Setup:
     def edge_checks(self) -> int:
         if self.motion_validator is not None:
             return self.counters.edge_checks
-        return int(self.si.getMotionValidator().getCheckedMotionCount())
+        return int(self.si.getCheckedMotionCount())
 
     def path_array(self, path: og.PathGeometric) -> NDArray[np.float64]:
         return np.array([self.cspace.to_array(path.getState(i)) for i in range(path.getStateCount())]).reshape(-1, self.cspace.dimension)
@@ -245,7 +243,7 @@ def plan(
                 logger.warning("%s: shortcut path failed exact re-verification; keeping the raw path", planner)
         if not _verify(cspace, raw_path):
             raise RuntimeError(f"{planner} returned a path that fails exact verification (motion checker mismatch)")
-    raw_length = fleet_path_length(raw_path) if solved else math.nan
+    raw_length = cspace.path_length(raw_path) if solved else math.nan
     first = record.first if (solved and record.first is not None) else (math.nan, math.nan)
     vertices, edges, graph = setup.graph()
     return PlanResult(
@@ -261,10 +259,10 @@ def plan(
         simplify_time_s=simplify_time,
         first_solution_cost=first[1],
         final_cost=raw_length,
-        length=fleet_path_length(path) if solved else math.nan,
+        length=cspace.path_length(path) if solved else math.nan,
         raw_length=raw_length,
         min_clearance=cspace.path_clearance(path) if solved else math.nan,
-        smoothness_rad=fleet_turning_angle(path) if solved else math.nan,
+        smoothness_rad=cspace.path_turning(path) if solved else math.nan,
         roadmap_vertices=vertices,
         roadmap_edges=edges,
         state_checks=setup.counters.state_checks,
