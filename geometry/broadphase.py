@@ -3,8 +3,11 @@
 All three return the same ``CollisionPairs``: every pair (i, j), i < j, of
 vehicles whose closed polygons share a point, sorted. The grid and all-pairs
 methods share one narrow phase: a bounding-circle prefilter
-(|c_i - c_j| <= R_i + R_j) and then the exact polygon test of
-``geometry.polygons`` (edge pairs, then containment).
+(|c_i - c_j| <= R_i + R_j), then the exact polygon test of
+``geometry.polygons`` (edge pairs, then containment). Between the two sits
+a cheap axis-aligned bounding-box check of the placed polygons, which
+removes most side-by-side neighbours in adjacent lanes (their circles
+overlap, their boxes do not).
 
 Spatial grid (uniform hashing; Teschner et al. 2003, "Optimized spatial
 hashing for collision detection of deformable objects"). With spacing ``d``
@@ -60,8 +63,8 @@ class CollisionPairs:
     candidates
         Pairs the broadphase handed to the narrow phase.
     exact_tests
-        Exact polygon tests made (candidates left after the circle prefilter;
-        for fcl, the pairs whose AABBs overlap).
+        Exact polygon tests made (candidates left after the circle and box
+        prefilters; for fcl, the pairs whose AABBs overlap).
     """
 
     pairs: IntArray
@@ -79,12 +82,15 @@ def _sorted_pairs(first: IntArray, second: IntArray) -> IntArray:
 
 
 def _narrow_phase(fleet: Fleet, poses: NDArray[np.float64], first: IntArray, second: IntArray) -> CollisionPairs:
-    """Circle prefilter, then the exact polygon test, on candidate pairs (first[p], second[p])."""
+    """Circle prefilter, box prefilter, then the exact polygon test, on pairs (first[p], second[p])."""
     offset = poses[first, :2] - poses[second, :2]
     reach = fleet.radii[first] + fleet.radii[second]
     close = np.einsum("pk,pk->p", offset, offset) <= reach * reach
     i, j = first[close], second[close]
     polygons = fleet.polygons(poses)
+    low, high = polygons.min(axis=1), polygons.max(axis=1)  # padding repeats real vertices
+    boxes_overlap = np.all((low[i] <= high[j]) & (low[j] <= high[i]), axis=1)
+    i, j = i[boxes_overlap], j[boxes_overlap]
     hits = padded_polygons_collide(polygons[i], fleet.counts[i], polygons[j], fleet.counts[j])
     return CollisionPairs(_sorted_pairs(i[hits], j[hits]), len(first), len(i))
 
