@@ -359,7 +359,9 @@ def simulate_traffic(
     unknown = sorted(set(methods) - set(METHODS))
     if unknown:
         raise GeometryInputError(f"methods: unknown {unknown}; expected some of {list(METHODS)}")
-    options = options or HighwayOptions()
+    options = HighwayOptions() if options is None else options
+    if not isinstance(options, HighwayOptions):
+        raise GeometryInputError(f"options: expected a HighwayOptions, got {options!r}")
     rng = np.random.default_rng(seed)
     fleet, state, width = initial_traffic(n, options, rng)
     grid = SpatialGrid.for_fleet(fleet, spacing)
