@@ -49,7 +49,7 @@ from geometry.vehicles import Fleet
 IntArray = NDArray[np.int64]
 
 ALL_PAIRS_BLOCK = 4_000_000
-"""Pairs tested per vectorized block by ``all_pairs_collisions`` (bounds memory)."""
+"""About how many pairs ``all_pairs_collisions`` tests per vectorized block (bounds memory)."""
 
 
 @dataclass(frozen=True)
@@ -234,16 +234,17 @@ def all_pairs_collisions(fleet: Fleet, poses: NDArray[np.float64]) -> CollisionP
     """
     pose_array = fleet.check_poses(poses)
     n = len(fleet)
-    i, j = np.triu_indices(n, 1)
-    parts = [
-        _narrow_phase(fleet, pose_array, i[s : s + ALL_PAIRS_BLOCK], j[s : s + ALL_PAIRS_BLOCK])
-        for s in range(0, len(i), ALL_PAIRS_BLOCK)
-    ]
+    rows_per_block = max(1, ALL_PAIRS_BLOCK // max(n, 1))
+    parts = []
+    for start in range(0, max(n - 1, 0), rows_per_block):
+        rows = np.arange(start, min(start + rows_per_block, n - 1))
+        owner, partner = _expand_ranges(rows + 1, np.full(len(rows), n))
+        parts.append(_narrow_phase(fleet, pose_array, rows[owner], partner))
     if not parts:
         return CollisionPairs(np.empty((0, 2), dtype=np.int64), 0, 0)
     pairs = np.concatenate([part.pairs for part in parts])
     return CollisionPairs(
-        _sorted_pairs(pairs[:, 0], pairs[:, 1]), len(i), sum(part.exact_tests for part in parts)
+        _sorted_pairs(pairs[:, 0], pairs[:, 1]), n * (n - 1) // 2, sum(part.exact_tests for part in parts)
     )
 
 

@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.segments import cross2, segments_collide_kernel
+from geometry.segments import cross2, dot2, finite_points, segments_collide_kernel
 from geometry.validation import GeometryInputError, finite_array
 
 Array = NDArray[np.float64]
@@ -76,16 +76,12 @@ def _first_problem(vertices: Array, counts: IntArray) -> tuple[int, str] | None:
         return int(flat[0]), "vertices enclose zero area (all collinear)"
     _, following, _ = padded_edges(ends, counts)  # end of the next edge
     turn = cross2(ends - starts, following - ends)
-    back = _dot2(ends - starts, following - ends) < 0.0
+    back = dot2(ends - starts, following - ends) < 0.0
     folded = np.argwhere(valid & (turn == 0.0) & back)
     if len(folded):
         p, e = folded[0]
         return int(p), f"not simple: edge {int(e)} folds back onto the next edge"
     return None
-
-
-def _dot2(p: Array, q: Array) -> Array:
-    return p[..., 0] * q[..., 0] + p[..., 1] * q[..., 1]
 
 
 def _counter_clockwise(vertices: Array, counts: IntArray) -> Array:
@@ -198,8 +194,8 @@ def point_in_polygon(points: Any, vertices: Any) -> NDArray[np.bool_]:
         If the points are malformed or the polygon is not simple.
     """
     polygon = validate_simple_polygon(vertices, "vertices")
-    point_array = np.asarray(finite_array(points, "points", (None,) * np.ndim(points)))
-    if point_array.ndim not in (1, 2) or point_array.shape[-1] != 2:
+    point_array = finite_points(points, "points")
+    if point_array.ndim > 2:
         raise GeometryInputError(f"points: expected shape (2,) or (M, 2), got {point_array.shape}")
     return points_in_padded_polygons(point_array, polygon, np.asarray(len(polygon)))
 

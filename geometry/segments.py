@@ -44,7 +44,8 @@ def cross2(p: Array, q: Array) -> Array:
     return p[..., 0] * q[..., 1] - p[..., 1] * q[..., 0]
 
 
-def _dot2(p: Array, q: Array) -> Array:
+def dot2(p: Array, q: Array) -> Array:
+    """Planar dot product of (..., 2) arrays, broadcast."""
     return p[..., 0] * q[..., 0] + p[..., 1] * q[..., 1]
 
 
@@ -129,17 +130,25 @@ def segments_collide_kernel(a: Array, b: Array, c: Array, d: Array) -> NDArray[n
     sign = np.sign(denom)
     scaled_u, scaled_v, size = num_u * sign, num_v * sign, np.abs(denom)
     crossing = (denom != 0.0) & (scaled_u >= 0.0) & (scaled_u <= size) & (scaled_v >= 0.0) & (scaled_v <= size)
-    along_c, along_d = _dot2(w, r), _dot2(d - a, r)  # parameters of c and d along [a, b], times |r|^2
+    along_c, along_d = dot2(w, r), dot2(d - a, r)  # parameters of c and d along [a, b], times |r|^2
     overlapping = (
         (denom == 0.0)
         & (num_v == 0.0)
         & (np.maximum(along_c, along_d) >= 0.0)
-        & (np.minimum(along_c, along_d) <= _dot2(r, r))
+        & (np.minimum(along_c, along_d) <= dot2(r, r))
     )
     return crossing | overlapping
 
 
-def _segment_array(value: Any, field: str) -> Array:
+def finite_points(value: Any, field: str) -> Array:
+    """``value`` as a float array of planar points, shape (..., 2), all finite.
+
+    Raises
+    ------
+    GeometryInputError
+        Naming ``field`` if the value is not numeric, its last axis is not 2,
+        or it holds NaN/inf.
+    """
     try:
         array = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
@@ -173,8 +182,8 @@ def segments_collide_batch(a: Any, b: Any, c: Any, d: Any) -> NDArray[np.bool_]:
         If an input is not a finite (..., 2) array, the shapes do not
         broadcast, or a segment has zero length.
     """
-    a, b = _segment_array(a, "a"), _segment_array(b, "b")
-    c, d = _segment_array(c, "c"), _segment_array(d, "d")
+    a, b = finite_points(a, "a"), finite_points(b, "b")
+    c, d = finite_points(c, "c"), finite_points(d, "d")
     try:
         a, b, c, d = np.broadcast_arrays(a, b, c, d)
     except ValueError:

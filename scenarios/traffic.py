@@ -22,7 +22,7 @@ from __future__ import annotations
 import logging
 import math
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -108,6 +108,8 @@ class HighwayOptions:
         for name in ("truck_share", "careless_share"):
             if not 0.0 <= finite_float(getattr(self, name), f"highway.{name}") <= 1.0:
                 raise GeometryInputError(f"highway.{name}: expected a fraction in [0, 1], got {getattr(self, name)!r}")
+        if len(np.shape(self.speed_range)) != 1 or len(self.speed_range) != 2:
+            raise GeometryInputError(f"highway.speed_range: expected (min, max) in m/s, got {self.speed_range!r}")
         low, high = (finite_float(v, "highway.speed_range") for v in self.speed_range)
         if not 0.0 < low <= high:
             raise GeometryInputError(f"highway.speed_range: expected 0 < min <= max, got {self.speed_range!r}")
@@ -126,7 +128,7 @@ class HighwayOptions:
         return (np.asarray(lane) + 0.5) * self.lane_width
 
 
-@dataclass
+@dataclass(frozen=True)
 class TrafficState:
     """Per-vehicle state arrays, all (N,): positions, lanes, speeds and lane-change progress."""
 
@@ -367,16 +369,14 @@ def simulate_traffic(
     grid = SpatialGrid.for_fleet(fleet, spacing)
     chosen = ["grid", *(m for m in METHODS[1:] if m in methods)]
     seconds = dict.fromkeys(chosen, 0.0)
-    fcl_manager = None
-    if "fcl" in chosen:
-        started = time.perf_counter()
-        fcl_manager = FclBroadphase(fleet)
-        seconds["fcl"] += time.perf_counter() - started
-    detectors = {
+    detectors: dict[str, Callable[[NDArray[np.float64]], CollisionPairs]] = {
         "grid": lambda p: grid.collisions(fleet, p),
-        "fcl": lambda p: fcl_manager.collisions(p),
         "all_pairs": lambda p: all_pairs_collisions(fleet, p),
     }
+    if "fcl" in chosen:
+        started = time.perf_counter()
+        detectors["fcl"] = FclBroadphase(fleet).collisions  # registering the objects counts as fcl time
+        seconds["fcl"] += time.perf_counter() - started
     history, found, agree = [], [], True
     for _ in tqdm(range(steps), disable=not progress, desc="traffic", unit="step"):
         current = poses(state, options)

@@ -139,3 +139,14 @@ def test_vehicle_radii_against_closed_forms() -> None:
 def test_bad_input_gets_a_clear_error(build, message) -> None:
     with pytest.raises(GeometryInputError, match=message):
         build()
+
+
+def test_all_pairs_gives_the_same_answer_in_small_blocks(monkeypatch) -> None:
+    import geometry.broadphase as broadphase
+
+    fleet, poses = _crowd(np.random.default_rng(4), 300, [CAR, TRUCK], area=300 * 30.0)
+    whole = all_pairs_collisions(fleet, poses)
+    monkeypatch.setattr(broadphase, "ALL_PAIRS_BLOCK", 1000)  # ~3 rows per block
+    blocked = all_pairs_collisions(fleet, poses)
+    np.testing.assert_array_equal(blocked.pairs, whole.pairs)
+    assert blocked.candidates == whole.candidates == 300 * 299 // 2
