@@ -1,0 +1,11 @@
+"""Imported once by the local pool's fork server: warm the kernels every forked worker inherits.
+
+A fresh interpreter spends about 0.4 s importing OMPL, fcl and numba and
+another 0.6 s loading the cached numba kernels. Doing both once in the fork
+server, before any OMPL random generator exists, leaves each forked worker
+ready to seed OMPL and plan within milliseconds.
+"""
+
+from scenarios.benchmark.worker import warm_up
+
+warm_up()

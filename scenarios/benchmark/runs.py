@@ -1,0 +1,146 @@
+"""Benchmark runs: a scenario, a planner configuration, a seed and a time budget.
+
+A run is keyed by a SHA-256 of the scenario text (its canonical JSON), the
+planner configuration name, the time budget and the seed, so a rerun into the
+same output directory recognises finished runs even if scenario names repeat.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+from planning.planners import planner_spec
+from planning.problem import Scenario
+from scenarios.benchmark.scenario_json import scenario_to_json
+
+SHORTCUT_SUFFIX = "+shortcut"
+"""Appended to a planner name to simplify its path with OMPL's ``PathSimplifier``."""
+
+DEFAULT_CONFIGS = ("prm", "rrt", "prmstar" + SHORTCUT_SUFFIX, "lazyprmstar")
+"""The planner configurations ``motionlab bench`` compares by default."""
+
+FIRST_SEED = 1
+"""Seeds run from here: OMPL silently replaces a seed of 0 by 1."""
+
+
+@dataclass(frozen=True)
+class PlannerConfig:
+    """A registered planner plus post-processing.
+
+    Attributes
+    ----------
+    planner
+        A name from ``planning.PLANNERS``.
+    shortcut
+        Simplify the found path (``PathSimplifier.simplifyMax``) and re-verify it.
+    """
+
+    planner: str
+    shortcut: bool = False
+
+    def __post_init__(self) -> None:
+        planner_spec(self.planner)
+
+    @property
+    def name(self) -> str:
+        """The configuration name used in tables and files, e.g. ``prmstar+shortcut``."""
+        return self.planner + (SHORTCUT_SUFFIX if self.shortcut else "")
+
+    @property
+    def optimizing(self) -> bool:
+        """True if the planner uses its whole budget to improve the path."""
+        return planner_spec(self.planner).optimizing
+
+
+def parse_config(name: str) -> PlannerConfig:
+    """``"prmstar+shortcut"`` -> ``PlannerConfig("prmstar", shortcut=True)``.
+
+    Raises
+    ------
+    UnknownPlannerError
+        If the planner part is not registered (the message lists the names).
+    """
+    base, plus, suffix = name.partition("+")
+    if plus and suffix != SHORTCUT_SUFFIX[1:]:
+        raise ValueError(f"planner: unknown option {plus + suffix!r} in {name!r}; the only option is {SHORTCUT_SUFFIX!r}")
+    return PlannerConfig(base, shortcut=bool(plus))
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """One seeded planning run, self-contained so any worker process can rebuild it.
+
+    Attributes
+    ----------
+    scenario
+        Name used for grouping in tables and plots (several problem instances may share it).
+    scenario_json
+        The scenario as canonical JSON text (``scenarios.benchmark.scenario_json``).
+    config
+        Planner configuration.
+    seed
+        Seed of OMPL and of the numpy free-space sampler, >= 1.
+    time_limit
+        Planning budget in seconds.
+    """
+
+    scenario: str
+    scenario_json: str
+    config: PlannerConfig
+    seed: int
+    time_limit: float
+
+    @property
+    def key(self) -> str:
+        """Stable 16-hex-digit key of scenario text, configuration, budget and seed."""
+        text = "\n".join((self.scenario_json, self.config.name, repr(float(self.time_limit)), str(self.seed)))
+        return hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
+
+
+def validate_sweep(seeds: int, time_limit: float) -> None:
+    """Reject a sweep with no runs or a non-positive budget; messages name the CLI flag."""
+    if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 1:
+        raise ValueError(f"--seeds: expected a positive number of runs per planner and scenario, got {seeds!r}")
+    if not (isinstance(time_limit, (int, float)) and math.isfinite(time_limit) and time_limit > 0):
+        raise ValueError(f"--time: expected a positive time budget in seconds, got {time_limit!r}")
+
+
+def build_runs(
+    scenarios: Iterable[Scenario],
+    configs: Sequence[PlannerConfig],
+    seeds: int,
+    time_limit: float,
+) -> list[RunSpec]:
+    """Every (scenario, configuration, seed) combination, seeds ``FIRST_SEED .. FIRST_SEED + seeds - 1``.
+
+    Runs are ordered seed-major so a partial sweep covers every planner evenly.
+    """
+    validate_sweep(seeds, time_limit)
+    texts = [(scenario.name, scenario_to_json(scenario)) for scenario in scenarios]
+    return [
+        RunSpec(name, text, config, seed, float(time_limit))
+        for seed in range(FIRST_SEED, FIRST_SEED + seeds)
+        for name, text in texts
+        for config in configs
+    ]
+
+
+def spec_to_json(spec: RunSpec) -> dict[str, object]:
+    """A JSON-ready dict of ``spec`` (for worker subprocesses and Dask tasks)."""
+    return {
+        "scenario": spec.scenario,
+        "scenario_json": spec.scenario_json,
+        "planner": spec.config.planner,
+        "shortcut": spec.config.shortcut,
+        "seed": spec.seed,
+        "time_limit": spec.time_limit,
+    }
+
+
+def spec_from_json(data: dict[str, object]) -> RunSpec:
+    """Inverse of ``spec_to_json``."""
+    config = PlannerConfig(str(data["planner"]), bool(data["shortcut"]))
+    return RunSpec(str(data["scenario"]), str(data["scenario_json"]), config, int(data["seed"]), float(data["time_limit"]))  # type: ignore[arg-type]

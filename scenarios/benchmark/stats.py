@@ -1,0 +1,131 @@
+"""Summary statistics: success rates with Wilson score intervals, medians and quartiles.
+
+Reference
+---------
+Wilson, E. B. (1927), "Probable inference, the law of succession, and
+statistical inference", JASA 22(158). Unlike the normal-approximation
+interval it stays inside [0, 1] and is informative at 0 or n successes,
+which is where planner benchmarks often are.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from scenarios.benchmark.worker import RunRecord
+
+Z_95 = 1.959963984540054
+"""Two-sided 95% standard-normal quantile."""
+
+
+def wilson_interval(successes: int, trials: int, z: float = Z_95) -> tuple[float, float]:
+    """Wilson score interval of a binomial proportion.
+
+    Parameters
+    ----------
+    successes, trials
+        Counts, ``0 <= successes <= trials``, ``trials >= 1``.
+    z
+        Standard-normal quantile (1.96 for 95%).
+
+    Returns
+    -------
+    (low, high)
+        Bounds of the interval, within [0, 1].
+    """
+    if trials < 1 or not 0 <= successes <= trials:
+        raise ValueError(f"wilson_interval: expected 0 <= successes <= trials and trials >= 1, got {successes}/{trials}")
+    p = successes / trials
+    z2 = z * z
+    centre = (p + z2 / (2 * trials)) / (1 + z2 / trials)
+    half = z / (1 + z2 / trials) * math.sqrt(p * (1 - p) / trials + z2 / (4 * trials * trials))
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+@dataclass(frozen=True)
+class Quartiles:
+    """First quartile, median and third quartile of the finite values, and how many there were."""
+
+    q1: float
+    median: float
+    q3: float
+    count: int
+
+
+def quartiles(values: Sequence[float]) -> Quartiles:
+    """Quartiles (numpy's linear interpolation) of the finite ``values``; NaNs when there are none."""
+    finite = np.asarray([v for v in values if math.isfinite(v)], dtype=float)
+    if len(finite) == 0:
+        return Quartiles(math.nan, math.nan, math.nan, 0)
+    q1, median, q3 = np.percentile(finite, [25.0, 50.0, 75.0])
+    return Quartiles(float(q1), float(median), float(q3), len(finite))
+
+
+@dataclass(frozen=True)
+class ConfigSummary:
+    """How one planner configuration did on one scenario.
+
+    Attributes
+    ----------
+    scenario, config
+        Group keys.
+    runs, successes
+        Number of runs and of runs that returned an exact path.
+    success_interval
+        Wilson 95% interval of the success rate.
+    time
+        Time to first solution (s) over successful runs.
+    length
+        Final path length over successful runs (workspace units).
+    clearance
+        Minimum clearance along the path over successful runs (workspace units).
+    smoothness
+        Sum of turning angles over successful runs (rad).
+    peak_memory_mb
+        Median peak resident memory of the worker over all runs (MB).
+    """
+
+    scenario: str
+    config: str
+    runs: int
+    successes: int
+    success_interval: tuple[float, float]
+    time: Quartiles
+    length: Quartiles
+    clearance: Quartiles
+    smoothness: Quartiles
+    peak_memory_mb: float
+
+    @property
+    def success_rate(self) -> float:
+        """Fraction of runs that found an exact path."""
+        return self.successes / self.runs
+
+
+def summarize(records: Sequence[RunRecord]) -> list[ConfigSummary]:
+    """One summary per (scenario, configuration), in order of first appearance."""
+    groups: dict[tuple[str, str], list[RunRecord]] = {}
+    for record in records:
+        groups.setdefault((record.scenario, record.config), []).append(record)
+    summaries = []
+    for (scenario, config), rows in groups.items():
+        solved = [r for r in rows if r.solved and r.exact]
+        summaries.append(
+            ConfigSummary(
+                scenario=scenario,
+                config=config,
+                runs=len(rows),
+                successes=len(solved),
+                success_interval=wilson_interval(len(solved), len(rows)),
+                time=quartiles([r.time_to_first_solution_s for r in solved]),
+                length=quartiles([r.length for r in solved]),
+                clearance=quartiles([r.min_clearance for r in solved]),
+                smoothness=quartiles([r.smoothness_rad for r in solved]),
+                peak_memory_mb=float(np.median([r.peak_rss_mb for r in rows])),
+            )
+        )
+    return summaries

@@ -1,0 +1,40 @@
+"""Run a list of specs through a back end into a result store, with a progress bar."""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Sequence
+
+from tqdm import tqdm
+
+from scenarios.benchmark.executors import Backend
+from scenarios.benchmark.runs import RunSpec
+from scenarios.benchmark.store import ResultStore
+from scenarios.benchmark.worker import RunRecord
+
+logger = logging.getLogger(__name__)
+
+
+def run_sweep(specs: Sequence[RunSpec], store: ResultStore, backend: Backend, show_progress: bool = True) -> list[RunRecord]:
+    """Run the specs not yet in ``store`` and return the records of all ``specs``.
+
+    Each record is stored as soon as its run finishes, so an interrupted sweep
+    (``KeyboardInterrupt``) keeps every finished run; rerunning resumes.
+    The progress bar shows done/total, running runs and the ETA.
+    """
+    todo = [spec for spec in specs if spec.key not in store.records]
+    if len(todo) < len(specs):
+        logger.info("resuming: %d of %d runs already finished", len(specs) - len(todo), len(specs))
+    with tqdm(total=len(specs), initial=len(specs) - len(todo), disable=not show_progress, unit="run", dynamic_ncols=True) as bar:
+        remaining = len(todo)
+        bar.set_postfix(running=min(backend.jobs, remaining))
+        records = backend.run(todo)
+        try:
+            for record in records:
+                store.append(record)
+                remaining -= 1
+                bar.update(1)
+                bar.set_postfix(running=min(backend.jobs, remaining))
+        finally:
+            records.close()  # type: ignore[attr-defined]
+    return [store.records[spec.key] for spec in specs]
