@@ -1,8 +1,13 @@
 """Planar shapes as python-fcl collision objects: thin extrusions along z.
 
-fcl is 3-D, so every planar shape becomes a prism of height ``THICKNESS``
-centred on z = 0. Two prisms overlap exactly when their planar sections do,
-and their distance equals the planar distance.
+fcl is 3-D, so every polygonal shape becomes a prism of height ``THICKNESS``
+centred on z = 0. A disk becomes a sphere centred on z = 0 rather than a
+cylinder: fcl answers cylinder distances by GJK, which was measured off by up
+to 0.01 against the closed form here, while sphere queries are exact. Every
+such solid is convex and symmetric about z = 0, so two of them overlap exactly
+when their z = 0 sections (the planar shapes) do, and their distance is the
+planar distance: a closest pair and its mirror image average to a closest
+pair in the plane.
 """
 
 from __future__ import annotations
@@ -16,7 +21,7 @@ from numpy.typing import NDArray
 from geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle, Shape
 
 THICKNESS = 1.0
-"""Height of every extruded prism (same units as the plane)."""
+"""Height of every extruded polygon prism (same units as the plane)."""
 
 
 def _rotation_z(theta: float) -> NDArray[np.float64]:
@@ -42,7 +47,7 @@ def prism_from_polygon(vertices: NDArray[np.float64]) -> fcl.Convex:
 def fcl_geometry(shape: Shape) -> tuple[fcl.CollisionGeometry, fcl.Transform]:
     """The fcl geometry of ``shape`` and the transform that places it in the world."""
     if isinstance(shape, Disk):
-        return fcl.Cylinder(shape.radius, THICKNESS), fcl.Transform(np.eye(3), [shape.pose.x, shape.pose.y, 0.0])
+        return fcl.Sphere(shape.radius), fcl.Transform(np.eye(3), [shape.pose.x, shape.pose.y, 0.0])
     if isinstance(shape, (Rectangle, OrientedBox)):
         pose = shape.pose
         box = fcl.Box(2.0 * shape.half_x, 2.0 * shape.half_y, THICKNESS)

@@ -22,7 +22,6 @@ class CollisionWorld:
     def __init__(self, obstacles: Mapping[str, Shape]) -> None:
         self._shapes = dict(obstacles)
         self._objects = {name: to_fcl(shape) for name, shape in self._shapes.items()}
-        self._names = {id(obj): name for name, obj in self._objects.items()}
         self._manager = fcl.DynamicAABBTreeCollisionManager()
         self._manager.registerObjects(list(self._objects.values()))
         self._manager.setup()
@@ -31,6 +30,11 @@ class CollisionWorld:
     def shapes(self) -> dict[str, Shape]:
         """The named shapes (a copy)."""
         return dict(self._shapes)
+
+    @property
+    def manager(self) -> fcl.DynamicAABBTreeCollisionManager:
+        """The fcl broadphase manager holding every obstacle (for repeated queries)."""
+        return self._manager
 
     def colliding_names(self, shape: Shape) -> list[str]:
         """Names of every obstacle that overlaps ``shape``, in insertion order.

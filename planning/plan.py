@@ -25,6 +25,7 @@ from numpy.typing import NDArray
 from geometry.validation import GeometryInputError
 from planning._ompl import ob, og, ou
 from planning.cspace import CSpace, cspace_for
+from planning.fcl_disk_checker import FclDiskFleetCSpace
 from planning.ompl_adapters import (
     CallbackErrorTrap,
     CheckCounters,
@@ -35,11 +36,13 @@ from planning.ompl_adapters import (
 from planning.planners import PlannerSpec, planner_spec
 from planning.problem import Scenario
 from planning.result import PlannerGraph, PlanResult
+from robots.disk_fleet import DiskFleet
 from planning.timed_solve import timed_solve
 
 logger = logging.getLogger(__name__)
 
 MotionCheck = Literal["exact", "discrete"]
+StateChecker = Literal["compiled", "fcl"]
 
 
 @dataclass(frozen=True)
@@ -61,6 +64,9 @@ class PlanOptions:
         Keep the planner's roadmap or tree in ``PlanResult.graph``.
     progress_interval
         Seconds between best-cost samples for optimizing planners.
+    state_checker
+        ``"compiled"``: the C-space's own exact kernels. ``"fcl"``: a per-state
+        python-fcl query (disk fleets only; the baseline of ``bench_validators``).
     """
 
     motion_check: MotionCheck = "exact"
@@ -69,12 +75,15 @@ class PlanOptions:
     allow_approximate: bool = False
     record_graph: bool = False
     progress_interval: float = 0.05
+    state_checker: StateChecker = "compiled"
 
     def __post_init__(self) -> None:
         if self.motion_check not in ("exact", "discrete"):
             raise GeometryInputError(f"motion_check: expected 'exact' or 'discrete', got {self.motion_check!r}")
         if not (isinstance(self.resolution, (int, float)) and math.isfinite(self.resolution) and self.resolution > 0):
             raise GeometryInputError(f"resolution: expected a positive number of workspace units, got {self.resolution!r}")
+        if self.state_checker not in ("compiled", "fcl"):
+            raise GeometryInputError(f"state_checker: expected 'compiled' or 'fcl', got {self.state_checker!r}")
         if not (math.isfinite(self.progress_interval) and self.progress_interval > 0):
             raise GeometryInputError(f"progress_interval: expected a positive number of seconds, got {self.progress_interval!r}")
 
@@ -218,6 +227,10 @@ def plan(
     spec = planner_spec(planner)
     _validate_budget(time_limit, seed)
     cspace = cspace_for(scenario)
+    if options.state_checker == "fcl":
+        if not isinstance(scenario.robot, DiskFleet):
+            raise GeometryInputError("state_checker: 'fcl' is available for disk fleets only")
+        cspace = FclDiskFleetCSpace(scenario)
     _seed_ompl_once(seed)
     setup = _Setup(scenario, cspace, spec, options, seed)
     record = timed_solve(setup.planner, setup.pdef, spec.optimizing, float(time_limit), options.progress_interval, setup.trap)

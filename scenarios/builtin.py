@@ -8,7 +8,8 @@ the square and the disks must get past each other.
 name                feasible   obstacles
 ==================  =========  ===================================================
 ``empty``           yes        none
-``narrow_passage``  yes        two blocks leaving a 0.26-wide corridor in the middle
+``narrow_passage``  yes        two blocks leaving a corridor 0.30 wide and 0.16 long in
+                               the middle; no two disks fit side by side in it
 ``big_circle``      yes        one disk of radius 0.25 in the centre
 ``barrier``         no         a thin wall across y = 0.5 with gaps of 0.10, narrower
                                than the smallest disk (diameter 0.12)
@@ -70,7 +71,7 @@ BUILDERS: dict[str, Callable[[], Scenario]] = {
     "empty": lambda: _swap_corners("empty", {}),
     "narrow_passage": lambda: _swap_corners(
         "narrow_passage",
-        {"left_block": Rectangle(0.0, 0.38, 0.37, 0.62), "right_block": Rectangle(0.63, 0.38, 1.0, 0.62)},
+        {"left_block": Rectangle(0.0, 0.42, 0.35, 0.58), "right_block": Rectangle(0.65, 0.42, 1.0, 0.58)},
     ),
     "big_circle": lambda: _swap_corners("big_circle", {"big_circle": Disk(0.25, Pose2(0.5, 0.5))}),
     "barrier": lambda: _swap_corners("barrier", _barrier_walls()),
