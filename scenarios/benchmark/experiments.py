@@ -1,0 +1,142 @@
+"""Benchmark records grouped the way OMPL's benchmark tools see them.
+
+``ompl::tools::Benchmark`` calls one problem an *experiment* and each planner
+configuration in it a *planner*, whose runs carry typed properties
+(``"time REAL"``, ``"solved BOOLEAN"``, ...) and optional progress samples.
+``ompl_log`` writes this model as OMPL log files and ``arena_db`` as a
+Planner Arena database, so both describe the same runs with the same
+property names.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import platform
+import socket
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from datetime import datetime, timezone
+
+from scenarios.benchmark.worker import RunRecord
+
+PLANNER_STATUSES = (
+    "Unknown status",
+    "Invalid start",
+    "Invalid goal",
+    "Unrecognized goal type",
+    "Timeout",
+    "Approximate solution",
+    "Exact solution",
+    "Crash",
+    "Abort",
+    "Infeasible",
+)
+"""``ompl::base::PlannerStatus`` values in enum order: the ``status`` enum of logs and databases."""
+
+OMPL_VERSION = "1.7.0"
+
+Value = float | int | None
+
+
+def _finite(value: float) -> float | None:
+    return value if math.isfinite(value) else None
+
+
+RUN_PROPERTIES: tuple[tuple[str, str, Callable[[RunRecord], Value]], ...] = (
+    ("time", "REAL", lambda r: r.total_time_s),
+    ("memory", "REAL", lambda r: r.run_memory_mb),
+    ("solved", "BOOLEAN", lambda r: int(r.solved)),
+    ("approximate solution", "BOOLEAN", lambda r: int(r.solved and not r.exact)),
+    ("status", "ENUM", lambda r: PLANNER_STATUSES.index(r.status)),
+    ("time to first solution", "REAL", lambda r: _finite(r.time_to_first_solution_s)),
+    ("first solution cost", "REAL", lambda r: _finite(r.first_solution_cost)),
+    ("solution length", "REAL", lambda r: _finite(r.raw_length)),
+    ("simplification time", "REAL", lambda r: r.simplify_time_s if r.shortcut else None),
+    ("simplified solution length", "REAL", lambda r: _finite(r.length) if r.shortcut else None),
+    ("solution clearance", "REAL", lambda r: _finite(r.min_clearance)),
+    ("solution turning angle", "REAL", lambda r: _finite(r.smoothness_rad)),
+    ("solution segments", "INTEGER", lambda r: r.waypoints - 1 if r.solved else None),
+    ("graph states", "INTEGER", lambda r: r.roadmap_vertices),
+    ("graph motions", "INTEGER", lambda r: r.roadmap_edges),
+    ("state checks", "INTEGER", lambda r: r.state_checks),
+    ("edge checks", "INTEGER", lambda r: r.edge_checks),
+    ("sampled states", "INTEGER", lambda r: r.sampled_states),
+    ("peak rss", "REAL", lambda r: r.peak_rss_mb),
+    ("seed", "INTEGER", lambda r: r.seed),
+)
+"""(name, type, value) of every per-run property, in column order."""
+
+PROGRESS_PROPERTIES = (("time", "REAL"), ("best cost", "REAL"))
+"""Progress samples of optimizing planners: (s, path length)."""
+
+
+@dataclass(frozen=True)
+class PlannerBlock:
+    """One planner configuration's runs within an experiment."""
+
+    name: str
+    settings: tuple[tuple[str, str], ...]
+    runs: tuple[tuple[Value, ...], ...]
+    progress: tuple[tuple[tuple[float, float], ...], ...] | None
+
+
+@dataclass(frozen=True)
+class Experiment:
+    """One scenario's runs, with the preamble fields OMPL's log format carries."""
+
+    name: str
+    host: str
+    date: str
+    setup: str
+    cpuinfo: str
+    seed: int
+    time_limit_s: float
+    run_count: int
+    total_time_s: float
+    planners: tuple[PlannerBlock, ...]
+
+
+def experiment_name(scenario: str) -> str:
+    """A scenario name without whitespace (OMPL's log parser splits lines on it)."""
+    return "_".join(scenario.split()) or "NO_NAME"
+
+
+def _block(config: str, rows: Sequence[RunRecord]) -> PlannerBlock:
+    first = rows[0]
+    settings = (("planner", first.planner), ("shortcut", str(first.shortcut).lower()), ("time_limit", repr(first.time_limit_s)))
+    optimizing = any(r.progress for r in rows)
+    return PlannerBlock(
+        name=f"geometric_{config}",
+        settings=settings,
+        runs=tuple(tuple(get(r) for _, _, get in RUN_PROPERTIES) for r in rows),
+        progress=tuple(r.progress for r in rows) if optimizing else None,
+    )
+
+
+def group_experiments(records: Sequence[RunRecord]) -> list[Experiment]:
+    """One ``Experiment`` per scenario, planners in order of first appearance."""
+    by_scenario: dict[str, dict[str, list[RunRecord]]] = {}
+    for record in records:
+        by_scenario.setdefault(record.scenario, {}).setdefault(record.config, []).append(record)
+    host = socket.gethostname() or "UNKNOWN"
+    date = datetime.now(timezone.utc).replace(microsecond=0).isoformat()
+    cpuinfo = f"{platform.machine()} {platform.processor() or 'unknown CPU'}, {os.cpu_count()} logical cores\n"
+    experiments = []
+    for scenario, configs in by_scenario.items():
+        rows = [r for group in configs.values() for r in group]
+        experiments.append(
+            Experiment(
+                name=experiment_name(scenario),
+                host=host,
+                date=date,
+                setup=f"motionlab bench: scenario '{scenario}', disk fleet, exact edge checks\n",
+                cpuinfo=cpuinfo,
+                seed=min(r.seed for r in rows),
+                time_limit_s=max(r.time_limit_s for r in rows),
+                run_count=max(len(group) for group in configs.values()),
+                total_time_s=sum(r.worker_time_s for r in rows),
+                planners=tuple(_block(config, group) for config, group in configs.items()),
+            )
+        )
+    return experiments
