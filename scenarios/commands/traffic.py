@@ -1,4 +1,7 @@
-"""``motionlab traffic``: simulate highway traffic, detect collisions each step, compare methods."""
+"""``motionlab traffic``: simulate highway traffic, detect collisions each step, compare methods.
+
+Writes ``traffic.png``, ``traffic.gif`` (unless ``--no-gif``) and a viewer page ``traffic.html`` to ``--out``.
+"""
 
 from __future__ import annotations
 
@@ -8,6 +11,7 @@ from pathlib import Path
 
 from scenarios.traffic import TrafficRun, simulate_traffic
 from scenarios.traffic_render import save_traffic_gif, save_traffic_png
+from scenarios.traffic_view import save_traffic_html
 
 ALL_PAIRS_DEFAULT_LIMIT = 2000
 """Without --all-pairs/--no-all-pairs, all pairs runs only up to this many vehicles."""
@@ -39,6 +43,7 @@ def _write_outputs(run_result: TrafficRun, out: Path, gif: bool) -> dict[str, st
     files = {"png": str(save_traffic_png(run_result, out / "traffic.png"))}
     if gif:
         files["gif"] = str(save_traffic_gif(run_result, out / "traffic.gif"))
+    files["html"] = str(save_traffic_html(run_result, out / "traffic.html"))
     return files
 
 

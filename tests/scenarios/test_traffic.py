@@ -13,6 +13,7 @@ from geometry.broadphase import all_pairs_collisions
 from geometry.validation import GeometryInputError
 from scenarios.traffic import HighwayOptions, initial_traffic, poses, simulate_traffic
 from scenarios.traffic_render import focus_step, save_traffic_gif, save_traffic_png
+from scenarios.traffic_view import PARKED_Z, save_traffic_html, shown_frames, traffic_viewer, vehicle_tracks
 
 
 def shapely_pair_counts(run) -> list[int]:
@@ -115,3 +116,48 @@ def test_highway_options_reject_bad_values(field, value, message) -> None:
         return
     with pytest.raises(GeometryInputError, match=f"highway.{message}"):
         dataclasses.replace(HighwayOptions(), **{field: value})
+
+
+def test_viewer_overlays_sit_on_vehicles_exactly_while_they_collide(busy_run) -> None:
+    frames = shown_frames(busy_run, 50)
+    assert len(frames) == 50 and frames[0] <= focus_step(busy_run) <= frames[-1]
+    tracks = vehicle_tracks(busy_run, frames, np.arange(len(busy_run.fleet)))
+    overlays = [path for path in tracks if path.startswith("workspace/hits/")]
+    assert overlays
+    for path in overlays:
+        n = int(path.rsplit("/v", 1)[1])
+        colliding = np.array([n in busy_run.pairs[step] for step in frames])
+        np.testing.assert_array_equal(tracks[path][:, 2, 3] != PARKED_Z, colliding)
+        vehicle = tracks[f"workspace/vehicles/v{n}"]
+        np.testing.assert_allclose(tracks[path][colliding], vehicle[colliding])
+        np.testing.assert_allclose(vehicle[:, :2, 3], busy_run.poses[frames, n, :2])
+    viewer = traffic_viewer(busy_run, max_frames=50)
+    assert viewer.animation_frames == 50 and "workspace/road" in viewer.nodes
+
+
+@pytest.mark.browser
+def test_viewer_page_shows_red_collisions_in_chromium(tmp_path, busy_run) -> None:
+    from tests.scenarios.browser_support import (
+        canvas_pixels,
+        chromium_page,
+        count_color,
+        distinct_colors,
+        find_chromium,
+        seek_animation,
+        wait_for_nodes,
+    )
+
+    if find_chromium() is None:
+        pytest.skip("chromium is not installed")
+    page_path = save_traffic_html(busy_run, tmp_path / "traffic.html")
+    frames = shown_frames(busy_run, 150)
+    with chromium_page(900, 500) as (page, log):
+        page.goto(page_path.as_uri())
+        wait_for_nodes(page, ["workspace/road", "workspace/vehicles"])
+        seek_animation(page, (focus_step(busy_run) - frames[0]) / (len(frames) - 1))
+        page.wait_for_timeout(300)
+        pixels = canvas_pixels(page)
+    assert count_color(pixels, 0xD62728, 12) > 50  # colliding vehicles in red
+    assert count_color(pixels, 0x1F77B4, 12) > 200  # cars
+    assert distinct_colors(pixels) > 100
+    assert not log.errors and not log.remote_requests()

@@ -9,7 +9,6 @@ from PIL import Image
 
 from scenarios.cli import main
 from scenarios.traffic import simulate_traffic
-from tests.scenarios.test_traffic import shapely_pair_counts
 
 
 def run_json(capsys: pytest.CaptureFixture[str], *args: str) -> dict:
@@ -24,7 +23,7 @@ def test_json_reports_pairs_seconds_and_agreement(capsys, tmp_path) -> None:
     assert all(seconds > 0 for seconds in summary["seconds"].values())
     assert summary["agree"] is True
     run = simulate_traffic(120, 15, seed=3, methods=("grid",))
-    assert summary["pairs_per_step"] == run.pairs_per_step == shapely_pair_counts(run)
+    assert summary["pairs_per_step"] == run.pairs_per_step  # the library run is checked against shapely
     assert summary["cells_checked"] == 9
     with Image.open(summary["files"]["png"]) as image:
         assert image.size[0] > 400
@@ -55,6 +54,7 @@ def test_writes_gif_and_text_summary(capsys, tmp_path) -> None:
     with Image.open(tmp_path / "run" / "traffic.gif") as animation:
         assert animation.n_frames == 4
     assert (tmp_path / "run" / "traffic.png").stat().st_size > 0
+    assert "<html" in (tmp_path / "run" / "traffic.html").read_text(encoding="utf-8").lower()
 
 
 @pytest.mark.parametrize(
