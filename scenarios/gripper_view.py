@@ -108,9 +108,11 @@ def gripper_scene(
     viewer.add_axis_labels("cspace/axes", ("q1", "q2", "q3"), extent=(turn, turn, turn))
     viewer.add_point_cloud("cspace/marker", np.zeros((1, 3)), np.array([[0.85, 0.1, 0.1]]), point_size=0.25)
     tracks["cspace/marker"] = _translations(frames)
-    scale = 2.0 * robot.reach / turn
-    offset = (robot.base_x + 1.3 * robot.reach, robot.base_y - robot.reach, 0.0)
-    viewer.place_group("cspace", offset=offset, scale=scale)
+    side = 1.2 * robot.reach  # the C-space cube's side in the scene, workspace units
+    offset = (robot.base_x + 1.2 * robot.reach, robot.base_y - 0.5 * side, 0.0)
+    viewer.place_group("cspace", offset=offset, scale=side / turn)
+    centre = (robot.base_x + 0.8 * robot.reach, robot.base_y, 0.3 * robot.reach)
+    viewer.set_camera(centre, (centre[0], robot.base_y - 2.4 * robot.reach, 1.9 * robot.reach))
     viewer.animate(tracks, fps=FPS)
     return viewer
 

@@ -17,6 +17,7 @@ from planning.cspace_grid import CSpaceGrid, GripperEnv, check_resolution, cspac
 from planning.free_surface import export_surface, free_surface
 from planning.torus_components import GridPath, TorusComponents, grid_path, torus_components
 from scenarios.gripper_env import load_gripper_env
+from scenarios.gripper_view import cspace_view_html
 
 
 def parse_resolution(text: str) -> tuple[int, int, int]:
@@ -92,8 +93,6 @@ def _summary(env: GripperEnv, grid: CSpaceGrid, components: TorusComponents, pat
 def _write_outputs(
     out: Path, env: GripperEnv, grid: CSpaceGrid, components: TorusComponents, path: GridPath | None
 ) -> Path:
-    from scenarios.gripper_view import cspace_view_html
-
     out.mkdir(parents=True, exist_ok=True)
     np.savez_compressed(
         out / "grid.npz",
