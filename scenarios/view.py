@@ -19,6 +19,7 @@ The scenario-level helpers (``add_scenario``, ``animate_disk_path``,
 from __future__ import annotations
 
 import io
+import logging
 import math
 import re
 from collections.abc import Mapping, Sequence
@@ -33,9 +34,14 @@ from PIL import Image, ImageDraw, ImageFont
 
 from geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle, Shape
 from geometry.validation import GeometryInputError, finite_array, finite_float, positive_float
+from planning.cspace import cspace_for
+from planning.problem import Scenario
+from planning.result import PlannerGraph
 from scenarios.meshcat_scene import SceneRecorder, static_html
 
 Array = NDArray[np.float64]
+
+logger = logging.getLogger(__name__)
 
 SHAPE_HEIGHT = 0.02
 """Default thickness of extruded planar shapes (workspace units)."""
@@ -165,6 +171,7 @@ class Viewer:
         self._vis = meshcat.Visualizer(window=self.recorder)
         self._nodes: set[str] = set()
         self.animation_frames = 0
+        self._vis["/Axes"].set_property("visible", False)  # meshcat's triad marks the orbit centre, not our origin
 
     @property
     def nodes(self) -> frozenset[str]:
@@ -329,3 +336,290 @@ class Viewer:
 def _safe_name(name: str) -> str:
     """``name`` with every character a node path does not allow replaced by '_'."""
     return re.sub(r"[^A-Za-z0-9_.-]", "_", name) or "_"
+
+
+ROBOT_COLORS = (0x1F77B4, 0xFF7F0E, 0x2CA02C, 0x9467BD, 0x8C564B, 0xE377C2, 0xBCBD22, 0x17BECF)
+"""Robot k is drawn in ``ROBOT_COLORS[k % 8]`` (matplotlib's tab10 without red and grey)."""
+
+OBSTACLE_COLOR = 0x6E6E6E
+OUTLINE_COLOR = 0x222222
+FLOOR_COLOR = 0xF0F0F0
+COLLIDING_COLOR = 0xD62728
+"""Colour of planner-graph edges in collision (red, used by no robot)."""
+
+GHOST_OPACITY = 0.3
+MAX_FRAMES = 3600
+"""Longest animation ``animate_disk_path`` makes (frames); slower paths are sped up."""
+
+
+def robot_color(index: int) -> int:
+    """The 0xRRGGBB colour of robot ``index``."""
+    return ROBOT_COLORS[index % len(ROBOT_COLORS)]
+
+
+def _lighten(color: int, amount: float = 0.45) -> int:
+    rgb = np.array([(color >> 16) & 255, (color >> 8) & 255, color & 255], dtype=float)
+    r, g, b = np.round(rgb + amount * (255.0 - rgb)).astype(int)
+    return int(r) << 16 | int(g) << 8 | int(b)
+
+
+def _rgb01(color: int) -> Array:
+    return np.array([(color >> 16) & 255, (color >> 8) & 255, color & 255], dtype=float) / 255.0
+
+
+def _circle(center: Array, radius: float, z: float, count: int = 64) -> Array:
+    angles = np.linspace(0.0, 2.0 * math.pi, count + 1)
+    return np.column_stack([center[0] + radius * np.cos(angles), center[1] + radius * np.sin(angles), np.full(count + 1, z)])
+
+
+def frame_camera(viewer: Viewer, xmin: float, ymin: float, xmax: float, ymax: float) -> None:
+    """Aim the camera at the box [xmin, xmax] x [ymin, ymax] from the front and above."""
+    cx, cy, size = 0.5 * (xmin + xmax), 0.5 * (ymin + ymax), max(xmax - xmin, ymax - ymin)
+    viewer.set_camera((cx, cy, 0.0), (cx, cy - 0.3 * size, 0.62 * size))
+
+
+def add_scenario(viewer: Viewer, scenario: Scenario) -> None:
+    """Draw a scenario under ``workspace/``: floor and outline, obstacles, robots, start and goal ghosts.
+
+    Nodes: ``workspace/outline``, ``workspace/obstacles/<name>``,
+    ``workspace/robots/robot<k>`` (solid, at the start, the node
+    ``animate_disk_path`` moves), ``workspace/start/robot<k>`` (translucent
+    ghosts) and ``workspace/goal/robot<k>`` plus ``workspace/goal/robot<k>_ring``
+    (translucent ghost with an outline), robot k in ``robot_color(k)``.
+    """
+    if not isinstance(scenario, Scenario):
+        raise GeometryInputError(f"scenario: expected a Scenario, got {type(scenario).__name__}")
+    ws = scenario.workspace
+    viewer.add_shape("workspace/floor", ws, color=FLOOR_COLOR, z=-SHAPE_HEIGHT, height=0.25 * SHAPE_HEIGHT)
+    corners = ws.vertices()
+    viewer.add_polyline("workspace/outline", np.vstack([corners, corners[:1]]), color=OUTLINE_COLOR)
+    used: set[str] = set()
+    for k, (name, shape) in enumerate(zip(scenario.obstacle_names, scenario.obstacles)):
+        node = _safe_name(name)
+        node = node if node not in used else f"{node}_{k}"
+        used.add(node)
+        viewer.add_shape(f"workspace/obstacles/{node}", shape, color=OBSTACLE_COLOR)
+    robot = scenario.robot
+    ghost = dict(opacity=GHOST_OPACITY, z=-0.3 * SHAPE_HEIGHT, height=0.3 * SHAPE_HEIGHT)
+    for k, (now, goal) in enumerate(zip(robot.shapes(scenario.start), robot.shapes(scenario.goal))):
+        color = robot_color(k)
+        viewer.add_shape(f"workspace/robots/robot{k}", now, color=color)
+        viewer.add_shape(f"workspace/start/robot{k}", now, color=color, **ghost)
+        viewer.add_shape(f"workspace/goal/robot{k}", goal, color=color, **ghost)
+        if isinstance(goal, Disk):
+            ring = _circle(goal.center, goal.radius, 0.6 * SHAPE_HEIGHT)
+            viewer.add_polyline(f"workspace/goal/robot{k}_ring", ring, color=color)
+    frame_camera(viewer, ws.xmin, ws.ymin, ws.xmax, ws.ymax)
+
+
+def _path_array(scenario: Scenario, path: object) -> Array:
+    d = scenario.robot.dimension
+    if np.ndim(path) == 2 and np.shape(path)[0] == 0:
+        raise GeometryInputError("path: empty (0 waypoints); was the plan solved?")
+    return finite_array(path, "path", (None, d))
+
+
+def resample_path(path: Array, robot_count: int, frames_per_unit: float) -> Array:
+    """Waypoints (k, 2N) resampled uniformly in the largest per-robot distance travelled.
+
+    Returns (T, 2N) with T = ceil(length * frames_per_unit) + 1, at least 2
+    and at most ``MAX_FRAMES``; a path that does not move gives 2 equal frames.
+    """
+    steps = np.linalg.norm(np.diff(path, axis=0).reshape(-1, robot_count, 2), axis=2).max(axis=1, initial=0.0)
+    along = np.concatenate([[0.0], np.cumsum(steps)]) if len(path) > 1 else np.zeros(1)
+    total = float(along[-1])
+    count = int(min(MAX_FRAMES, max(2, math.ceil(total * frames_per_unit) + 1)))
+    if total == 0.0:
+        return np.repeat(path[:1], count, axis=0)
+    times = np.linspace(0.0, total, count)
+    return np.column_stack([np.interp(times, along, path[:, j]) for j in range(path.shape[1])])
+
+
+def animate_disk_path(viewer: Viewer, scenario: Scenario, path: object, fps: float = 30.0, speed: float = 0.25) -> int:
+    """Animate all robots of ``add_scenario``'s scene along ``path`` together and draw each robot's trace.
+
+    Parameters
+    ----------
+    viewer
+        A viewer that ``add_scenario`` drew ``scenario`` into.
+    scenario
+        The planned scenario.
+    path : array_like (k, 2N)
+        Waypoints, k >= 1, robot k's centre in columns 2k, 2k + 1 (workspace units).
+    fps
+        Frames per second.
+    speed
+        Speed of the robot that moves furthest between waypoints (workspace units per second).
+
+    Returns
+    -------
+    int
+        Number of animation frames.
+    """
+    q = _path_array(scenario, path)
+    count = scenario.robot.count
+    frames = resample_path(q, count, fps / positive_float(speed, "speed"))
+    tracks = {}
+    for k in range(count):
+        if len(q) > 1:
+            viewer.add_polyline(f"workspace/traces/robot{k}", q[:, 2 * k : 2 * k + 2], color=robot_color(k))
+        poses = np.column_stack([frames[:, 2 * k], frames[:, 2 * k + 1], np.zeros(len(frames))])
+        tracks[f"workspace/robots/robot{k}"] = planar_transforms(poses)
+    viewer.animate(tracks, fps=fps)
+    return len(frames)
+
+
+def _graph_arrays(scenario: Scenario, graph: PlannerGraph) -> tuple[Array, NDArray[np.int64]]:
+    if not isinstance(graph, PlannerGraph):
+        raise GeometryInputError(f"graph: expected a PlannerGraph, got {type(graph).__name__}")
+    vertices = finite_array(graph.vertices, "graph.vertices", (None, scenario.robot.dimension))
+    edges = np.asarray(graph.edges)
+    if edges.size == 0:
+        return vertices, np.zeros((0, 2), dtype=np.int64)
+    if edges.ndim != 2 or edges.shape[1] != 2 or not np.issubdtype(edges.dtype, np.integer):
+        raise GeometryInputError(f"graph.edges: expected (E, 2) integer vertex indices, got {edges.dtype} {edges.shape}")
+    if edges.min() < 0 or edges.max() >= len(vertices):
+        raise GeometryInputError(f"graph.edges: vertex indices must lie in [0, {len(vertices)}), got [{edges.min()}, {edges.max()}]")
+    return vertices, edges.astype(np.int64)
+
+
+def colliding_edge_mask(scenario: Scenario, vertices: Array, edges: NDArray[np.int64]) -> NDArray[np.bool_]:
+    """Which straight-line edges collide, by the scenario's exact motion check (clearance < 0)."""
+    if len(edges) == 0:
+        return np.zeros(0, dtype=bool)
+    clearance = cspace_for(scenario).motion_clearance(vertices[edges[:, 0]], vertices[edges[:, 1]])
+    return np.asarray(clearance) < 0.0
+
+
+def add_planner_graph(
+    viewer: Viewer,
+    scenario: Scenario,
+    graph: PlannerGraph,
+    colliding_edges: object = None,
+    group: str = "workspace/graph",
+) -> NDArray[np.bool_]:
+    """Draw a roadmap or tree projected into the workspace, one layer per robot.
+
+    For robot k, each edge becomes the segment its centre sweeps, under
+    ``<group>/robot<k>/free`` (robot colour, lightened) and
+    ``<group>/robot<k>/colliding`` (``COLLIDING_COLOR``); the vertices become
+    points under ``<group>/robot<k>/vertices``. An edge stored in both
+    directions is drawn once.
+
+    Parameters
+    ----------
+    colliding_edges : array_like of bool (E,), optional
+        Which edges collide, as the planner knows it (e.g. Lazy PRM's
+        invalidated edges). None computes it with the exact motion check.
+
+    Returns
+    -------
+    ndarray of bool (E,)
+        The colliding-edge mask used, aligned with ``graph.edges``.
+    """
+    vertices, edges = _graph_arrays(scenario, graph)
+    if colliding_edges is None:
+        mask = colliding_edge_mask(scenario, vertices, edges)
+    else:
+        mask = np.asarray(colliding_edges)
+        if mask.dtype != bool or mask.shape != (len(edges),):
+            raise GeometryInputError(f"colliding_edges: expected a bool mask of shape ({len(edges)},), got {mask.dtype} {mask.shape}")
+    if len(vertices) == 0:
+        logger.info("planner graph is empty; nothing drawn")
+        return mask
+    _, first = np.unique(np.sort(edges, axis=1), axis=0, return_index=True)
+    drawn, drawn_mask = edges[np.sort(first)], mask[np.sort(first)]
+    z = 0.55 * SHAPE_HEIGHT
+    for k in range(scenario.robot.count):
+        xy = vertices[:, 2 * k : 2 * k + 2]
+        points = np.column_stack([xy, np.full(len(xy), z)])
+        color = robot_color(k)
+        viewer.add_point_cloud(f"{group}/robot{k}/vertices", points, np.tile(_rgb01(color), (len(points), 1)), point_size=0.008)
+        for name, keep, edge_color in (("free", ~drawn_mask, _lighten(color)), ("colliding", drawn_mask, COLLIDING_COLOR)):
+            if np.any(keep):
+                viewer.add_segments(f"{group}/robot{k}/{name}", points[drawn[keep, 0]], points[drawn[keep, 1]], color=edge_color)
+    return mask
+
+
+def add_grid_cloud(
+    viewer: Viewer,
+    path: str,
+    grid: object,
+    low: Sequence[float],
+    high: Sequence[float],
+    colors: Mapping[int, int] | None = None,
+    free_label: int = -1,
+    point_size: float | None = None,
+) -> None:
+    """Draw a 3-D grid as a point cloud, one colour per label.
+
+    Parameters
+    ----------
+    grid : ndarray (n1, n2, n3) of bool or int
+        Bool: True cells are drawn (label 1). Int: every cell whose label is
+        not ``free_label`` is drawn, e.g. the obstacle index of a C-obstacle grid.
+    low, high : (3,)
+        Cell (i, j, k) sits at ``low + (high - low) * (i, j, k) / (n1, n2, n3)``.
+    colors
+        Label -> 0xRRGGBB; labels not given take ``ROBOT_COLORS`` in label order.
+    point_size
+        Workspace units; default 0.8 of the smallest cell.
+    """
+    cells = np.asarray(grid)
+    if cells.ndim != 3 or cells.size == 0:
+        raise GeometryInputError(f"grid: expected a non-empty 3-D array, got shape {cells.shape}")
+    if cells.dtype == bool:
+        labels = np.where(cells, 1, free_label)
+    elif np.issubdtype(cells.dtype, np.integer):
+        labels = cells
+    else:
+        raise GeometryInputError(f"grid: expected bool or integer labels, got {cells.dtype}")
+    lo, hi = finite_array(low, "grid low", (3,)), finite_array(high, "grid high", (3,))
+    if np.any(hi <= lo):
+        raise GeometryInputError(f"grid: expected low < high on every axis, got {lo.tolist()} and {hi.tolist()}")
+    index = np.argwhere(labels != free_label)
+    if len(index) == 0:
+        raise GeometryInputError("grid: no cell to draw (every cell is free)")
+    step = (hi - lo) / np.array(cells.shape)
+    points = lo + index * step
+    present = np.unique(labels[tuple(index.T)])
+    palette = dict(colors or {})
+    for j, label in enumerate(present):
+        palette.setdefault(int(label), ROBOT_COLORS[j % len(ROBOT_COLORS)])
+    table = {label: _rgb01(_color(c, f"colors[{label}]")) for label, c in palette.items()}
+    rgb = np.array([table[int(label)] for label in present])[np.searchsorted(present, labels[tuple(index.T)])]
+    size = 0.8 * float(step.min()) if point_size is None else point_size
+    viewer.add_point_cloud(path, points, rgb, point_size=size)
+
+
+def add_cspace_mesh(
+    viewer: Viewer,
+    path: str,
+    mesh: trimesh.Trimesh,
+    joint_names: Sequence[str],
+    color: int = 0x33AA33,
+    opacity: float = 0.6,
+) -> None:
+    """Draw a C-space surface (e.g. marching cubes) at ``<path>/surface`` with axes ``<path>/axes``.
+
+    The axes start at the C-space origin and reach the mesh's largest
+    coordinate on each axis; they are labelled with ``joint_names``.
+    """
+    viewer.add_mesh(f"{path}/surface", mesh, color=color, opacity=opacity)
+    reach = np.max(np.abs(np.asarray(mesh.bounds)), axis=0)
+    viewer.add_axis_labels(f"{path}/axes", joint_names, extent=np.where(reach > 0, reach, 1.0))
+
+
+def place_beside_workspace(viewer: Viewer, group: str, workspace: Rectangle, extent: Sequence[float]) -> None:
+    """Scale ``group`` (content spanning ``extent`` (3,) from its origin) to the workspace height, to its right.
+
+    The camera is re-aimed at both.
+    """
+    size = finite_array(extent, "extent", (3,))
+    if np.any(size <= 0):
+        raise GeometryInputError(f"extent: expected three positive lengths, got {size.tolist()}")
+    height = workspace.ymax - workspace.ymin
+    scale = height / float(size.max())
+    x0 = workspace.xmax + 0.25 * height
+    viewer.place_group(group, offset=(x0, workspace.ymin, 0.0), scale=scale)
+    frame_camera(viewer, workspace.xmin, workspace.ymin, x0 + scale * float(size[0]), workspace.ymax)
