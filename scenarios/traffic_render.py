@@ -1,4 +1,5 @@
-"""Pictures of a traffic run: a PNG (one frame plus collisions per step) and a GIF animation.
+"""Pictures of a traffic run: a PNG (one frame plus collisions per step), a GIF animation,
+and a PNG of the spatial grid at work.
 
 matplotlib with the Agg backend; files go where the caller says. Both show a
 ``window`` metres long stretch of the highway, by default the one around
@@ -16,10 +17,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.animation import FuncAnimation, PillowWriter  # noqa: E402
-from matplotlib.collections import PolyCollection  # noqa: E402
+from matplotlib.collections import LineCollection, PolyCollection  # noqa: E402
+from matplotlib.patches import Circle, Rectangle  # noqa: E402
 from numpy.typing import NDArray  # noqa: E402
 
 from geometry.validation import GeometryInputError, positive_float  # noqa: E402
+from geometry.broadphase import SpatialGrid  # noqa: E402
 from scenarios.traffic import TrafficRun  # noqa: E402
 
 KIND_COLORS = ("tab:blue", "tab:olive")
@@ -117,5 +120,56 @@ def save_traffic_gif(run: TrafficRun, path: str | Path, window: float = 160.0, f
 
     out = Path(path)
     FuncAnimation(fig, draw, frames=frames, blit=False).save(out, writer=PillowWriter(fps=fps), dpi=70)
+    plt.close(fig)
+    return out
+
+
+def _draw_grid_panel(ax: plt.Axes, run: TrafficRun, step: int, grid: SpatialGrid, x0: float, x1: float) -> None:
+    """Cells, one vehicle's checked neighbourhood, and its candidate / colliding partners."""
+    vehicles = _draw_road(ax, run, x0, x1)
+    _update_vehicles(vehicles, run, step, x0, x1)
+    d, k = grid.spacing, grid.reach
+    for i in range(int(np.floor(x0 / d)), int(np.ceil(x1 / d)) + 1):
+        ax.axvline((i + 0.5) * d, color="0.5", lw=0.4, zorder=1.5)
+    for j in range(-1, int(np.ceil(run.height / d)) + 2):
+        ax.axhline((j + 0.5) * d, color="0.5", lw=0.4, zorder=1.5)
+    poses = run.poses[step]
+    pairs = run.pairs[step]
+    me = int(pairs[0, 0]) if len(pairs) else int(np.argmin(np.abs(poses[:, 0] - 0.5 * (x0 + x1))))
+    ci, cj = grid.cells(poses[me : me + 1, :2])[0]
+    ax.add_patch(Rectangle(((ci - k - 0.5) * d, (cj - k - 0.5) * d), (2 * k + 1) * d, (2 * k + 1) * d,
+                           facecolor="gold", alpha=0.25, zorder=1.6))
+    ax.add_patch(Circle(poses[me, :2], run.fleet.radii[me], fill=False, ls="--", color="black", lw=0.8, zorder=3))
+    candidates = grid.candidate_pairs(poses[:, :2])
+    partners = np.concatenate([candidates[candidates[:, 0] == me, 1], candidates[candidates[:, 1] == me, 0]])
+    hits = set(pairs[pairs[:, 0] == me, 1].tolist()) | set(pairs[pairs[:, 1] == me, 0].tolist())
+    segments = [(poses[me, :2], poses[p, :2]) for p in partners]
+    colors = ["tab:red" if p in hits else "0.2" for p in partners]
+    ax.add_collection(LineCollection(segments, colors=colors, linewidths=1.0, zorder=4))
+    ax.set_title(
+        f"d = {d:.2f} m: (2k+1)^2 = {grid.cells_checked} cells per vehicle; vehicle {me} has "
+        f"{len(partners)} candidates, {len(hits)} collide"
+        + (" (d < r*sqrt(2): one vehicle per cell)" if grid.single_occupancy else ""),
+        fontsize=9,
+    )
+
+
+def save_grid_png(run: TrafficRun, path: str | Path, spacings: tuple[float | None, ...] = (None,), window: float = 70.0) -> Path:
+    """Write a PNG of the spatial grid at ``focus_step``, one panel per grid spacing (None = 2R).
+
+    Each panel shows the cells, the (2k+1)^2 neighbourhood checked for one
+    colliding vehicle (shaded), its bounding circle, and lines to its
+    candidate partners (red where they collide).
+    """
+    if not spacings:
+        raise GeometryInputError("spacings: expected at least one grid spacing")
+    x0, x1 = focus_window(run, window)
+    step = focus_step(run)
+    fig, axes = plt.subplots(len(spacings), 1, figsize=(9, 2.4 * len(spacings)), squeeze=False)
+    for ax, spacing in zip(axes[:, 0], spacings):
+        _draw_grid_panel(ax, run, step, SpatialGrid(run.grid.circumradius, run.grid.inradius, spacing), x0, x1)
+    fig.tight_layout()
+    out = Path(path)
+    fig.savefig(out, dpi=90)
     plt.close(fig)
     return out

@@ -1,6 +1,7 @@
 """``motionlab traffic``: simulate highway traffic, detect collisions each step, compare methods.
 
-Writes ``traffic.png``, ``traffic.gif`` (unless ``--no-gif``) and a viewer page ``traffic.html`` to ``--out``.
+Writes ``traffic.png``, ``traffic_grid.png``, ``traffic.gif`` (unless ``--no-gif``) and a viewer page
+``traffic.html`` to ``--out``.
 """
 
 from __future__ import annotations
@@ -10,7 +11,7 @@ import json
 from pathlib import Path
 
 from scenarios.traffic import TrafficRun, simulate_traffic
-from scenarios.traffic_render import save_traffic_gif, save_traffic_png
+from scenarios.traffic_render import save_grid_png, save_traffic_gif, save_traffic_png
 from scenarios.traffic_view import save_traffic_html
 
 ALL_PAIRS_DEFAULT_LIMIT = 2000
@@ -40,7 +41,10 @@ def _write_outputs(run_result: TrafficRun, out: Path, gif: bool) -> dict[str, st
     if out.exists() and not out.is_dir():
         raise ValueError(f"--out: {out} exists and is not a directory")
     out.mkdir(parents=True, exist_ok=True)
-    files = {"png": str(save_traffic_png(run_result, out / "traffic.png"))}
+    files = {
+        "png": str(save_traffic_png(run_result, out / "traffic.png")),
+        "grid_png": str(save_grid_png(run_result, out / "traffic_grid.png", spacings=(run_result.grid.spacing,))),
+    }
     if gif:
         files["gif"] = str(save_traffic_gif(run_result, out / "traffic.gif"))
     files["html"] = str(save_traffic_html(run_result, out / "traffic.html"))

@@ -12,7 +12,7 @@ from PIL import Image
 from geometry.broadphase import all_pairs_collisions
 from geometry.validation import GeometryInputError
 from scenarios.traffic import HighwayOptions, initial_traffic, poses, simulate_traffic
-from scenarios.traffic_render import focus_step, save_traffic_gif, save_traffic_png
+from scenarios.traffic_render import focus_step, save_grid_png, save_traffic_gif, save_traffic_png
 from scenarios.traffic_view import PARKED_Z, save_traffic_html, shown_frames, traffic_viewer, vehicle_tracks
 
 
@@ -77,6 +77,11 @@ def test_png_and_gif_are_written(tmp_path, busy_run) -> None:
         red = np.count_nonzero(np.all(np.asarray(image.convert("RGB")) == (214, 39, 40), axis=-1))
     assert colours > 100
     assert busy_run.pairs_per_step[focus_step(busy_run)] > 0 and red > 20  # colliding vehicles drawn red
+    grid_png = save_grid_png(busy_run, tmp_path / "grid.png", spacings=(None, 2.0))
+    with Image.open(grid_png) as image:
+        assert image.size[1] > image.size[0] / 2  # two stacked panels
+    with pytest.raises(GeometryInputError, match="spacings"):
+        save_grid_png(busy_run, tmp_path / "none.png", spacings=())
     gif = save_traffic_gif(busy_run, tmp_path / "traffic.gif", max_frames=12)
     with Image.open(gif) as animation:
         assert animation.n_frames == 12

@@ -54,6 +54,7 @@ def test_writes_gif_and_text_summary(capsys, tmp_path) -> None:
     with Image.open(tmp_path / "run" / "traffic.gif") as animation:
         assert animation.n_frames == 4
     assert (tmp_path / "run" / "traffic.png").stat().st_size > 0
+    assert (tmp_path / "run" / "traffic_grid.png").stat().st_size > 0
     assert "<html" in (tmp_path / "run" / "traffic.html").read_text(encoding="utf-8").lower()
 
 
