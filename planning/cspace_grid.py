@@ -225,6 +225,8 @@ def cspace_grid(
     """
     if not isinstance(env, GripperEnv):
         raise GeometryInputError(f"env: expected a GripperEnv, got {type(env).__name__}")
+    if not isinstance(self_collision, (bool, np.bool_)):
+        raise GeometryInputError(f"self_collision: expected True or False, got {self_collision!r}")
     res = check_resolution(resolution, GRID_BYTES_PER_CELL)
     started = time.perf_counter()
     robot, obstacles = env.robot, env.obstacles

@@ -141,6 +141,13 @@ def test_bad_resolution_refused_before_any_work(
         cspace_grid(ENVS["gripper_cluttered"], resolution)  # type: ignore[arg-type]
 
 
+def test_bad_env_and_switch_rejected() -> None:
+    with pytest.raises(GeometryInputError, match="expected a GripperEnv"):
+        cspace_grid("gripper_empty.env", 8)  # type: ignore[arg-type]
+    with pytest.raises(GeometryInputError, match="self_collision: expected True or False"):
+        cspace_grid(ENVS["gripper_empty"], 8, self_collision="no")  # type: ignore[arg-type]
+
+
 def test_memory_estimate_uses_available_ram(monkeypatch: pytest.MonkeyPatch) -> None:
     class TinyMachine:
         available = 1_000_000  # bytes
