@@ -19,6 +19,7 @@ COMMAND_MODULES = (
     "scenarios.commands.list_scenarios",
     "scenarios.commands.cspace",
     "scenarios.commands.traffic",
+    "scenarios.commands.bench",
 )
 
 

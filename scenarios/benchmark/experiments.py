@@ -18,6 +18,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from datetime import datetime, timezone
 
+from planning.planners import planner_spec
 from scenarios.benchmark.worker import RunRecord
 
 PLANNER_STATUSES = (
@@ -105,7 +106,7 @@ def experiment_name(scenario: str) -> str:
 def _block(config: str, rows: Sequence[RunRecord]) -> PlannerBlock:
     first = rows[0]
     settings = (("planner", first.planner), ("shortcut", str(first.shortcut).lower()), ("time_limit", repr(first.time_limit_s)))
-    optimizing = any(r.progress for r in rows)
+    optimizing = planner_spec(first.planner).optimizing
     return PlannerBlock(
         name=f"geometric_{config}",
         settings=settings,

@@ -1,0 +1,47 @@
+"""Everything ``motionlab bench`` writes from the records of a sweep, besides the result rows."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import replace
+from pathlib import Path
+
+from scenarios.benchmark import plots
+from scenarios.benchmark.arena_db import write_database
+from scenarios.benchmark.experiments import group_experiments
+from scenarios.benchmark.ompl_log import write_logs
+from scenarios.benchmark.report import ReportInputs, write_report
+from scenarios.benchmark.runs import RunSpec
+from scenarios.benchmark.stats import ConfigSummary, summarize
+from scenarios.benchmark.viewer_pages import write_best_paths
+from scenarios.benchmark.worker import RunRecord
+
+REPORT_NAME = "report.md"
+DATABASE_NAME = "benchmark.db"
+LOG_DIRECTORY = "logs"
+
+
+def write_outputs(
+    records: Sequence[RunRecord], specs: Sequence[RunSpec], out: Path, inputs: ReportInputs
+) -> tuple[Path, list[ConfigSummary]]:
+    """Write OMPL logs, benchmark.db, PNG plots, best-path pages and report.md into ``out``.
+
+    Returns the report path and the per-(scenario, configuration) summaries.
+    """
+    summaries = summarize(records)
+    experiments = group_experiments(records)
+    write_logs(experiments, out / LOG_DIRECTORY)
+    write_database(experiments, out / DATABASE_NAME)
+    figures = [
+        (plots.success_bars(summaries, out / "success.png"), "success rate with Wilson 95% intervals"),
+        (plots.time_boxplots(records, out / "time.png"), "time to first solution"),
+        (plots.length_boxplots(records, out / "length.png"), "path length"),
+        (plots.cost_over_time(records, out / "cost_over_time.png"), "best path length over time, optimizing planners"),
+    ]
+    pages = write_best_paths(records, {spec.key: spec for spec in specs}, out)
+    inputs = replace(
+        inputs,
+        plots=inputs.plots + tuple((path.name, caption) for path, caption in figures if path is not None),
+        viewers=tuple((scenario, path.name) for scenario, path in pages.items()),
+    )
+    return write_report(summaries, inputs, out / REPORT_NAME), summaries

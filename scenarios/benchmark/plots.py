@@ -1,0 +1,173 @@
+"""Benchmark plots (matplotlib, Agg backend): one PNG per kind, one panel per scenario.
+
+``time_boxplots``, ``length_boxplots``: distributions over successful runs.
+``success_bars``: success rate with Wilson 95% error bars. ``cost_over_time``:
+median best path length over time (with the interquartile band) of the
+optimizing planners. ``scaling_plots``: success, time and length against the
+number of disks.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.axes import Axes  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+from planning.planners import planner_spec  # noqa: E402
+from scenarios.benchmark.stats import ConfigSummary  # noqa: E402
+from scenarios.benchmark.worker import RunRecord  # noqa: E402
+
+DPI = 90
+
+
+def _ordered(items: Sequence[str]) -> list[str]:
+    return list(dict.fromkeys(items))
+
+
+def _panels(count: int, title: str) -> tuple[Figure, list[Axes]]:
+    columns = min(count, 3)
+    rows = math.ceil(count / columns)
+    fig, axes = plt.subplots(rows, columns, figsize=(4.2 * columns, 3.4 * rows), squeeze=False)
+    flat = list(axes.ravel())
+    for ax in flat[count:]:
+        ax.set_visible(False)
+    fig.suptitle(title)
+    return fig, flat[:count]
+
+
+def _save(fig: Figure, path: Path) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.tight_layout()
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)
+    return path
+
+
+def _boxplots(records: Sequence[RunRecord], value: Callable[[RunRecord], float], ylabel: str, title: str, path: Path, log: bool) -> Path:
+    scenarios = _ordered([r.scenario for r in records])
+    configs = _ordered([r.config for r in records])
+    fig, axes = _panels(len(scenarios), title)
+    for ax, scenario in zip(axes, scenarios):
+        data = [
+            [value(r) for r in records if r.scenario == scenario and r.config == c and r.solved and math.isfinite(value(r))]
+            for c in configs
+        ]
+        positions = [i for i, d in enumerate(data) if d]
+        if positions:
+            ax.boxplot([data[i] for i in positions], positions=positions, widths=0.6)
+        for i, d in enumerate(data):
+            if not d:
+                ax.text(i, 0.5, "no\nsolution", transform=ax.get_xaxis_transform(), ha="center", va="center", color="0.4", fontsize=8)
+        ax.set_xticks(range(len(configs)), configs, rotation=25, ha="right", fontsize=8)
+        ax.set_xlim(-0.6, len(configs) - 0.4)
+        if log and positions:
+            ax.set_yscale("log")
+        ax.set_title(scenario, fontsize=10)
+        ax.set_ylabel(ylabel)
+        ax.grid(axis="y", alpha=0.3)
+    return _save(fig, path)
+
+
+def time_boxplots(records: Sequence[RunRecord], path: Path) -> Path:
+    """Box plots of the time to the first solution (s, log scale) per configuration."""
+    return _boxplots(records, lambda r: r.time_to_first_solution_s, "time to first solution (s)", "Planning time (solved runs)", path, log=True)
+
+
+def length_boxplots(records: Sequence[RunRecord], path: Path) -> Path:
+    """Box plots of the final path length per configuration."""
+    return _boxplots(records, lambda r: r.length, "path length", "Path length (solved runs)", path, log=False)
+
+
+def success_bars(summaries: Sequence[ConfigSummary], path: Path) -> Path:
+    """Success rate (%) per configuration with Wilson 95% interval error bars."""
+    scenarios = _ordered([s.scenario for s in summaries])
+    fig, axes = _panels(len(scenarios), "Success rate with Wilson 95% intervals")
+    for ax, scenario in zip(axes, scenarios):
+        rows = [s for s in summaries if s.scenario == scenario]
+        rate = np.array([100 * s.success_rate for s in rows])
+        low = np.array([100 * s.success_interval[0] for s in rows])
+        high = np.array([100 * s.success_interval[1] for s in rows])
+        x = np.arange(len(rows))
+        ax.bar(x, rate, color="tab:blue", alpha=0.75)
+        ax.errorbar(x, rate, yerr=[rate - low, high - rate], fmt="none", ecolor="black", capsize=4)
+        ax.set_xticks(x, [s.config for s in rows], rotation=25, ha="right", fontsize=8)
+        ax.set_ylim(0, 105)
+        ax.set_ylabel("success (%)")
+        ax.set_title(f"{scenario} (n = {rows[0].runs})", fontsize=10)
+        ax.grid(axis="y", alpha=0.3)
+    return _save(fig, path)
+
+
+def _step_values(samples: Sequence[tuple[float, float]], grid: np.ndarray) -> np.ndarray:
+    """Best cost at each grid time (NaN before the first solution)."""
+    out = np.full(len(grid), np.nan)
+    if samples:
+        times = np.array([t for t, _ in samples])
+        costs = np.array([c for _, c in samples])
+        index = np.searchsorted(times, grid, side="right") - 1
+        out[index >= 0] = costs[index[index >= 0]]
+    return out
+
+
+def cost_over_time(records: Sequence[RunRecord], path: Path) -> Path | None:
+    """Median best path length over time of the optimizing configurations; None if there are none."""
+    optimizing = [r for r in records if planner_spec(r.planner).optimizing]
+    if not optimizing:
+        return None
+    scenarios = _ordered([r.scenario for r in optimizing])
+    fig, axes = _panels(len(scenarios), "Best path length over time, before shortcutting (median and IQR of solved runs)")
+    for ax, scenario in zip(axes, scenarios):
+        rows = [r for r in optimizing if r.scenario == scenario]
+        grid = np.linspace(0.0, max(r.time_limit_s for r in rows), 200)
+        for config in _ordered([r.config for r in rows]):
+            curves = np.array([_step_values(r.progress, grid) for r in rows if r.config == config])
+            solved = np.isfinite(curves)
+            # Quantiles over the runs that have a solution at each time.
+            usable = solved.sum(axis=0) > 0
+            q = np.full((3, len(grid)), np.nan)
+            q[:, usable] = np.nanpercentile(curves[:, usable], [25, 50, 75], axis=0)
+            (line,) = ax.plot(grid, q[1], label=config)
+            ax.fill_between(grid, q[0], q[2], color=line.get_color(), alpha=0.2)
+        ax.set_title(scenario, fontsize=10)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("best path length")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    return _save(fig, path)
+
+
+def scaling_plots(summaries: Sequence[ConfigSummary], disk_counts: dict[str, int], path: Path) -> Path:
+    """Success rate, median time and median length against the number of disks, one line per configuration.
+
+    ``disk_counts`` maps each summary's scenario name to its number of disks.
+    """
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.6))
+    for config in _ordered([s.config for s in summaries]):
+        rows = sorted((s for s in summaries if s.config == config), key=lambda s: disk_counts[s.scenario])
+        n = np.array([disk_counts[s.scenario] for s in rows])
+        rate = np.array([100 * s.success_rate for s in rows])
+        low = np.array([100 * s.success_interval[0] for s in rows])
+        high = np.array([100 * s.success_interval[1] for s in rows])
+        (line,) = axes[0].plot(n, rate, marker="o", label=config)
+        axes[0].fill_between(n, low, high, color=line.get_color(), alpha=0.15)
+        axes[1].plot(n, [s.time.median for s in rows], marker="o", color=line.get_color())
+        axes[2].plot(n, [s.length.median for s in rows], marker="o", color=line.get_color())
+    labels = ("success (%) with Wilson 95%", "median time to first solution (s)", "median path length")
+    for ax, label in zip(axes, labels):
+        ax.set_xlabel("number of disks N")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axes[0].set_ylim(0, 105)
+    axes[1].set_yscale("log")
+    axes[0].legend(fontsize=8)
+    fig.suptitle("N-disk scaling")
+    return _save(fig, path)

@@ -1,0 +1,43 @@
+"""Viewer pages: the best (shortest successful) path of each scenario as a static meshcat HTML page."""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+import numpy as np
+
+from scenarios.benchmark.runs import RunSpec
+from scenarios.benchmark.scenario_json import scenario_from_json
+from scenarios.benchmark.worker import RunRecord
+from scenarios.view import Viewer, add_scenario, animate_disk_path
+
+
+def best_records(records: Sequence[RunRecord]) -> dict[str, RunRecord]:
+    """Scenario name -> its shortest exact successful run (scenarios without one are left out)."""
+    best: dict[str, RunRecord] = {}
+    for record in records:
+        if record.solved and record.exact and (record.scenario not in best or record.length < best[record.scenario].length):
+            best[record.scenario] = record
+    return best
+
+
+def file_stem(name: str) -> str:
+    """``name`` as a file-name stem (letters, digits, ``_.-``)."""
+    return re.sub(r"[^A-Za-z0-9_.-]", "_", name) or "_"
+
+
+def write_best_paths(records: Sequence[RunRecord], specs: Mapping[str, RunSpec], directory: Path) -> dict[str, Path]:
+    """Write ``best_<scenario>.html`` per scenario with a solution; returns scenario -> page.
+
+    ``specs`` maps run keys to specs, which carry the exact problem instance of each run.
+    """
+    pages = {}
+    for scenario_name, record in best_records(records).items():
+        scenario = scenario_from_json(specs[record.key].scenario_json)
+        viewer = Viewer(title=f"{scenario_name}: {record.config}, seed {record.seed}, length {record.length:.3f}")
+        add_scenario(viewer, scenario)
+        animate_disk_path(viewer, scenario, np.array(record.path))
+        pages[scenario_name] = viewer.save_html(directory / f"best_{file_stem(scenario_name)}.html")
+    return pages

@@ -1,0 +1,101 @@
+"""``motionlab bench``: compare planners over scenarios and seeds, or run the N-disk scaling study.
+
+Writes into ``--out``: results.csv and results.jsonl (one row per run; a
+rerun resumes), OMPL benchmark logs under logs/, the Planner Arena database
+benchmark.db, PNG plots, best-path viewer pages and report.md. Prints the
+summary table and the report path.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shlex
+import sys
+from pathlib import Path
+
+from planning.planners import PLANNERS
+from scenarios.benchmark.executors import LOCAL_CLUSTER, make_backend, validate_jobs
+from scenarios.benchmark.outputs import write_outputs
+from scenarios.benchmark.plots import scaling_plots
+from scenarios.benchmark.report import ReportInputs, console_table
+from scenarios.benchmark.runs import DEFAULT_CONFIGS, SHORTCUT_SUFFIX, build_runs, parse_config, validate_sweep
+from scenarios.benchmark.scaling import ScalingOptions, run_scaling, scaling_section
+from scenarios.benchmark.store import ResultStore
+from scenarios.benchmark.sweep import run_sweep
+from scenarios.builtin import BUILDERS, INFEASIBLE
+from scenarios.catalog import resolve_scenario
+
+DEMO = {"scenarios": list(BUILDERS), "planners": list(DEFAULT_CONFIGS), "seeds": 10, "time": 2.0}
+"""What ``--demo`` runs: every built-in scenario, the default planners, 10 seeds, 2 s."""
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser("bench", help="benchmark planners over scenarios and seeds")
+    parser.add_argument("--scenarios", nargs="+", metavar="NAME_OR_FILE", help="built-in names or TOML files (default: all built-ins)")
+    parser.add_argument(
+        "--planners",
+        nargs="+",
+        metavar="CONFIG",
+        help=f"planner names ({', '.join(PLANNERS)}), each optionally with {SHORTCUT_SUFFIX} (default: {' '.join(DEFAULT_CONFIGS)})",
+    )
+    parser.add_argument("--seeds", type=int, metavar="N", help="runs per planner and scenario, seeds 1..N (default 10)")
+    parser.add_argument("--time", type=float, metavar="S", help="time budget per run in seconds (default 2)")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, metavar="J", help="worker processes (default: CPU count)")
+    parser.add_argument("--dask", metavar="ADDRESS", help=f"run on a Dask scheduler at ADDRESS, or '{LOCAL_CLUSTER}' for a loopback LocalCluster")
+    parser.add_argument("--out", type=Path, default=Path("out/bench"), metavar="DIR", help="output directory (default out/bench)")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+    parser.add_argument("--demo", action="store_true", help="the short demo: all built-ins, default planners, 10 seeds, 2 s")
+    parser.add_argument("--scaling", action="store_true", help="N-disk scaling study (N = 2, 3, ... until success collapses)")
+    parser.add_argument("--max-disks", type=int, default=ScalingOptions.max_disks, metavar="N", help="largest N of --scaling")
+    parser.set_defaults(handler=run)
+
+
+def _settings(args: argparse.Namespace) -> dict[str, object]:
+    chosen = {key: getattr(args, key) for key in DEMO}
+    if args.demo:
+        given = [f"--{key}" for key, value in chosen.items() if value is not None]
+        if given or args.scaling:
+            raise ValueError(f"--demo: fixes scenarios, planners, seeds and time; drop {', '.join(given) or '--scaling'}")
+        return dict(DEMO)
+    return {key: DEMO[key] if value is None else value for key, value in chosen.items()}
+
+
+def run(args: argparse.Namespace) -> int:
+    settings = _settings(args)
+    configs = [parse_config(name) for name in settings["planners"]]  # type: ignore[attr-defined]
+    seeds, time_limit = int(settings["seeds"]), float(settings["time"])  # type: ignore[call-overload, arg-type]
+    validate_sweep(seeds, time_limit)
+    validate_jobs(args.jobs)
+    if args.out.exists() and not args.out.is_dir():
+        raise ValueError(f"--out: {args.out} exists and is not a directory")
+    if args.scaling and args.scenarios is not None:
+        raise ValueError("--scaling: generates its own random problems; drop --scenarios")
+    options = ScalingOptions(max_disks=args.max_disks) if args.scaling else None
+    scenarios = [] if args.scaling else [resolve_scenario(name) for name in settings["scenarios"]]  # type: ignore[attr-defined]
+    store = ResultStore(args.out)
+    backend = make_backend(args.jobs, args.dask)
+    try:
+        if options is not None:
+            result = run_scaling(configs, seeds, time_limit, store, backend, options, show_progress=not args.quiet)
+            records, specs = result.records, result.specs
+            plot = scaling_plots(result.summaries, result.disk_counts, args.out / "scaling.png")
+            extra: tuple[str, ...] = (scaling_section(result, plot.name),)
+        else:
+            specs = build_runs(scenarios, configs, seeds, time_limit)
+            records = run_sweep(specs, store, backend, show_progress=not args.quiet)
+            extra = ()
+    finally:
+        backend.close()
+    inputs = ReportInputs(
+        command=shlex.join(["motionlab", *sys.argv[1:]]) if sys.argv[1:] else "motionlab bench",
+        time_limit_s=time_limit,
+        seeds=seeds,
+        runs=len(records),
+        infeasible=INFEASIBLE,
+        extra_sections=extra,
+    )
+    report, summaries = write_outputs(records, specs, args.out, inputs)
+    print(console_table(summaries))
+    print(f"report: {report}")
+    return 0
