@@ -18,6 +18,8 @@ from planning.disk_checker import DiskFleetChecker
 from planning.disk_space import DiskFleetStateSpace
 from planning.path_metrics import fleet_path_length, fleet_turning_angle
 from planning.problem import Scenario
+from planning.se2_space import SE2CSpace
+from robots.diff_drive import DiffDrive
 from robots.disk_fleet import DiskFleet
 
 Array = NDArray[np.float64]
@@ -88,7 +90,7 @@ class ScenarioError(GeometryInputError):
     """The scenario is well-formed but unusable, e.g. its start is in collision."""
 
 
-_CSPACE_BUILDERS: dict[type, type] = {DiskFleet: DiskFleetCSpace}
+_CSPACE_BUILDERS: dict[type, type] = {DiskFleet: DiskFleetCSpace, DiffDrive: SE2CSpace}
 """Robot model type -> the CSpace class that plans for it."""
 
 

@@ -3,15 +3,17 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Union
 
 import numpy as np
 from numpy.typing import NDArray
 
 from geometry.shapes import Rectangle, Shape
 from geometry.validation import GeometryInputError
+from robots.diff_drive import DiffDrive
 from robots.disk_fleet import DiskFleet
 
-Robot = DiskFleet
+Robot = Union[DiskFleet, DiffDrive]
 """Robot models ``plan`` accepts."""
 
 

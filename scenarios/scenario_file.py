@@ -37,6 +37,7 @@ from geometry.validation import GeometryInputError, finite_array
 from planning.cspace import cspace_for
 from planning.problem import Robot, Scenario
 from robots.disk_fleet import DiskFleet
+from scenarios.ddrive_scenarios import diff_drive_robot
 
 
 class ScenarioFileError(GeometryInputError):
@@ -119,7 +120,7 @@ def _disk_robot(table: Mapping[str, Any]) -> tuple[Robot, Any, Any]:
     return DiskFleet(finite_array(radii, "robot.radii", (None,))), table["start"], table["goal"]
 
 
-ROBOT_KINDS: dict[str, Callable[[Mapping[str, Any]], tuple[Robot, Any, Any]]] = {"disks": _disk_robot}
+ROBOT_KINDS: dict[str, Callable[[Mapping[str, Any]], tuple[Robot, Any, Any]]] = {"disks": _disk_robot, "diff_drive": diff_drive_robot}
 """``[robot] kind`` -> parser returning (robot, start, goal)."""
 
 

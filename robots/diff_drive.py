@@ -1,0 +1,254 @@
+"""A differential-drive robot: two wheels on one axle and a convex polygonal footprint.
+
+The configuration is the pose ``(x, y, theta)`` of the axle midpoint (the
+reference point, workspace units) and the heading (rad, counter-clockwise
+from the world x axis). With wheel angular velocities ``vl``, ``vr`` (rad/s),
+wheel radius ``r`` and wheel base ``L`` (distance between the wheels),
+
+    v     = r (vl + vr) / 2        forward speed (units/s)
+    omega = r (vr - vl) / L        turn rate (rad/s)
+
+(Siegwart, Nourbakhsh & Scaramuzza 2011, "Introduction to Autonomous Mobile
+Robots", 2nd ed., section 3.2). For constant wheel velocities the reference
+point moves along a circular arc of radius v / omega, or a straight line when
+vl = vr; ``propagate`` integrates this in closed form.
+
+Between two poses the robot moves by ``steer``: turn in place, drive
+straight (forwards or backwards), turn in place. That is the only motion a
+differential drive can make between poses without curving, and it is what
+the planners' edges mean.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from geometry.shapes import ConvexPolygon, Pose2
+from geometry.validation import GeometryInputError, finite_array, finite_float, positive_float
+
+Array = NDArray[np.float64]
+
+Command = tuple[float, float, float]
+"""One piecewise-constant wheel command ``(vl, vr, dt)`` in rad/s, rad/s, s."""
+
+
+def wrap_angle(angle: Array | float) -> Array:
+    """Angles wrapped into [-pi, pi) (rad)."""
+    return np.mod(np.asarray(angle, dtype=float) + math.pi, 2.0 * math.pi) - math.pi
+
+
+@dataclass(frozen=True)
+class SteerMotion:
+    """The turn-drive-turn motion between two poses.
+
+    Attributes
+    ----------
+    turn_first
+        Rotation in place at the start (rad, signed, |.| <= pi).
+    heading
+        Heading while driving (rad).
+    distance
+        Signed straight drive (workspace units); negative drives backwards.
+    turn_last
+        Rotation in place at the end (rad, signed).
+    """
+
+    turn_first: float
+    heading: float
+    distance: float
+    turn_last: float
+
+    @property
+    def rotation(self) -> float:
+        """Total absolute rotation (rad)."""
+        return abs(self.turn_first) + abs(self.turn_last)
+
+
+ANGLE_EPS = 1e-12
+"""Turns smaller than this (rad) are rounding noise and become zero."""
+
+
+def _turn(angle: float) -> float:
+    wrapped = float(wrap_angle(angle))
+    return 0.0 if abs(wrapped) < ANGLE_EPS else wrapped
+
+
+def steer(q0: Array, q1: Array) -> SteerMotion:
+    """The turn-drive-turn motion from pose ``q0`` to pose ``q1`` with the least rotation.
+
+    The robot turns to face the target position (or to face away from it and
+    drive backwards, whichever needs less total rotation; forwards on a tie),
+    drives straight, then turns to the target heading. Poses at the same
+    position give a single rotation along the shorter arc.
+    """
+    x0, y0, t0 = (float(v) for v in q0)
+    x1, y1, t1 = (float(v) for v in q1)
+    dx, dy = x1 - x0, y1 - y0
+    distance = math.hypot(dx, dy)
+    if distance <= 1e-12:
+        return SteerMotion(_turn(t1 - t0), t0, 0.0, 0.0)
+    bearing = math.atan2(dy, dx)
+    forward = (_turn(bearing - t0), _turn(t1 - bearing))
+    backward_heading = bearing + math.pi
+    backward = (_turn(backward_heading - t0), _turn(t1 - backward_heading))
+    if abs(backward[0]) + abs(backward[1]) < abs(forward[0]) + abs(forward[1]) - 1e-12:
+        return SteerMotion(backward[0], t0 + backward[0], -distance, backward[1])
+    return SteerMotion(forward[0], t0 + forward[0], distance, forward[1])
+
+
+@dataclass(frozen=True, eq=False)
+class DiffDrive:
+    """A differential-drive robot.
+
+    Attributes
+    ----------
+    wheel_base
+        Distance L between the two wheels (workspace units, > 0).
+    wheel_radius
+        Wheel radius r (workspace units, > 0).
+    footprint
+        (k, 2) strictly convex polygon in the robot frame (x forward, y left),
+        stored counter-clockwise. It must contain the reference point (the
+        origin, the axle midpoint) so that turning in place sweeps a region the
+        swept checks can bound (``geometry.footprint_kernels``).
+    max_wheel_speed
+        Optional limit on |vl| and |vr| (rad/s); None means unlimited.
+    """
+
+    wheel_base: float
+    wheel_radius: float
+    footprint: Array
+    max_wheel_speed: float | None = None
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "wheel_base", positive_float(self.wheel_base, "robot.wheel_base"))
+        object.__setattr__(self, "wheel_radius", positive_float(self.wheel_radius, "robot.wheel_radius"))
+        if self.max_wheel_speed is not None:
+            object.__setattr__(self, "max_wheel_speed", positive_float(self.max_wheel_speed, "robot.max_wheel_speed"))
+        try:
+            polygon = ConvexPolygon(finite_array(self.footprint, "robot.footprint", (None, 2)))
+        except GeometryInputError as error:
+            raise GeometryInputError(f"robot.footprint: {error}") from None
+        v = polygon.local_vertices
+        edges = np.roll(v, -1, axis=0) - v
+        if np.any(edges[:, 0] * (-v[:, 1]) - edges[:, 1] * (-v[:, 0]) < -1e-12):
+            raise GeometryInputError("robot.footprint: expected a polygon containing the reference point (0, 0), the axle midpoint")
+        object.__setattr__(self, "footprint", v)
+
+    @property
+    def radius(self) -> float:
+        """Largest distance from the reference point to the footprint (workspace units)."""
+        return float(np.linalg.norm(self.footprint, axis=1).max())
+
+    @property
+    def dimension(self) -> int:
+        """C-space dimension (3: x, y, theta)."""
+        return 3
+
+    def body_velocity(self, vl: float, vr: float) -> tuple[float, float]:
+        """Forward speed (units/s) and turn rate (rad/s) for wheel velocities (rad/s)."""
+        return self.wheel_radius * (vl + vr) / 2.0, self.wheel_radius * (vr - vl) / self.wheel_base
+
+    def wheel_velocities(self, v: float, omega: float) -> tuple[float, float]:
+        """Wheel velocities (vl, vr) in rad/s giving forward speed ``v`` and turn rate ``omega``."""
+        half = omega * self.wheel_base / 2.0
+        return (v - half) / self.wheel_radius, (v + half) / self.wheel_radius
+
+    def check_command(self, command: Sequence[float], field: str = "command") -> Command:
+        """Validate one ``(vl, vr, dt)``: finite, dt >= 0, wheel speeds within the limit."""
+        if len(command) != 3:
+            raise GeometryInputError(f"{field}: expected (vl, vr, dt), got {command!r}")
+        vl, vr, dt = (finite_float(c, f"{field}[{i}]") for i, c in enumerate(command))
+        if dt < 0.0:
+            raise GeometryInputError(f"{field}: expected dt >= 0 s, got {dt:g}")
+        limit = self.max_wheel_speed
+        if limit is not None and max(abs(vl), abs(vr)) > limit * (1.0 + 1e-12):
+            raise GeometryInputError(f"{field}: wheel speeds ({vl:g}, {vr:g}) rad/s exceed the limit {limit:g} rad/s")
+        return vl, vr, dt
+
+    def propagate(self, pose: Array, vl: float, vr: float, dt: Array | float) -> Array:
+        """Exact pose after constant wheel velocities for ``dt`` seconds.
+
+        Parameters
+        ----------
+        pose
+            Start pose (3,).
+        vl, vr
+            Wheel angular velocities (rad/s).
+        dt
+            Duration(s) in seconds, scalar or (T,).
+
+        Returns
+        -------
+        ndarray
+            (3,) for scalar ``dt``, else (T, 3). The heading is not wrapped.
+
+        The chord of the arc has length v dt sinc(omega dt / 2) and direction
+        theta + omega dt / 2, which is exact for every omega including 0 and
+        stable for tiny omega.
+        """
+        x, y, theta = (float(p) for p in pose)
+        v, omega = self.body_velocity(vl, vr)
+        t = np.asarray(dt, dtype=float)
+        half = 0.5 * omega * t
+        chord = v * t * np.sinc(half / math.pi)
+        out = np.stack([x + chord * np.cos(theta + half), y + chord * np.sin(theta + half), theta + 2.0 * half], axis=-1)
+        return out
+
+    def simulate(self, start: Array, commands: Sequence[Sequence[float]]) -> Array:
+        """Poses (n + 1, 3) at the start and after each of ``n`` wheel commands (exact)."""
+        pose = self.validate_configuration(start, "start")
+        poses = [pose]
+        for i, command in enumerate(commands):
+            vl, vr, dt = self.check_command(command, f"commands[{i}]")
+            pose = self.propagate(pose, vl, vr, dt)
+            poses.append(pose)
+        return np.array(poses)
+
+    def trajectory(self, start: Array, commands: Sequence[Sequence[float]], times: Array) -> Array:
+        """Exact poses (T, 3) at absolute ``times`` (s) while executing ``commands`` from ``start``.
+
+        Times past the last command give the final pose; negative times are rejected.
+        """
+        t = finite_array(times, "times", (None,))
+        if np.any(t < 0.0):
+            raise GeometryInputError("times: expected times >= 0 s")
+        knots = self.simulate(start, commands)
+        ends = np.cumsum([0.0] + [float(c[2]) for c in commands])
+        out = np.repeat(knots[-1:], len(t), axis=0)
+        for i, (vl, vr, dt) in enumerate(commands):
+            inside = (t >= ends[i]) & (t < ends[i + 1])
+            if np.any(inside):
+                out[inside] = self.propagate(knots[i], float(vl), float(vr), t[inside] - ends[i])
+        return out
+
+    def validate_configuration(self, q: object, field: str = "configuration") -> Array:
+        """Validate a pose ``[x, y, theta]`` and return it as a (3,) array.
+
+        Only a ``goal`` may leave its heading free, written ``[x, y]`` (or with
+        a NaN heading); it is returned with ``theta = NaN``.
+        """
+        try:
+            array = np.asarray(q, dtype=float).reshape(-1)
+        except (TypeError, ValueError):
+            raise GeometryInputError(f"{field}: expected [x, y, theta], got {q!r}") from None
+        free_allowed = field == "goal"
+        if free_allowed and array.size == 2:
+            array = np.append(array, np.nan)
+        if array.size != 3:
+            expected = "[x, y, theta] or [x, y]" if free_allowed else "[x, y, theta]"
+            raise GeometryInputError(f"{field}: expected {expected}, got {array.size} numbers")
+        finite_array(array[:2], f"{field} position", (2,))
+        if math.isnan(array[2]) and free_allowed:
+            return array.copy()
+        finite_float(array[2], f"{field} heading")
+        return array.copy()
+
+    def footprint_at(self, q: Array) -> ConvexPolygon:
+        """The footprint placed at pose ``q`` as a shape."""
+        return ConvexPolygon(self.footprint, Pose2(float(q[0]), float(q[1]), float(q[2])))
