@@ -37,6 +37,7 @@ from geometry.validation import GeometryInputError, finite_array, finite_float, 
 from planning.cspace import cspace_for
 from planning.problem import Scenario
 from planning.result import PlannerGraph
+from robots.disk_fleet import DiskFleet
 from scenarios.meshcat_scene import SceneRecorder, static_html
 
 Array = NDArray[np.float64]
@@ -378,14 +379,10 @@ def frame_camera(viewer: Viewer, xmin: float, ymin: float, xmax: float, ymax: fl
     viewer.set_camera((cx, cy, 0.0), (cx, cy - 0.3 * size, 0.62 * size))
 
 
-def add_scenario(viewer: Viewer, scenario: Scenario) -> None:
-    """Draw a scenario under ``workspace/``: floor and outline, obstacles, robots, start and goal ghosts.
+def add_workspace(viewer: Viewer, scenario: Scenario) -> None:
+    """Draw a scenario's floor, outline (``workspace/outline``) and obstacles (``workspace/obstacles/<name>``).
 
-    Nodes: ``workspace/outline``, ``workspace/obstacles/<name>``,
-    ``workspace/robots/robot<k>`` (solid, at the start, the node
-    ``animate_disk_path`` moves), ``workspace/start/robot<k>`` (translucent
-    ghosts) and ``workspace/goal/robot<k>`` plus ``workspace/goal/robot<k>_ring``
-    (translucent ghost with an outline), robot k in ``robot_color(k)``.
+    Aims the camera at the workspace. Works for every robot kind.
     """
     if not isinstance(scenario, Scenario):
         raise GeometryInputError(f"scenario: expected a Scenario, got {type(scenario).__name__}")
@@ -399,21 +396,39 @@ def add_scenario(viewer: Viewer, scenario: Scenario) -> None:
         node = node if node not in used else f"{node}_{k}"
         used.add(node)
         viewer.add_shape(f"workspace/obstacles/{node}", shape, color=OBSTACLE_COLOR)
-    robot = scenario.robot
+    frame_camera(viewer, ws.xmin, ws.ymin, ws.xmax, ws.ymax)
+
+
+def _disk_fleet(scenario: Scenario) -> DiskFleet:
+    if not isinstance(scenario.robot, DiskFleet):
+        raise GeometryInputError(
+            f"scenario {scenario.name!r}: this view draws disk fleets, got a {type(scenario.robot).__name__} robot"
+        )
+    return scenario.robot
+
+
+def add_scenario(viewer: Viewer, scenario: Scenario) -> None:
+    """Draw a disk-fleet scenario: ``add_workspace``, then robots and their start and goal ghosts.
+
+    Nodes: ``workspace/robots/robot<k>`` (solid, at the start, the node
+    ``animate_disk_path`` moves), ``workspace/start/robot<k>`` (translucent
+    ghost) and ``workspace/goal/robot<k>`` plus ``workspace/goal/robot<k>_ring``
+    (translucent ghost with an outline), robot k in ``robot_color(k)``.
+    """
+    add_workspace(viewer, scenario)
+    fleet = _disk_fleet(scenario)
     ghost = dict(opacity=GHOST_OPACITY, z=-0.3 * SHAPE_HEIGHT, height=0.3 * SHAPE_HEIGHT)
-    for k, (now, goal) in enumerate(zip(robot.shapes(scenario.start), robot.shapes(scenario.goal))):
+    for k, (now, goal) in enumerate(zip(fleet.shapes(scenario.start), fleet.shapes(scenario.goal))):
         color = robot_color(k)
         viewer.add_shape(f"workspace/robots/robot{k}", now, color=color)
         viewer.add_shape(f"workspace/start/robot{k}", now, color=color, **ghost)
         viewer.add_shape(f"workspace/goal/robot{k}", goal, color=color, **ghost)
-        if isinstance(goal, Disk):
-            ring = _circle(goal.center, goal.radius, 0.6 * SHAPE_HEIGHT)
-            viewer.add_polyline(f"workspace/goal/robot{k}_ring", ring, color=color)
-    frame_camera(viewer, ws.xmin, ws.ymin, ws.xmax, ws.ymax)
+        ring = _circle(goal.center, goal.radius, 0.6 * SHAPE_HEIGHT)
+        viewer.add_polyline(f"workspace/goal/robot{k}_ring", ring, color=color)
 
 
 def _path_array(scenario: Scenario, path: object) -> Array:
-    d = scenario.robot.dimension
+    d = _disk_fleet(scenario).dimension
     if np.ndim(path) == 2 and np.shape(path)[0] == 0:
         raise GeometryInputError("path: empty (0 waypoints); was the plan solved?")
     return finite_array(path, "path", (None, d))
@@ -472,7 +487,7 @@ def animate_disk_path(viewer: Viewer, scenario: Scenario, path: object, fps: flo
 def _graph_arrays(scenario: Scenario, graph: PlannerGraph) -> tuple[Array, NDArray[np.int64]]:
     if not isinstance(graph, PlannerGraph):
         raise GeometryInputError(f"graph: expected a PlannerGraph, got {type(graph).__name__}")
-    vertices = finite_array(graph.vertices, "graph.vertices", (None, scenario.robot.dimension))
+    vertices = finite_array(graph.vertices, "graph.vertices", (None, _disk_fleet(scenario).dimension))
     edges = np.asarray(graph.edges)
     if edges.size == 0:
         return vertices, np.zeros((0, 2), dtype=np.int64)
@@ -623,3 +638,14 @@ def place_beside_workspace(viewer: Viewer, group: str, workspace: Rectangle, ext
     x0 = workspace.xmax + 0.25 * height
     viewer.place_group(group, offset=(x0, workspace.ymin, 0.0), scale=scale)
     frame_camera(viewer, workspace.xmin, workspace.ymin, x0 + scale * float(size[0]), workspace.ymax)
+
+
+def plan_scene(scenario: Scenario, path: object, graph: PlannerGraph | None = None, title: str | None = None) -> Viewer:
+    """The scene of one plan: the scenario, the planner graph when given, and the path animated when not empty."""
+    viewer = Viewer(title=title or f"motionlab: {scenario.name}")
+    add_scenario(viewer, scenario)
+    if graph is not None:
+        add_planner_graph(viewer, scenario, graph)
+    if np.size(path):
+        animate_disk_path(viewer, scenario, path)
+    return viewer

@@ -4,11 +4,15 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
+from pathlib import Path
 
 from planning.plan import PlanOptions, plan
 from planning.planners import PLANNERS
 from planning.result import PlanResult
 from scenarios.catalog import resolve_scenario
+from scenarios.live_server import LiveServer, LiveServerError
+from scenarios.view import Viewer, plan_scene
 
 JSON_KEYS = (
     "solved",
@@ -33,6 +37,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--motion", choices=("exact", "discrete"), default="exact", help="edge checking (default exact)")
     parser.add_argument("--resolution", type=float, default=0.01, help="step of the discrete edge check (workspace units)")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--view", type=Path, default=None, metavar="OUT.html", help="write the scene, planner graph and animated path as a self-contained page")
+    parser.add_argument("--serve", action="store_true", help="serve the scene live on 127.0.0.1 until Ctrl-C (falls back to writing the page)")
     parser.set_defaults(handler=run)
 
 
@@ -56,11 +62,35 @@ def summary_lines(result: PlanResult) -> list[str]:
 
 def run(args: argparse.Namespace) -> int:
     scenario = resolve_scenario(args.scenario)
-    options = PlanOptions(motion_check=args.motion, resolution=args.resolution)
+    viewing = args.view is not None or args.serve
+    options = PlanOptions(motion_check=args.motion, resolution=args.resolution, record_graph=viewing)
     result = plan(scenario, args.planner, time_limit=args.time, seed=args.seed, shortcut=args.shortcut, options=options)
     if args.json:
         record = result.to_json()
         print(json.dumps({key: record[key] for key in JSON_KEYS}))
     else:
         print("\n".join(summary_lines(result)))
+    if viewing:
+        show(args, plan_scene(scenario, result.path, result.graph, f"motionlab plan: {result.scenario} / {result.planner}"))
     return 0 if result.solved else 1
+
+
+def show(args: argparse.Namespace, viewer: Viewer) -> None:
+    """Write ``--view``, then serve with ``--serve``; a server that cannot start still leaves a page."""
+    out = sys.stderr if args.json else sys.stdout
+    if args.view is not None:
+        print(f"viewer page: {viewer.save_html(args.view)}", file=out)
+    if not args.serve:
+        return
+    try:
+        server = LiveServer(viewer).start()
+    except (LiveServerError, OSError) as error:
+        page = viewer.save_html(args.view if args.view is not None else Path("motionlab_view.html"))
+        print(f"live viewer could not start ({error}); open the static page instead: {page}", file=out)
+        return
+    with server:
+        print(f"live viewer: {server.url}  (Ctrl-C to stop)", file=out, flush=True)
+        try:
+            server.wait()
+        except KeyboardInterrupt:
+            print("live viewer stopped", file=out)
