@@ -128,7 +128,9 @@ def validate_simple_polygons(vertices: Any, counts: Any = None, field: str = "po
         if count_array.shape != (n,) or not np.issubdtype(count_array.dtype, np.integer):
             raise GeometryInputError(f"{field} counts: expected {n} integers, got {counts!r}")
         if np.any(count_array > k):
-            raise GeometryInputError(f"{field} counts: expected at most {k} vertices per polygon, got {count_array.max()}")
+            raise GeometryInputError(
+                f"{field} counts: expected at most {k} vertices per polygon, got {count_array.max()}"
+            )
         count_array = count_array.astype(np.int64)
     problem = _first_problem(array, count_array)
     if problem is not None:

@@ -194,7 +194,9 @@ def segments_collide_batch(a: Any, b: Any, c: Any, d: Any) -> NDArray[np.bool_]:
         degenerate = np.all(start == end, axis=-1)
         if np.any(degenerate):
             index = tuple(int(i) for i in np.argwhere(degenerate)[0])
-            raise GeometryInputError(f"{name}: segment {index} has zero length (both endpoints {start[index].tolist()})")
+            raise GeometryInputError(
+                f"{name}: segment {index} has zero length (both endpoints {start[index].tolist()})"
+            )
     return segments_collide_kernel(a, b, c, d)
 
 

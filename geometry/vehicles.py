@@ -110,9 +110,13 @@ class Fleet:
         if kinds.ndim != 1 or not np.issubdtype(kinds.dtype, np.integer) or (
             len(kinds) and (kinds.min() < 0 or kinds.max() >= len(shapes))
         ):
-            raise GeometryInputError(f"fleet.kinds: expected a 1-D array of integers in [0, {len(shapes)}), got {self.kinds!r}")
+            raise GeometryInputError(
+                f"fleet.kinds: expected a 1-D array of integers in [0, {len(shapes)}), got {self.kinds!r}"
+            )
         k = max(len(shape.local_vertices) for shape in shapes)
-        table = np.array([np.pad(s.local_vertices, ((0, k - len(s.local_vertices)), (0, 0)), mode="edge") for s in shapes])
+        table = np.array(
+            [np.pad(s.local_vertices, ((0, k - len(s.local_vertices)), (0, 0)), mode="edge") for s in shapes]
+        )
         for name, value in (
             ("shapes", shapes),
             ("kinds", kinds.astype(np.int64)),

@@ -53,7 +53,10 @@ def main() -> None:
     rows = []
     print(f"highway: {options.lanes} lanes x {options.lane_width} m, {options.density} vehicles/km/lane, "
           f"{options.truck_share:.0%} trucks, warm-up {WARM_UP_STEPS} steps; best of {args.repeats}")
-    header = f"{'N':>7} {'km':>6} {'pairs':>6} {'all_pairs ms':>13} {'fcl ms':>9} {'fcl_reuse ms':>13} {'grid ms':>8} {'fcl/grid':>9} {'reuse/grid':>11} agree"
+    header = (
+        f"{'N':>7} {'km':>6} {'pairs':>6} {'all_pairs ms':>13} {'fcl ms':>9} {'fcl_reuse ms':>13} "
+        f"{'grid ms':>8} {'fcl/grid':>9} {'reuse/grid':>11} agree"
+    )
     print(header)
     for n in SIZES:
         rng = np.random.default_rng(args.seed)
@@ -77,13 +80,15 @@ def main() -> None:
         all_pairs_ms = f"{ms['all_pairs']:.2f}" if "all_pairs" in ms else "-"
         print(
             f"{n:>7} {width / 1000:>6.1f} {len(reference):>6} {all_pairs_ms:>13} {ms['fcl']:>9.2f} "
-            f"{ms['fcl_reuse']:>13.2f} {ms['grid']:>8.2f} {ms['fcl'] / ms['grid']:>8.1f}x {ms['fcl_reuse'] / ms['grid']:>10.1f}x {agree}"
+            f"{ms['fcl_reuse']:>13.2f} {ms['grid']:>8.2f} {ms['fcl'] / ms['grid']:>8.1f}x "
+            f"{ms['fcl_reuse'] / ms['grid']:>10.1f}x {agree}"
         )
     by_n = dict(rows)
     speedup = by_n[5_000]["fcl"] / by_n[5_000]["grid"]
     growth = by_n[20_000]["grid"] / by_n[5_000]["grid"]
     print(f"grid vs fcl's manager (register + update + collide) at N = 5,000: {speedup:.1f}x (target >= 10x)")
-    print(f"grid vs a reused fcl manager (update + collide) at N = 5,000: {by_n[5_000]['fcl_reuse'] / by_n[5_000]['grid']:.1f}x")
+    reuse = by_n[5_000]["fcl_reuse"] / by_n[5_000]["grid"]
+    print(f"grid vs a reused fcl manager (update + collide) at N = 5,000: {reuse:.1f}x")
     print(f"grid time(20,000) / time(5,000): {growth:.2f} (target <= 5)")
     print(f"all pairs vs grid at N = 1,000: {by_n[1_000]['all_pairs'] / by_n[1_000]['grid']:.1f}x")
 

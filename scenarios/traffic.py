@@ -20,7 +20,6 @@ Lengths in metres, speeds in m/s, times in seconds, angles in radians.
 from __future__ import annotations
 
 import logging
-import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -258,9 +257,9 @@ def advance(
         np.minimum.at(speed, rear, 0.5 * state.speed[front])
     progress = np.minimum(1.0, state.progress + dt * _change_rate(speed, options))
     done = progress >= 1.0
-    settled = TrafficState(state.x, np.where(done, state.lane_to, state.lane_from), state.lane_to, progress, speed, state.desired_speed)
+    lane_from = np.where(done, state.lane_to, state.lane_from)
+    settled = TrafficState(state.x, lane_from, state.lane_to, progress, speed, state.desired_speed)
     lane_to = _lane_change_starts(settled, lengths, width, options, rng)
-    lane_from = settled.lane_from
     progress = np.where(lane_to != state.lane_to, 0.0, progress)
     return TrafficState(np.mod(state.x + speed * dt, width), lane_from, lane_to, progress, speed, state.desired_speed)
 

@@ -97,7 +97,9 @@ def save_traffic_png(run: TrafficRun, path: str | Path, window: float = 160.0) -
     return out
 
 
-def save_traffic_gif(run: TrafficRun, path: str | Path, window: float = 160.0, fps: int = 10, max_frames: int = 120) -> Path:
+def save_traffic_gif(
+    run: TrafficRun, path: str | Path, window: float = 160.0, fps: int = 10, max_frames: int = 120
+) -> Path:
     """Write a GIF of the stretch around the first collision (matplotlib ``PillowWriter``).
 
     At most ``max_frames`` frames, evenly subsampled from the run's steps.
@@ -154,7 +156,9 @@ def _draw_grid_panel(ax: plt.Axes, run: TrafficRun, step: int, grid: SpatialGrid
     )
 
 
-def save_grid_png(run: TrafficRun, path: str | Path, spacings: tuple[float | None, ...] = (None,), window: float = 70.0) -> Path:
+def save_grid_png(
+    run: TrafficRun, path: str | Path, spacings: tuple[float | None, ...] = (None,), window: float = 70.0
+) -> Path:
     """Write a PNG of the spatial grid at ``focus_step``, one panel per grid spacing (None = 2R).
 
     Each panel shows the cells, the (2k+1)^2 neighbourhood checked for one

@@ -42,7 +42,9 @@ def shown_frames(run: TrafficRun, max_frames: int) -> NDArray[np.int64]:
     return np.arange(start, start + count)
 
 
-def vehicle_tracks(run: TrafficRun, frames: NDArray[np.int64], vehicles: NDArray[np.int64]) -> dict[str, NDArray[np.float64]]:
+def vehicle_tracks(
+    run: TrafficRun, frames: NDArray[np.int64], vehicles: NDArray[np.int64]
+) -> dict[str, NDArray[np.float64]]:
     """Per-frame (T, 4, 4) transforms of ``workspace/vehicles/v<n>`` and, for vehicles that
     collide in ``frames``, of their red overlay ``workspace/hits/v<n>`` (parked at PARKED_Z
     in the frames where they do not collide)."""

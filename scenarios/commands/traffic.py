@@ -54,7 +54,9 @@ def _write_outputs(run_result: TrafficRun, out: Path, gif: bool) -> dict[str, st
 def run(args: argparse.Namespace) -> int:
     all_pairs = args.n <= ALL_PAIRS_DEFAULT_LIMIT if args.all_pairs is None else args.all_pairs
     methods = ["grid", *(["fcl"] if args.fcl else []), *(["all_pairs"] if all_pairs else [])]
-    result = simulate_traffic(args.n, args.steps, seed=args.seed, spacing=args.d, methods=methods, progress=not args.json)
+    result = simulate_traffic(
+        args.n, args.steps, seed=args.seed, spacing=args.d, methods=methods, progress=not args.json
+    )
     files = _write_outputs(result, args.out, gif=not args.no_gif)
     record = {
         "n": args.n,
@@ -71,7 +73,8 @@ def run(args: argparse.Namespace) -> int:
     else:
         per_step = ", ".join(f"{m} {1000 * s / args.steps:.2f} ms" for m, s in result.seconds.items())
         print(f"{args.n} vehicles on {result.width / 1000:.2f} km x {result.height:.1f} m, {args.steps} steps")
-        print(f"  colliding pairs  {sum(result.pairs_per_step)} in total, at most {max(result.pairs_per_step)} per step")
+        total, worst = sum(result.pairs_per_step), max(result.pairs_per_step)
+        print(f"  colliding pairs  {total} in total, at most {worst} per step")
         print(f"  per step         {per_step}")
         print(f"  methods agree    {result.agree}")
         print(f"  grid             d = {result.grid.spacing:.2f} m, {result.grid.cells_checked} cells per vehicle")

@@ -67,7 +67,8 @@ def _random_pairs(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, np.
     nested = convex_p * 0.25 + rng.uniform(-0.2, 0.2, (n // 3, 1, 2))  # inside the unit-ish convex polygon
     pool, pool_counts = _integer_star_polygons(rng, 200_000)
     half = len(pool) // 2
-    grid_p, grid_p_counts, grid_q, grid_q_counts = pool[:half], pool_counts[:half], pool[half:2 * half], pool_counts[half:2 * half]
+    grid_p, grid_p_counts = pool[:half], pool_counts[:half]
+    grid_q, grid_q_counts = pool[half : 2 * half], pool_counts[half : 2 * half]
     grid_q = grid_q + rng.integers(-6, 7, (len(grid_q), 1, 2))
     grid_nested = grid_q[: len(grid_q) // 4] / 4.0 + grid_p[: len(grid_q) // 4, :1]  # dyadic, exact
     first = np.concatenate([p, convex_p, grid_p, grid_p[: len(grid_nested)]])
