@@ -295,7 +295,7 @@ class TrafficRun:
     width, height
         Section size W x H (m).
     poses
-        (steps, N, 3) vehicle poses per step.
+        (steps, N, 3) vehicle poses per step (24 N steps bytes, kept for the pictures).
     pairs
         Per step, the (P, 2) colliding pairs found by the grid.
     seconds
