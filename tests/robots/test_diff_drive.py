@@ -1,0 +1,114 @@
+"""Differential-drive kinematics against numerical integration and closed forms; input checks."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.integrate import solve_ivp
+
+from geometry.validation import GeometryInputError
+from robots.diff_drive import DiffDrive, steer
+
+FOOTPRINT = [[-0.25, -0.25], [0.3, -0.25], [0.35, 0.0], [0.3, 0.25], [-0.25, 0.25]]
+ROBOT = DiffDrive(0.4, 0.2, FOOTPRINT)
+
+speeds = st.floats(-6.0, 6.0, allow_nan=False)
+poses = st.tuples(st.floats(-5, 5), st.floats(-5, 5), st.floats(-math.pi, math.pi))
+
+
+def _integrate(robot: DiffDrive, pose: np.ndarray, vl: float, vr: float, dt: float) -> np.ndarray:
+    v, omega = robot.body_velocity(vl, vr)
+    rhs = lambda _t, s: [v * math.cos(s[2]), v * math.sin(s[2]), omega]  # noqa: E731
+    return solve_ivp(rhs, (0.0, dt), pose, rtol=1e-11, atol=1e-12).y[:, -1]
+
+
+@settings(max_examples=60, deadline=None)
+@given(poses, speeds, speeds, st.floats(0.0, 3.0))
+def test_propagation_matches_numerical_integration(pose, vl, vr, dt):
+    start = np.array(pose)
+    np.testing.assert_allclose(ROBOT.propagate(start, vl, vr, dt), _integrate(ROBOT, start, vl, vr, dt), atol=1e-7)
+
+
+@given(poses, speeds, st.floats(0.0, 3.0))
+def test_equal_wheels_drive_straight(pose, w, dt):
+    start = np.array(pose)
+    end = ROBOT.propagate(start, w, w, dt)
+    travelled = ROBOT.wheel_radius * w * dt
+    expected = start + [travelled * math.cos(start[2]), travelled * math.sin(start[2]), 0.0]
+    np.testing.assert_allclose(end, expected, atol=1e-12)
+
+
+@given(poses, speeds, st.floats(0.0, 3.0))
+def test_opposite_wheels_spin_in_place(pose, w, dt):
+    start = np.array(pose)
+    end = ROBOT.propagate(start, -w, w, dt)
+    np.testing.assert_allclose(end[:2], start[:2], atol=1e-12)
+    assert end[2] == pytest.approx(start[2] + 2.0 * ROBOT.wheel_radius * w * dt / ROBOT.wheel_base, abs=1e-12)
+
+
+def test_body_and_wheel_velocities_invert():
+    assert ROBOT.body_velocity(1.0, 3.0) == pytest.approx((0.4, 1.0))
+    assert ROBOT.wheel_velocities(*ROBOT.body_velocity(-2.0, 5.0)) == pytest.approx((-2.0, 5.0))
+
+
+def test_trajectory_interpolates_simulation_knots():
+    commands = [(1.0, 2.0, 0.5), (-1.0, 1.0, 0.3), (2.0, 2.0, 0.7)]
+    knots = ROBOT.simulate([0.1, 0.2, 0.3], commands)
+    times = np.cumsum([0.0, 0.5, 0.3, 0.7])
+    np.testing.assert_allclose(ROBOT.trajectory([0.1, 0.2, 0.3], commands, times), knots, atol=1e-12)
+
+
+@settings(max_examples=80)
+@given(poses, poses)
+def test_steer_reaches_the_target(a, b):
+    q0, q1 = np.array(a), np.array(b)
+    m = steer(q0, q1)
+    heading = q0[2] + m.turn_first
+    end = q0[:2] + m.distance * np.array([math.cos(heading), math.sin(heading)])
+    np.testing.assert_allclose(end, q1[:2], atol=1e-9)
+    final = heading + m.turn_last
+    np.testing.assert_allclose([math.cos(final), math.sin(final)], [math.cos(q1[2]), math.sin(q1[2])], atol=1e-9)
+    assert abs(m.turn_first) <= math.pi and abs(m.turn_last) <= math.pi
+
+
+def test_steer_drives_backwards_when_that_turns_less():
+    m = steer(np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, 0.0]))
+    assert m.distance == pytest.approx(-1.0) and m.rotation == 0.0
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"wheel_base": 0.0}, "robot.wheel_base"),
+        ({"wheel_base": -1.0}, "robot.wheel_base"),
+        ({"wheel_radius": 0.0}, "robot.wheel_radius"),
+        ({"wheel_radius": float("nan")}, "robot.wheel_radius"),
+        ({"max_wheel_speed": -2.0}, "robot.max_wheel_speed"),
+        ({"footprint": [[0.1, -0.1], [0.5, -0.1], [0.5, 0.1], [0.1, 0.1]]}, "reference point"),
+        ({"footprint": [[0, 0], [1, 0], [0.2, 0.2], [0, 1]]}, "convex"),
+    ],
+)
+def test_bad_robot_parameters_are_rejected(kwargs, message):
+    args = {"wheel_base": 0.4, "wheel_radius": 0.2, "footprint": FOOTPRINT} | kwargs
+    with pytest.raises(GeometryInputError, match=message):
+        DiffDrive(**args)
+
+
+def test_wheel_speed_limit_is_enforced():
+    limited = DiffDrive(0.4, 0.2, FOOTPRINT, max_wheel_speed=2.0)
+    with pytest.raises(GeometryInputError, match="exceed the limit"):
+        limited.simulate([0, 0, 0], [(1.0, 2.5, 1.0)])
+    with pytest.raises(GeometryInputError, match="dt >= 0"):
+        limited.simulate([0, 0, 0], [(1.0, 1.0, -1.0)])
+
+
+def test_only_a_goal_may_leave_its_heading_free():
+    assert np.isnan(ROBOT.validate_configuration([1.0, 2.0], "goal")[2])
+    with pytest.raises(GeometryInputError, match=r"start: expected \[x, y, theta\]"):
+        ROBOT.validate_configuration([1.0, 2.0], "start")
+    with pytest.raises(GeometryInputError, match="start heading"):
+        ROBOT.validate_configuration([1.0, 2.0, float("nan")], "start")
