@@ -147,6 +147,10 @@ def motion_clearance(
 ) -> NDArray[np.float64]:
     """(M,) exact minimum clearance along straight-line motions ``q0 -> q1``, each (M, 2N).
 
+    A non-negative value is the exact minimum over the motion. A negative value
+    means a collision; its size is not a penetration depth (a swept disk that
+    touches an obstacle scores minus its radius however deep it goes).
+
     The workspace is convex, so wall gaps are checked at the endpoints. A disk
     sweeping a segment misses an obstacle when the segment's distance to it is
     at least the radius. Two disks' offset is linear in time, so their closest

@@ -9,6 +9,12 @@ seed later (``SeedError``). Run each seeded plan in a fresh process, as the CLI
 and the benchmark runner do, or use ``plan_in_subprocess``. The batch
 free-space sampler draws from a ``numpy.random.Generator`` seeded with the
 same seed.
+
+Given a seed, a planner that stops at its first solution before the budget
+runs out (``rrt``, ``rrtconnect``) returns the same path in every fresh
+process. ``prm`` and ``prmstar`` check for solutions in a second thread, and
+the optimizing planners stop on a wall-clock budget, so their results can
+vary with timing even under a fixed seed.
 """
 
 from __future__ import annotations
