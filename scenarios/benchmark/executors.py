@@ -4,12 +4,13 @@ Both back ends run every seeded plan in a process that has run no other plan
 (OMPL seeds once per process), so the same specs give the same records.
 
 Local pool
-    A ``ProcessPoolExecutor`` on the ``forkserver`` context with
-    ``max_tasks_per_child=1``. The fork server imports the planning stack and
-    loads the compiled kernels once (``scenarios.benchmark.preload``); each
-    worker is forked from it already warm, runs one plan and exits, and the
-    executor forks its replacement. Measured runner overhead: see
-    ``scenarios.bench_runner``.
+    Single-use worker processes forked from a ``multiprocessing`` fork server
+    that imports the planning stack and loads the compiled kernels once
+    (``scenarios.benchmark.preload``). Each worker runs one plan and exits;
+    warm spares are forked ahead of time so a finished worker is replaced
+    without waiting. (``ProcessPoolExecutor(max_tasks_per_child=1)`` forks
+    the replacement only after the old worker has exited, which measured
+    tens of milliseconds per run.) See ``scenarios.bench_runner``.
 Dask
     ``--dask ADDRESS`` connects to a running scheduler; ``--dask local``
     starts a ``LocalCluster`` on 127.0.0.1 with one single-threaded worker
@@ -26,7 +27,10 @@ import signal
 import subprocess
 import sys
 from collections.abc import Iterator, Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from collections import deque
+from dataclasses import dataclass
+from multiprocessing.connection import Connection, wait
+from multiprocessing.process import BaseProcess
 from typing import Any, Protocol
 
 from scenarios.benchmark.runs import RunSpec, spec_to_json
@@ -54,35 +58,107 @@ def validate_jobs(jobs: int) -> int:
     return jobs
 
 
-def _ignore_sigint() -> None:
-    # Ctrl-C goes to the whole process group; the parent decides what stops.
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
+def _serve_one(conn: Connection) -> None:
+    """Body of a pool worker: wait for one spec, run it, send back ("ok", record) or ("error", exception)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C goes to the process group; the parent decides
+    try:
+        spec = conn.recv()
+    except EOFError:
+        return  # a spare that was never used
+    try:
+        reply: tuple[str, object] = ("ok", execute(spec))
+    except Exception as error:  # noqa: BLE001 - shipped to the parent and re-raised there
+        reply = ("error", error)
+    try:
+        conn.send(reply)
+    except Exception:  # noqa: BLE001 - the exception itself did not pickle
+        conn.send(("error", RuntimeError(repr(reply[1]))))
+
+
+@dataclass
+class _Worker:
+    process: BaseProcess
+    conn: Connection
 
 
 class LocalPool:
-    """``jobs`` warm worker processes, each used for exactly one run."""
+    """``jobs`` busy single-use worker processes plus ``jobs`` warm spares forked ahead of time.
+
+    Every worker is forked from a fork server that has already imported the
+    planning stack and loaded the compiled kernels (``PRELOAD_MODULE``) but
+    created no OMPL random generator. A worker receives one spec, runs it,
+    returns the record and exits. When a run is dispatched to a spare, a new
+    spare is forked at once, so the next run never waits for a process start.
+    """
 
     def __init__(self, jobs: int) -> None:
         self.jobs = validate_jobs(jobs)
-        context = multiprocessing.get_context("forkserver")
-        context.set_forkserver_preload([PRELOAD_MODULE])
-        self._executor = ProcessPoolExecutor(jobs, mp_context=context, initializer=_ignore_sigint, max_tasks_per_child=1)
+        self._context = multiprocessing.get_context("forkserver")
+        self._context.set_forkserver_preload([PRELOAD_MODULE])
+        self._spares: deque[_Worker] = deque()
+        self._busy: dict[Connection, tuple[_Worker, RunSpec]] = {}
+        self._exited: list[BaseProcess] = []
+
+    def _fork(self) -> _Worker:
+        ours, theirs = self._context.Pipe()
+        process = self._context.Process(target=_serve_one, args=(theirs,), daemon=True)
+        process.start()
+        theirs.close()
+        return _Worker(process, ours)
+
+    def _dispatch(self, spec: RunSpec) -> None:
+        worker = self._spares.popleft() if self._spares else self._fork()
+        worker.conn.send(spec)
+        self._busy[worker.conn] = (worker, spec)
+        while len(self._spares) < self.jobs:
+            self._spares.append(self._fork())
+
+    def _collect(self, conn: Connection) -> RunRecord:
+        worker, spec = self._busy.pop(conn)
+        try:
+            status, payload = conn.recv()
+        except EOFError:
+            worker.process.join()
+            raise RuntimeError(
+                f"benchmark worker died (exit code {worker.process.exitcode}) running {spec.config.name} "
+                f"on {spec.scenario} with seed {spec.seed}"
+            ) from None
+        finally:
+            conn.close()
+            self._exited = [p for p in self._exited if p.is_alive()] + [worker.process]
+        if status == "error":
+            raise payload
+        return payload  # type: ignore[no-any-return]
 
     def run(self, specs: Sequence[RunSpec]) -> Iterator[RunRecord]:
-        """Submit every spec and yield records in completion order; closing the iterator cancels the rest."""
-        pending: set[Future[RunRecord]] = {self._executor.submit(execute, spec) for spec in specs}
+        """Run the specs, ``jobs`` at a time, yielding records in completion order."""
+        queue = deque(specs)
         try:
-            while pending:
-                done, pending = wait(pending, return_when=FIRST_COMPLETED)
-                for future in done:
-                    yield future.result()
+            while queue or self._busy:
+                while queue and len(self._busy) < self.jobs:
+                    self._dispatch(queue.popleft())
+                for conn in wait(list(self._busy)):
+                    yield self._collect(conn)  # type: ignore[arg-type]
         finally:
-            for future in pending:
-                future.cancel()
+            self._stop_busy()
+
+    def _stop_busy(self) -> None:
+        for worker, _ in self._busy.values():
+            worker.process.terminate()
+            worker.conn.close()
+            self._exited.append(worker.process)
+        self._busy.clear()
 
     def close(self) -> None:
-        """Cancel queued runs and wait for running ones (each ends within its budget)."""
-        self._executor.shutdown(wait=True, cancel_futures=True)
+        """Stop running workers (their runs are not recorded), release the spares and reap everyone."""
+        self._stop_busy()
+        while self._spares:
+            spare = self._spares.popleft()
+            spare.conn.close()  # the spare sees EOF and exits
+            self._exited.append(spare.process)
+        for process in self._exited:
+            process.join()
+        self._exited.clear()
 
 
 def run_in_subprocess(spec_json: dict[str, Any]) -> dict[str, Any]:
