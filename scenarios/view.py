@@ -376,7 +376,7 @@ def _circle(center: Array, radius: float, z: float, count: int = 64) -> Array:
 def frame_camera(viewer: Viewer, xmin: float, ymin: float, xmax: float, ymax: float) -> None:
     """Aim the camera at the box [xmin, xmax] x [ymin, ymax] from the front and above."""
     cx, cy, size = 0.5 * (xmin + xmax), 0.5 * (ymin + ymax), max(xmax - xmin, ymax - ymin)
-    viewer.set_camera((cx, cy, 0.0), (cx, cy - 0.3 * size, 0.62 * size))
+    viewer.set_camera((cx, cy, 0.0), (cx, cy - 0.4 * size, 0.85 * size))
 
 
 def add_workspace(viewer: Viewer, scenario: Scenario) -> None:
