@@ -259,3 +259,14 @@ def _viewer_with_robot() -> Viewer:
 def test_bad_input_raises_a_clear_error(big_circle, action, message: str) -> None:
     with pytest.raises((GeometryInputError, ValueError, FileNotFoundError), match=message):
         action(_viewer_with_robot(), big_circle)
+
+
+def test_plan_cli_writes_the_view(cli, tmp_path) -> None:
+    out = tmp_path / "plan.html"
+    completed = cli("plan", "--scenario", "big_circle", "--seed", "1", "--time", "5", "--view", str(out))
+    assert completed.returncode == 0, completed.stderr
+    assert f"viewer page: {out}" in completed.stdout
+    page = out.read_text(encoding="utf-8")
+    blobs = json.loads(re.search(r"var commands = (\[.*?\]);", page).group(1))
+    kinds = [umsgpack.unpackb(base64.b64decode(b))["type"] for b in blobs]
+    assert kinds[-1] == "set_animation" and "<title>motionlab plan: big_circle / rrtconnect</title>" in page
