@@ -47,7 +47,9 @@ class DiskFleet:
         try:
             array = np.asarray(q, dtype=float)
         except (TypeError, ValueError):
-            raise GeometryInputError(f"{field}: expected {self.count} points of 2 numbers, got {q!r}") from None
+            raise GeometryInputError(
+                f"{field}: expected {self.count} points of 2 coordinates ({self.dimension} numbers), got {q!r}"
+            ) from None
         if array.size != self.dimension:
             raise GeometryInputError(
                 f"{field}: expected {self.count} points of 2 coordinates ({self.dimension} numbers), "

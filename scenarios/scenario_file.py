@@ -25,6 +25,7 @@ Every error names the file and the offending field, e.g.
 
 from __future__ import annotations
 
+import json
 import tomllib
 from collections.abc import Callable, Mapping
 from pathlib import Path
@@ -170,7 +171,7 @@ def scenario_to_toml(scenario: Scenario) -> str:
         raise TypeError("only disk-fleet scenarios have a TOML writer")
 
     def fmt(values: Any) -> str:
-        return np.array2string(np.asarray(values), separator=", ", floatmode="unique", max_line_width=10_000)
+        return json.dumps(np.asarray(values, dtype=float).tolist())
 
     n = scenario.robot.count
     ws = scenario.workspace
