@@ -191,7 +191,7 @@ class _Lattice:
             return ~cspace.kernel.translation_hits(a, b).any(axis=1)
         t = np.linspace(0.0, 1.0, self.options.edge_samples)
         samples = a[:, None] + t[None, :, None] * (b - a)[:, None]
-        return ~cspace.kernel.pose_hits(samples.reshape(-1, 3)).any(axis=1).reshape(len(a), -1).any(axis=1)
+        return self._samples_free(cspace, samples)
 
     def _check_turn(self, cspace: SE2CSpace, a: Array, turn: float) -> NDArray[np.bool_]:
         if self.options.edge_check == "swept":
@@ -199,7 +199,13 @@ class _Lattice:
         t = np.linspace(0.0, 1.0, self.options.edge_samples)
         samples = np.repeat(a[:, None], len(t), axis=1)
         samples[..., 2] += turn * t[None]
-        return ~cspace.kernel.pose_hits(samples.reshape(-1, 3)).any(axis=1).reshape(len(a), -1).any(axis=1)
+        return self._samples_free(cspace, samples)
+
+    @staticmethod
+    def _samples_free(cspace: SE2CSpace, samples: Array) -> NDArray[np.bool_]:
+        """(E,) whether all static samples (E, S, 3) of each edge are free."""
+        hits = cspace.kernel.pose_hits(samples.reshape(-1, 3)).any(axis=1)
+        return ~hits.reshape(samples.shape[:2]).any(axis=1)
 
     def neighbours(self, node: tuple[int, int, int]) -> list[tuple[tuple[int, int, int], float]]:
         """Free successors of ``node`` with their move costs."""
