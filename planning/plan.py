@@ -70,6 +70,8 @@ class PlanOptions:
         Keep the planner's roadmap or tree in ``PlanResult.graph``.
     progress_interval
         Seconds between best-cost samples for optimizing planners.
+    stop_at_first_solution
+        End optimizing planners at their first solution too (for time-to-first benchmarks).
     state_checker
         ``"compiled"``: the C-space's own exact kernels. ``"fcl"``: a per-state
         python-fcl query (disk fleets only; the baseline of ``bench_validators``).
@@ -82,6 +84,7 @@ class PlanOptions:
     record_graph: bool = False
     progress_interval: float = 0.05
     state_checker: StateChecker = "compiled"
+    stop_at_first_solution: bool = False
 
     def __post_init__(self) -> None:
         if self.motion_check not in ("exact", "discrete"):
@@ -239,7 +242,15 @@ def plan(
         cspace = FclDiskFleetCSpace(scenario)
     _seed_ompl_once(seed)
     setup = _Setup(scenario, cspace, spec, options, seed)
-    record = timed_solve(setup.planner, setup.pdef, spec.optimizing, float(time_limit), options.progress_interval, setup.trap)
+    record = timed_solve(
+        setup.planner,
+        setup.pdef,
+        spec.optimizing,
+        float(time_limit),
+        options.progress_interval,
+        setup.trap,
+        stop_at_first_solution=options.stop_at_first_solution,
+    )
     setup.trap.reraise()
 
     solution = setup.pdef.getSolutionPath() if setup.pdef.hasSolution() else None

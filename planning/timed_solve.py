@@ -79,8 +79,13 @@ def timed_solve(
     time_limit: float,
     interval: float,
     trap: CallbackErrorTrap,
+    stop_at_first_solution: bool = False,
 ) -> SolveRecord:
-    """Solve within ``time_limit`` seconds; sample the best cost every ``interval`` seconds."""
+    """Solve within ``time_limit`` seconds; sample the best cost every ``interval`` seconds.
+
+    ``stop_at_first_solution`` ends an optimizing planner after the slice in
+    which its first solution appears (feasible planners always stop there).
+    """
     monitor = _Monitor(planner, trap, interval)
     ptc = ob.PlannerTerminationCondition(ob.PlannerTerminationConditionFn(monitor))
     if not optimizing:
@@ -97,6 +102,8 @@ def timed_solve(
         best = pdef.getSolutionPath() if pdef.hasSolution() else None
         if best is not None:
             monitor.record(monitor.elapsed(), best.length())
+            if stop_at_first_solution:
+                break
         slice_s = min(2.0 * slice_s, interval)
     samples = tuple(monitor.samples)
     return SolveRecord(solved, monitor.elapsed(), samples[0] if samples else None, samples)
