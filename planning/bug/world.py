@@ -145,8 +145,6 @@ class BugWorld:
         if not self.bounds.contains(point[None])[0]:
             raise GeometryInputError(f"{label}: {point.tolist()} lies outside the bounds")
         for obstacle in self.obstacles:
-            if obstacle.covers(point)[0]:
-                raise GeometryInputError(f"{label}: {point.tolist()} lies inside {obstacle.label}")
             for ring in obstacle.rings():
                 gap = float(point_segment_distance(point, ring, np.roll(ring, -1, axis=0)).min())
                 if gap <= self.tolerance:
@@ -154,3 +152,5 @@ class BugWorld:
                         f"{label}: {point.tolist()} lies on the boundary of {obstacle.label}; "
                         "expected a point in free space"
                     )
+            if obstacle.covers(point)[0]:
+                raise GeometryInputError(f"{label}: {point.tolist()} lies inside {obstacle.label}")
