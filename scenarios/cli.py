@@ -20,6 +20,7 @@ COMMAND_MODULES = (
     "scenarios.commands.cspace",
     "scenarios.commands.traffic",
     "scenarios.commands.bench",
+    "scenarios.commands.ddrive",
 )
 
 

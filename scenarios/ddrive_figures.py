@@ -1,0 +1,83 @@
+"""PNG figures for the differential drive (matplotlib, Agg): the room with a path, and C-obstacle slices."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.patches import Circle, Polygon  # noqa: E402
+from numpy.typing import NDArray  # noqa: E402
+
+from geometry.footprint_kernels import place  # noqa: E402
+from geometry.shapes import Disk  # noqa: E402
+from planning.problem import Scenario  # noqa: E402
+from planning.se2_cobstacles import SE2CObstacles  # noqa: E402
+from robots.diff_drive import Command, DiffDrive  # noqa: E402
+
+Array = NDArray[np.float64]
+
+
+def _draw_room(ax: plt.Axes, scenario: Scenario) -> None:
+    ws = scenario.workspace
+    ax.add_patch(Polygon(ws.vertices(), closed=True, fill=False, edgecolor="black", linestyle="--", linewidth=0.8))
+    for name, shape in zip(scenario.obstacle_names, scenario.obstacles):
+        if isinstance(shape, Disk):
+            ax.add_patch(Circle(tuple(shape.center), shape.radius, color="0.55"))
+            centre = shape.center
+        else:
+            ax.add_patch(Polygon(shape.vertices(), closed=True, color="0.55"))
+            centre = shape.vertices().mean(axis=0)
+        ax.annotate(name, centre, ha="center", va="center", fontsize=7)
+    ax.set_aspect("equal")
+    ax.set_xlim(ws.xmin - 0.4, ws.xmax + 0.4)
+    ax.set_ylim(ws.ymin - 0.4, ws.ymax + 0.4)
+
+
+def save_path_figure(scenario: Scenario, path: Array, commands: Sequence[Command], out: str | Path, title: str = "") -> Path:
+    """The room, the planned path, the simulated trajectory and footprints along it, as a PNG at ``out``."""
+    robot = scenario.robot
+    if not isinstance(robot, DiffDrive):
+        raise TypeError("save_path_figure needs a differential-drive scenario")
+    fig, ax = plt.subplots(figsize=(7.5, 4.8), dpi=100)
+    _draw_room(ax, scenario)
+    duration = float(sum(c[2] for c in commands))
+    poses = robot.trajectory(path[0], commands, np.linspace(0.0, duration, 600))
+    for outline in place(robot.footprint, poses[:: max(1, len(poses) // 30)]):
+        ax.add_patch(Polygon(outline, closed=True, fill=False, edgecolor="tab:blue", linewidth=0.5, alpha=0.6))
+    ax.plot(poses[:, 0], poses[:, 1], color="tab:green", linewidth=1.5, label="simulated wheel commands")
+    ax.plot(path[:, 0], path[:, 1], "o", color="tab:red", markersize=2.5, label="path vertices")
+    ax.plot(*scenario.goal[:2], marker="*", color="gold", markersize=14, markeredgecolor="black", label="goal")
+    ax.legend(loc="lower right", fontsize=7)
+    ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out)
+    plt.close(fig)
+    return Path(out)
+
+
+def save_cobstacle_figure(cobstacles: SE2CObstacles, out: str | Path, headings: Sequence[float] = (0.0, math.pi / 4, math.pi / 2)) -> Path:
+    """Slices of the per-obstacle C-obstacles at a few headings (rad), one colour per obstacle, as a PNG."""
+    fig, axes = plt.subplots(1, len(headings), figsize=(4.0 * len(headings), 2.9), dpi=100, squeeze=False)
+    palette = matplotlib.colormaps["tab10"]
+    extent = (cobstacles.xs[0], cobstacles.xs[-1], cobstacles.ys[0], cobstacles.ys[-1])
+    for ax, heading in zip(axes[0], headings):
+        k = int(np.argmin(np.abs(np.angle(np.exp(1j * (cobstacles.thetas - heading))))))
+        for m, name in enumerate(cobstacles.names):
+            layer = np.zeros((*cobstacles.occupied.shape[2:], 4))
+            layer[cobstacles.occupied[m, k]] = (*palette(m % 10)[:3], 0.55)
+            ax.imshow(layer, origin="lower", extent=extent, interpolation="nearest")
+            ax.plot([], [], "s", color=palette(m % 10), label=name)
+        ax.set_title(f"theta = {math.degrees(cobstacles.thetas[k]):.0f} deg", fontsize=9)
+        ax.set_aspect("equal")
+    axes[0][0].legend(loc="upper left", fontsize=6, bbox_to_anchor=(0.0, -0.12), ncol=len(cobstacles.names))
+    fig.tight_layout()
+    fig.savefig(out)
+    plt.close(fig)
+    return Path(out)
