@@ -1,0 +1,151 @@
+"""Minkowski sums against shapely (distance, buffer) and brute force (hull of pairwise differences)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import shapely
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.spatial import ConvexHull
+
+from geometry.minkowski import DiskMinkowskiSum, convex_minkowski_sum, polygon_distance, translating_cobstacle
+from geometry.shapes import ConvexPolygon
+from geometry.validation import GeometryInputError
+
+
+def star_polygon(rng: np.random.Generator, k: int) -> np.ndarray:
+    """Random star-shaped simple polygon (non-convex for most draws), k vertices around the origin."""
+    angles = 2 * np.pi * (np.arange(k) + rng.uniform(0.0, 0.4, k)) / k
+    radius = rng.uniform(0.2, 2.0, k)
+    return radius[:, None] * np.column_stack([np.cos(angles), np.sin(angles)])
+
+
+def convex_polygon(rng: np.random.Generator, count: int, center: np.ndarray) -> ConvexPolygon:
+    points = center + rng.normal(size=(count, 2))
+    return ConvexPolygon(points[ConvexHull(points).vertices])
+
+
+def test_disk_sum_matches_shapely_distance_on_1e5_random_cases() -> None:
+    rng = np.random.default_rng(7)
+    cases = 0
+    for _ in range(200):
+        vertices = star_polygon(rng, int(rng.integers(3, 13)))
+        radius = float(rng.uniform(0.05, 1.5))
+        grown = DiskMinkowskiSum(vertices, radius)
+        polygon = shapely.Polygon(vertices)
+        points = rng.uniform(-3.6, 3.6, (400, 2))
+        # Touching cases: points exactly R from a random edge point along its outward normal.
+        i = rng.integers(0, len(vertices), 100)
+        a, b = grown.vertices[i], np.roll(grown.vertices, -1, axis=0)[i]
+        normal = np.column_stack([(b - a)[:, 1], -(b - a)[:, 0]]) / np.linalg.norm(b - a, axis=1)[:, None]
+        on_edge = a + rng.uniform(0, 1, (100, 1)) * (b - a) + radius * normal
+        points = np.vstack([points, on_edge])
+        oracle = shapely.distance(polygon, shapely.points(points))
+        np.testing.assert_allclose(grown.distance(points), oracle, atol=1e-12)
+        clear = np.abs(oracle - radius) > 1e-9
+        np.testing.assert_array_equal(grown.contains(points)[clear], oracle[clear] <= radius)
+        cases += len(points)
+    assert cases >= 100_000
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_disk_sum_boundary_lies_at_distance_r_and_covers_the_buffer(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    vertices = star_polygon(rng, int(rng.integers(3, 12)))
+    radius = float(rng.uniform(0.05, 1.0))
+    grown = DiskMinkowskiSum(vertices, radius)
+    samples = np.vstack(grown.boundary(spacing=0.01))
+    oracle = shapely.distance(shapely.Polygon(vertices), shapely.points(samples))
+    np.testing.assert_allclose(oracle, radius, rtol=1e-8)
+    buffer = shapely.Polygon(vertices).buffer(radius, quad_segs=256)
+    rings = [buffer.exterior, *buffer.interiors]
+    reference = np.vstack([np.asarray(r.coords) for r in rings])
+    gaps = shapely.distance(shapely.MultiPoint(samples), shapely.points(reference))
+    assert gaps.max() < 0.02  # every piece of the true boundary is sampled
+
+
+def test_convex_polygon_boundary_is_one_closed_curve() -> None:
+    grown = DiskMinkowskiSum(np.array([[0.0, 0.0], [3.0, 0.0], [0.0, 4.0]]), 0.5)
+    (curve,) = grown.boundary(0.02)
+    np.testing.assert_allclose(curve[0], curve[-1])
+    area = shapely.Polygon(curve).area
+    assert area == pytest.approx(6.0 + 12.0 * 0.5 + np.pi * 0.25, rel=1e-3)  # A + perimeter R + pi R^2
+
+
+def test_narrow_notch_fills_in() -> None:
+    # A U with a 0.4-wide slot: grown by 0.3 the slot closes, so its middle is inside.
+    u = np.array([[0, 0], [3, 0], [3, 3], [1.7, 3], [1.7, 1], [1.3, 1], [1.3, 3], [0, 3]], dtype=float)
+    grown = DiskMinkowskiSum(u, 0.3)
+    assert grown.contains(np.array([[1.5, 2.5]]))[0]
+    assert not DiskMinkowskiSum(u, 0.1).contains(np.array([[1.5, 2.5]]))[0]
+
+
+@pytest.mark.parametrize(
+    ("vertices", "radius", "message"),
+    [
+        ([[0, 0], [1, 0]], 1.0, "at least 3 vertices"),
+        ([[0, 0], [1, 1], [2, 2]], 1.0, "zero area"),
+        ([[0, 0], [2, 2], [2, 0], [0, 2]], 1.0, "not simple"),
+        ([[0, 0], [1, np.nan], [0, 1]], 1.0, "finite"),
+        ([[0, 0], [1, 0], [0, 1]], 0.0, "radius"),
+        ([[0, 0], [1, 0], [0, 1]], float("nan"), "radius"),
+    ],
+)
+def test_disk_sum_rejects_bad_input(vertices: list, radius: float, message: str) -> None:
+    with pytest.raises(GeometryInputError, match=message):
+        DiskMinkowskiSum(np.array(vertices, dtype=float), radius)
+
+
+def test_disk_sum_rejects_nan_points() -> None:
+    grown = DiskMinkowskiSum(np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]), 0.5)
+    with pytest.raises(GeometryInputError, match="points"):
+        grown.contains(np.array([[np.nan, 0.0]]))
+
+
+def test_polygon_distance_is_zero_inside() -> None:
+    square = np.array([[0, 0], [2, 0], [2, 2], [0, 2]], dtype=float)
+    np.testing.assert_allclose(polygon_distance(np.array([[1, 1], [3, 1], [3, 3]]), square), [0, 1, np.sqrt(2)])
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.integers(3, 12), st.integers(3, 12))
+def test_convex_sum_equals_hull_of_pairwise_sums(seed: int, m: int, n: int) -> None:
+    rng = np.random.default_rng(seed)
+    p, q = convex_polygon(rng, m, np.zeros(2)), convex_polygon(rng, n, np.array([3.0, 1.0]))
+    total = convex_minkowski_sum(p, q)
+    sums = (p.vertices()[:, None] + q.vertices()[None]).reshape(-1, 2)
+    hull = sums[ConvexHull(sums).vertices]
+    assert len(total.local_vertices) <= len(p.local_vertices) + len(q.local_vertices)
+    ours, brute = shapely.Polygon(total.vertices()), shapely.Polygon(hull)
+    assert ours.symmetric_difference(brute).area < 1e-9 * brute.area
+    assert len(total.local_vertices) == len(hull)
+
+
+def test_translating_cobstacle_is_where_the_robot_touches_the_obstacle() -> None:
+    rng = np.random.default_rng(3)
+    checked = 0
+    for _ in range(100):
+        obstacle = convex_polygon(rng, int(rng.integers(3, 9)), np.zeros(2))
+        robot = ConvexPolygon(convex_polygon(rng, int(rng.integers(3, 9)), np.zeros(2)).local_vertices * 0.5)
+        cobstacle = shapely.Polygon(translating_cobstacle(obstacle, robot).vertices())
+        q = rng.uniform(-5, 5, (500, 2))
+        robots = shapely.polygons(robot.local_vertices[None] + q[:, None])
+        oracle = shapely.intersects(robots, shapely.Polygon(obstacle.vertices()))
+        ours = shapely.intersects(cobstacle, shapely.points(q))
+        clear = shapely.distance(cobstacle.boundary, shapely.points(q)) > 1e-9
+        np.testing.assert_array_equal(ours[clear], oracle[clear])
+        checked += int(clear.sum())
+    assert checked > 49_000
+
+
+def test_translating_cobstacle_square_against_square_by_hand() -> None:
+    obstacle = ConvexPolygon(np.array([[3.0, 3.0], [5.0, 3.0], [5.0, 5.0], [3.0, 5.0]]))
+    robot = ConvexPolygon(np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]))
+    vertices = translating_cobstacle(obstacle, robot).vertices()
+    assert shapely.Polygon(vertices).equals(shapely.box(2.0, 2.0, 5.0, 5.0))
+
+
+def test_translating_cobstacle_rejects_non_convex_input() -> None:
+    with pytest.raises(GeometryInputError, match="ConvexPolygon"):
+        translating_cobstacle(np.zeros((3, 2)), ConvexPolygon(np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])))  # type: ignore[arg-type]
