@@ -271,8 +271,11 @@ def plan(
                 path = simplified
             else:
                 logger.warning("%s: shortcut path failed exact re-verification; keeping the raw path", planner)
-        if not _verify(cspace, raw_path):
-            raise RuntimeError(f"{planner} returned a path that fails exact verification (motion checker mismatch)")
+        if options.motion_check == "exact" and not _verify(cspace, raw_path):
+            raise RuntimeError(f"{planner} returned a path that fails the exact check it was planned with")
+    verified = solved and _verify(cspace, path)
+    if solved and not verified:
+        logger.warning("%s: the path clips an obstacle between discretely checked states", planner)
     raw_length = cspace.path_length(raw_path) if solved else math.nan
     first = record.first if (solved and record.first is not None) else (math.nan, math.nan)
     vertices, edges, graph = setup.graph()
@@ -284,6 +287,7 @@ def plan(
         raw_path=raw_path,
         solved=solved,
         exact=exact and solved,
+        verified=verified,
         time_to_first_solution_s=first[0],
         total_time_s=record.total_s,
         simplify_time_s=simplify_time,

@@ -33,6 +33,10 @@ class PlanResult:
         The planner's path before shortcutting.
     solved, exact
         Whether a path is returned, and whether it reaches the goal exactly.
+    verified
+        Whether every segment of ``path`` passes the exact continuous check. Always
+        true with exact motion checking; discrete checking can miss an obstacle that a
+        motion clips between two checked states.
     time_to_first_solution_s, total_time_s, simplify_time_s
         When the first solution appeared, the whole ``solve`` call, and the shortcut step.
     first_solution_cost, final_cost
@@ -59,6 +63,7 @@ class PlanResult:
     raw_path: NDArray[np.float64]
     solved: bool
     exact: bool
+    verified: bool
     time_to_first_solution_s: float
     total_time_s: float
     simplify_time_s: float
@@ -88,6 +93,7 @@ class PlanResult:
             "seed": self.seed,
             "solved": self.solved,
             "exact": self.exact,
+            "verified": self.verified,
             "time_to_first_solution_s": clean(self.time_to_first_solution_s),
             "total_time_s": self.total_time_s,
             "simplify_time_s": self.simplify_time_s,

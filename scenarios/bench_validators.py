@@ -41,13 +41,13 @@ class Run:
     resolution: float
 
 
-def _one_run(run: Run) -> tuple[Run, bool, float]:
+def _one_run(run: Run) -> tuple[Run, bool, float, bool]:
     if run.mode == "exact":
         options = PlanOptions(stop_at_first_solution=True)
     else:
         options = PlanOptions(stop_at_first_solution=True, state_checker="fcl", motion_check="discrete", resolution=run.resolution)
     result = plan(builtin_scenario(run.scenario), run.planner, run.time_limit, seed=run.seed, options=options)
-    return run, result.solved, result.time_to_first_solution_s
+    return run, result.solved, result.time_to_first_solution_s, result.verified
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -66,10 +66,12 @@ def main(argv: list[str] | None = None) -> int:
         for seed in range(1, args.seeds + 1)
     ]
     outcomes: dict[tuple[str, str, str], list[tuple[bool, float]]] = {}
+    clipping: dict[str, int] = {mode: 0 for mode in MODES}
     context = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(args.jobs, mp_context=context, max_tasks_per_child=1) as pool:
-        for done, (run, solved, first) in enumerate(pool.map(_one_run, runs), start=1):
+        for done, (run, solved, first, verified) in enumerate(pool.map(_one_run, runs), start=1):
             outcomes.setdefault((run.scenario, run.planner, run.mode), []).append((solved, first))
+            clipping[run.mode] += solved and not verified
             print(f"\r{done}/{len(runs)} runs", end="", file=sys.stderr, flush=True)
     print(file=sys.stderr)
 
@@ -86,6 +88,8 @@ def main(argv: list[str] | None = None) -> int:
             fcl_text, fcl_median = describe((scenario, planner, "fcl+discrete"))
             ratio = fcl_median / exact_median if exact_median > 0 else float("nan")
             print(f"{scenario:<15} {planner:<12} {exact_text:>24} {fcl_text:>31} {ratio:>8.1f}x")
+    for mode, count in clipping.items():
+        print(f"{mode}: {count} solved paths clip an obstacle between checked states (exact re-check)")
     return 0
 
 

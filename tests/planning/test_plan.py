@@ -5,10 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from geometry.shapes import Rectangle
 from geometry.validation import GeometryInputError
 from planning import PLANNERS, PlanOptions, UnknownPlannerError, plan
 from planning.fcl_disk_checker import FclDiskFleetCSpace
 from planning.problem import Scenario
+from robots.disk_fleet import DiskFleet
 from scenarios.builtin import INFEASIBLE, builtin_scenario
 
 DENSE_STEP = 0.002
@@ -33,7 +35,7 @@ def budget(planner: str) -> float:
 def test_paths_reach_the_goal_and_pass_an_independent_check(planner: str, name: str) -> None:
     scenario = builtin_scenario(name)
     result = plan(scenario, planner, time_limit=budget(planner), shortcut=True)
-    assert result.solved and result.exact
+    assert result.solved and result.exact and result.verified
     np.testing.assert_allclose(result.path[0], scenario.start, atol=1e-12)
     np.testing.assert_allclose(result.path[-1], scenario.goal, atol=1e-12)
     verify_with_fcl(scenario, result.path)
@@ -74,7 +76,27 @@ def test_discrete_motion_checking_solves_too(big_circle: Scenario) -> None:
     options = PlanOptions(motion_check="discrete", resolution=0.005)
     result = plan(big_circle, "rrtconnect", time_limit=10.0, options=options)
     assert result.solved
-    verify_with_fcl(big_circle, result.path)
+    if result.verified:
+        verify_with_fcl(big_circle, result.path)
+
+
+def test_coarse_discrete_checking_tunnels_and_is_flagged() -> None:
+    """A 1 mm wall between start and goal: discrete checks at 0.5 step over it, exact ones do not."""
+    wall = Scenario(
+        "thin_wall",
+        Rectangle(0.0, 0.0, 1.0, 1.0),
+        DiskFleet(np.array([0.01])),
+        (Rectangle(0.4995, 0.0, 0.5005, 0.9),),
+        ("wall",),
+        np.array([0.2, 0.2]),
+        np.array([0.8, 0.2]),
+    )
+    coarse = plan(wall, "rrtconnect", 5.0, options=PlanOptions(motion_check="discrete", resolution=0.5))
+    assert coarse.solved and not coarse.verified and coarse.min_clearance < 0.0
+    exact = plan(wall, "rrtconnect", 5.0)
+    assert exact.solved and exact.verified
+    verify_with_fcl(wall, exact.path)
+    assert exact.path[:, 1].max() > 0.9  # it went round the end of the wall
 
 
 def test_planner_graph_is_recorded_on_request(big_circle: Scenario) -> None:
