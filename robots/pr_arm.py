@@ -56,7 +56,7 @@ class PRArm:
         ndarray
             (k, 2) configurations.
         """
-        array = finite_array(np.atleast_2d(np.asarray(q, dtype=float)) if np.ndim(q) == 1 else q, field, (None, 2))
+        array = np.atleast_2d(finite_array(q, field, (2,) if np.ndim(q) == 1 else (None, 2)))
         outside = np.flatnonzero((array[:, 0] < self.x_min) | (array[:, 0] > self.x_max))
         if len(outside):
             k = int(outside[0])
