@@ -98,7 +98,8 @@ def success_bars(summaries: Sequence[ConfigSummary], path: Path) -> Path:
         high = np.array([100 * s.success_interval[1] for s in rows])
         x = np.arange(len(rows))
         ax.bar(x, rate, color="tab:blue", alpha=0.75)
-        ax.errorbar(x, rate, yerr=[rate - low, high - rate], fmt="none", ecolor="black", capsize=4)
+        errors = np.clip([rate - low, high - rate], 0.0, None)  # rounding may put the rate a hair outside
+        ax.errorbar(x, rate, yerr=errors, fmt="none", ecolor="black", capsize=4)
         ax.set_xticks(x, [s.config for s in rows], rotation=25, ha="right", fontsize=8)
         ax.set_ylim(0, 105)
         ax.set_ylabel("success (%)")
@@ -108,8 +109,8 @@ def success_bars(summaries: Sequence[ConfigSummary], path: Path) -> Path:
 
 
 def _step_values(samples: Sequence[tuple[float, float]], grid: np.ndarray) -> np.ndarray:
-    """Best cost at each grid time (NaN before the first solution)."""
-    out = np.full(len(grid), np.nan)
+    """Best cost at each grid time (inf before the first solution)."""
+    out = np.full(len(grid), np.inf)
     if samples:
         times = np.array([t for t, _ in samples])
         costs = np.array([c for _, c in samples])
@@ -119,24 +120,31 @@ def _step_values(samples: Sequence[tuple[float, float]], grid: np.ndarray) -> np
 
 
 def cost_over_time(records: Sequence[RunRecord], path: Path) -> Path | None:
-    """Median best path length over time of the optimizing configurations; None if there are none."""
+    """Median and quartiles of the best path length over time, optimizing configurations only.
+
+    Statistics are over all runs, an unsolved run counting as infinitely long,
+    so each curve is non-increasing and appears once enough runs have a path
+    (the median once half of them do). Returns None if no run is optimizing.
+    """
     optimizing = [r for r in records if planner_spec(r.planner).optimizing]
     if not optimizing:
         return None
     scenarios = _ordered([r.scenario for r in optimizing])
-    fig, axes = _panels(len(scenarios), "Best path length over time, before shortcutting (median and IQR of solved runs)")
+    fig, axes = _panels(len(scenarios), "Best path length before shortcutting: median and IQR over all runs")
     for ax, scenario in zip(axes, scenarios):
         rows = [r for r in optimizing if r.scenario == scenario]
         grid = np.linspace(0.0, max(r.time_limit_s for r in rows), 200)
+        drawn = False
         for config in _ordered([r.config for r in rows]):
             curves = np.array([_step_values(r.progress, grid) for r in rows if r.config == config])
-            solved = np.isfinite(curves)
-            # Quantiles over the runs that have a solution at each time.
-            usable = solved.sum(axis=0) > 0
-            q = np.full((3, len(grid)), np.nan)
-            q[:, usable] = np.nanpercentile(curves[:, usable], [25, 50, 75], axis=0)
+            q = np.percentile(curves, [25, 50, 75], axis=0, method="inverted_cdf")
+            q[~np.isfinite(q)] = np.nan
             (line,) = ax.plot(grid, q[1], label=config)
             ax.fill_between(grid, q[0], q[2], color=line.get_color(), alpha=0.2)
+            drawn = drawn or bool(np.isfinite(q[2]).any())
+        if not drawn:
+            ax.text(0.5, 0.5, "no solution", transform=ax.transAxes, ha="center", va="center", color="0.4")
+        ax.set_xlim(0.0, grid[-1])
         ax.set_title(scenario, fontsize=10)
         ax.set_xlabel("time (s)")
         ax.set_ylabel("best path length")

@@ -1,0 +1,80 @@
+"""``motionlab bench`` from the command line: bad arguments, and resuming after a killed run."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from scenarios.benchmark.store import read_records
+from scenarios.cli import main
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--planners", "rrtstar"], "unknown planner 'rrtstar'; expected one of:"),
+        (["--seeds", "0"], "--seeds: expected a positive number of runs"),
+        (["--time", "-1"], "--time: expected a positive time budget"),
+        (["--scenarios", "missing.toml"], "missing.toml: no such scenario file"),
+        (["--scenarios", "nowhere"], "neither a built-in scenario"),
+        (["--jobs", "0"], "--jobs: expected a positive number of worker processes"),
+        (["--demo", "--seeds", "3"], "--demo: fixes scenarios"),
+    ],
+)
+def test_bad_arguments_give_one_clear_line(tmp_path: Path, capsys: pytest.CaptureFixture[str], extra: list[str], message: str) -> None:
+    scenarios = [] if "--scenarios" in extra or "--demo" in extra else ["--scenarios", "empty"]
+    code = main(["bench", *scenarios, "--out", str(tmp_path / "out"), "--quiet", *extra])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert err.count("\n") == 1 and err.startswith("motionlab bench: error:")
+    assert message in err
+    assert not (tmp_path / "out" / "results.jsonl").exists()
+
+
+BENCH = ["-m", "scenarios.cli", "bench", "--scenarios", "empty", "--planners", "prmstar", "--seeds", "6", "--time", "0.4", "--jobs", "1", "--quiet"]
+
+
+def _start(out: Path) -> subprocess.Popen[bytes]:
+    return subprocess.Popen([sys.executable, *BENCH, "--out", str(out)], start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+
+
+def _wait_for_rows(path: Path, rows: int, process: subprocess.Popen[bytes], timeout: float = 60.0) -> None:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if path.exists() and path.read_text().count("\n") >= rows:
+            return
+        assert process.poll() is None, "the benchmark finished before it could be interrupted"
+        time.sleep(0.02)
+    raise AssertionError(f"no {rows} rows in {path} after {timeout} s")
+
+
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT], ids=["kill", "ctrl-c"])
+def test_interrupted_benchmark_keeps_complete_rows_and_resumes(tmp_path: Path, sig: signal.Signals) -> None:
+    jsonl = tmp_path / "results.jsonl"
+    first = _start(tmp_path)
+    _wait_for_rows(jsonl, 2, first)
+    os.killpg(first.pid, sig)  # the whole process group, workers included, as a terminal's Ctrl-C does
+    code = first.wait(timeout=30)
+    assert code == (-signal.SIGKILL if sig == signal.SIGKILL else 130)
+    text = jsonl.read_text()
+    assert text.endswith("\n")
+    survivors = {row["key"]: row for row in map(json.loads, text.splitlines())}
+    assert 2 <= len(survivors) < 6
+    csv_rows = (tmp_path / "results.csv").read_text().splitlines()[1:]
+    assert len(csv_rows) >= len(survivors)
+
+    second = subprocess.run([sys.executable, *BENCH, "--out", str(tmp_path)], capture_output=True, text=True, timeout=120)
+    assert second.returncode == 0, second.stderr
+    records = read_records(jsonl)
+    assert len(records) == 6 and sorted(r.seed for r in records.values()) == [1, 2, 3, 4, 5, 6]
+    for key, row in survivors.items():  # finished runs were skipped, not rerun
+        assert records[key].worker_time_s == row["worker_time_s"]
+    assert (tmp_path / "results.csv").read_text().count("\n") == 7
+    assert "report: " in second.stdout

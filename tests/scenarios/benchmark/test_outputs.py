@@ -1,0 +1,124 @@
+"""The files of a real tiny benchmark: Planner Arena database, OMPL logs, report, plots, viewer pages."""
+
+from __future__ import annotations
+
+import math
+import sqlite3
+from pathlib import Path
+
+import pytest
+from plannerarena.database import load_database
+
+from scenarios.benchmark.experiments import PLANNER_STATUSES, RUN_PROPERTIES
+from scenarios.benchmark.worker import RunRecord
+
+from .conftest import PLANNERS, SCENARIOS, SEEDS
+
+RUNS = len(SCENARIOS) * len(PLANNERS) * SEEDS
+
+
+def test_plannerarena_loads_the_database(bench_dir: Path) -> None:
+    data = load_database(bench_dir / "benchmark.db")
+    assert data["runs"].height == RUNS
+    assert sorted(data["planner_configs"]["planner"].cast(str).to_list()) == sorted(PLANNERS)
+    assert data["problem_names"] == list(SCENARIOS)
+    assert {"time", "solved", "solution length", "status"} <= set(data["attributes"])
+    runs = data["runs"]
+    for scenario in SCENARIOS:
+        for planner in PLANNERS:
+            rows = runs.filter((runs["experiment"] == scenario) & (runs["planner"].cast(str) == planner))
+            assert rows.height == SEEDS
+    assert runs.filter(runs["experiment"] == "barrier")["solved"].sum() == 0
+
+
+def test_progress_rows_only_for_optimizing_planners(bench_dir: Path, bench_records: list[RunRecord]) -> None:
+    with sqlite3.connect(bench_dir / "benchmark.db") as conn:
+        planners = {
+            name for (name,) in conn.execute(
+                "SELECT DISTINCT plannerConfigs.name FROM progress JOIN runs ON runs.id = progress.runid "
+                "JOIN plannerConfigs ON plannerConfigs.id = runs.plannerid"
+            )
+        }  # fmt: skip
+        count = conn.execute("SELECT COUNT(*) FROM progress").fetchone()[0]
+        statuses = conn.execute("SELECT description FROM enums WHERE name = 'status' ORDER BY value").fetchall()
+    assert planners == {"geometric_prmstar+shortcut"}
+    assert count == sum(len(r.progress) for r in bench_records if r.planner == "prmstar")
+    assert tuple(s for (s,) in statuses) == PLANNER_STATUSES
+
+
+def _parse_log(text: str) -> dict[str, list[dict[str, str]]]:
+    """A reader following OMPL's documented log grammar (EBNF), independent of the writer."""
+    lines = iter(text.splitlines())
+    assert next(lines).startswith("OMPL version ")
+    assert next(lines).startswith("Experiment ")
+    assert next(lines).startswith("Running on ") and next(lines).startswith("Starting at ")
+    for _ in range(2):  # setup and cpuinfo
+        assert next(lines) == "<<<|"
+        while next(lines) != "|>>>":
+            pass
+    for suffix in ("is the random seed", "seconds per run", "MB per run", "runs per planner", "seconds spent to collect the data"):
+        assert next(lines).endswith(suffix)
+    enums = int(next(lines).split()[0])
+    for _ in range(enums):
+        next(lines)
+    planners: dict[str, list[dict[str, str]]] = {}
+    for _ in range(int(next(lines).split()[0])):
+        name = next(lines)
+        for _ in range(int(next(lines).split()[0])):
+            assert " = " in next(lines)
+        props = [" ".join(next(lines).split()[:-1]) for _ in range(int(next(lines).split()[0]))]
+        runs = []
+        for _ in range(int(next(lines).split()[0])):
+            values = next(lines).split("; ")[:-1]
+            assert len(values) == len(props)
+            runs.append(dict(zip(props, values)))
+        line = next(lines)
+        if line != ".":
+            assert line.endswith("progress properties for each run")
+            for _ in range(int(line.split()[0])):
+                next(lines)
+            for _ in range(int(next(lines).split()[0])):
+                for sample in next(lines).split(";")[:-1]:
+                    assert len(sample.split(",")[:-1]) == 2
+            assert next(lines) == "."
+        planners[name] = runs
+    return planners
+
+
+@pytest.mark.parametrize("scenario", SCENARIOS)
+def test_ompl_logs_follow_the_documented_grammar(bench_dir: Path, bench_records: list[RunRecord], scenario: str) -> None:
+    planners = _parse_log((bench_dir / "logs" / f"{scenario}.log").read_text())
+    assert sorted(planners) == sorted(f"geometric_{p}" for p in PLANNERS)
+    for name, runs in planners.items():
+        mine = sorted((r for r in bench_records if r.scenario == scenario and f"geometric_{r.config}" == name), key=lambda r: r.seed)
+        assert [int(run["seed"]) for run in runs] == [r.seed for r in mine]
+        assert [bool(int(run["solved"])) for run in runs] == [r.solved for r in mine]
+        assert [float(run["time"]) for run in runs] == [r.total_time_s for r in mine]
+    assert len(RUN_PROPERTIES) == len(next(iter(planners.values()))[0])
+
+
+def test_infeasible_scenario_has_no_success_and_no_path(bench_records: list[RunRecord]) -> None:
+    rows = [r for r in bench_records if r.scenario == "barrier"]
+    assert len(rows) == len(PLANNERS) * SEEDS
+    assert all(not r.solved and r.path == () and r.status == "Timeout" and math.isnan(r.length) for r in rows)
+
+
+def test_feasible_paths_start_and_end_at_the_scenario(bench_records: list[RunRecord]) -> None:
+    from scenarios.builtin import builtin_scenario
+
+    empty = builtin_scenario("empty")
+    for record in (r for r in bench_records if r.scenario == "empty"):
+        assert record.solved and record.exact
+        assert record.path[0] == pytest.approx(tuple(empty.start)) and record.path[-1] == pytest.approx(tuple(empty.goal))
+
+
+def test_report_plots_and_viewer_pages(bench_dir: Path) -> None:
+    report = (bench_dir / "report.md").read_text()
+    assert "| empty | rrtconnect | 2 | 100% [34-100]" in report
+    assert "| barrier | prmstar+shortcut | 2 | 0% [0-66]" in report
+    assert "Wilson" in report and "## Metrics" in report
+    for png in ("success.png", "time.png", "length.png", "cost_over_time.png"):
+        assert (bench_dir / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert f"]({png})" in report
+    assert (bench_dir / "best_empty.html").exists() and not (bench_dir / "best_barrier.html").exists()
+    assert "best_empty.html" in report

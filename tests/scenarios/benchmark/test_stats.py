@@ -1,0 +1,60 @@
+"""Wilson score intervals and quartiles against closed forms, published values and scipy."""
+
+from __future__ import annotations
+
+import statistics
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+from scipy.stats import binomtest
+
+from scenarios.benchmark.stats import quartiles, wilson_interval
+
+
+@pytest.mark.parametrize(
+    ("successes", "trials", "low", "high"),
+    [
+        (0, 10, 0.0, 0.2775),  # 0/10: upper bound z^2 / (n + z^2)
+        (10, 10, 0.7225, 1.0),
+        (5, 10, 0.2366, 0.7634),
+        (81, 263, 0.2553, 0.3662),  # Wikipedia's "binomial proportion confidence interval" example
+        (1, 1, 0.2065, 1.0),
+    ],
+)
+def test_wilson_known_values(successes: int, trials: int, low: float, high: float) -> None:
+    assert wilson_interval(successes, trials) == pytest.approx((low, high), abs=5e-5)
+
+
+def test_wilson_zero_successes_closed_form() -> None:
+    z2 = 1.959963984540054**2
+    for n in (1, 3, 20, 500):
+        assert wilson_interval(0, n)[1] == pytest.approx(z2 / (n + z2), rel=1e-12)
+
+
+@given(st.integers(1, 2000).flatmap(lambda n: st.tuples(st.integers(0, n), st.just(n))))
+def test_wilson_matches_scipy(case: tuple[int, int]) -> None:
+    k, n = case
+    ci = binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
+    low, high = wilson_interval(k, n)
+    assert (low, high) == pytest.approx((ci.low, ci.high), abs=1e-9)
+    assert 0.0 <= low <= k / n <= high <= 1.0
+
+
+@pytest.mark.parametrize(("k", "n"), [(-1, 5), (6, 5), (0, 0)])
+def test_wilson_rejects_bad_counts(k: int, n: int) -> None:
+    with pytest.raises(ValueError, match="successes <= trials"):
+        wilson_interval(k, n)
+
+
+@given(st.lists(st.floats(-1e6, 1e6), min_size=2, max_size=60))
+def test_quartiles_match_statistics_inclusive(values: list[float]) -> None:
+    q1, median, q3 = statistics.quantiles(values, n=4, method="inclusive")
+    q = quartiles(values + [float("nan")])
+    assert (q.q1, q.median, q.q3) == pytest.approx((q1, median, q3), rel=1e-9, abs=1e-6)
+    assert q.count == len(values)
+
+
+def test_quartiles_of_nothing_are_nan() -> None:
+    q = quartiles([float("nan")])
+    assert q.count == 0 and all(v != v for v in (q.q1, q.median, q.q3))
