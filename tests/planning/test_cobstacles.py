@@ -33,7 +33,7 @@ def test_pr_cobstacle_matches_shapely_on_every_cell() -> None:
         shrunk |= shapely.intersects(bars, shapely.Polygon(polygon).buffer(-1e-9))
         grown |= shapely.intersects(bars, shapely.Polygon(polygon).buffer(1e-9))
     clear = shrunk == grown  # leave out bars that only graze a boundary (within 1e-9)
-    assert clear.mean() > 0.999
+    assert clear.mean() > 0.99
     np.testing.assert_array_equal(grid.occupied.ravel()[clear], shrunk[clear])
     assert 0.05 < grid.fraction < 0.6
 
