@@ -106,7 +106,7 @@ def _record(scenario: Scenario, outcome: DriveOutcome) -> dict[str, Any]:
     }
 
 
-def _write_outputs(scenario: Scenario, outcome: DriveOutcome, record: dict[str, Any], directory: Path) -> Path:
+def _write_outputs(scenario: Scenario, outcome: DriveOutcome, record: dict[str, Any], directory: Path, title: str) -> Path:
     if not directory.is_dir():
         raise FileNotFoundError(f"--out: {directory} is not a directory")
     cobstacles = se2_cobstacles(scenario.robot, scenario.workspace, scenario.obstacles, scenario.obstacle_names, CLOUD_RESOLUTION)
@@ -114,7 +114,7 @@ def _write_outputs(scenario: Scenario, outcome: DriveOutcome, record: dict[str, 
     (directory / "result.json").write_text(json.dumps(record), encoding="utf-8")
     if len(outcome.path) == 0:
         return directory
-    save_path_figure(scenario, outcome.path, outcome.commands, directory / "path.png", f"{scenario.name}: {outcome.status}")
+    save_path_figure(scenario, outcome.path, outcome.commands, directory / "path.png", title)
     return ddrive_scene(scenario, outcome.path, outcome.commands, cobstacles).save_html(directory / "view.html")
 
 
@@ -136,7 +136,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"  checks          {outcome.vertex_checks} vertices/states, {outcome.edge_checks} edges")
     if args.out is not None or args.view:
         directory = args.out if args.out is not None else Path(tempfile.mkdtemp(prefix="motionlab-ddrive-"))
-        page = _write_outputs(scenario, outcome, record, directory)
+        title = f"{scenario.name} / {args.planner}: {outcome.status}, wheel travel {outcome.length:.3f}"
+        page = _write_outputs(scenario, outcome, record, directory, title)
         if not args.json:
             print(f"  wrote           {directory}")
         if args.view and page.suffix == ".html":
