@@ -21,6 +21,7 @@ COMMAND_MODULES = (
     "scenarios.commands.traffic",
     "scenarios.commands.bench",
     "scenarios.commands.ddrive",
+    "scenarios.commands.bug",
 )
 
 

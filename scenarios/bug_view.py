@@ -1,0 +1,49 @@
+"""The viewer scene of bug-algorithm runs: walls, paths, the robot animated along each path."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from geometry.shapes import Disk, Pose2
+from planning.bug import BugResult, BugWorld
+from scenarios.planar_walls import wall_mesh
+from scenarios.view import FLOOR_COLOR, OBSTACLE_COLOR, OUTLINE_COLOR, SHAPE_HEIGHT, Viewer, frame_camera, planar_transforms
+
+PATH_COLORS = {"bug_a": 0xD62728, "bug1": 0x1F77B4, "bug2": 0x2CA02C}
+CYCLE_COLOR = 0x000000
+
+
+def resample(path: np.ndarray, frames: int) -> np.ndarray:
+    """``frames`` points evenly spaced by arc length along the (k, 2) polyline."""
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1))])
+    s = np.linspace(0.0, arc[-1], frames)
+    return np.column_stack([np.interp(s, arc, path[:, 0]), np.interp(s, arc, path[:, 1])])
+
+
+def bug_scene(world: BugWorld, results: Sequence[BugResult], title: str, frames: int = 300) -> Viewer:
+    """Walls for the obstacles, one polyline per result (Bug A's cycle in black), robots animated."""
+    viewer = Viewer(title=title)
+    b = world.bounds
+    viewer.add_shape("workspace/floor", b, color=FLOOR_COLOR, z=-SHAPE_HEIGHT, height=0.25 * SHAPE_HEIGHT)
+    corners = b.vertices()
+    viewer.add_polyline("workspace/outline", np.vstack([corners, corners[:1]]), color=OUTLINE_COLOR)
+    height = 0.05 * max(b.xmax - b.xmin, b.ymax - b.ymin)
+    for k, obstacle in enumerate(world.obstacles):
+        viewer.add_mesh(f"workspace/obstacles/o{k}", wall_mesh(obstacle.rings(), height), color=OBSTACLE_COLOR)
+    radius = 0.01 * max(b.xmax - b.xmin, b.ymax - b.ymin)
+    viewer.add_shape("workspace/goal", Disk(2 * radius, Pose2(*world.goal)), color=0xFFD700)
+    tracks = {}
+    for result in results:
+        name = result.algorithm
+        viewer.add_polyline(f"workspace/paths/{name}", result.path, color=PATH_COLORS.get(name, 0x9467BD))
+        if result.cycle is not None:
+            viewer.add_polyline(f"workspace/paths/{name}_cycle", result.cycle, color=CYCLE_COLOR)
+        viewer.add_shape(f"workspace/robots/{name}", Disk(radius), color=PATH_COLORS.get(name, 0x9467BD), z=0.02 * height)
+        positions = resample(result.path, frames)
+        tracks[f"workspace/robots/{name}"] = planar_transforms(np.column_stack([positions, np.zeros(frames)]))
+    if tracks:
+        viewer.animate(tracks, fps=30.0)
+    frame_camera(viewer, b.xmin, b.ymin, b.xmax, b.ymax)
+    return viewer

@@ -1,0 +1,36 @@
+"""Simple polygons (convex or not) as meshes for the viewer: a vertical wall along every edge.
+
+The viewer's ``add_shape`` takes convex shapes only; a wall mesh shows any
+simple polygon, holes included, without triangulating its interior.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+import trimesh
+from numpy.typing import NDArray
+
+from geometry.validation import GeometryInputError, positive_float
+
+Array = NDArray[np.float64]
+
+
+def wall_mesh(rings: Sequence[Array], height: float) -> trimesh.Trimesh:
+    """A mesh of vertical quads of ``height`` (workspace units) over every edge of every (k, 2) ring."""
+    top = positive_float(height, "wall height")
+    if len(rings) == 0:
+        raise GeometryInputError("rings: expected at least one polygon ring")
+    vertices, faces = [], []
+    offset = 0
+    for ring in rings:
+        ring = np.asarray(ring, dtype=float)
+        k = len(ring)
+        vertices.append(np.vstack([np.column_stack([ring, np.zeros(k)]), np.column_stack([ring, np.full(k, top)])]))
+        i = np.arange(k)
+        j = (i + 1) % k
+        quads = np.column_stack([i, j, k + j, k + i]) + offset
+        faces.append(np.vstack([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]]))
+        offset += 2 * k
+    return trimesh.Trimesh(np.vstack(vertices), np.vstack(faces), process=False)
