@@ -1,0 +1,28 @@
+"""DiskFleet validation."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from geometry.validation import GeometryInputError
+from robots.disk_fleet import DiskFleet
+
+
+@pytest.mark.parametrize(
+    ("radii", "message"),
+    [([], "at least one disk"), ([0.1, 0.0], r"robot.radii\[1\]"), ([0.1, np.inf], "finite"), ([[0.1]], "shape")],
+)
+def test_bad_radii(radii, message: str) -> None:
+    with pytest.raises(GeometryInputError, match=message):
+        DiskFleet(np.array(radii, dtype=float))
+
+
+def test_configuration_shapes() -> None:
+    fleet = DiskFleet(np.array([0.1, 0.2]))
+    np.testing.assert_array_equal(fleet.validate_configuration([[1, 2], [3, 4]]), [1, 2, 3, 4])
+    with pytest.raises(GeometryInputError, match="expected 2 points of 2 coordinates"):
+        fleet.validate_configuration([1, 2, 3])
+    with pytest.raises(GeometryInputError, match="finite"):
+        fleet.validate_configuration([1, 2, 3, np.nan])
+    assert [d.radius for d in fleet.shapes(np.array([0, 0, 1, 1]))] == [0.1, 0.2]
