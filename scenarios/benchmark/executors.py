@@ -26,8 +26,8 @@ import multiprocessing
 import signal
 import subprocess
 import sys
-from collections.abc import Iterator, Sequence
 from collections import deque
+from collections.abc import Generator, Sequence
 from dataclasses import dataclass
 from multiprocessing.connection import Connection, wait
 from multiprocessing.process import BaseProcess
@@ -46,7 +46,7 @@ class Backend(Protocol):
 
     jobs: int
 
-    def run(self, specs: Sequence[RunSpec]) -> Iterator[RunRecord]: ...
+    def run(self, specs: Sequence[RunSpec]) -> Generator[RunRecord, None, None]: ...
 
     def close(self) -> None: ...
 
@@ -130,7 +130,7 @@ class LocalPool:
             raise payload
         return payload  # type: ignore[no-any-return]
 
-    def run(self, specs: Sequence[RunSpec]) -> Iterator[RunRecord]:
+    def run(self, specs: Sequence[RunSpec]) -> Generator[RunRecord, None, None]:
         """Run the specs, ``jobs`` at a time, yielding records in completion order."""
         queue = deque(specs)
         try:
@@ -203,7 +203,7 @@ class DaskBackend:
                 raise ValueError(f"--dask: cannot connect to a Dask scheduler at {address!r} ({error})") from None
         self.jobs = max(1, sum(w.get("nthreads", 1) for w in self._client.scheduler_info()["workers"].values()))
 
-    def run(self, specs: Sequence[RunSpec]) -> Iterator[RunRecord]:
+    def run(self, specs: Sequence[RunSpec]) -> Generator[RunRecord, None, None]:
         """Submit every spec as a task and yield records in completion order."""
         from distributed import as_completed
 

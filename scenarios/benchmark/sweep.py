@@ -36,5 +36,5 @@ def run_sweep(specs: Sequence[RunSpec], store: ResultStore, backend: Backend, sh
                 bar.update(1)
                 bar.set_postfix(running=min(backend.jobs, remaining))
         finally:
-            records.close()  # type: ignore[attr-defined]
+            records.close()  # cancels what has not run yet
     return [store.records[spec.key] for spec in specs]

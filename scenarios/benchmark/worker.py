@@ -118,7 +118,7 @@ class RunRecord:
         values: dict[str, Any] = {}
         for f in fields(cls):
             value = data[f.name]
-            if f.type == "float":
+            if f.name in _FLOAT_FIELDS:
                 value = float("nan") if value is None else float(value)
             elif f.name == "progress":
                 value = tuple((float(t), float(c)) for t, c in value)
@@ -127,6 +127,8 @@ class RunRecord:
             values[f.name] = value
         return cls(**values)
 
+
+_FLOAT_FIELDS = frozenset(f.name for f in fields(RunRecord) if f.type in (float, "float"))
 
 SCALAR_FIELDS = tuple(f.name for f in fields(RunRecord) if f.name not in ("progress", "path"))
 """Columns of results.csv (the jsonl rows also carry ``progress`` and ``path``)."""

@@ -11,7 +11,7 @@ from __future__ import annotations
 import argparse
 import os
 import shlex
-import sys
+from dataclasses import dataclass, fields
 from pathlib import Path
 
 from planning.planners import PLANNERS
@@ -26,7 +26,17 @@ from scenarios.benchmark.sweep import run_sweep
 from scenarios.builtin import BUILDERS, INFEASIBLE
 from scenarios.catalog import resolve_scenario
 
-DEMO = {"scenarios": list(BUILDERS), "planners": list(DEFAULT_CONFIGS), "seeds": 10, "time": 2.0}
+@dataclass(frozen=True)
+class Sweep:
+    """What to run: scenario names or files, planner configuration names, seeds per configuration, budget (s)."""
+
+    scenarios: tuple[str, ...]
+    planners: tuple[str, ...]
+    seeds: int
+    time: float
+
+
+DEMO = Sweep(tuple(BUILDERS), DEFAULT_CONFIGS, 10, 2.0)
 """What ``--demo`` runs: every built-in scenario, the default planners, 10 seeds, 2 s."""
 
 
@@ -51,20 +61,31 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.set_defaults(handler=run)
 
 
-def _settings(args: argparse.Namespace) -> dict[str, object]:
-    chosen = {key: getattr(args, key) for key in DEMO}
+def _sweep(args: argparse.Namespace) -> Sweep:
+    chosen = {field.name: getattr(args, field.name) for field in fields(Sweep)}
     if args.demo:
-        given = [f"--{key}" for key, value in chosen.items() if value is not None]
+        given = [f"--{name}" for name, value in chosen.items() if value is not None]
         if given or args.scaling:
             raise ValueError(f"--demo: fixes scenarios, planners, seeds and time; drop {', '.join(given) or '--scaling'}")
-        return dict(DEMO)
-    return {key: DEMO[key] if value is None else value for key, value in chosen.items()}
+        return DEMO
+    defaults = {field.name: getattr(DEMO, field.name) for field in fields(Sweep)}
+    values = {name: defaults[name] if value is None else value for name, value in chosen.items()}
+    return Sweep(tuple(values["scenarios"]), tuple(values["planners"]), int(values["seeds"]), float(values["time"]))
+
+
+def _command(args: argparse.Namespace, sweep: Sweep) -> str:
+    """The equivalent explicit command line, for the report."""
+    words = ["motionlab", "bench"]
+    words += ["--scaling", "--max-disks", str(args.max_disks)] if args.scaling else ["--scenarios", *sweep.scenarios]
+    words += ["--planners", *sweep.planners, "--seeds", str(sweep.seeds), "--time", f"{sweep.time:g}"]
+    words += ["--dask", args.dask] if args.dask else ["--jobs", str(args.jobs)]
+    return shlex.join([*words, "--out", str(args.out)])
 
 
 def run(args: argparse.Namespace) -> int:
-    settings = _settings(args)
-    configs = [parse_config(name) for name in settings["planners"]]  # type: ignore[attr-defined]
-    seeds, time_limit = int(settings["seeds"]), float(settings["time"])  # type: ignore[call-overload, arg-type]
+    sweep = _sweep(args)
+    configs = [parse_config(name) for name in sweep.planners]
+    seeds, time_limit = sweep.seeds, sweep.time
     validate_sweep(seeds, time_limit)
     validate_jobs(args.jobs)
     if args.out.exists() and not args.out.is_dir():
@@ -72,7 +93,7 @@ def run(args: argparse.Namespace) -> int:
     if args.scaling and args.scenarios is not None:
         raise ValueError("--scaling: generates its own random problems; drop --scenarios")
     options = ScalingOptions(max_disks=args.max_disks) if args.scaling else None
-    scenarios = [] if args.scaling else [resolve_scenario(name) for name in settings["scenarios"]]  # type: ignore[attr-defined]
+    scenarios = [] if args.scaling else [resolve_scenario(name) for name in sweep.scenarios]
     store = ResultStore(args.out)
     backend = make_backend(args.jobs, args.dask)
     try:
@@ -88,7 +109,7 @@ def run(args: argparse.Namespace) -> int:
     finally:
         backend.close()
     inputs = ReportInputs(
-        command=shlex.join(["motionlab", *sys.argv[1:]]) if sys.argv[1:] else "motionlab bench",
+        command=_command(args, sweep),
         time_limit_s=time_limit,
         seeds=seeds,
         runs=len(records),

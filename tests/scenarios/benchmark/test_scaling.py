@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator, Sequence
+from collections.abc import Generator, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -40,7 +40,7 @@ class _FakeBackend:
         self.solvable = solvable
         self.asked: list[RunSpec] = []
 
-    def run(self, specs: Sequence[RunSpec]) -> Iterator[RunRecord]:
+    def run(self, specs: Sequence[RunSpec]) -> Generator[RunRecord, None, None]:
         for spec in specs:
             self.asked.append(spec)
             disks = int(spec.scenario.split("_")[0])
