@@ -22,6 +22,7 @@ COMMAND_MODULES = (
     "scenarios.commands.bench",
     "scenarios.commands.ddrive",
     "scenarios.commands.bug",
+    "scenarios.commands.cobstacle",
 )
 
 

@@ -1,0 +1,29 @@
+"""Surfaces of sampled 3-D C-obstacles for drawing (marching cubes over the occupancy grid)."""
+
+from __future__ import annotations
+
+import numpy as np
+import trimesh
+from skimage.measure import marching_cubes
+
+from geometry.validation import GeometryInputError
+from planning.cobstacle_grid import CObstacleGrid
+
+
+def grid_surface(grid: CObstacleGrid) -> trimesh.Trimesh:
+    """The boundary surface of a (theta, y, x) occupancy grid as a mesh with vertices in (x, y, theta).
+
+    The grid is padded with free cells so the surface is closed; vertices are
+    in workspace units (x, y) and radians (theta).
+    """
+    if grid.occupied.ndim != 3 or not grid.occupied.any():
+        raise GeometryInputError(f"grid: expected a 3-D grid with occupied cells, got shape {grid.occupied.shape}")
+    padded = np.pad(grid.occupied.astype(np.float32), 1)
+    verts, faces, _, _ = marching_cubes(padded, level=0.5)
+    coordinates = []
+    for axis, values in enumerate(grid.values):
+        index = np.arange(-1, len(values) + 1)
+        step = values[1] - values[0] if len(values) > 1 else 1.0
+        coordinates.append(np.interp(verts[:, axis], index + 1, values[0] + index * step))
+    theta, y, x = coordinates
+    return trimesh.Trimesh(np.column_stack([x, y, theta]), faces, process=False)
