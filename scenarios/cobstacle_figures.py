@@ -89,7 +89,7 @@ def save_surface_figure(
     outlines: Sequence[np.ndarray] = (),
 ) -> Path:
     """Workspace obstacles (and 2-D C-obstacle ``outlines``) beside the (x, y, theta) C-obstacle surface."""
-    fig = plt.figure(figsize=(11, 5), dpi=90)
+    fig = plt.figure(figsize=(11, 5), dpi=72)
     ax = fig.add_subplot(121)
     for polygon in obstacles:
         _fill(ax, polygon, color=OBSTACLE)
