@@ -56,7 +56,8 @@ def run_benchmark(time_limit: float, seed: int) -> list[Row]:
         seconds = time.perf_counter() - t0
         free = result.solved and commands_are_free(space, result.path[0], dd_path_follow(result.path, room.robot))
         status = "solved" if result.solved else "unsolved"
-        rows.append(Row(f"ompl {planner}", status, seconds, result.length, result.state_checks, result.edge_checks, result.roadmap_vertices, free))
+        checks = (result.state_checks, result.edge_checks, result.roadmap_vertices)
+        rows.append(Row(f"ompl {planner}", status, seconds, result.length, *checks, free))
     return rows
 
 
@@ -64,7 +65,8 @@ def format_rows(rows: Sequence[Row]) -> list[str]:
     """A Markdown table; time ratios are against the first row."""
     base = rows[0].seconds
     lines = [
-        "| method | status | time (s) | x baseline | length | vertex/state checks | edge checks | expansions / roadmap vertices | wheel commands swept free |",
+        "| method | status | time (s) | x baseline | length | vertex/state checks | edge checks "
+        "| expansions / roadmap vertices | wheel commands swept free |",
         "|---|---|---:|---:|---:|---:|---:|---:|---|",
     ]
     for r in rows:

@@ -21,14 +21,14 @@ from geometry.shapes import ConvexPolygon, Disk, Pose2
 from planning.problem import Scenario
 from planning.se2_cobstacles import SE2CObstacles
 from robots.diff_drive import Command, DiffDrive, wrap_angle
-from scenarios.view import Viewer, add_workspace, planar_transforms
+from scenarios.view import Viewer, add_workspace, frame_camera, planar_transforms
 
 Array = NDArray[np.float64]
 
 ROBOT_COLOR = 0x1F77B4
 PATH_COLOR = 0xD62728
 TRACE_COLOR = 0x2CA02C
-THETA_HEIGHT = 1.0
+THETA_HEIGHT = 0.5
 """Height (workspace units) of one radian of heading in the C-space group."""
 CSPACE_GAP = 1.0
 """Distance between the room and the C-space group (workspace units)."""
@@ -98,7 +98,9 @@ def ddrive_scene(
             viewer.add_segments("cspace/path", starts, ends, color=PATH_COLOR)
     viewer.add_shape("cspace/marker", Disk(0.06, Pose2()), color=ROBOT_COLOR)
     viewer.add_axis_labels("cspace/axes", ("x", "y", "theta"), (ws.xmax - ws.xmin, ws.ymax - ws.ymin, 2 * math.pi * THETA_HEIGHT))
-    viewer.place_group("cspace", offset=(ws.xmax - ws.xmin + CSPACE_GAP, 0.0, 0.0))
+    offset = ws.xmax - ws.xmin + CSPACE_GAP
+    viewer.place_group("cspace", offset=(offset, 0.0, 0.0))
+    frame_camera(viewer, ws.xmin, ws.ymin, ws.xmax + offset, ws.ymax)
     marker = np.repeat(np.eye(4)[None], len(poses), axis=0)
     marker[:, :3, 3] = _lifted(poses)
     viewer.animate({"workspace/robots/robot0": planar_transforms(poses), "cspace/marker": marker}, fps=fps)

@@ -59,10 +59,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     parser.add_argument("--headings", type=int, default=8, help="lattice headings, 4 or 8 (default 8)")
     parser.add_argument("--planner", default="grid", help=f"grid, or an OMPL planner: {', '.join(PLANNERS)}")
     parser.add_argument("--algorithm", choices=("astar", "dijkstra"), default="astar", help="grid search (default astar)")
-    parser.add_argument("--edge-check", choices=("sampled", "swept"), default="sampled", help="grid edge check (default sampled: 10 configurations)")
+    parser.add_argument(
+        "--edge-check", choices=("sampled", "swept"), default="sampled", help="grid edge check (default sampled: 10 configurations)"
+    )
     parser.add_argument("--time", type=float, default=5.0, metavar="S", help="OMPL time budget in seconds (default 5)")
     parser.add_argument("--seed", type=int, default=None, help="OMPL seed")
-    parser.add_argument("--wheel-speed", type=float, default=None, metavar="RAD_S", help="wheel speed of the commands (default: the robot's limit)")
+    parser.add_argument(
+        "--wheel-speed", type=float, default=None, metavar="RAD_S", help="wheel speed of the commands (default: the robot's limit)"
+    )
     parser.add_argument("--out", type=Path, help="write path.png, cobstacles.png, view.html and result.json into this directory")
     parser.add_argument("--view", action="store_true", help="open the viewer page in a web browser")
     parser.add_argument("--json", action="store_true", help="print one JSON object")

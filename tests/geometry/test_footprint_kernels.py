@@ -58,7 +58,8 @@ def test_point_set_hulls_agree_with_shapely(seed):
     polygon = OBSTACLES[4].vertices() - [3.5, 0.3]
     disk = Disk(0.25, Pose2(1.0, 1.0))
     hulls = [shapely.MultiPoint(p).convex_hull for p in points]
-    np.testing.assert_array_equal(hulls_hit_polygon(points, pair_normals(points), polygon), [h.intersects(shapely.Polygon(polygon)) for h in hulls])
+    expected_polygon = [h.intersects(shapely.Polygon(polygon)) for h in hulls]
+    np.testing.assert_array_equal(hulls_hit_polygon(points, pair_normals(points), polygon), expected_polygon)
     expected = [h.distance(shapely.Point(1.0, 1.0)) <= 0.25 for h in hulls]
     np.testing.assert_array_equal(hulls_hit_disk(points, pair_normals(points), disk.center, disk.radius), expected)
 
