@@ -8,7 +8,7 @@ import numpy as np
 
 from geometry.shapes import Disk, Pose2
 from planning.bug import BugResult, BugWorld
-from scenarios.planar_walls import wall_mesh
+from scenarios.planar_walls import ribbon_mesh, wall_mesh
 from scenarios.view import FLOOR_COLOR, OBSTACLE_COLOR, OUTLINE_COLOR, SHAPE_HEIGHT, Viewer, frame_camera, planar_transforms
 
 PATH_COLORS = {"bug_a": 0xD62728, "bug1": 0x1F77B4, "bug2": 0x2CA02C}
@@ -32,15 +32,16 @@ def bug_scene(world: BugWorld, results: Sequence[BugResult], title: str, frames:
     height = 0.05 * max(b.xmax - b.xmin, b.ymax - b.ymin)
     for k, obstacle in enumerate(world.obstacles):
         viewer.add_mesh(f"workspace/obstacles/o{k}", wall_mesh(obstacle.rings(), height), color=OBSTACLE_COLOR)
-    radius = 0.01 * max(b.xmax - b.xmin, b.ymax - b.ymin)
-    viewer.add_shape("workspace/goal", Disk(2 * radius, Pose2(*world.goal)), color=0xFFD700)
+    radius = 0.015 * max(b.xmax - b.xmin, b.ymax - b.ymin)
+    viewer.add_shape("workspace/goal", Disk(1.5 * radius, Pose2(*world.goal)), color=0xFFD700)
     tracks = {}
-    for result in results:
-        name = result.algorithm
-        viewer.add_polyline(f"workspace/paths/{name}", result.path, color=PATH_COLORS.get(name, 0x9467BD))
+    for k, result in enumerate(results):
+        name, color = result.algorithm, PATH_COLORS.get(result.algorithm, 0x9467BD)
+        lift = 0.002 * height * (k + 1)  # overlapping paths stay visible
+        viewer.add_mesh(f"workspace/paths/{name}", ribbon_mesh(result.path, 0.6 * radius, lift), color=color)
         if result.cycle is not None:
-            viewer.add_polyline(f"workspace/paths/{name}_cycle", result.cycle, color=CYCLE_COLOR)
-        viewer.add_shape(f"workspace/robots/{name}", Disk(radius), color=PATH_COLORS.get(name, 0x9467BD), z=0.02 * height)
+            viewer.add_mesh(f"workspace/paths/{name}_cycle", ribbon_mesh(result.cycle, 0.3 * radius, 2 * lift), color=CYCLE_COLOR)
+        viewer.add_shape(f"workspace/robots/{name}", Disk(radius), color=color, z=0.5 * height, height=height)
         positions = resample(result.path, frames)
         tracks[f"workspace/robots/{name}"] = planar_transforms(np.column_stack([positions, np.zeros(frames)]))
     if tracks:

@@ -34,3 +34,22 @@ def wall_mesh(rings: Sequence[Array], height: float) -> trimesh.Trimesh:
         faces.append(np.vstack([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]]))
         offset += 2 * k
     return trimesh.Trimesh(np.vstack(vertices), np.vstack(faces), process=False)
+
+
+def ribbon_mesh(points: Array, width: float, z: float = 0.0) -> trimesh.Trimesh:
+    """A flat strip of ``width`` (workspace units) at height ``z`` along a (k, 2) polyline: one quad per segment."""
+    half = 0.5 * positive_float(width, "ribbon width")
+    p = np.asarray(points, dtype=float)
+    a, b = p[:-1], p[1:]
+    direction = b - a
+    length = np.linalg.norm(direction, axis=1)
+    keep = length > 0.0
+    if not np.any(keep):
+        raise GeometryInputError("ribbon: expected a polyline with at least one segment of positive length")
+    a, b, direction, length = a[keep], b[keep], direction[keep], length[keep]
+    normal = half * np.column_stack([-direction[:, 1], direction[:, 0]]) / length[:, None]
+    corners = np.stack([a - normal, b - normal, b + normal, a + normal], axis=1).reshape(-1, 2)
+    vertices = np.column_stack([corners, np.full(len(corners), z)])
+    base = 4 * np.arange(len(a))[:, None]
+    faces = np.vstack([base + [0, 1, 2], base + [0, 2, 3]])
+    return trimesh.Trimesh(vertices, faces, process=False)
