@@ -21,6 +21,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.axes import Axes  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 
 from planning.planners import planner_spec  # noqa: E402
 from scenarios.benchmark.stats import ConfigSummary  # noqa: E402
@@ -171,6 +172,7 @@ def scaling_plots(summaries: Sequence[ConfigSummary], disk_counts: dict[str, int
         axes[2].plot(n, [s.length.median for s in rows], marker="o", color=line.get_color())
     labels = ("success (%) with Wilson 95%", "median time to first solution (s)", "median path length")
     for ax, label in zip(axes, labels):
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
         ax.set_xlabel("number of disks N")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
