@@ -143,6 +143,11 @@ class DiskMinkowskiSum:
         return [curve[run] for run in runs if keep[run[0]] and len(run) > 1]
 
 
+def _require_convex(value: object, field: str) -> None:
+    if not isinstance(value, ConvexPolygon):
+        raise GeometryInputError(f"{field}: expected a ConvexPolygon, got {type(value).__name__}")
+
+
 def _bottom_index(vertices: Array) -> int:
     order = np.lexsort((vertices[:, 0], vertices[:, 1]))
     return int(order[0])
@@ -167,6 +172,8 @@ def convex_minkowski_sum(p: ConvexPolygon, q: ConvexPolygon) -> ConvexPolygon:
     ConvexPolygon
         The sum, with world-frame vertices (identity pose).
     """
+    _require_convex(p, "p")
+    _require_convex(q, "q")
     a, b = p.vertices(), q.vertices()
     a = np.roll(a, -_bottom_index(a), axis=0)
     b = np.roll(b, -_bottom_index(b), axis=0)
@@ -212,9 +219,6 @@ def translating_cobstacle(obstacle: ConvexPolygon, robot: ConvexPolygon) -> Conv
         The set of reference-point positions at which ``A`` touches or
         overlaps ``O`` (closed set), world frame.
     """
-    if not isinstance(obstacle, ConvexPolygon) or not isinstance(robot, ConvexPolygon):
-        raise GeometryInputError(
-            f"translating_cobstacle: expected two ConvexPolygon, got {type(obstacle).__name__} "
-            f"and {type(robot).__name__}"
-        )
+    _require_convex(obstacle, "obstacle")
+    _require_convex(robot, "robot")
     return convex_minkowski_sum(obstacle, ConvexPolygon(-robot.local_vertices))

@@ -15,7 +15,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from geometry.minkowski import DiskMinkowskiSum
-from geometry.validation import finite_array
+from geometry.validation import GeometryInputError, finite_array
 from planning.cobstacle_grid import CObstacleGrid, grid_axis, periodic_axis
 
 Array = NDArray[np.float64]
@@ -46,6 +46,10 @@ def rotating_disk_cobstacle(
     CObstacleGrid
         Axes ``("theta", "y", "x")``.
     """
+    if not isinstance(grown, DiskMinkowskiSum):
+        raise GeometryInputError(f"grown: expected a DiskMinkowskiSum, got {type(grown).__name__}")
+    if len(counts) != 3:
+        raise GeometryInputError(f"counts: expected (n_x, n_y, n_theta), got {counts!r}")
     offset = finite_array(center, "center", (2,))
     xs = grid_axis(*x_range, counts[0], "x")
     ys = grid_axis(*y_range, counts[1], "y")

@@ -147,5 +147,5 @@ def test_translating_cobstacle_square_against_square_by_hand() -> None:
 
 
 def test_translating_cobstacle_rejects_non_convex_input() -> None:
-    with pytest.raises(GeometryInputError, match="ConvexPolygon"):
+    with pytest.raises(GeometryInputError, match="obstacle: expected a ConvexPolygon"):
         translating_cobstacle(np.zeros((3, 2)), ConvexPolygon(np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])))  # type: ignore[arg-type]
