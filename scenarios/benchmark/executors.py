@@ -187,7 +187,7 @@ class DaskBackend:
     """Runs on a Dask distributed cluster; ``address="local"`` starts a loopback ``LocalCluster``."""
 
     def __init__(self, address: str, jobs: int) -> None:
-        from distributed import Client, LocalCluster
+        from distributed import Client, LocalCluster  # about 1 s to import; only --dask pays it
 
         validate_jobs(jobs)
         self._cluster = None
