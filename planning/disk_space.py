@@ -3,6 +3,13 @@
 Subspace k is a ``RealVectorStateSpace(2)`` whose bounds are the workspace
 shrunk by disk k's radius, so every sampled centre keeps its disk inside.
 
+A state space constructed from Python is a Boost.Python wrapper subclass:
+every virtual call on it (``distance``, ``interpolate``, ``copyState``),
+made hundreds of times per nearest-neighbour query, first looks up a Python
+override. The R^2 component of an ``SE2StateSpace`` is built in C++ and has
+no wrapper, so the subspaces are taken from there. Measured with
+``python -m scenarios.bench_ompl_wrappers``: the same seeded RRT search
+(identical edge checks) finishes 1.5-2x sooner.
 """
 
 from __future__ import annotations
@@ -14,6 +21,11 @@ from geometry.shapes import Rectangle
 from geometry.validation import GeometryInputError
 from planning._ompl import ob
 from robots.disk_fleet import DiskFleet
+
+
+def _cpp_owned_plane() -> ob.RealVectorStateSpace:
+    """A ``RealVectorStateSpace(2)`` allocated by OMPL's C++ code (no Python override lookups)."""
+    return ob.SE2StateSpace().getSubspace(0)
 
 
 class DiskFleetStateSpace:
@@ -28,7 +40,7 @@ class DiskFleetStateSpace:
             hi = (workspace.xmax - radius, workspace.ymax - radius)
             if lo[0] > hi[0] or lo[1] > hi[1]:
                 raise GeometryInputError(f"robot.radii[{k}]: a disk of radius {radius:g} does not fit in the workspace")
-            subspace = ob.RealVectorStateSpace(2)
+            subspace = _cpp_owned_plane()
             bounds = ob.RealVectorBounds(2)
             for axis in range(2):
                 bounds.setLow(axis, lo[axis])
