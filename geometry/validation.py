@@ -14,14 +14,20 @@ class GeometryInputError(ValueError):
     """Raised when user-supplied geometry is malformed; the message names the field."""
 
 
+def _short(value: Any, limit: int = 60) -> str:
+    """A one-line, length-limited repr for error messages."""
+    text = " ".join(repr(value).split())
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
 def finite_float(value: Any, field: str) -> float:
     """Return ``value`` as a finite float or raise naming ``field``."""
     try:
         number = float(value)
     except (TypeError, ValueError):
-        raise GeometryInputError(f"{field}: expected a number, got {value!r}") from None
+        raise GeometryInputError(f"{field}: expected a number, got {_short(value)}") from None
     if isinstance(value, bool) or not math.isfinite(number):
-        raise GeometryInputError(f"{field}: expected a finite number, got {value!r}")
+        raise GeometryInputError(f"{field}: expected a finite number, got {_short(value)}")
     return number
 
 
@@ -29,7 +35,7 @@ def positive_float(value: Any, field: str) -> float:
     """Return ``value`` as a finite float > 0 or raise naming ``field``."""
     number = finite_float(value, field)
     if number <= 0.0:
-        raise GeometryInputError(f"{field}: expected a positive number, got {value!r}")
+        raise GeometryInputError(f"{field}: expected a positive number, got {_short(value)}")
     return number
 
 
@@ -44,12 +50,14 @@ def finite_array(value: Any, field: str, shape: Sequence[int | None]) -> NDArray
     try:
         array = np.array(value, dtype=float)
     except (TypeError, ValueError):
-        raise GeometryInputError(f"{field}: expected numbers, got {value!r}") from None
+        raise GeometryInputError(f"{field}: expected numbers, got {_short(value)}") from None
     expected = "x".join("N" if n is None else str(n) for n in shape)
     if array.ndim != len(shape) or any(n is not None and n != m for n, m in zip(shape, array.shape)):
         raise GeometryInputError(
             f"{field}: expected an array of shape ({expected}), got shape {array.shape}"
         )
-    if not np.all(np.isfinite(array)):
-        raise GeometryInputError(f"{field}: expected finite numbers, found NaN or inf in {value!r}")
+    bad = np.argwhere(~np.isfinite(array))
+    if len(bad):
+        index = ", ".join(str(int(i)) for i in bad[0])
+        raise GeometryInputError(f"{field}[{index}]: expected finite numbers, got {array[tuple(bad[0])]}")
     return array

@@ -6,7 +6,7 @@ OMPL seeds its random generators once per process: ``ompl.util.RNG.setSeed``
 only takes effect before the first sampler is created. ``plan`` therefore
 seeds OMPL the first time it is called in a process and refuses a different
 seed later (``SeedError``). Run each seeded plan in a fresh process, as the CLI
-and the benchmark runner do, or use ``plan_in_subprocess``. The batch
+and the benchmark runner (``motionlab bench``) do. The batch
 free-space sampler draws from a ``numpy.random.Generator`` seeded with the
 same seed.
 
@@ -113,7 +113,7 @@ def _seed_ompl_once(seed: int | None) -> None:
     elif _process_seed[0] != seed:
         raise SeedError(
             f"seed: OMPL was seeded with {_process_seed[0]} in this process and cannot be reseeded to {seed}; "
-            "run each seeded plan in a fresh process (see planning.plan_in_subprocess)"
+            "run each seeded plan in a fresh process, as `motionlab plan` and `motionlab bench` do"
         )
 
 
