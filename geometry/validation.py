@@ -59,5 +59,5 @@ def finite_array(value: Any, field: str, shape: Sequence[int | None]) -> NDArray
     bad = np.argwhere(~np.isfinite(array))
     if len(bad):
         index = ", ".join(str(int(i)) for i in bad[0])
-        raise GeometryInputError(f"{field}[{index}]: expected finite numbers, got {array[tuple(bad[0])]}")
+        raise GeometryInputError(f"{field}: expected finite numbers, found NaN or inf ({array[tuple(bad[0])]} at index {index})")
     return array

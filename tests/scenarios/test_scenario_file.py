@@ -62,8 +62,8 @@ def test_builtins_round_trip_through_toml(tmp_path: Path, name: str) -> None:
     [
         ("radii = [0.1, 0.05]", "radii = [0.1, 0.0]", r"robot.radii\[1\]: expected a positive radius"),
         ("radii = [0.1, 0.05]", "radii = [0.1, -0.05]", r"robot.radii\[1\]: expected a positive radius"),
-        ("radii = [0.1, 0.05]", "radii = [0.1, nan]", r"robot.radii\[1\]: expected finite numbers, got nan"),
-        ("workspace = [0.0, 0.0, 2.0, 1.0]", "workspace = [0.0, 0.0, inf, 1.0]", r"workspace\[2\]: expected finite numbers, got inf"),
+        ("radii = [0.1, 0.05]", "radii = [0.1, nan]", r"robot.radii: expected finite numbers, found NaN or inf \(nan at index 1\)"),
+        ("workspace = [0.0, 0.0, 2.0, 1.0]", "workspace = [0.0, 0.0, inf, 1.0]", r"workspace: expected finite numbers, found NaN or inf \(inf at index 2\)"),
         ("circle = [1.0, 0.8, 0.1]", "circle = [1.0, 0.8, -0.1]", r"obstacles\[1\].circle: expected a positive radius"),
         ("box = [0.5, 0.5, 0.1, 0.05, 0.3]", "box = [0.5, 0.5, 0.1, 0.05]", r"obstacles\[2\].box: expected 5 numbers, got 4"),
         ("rect = [0.9, 0.0, 1.1, 0.4]", "slab = [0.9, 0.0, 1.1, 0.4]", r"obstacles\[0\]: expected exactly one obstacle kind out of rect, circle, box, polygon, got slab"),
