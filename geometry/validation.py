@@ -20,6 +20,17 @@ def _short(value: Any, limit: int = 60) -> str:
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
+def _has_bool(value: Any) -> bool:
+    """Whether a (nested) sequence or array holds booleans, which numpy would turn into 0/1."""
+    if isinstance(value, (bool, np.bool_)):
+        return True
+    if isinstance(value, np.ndarray):
+        return value.dtype == bool or (value.dtype == object and any(_has_bool(v) for v in value.ravel()))
+    if isinstance(value, (list, tuple)):
+        return any(_has_bool(v) for v in value)
+    return False
+
+
 def finite_float(value: Any, field: str) -> float:
     """Return ``value`` as a finite float or raise naming ``field``."""
     try:
@@ -47,6 +58,8 @@ def finite_array(value: Any, field: str, shape: Sequence[int | None]) -> NDArray
     GeometryInputError
         If the value is not numeric, has the wrong shape, or holds NaN/inf.
     """
+    if _has_bool(value):
+        raise GeometryInputError(f"{field}: expected numbers, got a boolean in {_short(value)}")
     try:
         array = np.array(value, dtype=float)
     except (TypeError, ValueError):

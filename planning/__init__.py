@@ -4,7 +4,7 @@ from planning.cspace import ScenarioError, cspace_for
 from planning.plan import PlanOptions, SeedError, plan
 from planning.planners import PLANNERS, UnknownPlannerError, planner_spec
 from planning.problem import Scenario
-from planning.result import PlannerGraph, PlanResult
+from planning.result import PlannerGraph, PlanResult, checked_planner_graph
 
 __all__ = [
     "PLANNERS",
@@ -15,6 +15,7 @@ __all__ = [
     "ScenarioError",
     "SeedError",
     "UnknownPlannerError",
+    "checked_planner_graph",
     "cspace_for",
     "plan",
     "planner_spec",

@@ -28,7 +28,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.validation import GeometryInputError
+from geometry.validation import GeometryInputError, positive_float
 from planning._ompl import ob, og, ou
 from planning.cspace import CSpace, cspace_for
 from planning.fcl_disk_checker import FclDiskFleetCSpace
@@ -41,7 +41,7 @@ from planning.ompl_adapters import (
 )
 from planning.planners import PlannerSpec, planner_spec
 from planning.problem import Scenario
-from planning.result import PlannerGraph, PlanResult
+from planning.result import PlanResult, checked_planner_graph
 from robots.disk_fleet import DiskFleet
 from planning.timed_solve import timed_solve
 
@@ -89,12 +89,15 @@ class PlanOptions:
     def __post_init__(self) -> None:
         if self.motion_check not in ("exact", "discrete"):
             raise GeometryInputError(f"motion_check: expected 'exact' or 'discrete', got {self.motion_check!r}")
-        if not (isinstance(self.resolution, (int, float)) and math.isfinite(self.resolution) and self.resolution > 0):
-            raise GeometryInputError(f"resolution: expected a positive number of workspace units, got {self.resolution!r}")
+        positive_float(self.resolution, "resolution")
         if self.state_checker not in ("compiled", "fcl"):
             raise GeometryInputError(f"state_checker: expected 'compiled' or 'fcl', got {self.state_checker!r}")
-        if not (math.isfinite(self.progress_interval) and self.progress_interval > 0):
-            raise GeometryInputError(f"progress_interval: expected a positive number of seconds, got {self.progress_interval!r}")
+        positive_float(self.progress_interval, "progress_interval")
+        for flag in ("allow_approximate", "record_graph", "stop_at_first_solution"):
+            if not isinstance(getattr(self, flag), bool):
+                raise GeometryInputError(f"{flag}: expected True or False, got {getattr(self, flag)!r}")
+        if self.free_space_sampler is not None and not isinstance(self.free_space_sampler, bool):
+            raise GeometryInputError(f"free_space_sampler: expected True, False or None, got {self.free_space_sampler!r}")
 
 
 class SeedError(RuntimeError):
@@ -173,17 +176,21 @@ class _Setup:
     def path_array(self, path: og.PathGeometric) -> NDArray[np.float64]:
         return np.array([self.cspace.to_array(path.getState(i)) for i in range(path.getStateCount())]).reshape(-1, self.cspace.dimension)
 
-    def graph(self) -> tuple[int, int, PlannerGraph]:
+    def graph(self, record: bool) -> tuple[int, int, PlannerGraph | None]:
+        """Roadmap or tree size, and the graph itself with its edges checked when ``record``."""
         data = ob.PlannerData(self.si)
         self.planner.getPlannerData(data)
         n = data.numVertices()
+        if not record:
+            return n, data.numEdges(), None
         vertices = np.array([self.cspace.to_array(data.getVertex(v).getState()) for v in range(n)]).reshape(-1, self.cspace.dimension)
         edges = []
         for v in range(n):
             out = ou.vectorUint()
             data.getEdges(v, out)
             edges.extend((v, int(w)) for w in out)
-        return n, len(edges), PlannerGraph(vertices, np.array(edges, dtype=np.int64).reshape(-1, 2))
+        graph = checked_planner_graph(self.cspace, vertices, np.array(edges, dtype=np.int64).reshape(-1, 2))
+        return n, len(edges), graph
 
 
 def _verify(cspace: CSpace, path: NDArray[np.float64]) -> bool:
@@ -278,7 +285,7 @@ def plan(
         logger.warning("%s: the path clips an obstacle between discretely checked states", planner)
     raw_length = cspace.path_length(raw_path) if solved else math.nan
     first = record.first if (solved and record.first is not None) else (math.nan, math.nan)
-    vertices, edges, graph = setup.graph()
+    vertices, edges, graph = setup.graph(options.record_graph)
     return PlanResult(
         planner=planner,
         scenario=scenario.name,
@@ -303,5 +310,5 @@ def plan(
         edge_checks=setup.edge_checks(),
         sampled_states=setup.counters.sampled_states,
         progress=record.samples if solved else (),
-        graph=graph if options.record_graph else None,
+        graph=graph,
     )

@@ -13,8 +13,9 @@ Bohlin, Kavraki (2000), "Path planning using Lazy PRM" (LazyPRM*).
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from types import MappingProxyType
 
 from planning._ompl import ob, og
 
@@ -49,7 +50,7 @@ class PlannerSpec:
         return factory(si)
 
 
-PLANNERS: dict[str, PlannerSpec] = {
+PLANNERS: Mapping[str, PlannerSpec] = MappingProxyType({
     spec.name: spec
     for spec in (
         PlannerSpec("prm", "PRM", False, False, "Kavraki et al. 1996"),
@@ -58,7 +59,7 @@ PLANNERS: dict[str, PlannerSpec] = {
         PlannerSpec("prmstar", "PRMstar", True, False, "Karaman & Frazzoli 2011"),
         PlannerSpec("lazyprmstar", "LazyPRMstar", True, True, "Bohlin & Kavraki 2000; Karaman & Frazzoli 2011"),
     )
-}
+})
 
 
 class UnknownPlannerError(ValueError):

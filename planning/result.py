@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
@@ -11,10 +11,33 @@ from numpy.typing import NDArray
 
 @dataclass(frozen=True, eq=False)
 class PlannerGraph:
-    """A roadmap or tree as arrays: ``vertices`` (V, d) and ``edges`` (E, 2) vertex indices."""
+    """A roadmap or tree as arrays.
+
+    Attributes
+    ----------
+    vertices
+        (V, d) configurations.
+    edges
+        (E, 2) vertex indices, as OMPL's ``PlannerData`` lists them.
+    colliding
+        (E,) bool: the edge fails the exact motion check. PRM and the RRTs keep
+        only free edges; LazyPRM* also holds edges it never checked or has
+        found to collide.
+    """
 
     vertices: NDArray[np.float64]
     edges: NDArray[np.int64]
+    colliding: NDArray[np.bool_]
+
+
+class _EdgeChecker(Protocol):
+    def is_motion_valid(self, q0: NDArray[np.float64], q1: NDArray[np.float64]) -> bool: ...
+
+
+def checked_planner_graph(cspace: _EdgeChecker, vertices: NDArray[np.float64], edges: NDArray[np.int64]) -> PlannerGraph:
+    """A ``PlannerGraph`` whose ``colliding`` mask comes from ``cspace``'s exact motion check."""
+    colliding = np.array([not cspace.is_motion_valid(vertices[a], vertices[b]) for a, b in edges], dtype=bool)
+    return PlannerGraph(vertices, edges, colliding)
 
 
 @dataclass(frozen=True, eq=False)

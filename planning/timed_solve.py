@@ -99,7 +99,7 @@ def timed_solve(
     while not trap.tripped and monitor.elapsed() < time_limit:
         monitor.deadline = min(time_limit, monitor.elapsed() + slice_s)
         solved = bool(planner.solve(ptc)) or solved
-        best = pdef.getSolutionPath() if pdef.hasSolution() else None
+        best = pdef.getSolutionPath() if pdef.hasExactSolution() else None
         if best is not None:
             monitor.record(monitor.elapsed(), best.length())
             if stop_at_first_solution:

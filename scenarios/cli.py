@@ -2,7 +2,8 @@
 
 Each command module exposes ``register(subparsers)``, which adds its parser
 and sets ``handler`` to a function ``(args) -> int`` (the exit code). User
-errors (``ValueError``, ``FileNotFoundError``) print one line to stderr and
+errors (``ValueError``, which ``GeometryInputError`` derives from, and
+``OSError`` such as a missing or unreadable file) print one line to stderr and
 exit with status 2; no traceback.
 """
 
@@ -43,8 +44,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
     try:
         return int(args.handler(args))
-    except (ValueError, FileNotFoundError, IsADirectoryError) as error:
+    except (ValueError, OSError) as error:
         print(f"motionlab {args.command}: error: {error}", file=sys.stderr)
+        return 2
+    except MemoryError:
+        print(f"motionlab {args.command}: error: out of memory; use a coarser resolution or fewer samples", file=sys.stderr)
         return 2
     except BrokenPipeError:
         sys.stderr.close()  # the reader went away (e.g. `| head`); nothing left to report

@@ -8,10 +8,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from geometry.shapes import Rectangle, Shape
-from geometry.validation import GeometryInputError
+from geometry.validation import GeometryInputError, finite_array
 from planning.disk_checker import DiskFleetChecker
-from robots.disk_fleet import DiskFleet
 from planning.problem import Scenario
+from robots.disk_fleet import DiskFleet
 
 
 def random_disk_scenario(
@@ -34,7 +34,9 @@ def random_disk_scenario(
         If no valid configuration turns up in ``max_draws`` draws (the disks
         probably do not fit), or the inputs are malformed.
     """
-    fleet = DiskFleet(np.asarray(radii, dtype=float))
+    if not isinstance(rng, np.random.Generator):
+        raise GeometryInputError(f"rng: expected a numpy.random.Generator, got {type(rng).__name__}")
+    fleet = DiskFleet(finite_array(radii, "radii", (None,)))
     names = tuple(obstacle_names) if obstacle_names is not None else tuple(f"obstacle{i}" for i in range(len(obstacles)))
     checker = DiskFleetChecker(workspace, fleet, obstacles, names)
     low = np.column_stack([workspace.xmin + fleet.radii, workspace.ymin + fleet.radii]).reshape(-1)

@@ -98,8 +98,11 @@ def parse_obstacles(tables: Any, field: str = "obstacles") -> tuple[tuple[Shape,
         where = f"{field}[{i}]"
         if not isinstance(table, Mapping):
             raise GeometryInputError(f"{where}: expected a table")
+        unknown = [key for key in table if key != "name" and key not in OBSTACLE_KINDS]
+        if unknown:
+            raise GeometryInputError(f"{where}: unknown keys {', '.join(unknown)}; expected one of {', '.join(OBSTACLE_KINDS)} and optionally name")
         kinds = [key for key in table if key != "name"]
-        if len(kinds) != 1 or kinds[0] not in OBSTACLE_KINDS:
+        if len(kinds) != 1:
             raise GeometryInputError(
                 f"{where}: expected exactly one obstacle kind out of {', '.join(OBSTACLE_KINDS)}, got {', '.join(kinds) or 'none'}"
             )
@@ -112,6 +115,9 @@ def parse_obstacles(tables: Any, field: str = "obstacles") -> tuple[tuple[Shape,
 
 
 def _disk_robot(table: Mapping[str, Any]) -> tuple[Robot, Any, Any]:
+    unknown = set(table) - {"kind", "radii", "start", "goal"}
+    if unknown:
+        raise GeometryInputError(f"robot: unknown keys {', '.join(sorted(unknown))}; expected kind, radii, start, goal")
     for key in ("radii", "start", "goal"):
         if key not in table:
             raise GeometryInputError(f"robot.{key}: missing")

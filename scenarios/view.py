@@ -34,7 +34,6 @@ from PIL import Image, ImageDraw, ImageFont
 
 from geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle, Shape
 from geometry.validation import GeometryInputError, finite_array, finite_float, positive_float
-from planning.cspace import cspace_for
 from planning.problem import Scenario
 from planning.result import PlannerGraph
 from robots.disk_fleet import DiskFleet
@@ -498,21 +497,12 @@ def _graph_arrays(scenario: Scenario, graph: PlannerGraph) -> tuple[Array, NDArr
     return vertices, edges.astype(np.int64)
 
 
-def colliding_edge_mask(scenario: Scenario, vertices: Array, edges: NDArray[np.int64]) -> NDArray[np.bool_]:
-    """Which straight-line edges collide, by the scenario's exact motion check (clearance < 0)."""
-    if len(edges) == 0:
-        return np.zeros(0, dtype=bool)
-    clearance = cspace_for(scenario).motion_clearance(vertices[edges[:, 0]], vertices[edges[:, 1]])
-    return np.asarray(clearance) < 0.0
-
-
 def add_planner_graph(
     viewer: Viewer,
     scenario: Scenario,
     graph: PlannerGraph,
-    colliding_edges: object = None,
     group: str = "workspace/graph",
-) -> NDArray[np.bool_]:
+) -> None:
     """Draw a roadmap or tree projected into the workspace, one layer per robot.
 
     For robot k, each edge becomes the segment its centre sweeps, under
@@ -521,27 +511,16 @@ def add_planner_graph(
     points under ``<group>/robot<k>/vertices``. An edge stored in both
     directions is drawn once.
 
-    Parameters
-    ----------
-    colliding_edges : array_like of bool (E,), optional
-        Which edges collide, as the planner knows it (e.g. Lazy PRM's
-        invalidated edges). None computes it with the exact motion check.
-
-    Returns
-    -------
-    ndarray of bool (E,)
-        The colliding-edge mask used, aligned with ``graph.edges``.
+    Colliding edges are those in ``graph.colliding`` (computed by planning,
+    see ``planning.checked_planner_graph``); the viewer only draws them.
     """
     vertices, edges = _graph_arrays(scenario, graph)
-    if colliding_edges is None:
-        mask = colliding_edge_mask(scenario, vertices, edges)
-    else:
-        mask = np.asarray(colliding_edges)
-        if mask.dtype != bool or mask.shape != (len(edges),):
-            raise GeometryInputError(f"colliding_edges: expected a bool mask of shape ({len(edges)},), got {mask.dtype} {mask.shape}")
+    mask = np.asarray(graph.colliding)
+    if mask.dtype != bool or mask.shape != (len(edges),):
+        raise GeometryInputError(f"graph.colliding: expected a bool mask of shape ({len(edges)},), got {mask.dtype} {mask.shape}")
     if len(vertices) == 0:
         logger.info("planner graph is empty; nothing drawn")
-        return mask
+        return
     _, first = np.unique(np.sort(edges, axis=1), axis=0, return_index=True)
     drawn, drawn_mask = edges[np.sort(first)], mask[np.sort(first)]
     z = 0.55 * SHAPE_HEIGHT
@@ -553,7 +532,6 @@ def add_planner_graph(
         for name, keep, edge_color in (("free", ~drawn_mask, _lighten(color)), ("colliding", drawn_mask, COLLIDING_COLOR)):
             if np.any(keep):
                 viewer.add_segments(f"{group}/robot{k}/{name}", points[drawn[keep, 0]], points[drawn[keep, 1]], color=edge_color)
-    return mask
 
 
 def add_grid_cloud(

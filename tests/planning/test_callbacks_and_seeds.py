@@ -89,11 +89,15 @@ def test_a_seeded_run_gives_the_same_path_in_every_fresh_process(scenario: str, 
 
 
 def test_different_seeds_give_different_paths() -> None:
-    digests = {
-        subprocess.run([sys.executable, "-c", PATH_DIGEST, "big_circle", "rrtconnect", str(seed)], capture_output=True, text=True, timeout=120, cwd=REPO_ROOT).stdout
-        for seed in (1, 2)
-    }
-    assert len(digests) == 2
+    outputs = []
+    for seed in (1, 2):
+        completed = subprocess.run(
+            [sys.executable, "-c", PATH_DIGEST, "big_circle", "rrtconnect", str(seed)], capture_output=True, text=True, timeout=120, cwd=REPO_ROOT
+        )
+        assert completed.returncode == 0, completed.stderr
+        assert completed.stdout.startswith("True")
+        outputs.append(completed.stdout)
+    assert outputs[0] != outputs[1]
 
 
 def test_a_second_seed_in_one_process_is_refused() -> None:

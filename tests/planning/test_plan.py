@@ -105,6 +105,19 @@ def test_planner_graph_is_recorded_on_request(big_circle: Scenario) -> None:
     assert result.graph.vertices.shape == (result.roadmap_vertices, 8)
     assert len(result.graph.edges) == result.roadmap_edges
     assert result.graph.edges.max() < result.roadmap_vertices
+    assert not result.graph.colliding.any()  # PRM only adds edges that passed the check
+
+
+def test_lazy_roadmaps_carry_their_unchecked_colliding_edges(narrow_passage: Scenario) -> None:
+    result = plan(narrow_passage, "lazyprmstar", time_limit=1.0, options=PlanOptions(record_graph=True))
+    graph = result.graph
+    assert graph is not None and graph.colliding.shape == (len(graph.edges),)
+    assert graph.colliding.any() and not graph.colliding.all()
+    oracle = FclDiskFleetCSpace(narrow_passage)
+    for (a, b) in graph.edges[graph.colliding][:20]:  # each flagged edge really collides somewhere
+        t = np.linspace(0.0, 1.0, 400)[:, None]
+        states = graph.vertices[a] + t * (graph.vertices[b] - graph.vertices[a])
+        assert not all(oracle.is_valid(q) for q in states)
 
 
 @pytest.mark.parametrize(

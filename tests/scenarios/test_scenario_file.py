@@ -66,7 +66,7 @@ def test_builtins_round_trip_through_toml(tmp_path: Path, name: str) -> None:
         ("workspace = [0.0, 0.0, 2.0, 1.0]", "workspace = [0.0, 0.0, inf, 1.0]", r"workspace: expected finite numbers, found NaN or inf \(inf at index 2\)"),
         ("circle = [1.0, 0.8, 0.1]", "circle = [1.0, 0.8, -0.1]", r"obstacles\[1\].circle: expected a positive radius"),
         ("box = [0.5, 0.5, 0.1, 0.05, 0.3]", "box = [0.5, 0.5, 0.1, 0.05]", r"obstacles\[2\].box: expected 5 numbers, got 4"),
-        ("rect = [0.9, 0.0, 1.1, 0.4]", "slab = [0.9, 0.0, 1.1, 0.4]", r"obstacles\[0\]: expected exactly one obstacle kind out of rect, circle, box, polygon, got slab"),
+        ("rect = [0.9, 0.0, 1.1, 0.4]", "slab = [0.9, 0.0, 1.1, 0.4]", r"obstacles\[0\]: unknown keys slab; expected one of rect, circle, box, polygon"),
         ("polygon = [[1.4, 0.4], [1.6, 0.4], [1.5, 0.6]]", "polygon = [[1.4, 0.4], [1.6, 0.4]]", r"obstacles\[3\].polygon: polygon: expected at least 3 vertices"),
         ("start = [[0.2, 0.2], [1.8, 0.8]]", "start = [[0.2, 0.2], [1.8, 0.8, 0.1]]", "start: expected 2 points of 2 coordinates"),
         ("start = [[0.2, 0.2], [1.8, 0.8]]", "start = [[0.2, 0.2]]", "start: expected 2 points of 2 coordinates"),
@@ -76,6 +76,9 @@ def test_builtins_round_trip_through_toml(tmp_path: Path, name: str) -> None:
         ('kind = "disks"', 'kind = "arm"', "robot.kind: expected one of disks"),
         ("radii = [0.1, 0.05]", 'radii = "big"', "robot.radii: expected a list of numbers"),
         ('name = "example"', 'name = "example"\ncolour = "red"', "unknown top-level keys: colour"),
+        ("radii = [0.1, 0.05]", "radii = [0.1, 0.05]\nradius = 3", "robot: unknown keys radius; expected kind, radii, start, goal"),
+        ("radii = [0.1, 0.05]", "radii = [true, 0.05]", "robot.radii: expected numbers, got a boolean"),
+        ("circle = [1.0, 0.8, 0.1]", "circle = [1.0, 0.8, 0.1]\ncolour = 3", r"obstacles\[1\]: unknown keys colour"),
     ],
 )
 def test_bad_files_name_file_and_field(tmp_path: Path, old: str, new: str, message: str) -> None:

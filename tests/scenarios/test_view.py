@@ -17,7 +17,8 @@ from shapely.geometry import Polygon
 
 from geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle
 from geometry.validation import GeometryInputError
-from planning.result import PlannerGraph
+from planning.cspace import cspace_for
+from planning.result import PlannerGraph, checked_planner_graph
 from scenarios.view import (
     COLLIDING_COLOR,
     Viewer,
@@ -171,7 +172,9 @@ def test_planner_graph_colliding_edges_match_dense_sampling(big_circle) -> None:
     edges = np.vstack([edges[edges[:, 0] != edges[:, 1]], [[0, 1], [1, 0]]])
     viewer = Viewer()
     add_scenario(viewer, big_circle)
-    mask = add_planner_graph(viewer, big_circle, PlannerGraph(vertices, edges))
+    graph = checked_planner_graph(cspace_for(big_circle), vertices, edges)
+    mask = graph.colliding
+    add_planner_graph(viewer, big_circle, graph)
     checked = 0
     for (a, b), flagged in zip(edges, mask):
         collides, clearance = _dense_edge_collides(big_circle, vertices[a], vertices[b])
@@ -189,16 +192,17 @@ def test_planner_graph_colliding_edges_match_dense_sampling(big_circle) -> None:
     assert drawn == 4 * unique
 
 
-def test_planner_graph_uses_the_planners_mask(big_circle, big_circle_plan) -> None:
+def test_planner_graph_draws_the_planners_mask(big_circle, big_circle_plan) -> None:
     graph = big_circle_plan.graph
-    given_mask = np.zeros(len(graph.edges), dtype=bool)
-    given_mask[0] = True
+    assert not graph.colliding.any()  # RRTConnect only keeps collision-free edges
     viewer = Viewer()
-    add_scenario(viewer, big_circle)
-    assert add_planner_graph(viewer, big_circle, graph, given_mask) is not None
+    add_planner_graph(viewer, big_circle, graph)
+    assert "workspace/graph/robot0/colliding" not in viewer.nodes
+    flagged = np.zeros(len(graph.edges), dtype=bool)
+    flagged[0] = True
+    viewer = Viewer()
+    add_planner_graph(viewer, big_circle, PlannerGraph(graph.vertices, graph.edges, flagged))
     assert "workspace/graph/robot0/colliding" in viewer.nodes
-    tree_mask = add_planner_graph(Viewer(), big_circle, graph)
-    assert not tree_mask.any()  # RRTConnect only keeps collision-free edges
 
 
 def test_grid_cloud_has_one_point_per_cell_and_one_colour_per_label() -> None:
@@ -252,7 +256,7 @@ def _viewer_with_robot() -> Viewer:
         (lambda v, s: v.add_axis_labels("cspace/a", ("q1", "q2"), (1, 1, 1)), "three non-empty strings"),
         (lambda v, s: v.place_group("cspace"), "no node under 'cspace'"),
         (lambda v, s: add_grid_cloud(v, "cspace/g", np.zeros((2, 2, 2), bool), (0, 0, 0), (1, 1, 1)), "every cell is free"),
-        (lambda v, s: add_planner_graph(v, s, PlannerGraph(np.zeros((2, 8)), np.array([[0, 5]]))), r"\[0, 2\)"),
+        (lambda v, s: add_planner_graph(v, s, PlannerGraph(np.zeros((2, 8)), np.array([[0, 5]]), np.zeros(1, dtype=bool))), r"\[0, 2\)"),
         (lambda v, s: v.save_html("/nonexistent-dir/x.html"), "does not exist"),
     ],
 )
