@@ -28,11 +28,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-import psutil
 from numpy.typing import NDArray
 
 from geometry.obb import as_boxes, overlap_unchecked, place_boxes, point_box_distance
 from geometry.validation import GeometryInputError
+from planning.grid_memory import require_grid_fits
 from robots.gripper import GRIPPER_LOCAL, Gripper
 
 logger = logging.getLogger(__name__)
@@ -154,13 +154,7 @@ def check_resolution(resolution: int | Sequence[int], bytes_per_cell: int = BYTE
         if value < 2:
             raise GeometryInputError(f"resolution n{axis}: expected an integer >= 2, got {value}")
         checked.append(int(value))
-    need = math.prod(checked) * bytes_per_cell
-    available = psutil.virtual_memory().available
-    if need > available:
-        raise GeometryInputError(
-            f"resolution {checked[0]},{checked[1]},{checked[2]}: needs about {need / 2**30:.1f} GiB, "
-            f"more than the {available / 2**30:.1f} GiB of RAM available; choose a coarser grid"
-        )
+    require_grid_fits(math.prod(checked), bytes_per_cell, f"resolution {checked[0]},{checked[1]},{checked[2]}")
     return checked[0], checked[1], checked[2]
 
 

@@ -17,8 +17,12 @@ from numpy.typing import NDArray
 from geometry.minkowski import DiskMinkowskiSum
 from geometry.validation import GeometryInputError, finite_array
 from planning.cobstacle_grid import CObstacleGrid, grid_axis, periodic_axis
+from planning.grid_memory import require_grid_fits
 
 Array = NDArray[np.float64]
+
+SLICE_BYTES_PER_CELL = 480
+"""Peak temporary memory per (x, y) cell of one theta slice, bytes (tracemalloc: ~460 at 200 x 200)."""
 
 
 def rotating_disk_cobstacle(
@@ -54,6 +58,7 @@ def rotating_disk_cobstacle(
     xs = grid_axis(*x_range, counts[0], "x")
     ys = grid_axis(*y_range, counts[1], "y")
     thetas = periodic_axis(counts[2])
+    require_grid_fits(len(xs) * len(ys) * len(thetas), 1 + -(-SLICE_BYTES_PER_CELL // len(thetas)), "counts")
     y_grid, x_grid = np.meshgrid(ys, xs, indexing="ij")
     positions = np.column_stack([x_grid.ravel(), y_grid.ravel()])
     occupied = np.empty((len(thetas), len(ys), len(xs)), dtype=bool)

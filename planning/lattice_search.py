@@ -38,6 +38,7 @@ from numpy.typing import NDArray
 
 from geometry.validation import GeometryInputError
 from planning.cspace import cspace_for
+from planning.grid_memory import require_grid_fits
 from planning.problem import Scenario
 from planning.se2_space import SE2CSpace
 from robots.diff_drive import wrap_angle
@@ -127,6 +128,11 @@ class LatticeResult:
     origin: Array
 
 
+BYTES_PER_CELL = 1500
+"""Peak memory per lattice vertex of checking plus search, bytes (tracemalloc: ~1400 on the
+built-in room at resolution 0.05 and 0.1, 4 and 8 headings)."""
+
+
 def _axis(start: float, low: float, high: float, resolution: float) -> tuple[int, int]:
     """Index range [lo, hi] of lattice coordinates start + i * resolution inside [low, high]."""
     return math.ceil((low - start) / resolution - 1e-9), math.floor((high - start) / resolution + 1e-9)
@@ -147,6 +153,7 @@ class _Lattice:
         ix, iy = _axis(start[0], ws.xmin, ws.xmax, res), _axis(start[1], ws.ymin, ws.ymax, res)
         self.origin = np.array([start[0] + ix[0] * res, start[1] + iy[0] * res])
         self.shape = (ix[1] - ix[0] + 1, iy[1] - iy[0] + 1, h)
+        require_grid_fits(math.prod(self.shape), BYTES_PER_CELL, "resolution")
         self.start = (-ix[0], -iy[0], int(round(k0)) % h)
         angles = 2.0 * math.pi * np.arange(h) / h
         self.theta = angles

@@ -17,9 +17,14 @@ from numpy.typing import NDArray
 from geometry.polygons import points_in_padded_polygons
 from geometry.segments import segments_collide_kernel
 from planning.cobstacle_grid import CObstacleGrid, grid_axis, periodic_axis, validated_obstacles
+from planning.grid_memory import require_grid_fits
 from robots.pr_arm import PRArm
 
 Array = NDArray[np.float64]
+
+BYTES_PER_CELL_EDGE = 128
+"""Peak memory per grid cell and edge of the largest obstacle, bytes (every cell is tested
+against one polygon's edges at once; tracemalloc: ~126 with 5-edge polygons at 1000 x 1000)."""
 
 
 def bar_hits_polygons(joint: Array, tip: Array, obstacles: Sequence[Array]) -> NDArray[np.bool_]:
@@ -55,6 +60,7 @@ def pr_cobstacle(arm: PRArm, obstacles: Sequence[Array], x_count: int = 251, the
     polygons = validated_obstacles(obstacles)
     xs = grid_axis(arm.x_min, arm.x_max, x_count, "x")
     thetas = periodic_axis(theta_count)
+    require_grid_fits(len(xs) * len(thetas), BYTES_PER_CELL_EDGE * max(len(p) for p in polygons), "counts")
     theta_grid, x_grid = np.meshgrid(thetas, xs, indexing="ij")
     joint, tip = arm.bar_segments(np.column_stack([x_grid.ravel(), theta_grid.ravel()]))
     occupied = bar_hits_polygons(joint, tip, polygons).reshape(theta_grid.shape)

@@ -17,8 +17,13 @@ from numpy.typing import NDArray
 from geometry.polygons import padded_polygons_collide, validate_simple_polygon
 from geometry.validation import GeometryInputError
 from planning.cobstacle_grid import CObstacleGrid, grid_axis, periodic_axis, validated_obstacles
+from planning.grid_memory import require_grid_fits
 
 Array = NDArray[np.float64]
+
+SLICE_BYTES_PER_EDGE_PAIR = 140
+"""Peak temporary memory of one theta slice per (x, y) cell and robot-obstacle edge pair, bytes
+(tracemalloc: ~133 for a 6-gon robot against 4-gons at 200 x 200)."""
 
 
 def place_polygon(local: Array, x: Array, y: Array, theta: float) -> Array:
@@ -60,6 +65,8 @@ def sampled_cobstacle(
     xs = grid_axis(*x_range, counts[0], "x")
     ys = grid_axis(*y_range, counts[1], "y")
     thetas = periodic_axis(counts[2])
+    slice_bytes = SLICE_BYTES_PER_EDGE_PAIR * len(local) * max(len(p) for p in polygons)
+    require_grid_fits(len(xs) * len(ys) * len(thetas), 1 + -(-slice_bytes // len(thetas)), "counts")
     y_grid, x_grid = np.meshgrid(ys, xs, indexing="ij")
     occupied = np.zeros((len(thetas), len(ys), len(xs)), dtype=bool)
     k = np.full(x_grid.size, len(local))

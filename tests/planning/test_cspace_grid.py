@@ -12,6 +12,7 @@ from geometry.fcl_shapes import to_fcl
 from geometry.obb import obb_overlap, shapes_from_boxes
 from geometry.validation import GeometryInputError
 from planning import cspace_grid as cspace_grid_module
+from planning import grid_memory
 from planning.cspace_grid import FREE, SELF, CSpaceGrid, GripperEnv, check_resolution, cspace_grid, self_collision_map
 from planning.gripper_fcl import FclGripperChecker
 from robots.gripper import GRIPPER_BOXES, Gripper
@@ -127,7 +128,7 @@ def test_lowest_obstacle_index_wins_over_later_ones_and_self() -> None:
         ((10, 10, 2.5), "n3: expected an integer >= 2"),
         ((10, True, 10), "n2"),
         ((10, 10), "expected 3 values"),
-        ((100_000, 100_000, 100_000), "RAM"),
+        ((100_000, 100_000, 100_000), "GiB available"),
     ],
 )
 def test_bad_resolution_refused_before_any_work(
@@ -152,7 +153,7 @@ def test_memory_estimate_uses_available_ram(monkeypatch: pytest.MonkeyPatch) -> 
     class TinyMachine:
         available = 1_000_000  # bytes
 
-    monkeypatch.setattr(cspace_grid_module.psutil, "virtual_memory", lambda: TinyMachine())
+    monkeypatch.setattr(grid_memory.psutil, "virtual_memory", lambda: TinyMachine())
     assert check_resolution((10, 10, 10)) == (10, 10, 10)  # 128 kB
     with pytest.raises(GeometryInputError, match="GiB"):
         check_resolution((100, 100, 100))  # 128 MB
