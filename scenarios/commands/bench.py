@@ -25,6 +25,7 @@ from scenarios.benchmark.store import ResultStore
 from scenarios.benchmark.sweep import run_sweep
 from scenarios.builtin import BUILDERS, INFEASIBLE
 from scenarios.catalog import resolve_scenario
+from scenarios.commands.output_dir import output_directory
 
 @dataclass(frozen=True)
 class Sweep:
@@ -88,8 +89,7 @@ def run(args: argparse.Namespace) -> int:
     seeds, time_limit = sweep.seeds, sweep.time
     validate_sweep(seeds, time_limit)
     validate_jobs(args.jobs)
-    if args.out.exists() and not args.out.is_dir():
-        raise ValueError(f"--out: {args.out} exists and is not a directory")
+    output_directory(args.out)
     if args.scaling and args.scenarios is not None:
         raise ValueError("--scaling: generates its own random problems; drop --scenarios")
     options = ScalingOptions(max_disks=args.max_disks) if args.scaling else None

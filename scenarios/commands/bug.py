@@ -10,6 +10,7 @@ from planning.bug import ALGORITHMS, run_bug
 from scenarios.bug_figures import save_bug_figure
 from scenarios.bug_view import bug_scene
 from scenarios.bug_worlds import WORLDS, builtin_world, load_world
+from scenarios.commands.output_dir import output_directory
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -24,8 +25,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     source = Path(args.world)
     world = load_world(source) if source.suffix == ".world" or source.exists() else builtin_world(args.world)
-    if not args.out.is_dir():
-        raise FileNotFoundError(f"--out {args.out}: no such directory")
+    output_directory(args.out)
     result = run_bug(world, args.algorithm)
     stem = f"bug_{source.stem.removeprefix('bug_')}_{args.algorithm}"
     png = save_bug_figure(world, [result], args.out / f"{stem}.png", f"{source.stem}: {args.algorithm}")

@@ -24,6 +24,7 @@ from planning.sampled_cobstacle import sampled_cobstacle
 from robots.pr_arm import PRArm
 from scenarios import cobstacle_figures as figures
 from scenarios import cobstacle_view as scenes
+from scenarios.commands.output_dir import output_directory
 
 DEFAULT_OBSTACLE = "0,0 4,0 4,3 2,1.2 0,3"  # non-convex: a notch in the top
 DEFAULT_CONVEX = "3,3 6,3.5 5,6 2.5,5"
@@ -89,8 +90,7 @@ def _bounds(polygons: list[np.ndarray], margin: float) -> tuple[tuple[float, flo
 
 
 def run(args: argparse.Namespace) -> int:
-    if not args.out.is_dir():
-        raise FileNotFoundError(f"--out {args.out}: no such directory")
+    output_directory(args.out)
     stem = args.out / f"cobstacle_{args.kind.replace('-', '_')}"
     png, html = stem.with_suffix(".png"), stem.with_suffix(".html")
     summary: dict[str, Any] = {"kind": args.kind}

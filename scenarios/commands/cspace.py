@@ -16,6 +16,7 @@ from geometry.validation import GeometryInputError
 from planning.cspace_grid import CSpaceGrid, GripperEnv, check_resolution, cspace_grid
 from planning.free_surface import export_surface, free_surface
 from planning.torus_components import GridPath, TorusComponents, grid_path, torus_components
+from scenarios.commands.output_dir import output_directory
 from scenarios.gripper_env import load_gripper_env
 from scenarios.gripper_view import cspace_view_html
 
@@ -93,7 +94,7 @@ def _summary(env: GripperEnv, grid: CSpaceGrid, components: TorusComponents, pat
 def _write_outputs(
     out: Path, env: GripperEnv, grid: CSpaceGrid, components: TorusComponents, path: GridPath | None
 ) -> Path:
-    out.mkdir(parents=True, exist_ok=True)
+    output_directory(out)
     np.savez_compressed(
         out / "grid.npz",
         free=grid.free,

@@ -24,6 +24,7 @@ from planning.planners import PLANNERS
 from planning.problem import Scenario
 from planning.se2_cobstacles import se2_cobstacles
 from robots.diff_drive import Command, wrap_angle
+from scenarios.commands.output_dir import output_directory
 from scenarios.ddrive_figures import save_cobstacle_figure, save_path_figure
 from scenarios.ddrive_room import ROOM_FILE, load_ddrive_scenario
 from scenarios.ddrive_view import ddrive_scene
@@ -111,8 +112,7 @@ def _record(scenario: Scenario, outcome: DriveOutcome) -> dict[str, Any]:
 
 
 def _write_outputs(scenario: Scenario, outcome: DriveOutcome, record: dict[str, Any], directory: Path, title: str) -> Path:
-    if not directory.is_dir():
-        raise FileNotFoundError(f"--out: {directory} is not a directory")
+    output_directory(directory)
     cobstacles = se2_cobstacles(scenario.robot, scenario.workspace, scenario.obstacles, scenario.obstacle_names, CLOUD_RESOLUTION)
     save_cobstacle_figure(cobstacles, directory / "cobstacles.png")
     (directory / "result.json").write_text(json.dumps(record), encoding="utf-8")

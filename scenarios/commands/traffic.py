@@ -10,6 +10,7 @@ import argparse
 import json
 from pathlib import Path
 
+from scenarios.commands.output_dir import output_directory
 from scenarios.traffic import TrafficRun, simulate_traffic
 from scenarios.traffic_render import save_grid_png, save_traffic_gif, save_traffic_png
 from scenarios.traffic_view import save_traffic_html
@@ -38,9 +39,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _write_outputs(run_result: TrafficRun, out: Path, gif: bool) -> dict[str, str]:
-    if out.exists() and not out.is_dir():
-        raise ValueError(f"--out: {out} exists and is not a directory")
-    out.mkdir(parents=True, exist_ok=True)
+    output_directory(out)
     files = {
         "png": str(save_traffic_png(run_result, out / "traffic.png")),
         "grid_png": str(save_grid_png(run_result, out / "traffic_grid.png", spacings=(run_result.grid.spacing,))),

@@ -72,7 +72,7 @@ def test_out_directory_gets_grid_meshes_and_page(tmp_path: Path, capsys: pytest.
         (["--res", "0"], "n1: expected an integer >= 2, got 0"),
         (["--res", "10,-4,10"], "n2: expected an integer >= 2, got -4"),
         (["--res", "10,x,10"], "--res: expected 1 or 3 comma-separated integers"),
-        (["--res", "100000"], "RAM"),
+        (["--res", "100000"], "GiB available"),
         (["--connect", "0,1", "0,0,0"], "--connect Q1: expected 3 comma-separated angles"),
         (["--connect", "0,0,0", "0,nan,0"], "--connect Q2"),
     ],
