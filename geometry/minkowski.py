@@ -34,6 +34,9 @@ from geometry.segments import cross2
 from geometry.shapes import ConvexPolygon
 from geometry.validation import GeometryInputError, finite_array, positive_float
 
+MAX_BOUNDARY_SAMPLES = 1_000_000
+"""Most samples ``DiskMinkowskiSum.boundary`` draws (a finer spacing is refused)."""
+
 Array = NDArray[np.float64]
 
 
@@ -118,21 +121,33 @@ class DiskMinkowskiSum:
         ----------
         spacing
             Target distance between samples, workspace units (> 0).
+
+        Raises
+        ------
+        GeometryInputError
+            Naming ``spacing`` if it is not positive, or so small that the
+            boundary would need more than ``MAX_BOUNDARY_SAMPLES`` samples.
         """
         step = positive_float(spacing, "spacing")
         v, r = self.vertices, self.radius
         edges = np.roll(v, -1, axis=0) - v
         normals = np.column_stack([edges[:, 1], -edges[:, 0]]) / np.linalg.norm(edges, axis=1)[:, None]
+        a_in = np.arctan2(np.roll(normals, 1, axis=0)[:, 1], np.roll(normals, 1, axis=0)[:, 0])
+        turns = np.remainder(np.arctan2(normals[:, 1], normals[:, 0]) - a_in + math.pi, math.tau) - math.pi
+        lengths = np.linalg.norm(edges, axis=1)
+        arc_counts = np.maximum(2, np.ceil(np.abs(turns) * r / step) + 1)
+        edge_counts = np.maximum(2, np.ceil(lengths / step) + 1)
+        total = float(arc_counts.sum() + edge_counts.sum())
+        if total > MAX_BOUNDARY_SAMPLES:
+            raise GeometryInputError(
+                f"spacing: {step:g} would need {total:.3g} boundary samples, more than {MAX_BOUNDARY_SAMPLES:,}; "
+                f"use a spacing of at least {step * total / MAX_BOUNDARY_SAMPLES:.3g}"
+            )
         pieces: list[Array] = []
-        n = len(v)
-        for i in range(n):
-            a_in = math.atan2(normals[i - 1, 1], normals[i - 1, 0])
-            turn = math.remainder(math.atan2(normals[i, 1], normals[i, 0]) - a_in, math.tau)
-            arc_count = max(2, int(math.ceil(abs(turn) * r / step)) + 1)
-            angles = a_in + np.linspace(0.0, turn, arc_count)
+        for i in range(len(v)):
+            angles = a_in[i] + np.linspace(0.0, turns[i], int(arc_counts[i]))
             pieces.append(v[i] + r * np.column_stack([np.cos(angles), np.sin(angles)]))
-            length = float(np.linalg.norm(edges[i]))
-            u = np.linspace(0.0, 1.0, max(2, int(math.ceil(length / step)) + 1))
+            u = np.linspace(0.0, 1.0, int(edge_counts[i]))
             pieces.append(v[i] + r * normals[i] + u[:, None] * edges[i])
         curve = np.vstack(pieces + [pieces[0][:1]])
         keep = polygon_distance(curve, v) >= r * (1.0 - 1e-9)

@@ -149,3 +149,11 @@ def test_translating_cobstacle_square_against_square_by_hand() -> None:
 def test_translating_cobstacle_rejects_non_convex_input() -> None:
     with pytest.raises(GeometryInputError, match="obstacle: expected a ConvexPolygon"):
         translating_cobstacle(np.zeros((3, 2)), ConvexPolygon(np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])))  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("spacing", [1e-5, 1e-9])
+def test_tiny_boundary_spacing_is_refused_naming_spacing(spacing: float) -> None:
+    grown = DiskMinkowskiSum(np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 3.0], [0.0, 3.0]]), 0.6)  # ~18 units of boundary
+    with pytest.raises(GeometryInputError, match=r"^spacing: .* boundary samples, more than 1,000,000"):
+        grown.boundary(spacing)
+    assert sum(len(p) for p in grown.boundary(1e-4)) > 150_000  # ~1.8e5 samples within the cap are still drawn
