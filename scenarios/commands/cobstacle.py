@@ -16,7 +16,9 @@ from typing import Any
 import numpy as np
 
 from geometry.minkowski import DiskMinkowskiSum, translating_cobstacle
+from geometry.polygons import validate_simple_polygon
 from geometry.shapes import ConvexPolygon
+from geometry.validation import GeometryInputError
 from planning.cobstacle_grid import CObstacleGrid, validated_obstacles
 from planning.disk_cobstacle import extrusion_mismatch, rotating_disk_cobstacle
 from planning.pr_cobstacle import pr_cobstacle
@@ -46,6 +48,15 @@ def polygon_argument(text: str, option: str) -> np.ndarray:
     if not np.all(np.isfinite(array)):
         raise ValueError(f"{option}: expected finite numbers, got {text!r}")
     return array
+
+
+def convex_argument(text: str, option: str) -> ConvexPolygon:
+    """Parse a convex polygon for ``option``; errors name the option and say "not simple" for a bow-tie."""
+    points = validate_simple_polygon(polygon_argument(text, option), option)
+    try:
+        return ConvexPolygon(points)
+    except GeometryInputError as error:
+        raise GeometryInputError(f"{option}: {str(error).removeprefix('polygon: ')}") from None
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -112,8 +123,8 @@ def run(args: argparse.Namespace) -> int:
                                         grown.boundary(0.05 * grown.radius))
             scenes.surface_scene(grid, [grown.vertices], "motionlab cobstacle: rotating disk").save_html(html)
     elif args.kind == "polygon":
-        obstacle = ConvexPolygon(polygon_argument(args.obstacle, "--obstacle"))
-        robot = ConvexPolygon(polygon_argument(args.robot, "--robot"))
+        obstacle = convex_argument(args.obstacle, "--obstacle")
+        robot = convex_argument(args.robot, "--robot")
         cobstacle = translating_cobstacle(obstacle, robot)
         summary.update(obstacle=obstacle.vertices().tolist(), robot=robot.local_vertices.tolist(),
                        cobstacle=cobstacle.vertices().tolist(), vertex_count=len(cobstacle.local_vertices))
