@@ -149,12 +149,17 @@ def load_world(path: str | Path) -> BugWorld:
     FileNotFoundError
         If the file does not exist.
     WorldFileError
-        If it is malformed (message names file, line and field).
+        If it is not UTF-8 text (message names the file) or malformed
+        (message names file, line and field).
     """
     file = Path(path)
     if not file.is_file():
         raise FileNotFoundError(f"{file}: no such world file")
-    return parse_world(file.read_text(encoding="utf-8"), file.name)
+    try:
+        text = file.read_text(encoding="utf-8")
+    except UnicodeDecodeError as error:
+        raise WorldFileError(f"{file}: not a UTF-8 text world file (byte {error.start} is {error.object[error.start]:#04x})") from None
+    return parse_world(text, file.name)
 
 
 def builtin_world(name: str) -> BugWorld:

@@ -52,3 +52,12 @@ def test_missing_file_and_unknown_algorithm(capsys, tmp_path: Path) -> None:
     assert "no such world file" in capsys.readouterr().err
     with pytest.raises(SystemExit):
         main(["bug", "--world", "trap", "--algorithm", "bug3"])
+
+
+def test_binary_world_file_is_a_one_line_error_naming_the_file(capsys, tmp_path: Path) -> None:
+    binary = tmp_path / "image.world"
+    binary.write_bytes(b"bounds 0 0 10 10\n\x89PNG\r\n\x1a\n\xff\x00")
+    assert main(["bug", "--world", str(binary), "--algorithm", "bug1", "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1
+    assert f"{binary}: not a UTF-8 text world file (byte 17 is 0x89)" in err
