@@ -340,7 +340,8 @@ def simulate_traffic(
     n, steps
         Vehicle count and number of steps (each ``options.dt`` seconds).
     seed
-        Seed of the numpy generator that draws the traffic.
+        Seed of the numpy generator that draws the traffic: a non-negative
+        integer, or None for fresh entropy.
     options
         Highway options; None uses the defaults.
     spacing
@@ -353,8 +354,10 @@ def simulate_traffic(
     Raises
     ------
     GeometryInputError
-        On a bad count, option, spacing or method name.
+        On a bad count, seed, option, spacing or method name.
     """
+    if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0):
+        raise GeometryInputError(f"seed: expected a non-negative integer or None, got {seed!r}")
     if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 1:
         raise GeometryInputError(f"steps: expected a positive number of steps, got {steps!r}")
     unknown = sorted(set(methods) - set(METHODS))

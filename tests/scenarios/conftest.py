@@ -1,4 +1,4 @@
-"""Fixtures for the viewer tests: one real plan of ``big_circle`` with its planner graph."""
+"""Fixtures for the viewer tests: one real plan of ``big_circle`` with its planner graph, and a busy traffic run."""
 
 from __future__ import annotations
 
@@ -6,6 +6,7 @@ import pytest
 
 from planning import PlanOptions, PlanResult, plan
 from planning.problem import Scenario
+from scenarios.traffic import HighwayOptions, TrafficRun, simulate_traffic
 
 
 @pytest.fixture(scope="session")
@@ -14,3 +15,10 @@ def big_circle_plan(big_circle: Scenario) -> PlanResult:
     result = plan(big_circle, "rrtconnect", 5.0, seed=None, options=PlanOptions(record_graph=True))
     assert result.solved and result.graph is not None
     return result
+
+
+@pytest.fixture(scope="session")
+def busy_run() -> TrafficRun:
+    """150 vehicles, 120 steps, with careless merges that collide; every detection method run."""
+    options = HighwayOptions(lanes=3, density=45.0, careless_share=0.5, lane_change_rate=0.2)
+    return simulate_traffic(150, 120, seed=4, options=options, methods=("grid", "fcl", "all_pairs"))

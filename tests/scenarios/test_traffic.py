@@ -13,7 +13,7 @@ from geometry.broadphase import all_pairs_collisions
 from geometry.validation import GeometryInputError
 from scenarios.traffic import HighwayOptions, initial_traffic, poses, simulate_traffic
 from scenarios.traffic_render import focus_step, save_grid_png, save_traffic_gif, save_traffic_png
-from scenarios.traffic_view import PARKED_Z, save_traffic_html, shown_frames, traffic_viewer, vehicle_tracks
+from scenarios.traffic_view import PARKED_Z, shown_frames, traffic_viewer, vehicle_tracks
 
 
 def shapely_pair_counts(run) -> list[int]:
@@ -25,12 +25,6 @@ def shapely_pair_counts(run) -> list[int]:
         left, right = shapely.STRtree(geometries).query(geometries, predicate="intersects")
         counts.append(int(np.count_nonzero(left < right)))
     return counts
-
-
-@pytest.fixture(scope="module")
-def busy_run():
-    options = HighwayOptions(lanes=3, density=45.0, careless_share=0.5, lane_change_rate=0.2)
-    return simulate_traffic(150, 120, seed=4, options=options, methods=("grid", "fcl", "all_pairs"))
 
 
 def test_every_step_matches_shapely_and_all_methods_agree(busy_run) -> None:
@@ -95,6 +89,8 @@ def test_png_and_gif_are_written(tmp_path, busy_run) -> None:
         ({"spacing": -1.0}, r"spacing \(d\)"),
         ({"methods": ("grid", "octree")}, "unknown"),
         ({"options": "dense"}, "options: expected a HighwayOptions"),
+        ({"seed": -1}, r"^seed: expected a non-negative integer or None, got -1$"),
+        ({"seed": 1.5}, r"^seed: expected a non-negative integer"),
     ],
 )
 def test_simulate_rejects_bad_arguments(kwargs, message) -> None:
@@ -138,31 +134,3 @@ def test_viewer_overlays_sit_on_vehicles_exactly_while_they_collide(busy_run) ->
         np.testing.assert_allclose(vehicle[:, :2, 3], busy_run.poses[frames, n, :2])
     viewer = traffic_viewer(busy_run, max_frames=50)
     assert viewer.animation_frames == 50 and "workspace/road" in viewer.nodes
-
-
-@pytest.mark.browser
-def test_viewer_page_shows_red_collisions_in_chromium(tmp_path, busy_run) -> None:
-    from tests.scenarios.browser_support import (
-        canvas_pixels,
-        chromium_page,
-        count_color,
-        distinct_colors,
-        find_chromium,
-        seek_animation,
-        wait_for_nodes,
-    )
-
-    if find_chromium() is None:
-        pytest.skip("chromium is not installed")
-    page_path = save_traffic_html(busy_run, tmp_path / "traffic.html")
-    frames = shown_frames(busy_run, 150)
-    with chromium_page(900, 500) as (page, log):
-        page.goto(page_path.as_uri())
-        wait_for_nodes(page, ["workspace/road", "workspace/vehicles"])
-        seek_animation(page, (focus_step(busy_run) - frames[0]) / (len(frames) - 1))
-        page.wait_for_timeout(300)
-        pixels = canvas_pixels(page)
-    assert count_color(pixels, 0xD62728, 12) > 50  # colliding vehicles in red
-    assert count_color(pixels, 0x1F77B4, 12) > 200  # cars
-    assert distinct_colors(pixels) > 100
-    assert not log.errors and not log.remote_requests()
