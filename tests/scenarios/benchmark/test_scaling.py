@@ -47,10 +47,35 @@ class _FakeBackend:
             solved = disks <= self.solvable
             value = 1.0 if solved else math.nan
             yield RunRecord(
-                spec.key, spec.scenario, spec.config.name, spec.config.planner, spec.config.shortcut, spec.seed, spec.time_limit,
-                solved, solved, "Exact solution" if solved else "Timeout", value, 0.1, 0.0, value, value, value, value, value,
-                value, 2 if solved else 0, 1, 1, 1, 1, 0, 1.0, 0.0, 0.1,
-            )  # fmt: skip
+                key=spec.key,
+                scenario=spec.scenario,
+                config=spec.config.name,
+                planner=spec.config.planner,
+                shortcut=spec.config.shortcut,
+                seed=spec.seed,
+                time_limit_s=spec.time_limit,
+                solved=solved,
+                exact=solved,
+                status="Exact solution" if solved else "Timeout",
+                time_to_first_solution_s=value,
+                total_time_s=0.1,
+                simplify_time_s=0.0,
+                first_solution_cost=value,
+                final_cost=value,
+                raw_length=value,
+                length=value,
+                smoothness_rad=value,
+                min_clearance=value,
+                waypoints=2 if solved else 0,
+                roadmap_vertices=1,
+                roadmap_edges=1,
+                state_checks=1,
+                edge_checks=1,
+                sampled_states=0,
+                peak_rss_mb=1.0,
+                run_memory_mb=0.0,
+                worker_time_s=0.1,
+            )
 
     def close(self) -> None:
         pass
