@@ -20,7 +20,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from geometry.shapes import OrientedBox, Pose2
-from geometry.validation import GeometryInputError
+from geometry.validation import GeometryInputError, finite_points
 
 Array = NDArray[np.float64]
 
@@ -36,14 +36,7 @@ def as_boxes(boxes: Array | Sequence[Sequence[float]], field: str = "boxes") -> 
     GeometryInputError
         If the last axis is not 5 long, a value is NaN/inf, or a half-extent is not positive.
     """
-    try:
-        array = np.asarray(boxes, dtype=float)
-    except (TypeError, ValueError):
-        raise GeometryInputError(f"{field}: expected numbers (cx, cy, half_x, half_y, angle)") from None
-    if array.ndim == 0 or array.shape[-1] != 5:
-        raise GeometryInputError(f"{field}: expected an array of shape (..., 5), got shape {array.shape}")
-    if not np.all(np.isfinite(array)):
-        raise GeometryInputError(f"{field}: expected finite numbers, found NaN or inf")
+    array = finite_points(boxes, field, 5)
     if np.any(array[..., 2:4] <= 0.0):
         raise GeometryInputError(f"{field}: expected positive half-extents (columns half_x, half_y)")
     return array

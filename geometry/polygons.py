@@ -26,8 +26,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.segments import cross2, dot2, finite_points, segments_collide_kernel
-from geometry.validation import GeometryInputError, finite_array
+from geometry.segments import cross2, dot2, segments_collide_kernel
+from geometry.validation import GeometryInputError, finite_array, finite_points
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -196,7 +196,7 @@ def point_in_polygon(points: Any, vertices: Any) -> NDArray[np.bool_]:
         If the points are malformed or the polygon is not simple.
     """
     polygon = validate_simple_polygon(vertices, "vertices")
-    point_array = finite_points(points, "points")
+    point_array = finite_points(points, "points", 2)
     if point_array.ndim > 2:
         raise GeometryInputError(f"points: expected shape (2,) or (M, 2), got {point_array.shape}")
     return points_in_padded_polygons(point_array, polygon, np.asarray(len(polygon)))

@@ -31,7 +31,7 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.validation import GeometryInputError, finite_array
+from geometry.validation import GeometryInputError, finite_array, finite_points
 
 Array = NDArray[np.float64]
 
@@ -140,26 +140,6 @@ def segments_collide_kernel(a: Array, b: Array, c: Array, d: Array) -> NDArray[n
     return crossing | overlapping
 
 
-def finite_points(value: Any, field: str) -> Array:
-    """``value`` as a float array of planar points, shape (..., 2), all finite.
-
-    Raises
-    ------
-    GeometryInputError
-        Naming ``field`` if the value is not numeric, its last axis is not 2,
-        or it holds NaN/inf.
-    """
-    try:
-        array = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise GeometryInputError(f"{field}: expected an array of points (..., 2), got {value!r}") from None
-    if array.ndim == 0 or array.shape[-1] != 2:
-        raise GeometryInputError(f"{field}: expected an array of points with shape (..., 2), got shape {array.shape}")
-    if not np.all(np.isfinite(array)):
-        raise GeometryInputError(f"{field}: expected finite coordinates, found NaN or inf")
-    return array
-
-
 def segments_collide_batch(a: Any, b: Any, c: Any, d: Any) -> NDArray[np.bool_]:
     """Whether closed segments ``[a, b]`` and ``[c, d]`` collide, for broadcast (..., 2) arrays.
 
@@ -182,8 +162,8 @@ def segments_collide_batch(a: Any, b: Any, c: Any, d: Any) -> NDArray[np.bool_]:
         If an input is not a finite (..., 2) array, the shapes do not
         broadcast, or a segment has zero length.
     """
-    a, b = finite_points(a, "a"), finite_points(b, "b")
-    c, d = finite_points(c, "c"), finite_points(d, "d")
+    a, b = finite_points(a, "a", 2), finite_points(b, "b", 2)
+    c, d = finite_points(c, "c", 2), finite_points(d, "d", 2)
     try:
         a, b, c, d = np.broadcast_arrays(a, b, c, d)
     except ValueError:

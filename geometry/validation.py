@@ -50,6 +50,25 @@ def positive_float(value: Any, field: str) -> float:
     return number
 
 
+def _float_array(value: Any, field: str, copy: bool) -> NDArray[np.float64]:
+    """``value`` as a float array (a copy if ``copy``), refusing booleans and non-numbers."""
+    if _has_bool(value):
+        raise GeometryInputError(f"{field}: expected numbers, got a boolean in {_short(value)}")
+    try:
+        return np.array(value, dtype=float) if copy else np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise GeometryInputError(f"{field}: expected numbers, got {_short(value)}") from None
+
+
+def _require_finite(array: NDArray[np.float64], field: str) -> NDArray[np.float64]:
+    """``array`` itself if it holds no NaN/inf; otherwise an error naming the first bad index."""
+    bad = np.argwhere(~np.isfinite(array))
+    if len(bad):
+        index = ", ".join(str(int(i)) for i in bad[0])
+        raise GeometryInputError(f"{field}: expected finite numbers, found NaN or inf ({array[tuple(bad[0])]} at index {index})")
+    return array
+
+
 def finite_array(value: Any, field: str, shape: Sequence[int | None]) -> NDArray[np.float64]:
     """Return ``value`` as a float array of ``shape`` (None = any length), all finite.
 
@@ -58,19 +77,28 @@ def finite_array(value: Any, field: str, shape: Sequence[int | None]) -> NDArray
     GeometryInputError
         If the value is not numeric, has the wrong shape, or holds NaN/inf.
     """
-    if _has_bool(value):
-        raise GeometryInputError(f"{field}: expected numbers, got a boolean in {_short(value)}")
-    try:
-        array = np.array(value, dtype=float)
-    except (TypeError, ValueError):
-        raise GeometryInputError(f"{field}: expected numbers, got {_short(value)}") from None
+    array = _float_array(value, field, copy=True)
     expected = "x".join("N" if n is None else str(n) for n in shape)
     if array.ndim != len(shape) or any(n is not None and n != m for n, m in zip(shape, array.shape)):
         raise GeometryInputError(
             f"{field}: expected an array of shape ({expected}), got shape {array.shape}"
         )
-    bad = np.argwhere(~np.isfinite(array))
-    if len(bad):
-        index = ", ".join(str(int(i)) for i in bad[0])
-        raise GeometryInputError(f"{field}: expected finite numbers, found NaN or inf ({array[tuple(bad[0])]} at index {index})")
-    return array
+    return _require_finite(array, field)
+
+
+def finite_points(value: Any, field: str, last_axis: int) -> NDArray[np.float64]:
+    """Return ``value`` as a float array of shape (..., ``last_axis``), all finite (no copy if already float).
+
+    For batches of fixed-length rows with any leading shape: points (..., 2),
+    boxes (..., 5).
+
+    Raises
+    ------
+    GeometryInputError
+        If the value is not numeric, is a scalar, its last axis is not
+        ``last_axis`` long, or it holds NaN/inf.
+    """
+    array = _float_array(value, field, copy=False)
+    if array.ndim == 0 or array.shape[-1] != last_axis:
+        raise GeometryInputError(f"{field}: expected an array of shape (..., {last_axis}), got shape {array.shape}")
+    return _require_finite(array, field)

@@ -110,7 +110,9 @@ def test_shapes_round_trip() -> None:
     ("boxes", "message"),
     [
         ([1.0, 2.0, 3.0], r"shape \(\.\.\., 5\)"),
-        ([0.0, 0.0, 1.0, float("nan"), 0.0], "finite"),
+        ([0.0, 0.0, 1.0, float("nan"), 0.0], r"^boxes: expected finite numbers, found NaN or inf \(nan at index 3\)$"),
+        ([[0.0, 0.0, 1.0, 1.0, 0.0], [0.0, float("inf"), 1.0, 1.0, 0.0]], r"\(inf at index 1, 1\)$"),
+        ([0.0, 0.0, True, 1.0, 0.0], "boxes: expected numbers, got a boolean"),
         ([0.0, 0.0, 0.0, 1.0, 0.0], "positive half-extents"),
         ([0.0, 0.0, 1.0, -1.0, 0.0], "positive half-extents"),
         ("abc", "expected numbers"),

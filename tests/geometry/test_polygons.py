@@ -178,7 +178,7 @@ def test_batch_validation_names_the_bad_polygon_and_counts() -> None:
 
 @pytest.mark.parametrize(
     ("points", "message"),
-    [([[0, 0], [1]], "points: expected an array of points"), ([1.0, 2.0, 3.0], r"shape \(\.\.\., 2\)"),
+    [([[0, 0], [1]], "points: expected numbers"), ([1.0, 2.0, 3.0], r"shape \(\.\.\., 2\)"),
      (np.zeros((2, 2, 2)), r"shape \(2,\) or \(M, 2\)"), ([np.nan, 0.0], "finite")],
 )
 def test_point_in_polygon_rejects_bad_points(points, message) -> None:

@@ -143,3 +143,17 @@ def test_segments_collide_batch_broadcasts_one_against_many() -> None:
     c = np.array([[0.5, -1.0], [5.0, -1.0], [1.0, 0.0]])
     d = np.array([[0.5, 1.0], [5.0, 1.0], [1.0, 2.0]])
     np.testing.assert_array_equal(segments_collide_batch([0, 0], [1, 0], c, d), [True, False, True])
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        ((np.zeros((3, 2)), np.ones((3, 2)), [[0, 0], [1, 1], [2, float("nan")]], np.ones((3, 2))),
+         r"^c: expected finite numbers, found NaN or inf \(nan at index 2, 1\)$"),
+        (((0, 0), (1, 0, 2), (0, 1), (1, 1)), r"^b: expected an array of shape \(\.\.\., 2\), got shape \(3,\)$"),
+        ((0.0, (1, 0), (0, 1), (1, 1)), r"^a: expected an array of shape \(\.\.\., 2\), got shape \(\)$"),
+    ],
+)
+def test_batch_rejects_bad_points_naming_the_index(args, message) -> None:
+    with pytest.raises(GeometryInputError, match=message):
+        segments_collide_batch(*args)

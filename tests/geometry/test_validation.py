@@ -1,0 +1,37 @@
+"""``finite_points``: (..., k) arrays of any leading shape, with the same messages as ``finite_array``."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from geometry.validation import GeometryInputError, finite_array, finite_points
+
+
+@pytest.mark.parametrize("shape", [(2,), (4, 2), (3, 5, 2)])
+def test_any_leading_shape_is_accepted_without_a_copy(shape: tuple[int, ...]) -> None:
+    array = np.arange(np.prod(shape), dtype=float).reshape(shape)
+    assert finite_points(array, "points", 2) is array
+
+
+def test_nan_message_matches_finite_array() -> None:
+    value = [[1.0, 2.0], [3.0, float("nan")]]
+    with pytest.raises(GeometryInputError) as fixed:
+        finite_array(value, "points", (None, 2))
+    with pytest.raises(GeometryInputError) as batch:
+        finite_points(value, "points", 2)
+    assert str(batch.value) == str(fixed.value) == "points: expected finite numbers, found NaN or inf (nan at index 1, 1)"
+
+
+@pytest.mark.parametrize(
+    ("value", "message"),
+    [
+        ([1.0, 2.0, 3.0], r"^boxes: expected an array of shape \(\.\.\., 5\), got shape \(3,\)$"),
+        (7.0, r"got shape \(\)$"),
+        ("abc", "boxes: expected numbers"),
+        ([[1, 2, 3, 4, False]], "boxes: expected numbers, got a boolean"),
+    ],
+)
+def test_bad_values_are_refused_naming_the_field(value: object, message: str) -> None:
+    with pytest.raises(GeometryInputError, match=message):
+        finite_points(value, "boxes", 5)
