@@ -1,18 +1,16 @@
-"""Matplotlib figures of bug-algorithm runs (Agg backend; files at paths the caller picks)."""
+"""Matplotlib figures of bug-algorithm runs (``Figure`` objects, no pyplot state; files at paths the caller picks)."""
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
 
-import matplotlib
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+from matplotlib.patches import PathPatch
+from matplotlib.path import Path as MplPath
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.patches import PathPatch  # noqa: E402
-from matplotlib.path import Path as MplPath  # noqa: E402
-
-from planning.bug import BugResult, BugWorld  # noqa: E402
+from planning.bug import BugResult, BugWorld
 
 COLORS = {"bug_a": "tab:red", "bug1": "tab:blue", "bug2": "tab:green"}
 
@@ -26,7 +24,7 @@ def _obstacle_patch(rings: Sequence) -> PathPatch:
     return PathPatch(MplPath(vertices, codes), facecolor="0.7", edgecolor="0.3", linewidth=1.0)
 
 
-def draw_world(ax: plt.Axes, world: BugWorld) -> None:
+def draw_world(ax: Axes, world: BugWorld) -> None:
     """Draw bounds, obstacles (with holes), start and goal on ``ax``."""
     b = world.bounds
     ax.plot([b.xmin, b.xmax, b.xmax, b.xmin, b.xmin], [b.ymin, b.ymin, b.ymax, b.ymax, b.ymin], color="0.2", lw=1)
@@ -42,7 +40,8 @@ def draw_world(ax: plt.Axes, world: BugWorld) -> None:
 def save_bug_figure(world: BugWorld, results: Sequence[BugResult], path: str | Path, title: str = "") -> Path:
     """Write a PNG of ``world`` with every result's path (and Bug A's cycle, dashed) to ``path``."""
     out = Path(path)
-    fig, ax = plt.subplots(figsize=(8, 8 * (world.bounds.half_y / world.bounds.half_x) + 0.8), dpi=90)
+    fig = Figure(figsize=(8, 8 * (world.bounds.half_y / world.bounds.half_x) + 0.8), dpi=90)
+    ax = fig.subplots()
     draw_world(ax, world)
     for result in results:
         color = COLORS.get(result.algorithm, "tab:purple")
@@ -53,5 +52,4 @@ def save_bug_figure(world: BugWorld, results: Sequence[BugResult], path: str | P
     ax.set_title(title)
     fig.tight_layout()
     fig.savefig(out)
-    plt.close(fig)
     return out

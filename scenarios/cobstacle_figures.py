@@ -1,49 +1,48 @@
-"""Matplotlib figures of C-obstacles (Agg backend; files at paths the caller picks)."""
+"""Matplotlib figures of C-obstacles (``Figure`` objects, no pyplot state; files at paths the caller picks)."""
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
 
-import matplotlib
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+from matplotlib.patches import Circle
+from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
-
-from geometry.minkowski import DiskMinkowskiSum  # noqa: E402
-from geometry.shapes import ConvexPolygon  # noqa: E402
-from planning.cobstacle_grid import CObstacleGrid  # noqa: E402
-from robots.pr_arm import PRArm  # noqa: E402
-from scenarios.cobstacle_mesh import grid_surface  # noqa: E402
+from geometry.minkowski import DiskMinkowskiSum
+from geometry.shapes import ConvexPolygon
+from planning.cobstacle_grid import CObstacleGrid
+from robots.pr_arm import PRArm
+from scenarios.cobstacle_mesh import grid_surface
 
 OBSTACLE = "0.55"
 COBSTACLE = "tab:orange"
 
 
-def _fill(ax: plt.Axes, vertices: np.ndarray, **style: object) -> None:
+def _fill(ax: Axes, vertices: np.ndarray, **style: object) -> None:
     ax.fill(*np.vstack([vertices, vertices[:1]]).T, **style)
 
 
-def _save(fig: plt.Figure, path: str | Path) -> Path:
+def _save(fig: Figure, path: str | Path) -> Path:
     out = Path(path)
     fig.tight_layout()
     fig.savefig(out)
-    plt.close(fig)
     return out
 
 
 def save_disk_figure(grown: DiskMinkowskiSum, path: str | Path) -> Path:
     """The polygon, its grown boundary (arcs at convex corners) and the disk touching it at a few places."""
-    fig, ax = plt.subplots(figsize=(6, 6), dpi=90)
+    fig = Figure(figsize=(6, 6), dpi=90)
+    ax = fig.subplots()
     _fill(ax, grown.vertices, color=OBSTACLE, label="obstacle O")
     pieces = grown.boundary(spacing=0.02 * grown.radius + 1e-3)
     for k, piece in enumerate(pieces):
         ax.plot(*piece.T, color=COBSTACLE, lw=2, label="O ⊕ disk(R)" if k == 0 else None)
     samples = np.vstack(pieces)
     for center in samples[:: max(1, len(samples) // 7)]:
-        ax.add_patch(plt.Circle(center, grown.radius, fill=False, color="tab:blue", lw=1))
+        ax.add_patch(Circle(center, grown.radius, fill=False, color="tab:blue", lw=1))
         ax.plot(*center, ".", color="tab:blue")
     ax.set_aspect("equal")
     ax.legend(loc="upper right", fontsize=8)
@@ -53,7 +52,8 @@ def save_disk_figure(grown: DiskMinkowskiSum, path: str | Path) -> Path:
 
 def save_polygon_figure(obstacle: ConvexPolygon, robot: ConvexPolygon, cobstacle: ConvexPolygon, path: str | Path) -> Path:
     """O, O ⊕ (−A), and the robot A placed at each C-obstacle vertex (touching O)."""
-    fig, ax = plt.subplots(figsize=(6, 6), dpi=90)
+    fig = Figure(figsize=(6, 6), dpi=90)
+    ax = fig.subplots()
     _fill(ax, cobstacle.vertices(), color=COBSTACLE, alpha=0.35, label="O ⊕ (−A)")
     _fill(ax, obstacle.vertices(), color=OBSTACLE, label="obstacle O")
     for k, q in enumerate(cobstacle.vertices()):
@@ -66,7 +66,7 @@ def save_polygon_figure(obstacle: ConvexPolygon, robot: ConvexPolygon, cobstacle
     return _save(fig, path)
 
 
-def _surface_axes(fig: plt.Figure, position: int, grid: CObstacleGrid, title: str) -> None:
+def _surface_axes(fig: Figure, position: int, grid: CObstacleGrid, title: str) -> None:
     mesh = grid_surface(grid)
     ax = fig.add_subplot(position, projection="3d")
     triangles = mesh.vertices[mesh.faces]
@@ -89,7 +89,7 @@ def save_surface_figure(
     outlines: Sequence[np.ndarray] = (),
 ) -> Path:
     """Workspace obstacles (and 2-D C-obstacle ``outlines``) beside the (x, y, theta) C-obstacle surface."""
-    fig = plt.figure(figsize=(11, 5), dpi=72)
+    fig = Figure(figsize=(11, 5), dpi=72)
     ax = fig.add_subplot(121)
     for polygon in obstacles:
         _fill(ax, polygon, color=OBSTACLE)
@@ -105,7 +105,8 @@ def save_surface_figure(
 
 def save_pr_figure(arm: PRArm, obstacles: Sequence[np.ndarray], grid: CObstacleGrid, path: str | Path) -> Path:
     """The PR arm's workspace (rail, obstacles, a fan of bar poses) beside its (x, theta) C-obstacle."""
-    fig, (left, right) = plt.subplots(1, 2, figsize=(12, 5), dpi=90)
+    fig = Figure(figsize=(12, 5), dpi=90)
+    (left, right) = fig.subplots(1, 2)
     for polygon in obstacles:
         _fill(left, polygon, color=OBSTACLE)
     left.plot([arm.x_min, arm.x_max], [arm.base_y, arm.base_y], color="black", lw=3, label="prismatic rail")

@@ -1,4 +1,4 @@
-"""PNG figures for the differential drive (matplotlib, Agg): the room with a path, and C-obstacle slices."""
+"""PNG figures for the differential drive (matplotlib ``Figure`` objects, no pyplot state): the room with a path, and C-obstacle slices."""
 
 from __future__ import annotations
 
@@ -7,24 +7,22 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import matplotlib
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+from matplotlib.patches import Circle, Polygon
+from numpy.typing import NDArray
 
-matplotlib.use("Agg")
-
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.patches import Circle, Polygon  # noqa: E402
-from numpy.typing import NDArray  # noqa: E402
-
-from geometry.footprint_kernels import place  # noqa: E402
-from geometry.shapes import Disk  # noqa: E402
-from planning.problem import Scenario  # noqa: E402
-from planning.se2_cobstacles import SE2CObstacles  # noqa: E402
-from robots.diff_drive import Command, DiffDrive  # noqa: E402
+from geometry.footprint_kernels import place
+from geometry.shapes import Disk
+from planning.problem import Scenario
+from planning.se2_cobstacles import SE2CObstacles
+from robots.diff_drive import Command, DiffDrive
 
 Array = NDArray[np.float64]
 
 
-def _draw_room(ax: plt.Axes, scenario: Scenario) -> None:
+def _draw_room(ax: Axes, scenario: Scenario) -> None:
     ws = scenario.workspace
     ax.add_patch(Polygon(ws.vertices(), closed=True, fill=False, edgecolor="black", linestyle="--", linewidth=0.8))
     for name, shape in zip(scenario.obstacle_names, scenario.obstacles):
@@ -45,7 +43,8 @@ def save_path_figure(scenario: Scenario, path: Array, commands: Sequence[Command
     robot = scenario.robot
     if not isinstance(robot, DiffDrive):
         raise TypeError("save_path_figure needs a differential-drive scenario")
-    fig, ax = plt.subplots(figsize=(7.5, 4.8), dpi=100)
+    fig = Figure(figsize=(7.5, 4.8), dpi=100)
+    ax = fig.subplots()
     _draw_room(ax, scenario)
     duration = float(sum(c[2] for c in commands))
     poses = robot.trajectory(path[0], commands, np.linspace(0.0, duration, 600))
@@ -58,13 +57,13 @@ def save_path_figure(scenario: Scenario, path: Array, commands: Sequence[Command
     ax.set_title(title, fontsize=9)
     fig.tight_layout()
     fig.savefig(out)
-    plt.close(fig)
     return Path(out)
 
 
 def save_cobstacle_figure(cobstacles: SE2CObstacles, out: str | Path, headings: Sequence[float] = (0.0, math.pi / 4, math.pi / 2)) -> Path:
     """Slices of the per-obstacle C-obstacles at a few headings (rad), one colour per obstacle, as a PNG."""
-    fig, axes = plt.subplots(1, len(headings), figsize=(4.0 * len(headings), 2.9), dpi=100, squeeze=False)
+    fig = Figure(figsize=(4.0 * len(headings), 2.9), dpi=100)
+    axes = fig.subplots(1, len(headings), squeeze=False)
     palette = matplotlib.colormaps["tab10"]
     extent = (cobstacles.xs[0], cobstacles.xs[-1], cobstacles.ys[0], cobstacles.ys[-1])
     for ax, heading in zip(axes[0], headings):
@@ -79,5 +78,4 @@ def save_cobstacle_figure(cobstacles: SE2CObstacles, out: str | Path, headings: 
     axes[0][0].legend(loc="upper left", fontsize=6, bbox_to_anchor=(0.0, -0.12), ncol=len(cobstacles.names))
     fig.tight_layout()
     fig.savefig(out)
-    plt.close(fig)
     return Path(out)

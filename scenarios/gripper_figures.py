@@ -1,4 +1,4 @@
-"""Matplotlib pictures of the gripper (Agg backend; files at paths the caller picks).
+"""Matplotlib pictures of the gripper (``Figure`` objects, no pyplot state; files at paths the caller picks).
 
 ``python -m scenarios.gripper_figures DIR`` regenerates the README pictures
 ``gripper_geometry.png`` and ``gripper_cspace_slices.png`` in ``DIR``.
@@ -12,25 +12,23 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-import matplotlib
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.colors import ListedColormap
+from matplotlib.figure import Figure
+from matplotlib.patches import Polygon
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.colors import ListedColormap  # noqa: E402
-from matplotlib.patches import Polygon  # noqa: E402
-
-from geometry.obb import shapes_from_boxes  # noqa: E402
-from planning.cspace_grid import FREE, SELF, CSpaceGrid, GripperEnv, cspace_grid  # noqa: E402
-from robots.gripper import BOX_NAMES, FINGER_HALF_LENGTH, HALF_WIDTH, PALM_HALF_LENGTH, Gripper  # noqa: E402
-from scenarios.gripper_env import DATA_DIR, load_gripper_env  # noqa: E402
+from geometry.obb import shapes_from_boxes
+from planning.cspace_grid import FREE, SELF, CSpaceGrid, GripperEnv, cspace_grid
+from robots.gripper import BOX_NAMES, FINGER_HALF_LENGTH, HALF_WIDTH, PALM_HALF_LENGTH, Gripper
+from scenarios.gripper_env import DATA_DIR, load_gripper_env
 
 BOX_COLORS = {
     "link1": "tab:blue", "link2": "tab:orange", "palm": "tab:green", "finger_left": "tab:olive", "finger_right": "tab:olive"
 }
 
 
-def draw_robot(ax: plt.Axes, robot: Gripper, q: Sequence[float], alpha: float = 0.8, labels: bool = True) -> None:
+def draw_robot(ax: Axes, robot: Gripper, q: Sequence[float], alpha: float = 0.8, labels: bool = True) -> None:
     """Draw the robot boxes at configuration ``q`` (radians) and its joints on ``ax``."""
     legend = {"link1": "link 1", "link2": "link 2", "palm": "palm (on joint 3)", "finger_left": "fingers"}
     for name, shape in zip(BOX_NAMES, robot.shapes(q)):
@@ -41,7 +39,7 @@ def draw_robot(ax: plt.Axes, robot: Gripper, q: Sequence[float], alpha: float = 
     ax.plot(*joints.T, "o", color="black", ms=5, zorder=5, label="joints 1, 2, 3" if labels else None)
 
 
-def draw_env(ax: plt.Axes, env: GripperEnv) -> None:
+def draw_env(ax: Axes, env: GripperEnv) -> None:
     """Draw the obstacle boxes of ``env`` on ``ax``."""
     for shape in shapes_from_boxes(env.obstacles):
         ax.add_patch(Polygon(shape.vertices(), closed=True, fc="0.65", ec="0.3", lw=0.8))
@@ -50,7 +48,8 @@ def draw_env(ax: plt.Axes, env: GripperEnv) -> None:
 def save_geometry_figure(path: str | Path, robot: Gripper, q: Sequence[float]) -> Path:
     """Write a PNG of the robot at ``q`` with its box sizes in the title and legend."""
     out = Path(path)
-    fig, ax = plt.subplots(figsize=(7, 5.2), dpi=80)
+    fig = Figure(figsize=(7, 5.2), dpi=80)
+    ax = fig.subplots()
     draw_robot(ax, robot, q)
     ax.set_aspect("equal")
     ax.autoscale_view()
@@ -65,14 +64,14 @@ def save_geometry_figure(path: str | Path, robot: Gripper, q: Sequence[float]) -
     )
     fig.tight_layout()
     fig.savefig(out)
-    plt.close(fig)
     return out
 
 
 def save_slices_figure(path: str | Path, env: GripperEnv, grid: CSpaceGrid, q3_indices: Sequence[int]) -> Path:
     """Write a PNG: the workspace, then (q1, q2) label slices of ``grid`` at the given q3 indices."""
     out = Path(path)
-    fig, axes = plt.subplots(1, 1 + len(q3_indices), figsize=(3.3 * (1 + len(q3_indices)), 3.4), dpi=80)
+    fig = Figure(figsize=(3.3 * (1 + len(q3_indices)), 3.4), dpi=80)
+    axes = fig.subplots(1, 1 + len(q3_indices))
     draw_env(axes[0], env)
     draw_robot(axes[0], env.robot, (0.4, 0.9, -0.6), labels=False)
     reach = env.robot.reach
@@ -94,7 +93,6 @@ def save_slices_figure(path: str | Path, env: GripperEnv, grid: CSpaceGrid, q3_i
         ax.set_title(f"q3 = {a3[k]:.2f}: white free, red self, grey obstacle", fontsize=8)
     fig.tight_layout()
     fig.savefig(out)
-    plt.close(fig)
     return out
 
 

@@ -1,7 +1,7 @@
 """Pictures of a traffic run: a PNG (one frame plus collisions per step), a GIF animation,
 and a PNG of the spatial grid at work.
 
-matplotlib with the Agg backend; files go where the caller says. Both show a
+matplotlib ``Figure`` objects (no pyplot state, no global backend); files go where the caller says. Both show a
 ``window`` metres long stretch of the highway, by default the one around
 the first collision, since a whole highway of thousands of vehicles is too
 long to read at once. Colliding vehicles are red.
@@ -11,19 +11,17 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import matplotlib
+import numpy as np
+from matplotlib.animation import FuncAnimation, PillowWriter
+from matplotlib.axes import Axes
+from matplotlib.collections import LineCollection, PolyCollection
+from matplotlib.figure import Figure
+from matplotlib.patches import Circle, Rectangle
+from numpy.typing import NDArray
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.animation import FuncAnimation, PillowWriter  # noqa: E402
-from matplotlib.collections import LineCollection, PolyCollection  # noqa: E402
-from matplotlib.patches import Circle, Rectangle  # noqa: E402
-from numpy.typing import NDArray  # noqa: E402
-
-from geometry.validation import GeometryInputError, positive_float  # noqa: E402
-from geometry.broadphase import SpatialGrid  # noqa: E402
-from scenarios.traffic import TrafficRun  # noqa: E402
+from geometry.validation import GeometryInputError, positive_float
+from geometry.broadphase import SpatialGrid
+from scenarios.traffic import TrafficRun
 
 KIND_COLORS = ("tab:blue", "tab:olive")
 """Face colours of cars and trucks; colliding vehicles are drawn red."""
@@ -50,7 +48,7 @@ def _colliding(run: TrafficRun, step: int) -> NDArray[np.bool_]:
     return hit
 
 
-def _draw_road(ax: plt.Axes, run: TrafficRun, x0: float, x1: float) -> PolyCollection:
+def _draw_road(ax: Axes, run: TrafficRun, x0: float, x1: float) -> PolyCollection:
     ax.axhspan(0.0, run.height, color="0.85", zorder=0)
     for lane in range(1, run.options.lanes):
         ax.axhline(lane * run.options.lane_width, color="white", lw=1, ls=(0, (6, 6)), zorder=1)
@@ -78,7 +76,8 @@ def save_traffic_png(run: TrafficRun, path: str | Path, window: float = 160.0) -
     """Write a PNG: the highway stretch at ``focus_step`` above the colliding pairs per step."""
     x0, x1 = focus_window(run, window)
     step = focus_step(run)
-    fig, (road, counts) = plt.subplots(2, 1, figsize=(10, 4.4), gridspec_kw={"height_ratios": [1, 1]})
+    fig = Figure(figsize=(10, 4.4))
+    (road, counts) = fig.subplots(2, 1, gridspec_kw={"height_ratios": [1, 1]})
     _update_vehicles(_draw_road(road, run, x0, x1), run, step, x0, x1)
     road.set_title(
         f"{len(run.fleet)} vehicles on a {run.width / 1000:.1f} km x {run.height:.1f} m highway, "
@@ -93,7 +92,6 @@ def save_traffic_png(run: TrafficRun, path: str | Path, window: float = 160.0) -
     fig.tight_layout()
     out = Path(path)
     fig.savefig(out, dpi=90)
-    plt.close(fig)
     return out
 
 
@@ -110,7 +108,8 @@ def save_traffic_gif(
         raise GeometryInputError(f"max_frames: expected a positive integer, got {max_frames!r}")
     x0, x1 = focus_window(run, window)
     frames = np.unique(np.linspace(0, len(run.pairs) - 1, min(max_frames, len(run.pairs))).astype(int))
-    fig, ax = plt.subplots(figsize=(10, 2.0))
+    fig = Figure(figsize=(10, 2.0))
+    ax = fig.subplots()
     vehicles = _draw_road(ax, run, x0, x1)
     title = ax.set_title("")
     fig.tight_layout()
@@ -122,11 +121,10 @@ def save_traffic_gif(
 
     out = Path(path)
     FuncAnimation(fig, draw, frames=frames, blit=False).save(out, writer=PillowWriter(fps=fps), dpi=70)
-    plt.close(fig)
     return out
 
 
-def _draw_grid_panel(ax: plt.Axes, run: TrafficRun, step: int, grid: SpatialGrid, x0: float, x1: float) -> None:
+def _draw_grid_panel(ax: Axes, run: TrafficRun, step: int, grid: SpatialGrid, x0: float, x1: float) -> None:
     """Cells, one vehicle's checked neighbourhood, and its candidate / colliding partners."""
     vehicles = _draw_road(ax, run, x0, x1)
     _update_vehicles(vehicles, run, step, x0, x1)
@@ -169,11 +167,11 @@ def save_grid_png(
         raise GeometryInputError("spacings: expected at least one grid spacing")
     x0, x1 = focus_window(run, window)
     step = focus_step(run)
-    fig, axes = plt.subplots(len(spacings), 1, figsize=(9, 2.4 * len(spacings)), squeeze=False)
+    fig = Figure(figsize=(9, 2.4 * len(spacings)))
+    axes = fig.subplots(len(spacings), 1, squeeze=False)
     for ax, spacing in zip(axes[:, 0], spacings):
         _draw_grid_panel(ax, run, step, SpatialGrid(run.grid.circumradius, run.grid.inradius, spacing), x0, x1)
     fig.tight_layout()
     out = Path(path)
     fig.savefig(out, dpi=90)
-    plt.close(fig)
     return out

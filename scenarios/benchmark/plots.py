@@ -1,4 +1,4 @@
-"""Benchmark plots (matplotlib, Agg backend): one PNG per kind, one panel per scenario.
+"""Benchmark plots (matplotlib ``Figure`` objects, no pyplot state): one PNG per kind, one panel per scenario.
 
 ``time_boxplots``, ``length_boxplots``: distributions over successful runs.
 ``success_bars``: success rate with Wilson 95% error bars. ``cost_over_time``:
@@ -13,19 +13,14 @@ import math
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-import matplotlib
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+from matplotlib.ticker import MaxNLocator
 
-matplotlib.use("Agg")
-
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.axes import Axes  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
-from matplotlib.ticker import MaxNLocator  # noqa: E402
-
-from planning.planners import planner_spec  # noqa: E402
-from scenarios.benchmark.stats import ConfigSummary  # noqa: E402
-from scenarios.benchmark.worker import RunRecord  # noqa: E402
+from planning.planners import planner_spec
+from scenarios.benchmark.stats import ConfigSummary
+from scenarios.benchmark.worker import RunRecord
 
 DPI = 90
 
@@ -37,7 +32,8 @@ def _ordered(items: Sequence[str]) -> list[str]:
 def _panels(count: int, title: str) -> tuple[Figure, list[Axes]]:
     columns = min(count, 3)
     rows = math.ceil(count / columns)
-    fig, axes = plt.subplots(rows, columns, figsize=(4.2 * columns, 3.4 * rows), squeeze=False)
+    fig = Figure(figsize=(4.2 * columns, 3.4 * rows))
+    axes = fig.subplots(rows, columns, squeeze=False)
     flat = list(axes.ravel())
     for ax in flat[count:]:
         ax.set_visible(False)
@@ -49,7 +45,6 @@ def _save(fig: Figure, path: Path) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.tight_layout()
     fig.savefig(path, dpi=DPI)
-    plt.close(fig)
     return path
 
 
@@ -159,7 +154,8 @@ def scaling_plots(summaries: Sequence[ConfigSummary], disk_counts: dict[str, int
 
     ``disk_counts`` maps each summary's scenario name to its number of disks.
     """
-    fig, axes = plt.subplots(1, 3, figsize=(13, 3.6))
+    fig = Figure(figsize=(13, 3.6))
+    axes = fig.subplots(1, 3)
     for config in _ordered([s.config for s in summaries]):
         rows = sorted((s for s in summaries if s.config == config), key=lambda s: disk_counts[s.scenario])
         n = np.array([disk_counts[s.scenario] for s in rows])
