@@ -159,8 +159,10 @@ def load_scenario(path: str | Path) -> Scenario:
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise FileNotFoundError(f"{path}: no such scenario file") from None
-    except (IsADirectoryError, UnicodeDecodeError) as error:
-        raise ScenarioFileError(f"{path}: cannot read as a TOML file ({error.__class__.__name__})") from None
+    except UnicodeDecodeError:
+        raise ScenarioFileError(f"{path}: cannot read as a TOML file (not UTF-8 text)") from None
+    except OSError as error:
+        raise ScenarioFileError(f"{path}: cannot read the file ({error.strerror or error.__class__.__name__})") from None
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:

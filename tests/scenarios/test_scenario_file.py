@@ -98,3 +98,12 @@ def test_malformed_toml_names_the_file(tmp_path: Path) -> None:
 def test_missing_file_is_a_file_not_found_error(tmp_path: Path) -> None:
     with pytest.raises(FileNotFoundError, match="no such scenario file"):
         load_scenario(tmp_path / "absent.toml")
+
+
+def test_unreadable_files_name_the_file(tmp_path: Path) -> None:
+    with pytest.raises(GeometryInputError, match="cannot read the file"):
+        load_scenario(tmp_path)  # a directory
+    binary = tmp_path / "binary.toml"
+    binary.write_bytes(b"\xff\xfe\x00")
+    with pytest.raises(GeometryInputError, match="binary.toml: cannot read as a TOML file"):
+        load_scenario(binary)
