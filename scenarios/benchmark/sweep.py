@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+import sys
 from collections.abc import Sequence
 
 from tqdm import tqdm
@@ -25,7 +26,16 @@ def run_sweep(specs: Sequence[RunSpec], store: ResultStore, backend: Backend, sh
     todo = [spec for spec in specs if spec.key not in store.records]
     if len(todo) < len(specs):
         logger.info("resuming: %d of %d runs already finished", len(specs) - len(todo), len(specs))
-    with tqdm(total=len(specs), initial=len(specs) - len(todo), disable=not show_progress, unit="run", dynamic_ncols=True) as bar:
+    # On a terminal the bar redraws in place; into a file or pipe it would add a line per update.
+    redraw_s = 0.1 if sys.stderr.isatty() else 10.0
+    with tqdm(
+        total=len(specs),
+        initial=len(specs) - len(todo),
+        disable=not show_progress,
+        unit="run",
+        dynamic_ncols=True,
+        mininterval=redraw_s,
+    ) as bar:
         remaining = len(todo)
         bar.set_postfix(running=min(backend.jobs, remaining))
         records = backend.run(todo)
@@ -34,7 +44,7 @@ def run_sweep(specs: Sequence[RunSpec], store: ResultStore, backend: Backend, sh
                 store.append(record)
                 remaining -= 1
                 bar.update(1)
-                bar.set_postfix(running=min(backend.jobs, remaining))
+                bar.set_postfix(running=min(backend.jobs, remaining), refresh=False)
         finally:
             records.close()  # cancels what has not run yet
     return [store.records[spec.key] for spec in specs]
