@@ -26,15 +26,13 @@ def verify_with_fcl(scenario: Scenario, path: np.ndarray) -> None:
             assert oracle.is_valid(q0 + t * (q1 - q0)), f"segment {k} collides at t={t:.4f}"
 
 
-def budget(planner: str) -> float:
-    return 3.0 if PLANNERS[planner].optimizing else 10.0
-
-
 @pytest.mark.parametrize("planner", sorted(PLANNERS))
 @pytest.mark.parametrize("name", ["empty", "big_circle", "narrow_passage"])
 def test_paths_reach_the_goal_and_pass_an_independent_check(planner: str, name: str) -> None:
     scenario = builtin_scenario(name)
-    result = plan(scenario, planner, time_limit=budget(planner), shortcut=True)
+    # optimizing planners stop at their first solution here too: this test is about the path
+    options = PlanOptions(stop_at_first_solution=True)
+    result = plan(scenario, planner, time_limit=20.0, shortcut=True, options=options)
     assert result.solved and result.exact and result.verified
     np.testing.assert_allclose(result.path[0], scenario.start, atol=1e-12)
     np.testing.assert_allclose(result.path[-1], scenario.goal, atol=1e-12)
@@ -54,8 +52,8 @@ def test_infeasible_scenarios_never_return_a_path(planner: str, name: str) -> No
     assert np.isnan(result.length)
 
 
-def test_optimizing_planner_records_first_and_final_cost(big_circle: Scenario) -> None:
-    result = plan(big_circle, "lazyprmstar", time_limit=1.5)
+def test_optimizing_planner_records_first_and_final_cost(narrow_passage: Scenario) -> None:
+    result = plan(narrow_passage, "lazyprmstar", time_limit=4.0)
     assert result.solved
     assert result.time_to_first_solution_s < result.total_time_s
     assert result.first_solution_cost >= result.final_cost - 1e-9

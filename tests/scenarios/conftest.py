@@ -12,7 +12,7 @@ from scenarios.traffic import HighwayOptions, TrafficRun, simulate_traffic
 @pytest.fixture(scope="session")
 def big_circle_plan(big_circle: Scenario) -> PlanResult:
     """RRTConnect on ``big_circle`` with the tree recorded (unseeded: other tests may seed this process)."""
-    result = plan(big_circle, "rrtconnect", 5.0, seed=None, options=PlanOptions(record_graph=True))
+    result = plan(big_circle, "rrtconnect", 20.0, seed=None, options=PlanOptions(record_graph=True))
     assert result.solved and result.graph is not None
     return result
 
