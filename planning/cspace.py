@@ -86,6 +86,10 @@ class CSpace(Protocol):
         """OMPL's longest-valid-segment fraction that checks states every ``resolution``."""
         ...
 
+    def goal_configurations(self, goal: Array) -> Array:
+        """(k, d) concrete configurations that satisfy ``goal``; any of them ends a plan."""
+        ...
+
 
 class DiskFleetCSpace(DiskFleetStateSpace, DiskFleetChecker):
     """The C-space of a disk fleet: compound R^2 x N state space plus exact batch checks."""
@@ -103,6 +107,10 @@ class DiskFleetCSpace(DiskFleetStateSpace, DiskFleetChecker):
     def path_turning(self, path: Array) -> float:
         """Sum over disks of the absolute turning angles along the path (rad)."""
         return fleet_turning_angle(path)
+
+    def goal_configurations(self, goal: Array) -> Array:
+        """The goal itself: a disk fleet's goal fixes every coordinate."""
+        return np.asarray(goal, dtype=float).reshape(1, -1)
 
     def discrete_check_fraction(self, resolution: float) -> float:
         """OMPL's longest-valid-segment fraction that checks every disk at least every ``resolution``.

@@ -151,10 +151,15 @@ class _Setup:
             self.si.setStateValidityCheckingResolution(cspace.discrete_check_fraction(options.resolution))
         self.si.setup()
         self.pdef = ob.ProblemDefinition(self.si)
-        start, goal = ob.State(cspace.space), ob.State(cspace.space)
+        start = ob.State(cspace.space)
         cspace.write_state(scenario.start, start())
-        cspace.write_state(scenario.goal, goal())
-        self.pdef.setStartAndGoalStates(start, goal)
+        self.pdef.addStartState(start)
+        goals = ob.GoalStates(self.si)  # copies each state it is given
+        for q in cspace.goal_configurations(scenario.goal):
+            goal = ob.State(cspace.space)
+            cspace.write_state(q, goal())
+            goals.addState(goal)
+        self.pdef.setGoal(goals)
         # No objective is set from Python: a Python-constructed objective is a Boost.Python
         # wrapper whose every cost call (thousands per graph search) looks up a Python
         # override. Each planner then allocates OMPL's path-length objective in C++, with

@@ -19,10 +19,12 @@ Conventions
   ``|drive| + (L / 2) * |rotation|``: a spin by ``a`` rad moves each wheel's
   contact point by ``L a / 2``. At a fixed wheel speed it is proportional
   to the execution time.
-- **Free goal heading.** A goal ``[x, y, NaN]`` means any heading. OMPL
-  needs a goal state, so ``write_state`` writes ``goal_heading``: of 72
-  candidate headings, the collision-free one closest to the bearing from
-  the start to the goal.
+- **Free goal heading.** A goal ``[x, y, NaN]`` means any heading. ``plan``
+  gives OMPL every collision-free heading of 72 candidates at the goal
+  position as a set of goal states (``goal_configurations``), and the planner
+  ends at whichever it reaches. Where a single pose is needed (error
+  messages, ``write_state``), ``goal_heading`` stands in: the free candidate
+  closest to the bearing from the start to the goal.
 """
 
 from __future__ import annotations
@@ -83,6 +85,20 @@ class SE2CSpace:
             if not self.fcl.collides(np.array([goal[0], goal[1], theta])):
                 return float(theta)
         return float(bearing)
+
+    def goal_configurations(self, goal: Array) -> Array:
+        """Every collision-free heading (of ``GOAL_HEADING_CANDIDATES``) at a free-heading goal.
+
+        A goal with a fixed heading is itself. OMPL then plans to whichever of
+        these goal states it reaches first (an ``ob.GoalStates`` set).
+        """
+        goal = np.asarray(goal, dtype=float)
+        if not math.isnan(goal[2]):
+            return goal.reshape(1, 3)
+        thetas = wrap_angle(np.linspace(-math.pi, math.pi, GOAL_HEADING_CANDIDATES, endpoint=False))
+        poses = np.column_stack([np.full_like(thetas, goal[0]), np.full_like(thetas, goal[1]), thetas])
+        free = poses[[self.is_valid(pose) for pose in poses]]
+        return free if len(free) else self.resolve(goal).reshape(1, 3)
 
     def resolve(self, q: Array) -> Array:
         """``q`` with a free (NaN) heading replaced by ``goal_heading``."""

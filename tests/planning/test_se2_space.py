@@ -141,3 +141,21 @@ def test_ompl_planners_solve_the_room_and_paths_reverify(room, space, planner):
     commands = dd_path_follow(path, room.robot)
     assert commands_are_free(space, path[0], commands)
     assert result.length == pytest.approx(space.path_length(path))
+
+
+def test_a_free_goal_heading_is_a_set_of_goal_states(room, space):
+    goals = space.goal_configurations(room.goal)
+    oracle = _oracle(room)
+    assert len(goals) > 1
+    np.testing.assert_allclose(goals[:, :2], np.tile(room.goal[:2], (len(goals), 1)))
+    assert not any(oracle.collides(q) for q in goals)
+    assert len(np.unique(np.round(goals[:, 2], 9))) == len(goals)
+    fixed = np.array([room.goal[0], room.goal[1], 0.5])
+    np.testing.assert_array_equal(space.goal_configurations(fixed), fixed[None])
+
+
+def test_ompl_paths_end_at_one_of_the_free_goal_headings(room, space):
+    result = plan(room, "rrtconnect", time_limit=10.0)
+    assert result.solved
+    headings = space.goal_configurations(room.goal)[:, 2]
+    assert np.min(np.abs(np.angle(np.exp(1j * (headings - result.path[-1][2]))))) < 1e-9
