@@ -42,8 +42,8 @@ from planning.ompl_adapters import (
 from planning.planners import PlannerSpec, planner_spec
 from planning.problem import Scenario
 from planning.result import PlanResult, checked_planner_graph
-from robots.disk_fleet import DiskFleet
 from planning.timed_solve import timed_solve
+from robots.disk_fleet import DiskFleet
 
 logger = logging.getLogger(__name__)
 
