@@ -11,7 +11,7 @@ from planning.plan import PlanOptions, plan
 from planning.planners import PLANNERS
 from planning.result import PlanResult
 from scenarios.catalog import resolve_scenario
-from scenarios.live_server import LiveServer, LiveServerError
+from scenarios.live_server import DEFAULT_PORT, LiveServer, LiveServerError
 from scenarios.view import Viewer, plan_scene
 
 JSON_KEYS = (
@@ -39,6 +39,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--view", type=Path, default=None, metavar="OUT.html", help="write the scene, planner graph and animated path as a self-contained page")
     parser.add_argument("--serve", action="store_true", help="serve the scene live on 127.0.0.1 until Ctrl-C (falls back to writing the page)")
+    parser.add_argument("--port", type=int, default=DEFAULT_PORT, help=f"first port to try for --serve (default {DEFAULT_PORT}; busy ports fall back to the next)")
     parser.set_defaults(handler=run)
 
 
@@ -83,7 +84,7 @@ def show(args: argparse.Namespace, viewer: Viewer) -> None:
     if not args.serve:
         return
     try:
-        server = LiveServer(viewer).start()
+        server = LiveServer(viewer, port=args.port).start()
     except (LiveServerError, OSError) as error:
         page = viewer.save_html(args.view if args.view is not None else Path("motionlab_view.html"))
         print(f"live viewer could not start ({error}); open the static page instead: {page}", file=out)
