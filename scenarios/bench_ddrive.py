@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from planning.cspace import cspace_for
 from planning.dd_follow import commands_are_free, dd_path_follow
 from planning.lattice_search import LatticeOptions, lattice_search
-from planning.plan import plan
+from planning.solve import plan
 from planning.planners import PLANNERS
 from scenarios.ddrive_room import load_ddrive_scenario
 

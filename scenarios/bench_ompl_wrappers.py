@@ -30,7 +30,7 @@ from concurrent.futures import ProcessPoolExecutor
 from planning import disk_space
 from planning._ompl import ob
 from planning.cspace import cspace_for
-from planning.plan import PlanOptions, _Setup, plan
+from planning.solve import PlanOptions, _Setup, plan
 from planning.planners import planner_spec
 from planning.timed_solve import timed_solve
 from scenarios.builtin import builtin_scenario

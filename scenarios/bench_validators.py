@@ -23,7 +23,7 @@ import sys
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
-from planning.plan import PlanOptions, plan
+from planning.solve import PlanOptions, plan
 from scenarios.builtin import builtin_scenario
 
 SCENARIOS = ("narrow_passage", "big_circle")

@@ -15,44 +15,55 @@ import logging
 import sys
 from collections.abc import Sequence
 
-COMMAND_MODULES = (
-    "scenarios.commands.plan",
-    "scenarios.commands.list_scenarios",
-    "scenarios.commands.cspace",
-    "scenarios.commands.traffic",
-    "scenarios.commands.bench",
-    "scenarios.commands.ddrive",
-    "scenarios.commands.bug",
-    "scenarios.commands.cobstacle",
-)
+COMMANDS = {
+    "plan": "scenarios.commands.plan",
+    "scenarios": "scenarios.commands.list_scenarios",
+    "cspace": "scenarios.commands.cspace",
+    "traffic": "scenarios.commands.traffic",
+    "bench": "scenarios.commands.bench",
+    "ddrive": "scenarios.commands.ddrive",
+    "bug": "scenarios.commands.bug",
+    "cobstacle": "scenarios.commands.cobstacle",
+}
+"""Sub-command name -> the module that registers it."""
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The top-level parser with every registered sub-command."""
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The top-level parser: just ``command``'s sub-parser when it is known, else all of them.
+
+    Importing one command module only keeps, e.g., ``motionlab bug`` from
+    loading OMPL and the viewer.
+    """
     parser = argparse.ArgumentParser(prog="motionlab", description=__doc__.splitlines()[0])
     parser.add_argument("-v", "--verbose", action="store_true", help="log progress at INFO level")
     subparsers = parser.add_subparsers(dest="command", required=True)
-    for module_name in COMMAND_MODULES:
-        importlib.import_module(module_name).register(subparsers)
+    for name in [command] if command in COMMANDS else list(COMMANDS):
+        importlib.import_module(COMMANDS[name]).register(subparsers)
     return parser
+
+
+def _requested_command(argv: Sequence[str]) -> str | None:
+    """The first word that is not an option: the sub-command, if any."""
+    return next((word for word in argv if not word.startswith("-")), None)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; returns the process exit code."""
-    parser = build_parser()
-    args = parser.parse_args(argv)
+    words = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser(_requested_command(words))
+    args = parser.parse_args(words)
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
     try:
         return int(args.handler(args))
+    except BrokenPipeError:
+        sys.stderr.close()  # the reader went away (e.g. `| head`); nothing left to report
+        return 0
     except (ValueError, OSError) as error:
         print(f"motionlab {args.command}: error: {error}", file=sys.stderr)
         return 2
     except MemoryError:
         print(f"motionlab {args.command}: error: out of memory; use a coarser resolution or fewer samples", file=sys.stderr)
         return 2
-    except BrokenPipeError:
-        sys.stderr.close()  # the reader went away (e.g. `| head`); nothing left to report
-        return 0
     except KeyboardInterrupt:
         print(f"motionlab {args.command}: interrupted", file=sys.stderr)
         return 130

@@ -1,7 +1,7 @@
 """One seeded benchmark run, executed in a process that runs nothing else.
 
 OMPL's seed only takes effect before the first sampler exists in a process
-(see ``planning.plan``), so every run needs a fresh process. ``execute`` is
+(see ``planning.solve``), so every run needs a fresh process. ``execute`` is
 what a pool worker calls; ``python -m scenarios.benchmark.worker`` runs one
 spec read as JSON from stdin and writes the record as JSON to stdout (the
 Dask back end uses this).
@@ -25,7 +25,7 @@ import numpy as np
 
 from geometry.shapes import ConvexPolygon, Disk, Pose2, Rectangle
 from planning.cspace import cspace_for
-from planning.plan import plan
+from planning.solve import plan
 from planning.problem import Scenario
 from robots.disk_fleet import DiskFleet
 from scenarios.benchmark.runs import RunSpec, spec_from_json

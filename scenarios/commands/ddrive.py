@@ -19,7 +19,7 @@ from geometry.validation import GeometryInputError
 from planning.cspace import cspace_for
 from planning.dd_follow import commands_are_free, follow_plan
 from planning.lattice_search import LatticeOptions, lattice_search
-from planning.plan import plan
+from planning.solve import plan
 from planning.planners import PLANNERS
 from planning.problem import Scenario
 from planning.se2_cobstacles import se2_cobstacles

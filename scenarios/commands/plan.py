@@ -7,7 +7,7 @@ import json
 import sys
 from pathlib import Path
 
-from planning.plan import PlanOptions, plan
+from planning.solve import PlanOptions, plan
 from planning.planners import PLANNERS
 from planning.result import PlanResult
 from scenarios.catalog import resolve_scenario

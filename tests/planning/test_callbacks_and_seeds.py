@@ -46,7 +46,7 @@ def _failing_after(method: str, calls: int) -> type[DiskFleetCSpace]:
 )
 def test_errors_inside_callbacks_reach_the_caller(monkeypatch, big_circle: Scenario, planner: str, method: str) -> None:
     failing = _failing_after(method, calls=5)
-    monkeypatch.setattr(sys.modules["planning.plan"], "cspace_for", failing)
+    monkeypatch.setattr(sys.modules["planning.solve"], "cspace_for", failing)
     with pytest.raises(SensorFailure, match=f"{method} failed on call 6"):
         plan(big_circle, planner, time_limit=5.0)
 

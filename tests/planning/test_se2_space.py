@@ -11,7 +11,7 @@ from geometry.footprint_fcl import FclFootprint
 from geometry.validation import GeometryInputError
 from planning.cspace import ScenarioError, cspace_for
 from planning.dd_follow import commands_are_free, dd_path_follow
-from planning.plan import PlanOptions, plan
+from planning.solve import PlanOptions, plan
 from planning.planners import PLANNERS
 from planning.problem import Scenario
 from robots.diff_drive import steer

@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from scenarios.builtin import builtin_scenario
+from tests.conftest import REPO_ROOT
 
 JSON_KEYS = {"solved", "exact", "time_to_first_solution_s", "total_time_s", "length", "min_clearance", "path", "state_checks", "edge_checks"}
 
@@ -65,3 +68,16 @@ def test_bad_scenario_file_gets_one_line_naming_the_field(cli, tmp_path: Path) -
         f"motionlab plan: error: {path}: scenario 'bad': goal is invalid: disk 0 at (0.05, 0.5) with radius 0.1 "
         "leaves the workspace [0, 0, 1, 1]"
     )
+
+
+def test_ompl_free_commands_do_not_load_ompl() -> None:
+    """``motionlab bug`` imports only its own command module, so OMPL (and its exit crash) stays out."""
+    code = (
+        "import sys\n"
+        "from scenarios.cli import main\n"
+        "rc = main(['bug', '--world', 'scenarios/data/bug_maze.world', '--algorithm', 'bug1', '--json'])\n"
+        "print('ompl loaded:', 'ompl' in sys.modules, 'rc:', rc)\n"
+    )
+    completed = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=REPO_ROOT)
+    assert completed.returncode == 0, completed.stderr
+    assert completed.stdout.strip().endswith("ompl loaded: False rc: 0")
