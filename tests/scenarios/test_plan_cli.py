@@ -70,12 +70,12 @@ def test_bad_scenario_file_gets_one_line_naming_the_field(cli, tmp_path: Path) -
     )
 
 
-def test_ompl_free_commands_do_not_load_ompl() -> None:
+def test_ompl_free_commands_do_not_load_ompl(tmp_path: Path) -> None:
     """``motionlab bug`` imports only its own command module, so OMPL (and its exit crash) stays out."""
     code = (
         "import sys\n"
         "from scenarios.cli import main\n"
-        "rc = main(['bug', '--world', 'scenarios/data/bug_maze.world', '--algorithm', 'bug1', '--json'])\n"
+        f"rc = main(['bug', '--world', 'scenarios/data/bug_maze.world', '--algorithm', 'bug1', '--json', '--out', {str(tmp_path)!r}])\n"
         "print('ompl loaded:', 'ompl' in sys.modules, 'rc:', rc)\n"
     )
     completed = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=REPO_ROOT)
