@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+import pytest
 from numpy.typing import NDArray
 
 CHROMIUM_CANDIDATES = ("/usr/bin/chromium", "chromium", "chromium-browser")
@@ -46,6 +47,13 @@ def find_chromium() -> str | None:
         if found:
             return found
     return None
+
+
+BROWSER_TEST = [
+    pytest.mark.browser,
+    pytest.mark.skipif(find_chromium() is None, reason="chromium is not installed (CI installs it with apt-get)"),
+]
+"""``pytestmark`` for a module of browser tests: marked ``browser``, skipped only without chromium."""
 
 
 @dataclass

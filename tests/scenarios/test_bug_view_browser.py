@@ -5,7 +5,6 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import pytest
 
 from geometry.minkowski import DiskMinkowskiSum
 from planning.bug import run_bug
@@ -14,19 +13,16 @@ from scenarios.bug_view import PATH_COLORS, bug_scene
 from scenarios.bug_worlds import builtin_world
 from scenarios.cobstacle_view import COBSTACLE_COLOR, surface_scene
 from tests.scenarios.browser_support import (
+    BROWSER_TEST,
     canvas_pixels,
     chromium_page,
     count_color,
     distinct_colors,
-    find_chromium,
     seek_animation,
     wait_for_nodes,
 )
 
-pytestmark = [
-    pytest.mark.browser,
-    pytest.mark.skipif(find_chromium() is None, reason="chromium is not installed (CI installs it with apt-get)"),
-]
+pytestmark = BROWSER_TEST
 
 
 def test_bug_page_renders_and_animates_offline(tmp_path: Path) -> None:

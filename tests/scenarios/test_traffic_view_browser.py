@@ -2,24 +2,20 @@
 
 from __future__ import annotations
 
-import pytest
 
 from scenarios.traffic_render import focus_step
 from scenarios.traffic_view import save_traffic_html, shown_frames
 from tests.scenarios.browser_support import (
+    BROWSER_TEST,
     canvas_pixels,
     chromium_page,
     count_color,
     distinct_colors,
-    find_chromium,
     seek_animation,
     wait_for_nodes,
 )
 
-pytestmark = [
-    pytest.mark.browser,
-    pytest.mark.skipif(find_chromium() is None, reason="chromium is not installed (CI installs it with apt-get)"),
-]
+pytestmark = BROWSER_TEST
 
 
 def test_viewer_page_shows_red_collisions_in_chromium(tmp_path, busy_run) -> None:

@@ -17,17 +17,17 @@ from planning.result import PlanResult
 from scenarios.live_server import LiveServer
 from scenarios.view import Viewer, plan_scene, robot_color
 from tests.scenarios.browser_support import (
+    BROWSER_TEST,
     canvas_pixels,
     chromium_page,
     count_color,
     distinct_colors,
-    find_chromium,
     save_canvas,
     seek_animation,
     wait_for_nodes,
 )
 
-pytestmark = pytest.mark.skipif(find_chromium() is None, reason="chromium is not installed (CI installs it with apt-get)")
+pytestmark = BROWSER_TEST
 
 ROBOT_NODES = [f"workspace/robots/robot{k}" for k in range(4)]
 NODES = ROBOT_NODES + ["workspace/obstacles/big_circle", "workspace/traces/robot0", "workspace/graph/robot0/free"]
