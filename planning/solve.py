@@ -270,9 +270,12 @@ def plan(
     solved = solution is not None and (exact or options.allow_approximate)
     empty = np.zeros((0, cspace.dimension))
     raw_path, path, simplify_time = empty, empty, 0.0
+    verified = False
     if solved:
         raw_path = setup.path_array(solution)
-        path = raw_path
+        path, verified = raw_path, _verify(cspace, raw_path)
+        if options.motion_check == "exact" and not verified:
+            raise RuntimeError(f"{planner} returned a path that fails the exact check it was planned with")
         if shortcut:
             t0 = time.perf_counter()
             og.PathSimplifier(setup.si).simplifyMax(solution)
@@ -280,14 +283,11 @@ def plan(
             simplified = setup.path_array(solution)
             setup.trap.reraise()
             if _verify(cspace, simplified):
-                path = simplified
+                path, verified = simplified, True
             else:
                 logger.warning("%s: shortcut path failed exact re-verification; keeping the raw path", planner)
-        if options.motion_check == "exact" and not _verify(cspace, raw_path):
-            raise RuntimeError(f"{planner} returned a path that fails the exact check it was planned with")
-    verified = solved and _verify(cspace, path)
-    if solved and not verified:
-        logger.warning("%s: the path clips an obstacle between discretely checked states", planner)
+        if not verified:
+            logger.warning("%s: the path clips an obstacle between discretely checked states", planner)
     raw_length = cspace.path_length(raw_path) if solved else math.nan
     first = record.first if (solved and record.first is not None) else (math.nan, math.nan)
     vertices, edges, graph = setup.graph(options.record_graph)
