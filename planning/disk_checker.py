@@ -38,8 +38,7 @@ class DiskFleetChecker:
         self._bounds = np.array([workspace.xmin, workspace.ymin, workspace.xmax, workspace.ymax])
         self._radii = np.ascontiguousarray(fleet.radii, dtype=float)
         self._column_names = [obstacle_names[i] for i in packed.circle_index + packed.polygon_index]
-        self._box_low = np.column_stack([self._bounds[0] + self._radii, self._bounds[1] + self._radii]).reshape(-1)
-        self._box_high = np.column_stack([self._bounds[2] - self._radii, self._bounds[3] - self._radii]).reshape(-1)
+        self._centre_low, self._centre_high = fleet.center_bounds(workspace)
 
     def state_clearance(self, q: Array) -> Array:
         """(M,) exact clearance of configurations (M, 2N) or (2N,); negative means a collision."""
@@ -81,7 +80,7 @@ class DiskFleetChecker:
         """
         columns = []
         for k in range(self.fleet.count):
-            lo, hi = self._box_low[2 * k : 2 * k + 2], self._box_high[2 * k : 2 * k + 2]
+            lo, hi = self._centre_low[2 * k : 2 * k + 2], self._centre_high[2 * k : 2 * k + 2]
             draws = rng.uniform(lo, hi, size=(4 * count, 2))
             gap = kernels.state_clearance(draws, self._radii[k : k + 1], self._bounds, self._circles, self._polygons, 0.0)
             free = draws[gap >= 0.0]

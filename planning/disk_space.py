@@ -18,7 +18,6 @@ import numpy as np
 from numpy.typing import NDArray
 
 from geometry.shapes import Rectangle
-from geometry.validation import GeometryInputError
 from planning._ompl import ob
 from robots.disk_fleet import DiskFleet
 
@@ -34,24 +33,16 @@ class DiskFleetStateSpace:
     def __init__(self, workspace: Rectangle, fleet: DiskFleet) -> None:
         self.fleet = fleet
         self.space = ob.CompoundStateSpace()
-        low, high = [], []
-        for k, radius in enumerate(fleet.radii):
-            lo = (workspace.xmin + radius, workspace.ymin + radius)
-            hi = (workspace.xmax - radius, workspace.ymax - radius)
-            if lo[0] > hi[0] or lo[1] > hi[1]:
-                raise GeometryInputError(f"robot.radii[{k}]: a disk of radius {radius:g} does not fit in the workspace")
+        self.low, self.high = fleet.center_bounds(workspace)
+        for k in range(fleet.count):
             subspace = _cpp_owned_plane()
             bounds = ob.RealVectorBounds(2)
             for axis in range(2):
-                bounds.setLow(axis, lo[axis])
-                bounds.setHigh(axis, hi[axis])
+                bounds.setLow(axis, float(self.low[2 * k + axis]))
+                bounds.setHigh(axis, float(self.high[2 * k + axis]))
             subspace.setBounds(bounds)
             subspace.setName(f"disk{k}")
             self.space.addSubspace(subspace, 1.0)
-            low.extend(lo)
-            high.extend(hi)
-        self.low = np.array(low)
-        self.high = np.array(high)
 
     @property
     def dimension(self) -> int:

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.shapes import Disk, Pose2
+from geometry.shapes import Disk, Pose2, Rectangle
 from geometry.validation import GeometryInputError, finite_array
 
 
@@ -56,6 +56,23 @@ class DiskFleet:
                 f"got {array.size} numbers"
             )
         return finite_array(array.reshape(self.count, 2), field, (self.count, 2))
+
+    def center_bounds(self, workspace: Rectangle) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Flat (2N,) low and high bounds of the disk centres that keep every disk inside ``workspace``.
+
+        Raises
+        ------
+        GeometryInputError
+            Naming the first disk that does not fit.
+        """
+        r = self.radii[:, None]
+        low = (np.array([workspace.xmin, workspace.ymin]) + r).reshape(-1)
+        high = (np.array([workspace.xmax, workspace.ymax]) - r).reshape(-1)
+        too_big = np.flatnonzero(np.any((low > high).reshape(-1, 2), axis=1))
+        if len(too_big):
+            k = int(too_big[0])
+            raise GeometryInputError(f"robot.radii[{k}]: a disk of radius {self.radii[k]:g} does not fit in the workspace")
+        return low, high
 
     def validate_configuration(self, q: object, field: str = "configuration") -> NDArray[np.float64]:
         """Validate a configuration and return it flat, (2N,)."""

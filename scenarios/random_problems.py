@@ -39,10 +39,7 @@ def random_disk_scenario(
     fleet = DiskFleet(finite_array(radii, "radii", (None,)))
     names = tuple(obstacle_names) if obstacle_names is not None else tuple(f"obstacle{i}" for i in range(len(obstacles)))
     checker = DiskFleetChecker(workspace, fleet, obstacles, names)
-    low = np.column_stack([workspace.xmin + fleet.radii, workspace.ymin + fleet.radii]).reshape(-1)
-    high = np.column_stack([workspace.xmax - fleet.radii, workspace.ymax - fleet.radii]).reshape(-1)
-    if np.any(low > high):
-        raise GeometryInputError("radii: a disk does not fit in the workspace")
+    low, high = fleet.center_bounds(workspace)
 
     def draw() -> NDArray[np.float64]:
         for _ in range(max(1, max_draws // 1000)):
