@@ -31,7 +31,6 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 
 from geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle, Shape
 from geometry.validation import GeometryInputError, finite_array
@@ -173,34 +172,43 @@ def load_scenario(path: str | Path) -> Scenario:
         raise ScenarioFileError(f"{path}: {error}") from None
 
 
-def scenario_to_toml(scenario: Scenario) -> str:
-    """Serialise a disk-fleet scenario back to the TOML format above."""
+def _obstacle_table(name: str, shape: Shape) -> dict[str, Any]:
+    if isinstance(shape, Disk):
+        return {"name": name, "circle": [shape.pose.x, shape.pose.y, shape.radius]}
+    if isinstance(shape, Rectangle):
+        return {"name": name, "rect": [shape.xmin, shape.ymin, shape.xmax, shape.ymax]}
+    if isinstance(shape, OrientedBox):
+        return {"name": name, "box": [shape.pose.x, shape.pose.y, shape.half_x, shape.half_y, shape.pose.theta]}
+    return {"name": name, "polygon": shape.vertices().tolist()}
+
+
+def scenario_to_dict(scenario: Scenario) -> dict[str, Any]:
+    """A disk-fleet scenario in the file data model above (what ``scenario_from_dict`` reads)."""
     if not isinstance(scenario.robot, DiskFleet):
-        raise TypeError("only disk-fleet scenarios have a TOML writer")
-
-    def fmt(values: Any) -> str:
-        return json.dumps(np.asarray(values, dtype=float).tolist())
-
+        raise TypeError(f"scenario '{scenario.name}': only disk-fleet scenarios have a file writer")
     n = scenario.robot.count
     ws = scenario.workspace
-    lines = [
-        f'name = "{scenario.name}"',
-        f"workspace = {fmt([ws.xmin, ws.ymin, ws.xmax, ws.ymax])}",
-        "[robot]",
-        'kind = "disks"',
-        f"radii = {fmt(scenario.robot.radii)}",
-        f"start = {fmt(scenario.start.reshape(n, 2))}",
-        f"goal = {fmt(scenario.goal.reshape(n, 2))}",
-    ]
-    for name, shape in zip(scenario.obstacle_names, scenario.obstacles):
-        lines.append("[[obstacles]]")
-        lines.append(f'name = "{name}"')
-        if isinstance(shape, Disk):
-            lines.append(f"circle = {fmt([shape.pose.x, shape.pose.y, shape.radius])}")
-        elif isinstance(shape, Rectangle):
-            lines.append(f"rect = {fmt([shape.xmin, shape.ymin, shape.xmax, shape.ymax])}")
-        elif isinstance(shape, OrientedBox):
-            lines.append(f"box = {fmt([shape.pose.x, shape.pose.y, shape.half_x, shape.half_y, shape.pose.theta])}")
-        else:
-            lines.append(f"polygon = {fmt(shape.vertices())}")
+    return {
+        "name": scenario.name,
+        "workspace": [ws.xmin, ws.ymin, ws.xmax, ws.ymax],
+        "robot": {
+            "kind": "disks",
+            "radii": scenario.robot.radii.tolist(),
+            "start": scenario.start.reshape(n, 2).tolist(),
+            "goal": scenario.goal.reshape(n, 2).tolist(),
+        },
+        "obstacles": [_obstacle_table(name, shape) for name, shape in zip(scenario.obstacle_names, scenario.obstacles)],
+    }
+
+
+def scenario_to_toml(scenario: Scenario) -> str:
+    """Serialise a disk-fleet scenario to the TOML format above (JSON literals are valid TOML values here)."""
+    data = scenario_to_dict(scenario)
+
+    def assignments(table: Mapping[str, Any]) -> list[str]:
+        return [f"{key} = {json.dumps(value)}" for key, value in table.items()]
+
+    lines = assignments({"name": data["name"], "workspace": data["workspace"]}) + ["[robot]", *assignments(data["robot"])]
+    for table in data["obstacles"]:
+        lines += ["[[obstacles]]", *assignments(table)]
     return "\n".join(lines) + "\n"

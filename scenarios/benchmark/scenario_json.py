@@ -10,42 +10,16 @@ table, obstacle tables), written with exact float reprs, so
 from __future__ import annotations
 
 import json
-from typing import Any
-
-from geometry.shapes import Disk, OrientedBox, Rectangle, Shape
 from planning.problem import Scenario
-from robots.disk_fleet import DiskFleet
-from scenarios.scenario_file import scenario_from_dict
-
-
-def _obstacle(name: str, shape: Shape) -> dict[str, Any]:
-    if isinstance(shape, Disk):
-        return {"name": name, "circle": [shape.pose.x, shape.pose.y, shape.radius]}
-    if isinstance(shape, Rectangle):
-        return {"name": name, "rect": [shape.xmin, shape.ymin, shape.xmax, shape.ymax]}
-    if isinstance(shape, OrientedBox):
-        return {"name": name, "box": [shape.pose.x, shape.pose.y, shape.half_x, shape.half_y, shape.pose.theta]}
-    return {"name": name, "polygon": shape.vertices().tolist()}
+from scenarios.scenario_file import scenario_from_dict, scenario_to_dict
 
 
 def scenario_to_json(scenario: Scenario) -> str:
     """Canonical JSON text of a disk-fleet scenario (sorted keys, exact floats)."""
-    if not isinstance(scenario.robot, DiskFleet):
-        raise TypeError(f"scenario '{scenario.name}': only disk-fleet scenarios can be benchmarked")
-    n = scenario.robot.count
-    ws = scenario.workspace
-    data = {
-        "name": scenario.name,
-        "workspace": [ws.xmin, ws.ymin, ws.xmax, ws.ymax],
-        "robot": {
-            "kind": "disks",
-            "radii": scenario.robot.radii.tolist(),
-            "start": scenario.start.reshape(n, 2).tolist(),
-            "goal": scenario.goal.reshape(n, 2).tolist(),
-        },
-        "obstacles": [_obstacle(name, shape) for name, shape in zip(scenario.obstacle_names, scenario.obstacles)],
-    }
-    return json.dumps(data, sort_keys=True)
+    try:
+        return json.dumps(scenario_to_dict(scenario), sort_keys=True)
+    except TypeError:
+        raise TypeError(f"scenario '{scenario.name}': only disk-fleet scenarios can be benchmarked") from None
 
 
 def scenario_from_json(text: str) -> Scenario:
