@@ -3,7 +3,7 @@
 This layer never imports OMPL or meshcat.
 """
 
-from geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle, Shape
-from geometry.world import CollisionWorld
+from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle, Shape
+from motionlab.geometry.world import CollisionWorld
 
 __all__ = ["ConvexPolygon", "CollisionWorld", "Disk", "OrientedBox", "Pose2", "Rectangle", "Shape"]

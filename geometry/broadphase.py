@@ -4,7 +4,7 @@ All three return the same ``CollisionPairs``: every pair (i, j), i < j, of
 vehicles whose closed polygons share a point, sorted. The grid and all-pairs
 methods share one narrow phase: a bounding-circle prefilter
 (|c_i - c_j| <= R_i + R_j), then the exact polygon test of
-``geometry.polygons`` (edge pairs, then containment). Between the two sits
+``motionlab.geometry.polygons`` (edge pairs, then containment). Between the two sits
 a cheap axis-aligned bounding-box check of the placed polygons, which
 removes most side-by-side neighbours in adjacent lanes (their circles
 overlap, their boxes do not).
@@ -40,11 +40,11 @@ import fcl
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.fcl_shapes import fcl_geometry
-from geometry.polygons import padded_polygons_collide
-from geometry.shapes import ConvexPolygon
-from geometry.validation import GeometryInputError, finite_array, positive_float
-from geometry.vehicles import Fleet
+from motionlab.geometry.fcl_shapes import fcl_geometry
+from motionlab.geometry.polygons import padded_polygons_collide
+from motionlab.geometry.shapes import ConvexPolygon
+from motionlab.geometry.validation import GeometryInputError, finite_array, positive_float
+from motionlab.geometry.vehicles import Fleet
 
 IntArray = NDArray[np.int64]
 
@@ -251,7 +251,7 @@ def all_pairs_collisions(fleet: Fleet, poses: NDArray[np.float64]) -> CollisionP
 class FclBroadphase:
     """fcl's ``DynamicAABBTreeCollisionManager`` over a fleet of convex vehicles.
 
-    Each vehicle is an fcl ``Convex`` prism (``geometry.fcl_shapes``) with its
+    Each vehicle is an fcl ``Convex`` prism (``motionlab.geometry.fcl_shapes``) with its
     own geometry object, so contacts identify vehicles. Construction
     registers the objects; ``collisions`` updates their transforms and the
     tree and collides the manager with itself.

@@ -18,7 +18,7 @@ import fcl
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle, Shape
+from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle, Shape
 
 THICKNESS = 1.0
 """Height of every extruded polygon prism (same units as the plane)."""

@@ -14,9 +14,9 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.spatial import ConvexHull
 
-from geometry.fcl_shapes import prism_from_polygon, to_fcl
-from geometry.shapes import Shape
-from geometry.validation import GeometryInputError
+from motionlab.geometry.fcl_shapes import prism_from_polygon, to_fcl
+from motionlab.geometry.shapes import Shape
+from motionlab.geometry.validation import GeometryInputError
 
 Array = NDArray[np.float64]
 

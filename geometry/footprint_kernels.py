@@ -33,8 +33,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle, Shape
-from geometry.validation import GeometryInputError, finite_array
+from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle, Shape
+from motionlab.geometry.validation import GeometryInputError, finite_array
 
 Array = NDArray[np.float64]
 

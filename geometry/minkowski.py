@@ -28,11 +28,11 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.disk_kernels import point_segment_distance
-from geometry.polygons import points_in_padded_polygons, validate_simple_polygon
-from geometry.segments import cross2
-from geometry.shapes import ConvexPolygon
-from geometry.validation import GeometryInputError, finite_array, positive_float
+from motionlab.geometry.disk_kernels import point_segment_distance
+from motionlab.geometry.polygons import points_in_padded_polygons, validate_simple_polygon
+from motionlab.geometry.segments import cross2
+from motionlab.geometry.shapes import ConvexPolygon
+from motionlab.geometry.validation import GeometryInputError, finite_array, positive_float
 
 MAX_BOUNDARY_SAMPLES = 1_000_000
 """Most samples ``DiskMinkowskiSum.boundary`` draws (a finer spacing is refused)."""

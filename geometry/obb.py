@@ -19,8 +19,8 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.shapes import OrientedBox, Pose2
-from geometry.validation import GeometryInputError, finite_points
+from motionlab.geometry.shapes import OrientedBox, Pose2
+from motionlab.geometry.validation import GeometryInputError, finite_points
 
 Array = NDArray[np.float64]
 

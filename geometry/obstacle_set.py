@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.shapes import Disk, Shape, polygon_vertices
+from motionlab.geometry.shapes import Disk, Shape, polygon_vertices
 
 
 @dataclass(frozen=True, eq=False)

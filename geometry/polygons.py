@@ -26,8 +26,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.segments import cross2, dot2, segments_collide_kernel
-from geometry.validation import GeometryInputError, finite_array, finite_points
+from motionlab.geometry.segments import cross2, dot2, segments_collide_kernel
+from motionlab.geometry.validation import GeometryInputError, finite_array, finite_points
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]

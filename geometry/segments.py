@@ -31,7 +31,7 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.validation import GeometryInputError, finite_array, finite_points
+from motionlab.geometry.validation import GeometryInputError, finite_array, finite_points
 
 Array = NDArray[np.float64]
 

@@ -15,7 +15,7 @@ from typing import Union
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.validation import GeometryInputError, finite_array, finite_float, positive_float
+from motionlab.geometry.validation import GeometryInputError, finite_array, finite_float, positive_float
 
 
 @dataclass(frozen=True)

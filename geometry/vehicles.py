@@ -17,9 +17,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.disk_kernels import point_segment_distance
-from geometry.polygons import points_in_padded_polygons, validate_simple_polygon
-from geometry.validation import GeometryInputError, finite_array, positive_float
+from motionlab.geometry.disk_kernels import point_segment_distance
+from motionlab.geometry.polygons import points_in_padded_polygons, validate_simple_polygon
+from motionlab.geometry.validation import GeometryInputError, finite_array, positive_float
 
 MAX_VEHICLE_VERTICES = 10
 """Largest vertex count of a vehicle polygon."""

@@ -6,8 +6,8 @@ from collections.abc import Iterable, Mapping
 
 import fcl
 
-from geometry.fcl_shapes import to_fcl
-from geometry.shapes import Shape
+from motionlab.geometry.fcl_shapes import to_fcl
+from motionlab.geometry.shapes import Shape
 
 
 class CollisionWorld:

@@ -11,28 +11,28 @@ import importlib
 from typing import TYPE_CHECKING, Any
 
 _EXPORTS = {
-    "PLANNERS": "planning.planners",
-    "PlanOptions": "planning.solve",
-    "PlanResult": "planning.result",
-    "PlannerGraph": "planning.result",
-    "Scenario": "planning.problem",
-    "ScenarioError": "planning.cspace",
-    "SeedError": "planning.solve",
-    "UnknownPlannerError": "planning.planners",
-    "checked_planner_graph": "planning.result",
-    "cspace_for": "planning.cspace",
-    "plan": "planning.solve",
-    "planner_spec": "planning.planners",
+    "PLANNERS": "motionlab.planning.planners",
+    "PlanOptions": "motionlab.planning.solve",
+    "PlanResult": "motionlab.planning.result",
+    "PlannerGraph": "motionlab.planning.result",
+    "Scenario": "motionlab.planning.problem",
+    "ScenarioError": "motionlab.planning.cspace",
+    "SeedError": "motionlab.planning.solve",
+    "UnknownPlannerError": "motionlab.planning.planners",
+    "checked_planner_graph": "motionlab.planning.result",
+    "cspace_for": "motionlab.planning.cspace",
+    "plan": "motionlab.planning.solve",
+    "planner_spec": "motionlab.planning.planners",
 }
 
 __all__ = sorted(_EXPORTS)
 
 if TYPE_CHECKING:
-    from planning.cspace import ScenarioError, cspace_for
-    from planning.planners import PLANNERS, UnknownPlannerError, planner_spec
-    from planning.problem import Scenario
-    from planning.result import PlannerGraph, PlanResult, checked_planner_graph
-    from planning.solve import PlanOptions, SeedError, plan
+    from motionlab.planning.cspace import ScenarioError, cspace_for
+    from motionlab.planning.planners import PLANNERS, UnknownPlannerError, planner_spec
+    from motionlab.planning.problem import Scenario
+    from motionlab.planning.result import PlannerGraph, PlanResult, checked_planner_graph
+    from motionlab.planning.solve import PlanOptions, SeedError, plan
 
 
 def __getattr__(name: str) -> Any:

@@ -8,8 +8,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.polygons import validate_simple_polygon
-from geometry.validation import GeometryInputError, finite_float
+from motionlab.geometry.polygons import validate_simple_polygon
+from motionlab.geometry.validation import GeometryInputError, finite_float
 
 Array = NDArray[np.float64]
 

@@ -12,15 +12,15 @@ from typing import Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.validation import GeometryInputError
-from planning._ompl import ob
-from planning.disk_checker import DiskFleetChecker
-from planning.disk_space import DiskFleetStateSpace
-from planning.path_metrics import fleet_path_length, fleet_turning_angle
-from planning.problem import Scenario
-from planning.se2_space import SE2CSpace
-from robots.diff_drive import DiffDrive
-from robots.disk_fleet import DiskFleet
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning._ompl import ob
+from motionlab.planning.disk_checker import DiskFleetChecker
+from motionlab.planning.disk_space import DiskFleetStateSpace
+from motionlab.planning.path_metrics import fleet_path_length, fleet_turning_angle
+from motionlab.planning.problem import Scenario
+from motionlab.planning.se2_space import SE2CSpace
+from motionlab.robots.diff_drive import DiffDrive
+from motionlab.robots.disk_fleet import DiskFleet
 
 Array = NDArray[np.float64]
 

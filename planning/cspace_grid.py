@@ -16,7 +16,7 @@ which builds C-space obstacles joint by joint):
   and 3 only, in link 1's frame: tested on the ``n2 x n3`` grid.
 
 The parts are then broadcast to the full grid. Every box test is the exact
-separating-axis test of ``geometry.obb``, so the result is exact at the grid points.
+separating-axis test of ``motionlab.geometry.obb``, so the result is exact at the grid points.
 """
 
 from __future__ import annotations
@@ -30,10 +30,10 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.obb import as_boxes, overlap_unchecked, place_boxes, point_box_distance
-from geometry.validation import GeometryInputError
-from planning.grid_memory import require_grid_fits
-from robots.gripper import GRIPPER_LOCAL, Gripper
+from motionlab.geometry.obb import as_boxes, overlap_unchecked, place_boxes, point_box_distance
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.grid_memory import require_grid_fits
+from motionlab.robots.gripper import GRIPPER_LOCAL, Gripper
 
 logger = logging.getLogger(__name__)
 
@@ -59,7 +59,7 @@ _CHUNK = 1 << 18
 
 @dataclass(frozen=True, eq=False)
 class GripperEnv:
-    """A gripper and its obstacle boxes ``obstacles`` (K, 5) as ``geometry.obb`` rows."""
+    """A gripper and its obstacle boxes ``obstacles`` (K, 5) as ``motionlab.geometry.obb`` rows."""
 
     robot: Gripper
     obstacles: Array

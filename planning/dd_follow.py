@@ -1,6 +1,6 @@
 """Wheel commands that drive a differential drive exactly along a path of poses.
 
-Each path edge is executed as ``robots.diff_drive.steer`` plans it: spin in
+Each path edge is executed as ``motionlab.robots.diff_drive.steer`` plans it: spin in
 place (vl = -vr), drive straight (vl = vr), spin in place. Both wheels turn at
 the same speed ``w``, so a spin by ``a`` rad takes ``|a| L / (2 r w)`` s and a
 drive by ``d`` takes ``|d| / (r w)`` s. Consecutive commands with identical
@@ -18,9 +18,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.validation import GeometryInputError, finite_array, positive_float
-from planning.se2_space import SE2CSpace
-from robots.diff_drive import Command, DiffDrive, steer
+from motionlab.geometry.validation import GeometryInputError, finite_array, positive_float
+from motionlab.planning.se2_space import SE2CSpace
+from motionlab.robots.diff_drive import Command, DiffDrive, steer
 
 Array = NDArray[np.float64]
 

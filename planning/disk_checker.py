@@ -2,7 +2,7 @@
 
 A configuration is valid when every disk lies inside the workspace, overlaps
 no obstacle, and overlaps no other disk; touching (zero clearance) is valid.
-Straight-line motions are checked exactly (see ``geometry.disk_fleet_kernels``):
+Straight-line motions are checked exactly (see ``motionlab.geometry.disk_fleet_kernels``):
 one compiled call per state or per edge, so nothing tunnels through a thin
 obstacle and no resolution has to be chosen.
 """
@@ -14,10 +14,10 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry import disk_fleet_kernels as kernels
-from geometry.obstacle_set import ObstacleSet
-from geometry.shapes import Rectangle, Shape
-from robots.disk_fleet import DiskFleet
+from motionlab.geometry import disk_fleet_kernels as kernels
+from motionlab.geometry.obstacle_set import ObstacleSet
+from motionlab.geometry.shapes import Rectangle, Shape
+from motionlab.robots.disk_fleet import DiskFleet
 
 Array = NDArray[np.float64]
 

@@ -4,7 +4,7 @@ A pose (x, y, theta) puts the disk's centre at (x, y) + R(theta) c, where c
 is the centre in the robot frame. For the usual disk centred on its reference
 point (c = 0) the disk occupies the same set whatever theta is, so every
 theta-slice of the C-obstacle is the 2-D one, the polygon grown by the radius
-(``geometry.minkowski.DiskMinkowskiSum``): the 3-D C-obstacle is that set
+(``motionlab.geometry.minkowski.DiskMinkowskiSum``): the 3-D C-obstacle is that set
 extruded along theta. With c != 0 the slices are the same set shifted by
 R(theta) c (a twisted tube), which ``extrusion_mismatch`` detects.
 """
@@ -14,10 +14,10 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.minkowski import DiskMinkowskiSum
-from geometry.validation import GeometryInputError, finite_array
-from planning.cobstacle_grid import CObstacleGrid, grid_axis, periodic_axis
-from planning.grid_memory import require_grid_fits
+from motionlab.geometry.minkowski import DiskMinkowskiSum
+from motionlab.geometry.validation import GeometryInputError, finite_array
+from motionlab.planning.cobstacle_grid import CObstacleGrid, grid_axis, periodic_axis
+from motionlab.planning.grid_memory import require_grid_fits
 
 Array = NDArray[np.float64]
 

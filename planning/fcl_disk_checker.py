@@ -13,11 +13,11 @@ import fcl
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.fcl_shapes import to_fcl
-from geometry.shapes import Disk, Pose2
-from geometry.world import CollisionWorld
-from planning.cspace import DiskFleetCSpace
-from planning.problem import Scenario
+from motionlab.geometry.fcl_shapes import to_fcl
+from motionlab.geometry.shapes import Disk, Pose2
+from motionlab.geometry.world import CollisionWorld
+from motionlab.planning.cspace import DiskFleetCSpace
+from motionlab.planning.problem import Scenario
 
 
 class FclDiskFleetCSpace(DiskFleetCSpace):

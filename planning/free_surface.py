@@ -21,7 +21,7 @@ import trimesh
 from numpy.typing import NDArray
 from skimage import measure
 
-from geometry.validation import GeometryInputError
+from motionlab.geometry.validation import GeometryInputError
 
 logger = logging.getLogger(__name__)
 
@@ -30,7 +30,7 @@ LEVEL = 0.51
 diagonal free corners a tie in the ambiguity test, and the ties give
 non-manifold edges; just above 1/2 the free cells that share only an edge or a
 corner stay apart (the same face-neighbour connectivity as
-``planning.torus_components``) and every edge has exactly two triangles. The
+``motionlab.planning.torus_components``) and every edge has exactly two triangles. The
 vertices move by 1 % of a cell."""
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import psutil
 
-from geometry.validation import GeometryInputError
+from motionlab.geometry.validation import GeometryInputError
 
 
 def require_grid_fits(cells: int, bytes_per_cell: int, field: str) -> None:

@@ -14,10 +14,10 @@ import fcl
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.fcl_shapes import to_fcl
-from geometry.obb import shapes_from_boxes
-from planning.cspace_grid import FREE, SELF, GripperEnv
-from robots.gripper import GRIPPER_BOXES
+from motionlab.geometry.fcl_shapes import to_fcl
+from motionlab.geometry.obb import shapes_from_boxes
+from motionlab.planning.cspace_grid import FREE, SELF, GripperEnv
+from motionlab.robots.gripper import GRIPPER_BOXES
 
 Array = NDArray[np.float64]
 

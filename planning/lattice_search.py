@@ -15,7 +15,7 @@ vectorized batches before the search (so the counts do not depend on the
 algorithm; A* and Dijkstra differ in expansions). An edge is checked either
 at ``edge_samples`` static configurations (``"sampled"``, may tunnel between
 samples) or swept (``"swept"``: drives exactly, turns conservatively; see
-``geometry.footprint_kernels``).
+``motionlab.geometry.footprint_kernels``).
 
 The goal is any heading at the lattice cell nearest the goal position (only
 the nearest heading if the goal fixes one). A* (Hart, Nilsson & Raphael 1968,
@@ -36,12 +36,12 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.validation import GeometryInputError
-from planning.cspace import cspace_for
-from planning.grid_memory import require_grid_fits
-from planning.problem import Scenario
-from planning.se2_space import SE2CSpace
-from robots.diff_drive import wrap_angle
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.cspace import cspace_for
+from motionlab.planning.grid_memory import require_grid_fits
+from motionlab.planning.problem import Scenario
+from motionlab.planning.se2_space import SE2CSpace
+from motionlab.robots.diff_drive import wrap_angle
 
 Array = NDArray[np.float64]
 

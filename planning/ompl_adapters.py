@@ -13,8 +13,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from planning._ompl import ob
-from planning.cspace import CSpace
+from motionlab.planning._ompl import ob
+from motionlab.planning.cspace import CSpace
 
 
 @dataclass

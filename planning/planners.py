@@ -17,7 +17,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
 
-from planning._ompl import ob, og
+from motionlab.planning._ompl import ob, og
 
 
 @dataclass(frozen=True)

@@ -14,11 +14,11 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.polygons import points_in_padded_polygons
-from geometry.segments import segments_collide_kernel
-from planning.cobstacle_grid import CObstacleGrid, grid_axis, periodic_axis, validated_obstacles
-from planning.grid_memory import require_grid_fits
-from robots.pr_arm import PRArm
+from motionlab.geometry.polygons import points_in_padded_polygons
+from motionlab.geometry.segments import segments_collide_kernel
+from motionlab.planning.cobstacle_grid import CObstacleGrid, grid_axis, periodic_axis, validated_obstacles
+from motionlab.planning.grid_memory import require_grid_fits
+from motionlab.robots.pr_arm import PRArm
 
 Array = NDArray[np.float64]
 

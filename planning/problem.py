@@ -8,10 +8,10 @@ from typing import Union
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.shapes import Rectangle, Shape
-from geometry.validation import GeometryInputError
-from robots.diff_drive import DiffDrive
-from robots.disk_fleet import DiskFleet
+from motionlab.geometry.shapes import Rectangle, Shape
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.robots.diff_drive import DiffDrive
+from motionlab.robots.disk_fleet import DiskFleet
 
 Robot = Union[DiskFleet, DiffDrive]
 """Robot models ``plan`` accepts."""

@@ -3,7 +3,7 @@
 For each angle the robot polygon is rotated once, then translated to every
 (x, y) of the grid, and all placements are tested against every obstacle in
 one vectorized polygon-polygon pass (edge pairs plus containment, see
-``geometry.polygons``). Cost: O(n_theta * n_x * n_y * m * n) segment tests
+``motionlab.geometry.polygons``). Cost: O(n_theta * n_x * n_y * m * n) segment tests
 for an m-gon robot and n-gon obstacles, done by numpy.
 """
 
@@ -14,10 +14,10 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.polygons import padded_polygons_collide, validate_simple_polygon
-from geometry.validation import GeometryInputError
-from planning.cobstacle_grid import CObstacleGrid, grid_axis, periodic_axis, validated_obstacles
-from planning.grid_memory import require_grid_fits
+from motionlab.geometry.polygons import padded_polygons_collide, validate_simple_polygon
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.cobstacle_grid import CObstacleGrid, grid_axis, periodic_axis, validated_obstacles
+from motionlab.planning.grid_memory import require_grid_fits
 
 Array = NDArray[np.float64]
 

@@ -2,7 +2,7 @@
 
 For every obstacle separately, the grid poses where the robot's footprint
 touches or overlaps it (closed sets), computed by the vectorized SAT kernel
-(``geometry.footprint_kernels``) in one batch over all poses. The grid spans
+(``motionlab.geometry.footprint_kernels``) in one batch over all poses. The grid spans
 the workspace (the range of the reference point) with its own resolution per
 axis; theta covers [-pi, pi).
 """
@@ -16,11 +16,11 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.footprint_kernels import FootprintKernel
-from geometry.shapes import Rectangle, Shape
-from geometry.validation import GeometryInputError, positive_float
-from planning.cobstacle_grid import CObstacleGrid, periodic_axis
-from robots.diff_drive import DiffDrive
+from motionlab.geometry.footprint_kernels import FootprintKernel
+from motionlab.geometry.shapes import Rectangle, Shape
+from motionlab.geometry.validation import GeometryInputError, positive_float
+from motionlab.planning.cobstacle_grid import CObstacleGrid, periodic_axis
+from motionlab.robots.diff_drive import DiffDrive
 
 Array = NDArray[np.float64]
 

@@ -5,10 +5,10 @@ Conventions
 - **Bounds.** The workspace rectangle bounds the reference point (the axle
   midpoint); the footprint may overhang it. Walls the footprint must not
   cross are obstacles. So a room [0, 5] x [0, 3] admits the start (0, 0, 0).
-- **States** are checked by python-fcl (``geometry.footprint_fcl``); batches
+- **States** are checked by python-fcl (``motionlab.geometry.footprint_fcl``); batches
   (free-space sampling) by the vectorized SAT kernel
-  (``geometry.footprint_kernels``), which the tests hold against fcl.
-- **Edges** mean what the robot can execute: ``robots.diff_drive.steer``,
+  (``motionlab.geometry.footprint_kernels``), which the tests hold against fcl.
+- **Edges** mean what the robot can execute: ``motionlab.robots.diff_drive.steer``,
   turn in place, drive straight, turn in place. ``is_motion_valid`` checks
   that motion swept: the drive exactly (hull of the two end footprints), the
   turns conservatively (never misses a collision, over-reaches by at most
@@ -34,12 +34,12 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.footprint_fcl import FclFootprint
-from geometry.footprint_kernels import FootprintKernel, pair_normals, place, rotation_steps
-from geometry.validation import GeometryInputError
-from planning._ompl import ob
-from planning.problem import Scenario
-from robots.diff_drive import DiffDrive, steer, wrap_angle
+from motionlab.geometry.footprint_fcl import FclFootprint
+from motionlab.geometry.footprint_kernels import FootprintKernel, pair_normals, place, rotation_steps
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning._ompl import ob
+from motionlab.planning.problem import Scenario
+from motionlab.robots.diff_drive import DiffDrive, steer, wrap_angle
 
 Array = NDArray[np.float64]
 

@@ -28,22 +28,22 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.validation import GeometryInputError, positive_float
-from planning._ompl import ob, og, ou
-from planning.cspace import CSpace, cspace_for
-from planning.fcl_disk_checker import FclDiskFleetCSpace
-from planning.ompl_adapters import (
+from motionlab.geometry.validation import GeometryInputError, positive_float
+from motionlab.planning._ompl import ob, og, ou
+from motionlab.planning.cspace import CSpace, cspace_for
+from motionlab.planning.fcl_disk_checker import FclDiskFleetCSpace
+from motionlab.planning.ompl_adapters import (
     CallbackErrorTrap,
     CheckCounters,
     CSpaceValidityChecker,
     ExactMotionValidator,
     FreeSpaceSampler,
 )
-from planning.planners import PlannerSpec, planner_spec
-from planning.problem import Scenario
-from planning.result import PlanResult, checked_planner_graph
-from planning.timed_solve import timed_solve
-from robots.disk_fleet import DiskFleet
+from motionlab.planning.planners import PlannerSpec, planner_spec
+from motionlab.planning.problem import Scenario
+from motionlab.planning.result import PlanResult, checked_planner_graph
+from motionlab.planning.timed_solve import timed_solve
+from motionlab.robots.disk_fleet import DiskFleet
 
 logger = logging.getLogger(__name__)
 

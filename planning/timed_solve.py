@@ -16,8 +16,8 @@ import math
 import time
 from dataclasses import dataclass
 
-from planning._ompl import ob
-from planning.ompl_adapters import CallbackErrorTrap
+from motionlab.planning._ompl import ob
+from motionlab.planning.ompl_adapters import CallbackErrorTrap
 
 FIRST_SLICE_S = 0.005
 """Length of the first solve slice of an optimizing planner (s); slices double up to the sampling interval."""

@@ -18,7 +18,7 @@ from numpy.typing import NDArray
 from scipy import ndimage, sparse
 from scipy.sparse import csgraph
 
-from geometry.validation import GeometryInputError, finite_array
+from motionlab.geometry.validation import GeometryInputError, finite_array
 
 Array = NDArray[np.float64]
 

@@ -28,8 +28,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.shapes import ConvexPolygon, Pose2
-from geometry.validation import GeometryInputError, finite_array, finite_float, positive_float
+from motionlab.geometry.shapes import ConvexPolygon, Pose2
+from motionlab.geometry.validation import GeometryInputError, finite_array, finite_float, positive_float
 
 Array = NDArray[np.float64]
 
@@ -115,7 +115,7 @@ class DiffDrive:
         (k, 2) strictly convex polygon in the robot frame (x forward, y left),
         stored counter-clockwise. It must contain the reference point (the
         origin, the axle midpoint) so that turning in place sweeps a region the
-        swept checks can bound (``geometry.footprint_kernels``).
+        swept checks can bound (``motionlab.geometry.footprint_kernels``).
     max_wheel_speed
         Optional limit on |vl| and |vr| (rad/s); None means unlimited.
     """

@@ -12,8 +12,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.shapes import Disk, Pose2, Rectangle
-from geometry.validation import GeometryInputError, finite_array
+from motionlab.geometry.shapes import Disk, Pose2, Rectangle
+from motionlab.geometry.validation import GeometryInputError, finite_array
 
 
 @dataclass(frozen=True, eq=False)

@@ -8,7 +8,7 @@ ends. Every box has smaller half-width ``HALF_WIDTH`` = 0.1.
 
 Angles are relative: ``q[0]`` from the world x axis, ``q[1]`` from link 1,
 ``q[2]`` from link 2, all in radians. Boxes are rows
-``(cx, cy, half_x, half_y, angle)`` as in ``geometry.obb``, in the order
+``(cx, cy, half_x, half_y, angle)`` as in ``motionlab.geometry.obb``, in the order
 ``BOX_NAMES``.
 """
 
@@ -20,9 +20,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.obb import place_boxes, shapes_from_boxes
-from geometry.shapes import OrientedBox
-from geometry.validation import finite_array, finite_float, positive_float
+from motionlab.geometry.obb import place_boxes, shapes_from_boxes
+from motionlab.geometry.shapes import OrientedBox
+from motionlab.geometry.validation import finite_array, finite_float, positive_float
 
 Array = NDArray[np.float64]
 

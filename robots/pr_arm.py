@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.validation import GeometryInputError, finite_array, finite_float, positive_float
+from motionlab.geometry.validation import GeometryInputError, finite_array, finite_float, positive_float
 
 Array = NDArray[np.float64]
 

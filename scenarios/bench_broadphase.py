@@ -1,6 +1,6 @@
 """Benchmark: spatial grid vs fcl's DynamicAABBTreeCollisionManager vs all pairs on highway traffic.
 
-Run with ``python -m scenarios.bench_broadphase``. For N = 100, 1,000, 2,000,
+Run with ``python -m motionlab.scenarios.bench_broadphase``. For N = 100, 1,000, 2,000,
 5,000 and 20,000 vehicles at a realistic highway density (30 vehicles per km
 per lane on 4 lanes, 15 % trucks, after a warm-up with lane changes) it
 times, best of ``--repeats``:
@@ -25,8 +25,8 @@ from collections.abc import Callable
 
 import numpy as np
 
-from geometry.broadphase import CollisionPairs, FclBroadphase, SpatialGrid, all_pairs_collisions, fcl_manager_collisions
-from scenarios.traffic import HighwayOptions, advance, initial_traffic, poses
+from motionlab.geometry.broadphase import CollisionPairs, FclBroadphase, SpatialGrid, all_pairs_collisions, fcl_manager_collisions
+from motionlab.scenarios.traffic import HighwayOptions, advance, initial_traffic, poses
 
 SIZES = (100, 1_000, 2_000, 5_000, 20_000)
 ALL_PAIRS_LIMIT = 2_000

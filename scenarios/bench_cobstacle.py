@@ -1,6 +1,6 @@
 """Benchmark: vectorized grid C-obstacles vs per-configuration baselines, in one process.
 
-Run with ``python -m scenarios.bench_cobstacle``. Times, best of ``--repeats``:
+Run with ``python -m motionlab.scenarios.bench_cobstacle``. Times, best of ``--repeats``:
 
 - ``sampled``: ``sampled_cobstacle`` (one batched polygon-polygon pass per θ) against
   a per-pose loop over python-fcl (``fcl_collide`` of the placed robot and each obstacle);
@@ -22,14 +22,14 @@ from typing import Any
 
 import numpy as np
 
-from geometry.fcl_shapes import fcl_collide
-from geometry.minkowski import DiskMinkowskiSum, polygon_distance
-from geometry.polygons import point_in_polygon
-from geometry.segments import segments_collide
-from geometry.shapes import ConvexPolygon, Pose2
-from planning.pr_cobstacle import pr_cobstacle
-from planning.sampled_cobstacle import sampled_cobstacle
-from robots.pr_arm import PRArm
+from motionlab.geometry.fcl_shapes import fcl_collide
+from motionlab.geometry.minkowski import DiskMinkowskiSum, polygon_distance
+from motionlab.geometry.polygons import point_in_polygon
+from motionlab.geometry.segments import segments_collide
+from motionlab.geometry.shapes import ConvexPolygon, Pose2
+from motionlab.planning.pr_cobstacle import pr_cobstacle
+from motionlab.planning.sampled_cobstacle import sampled_cobstacle
+from motionlab.robots.pr_arm import PRArm
 
 OBSTACLES = [np.array([[2.0, 2.0], [5.0, 2.0], [5.0, 4.0], [2.0, 4.0]]), np.array([[7.0, 6.0], [10.0, 5.0], [9.0, 9.0]])]
 ROBOT = np.array([[-1.0, -0.4], [1.0, -0.4], [1.2, 0.4], [-0.8, 0.4]])

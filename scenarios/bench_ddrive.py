@@ -1,6 +1,6 @@
 """Benchmark: the differential drive in the room, SE(2) lattice search vs OMPL planners, in one run.
 
-Run ``python -m scenarios.bench_ddrive [--time S] [--seed K]``. Prints, for
+Run ``python -m motionlab.scenarios.bench_ddrive [--time S] [--seed K]``. Prints, for
 the lattice at resolutions 0.1 and 0.05 (A* and Dijkstra, sampled and swept
 edges) and for every registered OMPL planner: status, wall time, path length
 (mean wheel travel), vertex/state checks, edge checks, lattice expansions or
@@ -16,12 +16,12 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from planning.cspace import cspace_for
-from planning.dd_follow import commands_are_free, dd_path_follow
-from planning.lattice_search import LatticeOptions, lattice_search
-from planning.solve import plan
-from planning.planners import PLANNERS
-from scenarios.ddrive_room import load_ddrive_scenario
+from motionlab.planning.cspace import cspace_for
+from motionlab.planning.dd_follow import commands_are_free, dd_path_follow
+from motionlab.planning.lattice_search import LatticeOptions, lattice_search
+from motionlab.planning.solve import plan
+from motionlab.planning.planners import PLANNERS
+from motionlab.scenarios.ddrive_room import load_ddrive_scenario
 
 
 @dataclass(frozen=True)

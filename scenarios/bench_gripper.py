@@ -1,8 +1,8 @@
 """Benchmark: the chain-structured C-space grid against a per-configuration python-fcl loop.
 
-Run ``python -m scenarios.bench_gripper [--env FILE] [--res 100] [--sample 20000] [--repeats 3]``.
+Run ``python -m motionlab.scenarios.bench_gripper [--env FILE] [--res 100] [--sample 20000] [--repeats 3]``.
 The grid is timed on the full grid (best of ``repeats``); the fcl loop
-(``planning.gripper_fcl.FclGripperChecker.is_free``, one configuration per
+(``motionlab.planning.gripper_fcl.FclGripperChecker.is_free``, one configuration per
 Python call, stopping at the first collision) is timed on ``sample`` grid
 points drawn at random, and its answers are checked against the grid.
 """
@@ -18,9 +18,9 @@ from pathlib import Path
 
 import numpy as np
 
-from planning.cspace_grid import cspace_grid
-from planning.gripper_fcl import FclGripperChecker
-from scenarios.gripper_env import DATA_DIR, load_gripper_env
+from motionlab.planning.cspace_grid import cspace_grid
+from motionlab.planning.gripper_fcl import FclGripperChecker
+from motionlab.scenarios.gripper_env import DATA_DIR, load_gripper_env
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -6,7 +6,7 @@ measured on the same seeds in fresh processes (OMPL seeds once per process):
 
 1. ``subspaces``: RRT on ``big_circle`` with the R^2 subspaces built from
    Python versus taken from C++-built ``SE2StateSpace``s (what
-   ``planning.disk_space`` does). Nearest-neighbour queries call ``distance``
+   ``motionlab.planning.disk_space`` does). Nearest-neighbour queries call ``distance``
    hundreds of times per iteration. With a seed both runs make the same
    search, so the edge-check counts must match and the times compare directly.
 2. ``objective``: LazyPRM* on ``narrow_passage`` with OMPL's own C++
@@ -16,7 +16,7 @@ measured on the same seeds in fresh processes (OMPL seeds once per process):
 
 Usage::
 
-    python -m scenarios.bench_ompl_wrappers [--seeds 5] [--time 5]
+    python -m motionlab.scenarios.bench_ompl_wrappers [--seeds 5] [--time 5]
 """
 
 from __future__ import annotations
@@ -27,13 +27,13 @@ import statistics
 import sys
 from concurrent.futures import ProcessPoolExecutor
 
-from planning import disk_space
-from planning._ompl import ob
-from planning.cspace import cspace_for
-from planning.solve import PlanOptions, _Setup, plan
-from planning.planners import planner_spec
-from planning.timed_solve import timed_solve
-from scenarios.builtin import builtin_scenario
+from motionlab.planning import disk_space
+from motionlab.planning._ompl import ob
+from motionlab.planning.cspace import cspace_for
+from motionlab.planning.solve import PlanOptions, _Setup, plan
+from motionlab.planning.planners import planner_spec
+from motionlab.planning.timed_solve import timed_solve
+from motionlab.scenarios.builtin import builtin_scenario
 
 
 def _rrt_with_subspaces(built_in: str, seed: int, time_limit: float) -> tuple[bool, float, int]:

@@ -1,6 +1,6 @@
 """Benchmark: the ``motionlab bench`` runner's throughput and its overhead per run.
 
-Run ``python -m scenarios.bench_runner [--runs 40] [--time 0.5]``.
+Run ``python -m motionlab.scenarios.bench_runner [--runs 40] [--time 0.5]``.
 
 Throughput
     A ``runs``-run sweep (the default planner configurations on ``empty`` and
@@ -30,15 +30,15 @@ from pathlib import Path
 
 import numpy as np
 
-from geometry.shapes import Rectangle
-from planning.problem import Scenario
-from robots.disk_fleet import DiskFleet
-from scenarios.benchmark.executors import LocalPool
-from scenarios.benchmark.runs import DEFAULT_CONFIGS, PlannerConfig, RunSpec, build_runs, parse_config
-from scenarios.benchmark.store import ResultStore
-from scenarios.benchmark.sweep import run_sweep
-from scenarios.benchmark.worker import RunRecord
-from scenarios.catalog import resolve_scenario
+from motionlab.geometry.shapes import Rectangle
+from motionlab.planning.problem import Scenario
+from motionlab.robots.disk_fleet import DiskFleet
+from motionlab.scenarios.benchmark.executors import LocalPool
+from motionlab.scenarios.benchmark.runs import DEFAULT_CONFIGS, PlannerConfig, RunSpec, build_runs, parse_config
+from motionlab.scenarios.benchmark.store import ResultStore
+from motionlab.scenarios.benchmark.sweep import run_sweep
+from motionlab.scenarios.benchmark.worker import RunRecord
+from motionlab.scenarios.catalog import resolve_scenario
 
 TRIVIAL = Scenario(
     "trivial",

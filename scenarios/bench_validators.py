@@ -11,7 +11,7 @@ Every run stops at its first solution or after ``--time`` seconds. It prints
 the success rate and the median time to first solution of each, and their
 ratio. Usage::
 
-    python -m scenarios.bench_validators [--seeds 10] [--time 5] [--jobs 2]
+    python -m motionlab.scenarios.bench_validators [--seeds 10] [--time 5] [--jobs 2]
 """
 
 from __future__ import annotations
@@ -23,8 +23,8 @@ import sys
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
-from planning.solve import PlanOptions, plan
-from scenarios.builtin import builtin_scenario
+from motionlab.planning.solve import PlanOptions, plan
+from motionlab.scenarios.builtin import builtin_scenario
 
 SCENARIOS = ("narrow_passage", "big_circle")
 PLANNERS = ("prm", "rrt", "rrtconnect", "prmstar", "lazyprmstar")

@@ -10,7 +10,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import PathPatch
 from matplotlib.path import Path as MplPath
 
-from planning.bug import BugResult, BugWorld
+from motionlab.planning.bug import BugResult, BugWorld
 
 COLORS = {"bug_a": "tab:red", "bug1": "tab:blue", "bug2": "tab:green"}
 

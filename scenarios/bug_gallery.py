@@ -1,6 +1,6 @@
 """Write one PNG per built-in bug world with Bug A, Bug1 and Bug2 overlaid (the README pictures).
 
-Run: ``python -m scenarios.bug_gallery --out docs``.
+Run: ``python -m motionlab.scenarios.bug_gallery --out docs``.
 """
 
 from __future__ import annotations
@@ -8,9 +8,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from planning.bug import ALGORITHMS, run_bug
-from scenarios.bug_figures import save_bug_figure
-from scenarios.bug_worlds import WORLDS, builtin_world
+from motionlab.planning.bug import ALGORITHMS, run_bug
+from motionlab.scenarios.bug_figures import save_bug_figure
+from motionlab.scenarios.bug_worlds import WORLDS, builtin_world
 
 
 def main() -> None:

@@ -6,10 +6,10 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from geometry.shapes import Disk, Pose2
-from planning.bug import BugResult, BugWorld
-from scenarios.planar_walls import ribbon_mesh, wall_mesh
-from scenarios.view import FLOOR_COLOR, OBSTACLE_COLOR, OUTLINE_COLOR, SHAPE_HEIGHT, Viewer, frame_camera, planar_transforms
+from motionlab.geometry.shapes import Disk, Pose2
+from motionlab.planning.bug import BugResult, BugWorld
+from motionlab.scenarios.planar_walls import ribbon_mesh, wall_mesh
+from motionlab.scenarios.view import FLOOR_COLOR, OBSTACLE_COLOR, OUTLINE_COLOR, SHAPE_HEIGHT, Viewer, frame_camera, planar_transforms
 
 PATH_COLORS = {"bug_a": 0xD62728, "bug1": 0x1F77B4, "bug2": 0x2CA02C}
 CYCLE_COLOR = 0x000000

@@ -24,9 +24,9 @@ from pathlib import Path
 
 import numpy as np
 
-from geometry.shapes import Rectangle
-from geometry.validation import GeometryInputError, finite_array
-from planning.bug.world import BugObstacle, BugWorld
+from motionlab.geometry.shapes import Rectangle
+from motionlab.geometry.validation import GeometryInputError, finite_array
+from motionlab.planning.bug.world import BugObstacle, BugWorld
 
 DATA = Path(__file__).parent / "data"
 

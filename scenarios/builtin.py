@@ -24,10 +24,10 @@ from collections.abc import Callable
 
 import numpy as np
 
-from geometry.shapes import Disk, Pose2, Rectangle, Shape
-from planning.cspace import cspace_for
-from planning.problem import Scenario
-from robots.disk_fleet import DiskFleet
+from motionlab.geometry.shapes import Disk, Pose2, Rectangle, Shape
+from motionlab.planning.cspace import cspace_for
+from motionlab.planning.problem import Scenario
+from motionlab.robots.disk_fleet import DiskFleet
 
 UNIT_SQUARE = Rectangle(0.0, 0.0, 1.0, 1.0)
 RADII = np.array([0.10, 0.085, 0.07, 0.06])

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from planning.problem import Scenario
-from scenarios.builtin import BUILDERS, builtin_scenario
-from scenarios.scenario_file import load_scenario
+from motionlab.planning.problem import Scenario
+from motionlab.scenarios.builtin import BUILDERS, builtin_scenario
+from motionlab.scenarios.scenario_file import load_scenario
 
 
 def resolve_scenario(name_or_file: str) -> Scenario:

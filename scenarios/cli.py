@@ -16,14 +16,14 @@ import sys
 from collections.abc import Sequence
 
 COMMANDS = {
-    "plan": "scenarios.commands.plan",
-    "scenarios": "scenarios.commands.list_scenarios",
-    "cspace": "scenarios.commands.cspace",
-    "traffic": "scenarios.commands.traffic",
-    "bench": "scenarios.commands.bench",
-    "ddrive": "scenarios.commands.ddrive",
-    "bug": "scenarios.commands.bug",
-    "cobstacle": "scenarios.commands.cobstacle",
+    "plan": "motionlab.scenarios.commands.plan",
+    "scenarios": "motionlab.scenarios.commands.list_scenarios",
+    "cspace": "motionlab.scenarios.commands.cspace",
+    "traffic": "motionlab.scenarios.commands.traffic",
+    "bench": "motionlab.scenarios.commands.bench",
+    "ddrive": "motionlab.scenarios.commands.ddrive",
+    "bug": "motionlab.scenarios.commands.bug",
+    "cobstacle": "motionlab.scenarios.commands.cobstacle",
 }
 """Sub-command name -> the module that registers it."""
 

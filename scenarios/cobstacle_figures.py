@@ -11,11 +11,11 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-from geometry.minkowski import DiskMinkowskiSum
-from geometry.shapes import ConvexPolygon
-from planning.cobstacle_grid import CObstacleGrid
-from robots.pr_arm import PRArm
-from scenarios.cobstacle_mesh import grid_surface
+from motionlab.geometry.minkowski import DiskMinkowskiSum
+from motionlab.geometry.shapes import ConvexPolygon
+from motionlab.planning.cobstacle_grid import CObstacleGrid
+from motionlab.robots.pr_arm import PRArm
+from motionlab.scenarios.cobstacle_mesh import grid_surface
 
 OBSTACLE = "0.55"
 COBSTACLE = "tab:orange"

@@ -6,8 +6,8 @@ import numpy as np
 import trimesh
 from skimage.measure import marching_cubes
 
-from geometry.validation import GeometryInputError
-from planning.cobstacle_grid import CObstacleGrid
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.cobstacle_grid import CObstacleGrid
 
 
 def grid_surface(grid: CObstacleGrid) -> trimesh.Trimesh:

@@ -6,14 +6,14 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from geometry.minkowski import DiskMinkowskiSum
-from geometry.shapes import ConvexPolygon, Disk, Rectangle
-from planning.cobstacle_grid import CObstacleGrid
-from robots.pr_arm import PRArm
-from scenarios.bug_view import resample
-from scenarios.cobstacle_mesh import grid_surface
-from scenarios.planar_walls import wall_mesh
-from scenarios.view import (
+from motionlab.geometry.minkowski import DiskMinkowskiSum
+from motionlab.geometry.shapes import ConvexPolygon, Disk, Rectangle
+from motionlab.planning.cobstacle_grid import CObstacleGrid
+from motionlab.robots.pr_arm import PRArm
+from motionlab.scenarios.bug_view import resample
+from motionlab.scenarios.cobstacle_mesh import grid_surface
+from motionlab.scenarios.planar_walls import wall_mesh
+from motionlab.scenarios.view import (
     OBSTACLE_COLOR,
     Viewer,
     add_cspace_mesh,

@@ -13,11 +13,11 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Polygon
 from numpy.typing import NDArray
 
-from geometry.footprint_kernels import place
-from geometry.shapes import Disk
-from planning.problem import Scenario
-from planning.se2_cobstacles import SE2CObstacles
-from robots.diff_drive import Command, DiffDrive
+from motionlab.geometry.footprint_kernels import place
+from motionlab.geometry.shapes import Disk
+from motionlab.planning.problem import Scenario
+from motionlab.planning.se2_cobstacles import SE2CObstacles
+from motionlab.robots.diff_drive import Command, DiffDrive
 
 Array = NDArray[np.float64]
 

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from geometry.validation import GeometryInputError
-from planning.problem import Scenario
-from robots.diff_drive import DiffDrive
-from scenarios.scenario_file import load_scenario
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.problem import Scenario
+from motionlab.robots.diff_drive import DiffDrive
+from motionlab.scenarios.scenario_file import load_scenario
 
 ROOM_FILE = Path(__file__).parent / "data" / "room.toml"
 """The built-in kitchen: room [0, 5] x [0, 3], start (0, 0, 0), goal position (3.2, 1.3), heading free."""

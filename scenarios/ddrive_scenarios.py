@@ -1,6 +1,6 @@
 """Differential-drive scenarios: the ``[robot] kind = "diff_drive"`` TOML table and the built-in room.
 
-The table extends the scenario format of ``scenarios.scenario_file``::
+The table extends the scenario format of ``motionlab.scenarios.scenario_file``::
 
     [robot]
     kind = "diff_drive"
@@ -13,7 +13,7 @@ The table extends the scenario format of ``scenarios.scenario_file``::
 
 The footprint is a convex polygon in the robot frame (x forward, y left)
 containing the origin, the axle midpoint the robot turns about. The
-workspace bounds that reference point (see ``planning.se2_space``).
+workspace bounds that reference point (see ``motionlab.planning.se2_space``).
 """
 
 from __future__ import annotations
@@ -21,8 +21,8 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from geometry.validation import GeometryInputError
-from robots.diff_drive import DiffDrive
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.robots.diff_drive import DiffDrive
 
 _KEYS = {"kind", "wheel_base", "wheel_radius", "max_wheel_speed", "footprint", "start", "goal"}
 

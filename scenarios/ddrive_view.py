@@ -17,11 +17,11 @@ import matplotlib
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.shapes import ConvexPolygon, Disk, Pose2
-from planning.problem import Scenario
-from planning.se2_cobstacles import SE2CObstacles
-from robots.diff_drive import Command, DiffDrive, wrap_angle
-from scenarios.view import Viewer, add_workspace, frame_camera, planar_transforms
+from motionlab.geometry.shapes import ConvexPolygon, Disk, Pose2
+from motionlab.planning.problem import Scenario
+from motionlab.planning.se2_cobstacles import SE2CObstacles
+from motionlab.robots.diff_drive import Command, DiffDrive, wrap_angle
+from motionlab.scenarios.view import Viewer, add_workspace, frame_camera, planar_transforms
 
 Array = NDArray[np.float64]
 
@@ -66,7 +66,7 @@ def ddrive_scene(
     path
         (k, 3) planned poses.
     commands
-        Wheel commands from ``path[0]`` (``planning.dd_follow``); the animation simulates them exactly.
+        Wheel commands from ``path[0]`` (``motionlab.planning.dd_follow``); the animation simulates them exactly.
     cobstacles
         Per-obstacle C-obstacles to show as point clouds, or None.
     fps

@@ -17,9 +17,9 @@ from pathlib import Path
 
 import numpy as np
 
-from geometry.validation import GeometryInputError
-from planning.cspace_grid import GripperEnv
-from robots.gripper import Gripper
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.cspace_grid import GripperEnv
+from motionlab.robots.gripper import Gripper
 
 DATA_DIR = Path(__file__).resolve().parent / "data"
 """Where the sample environment files ``gripper_*.env`` live."""

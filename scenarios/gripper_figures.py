@@ -1,6 +1,6 @@
 """Matplotlib pictures of the gripper (``Figure`` objects, no pyplot state; files at paths the caller picks).
 
-``python -m scenarios.gripper_figures DIR`` regenerates the README pictures
+``python -m motionlab.scenarios.gripper_figures DIR`` regenerates the README pictures
 ``gripper_geometry.png`` and ``gripper_cspace_slices.png`` in ``DIR``.
 """
 
@@ -18,10 +18,10 @@ from matplotlib.colors import ListedColormap
 from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
 
-from geometry.obb import shapes_from_boxes
-from planning.cspace_grid import FREE, SELF, CSpaceGrid, GripperEnv, cspace_grid
-from robots.gripper import BOX_NAMES, FINGER_HALF_LENGTH, HALF_WIDTH, PALM_HALF_LENGTH, Gripper
-from scenarios.gripper_env import DATA_DIR, load_gripper_env
+from motionlab.geometry.obb import shapes_from_boxes
+from motionlab.planning.cspace_grid import FREE, SELF, CSpaceGrid, GripperEnv, cspace_grid
+from motionlab.robots.gripper import BOX_NAMES, FINGER_HALF_LENGTH, HALF_WIDTH, PALM_HALF_LENGTH, Gripper
+from motionlab.scenarios.gripper_env import DATA_DIR, load_gripper_env
 
 BOX_COLORS = {
     "link1": "tab:blue", "link2": "tab:orange", "palm": "tab:green", "finger_left": "tab:olive", "finger_right": "tab:olive"

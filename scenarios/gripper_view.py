@@ -16,13 +16,13 @@ import numpy as np
 import trimesh
 from numpy.typing import NDArray
 
-from geometry.obb import shapes_from_boxes
-from geometry.shapes import OrientedBox
-from geometry.validation import GeometryInputError
-from planning.cspace_grid import CSpaceGrid, GripperEnv
-from planning.torus_components import GridPath
-from robots.gripper import BOX_NAMES
-from scenarios.view import Viewer, planar_transforms
+from motionlab.geometry.obb import shapes_from_boxes
+from motionlab.geometry.shapes import OrientedBox
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.cspace_grid import CSpaceGrid, GripperEnv
+from motionlab.planning.torus_components import GridPath
+from motionlab.robots.gripper import BOX_NAMES
+from motionlab.scenarios.view import Viewer, planar_transforms
 
 Array = NDArray[np.float64]
 

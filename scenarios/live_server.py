@@ -31,8 +31,8 @@ import tornado.netutil
 import tornado.web
 import tornado.websocket
 
-from scenarios.meshcat_scene import live_html
-from scenarios.view import Viewer
+from motionlab.scenarios.meshcat_scene import live_html
+from motionlab.scenarios.view import Viewer
 
 logger = logging.getLogger(__name__)
 

@@ -9,7 +9,7 @@ into the same self-contained page as meshcat's server (viewer JavaScript
 inlined), with two differences: the animation is replayed after the objects it
 moves (meshcat's server replays it first, before its targets exist), and the
 commands are decoded in place rather than fetched from ``data:`` URLs, so the
-page makes no requests at all. The live server (``scenarios.live_server``)
+page makes no requests at all. The live server (``motionlab.scenarios.live_server``)
 sends the same commands over its websocket.
 """
 

@@ -12,7 +12,7 @@ import numpy as np
 import trimesh
 from numpy.typing import NDArray
 
-from geometry.validation import GeometryInputError, positive_float
+from motionlab.geometry.validation import GeometryInputError, positive_float
 
 Array = NDArray[np.float64]
 

@@ -7,11 +7,11 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.shapes import Rectangle, Shape
-from geometry.validation import GeometryInputError, finite_array
-from planning.disk_checker import DiskFleetChecker
-from planning.problem import Scenario
-from robots.disk_fleet import DiskFleet
+from motionlab.geometry.shapes import Rectangle, Shape
+from motionlab.geometry.validation import GeometryInputError, finite_array
+from motionlab.planning.disk_checker import DiskFleetChecker
+from motionlab.planning.problem import Scenario
+from motionlab.robots.disk_fleet import DiskFleet
 
 
 def random_disk_scenario(

@@ -32,12 +32,12 @@ from pathlib import Path
 from typing import Any
 
 
-from geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle, Shape
-from geometry.validation import GeometryInputError, finite_array
-from planning.cspace import cspace_for
-from planning.problem import Robot, Scenario
-from robots.disk_fleet import DiskFleet
-from scenarios.ddrive_scenarios import diff_drive_robot
+from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle, Shape
+from motionlab.geometry.validation import GeometryInputError, finite_array
+from motionlab.planning.cspace import cspace_for
+from motionlab.planning.problem import Robot, Scenario
+from motionlab.robots.disk_fleet import DiskFleet
+from motionlab.scenarios.ddrive_scenarios import diff_drive_robot
 
 
 class ScenarioFileError(GeometryInputError):

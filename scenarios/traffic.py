@@ -1,6 +1,6 @@
 """A multi-lane highway traffic simulator with collision detection every step.
 
-Vehicles (cars and trucks, ``geometry.vehicles``) drive along +x on a
+Vehicles (cars and trucks, ``motionlab.geometry.vehicles``) drive along +x on a
 W x H section with ``lanes`` lanes, H = lanes * lane_width. Each keeps a
 desired speed and follows its leader in its lane with a constant time
 headway (it never drives closer than ``min_gap + time_headway * v`` to the
@@ -28,9 +28,9 @@ import numpy as np
 from numpy.typing import NDArray
 from tqdm import tqdm
 
-from geometry.broadphase import CollisionPairs, FclBroadphase, SpatialGrid, all_pairs_collisions
-from geometry.validation import GeometryInputError, finite_float, positive_float
-from geometry.vehicles import Fleet, VehicleShape
+from motionlab.geometry.broadphase import CollisionPairs, FclBroadphase, SpatialGrid, all_pairs_collisions
+from motionlab.geometry.validation import GeometryInputError, finite_float, positive_float
+from motionlab.geometry.vehicles import Fleet, VehicleShape
 
 LOGGER = logging.getLogger(__name__)
 

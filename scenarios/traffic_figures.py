@@ -1,4 +1,4 @@
-"""README pictures of the traffic broadphase: ``python -m scenarios.traffic_figures DIR``.
+"""README pictures of the traffic broadphase: ``python -m motionlab.scenarios.traffic_figures DIR``.
 
 Writes ``DIR/traffic_highway.png`` (the highway stretch at the step with the
 most collisions, and colliding pairs per step) and ``DIR/traffic_grid.png``
@@ -12,8 +12,8 @@ import argparse
 import math
 from pathlib import Path
 
-from scenarios.traffic import simulate_traffic
-from scenarios.traffic_render import save_grid_png, save_traffic_png
+from motionlab.scenarios.traffic import simulate_traffic
+from motionlab.scenarios.traffic_render import save_grid_png, save_traffic_png
 
 
 def main() -> None:

@@ -19,9 +19,9 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Rectangle
 from numpy.typing import NDArray
 
-from geometry.validation import GeometryInputError, positive_float
-from geometry.broadphase import SpatialGrid
-from scenarios.traffic import TrafficRun
+from motionlab.geometry.validation import GeometryInputError, positive_float
+from motionlab.geometry.broadphase import SpatialGrid
+from motionlab.scenarios.traffic import TrafficRun
 
 KIND_COLORS = ("tab:blue", "tab:olive")
 """Face colours of cars and trucks; colliding vehicles are drawn red."""

@@ -15,11 +15,11 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.shapes import ConvexPolygon, Rectangle
-from geometry.validation import GeometryInputError
-from scenarios.traffic import TrafficRun
-from scenarios.traffic_render import focus_step, focus_window
-from scenarios.view import Viewer, planar_transforms
+from motionlab.geometry.shapes import ConvexPolygon, Rectangle
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.scenarios.traffic import TrafficRun
+from motionlab.scenarios.traffic_render import focus_step, focus_window
+from motionlab.scenarios.view import Viewer, planar_transforms
 
 KIND_COLORS = (0x1F77B4, 0xBCBD22)
 """Cars blue, trucks olive (as in the PNG)."""

@@ -7,9 +7,9 @@ node is ``window.viewer.scene_tree.children.meshcat.children.workspace...``.
 Everything lives in the plane z = 0 unless given a height; workspace units are
 the scene's metres.
 
-The scene is recorded in memory (``scenarios.meshcat_scene``), so building it
+The scene is recorded in memory (``motionlab.scenarios.meshcat_scene``), so building it
 needs no server: ``save_html`` writes a self-contained page, and
-``scenarios.live_server.LiveServer`` serves the same scene on 127.0.0.1.
+``motionlab.scenarios.live_server.LiveServer`` serves the same scene on 127.0.0.1.
 
 The scenario-level helpers (``add_scenario``, ``animate_disk_path``,
 ``add_planner_graph``, ``add_grid_cloud``, ``add_cspace_mesh``) turn a
@@ -32,12 +32,12 @@ import trimesh
 from numpy.typing import NDArray
 from PIL import Image, ImageDraw, ImageFont
 
-from geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle, Shape
-from geometry.validation import GeometryInputError, finite_array, finite_float, positive_float
-from planning.problem import Scenario
-from planning.result import PlannerGraph
-from robots.disk_fleet import DiskFleet
-from scenarios.meshcat_scene import SceneRecorder, static_html
+from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle, Shape
+from motionlab.geometry.validation import GeometryInputError, finite_array, finite_float, positive_float
+from motionlab.planning.problem import Scenario
+from motionlab.planning.result import PlannerGraph
+from motionlab.robots.disk_fleet import DiskFleet
+from motionlab.scenarios.meshcat_scene import SceneRecorder, static_html
 
 Array = NDArray[np.float64]
 

@@ -10,8 +10,8 @@ from pathlib import Path
 
 import pytest
 
-from planning.problem import Scenario
-from scenarios.builtin import builtin_scenario
+from motionlab.planning.problem import Scenario
+from motionlab.scenarios.builtin import builtin_scenario
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 
@@ -29,7 +29,7 @@ def big_circle() -> Scenario:
 def run_cli(*args: str, timeout: float = 120.0) -> subprocess.CompletedProcess[str]:
     """Run ``motionlab ARGS`` in a fresh interpreter (fresh OMPL seed state)."""
     return subprocess.run(
-        [sys.executable, "-m", "scenarios.cli", *args],
+        [sys.executable, "-m", "motionlab.scenarios.cli", *args],
         capture_output=True,
         text=True,
         timeout=timeout,

@@ -9,12 +9,12 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from geometry.validation import GeometryInputError
-from planning.bug.bug1 import bug1
-from planning.bug.bug2 import bug2
-from planning.bug.bug_a import bug_a
-from planning.bug.result import BugOptions, BugResult
-from planning.bug.world import BugObstacle, BugWorld
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.bug.bug1 import bug1
+from motionlab.planning.bug.bug2 import bug2
+from motionlab.planning.bug.bug_a import bug_a
+from motionlab.planning.bug.result import BugOptions, BugResult
+from motionlab.planning.bug.world import BugObstacle, BugWorld
 
 ALGORITHMS: dict[str, Callable[[BugWorld, BugOptions], BugResult]] = {"bug_a": bug_a, "bug1": bug1, "bug2": bug2}
 """Bug algorithms by name."""

@@ -21,9 +21,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.disk_kernels import point_segment_distance
-from geometry.segments import cross2
-from planning.bug.world import BugWorld
+from motionlab.geometry.disk_kernels import point_segment_distance
+from motionlab.geometry.segments import cross2
+from motionlab.planning.bug.world import BugWorld
 
 Array = NDArray[np.float64]
 

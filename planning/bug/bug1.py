@@ -20,9 +20,9 @@ from functools import partial
 import numpy as np
 from numpy.typing import NDArray
 
-from planning.bug.boundary import BoundaryGeometry, Contact
-from planning.bug.result import BugOptions, BugResult, Follow, drive, geometry_for
-from planning.bug.world import BugWorld
+from motionlab.planning.bug.boundary import BoundaryGeometry, Contact
+from motionlab.planning.bug.result import BugOptions, BugResult, Follow, drive, geometry_for
+from motionlab.planning.bug.world import BugWorld
 
 Array = NDArray[np.float64]
 

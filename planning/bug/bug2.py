@@ -18,11 +18,11 @@ from functools import partial
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.disk_kernels import point_segment_distance
-from geometry.segments import cross2
-from planning.bug.boundary import BoundaryGeometry, Contact
-from planning.bug.result import BugOptions, BugResult, Follow, drive, geometry_for
-from planning.bug.world import BugWorld
+from motionlab.geometry.disk_kernels import point_segment_distance
+from motionlab.geometry.segments import cross2
+from motionlab.planning.bug.boundary import BoundaryGeometry, Contact
+from motionlab.planning.bug.result import BugOptions, BugResult, Follow, drive, geometry_for
+from motionlab.planning.bug.world import BugWorld
 
 Array = NDArray[np.float64]
 

@@ -9,9 +9,9 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.validation import GeometryInputError
-from planning.bug.boundary import BoundaryGeometry, Contact
-from planning.bug.world import BugWorld
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.bug.boundary import BoundaryGeometry, Contact
+from motionlab.planning.bug.world import BugWorld
 
 Array = NDArray[np.float64]
 Status = Literal["reached", "cycles", "unreachable"]

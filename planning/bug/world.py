@@ -14,11 +14,11 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from geometry.disk_kernels import point_segment_distance
-from geometry.polygons import points_in_padded_polygons, polygons_collide, validate_simple_polygon
-from geometry.segments import segments_collide_kernel
-from geometry.shapes import Rectangle
-from geometry.validation import GeometryInputError, finite_array
+from motionlab.geometry.disk_kernels import point_segment_distance
+from motionlab.geometry.polygons import points_in_padded_polygons, polygons_collide, validate_simple_polygon
+from motionlab.geometry.segments import segments_collide_kernel
+from motionlab.geometry.shapes import Rectangle
+from motionlab.geometry.validation import GeometryInputError, finite_array
 
 Array = NDArray[np.float64]
 

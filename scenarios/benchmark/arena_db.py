@@ -15,7 +15,7 @@ import sqlite3
 from collections.abc import Sequence
 from pathlib import Path
 
-from scenarios.benchmark.experiments import (
+from motionlab.scenarios.benchmark.experiments import (
     OMPL_VERSION,
     PLANNER_STATUSES,
     PROGRESS_PROPERTIES,

@@ -6,15 +6,15 @@ Both back ends run every seeded plan in a process that has run no other plan
 Local pool
     Single-use worker processes forked from a ``multiprocessing`` fork server
     that imports the planning stack and loads the compiled kernels once
-    (``scenarios.benchmark.preload``). Each worker runs one plan and exits;
+    (``motionlab.scenarios.benchmark.preload``). Each worker runs one plan and exits;
     warm spares are forked ahead of time so a finished worker is replaced
     without waiting. (``ProcessPoolExecutor(max_tasks_per_child=1)`` forks
     the replacement only after the old worker has exited, which measured
-    tens of milliseconds per run.) See ``scenarios.bench_runner``.
+    tens of milliseconds per run.) See ``motionlab.scenarios.bench_runner``.
 Dask
     ``--dask ADDRESS`` connects to a running scheduler; ``--dask local``
     starts a ``LocalCluster`` on 127.0.0.1 with one single-threaded worker
-    process per job. Each task starts ``python -m scenarios.benchmark.worker``
+    process per job. Each task starts ``python -m motionlab.scenarios.benchmark.worker``
     as a subprocess (a fresh interpreter per run), so Dask workers can be
     reused. The workers must have motionlab installed.
 """
@@ -33,10 +33,10 @@ from multiprocessing.connection import Connection, wait
 from multiprocessing.process import BaseProcess
 from typing import Any, Protocol
 
-from scenarios.benchmark.runs import RunSpec, spec_to_json
-from scenarios.benchmark.worker import RunRecord, execute
+from motionlab.scenarios.benchmark.runs import RunSpec, spec_to_json
+from motionlab.scenarios.benchmark.worker import RunRecord, execute
 
-PRELOAD_MODULE = "scenarios.benchmark.preload"
+PRELOAD_MODULE = "motionlab.scenarios.benchmark.preload"
 LOCAL_CLUSTER = "local"
 """``--dask`` value that starts a loopback ``LocalCluster``."""
 
@@ -162,7 +162,7 @@ class LocalPool:
 
 
 def run_in_subprocess(spec_json: dict[str, Any]) -> dict[str, Any]:
-    """Run one spec in a fresh ``python -m scenarios.benchmark.worker``; returns the record as JSON.
+    """Run one spec in a fresh ``python -m motionlab.scenarios.benchmark.worker``; returns the record as JSON.
 
     Raises
     ------
@@ -170,7 +170,7 @@ def run_in_subprocess(spec_json: dict[str, Any]) -> dict[str, Any]:
         If the worker fails; the message carries its last stderr line.
     """
     done = subprocess.run(
-        [sys.executable, "-m", "scenarios.benchmark.worker"],
+        [sys.executable, "-m", "motionlab.scenarios.benchmark.worker"],
         input=json.dumps(spec_json),
         capture_output=True,
         text=True,

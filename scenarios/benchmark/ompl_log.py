@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from pathlib import Path
 
-from scenarios.benchmark.experiments import (
+from motionlab.scenarios.benchmark.experiments import (
     OMPL_VERSION,
     PLANNER_STATUSES,
     PROGRESS_PROPERTIES,

@@ -6,15 +6,15 @@ from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
 
-from scenarios.benchmark import plots
-from scenarios.benchmark.arena_db import write_database
-from scenarios.benchmark.experiments import group_experiments
-from scenarios.benchmark.ompl_log import write_logs
-from scenarios.benchmark.report import ReportInputs, write_report
-from scenarios.benchmark.runs import RunSpec
-from scenarios.benchmark.stats import ConfigSummary, summarize
-from scenarios.benchmark.viewer_pages import write_best_paths
-from scenarios.benchmark.worker import RunRecord
+from motionlab.scenarios.benchmark import plots
+from motionlab.scenarios.benchmark.arena_db import write_database
+from motionlab.scenarios.benchmark.experiments import group_experiments
+from motionlab.scenarios.benchmark.ompl_log import write_logs
+from motionlab.scenarios.benchmark.report import ReportInputs, write_report
+from motionlab.scenarios.benchmark.runs import RunSpec
+from motionlab.scenarios.benchmark.stats import ConfigSummary, summarize
+from motionlab.scenarios.benchmark.viewer_pages import write_best_paths
+from motionlab.scenarios.benchmark.worker import RunRecord
 
 REPORT_NAME = "report.md"
 DATABASE_NAME = "benchmark.db"

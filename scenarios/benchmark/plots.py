@@ -18,9 +18,9 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
-from planning.planners import planner_spec
-from scenarios.benchmark.stats import ConfigSummary
-from scenarios.benchmark.worker import RunRecord
+from motionlab.planning.planners import planner_spec
+from motionlab.scenarios.benchmark.stats import ConfigSummary
+from motionlab.scenarios.benchmark.worker import RunRecord
 
 DPI = 90
 

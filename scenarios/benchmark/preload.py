@@ -10,7 +10,7 @@ collections do not write to (and copy) the pages it shares with the server.
 
 import gc
 
-from scenarios.benchmark.worker import warm_up
+from motionlab.scenarios.benchmark.worker import warm_up
 
 warm_up()
 gc.freeze()

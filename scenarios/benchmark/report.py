@@ -7,7 +7,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from scenarios.benchmark.stats import ConfigSummary, Quartiles
+from motionlab.scenarios.benchmark.stats import ConfigSummary, Quartiles
 
 METRICS = """\
 ## Metrics

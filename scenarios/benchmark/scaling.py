@@ -14,16 +14,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from geometry.shapes import Disk, Pose2
-from planning.problem import Scenario
-from scenarios.benchmark.executors import Backend
-from scenarios.benchmark.runs import FIRST_SEED, PlannerConfig, RunSpec, validate_sweep
-from scenarios.benchmark.scenario_json import scenario_to_json
-from scenarios.benchmark.stats import ConfigSummary, summarize
-from scenarios.benchmark.store import ResultStore
-from scenarios.benchmark.sweep import run_sweep
-from scenarios.benchmark.worker import RunRecord
-from scenarios.random_problems import random_disk_scenario
+from motionlab.geometry.shapes import Disk, Pose2
+from motionlab.planning.problem import Scenario
+from motionlab.scenarios.benchmark.executors import Backend
+from motionlab.scenarios.benchmark.runs import FIRST_SEED, PlannerConfig, RunSpec, validate_sweep
+from motionlab.scenarios.benchmark.scenario_json import scenario_to_json
+from motionlab.scenarios.benchmark.stats import ConfigSummary, summarize
+from motionlab.scenarios.benchmark.store import ResultStore
+from motionlab.scenarios.benchmark.sweep import run_sweep
+from motionlab.scenarios.benchmark.worker import RunRecord
+from motionlab.scenarios.random_problems import random_disk_scenario
 
 
 @dataclass(frozen=True)

@@ -2,7 +2,7 @@
 
 Runs carry their scenario as text so any worker process (local or on a Dask
 cluster) can rebuild it, and so the run key hashes the problem itself. The
-data model is the one ``scenarios.scenario_file`` parses (workspace, robot
+data model is the one ``motionlab.scenarios.scenario_file`` parses (workspace, robot
 table, obstacle tables), written with exact float reprs, so
 ``scenario_from_dict`` rebuilds and re-validates it.
 """
@@ -10,8 +10,8 @@ table, obstacle tables), written with exact float reprs, so
 from __future__ import annotations
 
 import json
-from planning.problem import Scenario
-from scenarios.scenario_file import scenario_from_dict, scenario_to_dict
+from motionlab.planning.problem import Scenario
+from motionlab.scenarios.scenario_file import scenario_from_dict, scenario_to_dict
 
 
 def scenario_to_json(scenario: Scenario) -> str:

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from scenarios.benchmark.worker import RunRecord
+from motionlab.scenarios.benchmark.worker import RunRecord
 
 Z_95 = 1.959963984540054
 """Two-sided 95% standard-normal quantile."""

@@ -8,10 +8,10 @@ from collections.abc import Sequence
 
 from tqdm import tqdm
 
-from scenarios.benchmark.executors import Backend
-from scenarios.benchmark.runs import RunSpec
-from scenarios.benchmark.store import ResultStore
-from scenarios.benchmark.worker import RunRecord
+from motionlab.scenarios.benchmark.executors import Backend
+from motionlab.scenarios.benchmark.runs import RunSpec
+from motionlab.scenarios.benchmark.store import ResultStore
+from motionlab.scenarios.benchmark.worker import RunRecord
 
 logger = logging.getLogger(__name__)
 

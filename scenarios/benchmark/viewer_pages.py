@@ -8,10 +8,10 @@ from pathlib import Path
 
 import numpy as np
 
-from scenarios.benchmark.runs import RunSpec
-from scenarios.benchmark.scenario_json import scenario_from_json
-from scenarios.benchmark.worker import RunRecord
-from scenarios.view import Viewer, add_scenario, animate_disk_path
+from motionlab.scenarios.benchmark.runs import RunSpec
+from motionlab.scenarios.benchmark.scenario_json import scenario_from_json
+from motionlab.scenarios.benchmark.worker import RunRecord
+from motionlab.scenarios.view import Viewer, add_scenario, animate_disk_path
 
 
 def best_records(records: Sequence[RunRecord]) -> dict[str, RunRecord]:

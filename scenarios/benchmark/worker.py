@@ -1,8 +1,8 @@
 """One seeded benchmark run, executed in a process that runs nothing else.
 
 OMPL's seed only takes effect before the first sampler exists in a process
-(see ``planning.solve``), so every run needs a fresh process. ``execute`` is
-what a pool worker calls; ``python -m scenarios.benchmark.worker`` runs one
+(see ``motionlab.planning.solve``), so every run needs a fresh process. ``execute`` is
+what a pool worker calls; ``python -m motionlab.scenarios.benchmark.worker`` runs one
 spec read as JSON from stdin and writes the record as JSON to stdout (the
 Dask back end uses this).
 
@@ -23,13 +23,13 @@ from typing import Any
 
 import numpy as np
 
-from geometry.shapes import ConvexPolygon, Disk, Pose2, Rectangle
-from planning.cspace import cspace_for
-from planning.solve import plan
-from planning.problem import Scenario
-from robots.disk_fleet import DiskFleet
-from scenarios.benchmark.runs import RunSpec, spec_from_json
-from scenarios.benchmark.scenario_json import scenario_from_json
+from motionlab.geometry.shapes import ConvexPolygon, Disk, Pose2, Rectangle
+from motionlab.planning.cspace import cspace_for
+from motionlab.planning.solve import plan
+from motionlab.planning.problem import Scenario
+from motionlab.robots.disk_fleet import DiskFleet
+from motionlab.scenarios.benchmark.runs import RunSpec, spec_from_json
+from motionlab.scenarios.benchmark.scenario_json import scenario_from_json
 
 logger = logging.getLogger(__name__)
 

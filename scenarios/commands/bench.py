@@ -14,18 +14,18 @@ import shlex
 from dataclasses import dataclass, fields
 from pathlib import Path
 
-from planning.planners import PLANNERS
-from scenarios.benchmark.executors import LOCAL_CLUSTER, make_backend, validate_jobs
-from scenarios.benchmark.outputs import write_outputs
-from scenarios.benchmark.plots import scaling_plots
-from scenarios.benchmark.report import ReportInputs, console_table
-from scenarios.benchmark.runs import DEFAULT_CONFIGS, SHORTCUT_SUFFIX, build_runs, parse_config, validate_sweep
-from scenarios.benchmark.scaling import ScalingOptions, run_scaling, scaling_section
-from scenarios.benchmark.store import ResultStore
-from scenarios.benchmark.sweep import run_sweep
-from scenarios.builtin import BUILDERS, INFEASIBLE
-from scenarios.catalog import resolve_scenario
-from scenarios.commands.output_dir import output_directory
+from motionlab.planning.planners import PLANNERS
+from motionlab.scenarios.benchmark.executors import LOCAL_CLUSTER, make_backend, validate_jobs
+from motionlab.scenarios.benchmark.outputs import write_outputs
+from motionlab.scenarios.benchmark.plots import scaling_plots
+from motionlab.scenarios.benchmark.report import ReportInputs, console_table
+from motionlab.scenarios.benchmark.runs import DEFAULT_CONFIGS, SHORTCUT_SUFFIX, build_runs, parse_config, validate_sweep
+from motionlab.scenarios.benchmark.scaling import ScalingOptions, run_scaling, scaling_section
+from motionlab.scenarios.benchmark.store import ResultStore
+from motionlab.scenarios.benchmark.sweep import run_sweep
+from motionlab.scenarios.builtin import BUILDERS, INFEASIBLE
+from motionlab.scenarios.catalog import resolve_scenario
+from motionlab.scenarios.commands.output_dir import output_directory
 
 @dataclass(frozen=True)
 class Sweep:

@@ -6,11 +6,11 @@ import argparse
 import json
 from pathlib import Path
 
-from planning.bug import ALGORITHMS, run_bug
-from scenarios.bug_figures import save_bug_figure
-from scenarios.bug_view import bug_scene
-from scenarios.bug_worlds import WORLDS, builtin_world, load_world
-from scenarios.commands.output_dir import output_directory
+from motionlab.planning.bug import ALGORITHMS, run_bug
+from motionlab.scenarios.bug_figures import save_bug_figure
+from motionlab.scenarios.bug_view import bug_scene
+from motionlab.scenarios.bug_worlds import WORLDS, builtin_world, load_world
+from motionlab.scenarios.commands.output_dir import output_directory
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:

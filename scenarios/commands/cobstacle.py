@@ -15,18 +15,18 @@ from typing import Any
 
 import numpy as np
 
-from geometry.minkowski import DiskMinkowskiSum, translating_cobstacle
-from geometry.polygons import validate_simple_polygon
-from geometry.shapes import ConvexPolygon
-from geometry.validation import GeometryInputError
-from planning.cobstacle_grid import CObstacleGrid, validated_obstacles
-from planning.disk_cobstacle import extrusion_mismatch, rotating_disk_cobstacle
-from planning.pr_cobstacle import pr_cobstacle
-from planning.sampled_cobstacle import sampled_cobstacle
-from robots.pr_arm import PRArm
-from scenarios import cobstacle_figures as figures
-from scenarios import cobstacle_view as scenes
-from scenarios.commands.output_dir import output_directory
+from motionlab.geometry.minkowski import DiskMinkowskiSum, translating_cobstacle
+from motionlab.geometry.polygons import validate_simple_polygon
+from motionlab.geometry.shapes import ConvexPolygon
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.cobstacle_grid import CObstacleGrid, validated_obstacles
+from motionlab.planning.disk_cobstacle import extrusion_mismatch, rotating_disk_cobstacle
+from motionlab.planning.pr_cobstacle import pr_cobstacle
+from motionlab.planning.sampled_cobstacle import sampled_cobstacle
+from motionlab.robots.pr_arm import PRArm
+from motionlab.scenarios import cobstacle_figures as figures
+from motionlab.scenarios import cobstacle_view as scenes
+from motionlab.scenarios.commands.output_dir import output_directory
 
 DEFAULT_OBSTACLE = "0,0 4,0 4,3 2,1.2 0,3"  # non-convex: a notch in the top
 DEFAULT_CONVEX = "3,3 6,3.5 5,6 2.5,5"

@@ -12,13 +12,13 @@ from typing import Any
 
 import numpy as np
 
-from geometry.validation import GeometryInputError
-from planning.cspace_grid import CSpaceGrid, GripperEnv, check_resolution, cspace_grid
-from planning.free_surface import export_surface, free_surface
-from planning.torus_components import GridPath, TorusComponents, grid_path, torus_components
-from scenarios.commands.output_dir import output_directory
-from scenarios.gripper_env import load_gripper_env
-from scenarios.gripper_view import cspace_view_html
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.cspace_grid import CSpaceGrid, GripperEnv, check_resolution, cspace_grid
+from motionlab.planning.free_surface import export_surface, free_surface
+from motionlab.planning.torus_components import GridPath, TorusComponents, grid_path, torus_components
+from motionlab.scenarios.commands.output_dir import output_directory
+from motionlab.scenarios.gripper_env import load_gripper_env
+from motionlab.scenarios.gripper_view import cspace_view_html
 
 
 def parse_resolution(text: str) -> tuple[int, int, int]:

@@ -15,19 +15,19 @@ from typing import Any
 
 import numpy as np
 
-from geometry.validation import GeometryInputError
-from planning.cspace import cspace_for
-from planning.dd_follow import commands_are_free, follow_plan
-from planning.lattice_search import LatticeOptions, lattice_search
-from planning.solve import plan
-from planning.planners import PLANNERS
-from planning.problem import Scenario
-from planning.se2_cobstacles import se2_cobstacles
-from robots.diff_drive import Command, wrap_angle
-from scenarios.commands.output_dir import output_directory
-from scenarios.ddrive_figures import save_cobstacle_figure, save_path_figure
-from scenarios.ddrive_room import ROOM_FILE, load_ddrive_scenario
-from scenarios.ddrive_view import ddrive_scene
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.cspace import cspace_for
+from motionlab.planning.dd_follow import commands_are_free, follow_plan
+from motionlab.planning.lattice_search import LatticeOptions, lattice_search
+from motionlab.planning.solve import plan
+from motionlab.planning.planners import PLANNERS
+from motionlab.planning.problem import Scenario
+from motionlab.planning.se2_cobstacles import se2_cobstacles
+from motionlab.robots.diff_drive import Command, wrap_angle
+from motionlab.scenarios.commands.output_dir import output_directory
+from motionlab.scenarios.ddrive_figures import save_cobstacle_figure, save_path_figure
+from motionlab.scenarios.ddrive_room import ROOM_FILE, load_ddrive_scenario
+from motionlab.scenarios.ddrive_view import ddrive_scene
 
 JSON_KEYS = ("status", "path", "commands", "final_pose", "length", "vertex_checks", "edge_checks", "seconds")
 CLOUD_RESOLUTION = (0.1, 0.1, math.pi / 12)

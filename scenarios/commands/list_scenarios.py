@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from scenarios.builtin import BUILDERS, INFEASIBLE, builtin_scenario
+from motionlab.scenarios.builtin import BUILDERS, INFEASIBLE, builtin_scenario
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:

@@ -7,12 +7,12 @@ import json
 import sys
 from pathlib import Path
 
-from planning.solve import PlanOptions, plan
-from planning.planners import PLANNERS
-from planning.result import PlanResult
-from scenarios.catalog import resolve_scenario
-from scenarios.live_server import DEFAULT_PORT, LiveServer, LiveServerError
-from scenarios.view import Viewer, plan_scene
+from motionlab.planning.solve import PlanOptions, plan
+from motionlab.planning.planners import PLANNERS
+from motionlab.planning.result import PlanResult
+from motionlab.scenarios.catalog import resolve_scenario
+from motionlab.scenarios.live_server import DEFAULT_PORT, LiveServer, LiveServerError
+from motionlab.scenarios.view import Viewer, plan_scene
 
 JSON_KEYS = (
     "solved",

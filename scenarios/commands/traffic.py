@@ -10,10 +10,10 @@ import argparse
 import json
 from pathlib import Path
 
-from scenarios.commands.output_dir import output_directory
-from scenarios.traffic import TrafficRun, simulate_traffic
-from scenarios.traffic_render import save_grid_png, save_traffic_gif, save_traffic_png
-from scenarios.traffic_view import save_traffic_html
+from motionlab.scenarios.commands.output_dir import output_directory
+from motionlab.scenarios.traffic import TrafficRun, simulate_traffic
+from motionlab.scenarios.traffic_render import save_grid_png, save_traffic_gif, save_traffic_png
+from motionlab.scenarios.traffic_view import save_traffic_html
 
 ALL_PAIRS_DEFAULT_LIMIT = 2000
 """Without --all-pairs/--no-all-pairs, all pairs runs only up to this many vehicles."""

@@ -10,9 +10,9 @@ import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from geometry.broadphase import FclBroadphase, SpatialGrid, all_pairs_collisions, fcl_manager_collisions
-from geometry.validation import GeometryInputError
-from geometry.vehicles import Fleet, VehicleShape
+from motionlab.geometry.broadphase import FclBroadphase, SpatialGrid, all_pairs_collisions, fcl_manager_collisions
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.vehicles import Fleet, VehicleShape
 
 CAR = VehicleShape.rectangle(4.5, 1.8, "car")
 TRUCK = VehicleShape.rectangle(12.0, 2.5, "truck")
@@ -142,7 +142,7 @@ def test_bad_input_gets_a_clear_error(build, message) -> None:
 
 
 def test_all_pairs_gives_the_same_answer_in_small_blocks(monkeypatch) -> None:
-    import geometry.broadphase as broadphase
+    from motionlab.geometry import broadphase
 
     fleet, poses = _crowd(np.random.default_rng(4), 300, [CAR, TRUCK], area=300 * 30.0)
     whole = all_pairs_collisions(fleet, poses)

@@ -12,10 +12,10 @@ import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from geometry import disk_fleet_kernels as kernels
-from geometry.fcl_shapes import fcl_collide, fcl_distance
-from geometry.obstacle_set import ObstacleSet
-from geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle, Shape
+from motionlab.geometry import disk_fleet_kernels as kernels
+from motionlab.geometry.fcl_shapes import fcl_collide, fcl_distance
+from motionlab.geometry.obstacle_set import ObstacleSet
+from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle, Shape
 
 POINTS_PER_CASE = 40
 CONTACT_BAND = 1e-5

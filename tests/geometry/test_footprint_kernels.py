@@ -10,10 +10,10 @@ import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from geometry.footprint_fcl import FclFootprint
-from geometry.footprint_kernels import FootprintKernel, hulls_hit_disk, hulls_hit_polygon, pair_normals, place
-from geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle
-from geometry.validation import GeometryInputError
+from motionlab.geometry.footprint_fcl import FclFootprint
+from motionlab.geometry.footprint_kernels import FootprintKernel, hulls_hit_disk, hulls_hit_polygon, pair_normals, place
+from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle
+from motionlab.geometry.validation import GeometryInputError
 
 FOOTPRINTS = {
     "pentagon": np.array([[-0.25, -0.25], [0.3, -0.25], [0.35, 0.0], [0.3, 0.25], [-0.25, 0.25]]),

@@ -9,9 +9,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial import ConvexHull
 
-from geometry.minkowski import DiskMinkowskiSum, convex_minkowski_sum, polygon_distance, translating_cobstacle
-from geometry.shapes import ConvexPolygon
-from geometry.validation import GeometryInputError
+from motionlab.geometry.minkowski import DiskMinkowskiSum, convex_minkowski_sum, polygon_distance, translating_cobstacle
+from motionlab.geometry.shapes import ConvexPolygon
+from motionlab.geometry.validation import GeometryInputError
 
 
 def star_polygon(rng: np.random.Generator, k: int) -> np.ndarray:

@@ -10,8 +10,8 @@ import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from geometry.fcl_shapes import fcl_collide
-from geometry.obb import (
+from motionlab.geometry.fcl_shapes import fcl_collide
+from motionlab.geometry.obb import (
     as_boxes,
     boxes_from_shapes,
     obb_overlap,
@@ -19,8 +19,8 @@ from geometry.obb import (
     point_box_distance,
     shapes_from_boxes,
 )
-from geometry.shapes import OrientedBox, Pose2
-from geometry.validation import GeometryInputError
+from motionlab.geometry.shapes import OrientedBox, Pose2
+from motionlab.geometry.validation import GeometryInputError
 
 
 def random_boxes(rng: np.random.Generator, n: int) -> np.ndarray:

@@ -8,14 +8,14 @@ import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from geometry.polygons import (
+from motionlab.geometry.polygons import (
     point_in_polygon,
     polygons_collide,
     polygons_collide_batch,
     validate_simple_polygon,
     validate_simple_polygons,
 )
-from geometry.validation import GeometryInputError
+from motionlab.geometry.validation import GeometryInputError
 
 MAX_VERTICES = 10
 

@@ -8,8 +8,8 @@ import shapely
 from hypothesis import given
 from hypothesis import strategies as st
 
-from geometry.segments import line_intersection, segments_collide, segments_collide_batch
-from geometry.validation import GeometryInputError
+from motionlab.geometry.segments import line_intersection, segments_collide, segments_collide_batch
+from motionlab.geometry.validation import GeometryInputError
 
 
 def _cross(p: np.ndarray, q: np.ndarray) -> float:

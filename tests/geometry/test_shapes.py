@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle
-from geometry.validation import GeometryInputError
+from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle
+from motionlab.geometry.validation import GeometryInputError
 
 
 @pytest.mark.parametrize(

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from geometry.validation import GeometryInputError, finite_array, finite_points
+from motionlab.geometry.validation import GeometryInputError, finite_array, finite_points
 
 
 @pytest.mark.parametrize("shape", [(2,), (4, 2), (3, 5, 2)])

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 import shapely
 
-from geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle
-from geometry.world import CollisionWorld
+from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle
+from motionlab.geometry.world import CollisionWorld
 
 OBSTACLES = {
     "table": Rectangle(1.0, 1.0, 2.0, 1.5),

@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 import shapely
 
-from geometry.shapes import Rectangle
-from geometry.validation import GeometryInputError
-from planning.bug import ALGORITHMS, BugObstacle, BugOptions, BugResult, BugWorld, run_bug
-from scenarios.bug_worlds import WORLDS, builtin_world
+from motionlab.geometry.shapes import Rectangle
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.bug import ALGORITHMS, BugObstacle, BugOptions, BugResult, BugWorld, run_bug
+from motionlab.scenarios.bug_worlds import WORLDS, builtin_world
 
 EXPECTED = {
     "open": {"bug_a": "reached", "bug1": "reached", "bug2": "reached"},

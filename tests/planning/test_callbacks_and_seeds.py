@@ -7,9 +7,9 @@ import sys
 
 import pytest
 
-from planning import plan
-from planning.cspace import DiskFleetCSpace
-from planning.problem import Scenario
+from motionlab.planning import plan
+from motionlab.planning.cspace import DiskFleetCSpace
+from motionlab.planning.problem import Scenario
 from tests.conftest import REPO_ROOT
 
 
@@ -46,7 +46,7 @@ def _failing_after(method: str, calls: int) -> type[DiskFleetCSpace]:
 )
 def test_errors_inside_callbacks_reach_the_caller(monkeypatch, big_circle: Scenario, planner: str, method: str) -> None:
     failing = _failing_after(method, calls=5)
-    monkeypatch.setattr(sys.modules["planning.solve"], "cspace_for", failing)
+    monkeypatch.setattr(sys.modules["motionlab.planning.solve"], "cspace_for", failing)
     with pytest.raises(SensorFailure, match=f"{method} failed on call 6"):
         plan(big_circle, planner, time_limit=5.0)
 
@@ -58,8 +58,8 @@ def _run(code: str) -> subprocess.CompletedProcess[str]:
 def test_importing_and_planning_exits_cleanly() -> None:
     """ompl 1.7.0 double-frees at exit unless its dll_loader is disabled (exit code 139)."""
     completed = _run(
-        "from planning import plan\n"
-        "from scenarios.builtin import builtin_scenario\n"
+        "from motionlab.planning import plan\n"
+        "from motionlab.scenarios.builtin import builtin_scenario\n"
         "r = plan(builtin_scenario('empty'), 'rrtconnect', 5.0, seed=1)\n"
         "assert r.solved\n"
     )
@@ -68,8 +68,8 @@ def test_importing_and_planning_exits_cleanly() -> None:
 
 PATH_DIGEST = (
     "import hashlib, sys\n"
-    "from planning import plan\n"
-    "from scenarios.builtin import builtin_scenario\n"
+    "from motionlab.planning import plan\n"
+    "from motionlab.scenarios.builtin import builtin_scenario\n"
     "r = plan(builtin_scenario(sys.argv[1]), sys.argv[2], 10.0, seed=int(sys.argv[3]))\n"
     "print(r.solved, hashlib.sha256(r.path.tobytes()).hexdigest())\n"
 )
@@ -102,8 +102,8 @@ def test_different_seeds_give_different_paths() -> None:
 
 def test_a_second_seed_in_one_process_is_refused() -> None:
     completed = _run(
-        "from planning import plan, SeedError\n"
-        "from scenarios.builtin import builtin_scenario\n"
+        "from motionlab.planning import plan, SeedError\n"
+        "from motionlab.scenarios.builtin import builtin_scenario\n"
         "s = builtin_scenario('empty')\n"
         "plan(s, 'rrtconnect', 5.0, seed=1)\n"
         "plan(s, 'rrtconnect', 5.0, seed=1)\n"

@@ -6,14 +6,14 @@ import numpy as np
 import pytest
 import shapely
 
-from geometry.fcl_shapes import fcl_collide
-from geometry.minkowski import DiskMinkowskiSum
-from geometry.shapes import ConvexPolygon, Pose2
-from geometry.validation import GeometryInputError
-from planning.disk_cobstacle import extrusion_mismatch, rotating_disk_cobstacle
-from planning.pr_cobstacle import pr_cobstacle
-from planning.sampled_cobstacle import place_polygon, sampled_cobstacle
-from robots.pr_arm import PRArm
+from motionlab.geometry.fcl_shapes import fcl_collide
+from motionlab.geometry.minkowski import DiskMinkowskiSum
+from motionlab.geometry.shapes import ConvexPolygon, Pose2
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.disk_cobstacle import extrusion_mismatch, rotating_disk_cobstacle
+from motionlab.planning.pr_cobstacle import pr_cobstacle
+from motionlab.planning.sampled_cobstacle import place_polygon, sampled_cobstacle
+from motionlab.robots.pr_arm import PRArm
 
 OBSTACLES = [
     np.array([[5.0, 3.0], [9.0, 3.0], [9.0, 7.0], [5.0, 7.0]]),

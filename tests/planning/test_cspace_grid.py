@@ -8,15 +8,15 @@ import fcl
 import numpy as np
 import pytest
 
-from geometry.fcl_shapes import to_fcl
-from geometry.obb import obb_overlap, shapes_from_boxes
-from geometry.validation import GeometryInputError
-from planning import cspace_grid as cspace_grid_module
-from planning import grid_memory
-from planning.cspace_grid import FREE, SELF, CSpaceGrid, GripperEnv, check_resolution, cspace_grid, self_collision_map
-from planning.gripper_fcl import FclGripperChecker
-from robots.gripper import GRIPPER_BOXES, Gripper
-from scenarios.gripper_env import load_gripper_env, sample_env_paths
+from motionlab.geometry.fcl_shapes import to_fcl
+from motionlab.geometry.obb import obb_overlap, shapes_from_boxes
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning import cspace_grid as cspace_grid_module
+from motionlab.planning import grid_memory
+from motionlab.planning.cspace_grid import FREE, SELF, CSpaceGrid, GripperEnv, check_resolution, cspace_grid, self_collision_map
+from motionlab.planning.gripper_fcl import FclGripperChecker
+from motionlab.robots.gripper import GRIPPER_BOXES, Gripper
+from motionlab.scenarios.gripper_env import load_gripper_env, sample_env_paths
 
 ENVS = {path.stem: load_gripper_env(path) for path in sample_env_paths()}
 

@@ -5,11 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from geometry.shapes import Rectangle
-from geometry.validation import GeometryInputError
-from planning._ompl import ob
-from planning.disk_space import DiskFleetStateSpace
-from robots.disk_fleet import DiskFleet
+from motionlab.geometry.shapes import Rectangle
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning._ompl import ob
+from motionlab.planning.disk_space import DiskFleetStateSpace
+from motionlab.robots.disk_fleet import DiskFleet
 
 
 def test_each_subspace_is_the_workspace_shrunk_by_its_radius() -> None:

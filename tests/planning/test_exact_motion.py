@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle
-from planning.cspace import cspace_for
-from planning.problem import Scenario
-from robots.disk_fleet import DiskFleet
+from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle
+from motionlab.planning.cspace import cspace_for
+from motionlab.planning.problem import Scenario
+from motionlab.robots.disk_fleet import DiskFleet
 
 STEP = 1e-4
 """Largest move of any disk between two densely checked states (workspace units)."""

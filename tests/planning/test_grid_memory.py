@@ -7,17 +7,17 @@ from collections.abc import Callable
 import numpy as np
 import pytest
 
-from geometry.minkowski import DiskMinkowskiSum
-from geometry.validation import GeometryInputError
-from planning import grid_memory
-from planning.disk_cobstacle import rotating_disk_cobstacle
-from planning.grid_memory import require_grid_fits
-from planning.lattice_search import LatticeOptions, lattice_search
-from planning.pr_cobstacle import pr_cobstacle
-from planning.sampled_cobstacle import sampled_cobstacle
-from robots.pr_arm import PRArm
-from scenarios.cli import main
-from scenarios.ddrive_room import ROOM_FILE, load_ddrive_scenario
+from motionlab.geometry.minkowski import DiskMinkowskiSum
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning import grid_memory
+from motionlab.planning.disk_cobstacle import rotating_disk_cobstacle
+from motionlab.planning.grid_memory import require_grid_fits
+from motionlab.planning.lattice_search import LatticeOptions, lattice_search
+from motionlab.planning.pr_cobstacle import pr_cobstacle
+from motionlab.planning.sampled_cobstacle import sampled_cobstacle
+from motionlab.robots.pr_arm import PRArm
+from motionlab.scenarios.cli import main
+from motionlab.scenarios.ddrive_room import ROOM_FILE, load_ddrive_scenario
 
 SQUARE = np.array([[2.0, 2.0], [4.0, 2.0], [4.0, 4.0], [2.0, 4.0]])
 TRIANGLE = np.array([[-0.5, -0.3], [0.5, -0.3], [0.0, 0.5]])

@@ -7,15 +7,15 @@ import math
 import numpy as np
 import pytest
 
-from geometry.footprint_fcl import FclFootprint
-from geometry.shapes import Disk, Pose2, Rectangle
-from geometry.validation import GeometryInputError
-from planning.cspace import cspace_for
-from planning.dd_follow import commands_are_free, dd_path_follow
-from planning.lattice_search import LatticeOptions, lattice_search
-from planning.problem import Scenario
-from robots.diff_drive import DiffDrive
-from scenarios.ddrive_room import load_ddrive_scenario
+from motionlab.geometry.footprint_fcl import FclFootprint
+from motionlab.geometry.shapes import Disk, Pose2, Rectangle
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.cspace import cspace_for
+from motionlab.planning.dd_follow import commands_are_free, dd_path_follow
+from motionlab.planning.lattice_search import LatticeOptions, lattice_search
+from motionlab.planning.problem import Scenario
+from motionlab.robots.diff_drive import DiffDrive
+from motionlab.scenarios.ddrive_room import load_ddrive_scenario
 
 FOOTPRINT = np.array([[-0.25, -0.25], [0.3, -0.25], [0.35, 0.0], [0.3, 0.25], [-0.25, 0.25]])
 ROBOT = DiffDrive(0.4, 0.2, FOOTPRINT)

@@ -5,13 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from geometry.shapes import Rectangle
-from geometry.validation import GeometryInputError
-from planning import PLANNERS, PlanOptions, UnknownPlannerError, plan
-from planning.fcl_disk_checker import FclDiskFleetCSpace
-from planning.problem import Scenario
-from robots.disk_fleet import DiskFleet
-from scenarios.builtin import INFEASIBLE, builtin_scenario
+from motionlab.geometry.shapes import Rectangle
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning import PLANNERS, PlanOptions, UnknownPlannerError, plan
+from motionlab.planning.fcl_disk_checker import FclDiskFleetCSpace
+from motionlab.planning.problem import Scenario
+from motionlab.robots.disk_fleet import DiskFleet
+from motionlab.scenarios.builtin import INFEASIBLE, builtin_scenario
 
 DENSE_STEP = 0.002
 """Largest move of any disk between two fcl-checked states when re-verifying a path."""

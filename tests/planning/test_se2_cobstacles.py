@@ -7,11 +7,11 @@ import math
 import numpy as np
 import pytest
 
-from geometry.footprint_fcl import FclFootprint
-from geometry.footprint_kernels import FootprintKernel
-from geometry.validation import GeometryInputError
-from planning.se2_cobstacles import se2_cobstacles
-from scenarios.ddrive_room import load_ddrive_scenario
+from motionlab.geometry.footprint_fcl import FclFootprint
+from motionlab.geometry.footprint_kernels import FootprintKernel
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.se2_cobstacles import se2_cobstacles
+from motionlab.scenarios.ddrive_room import load_ddrive_scenario
 
 
 @pytest.fixture(scope="module")

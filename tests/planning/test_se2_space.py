@@ -7,16 +7,16 @@ import math
 import numpy as np
 import pytest
 
-from geometry.footprint_fcl import FclFootprint
-from geometry.validation import GeometryInputError
-from planning.cspace import ScenarioError, cspace_for
-from planning.dd_follow import commands_are_free, dd_path_follow
-from planning.solve import PlanOptions, plan
-from planning.planners import PLANNERS
-from planning.problem import Scenario
-from robots.diff_drive import steer
-from scenarios.ddrive_room import ROOM_FILE, load_ddrive_scenario
-from scenarios.scenario_file import ScenarioFileError, load_scenario
+from motionlab.geometry.footprint_fcl import FclFootprint
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.cspace import ScenarioError, cspace_for
+from motionlab.planning.dd_follow import commands_are_free, dd_path_follow
+from motionlab.planning.solve import PlanOptions, plan
+from motionlab.planning.planners import PLANNERS
+from motionlab.planning.problem import Scenario
+from motionlab.robots.diff_drive import steer
+from motionlab.scenarios.ddrive_room import ROOM_FILE, load_ddrive_scenario
+from motionlab.scenarios.scenario_file import ScenarioFileError, load_scenario
 
 
 @pytest.fixture(scope="module")

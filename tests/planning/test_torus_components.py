@@ -11,10 +11,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from geometry.validation import GeometryInputError
-from planning.cspace_grid import cspace_grid
-from planning.torus_components import grid_path, nearest_cell, torus_components
-from scenarios.gripper_env import DATA_DIR, load_gripper_env
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.cspace_grid import cspace_grid
+from motionlab.planning.torus_components import grid_path, nearest_cell, torus_components
+from motionlab.scenarios.gripper_env import DATA_DIR, load_gripper_env
 
 Cell = tuple[int, int, int]
 

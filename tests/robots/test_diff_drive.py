@@ -10,8 +10,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
-from geometry.validation import GeometryInputError
-from robots.diff_drive import DiffDrive, steer
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.robots.diff_drive import DiffDrive, steer
 
 FOOTPRINT = [[-0.25, -0.25], [0.3, -0.25], [0.35, 0.0], [0.3, 0.25], [-0.25, 0.25]]
 ROBOT = DiffDrive(0.4, 0.2, FOOTPRINT)

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from geometry.validation import GeometryInputError
-from robots.disk_fleet import DiskFleet
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.robots.disk_fleet import DiskFleet
 
 
 @pytest.mark.parametrize(

@@ -9,9 +9,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from geometry.obb import place_boxes
-from geometry.validation import GeometryInputError
-from robots.gripper import BOX_NAMES, GRIPPER_BOXES, GRIPPER_LOCAL, HALF_WIDTH, Gripper
+from motionlab.geometry.obb import place_boxes
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.robots.gripper import BOX_NAMES, GRIPPER_BOXES, GRIPPER_LOCAL, HALF_WIDTH, Gripper
 
 ROBOT = Gripper(0.5, -0.25, 2.0, 1.5)
 angles = st.tuples(*[st.floats(-2 * math.pi, 2 * math.pi)] * 3).map(np.array)

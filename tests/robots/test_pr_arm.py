@@ -9,8 +9,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from geometry.validation import GeometryInputError
-from robots.pr_arm import PRArm
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.robots.pr_arm import PRArm
 
 
 def test_default_limits_match_the_exercise() -> None:

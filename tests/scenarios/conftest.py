@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from planning import PlanOptions, PlanResult, plan
-from planning.problem import Scenario
-from scenarios.traffic import HighwayOptions, TrafficRun, simulate_traffic
+from motionlab.planning import PlanOptions, PlanResult, plan
+from motionlab.planning.problem import Scenario
+from motionlab.scenarios.traffic import HighwayOptions, TrafficRun, simulate_traffic
 
 
 @pytest.fixture(scope="session")

@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from planning.bug import run_bug
-from scenarios.bug_worlds import DATA, WORLDS, builtin_world
-from scenarios.cli import main
+from motionlab.planning.bug import run_bug
+from motionlab.scenarios.bug_worlds import DATA, WORLDS, builtin_world
+from motionlab.scenarios.cli import main
 
 
 @pytest.mark.parametrize("algorithm", ["bug_a", "bug1", "bug2"])

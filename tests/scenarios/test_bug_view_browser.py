@@ -6,12 +6,12 @@ from pathlib import Path
 
 import numpy as np
 
-from geometry.minkowski import DiskMinkowskiSum
-from planning.bug import run_bug
-from planning.disk_cobstacle import rotating_disk_cobstacle
-from scenarios.bug_view import PATH_COLORS, bug_scene
-from scenarios.bug_worlds import builtin_world
-from scenarios.cobstacle_view import COBSTACLE_COLOR, surface_scene
+from motionlab.geometry.minkowski import DiskMinkowskiSum
+from motionlab.planning.bug import run_bug
+from motionlab.planning.disk_cobstacle import rotating_disk_cobstacle
+from motionlab.scenarios.bug_view import PATH_COLORS, bug_scene
+from motionlab.scenarios.bug_worlds import builtin_world
+from motionlab.scenarios.cobstacle_view import COBSTACLE_COLOR, surface_scene
 from tests.scenarios.browser_support import (
     BROWSER_TEST,
     canvas_pixels,

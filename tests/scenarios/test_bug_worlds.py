@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from scenarios.bug_worlds import WORLDS, WorldFileError, builtin_world, parse_world
+from motionlab.scenarios.bug_worlds import WORLDS, WorldFileError, builtin_world, parse_world
 
 HEADER = "bounds 0 0 20 10\nstart 1 5\ngoal 19 5\n"
 

@@ -11,7 +11,7 @@ import pytest
 import shapely
 from PIL import Image
 
-from scenarios.cli import main
+from motionlab.scenarios.cli import main
 
 
 def run_json(capsys: pytest.CaptureFixture[str], tmp_path: Path, *args: str) -> dict:

@@ -10,10 +10,10 @@ import numpy as np
 import pytest
 import trimesh
 
-from planning.cspace_grid import cspace_grid
-from planning.torus_components import torus_components
-from scenarios.cli import main
-from scenarios.gripper_env import DATA_DIR, load_gripper_env
+from motionlab.planning.cspace_grid import cspace_grid
+from motionlab.planning.torus_components import torus_components
+from motionlab.scenarios.cli import main
+from motionlab.scenarios.gripper_env import DATA_DIR, load_gripper_env
 
 CLUTTERED = str(DATA_DIR / "gripper_cluttered.env")
 DISCONNECTED = str(DATA_DIR / "gripper_disconnected.env")

@@ -8,11 +8,11 @@ import math
 import numpy as np
 import pytest
 
-from planning.dd_follow import dd_path_follow
-from planning.lattice_search import LatticeOptions, lattice_search
-from planning.se2_cobstacles import se2_cobstacles
-from scenarios.ddrive_room import ROOM_FILE, load_ddrive_scenario
-from scenarios.ddrive_view import ddrive_scene
+from motionlab.planning.dd_follow import dd_path_follow
+from motionlab.planning.lattice_search import LatticeOptions, lattice_search
+from motionlab.planning.se2_cobstacles import se2_cobstacles
+from motionlab.scenarios.ddrive_room import ROOM_FILE, load_ddrive_scenario
+from motionlab.scenarios.ddrive_view import ddrive_scene
 
 KEYS = {"status", "path", "commands", "final_pose", "length", "vertex_checks", "edge_checks", "seconds"}
 

@@ -8,12 +8,12 @@ import sys
 from pathlib import Path
 
 MODULES = (
-    "scenarios.benchmark.plots",
-    "scenarios.bug_figures",
-    "scenarios.cobstacle_figures",
-    "scenarios.ddrive_figures",
-    "scenarios.gripper_figures",
-    "scenarios.traffic_render",
+    "motionlab.scenarios.benchmark.plots",
+    "motionlab.scenarios.bug_figures",
+    "motionlab.scenarios.cobstacle_figures",
+    "motionlab.scenarios.ddrive_figures",
+    "motionlab.scenarios.gripper_figures",
+    "motionlab.scenarios.traffic_render",
 )
 
 PROBE = f"""

@@ -7,8 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from geometry.validation import GeometryInputError
-from scenarios.gripper_env import load_gripper_env, parse_gripper_env, sample_env_paths
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.scenarios.gripper_env import load_gripper_env, parse_gripper_env, sample_env_paths
 
 ROBOT_LINE = "0 0 2.0 1.5 0"
 

@@ -7,13 +7,13 @@ import math
 import numpy as np
 import pytest
 
-from geometry.validation import GeometryInputError
-from planning.cspace_grid import cspace_grid
-from planning.free_surface import free_surface
-from planning.torus_components import grid_path
-from robots.gripper import BOX_NAMES
-from scenarios.gripper_env import DATA_DIR, load_gripper_env
-from scenarios.gripper_view import SWEEP_FRAMES, gripper_scene, sweep_configurations
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.cspace_grid import cspace_grid
+from motionlab.planning.free_surface import free_surface
+from motionlab.planning.torus_components import grid_path
+from motionlab.robots.gripper import BOX_NAMES
+from motionlab.scenarios.gripper_env import DATA_DIR, load_gripper_env
+from motionlab.scenarios.gripper_view import SWEEP_FRAMES, gripper_scene, sweep_configurations
 
 
 def test_sweep_turns_one_joint_once() -> None:

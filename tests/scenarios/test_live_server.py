@@ -10,9 +10,9 @@ import urllib.request
 import psutil
 import pytest
 
-from geometry.shapes import Disk
-from scenarios.live_server import LiveServer, loopback_host
-from scenarios.view import Viewer
+from motionlab.geometry.shapes import Disk
+from motionlab.scenarios.live_server import LiveServer, loopback_host
+from motionlab.scenarios.view import Viewer
 
 
 def non_loopback_ipv4() -> str | None:

@@ -6,8 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from scenarios.cli import main
-from scenarios.commands.output_dir import output_directory
+from motionlab.scenarios.cli import main
+from motionlab.scenarios.commands.output_dir import output_directory
 
 COMMANDS = {
     "bug": (["bug", "--world", "enclosed", "--algorithm", "bug1"], "bug_enclosed_bug1.png"),

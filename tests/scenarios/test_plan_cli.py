@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from scenarios.builtin import builtin_scenario
+from motionlab.scenarios.builtin import builtin_scenario
 from tests.conftest import REPO_ROOT
 
 JSON_KEYS = {"solved", "exact", "time_to_first_solution_s", "total_time_s", "length", "min_clearance", "path", "state_checks", "edge_checks"}
@@ -74,7 +74,7 @@ def test_ompl_free_commands_do_not_load_ompl(tmp_path: Path) -> None:
     """``motionlab bug`` imports only its own command module, so OMPL (and its exit crash) stays out."""
     code = (
         "import sys\n"
-        "from scenarios.cli import main\n"
+        "from motionlab.scenarios.cli import main\n"
         f"rc = main(['bug', '--world', 'scenarios/data/bug_maze.world', '--algorithm', 'bug1', '--json', '--out', {str(tmp_path)!r}])\n"
         "print('ompl loaded:', 'ompl' in sys.modules, 'rc:', rc)\n"
     )

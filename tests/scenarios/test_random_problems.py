@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from geometry.shapes import Disk, Pose2
-from geometry.validation import GeometryInputError
-from planning.fcl_disk_checker import FclDiskFleetCSpace
-from scenarios.random_problems import random_disk_scenario
+from motionlab.geometry.shapes import Disk, Pose2
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.fcl_disk_checker import FclDiskFleetCSpace
+from motionlab.scenarios.random_problems import random_disk_scenario
 
 
 @pytest.mark.parametrize("n", [2, 5, 9])

@@ -7,10 +7,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle
-from geometry.validation import GeometryInputError
-from scenarios.builtin import BUILDERS, builtin_scenario
-from scenarios.scenario_file import load_scenario, scenario_to_toml
+from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.scenarios.builtin import BUILDERS, builtin_scenario
+from motionlab.scenarios.scenario_file import load_scenario, scenario_to_toml
 
 EXAMPLE = """
 name = "example"

@@ -5,7 +5,7 @@ from __future__ import annotations
 import socket
 from pathlib import Path
 
-from scenarios.live_server import PORT_ATTEMPTS
+from motionlab.scenarios.live_server import PORT_ATTEMPTS
 
 FIRST_PORT = 47000
 """Far from the default 7000, so the live-server tests running in parallel are not disturbed."""

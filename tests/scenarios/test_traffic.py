@@ -9,11 +9,11 @@ import pytest
 import shapely
 from PIL import Image
 
-from geometry.broadphase import all_pairs_collisions
-from geometry.validation import GeometryInputError
-from scenarios.traffic import HighwayOptions, initial_traffic, poses, simulate_traffic
-from scenarios.traffic_render import focus_step, save_grid_png, save_traffic_gif, save_traffic_png
-from scenarios.traffic_view import PARKED_Z, shown_frames, traffic_viewer, vehicle_tracks
+from motionlab.geometry.broadphase import all_pairs_collisions
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.scenarios.traffic import HighwayOptions, initial_traffic, poses, simulate_traffic
+from motionlab.scenarios.traffic_render import focus_step, save_grid_png, save_traffic_gif, save_traffic_png
+from motionlab.scenarios.traffic_view import PARKED_Z, shown_frames, traffic_viewer, vehicle_tracks
 
 
 def shapely_pair_counts(run) -> list[int]:

@@ -7,8 +7,8 @@ import json
 import pytest
 from PIL import Image
 
-from scenarios.cli import main
-from scenarios.traffic import simulate_traffic
+from motionlab.scenarios.cli import main
+from motionlab.scenarios.traffic import simulate_traffic
 
 
 def run_json(capsys: pytest.CaptureFixture[str], *args: str) -> dict:

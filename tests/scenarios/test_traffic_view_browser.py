@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 
-from scenarios.traffic_render import focus_step
-from scenarios.traffic_view import save_traffic_html, shown_frames
+from motionlab.scenarios.traffic_render import focus_step
+from motionlab.scenarios.traffic_view import save_traffic_html, shown_frames
 from tests.scenarios.browser_support import (
     BROWSER_TEST,
     canvas_pixels,

@@ -1,4 +1,4 @@
-"""Scene construction and bad input of ``scenarios.view``, checked on the recorded meshcat commands."""
+"""Scene construction and bad input of ``motionlab.scenarios.view``, checked on the recorded meshcat commands."""
 
 from __future__ import annotations
 
@@ -15,11 +15,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from shapely.geometry import Polygon
 
-from geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle
-from geometry.validation import GeometryInputError
-from planning.cspace import cspace_for
-from planning.result import PlannerGraph, checked_planner_graph
-from scenarios.view import (
+from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.cspace import cspace_for
+from motionlab.planning.result import PlannerGraph, checked_planner_graph
+from motionlab.scenarios.view import (
     COLLIDING_COLOR,
     Viewer,
     add_cspace_mesh,

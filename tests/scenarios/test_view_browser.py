@@ -12,10 +12,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from planning.problem import Scenario
-from planning.result import PlanResult
-from scenarios.live_server import LiveServer
-from scenarios.view import Viewer, plan_scene, robot_color
+from motionlab.planning.problem import Scenario
+from motionlab.planning.result import PlanResult
+from motionlab.scenarios.live_server import LiveServer
+from motionlab.scenarios.view import Viewer, plan_scene, robot_color
 from tests.scenarios.browser_support import (
     BROWSER_TEST,
     canvas_pixels,

@@ -6,9 +6,9 @@ from pathlib import Path
 
 import pytest
 
-from scenarios.benchmark.store import read_records
-from scenarios.benchmark.worker import RunRecord
-from scenarios.cli import main
+from motionlab.scenarios.benchmark.store import read_records
+from motionlab.scenarios.benchmark.worker import RunRecord
+from motionlab.scenarios.cli import main
 
 SCENARIOS = ("empty", "barrier")
 PLANNERS = ("rrtconnect", "prmstar+shortcut")

@@ -12,8 +12,8 @@ from pathlib import Path
 
 import pytest
 
-from scenarios.benchmark.store import read_records
-from scenarios.cli import main
+from motionlab.scenarios.benchmark.store import read_records
+from motionlab.scenarios.cli import main
 
 
 @pytest.mark.parametrize(
@@ -38,7 +38,7 @@ def test_bad_arguments_give_one_clear_line(tmp_path: Path, capsys: pytest.Captur
     assert not (tmp_path / "out" / "results.jsonl").exists()
 
 
-BENCH = ["-m", "scenarios.cli", "bench", "--scenarios", "empty", "--planners", "prmstar", "--seeds", "6", "--time", "0.4", "--jobs", "1", "--quiet"]
+BENCH = ["-m", "motionlab.scenarios.cli", "bench", "--scenarios", "empty", "--planners", "prmstar", "--seeds", "6", "--time", "0.4", "--jobs", "1", "--quiet"]
 
 
 def _start(out: Path) -> subprocess.Popen[bytes]:

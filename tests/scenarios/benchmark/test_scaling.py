@@ -9,11 +9,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from scenarios.benchmark.runs import RunSpec, parse_config
-from scenarios.benchmark.scaling import ScalingOptions, run_scaling, scaling_scenario, scaling_specs
-from scenarios.benchmark.store import ResultStore, read_records
-from scenarios.benchmark.worker import RunRecord
-from scenarios.cli import main
+from motionlab.scenarios.benchmark.runs import RunSpec, parse_config
+from motionlab.scenarios.benchmark.scaling import ScalingOptions, run_scaling, scaling_scenario, scaling_specs
+from motionlab.scenarios.benchmark.store import ResultStore, read_records
+from motionlab.scenarios.benchmark.worker import RunRecord
+from motionlab.scenarios.cli import main
 
 
 @pytest.mark.parametrize("disks", [2, 5, 9])

@@ -9,7 +9,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 from scipy.stats import binomtest
 
-from scenarios.benchmark.stats import quartiles, wilson_interval
+from motionlab.scenarios.benchmark.stats import quartiles, wilson_interval
 
 
 @pytest.mark.parametrize(
