@@ -26,9 +26,9 @@ _EXPORTS = {
     "PlanOptions": "motionlab.planning.solve",
     "PlanResult": "motionlab.planning.result",
     "Scenario": "motionlab.planning.problem",
-    "load_scenario": "motionlab.scenarios.scenario_file",
-    "builtin_scenario": "motionlab.scenarios.builtin",
-    "Viewer": "motionlab.scenarios.view",
+    "load_scenario": "motionlab.scenarios.problems.toml_format",
+    "builtin_scenario": "motionlab.scenarios.disks.builtin",
+    "Viewer": "motionlab.scenarios.viewer.scene",
 }
 """Public name -> the module that defines it."""
 
@@ -38,9 +38,9 @@ if TYPE_CHECKING:
     from motionlab.planning.problem import Scenario
     from motionlab.planning.result import PlanResult
     from motionlab.planning.solve import PlanOptions, plan
-    from motionlab.scenarios.builtin import builtin_scenario
-    from motionlab.scenarios.scenario_file import load_scenario
-    from motionlab.scenarios.view import Viewer
+    from motionlab.scenarios.disks.builtin import builtin_scenario
+    from motionlab.scenarios.problems.toml_format import load_scenario
+    from motionlab.scenarios.viewer.scene import Viewer
 
 
 def __getattr__(name: str) -> Any:

@@ -8,7 +8,7 @@ every virtual call on it (``distance``, ``interpolate``, ``copyState``),
 made hundreds of times per nearest-neighbour query, first looks up a Python
 override. The R^2 component of an ``SE2StateSpace`` is built in C++ and has
 no wrapper, so the subspaces are taken from there. Measured with
-``python -m motionlab.scenarios.bench_ompl_wrappers``: the same seeded RRT search
+``python -m motionlab.scenarios.disks.bench_ompl_wrappers``: the same seeded RRT search
 (identical edge checks) finishes 1.5-2x sooner.
 """
 

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from motionlab.planning.problem import Scenario
-from motionlab.scenarios.builtin import builtin_scenario
+from motionlab.scenarios.disks.builtin import builtin_scenario
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 

@@ -10,7 +10,7 @@ Local pool
     warm spares are forked ahead of time so a finished worker is replaced
     without waiting. (``ProcessPoolExecutor(max_tasks_per_child=1)`` forks
     the replacement only after the old worker has exited, which measured
-    tens of milliseconds per run.) See ``motionlab.scenarios.bench_runner``.
+    tens of milliseconds per run.) See ``motionlab.scenarios.benchmark.throughput``.
 Dask
     ``--dask ADDRESS`` connects to a running scheduler; ``--dask local``
     starts a ``LocalCluster`` on 127.0.0.1 with one single-threaded worker

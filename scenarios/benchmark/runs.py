@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from motionlab.planning.planners import planner_spec
 from motionlab.planning.problem import Scenario
-from motionlab.scenarios.benchmark.scenario_json import scenario_to_json
+from motionlab.scenarios.problems.json_format import scenario_to_json
 
 SHORTCUT_SUFFIX = "+shortcut"
 """Appended to a planner name to simplify its path with OMPL's ``PathSimplifier``."""
@@ -78,7 +78,7 @@ class RunSpec:
     scenario
         Name used for grouping in tables and plots (several problem instances may share it).
     scenario_json
-        The scenario as canonical JSON text (``motionlab.scenarios.benchmark.scenario_json``).
+        The scenario as canonical JSON text (``motionlab.scenarios.problems.json_format``).
     config
         Planner configuration.
     seed

@@ -18,12 +18,12 @@ from motionlab.geometry.shapes import Disk, Pose2
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.benchmark.executors import Backend
 from motionlab.scenarios.benchmark.runs import FIRST_SEED, PlannerConfig, RunSpec, validate_sweep
-from motionlab.scenarios.benchmark.scenario_json import scenario_to_json
+from motionlab.scenarios.problems.json_format import scenario_to_json
 from motionlab.scenarios.benchmark.stats import ConfigSummary, summarize
 from motionlab.scenarios.benchmark.store import ResultStore
 from motionlab.scenarios.benchmark.sweep import run_sweep
 from motionlab.scenarios.benchmark.worker import RunRecord
-from motionlab.scenarios.random_problems import random_disk_scenario
+from motionlab.scenarios.disks.random_problems import random_disk_scenario
 
 
 @dataclass(frozen=True)

@@ -9,9 +9,10 @@ from pathlib import Path
 import numpy as np
 
 from motionlab.scenarios.benchmark.runs import RunSpec
-from motionlab.scenarios.benchmark.scenario_json import scenario_from_json
+from motionlab.scenarios.problems.json_format import scenario_from_json
 from motionlab.scenarios.benchmark.worker import RunRecord
-from motionlab.scenarios.view import Viewer, add_scenario, animate_disk_path
+from motionlab.scenarios.disks.scene import add_scenario, animate_disk_path
+from motionlab.scenarios.viewer.scene import Viewer
 
 
 def best_records(records: Sequence[RunRecord]) -> dict[str, RunRecord]:

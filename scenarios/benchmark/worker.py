@@ -29,7 +29,7 @@ from motionlab.planning.solve import plan
 from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
 from motionlab.scenarios.benchmark.runs import RunSpec, spec_from_json
-from motionlab.scenarios.benchmark.scenario_json import scenario_from_json
+from motionlab.scenarios.problems.json_format import scenario_from_json
 
 logger = logging.getLogger(__name__)
 

@@ -9,7 +9,7 @@ import shapely
 from motionlab.geometry.shapes import Rectangle
 from motionlab.geometry.validation import GeometryInputError
 from motionlab.planning.bug import ALGORITHMS, BugObstacle, BugOptions, BugResult, BugWorld, run_bug
-from motionlab.scenarios.bug_worlds import WORLDS, builtin_world
+from motionlab.scenarios.bug.worlds import WORLDS, builtin_world
 
 EXPECTED = {
     "open": {"bug_a": "reached", "bug1": "reached", "bug2": "reached"},

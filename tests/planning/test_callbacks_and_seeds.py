@@ -59,7 +59,7 @@ def test_importing_and_planning_exits_cleanly() -> None:
     """ompl 1.7.0 double-frees at exit unless its dll_loader is disabled (exit code 139)."""
     completed = _run(
         "from motionlab.planning import plan\n"
-        "from motionlab.scenarios.builtin import builtin_scenario\n"
+        "from motionlab.scenarios.disks.builtin import builtin_scenario\n"
         "r = plan(builtin_scenario('empty'), 'rrtconnect', 5.0, seed=1)\n"
         "assert r.solved\n"
     )
@@ -69,7 +69,7 @@ def test_importing_and_planning_exits_cleanly() -> None:
 PATH_DIGEST = (
     "import hashlib, sys\n"
     "from motionlab.planning import plan\n"
-    "from motionlab.scenarios.builtin import builtin_scenario\n"
+    "from motionlab.scenarios.disks.builtin import builtin_scenario\n"
     "r = plan(builtin_scenario(sys.argv[1]), sys.argv[2], 10.0, seed=int(sys.argv[3]))\n"
     "print(r.solved, hashlib.sha256(r.path.tobytes()).hexdigest())\n"
 )
@@ -103,7 +103,7 @@ def test_different_seeds_give_different_paths() -> None:
 def test_a_second_seed_in_one_process_is_refused() -> None:
     completed = _run(
         "from motionlab.planning import plan, SeedError\n"
-        "from motionlab.scenarios.builtin import builtin_scenario\n"
+        "from motionlab.scenarios.disks.builtin import builtin_scenario\n"
         "s = builtin_scenario('empty')\n"
         "plan(s, 'rrtconnect', 5.0, seed=1)\n"
         "plan(s, 'rrtconnect', 5.0, seed=1)\n"

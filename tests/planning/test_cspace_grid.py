@@ -16,7 +16,7 @@ from motionlab.planning import grid_memory
 from motionlab.planning.cspace_grid import FREE, SELF, CSpaceGrid, GripperEnv, check_resolution, cspace_grid, self_collision_map
 from motionlab.planning.gripper_fcl import FclGripperChecker
 from motionlab.robots.gripper import GRIPPER_BOXES, Gripper
-from motionlab.scenarios.gripper_env import load_gripper_env, sample_env_paths
+from motionlab.scenarios.gripper.env import load_gripper_env, sample_env_paths
 
 ENVS = {path.stem: load_gripper_env(path) for path in sample_env_paths()}
 

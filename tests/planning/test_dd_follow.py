@@ -14,7 +14,7 @@ from motionlab.planning.cspace import cspace_for
 from motionlab.planning.dd_follow import DEFAULT_WHEEL_SPEED, commands_are_free, dd_path_follow, follow_plan
 from motionlab.planning.lattice_search import LatticeOptions, lattice_search
 from motionlab.robots.diff_drive import DiffDrive
-from motionlab.scenarios.ddrive_room import load_ddrive_scenario
+from motionlab.scenarios.ddrive.room import load_ddrive_scenario
 
 FOOTPRINT = [[-0.25, -0.25], [0.3, -0.25], [0.35, 0.0], [0.3, 0.25], [-0.25, 0.25]]
 ROBOT = DiffDrive(0.4, 0.2, FOOTPRINT)

@@ -11,7 +11,7 @@ import trimesh
 
 from motionlab.planning.cspace_grid import cspace_grid
 from motionlab.planning.free_surface import export_surface, free_surface
-from motionlab.scenarios.gripper_env import load_gripper_env, sample_env_paths
+from motionlab.scenarios.gripper.env import load_gripper_env, sample_env_paths
 
 
 def glued(mesh: trimesh.Trimesh, shape: tuple[int, ...]) -> trimesh.Trimesh:

@@ -17,7 +17,7 @@ from motionlab.planning.pr_cobstacle import pr_cobstacle
 from motionlab.planning.sampled_cobstacle import sampled_cobstacle
 from motionlab.robots.pr_arm import PRArm
 from motionlab.scenarios.cli import main
-from motionlab.scenarios.ddrive_room import ROOM_FILE, load_ddrive_scenario
+from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario
 
 SQUARE = np.array([[2.0, 2.0], [4.0, 2.0], [4.0, 4.0], [2.0, 4.0]])
 TRIANGLE = np.array([[-0.5, -0.3], [0.5, -0.3], [0.0, 0.5]])

@@ -15,7 +15,7 @@ from motionlab.planning.dd_follow import commands_are_free, dd_path_follow
 from motionlab.planning.lattice_search import LatticeOptions, lattice_search
 from motionlab.planning.problem import Scenario
 from motionlab.robots.diff_drive import DiffDrive
-from motionlab.scenarios.ddrive_room import load_ddrive_scenario
+from motionlab.scenarios.ddrive.room import load_ddrive_scenario
 
 FOOTPRINT = np.array([[-0.25, -0.25], [0.3, -0.25], [0.35, 0.0], [0.3, 0.25], [-0.25, 0.25]])
 ROBOT = DiffDrive(0.4, 0.2, FOOTPRINT)

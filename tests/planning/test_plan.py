@@ -11,7 +11,7 @@ from motionlab.planning import PLANNERS, PlanOptions, UnknownPlannerError, plan
 from motionlab.planning.fcl_disk_checker import FclDiskFleetCSpace
 from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
-from motionlab.scenarios.builtin import INFEASIBLE, builtin_scenario
+from motionlab.scenarios.disks.builtin import INFEASIBLE, builtin_scenario
 
 DENSE_STEP = 0.002
 """Largest move of any disk between two fcl-checked states when re-verifying a path."""

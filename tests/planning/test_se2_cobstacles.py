@@ -11,7 +11,7 @@ from motionlab.geometry.footprint_fcl import FclFootprint
 from motionlab.geometry.footprint_kernels import FootprintKernel
 from motionlab.geometry.validation import GeometryInputError
 from motionlab.planning.se2_cobstacles import se2_cobstacles
-from motionlab.scenarios.ddrive_room import load_ddrive_scenario
+from motionlab.scenarios.ddrive.room import load_ddrive_scenario
 
 
 @pytest.fixture(scope="module")

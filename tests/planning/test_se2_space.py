@@ -15,8 +15,8 @@ from motionlab.planning.solve import PlanOptions, plan
 from motionlab.planning.planners import PLANNERS
 from motionlab.planning.problem import Scenario
 from motionlab.robots.diff_drive import steer
-from motionlab.scenarios.ddrive_room import ROOM_FILE, load_ddrive_scenario
-from motionlab.scenarios.scenario_file import ScenarioFileError, load_scenario
+from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario
+from motionlab.scenarios.problems.toml_format import ScenarioFileError, load_scenario
 
 
 @pytest.fixture(scope="module")

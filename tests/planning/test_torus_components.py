@@ -14,7 +14,7 @@ from hypothesis.extra.numpy import arrays
 from motionlab.geometry.validation import GeometryInputError
 from motionlab.planning.cspace_grid import cspace_grid
 from motionlab.planning.torus_components import grid_path, nearest_cell, torus_components
-from motionlab.scenarios.gripper_env import DATA_DIR, load_gripper_env
+from motionlab.scenarios.gripper.env import DATA_DIR, load_gripper_env
 
 Cell = tuple[int, int, int]
 

@@ -6,7 +6,7 @@ import pytest
 
 from motionlab.planning import PlanOptions, PlanResult, plan
 from motionlab.planning.problem import Scenario
-from motionlab.scenarios.traffic import HighwayOptions, TrafficRun, simulate_traffic
+from motionlab.scenarios.traffic.simulation import HighwayOptions, TrafficRun, simulate_traffic
 
 
 @pytest.fixture(scope="session")

@@ -9,11 +9,11 @@ from pathlib import Path
 
 MODULES = (
     "motionlab.scenarios.benchmark.plots",
-    "motionlab.scenarios.bug_figures",
-    "motionlab.scenarios.cobstacle_figures",
-    "motionlab.scenarios.ddrive_figures",
-    "motionlab.scenarios.gripper_figures",
-    "motionlab.scenarios.traffic_render",
+    "motionlab.scenarios.bug.figures",
+    "motionlab.scenarios.cobstacle.figures",
+    "motionlab.scenarios.ddrive.figures",
+    "motionlab.scenarios.gripper.figures",
+    "motionlab.scenarios.traffic.figures",
 )
 
 PROBE = f"""

@@ -104,7 +104,7 @@ def test_infeasible_scenario_has_no_success_and_no_path(bench_records: list[RunR
 
 
 def test_feasible_paths_start_and_end_at_the_scenario(bench_records: list[RunRecord]) -> None:
-    from motionlab.scenarios.builtin import builtin_scenario
+    from motionlab.scenarios.disks.builtin import builtin_scenario
 
     empty = builtin_scenario("empty")
     for record in (r for r in bench_records if r.scenario == "empty"):

@@ -16,8 +16,8 @@ from motionlab.planning.planners import UnknownPlannerError
 from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
 from motionlab.scenarios.benchmark.runs import FIRST_SEED, PlannerConfig, build_runs, parse_config, spec_from_json, spec_to_json
-from motionlab.scenarios.benchmark.scenario_json import scenario_from_json, scenario_to_json
-from motionlab.scenarios.builtin import BUILDERS, builtin_scenario
+from motionlab.scenarios.problems.json_format import scenario_from_json, scenario_to_json
+from motionlab.scenarios.disks.builtin import BUILDERS, builtin_scenario
 
 
 @pytest.mark.parametrize(
@@ -62,7 +62,7 @@ def test_key_changes_with_every_ingredient() -> None:
 def test_key_is_stable_across_processes() -> None:
     code = (
         "from motionlab.scenarios.benchmark.runs import build_runs, parse_config\n"
-        "from motionlab.scenarios.builtin import builtin_scenario\n"
+        "from motionlab.scenarios.disks.builtin import builtin_scenario\n"
         "print(build_runs([builtin_scenario('empty')], [parse_config('rrt')], 1, 0.5)[0].key)"
     )
     other = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()

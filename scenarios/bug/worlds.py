@@ -1,0 +1,169 @@
+"""Load bug-algorithm worlds from ``.world`` text files.
+
+Format: one item per line; ``#`` starts a comment; blank lines are ignored.
+Coordinates are workspace units::
+
+    bounds  0 0 20 10                 # xmin ymin xmax ymax
+    start   1 5                       # x y
+    goal    19 5                      # x y
+    polygon wall  8 2  12 2  12 8  8 8
+    polygon ring  2 2  6 2  6 6  2 6
+    hole    ring  3 3  5 3  5 5  3 5  # a hole in the polygon named "ring"
+
+``polygon NAME x1 y1 x2 y2 ...`` is a simple polygon (convex or not, at least
+three vertices, either orientation). ``hole NAME ...`` cuts a hole in an
+earlier polygon of that name. ``bounds``, ``start`` and ``goal`` appear
+exactly once. Every error names the file, the line and the field, e.g.
+``trap.world:4: polygon 'u': not simple: edges 0 and 2 intersect``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from motionlab.geometry.shapes import Rectangle
+from motionlab.geometry.validation import GeometryInputError, finite_array
+from motionlab.planning.bug.world import BugObstacle, BugWorld
+
+DATA = Path(__file__).parent / "data"
+
+WORLDS = {
+    "open": "bug_open.world",
+    "maze": "bug_maze.world",
+    "trap": "bug_trap.world",
+    "enclosed": "bug_enclosed.world",
+}
+"""Built-in worlds by name (files under ``scenarios/bug/data``)."""
+
+
+class WorldFileError(GeometryInputError):
+    """A ``.world`` file is malformed; the message starts with ``file:line:``."""
+
+
+@dataclass
+class _Polygon:
+    line: int
+    outer: np.ndarray
+    holes: list[np.ndarray] = field(default_factory=list)
+
+
+def _numbers(words: list[str], where: str, item: str, count: int | None) -> np.ndarray:
+    try:
+        values = [float(w) for w in words]
+    except ValueError:
+        raise WorldFileError(f"{where}: {item}: expected numbers, got {' '.join(words)!r}") from None
+    if count is not None and len(values) != count:
+        raise WorldFileError(f"{where}: {item}: expected {count} numbers, got {len(values)}")
+    try:
+        return finite_array(values, item, (len(values),))
+    except GeometryInputError as error:
+        raise WorldFileError(f"{where}: {error}") from None
+
+
+def _vertices(words: list[str], where: str, item: str) -> np.ndarray:
+    values = _numbers(words, where, item, None)
+    if len(values) % 2:
+        raise WorldFileError(f"{where}: {item}: expected x y pairs, got an odd count of {len(values)} numbers")
+    return values.reshape(-1, 2)
+
+
+def parse_world(text: str, source: str = "<string>") -> BugWorld:
+    """Parse ``.world`` text (module docstring) into a validated ``BugWorld``.
+
+    Parameters
+    ----------
+    text
+        File contents.
+    source
+        File name used in error messages.
+
+    Raises
+    ------
+    WorldFileError
+        Naming ``source:line`` and the field for any malformed or inconsistent item.
+    """
+    singles: dict[str, tuple[int, np.ndarray]] = {}
+    polygons: dict[str, _Polygon] = {}
+    counts = {"bounds": 4, "start": 2, "goal": 2}
+    for number, raw in enumerate(text.splitlines(), start=1):
+        words = raw.split("#", 1)[0].split()
+        if not words:
+            continue
+        where, keyword = f"{source}:{number}", words[0]
+        if keyword in counts:
+            if keyword in singles:
+                raise WorldFileError(f"{where}: {keyword}: already given on line {singles[keyword][0]}")
+            singles[keyword] = (number, _numbers(words[1:], where, keyword, counts[keyword]))
+        elif keyword in ("polygon", "hole"):
+            if len(words) < 2:
+                raise WorldFileError(f"{where}: {keyword}: expected a name and vertices")
+            name = words[1]
+            vertices = _vertices(words[2:], where, f"{keyword} {name!r}")
+            if keyword == "polygon":
+                if name in polygons:
+                    raise WorldFileError(f"{where}: polygon {name!r}: name already used on line {polygons[name].line}")
+                polygons[name] = _Polygon(number, vertices)
+            elif name not in polygons:
+                raise WorldFileError(f"{where}: hole {name!r}: no earlier polygon named {name!r}")
+            else:
+                polygons[name].holes.append(vertices)
+        else:
+            raise WorldFileError(
+                f"{where}: unknown keyword {keyword!r}; expected bounds, start, goal, polygon or hole"
+            )
+    for keyword in counts:
+        if keyword not in singles:
+            raise WorldFileError(f"{source}: {keyword}: missing (expected one '{keyword}' line)")
+    xmin, ymin, xmax, ymax = (float(v) for v in singles["bounds"][1])
+    try:
+        bounds = Rectangle(xmin, ymin, xmax, ymax)
+    except GeometryInputError as error:
+        raise WorldFileError(f"{source}:{singles['bounds'][0]}: bounds: {error}") from None
+    try:
+        obstacles = tuple(
+            BugObstacle(name, p.outer, tuple(p.holes), label=f"{source}:{p.line}: polygon {name!r}")
+            for name, p in polygons.items()
+        )
+        return BugWorld(
+            bounds,
+            singles["start"][1],
+            singles["goal"][1],
+            obstacles,
+            start_label=f"{source}:{singles['start'][0]}: start",
+            goal_label=f"{source}:{singles['goal'][0]}: goal",
+        )
+    except WorldFileError:
+        raise
+    except GeometryInputError as error:
+        raise WorldFileError(str(error)) from None
+
+
+def load_world(path: str | Path) -> BugWorld:
+    """Read and parse a ``.world`` file.
+
+    Raises
+    ------
+    FileNotFoundError
+        If the file does not exist.
+    WorldFileError
+        If it is not UTF-8 text (message names the file) or malformed
+        (message names file, line and field).
+    """
+    file = Path(path)
+    if not file.is_file():
+        raise FileNotFoundError(f"{file}: no such world file")
+    try:
+        text = file.read_text(encoding="utf-8")
+    except UnicodeDecodeError as error:
+        raise WorldFileError(f"{file}: not a UTF-8 text world file (byte {error.start} is {error.object[error.start]:#04x})") from None
+    return parse_world(text, file.name)
+
+
+def builtin_world(name: str) -> BugWorld:
+    """A built-in world by name (a key of ``WORLDS``)."""
+    if name not in WORLDS:
+        raise GeometryInputError(f"world: unknown {name!r}; expected one of {', '.join(WORLDS)}")
+    return load_world(DATA / WORLDS[name])

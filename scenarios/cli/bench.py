@@ -1,0 +1,122 @@
+"""``motionlab bench``: compare planners over scenarios and seeds, or run the N-disk scaling study.
+
+Writes into ``--out``: results.csv and results.jsonl (one row per run; a
+rerun resumes), OMPL benchmark logs under logs/, the Planner Arena database
+benchmark.db, PNG plots, best-path viewer pages and report.md. Prints the
+summary table and the report path.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shlex
+from dataclasses import dataclass, fields
+from pathlib import Path
+
+from motionlab.planning.planners import PLANNERS
+from motionlab.scenarios.benchmark.executors import LOCAL_CLUSTER, make_backend, validate_jobs
+from motionlab.scenarios.benchmark.outputs import write_outputs
+from motionlab.scenarios.benchmark.plots import scaling_plots
+from motionlab.scenarios.benchmark.report import ReportInputs, console_table
+from motionlab.scenarios.benchmark.runs import DEFAULT_CONFIGS, SHORTCUT_SUFFIX, build_runs, parse_config, validate_sweep
+from motionlab.scenarios.benchmark.scaling import ScalingOptions, run_scaling, scaling_section
+from motionlab.scenarios.benchmark.store import ResultStore
+from motionlab.scenarios.benchmark.sweep import run_sweep
+from motionlab.scenarios.disks.builtin import BUILDERS, INFEASIBLE
+from motionlab.scenarios.problems.catalog import resolve_scenario
+from motionlab.scenarios.cli.output_dir import output_directory
+
+@dataclass(frozen=True)
+class Sweep:
+    """What to run: scenario names or files, planner configuration names, seeds per configuration, budget (s)."""
+
+    scenarios: tuple[str, ...]
+    planners: tuple[str, ...]
+    seeds: int
+    time: float
+
+
+DEMO = Sweep(tuple(BUILDERS), DEFAULT_CONFIGS, 10, 2.0)
+"""What ``--demo`` runs: every built-in scenario, the default planners, 10 seeds, 2 s."""
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser("bench", help="benchmark planners over scenarios and seeds")
+    parser.add_argument("--scenarios", nargs="+", metavar="NAME_OR_FILE", help="built-in names or TOML files (default: all built-ins)")
+    parser.add_argument(
+        "--planners",
+        nargs="+",
+        metavar="CONFIG",
+        help=f"planner names ({', '.join(PLANNERS)}), each optionally with {SHORTCUT_SUFFIX} (default: {' '.join(DEFAULT_CONFIGS)})",
+    )
+    parser.add_argument("--seeds", type=int, metavar="N", help="runs per planner and scenario, seeds 1..N (default 10)")
+    parser.add_argument("--time", type=float, metavar="S", help="time budget per run in seconds (default 2)")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, metavar="J", help="worker processes (default: CPU count)")
+    parser.add_argument("--dask", metavar="ADDRESS", help=f"run on a Dask scheduler at ADDRESS, or '{LOCAL_CLUSTER}' for a loopback LocalCluster")
+    parser.add_argument("--out", type=Path, default=Path("out/bench"), metavar="DIR", help="output directory (default out/bench)")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+    parser.add_argument("--demo", action="store_true", help="the short demo: all built-ins, default planners, 10 seeds, 2 s")
+    parser.add_argument("--scaling", action="store_true", help="N-disk scaling study (N = 2, 3, ... until success collapses)")
+    parser.add_argument("--max-disks", type=int, default=ScalingOptions.max_disks, metavar="N", help="largest N of --scaling")
+    parser.set_defaults(handler=run)
+
+
+def _sweep(args: argparse.Namespace) -> Sweep:
+    chosen = {field.name: getattr(args, field.name) for field in fields(Sweep)}
+    if args.demo:
+        given = [f"--{name}" for name, value in chosen.items() if value is not None]
+        if given or args.scaling:
+            raise ValueError(f"--demo: fixes scenarios, planners, seeds and time; drop {', '.join(given) or '--scaling'}")
+        return DEMO
+    defaults = {field.name: getattr(DEMO, field.name) for field in fields(Sweep)}
+    values = {name: defaults[name] if value is None else value for name, value in chosen.items()}
+    return Sweep(tuple(values["scenarios"]), tuple(values["planners"]), int(values["seeds"]), float(values["time"]))
+
+
+def _command(args: argparse.Namespace, sweep: Sweep) -> str:
+    """The equivalent explicit command line, for the report."""
+    words = ["motionlab", "bench"]
+    words += ["--scaling", "--max-disks", str(args.max_disks)] if args.scaling else ["--scenarios", *sweep.scenarios]
+    words += ["--planners", *sweep.planners, "--seeds", str(sweep.seeds), "--time", f"{sweep.time:g}"]
+    words += ["--dask", args.dask] if args.dask else ["--jobs", str(args.jobs)]
+    return shlex.join([*words, "--out", str(args.out)])
+
+
+def run(args: argparse.Namespace) -> int:
+    sweep = _sweep(args)
+    configs = [parse_config(name) for name in sweep.planners]
+    seeds, time_limit = sweep.seeds, sweep.time
+    validate_sweep(seeds, time_limit)
+    validate_jobs(args.jobs)
+    output_directory(args.out)
+    if args.scaling and args.scenarios is not None:
+        raise ValueError("--scaling: generates its own random problems; drop --scenarios")
+    options = ScalingOptions(max_disks=args.max_disks) if args.scaling else None
+    scenarios = [] if args.scaling else [resolve_scenario(name) for name in sweep.scenarios]
+    store = ResultStore(args.out)
+    backend = make_backend(args.jobs, args.dask)
+    try:
+        if options is not None:
+            result = run_scaling(configs, seeds, time_limit, store, backend, options, show_progress=not args.quiet)
+            records, specs = result.records, result.specs
+            plot = scaling_plots(result.summaries, result.disk_counts, args.out / "scaling.png")
+            extra: tuple[str, ...] = (scaling_section(result, plot.name),)
+        else:
+            specs = build_runs(scenarios, configs, seeds, time_limit)
+            records = run_sweep(specs, store, backend, show_progress=not args.quiet)
+            extra = ()
+    finally:
+        backend.close()
+    inputs = ReportInputs(
+        command=_command(args, sweep),
+        time_limit_s=time_limit,
+        seeds=seeds,
+        runs=len(records),
+        infeasible=INFEASIBLE,
+        extra_sections=extra,
+    )
+    report, summaries = write_outputs(records, specs, args.out, inputs)
+    print(console_table(summaries))
+    print(f"report: {report}")
+    return 0

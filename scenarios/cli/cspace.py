@@ -1,0 +1,144 @@
+"""``motionlab cspace ENVFILE``: the gripper's free C-space on a grid, its components and surface."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import tempfile
+import webbrowser
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.cspace_grid import CSpaceGrid, GripperEnv, check_resolution, cspace_grid
+from motionlab.planning.free_surface import export_surface, free_surface
+from motionlab.planning.torus_components import GridPath, TorusComponents, grid_path, torus_components
+from motionlab.scenarios.cli.output_dir import output_directory
+from motionlab.scenarios.gripper.env import load_gripper_env
+from motionlab.scenarios.gripper.scene import cspace_view_html
+
+
+def parse_resolution(text: str) -> tuple[int, int, int]:
+    """``"100,100,100"`` or ``"64"`` -> validated (n1, n2, n3)."""
+    parts = [p.strip() for p in text.split(",")]
+    if len(parts) not in (1, 3) or not all(p.lstrip("-").isdigit() for p in parts):
+        raise GeometryInputError(f"--res: expected 1 or 3 comma-separated integers like 100,100,100, got {text!r}")
+    return check_resolution([int(p) for p in parts] * (3 if len(parts) == 1 else 1))
+
+
+def parse_configuration(text: str, field: str) -> tuple[float, float, float]:
+    """``"0.1,2,3.1"`` -> three joint angles in radians."""
+    parts = text.split(",")
+    try:
+        values = [float(p) for p in parts]
+    except ValueError:
+        values = []
+    if len(values) != 3 or not all(math.isfinite(v) for v in values):
+        raise GeometryInputError(f"{field}: expected 3 comma-separated angles in radians like 0,1.5,3, got {text!r}")
+    return values[0], values[1], values[2]
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    """Add the ``cspace`` sub-command."""
+    parser = subparsers.add_parser(
+        "cspace",
+        help="free C-space of the 3-link gripper on a grid",
+        description="Sample the gripper's C-space (3-torus) on a grid; report free fraction and "
+        "components; optionally write the grid, the free-space surface and a viewer page.",
+    )
+    parser.add_argument("envfile", type=Path, help="gripper environment file (see README, section gripper)")
+    parser.add_argument(
+        "--res", default="100,100,100", help="grid points per joint: n or n1,n2,n3 (default 100,100,100)"
+    )
+    mode = parser.add_mutually_exclusive_group()
+    mode.add_argument("--no-self", action="store_true", help="ignore self-collision (link 1 against the gripper)")
+    mode.add_argument("--self-only", action="store_true", help="ignore obstacles: the self-collision-only map")
+    parser.add_argument("--out", type=Path, help="write grid.npz, free.stl, free.glb and view.html into this directory")
+    parser.add_argument("--view", action="store_true", help="open view.html in a web browser")
+    parser.add_argument("--json", action="store_true", help="print the summary as JSON")
+    parser.add_argument(
+        "--connect",
+        nargs=2,
+        metavar=("Q1", "Q2"),
+        help="two configurations a,b,c (radians): same free component? then a grid path",
+    )
+    parser.set_defaults(handler=run)
+
+
+def _summary(env: GripperEnv, grid: CSpaceGrid, components: TorusComponents, path: GridPath | None) -> dict[str, Any]:
+    summary: dict[str, Any] = {
+        "env": env.name,
+        "resolution": list(grid.resolution),
+        "self_collision": grid.self_collision,
+        "obstacles": len(env.obstacles),
+        "free_fraction": grid.free_fraction,
+        "seconds": grid.seconds,
+        "configs_per_s": grid.configs_per_s,
+        "components": components.count,
+        "largest_component_cells": int(components.sizes().max(initial=0)),
+    }
+    if path is not None:
+        summary["connect"] = {
+            "start_cell": list(path.start_cell),
+            "goal_cell": list(path.goal_cell),
+            "connected": path.connected,
+            "path_cells": len(path.cells),
+            "reason": path.reason,
+        }
+    return summary
+
+
+def _write_outputs(
+    out: Path, env: GripperEnv, grid: CSpaceGrid, components: TorusComponents, path: GridPath | None
+) -> Path:
+    output_directory(out)
+    np.savez_compressed(
+        out / "grid.npz",
+        free=grid.free,
+        labels=grid.labels,
+        components=components.labels,
+        resolution=np.array(grid.resolution),
+        obstacle_names=np.array(env.obstacle_names, dtype=str),
+        path_cells=path.cells if path is not None else np.empty((0, 3), dtype=np.int64),
+    )
+    mesh = free_surface(grid.free)
+    export_surface(mesh, out)
+    return cspace_view_html(env, grid, mesh, path, out / "view.html")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Compute the grid, components and optional outputs; print a summary."""
+    resolution = parse_resolution(args.res)
+    configs = [parse_configuration(q, f"--connect Q{i}") for i, q in enumerate(args.connect or (), start=1)]
+    env = load_gripper_env(args.envfile)
+    if args.self_only:
+        env = env.without_obstacles()
+    grid = cspace_grid(env, resolution, self_collision=not args.no_self)
+    components = torus_components(grid.free)
+    path = grid_path(grid.free, configs[0], configs[1]) if configs else None
+    html = None
+    if args.out is not None or args.view:
+        out = args.out if args.out is not None else Path(tempfile.mkdtemp(prefix="motionlab-cspace-"))
+        html = _write_outputs(out, env, grid, components, path)
+    summary = _summary(env, grid, components, path)
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        print(
+            f"{env.name}: {grid.resolution[0]}x{grid.resolution[1]}x{grid.resolution[2]} grid, "
+            f"free fraction {grid.free_fraction:.4f}, {components.count} components, "
+            f"{grid.seconds:.3f} s ({grid.configs_per_s:.3g} configs/s)"
+        )
+        if path is not None:
+            verdict = f"not connected: {path.reason}"
+            if path.connected:
+                verdict = f"connected by a {len(path.cells)}-cell grid path"
+            print(f"connect {path.start_cell} -> {path.goal_cell}: {verdict}")
+        if html is not None:
+            print(f"wrote {html.parent}")
+    if args.view and html is not None:
+        webbrowser.open(html.as_uri())
+    return 0

@@ -1,0 +1,149 @@
+"""``motionlab ddrive``: plan a differential drive through a room, on the SE(2) lattice or with OMPL, and
+turn the path into wheel commands."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import tempfile
+import time
+import webbrowser
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.cspace import cspace_for
+from motionlab.planning.dd_follow import commands_are_free, follow_plan
+from motionlab.planning.lattice_search import LatticeOptions, lattice_search
+from motionlab.planning.solve import plan
+from motionlab.planning.planners import PLANNERS
+from motionlab.planning.problem import Scenario
+from motionlab.planning.se2_cobstacles import se2_cobstacles
+from motionlab.robots.diff_drive import Command, wrap_angle
+from motionlab.scenarios.cli.output_dir import output_directory
+from motionlab.scenarios.ddrive.figures import save_cobstacle_figure, save_path_figure
+from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario
+from motionlab.scenarios.ddrive.scene import ddrive_scene
+
+JSON_KEYS = ("status", "path", "commands", "final_pose", "length", "vertex_checks", "edge_checks", "seconds")
+CLOUD_RESOLUTION = (0.1, 0.1, math.pi / 12)
+"""C-obstacle grid of the viewer page and figure (workspace units, workspace units, rad)."""
+
+
+@dataclass(frozen=True)
+class DriveOutcome:
+    """A planned path, its wheel commands and the planner's measurements."""
+
+    status: str
+    path: np.ndarray
+    commands: tuple[Command, ...]
+    length: float
+    vertex_checks: int
+    edge_checks: int
+    seconds: float
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    """Add the ``ddrive`` sub-command."""
+    parser = subparsers.add_parser(
+        "ddrive",
+        help="differential drive in a room: SE(2) lattice search or OMPL, then wheel commands",
+        description="Plan the differential-drive robot of a room file (default: the built-in kitchen) on an "
+        "SE(2) lattice or with an OMPL planner, then convert the path into wheel commands (spin, drive, spin).",
+    )
+    parser.add_argument("--scenario", type=Path, default=ROOM_FILE, metavar="FILE", help="room TOML file (default: built-in room)")
+    parser.add_argument("--res", type=float, default=0.1, help="lattice cell size (workspace units, default 0.1)")
+    parser.add_argument("--headings", type=int, default=8, help="lattice headings, 4 or 8 (default 8)")
+    parser.add_argument("--planner", default="grid", help=f"grid, or an OMPL planner: {', '.join(PLANNERS)}")
+    parser.add_argument("--algorithm", choices=("astar", "dijkstra"), default="astar", help="grid search (default astar)")
+    parser.add_argument(
+        "--edge-check", choices=("sampled", "swept"), default="sampled", help="grid edge check (default sampled: 10 configurations)"
+    )
+    parser.add_argument("--time", type=float, default=5.0, metavar="S", help="OMPL time budget in seconds (default 5)")
+    parser.add_argument("--seed", type=int, default=None, help="OMPL seed")
+    parser.add_argument(
+        "--wheel-speed", type=float, default=None, metavar="RAD_S", help="wheel speed of the commands (default: the robot's limit)"
+    )
+    parser.add_argument("--out", type=Path, help="write path.png, cobstacles.png, view.html and result.json into this directory")
+    parser.add_argument("--view", action="store_true", help="open the viewer page in a web browser")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.set_defaults(handler=run)
+
+
+def _solve(scenario: Scenario, args: argparse.Namespace) -> tuple[str, np.ndarray, float, int, int, float]:
+    if args.planner == "grid":
+        options = LatticeOptions(resolution=args.res, headings=args.headings, algorithm=args.algorithm, edge_check=args.edge_check)
+        r = lattice_search(scenario, options)
+        return r.status, r.path, r.cost, r.vertex_checks, r.edge_checks, r.seconds
+    if args.planner not in PLANNERS:
+        raise GeometryInputError(f"--planner: expected grid or one of {', '.join(PLANNERS)}, got {args.planner!r}")
+    t0 = time.perf_counter()
+    result = plan(scenario, args.planner, time_limit=args.time, seed=args.seed)
+    seconds = time.perf_counter() - t0
+    status = "solved" if result.solved else "unsolved"
+    return status, result.path, result.length, result.state_checks, result.edge_checks, seconds
+
+
+def drive(scenario: Scenario, args: argparse.Namespace) -> DriveOutcome:
+    """Plan and convert to wheel commands as the arguments say."""
+    status, path, length, vertex_checks, edge_checks, seconds = _solve(scenario, args)
+    commands = follow_plan(path, scenario.robot, args.wheel_speed).commands if len(path) else ()
+    return DriveOutcome(status, path, commands, length, vertex_checks, edge_checks, seconds)
+
+
+def _record(scenario: Scenario, outcome: DriveOutcome) -> dict[str, Any]:
+    final = scenario.robot.simulate(outcome.path[0], outcome.commands)[-1] if len(outcome.path) else None
+    if final is not None:
+        final[2] = float(wrap_angle(final[2]))
+    return {
+        "status": outcome.status,
+        "path": outcome.path.tolist(),
+        "commands": [list(c) for c in outcome.commands],
+        "final_pose": None if final is None else final.tolist(),
+        "length": outcome.length if math.isfinite(outcome.length) else None,
+        "vertex_checks": outcome.vertex_checks,
+        "edge_checks": outcome.edge_checks,
+        "seconds": outcome.seconds,
+    }
+
+
+def _write_outputs(scenario: Scenario, outcome: DriveOutcome, record: dict[str, Any], directory: Path, title: str) -> Path:
+    output_directory(directory)
+    cobstacles = se2_cobstacles(scenario.robot, scenario.workspace, scenario.obstacles, scenario.obstacle_names, CLOUD_RESOLUTION)
+    save_cobstacle_figure(cobstacles, directory / "cobstacles.png")
+    (directory / "result.json").write_text(json.dumps(record), encoding="utf-8")
+    if len(outcome.path) == 0:
+        return directory
+    save_path_figure(scenario, outcome.path, outcome.commands, directory / "path.png", title)
+    return ddrive_scene(scenario, outcome.path, outcome.commands, cobstacles).save_html(directory / "view.html")
+
+
+def run(args: argparse.Namespace) -> int:
+    scenario = load_ddrive_scenario(args.scenario)
+    outcome = drive(scenario, args)
+    record = _record(scenario, outcome)
+    if args.json:
+        print(json.dumps({key: record[key] for key in JSON_KEYS}))
+    else:
+        cspace = cspace_for(scenario)
+        free = bool(len(outcome.path)) and commands_are_free(cspace, outcome.path[0], outcome.commands)
+        print(f"{scenario.name} / {args.planner}: {outcome.status} in {outcome.seconds:.3f} s")
+        if len(outcome.path):
+            duration = sum(c[2] for c in outcome.commands)
+            print(f"  path            {len(outcome.path)} poses, wheel travel {outcome.length:.3f}")
+            print(f"  commands        {len(outcome.commands)} (spin / drive), {duration:.2f} s, swept trajectory free: {free}")
+            print(f"  final pose      {np.array2string(np.array(record['final_pose']), precision=4)}")
+        print(f"  checks          {outcome.vertex_checks} vertices/states, {outcome.edge_checks} edges")
+    if args.out is not None or args.view:
+        directory = args.out if args.out is not None else Path(tempfile.mkdtemp(prefix="motionlab-ddrive-"))
+        title = f"{scenario.name} / {args.planner}: {outcome.status}, wheel travel {outcome.length:.3f}"
+        page = _write_outputs(scenario, outcome, record, directory, title)
+        if not args.json:
+            print(f"  wrote           {directory}")
+        if args.view and page.suffix == ".html":
+            webbrowser.open(page.resolve().as_uri())
+    return 0 if outcome.status == "solved" else 1

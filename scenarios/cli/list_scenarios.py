@@ -1,0 +1,21 @@
+"""``motionlab scenarios``: list the built-in scenarios."""
+
+from __future__ import annotations
+
+import argparse
+
+from motionlab.scenarios.disks.builtin import BUILDERS, INFEASIBLE, builtin_scenario
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser("scenarios", help="list the built-in scenarios")
+    parser.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    print(f"{'name':<16} {'disks':>5} {'obstacles':>9}  feasible")
+    for name in BUILDERS:
+        scenario = builtin_scenario(name)
+        feasible = "no" if name in INFEASIBLE else "yes"
+        print(f"{name:<16} {scenario.robot.count:>5} {len(scenario.obstacles):>9}  {feasible}")
+    return 0

@@ -1,0 +1,82 @@
+"""``motionlab traffic``: simulate highway traffic, detect collisions each step, compare methods.
+
+Writes ``traffic.png``, ``traffic_grid.png``, ``traffic.gif`` (unless ``--no-gif``) and a viewer page
+``traffic.html`` to ``--out``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from motionlab.scenarios.cli.output_dir import output_directory
+from motionlab.scenarios.traffic.simulation import TrafficRun, simulate_traffic
+from motionlab.scenarios.traffic.figures import save_grid_png, save_traffic_gif, save_traffic_png
+from motionlab.scenarios.traffic.scene import save_traffic_html
+
+ALL_PAIRS_DEFAULT_LIMIT = 2000
+"""Without --all-pairs/--no-all-pairs, all pairs runs only up to this many vehicles."""
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser("traffic", help="highway traffic with grid / fcl / all-pairs collision detection")
+    parser.add_argument("--n", type=int, required=True, metavar="N", help="number of vehicles")
+    parser.add_argument("--steps", type=int, required=True, metavar="K", help="time steps of 0.1 s")
+    parser.add_argument("--seed", type=int, default=None, metavar="S", help="seed of the traffic generator")
+    parser.add_argument("--d", type=float, default=None, metavar="D", help="grid spacing in m (default 2R)")
+    parser.add_argument(
+        "--all-pairs",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help=f"also run the O(N^2) all-pairs check (default: only when N <= {ALL_PAIRS_DEFAULT_LIMIT})",
+    )
+    parser.add_argument("--fcl", action=argparse.BooleanOptionalAction, default=True, help="also run fcl's manager")
+    parser.add_argument("--out", type=Path, default=Path("traffic_out"), metavar="DIR", help="output directory")
+    parser.add_argument("--no-gif", action="store_true", help="skip the (slow) GIF animation")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.set_defaults(handler=run)
+
+
+def _write_outputs(run_result: TrafficRun, out: Path, gif: bool) -> dict[str, str]:
+    output_directory(out)
+    files = {
+        "png": str(save_traffic_png(run_result, out / "traffic.png")),
+        "grid_png": str(save_grid_png(run_result, out / "traffic_grid.png", spacings=(run_result.grid.spacing,))),
+    }
+    if gif:
+        files["gif"] = str(save_traffic_gif(run_result, out / "traffic.gif"))
+    files["html"] = str(save_traffic_html(run_result, out / "traffic.html"))
+    return files
+
+
+def run(args: argparse.Namespace) -> int:
+    all_pairs = args.n <= ALL_PAIRS_DEFAULT_LIMIT if args.all_pairs is None else args.all_pairs
+    methods = ["grid", *(["fcl"] if args.fcl else []), *(["all_pairs"] if all_pairs else [])]
+    result = simulate_traffic(
+        args.n, args.steps, seed=args.seed, spacing=args.d, methods=methods, progress=not args.json
+    )
+    files = _write_outputs(result, args.out, gif=not args.no_gif)
+    record = {
+        "n": args.n,
+        "steps": args.steps,
+        "pairs_per_step": result.pairs_per_step,
+        "seconds": result.seconds,
+        "agree": result.agree,
+        "grid_spacing": result.grid.spacing,
+        "cells_checked": result.grid.cells_checked,
+        "files": files,
+    }
+    if args.json:
+        print(json.dumps(record))
+    else:
+        per_step = ", ".join(f"{m} {1000 * s / args.steps:.2f} ms" for m, s in result.seconds.items())
+        print(f"{args.n} vehicles on {result.width / 1000:.2f} km x {result.height:.1f} m, {args.steps} steps")
+        total, worst = sum(result.pairs_per_step), max(result.pairs_per_step)
+        print(f"  colliding pairs  {total} in total, at most {worst} per step")
+        print(f"  per step         {per_step}")
+        print(f"  methods agree    {result.agree}")
+        print(f"  grid             d = {result.grid.spacing:.2f} m, {result.grid.cells_checked} cells per vehicle")
+        for kind, path in files.items():
+            print(f"  {kind:<16} {path}")
+    return 0 if result.agree else 1

@@ -1,0 +1,30 @@
+"""Loading differential-drive scenarios, and the built-in kitchen room."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.planning.problem import Scenario
+from motionlab.robots.diff_drive import DiffDrive
+from motionlab.scenarios.problems.toml_format import load_scenario
+
+ROOM_FILE = Path(__file__).parent / "data" / "room.toml"
+"""The built-in kitchen: room [0, 5] x [0, 3], start (0, 0, 0), goal position (3.2, 1.3), heading free."""
+
+
+def load_ddrive_scenario(path: str | Path = ROOM_FILE) -> Scenario:
+    """Load a differential-drive scenario file (default: the built-in room).
+
+    Raises
+    ------
+    GeometryInputError
+        If the file is malformed (the message names the file and field) or its
+        robot is not a differential drive.
+    FileNotFoundError
+        If there is no such file.
+    """
+    scenario = load_scenario(path)
+    if not isinstance(scenario.robot, DiffDrive):
+        raise GeometryInputError(f"{path}: robot.kind: expected 'diff_drive', got another robot kind")
+    return scenario

@@ -1,0 +1,104 @@
+"""Viewer scene for the differential drive: the room, the robot driven by its wheel commands, C-obstacles.
+
+Left, the room (``workspace/...``) with the robot (``workspace/robots/robot0``)
+animated along the exact simulation of its wheel commands, not just the
+waypoints, and its trace. Right, the C-space (``cspace/...``): each
+obstacle's C-obstacle as a point cloud in its own colour, x and y as in the
+room and theta as height, the path as a polyline with theta as height, and a
+marker that moves with the robot.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+from motionlab.geometry.shapes import ConvexPolygon, Disk, Pose2
+from motionlab.planning.problem import Scenario
+from motionlab.planning.se2_cobstacles import SE2CObstacles
+from motionlab.robots.diff_drive import Command, DiffDrive, wrap_angle
+from motionlab.geometry.types import Array
+from motionlab.scenarios.viewer.palette import BLUE, GREEN, RED, TAB10, rgb01
+from motionlab.scenarios.viewer.scene import Viewer, add_workspace, frame_camera, planar_transforms
+
+ROBOT_COLOR = BLUE
+PATH_COLOR = RED
+TRACE_COLOR = GREEN
+THETA_HEIGHT = 0.5
+"""Height (workspace units) of one radian of heading in the C-space group."""
+CSPACE_GAP = 1.0
+"""Distance between the room and the C-space group (workspace units)."""
+
+
+def theta_height(theta: Array) -> Array:
+    """Height of headings (rad) in the C-space group: [-pi, pi) -> [0, 2 pi THETA_HEIGHT)."""
+    return (wrap_angle(theta) + math.pi) * THETA_HEIGHT
+
+
+def _lifted(poses: Array) -> Array:
+    return np.column_stack([poses[:, 0], poses[:, 1], theta_height(poses[:, 2])])
+
+
+def _seam_free_segments(poses: Array) -> tuple[Array, Array]:
+    """Consecutive lifted poses as segments, leaving out jumps across the theta = +-pi seam."""
+    lifted = _lifted(poses)
+    keep = np.abs(wrap_angle(poses[1:, 2]) - wrap_angle(poses[:-1, 2])) < math.pi
+    return lifted[:-1][keep], lifted[1:][keep]
+
+
+def ddrive_scene(
+    scenario: Scenario,
+    path: Array,
+    commands: Sequence[Command],
+    cobstacles: SE2CObstacles | None = None,
+    fps: float = 30.0,
+) -> Viewer:
+    """Build the scene (module notes).
+
+    Parameters
+    ----------
+    scenario
+        A differential-drive scenario.
+    path
+        (k, 3) planned poses.
+    commands
+        Wheel commands from ``path[0]`` (``motionlab.planning.dd_follow``); the animation simulates them exactly.
+    cobstacles
+        Per-obstacle C-obstacles to show as point clouds, or None.
+    fps
+        Animation frame rate; one frame per 1 / fps s of execution time.
+    """
+    robot = scenario.robot
+    if not isinstance(robot, DiffDrive):
+        raise TypeError("ddrive_scene needs a differential-drive scenario")
+    viewer = Viewer(title=f"motionlab ddrive: {scenario.name}")
+    add_workspace(viewer, scenario.workspace, scenario.obstacles, scenario.obstacle_names)
+    duration = float(sum(c[2] for c in commands))
+    times = np.linspace(0.0, duration, max(2, int(math.ceil(duration * fps)) + 1))
+    poses = robot.trajectory(path[0], commands, times)
+    viewer.add_shape("workspace/robots/robot0", ConvexPolygon(robot.footprint), color=ROBOT_COLOR, z=0.02)
+    viewer.add_polyline("workspace/traces/robot0", np.column_stack([poses[:, :2], np.full(len(poses), 0.03)]), color=TRACE_COLOR)
+    viewer.add_polyline("workspace/path", np.column_stack([path[:, :2], np.full(len(path), 0.035)]), color=PATH_COLOR)
+
+    ws = scenario.workspace
+    if cobstacles is not None:
+        for m, name in enumerate(cobstacles.names):
+            points = cobstacles.points(m)
+            if len(points):
+                colour = np.tile(rgb01(TAB10[m % len(TAB10)]), (len(points), 1))
+                viewer.add_point_cloud(f"cspace/cobstacles/{m}_{name}", _lifted(points), colour, point_size=0.03)
+    if len(path) >= 2:
+        starts, ends = _seam_free_segments(path)
+        if len(starts):
+            viewer.add_segments("cspace/path", starts, ends, color=PATH_COLOR)
+    viewer.add_shape("cspace/marker", Disk(0.06, Pose2()), color=ROBOT_COLOR)
+    viewer.add_axis_labels("cspace/axes", ("x", "y", "theta"), (ws.xmax - ws.xmin, ws.ymax - ws.ymin, 2 * math.pi * THETA_HEIGHT))
+    offset = ws.xmax - ws.xmin + CSPACE_GAP
+    viewer.place_group("cspace", offset=(offset, 0.0, 0.0))
+    frame_camera(viewer, ws.xmin, ws.ymin, ws.xmax + offset, ws.ymax)
+    marker = np.repeat(np.eye(4)[None], len(poses), axis=0)
+    marker[:, :3, 3] = _lifted(poses)
+    viewer.animate({"workspace/robots/robot0": planar_transforms(poses), "cspace/marker": marker}, fps=fps)
+    return viewer

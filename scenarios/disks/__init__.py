@@ -1,0 +1,1 @@
+"""N-disk fleets: the built-in scenarios, random problems, the viewer scene, and the checker benchmarks."""

@@ -1,0 +1,91 @@
+"""Benchmark: what Boost.Python wrappers on Python-built OMPL objects cost the planners.
+
+Python-constructed OMPL objects are wrapper subclasses: every virtual call on
+them first looks up a Python override. Two places where that matters, each
+measured on the same seeds in fresh processes (OMPL seeds once per process):
+
+1. ``subspaces``: RRT on ``big_circle`` with the R^2 subspaces built from
+   Python versus taken from C++-built ``SE2StateSpace``s (what
+   ``motionlab.planning.disk_space`` does). Nearest-neighbour queries call ``distance``
+   hundreds of times per iteration. With a seed both runs make the same
+   search, so the edge-check counts must match and the times compare directly.
+2. ``objective``: LazyPRM* on ``narrow_passage`` with OMPL's own C++
+   path-length objective (what ``plan`` does) versus a
+   ``PathLengthOptimizationObjective`` set from Python; its graph searches
+   make thousands of cost calls.
+
+Usage::
+
+    python -m motionlab.scenarios.disks.bench_ompl_wrappers [--seeds 5] [--time 5]
+"""
+
+from __future__ import annotations
+
+import argparse
+import multiprocessing
+import statistics
+import sys
+from concurrent.futures import ProcessPoolExecutor
+
+from motionlab.planning import disk_space
+from motionlab.planning._ompl import ob
+from motionlab.planning.cspace import cspace_for
+from motionlab.planning.solve import PlanOptions, _Setup, plan
+from motionlab.planning.planners import planner_spec
+from motionlab.planning.timed_solve import timed_solve
+from motionlab.scenarios.disks.builtin import builtin_scenario
+
+
+def _rrt_with_subspaces(built_in: str, seed: int, time_limit: float) -> tuple[bool, float, int]:
+    if built_in == "python":
+        disk_space._cpp_owned_plane = lambda: ob.RealVectorStateSpace(2)
+    result = plan(builtin_scenario("big_circle"), "rrt", time_limit, seed=seed)
+    return result.solved, result.total_time_s, result.edge_checks
+
+
+def _lazyprmstar_with_objective(built_in: str, seed: int, time_limit: float) -> tuple[bool, float, int]:
+    scenario = builtin_scenario("narrow_passage")
+    spec = planner_spec("lazyprmstar")
+    setup = _Setup(scenario, cspace_for(scenario), spec, PlanOptions(), seed)
+    if built_in == "python":
+        setup.pdef.setOptimizationObjective(ob.PathLengthOptimizationObjective(setup.si))
+        setup.planner = spec.create(setup.si)  # a planner reads the objective in its setup()
+        setup.planner.setProblemDefinition(setup.pdef)
+        setup.planner.setup()
+    record = timed_solve(setup.planner, setup.pdef, True, time_limit, 0.05, setup.trap, stop_at_first_solution=True)
+    first = record.first[0] if record.first else time_limit
+    return record.first is not None, first, setup.counters.edge_checks
+
+
+EXPERIMENTS = {"subspaces": _rrt_with_subspaces, "objective": _lazyprmstar_with_objective}
+
+
+def _run(job: tuple[str, str, int, float]) -> tuple[str, str, bool, float, int]:
+    experiment, built_in, seed, time_limit = job
+    return (experiment, built_in, *EXPERIMENTS[experiment](built_in, seed, time_limit))
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", type=int, default=5)
+    parser.add_argument("--time", type=float, default=5.0, help="budget per run (s)")
+    parser.add_argument("--jobs", type=int, default=1, help="parallel runs (1 keeps timings clean)")
+    args = parser.parse_args(argv)
+    jobs = [(e, b, seed, args.time) for e in EXPERIMENTS for seed in range(1, args.seeds + 1) for b in ("python", "cpp")]
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(args.jobs, mp_context=context, max_tasks_per_child=1) as pool:
+        rows = list(pool.map(_run, jobs))
+    for experiment in EXPERIMENTS:
+        print(f"{experiment}:")
+        for built_in in ("python", "cpp"):
+            picked = [r for r in rows if r[0] == experiment and r[1] == built_in]
+            solved = sum(r[2] for r in picked)
+            print(
+                f"  built in {built_in:<6}: solved {solved}/{len(picked)}, median time {statistics.median(r[3] for r in picked):6.3f} s, "
+                f"edge checks per run {[r[4] for r in picked]}"
+            )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,214 @@
+"""Load scenarios from TOML files (stdlib ``tomllib``).
+
+Format (numbers are examples)::
+
+    name = "example"
+    workspace = [0.0, 0.0, 2.0, 1.0]      # xmin, ymin, xmax, ymax
+    [robot]
+    kind = "disks"
+    radii = [0.1, 0.05]
+    start = [[0.2, 0.2], [1.8, 0.8]]
+    goal  = [[1.8, 0.2], [0.2, 0.8]]
+    [[obstacles]]
+    rect = [0.9, 0.0, 1.1, 0.4]           # xmin, ymin, xmax, ymax
+    [[obstacles]]
+    circle = [1.0, 0.8, 0.1]              # cx, cy, r
+    [[obstacles]]
+    box = [0.5, 0.5, 0.1, 0.05, 0.3]      # cx, cy, half-x, half-y, angle (rad)
+    [[obstacles]]
+    polygon = [[1.4, 0.4], [1.6, 0.4], [1.5, 0.6]]
+    name = "wedge"                        # optional obstacle name
+
+Every error names the file and the offending field, e.g.
+``narrow.toml: obstacles[2].box: expected 5 numbers, got 4``.
+"""
+
+from __future__ import annotations
+
+import json
+import tomllib
+from collections.abc import Callable, Mapping
+from pathlib import Path
+from typing import Any
+
+
+from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle, Shape
+from motionlab.geometry.validation import GeometryInputError, finite_array
+from motionlab.planning.cspace import cspace_for
+from motionlab.planning.problem import Robot, Scenario
+from motionlab.robots.disk_fleet import DiskFleet
+from motionlab.scenarios.problems.robot_kinds import diff_drive_robot
+
+
+class ScenarioFileError(GeometryInputError):
+    """A scenario file is malformed; the message starts with the file name and field."""
+
+
+def _numbers(value: Any, field: str, count: int) -> list[float]:
+    if not isinstance(value, list) or len(value) != count:
+        got = f"{len(value)}" if isinstance(value, list) else repr(value)
+        raise GeometryInputError(f"{field}: expected {count} numbers, got {got}")
+    return [float(v) for v in finite_array(value, field, (count,))]
+
+
+def _circle(value: Any, field: str) -> Shape:
+    cx, cy, r = _numbers(value, field, 3)
+    if r <= 0:
+        raise GeometryInputError(f"{field}: expected a positive radius, got {r:g}")
+    return Disk(r, Pose2(cx, cy))
+
+
+def _rect(value: Any, field: str) -> Shape:
+    xmin, ymin, xmax, ymax = _numbers(value, field, 4)
+    if not (xmin < xmax and ymin < ymax):
+        raise GeometryInputError(f"{field}: expected xmin < xmax and ymin < ymax, got {value}")
+    return Rectangle(xmin, ymin, xmax, ymax)
+
+
+def _box(value: Any, field: str) -> Shape:
+    cx, cy, hx, hy, angle = _numbers(value, field, 5)
+    if hx <= 0 or hy <= 0:
+        raise GeometryInputError(f"{field}: expected positive half-extents, got {hx:g}, {hy:g}")
+    return OrientedBox(hx, hy, Pose2(cx, cy, angle))
+
+
+def _polygon(value: Any, field: str) -> Shape:
+    try:
+        return ConvexPolygon(finite_array(value, field, (None, 2)))
+    except GeometryInputError as error:
+        raise GeometryInputError(f"{field}: {error}") from None
+
+
+OBSTACLE_KINDS: dict[str, Callable[[Any, str], Shape]] = {
+    "rect": _rect,
+    "circle": _circle,
+    "box": _box,
+    "polygon": _polygon,
+}
+"""Obstacle key in a ``[[obstacles]]`` table -> parser."""
+
+
+def parse_obstacles(tables: Any, field: str = "obstacles") -> tuple[tuple[Shape, ...], tuple[str, ...]]:
+    """Parse a list of ``[[obstacles]]`` tables into shapes and unique names."""
+    if not isinstance(tables, list):
+        raise GeometryInputError(f"{field}: expected an array of tables ([[obstacles]])")
+    shapes, names = [], []
+    for i, table in enumerate(tables):
+        where = f"{field}[{i}]"
+        if not isinstance(table, Mapping):
+            raise GeometryInputError(f"{where}: expected a table")
+        unknown = [key for key in table if key != "name" and key not in OBSTACLE_KINDS]
+        if unknown:
+            raise GeometryInputError(f"{where}: unknown keys {', '.join(unknown)}; expected one of {', '.join(OBSTACLE_KINDS)} and optionally name")
+        kinds = [key for key in table if key != "name"]
+        if len(kinds) != 1:
+            raise GeometryInputError(
+                f"{where}: expected exactly one obstacle kind out of {', '.join(OBSTACLE_KINDS)}, got {', '.join(kinds) or 'none'}"
+            )
+        kind = kinds[0]
+        shapes.append(OBSTACLE_KINDS[kind](table[kind], f"{where}.{kind}"))
+        names.append(str(table.get("name", f"{kind}{i}")))
+    if len(set(names)) != len(names):
+        raise GeometryInputError(f"{field}: obstacle names must be unique, got {names}")
+    return tuple(shapes), tuple(names)
+
+
+def _disk_robot(table: Mapping[str, Any]) -> tuple[Robot, Any, Any]:
+    unknown = set(table) - {"kind", "radii", "start", "goal"}
+    if unknown:
+        raise GeometryInputError(f"robot: unknown keys {', '.join(sorted(unknown))}; expected kind, radii, start, goal")
+    for key in ("radii", "start", "goal"):
+        if key not in table:
+            raise GeometryInputError(f"robot.{key}: missing")
+    radii = table["radii"]
+    if not isinstance(radii, list):
+        raise GeometryInputError(f"robot.radii: expected a list of numbers, got {radii!r}")
+    return DiskFleet(finite_array(radii, "robot.radii", (None,))), table["start"], table["goal"]
+
+
+ROBOT_KINDS: dict[str, Callable[[Mapping[str, Any]], tuple[Robot, Any, Any]]] = {"disks": _disk_robot, "diff_drive": diff_drive_robot}
+"""``[robot] kind`` -> parser returning (robot, start, goal)."""
+
+
+def scenario_from_dict(data: Mapping[str, Any], default_name: str) -> Scenario:
+    """Build and validate a scenario from parsed TOML data (start/goal collisions included)."""
+    unknown = set(data) - {"name", "workspace", "robot", "obstacles", "description"}
+    if unknown:
+        raise GeometryInputError(f"unknown top-level keys: {', '.join(sorted(unknown))}")
+    if "workspace" not in data:
+        raise GeometryInputError("workspace: missing (expected [xmin, ymin, xmax, ymax])")
+    workspace = _rect(data["workspace"], "workspace")
+    robot_table = data.get("robot")
+    if not isinstance(robot_table, Mapping):
+        raise GeometryInputError("robot: missing [robot] table")
+    kind = robot_table.get("kind")
+    if kind not in ROBOT_KINDS:
+        raise GeometryInputError(f"robot.kind: expected one of {', '.join(ROBOT_KINDS)}, got {kind!r}")
+    robot, start, goal = ROBOT_KINDS[kind](robot_table)
+    obstacles, names = parse_obstacles(data.get("obstacles", []))
+    scenario = Scenario(str(data.get("name", default_name)), workspace, robot, obstacles, names, start, goal)
+    cspace_for(scenario)
+    return scenario
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Load a scenario TOML file; every error names the file and the field."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise FileNotFoundError(f"{path}: no such scenario file") from None
+    except UnicodeDecodeError:
+        raise ScenarioFileError(f"{path}: cannot read as a TOML file (not UTF-8 text)") from None
+    except OSError as error:
+        raise ScenarioFileError(f"{path}: cannot read the file ({error.strerror or error.__class__.__name__})") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as error:
+        raise ScenarioFileError(f"{path}: malformed TOML: {error}") from None
+    try:
+        return scenario_from_dict(data, default_name=path.stem)
+    except GeometryInputError as error:
+        raise ScenarioFileError(f"{path}: {error}") from None
+
+
+def _obstacle_table(name: str, shape: Shape) -> dict[str, Any]:
+    if isinstance(shape, Disk):
+        return {"name": name, "circle": [shape.pose.x, shape.pose.y, shape.radius]}
+    if isinstance(shape, Rectangle):
+        return {"name": name, "rect": [shape.xmin, shape.ymin, shape.xmax, shape.ymax]}
+    if isinstance(shape, OrientedBox):
+        return {"name": name, "box": [shape.pose.x, shape.pose.y, shape.half_x, shape.half_y, shape.pose.theta]}
+    return {"name": name, "polygon": shape.vertices().tolist()}
+
+
+def scenario_to_dict(scenario: Scenario) -> dict[str, Any]:
+    """A disk-fleet scenario in the file data model above (what ``scenario_from_dict`` reads)."""
+    if not isinstance(scenario.robot, DiskFleet):
+        raise TypeError(f"scenario '{scenario.name}': only disk-fleet scenarios have a file writer")
+    n = scenario.robot.count
+    ws = scenario.workspace
+    return {
+        "name": scenario.name,
+        "workspace": [ws.xmin, ws.ymin, ws.xmax, ws.ymax],
+        "robot": {
+            "kind": "disks",
+            "radii": scenario.robot.radii.tolist(),
+            "start": scenario.start.reshape(n, 2).tolist(),
+            "goal": scenario.goal.reshape(n, 2).tolist(),
+        },
+        "obstacles": [_obstacle_table(name, shape) for name, shape in zip(scenario.obstacle_names, scenario.obstacles)],
+    }
+
+
+def scenario_to_toml(scenario: Scenario) -> str:
+    """Serialise a disk-fleet scenario to the TOML format above (JSON literals are valid TOML values here)."""
+    data = scenario_to_dict(scenario)
+
+    def assignments(table: Mapping[str, Any]) -> list[str]:
+        return [f"{key} = {json.dumps(value)}" for key, value in table.items()]
+
+    lines = assignments({"name": data["name"], "workspace": data["workspace"]}) + ["[robot]", *assignments(data["robot"])]
+    for table in data["obstacles"]:
+        lines += ["[[obstacles]]", *assignments(table)]
+    return "\n".join(lines) + "\n"

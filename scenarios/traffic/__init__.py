@@ -1,0 +1,1 @@
+"""Highway traffic: the simulation, its figures and GIF, the viewer scene and the broadphase benchmark."""

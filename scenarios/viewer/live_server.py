@@ -1,0 +1,217 @@
+"""Live meshcat viewer served on the loopback interface only.
+
+meshcat 0.3.2's own server calls ``app.listen(port)`` with no address and so
+listens on every interface, and its ``Visualizer.close()`` is broken. This is a
+small tornado app instead, run on its own event loop in a daemon thread:
+
+- ``GET /`` serves meshcat's viewer page (JavaScript inlined), which connects to
+- ``/ws``, a websocket that sends the viewer's recorded scene on connect and
+  forwards every command recorded afterwards.
+
+The listening socket is bound to 127.0.0.1 (or another loopback address) and
+nothing else; a busy port falls back to the next free one. Requests whose
+``Host`` header is not the loopback address or ``localhost`` get 403, so a web
+page elsewhere cannot reach the server through DNS rebinding. ``stop()`` (also
+run by the context manager and at interpreter exit) closes the connections, the
+socket and the thread.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import atexit
+import ipaddress
+import logging
+import socket
+import threading
+from types import TracebackType
+
+import tornado.httpserver
+import tornado.netutil
+import tornado.web
+import tornado.websocket
+
+from motionlab.scenarios.viewer.recorder import live_html
+from motionlab.scenarios.viewer.scene import Viewer
+
+logger = logging.getLogger(__name__)
+
+DEFAULT_PORT = 7000
+PORT_ATTEMPTS = 50
+"""Ports tried from the requested one upwards before giving up."""
+
+
+class LiveServerError(RuntimeError):
+    """The live server could not start (no free port, or the loop did not come up)."""
+
+
+def loopback_host(host: str) -> str:
+    """``host`` if it is a loopback IP address; otherwise ValueError (we never listen elsewhere)."""
+    try:
+        address = ipaddress.ip_address(host)
+    except ValueError:
+        raise ValueError(f"live server host: expected a loopback IP address such as 127.0.0.1, got {host!r}") from None
+    if not address.is_loopback:
+        raise ValueError(f"live server host: {host} is not a loopback address; the live viewer only listens on loopback")
+    return host
+
+
+def bind_loopback(host: str, port: int, attempts: int = PORT_ATTEMPTS) -> tuple[list[socket.socket], int]:
+    """Listening sockets on ``host`` at the first free port in [port, port + attempts)."""
+    for candidate in range(port, port + attempts):
+        try:
+            return tornado.netutil.bind_sockets(candidate, address=loopback_host(host)), candidate
+        except OSError:
+            logger.info("port %d on %s is busy, trying %d", candidate, host, candidate + 1)
+    raise LiveServerError(f"no free port on {host} in [{port}, {port + attempts})")
+
+
+class _Guarded(tornado.web.RequestHandler):
+    def initialize(self, server: LiveServer) -> None:
+        self.server = server
+
+    def prepare(self) -> None:
+        if self.request.host not in self.server.allowed_hosts:
+            raise tornado.web.HTTPError(403)
+
+
+class _PageHandler(_Guarded):
+    def get(self) -> None:
+        self.set_header("Content-Type", "text/html; charset=utf-8")
+        self.set_header("Cache-Control", "no-store")
+        self.write(self.server.page)
+
+
+class _SceneSocket(tornado.websocket.WebSocketHandler):
+    def initialize(self, server: LiveServer) -> None:
+        self.server = server
+
+    def prepare(self) -> None:
+        if self.request.host not in self.server.allowed_hosts:
+            raise tornado.web.HTTPError(403)
+
+    def open(self) -> None:
+        self.server.sockets.add(self)
+        for command in self.server.viewer.recorder.commands():
+            self.write_message(command, binary=True)
+
+    def on_message(self, message: str | bytes) -> None:
+        logger.debug("ignored viewer message of %d bytes", len(message))
+
+    def on_close(self) -> None:
+        self.server.sockets.discard(self)
+
+
+class LiveServer:
+    """Serve a ``Viewer`` live at ``http://127.0.0.1:<port>/``.
+
+    Parameters
+    ----------
+    viewer
+        The scene to serve; commands recorded into it later reach open pages.
+    port
+        First port to try; the next free one is used when it is busy.
+    host
+        A loopback IP address (anything else is refused).
+
+    Examples
+    --------
+    >>> with LiveServer(viewer) as server:   # doctest: +SKIP
+    ...     print(server.url)
+    ...     server.wait()                    # until Ctrl-C
+    """
+
+    def __init__(self, viewer: Viewer, port: int = DEFAULT_PORT, host: str = "127.0.0.1") -> None:
+        if not isinstance(port, int) or isinstance(port, bool) or not 1 <= port <= 65535:
+            raise ValueError(f"live server port: expected an integer in [1, 65535], got {port!r}")
+        self.viewer = viewer
+        self.host = loopback_host(host)
+        self.requested_port = port
+        self.port: int | None = None
+        self.page = live_html(viewer.title)
+        self.sockets: set[_SceneSocket] = set()
+        self._loop: asyncio.AbstractEventLoop | None = None
+        self._http: tornado.httpserver.HTTPServer | None = None
+        self._thread: threading.Thread | None = None
+        self._stopped = threading.Event()
+
+    @property
+    def url(self) -> str:
+        """The page address (the server must be running)."""
+        if self.port is None:
+            raise LiveServerError("live server is not running")
+        return f"http://{self.host}:{self.port}/"
+
+    @property
+    def allowed_hosts(self) -> frozenset[str]:
+        """``Host`` header values the server answers."""
+        return frozenset({f"{self.host}:{self.port}", f"localhost:{self.port}"})
+
+    def start(self) -> LiveServer:
+        """Bind the socket and start serving in a daemon thread; returns self."""
+        if self._thread is not None:
+            return self
+        sockets, self.port = bind_loopback(self.host, self.requested_port)
+        ready = threading.Event()
+        self._thread = threading.Thread(target=self._serve, args=(sockets, ready), name="motionlab-live-viewer", daemon=True)
+        self._thread.start()
+        if not ready.wait(timeout=10.0):
+            raise LiveServerError("live server event loop did not start within 10 s")
+        self.viewer.recorder.subscribe(self._forward)
+        atexit.register(self.stop)
+        logger.info("live viewer at %s", self.url)
+        return self
+
+    def _serve(self, sockets: list[socket.socket], ready: threading.Event) -> None:
+        loop = asyncio.new_event_loop()
+        asyncio.set_event_loop(loop)
+        self._loop = loop
+        app = tornado.web.Application(
+            [(r"/", _PageHandler, {"server": self}), (r"/ws", _SceneSocket, {"server": self})]
+        )
+        self._http = tornado.httpserver.HTTPServer(app)
+        self._http.add_sockets(sockets)
+        loop.call_soon(ready.set)
+        loop.run_forever()
+        loop.close()
+
+    def _forward(self, command: bytes) -> None:
+        if self._loop is not None:
+            self._loop.call_soon_threadsafe(self._broadcast, command)
+
+    def _broadcast(self, command: bytes) -> None:
+        for client in list(self.sockets):
+            client.write_message(command, binary=True)
+
+    async def _shutdown(self) -> None:
+        assert self._http is not None
+        self._http.stop()
+        for client in list(self.sockets):
+            client.close()
+        await self._http.close_all_connections()
+        asyncio.get_running_loop().stop()
+
+    def stop(self) -> None:
+        """Close every connection and the listening socket, and end the thread (idempotent)."""
+        if self._thread is None or self._stopped.is_set():
+            return
+        self._stopped.set()
+        self.viewer.recorder.unsubscribe(self._forward)
+        atexit.unregister(self.stop)
+        if self._loop is not None and self._loop.is_running():
+            asyncio.run_coroutine_threadsafe(self._shutdown(), self._loop)
+        self._thread.join(timeout=5.0)
+        logger.info("live viewer on port %s stopped", self.port)
+
+    def wait(self) -> None:
+        """Block until ``stop()`` is called (from another thread) or Ctrl-C."""
+        while not self._stopped.wait(timeout=0.5):
+            pass
+
+    def __enter__(self) -> LiveServer:
+        return self.start()
+
+    def __exit__(
+        self, kind: type[BaseException] | None, value: BaseException | None, traceback: TracebackType | None
+    ) -> None:
+        self.stop()

@@ -1,0 +1,50 @@
+"""``.world`` files: the built-in worlds load, and every malformed item is named by file, line and field."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from motionlab.scenarios.bug.worlds import WORLDS, WorldFileError, builtin_world, parse_world
+
+HEADER = "bounds 0 0 20 10\nstart 1 5\ngoal 19 5\n"
+
+
+@pytest.mark.parametrize("name", sorted(WORLDS))
+def test_builtin_worlds_load(name: str) -> None:
+    world = builtin_world(name)
+    assert len(world.obstacles) >= 1
+    assert np.all(world.bounds.contains(np.vstack([world.start, world.goal])))
+
+
+def test_parse_by_hand() -> None:
+    world = parse_world(HEADER + "polygon ring 10 1 18 1 18 9 10 9  # comment\nhole ring 12 3 16 3 16 7 12 7\n")
+    (ring,) = world.obstacles
+    assert ring.name == "ring" and len(ring.holes) == 1
+    np.testing.assert_allclose(world.goal, [19, 5])
+    np.testing.assert_allclose(ring.outer, [[10, 1], [18, 1], [18, 9], [10, 9]])  # counter-clockwise already
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("bounds 0 0 20 10\nstart 1 5\n", "w.world: goal: missing"),
+        ("bounds 0 0 20\nstart 1 5\ngoal 19 5\n", "w.world:1: bounds: expected 4 numbers, got 3"),
+        ("bounds 0 0 20 10\nstart 1 nan\ngoal 19 5\n", "w.world:2: start: expected finite"),
+        ("bounds 0 0 20 10\nstart 1 x\ngoal 19 5\n", "w.world:2: start: expected numbers"),
+        (HEADER + "start 2 2\n", "w.world:4: start: already given on line 2"),
+        (HEADER + "polygon a 5 5 6 6\n", "w.world:4: polygon 'a' outer boundary: expected at least 3 vertices"),
+        (HEADER + "polygon a 5 5 6 6 7\n", "w.world:4: polygon 'a': expected x y pairs"),
+        (HEADER + "polygon a 5 5 6 6 7 7\n", "w.world:4: polygon 'a' outer boundary: vertices enclose zero area"),
+        (HEADER + "polygon a 2 2 4 4 4 2 2 4\n", "w.world:4: polygon 'a' outer boundary: not simple"),
+        (HEADER + "polygon a 2 2 4 2 4 4\npolygon a 6 6 7 6 7 7\n", "w.world:5: polygon 'a': name already used on line 4"),
+        (HEADER + "hole b 2 2 4 2 4 4\n", "w.world:4: hole 'b': no earlier polygon named 'b'"),
+        (HEADER + "circle 1 2 3\n", "w.world:4: unknown keyword 'circle'"),
+        (HEADER + "polygon a 0 0 4 0 4 8 0 8\n", "w.world:2: start: .* inside w.world:4: polygon 'a'"),
+        (HEADER + "polygon a 2 2 6 2 6 6\npolygon b 5 3 8 3 8 8\n", "w.world:5: polygon 'b': overlaps or touches w.world:4"),
+        ("bounds 5 0 1 10\nstart 1 5\ngoal 19 5\n", "w.world:1: bounds: .*xmin < xmax"),
+    ],
+)
+def test_errors_name_file_line_and_field(text: str, message: str) -> None:
+    with pytest.raises(WorldFileError, match=message):
+        parse_world(text, "w.world")

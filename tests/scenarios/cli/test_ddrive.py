@@ -1,0 +1,88 @@
+"""``motionlab ddrive`` end to end, its viewer scene, and its errors."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from motionlab.planning.dd_follow import dd_path_follow
+from motionlab.planning.lattice_search import LatticeOptions, lattice_search
+from motionlab.planning.se2_cobstacles import se2_cobstacles
+from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario
+from motionlab.scenarios.ddrive.scene import ddrive_scene
+
+KEYS = {"status", "path", "commands", "final_pose", "length", "vertex_checks", "edge_checks", "seconds"}
+
+
+def _json(cli, *args):
+    completed = cli("ddrive", "--json", *args)
+    assert completed.stdout, completed.stderr
+    return completed.returncode, json.loads(completed.stdout)
+
+
+def test_grid_json_reaches_the_goal(cli, tmp_path):
+    code, record = _json(cli, "--res", "0.1", "--headings", "8", "--out", str(tmp_path))
+    assert code == 0 and set(record) == KEYS and record["status"] == "solved"
+    path = np.array(record["path"])
+    np.testing.assert_allclose(path[0], [0.0, 0.0, 0.0])
+    np.testing.assert_allclose(path[-1][:2], [3.2, 1.3], atol=1e-9)
+    np.testing.assert_allclose(record["final_pose"][:2], [3.2, 1.3], atol=1e-6)
+    assert -math.pi <= record["final_pose"][2] < math.pi
+    assert all(max(abs(vl), abs(vr)) <= 3.0 + 1e-12 and dt > 0 for vl, vr, dt in record["commands"])
+    assert record["vertex_checks"] > 0 and record["edge_checks"] > 0
+    for name in ("path.png", "cobstacles.png", "view.html", "result.json"):
+        assert (tmp_path / name).stat().st_size > 1000 or name == "result.json"
+    assert json.loads((tmp_path / "result.json").read_text())["path"] == record["path"]
+
+
+def test_ompl_planner_through_the_cli(cli):
+    code, record = _json(cli, "--planner", "rrtconnect", "--seed", "7", "--time", "5")
+    assert code == 0 and record["status"] == "solved"
+    np.testing.assert_allclose(record["final_pose"][:2], [3.2, 1.3], atol=1e-6)
+
+
+def test_unreachable_goal_is_a_status_not_a_crash(cli, tmp_path):
+    text = ROOM_FILE.read_text().replace('name = "stool"\ncircle = [3.3, 0.45, 0.15]', 'name = "wall"\nrect = [1.0, -1.0, 1.1, 4.0]')
+    room = tmp_path / "walled.toml"
+    room.write_text(text)
+    code, record = _json(cli, "--scenario", str(room))
+    assert code == 1 and record["status"] == "unreachable"
+    assert np.array(record["path"])[-1][0] < 1.0
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (("--res", "0"), "resolution: expected a positive"),
+        (("--res", "-0.1"), "resolution: expected a positive"),
+        (("--headings", "6"), "headings: expected 4 or 8"),
+        (("--planner", "bogus"), "--planner: expected grid or one of"),
+        (("--scenario", "/nonexistent/room.toml"), "no such scenario file"),
+    ],
+)
+def test_bad_arguments_exit_2_with_one_line(cli, args, message):
+    completed = cli("ddrive", *args)
+    assert completed.returncode == 2
+    assert message in completed.stderr and len(completed.stderr.strip().splitlines()) == 1
+
+
+def test_start_in_collision_says_with_what(cli, tmp_path):
+    room = tmp_path / "bad.toml"
+    room.write_text(ROOM_FILE.read_text().replace("start = [0.0, 0.0, 0.0]", "start = [2.3, 1.2, 0.0]"))
+    completed = cli("ddrive", "--scenario", str(room))
+    assert completed.returncode == 2 and "collides with obstacle 'table'" in completed.stderr
+
+
+def test_viewer_scene_has_room_robot_animation_and_clouds():
+    room = load_ddrive_scenario()
+    result = lattice_search(room, LatticeOptions(resolution=0.2))
+    commands = dd_path_follow(result.path, room.robot)
+    clouds = se2_cobstacles(room.robot, room.workspace, room.obstacles, room.obstacle_names, (0.25, 0.25, math.pi / 6))
+    viewer = ddrive_scene(room, result.path, commands, clouds, fps=10)
+    names = viewer.nodes
+    assert "workspace/robots/robot0" in names and "cspace/path" in names and "workspace/obstacles/table" in names
+    assert sum(n.startswith("cspace/cobstacles/") for n in names) == len(room.obstacles)
+    assert viewer.animation_frames == math.ceil(sum(c[2] for c in commands) * 10) + 1

@@ -1,0 +1,83 @@
+"""``motionlab plan`` and ``motionlab scenarios`` from the command line, in fresh processes."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from motionlab.scenarios.disks.builtin import builtin_scenario
+from tests.conftest import REPO_ROOT
+
+JSON_KEYS = {"solved", "exact", "time_to_first_solution_s", "total_time_s", "length", "min_clearance", "path", "state_checks", "edge_checks"}
+
+
+def test_plan_json_has_the_documented_keys_and_a_real_path(plan_json) -> None:
+    record = plan_json("--scenario", "big_circle", "--planner", "rrtconnect", "--seed", "3", "--shortcut")
+    assert set(record) == JSON_KEYS
+    assert record["solved"] and record["exact"]
+    path = np.array(record["path"])
+    scenario = builtin_scenario("big_circle")
+    np.testing.assert_allclose(path[0], scenario.start)
+    np.testing.assert_allclose(path[-1], scenario.goal)
+    assert record["min_clearance"] >= 0.0
+
+
+def test_an_unsolved_plan_exits_1_with_no_path(cli) -> None:
+    completed = cli("plan", "--scenario", "barrier", "--planner", "rrt", "--time", "0.3", "--json")
+    assert completed.returncode == 1
+    assert '"path": []' in completed.stdout
+
+
+def test_scenarios_lists_every_builtin(cli) -> None:
+    completed = cli("scenarios")
+    assert completed.returncode == 0
+    for name in ("empty", "narrow_passage", "big_circle", "barrier", "too_big_circle"):
+        assert name in completed.stdout
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--planner", "dijkstra"], "unknown planner 'dijkstra'; expected one of: lazyprmstar, prm, prmstar, rrt, rrtconnect"),
+        (["--time", "-1"], "time_limit: expected a positive number of seconds"),
+        (["--scenario", "nowhere.toml"], "nowhere.toml: no such scenario file"),
+        (["--scenario", "nowhere"], "neither a built-in scenario"),
+    ],
+)
+def test_bad_arguments_get_one_clear_line(cli, args: list[str], message: str) -> None:
+    base = {"--scenario": "empty", "--planner": "rrtconnect"}
+    for flag, value in zip(args[::2], args[1::2]):
+        base[flag] = value
+    completed = cli("plan", *[item for pair in base.items() for item in pair])
+    assert completed.returncode == 2
+    lines = completed.stderr.strip().splitlines()
+    assert len(lines) == 1 and message in lines[0], completed.stderr
+    assert "Traceback" not in completed.stderr
+
+
+def test_bad_scenario_file_gets_one_line_naming_the_field(cli, tmp_path: Path) -> None:
+    path = tmp_path / "bad.toml"
+    path.write_text('workspace = [0, 0, 1, 1]\n[robot]\nkind = "disks"\nradii = [0.1]\nstart = [[0.5, 0.5]]\ngoal = [[0.05, 0.5]]\n')
+    completed = cli("plan", "--scenario", str(path))
+    assert completed.returncode == 2
+    assert completed.stderr.strip() == (
+        f"motionlab plan: error: {path}: scenario 'bad': goal is invalid: disk 0 at (0.05, 0.5) with radius 0.1 "
+        "leaves the workspace [0, 0, 1, 1]"
+    )
+
+
+def test_ompl_free_commands_do_not_load_ompl(tmp_path: Path) -> None:
+    """``motionlab bug`` imports only its own command module, so OMPL (and its exit crash) stays out."""
+    code = (
+        "import sys\n"
+        "from motionlab.scenarios.cli import main\n"
+        f"rc = main(['bug', '--world', 'scenarios/bug/data/bug_maze.world', '--algorithm', 'bug1', '--json', '--out', {str(tmp_path)!r}])\n"
+        "print('ompl loaded:', 'ompl' in sys.modules, 'rc:', rc)\n"
+    )
+    completed = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=REPO_ROOT)
+    assert completed.returncode == 0, completed.stderr
+    assert completed.stdout.strip().endswith("ompl loaded: False rc: 0")

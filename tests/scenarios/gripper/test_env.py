@@ -1,0 +1,80 @@
+"""Gripper environment files: the sample files load, bad input names file, line and expectation."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.scenarios.gripper.env import load_gripper_env, parse_gripper_env, sample_env_paths
+
+ROBOT_LINE = "0 0 2.0 1.5 0"
+
+
+def test_sample_files_cover_the_required_cases() -> None:
+    envs = {p.stem: load_gripper_env(p) for p in sample_env_paths()}
+    assert {"gripper_empty", "gripper_one_box", "gripper_cluttered", "gripper_disconnected"} <= set(envs)
+    assert len(envs["gripper_empty"].obstacles) == 0
+    assert len(envs["gripper_one_box"].obstacles) == 1
+    assert len(envs["gripper_cluttered"].obstacles) >= 8
+
+
+def test_comments_blank_lines_and_values() -> None:
+    text = "# header\n\n  1.5 -2 3 4 0   # robot\n# obstacle next\n\n1 2 0.5 0.25 0.7\n"
+    env = parse_gripper_env(text, "cell.env")
+    robot = env.robot
+    assert (robot.base_x, robot.base_y, robot.length_12, robot.length_23) == (1.5, -2.0, 3.0, 4.0)
+    np.testing.assert_array_equal(env.obstacles, [[1.0, 2.0, 0.5, 0.25, 0.7]])
+    assert env.obstacle_names == ("obstacle 0 (line 6)",)
+    assert env.name == "cell"
+
+
+@pytest.mark.parametrize(
+    ("text", "line", "expected"),
+    [
+        (f"{ROBOT_LINE}\n1 2 3 4\n", 2, "expected 5 numbers (x y extent_x extent_y orientation), got 4"),
+        (f"{ROBOT_LINE}\n1 2 3 4 5 6\n", 2, "expected 5 numbers"),
+        ("0 0 2 1.5\n", 1, "expected 5 numbers (robot_x robot_y length_j12 length_j23 0), got 4"),
+        (f"# c\n{ROBOT_LINE}\n\n1 two 3 4 5\n", 4, "column 'y': expected a number, got 'two'"),
+        (f"{ROBOT_LINE}\n1 2 0 4 5\n", 2, "column 'extent_x': expected a positive number"),
+        (f"{ROBOT_LINE}\n1 2 3 -4 5\n", 2, "column 'extent_y': expected a positive number"),
+        ("0 0 -2 1.5 0\n", 1, "column 'length_j12': expected a positive number"),
+        ("0 0 2 0 0\n", 1, "column 'length_j23': expected a positive number"),
+        (f"{ROBOT_LINE}\n1 nan 3 4 5\n", 2, "column 'y': expected a finite number"),
+        (f"{ROBOT_LINE}\n1 2 3 4 inf\n", 2, "column 'orientation': expected a finite number"),
+        ("0 0 2 1.5 1\n", 1, "expected 0 on the robot line"),
+    ],
+)
+def test_bad_lines_name_file_line_and_expectation(tmp_path: Path, text: str, line: int, expected: str) -> None:
+    path = tmp_path / "bad.env"
+    path.write_text(text)
+    with pytest.raises(GeometryInputError) as error:
+        load_gripper_env(path)
+    message = str(error.value)
+    assert message.startswith(f"{path}:{line}: ")
+    assert expected in message
+
+
+@pytest.mark.parametrize("text", ["", "\n\n", "# only a comment\n   # another\n"])
+def test_empty_file_rejected(tmp_path: Path, text: str) -> None:
+    path = tmp_path / "empty.env"
+    path.write_text(text)
+    with pytest.raises(GeometryInputError, match=rf"{path}: empty file: expected a first line 'robot_x robot_y"):
+        load_gripper_env(path)
+
+
+def test_missing_file_and_directory(tmp_path: Path) -> None:
+    with pytest.raises(FileNotFoundError, match="nope.env: no such environment file"):
+        load_gripper_env(tmp_path / "nope.env")
+    with pytest.raises(IsADirectoryError, match="is a directory"):
+        load_gripper_env(tmp_path)
+
+
+def test_binary_file_rejected(tmp_path: Path) -> None:
+    path = tmp_path / "blob.env"
+    path.write_bytes(b"\xff\xfe\x00\x01")
+    with pytest.raises(GeometryInputError, match="expected UTF-8 text"):
+        load_gripper_env(path)
+

@@ -1,0 +1,109 @@
+"""TOML scenario files: round trip, and one clear error naming the field for each bad input."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle
+from motionlab.geometry.validation import GeometryInputError
+from motionlab.scenarios.disks.builtin import BUILDERS, builtin_scenario
+from motionlab.scenarios.problems.toml_format import load_scenario, scenario_to_toml
+
+EXAMPLE = """
+name = "example"
+workspace = [0.0, 0.0, 2.0, 1.0]
+[robot]
+kind = "disks"
+radii = [0.1, 0.05]
+start = [[0.2, 0.2], [1.8, 0.8]]
+goal  = [[1.8, 0.2], [0.2, 0.8]]
+[[obstacles]]
+rect = [0.9, 0.0, 1.1, 0.4]
+[[obstacles]]
+circle = [1.0, 0.8, 0.1]
+[[obstacles]]
+box = [0.5, 0.5, 0.1, 0.05, 0.3]
+[[obstacles]]
+polygon = [[1.4, 0.4], [1.6, 0.4], [1.5, 0.6]]
+name = "wedge"
+"""
+
+
+def write(tmp_path: Path, text: str) -> Path:
+    path = tmp_path / "scenario.toml"
+    path.write_text(text)
+    return path
+
+
+def test_the_documented_example_loads(tmp_path: Path) -> None:
+    scenario = load_scenario(write(tmp_path, EXAMPLE))
+    assert scenario.name == "example"
+    assert [type(s) for s in scenario.obstacles] == [Rectangle, Disk, OrientedBox, ConvexPolygon]
+    assert scenario.obstacle_names == ("rect0", "circle1", "box2", "wedge")
+    np.testing.assert_array_equal(scenario.start, [0.2, 0.2, 1.8, 0.8])
+
+
+@pytest.mark.parametrize("name", list(BUILDERS))
+def test_builtins_round_trip_through_toml(tmp_path: Path, name: str) -> None:
+    original = builtin_scenario(name)
+    loaded = load_scenario(write(tmp_path, scenario_to_toml(original)))
+    np.testing.assert_array_equal(loaded.start, original.start)
+    np.testing.assert_array_equal(loaded.goal, original.goal)
+    assert loaded.obstacle_names == original.obstacle_names
+    for a, b in zip(loaded.obstacles, original.obstacles):
+        assert type(a) is type(b)
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "message"),
+    [
+        ("radii = [0.1, 0.05]", "radii = [0.1, 0.0]", r"robot.radii\[1\]: expected a positive radius"),
+        ("radii = [0.1, 0.05]", "radii = [0.1, -0.05]", r"robot.radii\[1\]: expected a positive radius"),
+        ("radii = [0.1, 0.05]", "radii = [0.1, nan]", r"robot.radii: expected finite numbers, found NaN or inf \(nan at index 1\)"),
+        ("workspace = [0.0, 0.0, 2.0, 1.0]", "workspace = [0.0, 0.0, inf, 1.0]", r"workspace: expected finite numbers, found NaN or inf \(inf at index 2\)"),
+        ("circle = [1.0, 0.8, 0.1]", "circle = [1.0, 0.8, -0.1]", r"obstacles\[1\].circle: expected a positive radius"),
+        ("box = [0.5, 0.5, 0.1, 0.05, 0.3]", "box = [0.5, 0.5, 0.1, 0.05]", r"obstacles\[2\].box: expected 5 numbers, got 4"),
+        ("rect = [0.9, 0.0, 1.1, 0.4]", "slab = [0.9, 0.0, 1.1, 0.4]", r"obstacles\[0\]: unknown keys slab; expected one of rect, circle, box, polygon"),
+        ("polygon = [[1.4, 0.4], [1.6, 0.4], [1.5, 0.6]]", "polygon = [[1.4, 0.4], [1.6, 0.4]]", r"obstacles\[3\].polygon: polygon: expected at least 3 vertices"),
+        ("start = [[0.2, 0.2], [1.8, 0.8]]", "start = [[0.2, 0.2], [1.8, 0.8, 0.1]]", "start: expected 2 points of 2 coordinates"),
+        ("start = [[0.2, 0.2], [1.8, 0.8]]", "start = [[0.2, 0.2]]", "start: expected 2 points of 2 coordinates"),
+        ("goal  = [[1.8, 0.2], [0.2, 0.8]]", "goal  = [[1.8, 0.2], [2.5, 0.8]]", "goal is invalid: disk 1 at \\(2.5, 0.8\\) with radius 0.05 leaves the workspace"),
+        ("start = [[0.2, 0.2], [1.8, 0.8]]", "start = [[0.2, 0.2], [0.3, 0.2]]", "start is invalid: disks 0 and 1 collide"),
+        ("start = [[0.2, 0.2], [1.8, 0.8]]", "start = [[1.0, 0.2], [1.8, 0.8]]", "start is invalid: disk 0 at \\(1, 0.2\\) collides with obstacle 'rect0'"),
+        ('kind = "disks"', 'kind = "arm"', "robot.kind: expected one of disks"),
+        ("radii = [0.1, 0.05]", 'radii = "big"', "robot.radii: expected a list of numbers"),
+        ('name = "example"', 'name = "example"\ncolour = "red"', "unknown top-level keys: colour"),
+        ("radii = [0.1, 0.05]", "radii = [0.1, 0.05]\nradius = 3", "robot: unknown keys radius; expected kind, radii, start, goal"),
+        ("radii = [0.1, 0.05]", "radii = [true, 0.05]", "robot.radii: expected numbers, got a boolean"),
+        ("circle = [1.0, 0.8, 0.1]", "circle = [1.0, 0.8, 0.1]\ncolour = 3", r"obstacles\[1\]: unknown keys colour"),
+    ],
+)
+def test_bad_files_name_file_and_field(tmp_path: Path, old: str, new: str, message: str) -> None:
+    assert old in EXAMPLE
+    path = write(tmp_path, EXAMPLE.replace(old, new))
+    with pytest.raises(GeometryInputError, match=message) as error:
+        load_scenario(path)
+    assert str(error.value).startswith(str(path))
+
+
+def test_malformed_toml_names_the_file(tmp_path: Path) -> None:
+    path = write(tmp_path, EXAMPLE.replace("radii = [0.1, 0.05]", "radii = [0.1, 0.05"))
+    with pytest.raises(GeometryInputError, match="malformed TOML"):
+        load_scenario(path)
+
+
+def test_missing_file_is_a_file_not_found_error(tmp_path: Path) -> None:
+    with pytest.raises(FileNotFoundError, match="no such scenario file"):
+        load_scenario(tmp_path / "absent.toml")
+
+
+def test_unreadable_files_name_the_file(tmp_path: Path) -> None:
+    with pytest.raises(GeometryInputError, match="cannot read the file"):
+        load_scenario(tmp_path)  # a directory
+    binary = tmp_path / "binary.toml"
+    binary.write_bytes(b"\xff\xfe\x00")
+    with pytest.raises(GeometryInputError, match="binary.toml: cannot read as a TOML file"):
+        load_scenario(binary)

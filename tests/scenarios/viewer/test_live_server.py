@@ -1,0 +1,91 @@
+"""The live server listens on loopback only, falls back to a free port, refuses foreign Host headers, stops cleanly."""
+
+from __future__ import annotations
+
+import ipaddress
+import socket
+import urllib.error
+import urllib.request
+
+import psutil
+import pytest
+
+from motionlab.geometry.shapes import Disk
+from motionlab.scenarios.viewer.live_server import LiveServer, loopback_host
+from motionlab.scenarios.viewer.scene import Viewer
+
+
+def non_loopback_ipv4() -> str | None:
+    """An IPv4 address of this machine that is not loopback, or None."""
+    for addresses in psutil.net_if_addrs().values():
+        for address in addresses:
+            if address.family == socket.AF_INET and not ipaddress.ip_address(address.address).is_loopback:
+                return address.address
+    return None
+
+
+def refused(host: str, port: int) -> bool:
+    try:
+        with socket.create_connection((host, port), timeout=2.0):
+            return False
+    except OSError:
+        return True
+
+
+@pytest.fixture
+def viewer() -> Viewer:
+    v = Viewer(title="live test")
+    v.add_shape("workspace/robots/robot0", Disk(0.1))
+    return v
+
+
+def test_live_server_does_not_listen_on_a_non_loopback_address(viewer: Viewer) -> None:
+    address = non_loopback_ipv4()
+    if address is None:
+        pytest.skip("this machine has no non-loopback IPv4 address to probe")
+    with socket.socket() as exposed:  # positive control: a socket on all interfaces is reachable at that address
+        exposed.bind(("0.0.0.0", 0))
+        exposed.listen()
+        assert not refused(address, exposed.getsockname()[1])
+    with LiveServer(viewer, port=7400) as server:
+        assert not refused("127.0.0.1", server.port)
+        assert refused(address, server.port)
+        connections = [c for c in psutil.net_connections("tcp") if c.laddr and c.laddr.port == server.port and c.status == "LISTEN"]
+        assert connections and all(ipaddress.ip_address(c.laddr.ip).is_loopback for c in connections)
+
+
+@pytest.mark.parametrize("host", ["0.0.0.0", "::", "192.0.2.7", "localhost", "example.org"])
+def test_non_loopback_hosts_are_refused(viewer: Viewer, host: str) -> None:
+    with pytest.raises(ValueError, match="loopback"):
+        LiveServer(viewer, host=host)
+
+
+def test_loopback_host_accepts_loopback_addresses() -> None:
+    assert loopback_host("127.0.0.1") == "127.0.0.1" and loopback_host("::1") == "::1"
+
+
+def test_busy_port_falls_back_to_the_next_free_one(viewer: Viewer) -> None:
+    with socket.socket() as blocker:
+        blocker.bind(("127.0.0.1", 0))
+        blocker.listen()
+        busy = blocker.getsockname()[1]
+        with LiveServer(viewer, port=busy) as server:
+            assert server.port > busy
+            with urllib.request.urlopen(server.url, timeout=5) as response:
+                assert b"MeshCat.Viewer" in response.read() and response.status == 200
+
+
+def test_foreign_host_header_is_forbidden(viewer: Viewer) -> None:
+    with LiveServer(viewer, port=7450) as server:
+        request = urllib.request.Request(server.url, headers={"Host": f"attacker.example:{server.port}"})
+        with pytest.raises(urllib.error.HTTPError, match="403"):
+            urllib.request.urlopen(request, timeout=5)
+
+
+def test_stop_closes_the_port(viewer: Viewer) -> None:
+    server = LiveServer(viewer, port=7500).start()
+    port = server.port
+    assert not refused("127.0.0.1", port)
+    server.stop()
+    server.stop()  # idempotent
+    assert refused("127.0.0.1", port)
