@@ -43,7 +43,8 @@ from numpy.typing import NDArray
 from motionlab.geometry.fcl_shapes import fcl_geometry
 from motionlab.geometry.polygons import padded_polygons_collide
 from motionlab.geometry.shapes import ConvexPolygon
-from motionlab.geometry.validation import GeometryInputError, finite_array, positive_float
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import finite_array, positive_float
 from motionlab.geometry.vehicles import Fleet
 
 IntArray = NDArray[np.int64]
@@ -119,7 +120,7 @@ class SpatialGrid:
 
     Raises
     ------
-    GeometryInputError
+    InputError
         If R or r is not positive, R < r, or d <= 0.
     """
 
@@ -132,7 +133,7 @@ class SpatialGrid:
         circumradius = positive_float(self.circumradius, "grid.circumradius")
         inradius = positive_float(self.inradius, "grid.inradius")
         if circumradius < inradius:
-            raise GeometryInputError(
+            raise InputError(
                 f"grid: circumradius R = {circumradius} is smaller than inradius r = {inradius}; "
                 "a vehicle inside a circle of radius R cannot contain a disk of radius r > R"
             )
@@ -172,7 +173,7 @@ class SpatialGrid:
         """(N, 2) cell indices (floor(x/d + 1/2), floor(y/d + 1/2)) of reference points (N, 2)."""
         scaled = np.floor(finite_array(centers, "centers", (None, 2)) / self.spacing + 0.5)
         if len(scaled) and np.abs(scaled).max() > 2.0**30:
-            raise GeometryInputError(
+            raise InputError(
                 f"centers: coordinates up to {np.abs(centers).max():g} m need more than 2^30 cells of "
                 f"d = {self.spacing:g} m; use a larger spacing"
             )
@@ -214,13 +215,13 @@ class SpatialGrid:
 
         Raises
         ------
-        GeometryInputError
+        InputError
             If the poses are malformed or the fleet has a vehicle larger than
             this grid's circumradius.
         """
         pose_array = fleet.check_poses(poses)
         if fleet.circumradius > self.circumradius:
-            raise GeometryInputError(
+            raise InputError(
                 f"grid: built for circumradius {self.circumradius} m but the fleet has a vehicle of "
                 f"circumradius {fleet.circumradius} m"
             )
@@ -258,7 +259,7 @@ class FclBroadphase:
 
     Raises
     ------
-    GeometryInputError
+    InputError
         If a vehicle shape is not strictly convex (fcl's ``Convex`` needs that).
     """
 
@@ -268,8 +269,8 @@ class FclBroadphase:
         for shape in fleet.shapes:
             try:
                 prisms.append(ConvexPolygon(shape.local_vertices))
-            except GeometryInputError as error:
-                raise GeometryInputError(f"{shape.name}: the fcl broadphase needs convex vehicles ({error})") from None
+            except InputError as error:
+                raise InputError(f"{shape.name}: the fcl broadphase needs convex vehicles ({error})") from None
         self._geometries = [fcl_geometry(prisms[kind])[0] for kind in fleet.kinds]
         self._index = {id(geometry): n for n, geometry in enumerate(self._geometries)}
         self.objects = [fcl.CollisionObject(geometry) for geometry in self._geometries]

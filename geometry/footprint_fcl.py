@@ -16,7 +16,7 @@ from scipy.spatial import ConvexHull
 
 from motionlab.geometry.fcl_shapes import prism_from_polygon, to_fcl
 from motionlab.geometry.shapes import Shape
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
 
 Array = NDArray[np.float64]
 
@@ -39,7 +39,7 @@ class FclFootprint:
 
     def __init__(self, footprint: Array, obstacles: Sequence[Shape], names: Sequence[str]) -> None:
         if len(names) != len(obstacles):
-            raise GeometryInputError("names: expected one name per obstacle")
+            raise InputError("names: expected one name per obstacle")
         self._robot = fcl.CollisionObject(prism_from_polygon(np.asarray(footprint, dtype=float)), fcl.Transform())
         self._objects = [to_fcl(shape) for shape in obstacles]
         self._names = tuple(names)

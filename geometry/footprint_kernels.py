@@ -34,7 +34,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle, Shape
-from motionlab.geometry.validation import GeometryInputError, finite_array
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import finite_array
 
 Array = NDArray[np.float64]
 
@@ -136,7 +137,7 @@ def _pack(shape: Shape) -> _Obstacle:
     if isinstance(shape, (Rectangle, OrientedBox, ConvexPolygon)):
         vertices = np.asarray(shape.vertices(), dtype=float)
         return _Obstacle(vertices, None, 0.0, vertices.min(axis=0), vertices.max(axis=0))
-    raise GeometryInputError(f"obstacles: unsupported shape type {type(shape).__name__}")
+    raise InputError(f"obstacles: unsupported shape type {type(shape).__name__}")
 
 
 class FootprintKernel:
@@ -156,9 +157,9 @@ class FootprintKernel:
     def __init__(self, footprint: Array, obstacles: Sequence[Shape], max_turn_step: float = math.pi / 32) -> None:
         local = finite_array(footprint, "footprint", (None, 2))
         if len(local) < 3 or np.any(np.sum(edge_normals(local) * local, axis=1) > 1e-12):
-            raise GeometryInputError("footprint: expected a counter-clockwise convex polygon containing the origin")
+            raise InputError("footprint: expected a counter-clockwise convex polygon containing the origin")
         if not 0.0 < max_turn_step <= math.pi / 4:
-            raise GeometryInputError(f"max_turn_step: expected an angle in (0, pi/4] rad, got {max_turn_step!r}")
+            raise InputError(f"max_turn_step: expected an angle in (0, pi/4] rad, got {max_turn_step!r}")
         self.footprint = local
         self.max_turn_step = float(max_turn_step)
         self._normals = edge_normals(local)

@@ -32,7 +32,8 @@ from motionlab.geometry.disk_kernels import point_segment_distance
 from motionlab.geometry.polygons import points_in_padded_polygons, validate_simple_polygon
 from motionlab.geometry.segments import cross2
 from motionlab.geometry.shapes import ConvexPolygon
-from motionlab.geometry.validation import GeometryInputError, finite_array, positive_float
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import finite_array, positive_float
 
 MAX_BOUNDARY_SAMPLES = 1_000_000
 """Most samples ``DiskMinkowskiSum.boundary`` draws (a finer spacing is refused)."""
@@ -83,7 +84,7 @@ class DiskMinkowskiSum:
 
     Raises
     ------
-    GeometryInputError
+    InputError
         For a degenerate polygon (fewer than 3 vertices, zero area,
         self-intersecting), NaN/inf, or a radius that is not positive.
     """
@@ -124,7 +125,7 @@ class DiskMinkowskiSum:
 
         Raises
         ------
-        GeometryInputError
+        InputError
             Naming ``spacing`` if it is not positive, or so small that the
             boundary would need more than ``MAX_BOUNDARY_SAMPLES`` samples.
         """
@@ -139,7 +140,7 @@ class DiskMinkowskiSum:
         edge_counts = np.maximum(2, np.ceil(lengths / step) + 1)
         total = float(arc_counts.sum() + edge_counts.sum())
         if total > MAX_BOUNDARY_SAMPLES:
-            raise GeometryInputError(
+            raise InputError(
                 f"spacing: {step:g} would need {total:.3g} boundary samples, more than {MAX_BOUNDARY_SAMPLES:,}; "
                 f"use a spacing of at least {step * total / MAX_BOUNDARY_SAMPLES:.3g}"
             )
@@ -160,7 +161,7 @@ class DiskMinkowskiSum:
 
 def _require_convex(value: object, field: str) -> None:
     if not isinstance(value, ConvexPolygon):
-        raise GeometryInputError(f"{field}: expected a ConvexPolygon, got {type(value).__name__}")
+        raise InputError(f"{field}: expected a ConvexPolygon, got {type(value).__name__}")
 
 
 def _bottom_index(vertices: Array) -> int:

@@ -20,7 +20,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from motionlab.geometry.shapes import OrientedBox, Pose2
-from motionlab.geometry.validation import GeometryInputError, finite_points
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import finite_points
 
 Array = NDArray[np.float64]
 
@@ -33,12 +34,12 @@ def as_boxes(boxes: Array | Sequence[Sequence[float]], field: str = "boxes") -> 
 
     Raises
     ------
-    GeometryInputError
+    InputError
         If the last axis is not 5 long, a value is NaN/inf, or a half-extent is not positive.
     """
     array = finite_points(boxes, field, 5)
     if np.any(array[..., 2:4] <= 0.0):
-        raise GeometryInputError(f"{field}: expected positive half-extents (columns half_x, half_y)")
+        raise InputError(f"{field}: expected positive half-extents (columns half_x, half_y)")
     return array
 
 
@@ -108,7 +109,7 @@ def point_box_distance(points: Array, boxes: Array) -> Array:
     """
     p = np.asarray(points, dtype=float)
     if p.ndim == 0 or p.shape[-1] != 2 or not np.all(np.isfinite(p)):
-        raise GeometryInputError(f"points: expected finite numbers of shape (..., 2), got shape {p.shape}")
+        raise InputError(f"points: expected finite numbers of shape (..., 2), got shape {p.shape}")
     boxes = as_boxes(boxes)
     c, s = np.cos(boxes[..., 4]), np.sin(boxes[..., 4])
     dx = p[..., 0] - boxes[..., 0]

@@ -27,7 +27,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from motionlab.geometry.segments import cross2, dot2, segments_collide_kernel
-from motionlab.geometry.validation import GeometryInputError, finite_array, finite_points
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import finite_array, finite_points
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -114,7 +115,7 @@ def validate_simple_polygons(vertices: Any, counts: Any = None, field: str = "po
 
     Raises
     ------
-    GeometryInputError
+    InputError
         Naming ``field[n]`` for the first polygon with fewer than 3 vertices,
         a zero-length edge, two intersecting edges (self-intersection), zero
         area, or NaN/inf. Checking is O(N K^2).
@@ -126,16 +127,16 @@ def validate_simple_polygons(vertices: Any, counts: Any = None, field: str = "po
     else:
         count_array = np.asarray(counts)
         if count_array.shape != (n,) or not np.issubdtype(count_array.dtype, np.integer):
-            raise GeometryInputError(f"{field} counts: expected {n} integers, got {counts!r}")
+            raise InputError(f"{field} counts: expected {n} integers, got {counts!r}")
         if np.any(count_array > k):
-            raise GeometryInputError(
+            raise InputError(
                 f"{field} counts: expected at most {k} vertices per polygon, got {count_array.max()}"
             )
         count_array = count_array.astype(np.int64)
     problem = _first_problem(array, count_array)
     if problem is not None:
         index, reason = problem
-        raise GeometryInputError(f"{field}[{index}]: {reason}")
+        raise InputError(f"{field}[{index}]: {reason}")
     return _counter_clockwise(array, count_array), count_array
 
 
@@ -144,15 +145,15 @@ def validate_simple_polygon(vertices: Any, field: str = "polygon") -> Array:
 
     Raises
     ------
-    GeometryInputError
+    InputError
         Naming ``field``, if there are fewer than 3 vertices, a repeated
         consecutive vertex, two intersecting edges, zero area, or NaN/inf.
     """
     array = finite_array(vertices, field, (None, 2))
     try:
         checked, _ = validate_simple_polygons(array[None], None, field)
-    except GeometryInputError as error:
-        raise GeometryInputError(str(error).replace(f"{field}[0]", field, 1)) from None
+    except InputError as error:
+        raise InputError(str(error).replace(f"{field}[0]", field, 1)) from None
     return checked[0]
 
 
@@ -192,13 +193,13 @@ def point_in_polygon(points: Any, vertices: Any) -> NDArray[np.bool_]:
 
     Raises
     ------
-    GeometryInputError
+    InputError
         If the points are malformed or the polygon is not simple.
     """
     polygon = validate_simple_polygon(vertices, "vertices")
     point_array = finite_points(points, "points", 2)
     if point_array.ndim > 2:
-        raise GeometryInputError(f"points: expected shape (2,) or (M, 2), got {point_array.shape}")
+        raise InputError(f"points: expected shape (2,) or (M, 2), got {point_array.shape}")
     return points_in_padded_polygons(point_array, polygon, np.asarray(len(polygon)))
 
 
@@ -240,7 +241,7 @@ def polygons_collide(p: Any, q: Any) -> PolygonCollision:
 
     Raises
     ------
-    GeometryInputError
+    InputError
         If either polygon is not a finite simple polygon.
     """
     p_array = validate_simple_polygon(p, "p")
@@ -297,7 +298,7 @@ def polygons_collide_batch(
 
     Raises
     ------
-    GeometryInputError
+    InputError
         If ``check_input`` and a polygon is malformed, or the batch sizes differ.
     """
     if check_input:
@@ -308,5 +309,5 @@ def polygons_collide_batch(
         p_count_array = np.full(len(p_array), p_array.shape[1]) if p_counts is None else np.asarray(p_counts)
         q_count_array = np.full(len(q_array), q_array.shape[1]) if q_counts is None else np.asarray(q_counts)
     if len(p_array) != len(q_array):
-        raise GeometryInputError(f"p, q: expected the same number of polygons, got {len(p_array)} and {len(q_array)}")
+        raise InputError(f"p, q: expected the same number of polygons, got {len(p_array)} and {len(q_array)}")
     return padded_polygons_collide(p_array, p_count_array, q_array, q_count_array)

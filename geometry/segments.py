@@ -31,7 +31,9 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from motionlab.geometry.validation import GeometryInputError, finite_array, finite_points
+from motionlab.geometry.errors import InputError
+
+from motionlab.geometry.validation import finite_array, finite_points
 
 Array = NDArray[np.float64]
 
@@ -96,15 +98,15 @@ def line_intersection(a: Any, b: Any, c: Any, d: Any) -> LineIntersection:
 
     Raises
     ------
-    GeometryInputError
+    InputError
         If a point is not a finite (2,) array, or ``a == b`` or ``c == d``.
     """
     a, b, c, d = _point(a, "a"), _point(b, "b"), _point(c, "c"), _point(d, "d")
     r, s, w = b - a, d - c, c - a
     if not np.any(r):
-        raise GeometryInputError(f"b: expected a point different from a to define line 1, got a = b = {a.tolist()}")
+        raise InputError(f"b: expected a point different from a to define line 1, got a = b = {a.tolist()}")
     if not np.any(s):
-        raise GeometryInputError(f"d: expected a point different from c to define line 2, got c = d = {c.tolist()}")
+        raise InputError(f"d: expected a point different from c to define line 2, got c = d = {c.tolist()}")
     denom = float(cross2(r, s))
     norm_r, norm_s = float(np.hypot(*r)), float(np.hypot(*s))
     if abs(denom) <= PARALLEL_TOLERANCE * norm_r * norm_s:
@@ -158,7 +160,7 @@ def segments_collide_batch(a: Any, b: Any, c: Any, d: Any) -> NDArray[np.bool_]:
 
     Raises
     ------
-    GeometryInputError
+    InputError
         If an input is not a finite (..., 2) array, the shapes do not
         broadcast, or a segment has zero length.
     """
@@ -167,14 +169,14 @@ def segments_collide_batch(a: Any, b: Any, c: Any, d: Any) -> NDArray[np.bool_]:
     try:
         a, b, c, d = np.broadcast_arrays(a, b, c, d)
     except ValueError:
-        raise GeometryInputError(
+        raise InputError(
             f"a, b, c, d: shapes {a.shape}, {b.shape}, {c.shape}, {d.shape} do not broadcast together"
         ) from None
     for start, end, name in ((a, b, "[a, b]"), (c, d, "[c, d]")):
         degenerate = np.all(start == end, axis=-1)
         if np.any(degenerate):
             index = tuple(int(i) for i in np.argwhere(degenerate)[0])
-            raise GeometryInputError(
+            raise InputError(
                 f"{name}: segment {index} has zero length (both endpoints {start[index].tolist()})"
             )
     return segments_collide_kernel(a, b, c, d)
@@ -194,7 +196,7 @@ def segments_collide(a: Any, b: Any, c: Any, d: Any) -> bool:
 
     Raises
     ------
-    GeometryInputError
+    InputError
         If a point is malformed or a segment has zero length.
     """
     points = [_point(p, name) for p, name in ((a, "a"), (b, "b"), (c, "c"), (d, "d"))]

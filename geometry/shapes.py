@@ -15,7 +15,9 @@ from typing import Union
 import numpy as np
 from numpy.typing import NDArray
 
-from motionlab.geometry.validation import GeometryInputError, finite_array, finite_float, positive_float
+from motionlab.geometry.errors import InputError
+
+from motionlab.geometry.validation import finite_array, finite_float, positive_float
 
 
 @dataclass(frozen=True)
@@ -96,7 +98,7 @@ class Rectangle:
         for name in ("xmin", "ymin", "xmax", "ymax"):
             object.__setattr__(self, name, finite_float(getattr(self, name), f"rect.{name}"))
         if not (self.xmin < self.xmax and self.ymin < self.ymax):
-            raise GeometryInputError(
+            raise InputError(
                 f"rect: expected xmin < xmax and ymin < ymax, got "
                 f"[{self.xmin}, {self.ymin}, {self.xmax}, {self.ymax}]"
             )
@@ -150,15 +152,15 @@ class ConvexPolygon:
     def __post_init__(self) -> None:
         v = finite_array(self.local_vertices, "polygon", (None, 2))
         if len(v) < 3:
-            raise GeometryInputError(f"polygon: expected at least 3 vertices, got {len(v)}")
+            raise InputError(f"polygon: expected at least 3 vertices, got {len(v)}")
         signed_area = 0.5 * float(np.sum(v[:, 0] * np.roll(v[:, 1], -1) - np.roll(v[:, 0], -1) * v[:, 1]))
         if abs(signed_area) < 1e-12:
-            raise GeometryInputError("polygon: vertices enclose zero area")
+            raise InputError("polygon: vertices enclose zero area")
         if signed_area < 0:
             v = v[::-1].copy()
         turns = _cross(v, np.roll(v, -1, axis=0), np.roll(v, -2, axis=0))
         if np.any(turns <= 1e-15):
-            raise GeometryInputError(
+            raise InputError(
                 "polygon: expected a strictly convex polygon (no reflex or collinear vertices)"
             )
         v.setflags(write=False)

@@ -9,9 +9,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-
-class GeometryInputError(ValueError):
-    """Raised when user-supplied geometry is malformed; the message names the field."""
+from motionlab.geometry.errors import InputError
 
 
 def _short(value: Any, limit: int = 60) -> str:
@@ -36,9 +34,9 @@ def finite_float(value: Any, field: str) -> float:
     try:
         number = float(value)
     except (TypeError, ValueError):
-        raise GeometryInputError(f"{field}: expected a number, got {_short(value)}") from None
+        raise InputError(f"{field}: expected a number, got {_short(value)}") from None
     if isinstance(value, bool) or not math.isfinite(number):
-        raise GeometryInputError(f"{field}: expected a finite number, got {_short(value)}")
+        raise InputError(f"{field}: expected a finite number, got {_short(value)}")
     return number
 
 
@@ -46,18 +44,18 @@ def positive_float(value: Any, field: str) -> float:
     """Return ``value`` as a finite float > 0 or raise naming ``field``."""
     number = finite_float(value, field)
     if number <= 0.0:
-        raise GeometryInputError(f"{field}: expected a positive number, got {_short(value)}")
+        raise InputError(f"{field}: expected a positive number, got {_short(value)}")
     return number
 
 
 def _float_array(value: Any, field: str, copy: bool) -> NDArray[np.float64]:
     """``value`` as a float array (a copy if ``copy``), refusing booleans and non-numbers."""
     if _has_bool(value):
-        raise GeometryInputError(f"{field}: expected numbers, got a boolean in {_short(value)}")
+        raise InputError(f"{field}: expected numbers, got a boolean in {_short(value)}")
     try:
         return np.array(value, dtype=float) if copy else np.asarray(value, dtype=float)
     except (TypeError, ValueError):
-        raise GeometryInputError(f"{field}: expected numbers, got {_short(value)}") from None
+        raise InputError(f"{field}: expected numbers, got {_short(value)}") from None
 
 
 def _require_finite(array: NDArray[np.float64], field: str) -> NDArray[np.float64]:
@@ -65,7 +63,7 @@ def _require_finite(array: NDArray[np.float64], field: str) -> NDArray[np.float6
     bad = np.argwhere(~np.isfinite(array))
     if len(bad):
         index = ", ".join(str(int(i)) for i in bad[0])
-        raise GeometryInputError(f"{field}: expected finite numbers, found NaN or inf ({array[tuple(bad[0])]} at index {index})")
+        raise InputError(f"{field}: expected finite numbers, found NaN or inf ({array[tuple(bad[0])]} at index {index})")
     return array
 
 
@@ -74,13 +72,13 @@ def finite_array(value: Any, field: str, shape: Sequence[int | None]) -> NDArray
 
     Raises
     ------
-    GeometryInputError
+    InputError
         If the value is not numeric, has the wrong shape, or holds NaN/inf.
     """
     array = _float_array(value, field, copy=True)
     expected = "x".join("N" if n is None else str(n) for n in shape)
     if array.ndim != len(shape) or any(n is not None and n != m for n, m in zip(shape, array.shape)):
-        raise GeometryInputError(
+        raise InputError(
             f"{field}: expected an array of shape ({expected}), got shape {array.shape}"
         )
     return _require_finite(array, field)
@@ -94,11 +92,11 @@ def finite_points(value: Any, field: str, last_axis: int) -> NDArray[np.float64]
 
     Raises
     ------
-    GeometryInputError
+    InputError
         If the value is not numeric, is a scalar, its last axis is not
         ``last_axis`` long, or it holds NaN/inf.
     """
     array = _float_array(value, field, copy=False)
     if array.ndim == 0 or array.shape[-1] != last_axis:
-        raise GeometryInputError(f"{field}: expected an array of shape (..., {last_axis}), got shape {array.shape}")
+        raise InputError(f"{field}: expected an array of shape (..., {last_axis}), got shape {array.shape}")
     return _require_finite(array, field)

@@ -19,7 +19,8 @@ from numpy.typing import NDArray
 
 from motionlab.geometry.disk_kernels import point_segment_distance
 from motionlab.geometry.polygons import points_in_padded_polygons, validate_simple_polygon
-from motionlab.geometry.validation import GeometryInputError, finite_array, positive_float
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import finite_array, positive_float
 
 MAX_VEHICLE_VERTICES = 10
 """Largest vertex count of a vehicle polygon."""
@@ -55,13 +56,13 @@ class VehicleShape:
     def __post_init__(self) -> None:
         vertices = validate_simple_polygon(self.local_vertices, f"{self.name}.vertices")
         if len(vertices) > MAX_VEHICLE_VERTICES:
-            raise GeometryInputError(
+            raise InputError(
                 f"{self.name}.vertices: expected at most {MAX_VEHICLE_VERTICES} vertices, got {len(vertices)}"
             )
         origin = np.zeros(2)
         inradius = float(point_segment_distance(origin, vertices, np.roll(vertices, -1, axis=0)).min())
         if not points_in_padded_polygons(origin, vertices, np.asarray(len(vertices))) or inradius == 0.0:
-            raise GeometryInputError(
+            raise InputError(
                 f"{self.name}.vertices: the reference point (0, 0) must lie strictly inside the polygon"
             )
         vertices.setflags(write=False)
@@ -105,12 +106,12 @@ class Fleet:
     def __post_init__(self) -> None:
         shapes = tuple(self.shapes)
         if not shapes or not all(isinstance(shape, VehicleShape) for shape in shapes):
-            raise GeometryInputError("fleet.shapes: expected a non-empty sequence of VehicleShape")
+            raise InputError("fleet.shapes: expected a non-empty sequence of VehicleShape")
         kinds = np.asarray(self.kinds)
         if kinds.ndim != 1 or not np.issubdtype(kinds.dtype, np.integer) or (
             len(kinds) and (kinds.min() < 0 or kinds.max() >= len(shapes))
         ):
-            raise GeometryInputError(
+            raise InputError(
                 f"fleet.kinds: expected a 1-D array of integers in [0, {len(shapes)}), got {self.kinds!r}"
             )
         k = max(len(shape.local_vertices) for shape in shapes)
@@ -137,7 +138,7 @@ class Fleet:
         return len(self.kinds)
 
     def check_poses(self, poses: Any) -> NDArray[np.float64]:
-        """``poses`` as a finite (N, 3) array of (x, y, theta) rows, or GeometryInputError."""
+        """``poses`` as a finite (N, 3) array of (x, y, theta) rows, or InputError."""
         return finite_array(poses, "poses", (len(self), 3))
 
     def polygons(self, poses: Any) -> NDArray[np.float64]:

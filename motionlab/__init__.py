@@ -22,24 +22,51 @@ except PackageNotFoundError:  # imported from a source tree that was never insta
     __version__ = "0+unknown"
 
 _EXPORTS = {
-    "plan": "motionlab.planning.solve",
-    "PlanOptions": "motionlab.planning.solve",
+    # planning a scenario
+    "plan": "motionlab.scenarios.problems.plan",
+    "PlanOptions": "motionlab.planning.ompl.options",
     "PlanResult": "motionlab.planning.result",
+    "PLANNERS": "motionlab.planning.ompl.planners",
+    "solve": "motionlab.planning.ompl.solve",
+    # scenarios
     "Scenario": "motionlab.planning.problem",
-    "load_scenario": "motionlab.scenarios.problems.toml_format",
     "builtin_scenario": "motionlab.scenarios.disks.builtin",
+    "load_scenario": "motionlab.scenarios.problems.toml_format",
+    "resolve_scenario": "motionlab.scenarios.problems.catalog",
+    # the viewer
     "Viewer": "motionlab.scenarios.viewer.scene",
+    "LiveServer": "motionlab.scenarios.viewer.live_server",
+    # the benchmark
+    "run_benchmark": "motionlab.scenarios.benchmark.api",
+    "RunRecord": "motionlab.scenarios.benchmark.record",
+    "read_records": "motionlab.scenarios.benchmark.store",
+    # errors
+    "MotionlabError": "motionlab.geometry.errors",
+    "InputError": "motionlab.geometry.errors",
+    "ScenarioError": "motionlab.geometry.errors",
+    "UnknownPlannerError": "motionlab.geometry.errors",
+    "PlanningError": "motionlab.geometry.errors",
+    "SeedError": "motionlab.geometry.errors",
 }
 """Public name -> the module that defines it."""
 
 __all__ = sorted([*_EXPORTS, "__version__"])
 
 if TYPE_CHECKING:
+    from motionlab.geometry.errors import InputError, MotionlabError, PlanningError, ScenarioError, SeedError, UnknownPlannerError
+    from motionlab.planning.ompl.options import PlanOptions
+    from motionlab.planning.ompl.planners import PLANNERS
+    from motionlab.planning.ompl.solve import solve
     from motionlab.planning.problem import Scenario
     from motionlab.planning.result import PlanResult
-    from motionlab.planning.solve import PlanOptions, plan
+    from motionlab.scenarios.benchmark.api import run_benchmark
+    from motionlab.scenarios.benchmark.record import RunRecord
+    from motionlab.scenarios.benchmark.store import read_records
     from motionlab.scenarios.disks.builtin import builtin_scenario
+    from motionlab.scenarios.problems.catalog import resolve_scenario
+    from motionlab.scenarios.problems.plan import plan
     from motionlab.scenarios.problems.toml_format import load_scenario
+    from motionlab.scenarios.viewer.live_server import LiveServer
     from motionlab.scenarios.viewer.scene import Viewer
 
 

@@ -1,8 +1,10 @@
-"""OMPL adapters and planning: state spaces, validity and motion validators, planners, ``plan``.
+"""Planning: C-spaces, OMPL behind ``ompl/``, C-obstacle and C-space grids, the lattice search, bug algorithms.
 
-The names below are imported on first use (PEP 562), so code that only needs
-the OMPL-free parts of ``planning`` (bug algorithms, C-space grids, lattice
-search) does not load OMPL.
+Subpackages: ``cspace`` (the plain-Python C-space protocol and the robots'
+C-spaces), ``ompl`` (the only code that touches OMPL), ``cobstacles``,
+``lattice``, ``bug`` and ``gripper``. The names below are imported on first
+use (PEP 562), so code that only needs the OMPL-free parts does not load OMPL.
+The scenario-level ``plan`` is ``motionlab.plan`` (``motionlab.scenarios.problems.plan``).
 """
 
 from __future__ import annotations
@@ -11,33 +13,31 @@ import importlib
 from typing import TYPE_CHECKING, Any
 
 _EXPORTS = {
-    "PLANNERS": "motionlab.planning.planners",
-    "PlanOptions": "motionlab.planning.solve",
+    "CSpace": "motionlab.planning.cspace.protocol",
+    "PLANNERS": "motionlab.planning.ompl.planners",
+    "PlanOptions": "motionlab.planning.ompl.options",
     "PlanResult": "motionlab.planning.result",
     "PlannerGraph": "motionlab.planning.result",
     "Scenario": "motionlab.planning.problem",
-    "ScenarioError": "motionlab.planning.cspace",
-    "SeedError": "motionlab.planning.solve",
-    "UnknownPlannerError": "motionlab.planning.planners",
     "checked_planner_graph": "motionlab.planning.result",
-    "cspace_for": "motionlab.planning.cspace",
-    "plan": "motionlab.planning.solve",
-    "planner_spec": "motionlab.planning.planners",
+    "planner_spec": "motionlab.planning.ompl.planners",
+    "solve": "motionlab.planning.ompl.solve",
 }
 
 __all__ = sorted(_EXPORTS)
 
 if TYPE_CHECKING:
-    from motionlab.planning.cspace import ScenarioError, cspace_for
-    from motionlab.planning.planners import PLANNERS, UnknownPlannerError, planner_spec
+    from motionlab.planning.cspace.protocol import CSpace
+    from motionlab.planning.ompl.options import PlanOptions
+    from motionlab.planning.ompl.planners import PLANNERS, planner_spec
+    from motionlab.planning.ompl.solve import solve
     from motionlab.planning.problem import Scenario
     from motionlab.planning.result import PlannerGraph, PlanResult, checked_planner_graph
-    from motionlab.planning.solve import PlanOptions, SeedError, plan
 
 
 def __getattr__(name: str) -> Any:
     if name not in _EXPORTS:
-        raise AttributeError(f"module 'planning' has no attribute {name!r}")
+        raise AttributeError(f"module 'motionlab.planning' has no attribute {name!r}")
     value = getattr(importlib.import_module(_EXPORTS[name]), name)
     globals()[name] = value
     return value

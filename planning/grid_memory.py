@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import psutil
 
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
 
 
 def require_grid_fits(cells: int, bytes_per_cell: int, field: str) -> None:
@@ -27,13 +27,13 @@ def require_grid_fits(cells: int, bytes_per_cell: int, field: str) -> None:
 
     Raises
     ------
-    GeometryInputError
+    InputError
         "<field>: a grid of N cells needs ~X GiB, more than the Y GiB available".
     """
     need = int(cells) * int(bytes_per_cell)
     available = psutil.virtual_memory().available
     if need > available:
-        raise GeometryInputError(
+        raise InputError(
             f"{field}: a grid of {int(cells):,} cells needs ~{need / 2**30:.1f} GiB, "
             f"more than the {available / 2**30:.1f} GiB available"
         )

@@ -9,7 +9,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from motionlab.geometry.shapes import Rectangle, Shape
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
 from motionlab.robots.diff_drive import DiffDrive
 from motionlab.robots.disk_fleet import DiskFleet
 
@@ -49,9 +49,9 @@ class Scenario:
 
     def __post_init__(self) -> None:
         if len(self.obstacle_names) != len(self.obstacles):
-            raise GeometryInputError("obstacle_names: expected one name per obstacle")
+            raise InputError("obstacle_names: expected one name per obstacle")
         if len(set(self.obstacle_names)) != len(self.obstacle_names):
-            raise GeometryInputError("obstacle_names: names must be unique")
+            raise InputError("obstacle_names: names must be unique")
         for field in ("start", "goal"):
             q = self.robot.validate_configuration(getattr(self, field), field)
             q.setflags(write=False)

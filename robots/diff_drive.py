@@ -29,7 +29,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from motionlab.geometry.shapes import ConvexPolygon, Pose2
-from motionlab.geometry.validation import GeometryInputError, finite_array, finite_float, positive_float
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import finite_array, finite_float, positive_float
 
 Array = NDArray[np.float64]
 
@@ -132,12 +133,12 @@ class DiffDrive:
             object.__setattr__(self, "max_wheel_speed", positive_float(self.max_wheel_speed, "robot.max_wheel_speed"))
         try:
             polygon = ConvexPolygon(finite_array(self.footprint, "robot.footprint", (None, 2)))
-        except GeometryInputError as error:
-            raise GeometryInputError(f"robot.footprint: {error}") from None
+        except InputError as error:
+            raise InputError(f"robot.footprint: {error}") from None
         v = polygon.local_vertices
         edges = np.roll(v, -1, axis=0) - v
         if np.any(edges[:, 0] * (-v[:, 1]) - edges[:, 1] * (-v[:, 0]) < -1e-12):
-            raise GeometryInputError("robot.footprint: expected a polygon containing the reference point (0, 0), the axle midpoint")
+            raise InputError("robot.footprint: expected a polygon containing the reference point (0, 0), the axle midpoint")
         object.__setattr__(self, "footprint", v)
 
     @property
@@ -162,13 +163,13 @@ class DiffDrive:
     def check_command(self, command: Sequence[float], field: str = "command") -> Command:
         """Validate one ``(vl, vr, dt)``: finite, dt >= 0, wheel speeds within the limit."""
         if len(command) != 3:
-            raise GeometryInputError(f"{field}: expected (vl, vr, dt), got {command!r}")
+            raise InputError(f"{field}: expected (vl, vr, dt), got {command!r}")
         vl, vr, dt = (finite_float(c, f"{field}[{i}]") for i, c in enumerate(command))
         if dt < 0.0:
-            raise GeometryInputError(f"{field}: expected dt >= 0 s, got {dt:g}")
+            raise InputError(f"{field}: expected dt >= 0 s, got {dt:g}")
         limit = self.max_wheel_speed
         if limit is not None and max(abs(vl), abs(vr)) > limit * (1.0 + 1e-12):
-            raise GeometryInputError(f"{field}: wheel speeds ({vl:g}, {vr:g}) rad/s exceed the limit {limit:g} rad/s")
+            raise InputError(f"{field}: wheel speeds ({vl:g}, {vr:g}) rad/s exceed the limit {limit:g} rad/s")
         return vl, vr, dt
 
     def propagate(self, pose: Array, vl: float, vr: float, dt: Array | float) -> Array:
@@ -217,7 +218,7 @@ class DiffDrive:
         """
         t = finite_array(times, "times", (None,))
         if np.any(t < 0.0):
-            raise GeometryInputError("times: expected times >= 0 s")
+            raise InputError("times: expected times >= 0 s")
         knots = self.simulate(start, commands)
         ends = np.cumsum([0.0] + [float(c[2]) for c in commands])
         out = np.repeat(knots[-1:], len(t), axis=0)
@@ -236,13 +237,13 @@ class DiffDrive:
         try:
             array = np.asarray(q, dtype=float).reshape(-1)
         except (TypeError, ValueError):
-            raise GeometryInputError(f"{field}: expected [x, y, theta], got {q!r}") from None
+            raise InputError(f"{field}: expected [x, y, theta], got {q!r}") from None
         free_allowed = field == "goal"
         if free_allowed and array.size == 2:
             array = np.append(array, np.nan)
         if array.size != 3:
             expected = "[x, y, theta] or [x, y]" if free_allowed else "[x, y, theta]"
-            raise GeometryInputError(f"{field}: expected {expected}, got {array.size} numbers")
+            raise InputError(f"{field}: expected {expected}, got {array.size} numbers")
         finite_array(array[:2], f"{field} position", (2,))
         if math.isnan(array[2]) and free_allowed:
             return array.copy()

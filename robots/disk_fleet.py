@@ -13,7 +13,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from motionlab.geometry.shapes import Disk, Pose2, Rectangle
-from motionlab.geometry.validation import GeometryInputError, finite_array
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import finite_array
 
 
 @dataclass(frozen=True, eq=False)
@@ -25,10 +26,10 @@ class DiskFleet:
     def __post_init__(self) -> None:
         radii = finite_array(self.radii, "robot.radii", (None,))
         if len(radii) == 0:
-            raise GeometryInputError("robot.radii: expected at least one disk")
+            raise InputError("robot.radii: expected at least one disk")
         bad = np.flatnonzero(radii <= 0.0)
         if len(bad):
-            raise GeometryInputError(f"robot.radii[{bad[0]}]: expected a positive radius, got {radii[bad[0]]}")
+            raise InputError(f"robot.radii[{bad[0]}]: expected a positive radius, got {radii[bad[0]]}")
         radii.setflags(write=False)
         object.__setattr__(self, "radii", radii)
 
@@ -47,11 +48,11 @@ class DiskFleet:
         try:
             array = np.asarray(q, dtype=float)
         except (TypeError, ValueError):
-            raise GeometryInputError(
+            raise InputError(
                 f"{field}: expected {self.count} points of 2 coordinates ({self.dimension} numbers), got {q!r}"
             ) from None
         if array.size != self.dimension:
-            raise GeometryInputError(
+            raise InputError(
                 f"{field}: expected {self.count} points of 2 coordinates ({self.dimension} numbers), "
                 f"got {array.size} numbers"
             )
@@ -62,7 +63,7 @@ class DiskFleet:
 
         Raises
         ------
-        GeometryInputError
+        InputError
             Naming the first disk that does not fit.
         """
         r = self.radii[:, None]
@@ -71,7 +72,7 @@ class DiskFleet:
         too_big = np.flatnonzero(np.any((low > high).reshape(-1, 2), axis=1))
         if len(too_big):
             k = int(too_big[0])
-            raise GeometryInputError(f"robot.radii[{k}]: a disk of radius {self.radii[k]:g} does not fit in the workspace")
+            raise InputError(f"robot.radii[{k}]: a disk of radius {self.radii[k]:g} does not fit in the workspace")
         return low, high
 
     def validate_configuration(self, q: object, field: str = "configuration") -> NDArray[np.float64]:

@@ -14,7 +14,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from motionlab.geometry.validation import GeometryInputError, finite_array, finite_float, positive_float
+from motionlab.geometry.errors import InputError
+
+from motionlab.geometry.validation import finite_array, finite_float, positive_float
 
 Array = NDArray[np.float64]
 
@@ -34,7 +36,7 @@ class PRArm:
         object.__setattr__(self, "bar_length", positive_float(self.bar_length, "pr_arm.bar_length"))
         object.__setattr__(self, "base_y", finite_float(self.base_y, "pr_arm.base_y"))
         if not self.x_min < self.x_max:
-            raise GeometryInputError(
+            raise InputError(
                 f"pr_arm.x_max: expected x_max > x_min = {self.x_min}, got {self.x_max}"
             )
 
@@ -60,7 +62,7 @@ class PRArm:
         outside = np.flatnonzero((array[:, 0] < self.x_min) | (array[:, 0] > self.x_max))
         if len(outside):
             k = int(outside[0])
-            raise GeometryInputError(
+            raise InputError(
                 f"{field}[{k}]: expected x in [{self.x_min}, {self.x_max}], got {array[k, 0]}"
             )
         return array

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
 from motionlab.planning.bug.bug1 import bug1
 from motionlab.planning.bug.bug2 import bug2
 from motionlab.planning.bug.bug_a import bug_a
@@ -23,7 +23,7 @@ ALGORITHMS: dict[str, Callable[[BugWorld, BugOptions], BugResult]] = {"bug_a": b
 def run_bug(world: BugWorld, algorithm: str, options: BugOptions = BugOptions()) -> BugResult:
     """Run the bug algorithm named ``algorithm`` (a key of ``ALGORITHMS``) on ``world``."""
     if algorithm not in ALGORITHMS:
-        raise GeometryInputError(f"algorithm: unknown {algorithm!r}; expected one of {', '.join(ALGORITHMS)}")
+        raise InputError(f"algorithm: unknown {algorithm!r}; expected one of {', '.join(ALGORITHMS)}")
     return ALGORITHMS[algorithm](world, options)
 
 

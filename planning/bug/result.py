@@ -9,7 +9,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError, PlanningError
 from motionlab.planning.bug.boundary import BoundaryGeometry, Contact
 from motionlab.planning.bug.world import BugWorld
 
@@ -26,14 +26,14 @@ class BugOptions:
     max_hits
         Bound on obstacle encounters (each followed by one boundary walk of
         at most 1.5 perimeters), so no run can hang. The algorithms finish
-        well within it on valid worlds; exceeding it raises ``RuntimeError``.
+        well within it on valid worlds; exceeding it raises ``PlanningError``.
     """
 
     max_hits: int = 10_000
 
     def __post_init__(self) -> None:
         if isinstance(self.max_hits, bool) or not isinstance(self.max_hits, int) or self.max_hits < 1:
-            raise GeometryInputError(f"max_hits: expected a positive integer, got {self.max_hits!r}")
+            raise InputError(f"max_hits: expected a positive integer, got {self.max_hits!r}")
 
 
 @dataclass(frozen=True, eq=False)
@@ -102,11 +102,11 @@ def drive(geometry: BoundaryGeometry, options: BugOptions, algorithm: str, on_hi
 
     Raises
     ------
-    RuntimeError
+    PlanningError
         If ``options.max_hits`` encounters happen without a verdict.
     """
     if not isinstance(options, BugOptions):
-        raise GeometryInputError(f"options: expected BugOptions, got {type(options).__name__}")
+        raise InputError(f"options: expected BugOptions, got {type(options).__name__}")
     goal = np.asarray(geometry.world.goal, dtype=float)
     position = np.asarray(geometry.world.start, dtype=float)
     path: list[Array] = [position]
@@ -126,11 +126,11 @@ def drive(geometry: BoundaryGeometry, options: BugOptions, algorithm: str, on_hi
             points = np.array(path)
             return BugResult(algorithm, follow.status, points, polyline_length(points), hits + 1, follow.cycle)
         position = path[-1]
-    raise RuntimeError(f"{algorithm}: no verdict after max_hits = {options.max_hits} obstacle encounters")
+    raise PlanningError(f"{algorithm}: no verdict after max_hits = {options.max_hits} obstacle encounters")
 
 
 def geometry_for(world: BugWorld) -> BoundaryGeometry:
     """The boundary geometry of ``world`` (validated type)."""
     if not isinstance(world, BugWorld):
-        raise GeometryInputError(f"world: expected a BugWorld, got {type(world).__name__}")
+        raise InputError(f"world: expected a BugWorld, got {type(world).__name__}")
     return BoundaryGeometry(world)

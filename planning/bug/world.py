@@ -18,7 +18,8 @@ from motionlab.geometry.disk_kernels import point_segment_distance
 from motionlab.geometry.polygons import points_in_padded_polygons, polygons_collide, validate_simple_polygon
 from motionlab.geometry.segments import segments_collide_kernel
 from motionlab.geometry.shapes import Rectangle
-from motionlab.geometry.validation import GeometryInputError, finite_array
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import finite_array
 
 Array = NDArray[np.float64]
 
@@ -64,10 +65,10 @@ class BugObstacle:
         holes = tuple(validate_simple_polygon(h, f"{label} hole {i}") for i, h in enumerate(self.holes))
         for i, hole in enumerate(holes):
             if _edges_meet(hole, outer) or not np.all(_inside(hole, outer)):
-                raise GeometryInputError(f"{label} hole {i}: expected a hole strictly inside the outer boundary")
+                raise InputError(f"{label} hole {i}: expected a hole strictly inside the outer boundary")
             for j in range(i):
                 if polygons_collide(hole, holes[j]).collides:
-                    raise GeometryInputError(f"{label} hole {i}: overlaps or touches hole {j}")
+                    raise InputError(f"{label} hole {i}: overlaps or touches hole {j}")
         for ring in (outer, *holes):
             ring.setflags(write=False)
         object.__setattr__(self, "outer", outer)
@@ -106,7 +107,7 @@ class BugWorld:
 
     Raises
     ------
-    GeometryInputError
+    InputError
         Naming the offending item, for NaN, a point outside the bounds or not in free
         space, an obstacle outside the bounds, or two obstacles that overlap or touch.
     """
@@ -121,19 +122,19 @@ class BugWorld:
 
     def __post_init__(self) -> None:
         if not isinstance(self.bounds, Rectangle):
-            raise GeometryInputError(f"bounds: expected a Rectangle, got {type(self.bounds).__name__}")
+            raise InputError(f"bounds: expected a Rectangle, got {type(self.bounds).__name__}")
         diagonal = float(np.hypot(self.bounds.xmax - self.bounds.xmin, self.bounds.ymax - self.bounds.ymin))
         object.__setattr__(self, "tolerance", RELATIVE_TOLERANCE * diagonal)
         obstacles = tuple(self.obstacles)
         for obstacle in obstacles:
             if not isinstance(obstacle, BugObstacle):
-                raise GeometryInputError(f"obstacles: expected BugObstacle items, got {type(obstacle).__name__}")
+                raise InputError(f"obstacles: expected BugObstacle items, got {type(obstacle).__name__}")
             if not np.all(self.bounds.contains(obstacle.outer)):
-                raise GeometryInputError(f"{obstacle.label}: expected all vertices inside the bounds")
+                raise InputError(f"{obstacle.label}: expected all vertices inside the bounds")
         for i, obstacle in enumerate(obstacles):
             for other in obstacles[:i]:
                 if polygons_collide(obstacle.outer, other.outer).collides:
-                    raise GeometryInputError(f"{obstacle.label}: overlaps or touches {other.label}")
+                    raise InputError(f"{obstacle.label}: overlaps or touches {other.label}")
         object.__setattr__(self, "obstacles", obstacles)
         for name, label in (("start", self.start_label), ("goal", self.goal_label)):
             point = finite_array(getattr(self, name), label, (2,))
@@ -143,14 +144,14 @@ class BugWorld:
 
     def _check_free(self, point: Array, label: str) -> None:
         if not self.bounds.contains(point[None])[0]:
-            raise GeometryInputError(f"{label}: {point.tolist()} lies outside the bounds")
+            raise InputError(f"{label}: {point.tolist()} lies outside the bounds")
         for obstacle in self.obstacles:
             for ring in obstacle.rings():
                 gap = float(point_segment_distance(point, ring, np.roll(ring, -1, axis=0)).min())
                 if gap <= self.tolerance:
-                    raise GeometryInputError(
+                    raise InputError(
                         f"{label}: {point.tolist()} lies on the boundary of {obstacle.label}; "
                         "expected a point in free space"
                     )
             if obstacle.covers(point)[0]:
-                raise GeometryInputError(f"{label}: {point.tolist()} lies inside {obstacle.label}")
+                raise InputError(f"{label}: {point.tolist()} lies inside {obstacle.label}")

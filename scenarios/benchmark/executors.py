@@ -33,8 +33,10 @@ from multiprocessing.connection import Connection, wait
 from multiprocessing.process import BaseProcess
 from typing import Any, Protocol
 
+from motionlab.geometry.errors import InputError
 from motionlab.scenarios.benchmark.runs import RunSpec, spec_to_json
-from motionlab.scenarios.benchmark.worker import RunRecord, execute
+from motionlab.scenarios.benchmark.record import RunRecord
+from motionlab.scenarios.benchmark.worker import execute
 
 PRELOAD_MODULE = "motionlab.scenarios.benchmark.preload"
 LOCAL_CLUSTER = "local"
@@ -54,7 +56,7 @@ class Backend(Protocol):
 def validate_jobs(jobs: int) -> int:
     """``jobs`` if it is a positive integer; raises naming ``--jobs`` otherwise."""
     if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
-        raise ValueError(f"--jobs: expected a positive number of worker processes, got {jobs!r}")
+        raise InputError(f"--jobs: expected a positive number of worker processes, got {jobs!r}")
     return jobs
 
 
@@ -200,7 +202,7 @@ class DaskBackend:
             try:
                 self._client = Client(address, timeout=10)
             except (OSError, TimeoutError) as error:
-                raise ValueError(f"--dask: cannot connect to a Dask scheduler at {address!r} ({error})") from None
+                raise InputError(f"--dask: cannot connect to a Dask scheduler at {address!r} ({error})") from None
         self.jobs = max(1, sum(w.get("nthreads", 1) for w in self._client.scheduler_info()["workers"].values()))
 
     def run(self, specs: Sequence[RunSpec]) -> Generator[RunRecord, None, None]:

@@ -18,8 +18,8 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from datetime import datetime, timezone
 
-from motionlab.planning.planners import planner_spec
-from motionlab.scenarios.benchmark.worker import RunRecord
+from motionlab.planning.ompl.planners import planner_spec
+from motionlab.scenarios.benchmark.record import RunRecord
 
 PLANNER_STATUSES = (
     "Unknown status",

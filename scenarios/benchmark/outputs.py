@@ -14,7 +14,7 @@ from motionlab.scenarios.benchmark.report import ReportInputs, write_report
 from motionlab.scenarios.benchmark.runs import RunSpec
 from motionlab.scenarios.benchmark.stats import ConfigSummary, summarize
 from motionlab.scenarios.benchmark.viewer_pages import write_best_paths
-from motionlab.scenarios.benchmark.worker import RunRecord
+from motionlab.scenarios.benchmark.record import RunRecord
 
 REPORT_NAME = "report.md"
 DATABASE_NAME = "benchmark.db"

@@ -18,9 +18,9 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
-from motionlab.planning.planners import planner_spec
+from motionlab.planning.ompl.planners import planner_spec
 from motionlab.scenarios.benchmark.stats import ConfigSummary
-from motionlab.scenarios.benchmark.worker import RunRecord
+from motionlab.scenarios.benchmark.record import RunRecord
 
 DPI = 90
 

@@ -12,7 +12,8 @@ import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
-from motionlab.planning.planners import planner_spec
+from motionlab.geometry.errors import InputError
+from motionlab.planning.ompl.planners import planner_spec
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.problems.json_format import scenario_to_json
 
@@ -65,7 +66,7 @@ def parse_config(name: str) -> PlannerConfig:
     """
     base, plus, suffix = name.partition("+")
     if plus and suffix != SHORTCUT_SUFFIX[1:]:
-        raise ValueError(f"planner: unknown option {plus + suffix!r} in {name!r}; the only option is {SHORTCUT_SUFFIX!r}")
+        raise InputError(f"planner: unknown option {plus + suffix!r} in {name!r}; the only option is {SHORTCUT_SUFFIX!r}")
     return PlannerConfig(base, shortcut=bool(plus))
 
 
@@ -103,9 +104,9 @@ class RunSpec:
 def validate_sweep(seeds: int, time_limit: float) -> None:
     """Reject a sweep with no runs or a non-positive budget; messages name the CLI flag."""
     if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 1:
-        raise ValueError(f"--seeds: expected a positive number of runs per planner and scenario, got {seeds!r}")
+        raise InputError(f"--seeds: expected a positive number of runs per planner and scenario, got {seeds!r}")
     if not (isinstance(time_limit, (int, float)) and math.isfinite(time_limit) and time_limit > 0):
-        raise ValueError(f"--time: expected a positive time budget in seconds, got {time_limit!r}")
+        raise InputError(f"--time: expected a positive time budget in seconds, got {time_limit!r}")
 
 
 def build_runs(

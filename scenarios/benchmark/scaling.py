@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from motionlab.geometry.errors import InputError
 from motionlab.geometry.shapes import Disk, Pose2
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.benchmark.executors import Backend
@@ -22,7 +23,7 @@ from motionlab.scenarios.problems.json_format import scenario_to_json
 from motionlab.scenarios.benchmark.stats import ConfigSummary, summarize
 from motionlab.scenarios.benchmark.store import ResultStore
 from motionlab.scenarios.benchmark.sweep import run_sweep
-from motionlab.scenarios.benchmark.worker import RunRecord
+from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.disks.random_problems import random_disk_scenario
 
 
@@ -50,11 +51,11 @@ class ScalingOptions:
 
     def __post_init__(self) -> None:
         if not 0 < self.radius < 0.5 or not 0 <= self.obstacle_radius < 0.5:
-            raise ValueError("scaling: expected disk and obstacle radii below 0.5 (the workspace is the unit square)")
+            raise InputError("scaling: expected disk and obstacle radii below 0.5 (the workspace is the unit square)")
         if not 1 <= self.first_disks <= self.max_disks:
-            raise ValueError(f"--max-disks: expected at least {self.first_disks}, got {self.max_disks}")
+            raise InputError(f"--max-disks: expected at least {self.first_disks}, got {self.max_disks}")
         if not 0 <= self.collapse_rate < 1:
-            raise ValueError(f"scaling: collapse_rate must be in [0, 1), got {self.collapse_rate}")
+            raise InputError(f"scaling: collapse_rate must be in [0, 1), got {self.collapse_rate}")
 
 
 def scenario_name(disks: int) -> str:

@@ -16,7 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from motionlab.scenarios.benchmark.worker import RunRecord
+from motionlab.geometry.errors import InputError
+from motionlab.scenarios.benchmark.record import RunRecord
 
 Z_95 = 1.959963984540054
 """Two-sided 95% standard-normal quantile."""
@@ -38,7 +39,7 @@ def wilson_interval(successes: int, trials: int, z: float = Z_95) -> tuple[float
         Bounds of the interval, within [0, 1].
     """
     if trials < 1 or not 0 <= successes <= trials:
-        raise ValueError(f"wilson_interval: expected 0 <= successes <= trials and trials >= 1, got {successes}/{trials}")
+        raise InputError(f"wilson_interval: expected 0 <= successes <= trials and trials >= 1, got {successes}/{trials}")
     p = successes / trials
     z2 = z * z
     centre = (p + z2 / (2 * trials)) / (1 + z2 / trials)

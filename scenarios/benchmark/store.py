@@ -18,7 +18,7 @@ import os
 from collections.abc import Iterable
 from pathlib import Path
 
-from motionlab.scenarios.benchmark.worker import SCALAR_FIELDS, RunRecord
+from motionlab.scenarios.benchmark.record import SCALAR_FIELDS, RunRecord
 
 logger = logging.getLogger(__name__)
 

@@ -11,7 +11,7 @@ from tqdm import tqdm
 from motionlab.scenarios.benchmark.executors import Backend
 from motionlab.scenarios.benchmark.runs import RunSpec
 from motionlab.scenarios.benchmark.store import ResultStore
-from motionlab.scenarios.benchmark.worker import RunRecord
+from motionlab.scenarios.benchmark.record import RunRecord
 
 logger = logging.getLogger(__name__)
 

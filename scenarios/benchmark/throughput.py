@@ -37,7 +37,7 @@ from motionlab.scenarios.benchmark.executors import LocalPool
 from motionlab.scenarios.benchmark.runs import DEFAULT_CONFIGS, PlannerConfig, RunSpec, build_runs, parse_config
 from motionlab.scenarios.benchmark.store import ResultStore
 from motionlab.scenarios.benchmark.sweep import run_sweep
-from motionlab.scenarios.benchmark.worker import RunRecord
+from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.problems.catalog import resolve_scenario
 
 TRIVIAL = Scenario(

@@ -10,7 +10,7 @@ import numpy as np
 
 from motionlab.scenarios.benchmark.runs import RunSpec
 from motionlab.scenarios.problems.json_format import scenario_from_json
-from motionlab.scenarios.benchmark.worker import RunRecord
+from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.disks.scene import add_scenario, animate_disk_path
 from motionlab.scenarios.viewer.scene import Viewer
 

@@ -25,7 +25,8 @@ from pathlib import Path
 import numpy as np
 
 from motionlab.geometry.shapes import Rectangle
-from motionlab.geometry.validation import GeometryInputError, finite_array
+from motionlab.geometry.errors import InputError, WorldFileError
+from motionlab.geometry.validation import finite_array
 from motionlab.planning.bug.world import BugObstacle, BugWorld
 
 DATA = Path(__file__).parent / "data"
@@ -37,10 +38,6 @@ WORLDS = {
     "enclosed": "bug_enclosed.world",
 }
 """Built-in worlds by name (files under ``scenarios/bug/data``)."""
-
-
-class WorldFileError(GeometryInputError):
-    """A ``.world`` file is malformed; the message starts with ``file:line:``."""
 
 
 @dataclass
@@ -59,7 +56,7 @@ def _numbers(words: list[str], where: str, item: str, count: int | None) -> np.n
         raise WorldFileError(f"{where}: {item}: expected {count} numbers, got {len(values)}")
     try:
         return finite_array(values, item, (len(values),))
-    except GeometryInputError as error:
+    except InputError as error:
         raise WorldFileError(f"{where}: {error}") from None
 
 
@@ -120,7 +117,7 @@ def parse_world(text: str, source: str = "<string>") -> BugWorld:
     xmin, ymin, xmax, ymax = (float(v) for v in singles["bounds"][1])
     try:
         bounds = Rectangle(xmin, ymin, xmax, ymax)
-    except GeometryInputError as error:
+    except InputError as error:
         raise WorldFileError(f"{source}:{singles['bounds'][0]}: bounds: {error}") from None
     try:
         obstacles = tuple(
@@ -137,7 +134,7 @@ def parse_world(text: str, source: str = "<string>") -> BugWorld:
         )
     except WorldFileError:
         raise
-    except GeometryInputError as error:
+    except InputError as error:
         raise WorldFileError(str(error)) from None
 
 
@@ -165,5 +162,5 @@ def load_world(path: str | Path) -> BugWorld:
 def builtin_world(name: str) -> BugWorld:
     """A built-in world by name (a key of ``WORLDS``)."""
     if name not in WORLDS:
-        raise GeometryInputError(f"world: unknown {name!r}; expected one of {', '.join(WORLDS)}")
+        raise InputError(f"world: unknown {name!r}; expected one of {', '.join(WORLDS)}")
     return load_world(DATA / WORLDS[name])

@@ -1,10 +1,11 @@
 """The ``motionlab`` command line: one sub-command per module of this package.
 
 Each command module exposes ``register(subparsers)``, which adds its parser
-and sets ``handler`` to a function ``(args) -> int`` (the exit code). User
-errors (``ValueError``, which ``GeometryInputError`` derives from, and
-``OSError`` such as a missing or unreadable file) print one line to stderr and
-exit with status 2; no traceback.
+and sets ``handler`` to a function ``(args) -> int`` (the exit code). Bad
+input (``InputError``, ``OSError`` such as a missing or unreadable file, and
+running out of memory on a request too large) prints one line to stderr and
+exits with status 2, with no traceback. Anything else is a bug: its traceback
+is printed and the exit status is 3. A closed output pipe exits 0, Ctrl-C 130.
 """
 
 from __future__ import annotations
@@ -13,7 +14,10 @@ import argparse
 import importlib
 import logging
 import sys
+import traceback
 from collections.abc import Sequence
+
+from motionlab.geometry.errors import InputError
 
 COMMANDS = {
     "plan": "motionlab.scenarios.cli.plan",
@@ -58,7 +62,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except BrokenPipeError:
         sys.stderr.close()  # the reader went away (e.g. `| head`); nothing left to report
         return 0
-    except (ValueError, OSError) as error:
+    except (InputError, OSError) as error:
         print(f"motionlab {args.command}: error: {error}", file=sys.stderr)
         return 2
     except MemoryError:
@@ -67,4 +71,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"motionlab {args.command}: interrupted", file=sys.stderr)
         return 130
+    except Exception:
+        traceback.print_exc()
+        print(f"motionlab {args.command}: internal error (a bug, not your input); please report the traceback above", file=sys.stderr)
+        return 3
 

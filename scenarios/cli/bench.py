@@ -14,7 +14,8 @@ import shlex
 from dataclasses import dataclass, fields
 from pathlib import Path
 
-from motionlab.planning.planners import PLANNERS
+from motionlab.geometry.errors import InputError
+from motionlab.planning.ompl.planners import PLANNERS
 from motionlab.scenarios.benchmark.executors import LOCAL_CLUSTER, make_backend, validate_jobs
 from motionlab.scenarios.benchmark.outputs import write_outputs
 from motionlab.scenarios.benchmark.plots import scaling_plots
@@ -67,7 +68,7 @@ def _sweep(args: argparse.Namespace) -> Sweep:
     if args.demo:
         given = [f"--{name}" for name, value in chosen.items() if value is not None]
         if given or args.scaling:
-            raise ValueError(f"--demo: fixes scenarios, planners, seeds and time; drop {', '.join(given) or '--scaling'}")
+            raise InputError(f"--demo: fixes scenarios, planners, seeds and time; drop {', '.join(given) or '--scaling'}")
         return DEMO
     defaults = {field.name: getattr(DEMO, field.name) for field in fields(Sweep)}
     values = {name: defaults[name] if value is None else value for name, value in chosen.items()}
@@ -91,7 +92,7 @@ def run(args: argparse.Namespace) -> int:
     validate_jobs(args.jobs)
     output_directory(args.out)
     if args.scaling and args.scenarios is not None:
-        raise ValueError("--scaling: generates its own random problems; drop --scenarios")
+        raise InputError("--scaling: generates its own random problems; drop --scenarios")
     options = ScalingOptions(max_disks=args.max_disks) if args.scaling else None
     scenarios = [] if args.scaling else [resolve_scenario(name) for name in sweep.scenarios]
     store = ResultStore(args.out)

@@ -18,11 +18,11 @@ import numpy as np
 from motionlab.geometry.minkowski import DiskMinkowskiSum, translating_cobstacle
 from motionlab.geometry.polygons import validate_simple_polygon
 from motionlab.geometry.shapes import ConvexPolygon
-from motionlab.geometry.validation import GeometryInputError
-from motionlab.planning.cobstacle_grid import CObstacleGrid, validated_obstacles
-from motionlab.planning.disk_cobstacle import extrusion_mismatch, rotating_disk_cobstacle
-from motionlab.planning.pr_cobstacle import pr_cobstacle
-from motionlab.planning.sampled_cobstacle import sampled_cobstacle
+from motionlab.geometry.errors import InputError
+from motionlab.planning.cobstacles.grid import CObstacleGrid, validated_obstacles
+from motionlab.planning.cobstacles.rotating_disk import extrusion_mismatch, rotating_disk_cobstacle
+from motionlab.planning.cobstacles.pr_arm import pr_cobstacle
+from motionlab.planning.cobstacles.sampled import sampled_cobstacle
 from motionlab.robots.pr_arm import PRArm
 from motionlab.scenarios.cobstacle import figures
 from motionlab.scenarios.cobstacle import scene as scenes
@@ -37,16 +37,16 @@ DEFAULT_SAMPLED_ROBOT = "-1,-0.4 1,-0.4 1,0.4 0.1,0.4 0.1,1.2 -1,1.2"
 
 
 def polygon_argument(text: str, option: str) -> np.ndarray:
-    """Parse ``"x,y x,y ..."`` into a (k, 2) array; ValueError naming ``option`` otherwise."""
+    """Parse ``"x,y x,y ..."`` into a (k, 2) array; InputError naming ``option`` otherwise."""
     try:
         points = [tuple(float(v) for v in pair.split(",")) for pair in text.split()]
     except ValueError:
-        raise ValueError(f"{option}: expected 'x,y x,y ...' numbers, got {text!r}") from None
+        raise InputError(f"{option}: expected 'x,y x,y ...' numbers, got {text!r}") from None
     if not points or any(len(p) != 2 for p in points):
-        raise ValueError(f"{option}: expected 'x,y' pairs separated by spaces, got {text!r}")
+        raise InputError(f"{option}: expected 'x,y' pairs separated by spaces, got {text!r}")
     array = np.array(points)
     if not np.all(np.isfinite(array)):
-        raise ValueError(f"{option}: expected finite numbers, got {text!r}")
+        raise InputError(f"{option}: expected finite numbers, got {text!r}")
     return array
 
 
@@ -55,8 +55,8 @@ def convex_argument(text: str, option: str) -> ConvexPolygon:
     points = validate_simple_polygon(polygon_argument(text, option), option)
     try:
         return ConvexPolygon(points)
-    except GeometryInputError as error:
-        raise GeometryInputError(f"{option}: {str(error).removeprefix('polygon: ')}") from None
+    except InputError as error:
+        raise InputError(f"{option}: {str(error).removeprefix('polygon: ')}") from None
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:

@@ -12,10 +12,10 @@ from typing import Any
 
 import numpy as np
 
-from motionlab.geometry.validation import GeometryInputError
-from motionlab.planning.cspace_grid import CSpaceGrid, GripperEnv, check_resolution, cspace_grid
-from motionlab.planning.free_surface import export_surface, free_surface
-from motionlab.planning.torus_components import GridPath, TorusComponents, grid_path, torus_components
+from motionlab.geometry.errors import InputError
+from motionlab.planning.gripper.grid import CSpaceGrid, GripperEnv, check_resolution, cspace_grid
+from motionlab.planning.gripper.surface import export_surface, free_surface
+from motionlab.planning.gripper.components import GridPath, TorusComponents, grid_path, torus_components
 from motionlab.scenarios.cli.output_dir import output_directory
 from motionlab.scenarios.gripper.env import load_gripper_env
 from motionlab.scenarios.gripper.scene import cspace_view_html
@@ -25,7 +25,7 @@ def parse_resolution(text: str) -> tuple[int, int, int]:
     """``"100,100,100"`` or ``"64"`` -> validated (n1, n2, n3)."""
     parts = [p.strip() for p in text.split(",")]
     if len(parts) not in (1, 3) or not all(p.lstrip("-").isdigit() for p in parts):
-        raise GeometryInputError(f"--res: expected 1 or 3 comma-separated integers like 100,100,100, got {text!r}")
+        raise InputError(f"--res: expected 1 or 3 comma-separated integers like 100,100,100, got {text!r}")
     return check_resolution([int(p) for p in parts] * (3 if len(parts) == 1 else 1))
 
 
@@ -37,7 +37,7 @@ def parse_configuration(text: str, field: str) -> tuple[float, float, float]:
     except ValueError:
         values = []
     if len(values) != 3 or not all(math.isfinite(v) for v in values):
-        raise GeometryInputError(f"{field}: expected 3 comma-separated angles in radians like 0,1.5,3, got {text!r}")
+        raise InputError(f"{field}: expected 3 comma-separated angles in radians like 0,1.5,3, got {text!r}")
     return values[0], values[1], values[2]
 
 

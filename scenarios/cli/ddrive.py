@@ -15,14 +15,14 @@ from typing import Any
 
 import numpy as np
 
-from motionlab.geometry.validation import GeometryInputError
-from motionlab.planning.cspace import cspace_for
-from motionlab.planning.dd_follow import commands_are_free, follow_plan
-from motionlab.planning.lattice_search import LatticeOptions, lattice_search
-from motionlab.planning.solve import plan
-from motionlab.planning.planners import PLANNERS
+from motionlab.geometry.errors import InputError
+from motionlab.scenarios.problems.robot_kinds import cspace_for
+from motionlab.planning.lattice.wheel_commands import commands_are_free, follow_plan
+from motionlab.planning.lattice.search import LatticeOptions, lattice_search
+from motionlab.scenarios.problems.plan import plan
+from motionlab.planning.ompl.planners import PLANNERS
 from motionlab.planning.problem import Scenario
-from motionlab.planning.se2_cobstacles import se2_cobstacles
+from motionlab.planning.cobstacles.diff_drive import se2_cobstacles
 from motionlab.robots.diff_drive import Command, wrap_angle
 from motionlab.scenarios.cli.output_dir import output_directory
 from motionlab.scenarios.ddrive.figures import save_cobstacle_figure, save_path_figure
@@ -80,7 +80,7 @@ def _solve(scenario: Scenario, args: argparse.Namespace) -> tuple[str, np.ndarra
         r = lattice_search(scenario, options)
         return r.status, r.path, r.cost, r.vertex_checks, r.edge_checks, r.seconds
     if args.planner not in PLANNERS:
-        raise GeometryInputError(f"--planner: expected grid or one of {', '.join(PLANNERS)}, got {args.planner!r}")
+        raise InputError(f"--planner: expected grid or one of {', '.join(PLANNERS)}, got {args.planner!r}")
     t0 = time.perf_counter()
     result = plan(scenario, args.planner, time_limit=args.time, seed=args.seed)
     seconds = time.perf_counter() - t0

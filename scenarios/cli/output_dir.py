@@ -4,16 +4,18 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from motionlab.geometry.errors import InputError
+
 
 def output_directory(path: Path, option: str = "--out") -> Path:
     """Create ``path`` (and its parents) if missing and return it.
 
     Raises
     ------
-    ValueError
+    InputError
         Naming ``option`` if ``path`` exists and is not a directory.
     """
     if path.exists() and not path.is_dir():
-        raise ValueError(f"{option}: {path} exists and is not a directory")
+        raise InputError(f"{option}: {path} exists and is not a directory")
     path.mkdir(parents=True, exist_ok=True)
     return path

@@ -7,12 +7,14 @@ import json
 import sys
 from pathlib import Path
 
-from motionlab.planning.solve import PlanOptions, plan
-from motionlab.planning.planners import PLANNERS
+from motionlab.planning.ompl.options import PlanOptions
+
+from motionlab.scenarios.problems.plan import plan
+from motionlab.planning.ompl.planners import PLANNERS
 from motionlab.planning.result import PlanResult
 from motionlab.scenarios.problems.catalog import resolve_scenario
 from motionlab.scenarios.viewer.live_server import DEFAULT_PORT, LiveServer, LiveServerError
-from motionlab.scenarios.disks.scene import plan_scene
+from motionlab.scenarios.problems.robot_kinds import kind_of
 from motionlab.scenarios.viewer.scene import Viewer
 
 JSON_KEYS = (
@@ -73,7 +75,7 @@ def run(args: argparse.Namespace) -> int:
     else:
         print("\n".join(summary_lines(result)))
     if viewing:
-        show(args, plan_scene(scenario, result.path, result.graph, f"motionlab plan: {result.scenario} / {result.planner}"))
+        show(args, kind_of(scenario).plan_scene(scenario, result.path, result.graph, f"motionlab plan: {result.scenario} / {result.planner}"))
     return 0 if result.solved else 1
 
 

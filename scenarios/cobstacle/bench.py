@@ -27,8 +27,8 @@ from motionlab.geometry.minkowski import DiskMinkowskiSum, polygon_distance
 from motionlab.geometry.polygons import point_in_polygon
 from motionlab.geometry.segments import segments_collide
 from motionlab.geometry.shapes import ConvexPolygon, Pose2
-from motionlab.planning.pr_cobstacle import pr_cobstacle
-from motionlab.planning.sampled_cobstacle import sampled_cobstacle
+from motionlab.planning.cobstacles.pr_arm import pr_cobstacle
+from motionlab.planning.cobstacles.sampled import sampled_cobstacle
 from motionlab.robots.pr_arm import PRArm
 
 OBSTACLES = [np.array([[2.0, 2.0], [5.0, 2.0], [5.0, 4.0], [2.0, 4.0]]), np.array([[7.0, 6.0], [10.0, 5.0], [9.0, 9.0]])]

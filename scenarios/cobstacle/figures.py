@@ -13,7 +13,7 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from motionlab.geometry.minkowski import DiskMinkowskiSum
 from motionlab.geometry.shapes import ConvexPolygon
-from motionlab.planning.cobstacle_grid import CObstacleGrid
+from motionlab.planning.cobstacles.grid import CObstacleGrid
 from motionlab.robots.pr_arm import PRArm
 from motionlab.scenarios.cobstacle.mesh import grid_surface
 

@@ -6,8 +6,8 @@ import numpy as np
 import trimesh
 from skimage.measure import marching_cubes
 
-from motionlab.geometry.validation import GeometryInputError
-from motionlab.planning.cobstacle_grid import CObstacleGrid
+from motionlab.geometry.errors import InputError
+from motionlab.planning.cobstacles.grid import CObstacleGrid
 
 
 def grid_surface(grid: CObstacleGrid) -> trimesh.Trimesh:
@@ -17,7 +17,7 @@ def grid_surface(grid: CObstacleGrid) -> trimesh.Trimesh:
     in workspace units (x, y) and radians (theta).
     """
     if grid.occupied.ndim != 3 or not grid.occupied.any():
-        raise GeometryInputError(f"grid: expected a 3-D grid with occupied cells, got shape {grid.occupied.shape}")
+        raise InputError(f"grid: expected a 3-D grid with occupied cells, got shape {grid.occupied.shape}")
     padded = np.pad(grid.occupied.astype(np.float32), 1)
     verts, faces, _, _ = marching_cubes(padded, level=0.5)
     coordinates = []

@@ -8,7 +8,7 @@ import numpy as np
 
 from motionlab.geometry.minkowski import DiskMinkowskiSum
 from motionlab.geometry.shapes import ConvexPolygon, Disk, Rectangle
-from motionlab.planning.cobstacle_grid import CObstacleGrid
+from motionlab.planning.cobstacles.grid import CObstacleGrid
 from motionlab.robots.pr_arm import PRArm
 from motionlab.scenarios.cobstacle.mesh import grid_surface
 from motionlab.scenarios.viewer.meshes import wall_mesh

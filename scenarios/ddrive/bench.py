@@ -16,11 +16,11 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from motionlab.planning.cspace import cspace_for
-from motionlab.planning.dd_follow import commands_are_free, dd_path_follow
-from motionlab.planning.lattice_search import LatticeOptions, lattice_search
-from motionlab.planning.solve import plan
-from motionlab.planning.planners import PLANNERS
+from motionlab.scenarios.problems.robot_kinds import cspace_for
+from motionlab.planning.lattice.wheel_commands import commands_are_free, dd_path_follow
+from motionlab.planning.lattice.search import LatticeOptions, lattice_search
+from motionlab.scenarios.problems.plan import plan
+from motionlab.planning.ompl.planners import PLANNERS
 from motionlab.scenarios.ddrive.room import load_ddrive_scenario
 
 

@@ -16,7 +16,7 @@ from numpy.typing import NDArray
 from motionlab.geometry.footprint_kernels import place
 from motionlab.geometry.shapes import Disk
 from motionlab.planning.problem import Scenario
-from motionlab.planning.se2_cobstacles import SE2CObstacles
+from motionlab.planning.cobstacles.diff_drive import SE2CObstacles
 from motionlab.robots.diff_drive import Command, DiffDrive
 
 Array = NDArray[np.float64]

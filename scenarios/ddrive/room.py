@@ -1,10 +1,15 @@
-"""Loading differential-drive scenarios, and the built-in kitchen room."""
+"""The differential drive's scenarios: the built-in kitchen room, and loading room files.
+
+A room file is a scenario TOML file (``motionlab.scenarios.problems.toml_format``)
+whose ``[robot]`` table has ``kind = "diff_drive"``; that table's keys are
+documented with every other robot kind in ``motionlab.scenarios.problems.robot_kinds``.
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
 from motionlab.planning.problem import Scenario
 from motionlab.robots.diff_drive import DiffDrive
 from motionlab.scenarios.problems.toml_format import load_scenario
@@ -18,7 +23,7 @@ def load_ddrive_scenario(path: str | Path = ROOM_FILE) -> Scenario:
 
     Raises
     ------
-    GeometryInputError
+    InputError
         If the file is malformed (the message names the file and field) or its
         robot is not a differential drive.
     FileNotFoundError
@@ -26,5 +31,5 @@ def load_ddrive_scenario(path: str | Path = ROOM_FILE) -> Scenario:
     """
     scenario = load_scenario(path)
     if not isinstance(scenario.robot, DiffDrive):
-        raise GeometryInputError(f"{path}: robot.kind: expected 'diff_drive', got another robot kind")
+        raise InputError(f"{path}: robot.kind: expected 'diff_drive', got another robot kind")
     return scenario

@@ -17,7 +17,8 @@ import numpy as np
 
 from motionlab.geometry.shapes import ConvexPolygon, Disk, Pose2
 from motionlab.planning.problem import Scenario
-from motionlab.planning.se2_cobstacles import SE2CObstacles
+from motionlab.planning.cobstacles.diff_drive import SE2CObstacles
+from motionlab.planning.lattice.wheel_commands import follow_plan
 from motionlab.robots.diff_drive import Command, DiffDrive, wrap_angle
 from motionlab.geometry.types import Array
 from motionlab.scenarios.viewer.palette import BLUE, GREEN, RED, TAB10, rgb01
@@ -64,7 +65,7 @@ def ddrive_scene(
     path
         (k, 3) planned poses.
     commands
-        Wheel commands from ``path[0]`` (``motionlab.planning.dd_follow``); the animation simulates them exactly.
+        Wheel commands from ``path[0]`` (``motionlab.planning.lattice.wheel_commands``); the animation simulates them exactly.
     cobstacles
         Per-obstacle C-obstacles to show as point clouds, or None.
     fps
@@ -101,4 +102,20 @@ def ddrive_scene(
     marker = np.repeat(np.eye(4)[None], len(poses), axis=0)
     marker[:, :3, 3] = _lifted(poses)
     viewer.animate({"workspace/robots/robot0": planar_transforms(poses), "cspace/marker": marker}, fps=fps)
+    return viewer
+
+
+def plan_scene(scenario: Scenario, path: object, graph: object = None, title: str | None = None) -> Viewer:
+    """The scene of one plan (the robot-kind registry's builder): the robot driven by the path's wheel commands.
+
+    ``graph`` is not drawn (a roadmap in SE(2) has no planar picture here). An
+    empty path shows the room alone.
+    """
+    poses = np.asarray(path, dtype=float).reshape(-1, 3)
+    if len(poses):
+        viewer = ddrive_scene(scenario, poses, follow_plan(poses, scenario.robot).commands)
+    else:
+        viewer = Viewer()
+        add_workspace(viewer, scenario.workspace, scenario.obstacles, scenario.obstacle_names)
+    viewer.title = title or f"motionlab: {scenario.name}"
     return viewer

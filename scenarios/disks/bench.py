@@ -23,7 +23,9 @@ import sys
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
-from motionlab.planning.solve import PlanOptions, plan
+from motionlab.planning.ompl.options import PlanOptions
+
+from motionlab.scenarios.problems.plan import plan
 from motionlab.scenarios.disks.builtin import builtin_scenario
 
 SCENARIOS = ("narrow_passage", "big_circle")

@@ -6,7 +6,7 @@ measured on the same seeds in fresh processes (OMPL seeds once per process):
 
 1. ``subspaces``: RRT on ``big_circle`` with the R^2 subspaces built from
    Python versus taken from C++-built ``SE2StateSpace``s (what
-   ``motionlab.planning.disk_space`` does). Nearest-neighbour queries call ``distance``
+   ``motionlab.planning.ompl.spaces`` does). Nearest-neighbour queries call ``distance``
    hundreds of times per iteration. With a seed both runs make the same
    search, so the edge-check counts must match and the times compare directly.
 2. ``objective``: LazyPRM* on ``narrow_passage`` with OMPL's own C++
@@ -27,18 +27,19 @@ import statistics
 import sys
 from concurrent.futures import ProcessPoolExecutor
 
-from motionlab.planning import disk_space
-from motionlab.planning._ompl import ob
-from motionlab.planning.cspace import cspace_for
-from motionlab.planning.solve import PlanOptions, _Setup, plan
-from motionlab.planning.planners import planner_spec
-from motionlab.planning.timed_solve import timed_solve
+from motionlab.planning.ompl import ob, spaces
+from motionlab.planning.ompl.options import PlanOptions
+from motionlab.planning.ompl.planners import planner_spec
+from motionlab.planning.ompl.solve import _Setup
+from motionlab.planning.ompl.timed_solve import timed_solve
 from motionlab.scenarios.disks.builtin import builtin_scenario
+from motionlab.scenarios.problems.plan import plan
+from motionlab.scenarios.problems.robot_kinds import cspace_for
 
 
 def _rrt_with_subspaces(built_in: str, seed: int, time_limit: float) -> tuple[bool, float, int]:
     if built_in == "python":
-        disk_space._cpp_owned_plane = lambda: ob.RealVectorStateSpace(2)
+        spaces._cpp_owned_plane = lambda: ob.RealVectorStateSpace(2)
     result = plan(builtin_scenario("big_circle"), "rrt", time_limit, seed=seed)
     return result.solved, result.total_time_s, result.edge_checks
 
@@ -46,7 +47,7 @@ def _rrt_with_subspaces(built_in: str, seed: int, time_limit: float) -> tuple[bo
 def _lazyprmstar_with_objective(built_in: str, seed: int, time_limit: float) -> tuple[bool, float, int]:
     scenario = builtin_scenario("narrow_passage")
     spec = planner_spec("lazyprmstar")
-    setup = _Setup(scenario, cspace_for(scenario), spec, PlanOptions(), seed)
+    setup = _Setup(cspace_for(scenario), scenario.start, scenario.goal, spec, PlanOptions(), seed)
     if built_in == "python":
         setup.pdef.setOptimizationObjective(ob.PathLengthOptimizationObjective(setup.si))
         setup.planner = spec.create(setup.si)  # a planner reads the objective in its setup()

@@ -24,8 +24,9 @@ from collections.abc import Callable
 
 import numpy as np
 
+from motionlab.geometry.errors import InputError
 from motionlab.geometry.shapes import Disk, Pose2, Rectangle, Shape
-from motionlab.planning.cspace import cspace_for
+from motionlab.scenarios.problems.robot_kinds import cspace_for
 from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
 
@@ -88,4 +89,4 @@ def builtin_scenario(name: str) -> Scenario:
     try:
         return BUILDERS[name]()
     except KeyError:
-        raise ValueError(f"scenario: unknown built-in scenario {name!r}; expected one of: {', '.join(BUILDERS)}") from None
+        raise InputError(f"scenario: unknown built-in scenario {name!r}; expected one of: {', '.join(BUILDERS)}") from None

@@ -8,8 +8,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from motionlab.geometry.shapes import Rectangle, Shape
-from motionlab.geometry.validation import GeometryInputError, finite_array
-from motionlab.planning.disk_checker import DiskFleetChecker
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import finite_array
+from motionlab.planning.cspace.disk_fleet import DiskFleetChecker
 from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
 
@@ -30,12 +31,12 @@ def random_disk_scenario(
 
     Raises
     ------
-    GeometryInputError
+    InputError
         If no valid configuration turns up in ``max_draws`` draws (the disks
         probably do not fit), or the inputs are malformed.
     """
     if not isinstance(rng, np.random.Generator):
-        raise GeometryInputError(f"rng: expected a numpy.random.Generator, got {type(rng).__name__}")
+        raise InputError(f"rng: expected a numpy.random.Generator, got {type(rng).__name__}")
     fleet = DiskFleet(finite_array(radii, "radii", (None,)))
     names = tuple(obstacle_names) if obstacle_names is not None else tuple(f"obstacle{i}" for i in range(len(obstacles)))
     checker = DiskFleetChecker(workspace, fleet, obstacles, names)
@@ -47,7 +48,7 @@ def random_disk_scenario(
             valid = np.flatnonzero(checker.state_clearance(batch) >= 0.0)
             if len(valid):
                 return batch[valid[0]]
-        raise GeometryInputError(
+        raise InputError(
             f"radii: found no collision-free placement of {fleet.count} disks in {max_draws} draws; the disks probably do not fit"
         )
 

@@ -12,7 +12,8 @@ import math
 import numpy as np
 
 from motionlab.geometry.types import Array, IntArray
-from motionlab.geometry.validation import GeometryInputError, finite_array, positive_float
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import finite_array, positive_float
 from motionlab.planning.problem import Scenario
 from motionlab.planning.result import PlannerGraph
 from motionlab.robots.disk_fleet import DiskFleet
@@ -30,9 +31,9 @@ def _circle(center: Array, radius: float, z: float, count: int = 64) -> Array:
 
 def _disk_fleet(scenario: Scenario) -> DiskFleet:
     if not isinstance(scenario, Scenario):
-        raise GeometryInputError(f"scenario: expected a Scenario, got {type(scenario).__name__}")
+        raise InputError(f"scenario: expected a Scenario, got {type(scenario).__name__}")
     if not isinstance(scenario.robot, DiskFleet):
-        raise GeometryInputError(
+        raise InputError(
             f"scenario {scenario.name!r}: this view draws disk fleets, got a {type(scenario.robot).__name__} robot"
         )
     return scenario.robot
@@ -61,7 +62,7 @@ def add_scenario(viewer: Viewer, scenario: Scenario) -> None:
 def _path_array(scenario: Scenario, path: object) -> Array:
     d = _disk_fleet(scenario).dimension
     if np.ndim(path) == 2 and np.shape(path)[0] == 0:
-        raise GeometryInputError("path: empty (0 waypoints); was the plan solved?")
+        raise InputError("path: empty (0 waypoints); was the plan solved?")
     return finite_array(path, "path", (None, d))
 
 
@@ -101,15 +102,15 @@ def animate_disk_path(viewer: Viewer, scenario: Scenario, path: object, fps: flo
 
 def _graph_arrays(scenario: Scenario, graph: PlannerGraph) -> tuple[Array, IntArray]:
     if not isinstance(graph, PlannerGraph):
-        raise GeometryInputError(f"graph: expected a PlannerGraph, got {type(graph).__name__}")
+        raise InputError(f"graph: expected a PlannerGraph, got {type(graph).__name__}")
     vertices = finite_array(graph.vertices, "graph.vertices", (None, _disk_fleet(scenario).dimension))
     edges = np.asarray(graph.edges)
     if edges.size == 0:
         return vertices, np.zeros((0, 2), dtype=np.int64)
     if edges.ndim != 2 or edges.shape[1] != 2 or not np.issubdtype(edges.dtype, np.integer):
-        raise GeometryInputError(f"graph.edges: expected (E, 2) integer vertex indices, got {edges.dtype} {edges.shape}")
+        raise InputError(f"graph.edges: expected (E, 2) integer vertex indices, got {edges.dtype} {edges.shape}")
     if edges.min() < 0 or edges.max() >= len(vertices):
-        raise GeometryInputError(f"graph.edges: vertex indices must lie in [0, {len(vertices)}), got [{edges.min()}, {edges.max()}]")
+        raise InputError(f"graph.edges: vertex indices must lie in [0, {len(vertices)}), got [{edges.min()}, {edges.max()}]")
     return vertices, edges.astype(np.int64)
 
 
@@ -133,7 +134,7 @@ def add_planner_graph(
     vertices, edges = _graph_arrays(scenario, graph)
     mask = np.asarray(graph.colliding)
     if mask.dtype != bool or mask.shape != (len(edges),):
-        raise GeometryInputError(f"graph.colliding: expected a bool mask of shape ({len(edges)},), got {mask.dtype} {mask.shape}")
+        raise InputError(f"graph.colliding: expected a bool mask of shape ({len(edges)},), got {mask.dtype} {mask.shape}")
     if len(vertices) == 0:
         logger.info("planner graph is empty; nothing drawn")
         return

@@ -2,7 +2,7 @@
 
 Run ``python -m motionlab.scenarios.gripper.bench [--env FILE] [--res 100] [--sample 20000] [--repeats 3]``.
 The grid is timed on the full grid (best of ``repeats``); the fcl loop
-(``motionlab.planning.gripper_fcl.FclGripperChecker.is_free``, one configuration per
+(``motionlab.planning.gripper.fcl_oracle.FclGripperChecker.is_free``, one configuration per
 Python call, stopping at the first collision) is timed on ``sample`` grid
 points drawn at random, and its answers are checked against the grid.
 """
@@ -18,8 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from motionlab.planning.cspace_grid import cspace_grid
-from motionlab.planning.gripper_fcl import FclGripperChecker
+from motionlab.planning.gripper.grid import cspace_grid
+from motionlab.planning.gripper.fcl_oracle import FclGripperChecker
 from motionlab.scenarios.gripper.env import DATA_DIR, load_gripper_env
 
 

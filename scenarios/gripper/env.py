@@ -17,8 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
-from motionlab.geometry.validation import GeometryInputError
-from motionlab.planning.cspace_grid import GripperEnv
+from motionlab.geometry.errors import GripperEnvError, InputError
+from motionlab.planning.gripper.grid import GripperEnv
 from motionlab.robots.gripper import Gripper
 
 DATA_DIR = Path(__file__).resolve().parent / "data"
@@ -31,7 +31,7 @@ _POSITIVE = {"length_j12", "length_j23", "extent_x", "extent_y"}
 
 def _parse_record(tokens: list[str], columns: tuple[str, ...], where: str) -> list[float]:
     if len(tokens) != len(columns):
-        raise GeometryInputError(
+        raise GripperEnvError(
             f"{where}: expected {len(columns)} numbers ({' '.join(columns)}), got {len(tokens)}"
         )
     values = []
@@ -39,13 +39,13 @@ def _parse_record(tokens: list[str], columns: tuple[str, ...], where: str) -> li
         try:
             value = float(token)
         except ValueError:
-            raise GeometryInputError(f"{where}: column '{column}': expected a number, got {token!r}") from None
+            raise GripperEnvError(f"{where}: column '{column}': expected a number, got {token!r}") from None
         if not math.isfinite(value):
-            raise GeometryInputError(f"{where}: column '{column}': expected a finite number, got {token!r}")
+            raise GripperEnvError(f"{where}: column '{column}': expected a finite number, got {token!r}")
         if column in _POSITIVE and value <= 0.0:
-            raise GeometryInputError(f"{where}: column '{column}': expected a positive number, got {token!r}")
+            raise GripperEnvError(f"{where}: column '{column}': expected a positive number, got {token!r}")
         if column == "0" and value != 0.0:
-            raise GeometryInputError(f"{where}: column 5: expected 0 on the robot line, got {token!r}")
+            raise GripperEnvError(f"{where}: column 5: expected 0 on the robot line, got {token!r}")
         values.append(value)
     return values
 
@@ -55,7 +55,7 @@ def parse_gripper_env(text: str, source: str = "<string>") -> GripperEnv:
 
     Raises
     ------
-    GeometryInputError
+    GripperEnvError
         On a wrong column count, a non-number, NaN/inf, a non-positive length or
         extent, or a file without a robot line; the message is ``source:line: ...``.
     """
@@ -65,7 +65,7 @@ def parse_gripper_env(text: str, source: str = "<string>") -> GripperEnv:
         if tokens:
             records.append((number, tokens))
     if not records:
-        raise GeometryInputError(
+        raise GripperEnvError(
             f"{source}: empty file: expected a first line '{' '.join(ROBOT_COLUMNS)}'"
         )
     robot_line, robot_tokens = records[0]
@@ -87,7 +87,7 @@ def load_gripper_env(path: str | Path) -> GripperEnv:
     ------
     FileNotFoundError
         If ``path`` does not exist (the message names it).
-    GeometryInputError
+    GripperEnvError
         On malformed content (see ``parse_gripper_env``) or undecodable bytes.
     """
     path = Path(path)
@@ -98,7 +98,7 @@ def load_gripper_env(path: str | Path) -> GripperEnv:
     try:
         text = path.read_text(encoding="utf-8")
     except UnicodeDecodeError as error:
-        raise GeometryInputError(f"{path}: expected UTF-8 text ({error.reason} at byte {error.start})") from None
+        raise GripperEnvError(f"{path}: expected UTF-8 text ({error.reason} at byte {error.start})") from None
     return parse_gripper_env(text, str(path))
 
 

@@ -16,7 +16,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
 
 from motionlab.geometry.obb import shapes_from_boxes
-from motionlab.planning.cspace_grid import FREE, SELF, CSpaceGrid, GripperEnv, cspace_grid
+from motionlab.planning.gripper.grid import FREE, SELF, CSpaceGrid, GripperEnv, cspace_grid
 from motionlab.robots.gripper import BOX_NAMES, FINGER_HALF_LENGTH, HALF_WIDTH, PALM_HALF_LENGTH, Gripper
 from motionlab.scenarios.gripper.env import DATA_DIR, load_gripper_env
 

@@ -17,9 +17,9 @@ import trimesh
 
 from motionlab.geometry.obb import shapes_from_boxes
 from motionlab.geometry.shapes import OrientedBox
-from motionlab.geometry.validation import GeometryInputError
-from motionlab.planning.cspace_grid import CSpaceGrid, GripperEnv
-from motionlab.planning.torus_components import GridPath
+from motionlab.geometry.errors import InputError
+from motionlab.planning.gripper.grid import CSpaceGrid, GripperEnv
+from motionlab.planning.gripper.components import GridPath
 from motionlab.robots.gripper import BOX_NAMES
 from motionlab.geometry.types import Array
 from motionlab.scenarios.viewer.palette import BLUE, GREEN, OLIVE, ORANGE, PATH_COLOR, SHAPE_COLOR, SURFACE_COLOR
@@ -37,7 +37,7 @@ FREE_COLOR = SURFACE_COLOR
 def sweep_configurations(q: Array, joint: int, frames: int = SWEEP_FRAMES) -> Array:
     """``frames`` configurations turning joint ``joint`` (0, 1 or 2) once from ``q[joint]``, radians."""
     if joint not in (0, 1, 2):
-        raise GeometryInputError(f"sweep joint: expected 0, 1 or 2, got {joint!r}")
+        raise InputError(f"sweep joint: expected 0, 1 or 2, got {joint!r}")
     sweep = np.repeat(np.asarray(q, dtype=float)[None, :], frames, axis=0)
     sweep[:, joint] += 2.0 * math.pi * np.arange(frames) / frames
     return np.mod(sweep, 2.0 * math.pi)

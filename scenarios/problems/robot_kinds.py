@@ -1,6 +1,19 @@
-"""Differential-drive scenarios: the ``[robot] kind = "diff_drive"`` TOML table and the built-in room.
+"""The robot-kind registry: every ``[robot] kind`` of a scenario file, registered in one place.
 
-The table extends the scenario format of ``motionlab.scenarios.problems.toml_format``::
+A ``RobotKind`` names what the rest of motionlab needs to handle one robot
+model: its TOML ``[robot]`` table parser (and writer, where scenarios of that
+kind can be saved), its C-space builder (and an fcl-backed one, where that
+exists for comparison), and its viewer scene builder. Adding a robot kind is
+one model in ``motionlab.robots``, one C-space in ``motionlab.planning.cspace``,
+one scene in its domain folder, and one entry in ``KINDS``.
+
+The two ``[robot]`` tables (numbers are examples)::
+
+    [robot]
+    kind = "disks"
+    radii = [0.1, 0.05]
+    start = [[0.2, 0.2], [1.8, 0.8]]
+    goal  = [[1.8, 0.2], [0.2, 0.8]]
 
     [robot]
     kind = "diff_drive"
@@ -11,35 +24,160 @@ The table extends the scenario format of ``motionlab.scenarios.problems.toml_for
     start = [0.0, 0.0, 0.0]          # x, y, theta
     goal = [3.2, 1.3]                # x, y (heading free) or x, y, theta
 
-The footprint is a convex polygon in the robot frame (x forward, y left)
-containing the origin, the axle midpoint the robot turns about. The
-workspace bounds that reference point (see ``motionlab.planning.se2_space``).
+A differential drive's footprint is a convex polygon in the robot frame (x
+forward, y left) containing the origin, the axle midpoint the robot turns
+about. The workspace bounds that reference point (see
+``motionlab.planning.cspace.diff_drive``).
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from typing import Any
+import importlib
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
+from typing import TYPE_CHECKING, Any
 
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import finite_array
+from motionlab.planning.cspace.diff_drive import SE2CSpace
+from motionlab.planning.cspace.disk_fleet import DiskFleetCSpace
+from motionlab.planning.cspace.disk_fleet_fcl import FclDiskFleetCSpace
+from motionlab.planning.cspace.protocol import CSpace, require_valid_endpoints
+from motionlab.planning.problem import Robot, Scenario
 from motionlab.robots.diff_drive import DiffDrive
+from motionlab.robots.disk_fleet import DiskFleet
 
-_KEYS = {"kind", "wheel_base", "wheel_radius", "max_wheel_speed", "footprint", "start", "goal"}
+if TYPE_CHECKING:
+    from motionlab.planning.result import PlannerGraph
+    from motionlab.scenarios.viewer.scene import Viewer
+
+RobotTable = Mapping[str, Any]
+ParsedRobot = tuple[Robot, Any, Any]
+"""(robot, start, goal) as read from a ``[robot]`` table; start and goal are validated by ``Scenario``."""
 
 
-def diff_drive_robot(table: Mapping[str, Any]) -> tuple[DiffDrive, Any, Any]:
-    """Parse a ``[robot]`` table of kind ``diff_drive`` into (robot, start, goal).
+@dataclass(frozen=True)
+class RobotKind:
+    """One robot kind.
+
+    Attributes
+    ----------
+    name
+        The ``[robot] kind`` value, e.g. ``"disks"``.
+    model
+        The robot model class in ``motionlab.robots``.
+    parse
+        ``[robot]`` table -> (robot, start, goal); raises ``InputError`` naming ``robot.<key>``.
+    cspace
+        Scenario -> its C-space (the compiled checks).
+    scene
+        ``"module:function"`` of the viewer scene of one plan,
+        ``(scenario, path, graph, title) -> Viewer``; imported on use, so
+        reading a scenario file loads no viewer.
+    write
+        Scenario -> its ``[robot]`` table, or None where scenarios of this kind are not written.
+    fcl_cspace
+        Scenario -> a C-space with a per-state python-fcl check (the baseline), or None.
+    """
+
+    name: str
+    model: type
+    parse: Callable[[RobotTable], ParsedRobot]
+    cspace: Callable[[Scenario], CSpace]
+    scene: str
+    write: Callable[[Scenario], dict[str, Any]] | None = None
+    fcl_cspace: Callable[[Scenario], CSpace] | None = None
+
+    def plan_scene(self, scenario: Scenario, path: object, graph: PlannerGraph | None = None, title: str | None = None) -> Viewer:
+        """The viewer scene of a plan of ``scenario`` (the kind's ``scene`` builder)."""
+        module, function = self.scene.split(":")
+        builder: Callable[..., Viewer] = getattr(importlib.import_module(module), function)
+        return builder(scenario, path, graph, title)
+
+
+def _disk_robot(table: RobotTable) -> ParsedRobot:
+    unknown = set(table) - {"kind", "radii", "start", "goal"}
+    if unknown:
+        raise InputError(f"robot: unknown keys {', '.join(sorted(unknown))}; expected kind, radii, start, goal")
+    for key in ("radii", "start", "goal"):
+        if key not in table:
+            raise InputError(f"robot.{key}: missing")
+    radii = table["radii"]
+    if not isinstance(radii, list):
+        raise InputError(f"robot.radii: expected a list of numbers, got {radii!r}")
+    return DiskFleet(finite_array(radii, "robot.radii", (None,))), table["start"], table["goal"]
+
+
+def _disk_table(scenario: Scenario) -> dict[str, Any]:
+    n = scenario.robot.count
+    return {
+        "kind": "disks",
+        "radii": scenario.robot.radii.tolist(),
+        "start": scenario.start.reshape(n, 2).tolist(),
+        "goal": scenario.goal.reshape(n, 2).tolist(),
+    }
+
+
+_DIFF_DRIVE_KEYS = {"kind", "wheel_base", "wheel_radius", "max_wheel_speed", "footprint", "start", "goal"}
+
+
+def _diff_drive_robot(table: RobotTable) -> ParsedRobot:
+    unknown = set(table) - _DIFF_DRIVE_KEYS
+    if unknown:
+        raise InputError(f"robot: unknown keys for kind 'diff_drive': {', '.join(sorted(unknown))}")
+    for key in ("wheel_base", "wheel_radius", "footprint", "start", "goal"):
+        if key not in table:
+            raise InputError(f"robot.{key}: missing")
+    robot = DiffDrive(table["wheel_base"], table["wheel_radius"], table["footprint"], table.get("max_wheel_speed"))
+    return robot, table["start"], table["goal"]
+
+
+KINDS: Mapping[str, RobotKind] = MappingProxyType({
+    kind.name: kind
+    for kind in (
+        RobotKind(
+            "disks",
+            DiskFleet,
+            _disk_robot,
+            DiskFleetCSpace,
+            "motionlab.scenarios.disks.scene:plan_scene",
+            write=_disk_table,
+            fcl_cspace=FclDiskFleetCSpace,
+        ),
+        RobotKind("diff_drive", DiffDrive, _diff_drive_robot, SE2CSpace, "motionlab.scenarios.ddrive.scene:plan_scene"),
+    )
+})
+"""``[robot] kind`` -> its registration."""
+
+
+def parse_robot(table: object) -> ParsedRobot:
+    """Parse a ``[robot]`` table of any registered kind into (robot, start, goal)."""
+    if not isinstance(table, Mapping):
+        raise InputError("robot: missing [robot] table")
+    kind = table.get("kind")
+    if kind not in KINDS:
+        raise InputError(f"robot.kind: expected one of {', '.join(KINDS)}, got {kind!r}")
+    return KINDS[kind].parse(table)
+
+
+def kind_of(scenario: Scenario) -> RobotKind:
+    """The registered kind of ``scenario``'s robot."""
+    for kind in KINDS.values():
+        if type(scenario.robot) is kind.model:
+            return kind
+    raise TypeError(f"no robot kind registered for robot type {type(scenario.robot).__name__}")
+
+
+def cspace_for(scenario: Scenario) -> CSpace:
+    """Build the C-space of ``scenario`` and check that its start and goal are valid.
 
     Raises
     ------
-    GeometryInputError
-        Naming ``robot.<key>`` for a missing, unknown or malformed entry.
+    ScenarioError
+        If the start or goal is in collision or outside the workspace; the
+        message names the disks and obstacles involved.
     """
-    unknown = set(table) - _KEYS
-    if unknown:
-        raise GeometryInputError(f"robot: unknown keys for kind 'diff_drive': {', '.join(sorted(unknown))}")
-    for key in ("wheel_base", "wheel_radius", "footprint", "start", "goal"):
-        if key not in table:
-            raise GeometryInputError(f"robot.{key}: missing")
-    robot = DiffDrive(table["wheel_base"], table["wheel_radius"], table["footprint"], table.get("max_wheel_speed"))
-    return robot, table["start"], table["goal"]
+    cspace = kind_of(scenario).cspace(scenario)
+    require_valid_endpoints(cspace, scenario.name, scenario.start, scenario.goal)
+    return cspace

@@ -33,50 +33,45 @@ from typing import Any
 
 
 from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle, Shape
-from motionlab.geometry.validation import GeometryInputError, finite_array
-from motionlab.planning.cspace import cspace_for
-from motionlab.planning.problem import Robot, Scenario
-from motionlab.robots.disk_fleet import DiskFleet
-from motionlab.scenarios.problems.robot_kinds import diff_drive_robot
-
-
-class ScenarioFileError(GeometryInputError):
-    """A scenario file is malformed; the message starts with the file name and field."""
+from motionlab.geometry.errors import InputError, ScenarioFileError
+from motionlab.geometry.validation import finite_array
+from motionlab.planning.problem import Scenario
+from motionlab.scenarios.problems.robot_kinds import cspace_for, kind_of, parse_robot
 
 
 def _numbers(value: Any, field: str, count: int) -> list[float]:
     if not isinstance(value, list) or len(value) != count:
         got = f"{len(value)}" if isinstance(value, list) else repr(value)
-        raise GeometryInputError(f"{field}: expected {count} numbers, got {got}")
+        raise InputError(f"{field}: expected {count} numbers, got {got}")
     return [float(v) for v in finite_array(value, field, (count,))]
 
 
 def _circle(value: Any, field: str) -> Shape:
     cx, cy, r = _numbers(value, field, 3)
     if r <= 0:
-        raise GeometryInputError(f"{field}: expected a positive radius, got {r:g}")
+        raise InputError(f"{field}: expected a positive radius, got {r:g}")
     return Disk(r, Pose2(cx, cy))
 
 
 def _rect(value: Any, field: str) -> Shape:
     xmin, ymin, xmax, ymax = _numbers(value, field, 4)
     if not (xmin < xmax and ymin < ymax):
-        raise GeometryInputError(f"{field}: expected xmin < xmax and ymin < ymax, got {value}")
+        raise InputError(f"{field}: expected xmin < xmax and ymin < ymax, got {value}")
     return Rectangle(xmin, ymin, xmax, ymax)
 
 
 def _box(value: Any, field: str) -> Shape:
     cx, cy, hx, hy, angle = _numbers(value, field, 5)
     if hx <= 0 or hy <= 0:
-        raise GeometryInputError(f"{field}: expected positive half-extents, got {hx:g}, {hy:g}")
+        raise InputError(f"{field}: expected positive half-extents, got {hx:g}, {hy:g}")
     return OrientedBox(hx, hy, Pose2(cx, cy, angle))
 
 
 def _polygon(value: Any, field: str) -> Shape:
     try:
         return ConvexPolygon(finite_array(value, field, (None, 2)))
-    except GeometryInputError as error:
-        raise GeometryInputError(f"{field}: {error}") from None
+    except InputError as error:
+        raise InputError(f"{field}: {error}") from None
 
 
 OBSTACLE_KINDS: dict[str, Callable[[Any, str], Shape]] = {
@@ -91,60 +86,37 @@ OBSTACLE_KINDS: dict[str, Callable[[Any, str], Shape]] = {
 def parse_obstacles(tables: Any, field: str = "obstacles") -> tuple[tuple[Shape, ...], tuple[str, ...]]:
     """Parse a list of ``[[obstacles]]`` tables into shapes and unique names."""
     if not isinstance(tables, list):
-        raise GeometryInputError(f"{field}: expected an array of tables ([[obstacles]])")
+        raise InputError(f"{field}: expected an array of tables ([[obstacles]])")
     shapes, names = [], []
     for i, table in enumerate(tables):
         where = f"{field}[{i}]"
         if not isinstance(table, Mapping):
-            raise GeometryInputError(f"{where}: expected a table")
+            raise InputError(f"{where}: expected a table")
         unknown = [key for key in table if key != "name" and key not in OBSTACLE_KINDS]
         if unknown:
-            raise GeometryInputError(f"{where}: unknown keys {', '.join(unknown)}; expected one of {', '.join(OBSTACLE_KINDS)} and optionally name")
+            raise InputError(f"{where}: unknown keys {', '.join(unknown)}; expected one of {', '.join(OBSTACLE_KINDS)} and optionally name")
         kinds = [key for key in table if key != "name"]
         if len(kinds) != 1:
-            raise GeometryInputError(
+            raise InputError(
                 f"{where}: expected exactly one obstacle kind out of {', '.join(OBSTACLE_KINDS)}, got {', '.join(kinds) or 'none'}"
             )
         kind = kinds[0]
         shapes.append(OBSTACLE_KINDS[kind](table[kind], f"{where}.{kind}"))
         names.append(str(table.get("name", f"{kind}{i}")))
     if len(set(names)) != len(names):
-        raise GeometryInputError(f"{field}: obstacle names must be unique, got {names}")
+        raise InputError(f"{field}: obstacle names must be unique, got {names}")
     return tuple(shapes), tuple(names)
-
-
-def _disk_robot(table: Mapping[str, Any]) -> tuple[Robot, Any, Any]:
-    unknown = set(table) - {"kind", "radii", "start", "goal"}
-    if unknown:
-        raise GeometryInputError(f"robot: unknown keys {', '.join(sorted(unknown))}; expected kind, radii, start, goal")
-    for key in ("radii", "start", "goal"):
-        if key not in table:
-            raise GeometryInputError(f"robot.{key}: missing")
-    radii = table["radii"]
-    if not isinstance(radii, list):
-        raise GeometryInputError(f"robot.radii: expected a list of numbers, got {radii!r}")
-    return DiskFleet(finite_array(radii, "robot.radii", (None,))), table["start"], table["goal"]
-
-
-ROBOT_KINDS: dict[str, Callable[[Mapping[str, Any]], tuple[Robot, Any, Any]]] = {"disks": _disk_robot, "diff_drive": diff_drive_robot}
-"""``[robot] kind`` -> parser returning (robot, start, goal)."""
 
 
 def scenario_from_dict(data: Mapping[str, Any], default_name: str) -> Scenario:
     """Build and validate a scenario from parsed TOML data (start/goal collisions included)."""
     unknown = set(data) - {"name", "workspace", "robot", "obstacles", "description"}
     if unknown:
-        raise GeometryInputError(f"unknown top-level keys: {', '.join(sorted(unknown))}")
+        raise InputError(f"unknown top-level keys: {', '.join(sorted(unknown))}")
     if "workspace" not in data:
-        raise GeometryInputError("workspace: missing (expected [xmin, ymin, xmax, ymax])")
+        raise InputError("workspace: missing (expected [xmin, ymin, xmax, ymax])")
     workspace = _rect(data["workspace"], "workspace")
-    robot_table = data.get("robot")
-    if not isinstance(robot_table, Mapping):
-        raise GeometryInputError("robot: missing [robot] table")
-    kind = robot_table.get("kind")
-    if kind not in ROBOT_KINDS:
-        raise GeometryInputError(f"robot.kind: expected one of {', '.join(ROBOT_KINDS)}, got {kind!r}")
-    robot, start, goal = ROBOT_KINDS[kind](robot_table)
+    robot, start, goal = parse_robot(data.get("robot"))
     obstacles, names = parse_obstacles(data.get("obstacles", []))
     scenario = Scenario(str(data.get("name", default_name)), workspace, robot, obstacles, names, start, goal)
     cspace_for(scenario)
@@ -168,7 +140,7 @@ def load_scenario(path: str | Path) -> Scenario:
         raise ScenarioFileError(f"{path}: malformed TOML: {error}") from None
     try:
         return scenario_from_dict(data, default_name=path.stem)
-    except GeometryInputError as error:
+    except InputError as error:
         raise ScenarioFileError(f"{path}: {error}") from None
 
 
@@ -183,20 +155,15 @@ def _obstacle_table(name: str, shape: Shape) -> dict[str, Any]:
 
 
 def scenario_to_dict(scenario: Scenario) -> dict[str, Any]:
-    """A disk-fleet scenario in the file data model above (what ``scenario_from_dict`` reads)."""
-    if not isinstance(scenario.robot, DiskFleet):
+    """A scenario in the file data model above (what ``scenario_from_dict`` reads), for kinds that have a writer."""
+    write = kind_of(scenario).write
+    if write is None:
         raise TypeError(f"scenario '{scenario.name}': only disk-fleet scenarios have a file writer")
-    n = scenario.robot.count
     ws = scenario.workspace
     return {
         "name": scenario.name,
         "workspace": [ws.xmin, ws.ymin, ws.xmax, ws.ymax],
-        "robot": {
-            "kind": "disks",
-            "radii": scenario.robot.radii.tolist(),
-            "start": scenario.start.reshape(n, 2).tolist(),
-            "goal": scenario.goal.reshape(n, 2).tolist(),
-        },
+        "robot": write(scenario),
         "obstacles": [_obstacle_table(name, shape) for name, shape in zip(scenario.obstacle_names, scenario.obstacles)],
     }
 

@@ -20,7 +20,9 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Rectangle
 from numpy.typing import NDArray
 
-from motionlab.geometry.validation import GeometryInputError, positive_float
+from motionlab.geometry.errors import InputError
+
+from motionlab.geometry.validation import positive_float
 from motionlab.geometry.broadphase import SpatialGrid
 from motionlab.scenarios.traffic.simulation import TrafficRun, simulate_traffic
 
@@ -104,9 +106,9 @@ def save_traffic_gif(
     At most ``max_frames`` frames, evenly subsampled from the run's steps.
     """
     if isinstance(fps, bool) or not isinstance(fps, int) or fps < 1:
-        raise GeometryInputError(f"fps: expected a positive integer, got {fps!r}")
+        raise InputError(f"fps: expected a positive integer, got {fps!r}")
     if isinstance(max_frames, bool) or not isinstance(max_frames, int) or max_frames < 1:
-        raise GeometryInputError(f"max_frames: expected a positive integer, got {max_frames!r}")
+        raise InputError(f"max_frames: expected a positive integer, got {max_frames!r}")
     x0, x1 = focus_window(run, window)
     frames = np.unique(np.linspace(0, len(run.pairs) - 1, min(max_frames, len(run.pairs))).astype(int))
     fig = Figure(figsize=(10, 2.0))
@@ -165,7 +167,7 @@ def save_grid_png(
     candidate partners (red where they collide).
     """
     if not spacings:
-        raise GeometryInputError("spacings: expected at least one grid spacing")
+        raise InputError("spacings: expected at least one grid spacing")
     x0, x1 = focus_window(run, window)
     step = focus_step(run)
     fig = Figure(figsize=(9, 2.4 * len(spacings)))

@@ -29,7 +29,8 @@ from numpy.typing import NDArray
 from tqdm import tqdm
 
 from motionlab.geometry.broadphase import CollisionPairs, FclBroadphase, SpatialGrid, all_pairs_collisions
-from motionlab.geometry.validation import GeometryInputError, finite_float, positive_float
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import finite_float, positive_float
 from motionlab.geometry.vehicles import Fleet, VehicleShape
 
 LOGGER = logging.getLogger(__name__)
@@ -98,20 +99,20 @@ class HighwayOptions:
 
     def __post_init__(self) -> None:
         if isinstance(self.lanes, bool) or not isinstance(self.lanes, int) or self.lanes < 1:
-            raise GeometryInputError(f"highway.lanes: expected an integer >= 1, got {self.lanes!r}")
+            raise InputError(f"highway.lanes: expected an integer >= 1, got {self.lanes!r}")
         for name in ("lane_width", "density", "time_headway", "acceleration", "braking", "lane_change_time", "dt"):
             positive_float(getattr(self, name), f"highway.{name}")
         for name in ("min_gap", "lane_change_rate"):
             if finite_float(getattr(self, name), f"highway.{name}") < 0.0:
-                raise GeometryInputError(f"highway.{name}: expected a number >= 0, got {getattr(self, name)!r}")
+                raise InputError(f"highway.{name}: expected a number >= 0, got {getattr(self, name)!r}")
         for name in ("truck_share", "careless_share"):
             if not 0.0 <= finite_float(getattr(self, name), f"highway.{name}") <= 1.0:
-                raise GeometryInputError(f"highway.{name}: expected a fraction in [0, 1], got {getattr(self, name)!r}")
+                raise InputError(f"highway.{name}: expected a fraction in [0, 1], got {getattr(self, name)!r}")
         if len(np.shape(self.speed_range)) != 1 or len(self.speed_range) != 2:
-            raise GeometryInputError(f"highway.speed_range: expected (min, max) in m/s, got {self.speed_range!r}")
+            raise InputError(f"highway.speed_range: expected (min, max) in m/s, got {self.speed_range!r}")
         low, high = (finite_float(v, "highway.speed_range") for v in self.speed_range)
         if not 0.0 < low <= high:
-            raise GeometryInputError(f"highway.speed_range: expected 0 < min <= max, got {self.speed_range!r}")
+            raise InputError(f"highway.speed_range: expected 0 < min <= max, got {self.speed_range!r}")
 
     @property
     def height(self) -> float:
@@ -151,11 +152,11 @@ def initial_traffic(
 
     Raises
     ------
-    GeometryInputError
+    InputError
         If ``n`` < 1 or the density leaves no room for a vehicle and its gap.
     """
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-        raise GeometryInputError(f"n: expected a positive number of vehicles, got {n!r}")
+        raise InputError(f"n: expected a positive number of vehicles, got {n!r}")
     fleet = Fleet.of([CAR, TRUCK], (rng.random(n) < options.truck_share).astype(np.int64))
     width = options.length(n)
     lane = rng.permutation(np.arange(n) % options.lanes)
@@ -166,7 +167,7 @@ def initial_traffic(
         slot = width / max(len(members), 1)
         slack = slot - longest - options.min_gap
         if slack < 0.0:
-            raise GeometryInputError(
+            raise InputError(
                 f"highway.density: {options.density} vehicles/km/lane leaves {slot:.1f} m per vehicle, "
                 f"less than the longest vehicle ({longest:.1f} m) plus min_gap"
             )
@@ -353,19 +354,19 @@ def simulate_traffic(
 
     Raises
     ------
-    GeometryInputError
+    InputError
         On a bad count, seed, option, spacing or method name.
     """
     if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0):
-        raise GeometryInputError(f"seed: expected a non-negative integer or None, got {seed!r}")
+        raise InputError(f"seed: expected a non-negative integer or None, got {seed!r}")
     if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 1:
-        raise GeometryInputError(f"steps: expected a positive number of steps, got {steps!r}")
+        raise InputError(f"steps: expected a positive number of steps, got {steps!r}")
     unknown = sorted(set(methods) - set(METHODS))
     if unknown:
-        raise GeometryInputError(f"methods: unknown {unknown}; expected some of {list(METHODS)}")
+        raise InputError(f"methods: unknown {unknown}; expected some of {list(METHODS)}")
     options = HighwayOptions() if options is None else options
     if not isinstance(options, HighwayOptions):
-        raise GeometryInputError(f"options: expected a HighwayOptions, got {options!r}")
+        raise InputError(f"options: expected a HighwayOptions, got {options!r}")
     rng = np.random.default_rng(seed)
     fleet, state, width = initial_traffic(n, options, rng)
     grid = SpatialGrid.for_fleet(fleet, spacing)

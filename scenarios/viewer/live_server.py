@@ -31,6 +31,8 @@ import tornado.netutil
 import tornado.web
 import tornado.websocket
 
+from motionlab.geometry.errors import InputError, LiveServerError
+
 from motionlab.scenarios.viewer.recorder import live_html
 from motionlab.scenarios.viewer.scene import Viewer
 
@@ -41,18 +43,14 @@ PORT_ATTEMPTS = 50
 """Ports tried from the requested one upwards before giving up."""
 
 
-class LiveServerError(RuntimeError):
-    """The live server could not start (no free port, or the loop did not come up)."""
-
-
 def loopback_host(host: str) -> str:
     """``host`` if it is a loopback IP address; otherwise ValueError (we never listen elsewhere)."""
     try:
         address = ipaddress.ip_address(host)
     except ValueError:
-        raise ValueError(f"live server host: expected a loopback IP address such as 127.0.0.1, got {host!r}") from None
+        raise InputError(f"live server host: expected a loopback IP address such as 127.0.0.1, got {host!r}") from None
     if not address.is_loopback:
-        raise ValueError(f"live server host: {host} is not a loopback address; the live viewer only listens on loopback")
+        raise InputError(f"live server host: {host} is not a loopback address; the live viewer only listens on loopback")
     return host
 
 
@@ -123,7 +121,7 @@ class LiveServer:
 
     def __init__(self, viewer: Viewer, port: int = DEFAULT_PORT, host: str = "127.0.0.1") -> None:
         if not isinstance(port, int) or isinstance(port, bool) or not 1 <= port <= 65535:
-            raise ValueError(f"live server port: expected an integer in [1, 65535], got {port!r}")
+            raise InputError(f"live server port: expected an integer in [1, 65535], got {port!r}")
         self.viewer = viewer
         self.host = loopback_host(host)
         self.requested_port = port

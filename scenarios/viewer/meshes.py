@@ -12,7 +12,9 @@ import numpy as np
 import trimesh
 from numpy.typing import NDArray
 
-from motionlab.geometry.validation import GeometryInputError, positive_float
+from motionlab.geometry.errors import InputError
+
+from motionlab.geometry.validation import positive_float
 
 Array = NDArray[np.float64]
 
@@ -21,7 +23,7 @@ def wall_mesh(rings: Sequence[Array], height: float) -> trimesh.Trimesh:
     """A mesh of vertical quads of ``height`` (workspace units) over every edge of every (k, 2) ring."""
     top = positive_float(height, "wall height")
     if len(rings) == 0:
-        raise GeometryInputError("rings: expected at least one polygon ring")
+        raise InputError("rings: expected at least one polygon ring")
     vertices, faces = [], []
     offset = 0
     for ring in rings:
@@ -45,7 +47,7 @@ def ribbon_mesh(points: Array, width: float, z: float = 0.0) -> trimesh.Trimesh:
     length = np.linalg.norm(direction, axis=1)
     keep = length > 0.0
     if not np.any(keep):
-        raise GeometryInputError("ribbon: expected a polyline with at least one segment of positive length")
+        raise InputError("ribbon: expected a polyline with at least one segment of positive length")
     a, b, direction, length = a[keep], b[keep], direction[keep], length[keep]
     normal = half * np.column_stack([-direction[:, 1], direction[:, 0]]) / length[:, None]
     corners = np.stack([a - normal, b - normal, b + normal, a + normal], axis=1).reshape(-1, 2)

@@ -36,7 +36,8 @@ import trimesh
 from PIL import Image, ImageDraw, ImageFont
 
 from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle, Shape
-from motionlab.geometry.validation import GeometryInputError, finite_array, finite_float, positive_float
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import finite_array, finite_float, positive_float
 from motionlab.geometry.types import Array
 from motionlab.scenarios.viewer.palette import (
     BLACK,
@@ -62,7 +63,7 @@ _LABEL_PX = 64
 
 def _node_path(path: object) -> str:
     if not isinstance(path, str) or not _NODE_PATH.match(path):
-        raise GeometryInputError(
+        raise InputError(
             f"node path: expected names of letters, digits, '_', '.', '-' joined by '/', got {path!r}"
         )
     return path
@@ -70,14 +71,14 @@ def _node_path(path: object) -> str:
 
 def _color(value: object, field: str) -> int:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not 0 <= int(value) <= 0xFFFFFF:
-        raise GeometryInputError(f"{field}: expected a 0xRRGGBB integer, got {value!r}")
+        raise InputError(f"{field}: expected a 0xRRGGBB integer, got {value!r}")
     return int(value)
 
 
 def _opacity(value: object, field: str) -> float:
     number = finite_float(value, field)
     if not 0.0 < number <= 1.0:
-        raise GeometryInputError(f"{field}: expected an opacity in (0, 1], got {value!r}")
+        raise InputError(f"{field}: expected an opacity in (0, 1], got {value!r}")
     return number
 
 
@@ -86,7 +87,7 @@ def _points3(points: object, field: str, minimum: int) -> Array:
     columns = np.shape(points)[-1] if np.ndim(points) == 2 else 3
     checked = finite_array(points, field, (None, 2 if columns == 2 else 3))
     if len(checked) < minimum:
-        raise GeometryInputError(f"{field}: expected at least {minimum} points, got {len(checked)}")
+        raise InputError(f"{field}: expected at least {minimum} points, got {len(checked)}")
     if columns == 2:
         checked = np.column_stack([checked, np.zeros(len(checked))])
     return checked
@@ -139,7 +140,7 @@ def _shape_geometry(shape: Shape, height: float) -> tuple[mg.Geometry, Array, Ar
         geometry = mg.TriangularMeshGeometry(hull.vertices, hull.faces)
         pose = shape.pose
         return geometry, np.eye(4), planar_transforms([[pose.x, pose.y, pose.theta]])[0]
-    raise GeometryInputError(f"shape: expected a Disk, Rectangle, OrientedBox or ConvexPolygon, got {type(shape).__name__}")
+    raise InputError(f"shape: expected a Disk, Rectangle, OrientedBox or ConvexPolygon, got {type(shape).__name__}")
 
 
 def _label_texture(text: str, color: int) -> mg.ImageTexture:
@@ -174,7 +175,7 @@ class Viewer:
 
     def __init__(self, title: str = "motionlab") -> None:
         if not isinstance(title, str):
-            raise GeometryInputError(f"title: expected a string, got {title!r}")
+            raise InputError(f"title: expected a string, got {title!r}")
         self.title = title
         self.recorder = SceneRecorder()
         self._vis = meshcat.Visualizer(window=self.recorder)
@@ -224,7 +225,7 @@ class Viewer:
         """Add line segments ``starts[i] -> ends[i]``, each (m, 2) or (m, 3), m >= 1."""
         a, b = _points3(starts, "segment starts", 1), _points3(ends, "segment ends", 1)
         if a.shape != b.shape:
-            raise GeometryInputError(f"segments: starts {a.shape} and ends {b.shape} differ in shape")
+            raise InputError(f"segments: starts {a.shape} and ends {b.shape} differ in shape")
         interleaved = np.stack([a, b], axis=1).reshape(-1, 3)
         material = mg.LineBasicMaterial(color=_color(color, "color"))
         self._set(path, mg.LineSegments(mg.PointsGeometry(interleaved.T.astype(np.float32)), material))
@@ -234,7 +235,7 @@ class Viewer:
         p = _points3(points, "point cloud points", 1)
         c = finite_array(colors, "point cloud colors", (len(p), 3))
         if c.min() < 0.0 or c.max() > 1.0:
-            raise GeometryInputError("point cloud colors: expected RGB values in [0, 1]")
+            raise InputError("point cloud colors: expected RGB values in [0, 1]")
         geometry = mg.PointsGeometry(p.T.astype(np.float32), color=c.T.astype(np.float32))
         material = mg.PointsMaterial(size=positive_float(point_size, "point_size"))
         self._set(path, mg.Points(geometry, material))
@@ -242,9 +243,9 @@ class Viewer:
     def add_mesh(self, path: str, mesh: trimesh.Trimesh, color: int = SURFACE_COLOR, opacity: float = 1.0) -> None:
         """Add a triangle mesh, lit (Lambert), both sides drawn."""
         if not isinstance(mesh, trimesh.Trimesh):
-            raise GeometryInputError(f"mesh: expected a trimesh.Trimesh, got {type(mesh).__name__}")
+            raise InputError(f"mesh: expected a trimesh.Trimesh, got {type(mesh).__name__}")
         if len(mesh.faces) == 0:
-            raise GeometryInputError("mesh: has no faces (nothing to draw); was the surface empty?")
+            raise InputError("mesh: has no faces (nothing to draw); was the surface empty?")
         vertices = finite_array(mesh.vertices, "mesh vertices", (None, 3))
         geometry = mg.TriangularMeshGeometry(vertices, np.asarray(mesh.faces))
         material = mg.MeshLambertMaterial(color=_color(color, "color"), opacity=_opacity(opacity, "opacity"))
@@ -258,10 +259,10 @@ class Viewer:
         Labels are camera-facing sprites whose height is 8 % of the longest axis.
         """
         if isinstance(names, str) or len(names) != 3 or not all(isinstance(n, str) and n for n in names):
-            raise GeometryInputError(f"axis names: expected three non-empty strings, got {names!r}")
+            raise InputError(f"axis names: expected three non-empty strings, got {names!r}")
         lengths = finite_array(extent, "axis extent", (3,))
         if np.any(lengths <= 0):
-            raise GeometryInputError(f"axis extent: expected three positive lengths, got {lengths.tolist()}")
+            raise InputError(f"axis extent: expected three positive lengths, got {lengths.tolist()}")
         tips = np.diag(lengths)
         self.add_segments(f"{path}/lines", np.zeros((3, 3)), tips, color=color)
         size = 0.08 * float(lengths.max())
@@ -276,7 +277,7 @@ class Viewer:
         """Move and uniformly scale everything under ``group`` (a prefix of added node paths)."""
         group = _node_path(group)
         if not any(node == group or node.startswith(group + "/") for node in self._nodes):
-            raise GeometryInputError(f"place_group: no node under {group!r}; nodes start with {self._roots()}")
+            raise InputError(f"place_group: no node under {group!r}; nodes start with {self._roots()}")
         move = finite_array(offset, "offset", (3,))
         transform = _translation(*move) @ np.diag([positive_float(scale, "scale")] * 3 + [1.0])
         self._vis[group].set_transform(transform)
@@ -297,16 +298,16 @@ class Viewer:
             Start playing when the page opens (meshcat's controls play, pause and scrub).
         """
         if not tracks:
-            raise GeometryInputError("animate: expected at least one node track")
+            raise InputError("animate: expected at least one node track")
         rate = positive_float(fps, "fps")
         checked: dict[str, Array] = {}
         for path, transforms in tracks.items():
             if _node_path(path) not in self._nodes:
-                raise GeometryInputError(f"animate: unknown node path {path!r}; added nodes: {sorted(self._nodes)}")
+                raise InputError(f"animate: unknown node path {path!r}; added nodes: {sorted(self._nodes)}")
             checked[path] = finite_array(transforms, f"animate[{path!r}]", (None, 4, 4))
         counts = {len(t) for t in checked.values()}
         if len(counts) != 1 or 0 in counts:
-            raise GeometryInputError(f"animate: expected the same non-zero frame count for every node, got {sorted(counts)}")
+            raise InputError(f"animate: expected the same non-zero frame count for every node, got {sorted(counts)}")
         animation = meshcat.animation.Animation(default_framerate=rate)
         for path, transforms in checked.items():
             for frame, transform in enumerate(transforms):
@@ -324,7 +325,7 @@ class Viewer:
         t = finite_array(target, "camera target", (3,))
         d = finite_array(eye, "camera eye", (3,)) - t
         if not np.any(d):
-            raise GeometryInputError("camera: eye and target coincide")
+            raise InputError("camera: eye and target coincide")
         self._vis.set_transform(_translation(*(-t)))
         # meshcat's camera lives in a y-up frame: world (x, y, z) -> (x, z, -y).
         self._vis["/Cameras/default/rotated/<object>"].set_property("position", [float(d[0]), float(d[2]), float(-d[1])])
@@ -361,9 +362,9 @@ def add_workspace(viewer: Viewer, workspace: Rectangle, obstacles: Sequence[Shap
     its index appended. Aims the camera at the workspace.
     """
     if not isinstance(workspace, Rectangle):
-        raise GeometryInputError(f"workspace: expected a Rectangle, got {type(workspace).__name__}")
+        raise InputError(f"workspace: expected a Rectangle, got {type(workspace).__name__}")
     if len(names) != len(obstacles):
-        raise GeometryInputError(f"obstacle names: expected one per obstacle, got {len(names)} for {len(obstacles)}")
+        raise InputError(f"obstacle names: expected one per obstacle, got {len(names)} for {len(obstacles)}")
     viewer.add_shape("workspace/floor", workspace, color=FLOOR_COLOR, z=-SHAPE_HEIGHT, height=0.25 * SHAPE_HEIGHT)
     corners = workspace.vertices()
     viewer.add_polyline("workspace/outline", np.vstack([corners, corners[:1]]), color=OUTLINE_COLOR)
@@ -402,19 +403,19 @@ def add_grid_cloud(
     """
     cells = np.asarray(grid)
     if cells.ndim != 3 or cells.size == 0:
-        raise GeometryInputError(f"grid: expected a non-empty 3-D array, got shape {cells.shape}")
+        raise InputError(f"grid: expected a non-empty 3-D array, got shape {cells.shape}")
     if cells.dtype == bool:
         labels = np.where(cells, 1, free_label)
     elif np.issubdtype(cells.dtype, np.integer):
         labels = cells
     else:
-        raise GeometryInputError(f"grid: expected bool or integer labels, got {cells.dtype}")
+        raise InputError(f"grid: expected bool or integer labels, got {cells.dtype}")
     lo, hi = finite_array(low, "grid low", (3,)), finite_array(high, "grid high", (3,))
     if np.any(hi <= lo):
-        raise GeometryInputError(f"grid: expected low < high on every axis, got {lo.tolist()} and {hi.tolist()}")
+        raise InputError(f"grid: expected low < high on every axis, got {lo.tolist()} and {hi.tolist()}")
     index = np.argwhere(labels != free_label)
     if len(index) == 0:
-        raise GeometryInputError("grid: no cell to draw (every cell is free)")
+        raise InputError("grid: no cell to draw (every cell is free)")
     step = (hi - lo) / np.array(cells.shape)
     points = lo + index * step
     present = np.unique(labels[tuple(index.T)])
@@ -452,7 +453,7 @@ def place_beside_workspace(viewer: Viewer, group: str, workspace: Rectangle, ext
     """
     size = finite_array(extent, "extent", (3,))
     if np.any(size <= 0):
-        raise GeometryInputError(f"extent: expected three positive lengths, got {size.tolist()}")
+        raise InputError(f"extent: expected three positive lengths, got {size.tolist()}")
     height = workspace.ymax - workspace.ymin
     scale = height / float(size.max())
     x0 = workspace.xmax + 0.25 * height

@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from motionlab.geometry.broadphase import FclBroadphase, SpatialGrid, all_pairs_collisions, fcl_manager_collisions
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
 from motionlab.geometry.vehicles import Fleet, VehicleShape
 
 CAR = VehicleShape.rectangle(4.5, 1.8, "car")
@@ -137,7 +137,7 @@ def test_vehicle_radii_against_closed_forms() -> None:
     ],
 )
 def test_bad_input_gets_a_clear_error(build, message) -> None:
-    with pytest.raises(GeometryInputError, match=message):
+    with pytest.raises(InputError, match=message):
         build()
 
 

@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 from motionlab.geometry.footprint_fcl import FclFootprint
 from motionlab.geometry.footprint_kernels import FootprintKernel, hulls_hit_disk, hulls_hit_polygon, pair_normals, place
 from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
 
 FOOTPRINTS = {
     "pentagon": np.array([[-0.25, -0.25], [0.3, -0.25], [0.35, 0.0], [0.3, 0.25], [-0.25, 0.25]]),
@@ -100,7 +100,7 @@ def test_rotation_sweep_never_misses_and_barely_overreaches(name):
 
 
 def test_footprint_must_contain_the_reference_point():
-    with pytest.raises(GeometryInputError, match="containing the origin"):
+    with pytest.raises(InputError, match="containing the origin"):
         FootprintKernel(np.array([[1.0, 0.0], [2.0, 0.0], [1.5, 1.0]]), OBSTACLES)
-    with pytest.raises(GeometryInputError, match="max_turn_step"):
+    with pytest.raises(InputError, match="max_turn_step"):
         FootprintKernel(FOOTPRINTS["square"], OBSTACLES, max_turn_step=0.0)

@@ -11,7 +11,7 @@ from scipy.spatial import ConvexHull
 
 from motionlab.geometry.minkowski import DiskMinkowskiSum, convex_minkowski_sum, polygon_distance, translating_cobstacle
 from motionlab.geometry.shapes import ConvexPolygon
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
 
 
 def star_polygon(rng: np.random.Generator, k: int) -> np.ndarray:
@@ -93,13 +93,13 @@ def test_narrow_notch_fills_in() -> None:
     ],
 )
 def test_disk_sum_rejects_bad_input(vertices: list, radius: float, message: str) -> None:
-    with pytest.raises(GeometryInputError, match=message):
+    with pytest.raises(InputError, match=message):
         DiskMinkowskiSum(np.array(vertices, dtype=float), radius)
 
 
 def test_disk_sum_rejects_nan_points() -> None:
     grown = DiskMinkowskiSum(np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]), 0.5)
-    with pytest.raises(GeometryInputError, match="points"):
+    with pytest.raises(InputError, match="points"):
         grown.contains(np.array([[np.nan, 0.0]]))
 
 
@@ -147,13 +147,13 @@ def test_translating_cobstacle_square_against_square_by_hand() -> None:
 
 
 def test_translating_cobstacle_rejects_non_convex_input() -> None:
-    with pytest.raises(GeometryInputError, match="obstacle: expected a ConvexPolygon"):
+    with pytest.raises(InputError, match="obstacle: expected a ConvexPolygon"):
         translating_cobstacle(np.zeros((3, 2)), ConvexPolygon(np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])))  # type: ignore[arg-type]
 
 
 @pytest.mark.parametrize("spacing", [1e-5, 1e-9])
 def test_tiny_boundary_spacing_is_refused_naming_spacing(spacing: float) -> None:
     grown = DiskMinkowskiSum(np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 3.0], [0.0, 3.0]]), 0.6)  # ~18 units of boundary
-    with pytest.raises(GeometryInputError, match=r"^spacing: .* boundary samples, more than 1,000,000"):
+    with pytest.raises(InputError, match=r"^spacing: .* boundary samples, more than 1,000,000"):
         grown.boundary(spacing)
     assert sum(len(p) for p in grown.boundary(1e-4)) > 150_000  # ~1.8e5 samples within the cap are still drawn

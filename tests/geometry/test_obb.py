@@ -20,7 +20,7 @@ from motionlab.geometry.obb import (
     shapes_from_boxes,
 )
 from motionlab.geometry.shapes import OrientedBox, Pose2
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
 
 
 def random_boxes(rng: np.random.Generator, n: int) -> np.ndarray:
@@ -119,5 +119,5 @@ def test_shapes_round_trip() -> None:
     ],
 )
 def test_bad_boxes_rejected(boxes: object, message: str) -> None:
-    with pytest.raises(GeometryInputError, match=message):
+    with pytest.raises(InputError, match=message):
         as_boxes(boxes)  # type: ignore[arg-type]

@@ -15,7 +15,7 @@ from motionlab.geometry.polygons import (
     validate_simple_polygon,
     validate_simple_polygons,
 )
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
 
 MAX_VERTICES = 10
 
@@ -135,7 +135,7 @@ def test_validate_simple_polygon_agrees_with_shapely_validity(vertices, offset) 
     repeated = any(vertices[i] == vertices[(i + 1) % len(vertices)] for i in range(len(vertices)))
     simple = shapely.is_valid(polygon) and not repeated and polygon.area > 0
     if not simple:
-        with pytest.raises(GeometryInputError, match="polygon"):
+        with pytest.raises(InputError, match="polygon"):
             validate_simple_polygon(vertices)
         return
     checked = validate_simple_polygon(vertices)
@@ -159,20 +159,20 @@ def test_validate_simple_polygon_agrees_with_shapely_validity(vertices, offset) 
     ],
 )
 def test_validate_simple_polygon_rejects_degenerate_input(vertices, message) -> None:
-    with pytest.raises(GeometryInputError, match=f"^wheel: .*{message}"):
+    with pytest.raises(InputError, match=f"^wheel: .*{message}"):
         validate_simple_polygon(vertices, field="wheel")
 
 
 def test_batch_validation_names_the_bad_polygon_and_counts() -> None:
     good = [(0, 0), (1, 0), (0, 1), (9, 9)]
     bowtie = [(0, 0), (1, 1), (1, 0), (0, 1)]
-    with pytest.raises(GeometryInputError, match=r"cars\[1\]: not simple"):
+    with pytest.raises(InputError, match=r"cars\[1\]: not simple"):
         validate_simple_polygons([good, bowtie], [3, 4], field="cars")
-    with pytest.raises(GeometryInputError, match="at most 4 vertices"):
+    with pytest.raises(InputError, match="at most 4 vertices"):
         validate_simple_polygons([good], [5], field="cars")
-    with pytest.raises(GeometryInputError, match="same number of polygons"):
+    with pytest.raises(InputError, match="same number of polygons"):
         polygons_collide_batch([good], [good, good], [3], [3, 3])
-    with pytest.raises(GeometryInputError, match=r"q\[0\]: .*at least 3"):
+    with pytest.raises(InputError, match=r"q\[0\]: .*at least 3"):
         polygons_collide_batch([good], [good], [3], [2])
 
 
@@ -182,5 +182,5 @@ def test_batch_validation_names_the_bad_polygon_and_counts() -> None:
      (np.zeros((2, 2, 2)), r"shape \(2,\) or \(M, 2\)"), ([np.nan, 0.0], "finite")],
 )
 def test_point_in_polygon_rejects_bad_points(points, message) -> None:
-    with pytest.raises(GeometryInputError, match=message):
+    with pytest.raises(InputError, match=message):
         point_in_polygon(points, [(0, 0), (1, 0), (0, 1)])

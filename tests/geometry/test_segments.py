@@ -9,7 +9,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from motionlab.geometry.segments import line_intersection, segments_collide, segments_collide_batch
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
 
 
 def _cross(p: np.ndarray, q: np.ndarray) -> float:
@@ -121,7 +121,7 @@ def test_line_intersection_rejects_bad_input(args, message) -> None:
         with pytest.raises(TypeError):
             line_intersection(*args)
         return
-    with pytest.raises(GeometryInputError, match=message):
+    with pytest.raises(InputError, match=message):
         line_intersection(*args)
 
 
@@ -135,7 +135,7 @@ def test_line_intersection_rejects_bad_input(args, message) -> None:
     ],
 )
 def test_segments_collide_batch_rejects_bad_input(args, message) -> None:
-    with pytest.raises(GeometryInputError, match=message):
+    with pytest.raises(InputError, match=message):
         segments_collide_batch(*args)
 
 
@@ -155,5 +155,5 @@ def test_segments_collide_batch_broadcasts_one_against_many() -> None:
     ],
 )
 def test_batch_rejects_bad_points_naming_the_index(args, message) -> None:
-    with pytest.raises(GeometryInputError, match=message):
+    with pytest.raises(InputError, match=message):
         segments_collide_batch(*args)

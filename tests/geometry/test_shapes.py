@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
 
 
 @pytest.mark.parametrize(
@@ -27,7 +27,7 @@ from motionlab.geometry.validation import GeometryInputError
     ],
 )
 def test_bad_shapes_name_their_field(build, field: str) -> None:
-    with pytest.raises(GeometryInputError, match=field):
+    with pytest.raises(InputError, match=field):
         build()
 
 

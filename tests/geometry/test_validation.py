@@ -5,7 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from motionlab.geometry.validation import GeometryInputError, finite_array, finite_points
+from motionlab.geometry.errors import InputError
+
+from motionlab.geometry.validation import finite_array, finite_points
 
 
 @pytest.mark.parametrize("shape", [(2,), (4, 2), (3, 5, 2)])
@@ -16,9 +18,9 @@ def test_any_leading_shape_is_accepted_without_a_copy(shape: tuple[int, ...]) ->
 
 def test_nan_message_matches_finite_array() -> None:
     value = [[1.0, 2.0], [3.0, float("nan")]]
-    with pytest.raises(GeometryInputError) as fixed:
+    with pytest.raises(InputError) as fixed:
         finite_array(value, "points", (None, 2))
-    with pytest.raises(GeometryInputError) as batch:
+    with pytest.raises(InputError) as batch:
         finite_points(value, "points", 2)
     assert str(batch.value) == str(fixed.value) == "points: expected finite numbers, found NaN or inf (nan at index 1, 1)"
 
@@ -33,5 +35,5 @@ def test_nan_message_matches_finite_array() -> None:
     ],
 )
 def test_bad_values_are_refused_naming_the_field(value: object, message: str) -> None:
-    with pytest.raises(GeometryInputError, match=message):
+    with pytest.raises(InputError, match=message):
         finite_points(value, "boxes", 5)

@@ -8,13 +8,13 @@ import numpy as np
 import pytest
 
 from motionlab.geometry.minkowski import DiskMinkowskiSum
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
 from motionlab.planning import grid_memory
-from motionlab.planning.disk_cobstacle import rotating_disk_cobstacle
+from motionlab.planning.cobstacles.rotating_disk import rotating_disk_cobstacle
 from motionlab.planning.grid_memory import require_grid_fits
-from motionlab.planning.lattice_search import LatticeOptions, lattice_search
-from motionlab.planning.pr_cobstacle import pr_cobstacle
-from motionlab.planning.sampled_cobstacle import sampled_cobstacle
+from motionlab.planning.lattice.search import LatticeOptions, lattice_search
+from motionlab.planning.cobstacles.pr_arm import pr_cobstacle
+from motionlab.planning.cobstacles.sampled import sampled_cobstacle
 from motionlab.robots.pr_arm import PRArm
 from motionlab.scenarios.cli import main
 from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario
@@ -33,7 +33,7 @@ def one_mebibyte(monkeypatch: pytest.MonkeyPatch) -> None:
 
 def test_helper_message_names_field_cells_and_sizes(one_mebibyte: None) -> None:
     require_grid_fits(1024, 1024, "counts")  # exactly 1 MiB fits
-    with pytest.raises(GeometryInputError, match=r"^counts: a grid of 1,025 cells needs ~0\.0 GiB, more than the 0\.0 GiB available$"):
+    with pytest.raises(InputError, match=r"^counts: a grid of 1,025 cells needs ~0\.0 GiB, more than the 0\.0 GiB available$"):
         require_grid_fits(1025, 1024, "counts")
 
 
@@ -46,7 +46,7 @@ BUILDERS: dict[str, Callable[[], object]] = {
 
 @pytest.mark.parametrize("kind", sorted(BUILDERS))
 def test_cobstacle_grids_refuse_before_allocating(one_mebibyte: None, kind: str) -> None:
-    with pytest.raises(GeometryInputError, match=r"^counts: a grid of [\d,]+ cells needs"):
+    with pytest.raises(InputError, match=r"^counts: a grid of [\d,]+ cells needs"):
         BUILDERS[kind]()
 
 
@@ -57,7 +57,7 @@ def test_cobstacle_grids_within_memory_still_run(kind: str) -> None:
 
 def test_lattice_refuses_a_fine_resolution(one_mebibyte: None) -> None:
     scenario = load_ddrive_scenario(ROOM_FILE)
-    with pytest.raises(GeometryInputError, match=r"^resolution: a grid of [\d,]+ cells needs"):
+    with pytest.raises(InputError, match=r"^resolution: a grid of [\d,]+ cells needs"):
         lattice_search(scenario, LatticeOptions(resolution=0.05))
 
 

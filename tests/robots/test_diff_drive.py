@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
 from motionlab.robots.diff_drive import DiffDrive, steer
 
 FOOTPRINT = [[-0.25, -0.25], [0.3, -0.25], [0.35, 0.0], [0.3, 0.25], [-0.25, 0.25]]
@@ -94,21 +94,21 @@ def test_steer_drives_backwards_when_that_turns_less():
 )
 def test_bad_robot_parameters_are_rejected(kwargs, message):
     args = {"wheel_base": 0.4, "wheel_radius": 0.2, "footprint": FOOTPRINT} | kwargs
-    with pytest.raises(GeometryInputError, match=message):
+    with pytest.raises(InputError, match=message):
         DiffDrive(**args)
 
 
 def test_wheel_speed_limit_is_enforced():
     limited = DiffDrive(0.4, 0.2, FOOTPRINT, max_wheel_speed=2.0)
-    with pytest.raises(GeometryInputError, match="exceed the limit"):
+    with pytest.raises(InputError, match="exceed the limit"):
         limited.simulate([0, 0, 0], [(1.0, 2.5, 1.0)])
-    with pytest.raises(GeometryInputError, match="dt >= 0"):
+    with pytest.raises(InputError, match="dt >= 0"):
         limited.simulate([0, 0, 0], [(1.0, 1.0, -1.0)])
 
 
 def test_only_a_goal_may_leave_its_heading_free():
     assert np.isnan(ROBOT.validate_configuration([1.0, 2.0], "goal")[2])
-    with pytest.raises(GeometryInputError, match=r"start: expected \[x, y, theta\]"):
+    with pytest.raises(InputError, match=r"start: expected \[x, y, theta\]"):
         ROBOT.validate_configuration([1.0, 2.0], "start")
-    with pytest.raises(GeometryInputError, match="start heading"):
+    with pytest.raises(InputError, match="start heading"):
         ROBOT.validate_configuration([1.0, 2.0, float("nan")], "start")

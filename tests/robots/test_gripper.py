@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from motionlab.geometry.obb import place_boxes
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
 from motionlab.robots.gripper import BOX_NAMES, GRIPPER_BOXES, GRIPPER_LOCAL, HALF_WIDTH, Gripper
 
 ROBOT = Gripper(0.5, -0.25, 2.0, 1.5)
@@ -101,11 +101,11 @@ def test_gripper_radius_is_the_farthest_corner() -> None:
 )
 def test_bad_robot_rejected(kwargs: dict[str, float], field: str) -> None:
     values = {"base_x": 0.0, "base_y": 0.0, "length_12": 1.0, "length_23": 1.0, **kwargs}
-    with pytest.raises(GeometryInputError, match=field):
+    with pytest.raises(InputError, match=field):
         Gripper(**values)
 
 
 @pytest.mark.parametrize("q", [[0.0, 1.0], [0.0, float("nan"), 1.0], "abc"])
 def test_bad_configuration_rejected(q: object) -> None:
-    with pytest.raises(GeometryInputError, match="configuration"):
+    with pytest.raises(InputError, match="configuration"):
         ROBOT.fk(q)  # type: ignore[arg-type]

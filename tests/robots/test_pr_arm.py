@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
 from motionlab.robots.pr_arm import PRArm
 
 
@@ -45,11 +45,11 @@ def test_bar_has_its_length_and_angle(x: float, theta: float, length: float, bas
     [({"bar_length": 0.0}, "bar_length"), ({"x_min": 5.0, "x_max": 1.0}, "x_max"), ({"base_y": float("nan")}, "base_y")],
 )
 def test_bad_parameters(kwargs: dict, message: str) -> None:
-    with pytest.raises(GeometryInputError, match=message):
+    with pytest.raises(InputError, match=message):
         PRArm(**kwargs)
 
 
 @pytest.mark.parametrize(("q", "message"), [([[26.0, 0.0]], r"q\[0\]: expected x in \[0.0, 25.0\]"), ([[1.0, np.nan]], "finite"), ([1.0, 2.0, 3.0], "shape")])
 def test_bad_configurations(q: list, message: str) -> None:
-    with pytest.raises(GeometryInputError, match=message):
+    with pytest.raises(InputError, match=message):
         PRArm().bar_segments(np.array(q))

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from motionlab.planning import PlanOptions, PlanResult, plan
+from motionlab import PlanOptions, PlanResult, plan
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.traffic.simulation import HighwayOptions, TrafficRun, simulate_traffic
 

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from motionlab.scenarios.benchmark.store import read_records
-from motionlab.scenarios.benchmark.worker import RunRecord
+from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.cli import main
 
 SCENARIOS = ("empty", "barrier")

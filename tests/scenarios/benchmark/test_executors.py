@@ -6,7 +6,7 @@ import pytest
 
 from motionlab.scenarios.benchmark.executors import DaskBackend, LocalPool, run_in_subprocess
 from motionlab.scenarios.benchmark.runs import build_runs, parse_config, spec_to_json
-from motionlab.scenarios.benchmark.worker import RunRecord
+from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.disks.builtin import builtin_scenario
 
 DETERMINISTIC = ("solved", "exact", "path", "length", "raw_length", "min_clearance", "state_checks", "edge_checks", "roadmap_vertices", "roadmap_edges", "waypoints")

@@ -10,7 +10,7 @@ import pytest
 from plannerarena.database import load_database
 
 from motionlab.scenarios.benchmark.experiments import PLANNER_STATUSES, RUN_PROPERTIES
-from motionlab.scenarios.benchmark.worker import RunRecord
+from motionlab.scenarios.benchmark.record import RunRecord
 
 from .conftest import PLANNERS, SCENARIOS, SEEDS
 

@@ -12,7 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle
-from motionlab.planning.planners import UnknownPlannerError
+from motionlab.geometry.errors import UnknownPlannerError
 from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
 from motionlab.scenarios.benchmark.runs import FIRST_SEED, PlannerConfig, build_runs, parse_config, spec_from_json, spec_to_json

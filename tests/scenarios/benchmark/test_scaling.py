@@ -12,7 +12,7 @@ import pytest
 from motionlab.scenarios.benchmark.runs import RunSpec, parse_config
 from motionlab.scenarios.benchmark.scaling import ScalingOptions, run_scaling, scaling_scenario, scaling_specs
 from motionlab.scenarios.benchmark.store import ResultStore, read_records
-from motionlab.scenarios.benchmark.worker import RunRecord
+from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.cli import main
 
 

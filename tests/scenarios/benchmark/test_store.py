@@ -9,7 +9,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from motionlab.scenarios.benchmark.store import ResultStore, read_records
-from motionlab.scenarios.benchmark.worker import SCALAR_FIELDS, RunRecord
+from motionlab.scenarios.benchmark.record import SCALAR_FIELDS, RunRecord
 
 
 def _record(key: str, solved: bool) -> RunRecord:

@@ -8,7 +8,7 @@ import numpy as np
 
 from motionlab.geometry.minkowski import DiskMinkowskiSum
 from motionlab.planning.bug import run_bug
-from motionlab.planning.disk_cobstacle import rotating_disk_cobstacle
+from motionlab.planning.cobstacles.rotating_disk import rotating_disk_cobstacle
 from motionlab.scenarios.bug.scene import PATH_COLORS, bug_scene
 from motionlab.scenarios.bug.worlds import builtin_world
 from motionlab.scenarios.cobstacle.scene import COBSTACLE_COLOR, surface_scene

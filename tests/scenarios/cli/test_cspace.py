@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 import trimesh
 
-from motionlab.planning.cspace_grid import cspace_grid
-from motionlab.planning.torus_components import torus_components
+from motionlab.planning.gripper.grid import cspace_grid
+from motionlab.planning.gripper.components import torus_components
 from motionlab.scenarios.cli import main
 from motionlab.scenarios.gripper.env import DATA_DIR, load_gripper_env
 

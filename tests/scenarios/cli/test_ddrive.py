@@ -8,9 +8,9 @@ import math
 import numpy as np
 import pytest
 
-from motionlab.planning.dd_follow import dd_path_follow
-from motionlab.planning.lattice_search import LatticeOptions, lattice_search
-from motionlab.planning.se2_cobstacles import se2_cobstacles
+from motionlab.planning.lattice.wheel_commands import dd_path_follow
+from motionlab.planning.lattice.search import LatticeOptions, lattice_search
+from motionlab.planning.cobstacles.diff_drive import se2_cobstacles
 from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario
 from motionlab.scenarios.ddrive.scene import ddrive_scene
 

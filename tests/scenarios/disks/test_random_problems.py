@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from motionlab.geometry.shapes import Disk, Pose2
-from motionlab.geometry.validation import GeometryInputError
-from motionlab.planning.fcl_disk_checker import FclDiskFleetCSpace
+from motionlab.geometry.errors import InputError
+from motionlab.planning.cspace.disk_fleet_fcl import FclDiskFleetCSpace
 from motionlab.scenarios.disks.random_problems import random_disk_scenario
 
 
@@ -29,5 +29,5 @@ def test_the_generator_is_reproducible_from_its_rng() -> None:
 
 
 def test_disks_that_cannot_fit_are_reported() -> None:
-    with pytest.raises(GeometryInputError, match="found no collision-free placement of 30 disks"):
+    with pytest.raises(InputError, match="found no collision-free placement of 30 disks"):
         random_disk_scenario(np.full(30, 0.15), np.random.default_rng(0), max_draws=20_000)

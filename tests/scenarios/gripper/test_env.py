@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
 from motionlab.scenarios.gripper.env import load_gripper_env, parse_gripper_env, sample_env_paths
 
 ROBOT_LINE = "0 0 2.0 1.5 0"
@@ -50,7 +50,7 @@ def test_comments_blank_lines_and_values() -> None:
 def test_bad_lines_name_file_line_and_expectation(tmp_path: Path, text: str, line: int, expected: str) -> None:
     path = tmp_path / "bad.env"
     path.write_text(text)
-    with pytest.raises(GeometryInputError) as error:
+    with pytest.raises(InputError) as error:
         load_gripper_env(path)
     message = str(error.value)
     assert message.startswith(f"{path}:{line}: ")
@@ -61,7 +61,7 @@ def test_bad_lines_name_file_line_and_expectation(tmp_path: Path, text: str, lin
 def test_empty_file_rejected(tmp_path: Path, text: str) -> None:
     path = tmp_path / "empty.env"
     path.write_text(text)
-    with pytest.raises(GeometryInputError, match=rf"{path}: empty file: expected a first line 'robot_x robot_y"):
+    with pytest.raises(InputError, match=rf"{path}: empty file: expected a first line 'robot_x robot_y"):
         load_gripper_env(path)
 
 
@@ -75,6 +75,6 @@ def test_missing_file_and_directory(tmp_path: Path) -> None:
 def test_binary_file_rejected(tmp_path: Path) -> None:
     path = tmp_path / "blob.env"
     path.write_bytes(b"\xff\xfe\x00\x01")
-    with pytest.raises(GeometryInputError, match="expected UTF-8 text"):
+    with pytest.raises(InputError, match="expected UTF-8 text"):
         load_gripper_env(path)
 

@@ -7,10 +7,10 @@ import math
 import numpy as np
 import pytest
 
-from motionlab.geometry.validation import GeometryInputError
-from motionlab.planning.cspace_grid import cspace_grid
-from motionlab.planning.free_surface import free_surface
-from motionlab.planning.torus_components import grid_path
+from motionlab.geometry.errors import InputError
+from motionlab.planning.gripper.grid import cspace_grid
+from motionlab.planning.gripper.surface import free_surface
+from motionlab.planning.gripper.components import grid_path
 from motionlab.robots.gripper import BOX_NAMES
 from motionlab.scenarios.gripper.env import DATA_DIR, load_gripper_env
 from motionlab.scenarios.gripper.scene import SWEEP_FRAMES, gripper_scene, sweep_configurations
@@ -22,7 +22,7 @@ def test_sweep_turns_one_joint_once() -> None:
     np.testing.assert_allclose(sweep[:, [0, 2]], np.tile(q[[0, 2]], (8, 1)))
     steps = np.mod(np.diff(sweep[:, 1]), 2 * math.pi)
     np.testing.assert_allclose(steps, 2 * math.pi / 8)
-    with pytest.raises(GeometryInputError, match="sweep joint"):
+    with pytest.raises(InputError, match="sweep joint"):
         sweep_configurations(q, 3)
 
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
 from motionlab.scenarios.disks.builtin import BUILDERS, builtin_scenario
 from motionlab.scenarios.problems.toml_format import load_scenario, scenario_to_toml
 
@@ -84,14 +84,14 @@ def test_builtins_round_trip_through_toml(tmp_path: Path, name: str) -> None:
 def test_bad_files_name_file_and_field(tmp_path: Path, old: str, new: str, message: str) -> None:
     assert old in EXAMPLE
     path = write(tmp_path, EXAMPLE.replace(old, new))
-    with pytest.raises(GeometryInputError, match=message) as error:
+    with pytest.raises(InputError, match=message) as error:
         load_scenario(path)
     assert str(error.value).startswith(str(path))
 
 
 def test_malformed_toml_names_the_file(tmp_path: Path) -> None:
     path = write(tmp_path, EXAMPLE.replace("radii = [0.1, 0.05]", "radii = [0.1, 0.05"))
-    with pytest.raises(GeometryInputError, match="malformed TOML"):
+    with pytest.raises(InputError, match="malformed TOML"):
         load_scenario(path)
 
 
@@ -101,9 +101,9 @@ def test_missing_file_is_a_file_not_found_error(tmp_path: Path) -> None:
 
 
 def test_unreadable_files_name_the_file(tmp_path: Path) -> None:
-    with pytest.raises(GeometryInputError, match="cannot read the file"):
+    with pytest.raises(InputError, match="cannot read the file"):
         load_scenario(tmp_path)  # a directory
     binary = tmp_path / "binary.toml"
     binary.write_bytes(b"\xff\xfe\x00")
-    with pytest.raises(GeometryInputError, match="binary.toml: cannot read as a TOML file"):
+    with pytest.raises(InputError, match="binary.toml: cannot read as a TOML file"):
         load_scenario(binary)

@@ -10,7 +10,7 @@ import shapely
 from PIL import Image
 
 from motionlab.geometry.broadphase import all_pairs_collisions
-from motionlab.geometry.validation import GeometryInputError
+from motionlab.geometry.errors import InputError
 from motionlab.scenarios.traffic.simulation import HighwayOptions, initial_traffic, poses, simulate_traffic
 from motionlab.scenarios.traffic.figures import focus_step, save_grid_png, save_traffic_gif, save_traffic_png
 from motionlab.scenarios.traffic.scene import PARKED_Z, shown_frames, traffic_viewer, vehicle_tracks
@@ -74,7 +74,7 @@ def test_png_and_gif_are_written(tmp_path, busy_run) -> None:
     grid_png = save_grid_png(busy_run, tmp_path / "grid.png", spacings=(None, 2.0))
     with Image.open(grid_png) as image:
         assert image.size[1] > image.size[0] / 2  # two stacked panels
-    with pytest.raises(GeometryInputError, match="spacings"):
+    with pytest.raises(InputError, match="spacings"):
         save_grid_png(busy_run, tmp_path / "none.png", spacings=())
     gif = save_traffic_gif(busy_run, tmp_path / "traffic.gif", max_frames=12)
     with Image.open(gif) as animation:
@@ -95,7 +95,7 @@ def test_png_and_gif_are_written(tmp_path, busy_run) -> None:
 )
 def test_simulate_rejects_bad_arguments(kwargs, message) -> None:
     arguments = {"n": 20, "steps": 2, "methods": ("grid",), **kwargs}
-    with pytest.raises(GeometryInputError, match=message):
+    with pytest.raises(InputError, match=message):
         simulate_traffic(**arguments)
 
 
@@ -112,10 +112,10 @@ def test_simulate_rejects_bad_arguments(kwargs, message) -> None:
 )
 def test_highway_options_reject_bad_values(field, value, message) -> None:
     if message is None:  # too dense to place the vehicles
-        with pytest.raises(GeometryInputError, match="density"):
+        with pytest.raises(InputError, match="density"):
             initial_traffic(100, dataclasses.replace(HighwayOptions(), density=value), np.random.default_rng(0))
         return
-    with pytest.raises(GeometryInputError, match=f"highway.{message}"):
+    with pytest.raises(InputError, match=f"highway.{message}"):
         dataclasses.replace(HighwayOptions(), **{field: value})
 
 

@@ -16,8 +16,8 @@ from hypothesis import strategies as st
 from shapely.geometry import Polygon
 
 from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle
-from motionlab.geometry.validation import GeometryInputError
-from motionlab.planning.cspace import cspace_for
+from motionlab.geometry.errors import InputError
+from motionlab.scenarios.problems.robot_kinds import cspace_for
 from motionlab.planning.result import PlannerGraph, checked_planner_graph
 from motionlab.scenarios.disks.scene import add_planner_graph, add_scenario, animate_disk_path, plan_scene
 from motionlab.scenarios.viewer.palette import COLLIDING_COLOR, robot_color
@@ -252,7 +252,7 @@ def _viewer_with_robot() -> Viewer:
     ],
 )
 def test_bad_input_raises_a_clear_error(big_circle, action, message: str) -> None:
-    with pytest.raises((GeometryInputError, ValueError, FileNotFoundError), match=message):
+    with pytest.raises((InputError, ValueError, FileNotFoundError), match=message):
         action(_viewer_with_robot(), big_circle)
 
 

@@ -1,0 +1,67 @@
+"""The (x, theta) C-obstacle of the PR arm among polygon obstacles, on a grid.
+
+The bar at configuration (x, theta) is the segment from its joint to its tip.
+It meets a closed simple polygon iff the segment meets one of its edges or
+lies wholly inside it, i.e. its joint is inside (Lozano-Pérez 1983; the
+course's PR-robot exercise). Both tests run vectorized over every grid cell
+and every edge at once.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from numpy.typing import NDArray
+
+from motionlab.geometry.polygons import points_in_padded_polygons
+from motionlab.geometry.segments import segments_collide_kernel
+from motionlab.planning.cobstacles.grid import CObstacleGrid, grid_axis, periodic_axis, validated_obstacles
+from motionlab.planning.grid_memory import require_grid_fits
+from motionlab.robots.pr_arm import PRArm
+
+Array = NDArray[np.float64]
+
+BYTES_PER_CELL_EDGE = 128
+"""Peak memory per grid cell and edge of the largest obstacle, bytes (every cell is tested
+against one polygon's edges at once; tracemalloc: ~126 with 5-edge polygons at 1000 x 1000)."""
+
+
+def bar_hits_polygons(joint: Array, tip: Array, obstacles: Sequence[Array]) -> NDArray[np.bool_]:
+    """(k,) whether each bar segment [joint_k, tip_k] touches any of the (validated) polygons."""
+    hit = np.zeros(len(joint), dtype=bool)
+    for polygon in obstacles:
+        edges_hit = segments_collide_kernel(
+            joint[:, None], tip[:, None], polygon[None], np.roll(polygon, -1, axis=0)[None]
+        ).any(axis=1)
+        hit |= edges_hit | points_in_padded_polygons(joint, polygon, np.asarray(len(polygon)))
+    return hit
+
+
+def pr_cobstacle(arm: PRArm, obstacles: Sequence[Array], x_count: int = 251, theta_count: int = 360) -> CObstacleGrid:
+    """Sample the PR arm's C-obstacle on an (theta, x) grid.
+
+    Parameters
+    ----------
+    arm
+        The robot (x limits, bar length, base height).
+    obstacles
+        Simple polygons (k, 2), workspace frame.
+    x_count
+        Samples of x over [x_min, x_max] inclusive.
+    theta_count
+        Samples of theta over [-pi, pi).
+
+    Returns
+    -------
+    CObstacleGrid
+        Axes ``("theta", "x")``; ``occupied[i, j]`` for ``theta_i``, ``x_j``.
+    """
+    polygons = validated_obstacles(obstacles)
+    xs = grid_axis(arm.x_min, arm.x_max, x_count, "x")
+    thetas = periodic_axis(theta_count)
+    require_grid_fits(len(xs) * len(thetas), BYTES_PER_CELL_EDGE * max(len(p) for p in polygons), "counts")
+    theta_grid, x_grid = np.meshgrid(thetas, xs, indexing="ij")
+    joint, tip = arm.bar_segments(np.column_stack([x_grid.ravel(), theta_grid.ravel()]))
+    occupied = bar_hits_polygons(joint, tip, polygons).reshape(theta_grid.shape)
+    return CObstacleGrid(("theta", "x"), (thetas, xs), occupied)

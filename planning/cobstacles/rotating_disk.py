@@ -1,0 +1,75 @@
+"""The C-obstacle of a disk robot that translates *and rotates*, (x, y, theta), on a grid.
+
+A pose (x, y, theta) puts the disk's centre at (x, y) + R(theta) c, where c
+is the centre in the robot frame. For the usual disk centred on its reference
+point (c = 0) the disk occupies the same set whatever theta is, so every
+theta-slice of the C-obstacle is the 2-D one, the polygon grown by the radius
+(``motionlab.geometry.minkowski.DiskMinkowskiSum``): the 3-D C-obstacle is that set
+extruded along theta. With c != 0 the slices are the same set shifted by
+R(theta) c (a twisted tube), which ``extrusion_mismatch`` detects.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from motionlab.geometry.minkowski import DiskMinkowskiSum
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import finite_array
+from motionlab.planning.cobstacles.grid import CObstacleGrid, grid_axis, periodic_axis
+from motionlab.planning.grid_memory import require_grid_fits
+
+Array = NDArray[np.float64]
+
+SLICE_BYTES_PER_CELL = 480
+"""Peak temporary memory per (x, y) cell of one theta slice, bytes (tracemalloc: ~460 at 200 x 200)."""
+
+
+def rotating_disk_cobstacle(
+    grown: DiskMinkowskiSum,
+    x_range: tuple[float, float],
+    y_range: tuple[float, float],
+    counts: tuple[int, int, int] = (80, 80, 36),
+    center: tuple[float, float] = (0.0, 0.0),
+) -> CObstacleGrid:
+    """Sample the (theta, y, x) C-obstacle of a rotating disk by placing the disk at every pose.
+
+    Parameters
+    ----------
+    grown
+        The obstacle grown by the disk radius (its 2-D C-obstacle).
+    x_range, y_range
+        Inclusive ranges of the reference point, workspace units.
+    counts
+        Samples (n_x, n_y, n_theta); theta covers [-pi, pi).
+    center
+        Disk centre in the robot frame, workspace units.
+
+    Returns
+    -------
+    CObstacleGrid
+        Axes ``("theta", "y", "x")``.
+    """
+    if not isinstance(grown, DiskMinkowskiSum):
+        raise InputError(f"grown: expected a DiskMinkowskiSum, got {type(grown).__name__}")
+    if len(counts) != 3:
+        raise InputError(f"counts: expected (n_x, n_y, n_theta), got {counts!r}")
+    offset = finite_array(center, "center", (2,))
+    xs = grid_axis(*x_range, counts[0], "x")
+    ys = grid_axis(*y_range, counts[1], "y")
+    thetas = periodic_axis(counts[2])
+    require_grid_fits(len(xs) * len(ys) * len(thetas), 1 + -(-SLICE_BYTES_PER_CELL // len(thetas)), "counts")
+    y_grid, x_grid = np.meshgrid(ys, xs, indexing="ij")
+    positions = np.column_stack([x_grid.ravel(), y_grid.ravel()])
+    occupied = np.empty((len(thetas), len(ys), len(xs)), dtype=bool)
+    for i, theta in enumerate(thetas):
+        c, s = np.cos(theta), np.sin(theta)
+        centres = positions + np.array([c * offset[0] - s * offset[1], s * offset[0] + c * offset[1]])
+        occupied[i] = grown.contains(centres).reshape(y_grid.shape)
+    return CObstacleGrid(("theta", "y", "x"), (thetas, ys, xs), occupied)
+
+
+def extrusion_mismatch(grid: CObstacleGrid) -> int:
+    """Number of cells whose value differs from the theta = first slice (0 iff the grid is an extrusion)."""
+    return int(np.count_nonzero(grid.occupied != grid.occupied[:1]))

@@ -1,0 +1,209 @@
+"""The SE(2) C-space of a differential-drive robot: fcl checks, swept edges, its metric.
+
+Conventions
+-----------
+- **Bounds.** The workspace rectangle bounds the reference point (the axle
+  midpoint); the footprint may overhang it. Walls the footprint must not
+  cross are obstacles. So a room [0, 5] x [0, 3] admits the start (0, 0, 0).
+- **States** are checked by python-fcl (``motionlab.geometry.footprint_fcl``); batches
+  (free-space sampling) by the vectorized SAT kernel
+  (``motionlab.geometry.footprint_kernels``), which the tests hold against fcl.
+- **Edges** mean what the robot can execute: ``motionlab.robots.diff_drive.steer``,
+  turn in place, drive straight, turn in place. ``is_motion_valid`` checks
+  that motion swept: the drive exactly (hull of the two end footprints), the
+  turns conservatively (never misses a collision, over-reaches by at most
+  about ``rho_max * max_turn_step``). OMPL's own SE(2) interpolation (a
+  sideways slide) is only used by planners to place new states, never as
+  an edge, so ``motion_check="discrete"`` is refused.
+- **Metric.** ``path_length`` is the mean wheel travel, the SE(2) metric
+  ``|drive| + (L / 2) * |rotation|``: a spin by ``a`` rad moves each wheel's
+  contact point by ``L a / 2``. At a fixed wheel speed it is proportional
+  to the execution time.
+- **Free goal heading.** A goal ``[x, y, NaN]`` means any heading. ``plan``
+  gives OMPL every collision-free heading of 72 candidates at the goal
+  position as a set of goal states (``goal_configurations``), and the planner
+  ends at whichever it reaches. Where a single pose is needed (error
+  messages), ``goal_heading`` stands in: the free candidate
+  closest to the bearing from the start to the goal.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from motionlab.geometry.footprint_fcl import FclFootprint
+from motionlab.geometry.footprint_kernels import FootprintKernel, pair_normals, place, rotation_steps
+from motionlab.planning.problem import Scenario
+from motionlab.geometry.types import Array
+from motionlab.planning.cspace.topology import SE2Block, Topology
+from motionlab.robots.diff_drive import DiffDrive, steer, wrap_angle
+
+GOAL_HEADING_CANDIDATES = 72
+"""Headings tried (every 5 degrees) when choosing a concrete heading for a free goal."""
+
+
+class SE2CSpace:
+    """The SE(2) C-space of a ``DiffDrive`` among obstacles: fcl-backed checks and turn-drive-turn edges."""
+
+    discrete_motion_refusal: str | None = (
+        "motion_check: the differential-drive C-space needs motion_check='exact'; OMPL's discrete check "
+        "follows straight SE(2) interpolation (a sideways slide), not the turn-drive-turn edges"
+    )
+
+    def __init__(self, scenario: Scenario) -> None:
+        robot = scenario.robot
+        if not isinstance(robot, DiffDrive):
+            raise TypeError("SE2CSpace needs a DiffDrive robot")
+        self.robot = robot
+        self.workspace = scenario.workspace
+        self.obstacle_names = scenario.obstacle_names
+        self.fcl = FclFootprint(robot.footprint, scenario.obstacles, scenario.obstacle_names)
+        self.kernel = FootprintKernel(robot.footprint, scenario.obstacles)
+        ws = scenario.workspace
+        self.low = np.array([ws.xmin, ws.ymin, -math.pi])
+        self.high = np.array([ws.xmax, ws.ymax, math.pi])
+        self.topology: Topology = (SE2Block((ws.xmin, ws.ymin), (ws.xmax, ws.ymax), "pose"),)
+        self.goal_heading = self._free_heading(scenario.start, scenario.goal)
+
+    @property
+    def dimension(self) -> int:
+        """C-space dimension 3 (x, y, theta)."""
+        return 3
+
+    def _free_heading(self, start: Array, goal: Array) -> float:
+        if not math.isnan(goal[2]):
+            return float(goal[2])
+        bearing = math.atan2(goal[1] - start[1], goal[0] - start[0])
+        candidates = wrap_angle(bearing + np.linspace(-math.pi, math.pi, GOAL_HEADING_CANDIDATES, endpoint=False))
+        order = np.argsort(np.abs(wrap_angle(candidates - bearing)), kind="stable")
+        for theta in candidates[order]:
+            if not self.fcl.collides(np.array([goal[0], goal[1], theta])):
+                return float(theta)
+        return float(bearing)
+
+    def goal_configurations(self, goal: Array) -> Array:
+        """Every collision-free heading (of ``GOAL_HEADING_CANDIDATES``) at a free-heading goal.
+
+        A goal with a fixed heading is itself. OMPL then plans to whichever of
+        these goal states it reaches first (an ``ob.GoalStates`` set).
+        """
+        goal = np.asarray(goal, dtype=float)
+        if not math.isnan(goal[2]):
+            return goal.reshape(1, 3)
+        thetas = wrap_angle(np.linspace(-math.pi, math.pi, GOAL_HEADING_CANDIDATES, endpoint=False))
+        poses = np.column_stack([np.full_like(thetas, goal[0]), np.full_like(thetas, goal[1]), thetas])
+        free = poses[[self.is_valid(pose) for pose in poses]]
+        return free if len(free) else self.resolve(goal).reshape(1, 3)
+
+    def resolve(self, q: Array) -> Array:
+        """``q`` with a free (NaN) heading replaced by ``goal_heading``."""
+        q = np.asarray(q, dtype=float)
+        return np.array([q[0], q[1], self.goal_heading]) if math.isnan(q[2]) else q
+
+    def _inside(self, q: Array) -> bool:
+        return bool(self.workspace.contains(np.asarray(q[:2]).reshape(1, 2))[0])
+
+    def _bound_margin(self, q: Array) -> float:
+        ws = self.workspace
+        return float(min(q[0] - ws.xmin, ws.xmax - q[0], q[1] - ws.ymin, ws.ymax - q[1]))
+
+    def state_clearance(self, q: Array) -> Array:
+        """(M,) clearance of poses (M, 3): the fcl distance of the footprint to the nearest obstacle
+        (-1 on overlap), or the reference point's negative margin when it is outside the workspace."""
+        rows = np.asarray(q, dtype=float).reshape(-1, 3)
+        return np.array([self.fcl.distance(p) if self._inside(p) else self._bound_margin(p) for p in rows])
+
+    def is_valid(self, q: Array) -> bool:
+        """Whether the reference point is inside the workspace and the footprint hits nothing (fcl)."""
+        q = self.resolve(q)
+        return self._inside(q) and not self.fcl.collides(q)
+
+    def is_motion_valid(self, q0: Array, q1: Array) -> bool:
+        """Whether the swept turn-drive-turn motion from q0 to q1 stays free (module notes).
+
+        Endpoints must be inside the workspace; the drive segment then is too.
+        """
+        q0, q1 = self.resolve(q0), self.resolve(q1)
+        if not (self._inside(q0) and self._inside(q1)):
+            return False
+        pieces = self.swept_pieces(q0, q1)
+        if len(pieces) == 0:
+            return not self.fcl.collides(q0)
+        return not bool(self.kernel.hull_hits(pieces, pair_normals(pieces)).any())
+
+    def path_clearance(self, path: Array) -> float:
+        """Lower bound on the clearance along a path (k, 3) of turn-drive-turn edges.
+
+        The minimum over the swept pieces (drive hulls exactly, turn hulls
+        conservatively) of the fcl distance, and over the vertices of the
+        workspace margin of the reference point.
+        """
+        path = np.asarray(path, dtype=float).reshape(-1, 3)
+        best = float(self.state_clearance(path).min())
+        for q0, q1 in zip(path[:-1], path[1:]):
+            for points in self.swept_pieces(q0, q1):
+                best = min(best, self.fcl.hull_distance(points))
+        return best
+
+    def swept_pieces(self, q0: Array, q1: Array) -> Array:
+        """Point sets (P, 2k, 2) whose convex hulls cover the turn-drive-turn motion q0 -> q1.
+
+        Rotation steps as in ``FootprintKernel.rotation_hulls`` (conservative), and
+        the hull of the two end footprints of the drive (exact). Empty for q0 == q1.
+        """
+        motion = steer(q0, q1)
+        kernel, pieces = self.kernel, []
+        drive_start = np.array([q0[0], q0[1], motion.heading])
+        drive_end = np.array([q1[0], q1[1], motion.heading])
+        if motion.turn_first:
+            steps = rotation_steps(motion.turn_first, kernel.max_turn_step)
+            pieces.append(kernel.rotation_hulls(q0[None], np.array([motion.turn_first]), steps)[0])
+        if motion.distance:
+            pieces.append(place(kernel.footprint, np.vstack([drive_start, drive_end])).reshape(1, -1, 2))
+        if motion.turn_last:
+            steps = rotation_steps(motion.turn_last, kernel.max_turn_step)
+            pieces.append(kernel.rotation_hulls(drive_end[None], np.array([motion.turn_last]), steps)[0])
+        if not pieces:
+            return np.zeros((0, 2 * len(kernel.footprint), 2))
+        return np.concatenate(pieces, axis=0)
+
+    def explain_invalid(self, q: Array) -> str | None:
+        """Why a pose is invalid, naming the obstacles the footprint hits; None if valid.
+
+        A free (NaN) heading is invalid only if no candidate heading is free.
+        """
+        q = np.asarray(q, dtype=float)
+        ws = self.workspace
+        if not self._inside(q):
+            return (
+                f"position ({q[0]:g}, {q[1]:g}) is outside the workspace "
+                f"[{ws.xmin:g}, {ws.ymin:g}, {ws.xmax:g}, {ws.ymax:g}]"
+            )
+        if math.isnan(q[2]):
+            pose = self.resolve(q)
+            if not self.fcl.collides(pose):
+                return None
+            return f"at ({q[0]:g}, {q[1]:g}) the footprint collides at every heading, e.g. with {self._blame(pose)}"
+        if self.fcl.collides(q):
+            return f"the footprint at ({q[0]:g}, {q[1]:g}, {q[2]:g} rad) collides with {self._blame(q)}"
+        return None
+
+    def _blame(self, q: Array) -> str:
+        return ", ".join(f"obstacle '{name}'" for name in self.fcl.colliding_names(q))
+
+    def sample_free(self, rng: np.random.Generator, count: int) -> Array:
+        """Up to ``count`` collision-free poses, uniform in the bounds (kernel rejection)."""
+        draws = rng.uniform(self.low, self.high, size=(int(count), 3))
+        return draws[~self.kernel.pose_hits(draws).any(axis=1)]
+
+    def path_length(self, path: Array) -> float:
+        """Mean wheel travel along a path (k, 3) of turn-drive-turn edges (workspace units; module notes)."""
+        half_base = 0.5 * self.robot.wheel_base
+        motions = [steer(a, b) for a, b in zip(path[:-1], path[1:])]
+        return float(sum(abs(m.distance) + half_base * m.rotation for m in motions))
+
+    def path_turning(self, path: Array) -> float:
+        """Total rotation in place along a path (k, 3) (rad)."""
+        return float(sum(steer(a, b).rotation for a, b in zip(path[:-1], path[1:])))

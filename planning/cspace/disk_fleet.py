@@ -1,0 +1,153 @@
+"""The C-space of a disk fleet: exact validity, clearance and free-space sampling among obstacles.
+
+A configuration is valid when every disk lies inside the workspace, overlaps
+no obstacle, and overlaps no other disk; touching (zero clearance) is valid.
+Straight-line motions are checked exactly (see ``motionlab.geometry.disk_fleet_kernels``):
+one compiled call per state or per edge, so nothing tunnels through a thin
+obstacle and no resolution has to be chosen.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from motionlab.geometry import disk_fleet_kernels as kernels
+from motionlab.geometry.obstacle_set import ObstacleSet
+from motionlab.geometry.shapes import Rectangle, Shape
+from motionlab.geometry.types import Array
+from motionlab.planning.cspace.path_metrics import fleet_path_length, fleet_turning_angle
+from motionlab.planning.cspace.topology import RealVectorBlock, Topology
+from motionlab.planning.problem import Scenario
+from motionlab.robots.disk_fleet import DiskFleet
+
+
+def _rows(q: Array, dimension: int) -> Array:
+    return np.ascontiguousarray(np.asarray(q, dtype=float).reshape(-1, dimension))
+
+
+class DiskFleetChecker:
+    """Validity, clearance and free-space sampling for ``fleet`` in ``workspace`` among ``obstacles``."""
+
+    def __init__(self, workspace: Rectangle, fleet: DiskFleet, obstacles: Sequence[Shape], obstacle_names: Sequence[str]) -> None:
+        self.workspace = workspace
+        self.fleet = fleet
+        packed = ObstacleSet.from_shapes(list(obstacles))
+        self._circles = np.ascontiguousarray(packed.circles)
+        self._polygons = np.ascontiguousarray(packed.polygons)
+        self._bounds = np.array([workspace.xmin, workspace.ymin, workspace.xmax, workspace.ymax])
+        self._radii = np.ascontiguousarray(fleet.radii, dtype=float)
+        self._column_names = [obstacle_names[i] for i in packed.circle_index + packed.polygon_index]
+        self._centre_low, self._centre_high = fleet.center_bounds(workspace)
+
+    def state_clearance(self, q: Array) -> Array:
+        """(M,) exact clearance of configurations (M, 2N) or (2N,); negative means a collision."""
+        rows = _rows(q, self.fleet.dimension)
+        return kernels.state_clearance(rows, self._radii, self._bounds, self._circles, self._polygons, -np.inf)
+
+    def motion_clearance(self, q0: Array, q1: Array) -> Array:
+        """(M,) exact minimum clearance along straight-line motions q0 -> q1, each (M, 2N)."""
+        d = self.fleet.dimension
+        return kernels.motion_clearance(_rows(q0, d), _rows(q1, d), self._radii, self._bounds, self._circles, self._polygons, -np.inf)
+
+    def is_valid(self, q: Array) -> bool:
+        """Whether one configuration (2N,) is collision-free and inside the workspace."""
+        rows = _rows(q, self.fleet.dimension)
+        return bool(kernels.state_clearance(rows, self._radii, self._bounds, self._circles, self._polygons, 0.0)[0] >= 0.0)
+
+    def is_motion_valid(self, q0: Array, q1: Array) -> bool:
+        """Whether the straight-line motion q0 -> q1 is collision-free throughout (exact)."""
+        d = self.fleet.dimension
+        gap = kernels.motion_clearance(_rows(q0, d), _rows(q1, d), self._radii, self._bounds, self._circles, self._polygons, 0.0)
+        return bool(gap[0] >= 0.0)
+
+    def path_clearance(self, path: Array) -> float:
+        """Exact minimum clearance along a piecewise-linear path (k, 2N)."""
+        path = _rows(path, self.fleet.dimension)
+        if len(path) == 1:
+            return float(self.state_clearance(path)[0])
+        return float(self.motion_clearance(path[:-1], path[1:]).min())
+
+    def sample_free(self, rng: np.random.Generator, count: int) -> Array:
+        """Up to ``count`` collision-free configurations, uniform over the free space.
+
+        Each disk's position is drawn by rejection against the walls and the
+        obstacles alone, then whole configurations are rejected if two disks
+        overlap. Both steps are exact rejection, so the accepted samples are
+        uniform on the free space; drawing disks separately raises the
+        acceptance rate from the product of the per-disk rates to roughly
+        the rate of the disk-disk test.
+        """
+        columns = []
+        for k in range(self.fleet.count):
+            lo, hi = self._centre_low[2 * k : 2 * k + 2], self._centre_high[2 * k : 2 * k + 2]
+            draws = rng.uniform(lo, hi, size=(4 * count, 2))
+            gap = kernels.state_clearance(draws, self._radii[k : k + 1], self._bounds, self._circles, self._polygons, 0.0)
+            free = draws[gap >= 0.0]
+            if len(free) == 0:
+                return np.zeros((0, self.fleet.dimension))
+            columns.append(free[rng.integers(0, len(free), size=count)])
+        candidates = np.ascontiguousarray(np.concatenate(columns, axis=1))
+        return candidates[self.state_clearance(candidates) >= 0.0]
+
+    def explain_invalid(self, q: Array) -> str | None:
+        """Why a configuration is invalid, naming disks and obstacles; None if it is valid."""
+        c = _rows(q, self.fleet.dimension).reshape(self.fleet.count, 2)
+        ws, r = self.workspace, self._radii
+        for k in range(self.fleet.count):
+            if not ws.contains(c[k : k + 1], margin=float(r[k]))[0]:
+                return (
+                    f"disk {k} at ({c[k, 0]:g}, {c[k, 1]:g}) with radius {r[k]:g} leaves the workspace "
+                    f"[{ws.xmin:g}, {ws.ymin:g}, {ws.xmax:g}, {ws.ymax:g}]"
+                )
+        gaps = kernels.disk_obstacle_gaps(np.ascontiguousarray(c), r, self._circles, self._polygons)
+        hit = np.argwhere(gaps < 0.0)
+        if len(hit):
+            k, o = hit[0]
+            return f"disk {k} at ({c[k, 0]:g}, {c[k, 1]:g}) collides with obstacle '{self._column_names[o]}'"
+        for i in range(self.fleet.count):
+            for j in range(i + 1, self.fleet.count):
+                apart = float(np.linalg.norm(c[i] - c[j]))
+                if apart < r[i] + r[j]:
+                    return f"disks {i} and {j} collide (centres {apart:g} apart, radii {r[i]:g} + {r[j]:g})"
+        return None
+
+
+class DiskFleetCSpace(DiskFleetChecker):
+    """The C-space of a disk fleet: R^2 x ... x R^2, one plane per disk, with the exact checks above.
+
+    Disk k's plane is bounded by the workspace shrunk by its radius
+    (``DiskFleet.center_bounds``), so every sampled centre keeps its disk
+    inside. Edges are straight lines in every plane, which is what OMPL
+    interpolates, so OMPL's discrete motion check applies too.
+    """
+
+    discrete_motion_refusal: str | None = None
+
+    def __init__(self, scenario: Scenario) -> None:
+        if not isinstance(scenario.robot, DiskFleet):
+            raise TypeError("DiskFleetCSpace needs a DiskFleet robot")
+        super().__init__(scenario.workspace, scenario.robot, scenario.obstacles, scenario.obstacle_names)
+        self.low, self.high = scenario.robot.center_bounds(scenario.workspace)
+        self.topology: Topology = tuple(
+            RealVectorBlock(tuple(self.low[2 * k : 2 * k + 2].tolist()), tuple(self.high[2 * k : 2 * k + 2].tolist()), f"disk{k}")
+            for k in range(scenario.robot.count)
+        )
+
+    @property
+    def dimension(self) -> int:
+        """C-space dimension 2N."""
+        return self.fleet.dimension
+
+    def path_length(self, path: Array) -> float:
+        """Sum over disks of the distance each travels (OMPL's compound path length)."""
+        return fleet_path_length(path)
+
+    def path_turning(self, path: Array) -> float:
+        """Sum over disks of the absolute turning angles along the path (rad)."""
+        return fleet_turning_angle(path)
+
+    def goal_configurations(self, goal: Array) -> Array:
+        """The goal itself: a disk fleet's goal fixes every coordinate."""
+        return np.asarray(goal, dtype=float).reshape(1, -1)

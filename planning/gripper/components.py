@@ -1,0 +1,169 @@
+"""Connected components of free grid cells on the 3-torus, and grid paths between configurations.
+
+Two free cells are neighbours when they differ by one step along one axis,
+with wrap-around: index ``n - 1`` neighbours index 0 (angle 2 pi is angle 0).
+Components are found by ``scipy.ndimage.label`` on the grid and then merged
+across the three seams; paths are breadth-first (fewest grid steps) on the
+same neighbour graph.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy import ndimage, sparse
+from scipy.sparse import csgraph
+
+from motionlab.geometry.errors import InputError
+
+from motionlab.geometry.validation import finite_array
+
+Array = NDArray[np.float64]
+
+
+@dataclass(frozen=True, eq=False)
+class TorusComponents:
+    """Free-space components: ``labels`` (n1, n2, n3) int32, 0 on blocked cells, else 1..count."""
+
+    labels: NDArray[np.int32]
+    count: int
+
+    def sizes(self) -> NDArray[np.int64]:
+        """Cells per component, (count,), component 1 first."""
+        return np.bincount(self.labels.ravel(), minlength=self.count + 1)[1:]
+
+
+@dataclass(frozen=True, eq=False)
+class GridPath:
+    """The answer to "are two configurations connected at this resolution?".
+
+    Attributes
+    ----------
+    start_cell, goal_cell : tuple of int
+        Grid cells nearest to the two configurations.
+    connected : bool
+        Whether both cells are free and in the same component.
+    cells : ndarray of int (k, 3)
+        Grid cells from start to goal, one axis step apart (empty when not connected).
+    reason : str
+        Why they are not connected ("" when they are).
+    """
+
+    start_cell: tuple[int, int, int]
+    goal_cell: tuple[int, int, int]
+    connected: bool
+    cells: NDArray[np.int64]
+    reason: str = ""
+
+    def configurations(self, resolution: Sequence[int]) -> Array:
+        """The path cells as joint angles (k, 3), radians in [0, 2 pi)."""
+        return 2.0 * math.pi * self.cells / np.asarray(resolution, dtype=float)
+
+
+def _check_free(free: NDArray[np.bool_]) -> NDArray[np.bool_]:
+    array = np.asarray(free)
+    if array.ndim != 3 or array.dtype != np.bool_:
+        raise InputError(f"free: expected a 3-D bool grid, got {array.dtype} of shape {array.shape}")
+    return array
+
+
+def torus_components(free: NDArray[np.bool_]) -> TorusComponents:
+    """Label the connected components of the free cells with wrap-around on every axis.
+
+    Parameters
+    ----------
+    free : ndarray of bool (n1, n2, n3)
+        True on free cells.
+
+    Returns
+    -------
+    TorusComponents
+        Labels numbered 1..count in order of first appearance (C order).
+    """
+    free = _check_free(free)
+    labels, count = ndimage.label(free)  # face neighbours, no wrap
+    seam_a, seam_b = [], []
+    for axis in range(3):
+        first = np.take(labels, 0, axis=axis)
+        last = np.take(labels, -1, axis=axis)
+        joined = (first > 0) & (last > 0)
+        seam_a.append(first[joined])
+        seam_b.append(last[joined])
+    a, b = np.concatenate(seam_a), np.concatenate(seam_b)
+    graph = sparse.coo_matrix((np.ones(len(a)), (a, b)), shape=(count + 1, count + 1))
+    merged_count, merged = csgraph.connected_components(graph, directed=False)
+    component = merged[labels]
+    uniques, first_index = np.unique(component[free], return_index=True)
+    order = uniques[np.argsort(first_index)]
+    renumber = np.zeros(merged_count, dtype=np.int32)
+    renumber[order] = np.arange(1, len(order) + 1, dtype=np.int32)
+    out = np.where(free, renumber[component], 0).astype(np.int32)
+    return TorusComponents(out, len(order))
+
+
+def nearest_cell(
+    q: Array | Sequence[float], resolution: Sequence[int], field: str = "configuration"
+) -> tuple[int, int, int]:
+    """The grid cell nearest to configuration ``q`` (3,) in radians, on the torus."""
+    angles = finite_array(q, field, (3,))
+    n = np.asarray(resolution, dtype=int)
+    cell = np.rint(np.mod(angles, 2.0 * math.pi) * n / (2.0 * math.pi)).astype(int) % n
+    return int(cell[0]), int(cell[1]), int(cell[2])
+
+
+def _neighbour_graph(free: NDArray[np.bool_]) -> tuple[sparse.csr_matrix, NDArray[np.int64]]:
+    """Free cells as graph nodes (node -> flat index) with one edge per free wrap-around neighbour pair."""
+    flat_free = np.flatnonzero(free)
+    node_grid = np.full(free.shape, -1, dtype=np.int32)
+    node_grid.ravel()[flat_free] = np.arange(len(flat_free), dtype=np.int32)
+    rows, cols = [], []
+    for axis in range(3):
+        shifted = np.roll(node_grid, -1, axis=axis)
+        both = (node_grid >= 0) & (shifted >= 0)
+        rows.append(node_grid[both])
+        cols.append(shifted[both])
+    r, c = np.concatenate(rows), np.concatenate(cols)
+    graph = sparse.csr_matrix((np.ones(len(r), dtype=np.int8), (r, c)), shape=(len(flat_free),) * 2)
+    return graph, flat_free
+
+
+def grid_path(
+    free: NDArray[np.bool_], q_start: Array | Sequence[float], q_goal: Array | Sequence[float]
+) -> GridPath:
+    """A fewest-steps path of free grid cells between two configurations, if one exists.
+
+    Parameters
+    ----------
+    free : ndarray of bool (n1, n2, n3)
+        The free grid.
+    q_start, q_goal : array_like (3,)
+        Configurations in radians; each snaps to its nearest grid cell.
+
+    Returns
+    -------
+    GridPath
+        ``connected`` is False (with a ``reason``) when a cell is blocked or the
+        two cells lie in different components.
+    """
+    free = _check_free(free)
+    start = nearest_cell(q_start, free.shape, "start configuration")
+    goal = nearest_cell(q_goal, free.shape, "goal configuration")
+    empty = np.empty((0, 3), dtype=np.int64)
+    for name, cell in (("start", start), ("goal", goal)):
+        if not free[cell]:
+            return GridPath(start, goal, False, empty, f"the {name} cell {cell} is in collision")
+    graph, flat_free = _neighbour_graph(free)
+    start_node = int(np.searchsorted(flat_free, np.ravel_multi_index(start, free.shape)))
+    goal_node = int(np.searchsorted(flat_free, np.ravel_multi_index(goal, free.shape)))
+    _, predecessors = csgraph.breadth_first_order(graph, start_node, directed=False, return_predecessors=True)
+    if start_node != goal_node and predecessors[goal_node] < 0:
+        return GridPath(start, goal, False, empty, "start and goal are in different free components")
+    chain = [goal_node]
+    while chain[-1] != start_node:
+        chain.append(int(predecessors[chain[-1]]))
+    cells = np.column_stack(np.unravel_index(flat_free[chain[::-1]], free.shape)).astype(np.int64)
+    return GridPath(start, goal, True, cells)

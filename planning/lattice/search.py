@@ -1,0 +1,317 @@
+"""Grid search on an SE(2) lattice with the differential drive's own moves: A* or Dijkstra.
+
+The lattice is anchored at the start: positions ``start + (i, j) * resolution``
+inside the workspace, and ``H`` headings ``2 pi k / H`` (H = 4 or 8; the start
+heading must be one of them). From (i, j, k) the robot may
+
+- drive forward or backward one cell along heading k, where heading k points
+  at the neighbour cell ``(round(cos), round(sin))``, so diagonal headings move
+  diagonally (cost: the distance, ``resolution`` or ``sqrt(2) resolution``);
+- turn in place by +-2 pi / H (cost ``(L / 2) * 2 pi / H``, the wheel travel, so
+  costs add up to ``SE2CSpace.path_length``).
+
+Every vertex and every edge between two free vertices is checked, in
+vectorized batches before the search (so the counts do not depend on the
+algorithm; A* and Dijkstra differ in expansions). An edge is checked either
+at ``edge_samples`` static configurations (``"sampled"``, may tunnel between
+samples) or swept (``"swept"``: drives exactly, turns conservatively; see
+``motionlab.geometry.footprint_kernels``).
+
+The goal is any heading at the lattice cell nearest the goal position (only
+the nearest heading if the goal fixes one). A* (Hart, Nilsson & Raphael 1968,
+"A formal basis for the heuristic determination of minimum cost paths") uses
+the octile (H = 8) or Manhattan (H = 4) cell distance times the resolution,
+a lower bound on the translation cost of any lattice path, hence admissible
+and consistent. Dijkstra (1959) is A* with a zero heuristic.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+import time
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+from numpy.typing import NDArray
+
+from motionlab.geometry.errors import InputError
+from motionlab.planning.cspace.protocol import require_valid_endpoints
+from motionlab.planning.grid_memory import require_grid_fits
+from motionlab.planning.problem import Scenario
+from motionlab.planning.cspace.diff_drive import SE2CSpace
+from motionlab.robots.diff_drive import DiffDrive, wrap_angle
+
+Array = NDArray[np.float64]
+
+Algorithm = Literal["astar", "dijkstra"]
+EdgeCheck = Literal["sampled", "swept"]
+Status = Literal["solved", "unreachable"]
+
+
+@dataclass(frozen=True)
+class LatticeOptions:
+    """Options of ``lattice_search``.
+
+    Attributes
+    ----------
+    resolution
+        Cell size (workspace units, > 0).
+    headings
+        Number of lattice headings, 4 or 8.
+    algorithm
+        ``"astar"`` or ``"dijkstra"``.
+    edge_check
+        ``"sampled"``: ``edge_samples`` static configurations per edge;
+        ``"swept"``: swept-volume check (module notes).
+    edge_samples
+        Configurations per edge for ``"sampled"`` (>= 2, endpoints included).
+    """
+
+    resolution: float = 0.1
+    headings: int = 8
+    algorithm: Algorithm = "astar"
+    edge_check: EdgeCheck = "sampled"
+    edge_samples: int = 10
+
+    def __post_init__(self) -> None:
+        r = self.resolution
+        if isinstance(r, bool) or not isinstance(r, (int, float)) or not math.isfinite(r) or r <= 0:
+            raise InputError(f"resolution: expected a positive cell size in workspace units, got {r!r}")
+        if self.headings not in (4, 8) or isinstance(self.headings, bool):
+            raise InputError(f"headings: expected 4 or 8, got {self.headings!r}")
+        if self.algorithm not in ("astar", "dijkstra"):
+            raise InputError(f"algorithm: expected 'astar' or 'dijkstra', got {self.algorithm!r}")
+        if self.edge_check not in ("sampled", "swept"):
+            raise InputError(f"edge_check: expected 'sampled' or 'swept', got {self.edge_check!r}")
+        if isinstance(self.edge_samples, bool) or not isinstance(self.edge_samples, int) or self.edge_samples < 2:
+            raise InputError(f"edge_samples: expected an integer >= 2, got {self.edge_samples!r}")
+
+
+@dataclass(frozen=True, eq=False)
+class LatticeResult:
+    """Outcome of a lattice search.
+
+    Attributes
+    ----------
+    status
+        ``"solved"`` if the goal cell was reached, else ``"unreachable"``.
+    path
+        (k, 3) lattice poses from the start; when unreachable, the path to the
+        reachable vertex closest to the goal position (never through an obstacle).
+    cost
+        Path cost, the mean wheel travel (workspace units).
+    goal_distance
+        Distance from the path's last position to the goal position (workspace units).
+    vertex_checks, edge_checks
+        Lattice vertices and edges checked for collision.
+    expansions
+        Vertices the search popped and expanded.
+    seconds
+        Wall time of checking plus search (s).
+    free
+        (nx, ny, H) vertex validity, for pictures.
+    origin
+        Position (x, y) of lattice cell (0, 0).
+    """
+
+    status: Status
+    path: Array
+    cost: float
+    goal_distance: float
+    vertex_checks: int
+    edge_checks: int
+    expansions: int
+    seconds: float
+    free: NDArray[np.bool_]
+    origin: Array
+
+
+BYTES_PER_CELL = 1500
+"""Peak memory per lattice vertex of checking plus search, bytes (tracemalloc: ~1400 on the
+built-in room at resolution 0.05 and 0.1, 4 and 8 headings)."""
+
+
+def _axis(start: float, low: float, high: float, resolution: float) -> tuple[int, int]:
+    """Index range [lo, hi] of lattice coordinates start + i * resolution inside [low, high]."""
+    return math.ceil((low - start) / resolution - 1e-9), math.floor((high - start) / resolution + 1e-9)
+
+
+class _Lattice:
+    """Lattice geometry and vectorized validity of all vertices and edges."""
+
+    def __init__(self, cspace: SE2CSpace, start: Array, options: LatticeOptions) -> None:
+        self.options = options
+        h, res = options.headings, float(options.resolution)
+        k0 = float(start[2]) * h / (2.0 * math.pi)
+        if abs(k0 - round(k0)) > 1e-9:
+            raise InputError(
+                f"start: heading {start[2]:g} rad is not a lattice heading (a multiple of {360 / h:g} degrees)"
+            )
+        ws = cspace.workspace
+        ix, iy = _axis(start[0], ws.xmin, ws.xmax, res), _axis(start[1], ws.ymin, ws.ymax, res)
+        self.origin = np.array([start[0] + ix[0] * res, start[1] + iy[0] * res])
+        self.shape = (ix[1] - ix[0] + 1, iy[1] - iy[0] + 1, h)
+        require_grid_fits(math.prod(self.shape), BYTES_PER_CELL, "resolution")
+        self.start = (-ix[0], -iy[0], int(round(k0)) % h)
+        angles = 2.0 * math.pi * np.arange(h) / h
+        self.theta = angles
+        self.step = np.column_stack([np.round(np.cos(angles)), np.round(np.sin(angles))]).astype(np.int64)
+        self.turn_cost = 0.5 * cspace.robot.wheel_base * 2.0 * math.pi / h
+        i, j, k = np.meshgrid(*(np.arange(n) for n in self.shape), indexing="ij")
+        self.poses = np.stack([self.origin[0] + i * res, self.origin[1] + j * res, angles[k]], axis=-1)
+        self.free = ~cspace.kernel.pose_hits(self.poses.reshape(-1, 3)).any(axis=1).reshape(self.shape)
+        self.forward_free, self.forward_checks = self._forward_edges(cspace)
+        self.left_free, self.left_checks = self._left_edges(cspace)
+
+    def pose(self, node: tuple[int, int, int]) -> Array:
+        return self.poses[node]
+
+    def _forward_edges(self, cspace: SE2CSpace) -> tuple[NDArray[np.bool_], int]:
+        """(nx, ny, H): the edge from (i, j, k) forward to (i, j, k) + step[k] is free."""
+        nx, ny, h = self.shape
+        out = np.zeros(self.shape, dtype=bool)
+        checks = 0
+        for k in range(h):
+            dx, dy = self.step[k]
+            i0 = np.arange(max(0, -dx), nx - max(0, dx))
+            j0 = np.arange(max(0, -dy), ny - max(0, dy))
+            ii, jj = np.meshgrid(i0, j0, indexing="ij")
+            both = self.free[ii, jj, k] & self.free[ii + dx, jj + dy, k]
+            a = self.poses[ii[both], jj[both], k]
+            b = self.poses[ii[both] + dx, jj[both] + dy, k]
+            out[ii[both], jj[both], k] = self._check_translation(cspace, a, b)
+            checks += len(a)
+        return out, checks
+
+    def _left_edges(self, cspace: SE2CSpace) -> tuple[NDArray[np.bool_], int]:
+        """(nx, ny, H): the turn from heading k to k + 1 at (i, j) is free."""
+        both = self.free & np.roll(self.free, -1, axis=2)
+        ii, jj, kk = np.nonzero(both)
+        out = np.zeros(self.shape, dtype=bool)
+        out[ii, jj, kk] = self._check_turn(cspace, self.poses[ii, jj, kk], 2.0 * math.pi / self.shape[2])
+        return out, len(ii)
+
+    def _check_translation(self, cspace: SE2CSpace, a: Array, b: Array) -> NDArray[np.bool_]:
+        if self.options.edge_check == "swept":
+            return ~cspace.kernel.translation_hits(a, b).any(axis=1)
+        t = np.linspace(0.0, 1.0, self.options.edge_samples)
+        samples = a[:, None] + t[None, :, None] * (b - a)[:, None]
+        return self._samples_free(cspace, samples)
+
+    def _check_turn(self, cspace: SE2CSpace, a: Array, turn: float) -> NDArray[np.bool_]:
+        if self.options.edge_check == "swept":
+            return ~cspace.kernel.rotation_hits(a, np.full(len(a), turn)).any(axis=1)
+        t = np.linspace(0.0, 1.0, self.options.edge_samples)
+        samples = np.repeat(a[:, None], len(t), axis=1)
+        samples[..., 2] += turn * t[None]
+        return self._samples_free(cspace, samples)
+
+    @staticmethod
+    def _samples_free(cspace: SE2CSpace, samples: Array) -> NDArray[np.bool_]:
+        """(E,) whether all static samples (E, S, 3) of each edge are free."""
+        hits = cspace.kernel.pose_hits(samples.reshape(-1, 3)).any(axis=1)
+        return ~hits.reshape(samples.shape[:2]).any(axis=1)
+
+    def neighbours(self, node: tuple[int, int, int]) -> list[tuple[tuple[int, int, int], float]]:
+        """Free successors of ``node`` with their move costs."""
+        i, j, k = node
+        nx, ny, h = self.shape
+        dx, dy = (int(v) for v in self.step[k])
+        move = self.options.resolution * math.hypot(dx, dy)
+        out = []
+        if 0 <= i + dx < nx and 0 <= j + dy < ny and self.forward_free[i, j, k]:
+            out.append(((i + dx, j + dy, k), move))
+        if 0 <= i - dx < nx and 0 <= j - dy < ny and self.forward_free[i - dx, j - dy, k]:
+            out.append(((i - dx, j - dy, k), move))
+        if self.left_free[i, j, k]:
+            out.append(((i, j, (k + 1) % h), self.turn_cost))
+        if self.left_free[i, j, (k - 1) % h]:
+            out.append(((i, j, (k - 1) % h), self.turn_cost))
+        return out
+
+
+def _heuristic(cell: tuple[int, int], goal: tuple[int, int], headings: int, resolution: float) -> float:
+    dx, dy = abs(cell[0] - goal[0]), abs(cell[1] - goal[1])
+    if headings == 4:
+        return resolution * (dx + dy)
+    return resolution * (max(dx, dy) + (math.sqrt(2.0) - 1.0) * min(dx, dy))
+
+
+def lattice_search(scenario: Scenario, options: LatticeOptions = LatticeOptions()) -> LatticeResult:
+    """Search the SE(2) lattice of ``scenario`` (module notes).
+
+    Returns
+    -------
+    LatticeResult
+        ``status="unreachable"`` with the best reachable path when the goal cell
+        cannot be reached; never raises for that.
+
+    Raises
+    ------
+    InputError
+        Bad options, a start heading off the lattice, or an invalid start or a
+        goal outside the workspace (the message says what collides).
+    """
+    t0 = time.perf_counter()
+    if not isinstance(scenario.robot, DiffDrive):
+        raise InputError("robot: lattice search needs a differential-drive robot")
+    cspace = SE2CSpace(scenario)
+    require_valid_endpoints(cspace, scenario.name, scenario.start, scenario.goal)
+    lattice = _Lattice(cspace, np.asarray(scenario.start, dtype=float), options)
+    res, h = float(options.resolution), options.headings
+    goal_xy = np.asarray(scenario.goal[:2], dtype=float)
+    cell = np.clip(np.round((goal_xy - lattice.origin) / res).astype(int), 0, np.array(lattice.shape[:2]) - 1)
+    goal_cell = (int(cell[0]), int(cell[1]))
+    goal_heading = float(scenario.goal[2])
+    goal_k = None if math.isnan(goal_heading) else int(np.argmin(np.abs(wrap_angle(lattice.theta - goal_heading))))
+
+    def is_goal(node: tuple[int, int, int]) -> bool:
+        return node[:2] == goal_cell and (goal_k is None or node[2] == goal_k)
+
+    def h_cost(node: tuple[int, int, int]) -> float:
+        return 0.0 if options.algorithm == "dijkstra" else _heuristic(node[:2], goal_cell, h, res)
+
+    start = lattice.start
+    cost = {start: 0.0}
+    parent: dict[tuple[int, int, int], tuple[int, int, int]] = {}
+    closed: set[tuple[int, int, int]] = set()
+    queue = [(h_cost(start), 0.0, start)]
+    best, best_gap = start, math.inf
+    reached = None
+    while queue:
+        _, g, node = heapq.heappop(queue)
+        if node in closed:
+            continue
+        closed.add(node)
+        gap = float(np.hypot(*(lattice.pose(node)[:2] - goal_xy)))
+        if gap < best_gap - 1e-12:
+            best, best_gap = node, gap
+        if is_goal(node):
+            reached = node
+            break
+        for nxt, step in lattice.neighbours(node):
+            total = g + step
+            if nxt not in closed and total < cost.get(nxt, math.inf) - 1e-12:
+                cost[nxt] = total
+                parent[nxt] = node
+                heapq.heappush(queue, (total + h_cost(nxt), total, nxt))
+    end = reached if reached is not None else best
+    nodes = [end]
+    while nodes[-1] in parent:
+        nodes.append(parent[nodes[-1]])
+    path = np.array([lattice.pose(n) for n in reversed(nodes)])
+    path[:, 2] = wrap_angle(path[:, 2])
+    return LatticeResult(
+        status="solved" if reached is not None else "unreachable",
+        path=path,
+        cost=cost[end],
+        goal_distance=float(np.hypot(*(path[-1, :2] - goal_xy))),
+        vertex_checks=int(lattice.free.size),
+        edge_checks=lattice.forward_checks + lattice.left_checks,
+        expansions=len(closed),
+        seconds=time.perf_counter() - t0,
+        free=lattice.free,
+        origin=lattice.origin,
+    )

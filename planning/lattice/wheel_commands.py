@@ -1,0 +1,146 @@
+"""Wheel commands that drive a differential drive exactly along a path of poses.
+
+Each path edge is executed as ``motionlab.robots.diff_drive.steer`` plans it: spin in
+place (vl = -vr), drive straight (vl = vr), spin in place. Both wheels turn at
+the same speed ``w``, so a spin by ``a`` rad takes ``|a| L / (2 r w)`` s and a
+drive by ``d`` takes ``|d| / (r w)`` s. Consecutive commands with identical
+wheel velocities are merged. Simulating the commands with the exact
+propagation (``DiffDrive.propagate``) passes through every path vertex, up to
+floating-point rounding.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from motionlab.geometry.errors import InputError
+
+from motionlab.geometry.validation import finite_array, positive_float
+from motionlab.planning.cspace.diff_drive import SE2CSpace
+from motionlab.robots.diff_drive import Command, DiffDrive, steer
+
+Array = NDArray[np.float64]
+
+DEFAULT_WHEEL_SPEED = 2.0 * math.pi
+"""Wheel speed (rad/s, one revolution per second) used when neither the caller nor the robot sets one."""
+
+
+@dataclass(frozen=True, eq=False)
+class FollowPlan:
+    """Wheel commands for a path and when each path vertex is reached.
+
+    Attributes
+    ----------
+    commands
+        ``(vl, vr, dt)`` in rad/s, rad/s, s; consecutive identical motions merged.
+    vertex_times
+        (k,) time (s) at which the simulated robot is at path vertex i.
+    wheel_speed
+        The wheel speed used (rad/s).
+    """
+
+    commands: tuple[Command, ...]
+    vertex_times: Array
+    wheel_speed: float
+
+    @property
+    def duration(self) -> float:
+        """Total execution time (s)."""
+        return float(sum(c[2] for c in self.commands))
+
+
+def _wheel_speed(robot: DiffDrive, wheel_speed: float | None) -> float:
+    limit = robot.max_wheel_speed
+    if wheel_speed is None:
+        return DEFAULT_WHEEL_SPEED if limit is None else limit
+    speed = positive_float(wheel_speed, "wheel_speed")
+    if limit is not None and speed > limit:
+        raise InputError(f"wheel_speed: {speed:g} rad/s exceeds the robot's limit {limit:g} rad/s")
+    return speed
+
+
+def _merge(commands: list[Command]) -> list[Command]:
+    merged: list[Command] = []
+    for vl, vr, dt in commands:
+        if merged and merged[-1][:2] == (vl, vr):
+            merged[-1] = (vl, vr, merged[-1][2] + dt)
+        else:
+            merged.append((vl, vr, dt))
+    return merged
+
+
+def follow_plan(path: Array, robot: DiffDrive, wheel_speed: float | None = None) -> FollowPlan:
+    """Piecewise-constant wheel commands along ``path`` (spin, drive, spin per edge).
+
+    Parameters
+    ----------
+    path
+        (k, 3) poses (x, y, theta), e.g. a lattice or OMPL SE(2) path.
+    robot
+        The differential drive; its wheel-speed limit is respected.
+    wheel_speed
+        |vl| = |vr| during every command (rad/s); default the robot's limit,
+        or ``DEFAULT_WHEEL_SPEED`` if it has none.
+
+    Raises
+    ------
+    InputError
+        For a malformed path or a wheel speed above the robot's limit.
+    """
+    poses = finite_array(path, "path", (None, 3))
+    if len(poses) == 0:
+        raise InputError("path: expected at least one pose")
+    w = _wheel_speed(robot, wheel_speed)
+    spin_time = 0.5 * robot.wheel_base / (robot.wheel_radius * w)  # s per rad
+    drive_time = 1.0 / (robot.wheel_radius * w)  # s per unit distance
+    raw: list[Command] = []
+    times = [0.0]
+    for q0, q1 in zip(poses[:-1], poses[1:]):
+        motion = steer(q0, q1)
+        for turn, distance in ((motion.turn_first, 0.0), (0.0, motion.distance), (motion.turn_last, 0.0)):
+            if turn:
+                s = math.copysign(w, turn)
+                raw.append((-s, s, abs(turn) * spin_time))
+            if distance:
+                s = math.copysign(w, distance)
+                raw.append((s, s, abs(distance) * drive_time))
+        times.append(sum(c[2] for c in raw))
+    return FollowPlan(tuple(_merge(raw)), np.array(times), w)
+
+
+def dd_path_follow(path: Array, robot: DiffDrive, wheel_speed: float | None = None) -> list[Command]:
+    """The wheel commands ``[(vl, vr, dt), ...]`` of ``follow_plan`` (rad/s, rad/s, s)."""
+    return list(follow_plan(path, robot, wheel_speed).commands)
+
+
+def commands_are_free(cspace: SE2CSpace, start: Array, commands: Sequence[Command]) -> bool:
+    """Whether executing spin/straight ``commands`` from ``start`` sweeps no obstacle and stays in bounds.
+
+    Each command is simulated exactly and its sweep checked by the footprint
+    kernel: straight drives exactly, spins conservatively.
+
+    Raises
+    ------
+    InputError
+        For a command that is neither a spin (vl = -vr) nor a straight drive (vl = vr).
+    """
+    robot = cspace.robot
+    knots = robot.simulate(start, commands)
+    for i, (vl, vr, dt) in enumerate(commands):
+        a, b = knots[i], knots[i + 1]
+        if not (cspace.is_valid(a) and cspace.is_valid(b)):
+            return False
+        if vl == vr:
+            hit = cspace.kernel.translation_hits(a[None], b[None])
+        elif vl == -vr:
+            hit = cspace.kernel.rotation_hits(a[None], np.array([b[2] - a[2]]))
+        else:
+            raise InputError(f"commands[{i}]: only spins (vl = -vr) and straight drives (vl = vr) can be sweep-checked")
+        if hit.any():
+            return False
+    return True

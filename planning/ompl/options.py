@@ -1,0 +1,64 @@
+"""``PlanOptions``: how a planning call checks, samples and records (plain data, no OMPL)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from motionlab.geometry.errors import InputError
+
+from motionlab.geometry.validation import positive_float
+
+MotionCheck = Literal["exact", "discrete"]
+StateChecker = Literal["compiled", "fcl"]
+
+
+@dataclass(frozen=True)
+class PlanOptions:
+    """Options of a planning call (``solve``, and the scenario-level ``plan``) beyond planner, budget and seed.
+
+    Attributes
+    ----------
+    motion_check
+        ``"exact"``: one continuous check per edge (no tunnelling).
+        ``"discrete"``: OMPL's ``DiscreteMotionValidator`` checking states every ``resolution``.
+    resolution
+        Step between checked states of the discrete motion check, per robot (workspace units).
+    free_space_sampler
+        Sample only collision-free states (batch numpy rejection); None uses the planner's default.
+    allow_approximate
+        Return OMPL's approximate solutions (paths that end short of the goal) with ``exact=False``.
+    record_graph
+        Keep the planner's roadmap or tree in ``PlanResult.graph``.
+    progress_interval
+        Seconds between best-cost samples for optimizing planners.
+    stop_at_first_solution
+        End optimizing planners at their first solution too (for time-to-first benchmarks).
+    state_checker
+        ``"compiled"``: the C-space's own exact kernels. ``"fcl"``: a per-state
+        python-fcl query (disk fleets only; the baseline of ``scenarios.disks.bench``).
+        Read by the scenario-level ``plan``, which picks the C-space; ``solve``
+        plans the C-space it is given.
+    """
+
+    motion_check: MotionCheck = "exact"
+    resolution: float = 0.01
+    free_space_sampler: bool | None = None
+    allow_approximate: bool = False
+    record_graph: bool = False
+    progress_interval: float = 0.05
+    state_checker: StateChecker = "compiled"
+    stop_at_first_solution: bool = False
+
+    def __post_init__(self) -> None:
+        if self.motion_check not in ("exact", "discrete"):
+            raise InputError(f"motion_check: expected 'exact' or 'discrete', got {self.motion_check!r}")
+        positive_float(self.resolution, "resolution")
+        if self.state_checker not in ("compiled", "fcl"):
+            raise InputError(f"state_checker: expected 'compiled' or 'fcl', got {self.state_checker!r}")
+        positive_float(self.progress_interval, "progress_interval")
+        for flag in ("allow_approximate", "record_graph", "stop_at_first_solution"):
+            if not isinstance(getattr(self, flag), bool):
+                raise InputError(f"{flag}: expected True or False, got {getattr(self, flag)!r}")
+        if self.free_space_sampler is not None and not isinstance(self.free_space_sampler, bool):
+            raise InputError(f"free_space_sampler: expected True, False or None, got {self.free_space_sampler!r}")

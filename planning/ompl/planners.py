@@ -1,0 +1,78 @@
+"""The planner registry: names at the CLI and file boundary, OMPL planners inside.
+
+The table is plain data; OMPL is loaded only when a planner is created.
+
+References
+----------
+Kavraki, Svestka, Latombe, Overmars (1996), "Probabilistic roadmaps for path
+planning in high-dimensional configuration spaces" (PRM).
+LaValle (1998), "Rapidly-exploring random trees" (RRT).
+Kuffner, LaValle (2000), "RRT-Connect".
+Karaman, Frazzoli (2011), "Sampling-based algorithms for optimal motion
+planning" (PRM*).
+Bohlin, Kavraki (2000), "Path planning using Lazy PRM" (LazyPRM*).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
+from typing import TYPE_CHECKING
+
+from motionlab.geometry.errors import UnknownPlannerError
+from motionlab.planning import ompl as ompl_bindings
+
+if TYPE_CHECKING:
+    from motionlab.planning.ompl import ob
+
+
+@dataclass(frozen=True)
+class PlannerSpec:
+    """One registered planner.
+
+    Attributes
+    ----------
+    name
+        Registry key, e.g. ``"prmstar"``.
+    ompl_name
+        The OMPL class name, e.g. ``"PRMstar"``.
+    optimizing
+        True if the planner keeps improving its path until the time budget ends.
+    free_space_sampler
+        True if the planner samples through ``FreeSpaceSampler`` by default.
+    citation
+        The paper the algorithm comes from.
+    """
+
+    name: str
+    ompl_name: str
+    optimizing: bool
+    free_space_sampler: bool
+    citation: str
+
+    def create(self, si: ob.SpaceInformation) -> ob.Planner:
+        """A fresh OMPL planner on ``si``."""
+        return getattr(ompl_bindings.og, self.ompl_name)(si)
+
+
+PLANNERS: Mapping[str, PlannerSpec] = MappingProxyType({
+    spec.name: spec
+    for spec in (
+        PlannerSpec("prm", "PRM", False, False, "Kavraki et al. 1996"),
+        PlannerSpec("rrt", "RRT", False, False, "LaValle 1998"),
+        PlannerSpec("rrtconnect", "RRTConnect", False, False, "Kuffner & LaValle 2000"),
+        PlannerSpec("prmstar", "PRMstar", True, False, "Karaman & Frazzoli 2011"),
+        PlannerSpec("lazyprmstar", "LazyPRMstar", True, True, "Bohlin & Kavraki 2000; Karaman & Frazzoli 2011"),
+    )
+})
+
+
+def planner_spec(name: str) -> PlannerSpec:
+    """The registered planner called ``name``; raises listing the valid names otherwise."""
+    try:
+        return PLANNERS[name]
+    except (KeyError, TypeError):
+        raise UnknownPlannerError(
+            f"planner: unknown planner {name!r}; expected one of: {', '.join(sorted(PLANNERS))}"
+        ) from None

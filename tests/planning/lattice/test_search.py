@@ -1,0 +1,133 @@
+"""SE(2) lattice search: hand-known optimal costs, unreachable goals, swept vs sampled edges, bad input."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from motionlab.geometry.footprint_fcl import FclFootprint
+from motionlab.geometry.shapes import Disk, Pose2, Rectangle
+from motionlab.geometry.errors import InputError
+from motionlab.scenarios.problems.robot_kinds import cspace_for
+from motionlab.planning.lattice.wheel_commands import commands_are_free, dd_path_follow
+from motionlab.planning.lattice.search import LatticeOptions, lattice_search
+from motionlab.planning.problem import Scenario
+from motionlab.robots.diff_drive import DiffDrive
+from motionlab.scenarios.ddrive.room import load_ddrive_scenario
+
+FOOTPRINT = np.array([[-0.25, -0.25], [0.3, -0.25], [0.35, 0.0], [0.3, 0.25], [-0.25, 0.25]])
+ROBOT = DiffDrive(0.4, 0.2, FOOTPRINT)
+TURN_45 = 0.2 * math.pi / 4  # wheel travel of a 45-degree spin, L / 2 * pi / 4
+
+
+def _scenario(workspace, obstacles, start, goal, name="small") -> Scenario:
+    names = tuple(f"o{i}" for i in range(len(obstacles)))
+    return Scenario(name, workspace, ROBOT, tuple(obstacles), names, np.array(start, float), np.array(goal, float))
+
+
+def _assert_collision_free(scenario: Scenario, path: np.ndarray) -> None:
+    """Every vertex free by fcl and every edge free by fine sampling (the oracle the lattice does not use)."""
+    oracle = FclFootprint(ROBOT.footprint, scenario.obstacles, scenario.obstacle_names)
+    for a, b in zip(path[:-1], path[1:]):
+        turn = math.remainder(b[2] - a[2], 2 * math.pi)
+        for t in np.linspace(0.0, 1.0, 101):
+            assert not oracle.collides(np.array([*(a[:2] + t * (b[:2] - a[:2])), a[2] + t * turn]))
+
+
+@pytest.mark.parametrize("algorithm", ["astar", "dijkstra"])
+@pytest.mark.parametrize(
+    ("headings", "goal", "cost"),
+    [
+        (8, [0.5, 0.0], 0.5),  # five cells straight ahead
+        (8, [0.3, 0.3], TURN_45 + 0.3 * math.sqrt(2)),  # one 45-degree turn, three diagonal cells
+        (4, [0.3, 0.3], 2 * TURN_45 + 0.6),  # a 90-degree turn between two legs
+        (8, [0.0, 0.0], 0.0),  # already there
+    ],
+)
+def test_empty_room_optimal_costs(algorithm, headings, goal, cost):
+    scenario = _scenario(Rectangle(0, 0, 1, 1), [], [0.0, 0.0, 0.0], goal)
+    result = lattice_search(scenario, LatticeOptions(resolution=0.1, headings=headings, algorithm=algorithm))
+    assert result.status == "solved"
+    assert result.cost == pytest.approx(cost)
+    assert cspace_for(scenario).path_length(result.path) == pytest.approx(cost)
+    np.testing.assert_allclose(result.path[-1][:2], goal, atol=1e-12)
+
+
+def _corridor(goal_x: float) -> Scenario:
+    """A corridor too narrow to turn in: only the row y = 0.1 is free, heading 0."""
+    walls = [Rectangle(0.0, 0.38, 2.0, 0.6), Rectangle(0.0, -0.4, 2.0, -0.18)]
+    return _scenario(Rectangle(0, 0, 2, 0.2), walls, [1.0, 0.1, 0.0], [goal_x, 0.1])
+
+
+@pytest.mark.parametrize("edge_check", ["sampled", "swept"])
+def test_corridor_goal_behind_is_reached_backwards(edge_check):
+    result = lattice_search(_corridor(0.5), LatticeOptions(resolution=0.1, edge_check=edge_check))
+    assert result.status == "solved"
+    assert result.cost == pytest.approx(0.5)
+    np.testing.assert_allclose(result.path[:, 2], 0.0)
+    np.testing.assert_allclose(result.path[:, 0], np.linspace(1.0, 0.5, 6))
+
+
+def test_unreachable_goal_returns_the_closest_reachable_path():
+    walls = [Rectangle(0.0, 0.38, 2.0, 0.6), Rectangle(0.0, -0.4, 2.0, -0.18), Rectangle(1.5, -0.4, 1.6, 0.6)]
+    scenario = _scenario(Rectangle(0, 0, 2, 0.2), walls, [0.5, 0.1, 0.0], [1.9, 0.1])
+    result = lattice_search(scenario, LatticeOptions(resolution=0.1))
+    assert result.status == "unreachable"
+    # The footprint's nose (0.35 ahead) stops the reference point at x = 1.1, short of the wall at x = 1.5.
+    np.testing.assert_allclose(result.path[-1], [1.1, 0.1, 0.0], atol=1e-12)
+    assert result.goal_distance == pytest.approx(0.8)
+    _assert_collision_free(scenario, result.path)
+
+
+def test_swept_edges_catch_an_obstacle_the_samples_skip():
+    """A tiny disk on the arc of the footprint's corner, between two of the ten samples of a 45-degree turn."""
+    corner = FOOTPRINT[3]
+    rho, phi = float(np.hypot(*corner)), float(np.arctan2(corner[1], corner[0]))
+    angle = phi + math.radians(2.5)  # halfway between the samples at 0 and 5 degrees
+    pebble = Disk(0.002, Pose2(1.0 + rho * math.cos(angle), 1.0 + rho * math.sin(angle)))
+    scenario = _scenario(Rectangle(0, 0, 2, 2), [pebble], [1.0, 1.0, 0.0], [1.0, 1.0, math.pi / 4])
+    space = cspace_for(scenario)
+    sampled = lattice_search(scenario, LatticeOptions(resolution=0.1, edge_check="sampled"))
+    swept = lattice_search(scenario, LatticeOptions(resolution=0.1, edge_check="swept"))
+    assert sampled.cost == pytest.approx(TURN_45) and len(sampled.path) == 2  # turns through the pebble
+    assert not commands_are_free(space, sampled.path[0], dd_path_follow(sampled.path, ROBOT))
+    assert swept.status == "solved" and swept.cost > sampled.cost
+    assert commands_are_free(space, swept.path[0], dd_path_follow(swept.path, ROBOT))
+
+
+@pytest.mark.parametrize("resolution", [0.1, 0.05])
+def test_room_astar_matches_dijkstra_with_fewer_expansions(resolution):
+    room = load_ddrive_scenario()
+    astar = lattice_search(room, LatticeOptions(resolution=resolution, algorithm="astar"))
+    dijkstra = lattice_search(room, LatticeOptions(resolution=resolution, algorithm="dijkstra"))
+    assert astar.status == dijkstra.status == "solved"
+    assert astar.cost == pytest.approx(dijkstra.cost)
+    assert astar.expansions < dijkstra.expansions
+    assert astar.vertex_checks == astar.free.size
+    space = cspace_for(room)
+    assert all(space.is_motion_valid(a, b) for a, b in zip(astar.path[:-1], astar.path[1:]))
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"resolution": 0.0}, "resolution: expected a positive"),
+        ({"resolution": -0.1}, "resolution: expected a positive"),
+        ({"resolution": float("inf")}, "resolution: expected a positive"),
+        ({"headings": 6}, "headings: expected 4 or 8, got 6"),
+        ({"algorithm": "bfs"}, "algorithm"),
+        ({"edge_check": "exactish"}, "edge_check"),
+        ({"edge_samples": 1}, "edge_samples"),
+    ],
+)
+def test_bad_options_are_rejected(kwargs, message):
+    with pytest.raises(InputError, match=message):
+        LatticeOptions(**kwargs)
+
+
+def test_start_heading_off_the_lattice_is_rejected():
+    scenario = _scenario(Rectangle(0, 0, 1, 1), [], [0.0, 0.0, 0.3], [0.5, 0.5])
+    with pytest.raises(InputError, match="not a lattice heading"):
+        lattice_search(scenario)
