@@ -44,10 +44,9 @@ from motionlab.geometry.fcl_shapes import fcl_geometry
 from motionlab.geometry.polygons import padded_polygons_collide
 from motionlab.geometry.shapes import ConvexPolygon
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.types import IntArray
 from motionlab.geometry.validation import finite_array, positive_float
 from motionlab.geometry.vehicles import Fleet
-
-IntArray = NDArray[np.int64]
 
 ALL_PAIRS_BLOCK = 4_000_000
 """About how many pairs ``all_pairs_collisions`` tests per vectorized block (bounds memory)."""

@@ -10,9 +10,8 @@ in workspace units. The compiled per-fleet planning kernels are in
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import NDArray
 
-Array = NDArray[np.float64]
+from motionlab.geometry.types import Array
 
 
 def point_segment_distance(p: Array, a: Array, b: Array) -> Array:

@@ -17,8 +17,7 @@ from scipy.spatial import ConvexHull
 from motionlab.geometry.fcl_shapes import prism_from_polygon, to_fcl
 from motionlab.geometry.shapes import Shape
 from motionlab.geometry.errors import InputError
-
-Array = NDArray[np.float64]
+from motionlab.geometry.types import Array
 
 
 def _transform(pose: Array) -> fcl.Transform:

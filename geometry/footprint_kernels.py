@@ -35,9 +35,8 @@ from numpy.typing import NDArray
 
 from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle, Shape
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.types import Array
 from motionlab.geometry.validation import finite_array
-
-Array = NDArray[np.float64]
 
 CHUNK = 4096
 """Sets tested per numpy pass (bounds temporary memory to a few MB)."""

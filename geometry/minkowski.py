@@ -33,12 +33,11 @@ from motionlab.geometry.polygons import points_in_padded_polygons, validate_simp
 from motionlab.geometry.segments import cross2
 from motionlab.geometry.shapes import ConvexPolygon
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.types import Array
 from motionlab.geometry.validation import finite_array, positive_float
 
 MAX_BOUNDARY_SAMPLES = 1_000_000
 """Most samples ``DiskMinkowskiSum.boundary`` draws (a finer spacing is refused)."""
-
-Array = NDArray[np.float64]
 
 
 def polygon_distance(points: Array, vertices: Array) -> Array:

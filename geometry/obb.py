@@ -21,9 +21,8 @@ from numpy.typing import NDArray
 
 from motionlab.geometry.shapes import OrientedBox, Pose2
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.types import Array
 from motionlab.geometry.validation import finite_points
-
-Array = NDArray[np.float64]
 
 BOX_FIELDS = ("cx", "cy", "half_x", "half_y", "angle")
 """Column meaning of a box row."""

@@ -28,10 +28,8 @@ from numpy.typing import NDArray
 
 from motionlab.geometry.segments import cross2, dot2, segments_collide_kernel
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.types import Array, IntArray
 from motionlab.geometry.validation import finite_array, finite_points
-
-Array = NDArray[np.float64]
-IntArray = NDArray[np.int64]
 
 AREA_TOLERANCE = 1e-12
 """|area| below this times the squared bounding-box diagonal counts as zero area."""

@@ -33,9 +33,8 @@ from numpy.typing import NDArray
 
 from motionlab.geometry.errors import InputError
 
+from motionlab.geometry.types import Array
 from motionlab.geometry.validation import finite_array, finite_points
-
-Array = NDArray[np.float64]
 
 PARALLEL_TOLERANCE = 1e-12
 """|sin| of the angle between two lines below which ``line_intersection`` calls them parallel."""

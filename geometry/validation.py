@@ -40,6 +40,19 @@ def finite_float(value: Any, field: str) -> float:
     return number
 
 
+def integer(value: Any, field: str, minimum: int = 1, expected: str | None = None) -> int:
+    """Return ``value`` as an int >= ``minimum`` or raise naming ``field``.
+
+    Python and numpy integers are accepted; booleans, floats and strings are not.
+    The message says ``expected <expected>``: by default "a positive integer"
+    for ``minimum`` 1, else "an integer >= <minimum>".
+    """
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
+        wanted = expected or ("a positive integer" if minimum == 1 else f"an integer >= {minimum}")
+        raise InputError(f"{field}: expected {wanted}, got {value!r}")
+    return int(value)
+
+
 def positive_float(value: Any, field: str) -> float:
     """Return ``value`` as a finite float > 0 or raise naming ``field``."""
     number = finite_float(value, field)

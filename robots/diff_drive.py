@@ -26,13 +26,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import NDArray
 
 from motionlab.geometry.shapes import ConvexPolygon, Pose2
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.types import Array
 from motionlab.geometry.validation import finite_array, finite_float, positive_float
-
-Array = NDArray[np.float64]
 
 Command = tuple[float, float, float]
 """One piecewise-constant wheel command ``(vl, vr, dt)`` in rad/s, rad/s, s."""

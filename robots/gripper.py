@@ -18,13 +18,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import NDArray
 
 from motionlab.geometry.obb import place_boxes, shapes_from_boxes
 from motionlab.geometry.shapes import OrientedBox
+from motionlab.geometry.types import Array
 from motionlab.geometry.validation import finite_array, finite_float, positive_float
-
-Array = NDArray[np.float64]
 
 HALF_WIDTH = 0.1
 """Smaller half-width of every robot box (workspace units)."""

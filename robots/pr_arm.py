@@ -12,13 +12,11 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import NDArray
 
 from motionlab.geometry.errors import InputError
 
+from motionlab.geometry.types import Array
 from motionlab.geometry.validation import finite_array, finite_float, positive_float
-
-Array = NDArray[np.float64]
 
 
 @dataclass(frozen=True)

@@ -23,9 +23,8 @@ from numpy.typing import NDArray
 
 from motionlab.geometry.disk_kernels import point_segment_distance
 from motionlab.geometry.segments import cross2
+from motionlab.geometry.types import Array
 from motionlab.planning.bug.world import BugWorld
-
-Array = NDArray[np.float64]
 
 
 @dataclass(frozen=True, eq=False)

@@ -18,13 +18,11 @@ from __future__ import annotations
 from functools import partial
 
 import numpy as np
-from numpy.typing import NDArray
 
+from motionlab.geometry.types import Array
 from motionlab.planning.bug.boundary import BoundaryGeometry, Contact
 from motionlab.planning.bug.result import BugOptions, BugResult, Follow, drive, geometry_for
 from motionlab.planning.bug.world import BugWorld
-
-Array = NDArray[np.float64]
 
 
 def _follow(geometry: BoundaryGeometry, contact: Contact, path: list[Array]) -> Follow:

@@ -16,15 +16,13 @@ from __future__ import annotations
 from functools import partial
 
 import numpy as np
-from numpy.typing import NDArray
 
 from motionlab.geometry.disk_kernels import point_segment_distance
 from motionlab.geometry.segments import cross2
+from motionlab.geometry.types import Array
 from motionlab.planning.bug.boundary import BoundaryGeometry, Contact
 from motionlab.planning.bug.result import BugOptions, BugResult, Follow, drive, geometry_for
 from motionlab.planning.bug.world import BugWorld
-
-Array = NDArray[np.float64]
 
 
 def m_line_crossings(geometry: BoundaryGeometry, loop: int, start: Array, goal: Array) -> Array:

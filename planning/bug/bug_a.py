@@ -20,13 +20,11 @@ enclosed by it) is also a cycle.
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import NDArray
 
+from motionlab.geometry.types import Array
 from motionlab.planning.bug.boundary import BoundaryGeometry, Contact
 from motionlab.planning.bug.result import BugOptions, BugResult, Follow, drive, geometry_for
 from motionlab.planning.bug.world import BugWorld
-
-Array = NDArray[np.float64]
 
 
 class _BugAFollower:

@@ -7,13 +7,13 @@ from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
-from numpy.typing import NDArray
 
 from motionlab.geometry.errors import InputError, PlanningError
+from motionlab.geometry.validation import integer
+from motionlab.geometry.types import Array
 from motionlab.planning.bug.boundary import BoundaryGeometry, Contact
 from motionlab.planning.bug.world import BugWorld
 
-Array = NDArray[np.float64]
 Status = Literal["reached", "cycles", "unreachable"]
 
 
@@ -32,8 +32,7 @@ class BugOptions:
     max_hits: int = 10_000
 
     def __post_init__(self) -> None:
-        if isinstance(self.max_hits, bool) or not isinstance(self.max_hits, int) or self.max_hits < 1:
-            raise InputError(f"max_hits: expected a positive integer, got {self.max_hits!r}")
+        integer(self.max_hits, "max_hits", 1)
 
 
 @dataclass(frozen=True, eq=False)

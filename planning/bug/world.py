@@ -19,9 +19,8 @@ from motionlab.geometry.polygons import points_in_padded_polygons, polygons_coll
 from motionlab.geometry.segments import segments_collide_kernel
 from motionlab.geometry.shapes import Rectangle
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.types import Array
 from motionlab.geometry.validation import finite_array
-
-Array = NDArray[np.float64]
 
 RELATIVE_TOLERANCE = 1e-9
 """Geometric tolerance of the bug algorithms, as a fraction of the bounds' diagonal."""

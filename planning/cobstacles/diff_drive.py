@@ -19,11 +19,10 @@ from numpy.typing import NDArray
 from motionlab.geometry.footprint_kernels import FootprintKernel
 from motionlab.geometry.shapes import Rectangle, Shape
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.types import Array
 from motionlab.geometry.validation import positive_float
 from motionlab.planning.cobstacles.grid import CObstacleGrid, periodic_axis
 from motionlab.robots.diff_drive import DiffDrive
-
-Array = NDArray[np.float64]
 
 
 @dataclass(frozen=True, eq=False)

@@ -10,9 +10,8 @@ from numpy.typing import NDArray
 
 from motionlab.geometry.polygons import validate_simple_polygon
 from motionlab.geometry.errors import InputError
-from motionlab.geometry.validation import finite_float
-
-Array = NDArray[np.float64]
+from motionlab.geometry.types import Array
+from motionlab.geometry.validation import finite_float, integer
 
 
 @dataclass(frozen=True, eq=False)
@@ -56,15 +55,13 @@ def grid_axis(low: float, high: float, count: int, field: str) -> Array:
     lo, hi = finite_float(low, f"{field}.low"), finite_float(high, f"{field}.high")
     if not lo < hi:
         raise InputError(f"{field}: expected low < high, got {lo} and {hi}")
-    if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 2:
-        raise InputError(f"{field}.count: expected an integer >= 2, got {count!r}")
+    integer(count, f"{field}.count", 2)
     return np.linspace(lo, hi, int(count))
 
 
 def periodic_axis(count: int, field: str = "theta") -> Array:
     """``count`` angles covering [-pi, pi) evenly (the endpoint pi is the same angle as -pi)."""
-    if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 1:
-        raise InputError(f"{field}.count: expected a positive integer, got {count!r}")
+    integer(count, f"{field}.count", 1)
     return np.linspace(-np.pi, np.pi, int(count), endpoint=False)
 
 

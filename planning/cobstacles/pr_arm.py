@@ -16,11 +16,10 @@ from numpy.typing import NDArray
 
 from motionlab.geometry.polygons import points_in_padded_polygons
 from motionlab.geometry.segments import segments_collide_kernel
+from motionlab.geometry.types import Array
 from motionlab.planning.cobstacles.grid import CObstacleGrid, grid_axis, periodic_axis, validated_obstacles
 from motionlab.planning.grid_memory import require_grid_fits
 from motionlab.robots.pr_arm import PRArm
-
-Array = NDArray[np.float64]
 
 BYTES_PER_CELL_EDGE = 128
 """Peak memory per grid cell and edge of the largest obstacle, bytes (every cell is tested

@@ -12,15 +12,12 @@ R(theta) c (a twisted tube), which ``extrusion_mismatch`` detects.
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import NDArray
 
 from motionlab.geometry.minkowski import DiskMinkowskiSum
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import finite_array
 from motionlab.planning.cobstacles.grid import CObstacleGrid, grid_axis, periodic_axis
 from motionlab.planning.grid_memory import require_grid_fits
-
-Array = NDArray[np.float64]
 
 SLICE_BYTES_PER_CELL = 480
 """Peak temporary memory per (x, y) cell of one theta slice, bytes (tracemalloc: ~460 at 200 x 200)."""

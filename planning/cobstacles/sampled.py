@@ -12,14 +12,12 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
-from numpy.typing import NDArray
 
 from motionlab.geometry.polygons import padded_polygons_collide, validate_simple_polygon
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.types import Array
 from motionlab.planning.cobstacles.grid import CObstacleGrid, grid_axis, periodic_axis, validated_obstacles
 from motionlab.planning.grid_memory import require_grid_fits
-
-Array = NDArray[np.float64]
 
 SLICE_BYTES_PER_EDGE_PAIR = 140
 """Peak temporary memory of one theta slice per (x, y) cell and robot-obstacle edge pair, bytes

@@ -20,9 +20,8 @@ from scipy.sparse import csgraph
 
 from motionlab.geometry.errors import InputError
 
+from motionlab.geometry.types import Array
 from motionlab.geometry.validation import finite_array
-
-Array = NDArray[np.float64]
 
 
 @dataclass(frozen=True, eq=False)

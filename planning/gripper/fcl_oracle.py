@@ -12,14 +12,12 @@ from collections.abc import Sequence
 
 import fcl
 import numpy as np
-from numpy.typing import NDArray
 
 from motionlab.geometry.fcl_shapes import to_fcl
 from motionlab.geometry.obb import shapes_from_boxes
+from motionlab.geometry.types import Array
 from motionlab.planning.gripper.grid import FREE, SELF, GripperEnv
 from motionlab.robots.gripper import GRIPPER_BOXES
-
-Array = NDArray[np.float64]
 
 _SELF_PAIRS = tuple((0, b) for b in range(GRIPPER_BOXES.start, GRIPPER_BOXES.stop))
 """Link 1 against palm, left finger and right finger (indices into ``BOX_NAMES``)."""

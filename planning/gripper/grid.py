@@ -32,12 +32,11 @@ from numpy.typing import NDArray
 
 from motionlab.geometry.obb import as_boxes, overlap_unchecked, place_boxes, point_box_distance
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.types import Array
 from motionlab.planning.grid_memory import require_grid_fits
 from motionlab.robots.gripper import GRIPPER_LOCAL, Gripper
 
 logger = logging.getLogger(__name__)
-
-Array = NDArray[np.float64]
 
 FREE = -1
 """Label of a collision-free configuration."""

@@ -37,13 +37,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import integer
+from motionlab.geometry.types import Array
 from motionlab.planning.cspace.protocol import require_valid_endpoints
 from motionlab.planning.grid_memory import require_grid_fits
 from motionlab.planning.problem import Scenario
 from motionlab.planning.cspace.diff_drive import SE2CSpace
 from motionlab.robots.diff_drive import DiffDrive, wrap_angle
-
-Array = NDArray[np.float64]
 
 Algorithm = Literal["astar", "dijkstra"]
 EdgeCheck = Literal["sampled", "swept"]
@@ -85,8 +85,7 @@ class LatticeOptions:
             raise InputError(f"algorithm: expected 'astar' or 'dijkstra', got {self.algorithm!r}")
         if self.edge_check not in ("sampled", "swept"):
             raise InputError(f"edge_check: expected 'sampled' or 'swept', got {self.edge_check!r}")
-        if isinstance(self.edge_samples, bool) or not isinstance(self.edge_samples, int) or self.edge_samples < 2:
-            raise InputError(f"edge_samples: expected an integer >= 2, got {self.edge_samples!r}")
+        integer(self.edge_samples, "edge_samples", 2)
 
 
 @dataclass(frozen=True, eq=False)

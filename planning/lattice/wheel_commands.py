@@ -16,15 +16,13 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import NDArray
 
 from motionlab.geometry.errors import InputError
 
+from motionlab.geometry.types import Array
 from motionlab.geometry.validation import finite_array, positive_float
 from motionlab.planning.cspace.diff_drive import SE2CSpace
 from motionlab.robots.diff_drive import Command, DiffDrive, steer
-
-Array = NDArray[np.float64]
 
 DEFAULT_WHEEL_SPEED = 2.0 * math.pi
 """Wheel speed (rad/s, one revolution per second) used when neither the caller nor the robot sets one."""

@@ -34,6 +34,7 @@ from multiprocessing.process import BaseProcess
 from typing import Any, Protocol
 
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import integer
 from motionlab.scenarios.benchmark.runs import RunSpec, spec_to_json
 from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.benchmark.worker import execute
@@ -55,8 +56,7 @@ class Backend(Protocol):
 
 def validate_jobs(jobs: int) -> int:
     """``jobs`` if it is a positive integer; raises naming ``--jobs`` otherwise."""
-    if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
-        raise InputError(f"--jobs: expected a positive number of worker processes, got {jobs!r}")
+    integer(jobs, "--jobs", 1, "a positive number of worker processes")
     return jobs
 
 

@@ -13,6 +13,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import integer
 from motionlab.planning.ompl.planners import planner_spec
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.problems.json_format import scenario_to_json
@@ -103,8 +104,7 @@ class RunSpec:
 
 def validate_sweep(seeds: int, time_limit: float) -> None:
     """Reject a sweep with no runs or a non-positive budget; messages name the CLI flag."""
-    if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 1:
-        raise InputError(f"--seeds: expected a positive number of runs per planner and scenario, got {seeds!r}")
+    integer(seeds, "--seeds", 1, "a positive number of runs per planner and scenario")
     if not (isinstance(time_limit, (int, float)) and math.isfinite(time_limit) and time_limit > 0):
         raise InputError(f"--time: expected a positive time budget in seconds, got {time_limit!r}")
 

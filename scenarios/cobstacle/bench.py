@@ -16,9 +16,6 @@ prints the speed-up.
 from __future__ import annotations
 
 import argparse
-import time
-from collections.abc import Callable
-from typing import Any
 
 import numpy as np
 
@@ -30,20 +27,11 @@ from motionlab.geometry.shapes import ConvexPolygon, Pose2
 from motionlab.planning.cobstacles.pr_arm import pr_cobstacle
 from motionlab.planning.cobstacles.sampled import sampled_cobstacle
 from motionlab.robots.pr_arm import PRArm
+from motionlab.scenarios.timing import best_time
 
 OBSTACLES = [np.array([[2.0, 2.0], [5.0, 2.0], [5.0, 4.0], [2.0, 4.0]]), np.array([[7.0, 6.0], [10.0, 5.0], [9.0, 9.0]])]
 ROBOT = np.array([[-1.0, -0.4], [1.0, -0.4], [1.2, 0.4], [-0.8, 0.4]])
 PR_OBSTACLES = [np.array([[5.0, 3.0], [9.0, 3.0], [9.0, 7.0], [5.0, 7.0]]), np.array([[14.0, -7.0], [21.0, -7.0], [17.5, -2.0]])]
-
-
-def best_time(function: Callable[[], Any], repeats: int) -> tuple[float, Any]:
-    """Smallest wall time (s) of ``repeats`` calls, and the last result."""
-    times, result = [], None
-    for _ in range(repeats):
-        started = time.perf_counter()
-        result = function()
-        times.append(time.perf_counter() - started)
-    return min(times), result
 
 
 def sampled_loop(counts: tuple[int, int, int]) -> np.ndarray:

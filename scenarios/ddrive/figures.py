@@ -11,15 +11,13 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Polygon
-from numpy.typing import NDArray
 
 from motionlab.geometry.footprint_kernels import place
 from motionlab.geometry.shapes import Disk
+from motionlab.geometry.types import Array
 from motionlab.planning.problem import Scenario
 from motionlab.planning.cobstacles.diff_drive import SE2CObstacles
 from motionlab.robots.diff_drive import Command, DiffDrive
-
-Array = NDArray[np.float64]
 
 
 def _draw_room(ax: Axes, scenario: Scenario) -> None:

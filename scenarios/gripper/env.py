@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from motionlab.geometry.errors import GripperEnvError, InputError
+from motionlab.geometry.errors import GripperEnvError
 from motionlab.planning.gripper.grid import GripperEnv
 from motionlab.robots.gripper import Gripper
 

@@ -20,28 +20,16 @@ grid time(20,000) / time(5,000) <= 5.
 from __future__ import annotations
 
 import argparse
-import time
-from collections.abc import Callable
 
 import numpy as np
 
-from motionlab.geometry.broadphase import CollisionPairs, FclBroadphase, SpatialGrid, all_pairs_collisions, fcl_manager_collisions
+from motionlab.geometry.broadphase import FclBroadphase, SpatialGrid, all_pairs_collisions, fcl_manager_collisions
 from motionlab.scenarios.traffic.simulation import HighwayOptions, advance, initial_traffic, poses
+from motionlab.scenarios.timing import best_time
 
 SIZES = (100, 1_000, 2_000, 5_000, 20_000)
 ALL_PAIRS_LIMIT = 2_000
 WARM_UP_STEPS = 50
-
-
-def best_time(function: Callable[[], CollisionPairs], repeats: int) -> tuple[float, CollisionPairs]:
-    """Smallest wall time (s) of ``repeats`` calls, and the last result."""
-    times, result = [], None
-    for _ in range(repeats):
-        started = time.perf_counter()
-        result = function()
-        times.append(time.perf_counter() - started)
-    assert result is not None
-    return min(times), result
 
 
 def main() -> None:

@@ -22,7 +22,7 @@ from numpy.typing import NDArray
 
 from motionlab.geometry.errors import InputError
 
-from motionlab.geometry.validation import positive_float
+from motionlab.geometry.validation import integer, positive_float
 from motionlab.geometry.broadphase import SpatialGrid
 from motionlab.scenarios.traffic.simulation import TrafficRun, simulate_traffic
 
@@ -105,10 +105,8 @@ def save_traffic_gif(
 
     At most ``max_frames`` frames, evenly subsampled from the run's steps.
     """
-    if isinstance(fps, bool) or not isinstance(fps, int) or fps < 1:
-        raise InputError(f"fps: expected a positive integer, got {fps!r}")
-    if isinstance(max_frames, bool) or not isinstance(max_frames, int) or max_frames < 1:
-        raise InputError(f"max_frames: expected a positive integer, got {max_frames!r}")
+    integer(fps, "fps", 1)
+    integer(max_frames, "max_frames", 1)
     x0, x1 = focus_window(run, window)
     frames = np.unique(np.linspace(0, len(run.pairs) - 1, min(max_frames, len(run.pairs))).astype(int))
     fig = Figure(figsize=(10, 2.0))

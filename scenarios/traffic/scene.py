@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from motionlab.geometry.shapes import ConvexPolygon, Rectangle
-from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import integer
 from motionlab.scenarios.traffic.simulation import TrafficRun
 from motionlab.scenarios.traffic.figures import focus_step, focus_window
 from motionlab.scenarios.viewer.palette import BLUE, COLLIDING_COLOR, OLIVE, ROAD_COLOR, WHITE
@@ -34,8 +34,7 @@ PARKED_Z = 1.0e4
 
 def shown_frames(run: TrafficRun, max_frames: int) -> NDArray[np.int64]:
     """Up to ``max_frames`` consecutive step indices centred on ``focus_step``."""
-    if isinstance(max_frames, bool) or not isinstance(max_frames, int) or max_frames < 1:
-        raise InputError(f"max_frames: expected a positive integer, got {max_frames!r}")
+    integer(max_frames, "max_frames", 1)
     steps = len(run.pairs)
     count = min(max_frames, steps)
     start = int(np.clip(focus_step(run) - count // 2, 0, steps - count))

@@ -30,7 +30,7 @@ from tqdm import tqdm
 
 from motionlab.geometry.broadphase import CollisionPairs, FclBroadphase, SpatialGrid, all_pairs_collisions
 from motionlab.geometry.errors import InputError
-from motionlab.geometry.validation import finite_float, positive_float
+from motionlab.geometry.validation import finite_float, integer, positive_float
 from motionlab.geometry.vehicles import Fleet, VehicleShape
 
 LOGGER = logging.getLogger(__name__)
@@ -98,8 +98,7 @@ class HighwayOptions:
     dt: float = 0.1
 
     def __post_init__(self) -> None:
-        if isinstance(self.lanes, bool) or not isinstance(self.lanes, int) or self.lanes < 1:
-            raise InputError(f"highway.lanes: expected an integer >= 1, got {self.lanes!r}")
+        integer(self.lanes, "highway.lanes", 1, "an integer >= 1")
         for name in ("lane_width", "density", "time_headway", "acceleration", "braking", "lane_change_time", "dt"):
             positive_float(getattr(self, name), f"highway.{name}")
         for name in ("min_gap", "lane_change_rate"):
@@ -155,8 +154,7 @@ def initial_traffic(
     InputError
         If ``n`` < 1 or the density leaves no room for a vehicle and its gap.
     """
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-        raise InputError(f"n: expected a positive number of vehicles, got {n!r}")
+    integer(n, "n", 1, "a positive number of vehicles")
     fleet = Fleet.of([CAR, TRUCK], (rng.random(n) < options.truck_share).astype(np.int64))
     width = options.length(n)
     lane = rng.permutation(np.arange(n) % options.lanes)
@@ -359,8 +357,7 @@ def simulate_traffic(
     """
     if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0):
         raise InputError(f"seed: expected a non-negative integer or None, got {seed!r}")
-    if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 1:
-        raise InputError(f"steps: expected a positive number of steps, got {steps!r}")
+    integer(steps, "steps", 1, "a positive number of steps")
     unknown = sorted(set(methods) - set(METHODS))
     if unknown:
         raise InputError(f"methods: unknown {unknown}; expected some of {list(METHODS)}")

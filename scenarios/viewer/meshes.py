@@ -10,13 +10,11 @@ from collections.abc import Sequence
 
 import numpy as np
 import trimesh
-from numpy.typing import NDArray
 
 from motionlab.geometry.errors import InputError
 
+from motionlab.geometry.types import Array
 from motionlab.geometry.validation import positive_float
-
-Array = NDArray[np.float64]
 
 
 def wall_mesh(rings: Sequence[Array], height: float) -> trimesh.Trimesh:
