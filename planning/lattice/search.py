@@ -1,8 +1,9 @@
 """Grid search on an SE(2) lattice with the differential drive's own moves: A* or Dijkstra.
 
 The lattice is anchored at the start: positions ``start + (i, j) * resolution``
-inside the workspace, and ``H`` headings ``2 pi k / H`` (H = 4 or 8; the start
-heading must be one of them). From (i, j, k) the robot may
+inside the workspace, and ``H`` headings ``2 pi k / H`` (H = 4 or 8). A start
+heading between two lattice headings is first turned in place onto the
+lattice (``motionlab.planning.lattice.connections``). From (i, j, k) the robot may
 
 - drive forward or backward one cell along heading k, where heading k points
   at the neighbour cell ``(round(cos), round(sin))``, so diagonal headings move
@@ -17,8 +18,12 @@ at ``edge_samples`` static configurations (``"sampled"``, may tunnel between
 samples) or swept (``"swept"``: drives exactly, turns conservatively; see
 ``motionlab.geometry.footprint_kernels``).
 
-The goal is any heading at the lattice cell nearest the goal position (only
-the nearest heading if the goal fixes one). A* (Hart, Nilsson & Raphael 1968,
+The lattice goal is any heading at the cell nearest the goal position (only
+the nearest heading if the goal fixes one). From the vertex the search ends
+at, one swept-checked turn-drive-turn motion reaches the exact goal position;
+if it is blocked, the path ends at that vertex and the result says so. The
+result is ``"solved"`` only when the path ends within ``GOAL_TOLERANCE`` of
+the goal position. A* (Hart, Nilsson & Raphael 1968,
 "A formal basis for the heuristic determination of minimum cost paths") uses
 the octile (H = 8) or Manhattan (H = 4) cell distance times the resolution,
 a lower bound on the translation cost of any lattice path, hence admissible
@@ -41,6 +46,7 @@ from motionlab.geometry.validation import integer
 from motionlab.geometry.types import Array
 from motionlab.planning.cspace.protocol import require_valid_endpoints
 from motionlab.planning.grid_memory import require_grid_fits
+from motionlab.planning.lattice.connections import GOAL_TOLERANCE, connect_to_goal, turn_onto_lattice
 from motionlab.planning.problem import Scenario
 from motionlab.planning.cspace.diff_drive import SE2CSpace
 from motionlab.robots.diff_drive import DiffDrive, wrap_angle
@@ -95,14 +101,19 @@ class LatticeResult:
     Attributes
     ----------
     status
-        ``"solved"`` if the goal cell was reached, else ``"unreachable"``.
+        ``"solved"`` if the path ends within ``GOAL_TOLERANCE`` of the goal
+        position, else ``"unreachable"``.
     path
-        (k, 3) lattice poses from the start; when unreachable, the path to the
-        reachable vertex closest to the goal position (never through an obstacle).
+        (k, 3) poses from the exact start: the turn onto the lattice (if the
+        start heading is off it), lattice poses, then the exact goal. When
+        unreachable, the path ends at the reachable vertex closest to the goal
+        position (never through an obstacle).
     cost
         Path cost, the mean wheel travel (workspace units).
-    goal_distance
+    goal_error
         Distance from the path's last position to the goal position (workspace units).
+    note
+        Why the path stops short of the goal (empty when solved).
     vertex_checks, edge_checks
         Lattice vertices and edges checked for collision.
     expansions
@@ -118,7 +129,8 @@ class LatticeResult:
     status: Status
     path: Array
     cost: float
-    goal_distance: float
+    goal_error: float
+    note: str
     vertex_checks: int
     edge_checks: int
     expansions: int
@@ -140,20 +152,15 @@ def _axis(start: float, low: float, high: float, resolution: float) -> tuple[int
 class _Lattice:
     """Lattice geometry and vectorized validity of all vertices and edges."""
 
-    def __init__(self, cspace: SE2CSpace, start: Array, options: LatticeOptions) -> None:
+    def __init__(self, cspace: SE2CSpace, start: Array, start_heading: int, options: LatticeOptions) -> None:
         self.options = options
         h, res = options.headings, float(options.resolution)
-        k0 = float(start[2]) * h / (2.0 * math.pi)
-        if abs(k0 - round(k0)) > 1e-9:
-            raise InputError(
-                f"start: heading {start[2]:g} rad is not a lattice heading (a multiple of {360 / h:g} degrees)"
-            )
         ws = cspace.workspace
         ix, iy = _axis(start[0], ws.xmin, ws.xmax, res), _axis(start[1], ws.ymin, ws.ymax, res)
         self.origin = np.array([start[0] + ix[0] * res, start[1] + iy[0] * res])
         self.shape = (ix[1] - ix[0] + 1, iy[1] - iy[0] + 1, h)
         require_grid_fits(math.prod(self.shape), BYTES_PER_CELL, "resolution")
-        self.start = (-ix[0], -iy[0], int(round(k0)) % h)
+        self.start = (-ix[0], -iy[0], start_heading)
         angles = 2.0 * math.pi * np.arange(h) / h
         self.theta = angles
         self.step = np.column_stack([np.round(np.cos(angles)), np.round(np.sin(angles))]).astype(np.int64)
@@ -238,32 +245,21 @@ def _heuristic(cell: tuple[int, int], goal: tuple[int, int], headings: int, reso
     return resolution * (max(dx, dy) + (math.sqrt(2.0) - 1.0) * min(dx, dy))
 
 
-def lattice_search(scenario: Scenario, options: LatticeOptions = LatticeOptions()) -> LatticeResult:
-    """Search the SE(2) lattice of ``scenario`` (module notes).
+@dataclass(frozen=True, eq=False)
+class _Search:
+    """Where an A* / Dijkstra run on the lattice ended."""
 
-    Returns
-    -------
-    LatticeResult
-        ``status="unreachable"`` with the best reachable path when the goal cell
-        cannot be reached; never raises for that.
+    nodes: list[tuple[int, int, int]]
+    cost: float
+    reached: bool
+    expansions: int
 
-    Raises
-    ------
-    InputError
-        Bad options, a start heading off the lattice, or an invalid start or a
-        goal outside the workspace (the message says what collides).
-    """
-    t0 = time.perf_counter()
-    if not isinstance(scenario.robot, DiffDrive):
-        raise InputError("robot: lattice search needs a differential-drive robot")
-    cspace = SE2CSpace(scenario)
-    require_valid_endpoints(cspace, scenario.name, scenario.start, scenario.goal)
-    lattice = _Lattice(cspace, np.asarray(scenario.start, dtype=float), options)
+
+def _search(lattice: _Lattice, goal_xy: Array, goal_heading: float, options: LatticeOptions) -> _Search:
+    """A* or Dijkstra from the lattice start to the cell nearest ``goal_xy``, else to the closest reachable vertex."""
     res, h = float(options.resolution), options.headings
-    goal_xy = np.asarray(scenario.goal[:2], dtype=float)
     cell = np.clip(np.round((goal_xy - lattice.origin) / res).astype(int), 0, np.array(lattice.shape[:2]) - 1)
     goal_cell = (int(cell[0]), int(cell[1]))
-    goal_heading = float(scenario.goal[2])
     goal_k = None if math.isnan(goal_heading) else int(np.argmin(np.abs(wrap_angle(lattice.theta - goal_heading))))
 
     def is_goal(node: tuple[int, int, int]) -> bool:
@@ -300,16 +296,78 @@ def lattice_search(scenario: Scenario, options: LatticeOptions = LatticeOptions(
     nodes = [end]
     while nodes[-1] in parent:
         nodes.append(parent[nodes[-1]])
-    path = np.array([lattice.pose(n) for n in reversed(nodes)])
+    return _Search(nodes[::-1], cost[end], reached is not None, len(closed))
+
+
+def _where(xy: Array) -> str:
+    return f"({xy[0]:.6g}, {xy[1]:.6g})"
+
+
+def lattice_search(scenario: Scenario, options: LatticeOptions = LatticeOptions()) -> LatticeResult:
+    """Plan from the exact start to the exact goal position through the SE(2) lattice of ``scenario``.
+
+    The start turns in place onto the lattice, the lattice search runs, and
+    a final motion drives to the goal position; both extra motions are
+    swept-checked (module notes and ``motionlab.planning.lattice.connections``).
+
+    Returns
+    -------
+    LatticeResult
+        ``status="solved"`` when the path ends within ``GOAL_TOLERANCE`` of
+        the goal position. Otherwise ``"unreachable"`` with the best reachable
+        path and a ``note`` saying why; never raises for that.
+
+    Raises
+    ------
+    InputError
+        Bad options, or an invalid start or goal (``ScenarioError``; the
+        message says what collides).
+    """
+    t0 = time.perf_counter()
+    if not isinstance(scenario.robot, DiffDrive):
+        raise InputError("robot: lattice search needs a differential-drive robot")
+    cspace = SE2CSpace(scenario)
+    require_valid_endpoints(cspace, scenario.name, scenario.start, scenario.goal)
+    start = np.asarray(scenario.start, dtype=float)
+    goal = np.asarray(scenario.goal, dtype=float)
+    goal_xy = goal[:2]
+    heading = turn_onto_lattice(cspace, start, options.headings)
+    lattice = _Lattice(cspace, start, 0 if heading is None else heading, options)
+    if heading is None:
+        path = start[None].copy()
+        search = _Search([lattice.start], 0.0, False, 0)
+        note = f"the turn in place from the start heading {start[2]:.6g} rad to both adjacent lattice headings is blocked"
+    else:
+        search = _search(lattice, goal_xy, float(goal[2]), options)
+        path = np.vstack([start[None], [lattice.pose(n) for n in search.nodes]])
+        end = path[-1]
+        arrival = connect_to_goal(cspace, end, goal)
+        gap = float(np.hypot(*(end[:2] - goal_xy)))
+        if arrival is not None:
+            path = np.vstack([path, arrival[None]])
+            note = ""
+        elif search.reached:
+            note = (
+                f"the final motion from the lattice cell {_where(end)} to the goal {_where(goal_xy)} is blocked; "
+                f"the path ends at that cell, {gap:.6g} from the goal"
+            )
+        else:
+            note = (
+                f"the lattice cell nearest the goal is unreachable and the final motion from the closest reachable "
+                f"cell {_where(end)} to the goal is blocked; the path ends there, {gap:.6g} from the goal"
+            )
     path[:, 2] = wrap_angle(path[:, 2])
+    path = path[np.r_[True, np.any(np.abs(np.diff(path, axis=0)) > 1e-12, axis=1)]]  # drop repeated poses
+    goal_error = float(np.hypot(*(path[-1, :2] - goal_xy)))
     return LatticeResult(
-        status="solved" if reached is not None else "unreachable",
+        status="solved" if goal_error <= GOAL_TOLERANCE else "unreachable",
         path=path,
-        cost=cost[end],
-        goal_distance=float(np.hypot(*(path[-1, :2] - goal_xy))),
+        cost=cspace.path_length(path),
+        goal_error=goal_error,
+        note=note,
         vertex_checks=int(lattice.free.size),
         edge_checks=lattice.forward_checks + lattice.left_checks,
-        expansions=len(closed),
+        expansions=search.expansions,
         seconds=time.perf_counter() - t0,
         free=lattice.free,
         origin=lattice.origin,

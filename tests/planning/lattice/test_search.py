@@ -77,7 +77,7 @@ def test_unreachable_goal_returns_the_closest_reachable_path():
     assert result.status == "unreachable"
     # The footprint's nose (0.35 ahead) stops the reference point at x = 1.1, short of the wall at x = 1.5.
     np.testing.assert_allclose(result.path[-1], [1.1, 0.1, 0.0], atol=1e-12)
-    assert result.goal_distance == pytest.approx(0.8)
+    assert result.goal_error == pytest.approx(0.8)
     _assert_collision_free(scenario, result.path)
 
 
@@ -125,9 +125,3 @@ def test_room_astar_matches_dijkstra_with_fewer_expansions(resolution):
 def test_bad_options_are_rejected(kwargs, message):
     with pytest.raises(InputError, match=message):
         LatticeOptions(**kwargs)
-
-
-def test_start_heading_off_the_lattice_is_rejected():
-    scenario = _scenario(Rectangle(0, 0, 1, 1), [], [0.0, 0.0, 0.3], [0.5, 0.5])
-    with pytest.raises(InputError, match="not a lattice heading"):
-        lattice_search(scenario)

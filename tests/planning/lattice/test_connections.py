@@ -1,0 +1,156 @@
+"""Exact start and goal for the lattice: any start heading, goals off the lattice, blocked connections.
+
+The oracle for where the wheel commands take the robot is this file's own
+integration of the unicycle equations (closed-form arcs, written out here, not
+``DiffDrive.propagate``); collisions along that trajectory are checked with
+python-fcl at dense samples.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from motionlab.geometry.footprint_fcl import FclFootprint
+from motionlab.geometry.shapes import Disk, Pose2, Rectangle
+from motionlab.planning.lattice.connections import GOAL_TOLERANCE, lattice_heading_candidates, turn_onto_lattice
+from motionlab.planning.lattice.search import LatticeOptions, lattice_search
+from motionlab.planning.lattice.wheel_commands import dd_path_follow
+from motionlab.planning.problem import Scenario
+from motionlab.scenarios.ddrive.room import load_ddrive_scenario
+from motionlab.scenarios.problems.robot_kinds import cspace_for
+from motionlab.robots.diff_drive import DiffDrive
+
+FOOTPRINT = np.array([[-0.25, -0.25], [0.3, -0.25], [0.35, 0.0], [0.3, 0.25], [-0.25, 0.25]])
+ROBOT = DiffDrive(0.4, 0.2, FOOTPRINT, max_wheel_speed=3.0)
+SAMPLES_PER_COMMAND = 60
+
+
+def _scenario(workspace, obstacles, start, goal) -> Scenario:
+    names = tuple(f"o{i}" for i in range(len(obstacles)))
+    return Scenario("t", workspace, ROBOT, tuple(obstacles), names, np.array(start, float), np.array(goal, float))
+
+
+def _arc(pose: np.ndarray, vl: float, vr: float, t: float, robot: DiffDrive) -> np.ndarray:
+    """The unicycle after ``t`` s of constant wheel speeds: a straight line or a circular arc about the ICC."""
+    x, y, theta = pose
+    v = robot.wheel_radius * (vl + vr) / 2.0
+    omega = robot.wheel_radius * (vr - vl) / robot.wheel_base
+    if omega == 0.0:
+        return np.array([x + v * t * math.cos(theta), y + v * t * math.sin(theta), theta])
+    radius = v / omega
+    turned = theta + omega * t
+    return np.array([x + radius * (math.sin(turned) - math.sin(theta)), y - radius * (math.cos(turned) - math.cos(theta)), turned])
+
+
+def _simulate(start: np.ndarray, commands, robot: DiffDrive) -> tuple[np.ndarray, np.ndarray]:
+    """End pose and dense samples (including every knot) of executing ``commands`` from ``start``."""
+    pose, samples = np.asarray(start, float), [np.asarray(start, float)]
+    for vl, vr, dt in commands:
+        samples += [_arc(pose, vl, vr, t, robot) for t in np.linspace(0.0, dt, SAMPLES_PER_COMMAND)[1:]]
+        pose = _arc(pose, vl, vr, dt, robot)
+    return pose, np.array(samples)
+
+
+def _assert_executes_to_goal(scenario: Scenario, options: LatticeOptions = LatticeOptions()) -> None:
+    result = lattice_search(scenario, options)
+    assert result.status == "solved" and result.note == ""
+    np.testing.assert_array_equal(result.path[0][:2], scenario.start[:2])
+    assert abs(math.remainder(result.path[0][2] - scenario.start[2], 2 * math.pi)) <= 1e-12
+    commands = dd_path_follow(result.path, scenario.robot)
+    end, samples = _simulate(scenario.start, commands, scenario.robot)
+    assert math.hypot(*(end[:2] - scenario.goal[:2])) <= 1e-6
+    assert result.goal_error <= GOAL_TOLERANCE
+    if not math.isnan(scenario.goal[2]):
+        assert abs(math.remainder(end[2] - scenario.goal[2], 2 * math.pi)) <= 1e-6
+    oracle = FclFootprint(scenario.robot.footprint, scenario.obstacles, scenario.obstacle_names)
+    assert not any(oracle.collides(q) for q in samples)
+    assert result.cost == pytest.approx(cspace_for(scenario).path_length(result.path))
+
+
+@pytest.mark.parametrize(
+    ("start", "goal"),
+    [
+        ([0.0, 0.0, 0.0], [3.23, 1.27]),  # the issue's goal, 0.042 from the lattice cell (3.2, 1.3)
+        ([0.0, 0.0, 0.0], [3.2, 1.3]),  # on the lattice: no final motion
+        ([0.0, 0.0, 0.7], [3.87, 1.61]),  # start heading off the lattice, goal off it
+        ([0.35, 0.2, -2.9], [4.41, 0.93, 1.1]),  # fixed goal heading off the lattice too
+        ([1.13, 1.95, 3.0], [0.61, 0.37]),
+    ],
+)
+def test_kitchen_wheel_commands_end_at_the_exact_goal(start, goal):
+    room = load_ddrive_scenario()
+    scenario = Scenario(room.name, room.workspace, room.robot, room.obstacles, room.obstacle_names,
+                        np.array(start, float), room.robot.validate_configuration(goal, "goal"))
+    _assert_executes_to_goal(scenario)
+
+
+@pytest.mark.parametrize("headings", [4, 8])
+@pytest.mark.parametrize("seed", range(4))
+def test_random_off_lattice_starts_and_goals_in_an_empty_room(headings, seed):
+    rng = np.random.default_rng(seed)
+    start = [*rng.uniform(0.5, 2.5, 2), rng.uniform(-math.pi, math.pi)]
+    goal = rng.uniform(0.5, 2.5, 2)
+    _assert_executes_to_goal(_scenario(Rectangle(0, 0, 3, 3), [], start, goal), LatticeOptions(resolution=0.1, headings=headings))
+
+
+def _corridor(start, goal, walls=()) -> Scenario:
+    """Only the row y = 0.1 fits the footprint, and only at headings 0 and pi: no turning."""
+    sides = [Rectangle(0.0, 0.38, 2.0, 0.6), Rectangle(0.0, -0.4, 2.0, -0.18)]
+    return _scenario(Rectangle(0, 0, 2, 0.2), [*sides, *walls], start, goal)
+
+
+def test_blocked_final_motion_falls_back_to_the_nearest_cell_and_says_so():
+    # Reaching (0.53, 0.12, 0) means turning by 34 degrees first, which the corridor forbids.
+    result = lattice_search(_corridor([1.0, 0.1, 0.0], [0.53, 0.12, 0.0]))
+    assert result.status == "unreachable"
+    np.testing.assert_allclose(result.path[-1], [0.5, 0.1, 0.0], atol=1e-12)
+    assert result.goal_error == pytest.approx(math.hypot(0.03, 0.02))
+    assert "final motion from the lattice cell (0.5, 0.1) to the goal (0.53, 0.12) is blocked" in result.note
+
+
+def test_unreachable_goal_cell_but_the_goal_is_reached_from_the_closest_cell():
+    # The nose (0.35 ahead) hits the end wall at the goal's nearest cell x = 1.1, but not at the goal x = 1.07.
+    scenario = _corridor([0.5, 0.1, 0.0], [1.07, 0.1], walls=[Rectangle(1.43, -0.4, 2.0, 0.6)])
+    _assert_executes_to_goal(scenario)
+    np.testing.assert_allclose(lattice_search(scenario).path[-2], [1.0, 0.1, 0.0], atol=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("heading", "headings", "expected"),
+    [(0.0, 8, [0]), (0.3, 8, [0, 1]), (0.5, 8, [1, 0]), (-0.3, 8, [0, 7]), (2 * math.pi, 8, [0]), (3.0, 4, [2, 1])],
+)
+def test_lattice_heading_candidates_nearer_first(heading, headings, expected):
+    assert lattice_heading_candidates(heading, headings) == expected
+
+
+def _pebble_on_corner_arc(corner: np.ndarray, heading: float) -> Disk:
+    """A pebble where the footprint ``corner`` is when the robot at (1, 1) has ``heading``."""
+    rho, phi = float(np.hypot(*corner)), float(np.arctan2(corner[1], corner[0]))
+    return Disk(0.002, Pose2(1.0 + rho * math.cos(phi + heading), 1.0 + rho * math.sin(phi + heading)))
+
+
+@pytest.mark.parametrize(
+    ("pebbles", "expected"),
+    [
+        ((), 0),  # turn -0.3 rad to heading 0, the nearer one
+        ((0.15,), 1),  # the right front corner sweeps a pebble turning to 0: turn +0.49 rad to 45 degrees
+        ((0.15, 0.55), None),  # and the left front corner one turning to 45 degrees
+    ],
+)
+def test_start_turn_is_swept_and_falls_back_to_the_other_heading(pebbles, expected):
+    stones = [_pebble_on_corner_arc(FOOTPRINT[k], a) for k, a in zip((1, 3), pebbles)]
+    scenario = _scenario(Rectangle(0, 0, 2, 2), stones, [1.0, 1.0, 0.3], [1.6, 1.4])
+    oracle = FclFootprint(FOOTPRINT, scenario.obstacles, scenario.obstacle_names)
+    for k, blocked in ((0, len(pebbles) >= 1), (1, len(pebbles) >= 2)):  # the dense-sampled truth
+        turn = np.linspace(0.3, k * math.pi / 4, 400)
+        assert any(oracle.collides(np.array([1.0, 1.0, t])) for t in turn) == blocked
+    assert turn_onto_lattice(cspace_for(scenario), scenario.start, 8) == expected
+    result = lattice_search(scenario)
+    if expected is None:
+        assert result.status == "unreachable" and len(result.path) == 1 and "turn in place" in result.note
+    else:
+        np.testing.assert_allclose(result.path[1], [1.0, 1.0, expected * math.pi / 4], atol=1e-12)
+        _assert_executes_to_goal(scenario)
