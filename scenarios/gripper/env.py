@@ -2,27 +2,50 @@
 
 Format (plain text, whitespace-separated numbers, one record per line)::
 
+    # orientation: degrees                      <- optional header: degrees or radians
     # comment lines and blank lines are ignored; so is anything after '#'
     robot_x robot_y length_j12 length_j23 0     <- first record: the robot
     x y extent_x extent_y orientation           <- every later record: one obstacle box
 
-Extents are half-widths and the orientation is in radians, counter-clockwise
-from the world x axis. Errors name the file, the line and what was expected.
+Extents are half-widths; the orientation is counter-clockwise from the world
+x axis. Its unit is explicit when the caller passes one (the CLI's
+``--degrees``) or the file has the header line ``# orientation: degrees``
+(or ``radians``) before its first record; otherwise it is radians, and every
+orientation with |angle| > 2 pi gets a warning naming its line, since such a
+file most likely meant degrees. Errors name the file, the line and what was
+expected.
+
+The sample files are built in by name (``BUILTIN_ENVS``: ``empty``,
+``one_box``, ``cluttered``, ``disconnected``); ``resolve_gripper_env`` takes
+a name or a path.
 """
 
 from __future__ import annotations
 
+import logging
 import math
+import re
 from pathlib import Path
+from typing import Literal
 
 import numpy as np
 
-from motionlab.geometry.errors import GripperEnvError
+from motionlab.geometry.errors import GripperEnvError, InputError
 from motionlab.planning.gripper.grid import GripperEnv
 from motionlab.robots.gripper import Gripper
 
 DATA_DIR = Path(__file__).resolve().parent / "data"
 """Where the sample environment files ``gripper_*.env`` live."""
+
+logger = logging.getLogger(__name__)
+
+OrientationUnit = Literal["radians", "degrees"]
+
+BUILTIN_ENVS = {path.stem.removeprefix("gripper_"): path for path in sorted(DATA_DIR.glob("gripper_*.env"))}
+"""Built-in environment name -> its file: ``empty``, ``one_box``, ``cluttered``, ``disconnected``."""
+
+UNIT_HEADER = re.compile(r"#\s*orientation\s*:\s*(\S+)\s*$", re.IGNORECASE)
+"""The header line that declares the orientation unit, ``# orientation: degrees`` (or ``radians``)."""
 
 ROBOT_COLUMNS = ("robot_x", "robot_y", "length_j12", "length_j23", "0")
 OBSTACLE_COLUMNS = ("x", "y", "extent_x", "extent_y", "orientation")
@@ -50,17 +73,61 @@ def _parse_record(tokens: list[str], columns: tuple[str, ...], where: str) -> li
     return values
 
 
-def parse_gripper_env(text: str, source: str = "<string>") -> GripperEnv:
+def _declared_unit(lines: list[str], source: str) -> tuple[OrientationUnit, int] | None:
+    """The unit a header line declares before the first record, with its line number."""
+    for number, line in enumerate(lines, start=1):
+        if line.split("#", 1)[0].strip():
+            return None
+        match = UNIT_HEADER.match(line.strip())
+        if match:
+            unit = match.group(1).lower()
+            if unit not in ("radians", "degrees"):
+                raise GripperEnvError(f"{source}:{number}: orientation unit: expected 'degrees' or 'radians', got {match.group(1)!r}")
+            return unit, number  # type: ignore[return-value]
+    return None
+
+
+def _orientation_unit(lines: list[str], source: str, unit: OrientationUnit | None) -> OrientationUnit | None:
+    """The explicit unit: the caller's, else the header's; None when neither says."""
+    if unit is not None and unit not in ("radians", "degrees"):
+        raise InputError(f"orientation unit: expected 'radians' or 'degrees', got {unit!r}")
+    declared = _declared_unit(lines, source)
+    if declared is not None and unit is not None and declared[0] != unit:
+        raise GripperEnvError(
+            f"{source}:{declared[1]}: orientation unit: the file says {declared[0]} but {unit} was asked for"
+        )
+    return unit if unit is not None else (None if declared is None else declared[0])
+
+
+def parse_gripper_env(text: str, source: str = "<string>", unit: OrientationUnit | None = None) -> GripperEnv:
     """Parse the text of an environment file; ``source`` names it in errors.
+
+    Parameters
+    ----------
+    text
+        The file's contents.
+    source
+        The file name used in errors and warnings.
+    unit
+        Orientation unit, ``"radians"`` or ``"degrees"``; None takes the file's
+        header line, else radians with a warning for every |angle| > 2 pi.
+
+    Returns
+    -------
+    GripperEnv
+        Obstacle orientations in radians.
 
     Raises
     ------
     GripperEnvError
         On a wrong column count, a non-number, NaN/inf, a non-positive length or
-        extent, or a file without a robot line; the message is ``source:line: ...``.
+        extent, a file without a robot line, or a header unit that is unknown or
+        contradicts ``unit``; the message is ``source:line: ...``.
     """
+    lines = text.splitlines()
+    explicit = _orientation_unit(lines, source, unit)
     records = []
-    for number, line in enumerate(text.splitlines(), start=1):
+    for number, line in enumerate(lines, start=1):
         tokens = line.split("#", 1)[0].split()
         if tokens:
             records.append((number, tokens))
@@ -71,6 +138,15 @@ def parse_gripper_env(text: str, source: str = "<string>") -> GripperEnv:
     robot_line, robot_tokens = records[0]
     x, y, length_12, length_23, _ = _parse_record(robot_tokens, ROBOT_COLUMNS, f"{source}:{robot_line}")
     rows = [_parse_record(tokens, OBSTACLE_COLUMNS, f"{source}:{n}") for n, tokens in records[1:]]
+    for (number, _), row in zip(records[1:], rows):
+        if explicit is None and abs(row[4]) > 2.0 * math.pi:
+            logger.warning(
+                "%s:%d: orientation %g has |angle| > 2 pi and the file declares no unit, so it is read as radians; "
+                "if it means degrees, add the header line '# orientation: degrees' or pass --degrees",
+                source, number, row[4],
+            )
+        if explicit == "degrees":
+            row[4] = math.radians(row[4])
     names = tuple(f"obstacle {k} (line {n})" for k, (n, _) in enumerate(records[1:]))
     return GripperEnv(
         Gripper(x, y, length_12, length_23),
@@ -80,8 +156,8 @@ def parse_gripper_env(text: str, source: str = "<string>") -> GripperEnv:
     )
 
 
-def load_gripper_env(path: str | Path) -> GripperEnv:
-    """Read an environment file.
+def load_gripper_env(path: str | Path, unit: OrientationUnit | None = None) -> GripperEnv:
+    """Read an environment file; ``unit`` as in ``parse_gripper_env``.
 
     Raises
     ------
@@ -99,9 +175,30 @@ def load_gripper_env(path: str | Path) -> GripperEnv:
         text = path.read_text(encoding="utf-8")
     except UnicodeDecodeError as error:
         raise GripperEnvError(f"{path}: expected UTF-8 text ({error.reason} at byte {error.start})") from None
-    return parse_gripper_env(text, str(path))
+    return parse_gripper_env(text, str(path), unit)
 
 
 def sample_env_paths() -> list[Path]:
     """The sample environment files shipped in ``scenarios/gripper/data``, sorted by name."""
-    return sorted(DATA_DIR.glob("gripper_*.env"))
+    return list(BUILTIN_ENVS.values())
+
+
+def resolve_gripper_env(name_or_path: str | Path, unit: OrientationUnit | None = None) -> GripperEnv:
+    """A built-in environment by name (``BUILTIN_ENVS``), else an environment file by path.
+
+    Raises
+    ------
+    FileNotFoundError
+        If it is neither a built-in name nor an existing file (the message lists the names).
+    GripperEnvError
+        On malformed content (see ``parse_gripper_env``).
+    """
+    text = str(name_or_path)
+    if text in BUILTIN_ENVS:
+        return load_gripper_env(BUILTIN_ENVS[text], unit)
+    path = Path(name_or_path)
+    if path.exists():
+        return load_gripper_env(path, unit)
+    raise FileNotFoundError(
+        f"{text}: neither a built-in environment ({', '.join(BUILTIN_ENVS)}) nor an environment file"
+    )

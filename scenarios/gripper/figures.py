@@ -14,11 +14,14 @@ from matplotlib.axes import Axes
 from matplotlib.colors import ListedColormap
 from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
+from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+from numpy.typing import NDArray
 
 from motionlab.geometry.obb import shapes_from_boxes
 from motionlab.planning.gripper.grid import FREE, SELF, CSpaceGrid, GripperEnv, cspace_grid
+from motionlab.planning.gripper.surface import free_surface
 from motionlab.robots.gripper import BOX_NAMES, FINGER_HALF_LENGTH, HALF_WIDTH, PALM_HALF_LENGTH, Gripper
-from motionlab.scenarios.gripper.env import DATA_DIR, load_gripper_env
+from motionlab.scenarios.gripper.env import BUILTIN_ENVS, load_gripper_env
 
 BOX_COLORS = {
     "link1": "tab:blue", "link2": "tab:orange", "palm": "tab:green", "finger_left": "tab:olive", "finger_right": "tab:olive"
@@ -64,30 +67,82 @@ def save_geometry_figure(path: str | Path, robot: Gripper, q: Sequence[float]) -
     return out
 
 
+SLICE_COLORS = ListedColormap(["white", "tab:red", "0.45"])
+"""Slice colours: free, self-collision, obstacle."""
+
+SURFACE_POINTS = 32
+"""Grid points per axis, at most, of the free-space surface drawn in ``cspace.png`` (drawing cost grows with its cube)."""
+
+
+def _draw_workspace(ax: Axes, env: GripperEnv, q: Sequence[float] = (0.4, 0.9, -0.6)) -> None:
+    draw_env(ax, env)
+    draw_robot(ax, env.robot, q, labels=False)
+    reach = env.robot.reach
+    ax.set_xlim(env.robot.base_x - reach, env.robot.base_x + reach)
+    ax.set_ylim(env.robot.base_y - reach, env.robot.base_y + reach)
+    ax.set_aspect("equal")
+    ax.set_title(f"{env.name}", fontsize=9)
+
+
+def _draw_slice(ax: Axes, grid: CSpaceGrid, k: int) -> None:
+    """The (q1, q2) label slice at q3 index ``k``: white free, red self-collision, grey obstacle."""
+    kinds = np.where(grid.labels[:, :, k] == FREE, 0, np.where(grid.labels[:, :, k] == SELF, 1, 2))
+    turn = 2 * math.pi
+    ax.imshow(kinds.T, origin="lower", extent=(0, turn, 0, turn), cmap=SLICE_COLORS, vmin=0, vmax=2, interpolation="nearest")
+    ax.set_xlabel("q1 (rad)")
+    ax.set_ylabel("q2 (rad)")
+    ax.set_title(f"q3 = {grid.axes()[2][k]:.2f}: white free, red self, grey obstacle", fontsize=8)
+
+
 def save_slices_figure(path: str | Path, env: GripperEnv, grid: CSpaceGrid, q3_indices: Sequence[int]) -> Path:
     """Write a PNG: the workspace, then (q1, q2) label slices of ``grid`` at the given q3 indices."""
     out = Path(path)
     fig = Figure(figsize=(3.3 * (1 + len(q3_indices)), 3.4), dpi=80)
     axes = fig.subplots(1, 1 + len(q3_indices))
-    draw_env(axes[0], env)
-    draw_robot(axes[0], env.robot, (0.4, 0.9, -0.6), labels=False)
-    reach = env.robot.reach
-    axes[0].set_xlim(env.robot.base_x - reach, env.robot.base_x + reach)
-    axes[0].set_ylim(env.robot.base_y - reach, env.robot.base_y + reach)
-    axes[0].set_aspect("equal")
-    axes[0].set_title(f"{env.name}", fontsize=9)
-    # colour index: 0 free, 1 self, 2 obstacle
-    kinds = np.where(grid.labels == FREE, 0, np.where(grid.labels == SELF, 1, 2))
-    cmap = ListedColormap(["white", "tab:red", "0.45"])
-    a3 = grid.axes()[2]
+    _draw_workspace(axes[0], env)
     for ax, k in zip(axes[1:], q3_indices):
-        turn = 2 * math.pi
-        ax.imshow(
-            kinds[:, :, k].T, origin="lower", extent=(0, turn, 0, turn), cmap=cmap, vmin=0, vmax=2, interpolation="nearest"
+        _draw_slice(ax, grid, k)
+    fig.tight_layout()
+    fig.savefig(out)
+    return out
+
+
+def resampled_free(grid: CSpaceGrid, points: int = SURFACE_POINTS) -> NDArray[np.bool_]:
+    """The free grid at no more than ``points`` evenly spaced angles per axis (nearest grid point).
+
+    Point j of an axis with n grid points and m = min(n, points) samples is
+    grid point round(j n / m), within half a grid step of the angle 2 pi j / m.
+    """
+    picks = [np.round(np.arange(min(n, points)) * n / min(n, points)).astype(int) % n for n in grid.resolution]
+    return grid.free[np.ix_(*picks)]
+
+
+def save_cspace_figure(path: str | Path, env: GripperEnv, grid: CSpaceGrid, slices: int = 3) -> Path:
+    """Write ``cspace.png``: the workspace, ``slices`` (q1, q2) label slices, and the free-space surface.
+
+    The surface is the marching-cubes boundary of free space
+    (``motionlab.planning.gripper.surface.free_surface``) of the grid
+    resampled to at most ``SURFACE_POINTS`` angles per axis, in the cube
+    [0, 2 pi]^3 (rad).
+    """
+    out = Path(path)
+    fig = Figure(figsize=(3.4 * (2.5 + slices), 3.9), dpi=80)
+    cells = fig.add_gridspec(1, 2 + slices, width_ratios=[1.0] * (1 + slices) + [1.5])
+    _draw_workspace(fig.add_subplot(cells[0]), env)
+    n3 = grid.resolution[2]
+    for i, k in enumerate(np.round(np.arange(slices) * n3 / slices).astype(int) % n3):
+        _draw_slice(fig.add_subplot(cells[1 + i]), grid, int(k))
+    ax3 = fig.add_subplot(cells[1 + slices], projection="3d")
+    coarse = resampled_free(grid)
+    mesh = free_surface(coarse) if min(coarse.shape) >= 2 else None
+    if mesh is not None and len(mesh.faces):
+        ax3.add_collection3d(
+            Poly3DCollection(mesh.vertices[mesh.faces], facecolors="tab:cyan", alpha=0.6, shade=True)
         )
-        ax.set_xlabel("q1 (rad)")
-        ax.set_ylabel("q2 (rad)")
-        ax.set_title(f"q3 = {a3[k]:.2f}: white free, red self, grey obstacle", fontsize=8)
+    turn = 2 * math.pi
+    ax3.set(xlim=(0, turn), ylim=(0, turn), zlim=(0, turn), xlabel="q1 (rad)", ylabel="q2 (rad)", zlabel="q3 (rad)")
+    ax3.set_box_aspect((1, 1, 1), zoom=0.85)
+    ax3.set_title(f"free-space boundary ({'x'.join(str(n) for n in coarse.shape)} resampled grid)", fontsize=8)
     fig.tight_layout()
     fig.savefig(out)
     return out
@@ -95,7 +150,7 @@ def save_slices_figure(path: str | Path, env: GripperEnv, grid: CSpaceGrid, q3_i
 
 def docs_pictures(directory: Path) -> list[Path]:
     """The README pictures: ``gripper_geometry.png`` and ``gripper_cspace_slices.png`` in ``directory``."""
-    env = load_gripper_env(DATA_DIR / "gripper_cluttered.env")
+    env = load_gripper_env(BUILTIN_ENVS["cluttered"])
     geometry = save_geometry_figure(directory / "gripper_geometry.png", env.robot, (0.5, 0.8, -0.6))
     grid = cspace_grid(env, (120, 120, 8))
     return [geometry, save_slices_figure(directory / "gripper_cspace_slices.png", env, grid, (0, 2, 4))]

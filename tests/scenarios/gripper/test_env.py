@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from motionlab.geometry.errors import InputError
-from motionlab.scenarios.gripper.env import load_gripper_env, parse_gripper_env, sample_env_paths
+from motionlab.scenarios.gripper.env import BUILTIN_ENVS, load_gripper_env, parse_gripper_env, resolve_gripper_env, sample_env_paths
 
 ROBOT_LINE = "0 0 2.0 1.5 0"
 
@@ -78,3 +78,65 @@ def test_binary_file_rejected(tmp_path: Path) -> None:
     with pytest.raises(InputError, match="expected UTF-8 text"):
         load_gripper_env(path)
 
+
+
+OBSTACLE_45 = f"{ROBOT_LINE}\n# x y extent_x extent_y orientation\n2 0 0.5 0.3 45\n"
+
+
+@pytest.mark.parametrize(
+    ("text", "unit"),
+    [
+        ("# orientation: degrees\n" + OBSTACLE_45, None),  # the header says degrees
+        ("#Orientation:DEGREES\n" + OBSTACLE_45, None),  # case and spacing do not matter
+        (OBSTACLE_45, "degrees"),  # the caller says degrees (the CLI's --degrees)
+        ("# orientation: degrees\n" + OBSTACLE_45, "degrees"),  # both agree
+    ],
+)
+def test_degrees_are_converted_to_radians(text: str, unit: str | None, caplog: pytest.LogCaptureFixture) -> None:
+    env = parse_gripper_env(text, "deg.env", unit)
+    assert env.obstacles[0, 4] == pytest.approx(np.pi / 4)
+    assert not caplog.records
+
+
+def test_large_angle_without_a_unit_warns_naming_the_line(caplog: pytest.LogCaptureFixture) -> None:
+    text = f"{ROBOT_LINE}\n1 2 0.5 0.25 6.2\n\n3 2 0.5 0.25 -7\n2 0 0.5 0.3 45\n"
+    env = parse_gripper_env(text, "cell.env")
+    np.testing.assert_array_equal(env.obstacles[:, 4], [6.2, -7.0, 45.0])  # still read as radians
+    warned = [r.getMessage() for r in caplog.records if r.levelname == "WARNING"]
+    assert len(warned) == 2
+    assert warned[0].startswith("cell.env:4: orientation -7 has |angle| > 2 pi")
+    assert warned[1].startswith("cell.env:5: orientation 45 ") and "--degrees" in warned[1]
+
+
+def test_an_explicit_radians_header_silences_the_warning(caplog: pytest.LogCaptureFixture) -> None:
+    env = parse_gripper_env("# orientation: radians\n" + OBSTACLE_45, "rad.env")
+    assert env.obstacles[0, 4] == 45.0 and not caplog.records
+
+
+@pytest.mark.parametrize(
+    ("text", "unit", "expected"),
+    [
+        ("# orientation: gradians\n" + OBSTACLE_45, None, "bad.env:1: orientation unit: expected 'degrees' or 'radians', got 'gradians'"),
+        ("# c\n# orientation: radians\n" + OBSTACLE_45, "degrees", "bad.env:2: orientation unit: the file says radians but degrees was asked for"),
+    ],
+)
+def test_bad_or_contradicting_unit_header(text: str, unit: str | None, expected: str) -> None:
+    with pytest.raises(InputError) as error:
+        parse_gripper_env(text, "bad.env", unit)
+    assert str(error.value) == expected
+
+
+def test_a_unit_line_after_the_first_record_is_only_a_comment(caplog: pytest.LogCaptureFixture) -> None:
+    env = parse_gripper_env(f"{ROBOT_LINE}\n# orientation: degrees\n2 0 0.5 0.3 0.5\n", "late.env")
+    assert env.obstacles[0, 4] == 0.5
+
+
+def test_builtin_names_and_paths_resolve(tmp_path: Path) -> None:
+    assert set(BUILTIN_ENVS) == {"empty", "one_box", "cluttered", "disconnected"}
+    by_name = resolve_gripper_env("one_box")
+    by_path = load_gripper_env(BUILTIN_ENVS["one_box"])
+    np.testing.assert_array_equal(by_name.obstacles, by_path.obstacles)
+    assert by_name.name == "gripper_one_box"
+    names = r"\(cluttered, disconnected, empty, one_box\)"
+    with pytest.raises(FileNotFoundError, match=rf"^nope: neither a built-in environment {names} nor an environment file$"):
+        resolve_gripper_env("nope")
