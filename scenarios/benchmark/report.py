@@ -7,6 +7,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from motionlab.scenarios.benchmark.comparison import comparison_section
 from motionlab.scenarios.benchmark.stats import ConfigSummary, Quartiles
 
 METRICS = """\
@@ -119,7 +120,7 @@ def console_table(summaries: Sequence[ConfigSummary]) -> str:
 
 
 def write_report(summaries: Sequence[ConfigSummary], inputs: ReportInputs, path: Path) -> Path:
-    """Write report.md: setup, summary table, plots, viewer links and the metric definitions."""
+    """Write report.md: setup, summary table, the comparison, plots, viewer links and the metric definitions."""
     lines = [
         "# motionlab benchmark report",
         "",
@@ -138,6 +139,7 @@ def write_report(summaries: Sequence[ConfigSummary], inputs: ReportInputs, path:
     if infeasible:
         solved = sum(s.successes for s in summaries if s.scenario in inputs.infeasible)
         lines += [f"Infeasible by construction: {', '.join(infeasible)} ({solved} runs returned a path; expected 0).", ""]
+    lines += [comparison_section(summaries)]
     if inputs.plots:
         lines += ["## Plots", ""]
         for file, caption in inputs.plots:

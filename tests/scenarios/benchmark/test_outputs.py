@@ -122,3 +122,13 @@ def test_report_plots_and_viewer_pages(bench_dir: Path) -> None:
         assert f"]({png})" in report
     assert (bench_dir / "best_empty.html").exists() and not (bench_dir / "best_barrier.html").exists()
     assert "best_empty.html" in report
+
+
+def test_report_comparison_is_the_one_derived_from_its_table(bench_dir: Path, bench_records: list[RunRecord]) -> None:
+    from motionlab.scenarios.benchmark.comparison import comparison_section
+    from motionlab.scenarios.benchmark.stats import summarize
+
+    report = (bench_dir / "report.md").read_text()
+    section = comparison_section(summarize(bench_records))
+    assert section in report and report.index("## Summary") < report.index("## Comparison") < report.index("## Metrics")
+    assert "### barrier\n\n- No configuration found a path" in section
