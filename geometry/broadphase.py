@@ -34,6 +34,7 @@ Bounds, with r the fleet's smallest inradius, when no vehicles collide:
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import fcl
@@ -225,6 +226,27 @@ class SpatialGrid:
                 f"circumradius {fleet.circumradius} m"
             )
         return _narrow_phase(fleet, pose_array, *self._candidates(pose_array[:, :2]))
+
+
+def naive_segment_tests(vertex_counts: Sequence[int] | IntArray) -> int:
+    """Segment tests the naive all-pairs check makes on N polygons with ``vertex_counts`` (m_1, ..., m_N).
+
+    Every one of the N (N - 1) / 2 pairs is tested edge pair by edge pair
+    (``motionlab.geometry.polygons.polygons_collide``: m_i m_j segment tests), so
+    the total is sum_{i<j} m_i m_j = ((sum m)^2 - sum m^2) / 2, which is
+    N (N - 1) m^2 / 2 when every polygon has m vertices. Containment tests
+    (at most 2 per pair) and prefilters are not counted.
+
+    Raises
+    ------
+    InputError
+        If a count is not an integer >= 3.
+    """
+    counts = np.asarray(vertex_counts)
+    if counts.ndim != 1 or not np.issubdtype(counts.dtype, np.integer) or np.any(counts < 3):
+        raise InputError(f"vertex_counts: expected a list of integers >= 3 (polygon vertex counts), got {vertex_counts!r}")
+    total, squares = int(counts.sum()), int(np.square(counts.astype(object)).sum())
+    return (total * total - squares) // 2
 
 
 def all_pairs_collisions(fleet: Fleet, poses: NDArray[np.float64]) -> CollisionPairs:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -10,7 +11,14 @@ import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from motionlab.geometry.broadphase import FclBroadphase, SpatialGrid, all_pairs_collisions, fcl_manager_collisions
+from motionlab.geometry.broadphase import (
+    FclBroadphase,
+    SpatialGrid,
+    all_pairs_collisions,
+    fcl_manager_collisions,
+    naive_segment_tests,
+)
+from motionlab.geometry.polygons import polygons_collide
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.vehicles import Fleet, VehicleShape
 
@@ -150,3 +158,20 @@ def test_all_pairs_gives_the_same_answer_in_small_blocks(monkeypatch) -> None:
     blocked = all_pairs_collisions(fleet, poses)
     np.testing.assert_array_equal(blocked.pairs, whole.pairs)
     assert blocked.candidates == whole.candidates == 300 * 299 // 2
+
+
+def test_naive_segment_tests_counts_every_edge_pair_of_every_polygon_pair() -> None:
+    """Oracle: sum polygons_collide's own segment_tests over all pairs of real vehicle polygons."""
+    shapes = [VehicleShape.rectangle(4.5, 1.8), VehicleShape(np.array([[-2, -1], [2, -1], [2.5, 0], [2, 1], [-2, 1]]), "van")]
+    kinds = np.array([0, 1, 1, 0, 1, 0, 0])
+    fleet = Fleet.of(shapes, kinds)
+    polygons = [fleet.polygons(np.array([[10.0 * k, 0.0, 0.0]]))[0, : fleet.counts[k]] for k in range(len(kinds))]
+    counted = sum(polygons_collide(p, q).segment_tests for p, q in itertools.combinations(polygons, 2))
+    assert naive_segment_tests(fleet.counts) == counted == sum(a * b for a, b in itertools.combinations(fleet.counts, 2))
+    assert naive_segment_tests([6] * 300) == 300 * 299 // 2 * 36
+
+
+@pytest.mark.parametrize("bad", [[2, 4], [4.0, 4.0], [[4, 4]]])
+def test_naive_segment_tests_rejects_non_polygon_counts(bad) -> None:
+    with pytest.raises(InputError, match="vertex_counts: expected a list of integers >= 3"):
+        naive_segment_tests(bad)
