@@ -165,7 +165,8 @@ def test_naive_segment_tests_counts_every_edge_pair_of_every_polygon_pair() -> N
     shapes = [VehicleShape.rectangle(4.5, 1.8), VehicleShape(np.array([[-2, -1], [2, -1], [2.5, 0], [2, 1], [-2, 1]]), "van")]
     kinds = np.array([0, 1, 1, 0, 1, 0, 0])
     fleet = Fleet.of(shapes, kinds)
-    polygons = [fleet.polygons(np.array([[10.0 * k, 0.0, 0.0]]))[0, : fleet.counts[k]] for k in range(len(kinds))]
+    poses = np.column_stack([10.0 * np.arange(len(kinds)), np.zeros((len(kinds), 2))])
+    polygons = [placed[:count] for placed, count in zip(fleet.polygons(poses), fleet.counts)]
     counted = sum(polygons_collide(p, q).segment_tests for p, q in itertools.combinations(polygons, 2))
     assert naive_segment_tests(fleet.counts) == counted == sum(a * b for a, b in itertools.combinations(fleet.counts, 2))
     assert naive_segment_tests([6] * 300) == 300 * 299 // 2 * 36
