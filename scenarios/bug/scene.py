@@ -33,7 +33,8 @@ def bug_scene(world: BugWorld, results: Sequence[BugResult], title: str, frames:
     for k, result in enumerate(results):
         name, color = result.algorithm, PATH_COLORS.get(result.algorithm, PURPLE)
         lift = 0.002 * height * (k + 1)  # overlapping paths stay visible
-        viewer.add_mesh(f"workspace/paths/{name}", ribbon_mesh(result.path, 0.6 * radius, lift), color=color)
+        if result.length > 0.0:  # a run that starts at its goal has nothing to draw but the robot
+            viewer.add_mesh(f"workspace/paths/{name}", ribbon_mesh(result.path, 0.6 * radius, lift), color=color)
         if result.cycle is not None:
             viewer.add_mesh(f"workspace/paths/{name}_cycle", ribbon_mesh(result.cycle, 0.3 * radius, 2 * lift), color=CYCLE_COLOR)
         viewer.add_shape(f"workspace/robots/{name}", Disk(radius), color=color, z=0.5 * height, height=height)

@@ -61,3 +61,14 @@ def test_binary_world_file_is_a_one_line_error_naming_the_file(capsys, tmp_path:
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1
     assert f"{binary}: not a UTF-8 text world file (byte 17 is 0x89)" in err
+
+
+@pytest.mark.parametrize("algorithm", ["bug_a", "bug1", "bug2"])
+def test_start_equal_to_goal_is_reached_at_once(capsys, tmp_path: Path, algorithm: str) -> None:
+    world = tmp_path / "here.world"
+    world.write_text("bounds 0 0 20 10\nstart 1 5\ngoal 1 5\npolygon wall 8 2 12 2 12 8 8 8\n", encoding="utf-8")
+    assert main(["bug", "--world", str(world), "--algorithm", algorithm, "--out", str(tmp_path), "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["status"] == "reached" and summary["length"] == 0.0 and summary["hits"] == 0
+    assert np.all(np.array(summary["path"]) == [1.0, 5.0])
+    assert (tmp_path / f"bug_here_{algorithm}.html").stat().st_size > 10_000
