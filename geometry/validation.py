@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Sequence
 from typing import Any
 
@@ -12,7 +13,7 @@ from numpy.typing import NDArray
 from motionlab.geometry.errors import InputError
 
 
-def _short(value: Any, limit: int = 60) -> str:
+def short_repr(value: Any, limit: int = 60) -> str:
     """A one-line, length-limited repr for error messages."""
     text = " ".join(repr(value).split())
     return text if len(text) <= limit else text[: limit - 3] + "..."
@@ -29,14 +30,45 @@ def _has_bool(value: Any) -> bool:
     return False
 
 
+def _is_real_number(value: Any) -> bool:
+    """Whether ``value`` is a real number: a Python or numpy int or float (or a 0-d array of one), not a bool or a string."""
+    if isinstance(value, np.ndarray):
+        return value.ndim == 0 and value.dtype.kind in "iuf"
+    return isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, (bool, np.bool_))
+
+
 def finite_float(value: Any, field: str) -> float:
-    """Return ``value`` as a finite float or raise naming ``field``."""
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        raise InputError(f"{field}: expected a number, got {_short(value)}") from None
-    if isinstance(value, bool) or not math.isfinite(number):
-        raise InputError(f"{field}: expected a finite number, got {_short(value)}")
+    """Return ``value`` as a finite float or raise naming ``field``.
+
+    Python and numpy integers and floats are accepted; booleans and strings
+    (even ``"0.2"``) are not: a file or caller that writes a number as text
+    has made a mistake worth reporting.
+    """
+    if not _is_real_number(value):
+        raise InputError(f"{field}: expected a number, got {short_repr(value)}")
+    number = float(value)
+    if not math.isfinite(number):
+        raise InputError(f"{field}: expected a finite number, got {short_repr(value)}")
+    return number
+
+
+_DECIMAL = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
+_NON_FINITE = frozenset({"nan", "inf", "infinity"})
+
+
+def decimal_number(text: str, field: str) -> float:
+    """A number written in a text file (``3``, ``-0.5``, ``1e-3``) as a finite float, or raise naming ``field``.
+
+    Only plain decimal notation is accepted: not ``nan``, ``inf``, ``0x10``,
+    ``1_000`` or words, which Python's ``float`` would take or misread.
+    """
+    if isinstance(text, str) and text.lstrip("+-").lower() in _NON_FINITE:
+        raise InputError(f"{field}: expected a finite number, got {short_repr(text)}")
+    if not isinstance(text, str) or _DECIMAL.fullmatch(text) is None:
+        raise InputError(f"{field}: expected a decimal number, got {short_repr(text)}")
+    number = float(text)
+    if not math.isfinite(number):  # e.g. 1e400
+        raise InputError(f"{field}: expected a finite number, got {short_repr(text)}")
     return number
 
 
@@ -57,18 +89,33 @@ def positive_float(value: Any, field: str) -> float:
     """Return ``value`` as a finite float > 0 or raise naming ``field``."""
     number = finite_float(value, field)
     if number <= 0.0:
-        raise InputError(f"{field}: expected a positive number, got {_short(value)}")
+        raise InputError(f"{field}: expected a positive number, got {short_repr(value)}")
     return number
 
 
+def numeric_array(value: Any, field: str) -> NDArray[np.float64]:
+    """``value`` (a number or nested sequence of numbers, any shape) as a new float array; NaN and inf are kept.
+
+    Raises
+    ------
+    InputError
+        Naming ``field`` for booleans, strings, ragged nesting or other non-numbers.
+    """
+    return _float_array(value, field, copy=True)
+
+
 def _float_array(value: Any, field: str, copy: bool) -> NDArray[np.float64]:
-    """``value`` as a float array (a copy if ``copy``), refusing booleans and non-numbers."""
+    """``value`` as a float array (a copy if ``copy``), refusing booleans, strings and other non-numbers."""
     if _has_bool(value):
-        raise InputError(f"{field}: expected numbers, got a boolean in {_short(value)}")
+        raise InputError(f"{field}: expected numbers, got a boolean in {short_repr(value)}")
     try:
-        return np.array(value, dtype=float) if copy else np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError(f"{field}: expected numbers, got {_short(value)}") from None
+        raw = np.asarray(value)
+    except (TypeError, ValueError):  # ragged nesting
+        raise InputError(f"{field}: expected numbers, got {short_repr(value)}") from None
+    numeric = raw.dtype.kind in "iuf" or (raw.dtype.kind == "O" and all(_is_real_number(v) for v in raw.ravel()))
+    if not numeric:
+        raise InputError(f"{field}: expected numbers, got {short_repr(value)}")
+    return np.array(raw, dtype=float) if copy else np.asarray(raw, dtype=float)
 
 
 def _require_finite(array: NDArray[np.float64], field: str) -> NDArray[np.float64]:
@@ -113,3 +160,33 @@ def finite_points(value: Any, field: str, last_axis: int) -> NDArray[np.float64]
     if array.ndim == 0 or array.shape[-1] != last_axis:
         raise InputError(f"{field}: expected an array of shape (..., {last_axis}), got shape {array.shape}")
     return _require_finite(array, field)
+
+
+MAX_COORDINATE = 1e6
+"""Largest magnitude of a coordinate, length or bound that a file or command line may give (workspace units).
+
+Beyond it the relative tolerances of the geometry (about 1e-9 of the world's
+size) approach the spacing of float64 numbers, and sizes like 1e308 overflow
+to inf in the first product. Inside it every check keeps ~7 significant digits
+of headroom.
+"""
+
+
+def bounded_float(value: Any, field: str, limit: float = MAX_COORDINATE) -> float:
+    """``finite_float(value, field)`` at most ``limit`` in magnitude; raises naming ``field`` and the limit."""
+    return float(bounded_array([finite_float(value, field)], field, (1,), limit)[0])
+
+
+def bounded_array(value: Any, field: str, shape: Sequence[int | None], limit: float = MAX_COORDINATE) -> NDArray[np.float64]:
+    """``finite_array(value, field, shape)`` whose every entry is at most ``limit`` in magnitude.
+
+    Raises
+    ------
+    InputError
+        As ``finite_array``, or naming ``field`` and the limit for an entry beyond it.
+    """
+    array = finite_array(value, field, shape)
+    beyond = np.flatnonzero(np.abs(array) > limit)
+    if len(beyond):
+        raise InputError(f"{field}: expected numbers within +-{limit:.0e}, got {array.ravel()[beyond[0]]:g}".replace("e+0", "e"))
+    return array

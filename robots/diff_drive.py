@@ -30,7 +30,7 @@ import numpy as np
 from motionlab.geometry.shapes import ConvexPolygon, Pose2
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import finite_array, finite_float, positive_float
+from motionlab.geometry.validation import short_repr, finite_array, finite_float, numeric_array, positive_float
 
 Command = tuple[float, float, float]
 """One piecewise-constant wheel command ``(vl, vr, dt)`` in rad/s, rad/s, s."""
@@ -233,9 +233,9 @@ class DiffDrive:
         a NaN heading); it is returned with ``theta = NaN``.
         """
         try:
-            array = np.asarray(q, dtype=float).reshape(-1)
-        except (TypeError, ValueError):
-            raise InputError(f"{field}: expected [x, y, theta], got {q!r}") from None
+            array = numeric_array(q, field).reshape(-1)
+        except InputError:
+            raise InputError(f"{field}: expected [x, y, theta], got {short_repr(q)}") from None
         free_allowed = field == "goal"
         if free_allowed and array.size == 2:
             array = np.append(array, np.nan)

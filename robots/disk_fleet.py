@@ -14,7 +14,7 @@ from numpy.typing import NDArray
 
 from motionlab.geometry.shapes import Disk, Pose2, Rectangle
 from motionlab.geometry.errors import InputError
-from motionlab.geometry.validation import finite_array
+from motionlab.geometry.validation import short_repr, finite_array, numeric_array
 
 
 @dataclass(frozen=True, eq=False)
@@ -46,10 +46,10 @@ class DiskFleet:
     def centers(self, q: NDArray[np.float64] | Sequence[Sequence[float]], field: str = "configuration") -> NDArray[np.float64]:
         """Validate a configuration given as (N, 2) or (2N,) and return it as (N, 2)."""
         try:
-            array = np.asarray(q, dtype=float)
-        except (TypeError, ValueError):
+            array = numeric_array(q, field)
+        except InputError:
             raise InputError(
-                f"{field}: expected {self.count} points of 2 coordinates ({self.dimension} numbers), got {q!r}"
+                f"{field}: expected {self.count} points of 2 coordinates ({self.dimension} numbers), got {short_repr(q)}"
             ) from None
         if array.size != self.dimension:
             raise InputError(

@@ -13,7 +13,8 @@ Coordinates are workspace units::
 ``polygon NAME x1 y1 x2 y2 ...`` is a simple polygon (convex or not, at least
 three vertices, either orientation). ``hole NAME ...`` cuts a hole in an
 earlier polygon of that name. ``bounds``, ``start`` and ``goal`` appear
-exactly once. Every error names the file, the line and the field, e.g.
+exactly once. Numbers are plain decimals (``3``, ``-0.5``, ``1e-3``; not ``nan``
+or ``inf``) within +-1e6. Every error names the file, the line and the field, e.g.
 ``trap.world:4: polygon 'u': not simple: edges 0 and 2 intersect``.
 """
 
@@ -26,8 +27,9 @@ import numpy as np
 
 from motionlab.geometry.shapes import Rectangle
 from motionlab.geometry.errors import InputError, WorldFileError
-from motionlab.geometry.validation import finite_array
+from motionlab.geometry.validation import bounded_array, decimal_number
 from motionlab.planning.bug.world import BugObstacle, BugWorld
+from motionlab.scenarios.problems.input_file import read_input_text
 
 DATA = Path(__file__).parent / "data"
 
@@ -49,13 +51,10 @@ class _Polygon:
 
 def _numbers(words: list[str], where: str, item: str, count: int | None) -> np.ndarray:
     try:
-        values = [float(w) for w in words]
-    except ValueError:
-        raise WorldFileError(f"{where}: {item}: expected numbers, got {' '.join(words)!r}") from None
-    if count is not None and len(values) != count:
-        raise WorldFileError(f"{where}: {item}: expected {count} numbers, got {len(values)}")
-    try:
-        return finite_array(values, item, (len(values),))
+        values = [decimal_number(w, item) for w in words]
+        if count is not None and len(values) != count:
+            raise InputError(f"{item}: expected {count} numbers, got {len(values)}")
+        return bounded_array(values, item, (len(values),))
     except InputError as error:
         raise WorldFileError(f"{where}: {error}") from None
 
@@ -146,16 +145,11 @@ def load_world(path: str | Path) -> BugWorld:
     FileNotFoundError
         If the file does not exist.
     WorldFileError
-        If it is not UTF-8 text (message names the file) or malformed
-        (message names file, line and field).
+        If it is not a regular file of at most 16 MiB of UTF-8 text (the
+        message names the file) or malformed (file, line and field).
     """
     file = Path(path)
-    if not file.is_file():
-        raise FileNotFoundError(f"{file}: no such world file")
-    try:
-        text = file.read_text(encoding="utf-8")
-    except UnicodeDecodeError as error:
-        raise WorldFileError(f"{file}: not a UTF-8 text world file (byte {error.start} is {error.object[error.start]:#04x})") from None
+    text = read_input_text(file, "world file", WorldFileError)
     return parse_world(text, file.name)
 
 

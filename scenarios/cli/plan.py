@@ -93,8 +93,8 @@ def show(args: argparse.Namespace, viewer: Viewer) -> None:
         print(f"live viewer could not start ({error}); open the static page instead: {page}", file=out)
         return
     with server:
-        print(f"live viewer: {server.url}  (Ctrl-C to stop)", file=out, flush=True)
-        try:
+        try:  # the announcement is inside: a Ctrl-C or SIGTERM right after it still ends here
+            print(f"live viewer: {server.url}  (Ctrl-C to stop)", file=out, flush=True)
             server.wait()
         except KeyboardInterrupt:
             print("live viewer stopped", file=out)

@@ -12,8 +12,8 @@ x axis. Its unit is explicit when the caller passes one (the CLI's
 ``--degrees``) or the file has the header line ``# orientation: degrees``
 (or ``radians``) before its first record; otherwise it is radians, and every
 orientation with |angle| > 2 pi gets a warning naming its line, since such a
-file most likely meant degrees. Errors name the file, the line and what was
-expected.
+file most likely meant degrees. Numbers are plain decimals within +-1e6 (not
+``nan`` or ``inf``). Errors name the file, the line and what was expected.
 
 The sample files are built in by name (``BUILTIN_ENVS``: ``empty``,
 ``one_box``, ``cluttered``, ``disconnected``); ``resolve_gripper_env`` takes
@@ -31,8 +31,10 @@ from typing import Literal
 import numpy as np
 
 from motionlab.geometry.errors import GripperEnvError, InputError
+from motionlab.geometry.validation import bounded_float, decimal_number
 from motionlab.planning.gripper.grid import GripperEnv
 from motionlab.robots.gripper import Gripper
+from motionlab.scenarios.problems.input_file import read_input_text
 
 DATA_DIR = Path(__file__).resolve().parent / "data"
 """Where the sample environment files ``gripper_*.env`` live."""
@@ -60,11 +62,9 @@ def _parse_record(tokens: list[str], columns: tuple[str, ...], where: str) -> li
     values = []
     for token, column in zip(tokens, columns):
         try:
-            value = float(token)
-        except ValueError:
-            raise GripperEnvError(f"{where}: column '{column}': expected a number, got {token!r}") from None
-        if not math.isfinite(value):
-            raise GripperEnvError(f"{where}: column '{column}': expected a finite number, got {token!r}")
+            value = bounded_float(decimal_number(token, f"column '{column}'"), f"column '{column}'")
+        except InputError as error:
+            raise GripperEnvError(f"{where}: {error}") from None
         if column in _POSITIVE and value <= 0.0:
             raise GripperEnvError(f"{where}: column '{column}': expected a positive number, got {token!r}")
         if column == "0" and value != 0.0:
@@ -164,17 +164,10 @@ def load_gripper_env(path: str | Path, unit: OrientationUnit | None = None) -> G
     FileNotFoundError
         If ``path`` does not exist (the message names it).
     GripperEnvError
-        On malformed content (see ``parse_gripper_env``) or undecodable bytes.
+        Naming the file, if it is not a regular file of at most 16 MiB of UTF-8
+        text, or on malformed content (see ``parse_gripper_env``).
     """
-    path = Path(path)
-    if not path.exists():
-        raise FileNotFoundError(f"{path}: no such environment file")
-    if path.is_dir():
-        raise IsADirectoryError(f"{path}: is a directory, expected an environment file")
-    try:
-        text = path.read_text(encoding="utf-8")
-    except UnicodeDecodeError as error:
-        raise GripperEnvError(f"{path}: expected UTF-8 text ({error.reason} at byte {error.start})") from None
+    text = read_input_text(path, "environment file", GripperEnvError)
     return parse_gripper_env(text, str(path), unit)
 
 

@@ -39,7 +39,7 @@ from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 from motionlab.geometry.errors import InputError
-from motionlab.geometry.validation import finite_array
+from motionlab.geometry.validation import bounded_array, bounded_float, short_repr
 from motionlab.planning.cspace.diff_drive import SE2CSpace
 from motionlab.planning.cspace.disk_fleet import DiskFleetCSpace
 from motionlab.planning.cspace.disk_fleet_fcl import FclDiskFleetCSpace
@@ -96,6 +96,17 @@ class RobotKind:
         return builder(scenario, path, graph, title)
 
 
+def _configurations(robot: Robot, table: RobotTable) -> ParsedRobot:
+    """(robot, start, goal) with start and goal validated by the robot model, errors naming ``robot.<key>``."""
+    configurations = []
+    for key in ("start", "goal"):
+        try:
+            configurations.append(robot.validate_configuration(table[key], key))
+        except InputError as error:
+            raise InputError(f"robot.{error}") from None
+    return robot, configurations[0], configurations[1]
+
+
 def _disk_robot(table: RobotTable) -> ParsedRobot:
     unknown = set(table) - {"kind", "radii", "start", "goal"}
     if unknown:
@@ -105,8 +116,8 @@ def _disk_robot(table: RobotTable) -> ParsedRobot:
             raise InputError(f"robot.{key}: missing")
     radii = table["radii"]
     if not isinstance(radii, list):
-        raise InputError(f"robot.radii: expected a list of numbers, got {radii!r}")
-    return DiskFleet(finite_array(radii, "robot.radii", (None,))), table["start"], table["goal"]
+        raise InputError(f"robot.radii: expected a list of numbers, got {short_repr(radii)}")
+    return _configurations(DiskFleet(bounded_array(radii, "robot.radii", (None,))), table)
 
 
 def _disk_table(scenario: Scenario) -> dict[str, Any]:
@@ -129,8 +140,15 @@ def _diff_drive_robot(table: RobotTable) -> ParsedRobot:
     for key in ("wheel_base", "wheel_radius", "footprint", "start", "goal"):
         if key not in table:
             raise InputError(f"robot.{key}: missing")
-    robot = DiffDrive(table["wheel_base"], table["wheel_radius"], table["footprint"], table.get("max_wheel_speed"))
-    return robot, table["start"], table["goal"]
+    sizes = {key: bounded_float(table[key], f"robot.{key}") for key in ("wheel_base", "wheel_radius")}
+    speed = table.get("max_wheel_speed")
+    robot = DiffDrive(
+        sizes["wheel_base"],
+        sizes["wheel_radius"],
+        bounded_array(table["footprint"], "robot.footprint", (None, 2)),
+        None if speed is None else bounded_float(speed, "robot.max_wheel_speed"),
+    )
+    return _configurations(robot, table)
 
 
 KINDS: Mapping[str, RobotKind] = MappingProxyType({
@@ -156,8 +174,8 @@ def parse_robot(table: object) -> ParsedRobot:
     if not isinstance(table, Mapping):
         raise InputError("robot: missing [robot] table")
     kind = table.get("kind")
-    if kind not in KINDS:
-        raise InputError(f"robot.kind: expected one of {', '.join(KINDS)}, got {kind!r}")
+    if not isinstance(kind, str) or kind not in KINDS:
+        raise InputError(f"robot.kind: expected one of {', '.join(KINDS)}, got {short_repr(kind)}")
     return KINDS[kind].parse(table)
 
 

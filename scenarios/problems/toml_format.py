@@ -21,6 +21,12 @@ Format (numbers are examples)::
 
 Every error names the file and the offending field, e.g.
 ``narrow.toml: obstacles[2].box: expected 5 numbers, got 4``.
+
+Limits: the file is a regular file of at most 16 MiB
+(``motionlab.scenarios.problems.input_file``); arrays and tables nest at
+most ``MAX_NESTING`` deep; numbers are TOML integers or floats (never
+strings or booleans), finite and within +-1e6 (``MAX_COORDINATE``); names
+and descriptions are strings.
 """
 
 from __future__ import annotations
@@ -34,16 +40,21 @@ from typing import Any
 
 from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle, Shape
 from motionlab.geometry.errors import InputError, ScenarioFileError
-from motionlab.geometry.validation import finite_array
+from motionlab.geometry.validation import bounded_array, short_repr
 from motionlab.planning.problem import Scenario
+from motionlab.scenarios.problems.input_file import read_input_text
 from motionlab.scenarios.problems.robot_kinds import cspace_for, kind_of, parse_robot
+
+MAX_NESTING = 4
+"""Deepest nesting of arrays and tables below the top level a scenario file needs:
+``obstacles`` (array) > obstacle (table) > ``polygon`` (array) > vertex (array)."""
 
 
 def _numbers(value: Any, field: str, count: int) -> list[float]:
     if not isinstance(value, list) or len(value) != count:
         got = f"{len(value)}" if isinstance(value, list) else repr(value)
         raise InputError(f"{field}: expected {count} numbers, got {got}")
-    return [float(v) for v in finite_array(value, field, (count,))]
+    return [float(v) for v in bounded_array(value, field, (count,))]
 
 
 def _circle(value: Any, field: str) -> Shape:
@@ -69,7 +80,7 @@ def _box(value: Any, field: str) -> Shape:
 
 def _polygon(value: Any, field: str) -> Shape:
     try:
-        return ConvexPolygon(finite_array(value, field, (None, 2)))
+        return ConvexPolygon(bounded_array(value, field, (None, 2)))
     except InputError as error:
         raise InputError(f"{field}: {error}") from None
 
@@ -102,10 +113,29 @@ def parse_obstacles(tables: Any, field: str = "obstacles") -> tuple[tuple[Shape,
             )
         kind = kinds[0]
         shapes.append(OBSTACLE_KINDS[kind](table[kind], f"{where}.{kind}"))
-        names.append(str(table.get("name", f"{kind}{i}")))
+        names.append(_string(table.get("name", f"{kind}{i}"), f"{where}.name"))
     if len(set(names)) != len(names):
         raise InputError(f"{field}: obstacle names must be unique, got {names}")
     return tuple(shapes), tuple(names)
+
+
+def _string(value: Any, field: str) -> str:
+    if not isinstance(value, str):
+        raise InputError(f"{field}: expected a string, got {short_repr(value)}")
+    return value
+
+
+def require_nesting(data: Mapping[str, Any], limit: int = MAX_NESTING) -> None:
+    """Raise naming a field of ``data`` whose arrays and tables nest deeper than ``limit`` (checked without recursion)."""
+    stack: list[tuple[Any, str, int]] = [(value, key, 1) for key, value in data.items()]
+    while stack:
+        value, field, depth = stack.pop()
+        if not isinstance(value, (list, Mapping)):
+            continue
+        if depth > limit:
+            raise InputError(f"{field}: nested {depth} levels deep; a scenario file needs at most {limit}")
+        items = value.items() if isinstance(value, Mapping) else enumerate(value)
+        stack += [(item, f"{field}.{key}" if isinstance(value, Mapping) else f"{field}[{key}]", depth + 1) for key, item in items]
 
 
 def scenario_from_dict(data: Mapping[str, Any], default_name: str) -> Scenario:
@@ -115,10 +145,13 @@ def scenario_from_dict(data: Mapping[str, Any], default_name: str) -> Scenario:
         raise InputError(f"unknown top-level keys: {', '.join(sorted(unknown))}")
     if "workspace" not in data:
         raise InputError("workspace: missing (expected [xmin, ymin, xmax, ymax])")
+    require_nesting(data)
+    name = _string(data.get("name", default_name), "name")
+    _string(data.get("description", ""), "description")
     workspace = _rect(data["workspace"], "workspace")
     robot, start, goal = parse_robot(data.get("robot"))
     obstacles, names = parse_obstacles(data.get("obstacles", []))
-    scenario = Scenario(str(data.get("name", default_name)), workspace, robot, obstacles, names, start, goal)
+    scenario = Scenario(name, workspace, robot, obstacles, names, start, goal)
     cspace_for(scenario)
     return scenario
 
@@ -126,18 +159,15 @@ def scenario_from_dict(data: Mapping[str, Any], default_name: str) -> Scenario:
 def load_scenario(path: str | Path) -> Scenario:
     """Load a scenario TOML file; every error names the file and the field."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise FileNotFoundError(f"{path}: no such scenario file") from None
-    except UnicodeDecodeError:
-        raise ScenarioFileError(f"{path}: cannot read as a TOML file (not UTF-8 text)") from None
-    except OSError as error:
-        raise ScenarioFileError(f"{path}: cannot read the file ({error.strerror or error.__class__.__name__})") from None
+    text = read_input_text(path, "scenario file", ScenarioFileError)
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
         raise ScenarioFileError(f"{path}: malformed TOML: {error}") from None
+    except RecursionError:
+        raise ScenarioFileError(
+            f"{path}: arrays or tables nested too deeply to parse; a scenario file needs at most {MAX_NESTING} levels"
+        ) from None
     try:
         return scenario_from_dict(data, default_name=path.stem)
     except InputError as error:

@@ -11,9 +11,12 @@ small tornado app instead, run on its own event loop in a daemon thread:
 The listening socket is bound to 127.0.0.1 (or another loopback address) and
 nothing else; a busy port falls back to the next free one. Requests whose
 ``Host`` header is not the loopback address or ``localhost`` get 403, so a web
-page elsewhere cannot reach the server through DNS rebinding. ``stop()`` (also
-run by the context manager and at interpreter exit) closes the connections, the
-socket and the thread.
+page elsewhere cannot reach the server through DNS rebinding. A connection
+that sends no complete request within ``idle_timeout`` seconds is closed, and
+an open websocket whose page stops answering pings for that long is dropped,
+so half-open connections are not held forever. ``stop()`` (also run by the
+context manager and at interpreter exit) closes the connections, the socket
+and the thread. ``wait()`` ends on Ctrl-C or SIGTERM alike.
 """
 
 from __future__ import annotations
@@ -22,9 +25,11 @@ import asyncio
 import atexit
 import ipaddress
 import logging
+import signal
 import socket
 import threading
-from types import TracebackType
+from collections.abc import Callable
+from types import FrameType, TracebackType
 
 import tornado.httpserver
 import tornado.netutil
@@ -32,6 +37,7 @@ import tornado.web
 import tornado.websocket
 
 from motionlab.geometry.errors import InputError, LiveServerError
+from motionlab.geometry.validation import positive_float
 
 from motionlab.scenarios.viewer.recorder import live_html
 from motionlab.scenarios.viewer.scene import Viewer
@@ -41,6 +47,8 @@ logger = logging.getLogger(__name__)
 DEFAULT_PORT = 7000
 PORT_ATTEMPTS = 50
 """Ports tried from the requested one upwards before giving up."""
+IDLE_TIMEOUT_S = 10.0
+"""Seconds a connection may stay silent before its request is complete, and a websocket may leave a ping unanswered."""
 
 
 def loopback_host(host: str) -> str:
@@ -100,6 +108,10 @@ class _SceneSocket(tornado.websocket.WebSocketHandler):
         self.server.sockets.discard(self)
 
 
+def _interrupt(signum: int, frame: FrameType | None) -> None:
+    raise KeyboardInterrupt(f"signal {signal.Signals(signum).name}")
+
+
 class LiveServer:
     """Serve a ``Viewer`` live at ``http://127.0.0.1:<port>/``.
 
@@ -111,6 +123,9 @@ class LiveServer:
         First port to try; the next free one is used when it is busy.
     host
         A loopback IP address (anything else is refused).
+    idle_timeout
+        Seconds after which a connection that has not sent a complete request,
+        or a websocket that does not answer pings, is closed.
 
     Examples
     --------
@@ -119,10 +134,13 @@ class LiveServer:
     ...     server.wait()                    # until Ctrl-C
     """
 
-    def __init__(self, viewer: Viewer, port: int = DEFAULT_PORT, host: str = "127.0.0.1") -> None:
+    def __init__(
+        self, viewer: Viewer, port: int = DEFAULT_PORT, host: str = "127.0.0.1", idle_timeout: float = IDLE_TIMEOUT_S
+    ) -> None:
         if not isinstance(port, int) or isinstance(port, bool) or not 1 <= port <= 65535:
             raise InputError(f"live server port: expected an integer in [1, 65535], got {port!r}")
         self.viewer = viewer
+        self.idle_timeout = positive_float(idle_timeout, "live server idle_timeout")
         self.host = loopback_host(host)
         self.requested_port = port
         self.port: int | None = None
@@ -132,6 +150,7 @@ class LiveServer:
         self._http: tornado.httpserver.HTTPServer | None = None
         self._thread: threading.Thread | None = None
         self._stopped = threading.Event()
+        self._previous_sigterm: signal.Handlers | Callable[[int, FrameType | None], object] | int | None = None
 
     @property
     def url(self) -> str:
@@ -146,7 +165,12 @@ class LiveServer:
         return frozenset({f"{self.host}:{self.port}", f"localhost:{self.port}"})
 
     def start(self) -> LiveServer:
-        """Bind the socket and start serving in a daemon thread; returns self."""
+        """Bind the socket and start serving in a daemon thread; returns self.
+
+        Started from the main thread, the server turns SIGTERM into
+        ``KeyboardInterrupt`` until ``stop()``, so a service manager's stop
+        request ends it the way Ctrl-C does; ``stop()`` restores the previous handler.
+        """
         if self._thread is not None:
             return self
         sockets, self.port = bind_loopback(self.host, self.requested_port)
@@ -157,6 +181,8 @@ class LiveServer:
             raise LiveServerError("live server event loop did not start within 10 s")
         self.viewer.recorder.subscribe(self._forward)
         atexit.register(self.stop)
+        if threading.current_thread() is threading.main_thread():
+            self._previous_sigterm = signal.signal(signal.SIGTERM, _interrupt)
         logger.info("live viewer at %s", self.url)
         return self
 
@@ -165,9 +191,13 @@ class LiveServer:
         asyncio.set_event_loop(loop)
         self._loop = loop
         app = tornado.web.Application(
-            [(r"/", _PageHandler, {"server": self}), (r"/ws", _SceneSocket, {"server": self})]
+            [(r"/", _PageHandler, {"server": self}), (r"/ws", _SceneSocket, {"server": self})],
+            websocket_ping_interval=self.idle_timeout,
+            websocket_ping_timeout=self.idle_timeout,
         )
-        self._http = tornado.httpserver.HTTPServer(app)
+        self._http = tornado.httpserver.HTTPServer(
+            app, idle_connection_timeout=self.idle_timeout, body_timeout=self.idle_timeout
+        )
         self._http.add_sockets(sockets)
         loop.call_soon(ready.set)
         loop.run_forever()
@@ -196,13 +226,23 @@ class LiveServer:
         self._stopped.set()
         self.viewer.recorder.unsubscribe(self._forward)
         atexit.unregister(self.stop)
+        if self._previous_sigterm is not None and threading.current_thread() is threading.main_thread():
+            signal.signal(signal.SIGTERM, self._previous_sigterm)
+            self._previous_sigterm = None
         if self._loop is not None and self._loop.is_running():
             asyncio.run_coroutine_threadsafe(self._shutdown(), self._loop)
         self._thread.join(timeout=5.0)
         logger.info("live viewer on port %s stopped", self.port)
 
     def wait(self) -> None:
-        """Block until ``stop()`` is called (from another thread) or Ctrl-C."""
+        """Block until ``stop()`` is called (from another thread), Ctrl-C or SIGTERM.
+
+        Raises
+        ------
+        KeyboardInterrupt
+            On Ctrl-C, and on SIGTERM while a server started from the main
+            thread runs (see ``start``), so a caller handles both the same way.
+        """
         while not self._stopped.wait(timeout=0.5):
             pass
 

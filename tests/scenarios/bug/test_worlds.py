@@ -30,8 +30,8 @@ def test_parse_by_hand() -> None:
     [
         ("bounds 0 0 20 10\nstart 1 5\n", "w.world: goal: missing"),
         ("bounds 0 0 20\nstart 1 5\ngoal 19 5\n", "w.world:1: bounds: expected 4 numbers, got 3"),
-        ("bounds 0 0 20 10\nstart 1 nan\ngoal 19 5\n", "w.world:2: start: expected finite"),
-        ("bounds 0 0 20 10\nstart 1 x\ngoal 19 5\n", "w.world:2: start: expected numbers"),
+        ("bounds 0 0 20 10\nstart 1 nan\ngoal 19 5\n", "w.world:2: start: expected a finite number"),
+        ("bounds 0 0 20 10\nstart 1 x\ngoal 19 5\n", "w.world:2: start: expected a decimal number, got .x."),
         (HEADER + "start 2 2\n", "w.world:4: start: already given on line 2"),
         (HEADER + "polygon a 5 5 6 6\n", "w.world:4: polygon 'a' outer boundary: expected at least 3 vertices"),
         (HEADER + "polygon a 5 5 6 6 7\n", "w.world:4: polygon 'a': expected x y pairs"),

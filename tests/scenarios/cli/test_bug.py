@@ -60,7 +60,7 @@ def test_binary_world_file_is_a_one_line_error_naming_the_file(capsys, tmp_path:
     assert main(["bug", "--world", str(binary), "--algorithm", "bug1", "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1
-    assert f"{binary}: not a UTF-8 text world file (byte 17 is 0x89)" in err
+    assert f"{binary}: not UTF-8 text (byte 17 is 0x89), expected a world file" in err
 
 
 @pytest.mark.parametrize("algorithm", ["bug_a", "bug1", "bug2"])

@@ -37,7 +37,7 @@ def test_comments_blank_lines_and_values() -> None:
         (f"{ROBOT_LINE}\n1 2 3 4\n", 2, "expected 5 numbers (x y extent_x extent_y orientation), got 4"),
         (f"{ROBOT_LINE}\n1 2 3 4 5 6\n", 2, "expected 5 numbers"),
         ("0 0 2 1.5\n", 1, "expected 5 numbers (robot_x robot_y length_j12 length_j23 0), got 4"),
-        (f"# c\n{ROBOT_LINE}\n\n1 two 3 4 5\n", 4, "column 'y': expected a number, got 'two'"),
+        (f"# c\n{ROBOT_LINE}\n\n1 two 3 4 5\n", 4, "column 'y': expected a decimal number, got 'two'"),
         (f"{ROBOT_LINE}\n1 2 0 4 5\n", 2, "column 'extent_x': expected a positive number"),
         (f"{ROBOT_LINE}\n1 2 3 -4 5\n", 2, "column 'extent_y': expected a positive number"),
         ("0 0 -2 1.5 0\n", 1, "column 'length_j12': expected a positive number"),
@@ -68,14 +68,14 @@ def test_empty_file_rejected(tmp_path: Path, text: str) -> None:
 def test_missing_file_and_directory(tmp_path: Path) -> None:
     with pytest.raises(FileNotFoundError, match="nope.env: no such environment file"):
         load_gripper_env(tmp_path / "nope.env")
-    with pytest.raises(IsADirectoryError, match="is a directory"):
+    with pytest.raises(InputError, match="is a directory, expected an environment file"):
         load_gripper_env(tmp_path)
 
 
 def test_binary_file_rejected(tmp_path: Path) -> None:
     path = tmp_path / "blob.env"
     path.write_bytes(b"\xff\xfe\x00\x01")
-    with pytest.raises(InputError, match="expected UTF-8 text"):
+    with pytest.raises(InputError, match=r"blob.env: not UTF-8 text \(byte 0 is 0xff\)"):
         load_gripper_env(path)
 
 

@@ -101,9 +101,55 @@ def test_missing_file_is_a_file_not_found_error(tmp_path: Path) -> None:
 
 
 def test_unreadable_files_name_the_file(tmp_path: Path) -> None:
-    with pytest.raises(InputError, match="cannot read the file"):
-        load_scenario(tmp_path)  # a directory
+    with pytest.raises(InputError, match="is a directory, expected a scenario file"):
+        load_scenario(tmp_path)
     binary = tmp_path / "binary.toml"
     binary.write_bytes(b"\xff\xfe\x00")
-    with pytest.raises(InputError, match="binary.toml: cannot read as a TOML file"):
+    with pytest.raises(InputError, match=r"binary.toml: not UTF-8 text \(byte 0 is 0xff\)"):
         load_scenario(binary)
+
+
+ROOM = (Path(__file__).resolve().parents[3] / "scenarios" / "ddrive" / "data" / "room.toml").read_text()
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "message"),
+    [
+        ("workspace = [0.0, 0.0, 2.0, 1.0]", 'workspace = ["0", "0", "2", "1"]', r"workspace: expected numbers, got \['0'"),
+        ("workspace = [0.0, 0.0, 2.0, 1.0]", "workspace = [0.0, 0.0, 1e308, 1.0]", r"workspace: expected numbers within \+-1e6, got 1e\+308"),
+        ("workspace = [0.0, 0.0, 2.0, 1.0]", "workspace = [0.0, false, 2.0, 1.0]", "workspace: expected numbers, got a boolean"),
+        ("start = [[0.2, 0.2], [1.8, 0.8]]", 'start = [["0.2", "0.2"], [1.8, 0.8]]', "robot.start: expected 2 points"),
+        ("radii = [0.1, 0.05]", "radii = [0.1, true]", "robot.radii: expected numbers, got a boolean"),
+        ('kind = "disks"', 'kind = ["disks"]', r"robot.kind: expected one of disks, diff_drive, got \['disks'\]"),
+        ('name = "example"', "name = 7", "name: expected a string, got 7"),
+        ('name = "wedge"', "name = 1.5", r"obstacles\[3\].name: expected a string, got 1.5"),
+        ("circle = [1.0, 0.8, 0.1]", 'circle = [1.0, 0.8, "0.1"]', r"obstacles\[1\].circle: expected numbers"),
+        ("polygon = [[1.4, 0.4], [1.6, 0.4], [1.5, 0.6]]", "polygon = [[[1.4, 0.4]], [1.6, 0.4], [1.5, 0.6]]",
+         r"obstacles\[3\].polygon\[0\]\[0\]: nested 5 levels deep; a scenario file needs at most 4"),
+    ],
+)
+def test_wrong_types_and_sizes_are_refused_naming_the_field(tmp_path: Path, old: str, new: str, message: str) -> None:
+    assert old in EXAMPLE
+    with pytest.raises(InputError, match=message):
+        load_scenario(write(tmp_path, EXAMPLE.replace(old, new)))
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "message"),
+    [
+        ("wheel_radius = 0.2 ", 'wheel_radius = "0.2" ', "robot.wheel_radius: expected a number, got '0.2'"),
+        ("wheel_base = 0.4 ", "wheel_base = true ", "robot.wheel_base: expected a number, got True"),
+        ("start = [0.0, 0.0, 0.0]", 'start = [0.0, "0", 0.0]', r"robot.start: expected \[x, y, theta\]"),
+        ("goal = [3.2, 1.3]", "goal = [3.2, 1e400]", r"robot.goal position: expected finite numbers"),
+    ],
+)
+def test_room_files_are_as_strict(tmp_path: Path, old: str, new: str, message: str) -> None:
+    assert old in ROOM
+    with pytest.raises(InputError, match=message):
+        load_scenario(write(tmp_path, ROOM.replace(old, new)))
+
+
+def test_a_5000_deep_array_is_refused_without_recursion_error(tmp_path: Path) -> None:
+    deep = EXAMPLE.replace("radii = [0.1, 0.05]", "radii = " + "[" * 5000 + "]" * 5000)
+    with pytest.raises(InputError, match="scenario.toml: arrays or tables nested too deeply to parse"):
+        load_scenario(write(tmp_path, deep))

@@ -89,3 +89,19 @@ def test_stop_closes_the_port(viewer: Viewer) -> None:
     server.stop()
     server.stop()  # idempotent
     assert refused("127.0.0.1", port)
+
+
+@pytest.mark.parametrize("sent", [b"", b"GET / HTTP/1.1\r\nHost: 127.0.0.1\r\n"], ids=["nothing", "half a request"])
+def test_a_silent_connection_is_closed_after_the_idle_timeout(viewer: Viewer, sent: bytes) -> None:
+    with LiveServer(viewer, port=7550, idle_timeout=0.5) as server:
+        with socket.create_connection(("127.0.0.1", server.port), timeout=60.0) as silent:
+            silent.sendall(sent)
+            assert silent.recv(1024) == b""  # the server hung up; without the timeout this blocks for 60 s and fails
+        with urllib.request.urlopen(server.url, timeout=5) as response:  # the server itself still answers
+            assert response.status == 200
+
+
+@pytest.mark.parametrize("idle_timeout", [0.0, -1.0, float("nan"), "10"])
+def test_bad_idle_timeouts_are_refused(viewer: Viewer, idle_timeout: object) -> None:
+    with pytest.raises(ValueError, match="idle_timeout"):
+        LiveServer(viewer, idle_timeout=idle_timeout)  # type: ignore[arg-type]
