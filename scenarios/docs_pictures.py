@@ -1,4 +1,4 @@
-"""Regenerate the README pictures: ``python -m motionlab.scenarios.docs_pictures DIR [--only bug gripper traffic]``.
+"""Regenerate the README and docs/answers.md pictures: ``python -m motionlab.scenarios.docs_pictures DIR [--only DOMAIN ...]``.
 
 Each domain's ``figures.py`` knows its own pictures (a ``docs_pictures(directory)``
 function); this script only picks the domains and prints the files written.
@@ -14,6 +14,7 @@ from pathlib import Path
 
 DOMAINS = {
     "bug": "motionlab.scenarios.bug.figures",
+    "cobstacle": "motionlab.scenarios.cobstacle.figures",
     "gripper": "motionlab.scenarios.gripper.figures",
     "traffic": "motionlab.scenarios.traffic.figures",
 }

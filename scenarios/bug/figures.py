@@ -57,10 +57,14 @@ def save_bug_figure(world: BugWorld, results: Sequence[BugResult], path: str | P
 
 
 def docs_pictures(directory: Path) -> list[Path]:
-    """One PNG per built-in world with Bug A, Bug1 and Bug2 overlaid: ``bug_<world>.png`` in ``directory``."""
+    """One PNG per built-in world with Bug A, Bug1 and Bug2 overlaid (``bug_<world>.png``), and
+    ``bug_trap_counterexample.png``: Bug A and the circumnavigating Bug1 alone on the trap world."""
     written = []
     for name in WORLDS:
         world = builtin_world(name)
         results = [run_bug(world, algorithm) for algorithm in ALGORITHMS]
         written.append(save_bug_figure(world, results, directory / f"bug_{name}.png", f"{name}: Bug A, Bug1, Bug2"))
+    trap = builtin_world("trap")
+    title = "trap: Bug A cycles although a path exists; Bug1 (circumnavigating) reaches the goal"
+    written.append(save_bug_figure(trap, [run_bug(trap, "bug_a"), run_bug(trap, "bug1")], directory / "bug_trap_counterexample.png", title))
     return written

@@ -20,39 +20,31 @@ from motionlab.geometry.polygons import validate_simple_polygon
 from motionlab.geometry.shapes import ConvexPolygon
 from motionlab.geometry.errors import InputError
 from motionlab.planning.cobstacles.grid import CObstacleGrid, validated_obstacles
-from motionlab.planning.cobstacles.rotating_disk import extrusion_mismatch, rotating_disk_cobstacle
+from motionlab.planning.cobstacles.rotating_disk import extrusion_mismatch
 from motionlab.planning.cobstacles.pr_arm import pr_cobstacle
-from motionlab.planning.cobstacles.sampled import sampled_cobstacle
 from motionlab.robots.pr_arm import PRArm
 from motionlab.scenarios.cobstacle import figures
+from motionlab.scenarios.cobstacle.examples import (
+    CONVEX_OBSTACLE,
+    CONVEX_ROBOT,
+    DISK_OBSTACLE,
+    DISK_RADIUS,
+    PR_COUNTS,
+    PR_OBSTACLES,
+    ROTATING_DISK_COUNTS,
+    SAMPLED_COUNTS,
+    SAMPLED_OBSTACLES,
+    SAMPLED_ROBOT,
+    parse_polygon,
+    rotating_disk_grid,
+    sampled_grid,
+)
 from motionlab.scenarios.cobstacle import scene as scenes
 from motionlab.scenarios.cli.output_dir import output_directory
 
-DEFAULT_OBSTACLE = "0,0 4,0 4,3 2,1.2 0,3"  # non-convex: a notch in the top
-DEFAULT_CONVEX = "3,3 6,3.5 5,6 2.5,5"
-DEFAULT_ROBOT = "0,0 1.5,0 0,1"
-DEFAULT_PR_OBSTACLES = ("5,3 9,3 9,7 5,7", "14,-7 21,-7 21,-2 17.5,-4.5 14,-2", "20,4 23,6 20,8")
-DEFAULT_SAMPLED_OBSTACLES = ("2,2 5,2 5,4 2,4", "7,6 10,5 9,9 8,7")
-DEFAULT_SAMPLED_ROBOT = "-1,-0.4 1,-0.4 1,0.4 0.1,0.4 0.1,1.2 -1,1.2"
-
-
-def polygon_argument(text: str, option: str) -> np.ndarray:
-    """Parse ``"x,y x,y ..."`` into a (k, 2) array; InputError naming ``option`` otherwise."""
-    try:
-        points = [tuple(float(v) for v in pair.split(",")) for pair in text.split()]
-    except ValueError:
-        raise InputError(f"{option}: expected 'x,y x,y ...' numbers, got {text!r}") from None
-    if not points or any(len(p) != 2 for p in points):
-        raise InputError(f"{option}: expected 'x,y' pairs separated by spaces, got {text!r}")
-    array = np.array(points)
-    if not np.all(np.isfinite(array)):
-        raise InputError(f"{option}: expected finite numbers, got {text!r}")
-    return array
-
-
 def convex_argument(text: str, option: str) -> ConvexPolygon:
     """Parse a convex polygon for ``option``; errors name the option and say "not simple" for a bow-tie."""
-    points = validate_simple_polygon(polygon_argument(text, option), option)
+    points = validate_simple_polygon(parse_polygon(text, option), option)
     try:
         return ConvexPolygon(points)
     except InputError as error:
@@ -71,33 +63,27 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         return sub
 
     disk = add("disk", "translating disk: the polygon grown by R (exact, with arc corners)")
-    disk.add_argument("--polygon", default=DEFAULT_OBSTACLE, help="simple polygon 'x,y x,y ...' (convex or not)")
-    disk.add_argument("--radius", type=float, default=0.6, help="disk radius R")
+    disk.add_argument("--polygon", default=DISK_OBSTACLE, help="simple polygon 'x,y x,y ...' (convex or not)")
+    disk.add_argument("--radius", type=float, default=DISK_RADIUS, help="disk radius R")
     disk.add_argument("--query", default="", help="points 'x,y ...' to test for membership")
     polygon = add("polygon", "translating convex robot A against convex obstacle O: O ⊕ (−A) in O(m + n)")
-    polygon.add_argument("--obstacle", default=DEFAULT_CONVEX, help="convex obstacle 'x,y ...'")
-    polygon.add_argument("--robot", default=DEFAULT_ROBOT, help="convex robot 'x,y ...' around its reference point")
+    polygon.add_argument("--obstacle", default=CONVEX_OBSTACLE, help="convex obstacle 'x,y ...'")
+    polygon.add_argument("--robot", default=CONVEX_ROBOT, help="convex robot 'x,y ...' around its reference point")
     rotating = add("rotating-disk", "disk with heading (x, y, θ): the 2-D C-obstacle extruded along θ")
-    rotating.add_argument("--polygon", default=DEFAULT_OBSTACLE, help="simple polygon 'x,y ...'")
-    rotating.add_argument("--radius", type=float, default=0.6, help="disk radius R")
-    rotating.add_argument("--counts", type=int, nargs=3, default=(60, 50, 24), metavar=("NX", "NY", "NTHETA"))
+    rotating.add_argument("--polygon", default=DISK_OBSTACLE, help="simple polygon 'x,y ...'")
+    rotating.add_argument("--radius", type=float, default=DISK_RADIUS, help="disk radius R")
+    rotating.add_argument("--counts", type=int, nargs=3, default=ROTATING_DISK_COUNTS, metavar=("NX", "NY", "NTHETA"))
     pr = add("pr", "PR arm (x in [0, 25], bar of length 10): (x, θ) C-obstacle on a grid")
     pr.add_argument("--obstacle", action="append", default=None, help="polygon 'x,y ...' (repeatable)")
-    pr.add_argument("--counts", type=int, nargs=2, default=(251, 360), metavar=("NX", "NTHETA"))
+    pr.add_argument("--counts", type=int, nargs=2, default=PR_COUNTS, metavar=("NX", "NTHETA"))
     sampled = add("sampled", "any polygonal robot: (x, y, θ) C-obstacle by sampling poses")
-    sampled.add_argument("--robot", default=DEFAULT_SAMPLED_ROBOT, help="simple polygon 'x,y ...' in the robot frame")
+    sampled.add_argument("--robot", default=SAMPLED_ROBOT, help="simple polygon 'x,y ...' in the robot frame")
     sampled.add_argument("--obstacle", action="append", default=None, help="polygon 'x,y ...' (repeatable)")
-    sampled.add_argument("--counts", type=int, nargs=3, default=(60, 50, 36), metavar=("NX", "NY", "NTHETA"))
+    sampled.add_argument("--counts", type=int, nargs=3, default=SAMPLED_COUNTS, metavar=("NX", "NY", "NTHETA"))
 
 
 def _grid_summary(grid: CObstacleGrid) -> dict[str, Any]:
     return {"axes": list(grid.axes), "shape": list(grid.occupied.shape), "fraction": grid.fraction}
-
-
-def _bounds(polygons: list[np.ndarray], margin: float) -> tuple[tuple[float, float], tuple[float, float]]:
-    points = np.vstack(polygons)
-    lo, hi = points.min(axis=0) - margin, points.max(axis=0) + margin
-    return (float(lo[0]), float(hi[0])), (float(lo[1]), float(hi[1]))
 
 
 def run(args: argparse.Namespace) -> int:
@@ -106,18 +92,17 @@ def run(args: argparse.Namespace) -> int:
     png, html = stem.with_suffix(".png"), stem.with_suffix(".html")
     summary: dict[str, Any] = {"kind": args.kind}
     if args.kind in ("disk", "rotating-disk"):
-        grown = DiskMinkowskiSum(polygon_argument(args.polygon, "--polygon"), args.radius)
+        grown = DiskMinkowskiSum(parse_polygon(args.polygon, "--polygon"), args.radius)
         summary.update(polygon=grown.vertices.tolist(), radius=grown.radius)
         if args.kind == "disk":
-            queries = polygon_argument(args.query, "--query") if args.query.strip() else np.zeros((0, 2))
+            queries = parse_polygon(args.query, "--query") if args.query.strip() else np.zeros((0, 2))
             summary["boundary_pieces"] = len(grown.boundary(0.05 * grown.radius))
             summary["queries"] = [{"point": q.tolist(), "distance": float(d), "inside": bool(d <= grown.radius)}
                                   for q, d in zip(queries, grown.distance(queries) if len(queries) else [])]
             figures.save_disk_figure(grown, png)
             scenes.disk_scene(grown).save_html(html)
         else:
-            x_range, y_range = _bounds([grown.vertices], 2.0 * grown.radius)
-            grid = rotating_disk_cobstacle(grown, x_range, y_range, tuple(args.counts))
+            grid = rotating_disk_grid(grown, tuple(args.counts))
             summary.update(_grid_summary(grid), extrusion_mismatch=extrusion_mismatch(grid))
             figures.save_surface_figure(grid, [grown.vertices], png, "rotating disk: the 2-D C-obstacle extruded along θ",
                                         grown.boundary(0.05 * grown.radius))
@@ -132,16 +117,15 @@ def run(args: argparse.Namespace) -> int:
         scenes.polygon_scene(obstacle, robot, cobstacle).save_html(html)
     elif args.kind == "pr":
         arm = PRArm()
-        obstacles = list(validated_obstacles([polygon_argument(o, "--obstacle") for o in args.obstacle or DEFAULT_PR_OBSTACLES], "--obstacle"))
+        obstacles = list(validated_obstacles([parse_polygon(o, "--obstacle") for o in args.obstacle or PR_OBSTACLES], "--obstacle"))
         grid = pr_cobstacle(arm, obstacles, *args.counts)
         summary.update(_grid_summary(grid))
         figures.save_pr_figure(arm, obstacles, grid, png)
         scenes.pr_scene(arm, obstacles, grid).save_html(html)
     else:
-        robot = polygon_argument(args.robot, "--robot")
-        obstacles = list(validated_obstacles([polygon_argument(o, "--obstacle") for o in args.obstacle or DEFAULT_SAMPLED_OBSTACLES], "--obstacle"))
-        x_range, y_range = _bounds(obstacles, float(np.abs(robot).max()) + 0.5)
-        grid = sampled_cobstacle(robot, obstacles, x_range, y_range, tuple(args.counts))
+        robot = parse_polygon(args.robot, "--robot")
+        obstacles = list(validated_obstacles([parse_polygon(o, "--obstacle") for o in args.obstacle or SAMPLED_OBSTACLES], "--obstacle"))
+        grid = sampled_grid(robot, obstacles, tuple(args.counts))
         summary.update(_grid_summary(grid))
         figures.save_surface_figure(grid, obstacles, png, "sampled C-obstacle of a polygonal robot")
         scenes.surface_scene(grid, obstacles, "motionlab cobstacle: sampled").save_html(html)

@@ -1,4 +1,9 @@
-"""Matplotlib figures of C-obstacles (``Figure`` objects, no pyplot state; files at paths the caller picks)."""
+"""Matplotlib figures of C-obstacles (``Figure`` objects, no pyplot state; files at paths the caller picks).
+
+``docs_pictures`` writes the README and ``docs/answers.md`` pictures of the
+examples in ``motionlab.scenarios.cobstacle.examples``
+(``python -m motionlab.scenarios.docs_pictures DIR --only cobstacle``).
+"""
 
 from __future__ import annotations
 
@@ -11,10 +16,12 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-from motionlab.geometry.minkowski import DiskMinkowskiSum
+from motionlab.geometry.minkowski import DiskMinkowskiSum, translating_cobstacle
 from motionlab.geometry.shapes import ConvexPolygon
-from motionlab.planning.cobstacles.grid import CObstacleGrid
+from motionlab.planning.cobstacles.grid import CObstacleGrid, validated_obstacles
+from motionlab.planning.cobstacles.pr_arm import pr_cobstacle
 from motionlab.robots.pr_arm import PRArm
+from motionlab.scenarios.cobstacle import examples
 from motionlab.scenarios.cobstacle.mesh import grid_surface
 
 OBSTACLE = "0.55"
@@ -124,3 +131,27 @@ def save_pr_figure(arm: PRArm, obstacles: Sequence[np.ndarray], grid: CObstacleG
     right.set_ylabel("θ (rad)")
     right.set_title(f"(x, θ) C-obstacle: {100 * grid.fraction:.1f} % of the grid")
     return _save(fig, path)
+
+
+def docs_pictures(directory: Path) -> list[Path]:
+    """``cobstacle_{disk,polygon,rotating_disk,pr,sampled}.png`` of the examples, in ``directory``."""
+    grown = DiskMinkowskiSum(examples.parse_polygon(examples.DISK_OBSTACLE, "disk obstacle"), examples.DISK_RADIUS)
+    obstacle = ConvexPolygon(examples.parse_polygon(examples.CONVEX_OBSTACLE, "convex obstacle"))
+    robot = ConvexPolygon(examples.parse_polygon(examples.CONVEX_ROBOT, "convex robot"))
+    arm = PRArm()
+    pr_obstacles = list(validated_obstacles([examples.parse_polygon(o, "pr obstacle") for o in examples.PR_OBSTACLES]))
+    l_robot = examples.parse_polygon(examples.SAMPLED_ROBOT, "sampled robot")
+    sampled_obstacles = list(validated_obstacles([examples.parse_polygon(o, "sampled obstacle") for o in examples.SAMPLED_OBSTACLES]))
+    return [
+        save_disk_figure(grown, directory / "cobstacle_disk.png"),
+        save_polygon_figure(obstacle, robot, translating_cobstacle(obstacle, robot), directory / "cobstacle_polygon.png"),
+        save_surface_figure(
+            examples.rotating_disk_grid(grown, examples.ROTATING_DISK_COUNTS), [grown.vertices], directory / "cobstacle_rotating_disk.png",
+            "rotating disk: the 2-D C-obstacle extruded along θ", grown.boundary(0.05 * grown.radius),
+        ),
+        save_pr_figure(arm, pr_obstacles, pr_cobstacle(arm, pr_obstacles, *examples.PR_COUNTS), directory / "cobstacle_pr.png"),
+        save_surface_figure(
+            examples.sampled_grid(l_robot, sampled_obstacles, examples.SAMPLED_COUNTS), sampled_obstacles,
+            directory / "cobstacle_sampled.png", "sampled C-obstacle of a polygonal robot",
+        ),
+    ]
