@@ -27,6 +27,9 @@ from motionlab.robots.diff_drive import Command, DiffDrive, steer
 DEFAULT_WHEEL_SPEED = 2.0 * math.pi
 """Wheel speed (rad/s, one revolution per second) used when neither the caller nor the robot sets one."""
 
+SIMULATION_ROUNDING = 1e-9
+"""Workspace units: how far outside the workspace a simulated reference point may land by rounding alone."""
+
 
 @dataclass(frozen=True, eq=False)
 class FollowPlan:
@@ -120,7 +123,9 @@ def commands_are_free(cspace: SE2CSpace, start: Array, commands: Sequence[Comman
     """Whether executing spin/straight ``commands`` from ``start`` sweeps no obstacle and stays in bounds.
 
     Each command is simulated exactly and its sweep checked by the footprint
-    kernel: straight drives exactly, spins conservatively.
+    kernel: straight drives exactly, spins conservatively. A simulated
+    reference point within ``SIMULATION_ROUNDING`` outside the workspace (a
+    path along its edge, after rounding) counts as on the edge.
 
     Raises
     ------
@@ -129,6 +134,11 @@ def commands_are_free(cspace: SE2CSpace, start: Array, commands: Sequence[Comman
     """
     robot = cspace.robot
     knots = robot.simulate(start, commands)
+    ws = cspace.workspace
+    inside = np.clip(knots[:, :2], [ws.xmin, ws.ymin], [ws.xmax, ws.ymax])
+    if np.any(np.abs(inside - knots[:, :2]) > SIMULATION_ROUNDING):
+        return False
+    knots[:, :2] = inside
     for i, (vl, vr, dt) in enumerate(commands):
         a, b = knots[i], knots[i + 1]
         if not (cspace.is_valid(a) and cspace.is_valid(b)):

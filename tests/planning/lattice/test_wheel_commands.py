@@ -13,6 +13,7 @@ from motionlab.geometry.errors import InputError
 from motionlab.scenarios.problems.robot_kinds import cspace_for
 from motionlab.planning.lattice.wheel_commands import DEFAULT_WHEEL_SPEED, commands_are_free, dd_path_follow, follow_plan
 from motionlab.planning.lattice.search import LatticeOptions, lattice_search
+from motionlab.planning.problem import Scenario
 from motionlab.robots.diff_drive import DiffDrive
 from motionlab.scenarios.ddrive.room import load_ddrive_scenario
 
@@ -88,3 +89,21 @@ def test_malformed_paths_are_rejected(bad):
 def test_curving_commands_cannot_be_sweep_checked(room):
     with pytest.raises(InputError, match="only spins"):
         commands_are_free(cspace_for(room), room.start, [(1.0, 2.0, 0.1)])
+
+
+def test_a_drive_along_the_workspace_edge_is_not_rounded_out_of_it(room):
+    """Backing up along x = 0 facing -90 degrees simulates to x = -6e-18: rounding, still on the edge."""
+    space = cspace_for(room)
+    along_edge = dd_path_follow(np.array([[0.0, 0.0, -math.pi / 2], [0.0, 0.1, -math.pi / 2]]), room.robot)
+    assert room.robot.simulate(np.array([0.0, 0.0, -math.pi / 2]), along_edge)[-1][0] < 0.0  # the rounding itself
+    assert commands_are_free(space, np.array([0.0, 0.0, -math.pi / 2]), along_edge)
+    outside = dd_path_follow(np.array([[0.0, 0.0, -math.pi / 2], [-1e-3, 0.1, -math.pi / 2]]), room.robot)
+    assert not commands_are_free(space, np.array([0.0, 0.0, -math.pi / 2]), outside)  # a real excursion still fails
+
+
+def test_off_lattice_start_and_goal_in_the_room_execute_free(room):
+    scenario = Scenario(room.name, room.workspace, room.robot, room.obstacles, room.obstacle_names,
+                        np.array([0.0, 0.0, 0.3]), room.robot.validate_configuration([3.23, 1.27], "goal"))
+    result = lattice_search(scenario, LatticeOptions(resolution=0.1, edge_check="swept"))
+    assert result.status == "solved"
+    assert commands_are_free(cspace_for(scenario), scenario.start, dd_path_follow(result.path, room.robot))
