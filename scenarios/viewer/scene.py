@@ -22,6 +22,7 @@ own results into these calls.
 
 from __future__ import annotations
 
+import html
 import io
 import logging
 import re
@@ -36,7 +37,7 @@ from PIL import Image, ImageDraw, ImageFont
 
 from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle, Shape
 from motionlab.geometry.errors import InputError
-from motionlab.geometry.validation import finite_array, finite_float, positive_float
+from motionlab.geometry.validation import finite_array, finite_float, integer, positive_float
 from motionlab.geometry.types import Array
 from motionlab.scenarios.viewer.palette import (
     BLACK,
@@ -333,6 +334,10 @@ class Viewer:
         """The self-contained page (viewer JavaScript and scene inlined, animation included)."""
         return static_html(self.recorder.commands(), self.title)
 
+    def _repr_html_(self) -> str:
+        """The page in an ``<iframe srcdoc>``, so a Jupyter notebook shows the live, scrubbable scene inline."""
+        return notebook_iframe(self.static_html(), self.title)
+
     def save_html(self, path: str | Path) -> Path:
         """Write ``static_html()`` to ``path``; it opens offline. Returns the path written."""
         out = Path(path)
@@ -340,6 +345,18 @@ class Viewer:
             raise FileNotFoundError(f"{out}: directory {out.parent} does not exist")
         out.write_text(self.static_html(), encoding="utf-8")
         return out
+
+
+NOTEBOOK_HEIGHT = 520
+"""Height of the viewer's iframe in a notebook (CSS pixels)."""
+
+
+def notebook_iframe(page: str, title: str, height: int = NOTEBOOK_HEIGHT) -> str:
+    """An ``<iframe>`` whose ``srcdoc`` is the self-contained ``page`` (HTML-escaped), ``height`` pixels high."""
+    return (
+        f'<iframe srcdoc="{html.escape(page, quote=True)}" title="{html.escape(title, quote=True)}" '
+        f'style="width: 100%; height: {integer(height, "height", 1)}px; border: 1px solid #ccc"></iframe>'
+    )
 
 
 def _safe_name(name: str) -> str:

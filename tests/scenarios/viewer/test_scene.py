@@ -21,7 +21,7 @@ from motionlab.scenarios.problems.robot_kinds import cspace_for
 from motionlab.planning.result import PlannerGraph, checked_planner_graph
 from motionlab.scenarios.disks.scene import add_planner_graph, add_scenario, animate_disk_path, plan_scene
 from motionlab.scenarios.viewer.palette import COLLIDING_COLOR, robot_color
-from motionlab.scenarios.viewer.scene import Viewer, add_cspace_mesh, add_grid_cloud, planar_transforms
+from motionlab.scenarios.viewer.scene import NOTEBOOK_HEIGHT, Viewer, add_cspace_mesh, add_grid_cloud, notebook_iframe, planar_transforms
 
 
 def commands(viewer: Viewer) -> list[dict]:
@@ -265,3 +265,19 @@ def test_plan_cli_writes_the_view(cli, tmp_path) -> None:
     blobs = json.loads(re.search(r"var commands = (\[.*?\]);", page).group(1))
     kinds = [umsgpack.unpackb(base64.b64decode(b))["type"] for b in blobs]
     assert kinds[-1] == "set_animation" and "<title>motionlab plan: big_circle / rrtconnect</title>" in page
+
+
+def test_notebook_repr_is_an_iframe_holding_the_whole_page() -> None:
+    import html as html_module
+    import re
+
+    viewer = Viewer(title='a "quoted" <title>')
+    viewer.add_polyline("trace", [[0, 0, 0], [1, 1, 0]])
+    markup = viewer._repr_html_()
+    match = re.fullmatch(r'<iframe srcdoc="([^"]*)" title="([^"]*)" style="[^"]*height: (\d+)px[^"]*"></iframe>', markup)
+    assert match is not None
+    assert html_module.unescape(match.group(1)) == viewer.static_html()
+    assert html_module.unescape(match.group(2)) == 'a "quoted" <title>'
+    assert int(match.group(3)) == NOTEBOOK_HEIGHT
+    with pytest.raises(InputError, match="height"):
+        notebook_iframe("<html></html>", "t", height=0)

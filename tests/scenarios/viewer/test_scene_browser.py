@@ -43,6 +43,15 @@ def scene(big_circle: Scenario, big_circle_plan: PlanResult) -> Viewer:
 def check_page(page, log, url: str) -> None:
     """The shared assertions: robots in colour, a real WebGL picture, a moving animation, no remote requests."""
     page.goto(url)
+    check_scene(page, log)
+    screenshot = os.environ.get("MOTIONLAB_SCREENSHOT")
+    if screenshot and url.startswith("file:"):
+        seek_animation(page, 0.45)
+        save_canvas(page, Path(screenshot))
+
+
+def check_scene(page, log) -> None:
+    """``check_page``'s assertions on a loaded page, or on the frame holding the scene."""
     wait_for_nodes(page, NODES)
     seek_animation(page, 0.0)
     first = canvas_pixels(page)
@@ -56,10 +65,6 @@ def check_page(page, log, url: str) -> None:
     assert changed > 500, f"only {changed} pixels changed between the first and last frame"
     assert log.remote_requests() == []
     assert log.errors == []
-    screenshot = os.environ.get("MOTIONLAB_SCREENSHOT")
-    if screenshot and url.startswith("file:"):
-        seek_animation(page, 0.45)
-        save_canvas(page, Path(screenshot))
 
 
 def test_static_page_renders_and_animates_offline(scene: Viewer, tmp_path: Path) -> None:
@@ -73,3 +78,13 @@ def test_live_server_page_renders_and_animates(scene: Viewer) -> None:
     with LiveServer(scene, port=7600) as server, chromium_page() as (page, log):
         check_page(page, log, server.url)
         assert all(url.startswith(f"{scheme}://127.0.0.1:{server.port}/") for url, scheme in zip(log.requests, ("http", "ws")))
+
+
+def test_notebook_iframe_renders_and_scrubs(scene: Viewer, tmp_path: Path) -> None:
+    """What a Jupyter notebook shows for a Viewer (its ``_repr_html_``), inside a host page."""
+    host = tmp_path / "notebook.html"
+    host.write_text(f"<!DOCTYPE html><html><body><p>cell output</p>{scene._repr_html_()}</body></html>", encoding="utf-8")
+    with chromium_page(height=700) as (page, log):
+        page.goto(host.resolve().as_uri())
+        frame = page.wait_for_selector("iframe").content_frame()
+        check_scene(frame, log)
