@@ -3,7 +3,9 @@ PYTHON ?= $(shell command -v python3.11 || command -v python3.12 || echo python3
 VENV := .venv
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test venv clean
+NOTEBOOK_STAMP := $(VENV)/.notebooks
+
+.PHONY: demo test venv notebooks clean
 
 venv: $(STAMP)
 
@@ -15,6 +17,14 @@ $(STAMP): pyproject.toml
 
 demo: $(STAMP)
 	$(VENV)/bin/motionlab bench --demo --out out/demo
+
+# Jupyter (the `notebooks` extra) on the course notebooks; they run on the installed package.
+notebooks: $(NOTEBOOK_STAMP)
+	$(VENV)/bin/jupyter lab notebooks
+
+$(NOTEBOOK_STAMP): $(STAMP)
+	$(VENV)/bin/python -m pip install --quiet -e '.[test,notebooks]'
+	@touch $(NOTEBOOK_STAMP)
 
 test: $(STAMP)
 	$(VENV)/bin/python -m pytest -n 2 --dist loadfile -q
