@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle, Shape
+from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle, Shape, squared_size
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
 from motionlab.geometry.validation import finite_array
@@ -155,7 +155,7 @@ class FootprintKernel:
 
     def __init__(self, footprint: Array, obstacles: Sequence[Shape], max_turn_step: float = math.pi / 32) -> None:
         local = finite_array(footprint, "footprint", (None, 2))
-        if len(local) < 3 or np.any(np.sum(edge_normals(local) * local, axis=1) > 1e-12):
+        if len(local) < 3 or np.any(np.sum(edge_normals(local) * local, axis=1) > 1e-12 * squared_size(local)):
             raise InputError("footprint: expected a counter-clockwise convex polygon containing the origin")
         if not 0.0 < max_turn_step <= math.pi / 4:
             raise InputError(f"max_turn_step: expected an angle in (0, pi/4] rad, got {max_turn_step!r}")

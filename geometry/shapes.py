@@ -133,6 +133,15 @@ class Rectangle:
         )
 
 
+def squared_size(vertices: NDArray[np.float64]) -> float:
+    """Squared diagonal of the bounding box of (k, 2) ``vertices``: the scale that area and turn tolerances multiply.
+
+    Tolerances relative to it hold at any size, from a 1e-6 footprint to a 1e6 room.
+    """
+    extent = np.ptp(vertices, axis=0)
+    return float(extent @ extent)
+
+
 def _cross(o: NDArray[np.float64], a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.float64]:
     return (a[..., 0] - o[..., 0]) * (b[..., 1] - o[..., 1]) - (a[..., 1] - o[..., 1]) * (b[..., 0] - o[..., 0])
 
@@ -143,7 +152,8 @@ class ConvexPolygon:
 
     Vertices may be given clockwise or counter-clockwise; they are stored
     counter-clockwise. Collinear or repeated vertices, zero area and
-    non-convex input are rejected.
+    non-convex input are rejected, with tolerances relative to the polygon's
+    size (``squared_size``).
     """
 
     local_vertices: NDArray[np.float64]
@@ -153,13 +163,14 @@ class ConvexPolygon:
         v = finite_array(self.local_vertices, "polygon", (None, 2))
         if len(v) < 3:
             raise InputError(f"polygon: expected at least 3 vertices, got {len(v)}")
+        size2 = squared_size(v)
         signed_area = 0.5 * float(np.sum(v[:, 0] * np.roll(v[:, 1], -1) - np.roll(v[:, 0], -1) * v[:, 1]))
-        if abs(signed_area) < 1e-12:
+        if abs(signed_area) <= 1e-12 * size2:
             raise InputError("polygon: vertices enclose zero area")
         if signed_area < 0:
             v = v[::-1].copy()
         turns = _cross(v, np.roll(v, -1, axis=0), np.roll(v, -2, axis=0))
-        if np.any(turns <= 1e-15):
+        if np.any(turns <= 1e-15 * size2):
             raise InputError(
                 "polygon: expected a strictly convex polygon (no reflex or collinear vertices)"
             )

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from motionlab.geometry.shapes import ConvexPolygon, Pose2
+from motionlab.geometry.shapes import ConvexPolygon, Pose2, squared_size
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
 from motionlab.geometry.validation import short_repr, finite_array, finite_float, numeric_array, positive_float
@@ -89,7 +89,7 @@ def steer(q0: Array, q1: Array) -> SteerMotion:
     x1, y1, t1 = (float(v) for v in q1)
     dx, dy = x1 - x0, y1 - y0
     distance = math.hypot(dx, dy)
-    if distance <= 1e-12:
+    if distance <= 1e-12 * max(1.0, abs(x0), abs(y0), abs(x1), abs(y1)):  # rounding noise at these coordinates
         return SteerMotion(_turn(t1 - t0), t0, 0.0, 0.0)
     bearing = math.atan2(dy, dx)
     forward = (_turn(bearing - t0), _turn(t1 - bearing))
@@ -135,7 +135,7 @@ class DiffDrive:
             raise InputError(f"robot.footprint: {error}") from None
         v = polygon.local_vertices
         edges = np.roll(v, -1, axis=0) - v
-        if np.any(edges[:, 0] * (-v[:, 1]) - edges[:, 1] * (-v[:, 0]) < -1e-12):
+        if np.any(edges[:, 0] * (-v[:, 1]) - edges[:, 1] * (-v[:, 0]) < -1e-12 * squared_size(v)):
             raise InputError("robot.footprint: expected a polygon containing the reference point (0, 0), the axle midpoint")
         object.__setattr__(self, "footprint", v)
 

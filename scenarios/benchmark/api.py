@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from contextlib import closing
 from pathlib import Path
 
 from motionlab.planning.problem import Scenario
-from motionlab.scenarios.benchmark.executors import make_backend, validate_jobs
+from motionlab.scenarios.benchmark.directory_lock import locked_directory
+from motionlab.scenarios.benchmark.executors import capped_jobs, make_backend, validate_jobs
 from motionlab.scenarios.benchmark.outputs import write_outputs
 from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.benchmark.report import ReportInputs
@@ -27,6 +29,7 @@ def run_benchmark(
     show_progress: bool = False,
     infeasible: frozenset[str] = frozenset(),
     command: str = "run_benchmark",
+    wait: bool = False,
 ) -> tuple[list[RunRecord], list[ConfigSummary], Path]:
     """Run every (scenario, planner config, seed 1..``seeds``) in a fresh worker and write the outputs into ``out``.
 
@@ -48,20 +51,28 @@ def run_benchmark(
         Names of scenarios known to have no solution (marked in the report).
     command
         The command line the report quotes.
+    wait
+        If another process is writing ``out``, wait for it instead of raising.
 
     Returns
     -------
     (records, summaries, report path)
+        This call's records; the summaries and the report cover every run in ``out``.
+
+    Raises
+    ------
+    InputError
+        If another process is writing ``out`` and ``wait`` is false.
     """
     configs = [parse_config(name) for name in planners]
     validate_sweep(seeds, time_limit)
     validate_jobs(jobs)
     specs = build_runs(list(scenarios), configs, seeds, time_limit)
-    backend = make_backend(jobs, dask)
-    try:
-        records = run_sweep(specs, ResultStore(out), backend, show_progress=show_progress)
-    finally:
-        backend.close()
-    inputs = ReportInputs(command=command, time_limit_s=time_limit, seeds=seeds, runs=len(records), infeasible=infeasible, extra_sections=())
-    report, summaries = write_outputs(records, specs, out, inputs)
+    with locked_directory(out, wait=wait, option="out"):
+        store = ResultStore(out)
+        todo = sum(spec.key not in store.records for spec in specs)
+        with closing(make_backend(capped_jobs(jobs, todo), dask)) as backend:
+            records = run_sweep(specs, store, backend, show_progress=show_progress)
+        inputs = ReportInputs(command=command, infeasible=infeasible)
+        report, summaries = write_outputs(list(store.records.values()), out, inputs)
     return records, summaries, report

@@ -7,11 +7,17 @@ run property, spaces in property names becoming underscores) and
 ``progress`` (``runid``, ``time`` and ``best_cost`` samples of optimizing
 planners). The ompl 1.7.0 wheel ships no statistics script, so the database
 is written here directly; ``plannerarena.database.load_database`` reads it.
+
+The whole database is written in one transaction into a temporary file that
+then replaces ``benchmark.db``, so a reader sees the old database or the new
+one, never a part.
 """
 
 from __future__ import annotations
 
+import os
 import sqlite3
+import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -48,7 +54,9 @@ def _column(name: str) -> str:
 
 
 def _create(conn: sqlite3.Connection) -> None:
-    conn.executescript(SCHEMA)
+    for statement in SCHEMA.split(";"):  # not executescript, which commits the open transaction first
+        if statement.strip():
+            conn.execute(statement)
     for name, kind, _ in RUN_PROPERTIES:
         conn.execute(f"ALTER TABLE runs ADD {_column(name)} {kind}")
     for name, kind in PROGRESS_PROPERTIES:
@@ -100,17 +108,27 @@ def _insert(conn: sqlite3.Connection, experiment: Experiment) -> None:
 
 
 def write_database(experiments: Sequence[Experiment], path: Path) -> Path:
-    """Write a fresh ``benchmark.db`` at ``path`` (atomically replacing any old one)."""
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.unlink(missing_ok=True)
-    conn = sqlite3.connect(tmp)
+    """Write a fresh ``benchmark.db`` at ``path`` (one transaction, atomically replacing any old one)."""
+    fd, name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    tmp = Path(name)
     try:
-        conn.execute("PRAGMA foreign_keys = ON")
-        _create(conn)
-        for experiment in experiments:
-            _insert(conn, experiment)
-        conn.commit()
-    finally:
-        conn.close()
-    tmp.replace(path)
+        conn = sqlite3.connect(tmp, isolation_level=None)  # transactions are explicit below
+        try:
+            conn.execute("PRAGMA foreign_keys = ON")
+            conn.execute("BEGIN IMMEDIATE")
+            try:
+                _create(conn)
+                for experiment in experiments:
+                    _insert(conn, experiment)
+            except BaseException:
+                conn.execute("ROLLBACK")
+                raise
+            conn.execute("COMMIT")
+        finally:
+            conn.close()
+        tmp.replace(path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
     return path

@@ -22,6 +22,7 @@ Dask
 from __future__ import annotations
 
 import json
+import logging
 import multiprocessing
 import signal
 import subprocess
@@ -38,6 +39,8 @@ from motionlab.geometry.validation import integer
 from motionlab.scenarios.benchmark.runs import RunSpec, spec_to_json
 from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.benchmark.worker import execute
+
+logger = logging.getLogger(__name__)
 
 PRELOAD_MODULE = "motionlab.scenarios.benchmark.preload"
 LOCAL_CLUSTER = "local"
@@ -58,6 +61,14 @@ def validate_jobs(jobs: int) -> int:
     """``jobs`` if it is a positive integer; raises naming ``--jobs`` otherwise."""
     integer(jobs, "--jobs", 1, "a positive number of worker processes")
     return jobs
+
+
+def capped_jobs(jobs: int, runs: int) -> int:
+    """``jobs`` capped at ``runs`` (at least 1): more workers than runs would only start idle processes."""
+    capped = max(1, min(validate_jobs(jobs), runs))
+    if capped < jobs:
+        logger.info("--jobs %d capped at %d, the number of runs to do", jobs, capped)
+    return capped
 
 
 def _serve_one(conn: Connection) -> None:
@@ -108,11 +119,12 @@ class LocalPool:
         theirs.close()
         return _Worker(process, ours)
 
-    def _dispatch(self, spec: RunSpec) -> None:
+    def _dispatch(self, spec: RunSpec, queued: int) -> None:
+        """Send ``spec`` to a warm worker, then fork spares for the next runs (at most ``jobs``, none beyond the ``queued`` ones)."""
         worker = self._spares.popleft() if self._spares else self._fork()
         worker.conn.send(spec)
         self._busy[worker.conn] = (worker, spec)
-        while len(self._spares) < self.jobs:
+        while len(self._spares) < min(self.jobs, queued):
             self._spares.append(self._fork())
 
     def _collect(self, conn: Connection) -> RunRecord:
@@ -138,7 +150,8 @@ class LocalPool:
         try:
             while queue or self._busy:
                 while queue and len(self._busy) < self.jobs:
-                    self._dispatch(queue.popleft())
+                    spec = queue.popleft()
+                    self._dispatch(spec, len(queue))
                 for conn in wait(list(self._busy)):
                     yield self._collect(conn)  # type: ignore[arg-type]
         finally:

@@ -48,6 +48,7 @@ RUN_PROPERTIES: tuple[tuple[str, str, Callable[[RunRecord], Value]], ...] = (
     ("time", "REAL", lambda r: r.total_time_s),
     ("memory", "REAL", lambda r: r.run_memory_mb),
     ("solved", "BOOLEAN", lambda r: int(r.solved)),
+    ("invalid path", "BOOLEAN", lambda r: int(r.invalid_path)),
     ("approximate solution", "BOOLEAN", lambda r: int(r.solved and not r.exact)),
     ("status", "ENUM", lambda r: PLANNER_STATUSES.index(r.status)),
     ("time to first solution", "REAL", lambda r: _finite(r.time_to_first_solution_s)),

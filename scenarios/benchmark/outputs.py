@@ -10,8 +10,7 @@ from motionlab.scenarios.benchmark import plots
 from motionlab.scenarios.benchmark.arena_db import write_database
 from motionlab.scenarios.benchmark.experiments import group_experiments
 from motionlab.scenarios.benchmark.ompl_log import write_logs
-from motionlab.scenarios.benchmark.report import ReportInputs, write_report
-from motionlab.scenarios.benchmark.runs import RunSpec
+from motionlab.scenarios.benchmark.report import ReportInputs, setup_sentence, write_report
 from motionlab.scenarios.benchmark.stats import ConfigSummary, summarize
 from motionlab.scenarios.benchmark.viewer_pages import write_best_paths
 from motionlab.scenarios.benchmark.record import RunRecord
@@ -21,12 +20,13 @@ DATABASE_NAME = "benchmark.db"
 LOG_DIRECTORY = "logs"
 
 
-def write_outputs(
-    records: Sequence[RunRecord], specs: Sequence[RunSpec], out: Path, inputs: ReportInputs
-) -> tuple[Path, list[ConfigSummary]]:
+def write_outputs(records: Sequence[RunRecord], out: Path, inputs: ReportInputs) -> tuple[Path, list[ConfigSummary]]:
     """Write OMPL logs, benchmark.db, PNG plots, best-path pages and report.md into ``out``.
 
-    Returns the report path and the per-(scenario, configuration) summaries.
+    ``records`` are every readable row of the directory (``ResultStore.records``),
+    not only this command's, so a second command into the same directory
+    adds to what the first wrote. Returns the report path and the
+    per-(scenario, configuration) summaries.
     """
     summaries = summarize(records)
     experiments = group_experiments(records)
@@ -38,9 +38,10 @@ def write_outputs(
         (plots.length_boxplots(records, out / "length.png"), "path length"),
         (plots.cost_over_time(records, out / "cost_over_time.png"), "best path length over time, optimizing planners"),
     ]
-    pages = write_best_paths(records, {spec.key: spec for spec in specs}, out)
+    pages = write_best_paths(records, out)
     inputs = replace(
         inputs,
+        setup=setup_sentence(records),
         plots=inputs.plots + tuple((path.name, caption) for path, caption in figures if path is not None),
         viewers=tuple((scenario, path.name) for scenario, path in pages.items()),
     )

@@ -7,10 +7,15 @@ from a run and its ``PlanResult``.
 
 from __future__ import annotations
 
+import math
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, fields
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import finite_array, finite_float, integer, short_repr
 
 if TYPE_CHECKING:
     from motionlab.planning.result import PlanResult
@@ -29,7 +34,13 @@ class RunRecord:
     key, scenario, config, planner, shortcut, seed, time_limit_s
         The run (see ``RunSpec``).
     solved, exact, status
-        Whether a path was returned, whether it reaches the goal, and OMPL's status string.
+        Whether a path that passed the exact continuous check was returned, whether
+        it reaches the goal, and OMPL's status string (what the planner itself claimed).
+    verified
+        Whether the returned path passed the exact check (false when there is none).
+    invalid_path
+        The planner returned a path that fails the exact check (possible with
+        discrete edge checks): the run counts as a failure, ``solved`` is false.
     time_to_first_solution_s, total_time_s, simplify_time_s
         First solution, the whole solve, and the shortcut step.
     first_solution_cost, final_cost
@@ -57,6 +68,9 @@ class RunRecord:
         (t, best cost) samples of optimizing planners.
     path
         The final path as rows of configurations.
+    scenario_json
+        The problem instance as canonical JSON (``motionlab.scenarios.problems.json_format``),
+        so a row is self-contained: the viewer pages and reruns need nothing else.
     """
 
     key: str
@@ -68,6 +82,8 @@ class RunRecord:
     time_limit_s: float
     solved: bool
     exact: bool
+    verified: bool
+    invalid_path: bool
     status: str
     time_to_first_solution_s: float
     total_time_s: float
@@ -89,6 +105,7 @@ class RunRecord:
     worker_time_s: float
     progress: tuple[tuple[float, float], ...] = ()
     path: tuple[tuple[float, ...], ...] = ()
+    scenario_json: str = ""
 
     def to_json(self) -> dict[str, Any]:
         """A JSON-ready dict; NaN becomes None."""
@@ -96,36 +113,90 @@ class RunRecord:
         return {k: (None if isinstance(v, float) and not np.isfinite(v) else v) for k, v in data.items()}
 
     @classmethod
-    def from_json(cls, data: dict[str, Any]) -> RunRecord:
-        """Inverse of ``to_json``; raises ``KeyError``/``TypeError`` on a malformed row."""
-        values: dict[str, Any] = {}
-        for f in fields(cls):
-            value = data[f.name]
-            if f.name in _FLOAT_FIELDS:
-                value = float("nan") if value is None else float(value)
-            elif f.name == "progress":
-                value = tuple((float(t), float(c)) for t, c in value)
-            elif f.name == "path":
-                value = tuple(tuple(float(x) for x in row) for row in value)
-            values[f.name] = value
+    def from_json(cls, data: object) -> RunRecord:
+        """Inverse of ``to_json``, with every field's type checked.
+
+        Raises
+        ------
+        InputError
+            Naming the first missing or mistyped field, e.g. ``solved: expected
+            true or false, got 'false'``: a row is never coerced.
+        """
+        if not isinstance(data, dict):
+            raise InputError(f"expected a JSON object, got {short_repr(data)}")
+        missing = [f.name for f in fields(cls) if f.name not in data]
+        if missing:
+            raise InputError(f"{missing[0]}: missing")
+        values = {f.name: _FIELD_READERS[f.type](data[f.name], f.name) for f in fields(cls)}
+        if values["status"] not in STATUSES:
+            raise InputError(f"status: expected one of {', '.join(STATUSES)}, got {short_repr(values['status'])}")
         return cls(**values)
 
 
-_FLOAT_FIELDS = frozenset(f.name for f in fields(RunRecord) if f.type in (float, "float"))
+def _read_str(value: object, field: str) -> str:
+    if not isinstance(value, str):
+        raise InputError(f"{field}: expected a string, got {short_repr(value)}")
+    return value
 
-SCALAR_FIELDS = tuple(f.name for f in fields(RunRecord) if f.name not in ("progress", "path"))
-"""Columns of results.csv (the jsonl rows also carry ``progress`` and ``path``)."""
+
+def _read_bool(value: object, field: str) -> bool:
+    if not isinstance(value, bool):
+        raise InputError(f"{field}: expected true or false, got {short_repr(value)}")
+    return value
 
 
-def _status(solved: bool, exact: bool) -> str:
-    if solved:
-        return "Exact solution" if exact else "Approximate solution"
-    return "Timeout"
+def _read_int(value: object, field: str) -> int:
+    return integer(value, field, 0, "a non-negative integer")
+
+
+def _read_float(value: object, field: str) -> float:
+    """A JSON number, or null for NaN (``to_json`` writes NaN as null)."""
+    return math.nan if value is None else finite_float(value, field)
+
+
+def _read_progress(value: object, field: str) -> tuple[tuple[float, float], ...]:
+    rows = np.zeros((0, 2)) if value == [] else finite_array(value, field, (None, 2))
+    return tuple((float(t), float(c)) for t, c in rows)
+
+
+def _read_path(value: object, field: str) -> tuple[tuple[float, ...], ...]:
+    rows = np.zeros((0, 0)) if value == [] else finite_array(value, field, (None, None))
+    return tuple(tuple(float(x) for x in row) for row in rows)
+
+
+_FIELD_READERS: dict[object, Callable[[object, str], Any]] = {
+    "str": _read_str,
+    "bool": _read_bool,
+    "int": _read_int,
+    "float": _read_float,
+    "tuple[tuple[float, float], ...]": _read_progress,
+    "tuple[tuple[float, ...], ...]": _read_path,
+}
+"""``RunRecord`` field annotation -> its strict reader (annotations are strings under ``from __future__ import annotations``)."""
+
+SCALAR_FIELDS = tuple(f.name for f in fields(RunRecord) if f.name not in ("progress", "path", "scenario_json"))
+"""Columns of results.csv (the jsonl rows also carry ``progress``, ``path`` and ``scenario_json``)."""
+
+STATUSES = ("Exact solution", "Approximate solution", "Timeout")
+"""The OMPL statuses a run records: what the planner returned, before our exact check."""
+
+
+def _status(returned: bool, exact: bool) -> str:
+    if returned:
+        return STATUSES[0] if exact else STATUSES[1]
+    return STATUSES[2]
+
+
+def _invalid_path(result: PlanResult) -> bool:
+    """Whether the planner returned a path that fails the exact check."""
+    return result.solved and not result.verified
 
 
 _RUN_FIELDS = frozenset({"key", "scenario", "config", "planner", "shortcut", "seed", "time_limit_s"})
 """Fields that come from the run itself (``RunSpec``)."""
-_MEASURED_FIELDS = frozenset({"status", "waypoints", "peak_rss_mb", "run_memory_mb", "worker_time_s", "progress", "path"})
+_MEASURED_FIELDS = frozenset(
+    {"solved", "invalid_path", "status", "waypoints", "peak_rss_mb", "run_memory_mb", "worker_time_s", "progress", "path", "scenario_json"}
+)
 """Fields the worker measures or derives; every other field is copied from the ``PlanResult`` of the same name."""
 _RESULT_FIELDS = tuple(f.name for f in fields(RunRecord) if f.name not in _RUN_FIELDS | _MEASURED_FIELDS)
 
@@ -134,8 +205,11 @@ def run_record(spec: RunSpec, result: PlanResult, peak_rss_mb: float, run_memory
     """The record of run ``spec`` from its ``PlanResult`` and the worker's measurements (MB, MB, s).
 
     The planning metrics are the ``PlanResult`` fields of the same names, so a
-    metric added to both classes flows through without a line here.
+    metric added to both classes flows through without a line here. ``solved``
+    is the planner's success *and* the exact check's: a path that fails the
+    check is an ``invalid_path`` failure.
     """
+    invalid = _invalid_path(result)
     return RunRecord(
         key=spec.key,
         scenario=spec.scenario,
@@ -144,12 +218,15 @@ def run_record(spec: RunSpec, result: PlanResult, peak_rss_mb: float, run_memory
         shortcut=spec.config.shortcut,
         seed=spec.seed,
         time_limit_s=spec.time_limit,
-        status=_status(result.solved, result.exact),
+        solved=result.solved and not invalid,
+        invalid_path=invalid,
+        status=_status(result.solved or invalid, result.exact),
         waypoints=len(result.path),
         peak_rss_mb=peak_rss_mb,
         run_memory_mb=run_memory_mb,
         worker_time_s=worker_time_s,
         progress=tuple(result.progress),
         path=tuple(tuple(row) for row in result.path.tolist()),
+        scenario_json=spec.scenario_json,
         **{name: getattr(result, name) for name in _RESULT_FIELDS},
     )

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from motionlab.scenarios.benchmark.comparison import comparison_section
+from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.benchmark.stats import ConfigSummary, Quartiles
 
 METRICS = """\
@@ -16,6 +17,8 @@ METRICS = """\
 - **success**: the share of runs that returned an exact, verified collision-free path
   within the time budget, with a Wilson 95% score interval (Wilson 1927), which stays
   meaningful at 0 and 100%. Infeasible scenarios must show 0% and no path in any row.
+  A path that fails the exact continuous check (possible with discrete edge checks) is
+  a failure, counted in the `invalid_path` column of the CSV and under "Invalid paths".
 - **time**: seconds from the start of `solve` to the first solution, over successful
   runs: median and interquartile range [Q1-Q3]. Feasible planners (prm, rrt, rrtconnect)
   stop there; optimizing ones (prmstar, lazyprmstar) keep improving until the budget
@@ -47,9 +50,9 @@ class ReportInputs:
     Attributes
     ----------
     command
-        The command line that produced the results.
-    time_limit_s, seeds, runs
-        Budget per run, seeds per configuration, and total number of runs.
+        The command line that last wrote into the directory.
+    setup
+        The sentence saying which runs the tables cover (``setup_sentence``).
     infeasible
         Scenario names that are infeasible by construction.
     plots
@@ -61,13 +64,32 @@ class ReportInputs:
     """
 
     command: str
-    time_limit_s: float
-    seeds: int
-    runs: int
+    setup: str = ""
     infeasible: frozenset[str] = frozenset()
     plots: tuple[tuple[str, str], ...] = ()
     viewers: tuple[tuple[str, str], ...] = ()
     extra_sections: tuple[str, ...] = ()
+
+
+def _listing(values: Sequence[float], unit: str) -> str:
+    """``"2 s"`` or ``"0.2 s and 2 s"`` for the distinct values."""
+    words = [f"{v:g}{unit}" for v in sorted(set(values))]
+    return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " and " + words[-1]
+
+
+def setup_sentence(records: Sequence[RunRecord]) -> str:
+    """Which runs the report covers, e.g. ``"40 runs: seeds 1-10 per planner and scenario, 2 s budget per run."``.
+
+    The report covers every readable row of the directory, which may come from
+    several commands (one after the other, see ``directory_lock``).
+    """
+    if not records:
+        return "0 runs."
+    seeds = [r.seed for r in records]
+    budgets = [r.time_limit_s for r in records]
+    span = f"seed {seeds[0]}" if min(seeds) == max(seeds) else f"seeds {min(seeds)}-{max(seeds)}"
+    plural = "budget" if len(set(budgets)) == 1 else "budgets"
+    return f"{len(records)} runs: {span} per planner and scenario, {_listing(budgets, ' s')} {plural} per run."
 
 
 def _range(q: Quartiles, digits: int) -> str:
@@ -124,9 +146,9 @@ def write_report(summaries: Sequence[ConfigSummary], inputs: ReportInputs, path:
     lines = [
         "# motionlab benchmark report",
         "",
-        f"`{inputs.command}`",
+        f"Last written by `{inputs.command}`; the tables cover every run in this directory.",
         "",
-        f"{inputs.runs} runs: {inputs.seeds} seeds per planner and scenario, {inputs.time_limit_s:g} s budget per run.",
+        inputs.setup,
         "",
         "## Summary",
         "",
@@ -139,7 +161,14 @@ def write_report(summaries: Sequence[ConfigSummary], inputs: ReportInputs, path:
     if infeasible:
         solved = sum(s.successes for s in summaries if s.scenario in inputs.infeasible)
         lines += [f"Infeasible by construction: {', '.join(infeasible)} ({solved} runs returned a path; expected 0).", ""]
-    lines += [comparison_section(summaries)]
+    invalid = sum(s.invalid_paths for s in summaries)
+    lines += [
+        f"Invalid paths: {invalid} runs returned a path that fails the exact continuous check; they count as failures."
+        if invalid
+        else "Invalid paths: none; every path a planner returned passed the exact continuous check.",
+        "",
+        comparison_section(summaries),
+    ]
     if inputs.plots:
         lines += ["## Plots", ""]
         for file, caption in inputs.plots:

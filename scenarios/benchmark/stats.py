@@ -78,7 +78,9 @@ class ConfigSummary:
     scenario, config
         Group keys.
     runs, successes
-        Number of runs and of runs that returned an exact path.
+        Number of runs and of runs that returned an exact, verified path.
+    invalid_paths
+        Runs whose planner returned a path that fails the exact check (failures).
     success_interval
         Wilson 95% interval of the success rate.
     time
@@ -103,6 +105,7 @@ class ConfigSummary:
     clearance: Quartiles
     smoothness: Quartiles
     peak_memory_mb: float
+    invalid_paths: int = 0
 
     @property
     def success_rate(self) -> float:
@@ -124,6 +127,7 @@ def summarize(records: Sequence[RunRecord]) -> list[ConfigSummary]:
                 config=config,
                 runs=len(rows),
                 successes=len(solved),
+                invalid_paths=sum(r.invalid_path for r in rows),
                 success_interval=wilson_interval(len(solved), len(rows)),
                 time=quartiles([r.time_to_first_solution_s for r in solved]),
                 length=quartiles([r.length for r in solved]),

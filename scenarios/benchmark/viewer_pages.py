@@ -3,12 +3,11 @@
 from __future__ import annotations
 
 import re
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 
-from motionlab.scenarios.benchmark.runs import RunSpec
 from motionlab.scenarios.problems.json_format import scenario_from_json
 from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.disks.scene import add_scenario, animate_disk_path
@@ -29,14 +28,14 @@ def file_stem(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9_.-]", "_", name) or "_"
 
 
-def write_best_paths(records: Sequence[RunRecord], specs: Mapping[str, RunSpec], directory: Path) -> dict[str, Path]:
+def write_best_paths(records: Sequence[RunRecord], directory: Path) -> dict[str, Path]:
     """Write ``best_<scenario>.html`` per scenario with a solution; returns scenario -> page.
 
-    ``specs`` maps run keys to specs, which carry the exact problem instance of each run.
+    Each record carries the exact problem instance of its run (``scenario_json``).
     """
     pages = {}
     for scenario_name, record in best_records(records).items():
-        scenario = scenario_from_json(specs[record.key].scenario_json)
+        scenario = scenario_from_json(record.scenario_json)
         viewer = Viewer(title=f"{scenario_name}: {record.config}, seed {record.seed}, length {record.length:.3f}")
         add_scenario(viewer, scenario)
         animate_disk_path(viewer, scenario, np.array(record.path))

@@ -2,8 +2,10 @@
 
 Writes into ``--out``: results.csv and results.jsonl (one row per run; a
 rerun resumes), OMPL benchmark logs under logs/, the Planner Arena database
-benchmark.db, PNG plots, best-path viewer pages and report.md. Prints the
-summary table and the report path.
+benchmark.db, PNG plots, best-path viewer pages and report.md, all of them
+over every run in the directory. One process writes a directory at a time
+(``--wait`` queues behind the current one). Prints the summary table and
+the report path.
 """
 
 from __future__ import annotations
@@ -11,12 +13,14 @@ from __future__ import annotations
 import argparse
 import os
 import shlex
+from contextlib import closing
 from dataclasses import dataclass, fields
 from pathlib import Path
 
 from motionlab.geometry.errors import InputError
 from motionlab.planning.ompl.planners import PLANNERS
-from motionlab.scenarios.benchmark.executors import LOCAL_CLUSTER, make_backend, validate_jobs
+from motionlab.scenarios.benchmark.directory_lock import locked_directory
+from motionlab.scenarios.benchmark.executors import LOCAL_CLUSTER, capped_jobs, make_backend, validate_jobs
 from motionlab.scenarios.benchmark.outputs import write_outputs
 from motionlab.scenarios.benchmark.plots import scaling_plots
 from motionlab.scenarios.benchmark.report import ReportInputs, console_table
@@ -57,6 +61,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--dask", metavar="ADDRESS", help=f"run on a Dask scheduler at ADDRESS, or '{LOCAL_CLUSTER}' for a loopback LocalCluster")
     parser.add_argument("--out", type=Path, default=Path("out/bench"), metavar="DIR", help="output directory (default out/bench)")
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
+    parser.add_argument("--wait", action="store_true", help="if another motionlab bench is writing --out, wait for it instead of failing")
     parser.add_argument("--demo", action="store_true", help="the short demo: all built-ins, default planners, 10 seeds, 2 s")
     parser.add_argument("--scaling", action="store_true", help="N-disk scaling study (N = 2, 3, ... until success collapses)")
     parser.add_argument("--max-disks", type=int, default=ScalingOptions.max_disks, metavar="N", help="largest N of --scaling")
@@ -90,34 +95,27 @@ def run(args: argparse.Namespace) -> int:
     seeds, time_limit = sweep.seeds, sweep.time
     validate_sweep(seeds, time_limit)
     validate_jobs(args.jobs)
-    output_directory(args.out)
     if args.scaling and args.scenarios is not None:
         raise InputError("--scaling: generates its own random problems; drop --scenarios")
     options = ScalingOptions(max_disks=args.max_disks) if args.scaling else None
     scenarios = [] if args.scaling else [resolve_scenario(name) for name in sweep.scenarios]
-    store = ResultStore(args.out)
-    backend = make_backend(args.jobs, args.dask)
-    try:
+    output_directory(args.out)
+    with locked_directory(args.out, wait=args.wait):
+        store = ResultStore(args.out)
         if options is not None:
-            result = run_scaling(configs, seeds, time_limit, store, backend, options, show_progress=not args.quiet)
-            records, specs = result.records, result.specs
+            batch = seeds * len(configs)  # runs per N
+            with closing(make_backend(capped_jobs(args.jobs, batch), args.dask)) as backend:
+                result = run_scaling(configs, seeds, time_limit, store, backend, options, show_progress=not args.quiet)
             plot = scaling_plots(result.summaries, result.disk_counts, args.out / "scaling.png")
             extra: tuple[str, ...] = (scaling_section(result, plot.name),)
         else:
             specs = build_runs(scenarios, configs, seeds, time_limit)
-            records = run_sweep(specs, store, backend, show_progress=not args.quiet)
+            todo = sum(spec.key not in store.records for spec in specs)
+            with closing(make_backend(capped_jobs(args.jobs, todo), args.dask)) as backend:
+                run_sweep(specs, store, backend, show_progress=not args.quiet)
             extra = ()
-    finally:
-        backend.close()
-    inputs = ReportInputs(
-        command=_command(args, sweep),
-        time_limit_s=time_limit,
-        seeds=seeds,
-        runs=len(records),
-        infeasible=INFEASIBLE,
-        extra_sections=extra,
-    )
-    report, summaries = write_outputs(records, specs, args.out, inputs)
+        inputs = ReportInputs(command=_command(args, sweep), infeasible=INFEASIBLE, extra_sections=extra)
+        report, summaries = write_outputs(list(store.records.values()), args.out, inputs)
     print(console_table(summaries))
     print(f"report: {report}")
     return 0

@@ -42,3 +42,12 @@ def test_box_vertices_follow_the_pose() -> None:
     box = OrientedBox(2.0, 1.0, Pose2(1.0, 1.0, math.pi / 2))
     expected = {(2.0, -1.0), (2.0, 3.0), (0.0, 3.0), (0.0, -1.0)}
     assert {tuple(np.round(p, 12)) for p in box.vertices()} == expected
+
+
+@pytest.mark.parametrize("scale", [1e-6, 1.0, 1e6])
+def test_convex_polygon_tolerances_are_relative_to_its_size(scale: float) -> None:
+    triangle = scale * np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
+    assert ConvexPolygon(triangle).vertices().shape == (3, 2)  # a tiny triangle is a triangle, not "zero area"
+    flat = scale * np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 1e-14]])  # collinear up to rounding at any size
+    with pytest.raises(InputError, match="zero area|strictly convex"):
+        ConvexPolygon(flat)

@@ -56,6 +56,8 @@ class _FakeBackend:
                 time_limit_s=spec.time_limit,
                 solved=solved,
                 exact=solved,
+                verified=solved,
+                invalid_path=False,
                 status="Exact solution" if solved else "Timeout",
                 time_to_first_solution_s=value,
                 total_time_s=0.1,

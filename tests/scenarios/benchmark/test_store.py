@@ -1,12 +1,15 @@
-"""results.jsonl / results.csv: complete rows only, reload, torn-line recovery."""
+"""results.jsonl / results.csv: complete rows only, reload, torn-line recovery, unreadable rows skipped and kept."""
 
 from __future__ import annotations
 
 import csv
 import json
+import logging
 import math
 from dataclasses import replace
 from pathlib import Path
+
+import pytest
 
 from motionlab.scenarios.benchmark.store import ResultStore, read_records
 from motionlab.scenarios.benchmark.record import SCALAR_FIELDS, RunRecord
@@ -16,13 +19,14 @@ def _record(key: str, solved: bool) -> RunRecord:
     nan = math.nan
     return RunRecord(
         key=key, scenario="empty", config="prm", planner="prm", shortcut=False, seed=1, time_limit_s=0.5,
-        solved=solved, exact=solved, status="Exact solution" if solved else "Timeout",
+        solved=solved, exact=solved, verified=solved, invalid_path=False, status="Exact solution" if solved else "Timeout",
         time_to_first_solution_s=0.1 if solved else nan, total_time_s=0.1, simplify_time_s=0.0,
         first_solution_cost=2.0 if solved else nan, final_cost=2.0 if solved else nan, raw_length=2.0 if solved else nan,
         length=2.0 if solved else nan, smoothness_rad=0.5 if solved else nan, min_clearance=0.01 if solved else nan,
         waypoints=2 if solved else 0, roadmap_vertices=10, roadmap_edges=20, state_checks=30, edge_checks=40,
         sampled_states=0, peak_rss_mb=100.0, run_memory_mb=1.5, worker_time_s=0.11,
         progress=((0.1, 2.0),) if solved else (), path=((0.0, 0.0), (1.0, 1.0)) if solved else (),
+        scenario_json='{"name": "empty"}',
     )  # fmt: skip
 
 
@@ -41,19 +45,67 @@ def test_rows_round_trip_and_csv_matches_jsonl(tmp_path: Path) -> None:
     assert rows[1]["length"] == "" and float(rows[0]["length"]) == 2.0
 
 
-def test_torn_last_line_is_dropped_and_files_rewritten(tmp_path: Path) -> None:
+def test_a_torn_last_line_is_skipped_kept_and_ended(tmp_path: Path, caplog) -> None:
     store = ResultStore(tmp_path)
     store.append(_record("a", True))
     jsonl = tmp_path / "results.jsonl"
     whole = json.dumps(_record("b", True).to_json())
     with open(jsonl, "a") as handle:
         handle.write(whole[: len(whole) // 2])  # what a power cut mid-write could leave
-    reopened = ResultStore(tmp_path)
+    before = jsonl.read_bytes()
+    with caplog.at_level(logging.WARNING):
+        reopened = ResultStore(tmp_path)
     assert list(reopened.records) == ["a"]
-    assert jsonl.read_text().count("\n") == 1 and jsonl.read_text().endswith("\n")
+    assert f"{jsonl}:2: skipping an unreadable row (incomplete: no line end" in caplog.text
+    assert jsonl.read_bytes() == before + b"\n"  # nothing removed; the next row starts on its own line
     assert (tmp_path / "results.csv").read_text().count("\n") == 2
     reopened.append(_record("b", True))
     assert list(read_records(jsonl)) == ["a", "b"]
+
+
+def _row_with(**changes: object) -> bytes:
+    data = _record("x", True).to_json()
+    data.update(changes)
+    return json.dumps(data).encode()
+
+
+@pytest.mark.parametrize(
+    ("line", "reason"),
+    [
+        (b'{"key": "\xff\xfe"}', "not UTF-8 text (byte 9 is 0xff)"),
+        (b"{not json", "not JSON (Expecting property name enclosed in double quotes at column 2)"),
+        (b"[" * 100_000 + b"]" * 100_000, "nested too deeply"),
+        (b"[1, 2]", "expected a JSON object, got [1, 2]"),
+        (_row_with(solved="false"), "solved: expected true or false, got 'false'"),
+        (_row_with(seed="1"), "seed: expected a non-negative integer, got '1'"),
+        (_row_with(seed=True), "seed: expected a non-negative integer, got True"),
+        (_row_with(length="2.0"), "length: expected a number, got '2.0'"),
+        (_row_with(status="Solved!"), "status: expected one of Exact solution, Approximate solution, Timeout"),
+        (_row_with(path=[[0.0, "1"]]), "path: expected numbers"),
+        (_row_with(progress=0), r"progress: expected an array of shape (Nx2), got shape ()"),
+        (_row_with(scenario_json=None), "scenario_json: expected a string, got None"),
+    ],
+    ids=["utf8", "json", "deep", "not-object", "solved-str", "seed-str", "seed-bool", "length-str", "status",
+         "path", "progress", "scenario-json"],
+)
+def test_unreadable_rows_are_skipped_with_file_and_line_and_keep_their_bytes(tmp_path: Path, caplog, line: bytes, reason: str) -> None:
+    jsonl = tmp_path / "results.jsonl"
+    good = [json.dumps(_record(k, True).to_json()).encode() for k in ("a", "b")]
+    jsonl.write_bytes(b"\n".join([good[0], line, good[1]]) + b"\n")
+    before = jsonl.read_bytes()
+    with caplog.at_level(logging.WARNING):
+        store = ResultStore(tmp_path)
+    assert list(store.records) == ["a", "b"]
+    assert f"{jsonl}:2: skipping an unreadable row ({reason}" in caplog.text
+    store.append(_record("c", True))
+    assert jsonl.read_bytes().startswith(before)  # the bad row's bytes are still there
+    assert list(ResultStore(tmp_path).records) == ["a", "b", "c"]
+
+
+def test_a_results_file_that_is_not_a_regular_file_is_refused(tmp_path: Path) -> None:
+    (tmp_path / "results.jsonl").mkdir()
+    with pytest.raises(ValueError, match="results.jsonl: is a directory, expected a results file"):
+        ResultStore(tmp_path)
 
 
 def test_duplicate_keys_keep_the_first_row(tmp_path: Path) -> None:

@@ -1,0 +1,52 @@
+"""``run_record``: a path that fails the exact check is an ``invalid_path`` failure, never a success.
+
+The run is real: OMPL with discrete edge checks at a coarse resolution on the
+infeasible ``barrier`` scenario, where the planner's path goes through the
+wall (the adversarial case of issue 15). The oracle is the C-space's exact
+continuous motion check, applied here segment by segment.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+
+from motionlab.scenarios.benchmark.record import RunRecord
+from motionlab.scenarios.benchmark.report import ReportInputs, write_report
+from motionlab.scenarios.benchmark.stats import summarize
+from motionlab.scenarios.disks.builtin import builtin_scenario
+from motionlab.scenarios.problems.robot_kinds import cspace_for
+from tests.conftest import REPO_ROOT
+
+DISCRETE_RUN = """
+import json, sys
+from motionlab.planning.ompl.options import PlanOptions
+from motionlab.scenarios.benchmark.record import run_record
+from motionlab.scenarios.benchmark.runs import RunSpec, PlannerConfig
+from motionlab.scenarios.disks.builtin import builtin_scenario
+from motionlab.scenarios.problems.json_format import scenario_to_json
+from motionlab.scenarios.problems.plan import plan
+scenario = builtin_scenario("barrier")
+spec = RunSpec("barrier", scenario_to_json(scenario), PlannerConfig("rrtconnect"), 1, 2.0)
+result = plan(scenario, "rrtconnect", 2.0, 1, options=PlanOptions(motion_check="discrete", resolution=0.3))
+path = result.path if len(result.path) else getattr(result, "unverified_path")
+json.dump({"record": run_record(spec, result, 1.0, 1.0, 1.0).to_json(), "returned": path.tolist()}, sys.stdout)
+"""
+
+
+def test_a_colliding_path_is_recorded_as_an_invalid_path_failure(tmp_path) -> None:
+    done = subprocess.run([sys.executable, "-c", DISCRETE_RUN], capture_output=True, text=True, timeout=300, cwd=REPO_ROOT)
+    assert done.returncode == 0, done.stderr
+    output = json.loads(done.stdout)
+    returned = np.array(output["returned"])
+    cspace = cspace_for(builtin_scenario("barrier"))
+    assert not all(cspace.is_motion_valid(a, b) for a, b in zip(returned[:-1], returned[1:]))  # the oracle: it collides
+    record = RunRecord.from_json(output["record"])
+    assert record.invalid_path and not record.solved and not record.verified
+    [summary] = summarize([record])
+    assert summary.successes == 0 and summary.invalid_paths == 1
+    report = write_report([summary], ReportInputs(command="test"), tmp_path / "report.md").read_text()
+    assert "Invalid paths: 1 runs returned a path that fails the exact continuous check; they count as failures." in report
