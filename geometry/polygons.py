@@ -20,12 +20,14 @@ right, and horizontal edges never count.
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
+from motionlab.geometry.budget import Cost
 from motionlab.geometry.segments import cross2, dot2, segments_collide_kernel
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array, IntArray
@@ -49,6 +51,37 @@ def _signed_areas(starts: Array, ends: Array, valid: NDArray[np.bool_]) -> Array
     return 0.5 * np.sum(np.where(valid, cross2(starts, ends), 0.0), axis=-1)
 
 
+PAIR_BLOCK = 1 << 18
+"""Edge pairs tested at once per polygon (the pair tests take ~230 bytes each, so ~60 MB per block)."""
+
+PAIR_TEST_S = 5e-7
+"""Time of one edge-pair test of the simple-polygon check, seconds (measured ~0.45 us, rounded up)."""
+
+
+def _edge_pair_blocks(k: int, batch: int = 1) -> Iterator[tuple[IntArray, IntArray]]:
+    """Index pairs (i, j), i + 2 <= j < k, of the edges of a k-gon, in order, about ``PAIR_BLOCK / batch`` at a time.
+
+    Generated block by block, so the O(k^2) pairs of a large polygon never sit in memory at once.
+    """
+    rows = max(1, PAIR_BLOCK // max(batch, 1) // max(k, 1))
+    for start in range(0, max(k - 2, 0), rows):
+        i_rows = np.arange(start, min(start + rows, k - 2))
+        lengths = k - i_rows - 2
+        i = np.repeat(i_rows, lengths)
+        offsets = np.arange(len(i)) - np.repeat(np.cumsum(lengths) - lengths, lengths)
+        yield i, i + 2 + offsets
+
+
+def simple_polygon_cost(vertex_counts: Sequence[int], field: str, what: str = "polygons") -> Cost:
+    """Cost of checking polygons with ``vertex_counts`` vertices for simplicity: O(k^2) edge pairs each.
+
+    Memory is bounded by ``PAIR_BLOCK``; the work is what grows.
+    """
+    pairs = sum(k * max(k - 3, 0) / 2.0 for k in vertex_counts)
+    largest = max(vertex_counts, default=0)
+    return Cost(field, f"checking {what} of up to {largest:,} vertices ({pairs:,.0f} edge pairs)", 230.0 * PAIR_BLOCK, pairs * PAIR_TEST_S)
+
+
 def _first_problem(vertices: Array, counts: IntArray) -> tuple[int, str] | None:
     """(polygon index, reason) of the first non-simple polygon in a padded batch, or None."""
     n, k = vertices.shape[:2]
@@ -60,14 +93,19 @@ def _first_problem(vertices: Array, counts: IntArray) -> tuple[int, str] | None:
     if len(repeated):
         p, i = repeated[0]
         return int(p), f"vertex {int(i)} repeats the next vertex {starts[p, i].tolist()} (zero-length edge)"
-    i, j = np.triu_indices(k, 2)
     last = counts[:, None] - 1
-    pair_ok = valid[:, i] & valid[:, j] & ~((i == 0) & (j == last))
-    hits = pair_ok & segments_collide_kernel(starts[:, i], ends[:, i], starts[:, j], ends[:, j])
-    crossing = np.argwhere(hits)
-    if len(crossing):
-        p, q = crossing[0]
-        return int(p), f"not simple: edges {int(i[q])} and {int(j[q])} intersect"
+    first: tuple[int, int, int] | None = None  # (polygon, edge, edge) of the lowest polygon with a crossing
+    for i, j in _edge_pair_blocks(k, n):
+        pair_ok = valid[:, i] & valid[:, j] & ~((i == 0) & (j == last))
+        hits = pair_ok & segments_collide_kernel(starts[:, i], ends[:, i], starts[:, j], ends[:, j])
+        crossing = np.argwhere(hits)
+        if len(crossing) and (first is None or crossing[0][0] < first[0]):
+            p, q = crossing[0]
+            first = (int(p), int(i[q]), int(j[q]))
+            if first[0] == 0:
+                break
+    if first is not None:
+        return first[0], f"not simple: edges {first[1]} and {first[2]} intersect"
     extent = np.ptp(np.where(valid[..., None], starts, starts[:, :1]), axis=1)
     scale = np.einsum("nk,nk->n", extent, extent)
     flat = np.flatnonzero(np.abs(_signed_areas(starts, ends, valid)) <= AREA_TOLERANCE * scale)
@@ -220,7 +258,7 @@ class PolygonCollision:
     containment_tests: int
 
 
-def polygons_collide(p: Any, q: Any) -> PolygonCollision:
+def polygons_collide(p: Any, q: Any, *, check_input: bool = True) -> PolygonCollision:
     """Whether two simple polygons (convex or not) collide, and how many tests it took.
 
     Two closed simple polygons intersect iff some edge of P meets some edge
@@ -236,19 +274,24 @@ def polygons_collide(p: Any, q: Any) -> PolygonCollision:
         (m, 2) vertices of P around its perimeter.
     q
         (n, 2) vertices of Q around its perimeter.
+    check_input
+        Validate both polygons first (O(m^2 + n^2)); pass False for polygons
+        already validated as simple, float arrays.
 
     Raises
     ------
     InputError
         If either polygon is not a finite simple polygon.
     """
-    p_array = validate_simple_polygon(p, "p")
-    q_array = validate_simple_polygon(q, "q")
+    p_array = validate_simple_polygon(p, "p") if check_input else p
+    q_array = validate_simple_polygon(q, "q") if check_input else q
     m, n = len(p_array), len(q_array)
     p_starts, p_ends = p_array[:, None], np.roll(p_array, -1, axis=0)[:, None]
     q_starts, q_ends = q_array[None], np.roll(q_array, -1, axis=0)[None]
-    if np.any(segments_collide_kernel(p_starts, p_ends, q_starts, q_ends)):
-        return PolygonCollision(True, m * n, 0)
+    rows = max(1, PAIR_BLOCK // n)  # edge pairs in blocks, so two large polygons never need m * n at once
+    for r in range(0, m, rows):
+        if np.any(segments_collide_kernel(p_starts[r : r + rows], p_ends[r : r + rows], q_starts, q_ends)):
+            return PolygonCollision(True, m * n, 0)
     if points_in_padded_polygons(p_array[0], q_array, np.asarray(n)):
         return PolygonCollision(True, m * n, 1)
     return PolygonCollision(bool(points_in_padded_polygons(q_array[0], p_array, np.asarray(m))), m * n, 2)

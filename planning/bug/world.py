@@ -66,7 +66,7 @@ class BugObstacle:
             if _edges_meet(hole, outer) or not np.all(_inside(hole, outer)):
                 raise InputError(f"{label} hole {i}: expected a hole strictly inside the outer boundary")
             for j in range(i):
-                if polygons_collide(hole, holes[j]).collides:
+                if polygons_collide(hole, holes[j], check_input=False).collides:
                     raise InputError(f"{label} hole {i}: overlaps or touches hole {j}")
         for ring in (outer, *holes):
             ring.setflags(write=False)
@@ -132,7 +132,7 @@ class BugWorld:
                 raise InputError(f"{obstacle.label}: expected all vertices inside the bounds")
         for i, obstacle in enumerate(obstacles):
             for other in obstacles[:i]:
-                if polygons_collide(obstacle.outer, other.outer).collides:
+                if polygons_collide(obstacle.outer, other.outer, check_input=False).collides:
                     raise InputError(f"{obstacle.label}: overlaps or touches {other.label}")
         object.__setattr__(self, "obstacles", obstacles)
         for name, label in (("start", self.start_label), ("goal", self.goal_label)):

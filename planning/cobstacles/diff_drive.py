@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from motionlab.geometry.budget import Cost, cells_text, require_memory
 from motionlab.geometry.footprint_kernels import FootprintKernel
 from motionlab.geometry.shapes import Rectangle, Shape
 from motionlab.geometry.errors import InputError
@@ -68,6 +69,25 @@ def _samples(low: float, high: float, step: float) -> Array:
     return low + step * np.arange(count)
 
 
+CELL_OBSTACLE_BYTES = 120
+"""Peak memory per grid cell and obstacle of ``se2_cobstacles``, bytes (tracemalloc ~60), rounded up."""
+CELL_OBSTACLE_S = 3e-6
+"""Time per grid cell and obstacle, seconds (measured ~1.3 us)."""
+
+
+def se2_cobstacles_cost(workspace: Rectangle, obstacles: int, resolution: tuple[float, float, float], field: str = "resolution") -> Cost:
+    """Estimated cost of ``se2_cobstacles`` over ``workspace`` with ``obstacles`` obstacles at ``resolution`` (dx, dy, dtheta)."""
+    dx, dy, dt = (positive_float(r, f"{field}[{i}]") for i, r in enumerate(resolution))
+    counts = (
+        math.floor((workspace.xmax - workspace.xmin) / dx) + 1,
+        math.floor((workspace.ymax - workspace.ymin) / dy) + 1,
+        math.ceil(2.0 * math.pi / dt),
+    )
+    cells = float(math.prod(counts)) * max(obstacles, 1)
+    what = f"the C-obstacles of {obstacles} obstacle{'s' * (obstacles != 1)} on {cells_text(counts)}"
+    return Cost(field, what, cells * CELL_OBSTACLE_BYTES, cells * CELL_OBSTACLE_S)
+
+
 def se2_cobstacles(
     robot: DiffDrive,
     workspace: Rectangle,
@@ -99,6 +119,7 @@ def se2_cobstacles(
     dx, dy, dt = (positive_float(r, f"resolution[{i}]") for i, r in enumerate(resolution))
     if len(names) != len(obstacles):
         raise InputError("names: expected one name per obstacle")
+    require_memory(se2_cobstacles_cost(workspace, len(obstacles), (dx, dy, dt)))
     xs, ys = _samples(workspace.xmin, workspace.xmax, dx), _samples(workspace.ymin, workspace.ymax, dy)
     thetas = periodic_axis(math.ceil(2.0 * math.pi / dt - 1e-9))
     t, y, x = np.meshgrid(thetas, ys, xs, indexing="ij")

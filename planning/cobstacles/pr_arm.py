@@ -14,16 +14,29 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
+from motionlab.geometry.budget import Cost, cells_text, require_memory
 from motionlab.geometry.polygons import points_in_padded_polygons
 from motionlab.geometry.segments import segments_collide_kernel
 from motionlab.geometry.types import Array
 from motionlab.planning.cobstacles.grid import CObstacleGrid, grid_axis, periodic_axis, validated_obstacles
-from motionlab.planning.grid_memory import require_grid_fits
 from motionlab.robots.pr_arm import PRArm
 
 BYTES_PER_CELL_EDGE = 128
 """Peak memory per grid cell and edge of the largest obstacle, bytes (every cell is tested
 against one polygon's edges at once; tracemalloc: ~126 with 5-edge polygons at 1000 x 1000)."""
+CELL_EDGE_S = 1e-6
+"""Time per cell and obstacle edge, seconds (measured ~0.55 us)."""
+
+
+def pr_cost(x_count: int, theta_count: int, obstacle_edges: Sequence[int], field: str = "counts") -> Cost:
+    """Estimated cost of ``pr_cobstacle`` on an ``x_count`` x ``theta_count`` grid against obstacles of ``obstacle_edges`` edges."""
+    cells = float(x_count) * theta_count
+    return Cost(
+        field,
+        cells_text((x_count, theta_count)),
+        cells * BYTES_PER_CELL_EDGE * max(obstacle_edges, default=0),
+        cells * sum(obstacle_edges) * CELL_EDGE_S,
+    )
 
 
 def bar_hits_polygons(joint: Array, tip: Array, obstacles: Sequence[Array]) -> NDArray[np.bool_]:
@@ -59,7 +72,7 @@ def pr_cobstacle(arm: PRArm, obstacles: Sequence[Array], x_count: int = 251, the
     polygons = validated_obstacles(obstacles)
     xs = grid_axis(arm.x_min, arm.x_max, x_count, "x")
     thetas = periodic_axis(theta_count)
-    require_grid_fits(len(xs) * len(thetas), BYTES_PER_CELL_EDGE * max(len(p) for p in polygons), "counts")
+    require_memory(pr_cost(len(xs), len(thetas), [len(p) for p in polygons]))
     theta_grid, x_grid = np.meshgrid(thetas, xs, indexing="ij")
     joint, tip = arm.bar_segments(np.column_stack([x_grid.ravel(), theta_grid.ravel()]))
     occupied = bar_hits_polygons(joint, tip, polygons).reshape(theta_grid.shape)

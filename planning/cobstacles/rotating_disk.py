@@ -13,14 +13,23 @@ from __future__ import annotations
 
 import numpy as np
 
+from motionlab.geometry.budget import Cost, cells_text, require_memory
 from motionlab.geometry.minkowski import DiskMinkowskiSum
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import finite_array
 from motionlab.planning.cobstacles.grid import CObstacleGrid, grid_axis, periodic_axis
-from motionlab.planning.grid_memory import require_grid_fits
 
 SLICE_BYTES_PER_CELL = 480
 """Peak temporary memory per (x, y) cell of one theta slice, bytes (tracemalloc: ~460 at 200 x 200)."""
+CELL_EDGE_S = 1e-6
+"""Time per cell and edge of the grown polygon, seconds (measured ~0.4 us)."""
+
+
+def rotating_disk_cost(counts: tuple[int, int, int], edges: int, field: str = "counts") -> Cost:
+    """Estimated cost of ``rotating_disk_cobstacle`` with ``counts`` samples and a grown polygon of ``edges`` edges."""
+    nx, ny, nt = (int(c) for c in counts)
+    cells = float(nx) * ny * nt
+    return Cost(field, cells_text(counts), cells + float(nx) * ny * SLICE_BYTES_PER_CELL, cells * edges * CELL_EDGE_S)
 
 
 def rotating_disk_cobstacle(
@@ -56,7 +65,7 @@ def rotating_disk_cobstacle(
     xs = grid_axis(*x_range, counts[0], "x")
     ys = grid_axis(*y_range, counts[1], "y")
     thetas = periodic_axis(counts[2])
-    require_grid_fits(len(xs) * len(ys) * len(thetas), 1 + -(-SLICE_BYTES_PER_CELL // len(thetas)), "counts")
+    require_memory(rotating_disk_cost((len(xs), len(ys), len(thetas)), len(grown.vertices)))
     y_grid, x_grid = np.meshgrid(ys, xs, indexing="ij")
     positions = np.column_stack([x_grid.ravel(), y_grid.ravel()])
     occupied = np.empty((len(thetas), len(ys), len(xs)), dtype=bool)

@@ -13,15 +13,26 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from motionlab.geometry.budget import Cost, cells_text, require_memory
 from motionlab.geometry.polygons import padded_polygons_collide, validate_simple_polygon
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
 from motionlab.planning.cobstacles.grid import CObstacleGrid, grid_axis, periodic_axis, validated_obstacles
-from motionlab.planning.grid_memory import require_grid_fits
 
 SLICE_BYTES_PER_EDGE_PAIR = 140
 """Peak temporary memory of one theta slice per (x, y) cell and robot-obstacle edge pair, bytes
 (tracemalloc: ~133 for a 6-gon robot against 4-gons at 200 x 200)."""
+CELL_EDGE_PAIR_S = 1e-6
+"""Time per cell and robot-obstacle edge pair, seconds (measured ~0.45 us)."""
+
+
+def sampled_cost(counts: tuple[int, int, int], robot_edges: int, obstacle_edges: Sequence[int], field: str = "counts") -> Cost:
+    """Estimated cost of ``sampled_cobstacle`` with ``counts`` samples, a robot of ``robot_edges`` edges and
+    obstacles of ``obstacle_edges`` edges."""
+    nx, ny, nt = (int(c) for c in counts)
+    cells = float(nx) * ny * nt
+    slice_bytes = float(nx) * ny * SLICE_BYTES_PER_EDGE_PAIR * robot_edges * max(obstacle_edges, default=0)
+    return Cost(field, cells_text(counts), cells + slice_bytes, cells * robot_edges * sum(obstacle_edges) * CELL_EDGE_PAIR_S)
 
 
 def place_polygon(local: Array, x: Array, y: Array, theta: float) -> Array:
@@ -63,8 +74,7 @@ def sampled_cobstacle(
     xs = grid_axis(*x_range, counts[0], "x")
     ys = grid_axis(*y_range, counts[1], "y")
     thetas = periodic_axis(counts[2])
-    slice_bytes = SLICE_BYTES_PER_EDGE_PAIR * len(local) * max(len(p) for p in polygons)
-    require_grid_fits(len(xs) * len(ys) * len(thetas), 1 + -(-slice_bytes // len(thetas)), "counts")
+    require_memory(sampled_cost((len(xs), len(ys), len(thetas)), len(local), [len(p) for p in polygons]))
     y_grid, x_grid = np.meshgrid(ys, xs, indexing="ij")
     occupied = np.zeros((len(thetas), len(ys), len(xs)), dtype=bool)
     k = np.full(x_grid.size, len(local))

@@ -30,10 +30,10 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from motionlab.geometry.budget import Cost, cells_text, require_grid_fits
 from motionlab.geometry.obb import as_boxes, overlap_unchecked, place_boxes, point_box_distance
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.planning.grid_memory import require_grid_fits
 from motionlab.robots.gripper import GRIPPER_LOCAL, Gripper
 
 logger = logging.getLogger(__name__)
@@ -51,6 +51,16 @@ marching cubes ~18, the breadth-first path graph ~110 (the peak)."""
 
 GRID_BYTES_PER_CELL = 16
 """Peak memory per grid cell of ``cspace_grid`` alone, in bytes (measured ~12)."""
+
+CELL_S = 2e-6
+"""Time per grid cell of the whole pipeline, seconds: the grid (measured ~0.4 us with 10 obstacles),
+components, surface and files (~1.5 us), rounded up."""
+
+
+def cspace_cost(resolution: tuple[int, int, int], field: str = "resolution") -> Cost:
+    """Estimated cost of the whole C-space pipeline (grid, components, surface, path) at ``resolution``."""
+    cells = float(math.prod(resolution))
+    return Cost(field, cells_text(resolution), cells * BYTES_PER_CELL, cells * CELL_S)
 
 _CHUNK = 1 << 18
 """Box pairs per vectorized batch in the angle-3 sweep (bounds temporary memory)."""

@@ -41,11 +41,12 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
+from motionlab.geometry.budget import Cost, cells_text, require_grid_fits
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.shapes import Rectangle
 from motionlab.geometry.validation import integer
 from motionlab.geometry.types import Array
 from motionlab.planning.cspace.protocol import require_valid_endpoints
-from motionlab.planning.grid_memory import require_grid_fits
 from motionlab.planning.lattice.connections import GOAL_TOLERANCE, connect_to_goal, turn_onto_lattice
 from motionlab.planning.problem import Scenario
 from motionlab.planning.cspace.diff_drive import SE2CSpace
@@ -142,6 +143,18 @@ class LatticeResult:
 BYTES_PER_CELL = 1500
 """Peak memory per lattice vertex of checking plus search, bytes (tracemalloc: ~1400 on the
 built-in room at resolution 0.05 and 0.1, 4 and 8 headings)."""
+
+
+CELL_S = 5e-5
+"""Time per lattice vertex of checking plus search, seconds (measured ~38 us on the built-in room at 0.025)."""
+
+
+def lattice_cost(workspace: Rectangle, options: LatticeOptions, field: str = "resolution") -> Cost:
+    """Estimated cost of ``lattice_search`` over ``workspace`` with ``options`` (an upper bound on the vertex count)."""
+    res = float(options.resolution)
+    counts = (math.floor((workspace.xmax - workspace.xmin) / res) + 2, math.floor((workspace.ymax - workspace.ymin) / res) + 2, options.headings)
+    cells = float(math.prod(counts))
+    return Cost(field, cells_text(counts, "lattice"), cells * BYTES_PER_CELL, cells * CELL_S)
 
 
 def _axis(start: float, low: float, high: float, resolution: float) -> tuple[int, int]:

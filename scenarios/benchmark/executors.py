@@ -112,6 +112,11 @@ class LocalPool:
         self._busy: dict[Connection, tuple[_Worker, RunSpec]] = {}
         self._exited: list[BaseProcess] = []
 
+    @property
+    def warm_spares(self) -> int:
+        """Worker processes forked ahead of time and waiting for a run (never more than the runs still queued)."""
+        return len(self._spares)
+
     def _fork(self) -> _Worker:
         ours, theirs = self._context.Pipe()
         process = self._context.Process(target=_serve_one, args=(theirs,), daemon=True)

@@ -12,6 +12,7 @@ import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
+from motionlab.geometry.budget import WORK_LIMIT_S, Cost
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import integer
 from motionlab.planning.ompl.planners import planner_spec
@@ -100,6 +101,24 @@ class RunSpec:
         """Stable 16-hex-digit key of scenario text, configuration, budget and seed."""
         text = "\n".join((self.scenario_json, self.config.name, repr(float(self.time_limit)), str(self.seed)))
         return hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
+
+
+RUN_MEMORY_BYTES = 20_000
+"""Memory per run of a sweep, bytes: its spec, its record with path and progress (~5 kB), and the tables
+built from it, rounded up."""
+RUN_OVERHEAD_S = 0.1
+"""Runner time per run besides planning, seconds: forking, shipping the spec and the record, storing the row
+(measured 16-36 ms, see ``throughput``), rounded up."""
+
+
+def sweep_cost(runs: int, time_limit: float, what: str) -> Cost:
+    """Estimated cost of ``runs`` runs of ``time_limit`` s each: their records in memory, their budgets plus overhead.
+
+    ``what`` says where the count comes from (``"1,000 seeds x 4 planners x 5 scenarios"``). The cost
+    names ``--time`` when one run's budget alone is over the work limit, else ``--seeds``.
+    """
+    field = "--time" if time_limit > WORK_LIMIT_S else "--seeds"
+    return Cost(field, f"{runs:,} runs ({what}) of {time_limit:g} s", float(runs) * RUN_MEMORY_BYTES, runs * (time_limit + RUN_OVERHEAD_S))
 
 
 def validate_sweep(seeds: int, time_limit: float) -> None:

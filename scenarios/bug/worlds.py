@@ -25,6 +25,8 @@ from pathlib import Path
 
 import numpy as np
 
+from motionlab.geometry.budget import Cost, require_affordable
+from motionlab.geometry.polygons import PAIR_TEST_S, simple_polygon_cost
 from motionlab.geometry.shapes import Rectangle
 from motionlab.geometry.errors import InputError, WorldFileError
 from motionlab.geometry.validation import bounded_array, decimal_number
@@ -66,7 +68,18 @@ def _vertices(words: list[str], where: str, item: str) -> np.ndarray:
     return values.reshape(-1, 2)
 
 
-def parse_world(text: str, source: str = "<string>") -> BugWorld:
+def world_costs(polygons: list[tuple[np.ndarray, list[np.ndarray]]], source: str) -> list[Cost]:
+    """Estimated cost of validating a world's (outer, holes) polygons: each ring's simple-polygon check
+    and the edge pairs between every two obstacles (and every two holes of one obstacle)."""
+    rings = [len(r) for outer, holes in polygons for r in (outer, *holes)]
+    outers = np.array([len(outer) for outer, _ in polygons], dtype=float)
+    holes = [np.array([len(h) for h in hs], dtype=float) for _, hs in polygons]
+    pairs = sum((float(k.sum()) ** 2 - float(k @ k)) / 2.0 for k in (outers, *holes))
+    between = Cost(source, f"{len(polygons):,} polygons ({pairs:,.0f} edge pairs between them)", 0.0, pairs * PAIR_TEST_S)
+    return [simple_polygon_cost(rings, source, "polygons"), between]
+
+
+def parse_world(text: str, source: str = "<string>", force: bool = False) -> BugWorld:
     """Parse ``.world`` text (module docstring) into a validated ``BugWorld``.
 
     Parameters
@@ -75,11 +88,16 @@ def parse_world(text: str, source: str = "<string>") -> BugWorld:
         File contents.
     source
         File name used in error messages.
+    force
+        Validate the polygons even when that is estimated to exceed the work
+        limit (``motionlab.geometry.budget``); memory is bounded anyway.
 
     Raises
     ------
     WorldFileError
         Naming ``source:line`` and the field for any malformed or inconsistent item.
+    InputError
+        Naming ``source``, if validating the polygons would exceed the work limit.
     """
     singles: dict[str, tuple[int, np.ndarray]] = {}
     polygons: dict[str, _Polygon] = {}
@@ -113,6 +131,7 @@ def parse_world(text: str, source: str = "<string>") -> BugWorld:
     for keyword in counts:
         if keyword not in singles:
             raise WorldFileError(f"{source}: {keyword}: missing (expected one '{keyword}' line)")
+    require_affordable(world_costs([(p.outer, p.holes) for p in polygons.values()], source), force)
     xmin, ymin, xmax, ymax = (float(v) for v in singles["bounds"][1])
     try:
         bounds = Rectangle(xmin, ymin, xmax, ymax)
@@ -137,7 +156,7 @@ def parse_world(text: str, source: str = "<string>") -> BugWorld:
         raise WorldFileError(str(error)) from None
 
 
-def load_world(path: str | Path) -> BugWorld:
+def load_world(path: str | Path, force: bool = False) -> BugWorld:
     """Read and parse a ``.world`` file.
 
     Raises
@@ -150,7 +169,7 @@ def load_world(path: str | Path) -> BugWorld:
     """
     file = Path(path)
     text = read_input_text(file, "world file", WorldFileError)
-    return parse_world(text, file.name)
+    return parse_world(text, file.name, force)
 
 
 def builtin_world(name: str) -> BugWorld:

@@ -11,12 +11,14 @@ the report path.
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import shlex
 from contextlib import closing
 from dataclasses import dataclass, fields
 from pathlib import Path
 
+from motionlab.geometry.budget import require_affordable
 from motionlab.geometry.errors import InputError
 from motionlab.planning.ompl.planners import PLANNERS
 from motionlab.scenarios.benchmark.directory_lock import locked_directory
@@ -24,12 +26,13 @@ from motionlab.scenarios.benchmark.executors import LOCAL_CLUSTER, capped_jobs, 
 from motionlab.scenarios.benchmark.outputs import write_outputs
 from motionlab.scenarios.benchmark.plots import scaling_plots
 from motionlab.scenarios.benchmark.report import ReportInputs, console_table
-from motionlab.scenarios.benchmark.runs import DEFAULT_CONFIGS, SHORTCUT_SUFFIX, build_runs, parse_config, validate_sweep
+from motionlab.scenarios.benchmark.runs import DEFAULT_CONFIGS, SHORTCUT_SUFFIX, build_runs, parse_config, sweep_cost, validate_sweep
 from motionlab.scenarios.benchmark.scaling import ScalingOptions, run_scaling, scaling_section
 from motionlab.scenarios.benchmark.store import ResultStore
 from motionlab.scenarios.benchmark.sweep import run_sweep
 from motionlab.scenarios.disks.builtin import BUILDERS, INFEASIBLE
 from motionlab.scenarios.problems.catalog import resolve_scenario
+from motionlab.scenarios.cli.force import add_force_option
 from motionlab.scenarios.cli.output_dir import output_directory
 
 @dataclass(frozen=True)
@@ -65,6 +68,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--demo", action="store_true", help="the short demo: all built-ins, default planners, 10 seeds, 2 s")
     parser.add_argument("--scaling", action="store_true", help="N-disk scaling study (N = 2, 3, ... until success collapses)")
     parser.add_argument("--max-disks", type=int, default=ScalingOptions.max_disks, metavar="N", help="largest N of --scaling")
+    add_force_option(parser)
     parser.set_defaults(handler=run)
 
 
@@ -98,6 +102,13 @@ def run(args: argparse.Namespace) -> int:
     if args.scaling and args.scenarios is not None:
         raise InputError("--scaling: generates its own random problems; drop --scenarios")
     options = ScalingOptions(max_disks=args.max_disks) if args.scaling else None
+    if options is not None:
+        sizes = (seeds, len(configs), options.max_disks - options.first_disks + 1)
+        what = f"{sizes[0]:,} seeds x {sizes[1]} planners x {sizes[2]} disk counts"
+    else:
+        sizes = (seeds, len(configs), len(sweep.scenarios))
+        what = f"{sizes[0]:,} seeds x {sizes[1]} planners x {sizes[2]} scenarios"
+    require_affordable([sweep_cost(math.prod(sizes), time_limit, what)], args.force)
     scenarios = [] if args.scaling else [resolve_scenario(name) for name in sweep.scenarios]
     output_directory(args.out)
     with locked_directory(args.out, wait=args.wait):

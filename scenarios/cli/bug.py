@@ -11,6 +11,7 @@ from motionlab.scenarios.bug.figures import save_bug_figure
 from motionlab.scenarios.bug.scene import bug_scene
 from motionlab.scenarios.bug.worlds import WORLDS, builtin_world, load_world
 from motionlab.scenarios.cli.output_dir import output_directory
+from motionlab.scenarios.cli.force import add_force_option
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -19,12 +20,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--algorithm", required=True, choices=sorted(ALGORITHMS), help="which bug algorithm")
     parser.add_argument("--out", type=Path, default=Path("."), metavar="DIR", help="directory for bug_<world>_<algorithm>.png/.html (default .)")
     parser.add_argument("--json", action="store_true", help="print status, length and path as one JSON object")
+    add_force_option(parser)
     parser.set_defaults(handler=run)
 
 
 def run(args: argparse.Namespace) -> int:
     source = Path(args.world)
-    world = load_world(source) if source.suffix == ".world" or source.exists() else builtin_world(args.world)
+    world = load_world(source, args.force) if source.suffix == ".world" or source.exists() else builtin_world(args.world)
     output_directory(args.out)
     result = run_bug(world, args.algorithm)
     stem = f"bug_{source.stem.removeprefix('bug_')}_{args.algorithm}"

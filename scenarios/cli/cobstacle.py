@@ -15,13 +15,16 @@ from typing import Any
 
 import numpy as np
 
+from motionlab.geometry.budget import Cost, require_affordable
 from motionlab.geometry.minkowski import DiskMinkowskiSum, translating_cobstacle
-from motionlab.geometry.polygons import validate_simple_polygon
+from motionlab.geometry.polygons import simple_polygon_cost, validate_simple_polygon
 from motionlab.geometry.shapes import ConvexPolygon
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import integer, positive_float
 from motionlab.planning.cobstacles.grid import CObstacleGrid, validated_obstacles
-from motionlab.planning.cobstacles.rotating_disk import extrusion_mismatch
-from motionlab.planning.cobstacles.pr_arm import pr_cobstacle
+from motionlab.planning.cobstacles.rotating_disk import extrusion_mismatch, rotating_disk_cost
+from motionlab.planning.cobstacles.pr_arm import pr_cobstacle, pr_cost
+from motionlab.planning.cobstacles.sampled import sampled_cost
 from motionlab.robots.pr_arm import PRArm
 from motionlab.scenarios.cobstacle import figures
 from motionlab.scenarios.cobstacle.examples import (
@@ -40,11 +43,13 @@ from motionlab.scenarios.cobstacle.examples import (
     sampled_grid,
 )
 from motionlab.scenarios.cobstacle import scene as scenes
+from motionlab.scenarios.cobstacle.mesh import surface_cost
+from motionlab.scenarios.cli.force import add_force_option
 from motionlab.scenarios.cli.output_dir import output_directory
 
-def convex_argument(text: str, option: str) -> ConvexPolygon:
-    """Parse a convex polygon for ``option``; errors name the option and say "not simple" for a bow-tie."""
-    points = validate_simple_polygon(parse_polygon(text, option), option)
+def convex_argument(vertices: np.ndarray, option: str) -> ConvexPolygon:
+    """The convex polygon ``vertices`` of ``option``; errors name the option and say "not simple" for a bow-tie."""
+    points = validate_simple_polygon(vertices, option)
     try:
         return ConvexPolygon(points)
     except InputError as error:
@@ -59,6 +64,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         sub = kinds.add_parser(name, help=help_text)
         sub.add_argument("--out", type=Path, default=Path("."), metavar="DIR", help="directory for cobstacle_<kind>.png/.html")
         sub.add_argument("--json", action="store_true", help="print one JSON object")
+        add_force_option(sub)
         sub.set_defaults(handler=run)
         return sub
 
@@ -86,13 +92,48 @@ def _grid_summary(grid: CObstacleGrid) -> dict[str, Any]:
     return {"axes": list(grid.axes), "shape": list(grid.occupied.shape), "fraction": grid.fraction}
 
 
+def _counts(args: argparse.Namespace) -> tuple[int, ...]:
+    """``--counts``, each an integer >= 2."""
+    return tuple(integer(c, "--counts", 2, "integers >= 2 (grid points per axis)") for c in args.counts)
+
+
+def _polygons(args: argparse.Namespace) -> dict[str, list[np.ndarray]]:
+    """The polygon options of ``args.kind``, parsed (not yet validated as simple polygons), by option."""
+    if args.kind in ("disk", "rotating-disk"):
+        return {"--polygon": [parse_polygon(args.polygon, "--polygon")]}
+    if args.kind == "polygon":
+        return {"--obstacle": [parse_polygon(args.obstacle, "--obstacle")], "--robot": [parse_polygon(args.robot, "--robot")]}
+    default = PR_OBSTACLES if args.kind == "pr" else SAMPLED_OBSTACLES
+    polygons = {"--obstacle": [parse_polygon(o, "--obstacle") for o in args.obstacle or default]}
+    if args.kind == "sampled":
+        polygons["--robot"] = [parse_polygon(args.robot, "--robot")]
+    return polygons
+
+
+def _costs(args: argparse.Namespace, polygons: dict[str, list[np.ndarray]]) -> list[Cost]:
+    """Estimated cost of the run: validating the polygons, the grid and its surface."""
+    costs = [simple_polygon_cost([len(p) for p in ps], option, f"{option} polygons") for option, ps in polygons.items()]
+    if args.kind in ("disk", "polygon"):
+        return costs
+    counts = _counts(args)
+    edges = [len(p) for p in polygons["--obstacle" if args.kind != "rotating-disk" else "--polygon"]]
+    if args.kind == "pr":
+        return [*costs, pr_cost(counts[0], counts[1], edges, "--counts")]
+    grid = rotating_disk_cost(counts, edges[0], "--counts") if args.kind == "rotating-disk" else sampled_cost(counts, len(polygons["--robot"][0]), edges, "--counts")
+    return [*costs, grid, surface_cost(counts, "--counts")]
+
+
 def run(args: argparse.Namespace) -> int:
+    polygons = _polygons(args)
+    if args.kind in ("disk", "rotating-disk"):
+        positive_float(args.radius, "--radius")
+    require_affordable(_costs(args, polygons), args.force)
     output_directory(args.out)
     stem = args.out / f"cobstacle_{args.kind.replace('-', '_')}"
     png, html = stem.with_suffix(".png"), stem.with_suffix(".html")
     summary: dict[str, Any] = {"kind": args.kind}
     if args.kind in ("disk", "rotating-disk"):
-        grown = DiskMinkowskiSum(parse_polygon(args.polygon, "--polygon"), args.radius)
+        grown = DiskMinkowskiSum(validate_simple_polygon(polygons["--polygon"][0], "--polygon"), args.radius)
         summary.update(polygon=grown.vertices.tolist(), radius=grown.radius)
         if args.kind == "disk":
             queries = parse_polygon(args.query, "--query") if args.query.strip() else np.zeros((0, 2))
@@ -102,14 +143,14 @@ def run(args: argparse.Namespace) -> int:
             figures.save_disk_figure(grown, png)
             scenes.disk_scene(grown).save_html(html)
         else:
-            grid = rotating_disk_grid(grown, tuple(args.counts))
+            grid = rotating_disk_grid(grown, _counts(args))  # type: ignore[arg-type]
             summary.update(_grid_summary(grid), extrusion_mismatch=extrusion_mismatch(grid))
             figures.save_surface_figure(grid, [grown.vertices], png, "rotating disk: the 2-D C-obstacle extruded along θ",
                                         grown.boundary(0.05 * grown.radius))
             scenes.surface_scene(grid, [grown.vertices], "motionlab cobstacle: rotating disk").save_html(html)
     elif args.kind == "polygon":
-        obstacle = convex_argument(args.obstacle, "--obstacle")
-        robot = convex_argument(args.robot, "--robot")
+        obstacle = convex_argument(polygons["--obstacle"][0], "--obstacle")
+        robot = convex_argument(polygons["--robot"][0], "--robot")
         cobstacle = translating_cobstacle(obstacle, robot)
         summary.update(obstacle=obstacle.vertices().tolist(), robot=robot.local_vertices.tolist(),
                        cobstacle=cobstacle.vertices().tolist(), vertex_count=len(cobstacle.local_vertices))
@@ -117,15 +158,15 @@ def run(args: argparse.Namespace) -> int:
         scenes.polygon_scene(obstacle, robot, cobstacle).save_html(html)
     elif args.kind == "pr":
         arm = PRArm()
-        obstacles = list(validated_obstacles([parse_polygon(o, "--obstacle") for o in args.obstacle or PR_OBSTACLES], "--obstacle"))
-        grid = pr_cobstacle(arm, obstacles, *args.counts)
+        obstacles = list(validated_obstacles(polygons["--obstacle"], "--obstacle"))
+        grid = pr_cobstacle(arm, obstacles, *_counts(args))
         summary.update(_grid_summary(grid))
         figures.save_pr_figure(arm, obstacles, grid, png)
         scenes.pr_scene(arm, obstacles, grid).save_html(html)
     else:
-        robot = parse_polygon(args.robot, "--robot")
-        obstacles = list(validated_obstacles([parse_polygon(o, "--obstacle") for o in args.obstacle or SAMPLED_OBSTACLES], "--obstacle"))
-        grid = sampled_grid(robot, obstacles, tuple(args.counts))
+        robot = validate_simple_polygon(polygons["--robot"][0], "--robot")
+        obstacles = list(validated_obstacles(polygons["--obstacle"], "--obstacle"))
+        grid = sampled_grid(robot, obstacles, _counts(args))  # type: ignore[arg-type]
         summary.update(_grid_summary(grid))
         figures.save_surface_figure(grid, obstacles, png, "sampled C-obstacle of a polygonal robot")
         scenes.surface_scene(grid, obstacles, "motionlab cobstacle: sampled").save_html(html)

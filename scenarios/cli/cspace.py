@@ -13,9 +13,11 @@ from typing import Any
 import numpy as np
 
 from motionlab.geometry.errors import InputError
-from motionlab.planning.gripper.grid import CSpaceGrid, GripperEnv, check_resolution, cspace_grid
+from motionlab.geometry.budget import require_affordable
+from motionlab.planning.gripper.grid import CSpaceGrid, GripperEnv, check_resolution, cspace_cost, cspace_grid
 from motionlab.planning.gripper.surface import export_surface, free_surface
 from motionlab.planning.gripper.components import GridPath, TorusComponents, grid_path, torus_components
+from motionlab.scenarios.cli.force import add_force_option
 from motionlab.scenarios.cli.output_dir import output_directory
 from motionlab.scenarios.gripper.env import load_gripper_env
 from motionlab.scenarios.gripper.scene import cspace_view_html
@@ -26,7 +28,10 @@ def parse_resolution(text: str) -> tuple[int, int, int]:
     parts = [p.strip() for p in text.split(",")]
     if len(parts) not in (1, 3) or not all(p.lstrip("-").isdigit() for p in parts):
         raise InputError(f"--res: expected 1 or 3 comma-separated integers like 100,100,100, got {text!r}")
-    return check_resolution([int(p) for p in parts] * (3 if len(parts) == 1 else 1))
+    try:
+        return check_resolution([int(p) for p in parts] * (3 if len(parts) == 1 else 1), bytes_per_cell=0)
+    except InputError as error:
+        raise InputError(f"--res: {error}") from None
 
 
 def parse_configuration(text: str, field: str) -> tuple[float, float, float]:
@@ -65,6 +70,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         metavar=("Q1", "Q2"),
         help="two configurations a,b,c (radians): same free component? then a grid path",
     )
+    add_force_option(parser)
     parser.set_defaults(handler=run)
 
 
@@ -112,6 +118,7 @@ def _write_outputs(
 def run(args: argparse.Namespace) -> int:
     """Compute the grid, components and optional outputs; print a summary."""
     resolution = parse_resolution(args.res)
+    require_affordable([cspace_cost(resolution, "--res")], args.force)
     configs = [parse_configuration(q, f"--connect Q{i}") for i, q in enumerate(args.connect or (), start=1)]
     env = load_gripper_env(args.envfile)
     if args.self_only:

@@ -15,19 +15,21 @@ from typing import Any
 
 import numpy as np
 
+from motionlab.geometry.budget import Cost, require_affordable
 from motionlab.geometry.errors import InputError
 from motionlab.scenarios.problems.robot_kinds import cspace_for
 from motionlab.planning.lattice.wheel_commands import commands_are_free, follow_plan
-from motionlab.planning.lattice.search import LatticeOptions, lattice_search
+from motionlab.planning.lattice.search import LatticeOptions, lattice_cost, lattice_search
 from motionlab.scenarios.problems.plan import plan
 from motionlab.planning.ompl.planners import PLANNERS
 from motionlab.planning.problem import Scenario
-from motionlab.planning.cobstacles.diff_drive import se2_cobstacles
+from motionlab.planning.cobstacles.diff_drive import se2_cobstacles, se2_cobstacles_cost
 from motionlab.robots.diff_drive import Command, wrap_angle
 from motionlab.scenarios.cli.output_dir import output_directory
 from motionlab.scenarios.ddrive.figures import save_cobstacle_figure, save_path_figure
 from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario
 from motionlab.scenarios.ddrive.scene import ddrive_scene
+from motionlab.scenarios.cli.force import add_force_option
 
 JSON_KEYS = ("status", "path", "commands", "final_pose", "length", "vertex_checks", "edge_checks", "seconds")
 CLOUD_RESOLUTION = (0.1, 0.1, math.pi / 12)
@@ -71,16 +73,36 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     parser.add_argument("--out", type=Path, help="write path.png, cobstacles.png, view.html and result.json into this directory")
     parser.add_argument("--view", action="store_true", help="open the viewer page in a web browser")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
+    add_force_option(parser)
     parser.set_defaults(handler=run)
+
+
+def _lattice_options(args: argparse.Namespace) -> LatticeOptions:
+    """``LatticeOptions`` from the flags; an error names the flag (``--res``, ``--headings``)."""
+    try:
+        return LatticeOptions(resolution=args.res, headings=args.headings, algorithm=args.algorithm, edge_check=args.edge_check)
+    except InputError as error:
+        raise InputError(str(error).replace("resolution:", "--res:", 1).replace("headings:", "--headings:", 1)) from None
+
+
+def _costs(scenario: Scenario, args: argparse.Namespace) -> list[Cost]:
+    """The estimated cost of planning (the lattice or the OMPL budget) and of the C-obstacle picture."""
+    if args.planner == "grid":
+        costs = [lattice_cost(scenario.workspace, _lattice_options(args), "--res")]
+    elif args.planner in PLANNERS:
+        costs = [Cost("--time", f"a {args.time:g} s planning budget", 0.0, float(args.time))]
+    else:
+        raise InputError(f"--planner: expected grid or one of {', '.join(PLANNERS)}, got {args.planner!r}")
+    if args.out is not None or args.view:
+        field = f"{args.scenario}: workspace"
+        costs.append(se2_cobstacles_cost(scenario.workspace, len(scenario.obstacles), CLOUD_RESOLUTION, field))
+    return costs
 
 
 def _solve(scenario: Scenario, args: argparse.Namespace) -> tuple[str, np.ndarray, float, int, int, float]:
     if args.planner == "grid":
-        options = LatticeOptions(resolution=args.res, headings=args.headings, algorithm=args.algorithm, edge_check=args.edge_check)
-        r = lattice_search(scenario, options)
+        r = lattice_search(scenario, _lattice_options(args))
         return r.status, r.path, r.cost, r.vertex_checks, r.edge_checks, r.seconds
-    if args.planner not in PLANNERS:
-        raise InputError(f"--planner: expected grid or one of {', '.join(PLANNERS)}, got {args.planner!r}")
     t0 = time.perf_counter()
     result = plan(scenario, args.planner, time_limit=args.time, seed=args.seed)
     seconds = time.perf_counter() - t0
@@ -124,6 +146,7 @@ def _write_outputs(scenario: Scenario, outcome: DriveOutcome, record: dict[str, 
 
 def run(args: argparse.Namespace) -> int:
     scenario = load_ddrive_scenario(args.scenario)
+    require_affordable(_costs(scenario, args), args.force)
     outcome = drive(scenario, args)
     record = _record(scenario, outcome)
     if args.json:

@@ -7,6 +7,7 @@ import json
 import sys
 from pathlib import Path
 
+from motionlab.geometry.budget import Cost, require_affordable
 from motionlab.planning.ompl.options import PlanOptions
 
 from motionlab.scenarios.problems.plan import plan
@@ -16,6 +17,7 @@ from motionlab.scenarios.problems.catalog import resolve_scenario
 from motionlab.scenarios.viewer.live_server import DEFAULT_PORT, LiveServer, LiveServerError
 from motionlab.scenarios.problems.robot_kinds import kind_of
 from motionlab.scenarios.viewer.scene import Viewer
+from motionlab.scenarios.cli.force import add_force_option
 
 JSON_KEYS = (
     "solved",
@@ -43,6 +45,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--view", type=Path, default=None, metavar="OUT.html", help="write the scene, planner graph and animated path as a self-contained page")
     parser.add_argument("--serve", action="store_true", help="serve the scene live on 127.0.0.1 until Ctrl-C (falls back to writing the page)")
     parser.add_argument("--port", type=int, default=DEFAULT_PORT, help=f"first port to try for --serve (default {DEFAULT_PORT}; busy ports fall back to the next)")
+    add_force_option(parser)
     parser.set_defaults(handler=run)
 
 
@@ -65,6 +68,7 @@ def summary_lines(result: PlanResult) -> list[str]:
 
 
 def run(args: argparse.Namespace) -> int:
+    require_affordable([Cost("--time", f"a {args.time:g} s planning budget", 0.0, float(args.time))], args.force)
     scenario = resolve_scenario(args.scenario)
     viewing = args.view is not None or args.serve
     options = PlanOptions(motion_check=args.motion, resolution=args.resolution, record_graph=viewing)

@@ -10,8 +10,11 @@ import argparse
 import json
 from pathlib import Path
 
+from motionlab.geometry.budget import require_affordable
+from motionlab.geometry.validation import integer
+from motionlab.scenarios.cli.force import add_force_option
 from motionlab.scenarios.cli.output_dir import output_directory
-from motionlab.scenarios.traffic.simulation import TrafficRun, simulate_traffic
+from motionlab.scenarios.traffic.simulation import TrafficRun, simulate_traffic, traffic_cost
 from motionlab.scenarios.traffic.figures import save_grid_png, save_traffic_gif, save_traffic_png
 from motionlab.scenarios.traffic.scene import save_traffic_html
 
@@ -35,6 +38,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--out", type=Path, default=Path("traffic_out"), metavar="DIR", help="output directory")
     parser.add_argument("--no-gif", action="store_true", help="skip the (slow) GIF animation")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
+    add_force_option(parser)
     parser.set_defaults(handler=run)
 
 
@@ -53,6 +57,9 @@ def _write_outputs(run_result: TrafficRun, out: Path, gif: bool) -> dict[str, st
 def run(args: argparse.Namespace) -> int:
     all_pairs = args.n <= ALL_PAIRS_DEFAULT_LIMIT if args.all_pairs is None else args.all_pairs
     methods = ["grid", *(["fcl"] if args.fcl else []), *(["all_pairs"] if all_pairs else [])]
+    integer(args.n, "--n", 1, "a positive number of vehicles")
+    integer(args.steps, "--steps", 1, "a positive number of steps")
+    require_affordable(traffic_cost(args.n, args.steps, methods, "--n", "--steps"), args.force)
     result = simulate_traffic(
         args.n, args.steps, seed=args.seed, spacing=args.d, methods=methods, progress=not args.json
     )

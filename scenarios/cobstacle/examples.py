@@ -11,6 +11,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import bounded_array, decimal_number, short_repr
 from motionlab.geometry.minkowski import DiskMinkowskiSum
 from motionlab.geometry.types import Array
 from motionlab.planning.cobstacles.grid import CObstacleGrid
@@ -49,17 +50,11 @@ SAMPLED_COUNTS = (60, 50, 36)
 
 
 def parse_polygon(text: str, field: str) -> Array:
-    """Parse ``"x,y x,y ..."`` into a (k, 2) array; InputError naming ``field`` otherwise."""
-    try:
-        points = [tuple(float(v) for v in pair.split(",")) for pair in text.split()]
-    except ValueError:
-        raise InputError(f"{field}: expected 'x,y x,y ...' numbers, got {text!r}") from None
-    if not points or any(len(p) != 2 for p in points):
-        raise InputError(f"{field}: expected 'x,y' pairs separated by spaces, got {text!r}")
-    array = np.array(points)
-    if not np.all(np.isfinite(array)):
-        raise InputError(f"{field}: expected finite numbers, got {text!r}")
-    return array
+    """Parse ``"x,y x,y ..."`` into a (k, 2) array of decimals within +-1e6; InputError naming ``field`` otherwise."""
+    pairs = [pair.split(",") for pair in text.split()]
+    if not pairs or any(len(p) != 2 for p in pairs):
+        raise InputError(f"{field}: expected 'x,y' pairs separated by spaces, got {short_repr(text)}")
+    return bounded_array([[decimal_number(v, field) for v in pair] for pair in pairs], field, (None, 2))
 
 
 def bounds_around(polygons: Sequence[Array], margin: float) -> tuple[tuple[float, float], tuple[float, float]]:

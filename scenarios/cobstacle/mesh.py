@@ -6,8 +6,21 @@ import numpy as np
 import trimesh
 from skimage.measure import marching_cubes
 
+from motionlab.geometry.budget import Cost, cells_text
 from motionlab.geometry.errors import InputError
 from motionlab.planning.cobstacles.grid import CObstacleGrid
+
+CELL_BYTES = 150
+"""Peak memory per grid cell of a surface picture and page (marching cubes, mesh, figure), bytes
+(measured ~80 with the grid at 120 x 100 x 72), rounded up."""
+CELL_S = 3e-6
+"""Time per grid cell of a surface picture and page, seconds (measured ~1.5 us), rounded up."""
+
+
+def surface_cost(counts: tuple[int, ...], field: str) -> Cost:
+    """Estimated cost of drawing the surface of a grid with ``counts`` cells per axis (the figure and the page)."""
+    cells = float(np.prod(np.asarray(counts, dtype=float)))
+    return Cost(field, f"the surface of {cells_text(counts)}", cells * CELL_BYTES, cells * CELL_S)
 
 
 def grid_surface(grid: CObstacleGrid) -> trimesh.Trimesh:

@@ -29,6 +29,7 @@ from numpy.typing import NDArray
 from tqdm import tqdm
 
 from motionlab.geometry.broadphase import CollisionPairs, FclBroadphase, SpatialGrid, all_pairs_collisions
+from motionlab.geometry.budget import Cost, require_memory
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import finite_float, integer, positive_float
 from motionlab.geometry.vehicles import Fleet, VehicleShape
@@ -45,6 +46,34 @@ TRUCK = VehicleShape.rectangle(12.0, 2.5, "truck")
 
 METHODS = ("grid", "fcl", "all_pairs")
 """Collision-detection methods the simulator can run and time."""
+
+VEHICLE_BYTES = {"grid": 1_000, "fcl": 3_000, "all_pairs": 0}
+"""Memory per vehicle of each method's set-up, bytes (measured: ~640 for the state and grid, ~1,900 more for fcl's objects)."""
+VEHICLE_STEP_BYTES = 200
+"""Memory per vehicle and step: the pose history (kept twice while the run is assembled) and the pairs (measured <= 160)."""
+STEP_BYTES = 500
+"""Memory per step besides the vehicles: the history's array objects (bytes)."""
+ALL_PAIRS_BYTES = 300 * 2**20
+"""The all-pairs check's blocks, bytes (measured ~220 MB at 4,000 vehicles; blocked, so it does not grow)."""
+STEP_S = 0.01
+"""Time per step besides the vehicles (seconds)."""
+VEHICLE_STEP_S = {"grid": 1e-5, "fcl": 2e-4, "all_pairs": 0.0}
+"""Time per vehicle and step of each method (measured ~5 us for the grid and ~100-190 us for fcl on 2 busy cores)."""
+PAIR_STEP_S = 2e-7
+"""Time per vehicle pair and step of the all-pairs check (measured ~0.11 us)."""
+
+
+def traffic_cost(n: int, steps: int, methods: Sequence[str], n_field: str = "n", steps_field: str = "steps") -> tuple[Cost, Cost]:
+    """Estimated cost of ``simulate_traffic(n, steps, methods=methods)``: (the vehicles' set-up, the steps).
+
+    The first names ``n_field``, the second ``steps_field`` (the CLI passes ``--n`` and ``--steps``).
+    """
+    chosen = {"grid", *methods}
+    per_vehicle = sum(VEHICLE_BYTES[m] for m in chosen)
+    per_step_s = STEP_S + n * sum(VEHICLE_STEP_S[m] for m in chosen) + ("all_pairs" in chosen) * PAIR_STEP_S * n * (n - 1) / 2
+    setup = Cost(n_field, f"{n:,} vehicles", float(n) * per_vehicle + ("all_pairs" in chosen) * ALL_PAIRS_BYTES, 0.0)
+    run = Cost(steps_field, f"{steps:,} steps of {n:,} vehicles", float(steps) * (n * VEHICLE_STEP_BYTES + STEP_BYTES), steps * per_step_s)
+    return setup, run
 
 
 @dataclass(frozen=True)
@@ -364,6 +393,9 @@ def simulate_traffic(
     options = HighwayOptions() if options is None else options
     if not isinstance(options, HighwayOptions):
         raise InputError(f"options: expected a HighwayOptions, got {options!r}")
+    integer(n, "n", 1, "a positive number of vehicles")
+    for cost in traffic_cost(n, steps, methods):
+        require_memory(cost)
     rng = np.random.default_rng(seed)
     fleet, state, width = initial_traffic(n, options, rng)
     grid = SpatialGrid.for_fleet(fleet, spacing)

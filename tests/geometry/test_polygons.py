@@ -184,3 +184,31 @@ def test_batch_validation_names_the_bad_polygon_and_counts() -> None:
 def test_point_in_polygon_rejects_bad_points(points, message) -> None:
     with pytest.raises(InputError, match=message):
         point_in_polygon(points, [(0, 0), (1, 0), (0, 1)])
+
+
+def _brute_first_crossing(polygon: np.ndarray) -> tuple[int, int] | None:
+    """The first crossing edge pair (i, j), j >= i + 2, in row order, testing every pair with shapely."""
+    k = len(polygon)
+    for i in range(k):
+        for j in range(i + 2, k):
+            if i == 0 and j == k - 1:
+                continue
+            first = shapely.LineString([polygon[i], polygon[(i + 1) % k]])
+            if first.intersects(shapely.LineString([polygon[j], polygon[(j + 1) % k]])):
+                return i, j
+    return None
+
+
+def test_blocked_pair_tests_find_what_testing_every_pair_finds(monkeypatch: pytest.MonkeyPatch) -> None:
+    import motionlab.geometry.polygons as polygons
+
+    monkeypatch.setattr(polygons, "PAIR_BLOCK", 7)  # many small blocks, so crossings fall in different blocks
+    rng = np.random.default_rng(3)
+    batch = rng.uniform(0.0, 10.0, size=(6, 9, 2))  # random 9-gons: most self-intersect somewhere
+    expected = [(n, _brute_first_crossing(p)) for n, p in enumerate(batch)]
+    first = next((n, pair) for n, pair in expected if pair is not None)
+    with pytest.raises(InputError, match=rf"^polygons\[{first[0]}\]: not simple: edges {first[1][0]} and {first[1][1]} intersect$"):
+        validate_simple_polygons(batch)
+    i, j = np.concatenate([np.stack(b) for b in polygons._edge_pair_blocks(9, 3)], axis=1)
+    reference = np.triu_indices(9, 2)
+    assert np.array_equal(i, reference[0]) and np.array_equal(j, reference[1])

@@ -12,7 +12,7 @@ from motionlab.geometry.fcl_shapes import to_fcl
 from motionlab.geometry.obb import obb_overlap, shapes_from_boxes
 from motionlab.geometry.errors import InputError
 from motionlab.planning.gripper import grid as cspace_grid_module
-from motionlab.planning import grid_memory
+from motionlab.geometry.budget import available_memory
 from motionlab.planning.gripper.grid import FREE, SELF, CSpaceGrid, GripperEnv, check_resolution, cspace_grid, self_collision_map
 from motionlab.planning.gripper.fcl_oracle import FclGripperChecker
 from motionlab.robots.gripper import GRIPPER_BOXES, Gripper
@@ -149,16 +149,13 @@ def test_bad_env_and_switch_rejected() -> None:
         cspace_grid(ENVS["gripper_empty"], 8, self_collision="no")  # type: ignore[arg-type]
 
 
-def test_memory_estimate_uses_available_ram(monkeypatch: pytest.MonkeyPatch) -> None:
-    class TinyMachine:
-        available = 1_000_000  # bytes
-
-    monkeypatch.setattr(grid_memory.psutil, "virtual_memory", lambda: TinyMachine())
+def test_memory_estimate_uses_available_ram() -> None:
+    side = round((2 * available_memory() / 128) ** (1 / 3)) + 1  # twice this machine's free RAM at 128 B per cell
     assert check_resolution((10, 10, 10)) == (10, 10, 10)  # 128 kB
-    with pytest.raises(InputError, match="GiB"):
-        check_resolution((100, 100, 100))  # 128 MB
-    with pytest.raises(InputError, match="GiB"):
-        cspace_grid(ENVS["gripper_empty"], (50, 50, 50))  # 2 MB for the grid alone
+    with pytest.raises(InputError, match=rf"resolution {side},{side},{side}: a grid of [\d,]+ cells needs ~[\d.,]+ GiB of memory"):
+        check_resolution((side, side, side))
+    with pytest.raises(InputError, match="of memory, more than the"):
+        cspace_grid(ENVS["gripper_empty"], (side, side, 8 * side))  # refused before anything is allocated
 
 
 def test_grid_points_are_at_2_pi_k_over_n() -> None:

@@ -70,7 +70,7 @@ def test_pr_obstacle_covering_everything(capsys, tmp_path: Path) -> None:
         (["polygon", "--obstacle", "0,0 2,2 2,0 0,2"], r"--obstacle: not simple: edges 0 and 2 intersect"),
         (["polygon", "--robot", "0,0 1,1 2,2"], r"--robot: vertices enclose zero area"),
         (["pr", "--obstacle", "0,0 1,1 2,2"], r"--obstacle\[0\]: vertices enclose zero area"),
-        (["sampled", "--counts", "1", "5", "5"], "x.count"),
+        (["sampled", "--counts", "1", "5", "5"], r"--counts: expected integers >= 2"),
     ],
 )
 def test_bad_input_is_a_one_line_error(capsys, tmp_path: Path, args: list[str], message: str) -> None:

@@ -56,8 +56,8 @@ def test_unreachable_goal_is_a_status_not_a_crash(cli, tmp_path):
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (("--res", "0"), "resolution: expected a positive"),
-        (("--res", "-0.1"), "resolution: expected a positive"),
+        (("--res", "0"), "--res: expected a positive"),
+        (("--res", "-0.1"), "--res: expected a positive"),
         (("--headings", "6"), "headings: expected 4 or 8"),
         (("--planner", "bogus"), "--planner: expected grid or one of"),
         (("--scenario", "/nonexistent/room.toml"), "no such scenario file"),
