@@ -154,13 +154,18 @@ def _read_float(value: object, field: str) -> float:
     return math.nan if value is None else finite_float(value, field)
 
 
+def _empty(value: object) -> bool:
+    """An empty JSON array (a list from a file, a tuple from ``to_json`` in memory)."""
+    return isinstance(value, (list, tuple)) and len(value) == 0
+
+
 def _read_progress(value: object, field: str) -> tuple[tuple[float, float], ...]:
-    rows = np.zeros((0, 2)) if value == [] else finite_array(value, field, (None, 2))
+    rows = np.zeros((0, 2)) if _empty(value) else finite_array(value, field, (None, 2))
     return tuple((float(t), float(c)) for t, c in rows)
 
 
 def _read_path(value: object, field: str) -> tuple[tuple[float, ...], ...]:
-    rows = np.zeros((0, 0)) if value == [] else finite_array(value, field, (None, None))
+    rows = np.zeros((0, 0)) if _empty(value) else finite_array(value, field, (None, None))
     return tuple(tuple(float(x) for x in row) for row in rows)
 
 

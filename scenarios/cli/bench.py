@@ -14,6 +14,7 @@ import argparse
 import math
 import os
 import shlex
+import sys
 from contextlib import closing
 from dataclasses import dataclass, fields
 from pathlib import Path
@@ -22,7 +23,7 @@ from motionlab.geometry.budget import require_affordable
 from motionlab.geometry.errors import InputError
 from motionlab.planning.ompl.planners import PLANNERS
 from motionlab.scenarios.benchmark.directory_lock import locked_directory
-from motionlab.scenarios.benchmark.executors import LOCAL_CLUSTER, capped_jobs, make_backend, validate_jobs
+from motionlab.scenarios.benchmark.executors import LOCAL_CLUSTER, Backend, capped_jobs, make_backend, validate_jobs
 from motionlab.scenarios.benchmark.outputs import write_outputs
 from motionlab.scenarios.benchmark.plots import scaling_plots
 from motionlab.scenarios.benchmark.report import ReportInputs, console_table
@@ -62,8 +63,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--time", type=float, metavar="S", help="time budget per run in seconds (default 2)")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, metavar="J", help="worker processes (default: CPU count)")
     parser.add_argument("--dask", metavar="ADDRESS", help=f"run on a Dask scheduler at ADDRESS, or '{LOCAL_CLUSTER}' for a loopback LocalCluster")
+    parser.add_argument("--dask-dashboard", action="store_true", help="with --dask local: serve Dask's dashboard on 127.0.0.1 (default: none)")
     parser.add_argument("--out", type=Path, default=Path("out/bench"), metavar="DIR", help="output directory (default out/bench)")
-    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar, and Dask logs errors only")
     parser.add_argument("--wait", action="store_true", help="if another motionlab bench is writing --out, wait for it instead of failing")
     parser.add_argument("--demo", action="store_true", help="the short demo: all built-ins, default planners, 10 seeds, 2 s")
     parser.add_argument("--scaling", action="store_true", help="N-disk scaling study (N = 2, 3, ... until success collapses)")
@@ -93,6 +95,14 @@ def _command(args: argparse.Namespace, sweep: Sweep) -> str:
     return shlex.join([*words, "--out", str(args.out)])
 
 
+def _backend(args: argparse.Namespace, runs: int) -> Backend:
+    """The back end of ``--jobs`` (capped at ``runs``) or ``--dask``; says where a requested Dask dashboard is."""
+    backend = make_backend(capped_jobs(args.jobs, runs), args.dask, quiet=args.quiet, dashboard=args.dask_dashboard)
+    if backend.dashboard_link is not None:
+        print(f"Dask dashboard: {backend.dashboard_link}", file=sys.stderr, flush=True)
+    return backend
+
+
 def run(args: argparse.Namespace) -> int:
     sweep = _sweep(args)
     configs = [parse_config(name) for name in sweep.planners]
@@ -114,15 +124,13 @@ def run(args: argparse.Namespace) -> int:
     with locked_directory(args.out, wait=args.wait):
         store = ResultStore(args.out)
         if options is not None:
-            batch = seeds * len(configs)  # runs per N
-            with closing(make_backend(capped_jobs(args.jobs, batch), args.dask)) as backend:
+            with closing(_backend(args, seeds * len(configs))) as backend:  # jobs capped at the runs of one N
                 result = run_scaling(configs, seeds, time_limit, store, backend, options, show_progress=not args.quiet)
             plot = scaling_plots(result.summaries, result.disk_counts, args.out / "scaling.png")
             extra: tuple[str, ...] = (scaling_section(result, plot.name),)
         else:
             specs = build_runs(scenarios, configs, seeds, time_limit)
-            todo = sum(spec.key not in store.records for spec in specs)
-            with closing(make_backend(capped_jobs(args.jobs, todo), args.dask)) as backend:
+            with closing(_backend(args, sum(spec.key not in store.records for spec in specs))) as backend:
                 run_sweep(specs, store, backend, show_progress=not args.quiet)
             extra = ()
         inputs = ReportInputs(command=_command(args, sweep), infeasible=INFEASIBLE, extra_sections=extra)

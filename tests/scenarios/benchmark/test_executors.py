@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from motionlab.scenarios.benchmark.executors import DaskBackend, LocalPool, run_in_subprocess
+from motionlab.scenarios.benchmark.dask_backend import DaskBackend, run_in_subprocess
+from motionlab.scenarios.benchmark.executors import LocalPool
 from motionlab.scenarios.benchmark.runs import build_runs, parse_config, spec_to_json
 from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.disks.builtin import builtin_scenario
