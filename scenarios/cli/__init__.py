@@ -18,6 +18,7 @@ import traceback
 from collections.abc import Sequence
 
 from motionlab.geometry.errors import InputError
+from motionlab.scenarios.cli.flags import naming_flags
 
 COMMANDS = {
     "plan": "motionlab.scenarios.cli.plan",
@@ -63,7 +64,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         sys.stderr.close()  # the reader went away (e.g. `| head`); nothing left to report
         return 0
     except (InputError, OSError) as error:
-        print(f"motionlab {args.command}: error: {error}", file=sys.stderr)
+        print(f"motionlab {args.command}: error: {naming_flags(str(error), getattr(args, 'flag_names', {}))}", file=sys.stderr)
         return 2
     except MemoryError:
         print(f"motionlab {args.command}: error: out of memory; use a coarser resolution or fewer samples", file=sys.stderr)

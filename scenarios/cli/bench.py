@@ -36,6 +36,10 @@ from motionlab.scenarios.problems.catalog import resolve_scenario
 from motionlab.scenarios.cli.force import add_force_option
 from motionlab.scenarios.cli.output_dir import output_directory
 
+FLAG_NAMES = {"planner": "--planners", "scenario": "--scenarios", "time_limit": "--time"}
+"""Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
+
+
 @dataclass(frozen=True)
 class Sweep:
     """What to run: scenario names or files, planner configuration names, seeds per configuration, budget (s)."""
@@ -71,7 +75,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--scaling", action="store_true", help="N-disk scaling study (N = 2, 3, ... until success collapses)")
     parser.add_argument("--max-disks", type=int, default=ScalingOptions.max_disks, metavar="N", help="largest N of --scaling")
     add_force_option(parser)
-    parser.set_defaults(handler=run)
+    parser.set_defaults(handler=run, flag_names=FLAG_NAMES)
 
 
 def _sweep(args: argparse.Namespace) -> Sweep:

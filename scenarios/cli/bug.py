@@ -14,6 +14,10 @@ from motionlab.scenarios.cli.output_dir import output_directory
 from motionlab.scenarios.cli.force import add_force_option
 
 
+FLAG_NAMES = {"world": "--world", "algorithm": "--algorithm"}
+"""Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
+
+
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser("bug", help="run Bug A, Bug1 or Bug2 on a world file")
     parser.add_argument("--world", required=True, metavar="FILE_OR_NAME", help=f"a .world file or one of: {', '.join(WORLDS)}")
@@ -21,7 +25,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--out", type=Path, default=Path("."), metavar="DIR", help="directory for bug_<world>_<algorithm>.png/.html (default .)")
     parser.add_argument("--json", action="store_true", help="print status, length and path as one JSON object")
     add_force_option(parser)
-    parser.set_defaults(handler=run)
+    parser.set_defaults(handler=run, flag_names=FLAG_NAMES)
 
 
 def run(args: argparse.Namespace) -> int:

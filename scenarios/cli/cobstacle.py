@@ -20,7 +20,7 @@ from motionlab.geometry.minkowski import DiskMinkowskiSum, translating_cobstacle
 from motionlab.geometry.polygons import simple_polygon_cost, validate_simple_polygon
 from motionlab.geometry.shapes import ConvexPolygon
 from motionlab.geometry.errors import InputError
-from motionlab.geometry.validation import integer, positive_float
+from motionlab.geometry.validation import bounded_float, integer, positive_float
 from motionlab.planning.cobstacles.grid import CObstacleGrid, validated_obstacles
 from motionlab.planning.cobstacles.rotating_disk import extrusion_mismatch, rotating_disk_cost
 from motionlab.planning.cobstacles.pr_arm import pr_cobstacle, pr_cost
@@ -47,6 +47,10 @@ from motionlab.scenarios.cobstacle.mesh import surface_cost
 from motionlab.scenarios.cli.force import add_force_option
 from motionlab.scenarios.cli.output_dir import output_directory
 
+FLAG_NAMES = {"radius": "--radius", "points": "--query"}
+"""Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
+
+
 def convex_argument(vertices: np.ndarray, option: str) -> ConvexPolygon:
     """The convex polygon ``vertices`` of ``option``; errors name the option and say "not simple" for a bow-tie."""
     points = validate_simple_polygon(vertices, option)
@@ -65,7 +69,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         sub.add_argument("--out", type=Path, default=Path("."), metavar="DIR", help="directory for cobstacle_<kind>.png/.html")
         sub.add_argument("--json", action="store_true", help="print one JSON object")
         add_force_option(sub)
-        sub.set_defaults(handler=run)
+        sub.set_defaults(handler=run, flag_names=FLAG_NAMES)
         return sub
 
     disk = add("disk", "translating disk: the polygon grown by R (exact, with arc corners)")
@@ -126,7 +130,7 @@ def _costs(args: argparse.Namespace, polygons: dict[str, list[np.ndarray]]) -> l
 def run(args: argparse.Namespace) -> int:
     polygons = _polygons(args)
     if args.kind in ("disk", "rotating-disk"):
-        positive_float(args.radius, "--radius")
+        bounded_float(positive_float(args.radius, "--radius"), "--radius")
     require_affordable(_costs(args, polygons), args.force)
     output_directory(args.out)
     stem = args.out / f"cobstacle_{args.kind.replace('-', '_')}"

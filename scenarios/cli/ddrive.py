@@ -36,6 +36,10 @@ CLOUD_RESOLUTION = (0.1, 0.1, math.pi / 12)
 """C-obstacle grid of the viewer page and figure (workspace units, workspace units, rad)."""
 
 
+FLAG_NAMES = {"time_limit": "--time", "seed": "--seed", "planner": "--planner", "wheel_speed": "--wheel-speed", "resolution": "--res", "headings": "--headings"}
+"""Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
+
+
 @dataclass(frozen=True)
 class DriveOutcome:
     """A planned path, its wheel commands and the planner's measurements."""
@@ -74,15 +78,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     parser.add_argument("--view", action="store_true", help="open the viewer page in a web browser")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     add_force_option(parser)
-    parser.set_defaults(handler=run)
+    parser.set_defaults(handler=run, flag_names=FLAG_NAMES)
 
 
 def _lattice_options(args: argparse.Namespace) -> LatticeOptions:
-    """``LatticeOptions`` from the flags; an error names the flag (``--res``, ``--headings``)."""
-    try:
-        return LatticeOptions(resolution=args.res, headings=args.headings, algorithm=args.algorithm, edge_check=args.edge_check)
-    except InputError as error:
-        raise InputError(str(error).replace("resolution:", "--res:", 1).replace("headings:", "--headings:", 1)) from None
+    """``LatticeOptions`` from the flags."""
+    return LatticeOptions(resolution=args.res, headings=args.headings, algorithm=args.algorithm, edge_check=args.edge_check)
 
 
 def _costs(scenario: Scenario, args: argparse.Namespace) -> list[Cost]:

@@ -32,6 +32,10 @@ JSON_KEYS = (
 )
 
 
+FLAG_NAMES = {"time_limit": "--time", "planner": "--planner", "seed": "--seed", "scenario": "--scenario", "resolution": "--resolution", "live server port": "--port"}
+"""Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
+
+
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser("plan", help="plan one scenario with one planner")
     parser.add_argument("--scenario", required=True, metavar="NAME_OR_FILE", help="built-in name or TOML file")
@@ -46,7 +50,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--serve", action="store_true", help="serve the scene live on 127.0.0.1 until Ctrl-C (falls back to writing the page)")
     parser.add_argument("--port", type=int, default=DEFAULT_PORT, help=f"first port to try for --serve (default {DEFAULT_PORT}; busy ports fall back to the next)")
     add_force_option(parser)
-    parser.set_defaults(handler=run)
+    parser.set_defaults(handler=run, flag_names=FLAG_NAMES)
 
 
 def summary_lines(result: PlanResult) -> list[str]:

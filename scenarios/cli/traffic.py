@@ -22,6 +22,10 @@ ALL_PAIRS_DEFAULT_LIMIT = 2000
 """Without --all-pairs/--no-all-pairs, all pairs runs only up to this many vehicles."""
 
 
+FLAG_NAMES = {"seed": "--seed", "grid.spacing (d)": "--d", "n": "--n", "steps": "--steps"}
+"""Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
+
+
 def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser("traffic", help="highway traffic with grid / fcl / all-pairs collision detection")
     parser.add_argument("--n", type=int, required=True, metavar="N", help="number of vehicles")
@@ -39,7 +43,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--no-gif", action="store_true", help="skip the (slow) GIF animation")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     add_force_option(parser)
-    parser.set_defaults(handler=run)
+    parser.set_defaults(handler=run, flag_names=FLAG_NAMES)
 
 
 def _write_outputs(run_result: TrafficRun, out: Path, gif: bool) -> dict[str, str]:

@@ -79,10 +79,11 @@ def _box(value: Any, field: str) -> Shape:
 
 
 def _polygon(value: Any, field: str) -> Shape:
+    vertices = bounded_array(value, field, (None, 2))
     try:
-        return ConvexPolygon(bounded_array(value, field, (None, 2)))
+        return ConvexPolygon(vertices)
     except InputError as error:
-        raise InputError(f"{field}: {error}") from None
+        raise InputError(f"{field}: {str(error).removeprefix('polygon: ')}") from None
 
 
 OBSTACLE_KINDS: dict[str, Callable[[Any, str], Shape]] = {

@@ -43,7 +43,7 @@ def test_scenarios_lists_every_builtin(cli) -> None:
     ("args", "message"),
     [
         (["--planner", "dijkstra"], "unknown planner 'dijkstra'; expected one of: lazyprmstar, prm, prmstar, rrt, rrtconnect"),
-        (["--time", "-1"], "time_limit: expected a positive number of seconds"),
+        (["--time", "-1"], "--time: expected a positive number of seconds"),
         (["--scenario", "nowhere.toml"], "nowhere.toml: no such scenario file"),
         (["--scenario", "nowhere"], "neither a built-in scenario"),
     ],

@@ -61,7 +61,7 @@ def test_writes_gif_and_text_summary(capsys, tmp_path) -> None:
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["--n", "10", "--steps", "2", "--d", "0"], "spacing (d): expected a positive number"),
+        (["--n", "10", "--steps", "2", "--d", "0"], "--d: expected a positive number"),
         (["--n", "0", "--steps", "2"], "n: expected a positive number of vehicles"),
         (["--n", "10", "--steps", "-1"], "steps: expected a positive number"),
         (["--n", "10", "--steps", "2", "--seed", "-1"], "seed: expected a non-negative integer"),

@@ -67,7 +67,7 @@ def test_builtins_round_trip_through_toml(tmp_path: Path, name: str) -> None:
         ("circle = [1.0, 0.8, 0.1]", "circle = [1.0, 0.8, -0.1]", r"obstacles\[1\].circle: expected a positive radius"),
         ("box = [0.5, 0.5, 0.1, 0.05, 0.3]", "box = [0.5, 0.5, 0.1, 0.05]", r"obstacles\[2\].box: expected 5 numbers, got 4"),
         ("rect = [0.9, 0.0, 1.1, 0.4]", "slab = [0.9, 0.0, 1.1, 0.4]", r"obstacles\[0\]: unknown keys slab; expected one of rect, circle, box, polygon"),
-        ("polygon = [[1.4, 0.4], [1.6, 0.4], [1.5, 0.6]]", "polygon = [[1.4, 0.4], [1.6, 0.4]]", r"obstacles\[3\].polygon: polygon: expected at least 3 vertices"),
+        ("polygon = [[1.4, 0.4], [1.6, 0.4], [1.5, 0.6]]", "polygon = [[1.4, 0.4], [1.6, 0.4]]", r"obstacles\[3\].polygon: expected at least 3 vertices"),
         ("start = [[0.2, 0.2], [1.8, 0.8]]", "start = [[0.2, 0.2], [1.8, 0.8, 0.1]]", "start: expected 2 points of 2 coordinates"),
         ("start = [[0.2, 0.2], [1.8, 0.8]]", "start = [[0.2, 0.2]]", "start: expected 2 points of 2 coordinates"),
         ("goal  = [[1.8, 0.2], [0.2, 0.8]]", "goal  = [[1.8, 0.2], [2.5, 0.8]]", "goal is invalid: disk 1 at \\(2.5, 0.8\\) with radius 0.05 leaves the workspace"),
