@@ -1,4 +1,7 @@
-"""``motionlab cspace ENVFILE``: the gripper's free C-space on a grid, its components and surface."""
+"""``motionlab cspace ENV``: the gripper's free C-space on a grid, its components and surface.
+
+``ENV`` is a built-in environment name (``--list`` prints them) or an environment file.
+"""
 
 from __future__ import annotations
 
@@ -19,7 +22,8 @@ from motionlab.planning.gripper.surface import export_surface, free_surface
 from motionlab.planning.gripper.components import GridPath, TorusComponents, grid_path, torus_components
 from motionlab.scenarios.cli.force import add_force_option
 from motionlab.scenarios.cli.output_dir import output_directory
-from motionlab.scenarios.gripper.env import load_gripper_env
+from motionlab.scenarios.gripper.env import BUILTIN_ENVS, load_gripper_env, resolve_gripper_env
+from motionlab.scenarios.gripper.figures import save_cspace_figure
 from motionlab.scenarios.gripper.scene import cspace_view_html
 
 
@@ -54,14 +58,20 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         description="Sample the gripper's C-space (3-torus) on a grid; report free fraction and "
         "components; optionally write the grid, the free-space surface and a viewer page.",
     )
-    parser.add_argument("envfile", type=Path, help="gripper environment file (see README, section gripper)")
+    parser.add_argument(
+        "envfile", nargs="?", metavar="ENV", help="a built-in environment name (see --list) or an environment file (README, section gripper)"
+    )
+    parser.add_argument("--list", action="store_true", help="print the built-in environment names and exit")
+    parser.add_argument(
+        "--degrees", action="store_true", help="the file's obstacle orientations are in degrees (default: radians, or its '# orientation:' line)"
+    )
     parser.add_argument(
         "--res", default="100,100,100", help="grid points per joint: n or n1,n2,n3 (default 100,100,100)"
     )
     mode = parser.add_mutually_exclusive_group()
     mode.add_argument("--no-self", action="store_true", help="ignore self-collision (link 1 against the gripper)")
     mode.add_argument("--self-only", action="store_true", help="ignore obstacles: the self-collision-only map")
-    parser.add_argument("--out", type=Path, help="write grid.npz, free.stl, free.glb and view.html into this directory")
+    parser.add_argument("--out", type=Path, help="write grid.npz, free.stl, free.glb, cspace.png and view.html into this directory")
     parser.add_argument("--view", action="store_true", help="open view.html in a web browser")
     parser.add_argument("--json", action="store_true", help="print the summary as JSON")
     parser.add_argument(
@@ -112,15 +122,28 @@ def _write_outputs(
     )
     mesh = free_surface(grid.free)
     export_surface(mesh, out)
+    save_cspace_figure(out / "cspace.png", env, grid)
     return cspace_view_html(env, grid, mesh, path, out / "view.html")
 
 
+def _list_builtin() -> int:
+    """Print each built-in environment: its name, obstacle count and file."""
+    for name, path in BUILTIN_ENVS.items():
+        count = len(load_gripper_env(path).obstacles)
+        print(f"{name:14s} {count:2d} obstacle{'' if count == 1 else 's'}  {path}")
+    return 0
+
+
 def run(args: argparse.Namespace) -> int:
-    """Compute the grid, components and optional outputs; print a summary."""
+    """Compute the grid, components and optional outputs; print a summary (or, with ``--list``, the built-in names)."""
+    if args.list:
+        return _list_builtin()
+    if args.envfile is None:
+        raise InputError("expected a built-in environment name or an environment file; --list prints the names", field="ENV")
     resolution = parse_resolution(args.res)
     require_affordable([cspace_cost(resolution, "--res")], args.force)
     configs = [parse_configuration(q, f"--connect Q{i}") for i, q in enumerate(args.connect or (), start=1)]
-    env = load_gripper_env(args.envfile)
+    env = resolve_gripper_env(args.envfile, "degrees" if args.degrees else None)
     if args.self_only:
         env = env.without_obstacles()
     grid = cspace_grid(env, resolution, self_collision=not args.no_self)

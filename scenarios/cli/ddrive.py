@@ -18,6 +18,7 @@ import numpy as np
 from motionlab.geometry.budget import Cost, require_affordable
 from motionlab.geometry.errors import InputError
 from motionlab.scenarios.problems.robot_kinds import cspace_for
+from motionlab.planning.lattice.connections import GOAL_TOLERANCE
 from motionlab.planning.lattice.wheel_commands import commands_are_free, follow_plan
 from motionlab.planning.lattice.search import LatticeOptions, lattice_cost, lattice_search
 from motionlab.scenarios.problems.plan import plan
@@ -31,7 +32,7 @@ from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario
 from motionlab.scenarios.ddrive.scene import ddrive_scene
 from motionlab.scenarios.cli.force import add_force_option
 
-JSON_KEYS = ("status", "path", "commands", "final_pose", "length", "vertex_checks", "edge_checks", "seconds")
+JSON_KEYS = ("status", "goal_error", "note", "path", "commands", "final_pose", "length", "vertex_checks", "edge_checks", "seconds")
 CLOUD_RESOLUTION = (0.1, 0.1, math.pi / 12)
 """C-obstacle grid of the viewer page and figure (workspace units, workspace units, rad)."""
 
@@ -42,9 +43,10 @@ FLAG_NAMES = {"time_limit": "--time", "seed": "--seed", "planner": "--planner", 
 
 @dataclass(frozen=True)
 class DriveOutcome:
-    """A planned path, its wheel commands and the planner's measurements."""
+    """A planned path, its wheel commands and the planner's measurements; ``note`` says why it falls short."""
 
     status: str
+    note: str
     path: np.ndarray
     commands: tuple[Command, ...]
     length: float
@@ -100,30 +102,39 @@ def _costs(scenario: Scenario, args: argparse.Namespace) -> list[Cost]:
     return costs
 
 
-def _solve(scenario: Scenario, args: argparse.Namespace) -> tuple[str, np.ndarray, float, int, int, float]:
+def _solve(scenario: Scenario, args: argparse.Namespace) -> tuple[str, str, np.ndarray, float, int, int, float]:
     if args.planner == "grid":
         r = lattice_search(scenario, _lattice_options(args))
-        return r.status, r.path, r.cost, r.vertex_checks, r.edge_checks, r.seconds
+        return r.status, r.note, r.path, r.cost, r.vertex_checks, r.edge_checks, r.seconds
     t0 = time.perf_counter()
     result = plan(scenario, args.planner, time_limit=args.time, seed=args.seed)
     seconds = time.perf_counter() - t0
     status = "solved" if result.solved else "unsolved"
-    return status, result.path, result.length, result.state_checks, result.edge_checks, seconds
+    note = "" if result.solved else f"{args.planner} found no path within {args.time:g} s"
+    return status, note, result.path, result.length, result.state_checks, result.edge_checks, seconds
 
 
 def drive(scenario: Scenario, args: argparse.Namespace) -> DriveOutcome:
     """Plan and convert to wheel commands as the arguments say."""
-    status, path, length, vertex_checks, edge_checks, seconds = _solve(scenario, args)
+    status, note, path, length, vertex_checks, edge_checks, seconds = _solve(scenario, args)
     commands = follow_plan(path, scenario.robot, args.wheel_speed).commands if len(path) else ()
-    return DriveOutcome(status, path, commands, length, vertex_checks, edge_checks, seconds)
+    return DriveOutcome(status, note, path, commands, length, vertex_checks, edge_checks, seconds)
 
 
 def _record(scenario: Scenario, outcome: DriveOutcome) -> dict[str, Any]:
+    """The result's keys. ``goal_error`` is the distance from the simulated final pose to the goal position, and
+    ``status`` is ``"solved"`` only when the planner solved it and that error is at most ``GOAL_TOLERANCE``."""
     final = scenario.robot.simulate(outcome.path[0], outcome.commands)[-1] if len(outcome.path) else None
+    goal_error = None if final is None else float(np.hypot(*(final[:2] - scenario.goal[:2])))
+    status, note = outcome.status, outcome.note
+    if status == "solved" and (goal_error is None or goal_error > GOAL_TOLERANCE):
+        status, note = "unsolved", f"the wheel commands end {goal_error:.3g} from the goal position"
     if final is not None:
         final[2] = float(wrap_angle(final[2]))
     return {
-        "status": outcome.status,
+        "status": status,
+        "goal_error": goal_error,
+        "note": note,
         "path": outcome.path.tolist(),
         "commands": [list(c) for c in outcome.commands],
         "final_pose": None if final is None else final.tolist(),
@@ -155,19 +166,22 @@ def run(args: argparse.Namespace) -> int:
     else:
         cspace = cspace_for(scenario)
         free = bool(len(outcome.path)) and commands_are_free(cspace, outcome.path[0], outcome.commands)
-        print(f"{scenario.name} / {args.planner}: {outcome.status} in {outcome.seconds:.3f} s")
+        print(f"{scenario.name} / {args.planner}: {record['status']} in {outcome.seconds:.3f} s")
+        if record["note"]:
+            print(f"  note            {record['note']}")
         if len(outcome.path):
             duration = sum(c[2] for c in outcome.commands)
             print(f"  path            {len(outcome.path)} poses, wheel travel {outcome.length:.3f}")
             print(f"  commands        {len(outcome.commands)} (spin / drive), {duration:.2f} s, swept trajectory free: {free}")
             print(f"  final pose      {np.array2string(np.array(record['final_pose']), precision=4)}")
+            print(f"  goal error      {record['goal_error']:.3g} (distance to the goal position)")
         print(f"  checks          {outcome.vertex_checks} vertices/states, {outcome.edge_checks} edges")
     if args.out is not None or args.view:
         directory = args.out if args.out is not None else Path(tempfile.mkdtemp(prefix="motionlab-ddrive-"))
-        title = f"{scenario.name} / {args.planner}: {outcome.status}, wheel travel {outcome.length:.3f}"
+        title = f"{scenario.name} / {args.planner}: {record['status']}, wheel travel {outcome.length:.3f}"
         page = _write_outputs(scenario, outcome, record, directory, title)
         if not args.json:
             print(f"  wrote           {directory}")
         if args.view and page.suffix == ".html":
             webbrowser.open(page.resolve().as_uri())
-    return 0 if outcome.status == "solved" else 1
+    return 0 if record["status"] == "solved" else 1

@@ -182,7 +182,7 @@ def resolve_gripper_env(name_or_path: str | Path, unit: OrientationUnit | None =
     Raises
     ------
     FileNotFoundError
-        If it is neither a built-in name nor an existing file (the message lists the names).
+        If a path names no file, or a bare word is no built-in name (the message lists the names).
     GripperEnvError
         On malformed content (see ``parse_gripper_env``).
     """
@@ -190,7 +190,7 @@ def resolve_gripper_env(name_or_path: str | Path, unit: OrientationUnit | None =
     if text in BUILTIN_ENVS:
         return load_gripper_env(BUILTIN_ENVS[text], unit)
     path = Path(name_or_path)
-    if path.exists():
+    if path.exists() or path.suffix or len(path.parts) > 1:  # a path, even a missing one: say which file is missing
         return load_gripper_env(path, unit)
     raise FileNotFoundError(
         f"{text}: neither a built-in environment ({', '.join(BUILTIN_ENVS)}) nor an environment file"

@@ -62,6 +62,7 @@ def test_out_directory_gets_grid_meshes_and_page(tmp_path: Path, capsys: pytest.
     stl = trimesh.load(out / "free.stl", force="mesh")
     glb = trimesh.load(out / "free.glb", force="mesh")
     assert len(stl.faces) == len(glb.faces) > 0
+    assert (out / "cspace.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     html = (out / "view.html").read_text()
     assert "<html" in html.lower() and len(html) > 10_000
 
@@ -97,3 +98,40 @@ def test_no_self_and_self_only_are_exclusive(capsys: pytest.CaptureFixture[str])
         main(["cspace", CLUTTERED, "--no-self", "--self-only"])
     assert error.value.code == 2
     assert "not allowed with" in capsys.readouterr().err
+
+
+def test_builtin_names_and_list(capsys: pytest.CaptureFixture[str]) -> None:
+    by_name = run_json(capsys, "cluttered", "--res", "16")
+    by_file = run_json(capsys, CLUTTERED, "--res", "16")
+    assert by_name["free_fraction"] == by_file["free_fraction"] and by_name["env"] == "gripper_cluttered"
+    assert main(["cspace", "--list"]) == 0
+    listed = capsys.readouterr().out.splitlines()
+    assert [line.split()[0] for line in listed] == ["cluttered", "disconnected", "empty", "one_box"]
+    assert listed[0].split()[1:3] == ["10", "obstacles"]
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [([], "ENV: expected a built-in environment name or an environment file; --list prints the names"),
+     (["nowhere"], "nowhere: neither a built-in environment (cluttered, disconnected, empty, one_box) nor an environment file")],
+)
+def test_missing_or_unknown_env_exit_2_with_one_line(capsys: pytest.CaptureFixture[str], args: list[str], message: str) -> None:
+    assert main(["cspace", *args]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1
+
+
+def test_degrees_flag_and_the_unitless_warning(tmp_path: Path, capsys: pytest.CaptureFixture[str], caplog: pytest.LogCaptureFixture) -> None:
+    degrees = tmp_path / "box45.env"
+    degrees.write_text("0 0 2 1.5 0\n2.63 0.71 0.45 0.30 45\n")
+    radians = tmp_path / "box_rad.env"
+    radians.write_text(f"# orientation: radians\n0 0 2 1.5 0\n2.63 0.71 0.45 0.30 {math.radians(45)!r}\n")
+    expected = cspace_grid(load_gripper_env(radians), 20).free_fraction
+    assert run_json(capsys, str(degrees), "--res", "20", "--degrees")["free_fraction"] == expected
+    assert not caplog.records
+    as_radians = run_json(capsys, str(degrees), "--res", "20")
+    assert [r.getMessage() for r in caplog.records] == [
+        f"{degrees}:2: orientation 45 has |angle| > 2 pi and the file declares no unit, so it is read as radians; "
+        "if it means degrees, add the header line '# orientation: degrees' or pass --degrees"
+    ]
+    assert as_radians["free_fraction"] == cspace_grid(load_gripper_env(degrees), 20).free_fraction != expected

@@ -14,7 +14,7 @@ from motionlab.planning.cobstacles.diff_drive import se2_cobstacles
 from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario
 from motionlab.scenarios.ddrive.scene import ddrive_scene
 
-KEYS = {"status", "path", "commands", "final_pose", "length", "vertex_checks", "edge_checks", "seconds"}
+KEYS = {"status", "goal_error", "note", "path", "commands", "final_pose", "length", "vertex_checks", "edge_checks", "seconds"}
 
 
 def _json(cli, *args):
@@ -30,6 +30,7 @@ def test_grid_json_reaches_the_goal(cli, tmp_path):
     np.testing.assert_allclose(path[0], [0.0, 0.0, 0.0])
     np.testing.assert_allclose(path[-1][:2], [3.2, 1.3], atol=1e-9)
     np.testing.assert_allclose(record["final_pose"][:2], [3.2, 1.3], atol=1e-6)
+    assert record["goal_error"] <= 1e-6 and record["note"] == ""
     assert -math.pi <= record["final_pose"][2] < math.pi
     assert all(max(abs(vl), abs(vr)) <= 3.0 + 1e-12 and dt > 0 for vl, vr, dt in record["commands"])
     assert record["vertex_checks"] > 0 and record["edge_checks"] > 0
@@ -86,3 +87,23 @@ def test_viewer_scene_has_room_robot_animation_and_clouds():
     assert "workspace/robots/robot0" in names and "cspace/path" in names and "workspace/obstacles/table" in names
     assert sum(n.startswith("cspace/cobstacles/") for n in names) == len(room.obstacles)
     assert viewer.animation_frames == math.ceil(sum(c[2] for c in commands) * 10) + 1
+
+
+def test_goal_off_the_lattice_and_any_start_heading_are_reached_exactly(cli, tmp_path):
+    room = tmp_path / "off_lattice.toml"
+    text = ROOM_FILE.read_text().replace("start = [0.0, 0.0, 0.0]", "start = [0.0, 0.0, 0.3]")
+    room.write_text(text.replace("goal = [3.2, 1.3]", "goal = [3.23, 1.27]"))
+    code, record = _json(cli, "--scenario", str(room))
+    assert code == 0 and record["status"] == "solved" and record["goal_error"] <= 1e-6
+    np.testing.assert_allclose(record["path"][0], [0.0, 0.0, 0.3], atol=1e-12)
+    np.testing.assert_allclose(record["final_pose"][:2], [3.23, 1.27], atol=1e-6)
+    assert math.hypot(record["final_pose"][0] - 3.23, record["final_pose"][1] - 1.27) == pytest.approx(record["goal_error"], abs=1e-12)
+
+
+def test_a_path_that_stops_short_is_not_solved(cli):
+    """With 10 m cells the lattice is the start alone, and the straight motion to the goal hits the table."""
+    code, record = _json(cli, "--res", "10")
+    assert code == 1 and record["status"] == "unreachable"
+    assert record["path"] == [[0.0, 0.0, 0.0]]
+    assert record["goal_error"] == pytest.approx(math.hypot(3.2, 1.3))
+    assert "is blocked" in record["note"] and "3.45398 from the goal" in record["note"]

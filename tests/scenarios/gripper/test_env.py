@@ -140,3 +140,5 @@ def test_builtin_names_and_paths_resolve(tmp_path: Path) -> None:
     names = r"\(cluttered, disconnected, empty, one_box\)"
     with pytest.raises(FileNotFoundError, match=rf"^nope: neither a built-in environment {names} nor an environment file$"):
         resolve_gripper_env("nope")
+    with pytest.raises(FileNotFoundError, match="no such environment file"):
+        resolve_gripper_env(tmp_path / "missing.env")
