@@ -78,6 +78,20 @@ class PlanningError(MotionlabError, RuntimeError):
     """Planning failed in a way that is not the input's fault (e.g. a planner broke its own contract)."""
 
 
+class SamplingError(PlanningError):
+    """A C-space found fewer free configurations than were asked for.
+
+    Attributes
+    ----------
+    found
+        The (m, d) free configurations it did find, m < the number asked for.
+    """
+
+    def __init__(self, message: str, found: object) -> None:
+        super().__init__(message)
+        self.found = found
+
+
 class SeedError(PlanningError):
     """A second, different seed was requested in a process whose OMPL RNG is already seeded."""
 

@@ -8,6 +8,8 @@ from typing import Any, Protocol
 import numpy as np
 from numpy.typing import NDArray
 
+from motionlab.planning.cspace.verification import Collision
+
 
 @dataclass(frozen=True, eq=False)
 class PlannerGraph:
@@ -55,11 +57,12 @@ class PlanResult:
     raw_path
         The planner's path before shortcutting.
     solved, exact
-        Whether a path is returned, and whether it reaches the goal exactly.
+        Whether a verified path is returned, and whether it reaches the goal exactly.
     verified
-        Whether every segment of ``path`` passes the exact continuous check. Always
-        true with exact motion checking; discrete checking can miss an obstacle that a
-        motion clips between two checked states.
+        Whether the planner's path passes the exact continuous checks; ``solved``
+        implies it. Always true with exact motion checking; discrete checking can
+        miss an obstacle that a motion clips between two checked states, and
+        such a path is not solved: it is kept as ``unverified_path``.
     time_to_first_solution_s, total_time_s, simplify_time_s
         When the first solution appeared, the whole ``solve`` call, and the shortcut step.
     first_solution_cost, final_cost
@@ -75,6 +78,14 @@ class PlanResult:
     state_checks, edge_checks, sampled_states
         Per-state callback calls, per-edge callback calls (or OMPL's discrete
         motion count), and states drawn by the batch free-space sampler.
+    setup_s
+        Set-up before the budget started: OMPL objects, self-tests, kernel compilation.
+    params
+        Every OMPL parameter of the planner with the value it planned with.
+    unverified_path
+        The planner's path when it failed the exact check, else (0, d).
+    first_collision
+        Where ``unverified_path`` first collides (``verification.Collision``), else None.
     graph
         The planner graph, when requested.
     """
@@ -101,7 +112,11 @@ class PlanResult:
     state_checks: int
     edge_checks: int
     sampled_states: int
+    setup_s: float = 0.0
+    params: dict[str, str] = field(default_factory=dict)
     progress: tuple[tuple[float, float], ...] = ()
+    unverified_path: NDArray[np.float64] = field(default_factory=lambda: np.zeros((0, 0)), repr=False)
+    first_collision: Collision | None = None
     graph: PlannerGraph | None = field(default=None, repr=False)
 
     def to_json(self) -> dict[str, Any]:
@@ -131,6 +146,10 @@ class PlanResult:
             "state_checks": self.state_checks,
             "edge_checks": self.edge_checks,
             "sampled_states": self.sampled_states,
+            "setup_s": self.setup_s,
+            "params": dict(self.params),
             "progress": [list(sample) for sample in self.progress],
             "path": self.path.tolist(),
+            "first_collision": None if self.first_collision is None else self.first_collision.to_json(),
+            "unverified_path": self.unverified_path.tolist(),
         }

@@ -37,6 +37,7 @@ from motionlab.geometry.footprint_fcl import FclFootprint
 from motionlab.geometry.footprint_kernels import FootprintKernel, pair_normals, place, rotation_steps
 from motionlab.planning.problem import Scenario
 from motionlab.geometry.types import Array
+from motionlab.planning.cspace.sampling import fill_by_rejection
 from motionlab.planning.cspace.topology import SE2Block, Topology
 from motionlab.robots.diff_drive import DiffDrive, steer, wrap_angle
 
@@ -194,9 +195,19 @@ class SE2CSpace:
         return ", ".join(f"obstacle '{name}'" for name in self.fcl.colliding_names(q))
 
     def sample_free(self, rng: np.random.Generator, count: int) -> Array:
-        """Up to ``count`` collision-free poses, uniform in the bounds (kernel rejection)."""
-        draws = rng.uniform(self.low, self.high, size=(int(count), 3))
-        return draws[~self.kernel.pose_hits(draws).any(axis=1)]
+        """Exactly ``count`` collision-free poses (count, 3), uniform in the bounds (kernel rejection).
+
+        Raises
+        ------
+        SamplingError
+            If rejection finds fewer (see ``sampling.fill_by_rejection``).
+        """
+
+        def free_among(n: int) -> Array:
+            draws = rng.uniform(self.low, self.high, size=(n, 3))
+            return draws[~self.kernel.pose_hits(draws).any(axis=1)]
+
+        return fill_by_rejection(free_among, count, 3)
 
     def path_length(self, path: Array) -> float:
         """Mean wheel travel along a path (k, 3) of turn-drive-turn edges (workspace units; module notes)."""

@@ -18,6 +18,8 @@ from motionlab.geometry.obstacle_set import ObstacleSet
 from motionlab.geometry.shapes import Rectangle, Shape
 from motionlab.geometry.types import Array
 from motionlab.planning.cspace.path_metrics import fleet_path_length, fleet_turning_angle
+from motionlab.planning.cspace.protocol import CompiledClearance
+from motionlab.planning.cspace.sampling import fill_by_rejection
 from motionlab.planning.cspace.topology import RealVectorBlock, Topology
 from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
@@ -70,7 +72,7 @@ class DiskFleetChecker:
         return float(self.motion_clearance(path[:-1], path[1:]).min())
 
     def sample_free(self, rng: np.random.Generator, count: int) -> Array:
-        """Up to ``count`` collision-free configurations, uniform over the free space.
+        """Exactly ``count`` collision-free configurations (count, 2N), uniform over the free space.
 
         Each disk's position is drawn by rejection against the walls and the
         obstacles alone, then whole configurations are rejected if two disks
@@ -78,7 +80,16 @@ class DiskFleetChecker:
         uniform on the free space; drawing disks separately raises the
         acceptance rate from the product of the per-disk rates to roughly
         the rate of the disk-disk test.
+
+        Raises
+        ------
+        SamplingError
+            If rejection finds fewer (see ``sampling.fill_by_rejection``).
         """
+        return fill_by_rejection(lambda n: self._free_among(rng, n), count, self.fleet.dimension)
+
+    def _free_among(self, rng: np.random.Generator, count: int) -> Array:
+        """The collision-free configurations among one round of ``count`` draws."""
         columns = []
         for k in range(self.fleet.count):
             lo, hi = self._centre_low[2 * k : 2 * k + 2], self._centre_high[2 * k : 2 * k + 2]
@@ -134,6 +145,14 @@ class DiskFleetCSpace(DiskFleetChecker):
             RealVectorBlock(tuple(self.low[2 * k : 2 * k + 2].tolist()), tuple(self.high[2 * k : 2 * k + 2].tolist()), f"disk{k}")
             for k in range(scenario.robot.count)
         )
+        self.compiled_clearance = CompiledClearance(
+            kernels.state_clearance,
+            kernels.motion_clearance,
+            (self._radii, self._bounds, self._circles, self._polygons),
+            DiskFleetChecker.is_valid,
+            DiskFleetChecker.is_motion_valid,
+        )
+        """The exact kernels of ``is_valid``/``is_motion_valid``, callable from compiled code."""
 
     @property
     def dimension(self) -> int:

@@ -8,6 +8,8 @@ goal and names what collides.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
@@ -15,6 +17,39 @@ import numpy as np
 from motionlab.geometry.errors import ScenarioError
 from motionlab.geometry.types import Array
 from motionlab.planning.cspace.topology import Topology
+
+
+@dataclass(frozen=True)
+class CompiledClearance:
+    """A C-space's clearance kernels in compiled (numba) form, for callers that can skip Python.
+
+    ``motionlab.planning.ompl`` calls them straight from OMPL's callbacks, so a
+    C-space that offers them (as an optional attribute ``compiled_clearance``)
+    is checked without any Python between OMPL and the kernel.
+
+    Attributes
+    ----------
+    state
+        ``state(q, *data, stop_below) -> (M,)`` clearance of configurations ``q`` (M, d).
+    motion
+        ``motion(q0, q1, *data, stop_below) -> (M,)`` minimum clearance along the edges q0 -> q1.
+    data
+        The arrays passed after the configurations.
+    is_valid, is_motion_valid
+        The Python methods the kernels stand for (unbound, e.g.
+        ``DiskFleetChecker.is_valid``). A configuration is valid when its
+        clearance is >= 0, exactly as ``is_valid`` decides; an edge likewise.
+        A subclass that overrides either method is checked through its own
+        Python method instead.
+
+    Both kernels may stop scanning once the clearance is below ``stop_below``.
+    """
+
+    state: Callable[..., Array]
+    motion: Callable[..., Array]
+    data: tuple[Array, ...]
+    is_valid: Callable[..., bool]
+    is_motion_valid: Callable[..., bool]
 
 
 class CSpace(Protocol):
@@ -59,7 +94,7 @@ class CSpace(Protocol):
         ...
 
     def sample_free(self, rng: np.random.Generator, count: int) -> Array:
-        """Up to ``count`` collision-free configurations drawn with ``rng``, (m, d) with m <= count."""
+        """Exactly ``count`` collision-free configurations drawn with ``rng``, (count, d); ``SamplingError`` (with ``found``) if fewer turn up."""
         ...
 
     def path_length(self, path: Array) -> float:

@@ -1,153 +1,235 @@
-"""Thin adapters at the OMPL boundary. They delegate to a ``CSpace`` and hold no geometry.
+"""Thin adapters at the OMPL boundary: a validity checker, a motion validator and a sampler.
 
-Each converts OMPL states with the ``OmplSpace`` built from the C-space's topology.
+They hold no geometry. Each delegates to a check built by ``compiled_checks``
+(a single compiled call for the built-in C-spaces) or to the C-space's
+sampler, and converts states with ``state_memory``.
 
 Exceptions raised inside a callback are caught here, because letting them
 cross into OMPL's C++ frames would abort the process or be reported as an
-invalid state. The first one is kept in a ``CallbackErrorTrap``, the planner's
-termination condition fires, and ``plan`` re-raises it in the caller.
+invalid state. The ``Stopper`` keeps the first one and ends the solve;
+``solve`` re-raises it in the caller.
+
+``Checks.watch_connectivity`` follows a PRM roadmap's components through the
+edge checks (``first_connection``).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from dataclasses import dataclass, field
-
 import numpy as np
 
-from motionlab.planning.ompl import ob
+from motionlab.geometry.errors import SamplingError
+from motionlab.geometry.types import Array
 from motionlab.planning.cspace.protocol import CSpace
-from motionlab.planning.ompl.spaces import OmplSpace
+from motionlab.planning.ompl import ob
+from motionlab.planning.ompl.compiled_checks import (
+    EDGE_CHECKS,
+    SAMPLED_STATES,
+    STATE_CHECKS,
+    CheckBuffers,
+    MotionCheck,
+    StateCheck,
+    motion_check,
+    state_check,
+)
+from motionlab.planning.ompl.first_connection import RoadmapConnectivity
+from motionlab.planning.ompl.state_memory import StateMemory, write_python_state
+from motionlab.planning.ompl.termination import Stopper, StopReason
 
 
-@dataclass
-class CheckCounters:
-    """How many configurations and edges were checked during one planning call."""
+class ValidityChecker(ob.StateValidityChecker):
+    """``isValid`` runs ``check``; an exception stops the solve instead of entering C++."""
 
-    state_checks: int = 0
-    edge_checks: int = 0
-    sampled_states: int = 0
-
-
-@dataclass
-class CallbackErrorTrap:
-    """Holds the first exception raised inside an OMPL callback."""
-
-    error: BaseException | None = field(default=None)
-
-    def record(self, error: BaseException) -> None:
-        if self.error is None:
-            self.error = error
-
-    @property
-    def tripped(self) -> bool:
-        return self.error is not None
-
-    def reraise(self) -> None:
-        """Raise the recorded exception, if any, in the caller's frame."""
-        if self.error is not None:
-            raise self.error
-
-
-class CSpaceValidityChecker(ob.StateValidityChecker):
-    """``isValid`` delegates to ``CSpace.is_valid``."""
-
-    def __init__(self, si: ob.SpaceInformation, cspace: CSpace, space: OmplSpace, counters: CheckCounters, trap: CallbackErrorTrap) -> None:
+    def __init__(self, si: ob.SpaceInformation, check: StateCheck, stopper: Stopper) -> None:
         super().__init__(si)
-        self._cspace, self._space, self._counters, self._trap = cspace, space, counters, trap
+        self.check = check
+        self._stopper = stopper
 
     def isValid(self, state: ob.State) -> bool:  # noqa: N802 (OMPL's name)
-        if self._trap.tripped:
-            return False
         try:
-            self._counters.state_checks += 1
-            return self._cspace.is_valid(self._space.to_array(state))
+            return self.check(state)
         except BaseException as error:  # noqa: BLE001 - must not cross into C++
-            self._trap.record(error)
+            self._stopper.fail(error)
             return False
 
 
-class ExactMotionValidator(ob.MotionValidator):
-    """``checkMotion`` delegates to ``CSpace.is_motion_valid``: one exact check per edge."""
+class MotionValidator(ob.MotionValidator):
+    """``checkMotion`` runs ``check``; an exception stops the solve instead of entering C++."""
 
-    def __init__(self, si: ob.SpaceInformation, cspace: CSpace, space: OmplSpace, counters: CheckCounters, trap: CallbackErrorTrap) -> None:
+    def __init__(self, si: ob.SpaceInformation, check: MotionCheck, stopper: Stopper) -> None:
         super().__init__(si)
-        self._cspace, self._space, self._counters, self._trap = cspace, space, counters, trap
+        self._si = si
+        self.check = check
+        self._stopper = stopper
 
     def checkMotion(self, s1: ob.State, s2: ob.State, last_valid: object = None) -> bool:  # noqa: N802
-        if self._trap.tripped:
-            return False
         try:
-            self._counters.edge_checks += 1
-            valid = self._cspace.is_motion_valid(self._space.to_array(s1), self._space.to_array(s2))
-            if not valid and last_valid is not None:
+            valid = self.check(s1, s2)
+            if last_valid is None:
+                return valid
+            if not valid:
                 # Conservative answer for OMPL's (state, fraction) out-parameter: s1 is valid.
                 if last_valid.first is not None:
-                    self._space.write_state(self._space.to_array(s1), last_valid.first)
+                    self._si.copyState(last_valid.first, s1)
                 last_valid.second = 0.0
             return valid
         except BaseException as error:  # noqa: BLE001 - must not cross into C++
-            self._trap.record(error)
+            self._stopper.fail(error)
             return False
 
 
+class Checks:
+    """The validity checker and motion validator of one planning call, wired to a C-space.
+
+    Parameters
+    ----------
+    si
+        The space information they are installed on.
+    cspace
+        The C-space whose checks they run.
+    memory
+        State conversion for the space.
+    stopper
+        Ends the solve on a callback error or a spent check budget.
+    """
+
+    def __init__(self, si: ob.SpaceInformation, cspace: CSpace, memory: StateMemory, stopper: Stopper) -> None:
+        self.buffers = CheckBuffers(memory.space.dimension)
+        self._stopper = stopper
+        state, motion = state_check(cspace, memory, self.buffers), motion_check(cspace, memory, self.buffers)
+        if stopper.check_budget is not None:
+            state, motion = self._budgeted_state(state), self._budgeted_motion(motion)
+        self.validity = ValidityChecker(si, state, stopper)
+        self.motion = MotionValidator(si, motion, stopper)
+
+    def _budgeted_state(self, check: StateCheck) -> StateCheck:
+        counts, spend = self.buffers.counts, self._stopper.spend
+
+        def budgeted(state: ob.State) -> bool:
+            valid = check(state)
+            spend(int(counts[STATE_CHECKS] + counts[EDGE_CHECKS]))
+            return valid
+
+        return budgeted
+
+    def _budgeted_motion(self, check: MotionCheck) -> MotionCheck:
+        counts, spend = self.buffers.counts, self._stopper.spend
+
+        def budgeted(a: ob.State, b: ob.State) -> bool:
+            valid = check(a, b)
+            spend(int(counts[STATE_CHECKS] + counts[EDGE_CHECKS]))
+            return valid
+
+        return budgeted
+
+    def watch_connectivity(self, start: Array, goals: Array, clock_start: float, stop_when_connected: bool) -> RoadmapConnectivity:
+        """Follow the roadmap's components through the successful edge checks (see ``first_connection``).
+
+        With ``stop_when_connected`` the solve is stopped at the edge that
+        connects start and goal, so the planner extracts its path at once.
+        """
+        connectivity = RoadmapConnectivity(start, goals, clock_start)
+        check, rows, stopper = self.motion.check, self.buffers.rows, self._stopper
+
+        def watched(a: ob.State, b: ob.State) -> bool:
+            valid = check(a, b)
+            if valid and connectivity.add_edge(rows[0], rows[1]) and stop_when_connected:
+                stopper.stop(StopReason.CONNECTED)
+            return valid
+
+        self.motion.check = watched
+        return connectivity
+
+    @property
+    def state_checks(self) -> int:
+        """State checks made so far."""
+        return int(self.buffers.counts[STATE_CHECKS])
+
+    @property
+    def edge_checks(self) -> int:
+        """Edge checks made so far."""
+        return int(self.buffers.counts[EDGE_CHECKS])
+
+
 class FreeSpaceSampler(ob.StateSampler):
-    """Draws collision-free states in batches from ``CSpace.sample_free``; randomness from a seeded Generator.
+    """Hands OMPL collision-free states drawn in batches by the C-space's ``sample_free``.
 
     OMPL's default sampler draws uniformly in the bounds. In a cluttered C-space
     most such draws collide, which starves planners that add unchecked samples
-    to their roadmap (LazyPRM*). This sampler hands out free states from a
-    batch buffer. If the free space is so small that a whole batch comes back
-    empty a few times in a row, it hands out a uniform draw instead, which the
+    to their roadmap (LazyPRM*) and sends tree planners toward states they can
+    never reach. This sampler writes rows of a batch straight into OMPL's
+    states. When the C-space finds fewer free states than a batch asks for
+    (``SamplingError``), the shortfall is filled with uniform draws, which the
     planner then checks as usual.
+
+    Parameters
+    ----------
+    state_space
+        The OMPL space being sampled.
+    cspace
+        Supplies ``sample_free(rng, count)``, ``low`` and ``high``.
+    memory
+        State conversion for the space.
+    rng
+        The seeded generator every draw comes from.
+    buffers
+        ``counts[SAMPLED_STATES]`` counts the states drawn.
+    stopper
+        Ends the solve if drawing raises.
+    batch
+        States drawn per ``sample_free`` call.
     """
 
     def __init__(
         self,
         state_space: ob.StateSpace,
         cspace: CSpace,
-        space: OmplSpace,
+        memory: StateMemory,
         rng: np.random.Generator,
-        counters: CheckCounters,
-        trap: CallbackErrorTrap,
+        buffers: CheckBuffers,
+        stopper: Stopper,
         batch: int = 256,
     ) -> None:
         super().__init__(state_space)
-        self._cspace, self._space, self._rng, self._counters, self._trap = cspace, space, rng, counters, trap
-        self._batch = batch
-        self._buffer: list[np.ndarray] = []
+        self._cspace, self._memory, self._rng, self._buffers, self._stopper = cspace, memory, rng, buffers, stopper
+        self._batch_size = batch
+        self._batch = np.zeros((0, memory.space.dimension))
+        self._next = 0
 
-    def _next_free(self) -> np.ndarray:
-        for _ in range(4):
-            if self._buffer:
-                break
-            self._counters.sampled_states += self._batch
-            self._buffer.extend(self._cspace.sample_free(self._rng, self._batch))
-        if self._buffer:
-            return self._buffer.pop()
-        return self._rng.uniform(self._cspace.low, self._cspace.high)
-
-    def _guarded(self, state: ob.State, draw: Callable[[], np.ndarray]) -> None:
-        if self._trap.tripped:
-            return
+    def _refill(self) -> None:
         try:
-            self._space.write_state(draw(), state)
-        except BaseException as error:  # noqa: BLE001 - must not cross into C++
-            self._trap.record(error)
+            draws = self._cspace.sample_free(self._rng, self._batch_size)
+        except SamplingError as shortfall:
+            found = np.asarray(shortfall.found, dtype=float).reshape(-1, self._memory.space.dimension)
+            uniform = self._rng.uniform(self._cspace.low, self._cspace.high, size=(self._batch_size - len(found), len(self._cspace.low)))
+            draws = np.concatenate([found, uniform])
+        self._buffers.counts[SAMPLED_STATES] += len(draws)
+        self._batch = np.ascontiguousarray(draws, dtype=float)
+        self._next = 0
 
     def sampleUniform(self, state: ob.State) -> None:  # noqa: N802
-        self._guarded(state, self._next_free)
+        try:
+            if self._next >= len(self._batch):
+                self._refill()
+            if self._memory.fast:
+                write_python_state(id(state), self._memory.layout, self._batch, self._next)
+            else:
+                self._memory.write(self._batch[self._next], state)
+            self._next += 1
+        except BaseException as error:  # noqa: BLE001 - must not cross into C++
+            self._stopper.fail(error)
+
+    def _write_near(self, state: ob.State, centre_state: ob.State, offsets: Array) -> None:
+        centre = self._memory.to_array(centre_state)
+        self._memory.write(np.clip(centre + offsets, self._cspace.low, self._cspace.high), state)
 
     def sampleUniformNear(self, state: ob.State, near: ob.State, distance: float) -> None:  # noqa: N802
-        def draw() -> np.ndarray:
-            centre = self._space.to_array(near)
-            return np.clip(centre + self._rng.uniform(-distance, distance, size=centre.shape), self._cspace.low, self._cspace.high)
-
-        self._guarded(state, draw)
+        try:
+            self._write_near(state, near, self._rng.uniform(-distance, distance, size=len(self._cspace.low)))
+        except BaseException as error:  # noqa: BLE001 - must not cross into C++
+            self._stopper.fail(error)
 
     def sampleGaussian(self, state: ob.State, mean: ob.State, std_dev: float) -> None:  # noqa: N802
-        def draw() -> np.ndarray:
-            centre = self._space.to_array(mean)
-            return np.clip(centre + self._rng.normal(0.0, std_dev, size=centre.shape), self._cspace.low, self._cspace.high)
-
-        self._guarded(state, draw)
+        try:
+            self._write_near(state, mean, self._rng.normal(0.0, std_dev, size=len(self._cspace.low)))
+        except BaseException as error:  # noqa: BLE001 - must not cross into C++
+            self._stopper.fail(error)

@@ -34,6 +34,10 @@ class PlanOptions:
         Seconds between best-cost samples for optimizing planners.
     stop_at_first_solution
         End optimizing planners at their first solution too (for time-to-first benchmarks).
+    iterations
+        A budget of planner work that does not depend on machine load: the
+        solve ends after this many collision checks (state checks plus edge
+        checks), or at the time limit, whichever comes first. None: time only.
     state_checker
         ``"compiled"``: the C-space's own exact kernels. ``"fcl"``: a per-state
         python-fcl query (disk fleets only; the baseline of ``scenarios.disks.bench``).
@@ -49,6 +53,7 @@ class PlanOptions:
     progress_interval: float = 0.05
     state_checker: StateChecker = "compiled"
     stop_at_first_solution: bool = False
+    iterations: int | None = None
 
     def __post_init__(self) -> None:
         if self.motion_check not in ("exact", "discrete"):
@@ -60,5 +65,7 @@ class PlanOptions:
         for flag in ("allow_approximate", "record_graph", "stop_at_first_solution"):
             if not isinstance(getattr(self, flag), bool):
                 raise InputError(f"{flag}: expected True or False, got {getattr(self, flag)!r}")
+        if self.iterations is not None and (isinstance(self.iterations, bool) or not isinstance(self.iterations, int) or self.iterations < 1):
+            raise InputError(f"iterations: expected a positive whole number of collision checks, got {self.iterations!r}")
         if self.free_space_sampler is not None and not isinstance(self.free_space_sampler, bool):
             raise InputError(f"free_space_sampler: expected True, False or None, got {self.free_space_sampler!r}")

@@ -25,6 +25,7 @@ from motionlab.planning import ompl as ompl_bindings
 
 if TYPE_CHECKING:
     from motionlab.planning.ompl import ob
+    from motionlab.planning.ompl.planner_params import ParamValue
 
 
 @dataclass(frozen=True)
@@ -43,6 +44,15 @@ class PlannerSpec:
         True if the planner samples through ``FreeSpaceSampler`` by default.
     citation
         The paper the algorithm comes from.
+    roadmap_phases
+        True for OMPL's PRM and PRM*, which (in the Python bindings) grow the
+        roadmap in timed phases and look for a solution only between them
+        (``first_connection``).
+    range_fraction
+        Default of the ``range`` parameter (the longest edge a tree adds) as a
+        fraction of the space's maximum extent; None keeps OMPL's 0.2.
+    defaults
+        Other parameter defaults motionlab sets, as (name, value) pairs.
     """
 
     name: str
@@ -50,19 +60,30 @@ class PlannerSpec:
     optimizing: bool
     free_space_sampler: bool
     citation: str
+    roadmap_phases: bool = False
+    range_fraction: float | None = None
+    defaults: tuple[tuple[str, ParamValue], ...] = ()
 
-    def create(self, si: ob.SpaceInformation) -> ob.Planner:
-        """A fresh OMPL planner on ``si``."""
-        return getattr(ompl_bindings.og, self.ompl_name)(si)
+    def create(self, si: ob.SpaceInformation, params: Mapping[str, ParamValue]) -> ob.Planner:
+        """A fresh OMPL planner on ``si`` with motionlab's defaults, then ``params``, applied (validated)."""
+        from motionlab.planning.ompl.planner_params import apply_params
+
+        planner = getattr(ompl_bindings.og, self.ompl_name)(si)
+        chosen = dict(self.defaults)
+        if self.range_fraction is not None:
+            chosen["range"] = self.range_fraction * si.getMaximumExtent()
+        chosen.update(params)
+        apply_params(planner, chosen, self.name)
+        return planner
 
 
 PLANNERS: Mapping[str, PlannerSpec] = MappingProxyType({
     spec.name: spec
     for spec in (
-        PlannerSpec("prm", "PRM", False, False, "Kavraki et al. 1996"),
+        PlannerSpec("prm", "PRM", False, False, "Kavraki et al. 1996", roadmap_phases=True),
         PlannerSpec("rrt", "RRT", False, False, "LaValle 1998"),
         PlannerSpec("rrtconnect", "RRTConnect", False, False, "Kuffner & LaValle 2000"),
-        PlannerSpec("prmstar", "PRMstar", True, False, "Karaman & Frazzoli 2011"),
+        PlannerSpec("prmstar", "PRMstar", True, False, "Karaman & Frazzoli 2011", roadmap_phases=True),
         PlannerSpec("lazyprmstar", "LazyPRMstar", True, True, "Bohlin & Kavraki 2000; Karaman & Frazzoli 2011"),
     )
 })

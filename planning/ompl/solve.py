@@ -7,21 +7,38 @@ answer into a ``PlanResult``. The scenario-level ``plan``
 (``motionlab.scenarios.problems.plan``) picks the C-space of a scenario and
 calls it.
 
+The budget
+----------
+Everything that is not planning happens before the clock starts and is
+reported as ``setup_s``: building the OMPL objects, the self-tests of the
+fast state access, and compiling (or loading from numba's cache) every
+kernel the callbacks use, each called once on the start state. The clock is
+a C++ termination condition, so the solve ends within one planner iteration
+of ``time_limit``. A check budget (``PlanOptions.iterations``) ends it after
+that many collision checks instead, which does not depend on machine load.
+
+Solved means verified
+---------------------
+A path is reported as solved only when it passes the C-space's exact checks
+(``motionlab.planning.cspace.verification``). OMPL's discrete motion check can
+return a path that clips an obstacle between the states it checked; that
+path comes back unsolved, as ``unverified_path`` with its ``first_collision``.
+
 Seeds and determinism
 ---------------------
 OMPL seeds its random generators once per process: ``ompl.util.RNG.setSeed``
 only takes effect before the first sampler is created. ``solve`` therefore
 seeds OMPL the first time it is called in a process and refuses a different
 seed later (``SeedError``). Run each seeded plan in a fresh process, as the CLI
-and the benchmark runner (``motionlab bench``) do. The batch
-free-space sampler draws from a ``numpy.random.Generator`` seeded with the
-same seed.
+and the benchmark runner (``motionlab bench``) do. The batch free-space
+sampler draws from a ``numpy.random.Generator`` seeded with the same seed.
 
-Given a seed, a planner that stops at its first solution before the budget
-runs out (``rrt``, ``rrtconnect``) returns the same path in every fresh
-process. ``prm`` and ``prmstar`` check for solutions in a second thread, and
-the optimizing planners stop on a wall-clock budget, so their results can
-vary with timing even under a fixed seed.
+Given a seed and a check budget, every planner except PRM and PRM* makes the
+same checks and returns the same path on a busy and an idle machine; with a
+time budget that holds for planners that stop at their first solution well
+before the budget ends (``rrt``, ``rrtconnect``, ``lazyprmstar`` asked to
+stop there). PRM and PRM* switch between growing and expanding their roadmap
+on OMPL's own wall-clock schedule, so their results can vary with timing.
 """
 
 from __future__ import annotations
@@ -29,28 +46,34 @@ from __future__ import annotations
 import logging
 import math
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
 
-from motionlab.geometry.errors import InputError, PlanningError, SeedError
+from motionlab.geometry.errors import InputError, PlanningError, SamplingError, SeedError
 from motionlab.geometry.types import Array
 from motionlab.planning.cspace.protocol import CSpace
+from motionlab.planning.cspace.topology import RealVectorBlock
+from motionlab.planning.cspace.verification import Collision, first_collision
 from motionlab.planning.ompl import ob, og, ou
-from motionlab.planning.ompl.adapters import (
-    CallbackErrorTrap,
-    CheckCounters,
-    CSpaceValidityChecker,
-    ExactMotionValidator,
-    FreeSpaceSampler,
-)
+from motionlab.planning.ompl.adapters import Checks, FreeSpaceSampler
+from motionlab.planning.ompl.compiled_checks import SAMPLED_STATES
+from motionlab.planning.ompl.first_connection import RoadmapConnectivity
 from motionlab.planning.ompl.options import PlanOptions
+from motionlab.planning.ompl.planner_params import ParamValue, effective_params
 from motionlab.planning.ompl.planners import PlannerSpec, planner_spec
+from motionlab.planning.ompl.python_overrides import detach_python_overrides
 from motionlab.planning.ompl.spaces import OmplSpace
+from motionlab.planning.ompl.state_memory import StateMemory
+from motionlab.planning.ompl.termination import Stopper
 from motionlab.planning.ompl.timed_solve import SolveRecord, timed_solve
 from motionlab.planning.result import PlannerGraph, PlanResult, checked_planner_graph
 
 logger = logging.getLogger(__name__)
+
+MAX_STATES_PER_EDGE = 1_000_000
+"""Most states a discrete edge check may visit: finer resolutions are refused, since one check cannot be interrupted."""
 
 _process_seed: list[int] = []
 
@@ -76,60 +99,117 @@ def validate_budget(time_limit: float, seed: int | None) -> None:
         raise InputError(f"seed: expected an integer in [0, 2^32), got {seed!r}")
 
 
-class _Setup:
-    """The OMPL objects of one planning call, wired to a C-space."""
+def _check_resolution(space: OmplSpace, resolution: float) -> float:
+    """OMPL's segment fraction for a discrete check every ``resolution``, refused when out of range."""
+    fraction = space.discrete_check_fraction(resolution)
+    longest = max((f.extent for f in space.topology if isinstance(f, RealVectorBlock)), default=0.0)
+    if not 0.0 < fraction < 1.0:
+        raise InputError(f"resolution: expected a step in (0, {longest:g}) for this space, got {resolution:g}")
+    if 1.0 / fraction > MAX_STATES_PER_EDGE:
+        finest = longest / MAX_STATES_PER_EDGE
+        raise InputError(
+            f"resolution: {resolution:g} would check up to {1.0 / fraction:.3g} states per edge "
+            f"(at most {MAX_STATES_PER_EDGE:,}); use a step of at least {finest:.3g}"
+        )
+    return fraction
 
-    def __init__(self, cspace: CSpace, start: Array, goal: Array, spec: PlannerSpec, options: PlanOptions, seed: int | None) -> None:
-        self.counters = CheckCounters()
-        self.trap = CallbackErrorTrap()
+
+class _Setup:
+    """The OMPL objects of one planning call, wired to a C-space, with every kernel compiled."""
+
+    def __init__(
+        self, cspace: CSpace, start: Array, goal: Array, spec: PlannerSpec, options: PlanOptions,
+        seed: int | None, params: Mapping[str, ParamValue],
+    ) -> None:
         self.cspace = cspace
+        self.spec = spec
+        self.start = start
+        self.goals = np.asarray(cspace.goal_configurations(goal), dtype=float).reshape(-1, len(start))
         self.space = OmplSpace(cspace.topology)
+        fraction = _check_resolution(self.space, options.resolution) if options.motion_check == "discrete" else None
+        self.memory = StateMemory.for_space(self.space)
+        self.stopper = Stopper(options.iterations)
         self._samplers: list[FreeSpaceSampler] = []
         use_sampler = spec.free_space_sampler if options.free_space_sampler is None else options.free_space_sampler
         if use_sampler:
             self._sampler_rng = np.random.default_rng(seed)
             self.space.space.setStateSamplerAllocator(ob.StateSamplerAllocator(self._allocate_sampler))
         self.si = ob.SpaceInformation(self.space.space)
-        self.validity = CSpaceValidityChecker(self.si, cspace, self.space, self.counters, self.trap)
-        self.si.setStateValidityChecker(self.validity)
-        self.motion_validator: ob.MotionValidator | None = None
-        if options.motion_check == "exact":
-            self.motion_validator = ExactMotionValidator(self.si, cspace, self.space, self.counters, self.trap)
-            self.si.setMotionValidator(self.motion_validator)
+        self.checks = Checks(self.si, cspace, self.memory, self.stopper)
+        self.si.setStateValidityChecker(self.checks.validity)
+        self.discrete = fraction is not None
+        if fraction is None:
+            self.si.setMotionValidator(self.checks.motion)
         else:
-            self.si.setStateValidityCheckingResolution(self.space.discrete_check_fraction(options.resolution))
+            self.si.setStateValidityCheckingResolution(fraction)
         self.si.setup()
         self.pdef = ob.ProblemDefinition(self.si)
         self.pdef.addStartState(self._state(start))
         goals = ob.GoalStates(self.si)  # copies each state it is given
-        for q in cspace.goal_configurations(goal):
+        for q in self.goals:
             goals.addState(self._state(q))
+        detach_python_overrides(goals)
         self.pdef.setGoal(goals)
-        # No objective is set from Python: a Python-constructed objective is a Boost.Python
-        # wrapper whose every cost call (thousands per graph search) looks up a Python
-        # override. Each planner then allocates OMPL's path-length objective in C++, with
-        # an infinite cost threshold (stop at the first solution) for the non-star planners.
-        self.planner = spec.create(self.si)
+        self.stops_at_first = not spec.optimizing or options.stop_at_first_solution
+        if spec.optimizing and options.stop_at_first_solution:
+            self.pdef.setOptimizationObjective(self._first_solution_objective())
+        # Otherwise no objective is set from Python: each planner allocates OMPL's
+        # path-length objective in C++, with an infinite cost threshold (stop at the
+        # first solution) for the non-star planners.
+        self.planner = spec.create(self.si, params)
         self.planner.setProblemDefinition(self.pdef)
         self.planner.setup()
+        self.params = effective_params(self.planner)
+        self._warm_up(start, use_sampler)
+        if spec.roadmap_phases:
+            self._add_every_goal()
+
+    def _first_solution_objective(self) -> ob.OptimizationObjective:
+        """OMPL's path-length objective with an infinite cost threshold: an optimizing planner stops at its first solution."""
+        objective = ob.PathLengthOptimizationObjective(self.si)
+        objective.setCostThreshold(ob.Cost(math.inf))
+        detach_python_overrides(objective)
+        return objective
 
     def _state(self, q: Array) -> ob.State:
         state = ob.State(self.space.space)
-        self.space.write_state(q, state())
+        self.memory.write(q, state())
         return state
 
     def _allocate_sampler(self, state_space: ob.StateSpace) -> FreeSpaceSampler:
-        sampler = FreeSpaceSampler(state_space, self.cspace, self.space, self._sampler_rng, self.counters, self.trap)
+        sampler = FreeSpaceSampler(state_space, self.cspace, self.memory, self._sampler_rng, self.checks.buffers, self.stopper)
         self._samplers.append(sampler)  # OMPL holds a raw reference; keep the Python object alive
         return sampler
 
-    def edge_checks(self) -> int:
-        if self.motion_validator is not None:
-            return self.counters.edge_checks
-        return int(self.si.getCheckedMotionCount())
+    def _warm_up(self, start: Array, sampling: bool) -> None:
+        """Compile (or load) every kernel the callbacks use, then zero the counters, before the clock starts."""
+        handle = self._state(start)
+        state = handle()
+        self.checks.validity.isValid(state)
+        self.checks.motion.checkMotion(state, state)
+        if sampling:
+            try:
+                self.cspace.sample_free(np.random.default_rng(0), 1)
+            except SamplingError:
+                pass  # compiled all the same; the sampler copes with a shortfall
+        self.stopper.reraise()
+        self.checks.buffers.counts[:] = 0
 
-    def path_array(self, path: og.PathGeometric) -> Array:
-        return np.array([self.space.to_array(path.getState(i)) for i in range(path.getStateCount())]).reshape(-1, self.space.dimension)
+    def _add_every_goal(self) -> None:
+        """Give PRM every goal state now.
+
+        PRM adds one goal when ``solve`` starts and one more per roadmap phase
+        (0.05-0.1 s), so with many goal states (a free heading) most would
+        arrive late. A ``solve`` call with an already-terminated condition adds
+        the next goal and returns at once; the approximate path it may leave
+        is cleared.
+        """
+        stop_now = ob.timedPlannerTerminationCondition(0.0)
+        stop_now.terminate()
+        for _ in range(len(self.goals) - 1):
+            self.planner.solve(stop_now)
+        self.pdef.clearSolutionPaths()
+        self.checks.buffers.counts[:] = 0
 
     def graph(self, record: bool) -> tuple[int, int, PlannerGraph | None]:
         """Roadmap or tree size, and the graph itself with its edges checked when ``record``."""
@@ -138,7 +218,7 @@ class _Setup:
         n = data.numVertices()
         if not record:
             return n, data.numEdges(), None
-        vertices = np.array([self.space.to_array(data.getVertex(v).getState()) for v in range(n)]).reshape(-1, self.space.dimension)
+        vertices = np.array([self.memory.to_array(data.getVertex(v).getState()) for v in range(n)]).reshape(-1, self.space.dimension)
         edges = []
         for v in range(n):
             out = ou.vectorUint()
@@ -147,16 +227,14 @@ class _Setup:
         graph = checked_planner_graph(self.cspace, vertices, np.array(edges, dtype=np.int64).reshape(-1, 2))
         return n, len(edges), graph
 
-
-def _verify(cspace: CSpace, path: Array) -> bool:
-    return all(cspace.is_valid(q) for q in path) and all(
-        cspace.is_motion_valid(a, b) for a, b in zip(path[:-1], path[1:])
-    )
+    def path_array(self, path: og.PathGeometric) -> Array:
+        states = [path.getState(i) for i in range(path.getStateCount())]  # held while their addresses are read
+        return np.array([self.memory.to_array(s) for s in states]).reshape(-1, self.space.dimension)
 
 
 @dataclass(frozen=True)
 class _Paths:
-    """What a solve returned: the raw and final paths, whether the final one passes the exact check, shortcut time."""
+    """What a solve returned: the raw and final paths, the exact check's verdict, shortcut time."""
 
     solved: bool
     exact: bool
@@ -164,40 +242,49 @@ class _Paths:
     final: Array
     verified: bool
     simplify_s: float
+    unverified: Array
+    collision: Collision | None
 
 
-def _returned_paths(setup: _Setup, planner: str, shortcut: bool, options: PlanOptions) -> _Paths:
-    """The planner's path, verified exactly, then shortcut and re-verified when asked for."""
+def _returned_paths(setup: _Setup, planner: str, shortcut: bool, options: PlanOptions, time_limit: float) -> _Paths:
+    """The planner's path checked exactly, then shortcut (within ``time_limit``) and re-checked when asked for."""
+    empty = np.zeros((0, setup.space.dimension))
     solution = setup.pdef.getSolutionPath() if setup.pdef.hasSolution() else None
     exact = bool(setup.pdef.hasExactSolution()) and solution is not None
-    solved = solution is not None and (exact or options.allow_approximate)
-    empty = np.zeros((0, setup.space.dimension))
-    if not solved:
-        return _Paths(False, False, empty, empty, False, 0.0)
+    if solution is None or not (exact or options.allow_approximate):
+        return _Paths(False, False, empty, empty, False, 0.0, empty, None)
     raw = setup.path_array(solution)
-    path, verified, simplify_s = raw, _verify(setup.cspace, raw), 0.0
-    if options.motion_check == "exact" and not verified:
-        raise PlanningError(f"{planner} returned a path that fails the exact check it was planned with")
+    collision = first_collision(setup.cspace, raw)
+    if collision is not None and options.motion_check == "exact":
+        raise PlanningError(f"{planner} returned a path that fails the exact check it was planned with: {collision.what}")
+    path, simplify_s = raw, 0.0
     if shortcut:
         t0 = time.perf_counter()
-        og.PathSimplifier(setup.si).simplifyMax(solution)
+        og.PathSimplifier(setup.si).simplify(solution, float(time_limit))
         simplify_s = time.perf_counter() - t0
+        setup.stopper.reraise()
         simplified = setup.path_array(solution)
-        setup.trap.reraise()
-        if _verify(setup.cspace, simplified):
-            path, verified = simplified, True
+        simplified_collision = first_collision(setup.cspace, simplified)
+        if simplified_collision is None:
+            path, collision = simplified, None
         else:
             logger.warning("%s: shortcut path failed exact re-verification; keeping the raw path", planner)
-    if not verified:
-        logger.warning("%s: the path clips an obstacle between discretely checked states", planner)
-    return _Paths(True, exact, raw, path, verified, simplify_s)
+    if collision is not None:
+        logger.warning("%s: the path collides between discretely checked states (%s); not solved", planner, collision.what)
+        return _Paths(False, exact, raw, empty, False, simplify_s, path, collision)
+    return _Paths(True, exact, raw, path, True, simplify_s, empty, None)
 
 
-def _measured(setup: _Setup, paths: _Paths, record: SolveRecord, planner: str, name: str, seed: int | None, options: PlanOptions) -> PlanResult:
+def _measured(
+    setup: _Setup, paths: _Paths, record: SolveRecord, connectivity: RoadmapConnectivity | None,
+    planner: str, name: str, seed: int | None, setup_s: float, options: PlanOptions,
+) -> PlanResult:
     """The ``PlanResult`` of a finished solve: paths, times, path metrics, graph size and check counts."""
     cspace, solved = setup.cspace, paths.solved
     raw_length = cspace.path_length(paths.raw) if solved else math.nan
     first = record.first if (solved and record.first is not None) else (math.nan, math.nan)
+    if solved and connectivity is not None and connectivity.connected_at is not None:
+        first = (min(first[0], connectivity.connected_at), first[1])
     vertices, edges, graph = setup.graph(options.record_graph)
     return PlanResult(
         planner=planner,
@@ -219,10 +306,14 @@ def _measured(setup: _Setup, paths: _Paths, record: SolveRecord, planner: str, n
         smoothness_rad=cspace.path_turning(paths.final) if solved else math.nan,
         roadmap_vertices=vertices,
         roadmap_edges=edges,
-        state_checks=setup.counters.state_checks,
-        edge_checks=setup.edge_checks(),
-        sampled_states=setup.counters.sampled_states,
+        state_checks=setup.checks.state_checks,
+        edge_checks=int(setup.si.getCheckedMotionCount()) if setup.discrete else setup.checks.edge_checks,
+        sampled_states=int(setup.checks.buffers.counts[SAMPLED_STATES]),
+        setup_s=setup_s,
+        params=setup.params,
         progress=record.samples if solved else (),
+        unverified_path=paths.unverified,
+        first_collision=paths.collision,
         graph=graph,
     )
 
@@ -237,6 +328,7 @@ def solve(
     shortcut: bool = False,
     options: PlanOptions = PlanOptions(),
     name: str = "cspace",
+    params: Mapping[str, ParamValue] | None = None,
 ) -> PlanResult:
     """Plan a collision-free path in ``cspace`` from ``start`` to ``goal`` with the registered ``planner``.
 
@@ -251,29 +343,38 @@ def solve(
     planner
         A name from ``motionlab.planning.ompl.planners.PLANNERS``.
     time_limit
-        Budget in seconds. Feasible planners stop at their first solution;
-        optimizing planners (``prmstar``, ``lazyprmstar``) use the whole budget.
+        Budget in seconds, set-up excluded (module notes). Feasible planners
+        stop at their first solution; optimizing planners (``prmstar``,
+        ``lazyprmstar``) use the whole budget unless
+        ``options.stop_at_first_solution``. A shortcut step gets at most the
+        same time again.
     seed
         Seeds OMPL and the free-space sampler; see the module notes on determinism.
     shortcut
-        Simplify the path with OMPL's ``PathSimplifier.simplifyMax`` and re-verify
-        it exactly; an unverifiable simplification is discarded (logged).
+        Simplify the path with OMPL's ``PathSimplifier`` and re-verify it
+        exactly; an unverifiable simplification is discarded (logged).
     options
-        Motion checking, sampling and recording options (``state_checker`` is not read here).
+        Motion checking, sampling, recording and check-budget options
+        (``state_checker`` is not read here).
     name
         The problem's name in the result (``PlanResult.scenario``).
+    params
+        OMPL parameters of the planner by name (e.g. ``{"range": 0.3}``),
+        checked against the planner's own parameter list.
 
     Returns
     -------
     PlanResult
-        The path (empty when no exact solution was found) and its metrics.
+        The verified path (empty when none was found) and its metrics.
 
     Raises
     ------
     InputError
-        Bad budget, seed or options (``UnknownPlannerError`` for an unknown planner).
+        Bad budget, seed, options or parameters (``UnknownPlannerError`` for an unknown planner).
     SeedError
         A different seed than the one this process's OMPL was seeded with.
+    PlanningError
+        The planner broke its contract (a path that fails the exact check it was planned with).
     Exception
         Whatever a C-space callback raised during the solve, re-raised here.
     """
@@ -281,17 +382,16 @@ def solve(
     validate_budget(time_limit, seed)
     if options.motion_check == "discrete" and cspace.discrete_motion_refusal is not None:
         raise InputError(cspace.discrete_motion_refusal)
+    setup_start = time.perf_counter()
     _seed_ompl_once(seed)
-    setup = _Setup(cspace, np.asarray(start, dtype=float), np.asarray(goal, dtype=float), spec, options, seed)
-    record = timed_solve(
-        setup.planner,
-        setup.pdef,
-        spec.optimizing,
-        float(time_limit),
-        options.progress_interval,
-        setup.trap,
-        stop_at_first_solution=options.stop_at_first_solution,
-    )
-    setup.trap.reraise()
-    paths = _returned_paths(setup, planner, shortcut, options)
-    return _measured(setup, paths, record, planner, name, seed, options)
+    setup = _Setup(cspace, np.asarray(start, dtype=float), np.asarray(goal, dtype=float), spec, options, seed, params or {})
+    one_call = setup.stops_at_first or options.iterations is not None
+    clock_start = time.perf_counter()
+    connectivity = None
+    if spec.roadmap_phases:
+        connectivity = setup.checks.watch_connectivity(setup.start, setup.goals, clock_start, stop_when_connected=setup.stops_at_first)
+    setup_s = clock_start - setup_start
+    record = timed_solve(setup.planner, setup.pdef, setup.stopper, float(time_limit), one_call, options.progress_interval)
+    setup.stopper.reraise()
+    paths = _returned_paths(setup, planner, shortcut, options, float(time_limit))
+    return _measured(setup, paths, record, connectivity, planner, name, seed, setup_s, options)

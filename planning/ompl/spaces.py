@@ -3,10 +3,15 @@
 ``OmplSpace(topology)`` builds one OMPL subspace per factor of the topology
 (``motionlab.planning.cspace.topology``):
 
-- a lone ``SE2Block`` is OMPL's ``SE2StateSpace`` with its (x, y) bounds;
+- a lone factor is that factor's space: ``SE2StateSpace`` with its (x, y)
+  bounds, or ``RealVectorStateSpace``;
 - otherwise the space is a ``CompoundStateSpace`` with one subspace per factor,
   weight 1 each, so its distance is the sum of the factors' distances. A
   2-D ``RealVectorBlock`` becomes the R^2 component of an ``SE2StateSpace``.
+
+Every space built from Python is then detached from Python overrides
+(``python_overrides``), so OMPL's nearest-neighbour searches call its
+``distance`` and ``interpolate`` at C++ speed.
 
 Why the R^2 subspaces come from an ``SE2StateSpace``: a state space
 constructed from Python is a Boost.Python wrapper subclass, and every
@@ -26,6 +31,7 @@ import numpy as np
 from motionlab.geometry.types import Array
 from motionlab.planning.cspace.topology import RealVectorBlock, SE2Block, Topology
 from motionlab.planning.ompl import ob
+from motionlab.planning.ompl.python_overrides import detach_python_overrides
 
 
 def _cpp_owned_plane() -> ob.RealVectorStateSpace:
@@ -58,7 +64,10 @@ def _subspace(factor: RealVectorBlock | SE2Block) -> ob.StateSpace:
 
 
 class OmplSpace:
-    """The OMPL state space of a topology, with lossless state <-> (d,) array conversion.
+    """The OMPL state space of a topology, with lossless state <-> (d,) array conversion through the bindings.
+
+    ``motionlab.planning.ompl.state_memory.StateMemory`` does the same
+    conversion from compiled code; these methods are its reference.
 
     Attributes
     ----------
@@ -75,25 +84,22 @@ class OmplSpace:
             raise ValueError("topology: expected at least one factor")
         self.topology = tuple(topology)
         self.dimension = sum(f.dimension for f in self.topology)
-        self._single_se2 = len(self.topology) == 1 and isinstance(self.topology[0], SE2Block)
-        self._planes = len(self.topology) if all(isinstance(f, RealVectorBlock) and f.dimension == 2 for f in self.topology) else 0
-        """Number of R^2 factors when every factor is one (the disk-fleet fast path), else 0."""
-        if self._single_se2:
+        self._single = len(self.topology) == 1
+        if self._single:
             self.space = _subspace(self.topology[0])
         else:
             self.space = ob.CompoundStateSpace()
             for factor in self.topology:
                 self.space.addSubspace(_subspace(factor), 1.0)
+        detach_python_overrides(self.space)
+
+    def _factor_states(self, state: ob.State) -> list[ob.State]:
+        return [state] if self._single else [state[k] for k in range(len(self.topology))]
 
     def to_array(self, state: ob.State) -> Array:
         """An OMPL state (or ``State()`` handle) as a flat (d,) array."""
-        if self._planes:
-            return np.array([state[k][axis] for k in range(self._planes) for axis in (0, 1)])
-        if self._single_se2:
-            return np.array([state.getX(), state.getY(), state.getYaw()])
         values: list[float] = []
-        for k, factor in enumerate(self.topology):
-            sub = state[k]
+        for factor, sub in zip(self.topology, self._factor_states(state)):
             if isinstance(factor, SE2Block):
                 values += [sub.getX(), sub.getY(), sub.getYaw()]
             else:
@@ -102,14 +108,8 @@ class OmplSpace:
 
     def write_state(self, q: Array, state: ob.State) -> None:
         """Write the flat (d,) configuration ``q`` into an OMPL state; SE(2) headings are wrapped into [-pi, pi)."""
-        if self._single_se2:
-            state.setX(float(q[0]))
-            state.setY(float(q[1]))
-            state.setYaw(_wrap(float(q[2])))
-            return
         offset = 0
-        for k, factor in enumerate(self.topology):
-            sub = state[k]
+        for factor, sub in zip(self.topology, self._factor_states(state)):
             if isinstance(factor, SE2Block):
                 sub.setX(float(q[offset]))
                 sub.setY(float(q[offset + 1]))

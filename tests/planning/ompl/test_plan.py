@@ -78,8 +78,13 @@ def test_discrete_motion_checking_solves_too(big_circle: Scenario) -> None:
         verify_with_fcl(big_circle, result.path)
 
 
-def test_coarse_discrete_checking_tunnels_and_is_flagged() -> None:
-    """A 1 mm wall between start and goal: discrete checks at 0.5 step over it, exact ones do not."""
+def test_coarse_discrete_checking_tunnels_and_is_not_solved() -> None:
+    """A 1 mm wall between start and goal: discrete checks at 0.5 step over it, exact ones do not.
+
+    The tunnelling path is not reported as solved: it comes back as the
+    unverified path, with its first collision on the wall, which a dense
+    shapely-free check (the wall's x-interval against the disk) confirms.
+    """
     wall = Scenario(
         "thin_wall",
         Rectangle(0.0, 0.0, 1.0, 1.0),
@@ -90,7 +95,16 @@ def test_coarse_discrete_checking_tunnels_and_is_flagged() -> None:
         np.array([0.8, 0.2]),
     )
     coarse = plan(wall, "rrtconnect", 5.0, options=PlanOptions(motion_check="discrete", resolution=0.5))
-    assert coarse.solved and not coarse.verified and coarse.min_clearance < 0.0
+    assert not coarse.solved and not coarse.verified
+    assert coarse.path.shape == (0, 2) and len(coarse.unverified_path) >= 2
+    hit = coarse.first_collision
+    assert hit is not None and "wall" in hit.what and hit.depth > 0.0
+    a, b = coarse.unverified_path[hit.segment], coarse.unverified_path[hit.segment + 1]
+    contact = a + hit.fraction * (b - a)
+    # at first contact the disk (radius 0.01) touches the wall: x within 0.01 of [0.4995, 0.5005], below its end
+    assert abs(contact[0] - 0.5) == pytest.approx(0.0005 + 0.01, abs=1e-6) and contact[1] <= 0.9 + 0.01
+    earlier = a + np.linspace(0.0, hit.fraction - 1e-6, 200)[:, None] * (b - a)
+    assert np.all(np.abs(earlier[:, 0] - 0.5) >= 0.0105 - 1e-9)  # nothing collided before it on that edge
     exact = plan(wall, "rrtconnect", 5.0)
     assert exact.solved and exact.verified
     verify_with_fcl(wall, exact.path)

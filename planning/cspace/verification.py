@@ -1,0 +1,94 @@
+"""The exact check of a returned path, and where it first collides when it fails.
+
+A path is *verified* when every configuration passes ``is_valid`` and every
+edge passes ``is_motion_valid``, the C-space's exact continuous checks.
+``planning.ompl.solve`` reports a path as solved only when it is verified;
+a path that fails (possible with OMPL's discrete motion check, which only
+looks at states every ``resolution``) comes back with its first collision.
+
+The first collision on an edge a -> b is located by bisection on the prefix
+motion a -> q(t), which is collision-free for every t below the first
+contact and in collision beyond it, where q(t) is the C-space's
+``interpolate(a, b, t)`` if it has one, else the straight line.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from motionlab.geometry.types import Array
+from motionlab.planning.cspace.protocol import CSpace
+
+BISECTION_STEPS = 48
+"""Halvings of the contact interval (fraction resolution 2^-48 of an edge)."""
+DEPTH_SAMPLES = 1001
+"""States sampled along the colliding edge to measure the deepest overlap."""
+
+
+@dataclass(frozen=True)
+class Collision:
+    """Where a path first collides.
+
+    Attributes
+    ----------
+    segment
+        Index k of the first colliding edge path[k] -> path[k+1].
+    fraction
+        Fraction of that edge at first contact, in [0, 1].
+    time
+        ``segment + fraction``: the path parameter with one unit of time per edge.
+    what
+        What collides there, in the C-space's own words (``explain_invalid``).
+    depth
+        Deepest overlap along the edge (workspace units): minus the smallest
+        clearance among ``DEPTH_SAMPLES`` states along it.
+    """
+
+    segment: int
+    fraction: float
+    time: float
+    what: str
+    depth: float
+
+    def to_json(self) -> dict[str, Any]:
+        """A JSON-ready dict."""
+        return {"segment": self.segment, "fraction": self.fraction, "time": self.time, "what": self.what, "depth": self.depth}
+
+
+def _along(cspace: CSpace, a: Array, b: Array, t: float) -> Array:
+    interpolate = getattr(cspace, "interpolate", None)
+    if interpolate is not None:
+        return np.asarray(interpolate(a, b, t), dtype=float)
+    return a + t * (b - a)
+
+
+def _edge_collision(cspace: CSpace, segment: int, a: Array, b: Array) -> Collision:
+    if not cspace.is_valid(a):
+        lo = hi = 0.0
+    else:
+        lo, hi = 0.0, 1.0
+        for _ in range(BISECTION_STEPS):
+            mid = 0.5 * (lo + hi)
+            if cspace.is_motion_valid(a, _along(cspace, a, b, mid)):
+                lo = mid
+            else:
+                hi = mid
+    contact = _along(cspace, a, b, hi)
+    what = cspace.explain_invalid(contact) or "the swept motion collides (no single configuration explains it)"
+    samples = np.array([_along(cspace, a, b, t) for t in np.linspace(0.0, 1.0, DEPTH_SAMPLES)])
+    depth = max(0.0, -float(np.min(cspace.state_clearance(samples))))
+    return Collision(segment, hi, segment + hi, what, depth)
+
+
+def first_collision(cspace: CSpace, path: Array) -> Collision | None:
+    """The first collision along the (k, d) ``path`` under the exact checks, or None when it is verified."""
+    path = np.asarray(path, dtype=float)
+    if len(path) == 1 and not cspace.is_valid(path[0]):
+        return Collision(0, 0.0, 0.0, cspace.explain_invalid(path[0]) or "invalid configuration", 0.0)
+    for k, (a, b) in enumerate(zip(path[:-1], path[1:])):
+        if not (cspace.is_valid(a) and cspace.is_valid(b) and cspace.is_motion_valid(a, b)):
+            return _edge_collision(cspace, k, a, b)
+    return None
