@@ -6,11 +6,12 @@ from pathlib import Path
 
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.disks.builtin import BUILDERS, builtin_scenario
+from motionlab.scenarios.disks.families import family_scenario, parse_family_name
 from motionlab.scenarios.problems.toml_format import load_scenario
 
 
 def resolve_scenario(name_or_file: str) -> Scenario:
-    """A built-in scenario by name, else a TOML file by path.
+    """A built-in scenario by name, a family problem (``crossing-corridor@1000``), else a TOML file by path.
 
     Raises
     ------
@@ -19,9 +20,14 @@ def resolve_scenario(name_or_file: str) -> Scenario:
     """
     if name_or_file in BUILDERS:
         return builtin_scenario(name_or_file)
+    family = parse_family_name(name_or_file)
+    if family is not None:
+        name, seed, disks = family
+        return family_scenario(name, seed, disks)
     path = Path(name_or_file)
     if path.suffix == ".toml" or path.exists():
         return load_scenario(path)
     raise FileNotFoundError(
-        f"scenario: {name_or_file!r} is neither a built-in scenario ({', '.join(BUILDERS)}) nor a file"
+        f"scenario: {name_or_file!r} is neither a built-in scenario ({', '.join(BUILDERS)}), "
+        "a family problem (FAMILY@SEED, e.g. crossing-corridor@1000), nor a file"
     )

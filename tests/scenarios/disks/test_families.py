@@ -1,0 +1,162 @@
+"""Course-style families: reproducible, valid, with the promised gaps; infeasible twins are infeasible.
+
+Independent oracle for connectivity: shapely. For one disk of radius r alone,
+the free region of its centre is the unit square shrunk by r minus every
+obstacle grown by r. A feasible crossing needs each disk's start and goal in
+one connected piece of its free region; an infeasible twin has them in
+different pieces for every disk, so not even one disk can cross.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import shapely
+from shapely.geometry import Point, box
+
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.shapes import Disk, Rectangle
+from motionlab.planning.problem import Scenario
+from motionlab.scenarios.disks.families import (
+    EVALUATION_SEEDS,
+    FAMILIES,
+    RADIUS_RANGE,
+    TUNING_SEEDS,
+    family_name,
+    family_scenario,
+    parse_family_name,
+)
+from motionlab.scenarios.problems.catalog import resolve_scenario
+from motionlab.scenarios.problems.robot_kinds import cspace_for
+from motionlab.scenarios.problems.toml_format import load_scenario, scenario_to_toml
+
+SEEDS = range(0, 12)
+FEASIBLE = ["crossing-corridor", "crossing-circle", "crossing-open"]
+TWINS = {"crossing-corridor-infeasible": "crossing-corridor", "crossing-circle-infeasible": "crossing-circle"}
+
+
+def _free_region(scenario: Scenario, radius: float) -> shapely.Geometry:
+    grown = []
+    for shape in scenario.obstacles:
+        if isinstance(shape, Disk):
+            grown.append(Point(*shape.center).buffer(shape.radius + radius, quad_segs=256))
+        else:
+            assert isinstance(shape, Rectangle)
+            grown.append(box(shape.xmin, shape.ymin, shape.xmax, shape.ymax).buffer(radius, quad_segs=64))
+    region = box(radius, radius, 1.0 - radius, 1.0 - radius)
+    return region.difference(shapely.union_all(grown)) if grown else region
+
+
+def _same_piece(region: shapely.Geometry, a: np.ndarray, b: np.ndarray) -> bool:
+    pieces = list(getattr(region, "geoms", [region]))
+    holding = [i for i, piece in enumerate(pieces) if piece.covers(Point(*a))]
+    return bool(holding) and any(pieces[i].covers(Point(*b)) for i in holding)
+
+
+def _centres(scenario: Scenario, field: str) -> np.ndarray:
+    return getattr(scenario, field).reshape(-1, 2)
+
+
+@pytest.mark.parametrize("family", sorted(FAMILIES))
+def test_a_seed_always_gives_the_same_problem_and_seeds_differ(family: str) -> None:
+    a, b, other = family_scenario(family, 7), family_scenario(family, 7), family_scenario(family, 8)
+    assert a.name == family_name(family, 7) == f"{family}@7"
+    np.testing.assert_array_equal(a.start, b.start)
+    np.testing.assert_array_equal(a.goal, b.goal)
+    np.testing.assert_array_equal(a.robot.radii, b.robot.radii)
+    assert a.obstacles == b.obstacles
+    assert not np.array_equal(a.start, other.start)
+
+
+@pytest.mark.parametrize("family", FEASIBLE + sorted(TWINS))
+@pytest.mark.parametrize("seed", SEEDS)
+def test_problems_are_valid_and_every_disk_must_cross(family: str, seed: int) -> None:
+    scenario = family_scenario(family, seed)
+    cspace_for(scenario)  # raises if a start or goal collides
+    radii = scenario.robot.radii
+    assert np.all((radii >= RADIUS_RANGE[0]) & (radii <= RADIUS_RANGE[1]))
+    starts, goals = _centres(scenario, "start"), _centres(scenario, "goal")
+    crossing_axes = [axis for axis in (0, 1) if (np.all(starts[:, axis] < 0.5) and np.all(goals[:, axis] > 0.5))
+                     or (np.all(starts[:, axis] > 0.5) and np.all(goals[:, axis] < 0.5))]
+    assert crossing_axes, "starts must fill one half and goals the other"
+
+
+def _corridor(scenario: Scenario) -> tuple[float, float]:
+    """(width, length) of the gap the two blocks leave, whatever the quarter turn."""
+    a, b = scenario.obstacles
+    assert isinstance(a, Rectangle) and isinstance(b, Rectangle)
+    if np.isclose(a.ymin, b.ymin) and np.isclose(a.ymax, b.ymax):
+        return abs(max(a.xmin, b.xmin) - min(a.xmax, b.xmax)), a.ymax - a.ymin
+    return abs(max(a.ymin, b.ymin) - min(a.ymax, b.ymax)), a.xmax - a.xmin
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_corridor_width_and_length_are_in_the_promised_ranges(seed: int) -> None:
+    scenario = family_scenario("crossing-corridor", seed)
+    width, length = _corridor(scenario)
+    d = np.sort(2.0 * scenario.robot.radii)[::-1]
+    assert 1.1 * d[0] - 1e-12 <= width < d[0] + d[1]
+    assert 0.15 <= length <= 0.5
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_circle_gaps_along_the_walls_are_in_the_promised_range(seed: int) -> None:
+    scenario = family_scenario("crossing-circle", seed)
+    (circle,) = scenario.obstacles
+    assert isinstance(circle, Disk)
+    gap = 0.5 - circle.radius
+    d_max = 2.0 * scenario.robot.radii.max()
+    assert 1.05 * d_max - 1e-12 <= gap <= 1.5 * d_max + 1e-12
+
+
+@pytest.mark.parametrize("family", FEASIBLE)
+@pytest.mark.parametrize("seed", SEEDS)
+def test_each_disk_alone_can_reach_its_goal_in_a_feasible_family(family: str, seed: int) -> None:
+    scenario = family_scenario(family, seed)
+    for r, a, b in zip(scenario.robot.radii, _centres(scenario, "start"), _centres(scenario, "goal")):
+        assert _same_piece(_free_region(scenario, float(r)), a, b)
+
+
+@pytest.mark.parametrize(("twin", "family"), sorted(TWINS.items()))
+@pytest.mark.parametrize("seed", SEEDS)
+def test_infeasible_twins_share_the_crossing_and_no_disk_can_cross(twin: str, family: str, seed: int) -> None:
+    infeasible, feasible = family_scenario(twin, seed), family_scenario(family, seed)
+    np.testing.assert_array_equal(infeasible.start, feasible.start)
+    np.testing.assert_array_equal(infeasible.goal, feasible.goal)
+    np.testing.assert_array_equal(infeasible.robot.radii, feasible.robot.radii)
+    for r, a, b in zip(infeasible.robot.radii, _centres(infeasible, "start"), _centres(infeasible, "goal")):
+        region = _free_region(infeasible, float(r))
+        assert region.covers(Point(*a)) and region.covers(Point(*b))
+        assert not _same_piece(region, a, b), f"disk of radius {r:g} can cross"
+
+
+def test_names_resolve_like_built_in_scenarios_and_round_trip_through_toml(tmp_path) -> None:
+    assert parse_family_name("crossing-circle:6@3") == ("crossing-circle", 3, 6)
+    assert parse_family_name("crossing-circle@x") is None and parse_family_name("nonsense@1") is None
+    scenario = resolve_scenario("crossing-circle:6@3")
+    assert scenario.name == "crossing-circle:6@3" and scenario.robot.count == 6
+    path = tmp_path / "saved.toml"
+    path.write_text(scenario_to_toml(scenario), encoding="utf-8")
+    loaded = load_scenario(path)
+    np.testing.assert_allclose(loaded.start, scenario.start, rtol=0.0, atol=1e-15)
+    np.testing.assert_allclose(loaded.goal, scenario.goal, rtol=0.0, atol=1e-15)
+    np.testing.assert_allclose(loaded.robot.radii, scenario.robot.radii, rtol=0.0, atol=1e-15)
+
+
+def test_tuning_and_evaluation_seeds_are_disjoint() -> None:
+    assert not set(TUNING_SEEDS) & set(EVALUATION_SEEDS)
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda: family_scenario("crossing-maze", 1), "family: unknown family 'crossing-maze'"),
+        (lambda: family_scenario("crossing-open", -1), "seed: expected an integer >= 0"),
+        (lambda: family_scenario("crossing-open", 1, 0), "disks: expected a positive integer"),
+        (lambda: family_scenario("crossing-open", 1, 13), "disks: expected at most 12"),
+        (lambda: family_scenario("crossing-open", True), "seed: expected an integer >= 0"),
+    ],
+)
+def test_bad_family_arguments_are_refused_by_name(call, message: str) -> None:
+    with pytest.raises(InputError, match=message):
+        call()
