@@ -35,6 +35,9 @@ from motionlab.planning.ompl.first_connection import RoadmapConnectivity
 from motionlab.planning.ompl.state_memory import StateMemory, write_python_state
 from motionlab.planning.ompl.termination import Stopper, StopReason
 
+REFERENCE_POOL = 2048
+"""Most reference configurations a reusing ``FreeSpaceSampler`` keeps (the newest samples after the start and goals)."""
+
 
 class ValidityChecker(ob.StateValidityChecker):
     """``isValid`` runs ``check``; an exception stops the solve instead of entering C++."""
@@ -161,12 +164,21 @@ class FreeSpaceSampler(ob.StateSampler):
     (``SamplingError``), the shortfall is filled with uniform draws, which the
     planner then checks as usual.
 
+    With ``reuse`` (a probability, for C-spaces of several factors such as one
+    plane per disk) each factor of a free draw is, with that probability,
+    put back where a reference configuration has it: the start, a goal, or an
+    earlier sample. Draws that are no longer free are dropped. The nearest
+    neighbours of such samples differ in few factors, so the edges planners
+    try between them move few robots at once, and many more of them are
+    collision-free than between uniform samples. The unchanged draws keep
+    every free configuration within the sampler's reach.
+
     Parameters
     ----------
     state_space
         The OMPL space being sampled.
     cspace
-        Supplies ``sample_free(rng, count)``, ``low`` and ``high``.
+        Supplies ``sample_free(rng, count)``, ``state_clearance``, ``low`` and ``high``.
     memory
         State conversion for the space.
     rng
@@ -175,6 +187,10 @@ class FreeSpaceSampler(ob.StateSampler):
         ``counts[SAMPLED_STATES]`` counts the states drawn.
     stopper
         Ends the solve if drawing raises.
+    references
+        (k, d) initial reference configurations (start and goals) for ``reuse``.
+    reuse
+        Probability of putting a factor back (0 for plain free sampling).
     batch
         States drawn per ``sample_free`` call.
     """
@@ -187,21 +203,51 @@ class FreeSpaceSampler(ob.StateSampler):
         rng: np.random.Generator,
         buffers: CheckBuffers,
         stopper: Stopper,
+        references: Array,
+        reuse: float = 0.0,
         batch: int = 256,
     ) -> None:
         super().__init__(state_space)
         self._cspace, self._memory, self._rng, self._buffers, self._stopper = cspace, memory, rng, buffers, stopper
         self._batch_size = batch
-        self._batch = np.zeros((0, memory.space.dimension))
+        dimension = memory.space.dimension
+        self._batch = np.zeros((0, dimension))
         self._next = 0
+        self._reuse = reuse
+        self._references = np.asarray(references, dtype=float).reshape(-1, dimension)
+        self._fixed_references = len(self._references)
+        widths = [factor.dimension for factor in memory.space.topology]
+        self._factors = len(widths)
+        self._factor_of_column = np.repeat(np.arange(len(widths)), widths)
 
-    def _refill(self) -> None:
+    def _free_draws(self) -> Array:
         try:
-            draws = self._cspace.sample_free(self._rng, self._batch_size)
+            return self._cspace.sample_free(self._rng, self._batch_size)
         except SamplingError as shortfall:
             found = np.asarray(shortfall.found, dtype=float).reshape(-1, self._memory.space.dimension)
             uniform = self._rng.uniform(self._cspace.low, self._cspace.high, size=(self._batch_size - len(found), len(self._cspace.low)))
-            draws = np.concatenate([found, uniform])
+            return np.concatenate([found, uniform])
+
+    def _reused(self, draws: Array) -> Array:
+        """``draws`` with factors put back where references have them, kept only where still free."""
+        chosen = self._references[self._rng.integers(0, len(self._references), size=len(draws))]
+        keep = self._rng.random((len(draws), self._factors)) < self._reuse
+        mixed = np.ascontiguousarray(np.where(keep[:, self._factor_of_column], chosen, draws))
+        free = mixed[self._cspace.state_clearance(mixed) >= 0.0]
+        self._remember(free)
+        return np.concatenate([free, draws[: self._batch_size - len(free)]])
+
+    def _remember(self, samples: Array) -> None:
+        """Keep up to ``REFERENCE_POOL`` references: the fixed ones, then the newest samples."""
+        pool = np.concatenate([self._references, samples])
+        if len(pool) > REFERENCE_POOL:
+            pool = np.concatenate([pool[: self._fixed_references], pool[-(REFERENCE_POOL - self._fixed_references) :]])
+        self._references = pool
+
+    def _refill(self) -> None:
+        draws = self._free_draws()
+        if self._reuse > 0.0 and len(self._references):
+            draws = self._reused(draws)
         self._buffers.counts[SAMPLED_STATES] += len(draws)
         self._batch = np.ascontiguousarray(draws, dtype=float)
         self._next = 0

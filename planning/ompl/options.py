@@ -10,6 +10,8 @@ from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import positive_float
 
 MotionCheck = Literal["exact", "discrete"]
+Sampler = Literal["uniform", "free", "reuse"]
+SAMPLERS: tuple[Sampler, ...] = ("uniform", "free", "reuse")
 StateChecker = Literal["compiled", "fcl"]
 
 
@@ -24,8 +26,13 @@ class PlanOptions:
         ``"discrete"``: OMPL's ``DiscreteMotionValidator`` checking states every ``resolution``.
     resolution
         Step between checked states of the discrete motion check, per robot (workspace units).
-    free_space_sampler
-        Sample only collision-free states (batch numpy rejection); None uses the planner's default.
+    sampler
+        Where the planner's samples come from: ``"uniform"``, OMPL's own sampler
+        (uniform in the bounds); ``"free"``, collision-free states drawn in
+        batches by the C-space's ``sample_free``; ``"reuse"``, free states in
+        which each factor (each disk) may be put back where the start, a goal
+        or an earlier sample has it (``adapters.FreeSpaceSampler``). None:
+        the planner's default (``PlannerSpec.sampler``).
     allow_approximate
         Return OMPL's approximate solutions (paths that end short of the goal) with ``exact=False``.
     record_graph
@@ -47,7 +54,7 @@ class PlanOptions:
 
     motion_check: MotionCheck = "exact"
     resolution: float = 0.01
-    free_space_sampler: bool | None = None
+    sampler: Sampler | None = None
     allow_approximate: bool = False
     record_graph: bool = False
     progress_interval: float = 0.05
@@ -67,5 +74,5 @@ class PlanOptions:
                 raise InputError(f"{flag}: expected True or False, got {getattr(self, flag)!r}")
         if self.iterations is not None and (isinstance(self.iterations, bool) or not isinstance(self.iterations, int) or self.iterations < 1):
             raise InputError(f"iterations: expected a positive whole number of collision checks, got {self.iterations!r}")
-        if self.free_space_sampler is not None and not isinstance(self.free_space_sampler, bool):
-            raise InputError(f"free_space_sampler: expected True, False or None, got {self.free_space_sampler!r}")
+        if self.sampler is not None and self.sampler not in SAMPLERS:
+            raise InputError(f"sampler: expected one of {', '.join(SAMPLERS)}, got {self.sampler!r}")

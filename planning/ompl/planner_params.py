@@ -13,10 +13,16 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
+from typing import TYPE_CHECKING
+
 from motionlab.geometry.errors import InputError
-from motionlab.planning.ompl import ob, ou
+from motionlab.planning import ompl as bindings
+
+if TYPE_CHECKING:
+    from motionlab.planning.ompl import ob
 
 ParamValue = str | int | float | bool
+"""What a parameter value may be given as; OMPL receives it as text."""
 
 
 def parse_assignment(text: str, field: str = "param") -> tuple[str, str]:
@@ -29,7 +35,7 @@ def parse_assignment(text: str, field: str = "param") -> tuple[str, str]:
 
 def param_names(planner: ob.Planner) -> list[str]:
     """The names of ``planner``'s OMPL parameters, sorted."""
-    names = ou.vectorString()
+    names = bindings.ou.vectorString()
     planner.params().getParamNames(names)
     return sorted(names)
 
@@ -91,3 +97,20 @@ def apply_params(planner: ob.Planner, params: Mapping[str, ParamValue], planner_
         _check_range(name, text, ompl_params.getParam(name).getRangeSuggestion())
         if not ompl_params.setParam(name, text):
             raise InputError(f"param {name}: OMPL refused the value {text!r}")
+
+
+def check_params(planner_name: str, params: Mapping[str, ParamValue]) -> None:
+    """Validate ``params`` for the registered planner ``planner_name`` without a problem to plan.
+
+    Builds the planner on a throwaway R^2 space and applies them (see
+    ``apply_params``), so a bad name or value is caught before any run starts.
+    """
+    from motionlab.planning.ompl.planners import planner_spec
+
+    spec = planner_spec(planner_name)
+    space = bindings.ob.RealVectorStateSpace(2)
+    bounds = bindings.ob.RealVectorBounds(2)
+    bounds.setLow(0.0)
+    bounds.setHigh(1.0)
+    space.setBounds(bounds)
+    spec.create(bindings.ob.SpaceInformation(space), params)

@@ -25,6 +25,7 @@ from motionlab.planning import ompl as ompl_bindings
 
 if TYPE_CHECKING:
     from motionlab.planning.ompl import ob
+    from motionlab.planning.ompl.options import Sampler
     from motionlab.planning.ompl.planner_params import ParamValue
 
 
@@ -40,8 +41,8 @@ class PlannerSpec:
         The OMPL class name, e.g. ``"PRMstar"``.
     optimizing
         True if the planner keeps improving its path until the time budget ends.
-    free_space_sampler
-        True if the planner samples through ``FreeSpaceSampler`` by default.
+    sampler
+        The planner's default sampler (``PlanOptions.sampler``).
     citation
         The paper the algorithm comes from.
     roadmap_phases
@@ -58,7 +59,7 @@ class PlannerSpec:
     name: str
     ompl_name: str
     optimizing: bool
-    free_space_sampler: bool
+    sampler: Sampler
     citation: str
     roadmap_phases: bool = False
     range_fraction: float | None = None
@@ -80,11 +81,11 @@ class PlannerSpec:
 PLANNERS: Mapping[str, PlannerSpec] = MappingProxyType({
     spec.name: spec
     for spec in (
-        PlannerSpec("prm", "PRM", False, False, "Kavraki et al. 1996", roadmap_phases=True),
-        PlannerSpec("rrt", "RRT", False, False, "LaValle 1998"),
-        PlannerSpec("rrtconnect", "RRTConnect", False, False, "Kuffner & LaValle 2000"),
-        PlannerSpec("prmstar", "PRMstar", True, False, "Karaman & Frazzoli 2011", roadmap_phases=True),
-        PlannerSpec("lazyprmstar", "LazyPRMstar", True, True, "Bohlin & Kavraki 2000; Karaman & Frazzoli 2011"),
+        PlannerSpec("prm", "PRM", False, "uniform", "Kavraki et al. 1996", roadmap_phases=True),
+        PlannerSpec("rrt", "RRT", False, "uniform", "LaValle 1998"),
+        PlannerSpec("rrtconnect", "RRTConnect", False, "uniform", "Kuffner & LaValle 2000"),
+        PlannerSpec("prmstar", "PRMstar", True, "uniform", "Karaman & Frazzoli 2011", roadmap_phases=True),
+        PlannerSpec("lazyprmstar", "LazyPRMstar", True, "free", "Bohlin & Kavraki 2000; Karaman & Frazzoli 2011"),
     )
 })
 

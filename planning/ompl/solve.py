@@ -72,6 +72,8 @@ from motionlab.planning.result import PlannerGraph, PlanResult, checked_planner_
 
 logger = logging.getLogger(__name__)
 
+REUSE_PROBABILITY = 0.5
+"""Chance that the ``"reuse"`` sampler puts a factor back where a reference configuration has it."""
 MAX_STATES_PER_EDGE = 1_000_000
 """Most states a discrete edge check may visit: finer resolutions are refused, since one check cannot be interrupted."""
 
@@ -130,8 +132,8 @@ class _Setup:
         self.memory = StateMemory.for_space(self.space)
         self.stopper = Stopper(options.iterations)
         self._samplers: list[FreeSpaceSampler] = []
-        use_sampler = spec.free_space_sampler if options.free_space_sampler is None else options.free_space_sampler
-        if use_sampler:
+        self.sampler = spec.sampler if options.sampler is None else options.sampler
+        if self.sampler != "uniform":
             self._sampler_rng = np.random.default_rng(seed)
             self.space.space.setStateSamplerAllocator(ob.StateSamplerAllocator(self._allocate_sampler))
         self.si = ob.SpaceInformation(self.space.space)
@@ -160,7 +162,7 @@ class _Setup:
         self.planner.setProblemDefinition(self.pdef)
         self.planner.setup()
         self.params = effective_params(self.planner)
-        self._warm_up(start, use_sampler)
+        self._warm_up(start, self.sampler != "uniform")
         if spec.roadmap_phases:
             self._add_every_goal()
 
@@ -177,7 +179,9 @@ class _Setup:
         return state
 
     def _allocate_sampler(self, state_space: ob.StateSpace) -> FreeSpaceSampler:
-        sampler = FreeSpaceSampler(state_space, self.cspace, self.memory, self._sampler_rng, self.checks.buffers, self.stopper)
+        reuse = REUSE_PROBABILITY if self.sampler == "reuse" else 0.0
+        references = np.concatenate([self.start[None, :], self.goals])
+        sampler = FreeSpaceSampler(state_space, self.cspace, self.memory, self._sampler_rng, self.checks.buffers, self.stopper, references, reuse)
         self._samplers.append(sampler)  # OMPL holds a raw reference; keep the Python object alive
         return sampler
 

@@ -106,7 +106,8 @@ def experiment_name(scenario: str) -> str:
 
 def _block(config: str, rows: Sequence[RunRecord]) -> PlannerBlock:
     first = rows[0]
-    settings = (("planner", first.planner), ("shortcut", str(first.shortcut).lower()), ("time_limit", repr(first.time_limit_s)))
+    params = tuple(tuple(item.split("=", 1)) for item in first.params.split(";") if item)
+    settings = (("planner", first.planner), ("shortcut", str(first.shortcut).lower()), ("time_limit", repr(first.time_limit_s)), *params)
     optimizing = planner_spec(first.planner).optimizing
     return PlannerBlock(
         name=f"geometric_{config}",

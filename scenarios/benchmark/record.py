@@ -57,6 +57,10 @@ class RunRecord:
         Size of the planner's graph.
     state_checks, edge_checks, sampled_states
         Validity-callback calls, edge-callback calls, states drawn by the batch sampler.
+    setup_s
+        Set-up before the budget started (OMPL objects, self-tests, kernel compilation).
+    params
+        Every planner parameter with the value the run planned with, ``name=value`` joined by ``;``.
     peak_rss_mb
         Peak resident memory of the worker process during the run (Linux ``VmHWM``),
         including the interpreter and libraries, so it depends on the back end.
@@ -100,6 +104,8 @@ class RunRecord:
     state_checks: int
     edge_checks: int
     sampled_states: int
+    setup_s: float
+    params: str
     peak_rss_mb: float
     run_memory_mb: float
     worker_time_s: float
@@ -193,14 +199,19 @@ def _status(returned: bool, exact: bool) -> str:
 
 
 def _invalid_path(result: PlanResult) -> bool:
-    """Whether the planner returned a path that fails the exact check."""
-    return result.solved and not result.verified
+    """Whether the planner returned a path that fails the exact check (``solve`` keeps it as ``unverified_path``)."""
+    return len(result.unverified_path) > 0
+
+
+def format_params(params: dict[str, str]) -> str:
+    """``{"range": "0.3", "goal_bias": "0.05"}`` -> ``"goal_bias=0.05;range=0.3"`` (sorted, one cell of results.csv)."""
+    return ";".join(f"{name}={value}" for name, value in sorted(params.items()))
 
 
 _RUN_FIELDS = frozenset({"key", "scenario", "config", "planner", "shortcut", "seed", "time_limit_s"})
 """Fields that come from the run itself (``RunSpec``)."""
 _MEASURED_FIELDS = frozenset(
-    {"solved", "invalid_path", "status", "waypoints", "peak_rss_mb", "run_memory_mb", "worker_time_s", "progress", "path", "scenario_json"}
+    {"solved", "params", "invalid_path", "status", "waypoints", "peak_rss_mb", "run_memory_mb", "worker_time_s", "progress", "path", "scenario_json"}
 )
 """Fields the worker measures or derives; every other field is copied from the ``PlanResult`` of the same name."""
 _RESULT_FIELDS = tuple(f.name for f in fields(RunRecord) if f.name not in _RUN_FIELDS | _MEASURED_FIELDS)
@@ -227,6 +238,7 @@ def run_record(spec: RunSpec, result: PlanResult, peak_rss_mb: float, run_memory
         invalid_path=invalid,
         status=_status(result.solved or invalid, result.exact),
         waypoints=len(result.path),
+        params=format_params(result.params),
         peak_rss_mb=peak_rss_mb,
         run_memory_mb=run_memory_mb,
         worker_time_s=worker_time_s,

@@ -9,16 +9,21 @@ from __future__ import annotations
 
 import hashlib
 import math
+import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from motionlab.geometry.budget import WORK_LIMIT_S, Cost
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import integer
+from motionlab.planning.ompl.options import SAMPLERS, Sampler
+from motionlab.planning.ompl.planner_params import check_params, parse_assignment
 from motionlab.planning.ompl.planners import planner_spec
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.problems.json_format import scenario_to_json
 
+SAMPLER_KEY = "sampler"
+"""The one motionlab setting written among a config's OMPL parameters: ``rrt[sampler=free]``."""
 SHORTCUT_SUFFIX = "+shortcut"
 """Appended to a planner name to simplify its path with OMPL's ``PathSimplifier``."""
 
@@ -31,26 +36,40 @@ FIRST_SEED = 1
 
 @dataclass(frozen=True)
 class PlannerConfig:
-    """A registered planner plus post-processing.
+    """A registered planner, its parameters, plus post-processing.
 
     Attributes
     ----------
     planner
         A name from ``planning.PLANNERS``.
     shortcut
-        Simplify the found path (``PathSimplifier.simplifyMax``) and re-verify it.
+        Simplify the found path (OMPL's ``PathSimplifier``) and re-verify it.
+    params
+        OMPL parameters as (name, value text) pairs, in the order given;
+        checked against the planner's own parameters.
+    sampler
+        motionlab's sampler for the planner (``PlanOptions.sampler``), or
+        None for the planner's default; written ``sampler=...`` among the params.
     """
 
     planner: str
     shortcut: bool = False
+    params: tuple[tuple[str, str], ...] = ()
+    sampler: Sampler | None = None
 
     def __post_init__(self) -> None:
         planner_spec(self.planner)
+        if self.sampler is not None and self.sampler not in SAMPLERS:
+            raise InputError(f"planner {self.planner}: sampler: expected one of {', '.join(SAMPLERS)}, got {self.sampler!r}")
+        if self.params:
+            check_params(self.planner, dict(self.params))
 
     @property
     def name(self) -> str:
-        """The configuration name used in tables and files, e.g. ``prmstar+shortcut``."""
-        return self.planner + (SHORTCUT_SUFFIX if self.shortcut else "")
+        """The configuration name used in tables and files, e.g. ``rrtconnect[range=0.3]+shortcut``."""
+        settings = list(self.params) + ([(SAMPLER_KEY, self.sampler)] if self.sampler else [])
+        listed = "[" + ",".join(f"{k}={v}" for k, v in settings) + "]" if settings else ""
+        return self.planner + listed + (SHORTCUT_SUFFIX if self.shortcut else "")
 
     @property
     def optimizing(self) -> bool:
@@ -58,18 +77,30 @@ class PlannerConfig:
         return planner_spec(self.planner).optimizing
 
 
+_CONFIG = re.compile(r"^(?P<planner>[^\[\]+]+)(?:\[(?P<params>[^\]]*)\])?(?P<option>\+.*)?$")
+
+
 def parse_config(name: str) -> PlannerConfig:
-    """``"prmstar+shortcut"`` -> ``PlannerConfig("prmstar", shortcut=True)``.
+    """``"rrtconnect[range=0.3]+shortcut"`` -> ``PlannerConfig("rrtconnect", True, (("range", "0.3"),))``.
 
     Raises
     ------
     UnknownPlannerError
         If the planner part is not registered (the message lists the names).
+    InputError
+        For an unknown option, a malformed ``[NAME=VALUE,...]`` list, or a
+        parameter the planner does not have or a value it cannot take.
     """
-    base, plus, suffix = name.partition("+")
-    if plus and suffix != SHORTCUT_SUFFIX[1:]:
-        raise InputError(f"planner: unknown option {plus + suffix!r} in {name!r}; the only option is {SHORTCUT_SUFFIX!r}")
-    return PlannerConfig(base, shortcut=bool(plus))
+    match = _CONFIG.match(name)
+    if match is None:
+        raise InputError(f"planner: expected NAME, NAME[PARAM=VALUE,...] or either with {SHORTCUT_SUFFIX}, got {name!r}")
+    option = match["option"]
+    if option and option != SHORTCUT_SUFFIX:
+        raise InputError(f"planner: unknown option {option!r} in {name!r}; the only option is {SHORTCUT_SUFFIX!r}")
+    settings = [parse_assignment(item, f"planner {name!r}") for item in match["params"].split(",")] if match["params"] else []
+    samplers = [value for key, value in settings if key == SAMPLER_KEY]
+    params = tuple((key, value) for key, value in settings if key != SAMPLER_KEY)
+    return PlannerConfig(match["planner"], shortcut=bool(option), params=params, sampler=samplers[-1] if samplers else None)  # type: ignore[arg-type]
 
 
 @dataclass(frozen=True)
@@ -155,6 +186,8 @@ def spec_to_json(spec: RunSpec) -> dict[str, object]:
         "scenario_json": spec.scenario_json,
         "planner": spec.config.planner,
         "shortcut": spec.config.shortcut,
+        "params": [list(pair) for pair in spec.config.params],
+        "sampler": spec.config.sampler,
         "seed": spec.seed,
         "time_limit": spec.time_limit,
     }
@@ -162,5 +195,7 @@ def spec_to_json(spec: RunSpec) -> dict[str, object]:
 
 def spec_from_json(data: dict[str, object]) -> RunSpec:
     """Inverse of ``spec_to_json``."""
-    config = PlannerConfig(str(data["planner"]), bool(data["shortcut"]))
+    params = tuple((str(k), str(v)) for k, v in data.get("params", ()))  # type: ignore[union-attr]
+    sampler = data.get("sampler")
+    config = PlannerConfig(str(data["planner"]), bool(data["shortcut"]), params, None if sampler is None else str(sampler))  # type: ignore[arg-type]
     return RunSpec(str(data["scenario"]), str(data["scenario_json"]), config, int(data["seed"]), float(data["time_limit"]))  # type: ignore[arg-type]

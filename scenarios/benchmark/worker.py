@@ -23,6 +23,7 @@ import numpy as np
 
 from motionlab.geometry.shapes import ConvexPolygon, Disk, Pose2, Rectangle
 from motionlab.scenarios.problems.robot_kinds import cspace_for
+from motionlab.planning.ompl.options import PlanOptions
 from motionlab.scenarios.problems.plan import plan
 from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
@@ -65,7 +66,9 @@ def execute(spec: RunSpec) -> RunRecord:
     t0 = time.perf_counter()
     _reset_peak_rss()
     start_mb = _rss_mb("VmRSS")
-    result = plan(scenario_from_json(spec.scenario_json), spec.config.planner, spec.time_limit, spec.seed, spec.config.shortcut)
+    config = spec.config
+    options = PlanOptions(sampler=config.sampler)
+    result = plan(scenario_from_json(spec.scenario_json), config.planner, spec.time_limit, spec.seed, config.shortcut, options, dict(config.params))
     peak_mb = _rss_mb("VmHWM")
     return run_record(spec, result, peak_mb, max(0.0, peak_mb - start_mb), time.perf_counter() - t0)
 

@@ -8,9 +8,12 @@ which knows nothing of robots. Seeds and determinism are explained there.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 from motionlab.geometry.errors import InputError
 from motionlab.planning.cspace.protocol import CSpace
 from motionlab.planning.ompl.options import PlanOptions, StateChecker
+from motionlab.planning.ompl.planner_params import ParamValue
 from motionlab.planning.ompl.planners import planner_spec
 from motionlab.planning.ompl.solve import solve, validate_budget
 from motionlab.planning.problem import Scenario
@@ -44,6 +47,7 @@ def plan(
     seed: int | None = None,
     shortcut: bool = False,
     options: PlanOptions = PlanOptions(),
+    params: Mapping[str, ParamValue] | None = None,
 ) -> PlanResult:
     """Plan a collision-free path for ``scenario`` with the registered ``planner``.
 
@@ -62,7 +66,10 @@ def plan(
         Simplify the path with OMPL's ``PathSimplifier.simplifyMax`` and re-verify
         it exactly; an unverifiable simplification is discarded (logged).
     options
-        Motion checking, sampling and recording options.
+        Motion checking, sampling, recording and check-budget options.
+    params
+        OMPL parameters of the planner by name, e.g. ``{"range": 0.3}``;
+        an unknown name is an error listing the planner's parameters.
 
     Returns
     -------
@@ -82,4 +89,4 @@ def plan(
     planner_spec(planner)
     validate_budget(time_limit, seed)
     cspace = scenario_cspace(scenario, options.state_checker)
-    return solve(cspace, scenario.start, scenario.goal, planner, time_limit, seed, shortcut, options, name=scenario.name)
+    return solve(cspace, scenario.start, scenario.goal, planner, time_limit, seed, shortcut, options, name=scenario.name, params=params)
