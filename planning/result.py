@@ -56,6 +56,8 @@ class PlanResult:
         (k, d) configurations from start to goal; (0, d) when not solved.
     raw_path
         The planner's path before shortcutting.
+    optimizing
+        Whether the planner kept improving its path until the budget ended.
     solved, exact
         Whether a verified path is returned, and whether it reaches the goal exactly.
     verified
@@ -112,6 +114,7 @@ class PlanResult:
     state_checks: int
     edge_checks: int
     sampled_states: int
+    optimizing: bool = False
     setup_s: float = 0.0
     params: dict[str, str] = field(default_factory=dict)
     progress: tuple[tuple[float, float], ...] = ()
@@ -146,6 +149,7 @@ class PlanResult:
             "state_checks": self.state_checks,
             "edge_checks": self.edge_checks,
             "sampled_states": self.sampled_states,
+            "optimizing": self.optimizing,
             "setup_s": self.setup_s,
             "params": dict(self.params),
             "progress": [list(sample) for sample in self.progress],

@@ -36,11 +36,13 @@ import numpy as np
 from motionlab.geometry.footprint_fcl import FclFootprint
 from motionlab.geometry.footprint_kernels import FootprintKernel, pair_normals, place, rotation_steps
 from motionlab.planning.problem import Scenario
-from motionlab.geometry.types import Array
+from motionlab.geometry.types import Array, BoolArray
 from motionlab.planning.cspace.sampling import fill_by_rejection
 from motionlab.planning.cspace.topology import SE2Block, Topology
 from motionlab.robots.diff_drive import DiffDrive, steer, wrap_angle
 
+SE2_HEADING_WEIGHT = 0.5
+"""Weight of the heading in OMPL's SE(2) distance (its ``SE2StateSpace`` adds SO(2) with weight 0.5)."""
 GOAL_HEADING_CANDIDATES = 72
 """Headings tried (every 5 degrees) when choosing a concrete heading for a free goal."""
 
@@ -72,6 +74,34 @@ class SE2CSpace:
     def dimension(self) -> int:
         """C-space dimension 3 (x, y, theta)."""
         return 3
+
+    def sample(self, rng: np.random.Generator) -> Array:
+        """One pose uniform in the bounds (heading in [-pi, pi)), valid or not."""
+        return rng.uniform(self.low, self.high)
+
+    def distance(self, a: Array, b: Array) -> float:
+        """OMPL's SE(2) metric: the planar distance plus half the shortest heading difference (rad)."""
+        turn = abs(float(wrap_angle(float(b[2]) - float(a[2]))))
+        return float(math.hypot(float(b[0]) - float(a[0]), float(b[1]) - float(a[1]))) + SE2_HEADING_WEIGHT * turn
+
+    def interpolate(self, a: Array, b: Array, t: float) -> Array:
+        """OMPL's SE(2) interpolation: (x, y) on the straight line, the heading along the shorter arc.
+
+        Planners use it to place new states; the robot's edge between two
+        poses is ``steer``'s turn-drive-turn motion, which ``is_motion_valid`` checks.
+        """
+        a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+        heading = float(wrap_angle(a[2] + t * float(wrap_angle(b[2] - a[2]))))
+        return np.array([a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), heading])
+
+    def are_valid(self, q: Array) -> BoolArray:
+        """(M,) ``is_valid`` of (M, 3) poses."""
+        return np.array([self.is_valid(row) for row in np.asarray(q, dtype=float).reshape(-1, 3)], dtype=bool)
+
+    def are_motions_valid(self, q0: Array, q1: Array) -> BoolArray:
+        """(M,) ``is_motion_valid`` of the edges q0[i] -> q1[i]."""
+        rows = zip(np.asarray(q0, dtype=float).reshape(-1, 3), np.asarray(q1, dtype=float).reshape(-1, 3))
+        return np.array([self.is_motion_valid(a, b) for a, b in rows], dtype=bool)
 
     def _free_heading(self, start: Array, goal: Array) -> float:
         if not math.isnan(goal[2]):

@@ -16,7 +16,7 @@ import numpy as np
 from motionlab.geometry import disk_fleet_kernels as kernels
 from motionlab.geometry.obstacle_set import ObstacleSet
 from motionlab.geometry.shapes import Rectangle, Shape
-from motionlab.geometry.types import Array
+from motionlab.geometry.types import Array, BoolArray
 from motionlab.planning.cspace.path_metrics import fleet_path_length, fleet_turning_angle
 from motionlab.planning.cspace.protocol import CompiledClearance
 from motionlab.planning.cspace.sampling import fill_by_rejection
@@ -52,6 +52,16 @@ class DiskFleetChecker:
         """(M,) exact minimum clearance along straight-line motions q0 -> q1, each (M, 2N)."""
         d = self.fleet.dimension
         return kernels.motion_clearance(_rows(q0, d), _rows(q1, d), self._radii, self._bounds, self._circles, self._polygons, -np.inf)
+
+    def are_valid(self, q: Array) -> BoolArray:
+        """(M,) whether each configuration of (M, 2N) is collision-free and inside the workspace."""
+        rows = _rows(q, self.fleet.dimension)
+        return kernels.state_clearance(rows, self._radii, self._bounds, self._circles, self._polygons, 0.0) >= 0.0
+
+    def are_motions_valid(self, q0: Array, q1: Array) -> BoolArray:
+        """(M,) whether each straight-line motion q0[i] -> q1[i] is collision-free throughout (exact)."""
+        d = self.fleet.dimension
+        return kernels.motion_clearance(_rows(q0, d), _rows(q1, d), self._radii, self._bounds, self._circles, self._polygons, 0.0) >= 0.0
 
     def is_valid(self, q: Array) -> bool:
         """Whether one configuration (2N,) is collision-free and inside the workspace."""
@@ -158,6 +168,19 @@ class DiskFleetCSpace(DiskFleetChecker):
     def dimension(self) -> int:
         """C-space dimension 2N."""
         return self.fleet.dimension
+
+    def sample(self, rng: np.random.Generator) -> Array:
+        """One configuration (2N,) uniform in the bounds, valid or not."""
+        return rng.uniform(self.low, self.high)
+
+    def distance(self, a: Array, b: Array) -> float:
+        """Sum over disks of the distance between their centres in ``a`` and ``b``: OMPL's compound metric here."""
+        return fleet_path_length(np.array([a, b], dtype=float))
+
+    def interpolate(self, a: Array, b: Array, t: float) -> Array:
+        """Every disk a fraction ``t`` along its straight move from ``a`` to ``b``, as OMPL interpolates."""
+        a = np.asarray(a, dtype=float)
+        return a + t * (np.asarray(b, dtype=float) - a)
 
     def path_length(self, path: Array) -> float:
         """Sum over disks of the distance each travels (OMPL's compound path length)."""

@@ -1,22 +1,31 @@
 """What planning needs from a C-space: the ``CSpace`` protocol, in plain Python and numpy.
 
-One implementation exists per robot kind (``disk_fleet.DiskFleetCSpace``,
-``diff_drive.SE2CSpace``); ``motionlab.planning.ompl`` wraps any of them in
-OMPL through its ``topology``. ``require_valid_endpoints`` checks a start and
-goal and names what collides.
+A user's C-space implements the *required* members of ``CSpace``: bounds
+``low``/``high`` and ``is_valid``, ``is_motion_valid`` and ``sample``. It may
+also implement any of the *optional* members of ``FullCSpace``;
+``full_cspace`` fills in the rest with the defaults documented there, so the
+OMPL layer (``motionlab.planning.ompl``) and the Klampt bridge
+(``motionlab.planning.interop.klampt``) can plan any C-space.
+
+The built-in C-spaces (``disk_fleet.DiskFleetCSpace``, ``diff_drive.SE2CSpace``)
+implement every member, with ``distance`` and ``interpolate`` exactly the
+metric and interpolation of the OMPL space their ``topology`` becomes.
+``require_valid_endpoints`` checks a start and goal and names what collides.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from motionlab.geometry.errors import ScenarioError
-from motionlab.geometry.types import Array
-from motionlab.planning.cspace.topology import Topology
+from motionlab.geometry.errors import InputError, ScenarioError
+from motionlab.geometry.types import Array, BoolArray
+from motionlab.planning.cspace.sampling import fill_by_rejection
+from motionlab.planning.cspace.topology import RealVectorBlock, Topology
 
 
 @dataclass(frozen=True)
@@ -52,49 +61,102 @@ class CompiledClearance:
     is_motion_valid: Callable[..., bool]
 
 
+@runtime_checkable
 class CSpace(Protocol):
-    """A configuration space: bounds, exact checks, sampling and path metrics.
+    """The members a C-space must have. Configurations are flat (d,) float arrays.
 
-    Configurations are flat (d,) arrays (batches (M, d)); lengths and
-    clearances are in workspace units. ``low``/``high`` are the sampling
-    bounds of each coordinate, and ``topology`` says which factors the
-    coordinates belong to (OMPL builds its state space from it).
+    Attributes
+    ----------
+    low, high
+        (d,) bounds of each coordinate, low < high; ``sample`` stays inside them.
     """
 
     low: Array
     high: Array
-    topology: Topology
-    discrete_motion_refusal: str | None
-    """Why OMPL's discrete motion check (states along the space's own interpolation) would not check
-    this C-space's edges; None when it would."""
-
-    @property
-    def dimension(self) -> int:
-        """C-space dimension d."""
-        ...
-
-    def state_clearance(self, q: Array) -> Array:
-        """(M,) clearance of configurations (M, d): negative in collision, 0 touching."""
-        ...
 
     def is_valid(self, q: Array) -> bool:
-        """Whether one configuration is collision-free (touching allowed)."""
+        """Whether configuration ``q`` (d,) is collision-free (touching allowed)."""
         ...
 
     def is_motion_valid(self, q0: Array, q1: Array) -> bool:
         """Whether the robot's motion q0 -> q1 (its edge) is collision-free throughout."""
         ...
 
-    def path_clearance(self, path: Array) -> float:
-        """Smallest clearance along a (k, d) path."""
+    def sample(self, rng: np.random.Generator) -> Array:
+        """One configuration (d,) drawn with ``rng`` within the bounds, valid or not."""
         ...
 
-    def explain_invalid(self, q: Array) -> str | None:
-        """Why ``q`` is invalid, naming the robot parts and obstacles; None when valid."""
+
+class FullCSpace(CSpace, Protocol):
+    """Every member planning uses: ``CSpace`` plus the optional ones, with their defaults.
+
+    A C-space may implement any of these; ``full_cspace`` supplies the rest:
+
+    ``dimension``
+        d. Default ``len(low)``.
+    ``topology``
+        The factors of a configuration (``topology.py``), which OMPL's state
+        space is built from. Default one ``RealVectorBlock`` of the bounds.
+    ``discrete_motion_refusal``
+        Why OMPL's discrete motion check would not check this C-space's edges; default None.
+    ``distance(a, b)``, ``interpolate(a, b, t)``
+        The planning metric and the point at fraction t of the edge a -> b.
+        Default Euclidean and straight-line, which is what OMPL's
+        ``RealVectorStateSpace`` does.
+    ``are_valid(q)``, ``are_motions_valid(q0, q1)``
+        Batch versions over (M, d) rows, returning (M,) booleans. Default: one call per row.
+    ``sample_free(rng, count)``
+        Exactly ``count`` valid configurations, or ``SamplingError`` saying how
+        many were found (``error.found``). Default: rejection over ``sample``.
+    ``state_clearance(q)``
+        (M,) clearance of (M, d) configurations, negative in collision. Default:
+        0 for valid and -inf for invalid ones (no distance information).
+    ``path_clearance(path)``
+        Smallest clearance along a (k, d) path. Default NaN (unknown).
+    ``path_length(path)``
+        Length in the planning metric: default the sum of ``distance`` over the edges.
+    ``path_turning(path)``
+        Summed absolute turning angle between consecutive edges (rad); default in R^d.
+    ``explain_invalid(q)``
+        Why ``q`` is invalid, or None when it is valid. Default: a generic sentence.
+    ``goal_configurations(goal)``
+        (k, d) concrete configurations that satisfy ``goal``; default the goal itself.
+    """
+
+    topology: Topology
+    discrete_motion_refusal: str | None
+
+    @property
+    def dimension(self) -> int:
+        """C-space dimension d."""
+        ...
+
+    def distance(self, a: Array, b: Array) -> float:
+        """Planning-metric distance between two configurations."""
+        ...
+
+    def interpolate(self, a: Array, b: Array, t: float) -> Array:
+        """The configuration at fraction ``t`` in [0, 1] of the edge a -> b."""
+        ...
+
+    def are_valid(self, q: Array) -> BoolArray:
+        """(M,) ``is_valid`` of (M, d) configurations."""
+        ...
+
+    def are_motions_valid(self, q0: Array, q1: Array) -> BoolArray:
+        """(M,) ``is_motion_valid`` of the edges q0[i] -> q1[i]."""
         ...
 
     def sample_free(self, rng: np.random.Generator, count: int) -> Array:
-        """Exactly ``count`` collision-free configurations drawn with ``rng``, (count, d); ``SamplingError`` (with ``found``) if fewer turn up."""
+        """Exactly ``count`` collision-free configurations, (count, d); ``SamplingError`` (with ``found``) if fewer turn up."""
+        ...
+
+    def state_clearance(self, q: Array) -> Array:
+        """(M,) clearance of configurations (M, d): negative in collision, 0 touching."""
+        ...
+
+    def path_clearance(self, path: Array) -> float:
+        """Smallest clearance along a (k, d) path."""
         ...
 
     def path_length(self, path: Array) -> float:
@@ -105,12 +167,123 @@ class CSpace(Protocol):
         """Summed absolute turning along a (k, d) path (rad); 0 for a straight path."""
         ...
 
+    def explain_invalid(self, q: Array) -> str | None:
+        """Why ``q`` is invalid, naming the robot parts and obstacles; None when valid."""
+        ...
+
     def goal_configurations(self, goal: Array) -> Array:
         """(k, d) concrete configurations that satisfy ``goal``; any of them ends a plan."""
         ...
 
 
-def require_valid_endpoints(cspace: CSpace, name: str, start: Array, goal: Array) -> None:
+OPTIONAL_MEMBERS = (
+    "dimension", "topology", "discrete_motion_refusal", "distance", "interpolate", "are_valid", "are_motions_valid",
+    "sample_free", "state_clearance", "path_clearance", "path_length", "path_turning", "explain_invalid", "goal_configurations",
+)
+"""The members of ``FullCSpace`` beyond ``CSpace``."""
+
+
+def turning_angle(path: Array) -> float:
+    """Summed absolute angle between consecutive non-zero edges of a (k, d) path (rad)."""
+    steps = np.diff(np.asarray(path, dtype=float), axis=0)
+    steps = steps[np.linalg.norm(steps, axis=1) > 1e-12]
+    if len(steps) < 2:
+        return 0.0
+    unit = steps / np.linalg.norm(steps, axis=1, keepdims=True)
+    return float(np.arccos(np.clip(np.sum(unit[:-1] * unit[1:], axis=1), -1.0, 1.0)).sum())
+
+
+class _WithDefaults:
+    """A user's ``CSpace`` with every optional member it lacks filled in (see ``FullCSpace``)."""
+
+    def __init__(self, user: Any) -> None:
+        self.user = user
+        self.low = np.asarray(user.low, dtype=float)
+        self.high = np.asarray(user.high, dtype=float)
+        self.dimension = int(getattr(user, "dimension", len(self.low)))
+        self.topology = getattr(user, "topology", (RealVectorBlock(tuple(self.low.tolist()), tuple(self.high.tolist())),))
+        self.discrete_motion_refusal = getattr(user, "discrete_motion_refusal", None)
+        for name in OPTIONAL_MEMBERS[3:]:
+            own = getattr(user, name, None)
+            if callable(own):
+                setattr(self, name, own)
+
+    def is_valid(self, q: Array) -> bool:
+        return bool(self.user.is_valid(q))
+
+    def is_motion_valid(self, q0: Array, q1: Array) -> bool:
+        return bool(self.user.is_motion_valid(q0, q1))
+
+    def sample(self, rng: np.random.Generator) -> Array:
+        return np.asarray(self.user.sample(rng), dtype=float).reshape(self.dimension)
+
+    def distance(self, a: Array, b: Array) -> float:
+        return float(np.linalg.norm(np.asarray(b, dtype=float) - np.asarray(a, dtype=float)))
+
+    def interpolate(self, a: Array, b: Array, t: float) -> Array:
+        a = np.asarray(a, dtype=float)
+        return a + t * (np.asarray(b, dtype=float) - a)
+
+    def are_valid(self, q: Array) -> BoolArray:
+        return np.array([self.is_valid(row) for row in np.asarray(q, dtype=float).reshape(-1, self.dimension)], dtype=bool)
+
+    def are_motions_valid(self, q0: Array, q1: Array) -> BoolArray:
+        rows = zip(np.asarray(q0, dtype=float).reshape(-1, self.dimension), np.asarray(q1, dtype=float).reshape(-1, self.dimension))
+        return np.array([self.is_motion_valid(a, b) for a, b in rows], dtype=bool)
+
+    def sample_free(self, rng: np.random.Generator, count: int) -> Array:
+        def free_among(n: int) -> Array:
+            draws = np.array([self.sample(rng) for _ in range(n)]).reshape(-1, self.dimension)
+            return draws[self.are_valid(draws)]
+
+        return fill_by_rejection(free_among, count, self.dimension)
+
+    def state_clearance(self, q: Array) -> Array:
+        return np.where(self.are_valid(q), 0.0, -math.inf)
+
+    def path_clearance(self, path: Array) -> float:
+        return math.nan
+
+    def path_length(self, path: Array) -> float:
+        path = np.asarray(path, dtype=float)
+        return float(sum(self.distance(a, b) for a, b in zip(path[:-1], path[1:]))) if len(path) else math.nan
+
+    def path_turning(self, path: Array) -> float:
+        return turning_angle(path) if len(path) else math.nan
+
+    def explain_invalid(self, q: Array) -> str | None:
+        return None if self.is_valid(q) else "is_valid() is False for this configuration"
+
+    def goal_configurations(self, goal: Array) -> Array:
+        return np.asarray(goal, dtype=float).reshape(1, self.dimension)
+
+
+def full_cspace(cspace: object) -> FullCSpace:
+    """``cspace`` itself if it has every ``FullCSpace`` member, else it with the missing ones filled in.
+
+    Raises
+    ------
+    InputError
+        ``cspace: ...`` if a required member is missing or the bounds are not
+        two equal-length finite arrays with low < high.
+    """
+    missing = [name for name in ("low", "high", "is_valid", "is_motion_valid", "sample") if not hasattr(cspace, name)]
+    if missing:
+        raise InputError(f"cspace: {type(cspace).__name__} lacks {', '.join(missing)}; a C-space needs low, high, is_valid, is_motion_valid and sample")
+    try:
+        low, high = np.asarray(cspace.low, dtype=float), np.asarray(cspace.high, dtype=float)  # type: ignore[attr-defined]
+    except (TypeError, ValueError):
+        raise InputError("cspace: low and high must be arrays of numbers") from None
+    if low.ndim != 1 or low.shape != high.shape or len(low) == 0 or not (np.all(np.isfinite(low)) and np.all(np.isfinite(high))):
+        raise InputError(f"cspace: low and high must be finite (d,) arrays of one length, got shapes {low.shape} and {high.shape}")
+    if not np.all(low < high):
+        raise InputError(f"cspace: every low bound must be below its high bound (axis {int(np.argmin(high - low))})")
+    if all(hasattr(cspace, name) for name in OPTIONAL_MEMBERS):
+        return cspace  # type: ignore[return-value]
+    return _WithDefaults(cspace)  # type: ignore[return-value]
+
+
+def require_valid_endpoints(cspace: FullCSpace, name: str, start: Array, goal: Array) -> None:
     """Raise unless ``start`` and ``goal`` are valid configurations of ``cspace``.
 
     Raises

@@ -14,13 +14,14 @@ contact and in collision beyond it, where q(t) is the C-space's
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from motionlab.geometry.types import Array
-from motionlab.planning.cspace.protocol import CSpace
+from motionlab.planning.cspace.protocol import FullCSpace
 
 BISECTION_STEPS = 48
 """Halvings of the contact interval (fraction resolution 2^-48 of an edge)."""
@@ -44,7 +45,8 @@ class Collision:
         What collides there, in the C-space's own words (``explain_invalid``).
     depth
         Deepest overlap along the edge (workspace units): minus the smallest
-        clearance among ``DEPTH_SAMPLES`` states along it.
+        clearance among ``DEPTH_SAMPLES`` states along it; NaN for a C-space
+        without clearances.
     """
 
     segment: int
@@ -58,14 +60,14 @@ class Collision:
         return {"segment": self.segment, "fraction": self.fraction, "time": self.time, "what": self.what, "depth": self.depth}
 
 
-def _along(cspace: CSpace, a: Array, b: Array, t: float) -> Array:
+def _along(cspace: FullCSpace, a: Array, b: Array, t: float) -> Array:
     interpolate = getattr(cspace, "interpolate", None)
     if interpolate is not None:
         return np.asarray(interpolate(a, b, t), dtype=float)
     return a + t * (b - a)
 
 
-def _edge_collision(cspace: CSpace, segment: int, a: Array, b: Array) -> Collision:
+def _edge_collision(cspace: FullCSpace, segment: int, a: Array, b: Array) -> Collision:
     if not cspace.is_valid(a):
         lo = hi = 0.0
     else:
@@ -79,11 +81,12 @@ def _edge_collision(cspace: CSpace, segment: int, a: Array, b: Array) -> Collisi
     contact = _along(cspace, a, b, hi)
     what = cspace.explain_invalid(contact) or "the swept motion collides (no single configuration explains it)"
     samples = np.array([_along(cspace, a, b, t) for t in np.linspace(0.0, 1.0, DEPTH_SAMPLES)])
-    depth = max(0.0, -float(np.min(cspace.state_clearance(samples))))
+    deepest = -float(np.min(cspace.state_clearance(samples)))
+    depth = max(0.0, deepest) if math.isfinite(deepest) else math.nan  # a C-space without clearances reports -inf
     return Collision(segment, hi, segment + hi, what, depth)
 
 
-def first_collision(cspace: CSpace, path: Array) -> Collision | None:
+def first_collision(cspace: FullCSpace, path: Array) -> Collision | None:
     """The first collision along the (k, d) ``path`` under the exact checks, or None when it is verified."""
     path = np.asarray(path, dtype=float)
     if len(path) == 1 and not cspace.is_valid(path[0]):

@@ -15,11 +15,14 @@ edge checks (``first_connection``).
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
+
 import numpy as np
 
 from motionlab.geometry.errors import SamplingError
 from motionlab.geometry.types import Array
-from motionlab.planning.cspace.protocol import CSpace
+from motionlab.planning.cspace.protocol import FullCSpace
 from motionlab.planning.ompl import ob
 from motionlab.planning.ompl.compiled_checks import (
     EDGE_CHECKS,
@@ -95,7 +98,7 @@ class Checks:
         Ends the solve on a callback error or a spent check budget.
     """
 
-    def __init__(self, si: ob.SpaceInformation, cspace: CSpace, memory: StateMemory, stopper: Stopper) -> None:
+    def __init__(self, si: ob.SpaceInformation, cspace: FullCSpace, memory: StateMemory, stopper: Stopper) -> None:
         self.buffers = CheckBuffers(memory.space.dimension)
         self._stopper = stopper
         state, motion = state_check(cspace, memory, self.buffers), motion_check(cspace, memory, self.buffers)
@@ -136,7 +139,7 @@ class Checks:
         def watched(a: ob.State, b: ob.State) -> bool:
             valid = check(a, b)
             if valid and connectivity.add_edge(rows[0], rows[1]) and stop_when_connected:
-                stopper.stop(StopReason.CONNECTED)
+                stopper.stop(StopReason.FIRST_SOLUTION)
             return valid
 
         self.motion.check = watched
@@ -153,6 +156,26 @@ class Checks:
         return int(self.buffers.counts[EDGE_CHECKS])
 
 
+@dataclass(frozen=True)
+class Reuse:
+    """How the ``"reuse"`` sampler builds draws from reference configurations (``FreeSpaceSampler``).
+
+    Attributes
+    ----------
+    keep
+        Chance that a factor keeps the reference's coordinates, in [0, 1).
+    local
+        Chance that a factor not kept moves to a Gaussian neighbour of the
+        reference instead of a uniform free draw, in [0, 1].
+    scale
+        Standard deviation of that move, as a fraction of the factor's extent (> 0).
+    """
+
+    keep: float = 0.5
+    local: float = 0.5
+    scale: float = 0.1
+
+
 class FreeSpaceSampler(ob.StateSampler):
     """Hands OMPL collision-free states drawn in batches by the C-space's ``sample_free``.
 
@@ -164,14 +187,17 @@ class FreeSpaceSampler(ob.StateSampler):
     (``SamplingError``), the shortfall is filled with uniform draws, which the
     planner then checks as usual.
 
-    With ``reuse`` (a probability, for C-spaces of several factors such as one
-    plane per disk) each factor of a free draw is, with that probability,
-    put back where a reference configuration has it: the start, a goal, or an
-    earlier sample. Draws that are no longer free are dropped. The nearest
-    neighbours of such samples differ in few factors, so the edges planners
-    try between them move few robots at once, and many more of them are
-    collision-free than between uniform samples. The unchanged draws keep
-    every free configuration within the sampler's reach.
+    With ``reuse`` (for C-spaces of several factors, such as one plane per
+    disk) each draw starts from a reference configuration: the start, a goal
+    or an earlier sample. Each factor keeps the reference's coordinates with
+    probability ``reuse.keep``; otherwise, with probability ``reuse.local``,
+    it moves to a Gaussian neighbour of them (standard deviation
+    ``reuse.scale`` times the factor's extent), and else it takes a uniform
+    free draw. Draws that are no longer free are replaced by uniform free
+    ones. The nearest neighbours of such samples differ in few factors, and
+    by short moves, so the edges planners try between them move few robots a
+    short way, and far more of them are collision-free than between uniform
+    samples. The uniform draws keep every free configuration within reach.
 
     Parameters
     ----------
@@ -190,7 +216,10 @@ class FreeSpaceSampler(ob.StateSampler):
     references
         (k, d) initial reference configurations (start and goals) for ``reuse``.
     reuse
-        Probability of putting a factor back (0 for plain free sampling).
+        How draws reuse references, or None for plain free sampling.
+    observers
+        Functions called after every sample (on the planning thread, between
+        planner iterations); the list may grow after construction.
     batch
         States drawn per ``sample_free`` call.
     """
@@ -198,13 +227,14 @@ class FreeSpaceSampler(ob.StateSampler):
     def __init__(
         self,
         state_space: ob.StateSpace,
-        cspace: CSpace,
+        cspace: FullCSpace,
         memory: StateMemory,
         rng: np.random.Generator,
         buffers: CheckBuffers,
         stopper: Stopper,
         references: Array,
-        reuse: float = 0.0,
+        reuse: Reuse | None = None,
+        observers: list[Callable[[], None]] | None = None,
         batch: int = 256,
     ) -> None:
         super().__init__(state_space)
@@ -214,11 +244,15 @@ class FreeSpaceSampler(ob.StateSampler):
         self._batch = np.zeros((0, dimension))
         self._next = 0
         self._reuse = reuse
+        self._observers = [] if observers is None else observers
         self._references = np.asarray(references, dtype=float).reshape(-1, dimension)
         self._fixed_references = len(self._references)
-        widths = [factor.dimension for factor in memory.space.topology]
+        topology = memory.space.topology
+        widths = [factor.dimension for factor in topology]
         self._factors = len(widths)
         self._factor_of_column = np.repeat(np.arange(len(widths)), widths)
+        extents = [float(np.linalg.norm(np.subtract(f.high, f.low))) for f in topology]
+        self._column_extent = np.repeat(extents, widths)
 
     def _free_draws(self) -> Array:
         try:
@@ -228,11 +262,15 @@ class FreeSpaceSampler(ob.StateSampler):
             uniform = self._rng.uniform(self._cspace.low, self._cspace.high, size=(self._batch_size - len(found), len(self._cspace.low)))
             return np.concatenate([found, uniform])
 
-    def _reused(self, draws: Array) -> Array:
-        """``draws`` with factors put back where references have them, kept only where still free."""
-        chosen = self._references[self._rng.integers(0, len(self._references), size=len(draws))]
-        keep = self._rng.random((len(draws), self._factors)) < self._reuse
-        mixed = np.ascontiguousarray(np.where(keep[:, self._factor_of_column], chosen, draws))
+    def _reused(self, draws: Array, reuse: Reuse) -> Array:
+        """Draws built from references (see the class notes), the ones still free first, topped up by ``draws``."""
+        rng = self._rng
+        chosen = self._references[rng.integers(0, len(self._references), size=len(draws))]
+        roll = rng.random((len(draws), self._factors))
+        keep, near = roll < reuse.keep, roll < reuse.keep + (1.0 - reuse.keep) * reuse.local
+        moved = np.clip(chosen + rng.normal(0.0, 1.0, chosen.shape) * reuse.scale * self._column_extent, self._cspace.low, self._cspace.high)
+        columns = self._factor_of_column
+        mixed = np.ascontiguousarray(np.where(keep[:, columns], chosen, np.where(near[:, columns], moved, draws)))
         free = mixed[self._cspace.state_clearance(mixed) >= 0.0]
         self._remember(free)
         return np.concatenate([free, draws[: self._batch_size - len(free)]])
@@ -246,8 +284,8 @@ class FreeSpaceSampler(ob.StateSampler):
 
     def _refill(self) -> None:
         draws = self._free_draws()
-        if self._reuse > 0.0 and len(self._references):
-            draws = self._reused(draws)
+        if self._reuse is not None and self._factors > 1 and len(self._references):
+            draws = self._reused(draws, self._reuse)
         self._buffers.counts[SAMPLED_STATES] += len(draws)
         self._batch = np.ascontiguousarray(draws, dtype=float)
         self._next = 0
@@ -261,6 +299,8 @@ class FreeSpaceSampler(ob.StateSampler):
             else:
                 self._memory.write(self._batch[self._next], state)
             self._next += 1
+            for observe in self._observers:
+                observe()
         except BaseException as error:  # noqa: BLE001 - must not cross into C++
             self._stopper.fail(error)
 

@@ -23,7 +23,7 @@ from numba import njit
 
 from motionlab.geometry import disk_fleet_kernels as fleet_kernels
 from motionlab.geometry.types import Array, IntArray
-from motionlab.planning.cspace.protocol import CSpace, CompiledClearance
+from motionlab.planning.cspace.protocol import CompiledClearance, FullCSpace
 from motionlab.planning.ompl import ob
 from motionlab.planning.ompl.state_memory import StateMemory, read_state, state_pointer
 
@@ -93,7 +93,7 @@ class CheckBuffers:
         self.pointers = np.zeros(2, dtype=np.int64)
 
 
-def _compiled(cspace: CSpace, method: str) -> CompiledClearance | None:
+def _compiled(cspace: FullCSpace, method: str) -> CompiledClearance | None:
     """``cspace``'s compiled kernels, if they stand for its own (not overridden) ``method``."""
     compiled: CompiledClearance | None = getattr(cspace, "compiled_clearance", None)
     if compiled is None or getattr(type(cspace), method, None) is not getattr(compiled, method):
@@ -101,7 +101,7 @@ def _compiled(cspace: CSpace, method: str) -> CompiledClearance | None:
     return compiled
 
 
-def state_check(cspace: CSpace, memory: StateMemory, buffers: CheckBuffers) -> StateCheck:
+def state_check(cspace: FullCSpace, memory: StateMemory, buffers: CheckBuffers) -> StateCheck:
     """A function ``check(state) -> bool`` for ``isValid``: compiled where ``cspace`` and ``memory`` allow."""
     compiled = _compiled(cspace, "is_valid")
     layout, rows, counts, pointers = memory.layout, buffers.rows, buffers.counts, buffers.pointers
@@ -130,7 +130,7 @@ def state_check(cspace: CSpace, memory: StateMemory, buffers: CheckBuffers) -> S
     return through_python
 
 
-def motion_check(cspace: CSpace, memory: StateMemory, buffers: CheckBuffers) -> MotionCheck:
+def motion_check(cspace: FullCSpace, memory: StateMemory, buffers: CheckBuffers) -> MotionCheck:
     """A function ``check(a, b) -> bool`` for ``checkMotion``: compiled where ``cspace`` and ``memory`` allow."""
     compiled = _compiled(cspace, "is_motion_valid")
     layout, rows, counts, pointers = memory.layout, buffers.rows, buffers.counts, buffers.pointers

@@ -46,23 +46,24 @@ from __future__ import annotations
 import logging
 import math
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 import numpy as np
 
 from motionlab.geometry.errors import InputError, PlanningError, SamplingError, SeedError
 from motionlab.geometry.types import Array
-from motionlab.planning.cspace.protocol import CSpace
+from motionlab.planning.cspace.protocol import CSpace, FullCSpace, full_cspace, require_valid_endpoints
 from motionlab.planning.cspace.topology import RealVectorBlock
 from motionlab.planning.cspace.verification import Collision, first_collision
 from motionlab.planning.ompl import ob, og, ou
-from motionlab.planning.ompl.adapters import Checks, FreeSpaceSampler
+from motionlab.planning.ompl.adapters import Checks, FreeSpaceSampler, Reuse
 from motionlab.planning.ompl.compiled_checks import SAMPLED_STATES
 from motionlab.planning.ompl.first_connection import RoadmapConnectivity
 from motionlab.planning.ompl.options import PlanOptions
 from motionlab.planning.ompl.planner_params import ParamValue, effective_params
 from motionlab.planning.ompl.planners import PlannerSpec, planner_spec
+from motionlab.planning.ompl.progress import BestCostWatch
 from motionlab.planning.ompl.python_overrides import detach_python_overrides
 from motionlab.planning.ompl.spaces import OmplSpace
 from motionlab.planning.ompl.state_memory import StateMemory
@@ -72,8 +73,6 @@ from motionlab.planning.result import PlannerGraph, PlanResult, checked_planner_
 
 logger = logging.getLogger(__name__)
 
-REUSE_PROBABILITY = 0.5
-"""Chance that the ``"reuse"`` sampler puts a factor back where a reference configuration has it."""
 MAX_STATES_PER_EDGE = 1_000_000
 """Most states a discrete edge check may visit: finer resolutions are refused, since one check cannot be interrupted."""
 
@@ -120,7 +119,7 @@ class _Setup:
     """The OMPL objects of one planning call, wired to a C-space, with every kernel compiled."""
 
     def __init__(
-        self, cspace: CSpace, start: Array, goal: Array, spec: PlannerSpec, options: PlanOptions,
+        self, cspace: FullCSpace, start: Array, goal: Array, spec: PlannerSpec, options: PlanOptions,
         seed: int | None, params: Mapping[str, ParamValue],
     ) -> None:
         self.cspace = cspace
@@ -132,7 +131,10 @@ class _Setup:
         self.memory = StateMemory.for_space(self.space)
         self.stopper = Stopper(options.iterations)
         self._samplers: list[FreeSpaceSampler] = []
+        self.sample_observers: list[Callable[[], None]] = []
+        """Called after every sample our sampler hands OMPL (see ``progress``)."""
         self.sampler = spec.sampler if options.sampler is None else options.sampler
+        self.reuse = Reuse(options.reuse_keep, options.reuse_local, options.reuse_scale) if self.sampler == "reuse" else None
         if self.sampler != "uniform":
             self._sampler_rng = np.random.default_rng(seed)
             self.space.space.setStateSamplerAllocator(ob.StateSamplerAllocator(self._allocate_sampler))
@@ -153,11 +155,11 @@ class _Setup:
         detach_python_overrides(goals)
         self.pdef.setGoal(goals)
         self.stops_at_first = not spec.optimizing or options.stop_at_first_solution
-        if spec.optimizing and options.stop_at_first_solution:
-            self.pdef.setOptimizationObjective(self._first_solution_objective())
-        # Otherwise no objective is set from Python: each planner allocates OMPL's
-        # path-length objective in C++, with an infinite cost threshold (stop at the
-        # first solution) for the non-star planners.
+        # No objective is set from Python: a Python-built objective is a wrapper whose
+        # every cost comparison in a graph search pays for a Python-override check.
+        # Each planner allocates OMPL's path-length objective in C++ (with an infinite
+        # cost threshold, stop at the first solution, for the non-star planners); the
+        # star planners are stopped at their first solution by the monitors in solve.
         self.planner = spec.create(self.si, params)
         self.planner.setProblemDefinition(self.pdef)
         self.planner.setup()
@@ -166,22 +168,16 @@ class _Setup:
         if spec.roadmap_phases:
             self._add_every_goal()
 
-    def _first_solution_objective(self) -> ob.OptimizationObjective:
-        """OMPL's path-length objective with an infinite cost threshold: an optimizing planner stops at its first solution."""
-        objective = ob.PathLengthOptimizationObjective(self.si)
-        objective.setCostThreshold(ob.Cost(math.inf))
-        detach_python_overrides(objective)
-        return objective
-
     def _state(self, q: Array) -> ob.State:
         state = ob.State(self.space.space)
         self.memory.write(q, state())
         return state
 
     def _allocate_sampler(self, state_space: ob.StateSpace) -> FreeSpaceSampler:
-        reuse = REUSE_PROBABILITY if self.sampler == "reuse" else 0.0
         references = np.concatenate([self.start[None, :], self.goals])
-        sampler = FreeSpaceSampler(state_space, self.cspace, self.memory, self._sampler_rng, self.checks.buffers, self.stopper, references, reuse)
+        sampler = FreeSpaceSampler(
+            state_space, self.cspace, self.memory, self._sampler_rng, self.checks.buffers, self.stopper, references, self.reuse, self.sample_observers
+        )
         self._samplers.append(sampler)  # OMPL holds a raw reference; keep the Python object alive
         return sampler
 
@@ -280,15 +276,12 @@ def _returned_paths(setup: _Setup, planner: str, shortcut: bool, options: PlanOp
 
 
 def _measured(
-    setup: _Setup, paths: _Paths, record: SolveRecord, connectivity: RoadmapConnectivity | None,
-    planner: str, name: str, seed: int | None, setup_s: float, options: PlanOptions,
+    setup: _Setup, paths: _Paths, record: SolveRecord, planner: str, name: str, seed: int | None, setup_s: float, options: PlanOptions,
 ) -> PlanResult:
     """The ``PlanResult`` of a finished solve: paths, times, path metrics, graph size and check counts."""
     cspace, solved = setup.cspace, paths.solved
     raw_length = cspace.path_length(paths.raw) if solved else math.nan
     first = record.first if (solved and record.first is not None) else (math.nan, math.nan)
-    if solved and connectivity is not None and connectivity.connected_at is not None:
-        first = (min(first[0], connectivity.connected_at), first[1])
     vertices, edges, graph = setup.graph(options.record_graph)
     return PlanResult(
         planner=planner,
@@ -313,6 +306,7 @@ def _measured(
         state_checks=setup.checks.state_checks,
         edge_checks=int(setup.si.getCheckedMotionCount()) if setup.discrete else setup.checks.edge_checks,
         sampled_states=int(setup.checks.buffers.counts[SAMPLED_STATES]),
+        optimizing=setup.spec.optimizing and not setup.stops_at_first,
         setup_s=setup_s,
         params=setup.params,
         progress=record.samples if solved else (),
@@ -339,8 +333,9 @@ def solve(
     Parameters
     ----------
     cspace
-        Any ``CSpace``; ``start`` and ``goal`` must be valid in it
-        (``motionlab.planning.cspace.protocol.require_valid_endpoints``).
+        Any ``CSpace`` (``motionlab.planning.cspace.protocol``): its optional
+        members default as ``full_cspace`` says; ``start`` and ``goal`` must be
+        valid in it.
     start, goal
         (d,) configurations; the goal may be partial where the C-space's
         ``goal_configurations`` completes it (a free heading).
@@ -384,18 +379,52 @@ def solve(
     """
     spec = planner_spec(planner)
     validate_budget(time_limit, seed)
-    if options.motion_check == "discrete" and cspace.discrete_motion_refusal is not None:
-        raise InputError(cspace.discrete_motion_refusal)
     setup_start = time.perf_counter()
+    full = full_cspace(cspace)
+    if options.motion_check == "discrete" and full.discrete_motion_refusal is not None:
+        raise InputError(full.discrete_motion_refusal)
+    q_start, q_goal = _endpoint(start, "start", full), _endpoint(goal, "goal", full)
+    require_valid_endpoints(full, name, q_start, q_goal)
     _seed_ompl_once(seed)
-    setup = _Setup(cspace, np.asarray(start, dtype=float), np.asarray(goal, dtype=float), spec, options, seed, params or {})
-    one_call = setup.stops_at_first or options.iterations is not None
+    setup = _Setup(full, q_start, q_goal, spec, options, seed, params or {})
     clock_start = time.perf_counter()
-    connectivity = None
-    if spec.roadmap_phases:
-        connectivity = setup.checks.watch_connectivity(setup.start, setup.goals, clock_start, stop_when_connected=setup.stops_at_first)
+    connectivity, watch = _monitors(setup, options, clock_start)
+    one_call = setup.stops_at_first or options.iterations is not None or (watch is not None and setup.sampler != "uniform")
     setup_s = clock_start - setup_start
     record = timed_solve(setup.planner, setup.pdef, setup.stopper, float(time_limit), one_call, options.progress_interval)
     setup.stopper.reraise()
     paths = _returned_paths(setup, planner, shortcut, options, float(time_limit))
-    return _measured(setup, paths, record, connectivity, planner, name, seed, setup_s, options)
+    return _measured(setup, paths, _with_monitors(record, connectivity, watch), planner, name, seed, setup_s, options)
+
+
+def _endpoint(q: object, field: str, cspace: FullCSpace) -> Array:
+    """``q`` as a (d,) float array, or ``InputError`` naming ``field``; NaN is allowed (a free heading)."""
+    try:
+        array = np.asarray(q, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        raise InputError(f"{field}: expected {cspace.dimension} numbers, got {q!r}") from None
+    if array.shape != (cspace.dimension,) or np.any(np.isinf(array)):
+        raise InputError(f"{field}: expected {cspace.dimension} finite numbers, got {array.size} values")
+    return array
+
+
+def _monitors(setup: _Setup, options: PlanOptions, clock_start: float) -> tuple[RoadmapConnectivity | None, BestCostWatch | None]:
+    """The first-solution monitors that apply: PRM's roadmap connectivity, an optimizing planner's best cost."""
+    connectivity = None
+    if setup.spec.roadmap_phases:
+        connectivity = setup.checks.watch_connectivity(setup.start, setup.goals, clock_start, stop_when_connected=setup.stops_at_first)
+    watch = None
+    if setup.spec.optimizing and setup.sampler != "uniform":
+        watch = BestCostWatch.of(setup.planner, clock_start, options.progress_interval, setup.stops_at_first, setup.stopper)
+        if watch is not None:
+            setup.sample_observers.append(watch.observe)
+    return connectivity, watch
+
+
+def _with_monitors(record: SolveRecord, connectivity: RoadmapConnectivity | None, watch: BestCostWatch | None) -> SolveRecord:
+    """``record`` with the first-solution time and cost samples the monitors saw (they see them earlier)."""
+    samples = tuple(watch.samples) if watch is not None and watch.samples else record.samples
+    first = samples[0] if samples else record.first
+    if first is not None and connectivity is not None and connectivity.connected_at is not None:
+        first = (min(first[0], connectivity.connected_at), first[1])
+    return SolveRecord(record.solved, record.total_s, first, samples)

@@ -21,7 +21,7 @@ class StopReason(Enum):
 
     ERROR = "a callback raised"
     CHECK_BUDGET = "the check budget is spent"
-    CONNECTED = "the roadmap connected start and goal"
+    FIRST_SOLUTION = "a first solution exists and the planner should stop there"
 
 
 class Stopper:
@@ -51,9 +51,9 @@ class Stopper:
     def timed(self, seconds: float) -> ob.PlannerTerminationCondition:
         """A C++ PTC that fires after ``seconds``, or at once when the solve was stopped for good.
 
-        A stop for ``CONNECTED`` only ends the call it happened in.
+        A stop for ``FIRST_SOLUTION`` only ends the call it happened in.
         """
-        if self.reason is StopReason.CONNECTED:
+        if self.reason is StopReason.FIRST_SOLUTION:
             self.reason = None
         self._ptc = ob.timedPlannerTerminationCondition(max(0.0, seconds))
         if self.stopped:

@@ -76,7 +76,7 @@ def timed_solve(
 
     if one_call:
         solved = bool(planner.solve(stopper.timed(time_limit)))
-        while stopper.reason is StopReason.CONNECTED and not pdef.hasExactSolution() and elapsed() < time_limit:
+        while stopper.reason is StopReason.FIRST_SOLUTION and not pdef.hasExactSolution() and elapsed() < time_limit:
             solved = bool(planner.solve(stopper.timed(time_limit - elapsed()))) or solved  # resume the same roadmap
         total = elapsed()
         cost = _best_cost(pdef)

@@ -18,7 +18,6 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from datetime import datetime, timezone
 
-from motionlab.planning.ompl.planners import planner_spec
 from motionlab.scenarios.benchmark.record import RunRecord
 
 PLANNER_STATUSES = (
@@ -108,7 +107,7 @@ def _block(config: str, rows: Sequence[RunRecord]) -> PlannerBlock:
     first = rows[0]
     params = tuple(tuple(item.split("=", 1)) for item in first.params.split(";") if item)
     settings = (("planner", first.planner), ("shortcut", str(first.shortcut).lower()), ("time_limit", repr(first.time_limit_s)), *params)
-    optimizing = planner_spec(first.planner).optimizing
+    optimizing = first.optimizing
     return PlannerBlock(
         name=f"geometric_{config}",
         settings=settings,

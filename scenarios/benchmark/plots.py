@@ -18,7 +18,6 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
-from motionlab.planning.ompl.planners import planner_spec
 from motionlab.scenarios.benchmark.stats import ConfigSummary
 from motionlab.scenarios.benchmark.record import RunRecord
 
@@ -122,7 +121,7 @@ def cost_over_time(records: Sequence[RunRecord], path: Path) -> Path | None:
     so each curve is non-increasing and appears once enough runs have a path
     (the median once half of them do). Returns None if no run is optimizing.
     """
-    optimizing = [r for r in records if planner_spec(r.planner).optimizing]
+    optimizing = [r for r in records if r.optimizing]
     if not optimizing:
         return None
     scenarios = _ordered([r.scenario for r in optimizing])

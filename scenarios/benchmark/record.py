@@ -57,6 +57,8 @@ class RunRecord:
         Size of the planner's graph.
     state_checks, edge_checks, sampled_states
         Validity-callback calls, edge-callback calls, states drawn by the batch sampler.
+    optimizing
+        Whether the planner kept improving its path until the budget ended.
     setup_s
         Set-up before the budget started (OMPL objects, self-tests, kernel compilation).
     params
@@ -104,6 +106,7 @@ class RunRecord:
     state_checks: int
     edge_checks: int
     sampled_states: int
+    optimizing: bool
     setup_s: float
     params: str
     peak_rss_mb: float

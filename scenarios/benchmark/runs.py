@@ -16,14 +16,16 @@ from dataclasses import dataclass
 from motionlab.geometry.budget import WORK_LIMIT_S, Cost
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import integer
-from motionlab.planning.ompl.options import SAMPLERS, Sampler
+from motionlab.planning.ompl.options import PlanOptions
 from motionlab.planning.ompl.planner_params import check_params, parse_assignment
 from motionlab.planning.ompl.planners import planner_spec
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.problems.json_format import scenario_to_json
 
-SAMPLER_KEY = "sampler"
-"""The one motionlab setting written among a config's OMPL parameters: ``rrt[sampler=free]``."""
+KLAMPT_PREFIX = "klampt:"
+"""Configs named ``klampt:PLANNER`` run Klampt's planners (the optional extra ``motionlab[peers]``)."""
+MOTIONLAB_KEYS = {"sampler": "sampler", "keep": "reuse_keep", "local": "reuse_local", "scale": "reuse_scale"}
+"""motionlab settings written among a config's OMPL parameters (``rrt[sampler=reuse,keep=0.75]``) -> ``PlanOptions`` field."""
 SHORTCUT_SUFFIX = "+shortcut"
 """Appended to a planner name to simplify its path with OMPL's ``PathSimplifier``."""
 
@@ -47,34 +49,61 @@ class PlannerConfig:
     params
         OMPL parameters as (name, value text) pairs, in the order given;
         checked against the planner's own parameters.
-    sampler
-        motionlab's sampler for the planner (``PlanOptions.sampler``), or
-        None for the planner's default; written ``sampler=...`` among the params.
+    settings
+        motionlab's own options (``MOTIONLAB_KEYS``: ``sampler``, and the
+        ``keep``, ``local``, ``scale`` of the reuse sampler) as (key, value
+        text) pairs, written among the params.
     """
 
     planner: str
     shortcut: bool = False
     params: tuple[tuple[str, str], ...] = ()
-    sampler: Sampler | None = None
+    settings: tuple[tuple[str, str], ...] = ()
 
     def __post_init__(self) -> None:
+        if self.is_klampt:
+            klampt_planner(self.planner)
+            if self.params or self.settings:
+                raise InputError(f"planner {self.name}: Klampt configs take no parameters")
+            return
         planner_spec(self.planner)
-        if self.sampler is not None and self.sampler not in SAMPLERS:
-            raise InputError(f"planner {self.planner}: sampler: expected one of {', '.join(SAMPLERS)}, got {self.sampler!r}")
+        try:
+            self.options()
+        except InputError as error:
+            raise InputError(f"planner {self.name}: {error}") from None
         if self.params:
             check_params(self.planner, dict(self.params))
 
     @property
+    def is_klampt(self) -> bool:
+        """Whether this config runs one of Klampt's planners (``klampt:...``) instead of OMPL's."""
+        return self.planner.startswith(KLAMPT_PREFIX)
+
+    def options(self) -> PlanOptions:
+        """The ``PlanOptions`` of this config's motionlab settings."""
+        values: dict[str, object] = {}
+        for key, text in self.settings:
+            field = MOTIONLAB_KEYS[key]
+            if field == "sampler":
+                values[field] = text
+                continue
+            try:
+                values[field] = float(text)
+            except ValueError:
+                raise InputError(f"{key}: expected a number, got {text!r}") from None
+        return PlanOptions(**values)  # type: ignore[arg-type]
+
+    @property
     def name(self) -> str:
         """The configuration name used in tables and files, e.g. ``rrtconnect[range=0.3]+shortcut``."""
-        settings = list(self.params) + ([(SAMPLER_KEY, self.sampler)] if self.sampler else [])
-        listed = "[" + ",".join(f"{k}={v}" for k, v in settings) + "]" if settings else ""
-        return self.planner + listed + (SHORTCUT_SUFFIX if self.shortcut else "")
+        listed = self.params + self.settings
+        brackets = "[" + ",".join(f"{k}={v}" for k, v in listed) + "]" if listed else ""
+        return self.planner + brackets + (SHORTCUT_SUFFIX if self.shortcut else "")
 
     @property
     def optimizing(self) -> bool:
         """True if the planner uses its whole budget to improve the path."""
-        return planner_spec(self.planner).optimizing
+        return klampt_planner(self.planner).optimizing if self.is_klampt else planner_spec(self.planner).optimizing
 
 
 _CONFIG = re.compile(r"^(?P<planner>[^\[\]+]+)(?:\[(?P<params>[^\]]*)\])?(?P<option>\+.*)?$")
@@ -98,9 +127,9 @@ def parse_config(name: str) -> PlannerConfig:
     if option and option != SHORTCUT_SUFFIX:
         raise InputError(f"planner: unknown option {option!r} in {name!r}; the only option is {SHORTCUT_SUFFIX!r}")
     settings = [parse_assignment(item, f"planner {name!r}") for item in match["params"].split(",")] if match["params"] else []
-    samplers = [value for key, value in settings if key == SAMPLER_KEY]
-    params = tuple((key, value) for key, value in settings if key != SAMPLER_KEY)
-    return PlannerConfig(match["planner"], shortcut=bool(option), params=params, sampler=samplers[-1] if samplers else None)  # type: ignore[arg-type]
+    params = tuple((key, value) for key, value in settings if key not in MOTIONLAB_KEYS)
+    ours = tuple((key, value) for key, value in settings if key in MOTIONLAB_KEYS)
+    return PlannerConfig(match["planner"], shortcut=bool(option), params=params, settings=ours)
 
 
 @dataclass(frozen=True)
@@ -187,7 +216,7 @@ def spec_to_json(spec: RunSpec) -> dict[str, object]:
         "planner": spec.config.planner,
         "shortcut": spec.config.shortcut,
         "params": [list(pair) for pair in spec.config.params],
-        "sampler": spec.config.sampler,
+        "settings": [list(pair) for pair in spec.config.settings],
         "seed": spec.seed,
         "time_limit": spec.time_limit,
     }
@@ -196,6 +225,13 @@ def spec_to_json(spec: RunSpec) -> dict[str, object]:
 def spec_from_json(data: dict[str, object]) -> RunSpec:
     """Inverse of ``spec_to_json``."""
     params = tuple((str(k), str(v)) for k, v in data.get("params", ()))  # type: ignore[union-attr]
-    sampler = data.get("sampler")
-    config = PlannerConfig(str(data["planner"]), bool(data["shortcut"]), params, None if sampler is None else str(sampler))  # type: ignore[arg-type]
+    settings = tuple((str(k), str(v)) for k, v in data.get("settings", ()))  # type: ignore[union-attr]
+    config = PlannerConfig(str(data["planner"]), bool(data["shortcut"]), params, settings)
     return RunSpec(str(data["scenario"]), str(data["scenario_json"]), config, int(data["seed"]), float(data["time_limit"]))  # type: ignore[arg-type]
+
+
+def klampt_planner(name: str) -> object:
+    """Klampt's planner ``name`` (imports Klampt only when a Klampt config is used)."""
+    from motionlab.planning.interop.klampt import klampt_planner as lookup
+
+    return lookup(name)

@@ -23,8 +23,7 @@ import numpy as np
 
 from motionlab.geometry.shapes import ConvexPolygon, Disk, Pose2, Rectangle
 from motionlab.scenarios.problems.robot_kinds import cspace_for
-from motionlab.planning.ompl.options import PlanOptions
-from motionlab.scenarios.problems.plan import plan
+from motionlab.scenarios.problems.plan import plan, scenario_cspace
 from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
 from motionlab.scenarios.benchmark.record import RunRecord, run_record
@@ -67,8 +66,13 @@ def execute(spec: RunSpec) -> RunRecord:
     _reset_peak_rss()
     start_mb = _rss_mb("VmRSS")
     config = spec.config
-    options = PlanOptions(sampler=config.sampler)
-    result = plan(scenario_from_json(spec.scenario_json), config.planner, spec.time_limit, spec.seed, config.shortcut, options, dict(config.params))
+    scenario = scenario_from_json(spec.scenario_json)
+    if config.is_klampt:
+        from motionlab.planning.interop.klampt import klampt_solve
+
+        result = klampt_solve(scenario_cspace(scenario), scenario.start, scenario.goal, config.planner, spec.time_limit, spec.seed, config.shortcut, scenario.name)
+    else:
+        result = plan(scenario, config.planner, spec.time_limit, spec.seed, config.shortcut, config.options(), dict(config.params))
     peak_mb = _rss_mb("VmHWM")
     return run_record(spec, result, peak_mb, max(0.0, peak_mb - start_mb), time.perf_counter() - t0)
 

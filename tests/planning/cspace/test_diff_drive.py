@@ -132,7 +132,8 @@ def test_scenario_error_is_raised_for_a_colliding_start(room):
 
 @pytest.mark.parametrize("planner", sorted(PLANNERS))
 def test_ompl_planners_solve_the_room_and_paths_reverify(room, space, planner):
-    result = plan(room, planner, time_limit=5.0 if PLANNERS[planner].optimizing else 10.0)
+    # optimizing planners stop at their first solution too: this test is about the path, not its cost
+    result = plan(room, planner, time_limit=20.0, options=PlanOptions(stop_at_first_solution=True))
     assert result.solved
     path = result.path
     np.testing.assert_allclose(path[0], room.start, atol=1e-9)

@@ -1,0 +1,1 @@
+"""Other planning libraries, both ways: ``klampt`` (Klampt's CSpace and MotionPlan)."""

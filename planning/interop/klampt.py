@@ -1,0 +1,300 @@
+"""Klampt, both ways: motionlab C-spaces for Klampt's planners, and Klampt CSpaces for motionlab's.
+
+- ``to_klampt(cspace, rng)`` gives a ``klampt.plan.cspace.CSpace`` whose
+  ``feasible``/``visible`` are the C-space's own (compiled, for the built-ins)
+  ``is_valid``/``is_motion_valid``, with bounds from ``low``/``high`` and a
+  sampler seeded through ``rng``, ready for Klampt's ``MotionPlan``.
+- ``from_klampt(space)`` takes a user's Klampt ``CSpace`` subclass, the
+  course's pattern (``feasible``, optionally ``visible``, ``sample``, bounds in
+  ``bound``), and returns a motionlab C-space that ``plan`` runs OMPL's
+  planners on. Without ``visible``, edges are checked the way Klampt checks
+  them: states every ``eps`` along the straight line.
+- ``klampt_solve`` runs one of Klampt's planners (``KLAMPT_PLANNERS``) on a
+  motionlab C-space under motionlab's budget, and returns a ``PlanResult``
+  whose path passed the same exact check as motionlab's own.
+
+Klampt's planner options are module-wide settings that apply to the next
+``MotionPlan`` built (``MotionPlan.setOptions``), so ``klampt_solve`` sets
+every option it relies on right before building its plan.
+
+Reference: Hauser, K., Klampt (Kris' Locomotion and Manipulation Planning Toolbox).
+"""
+
+from __future__ import annotations
+
+import math
+import random
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from motionlab.geometry.errors import InputError, PlanningError
+from motionlab.geometry.types import Array
+from motionlab.planning.cspace.protocol import FullCSpace, full_cspace, require_valid_endpoints
+from motionlab.planning.cspace.verification import first_collision
+from motionlab.planning.result import PlanResult
+
+try:
+    from klampt.plan import motionplanning
+    from klampt.plan.cspace import CSpace as KlamptCSpace
+    from klampt.plan.cspace import MotionPlan
+except ImportError as error:  # pragma: no cover - exercised only without the extra
+    raise ImportError("motionlab.planning.interop.klampt needs Klampt: pip install 'motionlab[peers]'") from error
+
+PLAN_CHUNK = 10
+"""Klampt planner iterations between two looks for a path (and at the clock)."""
+
+
+@dataclass(frozen=True)
+class KlamptPlanner:
+    """One of Klampt's planners as motionlab runs it.
+
+    Attributes
+    ----------
+    name
+        The name motionlab uses, e.g. ``"klampt:rrt"``.
+    plan_type
+        Klampt's ``MotionPlan`` type, e.g. ``"rrt"``.
+    options
+        Klampt options set before the plan is built.
+    optimizing
+        True if it keeps improving its path until the budget ends.
+    """
+
+    name: str
+    plan_type: str
+    options: tuple[tuple[str, float], ...]
+    optimizing: bool
+
+
+KLAMPT_PLANNERS: dict[str, KlamptPlanner] = {
+    planner.name: planner
+    for planner in (
+        KlamptPlanner("klampt:prm", "prm", (("knn", 10.0),), False),
+        KlamptPlanner("klampt:rrt", "rrt", (("bidirectional", 1.0),), False),
+        KlamptPlanner("klampt:lazyprm*", "lazyprm*", (), True),
+        KlamptPlanner("klampt:lazyrrg*", "lazyrrg*", (), True),
+    )
+}
+"""Klampt planners by motionlab name; ``+shortcut`` adds Klampt's own shortcutting."""
+
+
+def klampt_planner(name: str) -> KlamptPlanner:
+    """The Klampt planner called ``name``; ``InputError`` listing the valid names otherwise."""
+    try:
+        return KLAMPT_PLANNERS[name]
+    except KeyError:
+        raise InputError(f"planner: unknown Klampt planner {name!r}; expected one of: {', '.join(KLAMPT_PLANNERS)}") from None
+
+
+@dataclass
+class _Counted:
+    """Counts the checks Klampt makes through the bridge."""
+
+    state_checks: int = 0
+    edge_checks: int = 0
+
+
+def to_klampt(cspace: object, rng: np.random.Generator | None = None) -> KlamptCSpace:
+    """A Klampt ``CSpace`` over ``cspace``: its bounds, its exact checks, a sampler drawing from ``rng``.
+
+    Raises
+    ------
+    InputError
+        If ``cspace`` lacks a required member (see ``full_cspace``).
+    """
+    full = full_cspace(cspace)
+    draw = np.random.default_rng() if rng is None else rng
+    counts = _Counted()
+
+    class MotionlabSpace(KlamptCSpace):  # type: ignore[misc]
+        """Klampt's view of a motionlab C-space (counts in ``self.counts``)."""
+
+        def __init__(self) -> None:
+            super().__init__()
+            self.setBounds(list(zip(full.low.tolist(), full.high.tolist())))
+            self.counts = counts
+
+        def feasible(self, q: list[float]) -> bool:
+            counts.state_checks += 1
+            return full.is_valid(np.asarray(q, dtype=float))
+
+        def visible(self, a: list[float], b: list[float]) -> bool:
+            counts.edge_checks += 1
+            return full.is_motion_valid(np.asarray(a, dtype=float), np.asarray(b, dtype=float))
+
+        def sample(self) -> list[float]:
+            return draw.uniform(full.low, full.high).tolist()
+
+    return MotionlabSpace()
+
+
+class KlamptBackedCSpace:
+    """A motionlab C-space over a user's Klampt ``CSpace`` (see ``from_klampt``)."""
+
+    def __init__(self, space: Any) -> None:
+        bound = getattr(space, "bound", None)
+        try:
+            box = np.asarray(bound, dtype=float)
+        except (TypeError, ValueError):
+            box = np.zeros((0,))
+        if box.ndim != 2 or box.shape[1] != 2 or len(box) == 0:
+            raise InputError(f"space.bound: expected a list of (low, high) pairs, got {bound!r}")
+        self.space = space
+        self.low, self.high = box[:, 0].copy(), box[:, 1].copy()
+        self.eps = float(getattr(space, "eps", 1e-3))
+        if not (math.isfinite(self.eps) and self.eps > 0.0):
+            raise InputError(f"space.eps: expected a positive edge-check resolution, got {self.eps!r}")
+        self._visible = getattr(space, "visible", None)
+
+    def is_valid(self, q: Array) -> bool:
+        """The user's ``feasible(q)``."""
+        return bool(self.space.feasible(np.asarray(q, dtype=float).tolist()))
+
+    def is_motion_valid(self, q0: Array, q1: Array) -> bool:
+        """The user's ``visible(a, b)``, or Klampt's own rule: states every ``eps`` along the line are feasible."""
+        a, b = np.asarray(q0, dtype=float), np.asarray(q1, dtype=float)
+        if self._visible is not None:
+            return bool(self._visible(a.tolist(), b.tolist()))
+        steps = max(1, int(math.ceil(float(np.linalg.norm(b - a)) / self.eps)))
+        return all(self.is_valid(a + (b - a) * (k / steps)) for k in range(steps + 1))
+
+    def sample(self, rng: np.random.Generator) -> Array:
+        """The user's ``sample()`` if they defined one (Klampt's default draws with Python's ``random``, seeded from ``rng``), else uniform in the bounds."""
+        if type(self.space).sample is KlamptCSpace.sample:
+            return rng.uniform(self.low, self.high)
+        random.seed(int(rng.integers(0, 2**63)))
+        return np.asarray(self.space.sample(), dtype=float)
+
+
+def from_klampt(space: KlamptCSpace) -> KlamptBackedCSpace:
+    """A motionlab C-space over a Klampt ``CSpace`` (``feasible``, optional ``visible`` and ``sample``, ``bound``).
+
+    Raises
+    ------
+    InputError
+        If the space has no ``feasible`` or its ``bound`` is not a list of pairs.
+    """
+    if not callable(getattr(space, "feasible", None)):
+        raise InputError(f"space: {type(space).__name__} has no feasible(q) method")
+    return KlamptBackedCSpace(space)
+
+
+def _path_cost(cspace: FullCSpace, path: list[list[float]]) -> float:
+    return cspace.path_length(np.asarray(path, dtype=float))
+
+
+def klampt_solve(
+    cspace: object,
+    start: Array,
+    goal: Array,
+    planner: str = "klampt:rrt",
+    time_limit: float = 5.0,
+    seed: int | None = None,
+    shortcut: bool = False,
+    name: str = "cspace",
+) -> PlanResult:
+    """Plan with one of Klampt's planners on a motionlab C-space and verify the path exactly.
+
+    The feasible planners stop at their first path; the optimizing ones
+    (``klampt:lazyprm*``, ``klampt:lazyrrg*``) and ``shortcut`` runs keep
+    planning until ``time_limit`` (s) and return their best path. A path
+    is solved only when it passes ``cspace``'s exact checks and starts and
+    ends at ``start`` and ``goal``.
+
+    Raises
+    ------
+    InputError
+        For an unknown planner, a bad budget, or an invalid start or goal.
+    """
+    spec = klampt_planner(planner)
+    if isinstance(time_limit, bool) or not isinstance(time_limit, (int, float)) or not math.isfinite(time_limit) or time_limit <= 0:
+        raise InputError(f"time_limit: expected a positive number of seconds, got {time_limit!r}")
+    setup_start = time.perf_counter()
+    full = full_cspace(cspace)
+    q_start, q_goal = np.asarray(start, dtype=float), np.asarray(goal, dtype=float)
+    require_valid_endpoints(full, name, q_start, q_goal)
+    rng = np.random.default_rng(seed)
+    if seed is not None:
+        motionplanning.set_random_seed(int(seed))
+        random.seed(int(seed))
+    space = to_klampt(full, rng)
+    options = dict(spec.options, shortcut=1.0 if shortcut else 0.0, restart=0.0)
+    MotionPlan.setOptions(type=spec.plan_type, **options)
+    plan = MotionPlan(space)
+    try:
+        plan.setEndpoints(q_start.tolist(), q_goal.tolist())
+        clock = time.perf_counter()
+        setup_s = clock - setup_start
+        keep_going = spec.optimizing or shortcut
+        first: tuple[float, float] | None = None
+        progress: list[tuple[float, float]] = []
+        path: list[list[float]] = []
+        while time.perf_counter() - clock < time_limit:
+            plan.planMore(PLAN_CHUNK)
+            found = plan.getPath()
+            if found:
+                t, cost = time.perf_counter() - clock, _path_cost(full, found)
+                if first is None:
+                    first = (t, cost)
+                if not progress or cost < progress[-1][1]:
+                    progress.append((t, cost))
+                path = found
+                if not keep_going:
+                    break
+        total_s = time.perf_counter() - clock
+        roadmap = plan.getRoadmap()
+    finally:
+        plan.close()
+        space.close()
+    return _result(full, spec.name, name, seed, q_start, q_goal, path, first, tuple(progress), total_s, setup_s, roadmap, space.counts, options, keep_going)
+
+
+def _result(
+    cspace: FullCSpace, planner: str, name: str, seed: int | None, start: Array, goal: Array, found: list[list[float]],
+    first: tuple[float, float] | None, progress: tuple[tuple[float, float], ...], total_s: float, setup_s: float,
+    roadmap: tuple[list[Any], list[Any]], counts: _Counted, options: dict[str, float], optimizing: bool,
+) -> PlanResult:
+    path = np.asarray(found, dtype=float).reshape(-1, cspace.dimension)
+    reaches = len(path) >= 1 and np.allclose(path[0], start, rtol=0.0, atol=1e-9) and np.allclose(path[-1], goal, rtol=0.0, atol=1e-9)
+    collision = first_collision(cspace, path) if len(path) else None
+    solved = bool(len(path)) and reaches and collision is None
+    if len(path) and not reaches:
+        raise PlanningError(f"{planner} returned a path that does not run from start to goal")
+    empty = np.zeros((0, cspace.dimension))
+    final = path if solved else empty
+    nan = math.nan
+    first_t, first_cost = first if (solved and first is not None) else (nan, nan)
+    vertices, edges = roadmap
+    return PlanResult(
+        planner=planner,
+        scenario=name,
+        seed=seed,
+        path=final,
+        raw_path=final,
+        solved=solved,
+        exact=solved,
+        verified=solved,
+        time_to_first_solution_s=first_t,
+        total_time_s=total_s,
+        simplify_time_s=0.0,
+        first_solution_cost=first_cost,
+        final_cost=cspace.path_length(final) if solved else nan,
+        length=cspace.path_length(final) if solved else nan,
+        raw_length=cspace.path_length(final) if solved else nan,
+        min_clearance=cspace.path_clearance(final) if solved else nan,
+        smoothness_rad=cspace.path_turning(final) if solved else nan,
+        roadmap_vertices=len(vertices),
+        roadmap_edges=len(edges),
+        state_checks=counts.state_checks,
+        edge_checks=counts.edge_checks,
+        sampled_states=0,
+        optimizing=optimizing,
+        setup_s=setup_s,
+        params={key: repr(value) for key, value in sorted(options.items())},
+        progress=progress if solved else (),
+        unverified_path=path if (len(path) and not solved) else empty,
+        first_collision=collision,
+    )

@@ -1,0 +1,99 @@
+"""Budgets: set-up is not charged to the clock, a check budget does not depend on machine load, cold caches still solve."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from motionlab import PlanOptions
+from motionlab.geometry.errors import InputError
+from motionlab.planning.cspace.disk_fleet import DiskFleetCSpace
+from motionlab.planning.ompl.solve import solve
+from motionlab.scenarios.disks.builtin import builtin_scenario
+from tests.conftest import REPO_ROOT
+
+SLOW_SETUP_S = 0.6
+
+
+class SlowToSetUp(DiskFleetCSpace):
+    """A C-space whose goal preparation (part of set-up) takes ``SLOW_SETUP_S``."""
+
+    def goal_configurations(self, goal: np.ndarray) -> np.ndarray:
+        time.sleep(SLOW_SETUP_S)
+        return super().goal_configurations(goal)
+
+
+def test_set_up_is_reported_apart_and_not_charged_to_the_budget() -> None:
+    scenario = builtin_scenario("empty")
+    result = solve(SlowToSetUp(scenario), scenario.start, scenario.goal, "rrtconnect", time_limit=0.4)
+    assert result.solved and result.verified
+    assert result.setup_s >= SLOW_SETUP_S  # the sleep happened before the clock started ...
+    assert result.total_time_s < result.setup_s  # ... and the solve's own clock did not include it
+
+
+_SEEDED_RUN = """
+import json, sys
+from motionlab import PlanOptions, builtin_scenario, plan
+result = plan(builtin_scenario("narrow_passage"), "lazyprmstar", time_limit=120.0, seed=3,
+              options=PlanOptions(iterations=int(sys.argv[1])))
+print(json.dumps({"path": result.path.tolist(), "checks": result.state_checks + result.edge_checks,
+                  "solved": result.solved, "total": result.total_time_s}))
+"""
+
+
+def _seeded_run(checks: int) -> dict:
+    completed = subprocess.run([sys.executable, "-c", _SEEDED_RUN, str(checks)], capture_output=True, text=True, timeout=300, cwd=REPO_ROOT)
+    assert completed.returncode == 0, completed.stderr
+    return json.loads(completed.stdout)
+
+
+def test_a_seeded_run_with_a_check_budget_gives_the_same_path_on_a_busy_machine() -> None:
+    idle = _seeded_run(4000)
+    hogs = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(os.cpu_count() or 2)]
+    try:
+        busy = _seeded_run(4000)
+    finally:
+        for hog in hogs:
+            hog.kill()
+            hog.wait()
+    assert idle["solved"] and idle["path"] == busy["path"]
+    assert idle["checks"] == busy["checks"]
+    assert 4000 <= idle["checks"] <= 4000 + 64  # stops at the budget (plus the checks of the iteration under way)
+
+
+def test_the_first_plan_with_a_cold_compile_cache_solves_like_later_ones(tmp_path) -> None:
+    code = (
+        "from motionlab import builtin_scenario, plan\n"
+        "r = plan(builtin_scenario('big_circle'), 'rrtconnect', time_limit=2.0, seed=1)\n"
+        "print(r.solved, r.setup_s, r.total_time_s)\n"
+    )
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "numba-cache")}
+    completed = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600, cwd=REPO_ROOT, env=env)
+    assert completed.returncode == 0, completed.stderr
+    solved, setup_s, total_s = completed.stdout.split()
+    assert solved == "True"
+    assert float(setup_s) > float(total_s)  # compiling happened during set-up, not inside the 2 s budget
+    assert any((tmp_path / "numba-cache").rglob("*.nbi"))  # it really compiled into the cold cache
+
+
+@pytest.mark.parametrize(
+    ("resolution", "message"),
+    [(2.0, "resolution: expected a step in \\(0, "), (1e-12, "resolution: 1e-12 would check up to .* states per edge")],
+)
+def test_discrete_resolutions_outside_what_ompl_can_do_are_refused(resolution: float, message: str) -> None:
+    scenario = builtin_scenario("empty")
+    with pytest.raises(InputError, match=message):
+        solve(DiskFleetCSpace(scenario), scenario.start, scenario.goal, "rrt", 1.0,
+              options=PlanOptions(motion_check="discrete", resolution=resolution))
+
+
+@pytest.mark.parametrize("bad", [0, -3, 2.5, True, "100"])
+def test_a_check_budget_must_be_a_positive_whole_number(bad: object) -> None:
+    with pytest.raises(InputError, match="iterations: expected a positive whole number"):
+        PlanOptions(iterations=bad)  # type: ignore[arg-type]

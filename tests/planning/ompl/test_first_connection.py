@@ -1,0 +1,38 @@
+"""PRM's first solution is seen at the edge that connects the roadmap, not at OMPL's next phase boundary.
+
+OMPL's Python bindings grow PRM's roadmap for 0.1 s before they first look
+for a path. On ``empty`` a handful of milestones connect start and goal, so
+a PRM that still waits for the phase to end builds hundreds of milestones
+first; one stopped at the connecting edge holds only the few it needed.
+The roadmap size says which happened without reading a clock.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from motionlab import PlanOptions, plan
+from motionlab.planning.ompl.first_connection import RoadmapConnectivity
+from motionlab.scenarios.disks.builtin import builtin_scenario
+
+
+def test_union_find_sees_the_edge_that_joins_start_and_a_goal() -> None:
+    start, goals = np.array([0.0, 0.0]), np.array([[5.0, 5.0], [6.0, 6.0]])
+    watch = RoadmapConnectivity(start, goals, clock_start=0.0)
+    a, b, c = np.array([1.0, 1.0]), np.array([2.0, 2.0]), np.array([3.0, 3.0])
+    assert not watch.add_edge(start, a)
+    assert not watch.add_edge(b, goals[1])
+    assert not watch.add_edge(c, a)
+    assert watch.connected_at is None
+    assert watch.add_edge(c, b)  # start-a-c-b-goal
+    assert watch.connected_at is not None
+    assert not watch.add_edge(a, b)  # reported once
+
+
+@pytest.mark.parametrize("planner", ["prm", "prmstar"])
+def test_prm_on_empty_stops_at_the_connecting_edge(planner: str) -> None:
+    result = plan(builtin_scenario("empty"), planner, time_limit=5.0, options=PlanOptions(stop_at_first_solution=True))
+    assert result.solved and result.verified
+    assert result.roadmap_vertices <= 30, "PRM kept growing after start and goal were connected"
+    assert result.time_to_first_solution_s <= result.total_time_s

@@ -1,0 +1,63 @@
+"""Planner parameters: names and values checked against OMPL's own ParamSet, recorded in the result."""
+
+from __future__ import annotations
+
+import pytest
+
+from motionlab import plan
+from motionlab.geometry.errors import InputError
+from motionlab.planning.ompl.planner_params import check_params, parse_assignment
+from motionlab.scenarios.benchmark.runs import parse_config
+from motionlab.scenarios.disks.builtin import builtin_scenario
+
+
+def test_a_parameter_reaches_the_planner_and_is_recorded() -> None:
+    result = plan(builtin_scenario("empty"), "rrtconnect", 5.0, params={"range": 0.3})
+    assert result.solved
+    assert float(result.params["range"]) == pytest.approx(0.3)
+    assert set(result.params) == {"range", "intermediate_states"}
+
+
+def test_booleans_become_ompl_flags() -> None:
+    result = plan(builtin_scenario("empty"), "rrt", 5.0, params={"intermediate_states": True, "goal_bias": 0.2})
+    assert result.params["intermediate_states"] == "1" and float(result.params["goal_bias"]) == pytest.approx(0.2)
+
+
+@pytest.mark.parametrize(
+    ("planner", "params", "message"),
+    [
+        ("rrtconnect", {"rnage": 0.3}, "param rnage: rrtconnect has no parameter 'rnage'; valid: intermediate_states, range"),
+        ("prmstar", {"range": 1.0}, "param range: prmstar has no parameter 'range'; valid: none"),
+        ("rrt", {"goal_bias": 1.5}, r"param goal_bias: expected a number in \[0., 1.\], got '1.5'"),
+        ("rrt", {"range": "far"}, r"param range: expected a number in \[0., 10000.\], got 'far'"),
+        ("rrt", {"range": float("nan")}, "param range: expected a finite number"),
+        ("rrt", {"intermediate_states": 2}, "param intermediate_states: expected one of 0, 1, got '2'"),
+        ("prm", {"max_nearest_neighbors": [3]}, "param max_nearest_neighbors: expected a number, a boolean or text"),
+    ],
+)
+def test_bad_names_and_values_are_refused_naming_the_parameter(planner: str, params: dict, message: str) -> None:
+    with pytest.raises(InputError, match=message):
+        check_params(planner, params)
+    with pytest.raises(InputError, match=message):
+        plan(builtin_scenario("empty"), planner, 1.0, params=params)
+
+
+@pytest.mark.parametrize("text", ["range", "=0.3", "range=", ""])
+def test_assignments_need_a_name_and_a_value(text: str) -> None:
+    with pytest.raises(InputError, match="param: expected NAME=VALUE"):
+        parse_assignment(text)
+
+
+def test_bench_configs_carry_parameters_and_the_sampler_in_their_name() -> None:
+    config = parse_config("rrtconnect[range=0.3,sampler=reuse,keep=0.75,local=0.2,scale=0.05]+shortcut")
+    assert config.planner == "rrtconnect" and config.shortcut
+    options = config.options()
+    assert (options.sampler, options.reuse_keep, options.reuse_local, options.reuse_scale) == ("reuse", 0.75, 0.2, 0.05)
+    assert config.params == (("range", "0.3"),)
+    assert config.name == "rrtconnect[range=0.3,sampler=reuse,keep=0.75,local=0.2,scale=0.05]+shortcut"
+    with pytest.raises(InputError, match="sampler: expected one of uniform, free, reuse"):
+        parse_config("rrt[sampler=gaussian]")
+    with pytest.raises(InputError, match=r"reuse_keep: expected a number in \[0, 1\)"):
+        parse_config("rrt[sampler=reuse,keep=1.5]")
+    with pytest.raises(InputError, match="param rang: rrt has no parameter"):
+        parse_config("rrt[rang=1]")
