@@ -16,6 +16,10 @@ import importlib
 from importlib.metadata import PackageNotFoundError, version
 from typing import TYPE_CHECKING, Any
 
+from motionlab.planning.ompl import guard_ompl_imports
+
+guard_ompl_imports()  # a later `import ompl` by the user is then safe; one before motionlab is refused here
+
 try:
     __version__ = version("motionlab")
 except PackageNotFoundError:  # imported from a source tree that was never installed
@@ -28,6 +32,9 @@ _EXPORTS = {
     "PlanResult": "motionlab.planning.result",
     "PLANNERS": "motionlab.planning.ompl.planners",
     "solve": "motionlab.planning.ompl.solve",
+    "plan_isolated": "motionlab.scenarios.problems.isolated",
+    "register_planner": "motionlab.planning.ompl.planners",
+    "CSpace": "motionlab.planning.cspace.protocol",
     # scenarios
     "Scenario": "motionlab.planning.problem",
     "builtin_scenario": "motionlab.scenarios.disks.builtin",
@@ -55,7 +62,9 @@ __all__ = sorted([*_EXPORTS, "__version__"])
 if TYPE_CHECKING:
     from motionlab.geometry.errors import InputError, MotionlabError, PlanningError, ScenarioError, SeedError, UnknownPlannerError
     from motionlab.planning.ompl.options import PlanOptions
-    from motionlab.planning.ompl.planners import PLANNERS
+    from motionlab.planning.cspace.protocol import CSpace
+    from motionlab.planning.ompl.planners import PLANNERS, register_planner
+    from motionlab.scenarios.problems.isolated import plan_isolated
     from motionlab.planning.ompl.solve import solve
     from motionlab.planning.problem import Scenario
     from motionlab.planning.result import PlanResult

@@ -28,9 +28,11 @@ Seeds and determinism
 ---------------------
 OMPL seeds its random generators once per process: ``ompl.util.RNG.setSeed``
 only takes effect before the first sampler is created. ``solve`` therefore
-seeds OMPL the first time it is called in a process and refuses a different
-seed later (``SeedError``). Run each seeded plan in a fresh process, as the CLI
-and the benchmark runner (``motionlab bench``) do. The batch free-space
+seeds OMPL for the first seeded plan of a process and refuses every later
+seeded plan (``SeedError``), the same seed included, since OMPL's generators
+have moved on and the result would differ from a fresh process's. Run each
+seeded plan in a fresh process: ``plan_isolated`` does so from Python, and
+the CLI and the benchmark runner (``motionlab bench``) do so too. The batch free-space
 sampler draws from a ``numpy.random.Generator`` seeded with the same seed.
 
 Given a seed and a check budget, every planner except PRM and PRM* makes the
@@ -64,6 +66,7 @@ from motionlab.planning.ompl.options import PlanOptions
 from motionlab.planning.ompl.planner_params import ParamValue, effective_params
 from motionlab.planning.ompl.planners import PlannerSpec, planner_spec
 from motionlab.planning.ompl.progress import BestCostWatch
+from motionlab.planning.ompl.python_planners import GOAL_TOLERANCE, PlanningProblem, run_python_planner
 from motionlab.planning.ompl.python_overrides import detach_python_overrides
 from motionlab.planning.ompl.spaces import OmplSpace
 from motionlab.planning.ompl.state_memory import StateMemory
@@ -80,16 +83,22 @@ _process_seed: list[int] = []
 
 
 def _seed_ompl_once(seed: int | None) -> None:
+    """Seed OMPL for the first seeded plan of the process; refuse any later seeded plan.
+
+    OMPL seeds its generators once per process and they advance with every
+    plan, so a second plan with any seed, the same one included, would not
+    repeat what that seed gave in a fresh process.
+    """
     if seed is None:
         return
-    if not _process_seed:
-        ou.RNG.setSeed(seed)
-        _process_seed.append(seed)
-    elif _process_seed[0] != seed:
+    if _process_seed:
         raise SeedError(
-            f"seed: OMPL was seeded with {_process_seed[0]} in this process and cannot be reseeded to {seed}; "
-            "run each seeded plan in a fresh process, as `motionlab plan` and `motionlab bench` do"
+            f"seed: this process already ran a plan seeded with {_process_seed[0]}, and OMPL's generators cannot be "
+            f"reseeded, so seed {seed} would not give what it gives in a fresh process; use plan_isolated, "
+            "or run each seeded plan in a fresh process, as `motionlab plan` and `motionlab bench` do"
         )
+    ou.RNG.setSeed(seed)
+    _process_seed.append(seed)
 
 
 def validate_budget(time_limit: float, seed: int | None) -> None:
@@ -161,9 +170,15 @@ class _Setup:
         # cost threshold, stop at the first solution, for the non-star planners); the
         # star planners are stopped at their first solution by the monitors in solve.
         self.planner = spec.create(self.si, params)
-        self.planner.setProblemDefinition(self.pdef)
-        self.planner.setup()
-        self.params = effective_params(self.planner)
+        self.is_python = not isinstance(self.planner, ob.Planner)
+        self.params: dict[str, str] = {}
+        if not self.is_python:
+            self.planner.setProblemDefinition(self.pdef)
+            try:
+                self.planner.setup()
+            except RuntimeError as error:  # OMPL refuses the space (e.g. an informed sampler on a compound space)
+                raise InputError(f"planner: {spec.name} cannot plan in this C-space; OMPL says: {error}") from None
+            self.params = effective_params(self.planner)
         self._warm_up(start, self.sampler != "uniform")
         if spec.roadmap_phases:
             self._add_every_goal()
@@ -211,8 +226,18 @@ class _Setup:
         self.pdef.clearSolutionPaths()
         self.checks.buffers.counts[:] = 0
 
+    def ompl_path(self, path: Array) -> og.PathGeometric:
+        """``path`` (k, d) as an OMPL path on this space (for OMPL's simplifier)."""
+        geometric = og.PathGeometric(self.si)
+        for q in path:
+            state = self._state(q)
+            geometric.append(state())  # copies the state
+        return geometric
+
     def graph(self, record: bool) -> tuple[int, int, PlannerGraph | None]:
         """Roadmap or tree size, and the graph itself with its edges checked when ``record``."""
+        if self.is_python:
+            return 0, 0, None
         data = ob.PlannerData(self.si)
         self.planner.getPlannerData(data)
         n = data.numVertices()
@@ -246,16 +271,32 @@ class _Paths:
     collision: Collision | None
 
 
-def _returned_paths(setup: _Setup, planner: str, shortcut: bool, options: PlanOptions, time_limit: float) -> _Paths:
+def _ompl_solution(setup: _Setup) -> tuple[og.PathGeometric | None, bool]:
+    """The OMPL planner's path, and whether it reaches the goal."""
+    solution = setup.pdef.getSolutionPath() if setup.pdef.hasSolution() else None
+    return solution, bool(setup.pdef.hasExactSolution()) and solution is not None
+
+
+def _python_solution(setup: _Setup, path: Array | None) -> tuple[og.PathGeometric | None, bool]:
+    """A Python planner's path as an OMPL path, and whether it runs from the start to a goal."""
+    if path is None:
+        return None, False
+    reaches = bool(np.allclose(path[0], setup.start, rtol=0.0, atol=GOAL_TOLERANCE)) and bool(
+        np.any(np.all(np.abs(setup.goals - path[-1]) <= GOAL_TOLERANCE, axis=1))
+    )
+    return setup.ompl_path(path), reaches
+
+
+def _returned_paths(
+    setup: _Setup, planner: str, solution: og.PathGeometric | None, exact: bool, shortcut: bool, options: PlanOptions, time_limit: float
+) -> _Paths:
     """The planner's path checked exactly, then shortcut (within ``time_limit``) and re-checked when asked for."""
     empty = np.zeros((0, setup.space.dimension))
-    solution = setup.pdef.getSolutionPath() if setup.pdef.hasSolution() else None
-    exact = bool(setup.pdef.hasExactSolution()) and solution is not None
     if solution is None or not (exact or options.allow_approximate):
         return _Paths(False, False, empty, empty, False, 0.0, empty, None)
     raw = setup.path_array(solution)
     collision = first_collision(setup.cspace, raw)
-    if collision is not None and options.motion_check == "exact":
+    if collision is not None and options.motion_check == "exact" and not setup.is_python:
         raise PlanningError(f"{planner} returned a path that fails the exact check it was planned with: {collision.what}")
     path, simplify_s = raw, 0.0
     if shortcut:
@@ -270,7 +311,7 @@ def _returned_paths(setup: _Setup, planner: str, shortcut: bool, options: PlanOp
         else:
             logger.warning("%s: shortcut path failed exact re-verification; keeping the raw path", planner)
     if collision is not None:
-        logger.warning("%s: the path collides between discretely checked states (%s); not solved", planner, collision.what)
+        logger.warning("%s: the path fails the exact check (%s); not solved", planner, collision.what)
         return _Paths(False, exact, raw, empty, False, simplify_s, path, collision)
     return _Paths(True, exact, raw, path, True, simplify_s, empty, None)
 
@@ -388,13 +429,30 @@ def solve(
     _seed_ompl_once(seed)
     setup = _Setup(full, q_start, q_goal, spec, options, seed, params or {})
     clock_start = time.perf_counter()
+    setup_s = clock_start - setup_start
+    if setup.is_python:
+        return _solve_python(setup, planner, float(time_limit), seed, shortcut, options, name, setup_s)
     connectivity, watch = _monitors(setup, options, clock_start)
     one_call = setup.stops_at_first or options.iterations is not None or (watch is not None and setup.sampler != "uniform")
-    setup_s = clock_start - setup_start
     record = timed_solve(setup.planner, setup.pdef, setup.stopper, float(time_limit), one_call, options.progress_interval)
     setup.stopper.reraise()
-    paths = _returned_paths(setup, planner, shortcut, options, float(time_limit))
+    solution, exact = _ompl_solution(setup)
+    paths = _returned_paths(setup, planner, solution, exact, shortcut, options, float(time_limit))
     return _measured(setup, paths, _with_monitors(record, connectivity, watch), planner, name, seed, setup_s, options)
+
+
+def _solve_python(
+    setup: _Setup, planner: str, time_limit: float, seed: int | None, shortcut: bool, options: PlanOptions, name: str, setup_s: float
+) -> PlanResult:
+    """Run a registered Python planner on the C-space's counted hooks and measure it like an OMPL one."""
+    problem = PlanningProblem(setup.cspace, setup.start, setup.goals, np.random.default_rng(seed), time_limit, options.iterations)
+    path, took = run_python_planner(setup.planner, problem, planner)
+    solution, exact = _python_solution(setup, path)
+    paths = _returned_paths(setup, planner, solution, exact, shortcut, options, time_limit)
+    first = (took, setup.cspace.path_length(paths.raw)) if paths.solved else None
+    record = SolveRecord(paths.solved, took, first, () if first is None else (first,))
+    setup.checks.buffers.counts[0], setup.checks.buffers.counts[1] = problem.state_checks, problem.edge_checks
+    return _measured(setup, paths, record, planner, name, seed, setup_s, options)
 
 
 def _endpoint(q: object, field: str, cspace: FullCSpace) -> Array:

@@ -1,9 +1,10 @@
-"""``plan``: solve a scenario with a registered OMPL planner, the entry point of users and the CLI.
+"""``plan``: solve a scenario, or any C-space, with a registered planner; the entry point of users and the CLI.
 
-``plan`` resolves the scenario's robot kind through the registry
+For a scenario, ``plan`` resolves its robot kind through the registry
 (``robot_kinds``), builds its C-space (checking the start and goal), and
 hands the C-space to the OMPL-level ``motionlab.planning.ompl.solve.solve``,
-which knows nothing of robots. Seeds and determinism are explained there.
+which knows nothing of robots. A user's C-space goes to ``solve`` directly.
+Seeds and determinism are explained there.
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.types import Array
 from motionlab.planning.cspace.protocol import CSpace
 from motionlab.planning.ompl.options import PlanOptions, StateChecker
 from motionlab.planning.ompl.planner_params import ParamValue
@@ -41,52 +43,69 @@ def scenario_cspace(scenario: Scenario, state_checker: StateChecker = "compiled"
 
 
 def plan(
-    scenario: Scenario,
+    problem: Scenario | CSpace,
     planner: str = "rrtconnect",
     time_limit: float = 5.0,
     seed: int | None = None,
     shortcut: bool = False,
     options: PlanOptions = PlanOptions(),
     params: Mapping[str, ParamValue] | None = None,
+    *,
+    start: Array | None = None,
+    goal: Array | None = None,
 ) -> PlanResult:
-    """Plan a collision-free path for ``scenario`` with the registered ``planner``.
+    """Plan a collision-free path for a scenario, or in any C-space from ``start`` to ``goal``.
 
     Parameters
     ----------
-    scenario
-        The problem; its start and goal must be valid.
+    problem
+        A ``Scenario`` (its start and goal must be valid), or any object with
+        the ``CSpace`` members (``motionlab.planning.cspace.protocol``), with
+        ``start`` and ``goal`` given.
     planner
-        A name from ``motionlab.planning.PLANNERS``.
+        A name from ``motionlab.PLANNERS``, one added with ``register_planner``,
+        or an OMPL geometric planner class such as ``"RRTstar"``.
     time_limit
-        Budget in seconds. Feasible planners stop at their first solution;
-        optimizing planners (``prmstar``, ``lazyprmstar``) use the whole budget.
+        Budget in seconds, set-up excluded. Feasible planners stop at their
+        first solution; optimizing planners (``prmstar``, ``lazyprmstar``) use
+        the whole budget unless ``options.stop_at_first_solution``.
     seed
-        Seeds OMPL and the free-space sampler (see ``motionlab.planning.ompl.solve``).
+        Seeds OMPL and the samplers: the first seeded plan of a process only
+        (see ``motionlab.planning.ompl.solve``; ``plan_isolated`` runs one in a fresh process).
     shortcut
-        Simplify the path with OMPL's ``PathSimplifier.simplifyMax`` and re-verify
-        it exactly; an unverifiable simplification is discarded (logged).
+        Simplify the path with OMPL's ``PathSimplifier`` and re-verify it
+        exactly; an unverifiable simplification is discarded (logged).
     options
         Motion checking, sampling, recording and check-budget options.
     params
         OMPL parameters of the planner by name, e.g. ``{"range": 0.3}``;
         an unknown name is an error listing the planner's parameters.
+    start, goal
+        (d,) configurations, for a C-space ``problem`` only.
 
     Returns
     -------
     PlanResult
-        The path (empty when no exact solution was found) and its metrics.
+        The verified path (empty when none was found) and its metrics.
 
     Raises
     ------
     InputError
-        Bad budget, seed or options, an unknown planner (``UnknownPlannerError``),
-        or an invalid start/goal (``ScenarioError``, the message says what collides).
+        Bad budget, seed, options or parameters, an unknown planner
+        (``UnknownPlannerError``), a missing or extra start/goal, or an
+        invalid start/goal (``ScenarioError``, the message says what collides).
     SeedError
-        A different seed than the one this process's OMPL was seeded with.
+        A second seeded plan in this process.
     Exception
         Whatever a C-space callback raised during the solve, re-raised here.
     """
     planner_spec(planner)
     validate_budget(time_limit, seed)
-    cspace = scenario_cspace(scenario, options.state_checker)
-    return solve(cspace, scenario.start, scenario.goal, planner, time_limit, seed, shortcut, options, name=scenario.name, params=params)
+    if isinstance(problem, Scenario):
+        if start is not None or goal is not None:
+            raise InputError("start, goal: a scenario has its own start and goal; pass them only with a C-space")
+        cspace = scenario_cspace(problem, options.state_checker)
+        return solve(cspace, problem.start, problem.goal, planner, time_limit, seed, shortcut, options, name=problem.name, params=params)
+    if start is None or goal is None:
+        raise InputError("start, goal: planning in a C-space needs both start= and goal= configurations")
+    return solve(problem, start, goal, planner, time_limit, seed, shortcut, options, name=type(problem).__name__, params=params)

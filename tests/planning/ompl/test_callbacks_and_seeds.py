@@ -100,17 +100,22 @@ def test_different_seeds_give_different_paths() -> None:
     assert outputs[0] != outputs[1]
 
 
-def test_a_second_seed_in_one_process_is_refused() -> None:
+def test_any_second_seeded_plan_in_one_process_is_refused_rather_than_silently_different() -> None:
+    """OMPL's generators move on after a plan: the same seed again would not repeat the first result."""
     completed = _run(
         "from motionlab import plan, SeedError\n"
         "from motionlab.scenarios.disks.builtin import builtin_scenario\n"
         "s = builtin_scenario('empty')\n"
         "plan(s, 'rrtconnect', 5.0, seed=1)\n"
-        "plan(s, 'rrtconnect', 5.0, seed=1)\n"
-        "try:\n"
-        "    plan(s, 'rrtconnect', 5.0, seed=2)\n"
-        "except SeedError as e:\n"
-        "    print('refused:', e)\n"
+        "for seed in (1, 2):\n"
+        "    try:\n"
+        "        plan(s, 'rrtconnect', 5.0, seed=seed)\n"
+        "    except SeedError as e:\n"
+        "        print('refused', seed, e)\n"
+        "print('unseeded', plan(s, 'rrtconnect', 5.0).solved)\n"
     )
     assert completed.returncode == 0, completed.stderr
-    assert "refused: seed: OMPL was seeded with 1" in completed.stdout
+    lines = completed.stdout.splitlines()
+    assert lines[0].startswith("refused 1 seed: this process already ran a plan seeded with 1")
+    assert lines[1].startswith("refused 2 seed: this process already ran a plan seeded with 1")
+    assert lines[2] == "unseeded True"

@@ -1,0 +1,121 @@
+"""Klampt both ways. Oracles: motionlab's exact disk checks, python-fcl at dense samples, and Klampt's own feasible."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+klampt = pytest.importorskip("klampt")
+
+from klampt.plan.cspace import CSpace, MotionPlan  # noqa: E402
+
+from motionlab import PlanOptions, plan  # noqa: E402
+from motionlab.geometry.errors import InputError  # noqa: E402
+from motionlab.planning.interop.klampt import KLAMPT_PLANNERS, from_klampt, klampt_solve, to_klampt  # noqa: E402
+from motionlab.scenarios.disks.builtin import RADII, builtin_scenario  # noqa: E402
+from motionlab.scenarios.problems.robot_kinds import cspace_for  # noqa: E402
+from tests.planning.ompl.test_plan import verify_with_fcl  # noqa: E402
+
+
+class CourseDisks(CSpace):
+    """The course's pattern: four disks in the unit square around a central disk, in pure Python, no visible()."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.radii = RADII
+        self.setBounds([(r, 1.0 - r) for r in RADII for _ in range(2)])
+        self.eps = 0.002
+
+    def feasible(self, q: list[float]) -> bool:
+        centres = np.asarray(q).reshape(4, 2)
+        if any(np.hypot(*(c - 0.5)) < 0.25 + r for c, r in zip(centres, self.radii)):
+            return False
+        for i in range(4):
+            for j in range(i + 1, 4):
+                if np.hypot(*(centres[i] - centres[j])) < self.radii[i] + self.radii[j]:
+                    return False
+        return all(self.bound[k][0] <= x <= self.bound[k][1] for k, x in enumerate(q))
+
+
+def test_a_course_style_klampt_cspace_plans_with_ompl_through_motionlab() -> None:
+    scenario = builtin_scenario("big_circle")  # the same disks, circle and corners
+    space = from_klampt(CourseDisks())
+    result = plan(space, "rrtconnect", 30.0, start=scenario.start, goal=scenario.goal)
+    assert result.solved and result.verified
+    exact = cspace_for(scenario)
+    assert all(exact.is_motion_valid(a, b) for a, b in zip(result.path[:-1], result.path[1:]))
+    verify_with_fcl(scenario, result.path)
+
+
+def test_a_users_visible_is_the_edge_check_when_given() -> None:
+    class WithVisible(CourseDisks):
+        calls = 0
+
+        def visible(self, a: list[float], b: list[float]) -> bool:
+            type(self).calls += 1
+            return all(self.feasible(np.asarray(a) + t * (np.asarray(b) - np.asarray(a))) for t in np.linspace(0, 1, 50))
+
+    space = from_klampt(WithVisible())
+    scenario = builtin_scenario("big_circle")
+    assert space.is_motion_valid(scenario.start, scenario.start)
+    assert WithVisible.calls == 1
+
+
+def test_a_motionlab_scenario_plans_with_klampts_own_motion_plan() -> None:
+    scenario = builtin_scenario("narrow_passage")
+    cspace = cspace_for(scenario)
+    space = to_klampt(cspace, np.random.default_rng(4))
+    MotionPlan.setOptions(type="rrt", bidirectional=1, shortcut=0, restart=0)
+    motion_plan = MotionPlan(space)
+    try:
+        motion_plan.setEndpoints(scenario.start.tolist(), scenario.goal.tolist())
+        path = []
+        for _ in range(2000):
+            motion_plan.planMore(20)
+            path = motion_plan.getPath()
+            if path:
+                break
+    finally:
+        motion_plan.close()
+        space.close()
+    assert path, "Klampt found no path"
+    path = np.asarray(path)
+    np.testing.assert_allclose(path[0], scenario.start)
+    np.testing.assert_allclose(path[-1], scenario.goal)
+    verify_with_fcl(scenario, path)
+    assert space.counts.edge_checks > 0  # Klampt called motionlab's exact edge check
+
+
+@pytest.mark.parametrize("planner", sorted(KLAMPT_PLANNERS))
+def test_every_klampt_planner_returns_a_verified_path_under_motionlabs_budget(planner: str) -> None:
+    scenario = builtin_scenario("empty")
+    result = klampt_solve(cspace_for(scenario), scenario.start, scenario.goal, planner, 3.0, seed=2, name="empty")
+    assert result.solved and result.verified and result.planner == planner
+    np.testing.assert_allclose(result.path[0], scenario.start)
+    np.testing.assert_allclose(result.path[-1], scenario.goal)
+    verify_with_fcl(scenario, result.path)
+    assert result.time_to_first_solution_s <= result.total_time_s
+    assert result.optimizing == KLAMPT_PLANNERS[planner].optimizing
+
+
+def test_klampt_finds_nothing_where_nothing_exists() -> None:
+    scenario = builtin_scenario("barrier")
+    result = klampt_solve(cspace_for(scenario), scenario.start, scenario.goal, "klampt:rrt", 1.0, seed=1)
+    assert not result.solved and result.path.shape == (0, 8)
+
+
+def test_bad_klampt_inputs_are_named() -> None:
+    scenario = builtin_scenario("empty")
+    with pytest.raises(InputError, match="planner: unknown Klampt planner 'klampt:sbl'"):
+        klampt_solve(cspace_for(scenario), scenario.start, scenario.goal, "klampt:sbl", 1.0)
+    with pytest.raises(InputError, match="space: object has no feasible"):
+        from_klampt(object())  # type: ignore[arg-type]
+
+    class NoBounds(CSpace):
+        def feasible(self, q: list[float]) -> bool:
+            return True
+
+    space = NoBounds()
+    space.bound = "everywhere"
+    with pytest.raises(InputError, match="space.bound: expected a list of \\(low, high\\) pairs"):
+        from_klampt(space)

@@ -1,0 +1,195 @@
+"""The planner registry: OMPL classes by name, a user's Python planner, a user's C-space, import order."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from motionlab import PlanOptions, plan
+from motionlab.geometry.errors import InputError, UnknownPlannerError
+from motionlab.planning.ompl import og
+from motionlab.planning.ompl.planners import PLANNERS, planner_spec, register_planner, unregister_planner
+from motionlab.planning.ompl.python_planners import PlanningProblem
+from motionlab.scenarios.disks.builtin import builtin_scenario
+from tests.conftest import REPO_ROOT
+from tests.planning.ompl.test_plan import verify_with_fcl
+
+
+class PlainBox:
+    """A user's C-space with only the required members: a unit square with a square hole in the middle."""
+
+    low = np.array([0.0, 0.0])
+    high = np.array([1.0, 1.0])
+
+    def is_valid(self, q: np.ndarray) -> bool:
+        return not bool(np.all(np.abs(np.asarray(q) - 0.5) < 0.2))
+
+    def is_motion_valid(self, a: np.ndarray, b: np.ndarray) -> bool:
+        return all(self.is_valid(a + t * (b - a)) for t in np.linspace(0.0, 1.0, 200))
+
+    def sample(self, rng: np.random.Generator) -> np.ndarray:
+        return rng.uniform(self.low, self.high)
+
+
+class TinyRRT:
+    """A 30-line RRT on motionlab's hooks, in the style of caelan's motion-planners."""
+
+    def __init__(self, step: float = 0.1, goal_bias: float = 0.1) -> None:
+        self.step, self.goal_bias = step, goal_bias
+
+    def solve(self, problem: PlanningProblem) -> np.ndarray | None:
+        nodes, parents = [problem.start], [-1]
+        goal = problem.goals[0]
+        while not problem.done():
+            target = goal if problem.rng.random() < self.goal_bias else problem.sample()
+            near = min(range(len(nodes)), key=lambda i: problem.distance(nodes[i], target))
+            gap = problem.distance(nodes[near], target)
+            new = target if gap <= self.step else problem.interpolate(nodes[near], target, self.step / gap)
+            if not problem.is_motion_valid(nodes[near], new):
+                continue
+            nodes.append(new)
+            parents.append(near)
+            if problem.is_goal(new):
+                path, i = [], len(nodes) - 1
+                while i >= 0:
+                    path.append(nodes[i])
+                    i = parents[i]
+                return np.array(path[::-1])
+        return None
+
+
+@pytest.mark.parametrize("name", ["RRTstar", "FMT", "LBTRRT"])
+def test_any_ompl_geometric_planner_class_resolves_and_solves(name: str) -> None:
+    spec = planner_spec(name)
+    assert spec.ompl_name == name
+    scenario = builtin_scenario("empty")
+    result = plan(scenario, name, 10.0, options=PlanOptions(stop_at_first_solution=True))
+    assert result.solved and result.verified
+    verify_with_fcl(scenario, result.path)
+
+
+@pytest.mark.parametrize(("name", "says"), [("BITstar", "PathLengthDirectInfSampler"), ("KPIECE1", "No projection evaluator"), ("SBL", "No projection evaluator")])
+def test_a_planner_that_cannot_plan_in_a_space_says_so_and_plans_where_it_can(name: str, says: str) -> None:
+    # informed samplers and projections exist for single real-vector spaces, not for a compound of disks
+    with pytest.raises(InputError, match=f"planner: {name} cannot plan in this C-space; OMPL says: {says}"):
+        plan(builtin_scenario("empty"), name, 1.0)
+    result = plan(PlainBox(), name, 10.0, options=PlanOptions(stop_at_first_solution=True), start=np.array([0.1, 0.1]), goal=np.array([0.9, 0.9]))
+    assert result.solved and result.verified
+
+
+def test_whether_a_class_optimizes_comes_from_ompls_own_planner_specs() -> None:
+    assert planner_spec("RRTstar").optimizing and planner_spec("PRMstar").optimizing
+    assert not planner_spec("RRTConnect").optimizing and not planner_spec("EST").optimizing
+
+
+def test_ompl_class_names_take_their_own_parameters() -> None:
+    result = plan(builtin_scenario("empty"), "RRTstar", 1.0, params={"range": 0.5, "rewire_factor": 1.5})
+    assert float(result.params["rewire_factor"]) == pytest.approx(1.5)
+    with pytest.raises(InputError, match="param goal_biass: RRTstar has no parameter"):
+        plan(builtin_scenario("empty"), "RRTstar", 1.0, params={"goal_biass": 0.1})
+
+
+def test_a_registered_python_planner_gets_the_same_result_type_and_verification() -> None:
+    register_planner("tiny_rrt", lambda si: TinyRRT(), citation="LaValle 1998")
+    try:
+        assert "tiny_rrt" in PLANNERS
+        start, goal = np.array([0.1, 0.1]), np.array([0.9, 0.9])
+        result = plan(PlainBox(), "tiny_rrt", 5.0, seed=None, start=start, goal=goal)
+        assert result.solved and result.verified and result.planner == "tiny_rrt"
+        np.testing.assert_array_equal(result.path[0], start)
+        np.testing.assert_array_equal(result.path[-1], goal)
+        dense = [a + t * (b - a) for a, b in zip(result.path[:-1], result.path[1:]) for t in np.linspace(0, 1, 400)]
+        assert all(PlainBox().is_valid(q) for q in dense)  # independent dense check
+        assert result.edge_checks > 0 and result.length == pytest.approx(np.linalg.norm(np.diff(result.path, axis=0), axis=1).sum())
+    finally:
+        unregister_planner("tiny_rrt")
+    assert "tiny_rrt" not in PLANNERS
+
+
+def test_a_python_planner_that_returns_a_colliding_path_is_not_solved() -> None:
+    class Straight:
+        def solve(self, problem: PlanningProblem) -> np.ndarray:
+            return np.array([problem.start, problem.goals[0]])  # straight through the hole
+
+    register_planner("straight_line", lambda si: Straight())
+    try:
+        result = plan(PlainBox(), "straight_line", 1.0, start=np.array([0.1, 0.5]), goal=np.array([0.9, 0.5]))
+        assert not result.solved and not result.verified and result.first_collision is not None
+        assert result.first_collision.fraction == pytest.approx(0.25, abs=1e-6)  # enters |x - 0.5| < 0.2 at x = 0.3
+    finally:
+        unregister_planner("straight_line")
+
+
+def test_a_users_plain_cspace_plans_with_ompl_planners() -> None:
+    for planner in ("rrtconnect", "prm", "lazyprmstar"):
+        result = plan(PlainBox(), planner, 10.0, options=PlanOptions(stop_at_first_solution=True), start=np.array([0.1, 0.1]), goal=np.array([0.9, 0.9]))
+        assert result.solved and result.verified
+        dense = [a + t * (b - a) for a, b in zip(result.path[:-1], result.path[1:]) for t in np.linspace(0, 1, 400)]
+        assert all(PlainBox().is_valid(q) for q in dense)
+
+
+def test_a_registered_ompl_factory_is_used_with_its_own_settings() -> None:
+    register_planner("rrt_short_steps", lambda si: _short_rrt(si))
+    try:
+        result = plan(builtin_scenario("empty"), "rrt_short_steps", 10.0)
+        assert result.solved and float(result.params["range"]) == pytest.approx(0.05)
+    finally:
+        unregister_planner("rrt_short_steps")
+
+
+def _short_rrt(si: object) -> object:
+    planner = og.RRT(si)
+    planner.setRange(0.05)
+    return planner
+
+
+@pytest.mark.parametrize(
+    ("call", "error", "message"),
+    [
+        (lambda: register_planner("prm", lambda si: None), InputError, "already registered"),
+        (lambda: register_planner("bad name", lambda si: None), InputError, "expected a planner name"),
+        (lambda: register_planner("fine", 3), InputError, "expected a callable factory"),
+        (lambda: unregister_planner("rrt"), InputError, "not a planner added with register_planner"),
+        (lambda: planner_spec("NotAPlanner"), UnknownPlannerError, "or an OMPL geometric planner class"),
+        (lambda: plan(PlainBox(), "rrt", 1.0), InputError, "needs both start= and goal="),
+        (lambda: plan(object(), "rrt", 1.0, start=[0, 0], goal=[1, 1]), InputError, "cspace: object lacks low, high"),
+    ],
+)
+def test_registry_and_cspace_misuse_is_refused_clearly(call, error, message) -> None:
+    with pytest.raises(error, match=message):
+        call()
+
+
+def _exit(code: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=REPO_ROOT)
+
+
+def test_importing_ompl_after_motionlab_is_safe_at_exit() -> None:
+    completed = _exit(
+        "import motionlab\n"
+        "from ompl import base as ob, geometric as og\n"
+        "from motionlab import builtin_scenario, plan\n"
+        "assert ob.RealVectorStateSpace(2).getDimension() == 2\n"
+        "print(plan(builtin_scenario('empty'), 'rrtconnect', 2.0).solved)\n"
+    )
+    assert completed.returncode == 0, completed.stderr
+    assert completed.stdout.strip() == "True"
+
+
+def test_importing_ompl_before_motionlab_is_refused_with_what_to_do() -> None:
+    completed = _exit("import ompl.base\nimport motionlab\n")
+    assert "Import motionlab first" in completed.stderr and "ImportError" in completed.stderr
+
+
+def test_the_public_ompl_handle_is_the_safe_one() -> None:
+    completed = _exit(
+        "from motionlab.planning.ompl import ob, og, ou\n"
+        "import ompl.base\n"
+        "assert ob is ompl.base\n"
+        "print(og.RRTConnect(ob.SpaceInformation(ob.RealVectorStateSpace(3))).getName())\n"
+    )
+    assert completed.returncode == 0, completed.stderr
+    assert completed.stdout.strip() == "RRTConnect"
