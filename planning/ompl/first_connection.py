@@ -52,6 +52,10 @@ class RoadmapConnectivity:
             self._parent[goal.tobytes()] = _GOAL
         self.connected_at: float | None = None
         """Seconds after ``clock_start`` when start and a goal first shared a component, or None."""
+        self.edges_seen = 0
+        """Valid edges recorded so far."""
+        self.edges_at_connection: int | None = None
+        """``edges_seen`` when start and a goal first connected, or None."""
 
     def _find(self, key: bytes) -> bytes:
         parent = self._parent
@@ -64,10 +68,12 @@ class RoadmapConnectivity:
 
     def add_edge(self, qa: Array, qb: Array) -> bool:
         """Record a valid edge between configurations ``qa`` and ``qb``; True the first time start and a goal connect."""
+        self.edges_seen += 1
         root_a, root_b = self._find(qa.tobytes()), self._find(qb.tobytes())
         if root_a != root_b:
             self._parent[root_a] = root_b
         if self.connected_at is None and self._find(self._start) == self._find(_GOAL):
             self.connected_at = time.perf_counter() - self._clock_start
+            self.edges_at_connection = self.edges_seen
             return True
         return False

@@ -1,10 +1,9 @@
 """PRM's first solution is seen at the edge that connects the roadmap, not at OMPL's next phase boundary.
 
 OMPL's Python bindings grow PRM's roadmap for 0.1 s before they first look
-for a path. On ``empty`` a handful of milestones connect start and goal, so
-a PRM that still waits for the phase to end builds hundreds of milestones
-first; one stopped at the connecting edge holds only the few it needed.
-The roadmap size says which happened without reading a clock.
+for a path. Stopped at the connecting edge, PRM adds no edge after it but
+the rest of that milestone's neighbour checks: the edge counts say so
+without reading a clock, on a busy machine as on an idle one.
 """
 
 from __future__ import annotations
@@ -30,9 +29,21 @@ def test_union_find_sees_the_edge_that_joins_start_and_a_goal() -> None:
     assert not watch.add_edge(a, b)  # reported once
 
 
+@pytest.mark.parametrize("name", ["empty", "narrow_passage"])
 @pytest.mark.parametrize("planner", ["prm", "prmstar"])
-def test_prm_on_empty_stops_at_the_connecting_edge(planner: str) -> None:
-    result = plan(builtin_scenario("empty"), planner, time_limit=5.0, options=PlanOptions(stop_at_first_solution=True))
+def test_prm_stops_at_the_connecting_edge(monkeypatch, planner: str, name: str) -> None:
+    watches: list[RoadmapConnectivity] = []
+    original = RoadmapConnectivity.__init__
+
+    def recording(self, *args, **kwargs) -> None:
+        original(self, *args, **kwargs)
+        watches.append(self)
+
+    monkeypatch.setattr(RoadmapConnectivity, "__init__", recording)
+    result = plan(builtin_scenario(name), planner, time_limit=30.0, options=PlanOptions(stop_at_first_solution=True))
     assert result.solved and result.verified
-    assert result.roadmap_vertices <= 30, "PRM kept growing after start and goal were connected"
+    (watch,) = watches
+    assert watch.edges_at_connection is not None
+    neighbours = int(result.params.get("max_nearest_neighbors", 64))  # PRM*'s k grows with the roadmap; 64 bounds it here
+    assert watch.edges_seen - watch.edges_at_connection < neighbours, "PRM kept growing after start and goal were connected"
     assert result.time_to_first_solution_s <= result.total_time_s

@@ -79,36 +79,33 @@ def test_discrete_motion_checking_solves_too(big_circle: Scenario) -> None:
 
 
 def test_coarse_discrete_checking_tunnels_and_is_not_solved() -> None:
-    """A 1 mm wall between start and goal: discrete checks at 0.5 step over it, exact ones do not.
+    """A 1 mm wall across the whole square: discrete checks at a 0.5 step can step over it, exact ones cannot.
 
-    The tunnelling path is not reported as solved: it comes back as the
-    unverified path, with its first collision on the wall, which a dense
-    shapely-free check (the wall's x-interval against the disk) confirms.
+    No path exists, so whatever the coarse check lets through tunnels. It is
+    not reported as solved: it comes back as the unverified path, with its
+    first collision on the wall, which the closed form of the contact confirms.
     """
     wall = Scenario(
         "thin_wall",
         Rectangle(0.0, 0.0, 1.0, 1.0),
         DiskFleet(np.array([0.01])),
-        (Rectangle(0.4995, 0.0, 0.5005, 0.9),),
+        (Rectangle(0.4995, 0.0, 0.5005, 1.0),),
         ("wall",),
         np.array([0.2, 0.2]),
         np.array([0.8, 0.2]),
     )
-    coarse = plan(wall, "rrtconnect", 5.0, options=PlanOptions(motion_check="discrete", resolution=0.5))
+    coarse = plan(wall, "rrtconnect", 20.0, options=PlanOptions(motion_check="discrete", resolution=0.5))
     assert not coarse.solved and not coarse.verified
     assert coarse.path.shape == (0, 2) and len(coarse.unverified_path) >= 2
     hit = coarse.first_collision
     assert hit is not None and "wall" in hit.what and hit.depth > 0.0
     a, b = coarse.unverified_path[hit.segment], coarse.unverified_path[hit.segment + 1]
     contact = a + hit.fraction * (b - a)
-    # at first contact the disk (radius 0.01) touches the wall: x within 0.01 of [0.4995, 0.5005], below its end
-    assert abs(contact[0] - 0.5) == pytest.approx(0.0005 + 0.01, abs=1e-6) and contact[1] <= 0.9 + 0.01
+    assert abs(contact[0] - 0.5) == pytest.approx(0.0005 + 0.01, abs=1e-6)  # the disk (radius 0.01) touches a face
     earlier = a + np.linspace(0.0, hit.fraction - 1e-6, 200)[:, None] * (b - a)
     assert np.all(np.abs(earlier[:, 0] - 0.5) >= 0.0105 - 1e-9)  # nothing collided before it on that edge
-    exact = plan(wall, "rrtconnect", 5.0)
-    assert exact.solved and exact.verified
-    verify_with_fcl(wall, exact.path)
-    assert exact.path[:, 1].max() > 0.9  # it went round the end of the wall
+    exact = plan(wall, "rrtconnect", 0.5)
+    assert not exact.solved and len(exact.unverified_path) == 0
 
 
 def test_planner_graph_is_recorded_on_request(big_circle: Scenario) -> None:

@@ -61,7 +61,7 @@ class TinyRRT:
         return None
 
 
-@pytest.mark.parametrize("name", ["RRTstar", "FMT", "LBTRRT"])
+@pytest.mark.parametrize("name", ["RRTstar", "LBTRRT", "TRRT", "RRTsharp"])
 def test_any_ompl_geometric_planner_class_resolves_and_solves(name: str) -> None:
     spec = planner_spec(name)
     assert spec.ompl_name == name

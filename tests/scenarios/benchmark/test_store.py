@@ -24,7 +24,7 @@ def _record(key: str, solved: bool) -> RunRecord:
         first_solution_cost=2.0 if solved else nan, final_cost=2.0 if solved else nan, raw_length=2.0 if solved else nan,
         length=2.0 if solved else nan, smoothness_rad=0.5 if solved else nan, min_clearance=0.01 if solved else nan,
         waypoints=2 if solved else 0, roadmap_vertices=10, roadmap_edges=20, state_checks=30, edge_checks=40,
-        sampled_states=0, peak_rss_mb=100.0, run_memory_mb=1.5, worker_time_s=0.11,
+        sampled_states=0, optimizing=False, setup_s=0.2, params="max_nearest_neighbors=10", peak_rss_mb=100.0, run_memory_mb=1.5, worker_time_s=0.11,
         progress=((0.1, 2.0),) if solved else (), path=((0.0, 0.0), (1.0, 1.0)) if solved else (),
         scenario_json='{"name": "empty"}',
     )  # fmt: skip
