@@ -190,7 +190,7 @@ class FreeSpaceSampler(ob.StateSampler):
     With ``reuse`` (for C-spaces of several factors, such as one plane per
     disk) each draw starts from a reference configuration: the start, a goal
     or an earlier sample. Each factor keeps the reference's coordinates with
-    probability ``reuse.keep``; otherwise, with probability ``reuse.local``,
+    probability ``reuse.keep`` (at least one factor changes); otherwise, with probability ``reuse.local``,
     it moves to a Gaussian neighbour of them (standard deviation
     ``reuse.scale`` times the factor's extent), and else it takes a uniform
     free draw. Draws that are no longer free are replaced by uniform free
@@ -263,17 +263,25 @@ class FreeSpaceSampler(ob.StateSampler):
             return np.concatenate([found, uniform])
 
     def _reused(self, draws: Array, reuse: Reuse) -> Array:
-        """Draws built from references (see the class notes), the ones still free first, topped up by ``draws``."""
+        """Draws built from references and ``draws`` (see the class notes), the ones still free, topped up by fresh free draws."""
         rng = self._rng
         chosen = self._references[rng.integers(0, len(self._references), size=len(draws))]
         roll = rng.random((len(draws), self._factors))
+        all_kept = np.flatnonzero(np.all(roll < reuse.keep, axis=1))
+        roll[all_kept, rng.integers(0, self._factors, size=len(all_kept))] = 1.0  # a copy of a reference is no new sample
         keep, near = roll < reuse.keep, roll < reuse.keep + (1.0 - reuse.keep) * reuse.local
-        moved = np.clip(chosen + rng.normal(0.0, 1.0, chosen.shape) * reuse.scale * self._column_extent, self._cspace.low, self._cspace.high)
+        moved = chosen + rng.normal(0.0, 1.0, chosen.shape) * reuse.scale * self._column_extent
         columns = self._factor_of_column
+        outside = (moved < self._cspace.low) | (moved > self._cspace.high)
+        leaving = np.zeros_like(near)
+        np.logical_or.at(leaving, (slice(None), columns), outside)  # per factor: any coordinate outside the bounds
+        near &= ~leaving  # a move that leaves the bounds takes the uniform draw instead (clipping would pile samples on the walls)
         mixed = np.ascontiguousarray(np.where(keep[:, columns], chosen, np.where(near[:, columns], moved, draws)))
         free = mixed[self._cspace.state_clearance(mixed) >= 0.0]
+        _, first = np.unique(free, axis=0, return_index=True)  # two rows can meet on one pooled position and one reference
+        free = free[np.sort(first)]
         self._remember(free)
-        return np.concatenate([free, draws[: self._batch_size - len(free)]])
+        return np.concatenate([free, self._free_draws()[: self._batch_size - len(free)]])
 
     def _remember(self, samples: Array) -> None:
         """Keep up to ``REFERENCE_POOL`` references: the fixed ones, then the newest samples."""

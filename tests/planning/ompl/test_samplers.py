@@ -1,0 +1,107 @@
+"""motionlab's samplers for OMPL: every sample free (exact check), reuse really reuses, seeds repeat.
+
+Oracle: the disk fleet's exact state check, and a per-disk count of the
+coordinates that equal a reference configuration's.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from motionlab import PlanOptions, plan
+from motionlab.geometry.errors import SamplingError
+from motionlab.planning.cspace.protocol import full_cspace
+from motionlab.planning.ompl import ob
+from motionlab.planning.ompl.adapters import FreeSpaceSampler, Reuse
+from motionlab.planning.ompl.compiled_checks import SAMPLED_STATES, CheckBuffers
+from motionlab.planning.ompl.spaces import OmplSpace
+from motionlab.planning.ompl.state_memory import StateMemory
+from motionlab.planning.ompl.termination import Stopper
+from motionlab.scenarios.disks.builtin import builtin_scenario
+from motionlab.scenarios.problems.robot_kinds import cspace_for
+
+
+def _draws(reuse: Reuse | None, count: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray, object]:
+    scenario = builtin_scenario("big_circle")
+    cspace = cspace_for(scenario)
+    space = OmplSpace(cspace.topology)
+    memory = StateMemory.for_space(space)
+    buffers = CheckBuffers(space.dimension)
+    references = np.array([scenario.start, scenario.goal])
+    sampler = FreeSpaceSampler(space.space, cspace, memory, np.random.default_rng(seed), buffers, Stopper(), references, reuse)
+    handle = ob.State(space.space)
+    rows = []
+    for _ in range(count):
+        sampler.sampleUniform(handle())
+        rows.append(memory.to_array(handle()))
+    assert buffers.counts[SAMPLED_STATES] >= count
+    return np.array(rows), references, cspace
+
+
+@pytest.mark.parametrize("reuse", [None, Reuse(), Reuse(keep=0.25, local=0.5, scale=0.1)])
+def test_every_sample_is_collision_free(reuse: Reuse | None) -> None:
+    draws, _, cspace = _draws(reuse, 600)
+    assert cspace.are_valid(draws).all()
+    assert len(np.unique(draws, axis=0)) == len(draws)  # no configuration handed out twice
+
+
+def test_reuse_puts_disks_where_references_have_them() -> None:
+    draws, references, _ = _draws(Reuse(keep=0.5, local=0.0, scale=0.1), 800)
+    per_disk = draws.reshape(len(draws), -1, 2)
+    kept = np.zeros(per_disk.shape[:2], dtype=bool)
+    for reference in references.reshape(len(references), -1, 2):
+        kept |= np.all(per_disk == reference, axis=-1)
+    share = kept.mean()
+    assert 0.1 < share < 0.6  # reused from the start or goal (not the later samples counted here) at a real rate
+    plain, _, _ = _draws(None, 800)
+    plain_kept = np.zeros(plain.reshape(len(plain), -1, 2).shape[:2], dtype=bool)
+    for reference in references.reshape(len(references), -1, 2):
+        plain_kept |= np.all(plain.reshape(len(plain), -1, 2) == reference, axis=-1)
+    assert not plain_kept.any()
+
+
+def test_local_moves_stay_near_the_reference_they_came_from() -> None:
+    draws, references, _ = _draws(Reuse(keep=0.0, local=1.0, scale=0.02), 400)
+    nearest = np.min(np.linalg.norm(draws[:, None, :2] - references[None, :, :2], axis=-1), axis=1)
+    # disk 0 moved by a Gaussian of 0.02 x its extent (about 0.01) from some reference; uniform draws would be ~0.4 away
+    assert np.median(nearest) < 0.1
+
+
+def test_the_same_seed_draws_the_same_samples() -> None:
+    first, _, _ = _draws(Reuse(), 300, seed=5)
+    again, _, _ = _draws(Reuse(), 300, seed=5)
+    other, _, _ = _draws(Reuse(), 300, seed=6)
+    np.testing.assert_array_equal(first, again)
+    assert not np.array_equal(first, other)
+
+
+def test_a_cspace_that_finds_too_few_free_states_gets_uniform_draws_for_the_rest() -> None:
+    class Crowded:
+        low, high = np.array([0.0, 0.0]), np.array([1.0, 1.0])
+
+        def is_valid(self, q: np.ndarray) -> bool:
+            return bool(q[0] < 1e-3)
+
+        def is_motion_valid(self, a: np.ndarray, b: np.ndarray) -> bool:
+            return True
+
+        def sample(self, rng: np.random.Generator) -> np.ndarray:
+            return rng.uniform(self.low, self.high)
+
+    full = full_cspace(Crowded())
+    with pytest.raises(SamplingError, match="sample_free: found"):
+        full.sample_free(np.random.default_rng(0), 256)
+    space = OmplSpace(full.topology)
+    memory = StateMemory.for_space(space)
+    sampler = FreeSpaceSampler(space.space, full, memory, np.random.default_rng(0), CheckBuffers(2), Stopper(), np.zeros((0, 2)))
+    handle = ob.State(space.space)
+    sampler.sampleUniform(handle())  # no exception: the shortfall is filled with uniform draws
+    assert np.all((memory.to_array(handle()) >= 0.0) & (memory.to_array(handle()) <= 1.0))
+
+
+@pytest.mark.parametrize("sampler", ["uniform", "free", "reuse"])
+def test_every_sampler_plans_a_verified_path(sampler: str) -> None:
+    result = plan(builtin_scenario("narrow_passage"), "rrtconnect", 20.0, options=PlanOptions(sampler=sampler))
+    assert result.solved and result.verified
+    assert (result.sampled_states > 0) == (sampler != "uniform")
