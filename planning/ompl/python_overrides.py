@@ -14,8 +14,10 @@ Use it only on objects that are not subclassed in Python (their overrides are
 exactly the C++ ones). The Python object still owns the C++ object, and calls
 made from Python are unaffected.
 
-The position of ``m_self`` depends on Boost.Python's memory layout, so the
-first call self-tests the trick: it builds a ``RealVectorStateSpace`` subclass
+The position of ``m_self`` depends on Boost.Python's memory layout. It is
+looked for only inside objects that Python constructed (held by value, so
+the search never leaves the wrapper object itself), and the first call
+self-tests the trick: it builds a ``RealVectorStateSpace`` subclass
 whose Python ``distance`` counts its calls, detaches it, and checks that
 OMPL's C++ ``SpaceInformation.distance`` no longer reaches Python and returns
 the C++ distance. If anything is off, detaching is skipped (logged once) and
@@ -35,25 +37,45 @@ logger = logging.getLogger(__name__)
 HOLDER_OFFSET = 40
 """Byte offset of ``instance_holder* objects`` in a Boost.Python instance."""
 HELD_VALUE_OFFSET = 16
-"""Byte offset of the held value (or held pointer) in an instance holder."""
-SEARCH_BYTES = 4096
-"""How far into the C++ object to look for ``m_self``."""
+"""Byte offset of the held value in a value holder (a pointer holder keeps a pointer there)."""
+SEARCH_BYTES = 1024
+"""How far into the C++ object to look for ``m_self``; the wrappers measured here keep it within 400 bytes."""
+
+
+@functools.cache
+def _library_code() -> tuple[tuple[int, int], ...]:
+    """Address ranges of the file-backed, non-writable mappings of this process (shared libraries' code and constants)."""
+    ranges = []
+    with open("/proc/self/maps") as maps:
+        for line in maps:
+            fields = line.split()
+            if len(fields) >= 6 and fields[5].startswith("/") and "w" not in fields[1]:
+                start, end = (int(part, 16) for part in fields[0].split("-"))
+                ranges.append((start, end))
+    return tuple(ranges)
+
+
+def _holds_value(holder: int) -> bool:
+    """Whether the holder keeps the C++ object inline: its first word is then a vtable in a library, not a heap pointer.
+
+    Only objects that Python constructed are held by value; an object built
+    by C++ and handed to Python (a subspace, say) is held through a pointer
+    and has no ``m_self`` at all.
+    """
+    first_word = ctypes.c_void_p.from_address(holder + HELD_VALUE_OFFSET).value or 0
+    return any(start <= first_word < end for start, end in _library_code())
 
 
 def _self_slot(obj: object) -> int | None:
-    """Address of the wrapper's ``m_self``: the one pointer-sized word in the C++ object equal to ``id(obj)``."""
+    """Address of the wrapper's ``m_self``: the first word of a Python-constructed C++ object equal to ``id(obj)``."""
     owner = id(obj)
     holder = ctypes.c_void_p.from_address(owner + HOLDER_OFFSET).value
-    if not holder:
+    if not holder or not _holds_value(holder):
         return None
-    inline = holder + HELD_VALUE_OFFSET  # value holder: the object itself sits here
-    pointed = ctypes.c_void_p.from_address(inline).value  # pointer holder: its address sits here
-    for base in (inline, pointed):
-        if not base:
-            continue
-        hits = [base + offset for offset in range(0, SEARCH_BYTES, 8) if ctypes.c_void_p.from_address(base + offset).value == owner]
-        if len(hits) == 1:
-            return hits[0]
+    base = holder + HELD_VALUE_OFFSET
+    for offset in range(8, SEARCH_BYTES, 8):
+        if ctypes.c_void_p.from_address(base + offset).value == owner:
+            return base + offset
     return None
 
 
