@@ -12,7 +12,7 @@ from motionlab.scenarios.benchmark.executors import capped_jobs, make_backend, v
 from motionlab.scenarios.benchmark.outputs import write_outputs
 from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.benchmark.report import ReportInputs
-from motionlab.scenarios.benchmark.runs import build_runs, parse_config, validate_sweep
+from motionlab.scenarios.benchmark.runs import RunSpec, build_runs, parse_config, validate_sweep
 from motionlab.scenarios.benchmark.stats import ConfigSummary
 from motionlab.scenarios.benchmark.store import ResultStore
 from motionlab.scenarios.benchmark.sweep import run_sweep
@@ -66,8 +66,25 @@ def run_benchmark(
     """
     configs = [parse_config(name) for name in planners]
     validate_sweep(seeds, time_limit)
-    validate_jobs(jobs)
     specs = build_runs(list(scenarios), configs, seeds, time_limit)
+    return run_specs(specs, out, jobs, dask, show_progress, infeasible, command, wait)
+
+
+def run_specs(
+    specs: Sequence[RunSpec],
+    out: Path,
+    jobs: int = 1,
+    dask: str | None = None,
+    show_progress: bool = False,
+    infeasible: frozenset[str] = frozenset(),
+    command: str = "run_specs",
+    wait: bool = False,
+) -> tuple[list[RunRecord], list[ConfigSummary], Path]:
+    """Run prepared runs (``RunSpec``) like ``run_benchmark``: one writer per ``out``, resumable, then the outputs.
+
+    The arguments after ``specs`` and the return value are those of ``run_benchmark``.
+    """
+    validate_jobs(jobs)
     with locked_directory(out, wait=wait, option="out"):
         store = ResultStore(out)
         todo = sum(spec.key not in store.records for spec in specs)

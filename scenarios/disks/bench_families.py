@@ -17,17 +17,13 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from motionlab.scenarios.benchmark.executors import make_backend
-from motionlab.scenarios.benchmark.outputs import write_outputs
-from motionlab.scenarios.benchmark.record import RunRecord
-from motionlab.scenarios.benchmark.report import ReportInputs
+from motionlab.scenarios.benchmark.api import run_specs
 from motionlab.scenarios.benchmark.runs import FIRST_SEED, PlannerConfig, RunSpec, parse_config
 from motionlab.scenarios.benchmark.stats import ConfigSummary
-from motionlab.scenarios.benchmark.store import ResultStore
-from motionlab.scenarios.benchmark.sweep import run_sweep
 from motionlab.scenarios.disks.families import EVALUATION_SEEDS, FAMILIES, TUNING_SEEDS, family_scenario
 from motionlab.scenarios.problems.json_format import scenario_to_json
 
@@ -80,15 +76,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     configs = [parse_config(name) for name in args.planners]
     specs = family_runs(args.families, seeds, configs, args.disks, args.time)
     args.out.mkdir(parents=True, exist_ok=True)
-    backend = make_backend(args.jobs, None)
-    try:
-        records: list[RunRecord] = run_sweep(specs, ResultStore(args.out), backend)
-    finally:
-        backend.close()
-    command = "python -m motionlab.scenarios.disks.bench_families " + " ".join(argv if argv is not None else [])
+    command = "python -m motionlab.scenarios.disks.bench_families " + " ".join(argv if argv is not None else sys.argv[1:])
     infeasible = frozenset(f for f in args.families if FAMILIES[f].infeasible)
-    inputs = ReportInputs(command=command, time_limit_s=args.time, seeds=len(seeds), runs=len(records), infeasible=infeasible, extra_sections=())
-    report, summaries = write_outputs(records, specs, args.out, inputs)
+    _, summaries, report = run_specs(specs, args.out, args.jobs, show_progress=sys.stderr.isatty(), infeasible=infeasible, command=command)
     print(comparison_table(summaries))
     print(f"\nreport: {report}")
     return 0

@@ -160,3 +160,21 @@ def test_tuning_and_evaluation_seeds_are_disjoint() -> None:
 def test_bad_family_arguments_are_refused_by_name(call, message: str) -> None:
     with pytest.raises(InputError, match=message):
         call()
+
+
+def test_bench_families_runs_the_chosen_seeds_and_reports_per_family(tmp_path, capsys) -> None:
+    from motionlab.scenarios.disks import bench_families
+    from motionlab.scenarios.benchmark.store import ResultStore
+
+    out = tmp_path / "families"
+    argv = ["--seeds", "tuning", "--first", "2", "--families", "crossing-open", "crossing-corridor-infeasible",
+            "--planners", "rrtconnect", "--time", "0.5", "--jobs", "1", "--out", str(out)]
+    assert bench_families.main(argv) == 0
+    table = capsys.readouterr().out
+    records = list(ResultStore(out).records.values())
+    assert sorted(r.scenario for r in records) == ["crossing-corridor-infeasible"] * 2 + ["crossing-open"] * 2
+    assert not any(r.solved for r in records if r.scenario == "crossing-corridor-infeasible")
+    solved_open = sum(r.solved for r in records if r.scenario == "crossing-open")
+    assert f"| crossing-open | rrtconnect | {solved_open}/2 " in table
+    assert "| crossing-corridor-infeasible | rrtconnect | 0/2 (0%) | - |" in table
+    assert "bench_families --seeds tuning" in (out / "report.md").read_text()
