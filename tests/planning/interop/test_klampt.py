@@ -5,16 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-klampt = pytest.importorskip("klampt")
+from klampt.plan.cspace import CSpace, MotionPlan  # the `peers` extra; make test installs it
 
-from klampt.plan.cspace import CSpace, MotionPlan  # noqa: E402
-
-from motionlab import PlanOptions, plan  # noqa: E402
-from motionlab.geometry.errors import InputError  # noqa: E402
-from motionlab.planning.interop.klampt import KLAMPT_PLANNERS, from_klampt, klampt_solve, to_klampt  # noqa: E402
-from motionlab.scenarios.disks.builtin import RADII, builtin_scenario  # noqa: E402
-from motionlab.scenarios.problems.robot_kinds import cspace_for  # noqa: E402
-from tests.planning.ompl.test_plan import verify_with_fcl  # noqa: E402
+from motionlab import PlanOptions, plan
+from motionlab.geometry.errors import InputError
+from motionlab.planning.interop.klampt import KLAMPT_PLANNERS, from_klampt, klampt_solve, to_klampt
+from motionlab.scenarios.disks.builtin import RADII, builtin_scenario
+from motionlab.scenarios.problems.robot_kinds import cspace_for
+from tests.planning.ompl.test_plan import verify_with_fcl
 
 
 class CourseDisks(CSpace):
