@@ -104,7 +104,7 @@ def _expand_ranges(lo: IntArray, hi: IntArray) -> tuple[IntArray, IntArray]:
     return owner, lo[owner] + np.arange(int(counts.sum())) - first[owner]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class SpatialGrid:
     """A uniform grid broadphase for vehicles (see the module docstring for the bounds).
 
@@ -126,18 +126,21 @@ class SpatialGrid:
 
     circumradius: float
     inradius: float
-    spacing: float | None = None
+    spacing: float
+    """d (m), resolved at construction: never None on an instance."""
     reach: int = field(init=False)
 
-    def __post_init__(self) -> None:
-        circumradius = positive_float(self.circumradius, "grid.circumradius")
-        inradius = positive_float(self.inradius, "grid.inradius")
+    # A hand-written __init__ so that ``spacing`` may be None as an argument yet is a float on every
+    # instance (the generated one would type the attribute float | None).
+    def __init__(self, circumradius: float, inradius: float, spacing: float | None = None) -> None:
+        circumradius = positive_float(circumradius, "grid.circumradius")
+        inradius = positive_float(inradius, "grid.inradius")
         if circumradius < inradius:
             raise InputError(
                 f"grid: circumradius R = {circumradius} is smaller than inradius r = {inradius}; "
                 "a vehicle inside a circle of radius R cannot contain a disk of radius r > R"
             )
-        spacing = 2.0 * circumradius if self.spacing is None else positive_float(self.spacing, "grid.spacing (d)")
+        spacing = 2.0 * circumradius if spacing is None else positive_float(spacing, "grid.spacing (d)")
         object.__setattr__(self, "circumradius", circumradius)
         object.__setattr__(self, "inradius", inradius)
         object.__setattr__(self, "spacing", spacing)

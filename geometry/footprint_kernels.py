@@ -129,6 +129,13 @@ class _Obstacle:
     low: Array
     high: Array
 
+    def hull_hits(self, points: Array, axes: Array) -> NDArray[np.bool_]:
+        """Whether hull(points[n]) meets this obstacle, for each n: ``polygon`` if packed, else the disk."""
+        if self.polygon is not None:
+            return hulls_hit_polygon(points, axes, self.polygon)
+        assert self.center is not None, "_pack sets center for every disk"
+        return hulls_hit_disk(points, axes, self.center, self.radius)
+
 
 def _pack(shape: Shape) -> _Obstacle:
     if isinstance(shape, Disk):
@@ -181,7 +188,7 @@ class FootprintKernel:
             if len(near) == 0:
                 continue
             p, a = points[near], axes[near]
-            out[near, m] = hulls_hit_polygon(p, a, o.polygon) if o.polygon is not None else hulls_hit_disk(p, a, o.center, o.radius)
+            out[near, m] = o.hull_hits(p, a)
         return out
 
     def pose_hits(self, poses: Array) -> NDArray[np.bool_]:
@@ -224,4 +231,4 @@ class FootprintKernel:
         n = len(turns)
         flat = points.reshape(n * steps, *points.shape[2:])
         hits = self.hull_hits(flat, pair_normals(flat))
-        return hits.reshape(n, steps, -1).any(axis=1)
+        return np.any(hits.reshape(n, steps, -1), axis=1)
