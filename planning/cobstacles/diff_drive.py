@@ -61,12 +61,12 @@ class SE2CObstacles:
     @property
     def union(self) -> NDArray[np.bool_]:
         """(n_theta, n_y, n_x) poses that hit any obstacle."""
-        return self.occupied.any(axis=0)
+        return np.any(self.occupied, axis=0)
 
 
 def _samples(low: float, high: float, step: float) -> Array:
     count = int(math.floor((high - low) / step + 1e-9)) + 1
-    return low + step * np.arange(count)
+    return low + step * np.arange(count, dtype=np.float64)
 
 
 CELL_OBSTACLE_BYTES = 120

@@ -18,7 +18,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Protocol, runtime_checkable
+from typing import Any, Protocol, cast, runtime_checkable
 
 import numpy as np
 
@@ -271,7 +271,8 @@ def full_cspace(cspace: object) -> FullCSpace:
     if missing:
         raise InputError(f"cspace: {type(cspace).__name__} lacks {', '.join(missing)}; a C-space needs low, high, is_valid, is_motion_valid and sample")
     try:
-        low, high = np.asarray(cspace.low, dtype=float), np.asarray(cspace.high, dtype=float)  # type: ignore[attr-defined]
+        # getattr: ``cspace`` is any object, and the hasattr check above proved both exist.
+        low, high = np.asarray(getattr(cspace, "low"), dtype=np.float64), np.asarray(getattr(cspace, "high"), dtype=np.float64)
     except (TypeError, ValueError):
         raise InputError("cspace: low and high must be arrays of numbers") from None
     if low.ndim != 1 or low.shape != high.shape or len(low) == 0 or not (np.all(np.isfinite(low)) and np.all(np.isfinite(high))):
@@ -279,8 +280,8 @@ def full_cspace(cspace: object) -> FullCSpace:
     if not np.all(low < high):
         raise InputError(f"cspace: every low bound must be below its high bound (axis {int(np.argmin(high - low))})")
     if all(hasattr(cspace, name) for name in OPTIONAL_MEMBERS):
-        return cspace  # type: ignore[return-value]
-    return _WithDefaults(cspace)  # type: ignore[return-value]
+        return cast(FullCSpace, cspace)  # every member is present, checked by name just above
+    return _WithDefaults(cspace)
 
 
 def require_valid_endpoints(cspace: FullCSpace, name: str, start: Array, goal: Array) -> None:

@@ -109,7 +109,7 @@ def to_klampt(cspace: object, rng: np.random.Generator | None = None) -> KlamptC
     draw = np.random.default_rng() if rng is None else rng
     counts = _Counted()
 
-    class MotionlabSpace(KlamptCSpace):  # type: ignore[misc]
+    class MotionlabSpace(KlamptCSpace):
         """Klampt's view of a motionlab C-space (counts in ``self.counts``)."""
 
         def __init__(self) -> None:

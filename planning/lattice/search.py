@@ -180,7 +180,7 @@ class _Lattice:
         self.turn_cost = 0.5 * cspace.robot.wheel_base * 2.0 * math.pi / h
         i, j, k = np.meshgrid(*(np.arange(n) for n in self.shape), indexing="ij")
         self.poses = np.stack([self.origin[0] + i * res, self.origin[1] + j * res, angles[k]], axis=-1)
-        self.free = ~cspace.kernel.pose_hits(self.poses.reshape(-1, 3)).any(axis=1).reshape(self.shape)
+        self.free: NDArray[np.bool_] = ~np.any(cspace.kernel.pose_hits(self.poses.reshape(-1, 3)), axis=1).reshape(self.shape)
         self.forward_free, self.forward_checks = self._forward_edges(cspace)
         self.left_free, self.left_checks = self._left_edges(cspace)
 
@@ -214,14 +214,14 @@ class _Lattice:
 
     def _check_translation(self, cspace: SE2CSpace, a: Array, b: Array) -> NDArray[np.bool_]:
         if self.options.edge_check == "swept":
-            return ~cspace.kernel.translation_hits(a, b).any(axis=1)
+            return ~np.any(cspace.kernel.translation_hits(a, b), axis=1)
         t = np.linspace(0.0, 1.0, self.options.edge_samples)
         samples = a[:, None] + t[None, :, None] * (b - a)[:, None]
         return self._samples_free(cspace, samples)
 
     def _check_turn(self, cspace: SE2CSpace, a: Array, turn: float) -> NDArray[np.bool_]:
         if self.options.edge_check == "swept":
-            return ~cspace.kernel.rotation_hits(a, np.full(len(a), turn)).any(axis=1)
+            return ~np.any(cspace.kernel.rotation_hits(a, np.full(len(a), turn)), axis=1)
         t = np.linspace(0.0, 1.0, self.options.edge_samples)
         samples = np.repeat(a[:, None], len(t), axis=1)
         samples[..., 2] += turn * t[None]
@@ -230,8 +230,8 @@ class _Lattice:
     @staticmethod
     def _samples_free(cspace: SE2CSpace, samples: Array) -> NDArray[np.bool_]:
         """(E,) whether all static samples (E, S, 3) of each edge are free."""
-        hits = cspace.kernel.pose_hits(samples.reshape(-1, 3)).any(axis=1)
-        return ~hits.reshape(samples.shape[:2]).any(axis=1)
+        hits = np.any(cspace.kernel.pose_hits(samples.reshape(-1, 3)), axis=1)
+        return ~np.any(hits.reshape(samples.shape[:2]), axis=1)
 
     def neighbours(self, node: tuple[int, int, int]) -> list[tuple[tuple[int, int, int], float]]:
         """Free successors of ``node`` with their move costs."""

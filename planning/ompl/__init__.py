@@ -54,7 +54,7 @@ class _SafeOmplImport(importlib.abc.MetaPathFinder):
 
         def exec_module(module: ModuleType) -> None:
             run_package(module)
-            module.dll_loader = _skip_duplicate_library_load  # type: ignore[attr-defined]
+            setattr(module, "dll_loader", _skip_duplicate_library_load)  # a module attribute ompl reads; ModuleType declares none
 
         spec.loader.exec_module = exec_module  # type: ignore[method-assign]
         return spec
@@ -80,7 +80,7 @@ def guard_ompl_imports() -> None:
                 "which crashes the process at exit (status 134 or 139). Import motionlab first (it makes a later "
                 "`import ompl` safe), or use the ob, og and ou of motionlab.planning.ompl."
             )
-        package.dll_loader = _skip_duplicate_library_load
+        setattr(package, "dll_loader", _skip_duplicate_library_load)
     if not any(isinstance(finder, _SafeOmplImport) for finder in sys.meta_path):
         sys.meta_path.insert(0, _SafeOmplImport())
 

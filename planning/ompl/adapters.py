@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
@@ -58,6 +59,13 @@ class ValidityChecker(ob.StateValidityChecker):
             return False
 
 
+class LastValid(Protocol):
+    """OMPL's ``std::pair<State*, double>`` out-parameter of ``checkMotion``: last valid state and its fraction of the motion."""
+
+    first: ob.State | None
+    second: float
+
+
 class MotionValidator(ob.MotionValidator):
     """``checkMotion`` runs ``check``; an exception stops the solve instead of entering C++."""
 
@@ -67,7 +75,7 @@ class MotionValidator(ob.MotionValidator):
         self.check = check
         self._stopper = stopper
 
-    def checkMotion(self, s1: ob.State, s2: ob.State, last_valid: object = None) -> bool:  # noqa: N802
+    def checkMotion(self, s1: ob.State, s2: ob.State, last_valid: LastValid | None = None) -> bool:  # noqa: N802
         try:
             valid = self.check(s1, s2)
             if last_valid is None:
@@ -274,7 +282,7 @@ class FreeSpaceSampler(ob.StateSampler):
         columns = self._factor_of_column
         outside = (moved < self._cspace.low) | (moved > self._cspace.high)
         leaving = np.zeros_like(near)
-        np.logical_or.at(leaving, (slice(None), columns), outside)  # per factor: any coordinate outside the bounds
+        np.logical_or.at(leaving.T, columns, outside.T)  # per factor: any coordinate outside the bounds (leaving.T is a view)
         near &= ~leaving  # a move that leaves the bounds takes the uniform draw instead (clipping would pile samples on the walls)
         mixed = np.ascontiguousarray(np.where(keep[:, columns], chosen, np.where(near[:, columns], moved, draws)))
         free = mixed[self._cspace.state_clearance(mixed) >= 0.0]

@@ -244,7 +244,7 @@ class _Setup:
         if not record:
             return n, data.numEdges(), None
         vertices = np.array([self.memory.to_array(data.getVertex(v).getState()) for v in range(n)]).reshape(-1, self.space.dimension)
-        edges = []
+        edges: list[tuple[int, int]] = []
         for v in range(n):
             out = ou.vectorUint()
             data.getEdges(v, out)

@@ -32,6 +32,7 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from llvmlite import ir
@@ -56,29 +57,39 @@ VECTOR_COMPONENT, SE2_COMPONENT, VECTOR_ROOT, SE2_ROOT = 0, 1, 2, 3
 """Layout kinds: a factor that is component ``c`` of a compound state, or the whole state."""
 
 
-@intrinsic
-def _load_address(typingctx, address):  # type: ignore[no-untyped-def]
-    def codegen(context, builder, signature, args):  # type: ignore[no-untyped-def]
-        return builder.load(builder.inttoptr(args[0], ir.IntType(64).as_pointer()))
+if TYPE_CHECKING:
+    # What the compiled callers see. numba's ``@intrinsic`` consumes the typing context argument, and
+    # its annotations describe the decorated function's own signature, so mypy would read the typing
+    # functions below as taking ``(typingctx, address)``.
+    def _load_address(address: int) -> int: ...
 
-    return types.int64(types.int64), codegen
+    def _load_double(address: int) -> float: ...
 
+    def _store_double(address: int, value: float) -> None: ...
 
-@intrinsic
-def _load_double(typingctx, address):  # type: ignore[no-untyped-def]
-    def codegen(context, builder, signature, args):  # type: ignore[no-untyped-def]
-        return builder.load(builder.inttoptr(args[0], ir.DoubleType().as_pointer()))
+else:
 
-    return types.float64(types.int64), codegen
+    @intrinsic
+    def _load_address(typingctx, address):
+        def codegen(context, builder, signature, args):
+            return builder.load(builder.inttoptr(args[0], ir.IntType(64).as_pointer()))
 
+        return types.int64(types.int64), codegen
 
-@intrinsic
-def _store_double(typingctx, address, value):  # type: ignore[no-untyped-def]
-    def codegen(context, builder, signature, args):  # type: ignore[no-untyped-def]
-        builder.store(args[1], builder.inttoptr(args[0], ir.DoubleType().as_pointer()))
-        return context.get_dummy_value()
+    @intrinsic
+    def _load_double(typingctx, address):
+        def codegen(context, builder, signature, args):
+            return builder.load(builder.inttoptr(args[0], ir.DoubleType().as_pointer()))
 
-    return types.void(types.int64, types.float64), codegen
+        return types.float64(types.int64), codegen
+
+    @intrinsic
+    def _store_double(typingctx, address, value):
+        def codegen(context, builder, signature, args):
+            builder.store(args[1], builder.inttoptr(args[0], ir.DoubleType().as_pointer()))
+            return context.get_dummy_value()
+
+        return types.void(types.int64, types.float64), codegen
 
 
 @njit(cache=True)
