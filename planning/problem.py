@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Union
+from typing import TypeVar, Union
 
 import numpy as np
 from numpy.typing import NDArray
@@ -15,6 +15,8 @@ from motionlab.robots.disk_fleet import DiskFleet
 
 Robot = Union[DiskFleet, DiffDrive]
 """Robot models ``plan`` accepts."""
+
+RobotT = TypeVar("RobotT", DiskFleet, DiffDrive)
 
 
 @dataclass(frozen=True, eq=False)
@@ -56,3 +58,17 @@ class Scenario:
             q = self.robot.validate_configuration(getattr(self, field), field)
             q.setflags(write=False)
             object.__setattr__(self, field, q)
+
+
+def robot_of(scenario: Scenario, model: type[RobotT]) -> RobotT:
+    """``scenario.robot``, checked to be a ``model`` (for code that handles one robot kind).
+
+    Raises
+    ------
+    InputError
+        Naming the scenario and both models, if its robot is another model.
+    """
+    robot = scenario.robot
+    if not isinstance(robot, model):
+        raise InputError(f"scenario {scenario.name!r}: expected a {model.__name__} robot, got a {type(robot).__name__}")
+    return robot

@@ -17,18 +17,17 @@ import numpy as np
 
 from motionlab.geometry.budget import Cost, require_affordable
 from motionlab.geometry.errors import InputError
-from motionlab.scenarios.problems.robot_kinds import cspace_for
 from motionlab.planning.lattice.connections import GOAL_TOLERANCE
 from motionlab.planning.lattice.wheel_commands import commands_are_free, follow_plan
 from motionlab.planning.lattice.search import LatticeOptions, lattice_cost, lattice_search
 from motionlab.scenarios.problems.plan import plan
 from motionlab.planning.ompl.planners import PLANNERS
-from motionlab.planning.problem import Scenario
+from motionlab.planning.problem import Scenario, robot_of
 from motionlab.planning.cobstacles.diff_drive import se2_cobstacles, se2_cobstacles_cost
-from motionlab.robots.diff_drive import Command, wrap_angle
+from motionlab.robots.diff_drive import Command, DiffDrive, wrap_angle
 from motionlab.scenarios.cli.output_dir import output_directory
 from motionlab.scenarios.ddrive.figures import save_cobstacle_figure, save_path_figure
-from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario
+from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario, room_cspace
 from motionlab.scenarios.ddrive.scene import ddrive_scene
 from motionlab.scenarios.cli.force import add_force_option
 
@@ -55,7 +54,7 @@ class DriveOutcome:
     seconds: float
 
 
-def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``ddrive`` sub-command."""
     parser = subparsers.add_parser(
         "ddrive",
@@ -117,14 +116,14 @@ def _solve(scenario: Scenario, args: argparse.Namespace) -> tuple[str, str, np.n
 def drive(scenario: Scenario, args: argparse.Namespace) -> DriveOutcome:
     """Plan and convert to wheel commands as the arguments say."""
     status, note, path, length, vertex_checks, edge_checks, seconds = _solve(scenario, args)
-    commands = follow_plan(path, scenario.robot, args.wheel_speed).commands if len(path) else ()
+    commands = follow_plan(path, robot_of(scenario, DiffDrive), args.wheel_speed).commands if len(path) else ()
     return DriveOutcome(status, note, path, commands, length, vertex_checks, edge_checks, seconds)
 
 
 def _record(scenario: Scenario, outcome: DriveOutcome) -> dict[str, Any]:
     """The result's keys. ``goal_error`` is the distance from the simulated final pose to the goal position, and
     ``status`` is ``"solved"`` only when the planner solved it and that error is at most ``GOAL_TOLERANCE``."""
-    final = scenario.robot.simulate(outcome.path[0], outcome.commands)[-1] if len(outcome.path) else None
+    final = robot_of(scenario, DiffDrive).simulate(outcome.path[0], outcome.commands)[-1] if len(outcome.path) else None
     goal_error = None if final is None else float(np.hypot(*(final[:2] - scenario.goal[:2])))
     status, note = outcome.status, outcome.note
     if status == "solved" and (goal_error is None or goal_error > GOAL_TOLERANCE):
@@ -147,7 +146,7 @@ def _record(scenario: Scenario, outcome: DriveOutcome) -> dict[str, Any]:
 
 def _write_outputs(scenario: Scenario, outcome: DriveOutcome, record: dict[str, Any], directory: Path, title: str) -> Path:
     output_directory(directory)
-    cobstacles = se2_cobstacles(scenario.robot, scenario.workspace, scenario.obstacles, scenario.obstacle_names, CLOUD_RESOLUTION)
+    cobstacles = se2_cobstacles(robot_of(scenario, DiffDrive), scenario.workspace, scenario.obstacles, scenario.obstacle_names, CLOUD_RESOLUTION)
     save_cobstacle_figure(cobstacles, directory / "cobstacles.png")
     (directory / "result.json").write_text(json.dumps(record), encoding="utf-8")
     if len(outcome.path) == 0:
@@ -164,7 +163,7 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps({key: record[key] for key in JSON_KEYS}))
     else:
-        cspace = cspace_for(scenario)
+        cspace = room_cspace(scenario)
         free = bool(len(outcome.path)) and commands_are_free(cspace, outcome.path[0], outcome.commands)
         print(f"{scenario.name} / {args.planner}: {record['status']} in {outcome.seconds:.3f} s")
         if record["note"]:

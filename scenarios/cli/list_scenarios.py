@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from motionlab.planning.problem import robot_of
+from motionlab.robots.disk_fleet import DiskFleet
 from motionlab.scenarios.disks.builtin import BUILDERS, INFEASIBLE, builtin_scenario
 
 
@@ -17,5 +19,5 @@ def run(args: argparse.Namespace) -> int:
     for name in BUILDERS:
         scenario = builtin_scenario(name)
         feasible = "no" if name in INFEASIBLE else "yes"
-        print(f"{name:<16} {scenario.robot.count:>5} {len(scenario.obstacles):>9}  {feasible}")
+        print(f"{name:<16} {robot_of(scenario, DiskFleet).count:>5} {len(scenario.obstacles):>9}  {feasible}")
     return 0

@@ -16,12 +16,13 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from motionlab.scenarios.problems.robot_kinds import cspace_for
 from motionlab.planning.lattice.wheel_commands import commands_are_free, dd_path_follow
 from motionlab.planning.lattice.search import LatticeOptions, lattice_search
 from motionlab.scenarios.problems.plan import plan
 from motionlab.planning.ompl.planners import PLANNERS
-from motionlab.scenarios.ddrive.room import load_ddrive_scenario
+from motionlab.planning.problem import robot_of
+from motionlab.robots.diff_drive import DiffDrive
+from motionlab.scenarios.ddrive.room import load_ddrive_scenario, room_cspace
 
 
 @dataclass(frozen=True)
@@ -41,20 +42,21 @@ class Row:
 def run_benchmark(time_limit: float, seed: int) -> list[Row]:
     """Measure every method once on the built-in room."""
     room = load_ddrive_scenario()
-    space = cspace_for(room)
+    space = room_cspace(room)
+    robot = robot_of(room, DiffDrive)
     rows = []
     for res in (0.1, 0.05):
         for algorithm in ("astar", "dijkstra"):
             for edge_check in ("sampled", "swept"):
                 r = lattice_search(room, LatticeOptions(resolution=res, algorithm=algorithm, edge_check=edge_check))
-                free = commands_are_free(space, r.path[0], dd_path_follow(r.path, room.robot))
+                free = commands_are_free(space, r.path[0], dd_path_follow(r.path, robot))
                 name = f"grid {algorithm} res={res:g} {edge_check}"
                 rows.append(Row(name, r.status, r.seconds, r.cost, r.vertex_checks, r.edge_checks, r.expansions, free))
     for planner in PLANNERS:
         t0 = time.perf_counter()
         result = plan(room, planner, time_limit=time_limit, seed=seed)
         seconds = time.perf_counter() - t0
-        free = result.solved and commands_are_free(space, result.path[0], dd_path_follow(result.path, room.robot))
+        free = result.solved and commands_are_free(space, result.path[0], dd_path_follow(result.path, robot))
         status = "solved" if result.solved else "unsolved"
         checks = (result.state_checks, result.edge_checks, result.roadmap_vertices)
         rows.append(Row(f"ompl {planner}", status, seconds, result.length, *checks, free))

@@ -10,8 +10,10 @@ from __future__ import annotations
 from pathlib import Path
 
 from motionlab.geometry.errors import InputError
+from motionlab.planning.cspace.diff_drive import SE2CSpace
 from motionlab.planning.problem import Scenario
 from motionlab.robots.diff_drive import DiffDrive
+from motionlab.scenarios.problems.robot_kinds import cspace_for
 from motionlab.scenarios.problems.toml_format import load_scenario
 
 ROOM_FILE = Path(__file__).parent / "data" / "room.toml"
@@ -33,3 +35,19 @@ def load_ddrive_scenario(path: str | Path = ROOM_FILE) -> Scenario:
     if not isinstance(scenario.robot, DiffDrive):
         raise InputError(f"{path}: robot.kind: expected 'diff_drive', got another robot kind")
     return scenario
+
+
+def room_cspace(scenario: Scenario) -> SE2CSpace:
+    """The SE(2) C-space of a differential-drive scenario (``cspace_for``: start and goal checked).
+
+    Raises
+    ------
+    InputError
+        If the scenario's robot is not a differential drive.
+    ScenarioError
+        If its start or goal is invalid.
+    """
+    cspace = cspace_for(scenario)
+    if not isinstance(cspace, SE2CSpace):
+        raise InputError(f"scenario {scenario.name!r}: robot.kind: expected 'diff_drive', got another robot kind")
+    return cspace

@@ -16,7 +16,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from motionlab.geometry.shapes import ConvexPolygon, Disk, Pose2
-from motionlab.planning.problem import Scenario
+from motionlab.planning.problem import Scenario, robot_of
 from motionlab.planning.cobstacles.diff_drive import SE2CObstacles
 from motionlab.planning.lattice.wheel_commands import follow_plan
 from motionlab.robots.diff_drive import Command, DiffDrive, wrap_angle
@@ -113,7 +113,7 @@ def plan_scene(scenario: Scenario, path: object, graph: object = None, title: st
     """
     poses = np.asarray(path, dtype=float).reshape(-1, 3)
     if len(poses):
-        viewer = ddrive_scene(scenario, poses, follow_plan(poses, scenario.robot).commands)
+        viewer = ddrive_scene(scenario, poses, follow_plan(poses, robot_of(scenario, DiffDrive)).commands)
     else:
         viewer = Viewer()
         add_workspace(viewer, scenario.workspace, scenario.obstacles, scenario.obstacle_names)

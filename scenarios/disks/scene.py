@@ -10,6 +10,7 @@ import logging
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from motionlab.geometry.types import Array, IntArray
 from motionlab.geometry.errors import InputError
@@ -59,14 +60,14 @@ def add_scenario(viewer: Viewer, scenario: Scenario) -> None:
         viewer.add_polyline(f"workspace/goal/robot{k}_ring", ring, color=color)
 
 
-def _path_array(scenario: Scenario, path: object) -> Array:
+def _path_array(scenario: Scenario, path: ArrayLike) -> Array:
     d = _disk_fleet(scenario).dimension
     if np.ndim(path) == 2 and np.shape(path)[0] == 0:
         raise InputError("path: empty (0 waypoints); was the plan solved?")
     return finite_array(path, "path", (None, d))
 
 
-def animate_disk_path(viewer: Viewer, scenario: Scenario, path: object, fps: float = 30.0, speed: float = 0.25) -> int:
+def animate_disk_path(viewer: Viewer, scenario: Scenario, path: ArrayLike, fps: float = 30.0, speed: float = 0.25) -> int:
     """Animate all robots of ``add_scenario``'s scene along ``path`` together and draw each robot's trace.
 
     Parameters
@@ -88,7 +89,7 @@ def animate_disk_path(viewer: Viewer, scenario: Scenario, path: object, fps: flo
         Number of animation frames.
     """
     q = _path_array(scenario, path)
-    count = scenario.robot.count
+    count = _disk_fleet(scenario).count
     frames = resample_path(q, count, fps / positive_float(speed, "speed"))
     tracks = {}
     for k in range(count):
@@ -141,7 +142,7 @@ def add_planner_graph(
     _, first = np.unique(np.sort(edges, axis=1), axis=0, return_index=True)
     drawn, drawn_mask = edges[np.sort(first)], mask[np.sort(first)]
     z = 0.55 * SHAPE_HEIGHT
-    for k in range(scenario.robot.count):
+    for k in range(_disk_fleet(scenario).count):
         xy = vertices[:, 2 * k : 2 * k + 2]
         points = np.column_stack([xy, np.full(len(xy), z)])
         color = robot_color(k)
@@ -151,7 +152,7 @@ def add_planner_graph(
                 viewer.add_segments(f"{group}/robot{k}/{name}", points[drawn[keep, 0]], points[drawn[keep, 1]], color=edge_color)
 
 
-def plan_scene(scenario: Scenario, path: object, graph: PlannerGraph | None = None, title: str | None = None) -> Viewer:
+def plan_scene(scenario: Scenario, path: ArrayLike, graph: PlannerGraph | None = None, title: str | None = None) -> Viewer:
     """The scene of one plan: the scenario, the planner graph when given, and the path animated when not empty."""
     viewer = Viewer(title=title or f"motionlab: {scenario.name}")
     add_scenario(viewer, scenario)

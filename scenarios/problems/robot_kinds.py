@@ -43,8 +43,8 @@ from motionlab.geometry.validation import bounded_array, bounded_float, short_re
 from motionlab.planning.cspace.diff_drive import SE2CSpace
 from motionlab.planning.cspace.disk_fleet import DiskFleetCSpace
 from motionlab.planning.cspace.disk_fleet_fcl import FclDiskFleetCSpace
-from motionlab.planning.cspace.protocol import CSpace, require_valid_endpoints
-from motionlab.planning.problem import Robot, Scenario
+from motionlab.planning.cspace.protocol import FullCSpace, require_valid_endpoints
+from motionlab.planning.problem import Robot, Scenario, robot_of
 from motionlab.robots.diff_drive import DiffDrive
 from motionlab.robots.disk_fleet import DiskFleet
 
@@ -84,10 +84,10 @@ class RobotKind:
     name: str
     model: type
     parse: Callable[[RobotTable], ParsedRobot]
-    cspace: Callable[[Scenario], CSpace]
+    cspace: Callable[[Scenario], FullCSpace]
     scene: str
     write: Callable[[Scenario], dict[str, Any]] | None = None
-    fcl_cspace: Callable[[Scenario], CSpace] | None = None
+    fcl_cspace: Callable[[Scenario], FullCSpace] | None = None
 
     def plan_scene(self, scenario: Scenario, path: object, graph: PlannerGraph | None = None, title: str | None = None) -> Viewer:
         """The viewer scene of a plan of ``scenario`` (the kind's ``scene`` builder)."""
@@ -121,10 +121,11 @@ def _disk_robot(table: RobotTable) -> ParsedRobot:
 
 
 def _disk_table(scenario: Scenario) -> dict[str, Any]:
-    n = scenario.robot.count
+    fleet = robot_of(scenario, DiskFleet)
+    n = fleet.count
     return {
         "kind": "disks",
-        "radii": scenario.robot.radii.tolist(),
+        "radii": fleet.radii.tolist(),
         "start": scenario.start.reshape(n, 2).tolist(),
         "goal": scenario.goal.reshape(n, 2).tolist(),
     }
@@ -187,7 +188,7 @@ def kind_of(scenario: Scenario) -> RobotKind:
     raise TypeError(f"no robot kind registered for robot type {type(scenario.robot).__name__}")
 
 
-def cspace_for(scenario: Scenario) -> CSpace:
+def cspace_for(scenario: Scenario) -> FullCSpace:
     """Build the C-space of ``scenario`` and check that its start and goal are valid.
 
     Raises
