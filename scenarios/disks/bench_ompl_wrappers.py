@@ -25,12 +25,13 @@ import argparse
 import multiprocessing
 import statistics
 import sys
+import time
 from concurrent.futures import ProcessPoolExecutor
 
 from motionlab.planning.ompl import ob, spaces
 from motionlab.planning.ompl.options import PlanOptions
 from motionlab.planning.ompl.planners import planner_spec
-from motionlab.planning.ompl.solve import _Setup
+from motionlab.planning.ompl.solve import _monitors, _seed_ompl_once, _Setup, _with_monitors
 from motionlab.planning.ompl.timed_solve import timed_solve
 from motionlab.scenarios.disks.builtin import builtin_scenario
 from motionlab.scenarios.problems.plan import plan
@@ -45,17 +46,23 @@ def _rrt_with_subspaces(built_in: str, seed: int, time_limit: float) -> tuple[bo
 
 
 def _lazyprmstar_with_objective(built_in: str, seed: int, time_limit: float) -> tuple[bool, float, int]:
+    # The steps of ``solve`` (seed, set up, first-solution monitors, one timed call), with the objective swapped in between.
     scenario = builtin_scenario("narrow_passage")
     spec = planner_spec("lazyprmstar")
-    setup = _Setup(cspace_for(scenario), scenario.start, scenario.goal, spec, PlanOptions(), seed)
+    options = PlanOptions(stop_at_first_solution=True)
+    _seed_ompl_once(seed)
+    setup = _Setup(cspace_for(scenario), scenario.start, scenario.goal, spec, options, seed, {})
     if built_in == "python":
         setup.pdef.setOptimizationObjective(ob.PathLengthOptimizationObjective(setup.si))
-        setup.planner = spec.create(setup.si)  # a planner reads the objective in its setup()
+        setup.planner = spec.create(setup.si, {})  # a planner reads the objective in its setup()
         setup.planner.setProblemDefinition(setup.pdef)
         setup.planner.setup()
-    record = timed_solve(setup.planner, setup.pdef, True, time_limit, 0.05, setup.trap, stop_at_first_solution=True)
+    connectivity, watch = _monitors(setup, options, time.perf_counter())
+    solved = timed_solve(setup.planner, setup.pdef, setup.stopper, time_limit, True, options.progress_interval)
+    setup.stopper.reraise()
+    record = _with_monitors(solved, connectivity, watch)
     first = record.first[0] if record.first else time_limit
-    return record.first is not None, first, setup.counters.edge_checks
+    return record.first is not None, first, setup.checks.edge_checks
 
 
 EXPERIMENTS = {"subspaces": _rrt_with_subspaces, "objective": _lazyprmstar_with_objective}
