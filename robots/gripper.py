@@ -18,6 +18,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from motionlab.geometry.obb import place_boxes, shapes_from_boxes
 from motionlab.geometry.shapes import OrientedBox
@@ -98,12 +99,12 @@ class Gripper:
         """Largest distance from the base to any robot point (bounding radius)."""
         return self.length_12 + self.length_23 + self.gripper_radius
 
-    def joint2(self, q1: Array) -> Array:
+    def joint2(self, q1: ArrayLike) -> Array:
         """Joint-2 positions for link-1 angles ``q1`` (...), radians -> (..., 2)."""
         q1 = np.asarray(q1, dtype=float)
         return self.base + self.length_12 * np.stack([np.cos(q1), np.sin(q1)], axis=-1)
 
-    def joint3(self, q1: Array, q2: Array) -> Array:
+    def joint3(self, q1: ArrayLike, q2: ArrayLike) -> Array:
         """Joint-3 positions for angles ``q1``, ``q2`` (broadcasting) -> (..., 2)."""
         heading = np.asarray(q1, dtype=float) + np.asarray(q2, dtype=float)
         return self.joint2(q1) + self.length_23 * np.stack([np.cos(heading), np.sin(heading)], axis=-1)

@@ -105,7 +105,7 @@ def experiment_name(scenario: str) -> str:
 
 def _block(config: str, rows: Sequence[RunRecord]) -> PlannerBlock:
     first = rows[0]
-    params = tuple(tuple(item.split("=", 1)) for item in first.params.split(";") if item)
+    params = tuple((key, value) for key, _, value in (item.partition("=") for item in first.params.split(";") if item))
     settings = (("planner", first.planner), ("shortcut", str(first.shortcut).lower()), ("time_limit", repr(first.time_limit_s)), *params)
     optimizing = first.optimizing
     return PlannerBlock(

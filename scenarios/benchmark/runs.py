@@ -10,8 +10,9 @@ from __future__ import annotations
 import hashlib
 import math
 import re
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
 from motionlab.geometry.budget import WORK_LIMIT_S, Cost
 from motionlab.geometry.errors import InputError
@@ -21,6 +22,9 @@ from motionlab.planning.ompl.planner_params import check_params, parse_assignmen
 from motionlab.planning.ompl.planners import planner_spec
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.problems.json_format import scenario_to_json
+
+if TYPE_CHECKING:
+    from motionlab.planning.interop.klampt import KlamptPlanner
 
 KLAMPT_PREFIX = "klampt:"
 """Configs named ``klampt:PLANNER`` run Klampt's planners (the optional extra ``motionlab[peers]``)."""
@@ -222,15 +226,15 @@ def spec_to_json(spec: RunSpec) -> dict[str, object]:
     }
 
 
-def spec_from_json(data: dict[str, object]) -> RunSpec:
-    """Inverse of ``spec_to_json``."""
-    params = tuple((str(k), str(v)) for k, v in data.get("params", ()))  # type: ignore[union-attr]
-    settings = tuple((str(k), str(v)) for k, v in data.get("settings", ()))  # type: ignore[union-attr]
+def spec_from_json(data: Mapping[str, Any]) -> RunSpec:
+    """Inverse of ``spec_to_json`` (``data`` as ``json.loads`` gives it)."""
+    params = tuple((str(k), str(v)) for k, v in data.get("params", ()))
+    settings = tuple((str(k), str(v)) for k, v in data.get("settings", ()))
     config = PlannerConfig(str(data["planner"]), bool(data["shortcut"]), params, settings)
-    return RunSpec(str(data["scenario"]), str(data["scenario_json"]), config, int(data["seed"]), float(data["time_limit"]))  # type: ignore[arg-type]
+    return RunSpec(str(data["scenario"]), str(data["scenario_json"]), config, int(data["seed"]), float(data["time_limit"]))
 
 
-def klampt_planner(name: str) -> object:
+def klampt_planner(name: str) -> KlamptPlanner:
     """Klampt's planner ``name`` (imports Klampt only when a Klampt config is used)."""
     from motionlab.planning.interop.klampt import klampt_planner as lookup
 

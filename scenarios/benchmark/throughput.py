@@ -27,7 +27,7 @@ import argparse
 import sys
 import tempfile
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import replace
 from pathlib import Path
 
@@ -104,7 +104,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     trivial = build_runs([TRIVIAL], [PlannerConfig("rrtconnect")], args.runs, 0.05)
     print(f"overhead: {len(trivial)} trivial runs (rrtconnect, one disk, empty square)")
-    backends = [("local pool", lambda jobs: LocalPool(jobs))]
+    backends: list[tuple[str, Callable[[int], Backend]]] = [("local pool", lambda jobs: LocalPool(jobs))]
     if not args.no_dask:
         backends.append(("dask local", lambda jobs: make_backend(jobs, LOCAL_CLUSTER, quiet=True)))
     for name, make in backends:

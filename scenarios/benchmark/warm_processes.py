@@ -117,7 +117,7 @@ class WarmProcesses:
             self.retire(worker)
         if status == "error":
             raise payload
-        return payload  # type: ignore[no-any-return]
+        return payload
 
     def run(self, spec: RunSpec, spares: int = 1) -> RunRecord:
         """Run ``spec`` in a warm worker and return its record, keeping ``spares`` spares forked."""

@@ -101,6 +101,12 @@ def _counts(args: argparse.Namespace) -> tuple[int, ...]:
     return tuple(integer(c, "--counts", 2, "integers >= 2 (grid points per axis)") for c in args.counts)
 
 
+def _xyt_counts(args: argparse.Namespace) -> tuple[int, int, int]:
+    """``--counts`` of an (x, y, θ) kind (rotating-disk, sampled), whose parser takes exactly three."""
+    nx, ny, ntheta = _counts(args)
+    return nx, ny, ntheta
+
+
 def _polygons(args: argparse.Namespace) -> dict[str, list[np.ndarray]]:
     """The polygon options of ``args.kind``, parsed (not yet validated as simple polygons), by option."""
     if args.kind in ("disk", "rotating-disk"):
@@ -123,7 +129,8 @@ def _costs(args: argparse.Namespace, polygons: dict[str, list[np.ndarray]]) -> l
     edges = [len(p) for p in polygons["--obstacle" if args.kind != "rotating-disk" else "--polygon"]]
     if args.kind == "pr":
         return [*costs, pr_cost(counts[0], counts[1], edges, "--counts")]
-    grid = rotating_disk_cost(counts, edges[0], "--counts") if args.kind == "rotating-disk" else sampled_cost(counts, len(polygons["--robot"][0]), edges, "--counts")
+    xyt = _xyt_counts(args)
+    grid = rotating_disk_cost(xyt, edges[0], "--counts") if args.kind == "rotating-disk" else sampled_cost(xyt, len(polygons["--robot"][0]), edges, "--counts")
     return [*costs, grid, surface_cost(counts, "--counts")]
 
 
@@ -147,7 +154,7 @@ def run(args: argparse.Namespace) -> int:
             figures.save_disk_figure(grown, png)
             scenes.disk_scene(grown).save_html(html)
         else:
-            grid = rotating_disk_grid(grown, _counts(args))  # type: ignore[arg-type]
+            grid = rotating_disk_grid(grown, _xyt_counts(args))
             summary.update(_grid_summary(grid), extrusion_mismatch=extrusion_mismatch(grid))
             figures.save_surface_figure(grid, [grown.vertices], png, "rotating disk: the 2-D C-obstacle extruded along θ",
                                         grown.boundary(0.05 * grown.radius))
@@ -168,9 +175,9 @@ def run(args: argparse.Namespace) -> int:
         figures.save_pr_figure(arm, obstacles, grid, png)
         scenes.pr_scene(arm, obstacles, grid).save_html(html)
     else:
-        robot = validate_simple_polygon(polygons["--robot"][0], "--robot")
+        outline = validate_simple_polygon(polygons["--robot"][0], "--robot")
         obstacles = list(validated_obstacles(polygons["--obstacle"], "--obstacle"))
-        grid = sampled_grid(robot, obstacles, _counts(args))  # type: ignore[arg-type]
+        grid = sampled_grid(outline, obstacles, _xyt_counts(args))
         summary.update(_grid_summary(grid))
         figures.save_surface_figure(grid, obstacles, png, "sampled C-obstacle of a polygonal robot")
         scenes.surface_scene(grid, obstacles, "motionlab cobstacle: sampled").save_html(html)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from matplotlib.axes import Axes
@@ -28,7 +29,7 @@ OBSTACLE = "0.55"
 COBSTACLE = "tab:orange"
 
 
-def _fill(ax: Axes, vertices: np.ndarray, **style: object) -> None:
+def _fill(ax: Axes, vertices: np.ndarray, **style: Any) -> None:
     ax.fill(*np.vstack([vertices, vertices[:1]]).T, **style)
 
 

@@ -30,7 +30,7 @@ def _draw_room(ax: Axes, scenario: Scenario) -> None:
         else:
             ax.add_patch(Polygon(shape.vertices(), closed=True, color="0.55"))
             centre = shape.vertices().mean(axis=0)
-        ax.annotate(name, centre, ha="center", va="center", fontsize=7)
+        ax.annotate(name, (float(centre[0]), float(centre[1])), ha="center", va="center", fontsize=7)
     ax.set_aspect("equal")
     ax.set_xlim(ws.xmin - 0.4, ws.xmax + 0.4)
     ax.set_ylim(ws.ymin - 0.4, ws.ymax + 0.4)

@@ -121,7 +121,8 @@ def callback_costs(cspace: FullCSpace, count: int) -> dict[str, tuple[float, flo
     """(first round, fast) µs per conversion, per isValid, per checkMotion, and the fast path's kernel alone."""
     rows: dict[str, tuple[float, float]] = {}
     q = cspace.sample_free(np.random.default_rng(0), 2)
-    measured = {}
+    measured: dict[bool, tuple[float, float, float]] = {}
+    alive: list[object] = []  # each round's checkers, kept until the end like its states
     for fast in (False, True):
         space, si, _, keep = _wired(cspace, fast)
         memory = StateMemory.for_space(space)
@@ -132,7 +133,8 @@ def callback_costs(cspace: FullCSpace, count: int) -> dict[str, tuple[float, flo
         buffer = np.empty((1, space.dimension))
         convert = (lambda: read_python_state(id(held_a), memory.layout, buffer, 0)) if fast else (lambda: space.to_array(held_a))
         valid_us = _best_us(lambda: si.probabilityOfValidState(count), 1) / count - _sampling_us(space, count)
-        measured[fast] = (_best_us(convert, count), valid_us, _best_us(lambda: si.checkMotion(held_a, held_b), count), keep)
+        measured[fast] = (_best_us(convert, count), valid_us, _best_us(lambda: si.checkMotion(held_a, held_b), count))
+        alive.append(keep)
     for i, name in enumerate(("state -> array", "isValid callback (from C++)", "checkMotion (called through si)")):
         rows[name] = (measured[False][i], measured[True][i])
     return rows

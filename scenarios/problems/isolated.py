@@ -42,7 +42,7 @@ PRELOAD_MODULE = "motionlab.scenarios.benchmark.preload"
 def _context() -> ForkServerContext:
     context = multiprocessing.get_context("forkserver")
     context.set_forkserver_preload([PRELOAD_MODULE])
-    return context  # type: ignore[return-value]
+    return context
 
 
 def _plan_in_child(conn: Connection, problem: Any, planner: str, arguments: dict[str, Any]) -> None:
@@ -94,5 +94,5 @@ def plan_isolated(
         ours.close()
     worker.join()
     if status == "error":
-        raise payload  # type: ignore[misc]
-    return payload  # type: ignore[return-value]
+        raise payload
+    return payload

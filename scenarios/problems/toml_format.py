@@ -64,7 +64,7 @@ def _circle(value: Any, field: str) -> Shape:
     return Disk(r, Pose2(cx, cy))
 
 
-def _rect(value: Any, field: str) -> Shape:
+def _rect(value: Any, field: str) -> Rectangle:
     xmin, ymin, xmax, ymax = _numbers(value, field, 4)
     if not (xmin < xmax and ymin < ymax):
         raise InputError(f"{field}: expected xmin < xmax and ymin < ymax, got {value}")

@@ -72,7 +72,7 @@ def _update_vehicles(vehicles: PolyCollection, run: TrafficRun, step: int, x0: f
     shown = np.flatnonzero((run.poses[step, :, 0] > x0 - 10.0) & (run.poses[step, :, 0] < x1 + 10.0))
     hit = _colliding(run, step)
     vehicles.set_verts([polygons[n, : run.fleet.counts[n]] for n in shown])
-    vehicles.set_facecolors(["tab:red" if hit[n] else KIND_COLORS[run.fleet.kinds[n] % 2] for n in shown])
+    vehicles.set_facecolor(["tab:red" if hit[n] else KIND_COLORS[run.fleet.kinds[n] % 2] for n in shown])
 
 
 def save_traffic_png(run: TrafficRun, path: str | Path, window: float = 160.0) -> Path:

@@ -25,7 +25,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 from tqdm import tqdm
 
 from motionlab.geometry.broadphase import CollisionPairs, FclBroadphase, SpatialGrid, all_pairs_collisions
@@ -151,7 +151,7 @@ class HighwayOptions:
         """Section length W (m) holding ``n`` vehicles at ``density``."""
         return 1000.0 * n / (self.lanes * self.density)
 
-    def lane_center(self, lane: NDArray[np.float64]) -> NDArray[np.float64]:
+    def lane_center(self, lane: ArrayLike) -> NDArray[np.float64]:
         """y (m) of the centre line of (possibly fractional) lane indices."""
         return (np.asarray(lane) + 0.5) * self.lane_width
 

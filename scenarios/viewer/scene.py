@@ -32,6 +32,7 @@ from pathlib import Path
 import meshcat
 import meshcat.geometry as mg
 import numpy as np
+from numpy.typing import ArrayLike
 import trimesh
 from PIL import Image, ImageDraw, ImageFont
 
@@ -82,7 +83,7 @@ def _opacity(value: object, field: str) -> float:
     return number
 
 
-def _points3(points: object, field: str, minimum: int) -> Array:
+def _points3(points: ArrayLike, field: str, minimum: int) -> Array:
     """(k, 2) or (k, 3) finite points as (k, 3), z = 0 for planar input."""
     columns = np.shape(points)[-1] if np.ndim(points) == 2 else 3
     checked = finite_array(points, field, (None, 2 if columns == 2 else 3))
@@ -99,7 +100,7 @@ def _translation(x: float, y: float, z: float) -> Array:
     return transform
 
 
-def planar_transforms(poses: object) -> Array:
+def planar_transforms(poses: ArrayLike) -> Array:
     """Planar poses (T, 3) ``(x, y, theta)`` (units, radians) as homogeneous transforms (T, 4, 4)."""
     p = finite_array(poses, "poses", (None, 3))
     c, s = np.cos(p[:, 2]), np.sin(p[:, 2])
@@ -146,7 +147,7 @@ def _shape_geometry(shape: Shape, height: float) -> tuple[mg.Geometry, Array, Ar
 def _label_texture(text: str, color: int) -> mg.ImageTexture:
     font = ImageFont.load_default(size=_LABEL_PX)
     left, top, right, bottom = font.getbbox(text)
-    image = Image.new("RGBA", (right - left + 8, bottom - top + 8), (0, 0, 0, 0))
+    image = Image.new("RGBA", (int(right - left) + 8, int(bottom - top) + 8), (0, 0, 0, 0))
     rgb = ((color >> 16) & 255, (color >> 8) & 255, color & 255, 255)
     ImageDraw.Draw(image).text((4 - left, 4 - top), text, font=font, fill=rgb)
     buffer = io.BytesIO()
@@ -215,13 +216,13 @@ class Viewer:
         material = mg.MeshBasicMaterial(color=_color(color, "color"), opacity=_opacity(opacity, "opacity"))
         self._set(path, _Placed("Mesh", geometry, material, local), pose)
 
-    def add_polyline(self, path: str, points: object, color: int = BLACK) -> None:
+    def add_polyline(self, path: str, points: ArrayLike, color: int = BLACK) -> None:
         """Add a line through (k, 2) or (k, 3) points, k >= 2 (workspace units)."""
         p = _points3(points, "polyline points", 2)
         material = mg.LineBasicMaterial(color=_color(color, "color"))
         self._set(path, mg.Line(mg.PointsGeometry(p.T.astype(np.float32)), material))
 
-    def add_segments(self, path: str, starts: object, ends: object, color: int = BLACK) -> None:
+    def add_segments(self, path: str, starts: ArrayLike, ends: ArrayLike, color: int = BLACK) -> None:
         """Add line segments ``starts[i] -> ends[i]``, each (m, 2) or (m, 3), m >= 1."""
         a, b = _points3(starts, "segment starts", 1), _points3(ends, "segment ends", 1)
         if a.shape != b.shape:
@@ -230,7 +231,7 @@ class Viewer:
         material = mg.LineBasicMaterial(color=_color(color, "color"))
         self._set(path, mg.LineSegments(mg.PointsGeometry(interleaved.T.astype(np.float32)), material))
 
-    def add_point_cloud(self, path: str, points: object, colors: object, point_size: float = 0.01) -> None:
+    def add_point_cloud(self, path: str, points: ArrayLike, colors: ArrayLike, point_size: float = 0.01) -> None:
         """Add points (m, 3) with RGB ``colors`` (m, 3) in [0, 1]; ``point_size`` in workspace units."""
         p = _points3(points, "point cloud points", 1)
         c = finite_array(colors, "point cloud colors", (len(p), 3))
@@ -252,7 +253,7 @@ class Viewer:
         self._set(path, mg.Mesh(geometry, material))
 
     def add_axis_labels(
-        self, path: str, names: Sequence[str], extent: Sequence[float], color: int = OUTLINE_COLOR
+        self, path: str, names: Sequence[str], extent: ArrayLike, color: int = OUTLINE_COLOR
     ) -> None:
         """Add three axes from the origin of ``path`` with lengths ``extent`` and a label at each tip.
 
