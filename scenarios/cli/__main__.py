@@ -4,4 +4,5 @@ import sys
 
 from motionlab.scenarios.cli import main
 
-sys.exit(main())
+if __name__ == "__main__":  # importing the module (pdoc, IDEs) must not run the CLI
+    sys.exit(main())
