@@ -5,7 +5,7 @@ STAMP := $(VENV)/.installed
 
 NOTEBOOK_STAMP := $(VENV)/.notebooks
 
-.PHONY: demo test venv notebooks clean
+.PHONY: demo test venv notebooks docs clean
 
 venv: $(STAMP)
 
@@ -26,8 +26,12 @@ $(NOTEBOOK_STAMP): $(STAMP)
 	$(VENV)/bin/python -m pip install --quiet -e '.[test,notebooks]'
 	@touch $(NOTEBOOK_STAMP)
 
+# The API reference, generated from the docstrings by pdoc into docs/api/ (not committed: see .gitignore).
+docs: $(STAMP)
+	$(VENV)/bin/python docs/build_api.py docs/api
+
 test: $(STAMP)
 	$(VENV)/bin/python -m pytest -n 2 --dist loadfile -q
 
 clean:
-	rm -rf $(VENV) out .pytest_cache
+	rm -rf $(VENV) out .pytest_cache docs/api

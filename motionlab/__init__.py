@@ -8,6 +8,22 @@ The main entry points, each imported on first use (PEP 562) so that
 
 The packages themselves are ``motionlab.geometry``, ``motionlab.robots``,
 ``motionlab.planning`` and ``motionlab.scenarios`` (see docs/ARCHITECTURE.md).
+
+Where a planner author starts (README's "Use it as a library" and ``examples/``
+show each in a short script):
+
+- ``motionlab.planning.cspace.protocol``: the ``CSpace`` protocol a C-space
+  implements, and ``full_cspace``, which fills in the optional members.
+- ``motionlab.scenarios.problems.plan``: ``plan`` on a scenario or any C-space;
+  ``motionlab.scenarios.problems.isolated``: ``plan_isolated``, reproducible seeds.
+- ``motionlab.planning.result``: ``PlanResult``, the verified path and its metrics.
+- ``motionlab.planning.ompl.planners``: the planner registry, ``register_planner``;
+  ``motionlab.planning.ompl.python_planners``: what a Python planner plans with.
+- ``motionlab.planning.ompl.solve``: the budget, verification and seeds.
+- ``motionlab.planning.ompl``: the safe handle on raw OMPL (``ob``, ``og``, ``ou``).
+- ``motionlab.planning.interop.klampt``: ``from_klampt``, ``to_klampt``, ``klampt_solve``.
+- ``motionlab.scenarios.benchmark.api``: ``run_benchmark``;
+  ``motionlab.scenarios.benchmark.store``: ``read_records``.
 """
 
 from __future__ import annotations
