@@ -45,7 +45,7 @@ def test_every_example_is_tested_and_short() -> None:
     assert scripts == sorted(EXPECTED)
     for name in scripts:
         text = (EXAMPLES / name).read_text()
-        assert len(text.splitlines()) <= 70, f"{name} is longer than a short example"
+        assert len(text.splitlines()) <= 60, f"{name} is longer than a short example (60 lines)"
         assert text.startswith('"""'), f"{name} does not start by saying what it shows"
 
 
