@@ -28,9 +28,10 @@ show each in a short script):
 
 from __future__ import annotations
 
-import importlib
 from importlib.metadata import PackageNotFoundError, version
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
+
+from motionlab.geometry.lazy import lazy_exports
 
 from motionlab.planning.ompl import guard_ompl_imports
 
@@ -95,13 +96,4 @@ if TYPE_CHECKING:
     from motionlab.scenarios.viewer.scene import Viewer
 
 
-def __getattr__(name: str) -> Any:
-    if name not in _EXPORTS:
-        raise AttributeError(f"module 'motionlab' has no attribute {name!r}")
-    value = getattr(importlib.import_module(_EXPORTS[name]), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return __all__
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)

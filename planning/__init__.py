@@ -9,8 +9,9 @@ The scenario-level ``plan`` is ``motionlab.plan`` (``motionlab.scenarios.problem
 
 from __future__ import annotations
 
-import importlib
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
+
+from motionlab.geometry.lazy import lazy_exports
 
 _EXPORTS = {
     "CSpace": "motionlab.planning.cspace.protocol",
@@ -35,9 +36,4 @@ if TYPE_CHECKING:
     from motionlab.planning.result import PlannerGraph, PlanResult, checked_planner_graph
 
 
-def __getattr__(name: str) -> Any:
-    if name not in _EXPORTS:
-        raise AttributeError(f"module 'motionlab.planning' has no attribute {name!r}")
-    value = getattr(importlib.import_module(_EXPORTS[name]), name)
-    globals()[name] = value
-    return value
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)
