@@ -12,7 +12,7 @@ venv: $(STAMP)
 $(STAMP): pyproject.toml
 	@test -x $(VENV)/bin/python || $(PYTHON) -m venv $(VENV)
 	$(VENV)/bin/python -m pip install --quiet --upgrade pip
-	$(VENV)/bin/python -m pip install --quiet -e '.[test,peers]'
+	$(VENV)/bin/python -m pip install --quiet -e '.[test,dask,peers]'
 	@touch $(STAMP)
 
 demo: $(STAMP)

@@ -136,8 +136,21 @@ def make_backend(jobs: int, dask: str | None, quiet: bool = False, dashboard: bo
         if dashboard:
             raise InputError("only with --dask local (the dashboard is Dask's)", field="--dask-dashboard")
         return LocalPool(jobs)
+    require_dask()
+    from motionlab.scenarios.benchmark.dask_backend import DaskBackend  # imports distributed: only --dask pays it
+
+    return DaskBackend(dask, jobs, quiet=quiet, dashboard=dashboard)
+
+
+def require_dask() -> None:
+    """Check that Dask's ``distributed`` can be imported (about 1 s: only --dask pays it).
+
+    Raises
+    ------
+    InputError
+        Naming ``--dask`` and the extra to install, when it cannot.
+    """
     try:
-        from motionlab.scenarios.benchmark.dask_backend import DaskBackend  # imports distributed: only --dask pays it
+        import distributed  # noqa: F401
     except ImportError:
         raise InputError("the Dask back end is the optional extra motionlab[dask]; install it with pip install 'motionlab[dask]'", field="--dask") from None
-    return DaskBackend(dask, jobs, quiet=quiet, dashboard=dashboard)

@@ -15,39 +15,30 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.stats import binomtest
 
 from motionlab.geometry.errors import InputError
 from motionlab.scenarios.benchmark.record import RunRecord
 
-Z_95 = 1.959963984540054
-"""Two-sided 95% standard-normal quantile."""
-
-
-def wilson_interval(successes: int, trials: int, z: float = Z_95) -> tuple[float, float]:
-    """Wilson score interval of a binomial proportion.
+def wilson_interval(successes: int, trials: int, confidence: float = 0.95) -> tuple[float, float]:
+    """Wilson score interval of a binomial proportion (``scipy.stats.binomtest``).
 
     Parameters
     ----------
     successes, trials
         Counts, ``0 <= successes <= trials``, ``trials >= 1``.
-    z
-        Standard-normal quantile (1.96 for 95%).
+    confidence
+        Confidence level of the two-sided interval, in (0, 1).
 
     Returns
     -------
     (low, high)
-        Bounds of the interval, within [0, 1].
+        Bounds of the interval, within [0, 1]; exactly 0 at no successes and exactly 1 when all succeed.
     """
     if trials < 1 or not 0 <= successes <= trials:
         raise InputError(f"wilson_interval: expected 0 <= successes <= trials and trials >= 1, got {successes}/{trials}")
-    p = successes / trials
-    z2 = z * z
-    centre = (p + z2 / (2 * trials)) / (1 + z2 / trials)
-    half = z / (1 + z2 / trials) * math.sqrt(p * (1 - p) / trials + z2 / (4 * trials * trials))
-    # At 0 or n successes the bound is exactly 0 or 1; say so rather than leave rounding residue.
-    low = 0.0 if successes == 0 else max(0.0, centre - half)
-    high = 1.0 if successes == trials else min(1.0, centre + half)
-    return low, high
+    interval = binomtest(successes, trials).proportion_ci(confidence_level=confidence, method="wilson")
+    return float(interval.low), float(interval.high)
 
 
 @dataclass(frozen=True)

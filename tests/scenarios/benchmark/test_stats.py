@@ -1,14 +1,13 @@
-"""Wilson score intervals and quartiles against closed forms, published values and scipy."""
+"""Wilson score intervals and quartiles against closed forms, published values and the statistics module."""
 
 from __future__ import annotations
 
+import math
 import statistics
 
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
-from scipy.stats import binomtest
-
 from motionlab.scenarios.benchmark.stats import quartiles, wilson_interval
 
 
@@ -32,13 +31,22 @@ def test_wilson_zero_successes_closed_form() -> None:
         assert wilson_interval(0, n)[1] == pytest.approx(z2 / (n + z2), rel=1e-12)
 
 
-@given(st.integers(1, 2000).flatmap(lambda n: st.tuples(st.integers(0, n), st.just(n))))
-def test_wilson_matches_scipy(case: tuple[int, int]) -> None:
+def _wilson_closed_form(k: int, n: int, z: float) -> tuple[float, float]:
+    """Wilson (1927): centre (p + z^2/2n) / (1 + z^2/n), half-width z / (1 + z^2/n) sqrt(p(1-p)/n + z^2/4n^2)."""
+    p, z2 = k / n, z * z
+    centre = (p + z2 / (2 * n)) / (1 + z2 / n)
+    half = z / (1 + z2 / n) * math.sqrt(p * (1 - p) / n + z2 / (4 * n * n))
+    return centre - half, centre + half
+
+
+@given(st.integers(1, 2000).flatmap(lambda n: st.tuples(st.integers(0, n), st.just(n))), st.sampled_from([0.8, 0.95, 0.99]))
+def test_wilson_matches_the_closed_form(case: tuple[int, int], confidence: float) -> None:
     k, n = case
-    ci = binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
-    low, high = wilson_interval(k, n)
-    assert (low, high) == pytest.approx((ci.low, ci.high), abs=1e-9)
+    z = statistics.NormalDist().inv_cdf(0.5 + confidence / 2)
+    low, high = wilson_interval(k, n, confidence)
+    assert (low, high) == pytest.approx(_wilson_closed_form(k, n, z), abs=1e-12)
     assert 0.0 <= low <= k / n <= high <= 1.0
+    assert (low == 0.0) == (k == 0) and (high == 1.0) == (k == n)
 
 
 @pytest.mark.parametrize(("k", "n"), [(-1, 5), (6, 5), (0, 0)])
