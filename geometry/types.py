@@ -1,6 +1,8 @@
-"""Array type aliases shared by every layer."""
+"""Type aliases shared by every layer: arrays and the progress callback."""
 
 from __future__ import annotations
+
+from collections.abc import Callable
 
 import numpy as np
 from numpy.typing import NDArray
@@ -13,3 +15,10 @@ IntArray = NDArray[np.int64]
 
 BoolArray = NDArray[np.bool_]
 """A bool array: masks and occupancy grids."""
+
+ProgressCallback = Callable[[int, int], None]
+"""Called as ``progress(done, total)`` after each unit of long work (a grid slice, a step, a frame).
+
+Library functions take one as an optional ``progress`` argument and never draw anything
+themselves; the CLI passes one that draws a bar on stderr.
+"""

@@ -3,8 +3,9 @@
 The bar at configuration (x, theta) is the segment from its joint to its tip.
 It meets a closed simple polygon iff the segment meets one of its edges or
 lies wholly inside it, i.e. its joint is inside (Lozano-Pérez 1983; the
-course's PR-robot exercise). Both tests run vectorized over every grid cell
-and every edge at once.
+course's PR-robot exercise). Both tests run vectorized, one theta row batch at
+a time, on the bars whose bounding box reaches the polygon's (widened by
+``PREFILTER_TOLERANCE``): a bar whose box misses it cannot touch it.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from numpy.typing import NDArray
 from motionlab.geometry.budget import Cost, cells_text, require_memory
 from motionlab.geometry.polygons import points_in_padded_polygons
 from motionlab.geometry.segments import segments_collide_kernel
-from motionlab.geometry.types import Array
+from motionlab.geometry.types import Array, ProgressCallback
 from motionlab.planning.cobstacles.grid import CObstacleGrid, grid_axis, periodic_axis, validated_obstacles
 from motionlab.robots.pr_arm import PRArm
 
@@ -38,19 +39,34 @@ def pr_cost(x_count: int, theta_count: int, obstacle_edges: Sequence[int], field
         cells * sum(obstacle_edges) * CELL_EDGE_S,
     )
 
+PREFILTER_TOLERANCE = 1e-9
+"""Widening of the polygon boxes in the prefilter, relative to the largest coordinate (at least 1)."""
+
+_BATCH_CELLS = 1 << 16
+"""Grid cells per batch (whole theta rows): bounds temporary memory and paces the progress reports."""
+
 
 def bar_hits_polygons(joint: Array, tip: Array, obstacles: Sequence[Array]) -> NDArray[np.bool_]:
     """(k,) whether each bar segment [joint_k, tip_k] touches any of the (validated) polygons."""
     hit = np.zeros(len(joint), dtype=bool)
+    scale = max(1.0, float(np.abs(joint).max(initial=0.0)), float(np.abs(tip).max(initial=0.0)), *(float(np.abs(p).max()) for p in obstacles))
+    tolerance = PREFILTER_TOLERANCE * scale
+    low_ends, high_ends = np.minimum(joint, tip), np.maximum(joint, tip)
     for polygon in obstacles:
-        edges_hit = segments_collide_kernel(
-            joint[:, None], tip[:, None], polygon[None], np.roll(polygon, -1, axis=0)[None]
-        ).any(axis=1)
-        hit |= edges_hit | points_in_padded_polygons(joint, polygon, np.asarray(len(polygon)))
+        near = np.flatnonzero(np.all((low_ends <= polygon.max(axis=0) + tolerance) & (high_ends >= polygon.min(axis=0) - tolerance), axis=1))
+        start, end = joint[near], tip[near]
+        edges_hit = segments_collide_kernel(start[:, None], end[:, None], polygon[None], np.roll(polygon, -1, axis=0)[None]).any(axis=1)
+        hit[near] |= edges_hit | points_in_padded_polygons(start, polygon, np.asarray(len(polygon)))
     return hit
 
 
-def pr_cobstacle(arm: PRArm, obstacles: Sequence[Array], x_count: int = 251, theta_count: int = 360) -> CObstacleGrid:
+def pr_cobstacle(
+    arm: PRArm,
+    obstacles: Sequence[Array],
+    x_count: int = 251,
+    theta_count: int = 360,
+    progress: ProgressCallback | None = None,
+) -> CObstacleGrid:
     """Sample the PR arm's C-obstacle on an (theta, x) grid.
 
     Parameters
@@ -63,6 +79,8 @@ def pr_cobstacle(arm: PRArm, obstacles: Sequence[Array], x_count: int = 251, the
         Samples of x over [x_min, x_max] inclusive.
     theta_count
         Samples of theta over [-pi, pi).
+    progress
+        Called as ``progress(done, theta_count)`` with the theta rows done after each batch.
 
     Returns
     -------
@@ -73,7 +91,12 @@ def pr_cobstacle(arm: PRArm, obstacles: Sequence[Array], x_count: int = 251, the
     xs = grid_axis(arm.x_min, arm.x_max, x_count, "x")
     thetas = periodic_axis(theta_count)
     require_memory(pr_cost(len(xs), len(thetas), [len(p) for p in polygons]))
-    theta_grid, x_grid = np.meshgrid(thetas, xs, indexing="ij")
-    joint, tip = arm.bar_segments(np.column_stack([x_grid.ravel(), theta_grid.ravel()]))
-    occupied = bar_hits_polygons(joint, tip, polygons).reshape(theta_grid.shape)
+    occupied = np.zeros((len(thetas), len(xs)), dtype=bool)
+    rows = max(1, _BATCH_CELLS // len(xs))
+    for first in range(0, len(thetas), rows):
+        theta_grid, x_grid = np.meshgrid(thetas[first : first + rows], xs, indexing="ij")
+        joint, tip = arm.bar_segments(np.column_stack([x_grid.ravel(), theta_grid.ravel()]))
+        occupied[first : first + rows] = bar_hits_polygons(joint, tip, polygons).reshape(theta_grid.shape)
+        if progress is not None:
+            progress(min(first + rows, len(thetas)), len(thetas))
     return CObstacleGrid(("theta", "x"), (thetas, xs), occupied)

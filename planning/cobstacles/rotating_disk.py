@@ -7,6 +7,10 @@ theta-slice of the C-obstacle is the 2-D one, the polygon grown by the radius
 (``motionlab.geometry.minkowski.DiskMinkowskiSum``): the 3-D C-obstacle is that set
 extruded along theta. With c != 0 the slices are the same set shifted by
 R(theta) c (a twisted tube), which ``extrusion_mismatch`` detects.
+
+Only the disk centres within the radius of the polygon's bounding box (widened
+by ``PREFILTER_TOLERANCE``) get the exact distance test; the others are farther
+than the radius from the polygon, so they are free.
 """
 
 from __future__ import annotations
@@ -16,8 +20,12 @@ import numpy as np
 from motionlab.geometry.budget import Cost, cells_text, require_memory
 from motionlab.geometry.minkowski import DiskMinkowskiSum
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.types import ProgressCallback
 from motionlab.geometry.validation import finite_array
 from motionlab.planning.cobstacles.grid import CObstacleGrid, grid_axis, periodic_axis
+
+PREFILTER_TOLERANCE = 1e-9
+"""Widening of the prefilter box, relative to the largest coordinate (at least 1)."""
 
 SLICE_BYTES_PER_CELL = 480
 """Peak temporary memory per (x, y) cell of one theta slice, bytes (tracemalloc: ~460 at 200 x 200)."""
@@ -38,6 +46,7 @@ def rotating_disk_cobstacle(
     y_range: tuple[float, float],
     counts: tuple[int, int, int] = (80, 80, 36),
     center: tuple[float, float] = (0.0, 0.0),
+    progress: ProgressCallback | None = None,
 ) -> CObstacleGrid:
     """Sample the (theta, y, x) C-obstacle of a rotating disk by placing the disk at every pose.
 
@@ -51,6 +60,8 @@ def rotating_disk_cobstacle(
         Samples (n_x, n_y, n_theta); theta covers [-pi, pi).
     center
         Disk centre in the robot frame, workspace units.
+    progress
+        Called as ``progress(done, n_theta)`` after each theta slice.
 
     Returns
     -------
@@ -68,11 +79,17 @@ def rotating_disk_cobstacle(
     require_memory(rotating_disk_cost((len(xs), len(ys), len(thetas)), len(grown.vertices)))
     y_grid, x_grid = np.meshgrid(ys, xs, indexing="ij")
     positions = np.column_stack([x_grid.ravel(), y_grid.ravel()])
-    occupied = np.empty((len(thetas), len(ys), len(xs)), dtype=bool)
+    scale = max(1.0, *(float(np.abs(a).max()) for a in (xs, ys, offset, grown.vertices)))
+    reach = grown.radius + PREFILTER_TOLERANCE * scale
+    low, high = grown.vertices.min(axis=0) - reach, grown.vertices.max(axis=0) + reach
+    occupied = np.zeros((len(thetas), len(ys), len(xs)), dtype=bool)
     for i, theta in enumerate(thetas):
         c, s = np.cos(theta), np.sin(theta)
         centres = positions + np.array([c * offset[0] - s * offset[1], s * offset[0] + c * offset[1]])
-        occupied[i] = grown.contains(centres).reshape(y_grid.shape)
+        near = np.flatnonzero(np.all((centres >= low) & (centres <= high), axis=1))
+        occupied[i].ravel()[near] = grown.contains(centres[near])
+        if progress is not None:
+            progress(i + 1, len(thetas))
     return CObstacleGrid(("theta", "y", "x"), (thetas, ys, xs), occupied)
 
 

@@ -4,6 +4,9 @@ Run with ``python -m motionlab.scenarios.cobstacle.bench``. Times, best of ``--r
 
 - ``sampled``: ``sampled_cobstacle`` (one batched polygon-polygon pass per θ) against
   a per-pose loop over python-fcl (``fcl_collide`` of the placed robot and each obstacle);
+- ``sampled prefilter``: ``motionlab cobstacle sampled --counts 200 150 90``'s grid (the
+  default L-shaped robot and obstacles) with the bounding-box prefilter against the exact
+  test at every cell (``prefilter=False``);
 - ``pr``: ``pr_cobstacle`` (every bar against every edge at once) against a per-pose
   loop over ``segments_collide`` and ``point_in_polygon``;
 - ``disk``: ``DiskMinkowskiSum.contains`` on many points in one call against
@@ -27,10 +30,14 @@ from motionlab.geometry.shapes import ConvexPolygon, Pose2
 from motionlab.planning.cobstacles.pr_arm import pr_cobstacle
 from motionlab.planning.cobstacles.sampled import sampled_cobstacle
 from motionlab.robots.pr_arm import PRArm
+from motionlab.scenarios.cobstacle.inputs import DEFAULT_SAMPLED_OBSTACLES, DEFAULT_SAMPLED_ROBOT, grid_ranges, parse_polygon, sampled_margin
 from motionlab.scenarios.timing import best_time
 
 OBSTACLES = [np.array([[2.0, 2.0], [5.0, 2.0], [5.0, 4.0], [2.0, 4.0]]), np.array([[7.0, 6.0], [10.0, 5.0], [9.0, 9.0]])]
 ROBOT = np.array([[-1.0, -0.4], [1.0, -0.4], [1.2, 0.4], [-0.8, 0.4]])
+PREFILTER_COUNTS = (200, 150, 90)
+"""The sampled grid a user waited 56 s for before the prefilter."""
+
 PR_OBSTACLES = [np.array([[5.0, 3.0], [9.0, 3.0], [9.0, 7.0], [5.0, 7.0]]), np.array([[14.0, -7.0], [21.0, -7.0], [17.5, -2.0]])]
 
 
@@ -59,11 +66,21 @@ def pr_loop(arm: PRArm, counts: tuple[int, int]) -> np.ndarray:
     return out
 
 
+def prefilter_row(repeats: int) -> tuple[str, int, float, float, bool]:
+    """The sampled C-obstacle of the CLI's defaults at ``PREFILTER_COUNTS``: prefiltered (best of ``repeats``) vs exact everywhere (once)."""
+    robot = parse_polygon(DEFAULT_SAMPLED_ROBOT, "robot")
+    obstacles = [parse_polygon(text, "obstacle") for text in DEFAULT_SAMPLED_OBSTACLES]
+    x_range, y_range = grid_ranges(obstacles, sampled_margin(robot))
+    fast, grid = best_time(lambda: sampled_cobstacle(robot, obstacles, x_range, y_range, PREFILTER_COUNTS), repeats)
+    slow, exact = best_time(lambda: sampled_cobstacle(robot, obstacles, x_range, y_range, PREFILTER_COUNTS, prefilter=False), 1)
+    return ("sampled 200x150x90, box prefilter vs exact test everywhere", grid.occupied.size, fast, slow, bool(np.array_equal(grid.occupied, exact.occupied)))
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3, help="best of this many runs (default 3)")
     args = parser.parse_args()
-    rows = []
+    rows = [prefilter_row(args.repeats)]
     counts3 = (24, 22, 12)
     fast, grid = best_time(lambda: sampled_cobstacle(ROBOT, OBSTACLES, (0.0, 12.0), (0.0, 11.0), counts3), args.repeats)
     slow, baseline = best_time(lambda: sampled_loop(counts3), 1)
@@ -77,7 +94,7 @@ def main() -> None:
     fast, inside = best_time(lambda: grown.contains(points), args.repeats)
     slow, loop = best_time(lambda: np.array([polygon_distance(p[None], grown.vertices)[0] <= grown.radius for p in points]), 1)
     rows.append(("disk contains vs per-point", len(points), fast, slow, bool(np.array_equal(inside, loop))))
-    print("| case | cells | vectorized (ms) | per-item loop (ms) | speed-up | agree |")
+    print("| case | cells | fast (ms) | baseline (ms) | speed-up | agree |")
     print("|---|---:|---:|---:|---:|---|")
     for name, cells, fast, slow, agree in rows:
         print(f"| {name} | {cells:,} | {1e3 * fast:.1f} | {1e3 * slow:.1f} | {slow / fast:.0f}x | {agree} |")

@@ -8,6 +8,8 @@ import shapely
 
 from motionlab.geometry.fcl_shapes import fcl_collide
 from motionlab.geometry.minkowski import DiskMinkowskiSum
+from motionlab.geometry.polygons import points_in_padded_polygons
+from motionlab.geometry.segments import segments_collide_kernel
 from motionlab.geometry.shapes import ConvexPolygon, Pose2
 from motionlab.geometry.errors import InputError
 from motionlab.planning.cobstacles.rotating_disk import extrusion_mismatch, rotating_disk_cobstacle
@@ -67,6 +69,63 @@ def test_sampled_cobstacle_matches_shapely() -> None:
             hit |= shapely.intersects(robots, obstacle)
         oracle[i] = hit.reshape(x.shape)
     np.testing.assert_array_equal(grid.occupied, oracle)
+
+
+TOUCHING_ROBOT = np.array([[-1.0, -0.5], [1.0, -0.5], [1.0, 0.5], [-1.0, 0.5]])
+"""Axis-aligned with integer-and-half corners: on the half-unit grid below, many placements touch an obstacle exactly."""
+
+
+@pytest.mark.parametrize(
+    ("robot", "counts"),
+    [(TOUCHING_ROBOT, (51, 41, 4)), (ROBOT_L, (51, 41, 4)), (ROBOT_L, (37, 29, 24))],
+    ids=["touching-rectangle", "touching-L", "L-24-headings"],
+)
+def test_sampled_prefilter_gives_the_exact_cells(robot: np.ndarray, counts: tuple[int, int, int]) -> None:
+    # Half-unit steps over integer obstacles at headings -pi, -pi/2, 0, pi/2: edges touch edges and
+    # vertices touch vertices exactly, where a filter that is not conservative would drop a cell.
+    args = (robot, OBSTACLES, (0.0, 25.0), (-10.0, 10.0), counts)
+    filtered, exact = sampled_cobstacle(*args), sampled_cobstacle(*args, prefilter=False)
+    np.testing.assert_array_equal(filtered.occupied, exact.occupied)
+    assert 0.05 < filtered.fraction < 0.6
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_sampled_prefilter_gives_the_exact_cells_on_random_polygons(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    star = lambda centre, size, k: centre + size * rng.uniform(0.4, 1.0, (k, 1)) * np.column_stack(  # noqa: E731
+        [np.cos(np.linspace(0, 2 * np.pi, k, endpoint=False)), np.sin(np.linspace(0, 2 * np.pi, k, endpoint=False))]
+    )
+    robot = star(np.zeros(2), 1.5, 7)
+    obstacles = [star(rng.uniform(0, 10, 2), rng.uniform(0.5, 2.0), int(rng.integers(3, 8))) for _ in range(3)]
+    args = (robot, obstacles, (-2.0, 12.0), (-2.0, 12.0), (40, 40, 16))
+    np.testing.assert_array_equal(sampled_cobstacle(*args).occupied, sampled_cobstacle(*args, prefilter=False).occupied)
+
+
+def test_sampled_progress_reports_every_slice() -> None:
+    reports: list[tuple[int, int]] = []
+    sampled_cobstacle(ROBOT_L, OBSTACLES, (0.0, 25.0), (-9.0, 10.0), counts=(10, 10, 5), progress=lambda done, total: reports.append((done, total)))
+    assert reports == [(k, 5) for k in range(1, 6)]
+
+
+def test_pr_prefilter_gives_the_exact_cells() -> None:
+    # The exact test at every cell, written out: the bar meets an edge, or its joint is inside.
+    arm = PRArm()
+    grid = pr_cobstacle(arm, OBSTACLES, x_count=101, theta_count=72)  # x steps of 0.25 and headings of 5 degrees touch corners
+    joint, tip = arm.bar_segments(grid.configurations()[:, ::-1])
+    exact = np.zeros(len(joint), dtype=bool)
+    for polygon in OBSTACLES:
+        exact |= segments_collide_kernel(joint[:, None], tip[:, None], polygon[None], np.roll(polygon, -1, axis=0)[None]).any(axis=1)
+        exact |= points_in_padded_polygons(joint, polygon, np.asarray(len(polygon)))
+    np.testing.assert_array_equal(grid.occupied.ravel(), exact)
+
+
+def test_rotating_disk_prefilter_gives_the_exact_cells() -> None:
+    grown = DiskMinkowskiSum(OBSTACLES[1], 1.5)
+    grid = rotating_disk_cobstacle(grown, (8.0, 28.0), (-12.0, 2.0), counts=(81, 57, 6), center=(0.5, 0.0))
+    for theta, occupied in zip(grid.values[0], grid.occupied):
+        y, x = np.meshgrid(grid.values[1], grid.values[2], indexing="ij")
+        centres = np.column_stack([x.ravel(), y.ravel()]) + np.array([0.5 * np.cos(theta), 0.5 * np.sin(theta)])
+        np.testing.assert_array_equal(occupied.ravel(), grown.contains(centres))
 
 
 def test_sampled_cobstacle_matches_fcl_for_convex_shapes() -> None:
