@@ -33,7 +33,7 @@ from numpy.typing import NDArray
 from motionlab.geometry.budget import Cost, cells_text, require_grid_fits
 from motionlab.geometry.obb import as_boxes, overlap_unchecked, place_boxes, point_box_distance
 from motionlab.geometry.errors import InputError
-from motionlab.geometry.types import Array
+from motionlab.geometry.types import Array, ProgressCallback
 from motionlab.robots.gripper import GRIPPER_LOCAL, Gripper
 
 logger = logging.getLogger(__name__)
@@ -183,9 +183,12 @@ def _first_hit(hits: NDArray[np.bool_], none: int) -> NDArray[np.int32]:
 
 
 def _gripper_first_hit(
-    env: GripperEnv, resolution: tuple[int, int, int], first12: NDArray[np.int32]
+    env: GripperEnv, resolution: tuple[int, int, int], first12: NDArray[np.int32], progress: ProgressCallback | None
 ) -> NDArray[np.int32]:
-    """Lowest obstacle index the gripper hits at each grid point (K where none), (n1, n2, n3)."""
+    """Lowest obstacle index the gripper hits at each grid point (K where none), (n1, n2, n3).
+
+    ``progress(done, total)`` is called after each batch of the angle-3 sweep.
+    """
     robot, obstacles = env.robot, env.obstacles
     count = len(obstacles)
     a1, a2, a3 = grid_axes(resolution)
@@ -195,6 +198,8 @@ def _gripper_first_hit(
     near &= np.arange(count) < first12[..., None]  # a lower obstacle already labels these cells
     first = np.full(resolution, count, dtype=np.int32)
     rows_per_chunk = max(1, _CHUNK // (len(a3) * len(GRIPPER_LOCAL)))
+    total = int(sum(-(-np.count_nonzero(near[:, :, k]) // rows_per_chunk) for k in range(count)))
+    done = 0
     for k in range(count - 1, -1, -1):  # descending: lower indices overwrite
         ci, cj = np.nonzero(near[:, :, k])
         for start in range(0, len(ci), rows_per_chunk):
@@ -202,11 +207,17 @@ def _gripper_first_hit(
             boxes = place_boxes(GRIPPER_LOCAL, joint3[i, j][:, None, :], heading2[i, j][:, None] + a3[None, :])
             hit = np.any(overlap_unchecked(boxes, obstacles[k]), axis=-1)  # (rows, n3)
             first[i, j] = np.where(hit, np.int32(k), first[i, j])
+            done += 1
+            if progress is not None:
+                progress(done, total)
     return first
 
 
 def cspace_grid(
-    env: GripperEnv, resolution: int | Sequence[int] = (100, 100, 100), self_collision: bool = True
+    env: GripperEnv,
+    resolution: int | Sequence[int] = (100, 100, 100),
+    self_collision: bool = True,
+    progress: ProgressCallback | None = None,
 ) -> CSpaceGrid:
     """Classify every grid configuration of the gripper as free or colliding.
 
@@ -220,6 +231,9 @@ def cspace_grid(
     self_collision : bool
         Whether to check link 1 against the palm and fingers (the only
         non-adjacent link pairs).
+    progress : callable, optional
+        Called as ``progress(done, total)`` after each batch of the gripper
+        sweep, the part whose cost grows with ``n1 n2 n3``.
 
     Returns
     -------
@@ -238,7 +252,7 @@ def cspace_grid(
     link1 = overlap_unchecked(robot.link1_boxes(a1)[:, None, :], obstacles)  # (n1, K)
     link2 = overlap_unchecked(robot.link2_boxes(a1[:, None], a2[None, :])[:, :, None, :], obstacles)  # (n1, n2, K)
     first12 = _first_hit(link1[:, None, :] | link2, count)  # (n1, n2)
-    first = np.minimum(first12[:, :, None], _gripper_first_hit(env, res, first12))
+    first = np.minimum(first12[:, :, None], _gripper_first_hit(env, res, first12, progress))
     labels = np.where(first < count, first, np.int32(FREE)).astype(np.int32)
     if self_collision:
         labels[(first == count) & self_collision_map(robot, res)[None, :, :]] = SELF

@@ -105,14 +105,17 @@ def run_scaling(
     options: ScalingOptions = ScalingOptions(),
     show_progress: bool = True,
 ) -> ScalingResult:
-    """Run N = first_disks, first_disks + 1, ... until success collapses (see the module notes)."""
+    """Run N = first_disks, first_disks + 1, ... until success collapses (see the module notes).
+
+    With ``show_progress``, each N draws its own bar on stderr, labelled with N.
+    """
     records: list[RunRecord] = []
     specs: list[RunSpec] = []
     counts: dict[str, int] = {}
     collapsed = False
     for disks in range(options.first_disks, options.max_disks + 1):
         batch = scaling_specs(disks, configs, seeds, time_limit, options)
-        done = run_sweep(batch, store, backend, show_progress)
+        done = run_sweep(batch, store, backend, show_progress, label=f"{disks} disks")
         records += done
         specs += batch
         counts[scenario_name(disks)] = disks

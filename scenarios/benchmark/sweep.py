@@ -16,12 +16,15 @@ from motionlab.scenarios.benchmark.record import RunRecord
 logger = logging.getLogger(__name__)
 
 
-def run_sweep(specs: Sequence[RunSpec], store: ResultStore, backend: Backend, show_progress: bool = True) -> list[RunRecord]:
+def run_sweep(
+    specs: Sequence[RunSpec], store: ResultStore, backend: Backend, show_progress: bool = True, label: str | None = None
+) -> list[RunRecord]:
     """Run the specs not yet in ``store`` and return the records of all ``specs``.
 
     Each record is stored as soon as its run finishes, so an interrupted sweep
     (``KeyboardInterrupt``) keeps every finished run; rerunning resumes.
-    The progress bar shows done/total, running runs and the ETA.
+    The progress bar (on stderr, with ``show_progress``) shows ``label``,
+    done/total, running runs and the ETA.
     """
     todo = [spec for spec in specs if spec.key not in store.records]
     if len(todo) < len(specs):
@@ -32,6 +35,7 @@ def run_sweep(specs: Sequence[RunSpec], store: ResultStore, backend: Backend, sh
         total=len(specs),
         initial=len(specs) - len(todo),
         disable=not show_progress,
+        desc=label,
         unit="run",
         dynamic_ncols=True,
         mininterval=redraw_s,

@@ -1,11 +1,11 @@
 """``motionlab bench``: compare planners over scenarios and seeds, or run the N-disk scaling study.
 
-Writes into ``--out``: results.csv and results.jsonl (one row per run; a
-rerun resumes), OMPL benchmark logs under logs/, the Planner Arena database
-benchmark.db, PNG plots, best-path viewer pages and report.md, all of them
-over every run in the directory. One process writes a directory at a time
-(``--wait`` queues behind the current one). Prints the summary table and
-the report path.
+Writes into ``--out`` (default ``./motionlab-out/bench/``): results.csv and
+results.jsonl (one row per run; a rerun resumes), OMPL benchmark logs under
+logs/, the Planner Arena database benchmark.db, PNG plots, best-path viewer
+pages and report.md, all of them over every run in the directory. One process
+writes a directory at a time (``--wait`` queues behind the current one).
+Prints the summary table and the report path.
 """
 
 from __future__ import annotations
@@ -18,23 +18,25 @@ import sys
 from contextlib import closing
 from dataclasses import dataclass, fields
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from motionlab.geometry.budget import require_affordable
 from motionlab.geometry.errors import InputError
 from motionlab.planning.ompl.planners import PLANNERS
-from motionlab.scenarios.benchmark.directory_lock import locked_directory
-from motionlab.scenarios.benchmark.executors import LOCAL_CLUSTER, Backend, capped_jobs, make_backend, validate_jobs
-from motionlab.scenarios.benchmark.outputs import write_outputs
-from motionlab.scenarios.benchmark.plots import scaling_plots
-from motionlab.scenarios.benchmark.report import ReportInputs, console_table
-from motionlab.scenarios.benchmark.runs import DEFAULT_CONFIGS, SHORTCUT_SUFFIX, build_runs, parse_config, sweep_cost, validate_sweep
-from motionlab.scenarios.benchmark.scaling import ScalingOptions, run_scaling, scaling_section
-from motionlab.scenarios.benchmark.store import ResultStore
-from motionlab.scenarios.benchmark.sweep import run_sweep
-from motionlab.scenarios.disks.builtin import BUILDERS, INFEASIBLE
-from motionlab.scenarios.problems.catalog import resolve_scenario
 from motionlab.scenarios.cli.force import add_force_option
-from motionlab.scenarios.cli.output_dir import output_directory
+from motionlab.scenarios.cli.conventions import FOUND, add_out_option, command_parser, created, files_directory, progress_enabled, stage
+
+if TYPE_CHECKING:
+    from motionlab.scenarios.benchmark.executors import Backend
+    from motionlab.scenarios.benchmark.scaling import ScalingOptions
+
+# The help texts name these library values without importing their (heavy) modules;
+# tests/scenarios/cli/test_conventions.py checks that they match.
+HELP_DEFAULT_PLANNERS = "prm rrt prmstar+shortcut lazyprmstar"
+HELP_SHORTCUT_SUFFIX = "+shortcut"
+HELP_LOCAL_CLUSTER = "local"
+HELP_MAX_DISKS = 12
+
 
 FLAG_NAMES = {"planner": "--planners", "scenario": "--scenarios", "time_limit": "--time"}
 """Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
@@ -50,57 +52,71 @@ class Sweep:
     time: float
 
 
-DEMO = Sweep(tuple(BUILDERS), DEFAULT_CONFIGS, 10, 2.0)
-"""What ``--demo`` runs: every built-in scenario, the default planners, 10 seeds, 2 s."""
+def demo_sweep() -> Sweep:
+    """What ``--demo`` runs: every built-in scenario, the default planners, 10 seeds, 2 s."""
+    from motionlab.scenarios.benchmark.runs import DEFAULT_CONFIGS
+    from motionlab.scenarios.disks.builtin import BUILDERS
+
+    return Sweep(tuple(BUILDERS), DEFAULT_CONFIGS, 10, 2.0)
 
 
-def register(subparsers: argparse._SubParsersAction) -> None:
-    parser = subparsers.add_parser("bench", help="benchmark planners over scenarios and seeds")
+def register(subparsers: argparse._SubParsersAction, summary: str) -> None:  # type: ignore[type-arg]
+    """Add the ``bench`` sub-command."""
+    parser = command_parser(subparsers, "bench", help=summary, description=summary)
     parser.add_argument("--scenarios", nargs="+", metavar="NAME_OR_FILE", help="built-in names or TOML files (default: all built-ins)")
     parser.add_argument(
         "--planners",
         nargs="+",
         metavar="CONFIG",
-        help=f"planner names ({', '.join(PLANNERS)}), each optionally with {SHORTCUT_SUFFIX} (default: {' '.join(DEFAULT_CONFIGS)})",
+        help=f"planner names ({', '.join(PLANNERS)}), each optionally with {HELP_SHORTCUT_SUFFIX} (default: {HELP_DEFAULT_PLANNERS})",
     )
     parser.add_argument("--seeds", type=int, metavar="N", help="runs per planner and scenario, seeds 1..N (default 10)")
     parser.add_argument("--time", type=float, metavar="S", help="time budget per run in seconds (default 2)")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, metavar="J", help="worker processes (default: CPU count)")
-    parser.add_argument("--dask", metavar="ADDRESS", help=f"run on a Dask scheduler at ADDRESS, or '{LOCAL_CLUSTER}' for a loopback LocalCluster")
+    parser.add_argument(
+        "--dask",
+        metavar="ADDRESS",
+        help=f"run on a Dask scheduler at ADDRESS, or '{HELP_LOCAL_CLUSTER}' for a loopback LocalCluster (needs motionlab[dask])",
+    )
     parser.add_argument("--dask-dashboard", action="store_true", help="with --dask local: serve Dask's dashboard on 127.0.0.1 (default: none)")
-    parser.add_argument("--out", type=Path, default=Path("out/bench"), metavar="DIR", help="output directory (default out/bench)")
-    parser.add_argument("--quiet", action="store_true", help="no progress bar, and Dask logs errors only")
+    add_out_option(parser, "bench", "the results, logs, database, plots, pages and report.md", by_default=True)
     parser.add_argument("--wait", action="store_true", help="if another motionlab bench is writing --out, wait for it instead of failing")
     parser.add_argument("--demo", action="store_true", help="the short demo: all built-ins, default planners, 10 seeds, 2 s")
     parser.add_argument("--scaling", action="store_true", help="N-disk scaling study (N = 2, 3, ... until success collapses)")
-    parser.add_argument("--max-disks", type=int, default=ScalingOptions.max_disks, metavar="N", help="largest N of --scaling")
+    parser.add_argument("--max-disks", type=int, default=None, metavar="N", help=f"largest N of --scaling (default {HELP_MAX_DISKS})")
     add_force_option(parser)
     parser.set_defaults(handler=run, flag_names=FLAG_NAMES)
 
 
 def _sweep(args: argparse.Namespace) -> Sweep:
     chosen = {field.name: getattr(args, field.name) for field in fields(Sweep)}
+    demo = demo_sweep()
     if args.demo:
         given = [f"--{name}" for name, value in chosen.items() if value is not None]
         if given or args.scaling:
             raise InputError(f"--demo: fixes scenarios, planners, seeds and time; drop {', '.join(given) or '--scaling'}")
-        return DEMO
-    defaults = {field.name: getattr(DEMO, field.name) for field in fields(Sweep)}
+        return demo
+    defaults = {field.name: getattr(demo, field.name) for field in fields(Sweep)}
     values = {name: defaults[name] if value is None else value for name, value in chosen.items()}
     return Sweep(tuple(values["scenarios"]), tuple(values["planners"]), int(values["seeds"]), float(values["time"]))
 
 
-def _command(args: argparse.Namespace, sweep: Sweep) -> str:
+def _command(args: argparse.Namespace, sweep: Sweep, out: Path, scaling: ScalingOptions | None) -> str:
     """The equivalent explicit command line, for the report."""
     words = ["motionlab", "bench"]
-    words += ["--scaling", "--max-disks", str(args.max_disks)] if args.scaling else ["--scenarios", *sweep.scenarios]
+    words += ["--scaling", "--max-disks", str(scaling.max_disks)] if scaling is not None else ["--scenarios", *sweep.scenarios]
     words += ["--planners", *sweep.planners, "--seeds", str(sweep.seeds), "--time", f"{sweep.time:g}"]
     words += ["--dask", args.dask] if args.dask else ["--jobs", str(args.jobs)]
-    return shlex.join([*words, "--out", str(args.out)])
+    return shlex.join([*words, "--out", str(out)])
 
 
 def _backend(args: argparse.Namespace, runs: int) -> Backend:
-    """The back end of ``--jobs`` (capped at ``runs``) or ``--dask``; says where a requested Dask dashboard is."""
+    """The back end of ``--jobs`` (capped at ``runs``) or ``--dask``; says where a requested Dask dashboard is.
+
+    ``-q`` also keeps Dask's logs to errors.
+    """
+    from motionlab.scenarios.benchmark.executors import capped_jobs, make_backend
+
     backend = make_backend(capped_jobs(args.jobs, runs), args.dask, quiet=args.quiet, dashboard=args.dask_dashboard)
     if backend.dashboard_link is not None:
         print(f"Dask dashboard: {backend.dashboard_link}", file=sys.stderr, flush=True)
@@ -108,6 +124,19 @@ def _backend(args: argparse.Namespace, runs: int) -> Backend:
 
 
 def run(args: argparse.Namespace) -> int:
+    """Check everything, then run the sweep or the scaling study and write the outputs."""
+    from motionlab.scenarios.benchmark.directory_lock import locked_directory
+    from motionlab.scenarios.benchmark.executors import require_dask, validate_jobs
+    from motionlab.scenarios.benchmark.outputs import write_outputs
+    from motionlab.scenarios.benchmark.plots import scaling_plots
+    from motionlab.scenarios.benchmark.report import ReportInputs, console_table
+    from motionlab.scenarios.benchmark.runs import build_runs, parse_config, sweep_cost, validate_sweep
+    from motionlab.scenarios.benchmark.scaling import ScalingOptions, run_scaling, scaling_section
+    from motionlab.scenarios.benchmark.store import ResultStore
+    from motionlab.scenarios.benchmark.sweep import run_sweep
+    from motionlab.scenarios.disks.builtin import INFEASIBLE
+    from motionlab.scenarios.problems.catalog import resolve_scenario
+
     sweep = _sweep(args)
     configs = [parse_config(name) for name in sweep.planners]
     seeds, time_limit = sweep.seeds, sweep.time
@@ -115,7 +144,9 @@ def run(args: argparse.Namespace) -> int:
     validate_jobs(args.jobs)
     if args.scaling and args.scenarios is not None:
         raise InputError("--scaling: generates its own random problems; drop --scenarios")
-    options = ScalingOptions(max_disks=args.max_disks) if args.scaling else None
+    if args.dask is not None:
+        require_dask()
+    options = (ScalingOptions() if args.max_disks is None else ScalingOptions(max_disks=args.max_disks)) if args.scaling else None
     if options is not None:
         sizes = (seeds, len(configs), options.max_disks - options.first_disks + 1)
         what = f"{sizes[0]:,} seeds x {sizes[1]} planners x {sizes[2]} disk counts"
@@ -124,21 +155,24 @@ def run(args: argparse.Namespace) -> int:
         what = f"{sizes[0]:,} seeds x {sizes[1]} planners x {sizes[2]} scenarios"
     require_affordable([sweep_cost(math.prod(sizes), time_limit, what)], args.force)
     scenarios = [] if args.scaling else [resolve_scenario(name) for name in sweep.scenarios]
-    output_directory(args.out)
-    with locked_directory(args.out, wait=args.wait):
-        store = ResultStore(args.out)
+    out = files_directory(args)
+    show_progress = progress_enabled(args)  # run_sweep draws its own bar, with the running runs
+    with locked_directory(created(out), wait=args.wait):
+        store = ResultStore(out)
         if options is not None:
-            with closing(_backend(args, seeds * len(configs))) as backend:  # jobs capped at the runs of one N
-                result = run_scaling(configs, seeds, time_limit, store, backend, options, show_progress=not args.quiet)
-            plot = scaling_plots(result.summaries, result.disk_counts, args.out / "scaling.png")
+            with stage(args, "scaling study"), closing(_backend(args, seeds * len(configs))) as backend:  # jobs capped at the runs of one N
+                result = run_scaling(configs, seeds, time_limit, store, backend, options, show_progress=show_progress)
+            plot = scaling_plots(result.summaries, result.disk_counts, out / "scaling.png")
             extra: tuple[str, ...] = (scaling_section(result, plot.name),)
         else:
             specs = build_runs(scenarios, configs, seeds, time_limit)
-            with closing(_backend(args, sum(spec.key not in store.records for spec in specs))) as backend:
-                run_sweep(specs, store, backend, show_progress=not args.quiet)
+            todo = sum(spec.key not in store.records for spec in specs)
+            with stage(args, f"{todo} runs"), closing(_backend(args, todo)) as backend:
+                run_sweep(specs, store, backend, show_progress=show_progress)
             extra = ()
-        inputs = ReportInputs(command=_command(args, sweep), infeasible=INFEASIBLE, extra_sections=extra)
-        report, summaries = write_outputs(list(store.records.values()), args.out, inputs)
+        inputs = ReportInputs(command=_command(args, sweep, out, options), infeasible=INFEASIBLE, extra_sections=extra)
+        with stage(args, "report, database, plots and pages"):
+            report, summaries = write_outputs(list(store.records.values()), out, inputs)
     print(console_table(summaries))
     print(f"report: {report}")
-    return 0
+    return FOUND

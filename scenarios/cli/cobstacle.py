@@ -9,24 +9,15 @@ extruded), ``pr`` (PR arm, (x, θ) grid) and ``sampled`` (any polygonal robot,
 from __future__ import annotations
 
 import argparse
-import json
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
 from motionlab.geometry.budget import Cost, require_affordable
-from motionlab.geometry.minkowski import DiskMinkowskiSum, translating_cobstacle
-from motionlab.geometry.polygons import simple_polygon_cost, validate_simple_polygon
-from motionlab.geometry.shapes import ConvexPolygon
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import bounded_float, integer, positive_float
-from motionlab.planning.cobstacles.grid import CObstacleGrid, validated_obstacles
-from motionlab.planning.cobstacles.rotating_disk import extrusion_mismatch, rotating_disk_cost
-from motionlab.planning.cobstacles.pr_arm import pr_cobstacle, pr_cost
-from motionlab.planning.cobstacles.sampled import sampled_cost
-from motionlab.robots.pr_arm import PRArm
-from motionlab.scenarios.cobstacle import figures
 from motionlab.scenarios.cobstacle.examples import (
     CONVEX_OBSTACLE,
     CONVEX_ROBOT,
@@ -39,20 +30,31 @@ from motionlab.scenarios.cobstacle.examples import (
     SAMPLED_OBSTACLES,
     SAMPLED_ROBOT,
     parse_polygon,
-    rotating_disk_grid,
-    sampled_grid,
 )
-from motionlab.scenarios.cobstacle import scene as scenes
-from motionlab.scenarios.cobstacle.mesh import surface_cost
+from motionlab.scenarios.cli.conventions import (
+    FOUND,
+    add_out_option,
+    command_parser,
+    created,
+    output_directory,
+    print_json,
+    report_written,
+    stage,
+)
 from motionlab.scenarios.cli.force import add_force_option
-from motionlab.scenarios.cli.output_dir import output_directory
 
 FLAG_NAMES = {"radius": "--radius", "points": "--query"}
 """Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
 
+if TYPE_CHECKING:
+    from motionlab.geometry.shapes import ConvexPolygon
+    from motionlab.planning.cobstacles.grid import CObstacleGrid
 
 def convex_argument(vertices: np.ndarray, option: str) -> ConvexPolygon:
     """The convex polygon ``vertices`` of ``option``; errors name the option and say "not simple" for a bow-tie."""
+    from motionlab.geometry.polygons import validate_simple_polygon
+    from motionlab.geometry.shapes import ConvexPolygon
+
     points = validate_simple_polygon(vertices, option)
     try:
         return ConvexPolygon(points)
@@ -60,13 +62,14 @@ def convex_argument(vertices: np.ndarray, option: str) -> ConvexPolygon:
         raise InputError(f"{option}: {str(error).removeprefix('polygon: ')}") from None
 
 
-def register(subparsers: argparse._SubParsersAction) -> None:
-    parser = subparsers.add_parser("cobstacle", help="C-space obstacles: disk, polygon, rotating-disk, pr, sampled")
+def register(subparsers: argparse._SubParsersAction, summary: str) -> None:  # type: ignore[type-arg]
+    """Add the ``cobstacle`` sub-command and its five kinds."""
+    parser = command_parser(subparsers, "cobstacle", help=summary, description=summary)
     kinds = parser.add_subparsers(dest="kind", required=True)
 
     def add(name: str, help_text: str) -> argparse.ArgumentParser:
-        sub = kinds.add_parser(name, help=help_text)
-        sub.add_argument("--out", type=Path, default=Path("."), metavar="DIR", help="directory for cobstacle_<kind>.png/.html")
+        sub = command_parser(kinds, name, help=help_text)
+        add_out_option(sub, "cobstacle", "cobstacle_<kind>.png and .html", by_default=True)
         sub.add_argument("--json", action="store_true", help="print one JSON object")
         add_force_option(sub)
         sub.set_defaults(handler=run, flag_names=FLAG_NAMES)
@@ -122,6 +125,12 @@ def _polygons(args: argparse.Namespace) -> dict[str, list[np.ndarray]]:
 
 def _costs(args: argparse.Namespace, polygons: dict[str, list[np.ndarray]]) -> list[Cost]:
     """Estimated cost of the run: validating the polygons, the grid and its surface."""
+    from motionlab.geometry.polygons import simple_polygon_cost
+    from motionlab.planning.cobstacles.pr_arm import pr_cost
+    from motionlab.planning.cobstacles.rotating_disk import rotating_disk_cost
+    from motionlab.planning.cobstacles.sampled import sampled_cost
+    from motionlab.scenarios.cobstacle.mesh import surface_cost
+
     costs = [simple_polygon_cost([len(p) for p in ps], option, f"{option} polygons") for option, ps in polygons.items()]
     if args.kind in ("disk", "polygon"):
         return costs
@@ -134,14 +143,26 @@ def _costs(args: argparse.Namespace, polygons: dict[str, list[np.ndarray]]) -> l
     return [*costs, grid, surface_cost(counts, "--counts")]
 
 
-def run(args: argparse.Namespace) -> int:
-    polygons = _polygons(args)
-    if args.kind in ("disk", "rotating-disk"):
-        bounded_float(positive_float(args.radius, "--radius"), "--radius")
-    require_affordable(_costs(args, polygons), args.force)
-    output_directory(args.out)
-    stem = args.out / f"cobstacle_{args.kind.replace('-', '_')}"
-    png, html = stem.with_suffix(".png"), stem.with_suffix(".html")
+class Computed(NamedTuple):
+    """One kind's C-obstacle: its JSON summary, and how to draw it as a PNG and as a viewer page."""
+
+    summary: dict[str, Any]
+    save_png: Callable[[Path], Path]
+    save_html: Callable[[Path], Path]
+
+
+def compute(args: argparse.Namespace, polygons: dict[str, list[np.ndarray]]) -> Computed:
+    """Compute the C-obstacle ``args.kind`` asks for, from its parsed ``polygons`` (``_polygons``)."""
+    from motionlab.geometry.minkowski import DiskMinkowskiSum, translating_cobstacle
+    from motionlab.geometry.polygons import validate_simple_polygon
+    from motionlab.planning.cobstacles.grid import validated_obstacles
+    from motionlab.planning.cobstacles.pr_arm import pr_cobstacle
+    from motionlab.planning.cobstacles.rotating_disk import extrusion_mismatch
+    from motionlab.robots.pr_arm import PRArm
+    from motionlab.scenarios.cobstacle import figures
+    from motionlab.scenarios.cobstacle import scene as scenes
+    from motionlab.scenarios.cobstacle.examples import rotating_disk_grid, sampled_grid
+
     summary: dict[str, Any] = {"kind": args.kind}
     if args.kind in ("disk", "rotating-disk"):
         grown = DiskMinkowskiSum(validate_simple_polygon(polygons["--polygon"][0], "--polygon"), args.radius)
@@ -151,40 +172,64 @@ def run(args: argparse.Namespace) -> int:
             summary["boundary_pieces"] = len(grown.boundary(0.05 * grown.radius))
             summary["queries"] = [{"point": q.tolist(), "distance": float(d), "inside": bool(d <= grown.radius)}
                                   for q, d in zip(queries, grown.distance(queries) if len(queries) else [])]
-            figures.save_disk_figure(grown, png)
-            scenes.disk_scene(grown).save_html(html)
-        else:
-            grid = rotating_disk_grid(grown, _xyt_counts(args))
-            summary.update(_grid_summary(grid), extrusion_mismatch=extrusion_mismatch(grid))
-            figures.save_surface_figure(grid, [grown.vertices], png, "rotating disk: the 2-D C-obstacle extruded along θ",
-                                        grown.boundary(0.05 * grown.radius))
-            scenes.surface_scene(grid, [grown.vertices], "motionlab cobstacle: rotating disk").save_html(html)
-    elif args.kind == "polygon":
+            return Computed(summary, lambda png: figures.save_disk_figure(grown, png), lambda html: scenes.disk_scene(grown).save_html(html))
+        with stage(args, "rotating-disk grid", unit="slice") as progress:
+            grid = rotating_disk_grid(grown, _counts(args), progress=progress)  # type: ignore[arg-type]
+        summary.update(_grid_summary(grid), extrusion_mismatch=extrusion_mismatch(grid))
+        return Computed(
+            summary,
+            lambda png: figures.save_surface_figure(grid, [grown.vertices], png, "rotating disk: the 2-D C-obstacle extruded along θ",
+                                                    grown.boundary(0.05 * grown.radius)),
+            lambda html: scenes.surface_scene(grid, [grown.vertices], "motionlab cobstacle: rotating disk").save_html(html),
+        )
+    if args.kind == "polygon":
         obstacle = convex_argument(polygons["--obstacle"][0], "--obstacle")
         robot = convex_argument(polygons["--robot"][0], "--robot")
         cobstacle = translating_cobstacle(obstacle, robot)
         summary.update(obstacle=obstacle.vertices().tolist(), robot=robot.local_vertices.tolist(),
                        cobstacle=cobstacle.vertices().tolist(), vertex_count=len(cobstacle.local_vertices))
-        figures.save_polygon_figure(obstacle, robot, cobstacle, png)
-        scenes.polygon_scene(obstacle, robot, cobstacle).save_html(html)
-    elif args.kind == "pr":
+        return Computed(
+            summary,
+            lambda png: figures.save_polygon_figure(obstacle, robot, cobstacle, png),
+            lambda html: scenes.polygon_scene(obstacle, robot, cobstacle).save_html(html),
+        )
+    if args.kind == "pr":
         arm = PRArm()
         obstacles = list(validated_obstacles(polygons["--obstacle"], "--obstacle"))
-        grid = pr_cobstacle(arm, obstacles, *_counts(args))
+        with stage(args, "PR-arm grid", unit="row") as progress:
+            grid = pr_cobstacle(arm, obstacles, *_counts(args), progress=progress)
         summary.update(_grid_summary(grid))
-        figures.save_pr_figure(arm, obstacles, grid, png)
-        scenes.pr_scene(arm, obstacles, grid).save_html(html)
-    else:
-        outline = validate_simple_polygon(polygons["--robot"][0], "--robot")
-        obstacles = list(validated_obstacles(polygons["--obstacle"], "--obstacle"))
-        grid = sampled_grid(outline, obstacles, _xyt_counts(args))
-        summary.update(_grid_summary(grid))
-        figures.save_surface_figure(grid, obstacles, png, "sampled C-obstacle of a polygonal robot")
-        scenes.surface_scene(grid, obstacles, "motionlab cobstacle: sampled").save_html(html)
-    summary["files"] = {"png": str(png), "html": str(html)}
+        return Computed(summary, lambda png: figures.save_pr_figure(arm, obstacles, grid, png), lambda html: scenes.pr_scene(arm, obstacles, grid).save_html(html))
+    robot = validate_simple_polygon(polygons["--robot"][0], "--robot")
+    obstacles = list(validated_obstacles(polygons["--obstacle"], "--obstacle"))
+    with stage(args, "sampled grid", unit="slice") as progress:
+        grid = sampled_grid(robot, obstacles, _counts(args), progress=progress)  # type: ignore[arg-type]
+    summary.update(_grid_summary(grid))
+    return Computed(
+        summary,
+        lambda png: figures.save_surface_figure(grid, obstacles, png, "sampled C-obstacle of a polygonal robot"),
+        lambda html: scenes.surface_scene(grid, obstacles, "motionlab cobstacle: sampled").save_html(html),
+    )
+
+
+def run(args: argparse.Namespace) -> int:
+    """Check the cost, compute, draw where the output rules say, report."""
+    polygons = _polygons(args)
+    if args.kind in ("disk", "rotating-disk"):
+        bounded_float(positive_float(args.radius, "--radius"), "--radius")
+    require_affordable(_costs(args, polygons), args.force)
+    out = output_directory(args, wanted=not args.json)
+    summary, save_png, save_html = compute(args, polygons)
+    files: dict[str, Path] = {}
+    if out is not None:
+        stem = created(out) / f"cobstacle_{args.kind.replace('-', '_')}"
+        with stage(args, "figure and viewer page"):
+            files["png"] = save_png(stem.with_suffix(".png"))
+            files["html"] = save_html(stem.with_suffix(".html"))
+    summary["files"] = {kind: str(path) for kind, path in files.items()}
     if args.json:
-        print(json.dumps(summary))
+        print_json(args, summary)
     else:
         print(f"cobstacle {args.kind}: " + ", ".join(f"{k} {v}" for k, v in summary.items() if k in ("radius", "vertex_count", "shape", "fraction", "extrusion_mismatch")))
-        print(f"wrote {png} and {html}")
-    return 0
+    report_written(args, files)
+    return FOUND

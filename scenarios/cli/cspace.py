@@ -6,29 +6,35 @@
 from __future__ import annotations
 
 import argparse
-import json
 import math
-import tempfile
 import webbrowser
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import numpy as np
-
-from motionlab.geometry.errors import InputError
 from motionlab.geometry.budget import require_affordable
-from motionlab.planning.gripper.grid import CSpaceGrid, GripperEnv, check_resolution, cspace_cost, cspace_grid
-from motionlab.planning.gripper.surface import export_surface, free_surface
-from motionlab.planning.gripper.components import GridPath, TorusComponents, grid_path, torus_components
+from motionlab.geometry.errors import InputError
+from motionlab.scenarios.cli.conventions import (
+    FOUND,
+    add_out_option,
+    command_parser,
+    created,
+    exit_status,
+    output_directory,
+    print_json,
+    report_written,
+    stage,
+)
 from motionlab.scenarios.cli.force import add_force_option
-from motionlab.scenarios.cli.output_dir import output_directory
-from motionlab.scenarios.gripper.env import BUILTIN_ENVS, load_gripper_env, resolve_gripper_env
-from motionlab.scenarios.gripper.figures import save_cspace_figure
-from motionlab.scenarios.gripper.scene import cspace_view_html
+
+if TYPE_CHECKING:
+    from motionlab.planning.gripper.components import GridPath, TorusComponents
+    from motionlab.planning.gripper.grid import CSpaceGrid, GripperEnv
 
 
 def parse_resolution(text: str) -> tuple[int, int, int]:
     """``"100,100,100"`` or ``"64"`` -> validated (n1, n2, n3)."""
+    from motionlab.planning.gripper.grid import check_resolution
+
     parts = [p.strip() for p in text.split(",")]
     if len(parts) not in (1, 3) or not all(p.lstrip("-").isdigit() for p in parts):
         raise InputError(f"--res: expected 1 or 3 comma-separated integers like 100,100,100, got {text!r}")
@@ -50,11 +56,12 @@ def parse_configuration(text: str, field: str) -> tuple[float, float, float]:
     return values[0], values[1], values[2]
 
 
-def register(subparsers: argparse._SubParsersAction) -> None:
+def register(subparsers: argparse._SubParsersAction, summary: str) -> None:  # type: ignore[type-arg]
     """Add the ``cspace`` sub-command."""
-    parser = subparsers.add_parser(
+    parser = command_parser(
+        subparsers,
         "cspace",
-        help="free C-space of the 3-link gripper on a grid",
+        help=summary,
         description="Sample the gripper's C-space (3-torus) on a grid; report free fraction and "
         "components; optionally write the grid, the free-space surface and a viewer page.",
     )
@@ -71,7 +78,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     mode = parser.add_mutually_exclusive_group()
     mode.add_argument("--no-self", action="store_true", help="ignore self-collision (link 1 against the gripper)")
     mode.add_argument("--self-only", action="store_true", help="ignore obstacles: the self-collision-only map")
-    parser.add_argument("--out", type=Path, help="write grid.npz, free.stl, free.glb, cspace.png and view.html into this directory")
+    add_out_option(parser, "cspace", "grid.npz, free.stl, free.glb, cspace.png and view.html", by_default=False)
     parser.add_argument("--view", action="store_true", help="open view.html in a web browser")
     parser.add_argument("--json", action="store_true", help="print the summary as JSON")
     parser.add_argument(
@@ -108,9 +115,14 @@ def _summary(env: GripperEnv, grid: CSpaceGrid, components: TorusComponents, pat
 
 
 def _write_outputs(
-    out: Path, env: GripperEnv, grid: CSpaceGrid, components: TorusComponents, path: GridPath | None
-) -> Path:
-    output_directory(out)
+    args: argparse.Namespace, out: Path, env: GripperEnv, grid: CSpaceGrid, components: TorusComponents, path: GridPath | None
+) -> dict[str, Path]:
+    import numpy as np
+
+    from motionlab.planning.gripper.surface import export_surface, free_surface
+    from motionlab.scenarios.gripper.figures import save_cspace_figure
+    from motionlab.scenarios.gripper.scene import cspace_view_html
+
     np.savez_compressed(
         out / "grid.npz",
         free=grid.free,
@@ -120,22 +132,29 @@ def _write_outputs(
         obstacle_names=np.array(env.obstacle_names, dtype=str),
         path_cells=path.cells if path is not None else np.empty((0, 3), dtype=np.int64),
     )
-    mesh = free_surface(grid.free)
-    export_surface(mesh, out)
-    save_cspace_figure(out / "cspace.png", env, grid)
-    return cspace_view_html(env, grid, mesh, path, out / "view.html")
+    with stage(args, "free-space surface"):
+        mesh = free_surface(grid.free)
+    meshes = export_surface(mesh, out)
+    with stage(args, "figure and viewer page"):
+        figure = save_cspace_figure(out / "cspace.png", env, grid)
+        page = cspace_view_html(env, grid, mesh, path, out / "view.html")
+    return {"grid": out / "grid.npz", **{mesh_file.suffix[1:]: mesh_file for mesh_file in meshes}, "png": figure, "page": page}
 
 
 def _list_builtin() -> int:
     """Print each built-in environment: its name, obstacle count and file."""
+    from motionlab.scenarios.gripper.env import BUILTIN_ENVS, load_gripper_env
+
     for name, path in BUILTIN_ENVS.items():
         count = len(load_gripper_env(path).obstacles)
         print(f"{name:14s} {count:2d} obstacle{'' if count == 1 else 's'}  {path}")
-    return 0
+    return FOUND
 
 
 def run(args: argparse.Namespace) -> int:
     """Compute the grid, components and optional outputs; print a summary (or, with ``--list``, the built-in names)."""
+    from motionlab.planning.gripper.grid import cspace_cost
+
     if args.list:
         return _list_builtin()
     if args.envfile is None:
@@ -143,19 +162,26 @@ def run(args: argparse.Namespace) -> int:
     resolution = parse_resolution(args.res)
     require_affordable([cspace_cost(resolution, "--res")], args.force)
     configs = [parse_configuration(q, f"--connect Q{i}") for i, q in enumerate(args.connect or (), start=1)]
+    out = output_directory(args, wanted=args.view)
+    from motionlab.planning.gripper.components import grid_path, torus_components
+    from motionlab.planning.gripper.grid import cspace_grid
+    from motionlab.scenarios.gripper.env import resolve_gripper_env
+
     env = resolve_gripper_env(args.envfile, "degrees" if args.degrees else None)
     if args.self_only:
         env = env.without_obstacles()
-    grid = cspace_grid(env, resolution, self_collision=not args.no_self)
-    components = torus_components(grid.free)
-    path = grid_path(grid.free, configs[0], configs[1]) if configs else None
-    html = None
-    if args.out is not None or args.view:
-        out = args.out if args.out is not None else Path(tempfile.mkdtemp(prefix="motionlab-cspace-"))
-        html = _write_outputs(out, env, grid, components, path)
+    with stage(args, "C-space grid", unit="batch") as progress:
+        grid = cspace_grid(env, resolution, self_collision=not args.no_self, progress=progress)
+    with stage(args, "free components"):
+        components = torus_components(grid.free)
+    path = None
+    if configs:
+        with stage(args, "grid path"):
+            path = grid_path(grid.free, configs[0], configs[1])
+    written = {} if out is None else _write_outputs(args, created(out), env, grid, components, path)
     summary = _summary(env, grid, components, path)
     if args.json:
-        print(json.dumps(summary, indent=2))
+        print_json(args, summary, indent=2)
     else:
         print(
             f"{env.name}: {grid.resolution[0]}x{grid.resolution[1]}x{grid.resolution[2]} grid, "
@@ -167,8 +193,7 @@ def run(args: argparse.Namespace) -> int:
             if path.connected:
                 verdict = f"connected by a {len(path.cells)}-cell grid path"
             print(f"connect {path.start_cell} -> {path.goal_cell}: {verdict}")
-        if html is not None:
-            print(f"wrote {html.parent}")
-    if args.view and html is not None:
-        webbrowser.open(html.as_uri())
-    return 0
+    report_written(args, written)
+    if args.view:
+        webbrowser.open(written["page"].resolve().as_uri())
+    return exit_status(path is None or path.connected)

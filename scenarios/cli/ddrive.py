@@ -6,35 +6,38 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import tempfile
 import time
 import webbrowser
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
-
-import numpy as np
+from typing import TYPE_CHECKING, Any
 
 from motionlab.geometry.budget import Cost, require_affordable
 from motionlab.geometry.errors import InputError
-from motionlab.planning.lattice.connections import GOAL_TOLERANCE
-from motionlab.planning.lattice.wheel_commands import commands_are_free, follow_plan
-from motionlab.planning.lattice.search import LatticeOptions, lattice_cost, lattice_search
-from motionlab.scenarios.problems.plan import plan
 from motionlab.planning.ompl.planners import PLANNERS
-from motionlab.planning.problem import Scenario, robot_of
-from motionlab.planning.cobstacles.diff_drive import se2_cobstacles, se2_cobstacles_cost
-from motionlab.robots.diff_drive import Command, DiffDrive, wrap_angle
-from motionlab.scenarios.cli.output_dir import output_directory
-from motionlab.scenarios.ddrive.figures import save_cobstacle_figure, save_path_figure
-from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario, room_cspace
-from motionlab.scenarios.ddrive.scene import ddrive_scene
+from motionlab.scenarios.cli.conventions import (
+    add_out_option,
+    command_parser,
+    created,
+    exit_status,
+    json_envelope,
+    output_directory,
+    print_json,
+    report_written,
+    stage,
+)
 from motionlab.scenarios.cli.force import add_force_option
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from motionlab.planning.lattice.search import LatticeOptions
+    from motionlab.planning.problem import Scenario
+    from motionlab.robots.diff_drive import Command
 
 JSON_KEYS = ("status", "goal_error", "note", "path", "commands", "final_pose", "length", "vertex_checks", "edge_checks", "seconds")
 CLOUD_RESOLUTION = (0.1, 0.1, math.pi / 12)
 """C-obstacle grid of the viewer page and figure (workspace units, workspace units, rad)."""
-
 
 FLAG_NAMES = {"time_limit": "--time", "seed": "--seed", "planner": "--planner", "wheel_speed": "--wheel-speed", "resolution": "--res", "headings": "--headings"}
 """Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
@@ -54,15 +57,16 @@ class DriveOutcome:
     seconds: float
 
 
-def register(subparsers: argparse._SubParsersAction) -> None:
+def register(subparsers: argparse._SubParsersAction, summary: str) -> None:  # type: ignore[type-arg]
     """Add the ``ddrive`` sub-command."""
-    parser = subparsers.add_parser(
+    parser = command_parser(
+        subparsers,
         "ddrive",
-        help="differential drive in a room: SE(2) lattice search or OMPL, then wheel commands",
+        help=summary,
         description="Plan the differential-drive robot of a room file (default: the built-in kitchen) on an "
         "SE(2) lattice or with an OMPL planner, then convert the path into wheel commands (spin, drive, spin).",
     )
-    parser.add_argument("--scenario", type=Path, default=ROOM_FILE, metavar="FILE", help="room TOML file (default: built-in room)")
+    parser.add_argument("--scenario", type=Path, default=None, metavar="FILE", help="room TOML file (default: the built-in room)")
     parser.add_argument("--res", type=float, default=0.1, help="lattice cell size (workspace units, default 0.1)")
     parser.add_argument("--headings", type=int, default=8, help="lattice headings, 4 or 8 (default 8)")
     parser.add_argument("--planner", default="grid", help=f"grid, or an OMPL planner: {', '.join(PLANNERS)}")
@@ -75,7 +79,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument(
         "--wheel-speed", type=float, default=None, metavar="RAD_S", help="wheel speed of the commands (default: the robot's limit)"
     )
-    parser.add_argument("--out", type=Path, help="write path.png, cobstacles.png, view.html and result.json into this directory")
+    add_out_option(parser, "ddrive", "path.png, cobstacles.png, view.html and result.json", by_default=False)
     parser.add_argument("--view", action="store_true", help="open the viewer page in a web browser")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     add_force_option(parser)
@@ -84,24 +88,29 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def _lattice_options(args: argparse.Namespace) -> LatticeOptions:
     """``LatticeOptions`` from the flags."""
+    from motionlab.planning.lattice.search import LatticeOptions
+
     return LatticeOptions(resolution=args.res, headings=args.headings, algorithm=args.algorithm, edge_check=args.edge_check)
 
 
-def _costs(scenario: Scenario, args: argparse.Namespace) -> list[Cost]:
+def _costs(scenario: Scenario, source: Path, args: argparse.Namespace) -> list[Cost]:
     """The estimated cost of planning (the lattice or the OMPL budget) and of the C-obstacle picture."""
+    from motionlab.planning.cobstacles.diff_drive import se2_cobstacles_cost
+    from motionlab.planning.lattice.search import lattice_cost
+
     if args.planner == "grid":
         costs = [lattice_cost(scenario.workspace, _lattice_options(args), "--res")]
-    elif args.planner in PLANNERS:
-        costs = [Cost("--time", f"a {args.time:g} s planning budget", 0.0, float(args.time))]
     else:
-        raise InputError(f"--planner: expected grid or one of {', '.join(PLANNERS)}, got {args.planner!r}")
+        costs = [Cost("--time", f"a {args.time:g} s planning budget", 0.0, float(args.time))]
     if args.out is not None or args.view:
-        field = f"{args.scenario}: workspace"
-        costs.append(se2_cobstacles_cost(scenario.workspace, len(scenario.obstacles), CLOUD_RESOLUTION, field))
+        costs.append(se2_cobstacles_cost(scenario.workspace, len(scenario.obstacles), CLOUD_RESOLUTION, f"{source}: workspace"))
     return costs
 
 
 def _solve(scenario: Scenario, args: argparse.Namespace) -> tuple[str, str, np.ndarray, float, int, int, float]:
+    from motionlab.planning.lattice.search import lattice_search
+    from motionlab.scenarios.problems.plan import plan
+
     if args.planner == "grid":
         r = lattice_search(scenario, _lattice_options(args))
         return r.status, r.note, r.path, r.cost, r.vertex_checks, r.edge_checks, r.seconds
@@ -115,15 +124,23 @@ def _solve(scenario: Scenario, args: argparse.Namespace) -> tuple[str, str, np.n
 
 def drive(scenario: Scenario, args: argparse.Namespace) -> DriveOutcome:
     """Plan and convert to wheel commands as the arguments say."""
-    status, note, path, length, vertex_checks, edge_checks, seconds = _solve(scenario, args)
-    commands = follow_plan(path, robot_of(scenario, DiffDrive), args.wheel_speed).commands if len(path) else ()
+    from motionlab.planning.lattice.wheel_commands import follow_plan
+
+    with stage(args, f"plan ({args.planner})"):
+        status, note, path, length, vertex_checks, edge_checks, seconds = _solve(scenario, args)
+    commands = follow_plan(path, scenario.robot, args.wheel_speed).commands if len(path) else ()
     return DriveOutcome(status, note, path, commands, length, vertex_checks, edge_checks, seconds)
 
 
 def _record(scenario: Scenario, outcome: DriveOutcome) -> dict[str, Any]:
     """The result's keys. ``goal_error`` is the distance from the simulated final pose to the goal position, and
     ``status`` is ``"solved"`` only when the planner solved it and that error is at most ``GOAL_TOLERANCE``."""
-    final = robot_of(scenario, DiffDrive).simulate(outcome.path[0], outcome.commands)[-1] if len(outcome.path) else None
+    import numpy as np
+
+    from motionlab.planning.lattice.connections import GOAL_TOLERANCE
+    from motionlab.robots.diff_drive import wrap_angle
+
+    final = scenario.robot.simulate(outcome.path[0], outcome.commands)[-1] if len(outcome.path) else None
     goal_error = None if final is None else float(np.hypot(*(final[:2] - scenario.goal[:2])))
     status, note = outcome.status, outcome.note
     if status == "solved" and (goal_error is None or goal_error > GOAL_TOLERANCE):
@@ -144,24 +161,41 @@ def _record(scenario: Scenario, outcome: DriveOutcome) -> dict[str, Any]:
     }
 
 
-def _write_outputs(scenario: Scenario, outcome: DriveOutcome, record: dict[str, Any], directory: Path, title: str) -> Path:
-    output_directory(directory)
-    cobstacles = se2_cobstacles(robot_of(scenario, DiffDrive), scenario.workspace, scenario.obstacles, scenario.obstacle_names, CLOUD_RESOLUTION)
-    save_cobstacle_figure(cobstacles, directory / "cobstacles.png")
-    (directory / "result.json").write_text(json.dumps(record), encoding="utf-8")
-    if len(outcome.path) == 0:
-        return directory
-    save_path_figure(scenario, outcome.path, outcome.commands, directory / "path.png", title)
-    return ddrive_scene(scenario, outcome.path, outcome.commands, cobstacles).save_html(directory / "view.html")
+def _write_outputs(
+    args: argparse.Namespace, scenario: Scenario, outcome: DriveOutcome, record: dict[str, Any], directory: Path, title: str
+) -> dict[str, Path]:
+    from motionlab.planning.cobstacles.diff_drive import se2_cobstacles
+    from motionlab.scenarios.ddrive.figures import save_cobstacle_figure, save_path_figure
+    from motionlab.scenarios.ddrive.scene import ddrive_scene
+
+    with stage(args, "C-obstacles for the figures"):
+        cobstacles = se2_cobstacles(scenario.robot, scenario.workspace, scenario.obstacles, scenario.obstacle_names, CLOUD_RESOLUTION)
+    files = {"cobstacles": save_cobstacle_figure(cobstacles, directory / "cobstacles.png"), "result": directory / "result.json"}
+    files["result"].write_text(json.dumps(json_envelope(args, record)), encoding="utf-8")
+    if len(outcome.path):
+        files["path"] = save_path_figure(scenario, outcome.path, outcome.commands, directory / "path.png", title)
+        files["page"] = ddrive_scene(scenario, outcome.path, outcome.commands, cobstacles).save_html(directory / "view.html")
+    return files
 
 
 def run(args: argparse.Namespace) -> int:
-    scenario = load_ddrive_scenario(args.scenario)
-    require_affordable(_costs(scenario, args), args.force)
+    """Plan, report, and write the files asked for; exit 1 unless solved."""
+    if args.planner != "grid" and args.planner not in PLANNERS:
+        raise InputError(f"--planner: expected grid or one of {', '.join(PLANNERS)}, got {args.planner!r}")
+    out = output_directory(args, wanted=args.view)
+    import numpy as np
+
+    from motionlab.planning.lattice.wheel_commands import commands_are_free
+    from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario
+    from motionlab.scenarios.problems.robot_kinds import cspace_for
+
+    source = ROOM_FILE if args.scenario is None else args.scenario
+    scenario = load_ddrive_scenario(source)
+    require_affordable(_costs(scenario, source, args), args.force)
     outcome = drive(scenario, args)
     record = _record(scenario, outcome)
     if args.json:
-        print(json.dumps({key: record[key] for key in JSON_KEYS}))
+        print_json(args, {key: record[key] for key in JSON_KEYS})
     else:
         cspace = room_cspace(scenario)
         free = bool(len(outcome.path)) and commands_are_free(cspace, outcome.path[0], outcome.commands)
@@ -175,12 +209,10 @@ def run(args: argparse.Namespace) -> int:
             print(f"  final pose      {np.array2string(np.array(record['final_pose']), precision=4)}")
             print(f"  goal error      {record['goal_error']:.3g} (distance to the goal position)")
         print(f"  checks          {outcome.vertex_checks} vertices/states, {outcome.edge_checks} edges")
-    if args.out is not None or args.view:
-        directory = args.out if args.out is not None else Path(tempfile.mkdtemp(prefix="motionlab-ddrive-"))
+    if out is not None:
         title = f"{scenario.name} / {args.planner}: {record['status']}, wheel travel {outcome.length:.3f}"
-        page = _write_outputs(scenario, outcome, record, directory, title)
-        if not args.json:
-            print(f"  wrote           {directory}")
-        if args.view and page.suffix == ".html":
-            webbrowser.open(page.resolve().as_uri())
-    return 0 if record["status"] == "solved" else 1
+        files = _write_outputs(args, scenario, outcome, record, created(out), title)
+        report_written(args, files)
+        if args.view and "page" in files:
+            webbrowser.open(files["page"].resolve().as_uri())
+    return exit_status(record["status"] == "solved")

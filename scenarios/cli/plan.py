@@ -6,18 +6,27 @@ import argparse
 import json
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from motionlab.geometry.budget import Cost, require_affordable
-from motionlab.planning.ompl.options import PlanOptions
-
-from motionlab.scenarios.problems.plan import plan
 from motionlab.planning.ompl.planners import PLANNERS
-from motionlab.planning.result import PlanResult
-from motionlab.scenarios.problems.catalog import resolve_scenario
-from motionlab.scenarios.viewer.live_server import DEFAULT_PORT, LiveServer, LiveServerError
-from motionlab.scenarios.problems.robot_kinds import kind_of
-from motionlab.scenarios.viewer.scene import Viewer
+from motionlab.scenarios.cli.conventions import (
+    add_out_option,
+    checked_file,
+    command_parser,
+    created,
+    exit_status,
+    json_envelope,
+    output_directory,
+    print_json,
+    report_written,
+    stage,
+)
 from motionlab.scenarios.cli.force import add_force_option
+
+if TYPE_CHECKING:
+    from motionlab.planning.result import PlanResult
+    from motionlab.scenarios.viewer.scene import Viewer
 
 JSON_KEYS = (
     "solved",
@@ -31,13 +40,13 @@ JSON_KEYS = (
     "edge_checks",
 )
 
-
 FLAG_NAMES = {"time_limit": "--time", "planner": "--planner", "seed": "--seed", "scenario": "--scenario", "resolution": "--resolution", "live server port": "--port"}
 """Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
 
 
-def register(subparsers: argparse._SubParsersAction) -> None:
-    parser = subparsers.add_parser("plan", help="plan one scenario with one planner")
+def register(subparsers: argparse._SubParsersAction, summary: str) -> None:  # type: ignore[type-arg]
+    """Add the ``plan`` sub-command."""
+    parser = command_parser(subparsers, "plan", help=summary, description=summary)
     parser.add_argument("--scenario", required=True, metavar="NAME_OR_FILE", help="built-in name or TOML file")
     parser.add_argument("--planner", default="rrtconnect", help=f"one of: {', '.join(PLANNERS)}")
     parser.add_argument("--shortcut", action="store_true", help="simplify with OMPL's PathSimplifier")
@@ -46,9 +55,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--motion", choices=("exact", "discrete"), default="exact", help="edge checking (default exact)")
     parser.add_argument("--resolution", type=float, default=0.01, help="step of the discrete edge check (workspace units)")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
+    add_out_option(parser, "plan", "result.json and view.html", by_default=False)
     parser.add_argument("--view", type=Path, default=None, metavar="OUT.html", help="write the scene, planner graph and animated path as a self-contained page")
     parser.add_argument("--serve", action="store_true", help="serve the scene live on 127.0.0.1 until Ctrl-C (falls back to writing the page)")
-    parser.add_argument("--port", type=int, default=DEFAULT_PORT, help=f"first port to try for --serve (default {DEFAULT_PORT}; busy ports fall back to the next)")
+    parser.add_argument("--port", type=int, default=None, help="first port to try for --serve (default: the live viewer's, 7000; busy ports fall back to the next)")
     add_force_option(parser)
     parser.set_defaults(handler=run, flag_names=FLAG_NAMES)
 
@@ -72,32 +82,55 @@ def summary_lines(result: PlanResult) -> list[str]:
 
 
 def run(args: argparse.Namespace) -> int:
+    """Plan, print the result, then write and show what was asked for."""
     require_affordable([Cost("--time", f"a {args.time:g} s planning budget", 0.0, float(args.time))], args.force)
-    scenario = resolve_scenario(args.scenario)
-    viewing = args.view is not None or args.serve
-    options = PlanOptions(motion_check=args.motion, resolution=args.resolution, record_graph=viewing)
-    result = plan(scenario, args.planner, time_limit=args.time, seed=args.seed, shortcut=args.shortcut, options=options)
+    view = None if args.view is None else checked_file(args.view, "--view")
+    out = output_directory(args, wanted=args.serve and view is None)
+    serve_page = view if view is not None else None if out is None else out / "view.html"  # left by a --serve that cannot start
+    from motionlab.planning.ompl.options import PlanOptions
+    from motionlab.scenarios.problems.catalog import resolve_scenario
+    from motionlab.scenarios.problems.plan import plan
+    from motionlab.scenarios.problems.robot_kinds import kind_of
+
+    with stage(args, "load scenario"):
+        scenario = resolve_scenario(args.scenario)
+    drawing = view is not None or args.serve or args.out is not None
+    options = PlanOptions(motion_check=args.motion, resolution=args.resolution, record_graph=drawing)
+    with stage(args, "plan"):
+        result = plan(scenario, args.planner, time_limit=args.time, seed=args.seed, shortcut=args.shortcut, options=options)
+    full = result.to_json()
+    record = {key: full[key] for key in JSON_KEYS}
     if args.json:
-        record = result.to_json()
-        print(json.dumps({key: record[key] for key in JSON_KEYS}))
+        print_json(args, record)
     else:
         print("\n".join(summary_lines(result)))
-    if viewing:
-        show(args, kind_of(scenario).plan_scene(scenario, result.path, result.graph, f"motionlab plan: {result.scenario} / {result.planner}"))
-    return 0 if result.solved else 1
+    if not drawing:
+        return exit_status(result.solved)
+    with stage(args, "viewer scene"):
+        viewer = kind_of(scenario).plan_scene(scenario, result.path, result.graph, f"motionlab plan: {result.scenario} / {result.planner}")
+    written: dict[str, Path] = {}
+    if view is not None:
+        written["page"] = viewer.save_html(view)
+    if args.out is not None:
+        written["result"] = created(args.out) / "result.json"
+        written["result"].write_text(json.dumps(json_envelope(args, record)), encoding="utf-8")
+        written["page"] = viewer.save_html(args.out / "view.html")
+    report_written(args, written)
+    if args.serve and serve_page is not None:
+        serve(args, viewer, serve_page)
+    return exit_status(result.solved)
 
 
-def show(args: argparse.Namespace, viewer: Viewer) -> None:
-    """Write ``--view``, then serve with ``--serve``; a server that cannot start still leaves a page."""
+def serve(args: argparse.Namespace, viewer: Viewer, page: Path) -> None:
+    """Serve ``viewer`` live until Ctrl-C; a server that cannot start still leaves a page at ``page``."""
+    from motionlab.scenarios.viewer.live_server import DEFAULT_PORT, LiveServer, LiveServerError
+
     out = sys.stderr if args.json else sys.stdout
-    if args.view is not None:
-        print(f"viewer page: {viewer.save_html(args.view)}", file=out)
-    if not args.serve:
-        return
     try:
-        server = LiveServer(viewer, port=args.port).start()
+        server = LiveServer(viewer, port=DEFAULT_PORT if args.port is None else args.port).start()
     except (LiveServerError, OSError) as error:
-        page = viewer.save_html(args.view if args.view is not None else Path("motionlab_view.html"))
+        if not page.exists():
+            viewer.save_html(created(page.parent) / page.name)
         print(f"live viewer could not start ({error}); open the static page instead: {page}", file=out)
         return
     with server:

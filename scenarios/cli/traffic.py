@@ -1,33 +1,42 @@
 """``motionlab traffic``: simulate highway traffic, detect collisions each step, compare methods.
 
 Writes ``traffic.png``, ``traffic_grid.png``, ``traffic.gif`` (unless ``--no-gif``) and a viewer page
-``traffic.html`` to ``--out``.
+``traffic.html`` (see ``conventions`` for where).
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from motionlab.geometry.budget import require_affordable
 from motionlab.geometry.validation import integer
+from motionlab.scenarios.cli.conventions import (
+    add_out_option,
+    command_parser,
+    created,
+    exit_status,
+    output_directory,
+    print_json,
+    report_written,
+    stage,
+)
 from motionlab.scenarios.cli.force import add_force_option
-from motionlab.scenarios.cli.output_dir import output_directory
-from motionlab.scenarios.traffic.simulation import TrafficRun, simulate_traffic, traffic_cost
-from motionlab.scenarios.traffic.figures import save_grid_png, save_traffic_gif, save_traffic_png
-from motionlab.scenarios.traffic.scene import save_traffic_html
+
+if TYPE_CHECKING:
+    from motionlab.scenarios.traffic.simulation import TrafficRun
 
 ALL_PAIRS_DEFAULT_LIMIT = 2000
 """Without --all-pairs/--no-all-pairs, all pairs runs only up to this many vehicles."""
-
 
 FLAG_NAMES = {"seed": "--seed", "grid.spacing (d)": "--d", "n": "--n", "steps": "--steps"}
 """Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
 
 
-def register(subparsers: argparse._SubParsersAction) -> None:
-    parser = subparsers.add_parser("traffic", help="highway traffic with grid / fcl / all-pairs collision detection")
+def register(subparsers: argparse._SubParsersAction, summary: str) -> None:  # type: ignore[type-arg]
+    """Add the ``traffic`` sub-command."""
+    parser = command_parser(subparsers, "traffic", help=summary, description=summary)
     parser.add_argument("--n", type=int, required=True, metavar="N", help="number of vehicles")
     parser.add_argument("--steps", type=int, required=True, metavar="K", help="time steps of 0.1 s")
     parser.add_argument("--seed", type=int, default=None, metavar="S", help="seed of the traffic generator")
@@ -39,35 +48,43 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help=f"also run the O(N^2) all-pairs check (default: only when N <= {ALL_PAIRS_DEFAULT_LIMIT})",
     )
     parser.add_argument("--fcl", action=argparse.BooleanOptionalAction, default=True, help="also run fcl's manager")
-    parser.add_argument("--out", type=Path, default=Path("traffic_out"), metavar="DIR", help="output directory")
+    add_out_option(parser, "traffic", "traffic.png, traffic_grid.png, traffic.gif and traffic.html", by_default=True)
     parser.add_argument("--no-gif", action="store_true", help="skip the (slow) GIF animation")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     add_force_option(parser)
     parser.set_defaults(handler=run, flag_names=FLAG_NAMES)
 
 
-def _write_outputs(run_result: TrafficRun, out: Path, gif: bool) -> dict[str, str]:
-    output_directory(out)
-    files = {
-        "png": str(save_traffic_png(run_result, out / "traffic.png")),
-        "grid_png": str(save_grid_png(run_result, out / "traffic_grid.png", spacings=(run_result.grid.spacing,))),
-    }
-    if gif:
-        files["gif"] = str(save_traffic_gif(run_result, out / "traffic.gif"))
-    files["html"] = str(save_traffic_html(run_result, out / "traffic.html"))
+def _write_outputs(args: argparse.Namespace, run_result: TrafficRun, out: Path) -> dict[str, Path]:
+    from motionlab.scenarios.traffic.figures import save_grid_png, save_traffic_gif, save_traffic_png
+    from motionlab.scenarios.traffic.scene import save_traffic_html
+
+    with stage(args, "figures"):
+        files = {
+            "png": save_traffic_png(run_result, out / "traffic.png"),
+            "grid_png": save_grid_png(run_result, out / "traffic_grid.png", spacings=(run_result.grid.spacing,)),
+        }
+    if not args.no_gif:
+        with stage(args, "traffic GIF", unit="frame") as progress:
+            files["gif"] = save_traffic_gif(run_result, out / "traffic.gif", progress=progress)
+    with stage(args, "viewer page"):
+        files["html"] = save_traffic_html(run_result, out / "traffic.html")
     return files
 
 
 def run(args: argparse.Namespace) -> int:
+    """Simulate, write the files, print the summary; exit 1 if the methods disagree."""
+    from motionlab.scenarios.traffic.simulation import simulate_traffic, traffic_cost
+
     all_pairs = args.n <= ALL_PAIRS_DEFAULT_LIMIT if args.all_pairs is None else args.all_pairs
     methods = ["grid", *(["fcl"] if args.fcl else []), *(["all_pairs"] if all_pairs else [])]
     integer(args.n, "--n", 1, "a positive number of vehicles")
     integer(args.steps, "--steps", 1, "a positive number of steps")
     require_affordable(traffic_cost(args.n, args.steps, methods, "--n", "--steps"), args.force)
-    result = simulate_traffic(
-        args.n, args.steps, seed=args.seed, spacing=args.d, methods=methods, progress=not args.json
-    )
-    files = _write_outputs(result, args.out, gif=not args.no_gif)
+    out = output_directory(args, wanted=not args.json)
+    with stage(args, "traffic simulation") as progress:
+        result = simulate_traffic(args.n, args.steps, seed=args.seed, spacing=args.d, methods=methods, progress=progress)
+    files = {} if out is None else _write_outputs(args, result, created(out))
     record = {
         "n": args.n,
         "steps": args.steps,
@@ -76,10 +93,10 @@ def run(args: argparse.Namespace) -> int:
         "agree": result.agree,
         "grid_spacing": result.grid.spacing,
         "cells_checked": result.grid.cells_checked,
-        "files": files,
+        "files": {kind: str(path) for kind, path in files.items()},
     }
     if args.json:
-        print(json.dumps(record))
+        print_json(args, record)
     else:
         per_step = ", ".join(f"{m} {1000 * s / args.steps:.2f} ms" for m, s in result.seconds.items())
         print(f"{args.n} vehicles on {result.width / 1000:.2f} km x {result.height:.1f} m, {args.steps} steps")
@@ -88,6 +105,5 @@ def run(args: argparse.Namespace) -> int:
         print(f"  per step         {per_step}")
         print(f"  methods agree    {result.agree}")
         print(f"  grid             d = {result.grid.spacing:.2f} m, {result.grid.cells_checked} cells per vehicle")
-        for kind, path in files.items():
-            print(f"  {kind:<16} {path}")
-    return 0 if result.agree else 1
+    report_written(args, files)
+    return exit_status(result.agree)

@@ -13,7 +13,7 @@ import numpy as np
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import bounded_array, decimal_number, short_repr
 from motionlab.geometry.minkowski import DiskMinkowskiSum
-from motionlab.geometry.types import Array
+from motionlab.geometry.types import Array, ProgressCallback
 from motionlab.planning.cobstacles.grid import CObstacleGrid
 from motionlab.planning.cobstacles.rotating_disk import rotating_disk_cobstacle
 from motionlab.planning.cobstacles.sampled import sampled_cobstacle
@@ -64,13 +64,18 @@ def bounds_around(polygons: Sequence[Array], margin: float) -> tuple[tuple[float
     return (float(lo[0]), float(hi[0])), (float(lo[1]), float(hi[1]))
 
 
-def rotating_disk_grid(grown: DiskMinkowskiSum, counts: tuple[int, int, int]) -> CObstacleGrid:
+def rotating_disk_grid(grown: DiskMinkowskiSum, counts: tuple[int, int, int], progress: ProgressCallback | None = None) -> CObstacleGrid:
     """The rotating disk's (x, y, theta) C-obstacle grid over the obstacle's box grown by twice the radius."""
     x_range, y_range = bounds_around([grown.vertices], 2.0 * grown.radius)
-    return rotating_disk_cobstacle(grown, x_range, y_range, counts)
+    return rotating_disk_cobstacle(grown, x_range, y_range, counts, progress=progress)
 
 
-def sampled_grid(robot: Array, obstacles: Sequence[Array], counts: tuple[int, int, int]) -> CObstacleGrid:
-    """A polygon robot's sampled (x, y, theta) C-obstacle grid over the obstacles' box grown by the robot's reach + 0.5."""
+def sampled_grid(
+    robot: Array, obstacles: Sequence[Array], counts: tuple[int, int, int], *, prefilter: bool = True, progress: ProgressCallback | None = None
+) -> CObstacleGrid:
+    """A polygon robot's sampled (x, y, theta) C-obstacle grid over the obstacles' box grown by the robot's reach + 0.5.
+
+    ``prefilter`` and ``progress`` are ``sampled_cobstacle``'s.
+    """
     x_range, y_range = bounds_around(obstacles, float(np.abs(robot).max()) + 0.5)
-    return sampled_cobstacle(robot, obstacles, x_range, y_range, counts)
+    return sampled_cobstacle(robot, obstacles, x_range, y_range, counts, prefilter=prefilter, progress=progress)

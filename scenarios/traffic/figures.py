@@ -20,10 +20,10 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle, Rectangle
 from numpy.typing import NDArray
 
-from motionlab.geometry.errors import InputError
-
-from motionlab.geometry.validation import integer, positive_float
 from motionlab.geometry.broadphase import SpatialGrid
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.types import ProgressCallback
+from motionlab.geometry.validation import integer, positive_float
 from motionlab.scenarios.traffic.simulation import TrafficRun, simulate_traffic
 
 KIND_COLORS = ("tab:blue", "tab:olive")
@@ -99,11 +99,17 @@ def save_traffic_png(run: TrafficRun, path: str | Path, window: float = 160.0) -
 
 
 def save_traffic_gif(
-    run: TrafficRun, path: str | Path, window: float = 160.0, fps: int = 10, max_frames: int = 120
+    run: TrafficRun,
+    path: str | Path,
+    window: float = 160.0,
+    fps: int = 10,
+    max_frames: int = 120,
+    progress: ProgressCallback | None = None,
 ) -> Path:
     """Write a GIF of the stretch around the first collision (matplotlib ``PillowWriter``).
 
-    At most ``max_frames`` frames, evenly subsampled from the run's steps.
+    At most ``max_frames`` frames, evenly subsampled from the run's steps;
+    ``progress(done, total)`` is called after each frame is drawn.
     """
     integer(fps, "fps", 1)
     integer(max_frames, "max_frames", 1)
@@ -121,7 +127,11 @@ def save_traffic_gif(
         return vehicles, title
 
     out = Path(path)
-    FuncAnimation(fig, draw, frames=frames, blit=False).save(out, writer=PillowWriter(fps=fps), dpi=70)
+    def drawn(frame: int, total: int) -> None:
+        if progress is not None:
+            progress(frame + 1, total)
+
+    FuncAnimation(fig, draw, frames=frames, blit=False).save(out, writer=PillowWriter(fps=fps), dpi=70, progress_callback=drawn)
     return out
 
 

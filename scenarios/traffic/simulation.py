@@ -25,12 +25,12 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
-from tqdm import tqdm
+from numpy.typing import NDArray
 
 from motionlab.geometry.broadphase import CollisionPairs, FclBroadphase, SpatialGrid, all_pairs_collisions
 from motionlab.geometry.budget import Cost, require_memory
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.types import ProgressCallback
 from motionlab.geometry.validation import finite_float, integer, positive_float
 from motionlab.geometry.vehicles import Fleet, VehicleShape
 
@@ -359,7 +359,7 @@ def simulate_traffic(
     options: HighwayOptions | None = None,
     spacing: float | None = None,
     methods: Sequence[str] = ("grid", "fcl"),
-    progress: bool = False,
+    progress: ProgressCallback | None = None,
 ) -> TrafficRun:
     """Simulate ``steps`` steps of ``n`` vehicles, detecting collisions each step with ``methods``.
 
@@ -377,7 +377,7 @@ def simulate_traffic(
     methods
         Subset of ``METHODS``; "grid" always runs (it supplies ``pairs``).
     progress
-        Show a tqdm progress bar.
+        Called as ``progress(done, total)`` after each step.
 
     Raises
     ------
@@ -410,7 +410,7 @@ def simulate_traffic(
         detectors["fcl"] = FclBroadphase(fleet).collisions  # registering the objects counts as fcl time
         seconds["fcl"] += time.perf_counter() - started
     history, found, agree = [], [], True
-    for _ in tqdm(range(steps), disable=not progress, desc="traffic", unit="step"):
+    for step in range(steps):
         current = poses(state, options)
         reports: dict[str, CollisionPairs] = {}
         for method in chosen:
@@ -421,5 +421,7 @@ def simulate_traffic(
         history.append(current)
         found.append(reports["grid"].pairs)
         state = advance(state, fleet, width, options, rng, reports["grid"].pairs)
+        if progress is not None:
+            progress(step + 1, steps)
     LOGGER.info("traffic: %d vehicles, %d steps, %d colliding pairs in total", n, steps, sum(map(len, found)))
     return TrafficRun(fleet, options, width, options.height, np.array(history), found, seconds, agree, grid)

@@ -78,3 +78,18 @@ def test_interrupted_benchmark_keeps_complete_rows_and_resumes(tmp_path: Path, s
         assert records[key].worker_time_s == row["worker_time_s"]
     assert (tmp_path / "results.csv").read_text().count("\n") == 7
     assert "report: " in second.stdout
+
+
+def test_dask_without_its_extra_is_one_line_naming_the_install(tmp_path: Path) -> None:
+    code = (
+        "import sys\n"
+        "sys.modules['distributed'] = None  # import fails as if motionlab[dask] were not installed\n"
+        "from motionlab.scenarios.cli import main\n"
+        "sys.exit(main(sys.argv[1:]))\n"
+    )
+    argv = ["bench", "--scenarios", "empty", "--planners", "rrt", "--seeds", "1", "--time", "0.1", "--dask", "local", "--out", str(tmp_path)]
+    completed = subprocess.run([sys.executable, "-c", code, *argv], capture_output=True, text=True, timeout=120)
+    assert completed.returncode == 2
+    assert completed.stderr.count("\n") == 1 and completed.stderr.startswith("motionlab bench: error: --dask:")
+    assert "pip install motionlab[dask]" in completed.stderr
+    assert not (tmp_path / "results.jsonl").exists()

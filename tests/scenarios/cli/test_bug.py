@@ -17,9 +17,10 @@ from motionlab.scenarios.cli import main
 @pytest.mark.parametrize("algorithm", ["bug_a", "bug1", "bug2"])
 def test_json_matches_the_library_and_files_are_written(capsys, tmp_path: Path, algorithm: str) -> None:
     world_file = DATA / WORLDS["trap"]
-    assert main(["bug", "--world", str(world_file), "--algorithm", algorithm, "--out", str(tmp_path), "--json"]) == 0
-    summary = json.loads(capsys.readouterr().out)
     expected = run_bug(builtin_world("trap"), algorithm)
+    status = 0 if expected.status == "reached" else 1  # Bug A cycles: no path, though the input is fine
+    assert main(["bug", "--world", str(world_file), "--algorithm", algorithm, "--out", str(tmp_path), "--json"]) == status
+    summary = json.loads(capsys.readouterr().out)
     assert summary["status"] == expected.status == ("cycles" if algorithm == "bug_a" else "reached")
     assert summary["length"] == pytest.approx(expected.length)
     path = np.array(summary["path"])
@@ -32,9 +33,9 @@ def test_json_matches_the_library_and_files_are_written(capsys, tmp_path: Path, 
 
 
 def test_builtin_name_and_text_output(capsys, tmp_path: Path) -> None:
-    assert main(["bug", "--world", "enclosed", "--algorithm", "bug1", "--out", str(tmp_path)]) == 0
+    assert main(["bug", "--world", "enclosed", "--algorithm", "bug1", "--out", str(tmp_path)]) == 1  # unreachable
     out = capsys.readouterr().out
-    assert "bug1: unreachable" in out
+    assert "bug1: unreachable" in out and f"{tmp_path / 'bug_enclosed_bug1.html'}" in out
     assert (tmp_path / "bug_enclosed_bug1.png").is_file()
 
 

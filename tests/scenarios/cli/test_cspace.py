@@ -19,8 +19,8 @@ CLUTTERED = str(DATA_DIR / "gripper_cluttered.env")
 DISCONNECTED = str(DATA_DIR / "gripper_disconnected.env")
 
 
-def run_json(capsys: pytest.CaptureFixture[str], *args: str) -> dict:
-    assert main(["cspace", *args, "--json"]) == 0
+def run_json(capsys: pytest.CaptureFixture[str], *args: str, status: int = 0) -> dict:
+    assert main(["cspace", *args, "--json"]) == status
     return json.loads(capsys.readouterr().out)
 
 
@@ -43,7 +43,7 @@ def test_switches_change_the_map(capsys: pytest.CaptureFixture[str]) -> None:
 
 
 def test_connect_reports_components(capsys: pytest.CaptureFixture[str]) -> None:
-    apart = run_json(capsys, DISCONNECTED, "--res", "40", "--connect", "0,1,0.5", f"{math.pi},1,0.5")
+    apart = run_json(capsys, DISCONNECTED, "--res", "40", "--connect", "0,1,0.5", f"{math.pi},1,0.5", status=1)
     assert apart["connect"]["connected"] is False
     assert "different free components" in apart["connect"]["reason"]
     together = run_json(capsys, DISCONNECTED, "--res", "40", "--connect", "0,1,0.5", "0,-1,0.5")

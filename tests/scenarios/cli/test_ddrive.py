@@ -25,7 +25,7 @@ def _json(cli, *args):
 
 def test_grid_json_reaches_the_goal(cli, tmp_path):
     code, record = _json(cli, "--res", "0.1", "--headings", "8", "--out", str(tmp_path))
-    assert code == 0 and set(record) == KEYS and record["status"] == "solved"
+    assert code == 0 and set(record) == KEYS | {"motionlab_version", "command", "inputs"} and record["status"] == "solved"
     path = np.array(record["path"])
     np.testing.assert_allclose(path[0], [0.0, 0.0, 0.0])
     np.testing.assert_allclose(path[-1][:2], [3.2, 1.3], atol=1e-9)
@@ -36,7 +36,7 @@ def test_grid_json_reaches_the_goal(cli, tmp_path):
     assert record["vertex_checks"] > 0 and record["edge_checks"] > 0
     for name in ("path.png", "cobstacles.png", "view.html", "result.json"):
         assert (tmp_path / name).stat().st_size > 1000 or name == "result.json"
-    assert json.loads((tmp_path / "result.json").read_text())["path"] == record["path"]
+    assert json.loads((tmp_path / "result.json").read_text()) == record
 
 
 def test_ompl_planner_through_the_cli(cli):

@@ -17,7 +17,7 @@ JSON_KEYS = {"solved", "exact", "time_to_first_solution_s", "total_time_s", "len
 
 def test_plan_json_has_the_documented_keys_and_a_real_path(plan_json) -> None:
     record = plan_json("--scenario", "big_circle", "--planner", "rrtconnect", "--seed", "3", "--shortcut")
-    assert set(record) == JSON_KEYS
+    assert set(record) == JSON_KEYS | {"motionlab_version", "command", "inputs"}
     assert record["solved"] and record["exact"]
     path = np.array(record["path"])
     scenario = builtin_scenario("big_circle")

@@ -1,0 +1,257 @@
+"""The conventions every ``motionlab`` command shares, in one place.
+
+Exit statuses
+    ``FOUND`` (0) when the asked-for result was found (solved, reached,
+    connected, agree); ``NOT_FOUND`` (1) when the input was fine but there is
+    no such result; ``BAD_INPUT`` (2); ``INTERNAL_ERROR`` (3), a bug.
+Verbosity
+    ``-v`` (log each stage with its timing) and ``-q`` (no progress bars, errors
+    only) are accepted before or after the sub-command: ``command_parser`` adds
+    them to every sub-command, ``add_verbosity_options`` to the top level.
+Output files
+    Written only under ``--out DIR``. Without it, ``--json`` writes nothing and
+    the other runs write to ``./motionlab-out/<command>/``. ``output_directory``
+    and ``files_directory`` check the directory before any work starts; ``created`` makes it when the
+    first file is written, so bad input leaves nothing behind.
+JSON
+    ``json_envelope`` puts ``motionlab_version``, the command and its echoed
+    inputs in front of a command's own keys.
+Stages
+    ``stage`` logs a piece of work with its timing at INFO and hands it a
+    progress callback that draws a tqdm bar on stderr, unless ``-q`` is given
+    or stderr is not a terminal.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import os
+import sys
+import time
+from collections.abc import Iterator, Mapping
+from contextlib import contextmanager
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from motionlab import __version__
+from motionlab.geometry.errors import InputError
+
+if TYPE_CHECKING:
+    from tqdm import tqdm
+
+    from motionlab.geometry.types import ProgressCallback
+
+FOUND, NOT_FOUND, BAD_INPUT, INTERNAL_ERROR = 0, 1, 2, 3
+"""The exit statuses of every command."""
+
+DEFAULT_OUT_ROOT = Path("motionlab-out")
+"""Where a command writes its files without ``--out``: ``DEFAULT_OUT_ROOT / <command>``."""
+
+NOT_ECHOED = frozenset({"handler", "flag_names", "command", "json", "verbose", "quiet"})
+"""Parsed arguments that say how to report rather than what to compute; left out of ``inputs``."""
+
+
+def exit_status(found: bool) -> int:
+    """``FOUND`` when the asked-for result exists, else ``NOT_FOUND``."""
+    return FOUND if found else NOT_FOUND
+
+
+def add_verbosity_options(parser: argparse.ArgumentParser, default: Any = False) -> None:
+    """Add ``-v``/``--verbose`` and ``-q``/``--quiet`` to ``parser``.
+
+    The top-level parser gets ``default=False``; every sub-command gets
+    ``argparse.SUPPRESS``, so a flag given before the sub-command is not reset
+    by the sub-command's own default.
+    """
+    parser.add_argument("-v", "--verbose", action="store_true", default=default, help="log each stage with its timing")
+    parser.add_argument("-q", "--quiet", action="store_true", default=default, help="no progress bars; report errors only")
+
+
+def command_parser(subparsers: argparse._SubParsersAction, name: str, **kwargs: Any) -> argparse.ArgumentParser:  # type: ignore[type-arg]
+    """A sub-command's parser (``subparsers.add_parser(name, **kwargs)``) that also takes ``-v`` and ``-q``."""
+    parser: argparse.ArgumentParser = subparsers.add_parser(name, **kwargs)
+    add_verbosity_options(parser, argparse.SUPPRESS)
+    return parser
+
+
+def configure_logging(args: argparse.Namespace) -> None:
+    """motionlab's loggers at INFO with ``-v``, ERROR with ``-q``, WARNING otherwise; other libraries stay at WARNING.
+
+    Raises
+    ------
+    InputError
+        If both ``-v`` and ``-q`` are given.
+    """
+    if args.verbose and args.quiet:
+        raise InputError("-v and -q contradict each other; give one", field="-v/-q")
+    logging.basicConfig(format="%(levelname)s %(name)s: %(message)s")
+    level = logging.INFO if args.verbose else logging.ERROR if args.quiet else logging.WARNING
+    logging.getLogger("motionlab").setLevel(level)
+
+
+def add_out_option(parser: argparse.ArgumentParser, command: str, files: str, *, by_default: bool) -> None:
+    """Add ``--out DIR``.
+
+    Parameters
+    ----------
+    parser, command
+        The sub-command's parser and name.
+    files
+        What is written there, for the help text.
+    by_default
+        True for commands whose job includes files (they write to the default
+        directory without ``--out`` unless ``--json`` is given); False for
+        commands that write only when ``--out`` or a viewing option asks.
+    """
+    default = f"{DEFAULT_OUT_ROOT}/{command}/"
+    when = f"default {default}; with --json and no --out nothing is written" if by_default else f"only when asked; --view alone uses {default}"
+    parser.add_argument("--out", type=Path, default=None, metavar="DIR", help=f"write {files} into DIR ({when})")
+
+
+def output_directory(args: argparse.Namespace, wanted: bool) -> Path | None:
+    """``files_directory(args)`` when ``--out`` is given or ``wanted``, else None (the run writes nothing).
+
+    Raises
+    ------
+    InputError
+        Naming ``--out`` if the directory cannot be created or written (see ``checked_directory``).
+    """
+    return files_directory(args) if args.out is not None or wanted else None
+
+
+def files_directory(args: argparse.Namespace) -> Path:
+    """``--out``, else ``./motionlab-out/<command>/``; checked now (``checked_directory``) but not yet created."""
+    return checked_directory(DEFAULT_OUT_ROOT / args.command if args.out is None else args.out, "--out")
+
+
+def checked_directory(path: Path, option: str) -> Path:
+    """``path`` if it is a directory that exists or can be created, and can be written; nothing is created.
+
+    Raises
+    ------
+    InputError
+        Naming ``option`` if ``path`` (or the nearest existing ancestor) is not
+        a directory, or the process may not write there.
+    """
+    if path.exists() and not path.is_dir():
+        raise InputError(f"{path} exists and is not a directory", field=option)
+    existing = next(p for p in (path, *path.absolute().parents) if p.exists())
+    if not existing.is_dir():
+        raise InputError(f"cannot create {path}: {existing} is not a directory", field=option)
+    if not os.access(existing, os.W_OK | os.X_OK):
+        raise InputError(f"cannot write to {path}: {existing} is not writable", field=option)
+    return path
+
+
+def checked_file(path: Path, option: str) -> Path:
+    """``path`` if a file can be written there (its directory is checked as ``checked_directory`` does).
+
+    Raises
+    ------
+    InputError
+        Naming ``option`` if ``path`` is a directory or its directory cannot be created or written.
+    """
+    if path.is_dir():
+        raise InputError(f"{path} is a directory; expected a file name", field=option)
+    checked_directory(path.parent, option)
+    return path
+
+
+def created(directory: Path) -> Path:
+    """Create ``directory`` (and its parents) if missing; returns it."""
+    directory.mkdir(parents=True, exist_ok=True)
+    return directory
+
+
+def report_written(args: argparse.Namespace, paths: Mapping[str, Path]) -> None:
+    """Print the files a run wrote, one per line (to stderr under ``--json``, so stdout stays one JSON object)."""
+    out = sys.stderr if getattr(args, "json", False) else sys.stdout
+    for kind, path in paths.items():
+        print(f"wrote {kind:<10} {path}", file=out)
+
+
+def _plain(value: Any) -> Any:
+    """A parsed argument as JSON: paths as strings, tuples as lists."""
+    if isinstance(value, Path):
+        return str(value)
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    return value
+
+
+def json_envelope(args: argparse.Namespace, record: Mapping[str, Any]) -> dict[str, Any]:
+    """``record`` behind ``motionlab_version``, ``command`` and ``inputs`` (every parsed option that chose the work).
+
+    Parameters
+    ----------
+    args
+        The parsed command line; everything but ``NOT_ECHOED`` is echoed, defaults included.
+    record
+        The command's own keys; none may be named like the envelope's.
+    """
+    envelope = {
+        "motionlab_version": __version__,
+        "command": args.command,
+        "inputs": {name: _plain(value) for name, value in sorted(vars(args).items()) if name not in NOT_ECHOED},
+    }
+    clash = envelope.keys() & record.keys()
+    if clash:
+        raise ValueError(f"json_envelope: the record reuses the envelope's keys {sorted(clash)}")
+    return {**envelope, **record}
+
+
+def print_json(args: argparse.Namespace, record: Mapping[str, Any], indent: int | None = None) -> None:
+    """Print ``json_envelope(args, record)`` as one JSON object on stdout."""
+    print(json.dumps(json_envelope(args, record), indent=indent))
+
+
+def progress_enabled(args: argparse.Namespace) -> bool:
+    """Whether to draw progress bars: not with ``-q``, and only when stderr is a terminal."""
+    return not args.quiet and sys.stderr.isatty()
+
+
+class ProgressBar:
+    """A ``ProgressCallback`` that draws a tqdm bar on stderr from its first report on, or nothing when disabled."""
+
+    def __init__(self, description: str, unit: str, enabled: bool) -> None:
+        self._description, self._unit, self._enabled = description, unit, enabled
+        self._bar: tqdm[Any] | None = None
+
+    def __call__(self, done: int, total: int) -> None:
+        if not self._enabled:
+            return
+        if self._bar is None:
+            from tqdm import tqdm  # only a drawn bar pays for the import
+
+            self._bar = tqdm(total=total, desc=self._description, unit=self._unit, dynamic_ncols=True, file=sys.stderr)
+        self._bar.total = total
+        self._bar.update(done - self._bar.n)
+
+    def close(self) -> None:
+        """Finish the bar, if one was drawn."""
+        if self._bar is not None:
+            self._bar.close()
+
+
+@contextmanager
+def stage(args: argparse.Namespace, name: str, unit: str = "step") -> Iterator[ProgressCallback]:
+    """One stage of a command: yields a progress callback, then logs ``name`` with its wall time at INFO.
+
+    Parameters
+    ----------
+    args
+        The parsed command line (``-q`` and the command name).
+    name
+        What the stage does, e.g. ``"C-space grid"``; also the bar's label.
+    unit
+        What one unit of progress is, e.g. ``"slice"``.
+    """
+    bar = ProgressBar(name, unit, progress_enabled(args))
+    started = time.perf_counter()
+    try:
+        yield bar
+    finally:
+        bar.close()
+    logging.getLogger(f"motionlab.{args.command}").info("%s: %.3f s", name, time.perf_counter() - started)

@@ -1,0 +1,285 @@
+"""The conventions every command shares: --version, -v/-q anywhere, exit statuses, where files go, the JSON
+envelope, progress bars, and --help that loads no heavy module."""
+
+from __future__ import annotations
+
+import fcntl
+import importlib.metadata
+import json
+import logging
+import os
+import pty
+import re
+import struct
+import subprocess
+import sys
+import termios
+from pathlib import Path
+
+import pytest
+
+from motionlab.scenarios.cli import COMMANDS, main
+from motionlab.scenarios.cli.conventions import checked_directory, created
+from motionlab.scenarios.gripper.env import DATA_DIR
+
+VERSION = importlib.metadata.version("motionlab")
+DISCONNECTED = str(DATA_DIR / "gripper_disconnected.env")
+
+HEAVY = ("ompl", "numba", "matplotlib", "meshcat", "trimesh", "scipy", "fcl", "skimage", "distributed", "tornado")
+"""Modules that a command's work may need and its --help must not load."""
+
+
+def _cli(cwd: Path, *args: str, stderr: int | None = subprocess.PIPE) -> subprocess.CompletedProcess[str]:
+    """``motionlab ARGS`` in a fresh interpreter, run in ``cwd``."""
+    return subprocess.run([sys.executable, "-m", "motionlab.scenarios.cli", *args], cwd=cwd, stdout=subprocess.PIPE, stderr=stderr, text=True, timeout=180)
+
+
+def _files_under(root: Path) -> list[str]:
+    return sorted(str(p.relative_to(root)) for p in root.rglob("*") if p.is_file())
+
+
+def test_version_is_the_installed_distribution(capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit) as stop:
+        main(["--version"])
+    assert stop.value.code == 0
+    assert capsys.readouterr().out == f"motionlab {VERSION}\n"
+
+
+@pytest.mark.parametrize("command", [None, *COMMANDS, "cobstacle sampled"])
+def test_help_loads_no_heavy_module(command: str | None) -> None:
+    words = [] if command is None else command.split()
+    code = (
+        "import sys\n"
+        "from motionlab.scenarios.cli import main\n"
+        "try:\n"
+        f"    main({[*words, '--help']!r})\n"
+        "except SystemExit as stop:\n"
+        "    assert stop.code == 0, stop.code\n"
+        f"print(sorted(name for name in {HEAVY!r} if name in sys.modules))\n"
+    )
+    completed = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert completed.returncode == 0, completed.stderr
+    assert completed.stdout.strip().splitlines()[-1] == "[]"
+
+
+def test_help_texts_name_the_library_defaults(capsys: pytest.CaptureFixture[str]) -> None:
+    # bench and plan write these values into their help without importing the modules that define them.
+    from motionlab.scenarios.benchmark.executors import LOCAL_CLUSTER
+    from motionlab.scenarios.benchmark.runs import DEFAULT_CONFIGS, SHORTCUT_SUFFIX
+    from motionlab.scenarios.benchmark.scaling import ScalingOptions
+    from motionlab.scenarios.cli import bench
+    from motionlab.scenarios.viewer.live_server import DEFAULT_PORT
+
+    assert bench.HELP_DEFAULT_PLANNERS.split() == list(DEFAULT_CONFIGS)
+    assert (bench.HELP_SHORTCUT_SUFFIX, bench.HELP_LOCAL_CLUSTER, bench.HELP_MAX_DISKS) == (SHORTCUT_SUFFIX, LOCAL_CLUSTER, ScalingOptions().max_disks)
+    with pytest.raises(SystemExit):
+        main(["plan", "--help"])
+    assert f"the live viewer's, {DEFAULT_PORT};" in " ".join(capsys.readouterr().out.split())
+
+
+BUG_UNREACHABLE = ["bug", "--world", "enclosed", "--algorithm", "bug1"]
+
+
+@pytest.mark.parametrize("where", ["before", "after"])
+def test_verbose_before_or_after_the_command_logs_each_stage_with_its_timing(tmp_path: Path, where: str) -> None:
+    args = ["-v", *BUG_UNREACHABLE] if where == "before" else [*BUG_UNREACHABLE, "-v"]
+    completed = _cli(tmp_path, *args, "--json")
+    assert completed.returncode == 1, completed.stderr
+    assert re.search(r"^INFO motionlab\.bug: bug1: \d+\.\d{3} s$", completed.stderr, re.MULTILINE), completed.stderr
+
+
+@pytest.fixture
+def motionlab_log_level():
+    """Restore motionlab's log level after a test that runs ``main`` with -q or -v in this process."""
+    logger = logging.getLogger("motionlab")
+    level = logger.level
+    yield logger
+    logger.setLevel(level)
+
+
+@pytest.mark.parametrize("where", ["before", "after"])
+def test_quiet_before_or_after_the_command_leaves_errors_only(motionlab_log_level: logging.Logger, where: str) -> None:
+    assert main(["-q", "data", "room"] if where == "before" else ["data", "room", "-q"]) == 0
+    assert motionlab_log_level.getEffectiveLevel() == logging.ERROR
+
+
+def test_verbose_and_quiet_together_is_bad_input(capsys: pytest.CaptureFixture[str], motionlab_log_level: logging.Logger) -> None:
+    assert main(["-v", *BUG_UNREACHABLE, "-q"]) == 2
+    assert capsys.readouterr().err == "motionlab bug: error: -v/-q: -v and -q contradict each other; give one\n"
+
+
+@pytest.mark.parametrize(
+    ("args", "status"),
+    [
+        (["bug", "--world", "trap", "--algorithm", "bug2"], 0),  # reached
+        (BUG_UNREACHABLE, 1),  # unreachable
+        (["bug", "--world", "trap", "--algorithm", "bug_a"], 1),  # cycles: no path found
+        (["cspace", DISCONNECTED, "--res", "24", "--connect", "0,1,0.5", "0,-1,0.5"], 0),  # connected
+        (["cspace", DISCONNECTED, "--res", "24", "--connect", "0,1,0.5", "3.14159,1,0.5"], 1),  # not connected
+        (["cspace", DISCONNECTED, "--res", "24"], 0),  # nothing asked but the grid
+        (["traffic", "--n", "30", "--steps", "3"], 0),  # the methods agree
+        (["cobstacle", "polygon"], 0),
+        (["scenarios"], 0),
+        (["data", "room"], 0),
+    ],
+    ids=["bug-reached", "bug-unreachable", "bug-cycles", "cspace-connected", "cspace-apart", "cspace-grid", "traffic-agree", "cobstacle", "scenarios", "data"],
+)
+def test_exit_status_says_whether_the_result_was_found(capsys: pytest.CaptureFixture[str], args: list[str], status: int) -> None:
+    assert main([*args, "--json"] if args[0] not in ("scenarios", "data") else args) == status
+    assert "error" not in capsys.readouterr().err
+
+
+WRITERS = {
+    "bug": (["bug", "--world", "trap", "--algorithm", "bug2"], {"bug_trap_bug2.png", "bug_trap_bug2.html"}),
+    "cobstacle": (["cobstacle", "sampled", "--counts", "12", "10", "6"], {"cobstacle_sampled.png", "cobstacle_sampled.html"}),
+    "traffic": (["traffic", "--n", "30", "--steps", "3", "--no-gif"], {"traffic.png", "traffic_grid.png", "traffic.html"}),
+}
+"""Commands whose job includes files: what they write."""
+
+
+@pytest.mark.parametrize("command", sorted(WRITERS))
+def test_json_without_out_writes_nothing(tmp_path: Path, command: str) -> None:
+    args, _ = WRITERS[command]
+    completed = _cli(tmp_path, *args, "--json")
+    assert completed.returncode == 0, completed.stderr
+    assert json.loads(completed.stdout)["files"] == {}
+    assert _files_under(tmp_path) == []
+
+
+@pytest.mark.parametrize("command", sorted(WRITERS))
+def test_without_out_files_go_to_the_default_directory_and_are_named(tmp_path: Path, command: str) -> None:
+    args, names = WRITERS[command]
+    completed = _cli(tmp_path, *args)
+    assert completed.returncode == 0, completed.stderr
+    directory = tmp_path / "motionlab-out" / command
+    assert set(_files_under(directory)) == names and _files_under(tmp_path) == sorted(f"motionlab-out/{command}/{n}" for n in names)
+    for name in names:
+        assert re.search(rf"^wrote \w+ +motionlab-out/{command}/{re.escape(name)}$", completed.stdout, re.MULTILINE), completed.stdout
+
+
+@pytest.mark.parametrize("command", sorted(WRITERS))
+def test_out_is_created_with_its_parents_and_gets_every_file(tmp_path: Path, command: str) -> None:
+    args, names = WRITERS[command]
+    out = tmp_path / "new" / "nested"
+    completed = _cli(tmp_path, *args, "--out", str(out), "--json")
+    assert completed.returncode == 0, completed.stderr
+    assert set(_files_under(out)) == names
+    assert {Path(p).name for p in json.loads(completed.stdout)["files"].values()} == names
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["cspace", DISCONNECTED, "--res", "24", "--json"],
+        ["ddrive", "--res", "0.2", "--json"],
+        ["ddrive", "--res", "0.2"],
+        ["plan", "--scenario", "empty", "--seed", "1", "--time", "1"],
+    ],
+    ids=["cspace", "ddrive-json", "ddrive", "plan"],
+)
+def test_commands_whose_files_are_optional_write_none_unasked(tmp_path: Path, args: list[str]) -> None:
+    completed = _cli(tmp_path, *args)
+    assert completed.returncode == 0, completed.stderr
+    assert _files_under(tmp_path) == []
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["cspace", DISCONNECTED, "--res", "120"],
+        ["traffic", "--n", "300", "--steps", "50"],
+        ["cobstacle", "sampled"],
+        ["bug", "--world", "trap", "--algorithm", "bug1"],
+        ["ddrive"],
+        ["plan", "--scenario", "big_circle"],
+        ["bench", "--scenarios", "empty", "--planners", "rrt", "--seeds", "1", "--time", "0.2"],
+    ],
+    ids=lambda args: args[0],
+)
+@pytest.mark.parametrize("problem", ["a file", "under a file"])
+def test_a_bad_out_is_refused_before_any_work(tmp_path: Path, args: list[str], problem: str) -> None:
+    blocker = tmp_path / "file.txt"
+    blocker.write_text("not a directory", encoding="utf-8")
+    out = blocker if problem == "a file" else blocker / "sub"
+    completed = _cli(tmp_path, "-v", *args, "--out", str(out))
+    assert completed.returncode == 2
+    assert completed.stderr.count("\n") == 1 and completed.stderr.startswith(f"motionlab {args[0]}: error: --out: ")
+    assert "INFO" not in completed.stderr  # no stage ran
+    assert _files_under(tmp_path) == ["file.txt"]
+
+
+def test_plan_view_naming_a_directory_is_refused_before_planning(tmp_path: Path) -> None:
+    completed = _cli(tmp_path, "-v", "plan", "--scenario", "big_circle", "--view", str(tmp_path))
+    assert completed.returncode == 2
+    assert completed.stderr == f"motionlab plan: error: --view: {tmp_path} is a directory; expected a file name\n"
+
+
+def test_checked_directory_creates_nothing_and_created_makes_the_parents(tmp_path: Path) -> None:
+    target = tmp_path / "a" / "b"
+    assert checked_directory(target, "--out") == target and not (tmp_path / "a").exists()
+    assert created(target) == target and target.is_dir()
+    assert created(target) == target  # an existing directory is fine
+
+
+JSON_RUNS = {
+    "plan": (["plan", "--scenario", "empty", "--seed", "2", "--time", "2"], {"scenario": "empty", "planner": "rrtconnect", "seed": 2, "time": 2.0, "resolution": 0.01}),
+    "cspace": (["cspace", DISCONNECTED, "--res", "20"], {"envfile": DISCONNECTED, "res": "20"}),
+    "ddrive": (["ddrive", "--res", "0.2", "--seed", "3"], {"scenario": None, "res": 0.2, "planner": "grid", "seed": 3}),
+    "bug": (["bug", "--world", "trap", "--algorithm", "bug1"], {"world": "trap", "algorithm": "bug1", "out": None}),
+    "cobstacle": (["cobstacle", "sampled", "--counts", "12", "10", "6"], {"kind": "sampled", "counts": [12, 10, 6]}),
+    "traffic": (["traffic", "--n", "30", "--steps", "3", "--seed", "5"], {"n": 30, "steps": 3, "seed": 5, "d": None}),
+}
+
+
+@pytest.mark.parametrize("command", sorted(JSON_RUNS))
+def test_every_json_output_carries_the_version_and_the_inputs(tmp_path: Path, command: str) -> None:
+    args, echoed = JSON_RUNS[command]
+    completed = _cli(tmp_path, *args, "--json")
+    assert completed.returncode == 0, completed.stderr
+    record = json.loads(completed.stdout)
+    assert record["motionlab_version"] == VERSION and record["command"] == command
+    assert {key: record["inputs"][key] for key in echoed} == echoed
+    assert not {"json", "verbose", "quiet", "handler", "command"} & set(record["inputs"])
+
+
+def test_a_saved_result_carries_the_same_envelope(tmp_path: Path) -> None:
+    completed = _cli(tmp_path, "plan", "--scenario", "empty", "--seed", "4", "--time", "2", "--out", "run", "--json")
+    assert completed.returncode == 0, completed.stderr
+    assert json.loads((tmp_path / "run" / "result.json").read_text(encoding="utf-8")) == json.loads(completed.stdout)
+    assert {"result.json", "view.html"} == set(_files_under(tmp_path / "run"))
+
+
+def _stderr_on_a_terminal(cwd: Path, *args: str) -> str:
+    """Run ``motionlab ARGS`` with stderr on a pseudo-terminal and return what it drew there."""
+    leader, follower = pty.openpty()
+    fcntl.ioctl(follower, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 100, 0, 0))  # 24 rows, 100 columns
+    try:
+        process = subprocess.Popen([sys.executable, "-m", "motionlab.scenarios.cli", *args], cwd=cwd, stdout=subprocess.DEVNULL, stderr=follower)
+        os.close(follower)
+        chunks = []
+        while True:
+            try:
+                chunk = os.read(leader, 4096)
+            except OSError:  # the child closed the terminal
+                break
+            if not chunk:
+                break
+            chunks.append(chunk)
+        assert process.wait(timeout=120) == 0
+    finally:
+        os.close(leader)
+    return b"".join(chunks).decode("utf-8", errors="replace")
+
+
+SLICES = ["cobstacle", "sampled", "--counts", "12", "10", "7", "--json"]
+
+
+def test_progress_bar_on_a_terminal(tmp_path: Path) -> None:
+    drawn = _stderr_on_a_terminal(tmp_path, *SLICES)
+    assert re.search(r"sampled grid: 100%\|.*\| 7/7", drawn), drawn
+
+
+def test_no_progress_bar_with_quiet_or_off_a_terminal(tmp_path: Path) -> None:
+    assert "%|" not in _stderr_on_a_terminal(tmp_path, "-q", *SLICES)
+    piped = _cli(tmp_path, *SLICES)
+    assert piped.returncode == 0 and piped.stderr == ""
