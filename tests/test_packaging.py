@@ -1,4 +1,7 @@
-"""pyproject.toml maps every package of the repository under the motionlab namespace, with its data files."""
+"""pyproject.toml maps every package of the repository under the motionlab namespace, with its data files.
+
+tests/test_distribution.py builds the wheel and the sdist and runs the installed commands.
+"""
 
 from __future__ import annotations
 
@@ -14,11 +17,11 @@ def _config() -> dict:
     return tomllib.loads((REPO_ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]
 
 
-def test_every_package_directory_is_listed_under_motionlab() -> None:
+def test_every_package_and_data_directory_is_listed_under_motionlab() -> None:
     on_disk = {"motionlab"}
     for top in TOP_LEVEL:
-        for init in (REPO_ROOT / top).rglob("__init__.py"):
-            on_disk.add("motionlab." + ".".join(init.parent.relative_to(REPO_ROOT).parts))
+        for folder in [init.parent for init in (REPO_ROOT / top).rglob("__init__.py")] + list((REPO_ROOT / top).rglob("data")):
+            on_disk.add("motionlab." + ".".join(folder.relative_to(REPO_ROOT).parts))
     assert set(_config()["packages"]) == on_disk
 
 
@@ -32,4 +35,4 @@ def test_every_data_file_is_package_data() -> None:
     data_files = [p for top in TOP_LEVEL for p in (REPO_ROOT / top).rglob("data/*") if p.is_file()]
     assert data_files
     for path in data_files:
-        assert any(Path(path.parent.name, path.name).match(pattern) for pattern in patterns), path
+        assert any(Path(path.name).match(pattern) for pattern in patterns), path
