@@ -30,7 +30,7 @@ from motionlab.geometry.shapes import ConvexPolygon, Pose2
 from motionlab.planning.cobstacles.pr_arm import pr_cobstacle
 from motionlab.planning.cobstacles.sampled import sampled_cobstacle
 from motionlab.robots.pr_arm import PRArm
-from motionlab.scenarios.cobstacle.inputs import DEFAULT_SAMPLED_OBSTACLES, DEFAULT_SAMPLED_ROBOT, grid_ranges, parse_polygon, sampled_margin
+from motionlab.scenarios.cobstacle.examples import SAMPLED_OBSTACLES, SAMPLED_ROBOT, parse_polygon, sampled_grid
 from motionlab.scenarios.timing import best_time
 
 OBSTACLES = [np.array([[2.0, 2.0], [5.0, 2.0], [5.0, 4.0], [2.0, 4.0]]), np.array([[7.0, 6.0], [10.0, 5.0], [9.0, 9.0]])]
@@ -68,11 +68,10 @@ def pr_loop(arm: PRArm, counts: tuple[int, int]) -> np.ndarray:
 
 def prefilter_row(repeats: int) -> tuple[str, int, float, float, bool]:
     """The sampled C-obstacle of the CLI's defaults at ``PREFILTER_COUNTS``: prefiltered (best of ``repeats``) vs exact everywhere (once)."""
-    robot = parse_polygon(DEFAULT_SAMPLED_ROBOT, "robot")
-    obstacles = [parse_polygon(text, "obstacle") for text in DEFAULT_SAMPLED_OBSTACLES]
-    x_range, y_range = grid_ranges(obstacles, sampled_margin(robot))
-    fast, grid = best_time(lambda: sampled_cobstacle(robot, obstacles, x_range, y_range, PREFILTER_COUNTS), repeats)
-    slow, exact = best_time(lambda: sampled_cobstacle(robot, obstacles, x_range, y_range, PREFILTER_COUNTS, prefilter=False), 1)
+    robot = parse_polygon(SAMPLED_ROBOT, "robot")
+    obstacles = [parse_polygon(text, "obstacle") for text in SAMPLED_OBSTACLES]
+    fast, grid = best_time(lambda: sampled_grid(robot, obstacles, PREFILTER_COUNTS), repeats)
+    slow, exact = best_time(lambda: sampled_grid(robot, obstacles, PREFILTER_COUNTS, prefilter=False), 1)
     return ("sampled 200x150x90, box prefilter vs exact test everywhere", grid.occupied.size, fast, slow, bool(np.array_equal(grid.occupied, exact.occupied)))
 
 
