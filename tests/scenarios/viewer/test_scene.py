@@ -260,7 +260,7 @@ def test_plan_cli_writes_the_view(cli, tmp_path) -> None:
     out = tmp_path / "plan.html"
     completed = cli("plan", "--scenario", "big_circle", "--seed", "1", "--time", "5", "--view", str(out))
     assert completed.returncode == 0, completed.stderr
-    assert f"viewer page: {out}" in completed.stdout
+    assert re.search(rf"^wrote page +{re.escape(str(out))}$", completed.stdout, re.MULTILINE), completed.stdout
     page = out.read_text(encoding="utf-8")
     blobs = json.loads(re.search(r"var commands = (\[.*?\]);", page).group(1))
     kinds = [umsgpack.unpackb(base64.b64decode(b))["type"] for b in blobs]
