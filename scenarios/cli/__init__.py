@@ -35,7 +35,7 @@ from motionlab.scenarios.cli.conventions import (
     INTERNAL_ERROR,
     NOT_FOUND,
     add_verbosity_options,
-    configure_logging,
+    verbosity,
 )
 
 COMMANDS = {
@@ -89,8 +89,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     words = list(sys.argv[1:] if argv is None else argv)
     args = build_parser(_requested_command(words)).parse_args(words)
     try:
-        configure_logging(args)
-        return int(args.handler(args))
+        with verbosity(args):
+            return int(args.handler(args))
     except BrokenPipeError:
         sys.stderr.close()  # the reader went away (e.g. `| head`); nothing left to report
         return 0

@@ -5,8 +5,8 @@ Exit statuses
     connected, agree); ``NOT_FOUND`` (1) when the input was fine but there is
     no such result; ``BAD_INPUT`` (2); ``INTERNAL_ERROR`` (3), a bug.
 Verbosity
-    ``-v`` (log each stage with its timing) and ``-q`` (no progress bars, errors
-    only) are accepted before or after the sub-command: ``command_parser`` adds
+    ``-v`` (log each stage with its timing) and ``-q`` (no progress bars;
+    warnings and errors still print) are accepted before or after the sub-command: ``command_parser`` adds
     them to every sub-command, ``add_verbosity_options`` to the top level.
 Output files
     Written only under ``--out DIR``. Without it, ``--json`` writes nothing and
@@ -66,7 +66,7 @@ def add_verbosity_options(parser: argparse.ArgumentParser, default: Any = False)
     by the sub-command's own default.
     """
     parser.add_argument("-v", "--verbose", action="store_true", default=default, help="log each stage with its timing")
-    parser.add_argument("-q", "--quiet", action="store_true", default=default, help="no progress bars; report errors only")
+    parser.add_argument("-q", "--quiet", action="store_true", default=default, help="no progress bars (warnings and errors still print)")
 
 
 def command_parser(subparsers: argparse._SubParsersAction, name: str, **kwargs: Any) -> argparse.ArgumentParser:  # type: ignore[type-arg]
@@ -76,8 +76,12 @@ def command_parser(subparsers: argparse._SubParsersAction, name: str, **kwargs: 
     return parser
 
 
-def configure_logging(args: argparse.Namespace) -> None:
-    """motionlab's loggers at INFO with ``-v``, ERROR with ``-q``, WARNING otherwise; other libraries stay at WARNING.
+@contextmanager
+def verbosity(args: argparse.Namespace) -> Iterator[None]:
+    """For one command: motionlab's loggers at INFO with ``-v``, else WARNING (``-q`` removes the progress bars only).
+
+    Other libraries stay at WARNING. The previous level comes back afterwards, so a
+    program (or a test) that calls ``main`` keeps its own logging.
 
     Raises
     ------
@@ -87,8 +91,13 @@ def configure_logging(args: argparse.Namespace) -> None:
     if args.verbose and args.quiet:
         raise InputError("-v and -q contradict each other; give one", field="-v/-q")
     logging.basicConfig(format="%(levelname)s %(name)s: %(message)s")
-    level = logging.INFO if args.verbose else logging.ERROR if args.quiet else logging.WARNING
-    logging.getLogger("motionlab").setLevel(level)
+    logger = logging.getLogger("motionlab")
+    previous = logger.level
+    logger.setLevel(logging.INFO if args.verbose else logging.WARNING)
+    try:
+        yield
+    finally:
+        logger.setLevel(previous)
 
 
 def add_out_option(parser: argparse.ArgumentParser, command: str, files: str, *, by_default: bool) -> None:

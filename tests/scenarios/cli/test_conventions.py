@@ -88,22 +88,25 @@ def test_verbose_before_or_after_the_command_logs_each_stage_with_its_timing(tmp
     assert re.search(r"^INFO motionlab\.bug: bug1: \d+\.\d{3} s$", completed.stderr, re.MULTILINE), completed.stderr
 
 
-@pytest.fixture
-def motionlab_log_level():
-    """Restore motionlab's log level after a test that runs ``main`` with -q or -v in this process."""
+ORIENTATION_IN_DEGREES = "0 0 1 1 0\n2 2 0.2 0.2 45\n"
+"""A gripper environment whose obstacle orientation (45) reads as radians: a WARNING naming line 2."""
+
+
+def test_quiet_keeps_warnings(tmp_path: Path) -> None:
+    env = tmp_path / "degrees.env"
+    env.write_text(ORIENTATION_IN_DEGREES, encoding="utf-8")
+    quiet = _cli(tmp_path, "-q", "cspace", str(env), "--res", "8", "--json")
+    assert quiet.returncode == 0 and "WARNING" in quiet.stderr and "degrees.env:2" in quiet.stderr
+
+
+def test_main_gives_back_the_callers_log_level(capsys: pytest.CaptureFixture[str]) -> None:
     logger = logging.getLogger("motionlab")
-    level = logger.level
-    yield logger
-    logger.setLevel(level)
+    before = logger.level
+    assert main(["-q", "data", "room"]) == 0 and main(["-v", "data", "room"]) == 0
+    assert logger.level == before
 
 
-@pytest.mark.parametrize("where", ["before", "after"])
-def test_quiet_before_or_after_the_command_leaves_errors_only(motionlab_log_level: logging.Logger, where: str) -> None:
-    assert main(["-q", "data", "room"] if where == "before" else ["data", "room", "-q"]) == 0
-    assert motionlab_log_level.getEffectiveLevel() == logging.ERROR
-
-
-def test_verbose_and_quiet_together_is_bad_input(capsys: pytest.CaptureFixture[str], motionlab_log_level: logging.Logger) -> None:
+def test_verbose_and_quiet_together_is_bad_input(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["-v", *BUG_UNREACHABLE, "-q"]) == 2
     assert capsys.readouterr().err == "motionlab bug: error: -v/-q: -v and -q contradict each other; give one\n"
 
@@ -279,7 +282,11 @@ def test_progress_bar_on_a_terminal(tmp_path: Path) -> None:
     assert re.search(r"sampled grid: 100%\|.*\| 7/7", drawn), drawn
 
 
-def test_no_progress_bar_with_quiet_or_off_a_terminal(tmp_path: Path) -> None:
-    assert "%|" not in _stderr_on_a_terminal(tmp_path, "-q", *SLICES)
+@pytest.mark.parametrize("where", ["before", "after"])
+def test_quiet_before_or_after_the_command_draws_no_progress_bar(tmp_path: Path, where: str) -> None:
+    assert "%|" not in _stderr_on_a_terminal(tmp_path, *(["-q", *SLICES] if where == "before" else [*SLICES, "-q"]))
+
+
+def test_no_progress_bar_off_a_terminal(tmp_path: Path) -> None:
     piped = _cli(tmp_path, *SLICES)
     assert piped.returncode == 0 and piped.stderr == ""
