@@ -78,10 +78,10 @@ def command_parser(subparsers: argparse._SubParsersAction, name: str, **kwargs: 
 
 @contextmanager
 def verbosity(args: argparse.Namespace) -> Iterator[None]:
-    """For one command: motionlab's loggers at INFO with ``-v``, else WARNING (``-q`` removes the progress bars only).
+    """For one command: motionlab's loggers at INFO with ``-v``; otherwise logging stays as it is (WARNING for a CLI).
 
-    Other libraries stay at WARNING. The previous level comes back afterwards, so a
-    program (or a test) that calls ``main`` keeps its own logging.
+    ``-q`` changes no log level: it removes the progress bars. The level set for ``-v``
+    is undone afterwards, so a program (or a test) that calls ``main`` keeps its own logging.
 
     Raises
     ------
@@ -93,7 +93,8 @@ def verbosity(args: argparse.Namespace) -> Iterator[None]:
     logging.basicConfig(format="%(levelname)s %(name)s: %(message)s")
     logger = logging.getLogger("motionlab")
     previous = logger.level
-    logger.setLevel(logging.INFO if args.verbose else logging.WARNING)
+    if args.verbose:
+        logger.setLevel(logging.INFO)
     try:
         yield
     finally:
