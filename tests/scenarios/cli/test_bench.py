@@ -91,5 +91,5 @@ def test_dask_without_its_extra_is_one_line_naming_the_install(tmp_path: Path) -
     completed = subprocess.run([sys.executable, "-c", code, *argv], capture_output=True, text=True, timeout=120)
     assert completed.returncode == 2
     assert completed.stderr.count("\n") == 1 and completed.stderr.startswith("motionlab bench: error: --dask:")
-    assert "pip install motionlab[dask]" in completed.stderr
+    assert "pip install 'motionlab[dask]'" in completed.stderr
     assert not (tmp_path / "results.jsonl").exists()
