@@ -169,9 +169,10 @@ def compute(args: argparse.Namespace, polygons: dict[str, list[np.ndarray]]) -> 
         summary.update(polygon=grown.vertices.tolist(), radius=grown.radius)
         if args.kind == "disk":
             queries = parse_polygon(args.query, "--query") if args.query.strip() else np.zeros((0, 2))
-            summary["boundary_pieces"] = len(grown.boundary(0.05 * grown.radius))
-            summary["queries"] = [{"point": q.tolist(), "distance": float(d), "inside": bool(d <= grown.radius)}
-                                  for q, d in zip(queries, grown.distance(queries) if len(queries) else [])]
+            with stage(args, "disk C-obstacle boundary and queries"):
+                summary["boundary_pieces"] = len(grown.boundary(0.05 * grown.radius))
+                summary["queries"] = [{"point": q.tolist(), "distance": float(d), "inside": bool(d <= grown.radius)}
+                                      for q, d in zip(queries, grown.distance(queries) if len(queries) else [])]
             return Computed(summary, lambda png: figures.save_disk_figure(grown, png), lambda html: scenes.disk_scene(grown).save_html(html))
         with stage(args, "rotating-disk grid", unit="slice") as progress:
             grid = rotating_disk_grid(grown, _counts(args), progress=progress)  # type: ignore[arg-type]
@@ -185,7 +186,8 @@ def compute(args: argparse.Namespace, polygons: dict[str, list[np.ndarray]]) -> 
     if args.kind == "polygon":
         obstacle = convex_argument(polygons["--obstacle"][0], "--obstacle")
         robot = convex_argument(polygons["--robot"][0], "--robot")
-        cobstacle = translating_cobstacle(obstacle, robot)
+        with stage(args, "Minkowski sum O + (-A)"):
+            cobstacle = translating_cobstacle(obstacle, robot)
         summary.update(obstacle=obstacle.vertices().tolist(), robot=robot.local_vertices.tolist(),
                        cobstacle=cobstacle.vertices().tolist(), vertex_count=len(cobstacle.local_vertices))
         return Computed(

@@ -170,11 +170,13 @@ def _write_outputs(
 
     with stage(args, "C-obstacles for the figures"):
         cobstacles = se2_cobstacles(scenario.robot, scenario.workspace, scenario.obstacles, scenario.obstacle_names, CLOUD_RESOLUTION)
-    files = {"cobstacles": save_cobstacle_figure(cobstacles, directory / "cobstacles.png"), "result": directory / "result.json"}
+    files = {"result": directory / "result.json"}
     files["result"].write_text(json.dumps(json_envelope(args, record)), encoding="utf-8")
-    if len(outcome.path):
-        files["path"] = save_path_figure(scenario, outcome.path, outcome.commands, directory / "path.png", title)
-        files["page"] = ddrive_scene(scenario, outcome.path, outcome.commands, cobstacles).save_html(directory / "view.html")
+    with stage(args, "figures and viewer page"):
+        files["cobstacles"] = save_cobstacle_figure(cobstacles, directory / "cobstacles.png")
+        if len(outcome.path):
+            files["path"] = save_path_figure(scenario, outcome.path, outcome.commands, directory / "path.png", title)
+            files["page"] = ddrive_scene(scenario, outcome.path, outcome.commands, cobstacles).save_html(directory / "view.html")
     return files
 
 
