@@ -5,7 +5,7 @@ results.jsonl (one row per run; a rerun resumes), OMPL benchmark logs under
 logs/, the Planner Arena database benchmark.db, PNG plots, best-path viewer
 pages and report.md, all of them over every run in the directory. One process
 writes a directory at a time (``--wait`` queues behind the current one).
-Prints the summary table and the report path.
+Prints the summary table and the paths of the report, the result rows, the database and the logs.
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ from motionlab.geometry.budget import require_affordable
 from motionlab.geometry.errors import InputError
 from motionlab.planning.ompl.planners import PLANNERS
 from motionlab.scenarios.cli.force import add_force_option
-from motionlab.scenarios.cli.conventions import FOUND, add_out_option, command_parser, created, files_directory, progress_enabled, stage
+from motionlab.scenarios.cli.conventions import FOUND, add_out_option, command_parser, created, files_directory, progress_enabled, report_written, stage
 
 if TYPE_CHECKING:
     from motionlab.scenarios.benchmark.executors import Backend
@@ -127,7 +127,7 @@ def run(args: argparse.Namespace) -> int:
     """Check everything, then run the sweep or the scaling study and write the outputs."""
     from motionlab.scenarios.benchmark.directory_lock import locked_directory
     from motionlab.scenarios.benchmark.executors import require_dask, validate_jobs
-    from motionlab.scenarios.benchmark.outputs import write_outputs
+    from motionlab.scenarios.benchmark.outputs import DATABASE_NAME, LOG_DIRECTORY, write_outputs
     from motionlab.scenarios.benchmark.plots import scaling_plots
     from motionlab.scenarios.benchmark.report import ReportInputs, console_table
     from motionlab.scenarios.benchmark.runs import build_runs, parse_config, sweep_cost, validate_sweep
@@ -174,5 +174,5 @@ def run(args: argparse.Namespace) -> int:
         with stage(args, "report, database, plots and pages"):
             report, summaries = write_outputs(list(store.records.values()), out, inputs)
     print(console_table(summaries))
-    print(f"report: {report}")
+    report_written(args, {"report": report, "results": store.csv_path, "rows": store.jsonl_path, "database": out / DATABASE_NAME, "logs": out / LOG_DIRECTORY})
     return FOUND

@@ -77,7 +77,7 @@ def test_interrupted_benchmark_keeps_complete_rows_and_resumes(tmp_path: Path, s
     for key, row in survivors.items():  # finished runs were skipped, not rerun
         assert records[key].worker_time_s == row["worker_time_s"]
     assert (tmp_path / "results.csv").read_text().count("\n") == 7
-    assert "report: " in second.stdout
+    assert f"wrote report     {tmp_path / 'report.md'}\n" in second.stdout
 
 
 def test_dask_without_its_extra_is_one_line_naming_the_install(tmp_path: Path) -> None:
