@@ -88,6 +88,46 @@ def test_verbose_before_or_after_the_command_logs_each_stage_with_its_timing(tmp
     assert re.search(r"^INFO motionlab\.bug: bug1: \d+\.\d{3} s$", completed.stderr, re.MULTILINE), completed.stderr
 
 
+STAGED_RUNS = {
+    "plan": ["plan", "--scenario", "empty", "--seed", "1", "--time", "1", "--json"],
+    "bench": ["bench", "--scenarios", "empty", "--planners", "rrt", "--seeds", "1", "--time", "0.2", "--jobs", "1"],
+    "cspace": ["cspace", DISCONNECTED, "--res", "16", "--json"],
+    "ddrive": ["ddrive", "--res", "0.2", "--out", "ddrive"],
+    "bug": ["bug", "--world", "trap", "--algorithm", "bug2", "--json"],
+    "cobstacle disk": ["cobstacle", "disk", "--json"],
+    "cobstacle polygon": ["cobstacle", "polygon", "--json"],
+    "cobstacle sampled": ["cobstacle", "sampled", "--counts", "12", "10", "6", "--json"],
+    "traffic": ["traffic", "--n", "30", "--steps", "3", "--json"],
+}
+"""A quick run of every command that does work; ``-v`` must log at least one timed stage of it."""
+
+TIMED_STAGE = re.compile(r"^[^:]+: \d+\.\d{3} s$")
+
+
+@pytest.mark.parametrize("run", sorted(STAGED_RUNS))
+@pytest.mark.parametrize("verbose", [True, False], ids=["-v", "default"])
+def test_verbose_logs_the_stages_of_every_command(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, caplog: pytest.LogCaptureFixture,
+                                                  capsys: pytest.CaptureFixture[str], run: str, verbose: bool) -> None:
+    monkeypatch.chdir(tmp_path)
+    args = STAGED_RUNS[run]
+    assert main([*args, *(["-v"] if verbose else [])]) == 0, capsys.readouterr().err
+    stages = [r.getMessage() for r in caplog.records if r.name == f"motionlab.{args[0]}" and r.levelno == logging.INFO]
+    if verbose:
+        assert stages and all(TIMED_STAGE.match(message) for message in stages), stages
+    else:
+        assert stages == []  # without -v the caller's level (WARNING) holds
+
+
+def test_bench_without_out_writes_to_the_default_directory_and_names_the_files(tmp_path: Path) -> None:
+    completed = _cli(tmp_path, *STAGED_RUNS["bench"])
+    assert completed.returncode == 0, completed.stderr
+    directory = tmp_path / "motionlab-out" / "bench"
+    assert {"report.md", "results.csv", "results.jsonl", "benchmark.db"} <= set(_files_under(directory))
+    assert {p.parts[0] for p in map(Path, _files_under(tmp_path))} == {"motionlab-out"}
+    for kind, name in [("report", "report.md"), ("results", "results.csv"), ("rows", "results.jsonl"), ("database", "benchmark.db"), ("logs", "logs")]:
+        assert re.search(rf"^wrote {kind} +motionlab-out/bench/{name}$", completed.stdout, re.MULTILINE), completed.stdout
+
+
 ORIENTATION_IN_DEGREES = "0 0 1 1 0\n2 2 0.2 0.2 45\n"
 """A gripper environment whose obstacle orientation (45) reads as radians: a WARNING naming line 2."""
 
