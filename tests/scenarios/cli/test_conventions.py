@@ -3,6 +3,7 @@ envelope, progress bars, and --help that loads no heavy module."""
 
 from __future__ import annotations
 
+import dataclasses
 import fcntl
 import importlib.metadata
 import json
@@ -170,6 +171,15 @@ def test_verbose_and_quiet_together_is_bad_input(capsys: pytest.CaptureFixture[s
 def test_exit_status_says_whether_the_result_was_found(capsys: pytest.CaptureFixture[str], args: list[str], status: int) -> None:
     assert main([*args, "--json"] if args[0] not in ("scenarios", "data") else args) == status
     assert "error" not in capsys.readouterr().err
+
+
+def test_traffic_methods_that_disagree_exit_1(monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
+    from motionlab.scenarios.traffic import simulation
+
+    real = simulation.simulate_traffic
+    monkeypatch.setattr(simulation, "simulate_traffic", lambda *a, **k: dataclasses.replace(real(*a, **k), agree=False))
+    assert main(["traffic", "--n", "30", "--steps", "3", "--json"]) == 1
+    assert json.loads(capsys.readouterr().out)["agree"] is False
 
 
 WRITERS = {
