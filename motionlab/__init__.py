@@ -32,7 +32,6 @@ from importlib.metadata import PackageNotFoundError, version
 from typing import TYPE_CHECKING
 
 from motionlab.geometry.lazy import lazy_exports
-
 from motionlab.planning.ompl import guard_ompl_imports
 
 guard_ompl_imports()  # a later `import ompl` by the user is then safe; one before motionlab is refused here
