@@ -90,7 +90,7 @@ def test_verbose_before_or_after_the_command_logs_each_stage_with_its_timing(tmp
 
 
 STAGED_RUNS = {
-    "plan": ["plan", "--scenario", "empty", "--seed", "1", "--time", "1", "--json"],
+    "plan": ["plan", "--scenario", "empty", "--time", "1", "--json"],  # unseeded: one process may run one seeded plan
     "bench": ["bench", "--scenarios", "empty", "--planners", "rrt", "--seeds", "1", "--time", "0.2", "--jobs", "1"],
     "cspace": ["cspace", DISCONNECTED, "--res", "16", "--json"],
     "ddrive": ["ddrive", "--res", "0.2", "--out", "ddrive"],
