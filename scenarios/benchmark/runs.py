@@ -234,8 +234,18 @@ def spec_from_json(data: Mapping[str, Any]) -> RunSpec:
     return RunSpec(str(data["scenario"]), str(data["scenario_json"]), config, int(data["seed"]), float(data["time_limit"]))
 
 
-def klampt_planner(name: str) -> KlamptPlanner:
-    """Klampt's planner ``name`` (imports Klampt only when a Klampt config is used)."""
+def klampt_planner(name: str) -> object:
+    """Klampt's planner ``name`` (imports Klampt only when a Klampt config is used).
+
+    Raises
+    ------
+    InputError
+        Naming the extra to install when Klampt is not installed, or listing the valid names.
+    """
+    try:
+        import klampt  # noqa: F401
+    except ModuleNotFoundError:
+        raise InputError(f"planner: {name} runs Klampt, the optional extra motionlab[peers]; install it with pip install 'motionlab[peers]'") from None
     from motionlab.planning.interop.klampt import klampt_planner as lookup
 
     return lookup(name)

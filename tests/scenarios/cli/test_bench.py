@@ -80,16 +80,25 @@ def test_interrupted_benchmark_keeps_complete_rows_and_resumes(tmp_path: Path, s
     assert f"wrote report     {tmp_path / 'report.md'}\n" in second.stdout
 
 
-def test_dask_without_its_extra_is_one_line_naming_the_install(tmp_path: Path) -> None:
+EXTRAS = {
+    "dask": ("distributed", ["--planners", "rrt", "--dask", "local"], "--dask"),
+    "peers": ("klampt", ["--planners", "rrt", "klampt:prm"], "--planners"),
+}
+"""Extra -> (the module it installs, bench options that need it, the flag the error names)."""
+
+
+@pytest.mark.parametrize("extra", sorted(EXTRAS))
+def test_an_option_without_its_extra_is_one_line_naming_the_install(tmp_path: Path, extra: str) -> None:
+    module, options, flag = EXTRAS[extra]
     code = (
         "import sys\n"
-        "sys.modules['distributed'] = None  # import fails as if motionlab[dask] were not installed\n"
+        f"sys.modules[{module!r}] = None  # import fails as if motionlab[{extra}] were not installed\n"
         "from motionlab.scenarios.cli import main\n"
         "sys.exit(main(sys.argv[1:]))\n"
     )
-    argv = ["bench", "--scenarios", "empty", "--planners", "rrt", "--seeds", "1", "--time", "0.1", "--dask", "local", "--out", str(tmp_path)]
+    argv = ["bench", "--scenarios", "empty", *options, "--seeds", "1", "--time", "0.1", "--out", str(tmp_path)]
     completed = subprocess.run([sys.executable, "-c", code, *argv], capture_output=True, text=True, timeout=120)
     assert completed.returncode == 2
-    assert completed.stderr.count("\n") == 1 and completed.stderr.startswith("motionlab bench: error: --dask:")
-    assert "pip install 'motionlab[dask]'" in completed.stderr
+    assert completed.stderr.count("\n") == 1 and completed.stderr.startswith(f"motionlab bench: error: {flag}:")
+    assert f"pip install 'motionlab[{extra}]'" in completed.stderr
     assert not (tmp_path / "results.jsonl").exists()
