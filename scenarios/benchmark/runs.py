@@ -234,7 +234,7 @@ def spec_from_json(data: Mapping[str, Any]) -> RunSpec:
     return RunSpec(str(data["scenario"]), str(data["scenario_json"]), config, int(data["seed"]), float(data["time_limit"]))
 
 
-def klampt_planner(name: str) -> object:
+def klampt_planner(name: str) -> KlamptPlanner:
     """Klampt's planner ``name`` (imports Klampt only when a Klampt config is used).
 
     Raises

@@ -60,7 +60,7 @@ def demo_sweep() -> Sweep:
     return Sweep(tuple(BUILDERS), DEFAULT_CONFIGS, 10, 2.0)
 
 
-def register(subparsers: argparse._SubParsersAction, summary: str) -> None:  # type: ignore[type-arg]
+def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
     """Add the ``bench`` sub-command."""
     parser = command_parser(subparsers, "bench", help=summary, description=summary)
     parser.add_argument("--scenarios", nargs="+", metavar="NAME_OR_FILE", help="built-in names or TOML files (default: all built-ins)")

@@ -23,7 +23,7 @@ FLAG_NAMES = {"world": "--world", "algorithm": "--algorithm"}
 """Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
 
 
-def register(subparsers: argparse._SubParsersAction, summary: str) -> None:  # type: ignore[type-arg]
+def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
     """Add the ``bug`` sub-command."""
     parser = command_parser(subparsers, "bug", help=summary, description=summary)
     parser.add_argument("--world", required=True, metavar="FILE_OR_NAME", help=f"a .world file or one of: {', '.join(WORLDS)}")

@@ -62,7 +62,7 @@ def convex_argument(vertices: np.ndarray, option: str) -> ConvexPolygon:
         raise InputError(f"{option}: {str(error).removeprefix('polygon: ')}") from None
 
 
-def register(subparsers: argparse._SubParsersAction, summary: str) -> None:  # type: ignore[type-arg]
+def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
     """Add the ``cobstacle`` sub-command and its five kinds."""
     parser = command_parser(subparsers, "cobstacle", help=summary, description=summary)
     kinds = parser.add_subparsers(dest="kind", required=True)
@@ -175,7 +175,7 @@ def compute(args: argparse.Namespace, polygons: dict[str, list[np.ndarray]]) -> 
                                       for q, d in zip(queries, grown.distance(queries) if len(queries) else [])]
             return Computed(summary, lambda png: figures.save_disk_figure(grown, png), lambda html: scenes.disk_scene(grown).save_html(html))
         with stage(args, "rotating-disk grid", unit="slice") as progress:
-            grid = rotating_disk_grid(grown, _counts(args), progress=progress)  # type: ignore[arg-type]
+            grid = rotating_disk_grid(grown, _xyt_counts(args), progress=progress)
         summary.update(_grid_summary(grid), extrusion_mismatch=extrusion_mismatch(grid))
         return Computed(
             summary,
@@ -198,14 +198,15 @@ def compute(args: argparse.Namespace, polygons: dict[str, list[np.ndarray]]) -> 
     if args.kind == "pr":
         arm = PRArm()
         obstacles = list(validated_obstacles(polygons["--obstacle"], "--obstacle"))
+        nx, ntheta = _counts(args)
         with stage(args, "PR-arm grid", unit="row") as progress:
-            grid = pr_cobstacle(arm, obstacles, *_counts(args), progress=progress)
+            grid = pr_cobstacle(arm, obstacles, nx, ntheta, progress=progress)
         summary.update(_grid_summary(grid))
         return Computed(summary, lambda png: figures.save_pr_figure(arm, obstacles, grid, png), lambda html: scenes.pr_scene(arm, obstacles, grid).save_html(html))
-    robot = validate_simple_polygon(polygons["--robot"][0], "--robot")
+    outline = validate_simple_polygon(polygons["--robot"][0], "--robot")
     obstacles = list(validated_obstacles(polygons["--obstacle"], "--obstacle"))
     with stage(args, "sampled grid", unit="slice") as progress:
-        grid = sampled_grid(robot, obstacles, _counts(args), progress=progress)  # type: ignore[arg-type]
+        grid = sampled_grid(outline, obstacles, _xyt_counts(args), progress=progress)
     summary.update(_grid_summary(grid))
     return Computed(
         summary,

@@ -69,7 +69,7 @@ def add_verbosity_options(parser: argparse.ArgumentParser, default: Any = False)
     parser.add_argument("-q", "--quiet", action="store_true", default=default, help="no progress bars (warnings and errors still print)")
 
 
-def command_parser(subparsers: argparse._SubParsersAction, name: str, **kwargs: Any) -> argparse.ArgumentParser:  # type: ignore[type-arg]
+def command_parser(subparsers: argparse._SubParsersAction, name: str, **kwargs: Any) -> argparse.ArgumentParser:
     """A sub-command's parser (``subparsers.add_parser(name, **kwargs)``) that also takes ``-v`` and ``-q``."""
     parser: argparse.ArgumentParser = subparsers.add_parser(name, **kwargs)
     add_verbosity_options(parser, argparse.SUPPRESS)

@@ -56,7 +56,7 @@ def parse_configuration(text: str, field: str) -> tuple[float, float, float]:
     return values[0], values[1], values[2]
 
 
-def register(subparsers: argparse._SubParsersAction, summary: str) -> None:  # type: ignore[type-arg]
+def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
     """Add the ``cspace`` sub-command."""
     parser = command_parser(
         subparsers,

@@ -7,7 +7,7 @@ import argparse
 from motionlab.scenarios.cli.conventions import FOUND, command_parser
 
 
-def register(subparsers: argparse._SubParsersAction, summary: str) -> None:  # type: ignore[type-arg]
+def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
     """Add the ``data`` sub-command."""
     parser = command_parser(
         subparsers,

@@ -33,7 +33,7 @@ if TYPE_CHECKING:
 
     from motionlab.planning.lattice.search import LatticeOptions
     from motionlab.planning.problem import Scenario
-    from motionlab.robots.diff_drive import Command
+    from motionlab.robots.diff_drive import Command, DiffDrive
 
 JSON_KEYS = ("status", "goal_error", "note", "path", "commands", "final_pose", "length", "vertex_checks", "edge_checks", "seconds")
 CLOUD_RESOLUTION = (0.1, 0.1, math.pi / 12)
@@ -57,7 +57,7 @@ class DriveOutcome:
     seconds: float
 
 
-def register(subparsers: argparse._SubParsersAction, summary: str) -> None:  # type: ignore[type-arg]
+def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
     """Add the ``ddrive`` sub-command."""
     parser = command_parser(
         subparsers,
@@ -84,6 +84,14 @@ def register(subparsers: argparse._SubParsersAction, summary: str) -> None:  # t
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     add_force_option(parser)
     parser.set_defaults(handler=run, flag_names=FLAG_NAMES)
+
+
+def _robot(scenario: Scenario) -> DiffDrive:
+    """The scenario's robot: a differential drive, as ``load_ddrive_scenario`` makes it."""
+    from motionlab.planning.problem import robot_of
+    from motionlab.robots.diff_drive import DiffDrive
+
+    return robot_of(scenario, DiffDrive)
 
 
 def _lattice_options(args: argparse.Namespace) -> LatticeOptions:
@@ -128,7 +136,7 @@ def drive(scenario: Scenario, args: argparse.Namespace) -> DriveOutcome:
 
     with stage(args, f"plan ({args.planner})"):
         status, note, path, length, vertex_checks, edge_checks, seconds = _solve(scenario, args)
-    commands = follow_plan(path, scenario.robot, args.wheel_speed).commands if len(path) else ()
+    commands = follow_plan(path, _robot(scenario), args.wheel_speed).commands if len(path) else ()
     return DriveOutcome(status, note, path, commands, length, vertex_checks, edge_checks, seconds)
 
 
@@ -140,7 +148,7 @@ def _record(scenario: Scenario, outcome: DriveOutcome) -> dict[str, Any]:
     from motionlab.planning.lattice.connections import GOAL_TOLERANCE
     from motionlab.robots.diff_drive import wrap_angle
 
-    final = scenario.robot.simulate(outcome.path[0], outcome.commands)[-1] if len(outcome.path) else None
+    final = _robot(scenario).simulate(outcome.path[0], outcome.commands)[-1] if len(outcome.path) else None
     goal_error = None if final is None else float(np.hypot(*(final[:2] - scenario.goal[:2])))
     status, note = outcome.status, outcome.note
     if status == "solved" and (goal_error is None or goal_error > GOAL_TOLERANCE):
@@ -169,7 +177,7 @@ def _write_outputs(
     from motionlab.scenarios.ddrive.scene import ddrive_scene
 
     with stage(args, "C-obstacles for the figures"):
-        cobstacles = se2_cobstacles(scenario.robot, scenario.workspace, scenario.obstacles, scenario.obstacle_names, CLOUD_RESOLUTION)
+        cobstacles = se2_cobstacles(_robot(scenario), scenario.workspace, scenario.obstacles, scenario.obstacle_names, CLOUD_RESOLUTION)
     files = {"result": directory / "result.json"}
     files["result"].write_text(json.dumps(json_envelope(args, record)), encoding="utf-8")
     with stage(args, "figures and viewer page"):
@@ -188,8 +196,7 @@ def run(args: argparse.Namespace) -> int:
     import numpy as np
 
     from motionlab.planning.lattice.wheel_commands import commands_are_free
-    from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario
-    from motionlab.scenarios.problems.robot_kinds import cspace_for
+    from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario, room_cspace
 
     source = ROOM_FILE if args.scenario is None else args.scenario
     scenario = load_ddrive_scenario(source)

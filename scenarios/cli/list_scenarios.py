@@ -7,7 +7,7 @@ import argparse
 from motionlab.scenarios.cli.conventions import FOUND, command_parser
 
 
-def register(subparsers: argparse._SubParsersAction, summary: str) -> None:  # type: ignore[type-arg]
+def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
     """Add the ``scenarios`` sub-command."""
     parser = command_parser(subparsers, "scenarios", help=summary, description=summary)
     parser.set_defaults(handler=run)
@@ -15,11 +15,13 @@ def register(subparsers: argparse._SubParsersAction, summary: str) -> None:  # t
 
 def run(args: argparse.Namespace) -> int:
     """Print one line per built-in scenario."""
+    from motionlab.planning.problem import robot_of
+    from motionlab.robots.disk_fleet import DiskFleet
     from motionlab.scenarios.disks.builtin import BUILDERS, INFEASIBLE, builtin_scenario
 
     print(f"{'name':<16} {'disks':>5} {'obstacles':>9}  feasible")
     for name in BUILDERS:
         scenario = builtin_scenario(name)
         feasible = "no" if name in INFEASIBLE else "yes"
-        print(f"{name:<16} {scenario.robot.count:>5} {len(scenario.obstacles):>9}  {feasible}")
+        print(f"{name:<16} {robot_of(scenario, DiskFleet).count:>5} {len(scenario.obstacles):>9}  {feasible}")
     return FOUND

@@ -44,7 +44,7 @@ FLAG_NAMES = {"time_limit": "--time", "planner": "--planner", "seed": "--seed", 
 """Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
 
 
-def register(subparsers: argparse._SubParsersAction, summary: str) -> None:  # type: ignore[type-arg]
+def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
     """Add the ``plan`` sub-command."""
     parser = command_parser(subparsers, "plan", help=summary, description=summary)
     parser.add_argument("--scenario", required=True, metavar="NAME_OR_FILE", help="built-in name or TOML file")

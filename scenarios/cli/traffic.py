@@ -34,7 +34,7 @@ FLAG_NAMES = {"seed": "--seed", "grid.spacing (d)": "--d", "n": "--n", "steps": 
 """Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
 
 
-def register(subparsers: argparse._SubParsersAction, summary: str) -> None:  # type: ignore[type-arg]
+def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
     """Add the ``traffic`` sub-command."""
     parser = command_parser(subparsers, "traffic", help=summary, description=summary)
     parser.add_argument("--n", type=int, required=True, metavar="N", help="number of vehicles")
