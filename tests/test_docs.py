@@ -46,7 +46,8 @@ def test_the_build_succeeds_without_pdoc_warnings(api: tuple[Path, subprocess.Co
 def test_every_installed_package_has_a_page(api: tuple[Path, subprocess.CompletedProcess[str]]) -> None:
     out, _ = api
     packages = tomllib.loads((REPO_ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"]
-    missing = [name for name in packages if not (out / (name.replace(".", "/") + ".html")).is_file()]
+    code_packages = [name for name in packages if not name.endswith(".data")]  # data/ folders hold files, no modules
+    missing = [name for name in code_packages if not (out / (name.replace(".", "/") + ".html")).is_file()]
     assert not missing, f"no API page for {missing}"
     # the modules hidden from pdoc by their package's __all__ are there too
     for module in ("geometry/shapes", "planning/ompl/solve", "planning/cspace/disk_fleet", "scenarios/cli/plan"):

@@ -10,8 +10,9 @@ from __future__ import annotations
 
 import argparse
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, NamedTuple
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -143,7 +144,8 @@ def _costs(args: argparse.Namespace, polygons: dict[str, list[np.ndarray]]) -> l
     return [*costs, grid, surface_cost(counts, "--counts")]
 
 
-class Computed(NamedTuple):
+@dataclass(frozen=True)
+class Computed:
     """One kind's C-obstacle: its JSON summary, and how to draw it as a PNG and as a viewer page."""
 
     summary: dict[str, Any]
@@ -222,13 +224,14 @@ def run(args: argparse.Namespace) -> int:
         bounded_float(positive_float(args.radius, "--radius"), "--radius")
     require_affordable(_costs(args, polygons), args.force)
     out = output_directory(args, wanted=not args.json)
-    summary, save_png, save_html = compute(args, polygons)
+    computed = compute(args, polygons)
+    summary = computed.summary
     files: dict[str, Path] = {}
     if out is not None:
         stem = created(out) / f"cobstacle_{args.kind.replace('-', '_')}"
         with stage(args, "figure and viewer page"):
-            files["png"] = save_png(stem.with_suffix(".png"))
-            files["html"] = save_html(stem.with_suffix(".html"))
+            files["png"] = computed.save_png(stem.with_suffix(".png"))
+            files["html"] = computed.save_html(stem.with_suffix(".html"))
     summary["files"] = {kind: str(path) for kind, path in files.items()}
     if args.json:
         print_json(args, summary)

@@ -227,7 +227,7 @@ class ProgressBar:
 
     def __init__(self, description: str, unit: str, enabled: bool) -> None:
         self._description, self._unit, self._enabled = description, unit, enabled
-        self._bar: tqdm[Any] | None = None
+        self._bar: tqdm | None = None
 
     def __call__(self, done: int, total: int) -> None:
         if not self._enabled:
