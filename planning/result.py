@@ -81,7 +81,7 @@ class PlanResult:
         Per-state callback calls, per-edge callback calls (or OMPL's discrete
         motion count), and states drawn by the batch free-space sampler.
     setup_s
-        Set-up before the budget started: OMPL objects, self-tests, kernel compilation.
+        Set-up before the budget started (s): building the C-space, OMPL objects, self-tests, kernel compilation.
     params
         Every OMPL parameter of the planner with the value it planned with.
     unverified_path

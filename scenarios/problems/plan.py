@@ -9,6 +9,8 @@ Seeds and determinism are explained there.
 
 from __future__ import annotations
 
+import dataclasses
+import time
 from collections.abc import Mapping
 
 from motionlab.geometry.errors import InputError
@@ -104,8 +106,11 @@ def plan(
     if isinstance(problem, Scenario):
         if start is not None or goal is not None:
             raise InputError("start, goal: a scenario has its own start and goal; pass them only with a C-space")
+        built = time.perf_counter()
         cspace = scenario_cspace(problem, options.state_checker)
-        return solve(cspace, problem.start, problem.goal, planner, time_limit, seed, shortcut, options, name=problem.name, params=params)
+        built_s = time.perf_counter() - built
+        result = solve(cspace, problem.start, problem.goal, planner, time_limit, seed, shortcut, options, name=problem.name, params=params)
+        return dataclasses.replace(result, setup_s=result.setup_s + built_s)  # building the C-space is set-up too
     if start is None or goal is None:
         raise InputError("start, goal: planning in a C-space needs both start= and goal= configurations")
     return solve(problem, start, goal, planner, time_limit, seed, shortcut, options, name=type(problem).__name__, params=params)
