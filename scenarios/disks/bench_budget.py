@@ -24,7 +24,7 @@ import statistics
 import time
 from collections.abc import Sequence
 
-from motionlab.geometry.errors import PlanningError
+from motionlab.geometry.errors import InputError, PlanningError
 from motionlab.planning.ompl.options import PlanOptions
 from motionlab.scenarios.disks.families import TUNING_SEEDS, family_scenario
 from motionlab.scenarios.problems.plan import plan
@@ -38,7 +38,9 @@ def overrun_s(config: str, family: str, seed: int, budget_s: float) -> float:
     """Seconds past ``budget_s`` that one plan of ``config`` (``NAME[+shortcut][/discrete]``) took, set-up excluded."""
     name, _, motion = config.partition("/")
     planner, shortcut = name.removesuffix("+shortcut"), name.endswith("+shortcut")
-    options = PlanOptions(motion_check=motion or "exact")
+    if motion not in ("", "discrete"):
+        raise InputError(f"--configs: expected NAME[+shortcut][/discrete], got {config!r}")
+    options = PlanOptions(motion_check="discrete" if motion else "exact")
     scenario = family_scenario(family, seed)
     start = time.perf_counter()
     result = plan(scenario, planner, time_limit=budget_s, shortcut=shortcut, options=options)
