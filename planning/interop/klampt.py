@@ -43,8 +43,13 @@ try:
 except ImportError as error:  # pragma: no cover - exercised only without the extra
     raise ImportError("motionlab.planning.interop.klampt needs Klampt: pip install 'motionlab[peers]'") from error
 
-PLAN_CHUNK = 10
-"""Klampt planner iterations between two looks for a path (and at the clock)."""
+CHUNK_S = 0.005
+"""Target time (s) of one ``planMore`` call between two looks for a path and at the clock.
+
+The number of iterations per call starts at one and doubles or halves to
+stay near it: a look (``getPath``) costs a graph search, and an iteration
+of a lazy planner can take long, so a fixed count is either slow or overruns.
+"""
 
 
 @dataclass(frozen=True)
@@ -200,7 +205,9 @@ def klampt_solve(
 
     The feasible planners stop at their first path; the optimizing ones
     (``klampt:lazyprm*``, ``klampt:lazyrrg*``) and ``shortcut`` runs keep
-    planning until ``time_limit`` (s) and return their best path. A path
+    planning until ``time_limit`` (s) and return their best path. Klampt's
+    iterations cannot be interrupted, so a run may end after ``time_limit``;
+    a path that appears after it is not counted. A path
     is solved only when it passes ``cspace``'s exact checks and starts and
     ends at ``start`` and ``goal``.
 
@@ -232,11 +239,18 @@ def klampt_solve(
         first: tuple[float, float] | None = None
         progress: list[tuple[float, float]] = []
         path: list[list[float]] = []
+        iterations = 1
         while time.perf_counter() - clock < time_limit:
-            plan.planMore(PLAN_CHUNK)
+            before = time.perf_counter()
+            plan.planMore(iterations)
+            took = time.perf_counter() - before
+            iterations = iterations * 2 if took < CHUNK_S / 2 else max(1, iterations // 2) if took > 2 * CHUNK_S else iterations
             found = plan.getPath()
+            t = time.perf_counter() - clock
+            if found and t > time_limit:  # Klampt cannot be interrupted: a path that came after the budget does not count
+                break
             if found:
-                t, cost = time.perf_counter() - clock, _path_cost(full, found)
+                cost = _path_cost(full, found)
                 if first is None:
                     first = (t, cost)
                 if not progress or cost < progress[-1][1]:
