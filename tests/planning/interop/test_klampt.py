@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 import pytest
 
@@ -117,3 +119,20 @@ def test_bad_klampt_inputs_are_named() -> None:
     space.bound = "everywhere"
     with pytest.raises(InputError, match="space.bound: expected a list of \\(low, high\\) pairs"):
         from_klampt(space)
+
+
+def test_a_klampt_path_that_appears_after_the_budget_is_not_counted() -> None:
+    class SlowOpenSquare(CourseDisks):
+        """Every configuration and edge free, as if the disks never met, but each edge check takes 50 ms."""
+
+        def feasible(self, q: list[float]) -> bool:
+            return True
+
+        def visible(self, a: list[float], b: list[float]) -> bool:
+            time.sleep(0.05)
+            return True
+
+    scenario = builtin_scenario("empty")
+    result = klampt_solve(from_klampt(SlowOpenSquare()), scenario.start, scenario.goal, "klampt:rrt", time_limit=0.01)
+    assert result.total_time_s > 0.01  # the first Klampt iteration alone outlasts the budget
+    assert not result.solved and len(result.path) == 0 and np.isnan(result.time_to_first_solution_s)
