@@ -200,6 +200,7 @@ def klampt_solve(
     seed: int | None = None,
     shortcut: bool = False,
     name: str = "cspace",
+    stop_at_first: bool = False,
 ) -> PlanResult:
     """Plan with one of Klampt's planners on a motionlab C-space and verify the path exactly.
 
@@ -207,7 +208,8 @@ def klampt_solve(
     (``klampt:lazyprm*``, ``klampt:lazyrrg*``) and ``shortcut`` runs keep
     planning until ``time_limit`` (s) and return their best path. Klampt's
     iterations cannot be interrupted, so a run may end after ``time_limit``;
-    a path that appears after it is not counted. A path
+    a path that appears after it is not counted. ``stop_at_first`` ends
+    every planner at its first path. A path
     is solved only when it passes ``cspace``'s exact checks and starts and
     ends at ``start`` and ``goal``.
 
@@ -235,7 +237,7 @@ def klampt_solve(
         plan.setEndpoints(q_start.tolist(), q_goal.tolist())
         clock = time.perf_counter()
         setup_s = clock - setup_start
-        keep_going = spec.optimizing or shortcut
+        keep_going = (spec.optimizing or shortcut) and not stop_at_first
         first: tuple[float, float] | None = None
         progress: list[tuple[float, float]] = []
         path: list[list[float]] = []

@@ -28,8 +28,15 @@ if TYPE_CHECKING:
 
 KLAMPT_PREFIX = "klampt:"
 """Configs named ``klampt:PLANNER`` run Klampt's planners (the optional extra ``motionlab[peers]``)."""
-MOTIONLAB_KEYS = {"sampler": "sampler", "keep": "reuse_keep", "local": "reuse_local", "scale": "reuse_scale"}
-"""motionlab settings written among a config's OMPL parameters (``rrt[sampler=reuse,keep=0.75]``) -> ``PlanOptions`` field."""
+MOTIONLAB_KEYS = {"sampler": "sampler", "keep": "reuse_keep", "local": "reuse_local", "scale": "reuse_scale", "stop": "stop_at_first_solution"}
+"""motionlab settings written among a config's OMPL parameters (``rrt[sampler=reuse,keep=0.75]``) -> ``PlanOptions`` field.
+
+``stop=first`` ends an optimizing planner's run at its first solution
+(``prmstar[stop=first]``, also for Klampt's: ``klampt:lazyprm*[stop=first]``),
+for comparisons of the time to a first solution that need not wait out the budget.
+"""
+STOP_AT_FIRST = "first"
+"""The one value of the ``stop`` setting."""
 SHORTCUT_SUFFIX = "+shortcut"
 """Appended to a planner name to simplify its path with OMPL's ``PathSimplifier``."""
 
@@ -54,9 +61,9 @@ class PlannerConfig:
         OMPL parameters as (name, value text) pairs, in the order given;
         checked against the planner's own parameters.
     settings
-        motionlab's own options (``MOTIONLAB_KEYS``: ``sampler``, and the
-        ``keep``, ``local``, ``scale`` of the reuse sampler) as (key, value
-        text) pairs, written among the params.
+        motionlab's own options (``MOTIONLAB_KEYS``: ``sampler``, the
+        ``keep``, ``local``, ``scale`` of the reuse sampler, and ``stop``) as
+        (key, value text) pairs, written among the params.
     """
 
     planner: str
@@ -67,8 +74,12 @@ class PlannerConfig:
     def __post_init__(self) -> None:
         if self.is_klampt:
             klampt_planner(self.planner)
-            if self.params or self.settings:
-                raise InputError(f"planner {self.name}: Klampt configs take no parameters")
+            if self.params or any(key != "stop" for key, _ in self.settings):
+                raise InputError(f"planner {self.name}: Klampt configs take no parameters but stop={STOP_AT_FIRST}")
+            try:
+                self.options()
+            except InputError as error:
+                raise InputError(f"planner {self.name}: {error}") from None
             return
         planner_spec(self.planner)
         try:
@@ -90,6 +101,11 @@ class PlannerConfig:
             field = MOTIONLAB_KEYS[key]
             if field == "sampler":
                 values[field] = text
+                continue
+            if field == "stop_at_first_solution":
+                if text != STOP_AT_FIRST:
+                    raise InputError(f"stop: expected {STOP_AT_FIRST!r} (end at the first solution), got {text!r}")
+                values[field] = True
                 continue
             try:
                 values[field] = float(text)

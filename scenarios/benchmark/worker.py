@@ -70,7 +70,10 @@ def execute(spec: RunSpec) -> RunRecord:
     if config.is_klampt:
         from motionlab.planning.interop.klampt import klampt_solve
 
-        result = klampt_solve(scenario_cspace(scenario), scenario.start, scenario.goal, config.planner, spec.time_limit, spec.seed, config.shortcut, scenario.name)
+        result = klampt_solve(
+            scenario_cspace(scenario), scenario.start, scenario.goal, config.planner, spec.time_limit, spec.seed, config.shortcut, scenario.name,
+            stop_at_first=config.options().stop_at_first_solution,
+        )
     else:
         result = plan(scenario, config.planner, spec.time_limit, spec.seed, config.shortcut, config.options(), dict(config.params))
     peak_mb = _rss_mb("VmHWM")

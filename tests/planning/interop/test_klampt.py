@@ -98,6 +98,13 @@ def test_every_klampt_planner_returns_a_verified_path_under_motionlabs_budget(pl
     assert result.optimizing == KLAMPT_PLANNERS[planner].optimizing
 
 
+def test_stop_at_first_ends_klampts_optimizing_planners_at_their_first_path() -> None:
+    scenario = builtin_scenario("empty")
+    result = klampt_solve(cspace_for(scenario), scenario.start, scenario.goal, "klampt:lazyprm*", 3.0, seed=2, stop_at_first=True)
+    assert result.solved and not result.optimizing
+    assert len(result.progress) == 1 and result.progress[0][0] == result.time_to_first_solution_s
+
+
 def test_klampt_finds_nothing_where_nothing_exists() -> None:
     scenario = builtin_scenario("barrier")
     result = klampt_solve(cspace_for(scenario), scenario.start, scenario.goal, "klampt:rrt", 1.0, seed=1)

@@ -12,7 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle
-from motionlab.geometry.errors import UnknownPlannerError
+from motionlab.geometry.errors import InputError, UnknownPlannerError
 from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
 from motionlab.scenarios.benchmark.runs import FIRST_SEED, PlannerConfig, build_runs, parse_config, spec_from_json, spec_to_json
@@ -34,6 +34,17 @@ def test_unknown_planner_lists_the_registered_names() -> None:
         parse_config("rrtstar")
     with pytest.raises(ValueError, match="only option is '\\+shortcut'"):
         parse_config("prm+smooth")
+
+
+def test_stop_first_ends_an_optimizing_config_at_its_first_solution_for_ompl_and_klampt() -> None:
+    ours, peer = parse_config("prmstar[stop=first]"), parse_config("klampt:lazyprm*[stop=first]")
+    assert ours.name == "prmstar[stop=first]" and ours.options().stop_at_first_solution
+    assert peer.name == "klampt:lazyprm*[stop=first]" and peer.options().stop_at_first_solution
+    assert not parse_config("prmstar").options().stop_at_first_solution
+    with pytest.raises(InputError, match="planner prmstar\\[stop=later\\]: stop: expected 'first'"):
+        parse_config("prmstar[stop=later]")
+    with pytest.raises(InputError, match="Klampt configs take no parameters but stop=first"):
+        parse_config("klampt:prm[range=0.3]")
 
 
 def _specs() -> list:
