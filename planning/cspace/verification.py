@@ -57,7 +57,7 @@ class Collision:
 
     def to_json(self) -> dict[str, Any]:
         """A JSON-ready dict."""
-        return {"segment": self.segment, "fraction": self.fraction, "time": self.time, "what": self.what, "depth": self.depth}
+        return {"segment": self.segment, "fraction": self.fraction, "time": self.time, "what": self.what, "depth": self.depth if math.isfinite(self.depth) else None}
 
 
 def _along(cspace: FullCSpace, a: Array, b: Array, t: float) -> Array:

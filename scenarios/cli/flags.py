@@ -14,12 +14,14 @@ from collections.abc import Mapping
 
 
 def naming_flags(message: str, names: Mapping[str, str]) -> str:
-    """``message`` with a leading ``name:`` that is a key of ``names`` replaced by its flag.
+    """``message`` with a leading ``name:`` (or ``name ITEM:``) whose name is a key of ``names`` replaced by its flag.
 
     >>> naming_flags("time_limit: expected a positive number", {"time_limit": "--time"})
     '--time: expected a positive number'
+    >>> naming_flags("param range: expected a number in [0, 10]", {"param": "--param"})
+    '--param range: expected a number in [0, 10]'
     """
     for name, flag in names.items():
-        if message.startswith(f"{name}:"):
+        if message.startswith((f"{name}:", f"{name} ")):
             return flag + message[len(name):]
     return message

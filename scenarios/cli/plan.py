@@ -30,17 +30,25 @@ if TYPE_CHECKING:
 
 JSON_KEYS = (
     "solved",
+    "verified",
     "exact",
     "time_to_first_solution_s",
     "total_time_s",
+    "setup_s",
     "length",
     "min_clearance",
     "path",
     "state_checks",
     "edge_checks",
+    "params",
+    "first_collision",
+    "unverified_path",
 )
 
-FLAG_NAMES = {"time_limit": "--time", "planner": "--planner", "seed": "--seed", "scenario": "--scenario", "resolution": "--resolution", "live server port": "--port"}
+FLAG_NAMES = {
+    "time_limit": "--time", "planner": "--planner", "seed": "--seed", "scenario": "--scenario", "resolution": "--resolution",
+    "live server port": "--port", "iterations": "--iterations", "param": "--param",
+}
 """Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
 
 
@@ -49,8 +57,10 @@ def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
     parser = command_parser(subparsers, "plan", help=summary, description=summary)
     parser.add_argument("--scenario", required=True, metavar="NAME_OR_FILE", help="built-in name or TOML file")
     parser.add_argument("--planner", default="rrtconnect", help=f"one of: {', '.join(PLANNERS)}")
+    parser.add_argument("--param", action="append", default=[], metavar="NAME=VALUE", help="an OMPL parameter of the planner, e.g. range=0.3 (repeatable)")
     parser.add_argument("--shortcut", action="store_true", help="simplify with OMPL's PathSimplifier")
     parser.add_argument("--time", type=float, default=5.0, metavar="S", help="time budget in seconds (default 5)")
+    parser.add_argument("--iterations", type=int, default=None, metavar="N", help="also stop after N collision checks: a budget that does not depend on machine load")
     parser.add_argument("--seed", type=int, default=None, metavar="K", help="seed OMPL and our samplers")
     parser.add_argument("--motion", choices=("exact", "discrete"), default="exact", help="edge checking (default exact)")
     parser.add_argument("--resolution", type=float, default=0.01, help="step of the discrete edge check (workspace units)")
@@ -65,8 +75,11 @@ def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
 
 def summary_lines(result: PlanResult) -> list[str]:
     """Human-readable lines describing a plan result."""
-    status = "solved" if result.solved else "no solution"
-    lines = [f"{result.scenario} / {result.planner}: {status} in {result.total_time_s:.3f} s"]
+    status = "solved" if result.solved else "no verified path" if result.first_collision is not None else "no solution"
+    lines = [f"{result.scenario} / {result.planner}: {status} in {result.total_time_s:.3f} s (set-up {result.setup_s:.3f} s)"]
+    if result.first_collision is not None:
+        collision = result.first_collision
+        lines.append(f"  the planner's path collides on edge {collision.segment} at {collision.fraction:.3f}: {collision.what} (depth {collision.depth:.3g})")
     if result.solved:
         lines += [
             f"  first solution   {result.time_to_first_solution_s:.3f} s (cost {result.first_solution_cost:.3f})",
@@ -88,6 +101,7 @@ def run(args: argparse.Namespace) -> int:
     out = output_directory(args, wanted=args.serve and view is None)
     serve_page = view if view is not None else None if out is None else out / "view.html"  # left by a --serve that cannot start
     from motionlab.planning.ompl.options import PlanOptions
+    from motionlab.planning.ompl.planner_params import parse_assignment
     from motionlab.scenarios.problems.catalog import resolve_scenario
     from motionlab.scenarios.problems.plan import plan
     from motionlab.scenarios.problems.robot_kinds import kind_of
@@ -95,9 +109,10 @@ def run(args: argparse.Namespace) -> int:
     with stage(args, "load scenario"):
         scenario = resolve_scenario(args.scenario)
     drawing = view is not None or args.serve or args.out is not None
-    options = PlanOptions(motion_check=args.motion, resolution=args.resolution, record_graph=drawing)
+    options = PlanOptions(motion_check=args.motion, resolution=args.resolution, record_graph=drawing, iterations=args.iterations)
+    params = dict(parse_assignment(text, "--param") for text in args.param)
     with stage(args, "plan"):
-        result = plan(scenario, args.planner, time_limit=args.time, seed=args.seed, shortcut=args.shortcut, options=options)
+        result = plan(scenario, args.planner, time_limit=args.time, seed=args.seed, shortcut=args.shortcut, options=options, params=params)
     full = result.to_json()
     record = {key: full[key] for key in JSON_KEYS}
     if args.json:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -12,13 +13,18 @@ import pytest
 from motionlab.scenarios.disks.builtin import builtin_scenario
 from tests.conftest import REPO_ROOT
 
-JSON_KEYS = {"solved", "exact", "time_to_first_solution_s", "total_time_s", "length", "min_clearance", "path", "state_checks", "edge_checks"}
+JSON_KEYS = {
+    "solved", "verified", "exact", "time_to_first_solution_s", "total_time_s", "setup_s", "length", "min_clearance", "path",
+    "state_checks", "edge_checks", "params", "first_collision", "unverified_path",
+}
 
 
 def test_plan_json_has_the_documented_keys_and_a_real_path(plan_json) -> None:
     record = plan_json("--scenario", "big_circle", "--planner", "rrtconnect", "--seed", "3", "--shortcut")
     assert set(record) == JSON_KEYS | {"motionlab_version", "command", "inputs"}
-    assert record["solved"] and record["exact"]
+    assert record["solved"] and record["verified"] and record["exact"]
+    assert record["setup_s"] > 0.0 and record["first_collision"] is None and record["unverified_path"] == []
+    assert set(record["params"]) == {"range", "intermediate_states"}
     path = np.array(record["path"])
     scenario = builtin_scenario("big_circle")
     np.testing.assert_allclose(path[0], scenario.start)
@@ -32,11 +38,39 @@ def test_an_unsolved_plan_exits_1_with_no_path(cli) -> None:
     assert '"path": []' in completed.stdout
 
 
+def test_param_sets_an_ompl_parameter_and_is_echoed(plan_json) -> None:
+    record = plan_json("--scenario", "empty", "--planner", "rrt", "--param", "range=0.3", "--param", "goal_bias=0.2")
+    assert record["solved"] and record["params"]["range"] == "0.3" and record["params"]["goal_bias"] == "0.2"
+    steps = np.diff(np.array(record["path"]), axis=0).reshape(-1, 4, 2)
+    assert np.linalg.norm(steps, axis=2).sum(axis=1).max() <= 0.3 + 1e-9  # RRT's range bounds every edge of its tree
+
+
+def test_iterations_bound_the_collision_checks_of_an_unsolvable_plan(plan_json) -> None:
+    record = plan_json("--scenario", "barrier", "--planner", "rrt", "--time", "60", "--iterations", "300")
+    assert not record["solved"]
+    assert 300 <= record["state_checks"] + record["edge_checks"] <= 300 + 64
+
+
+def test_a_discrete_path_through_a_wall_is_reported_unsolved_with_its_collision(cli, tmp_path: Path) -> None:
+    wall = tmp_path / "wall.toml"
+    wall.write_text('workspace = [0, 0, 1, 1]\n[robot]\nkind = "disks"\nradii = [0.002]\nstart = [[0.2, 0.5]]\n'
+                    'goal = [[0.8, 0.5]]\n[[obstacles]]\nrect = [0.4995, 0.0, 0.5005, 1.0]\n', encoding="utf-8")
+    completed = cli("plan", "--scenario", str(wall), "--motion", "discrete", "--resolution", "0.3", "--time", "0.5", "--json")
+    assert completed.returncode == 1, completed.stderr
+    record = json.loads(completed.stdout)
+    assert not record["solved"] and not record["verified"] and record["path"] == []
+    assert record["first_collision"]["what"].startswith("disk 0") and "rect0" in record["first_collision"]["what"]
+    unverified = np.array(record["unverified_path"])
+    assert unverified[0].tolist() == [0.2, 0.5] and unverified[-1].tolist() == [0.8, 0.5]
+
+
 def test_scenarios_lists_every_builtin(cli) -> None:
     completed = cli("scenarios")
     assert completed.returncode == 0
     for name in ("empty", "narrow_passage", "big_circle", "barrier", "too_big_circle"):
         assert name in completed.stdout
+    assert "FAMILY@SEED" in completed.stdout and "evaluation seeds 1000-1049" in completed.stdout
+    assert "  crossing-corridor\n" in completed.stdout and "  crossing-circle-infeasible  (infeasible)\n" in completed.stdout
 
 
 @pytest.mark.parametrize(
@@ -46,6 +80,10 @@ def test_scenarios_lists_every_builtin(cli) -> None:
         (["--time", "-1"], "--time: expected a positive number of seconds"),
         (["--scenario", "nowhere.toml"], "nowhere.toml: no such scenario file"),
         (["--scenario", "nowhere"], "neither a built-in scenario"),
+        (["--param", "rnage=0.3"], "--param rnage: rrtconnect has no parameter 'rnage'; valid: intermediate_states, range"),
+        (["--param", "range"], "--param: expected NAME=VALUE, got 'range'"),
+        (["--param", "range=-1"], "--param range: expected a number in [0."),
+        (["--iterations", "0"], "--iterations: expected a positive whole number of collision checks, got 0"),
     ],
 )
 def test_bad_arguments_get_one_clear_line(cli, args: list[str], message: str) -> None:
