@@ -10,7 +10,7 @@ import sys
 
 import numpy as np
 
-from motionlab import builtin_scenario, plan, register_planner
+from motionlab import PlanOptions, builtin_scenario, plan, register_planner
 from motionlab.planning.ompl import og  # the safe handle on raw OMPL (ob, og, ou)
 
 
@@ -45,7 +45,8 @@ register_planner("short_rrt", lambda si: og.RRT(si))  # an OMPL factory: takes p
 scenario = builtin_scenario("empty")  # four disks swapping corners, 8-D C-space
 ok = True
 for i, (name, params) in enumerate([("tiny_rrt", None), ("short_rrt", {"range": 0.2})]):
-    result = plan(scenario, name, time_limit=2.0, seed=11 if i == 0 else None, params=params)
+    # A check budget, not the clock, ends each run: the same result on a busy machine as on an idle one.
+    result = plan(scenario, name, time_limit=30.0, seed=11 if i == 0 else None, params=params, options=PlanOptions(iterations=50_000))
     print(f"{name}: solved: {result.solved}  verified: {result.verified}  length: {result.length:.3f}  "
           f"edge checks: {result.edge_checks}  params: {result.params or '-'}")
     ok = ok and result.solved and np.allclose(result.path[[0, -1]], [scenario.start, scenario.goal])
