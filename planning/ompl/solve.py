@@ -235,9 +235,17 @@ class _Setup:
         return geometric
 
     def graph(self, record: bool) -> tuple[int, int, PlannerGraph | None]:
-        """Roadmap or tree size, and the graph itself with its edges checked when ``record``."""
+        """Roadmap or tree size, and the graph itself with its edges checked when ``record``.
+
+        Without ``record``, the PRM family is counted by its own milestone and
+        edge counters (each edge twice, once per direction, as ``PlannerData``
+        lists it): copying a 1 s roadmap into ``PlannerData`` just to count it
+        took 60 ms, all of it after the budget. Other planners are counted there.
+        """
         if self.is_python:
             return 0, 0, None
+        if not record and hasattr(self.planner, "milestoneCount"):
+            return int(self.planner.milestoneCount()), 2 * int(self.planner.edgeCount()), None
         data = ob.PlannerData(self.si)
         self.planner.getPlannerData(data)
         n = data.numVertices()
