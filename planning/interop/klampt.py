@@ -34,6 +34,7 @@ from motionlab.geometry.errors import InputError, PlanningError
 from motionlab.geometry.types import Array
 from motionlab.planning.cspace.protocol import FullCSpace, full_cspace, require_valid_endpoints
 from motionlab.planning.cspace.verification import first_collision
+from motionlab.planning.ompl.options import validate_budget
 from motionlab.planning.result import PlanResult
 
 try:
@@ -219,8 +220,7 @@ def klampt_solve(
         For an unknown planner, a bad budget, or an invalid start or goal.
     """
     spec = klampt_planner(planner)
-    if isinstance(time_limit, bool) or not isinstance(time_limit, (int, float)) or not math.isfinite(time_limit) or time_limit <= 0:
-        raise InputError(f"time_limit: expected a positive number of seconds, got {time_limit!r}")
+    validate_budget(time_limit, seed)
     setup_start = time.perf_counter()
     full = full_cspace(cspace)
     q_start, q_goal = np.asarray(start, dtype=float), np.asarray(goal, dtype=float)

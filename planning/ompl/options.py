@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Literal
+
+import numpy as np
 
 from motionlab.geometry.errors import InputError
 
@@ -91,3 +94,11 @@ class PlanOptions:
         positive_float(self.reuse_scale, "reuse_scale")
         if self.sampler is not None and self.sampler not in SAMPLERS:
             raise InputError(f"sampler: expected one of {', '.join(SAMPLERS)}, got {self.sampler!r}")
+
+
+def validate_budget(time_limit: float, seed: int | None) -> None:
+    """Raise ``InputError`` unless ``time_limit`` is a positive number of seconds and ``seed`` is None or in [0, 2^32)."""
+    if isinstance(time_limit, bool) or not isinstance(time_limit, (int, float)) or not math.isfinite(time_limit) or time_limit <= 0:
+        raise InputError(f"time_limit: expected a positive number of seconds, got {time_limit!r}")
+    if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed < 2**32):
+        raise InputError(f"seed: expected an integer in [0, 2^32), got {seed!r}")

@@ -62,7 +62,7 @@ from motionlab.planning.ompl import ob, og, ou
 from motionlab.planning.ompl.adapters import Checks, FreeSpaceSampler, Reuse
 from motionlab.planning.ompl.compiled_checks import SAMPLED_STATES
 from motionlab.planning.ompl.first_connection import RoadmapConnectivity
-from motionlab.planning.ompl.options import PlanOptions
+from motionlab.planning.ompl.options import PlanOptions, validate_budget
 from motionlab.planning.ompl.planner_params import ParamValue, effective_params
 from motionlab.planning.ompl.planners import PlannerSpec, planner_spec
 from motionlab.planning.ompl.progress import BestCostWatch
@@ -99,14 +99,6 @@ def _seed_ompl_once(seed: int | None) -> None:
         )
     ou.RNG.setSeed(seed)
     _process_seed.append(seed)
-
-
-def validate_budget(time_limit: float, seed: int | None) -> None:
-    """Raise ``InputError`` unless ``time_limit`` is a positive number of seconds and ``seed`` is None or in [0, 2^32)."""
-    if isinstance(time_limit, bool) or not isinstance(time_limit, (int, float)) or not math.isfinite(time_limit) or time_limit <= 0:
-        raise InputError(f"time_limit: expected a positive number of seconds, got {time_limit!r}")
-    if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed < 2**32):
-        raise InputError(f"seed: expected an integer in [0, 2^32), got {seed!r}")
 
 
 def _check_resolution(space: OmplSpace, resolution: float) -> float:

@@ -19,7 +19,8 @@ from motionlab.planning.cspace.protocol import CSpace
 from motionlab.planning.ompl.options import PlanOptions, StateChecker
 from motionlab.planning.ompl.planner_params import ParamValue
 from motionlab.planning.ompl.planners import planner_spec
-from motionlab.planning.ompl.solve import solve, validate_budget
+from motionlab.planning.ompl.options import validate_budget
+from motionlab.planning.ompl.solve import solve
 from motionlab.planning.problem import Scenario
 from motionlab.planning.result import PlanResult
 from motionlab.scenarios.problems.robot_kinds import cspace_for, kind_of
