@@ -136,6 +136,57 @@ def state_clearance(
 
 
 @njit(cache=True)
+def sample_free_configurations(
+    rng: np.random.Generator,
+    count: int,
+    low: NDArray[np.float64],
+    high: NDArray[np.float64],
+    radii: NDArray[np.float64],
+    bounds: NDArray[np.float64],
+    circles: NDArray[np.float64],
+    polygons: NDArray[np.float64],
+    max_draws: int,
+) -> NDArray[np.float64]:
+    """Up to ``count`` collision-free configurations (k, 2N), uniform on the free space, from ``max_draws`` disk draws.
+
+    Each candidate places its disks one by one, each by rejection against
+    the walls and obstacles alone (uniform in the centre box ``low``-``high``),
+    and is kept if no two disks overlap. Both steps are exact rejection, so
+    the kept rows are uniform on the free space. Drawing stops after
+    ``max_draws`` disk positions in all, so fewer than ``count`` rows come
+    back when the free space is too small.
+    """
+    n = radii.shape[0]
+    out = np.empty((count, 2 * n))
+    found, draws = 0, 0
+    while found < count and draws < max_draws:
+        placed = 0
+        while placed < n and draws < max_draws:
+            draws += 1
+            x = low[2 * placed] + rng.random() * (high[2 * placed] - low[2 * placed])
+            y = low[2 * placed + 1] + rng.random() * (high[2 * placed + 1] - low[2 * placed + 1])
+            r = radii[placed]
+            gap = _wall_gap(x, y, r, bounds)
+            for c in range(circles.shape[0]):
+                gap = min(gap, math.hypot(x - circles[c, 0], y - circles[c, 1]) - circles[c, 2] - r)
+            for p in range(polygons.shape[0]):
+                gap = min(gap, _point_polygon(x, y, polygons[p]) - r)
+            if gap >= 0.0:
+                out[found, 2 * placed], out[found, 2 * placed + 1] = x, y
+                placed += 1
+        if placed < n:
+            break
+        apart = True
+        for i in range(n):
+            for j in range(i + 1, n):
+                if math.hypot(out[found, 2 * i] - out[found, 2 * j], out[found, 2 * i + 1] - out[found, 2 * j + 1]) < radii[i] + radii[j]:
+                    apart = False
+        if apart:
+            found += 1
+    return out[:found]
+
+
+@njit(cache=True)
 def motion_clearance(
     q0: NDArray[np.float64],
     q1: NDArray[np.float64],

@@ -19,7 +19,7 @@ from motionlab.geometry.shapes import Rectangle, Shape
 from motionlab.geometry.types import Array, BoolArray
 from motionlab.planning.cspace.path_metrics import fleet_path_length, fleet_turning_angle
 from motionlab.planning.cspace.protocol import CompiledClearance
-from motionlab.planning.cspace.sampling import fill_by_rejection
+from motionlab.planning.cspace.sampling import REJECTION_ROUNDS, require_count, shortfall
 from motionlab.planning.cspace.topology import RealVectorBlock, Topology
 from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
@@ -84,33 +84,30 @@ class DiskFleetChecker:
     def sample_free(self, rng: np.random.Generator, count: int) -> Array:
         """Exactly ``count`` collision-free configurations (count, 2N), uniform over the free space.
 
-        Each disk's position is drawn by rejection against the walls and the
-        obstacles alone, then whole configurations are rejected if two disks
-        overlap. Both steps are exact rejection, so the accepted samples are
-        uniform on the free space; drawing disks separately raises the
-        acceptance rate from the product of the per-disk rates to roughly
-        the rate of the disk-disk test.
+        One compiled call draws from ``rng`` itself
+        (``kernels.sample_free_configurations``): each disk's position by
+        rejection against the walls and the obstacles alone, then whole
+        configurations rejected if two disks overlap. Both steps are exact
+        rejection, so the samples are uniform on the free space; placing
+        disks separately raises the acceptance rate from the product of the
+        per-disk rates to roughly the rate of the disk-disk test. It gives up
+        after ``REJECTION_ROUNDS`` x 4 draws per disk of every asked-for row.
 
         Raises
         ------
+        InputError
+            If ``count`` is not a non-negative integer.
         SamplingError
-            If rejection finds fewer (see ``sampling.fill_by_rejection``).
+            If it finds fewer; ``error.found`` holds the ones it found.
         """
-        return fill_by_rejection(lambda n: self._free_among(rng, n), count, self.fleet.dimension)
-
-    def _free_among(self, rng: np.random.Generator, count: int) -> Array:
-        """The collision-free configurations among one round of ``count`` draws."""
-        columns = []
-        for k in range(self.fleet.count):
-            lo, hi = self._centre_low[2 * k : 2 * k + 2], self._centre_high[2 * k : 2 * k + 2]
-            draws = rng.uniform(lo, hi, size=(4 * count, 2))
-            gap = kernels.state_clearance(draws, self._radii[k : k + 1], self._bounds, self._circles, self._polygons, 0.0)
-            free = draws[gap >= 0.0]
-            if len(free) == 0:
-                return np.zeros((0, self.fleet.dimension))
-            columns.append(free[rng.integers(0, len(free), size=count)])
-        candidates = np.ascontiguousarray(np.concatenate(columns, axis=1))
-        return candidates[self.state_clearance(candidates) >= 0.0]
+        count = require_count(count)
+        max_draws = REJECTION_ROUNDS * 4 * self.fleet.count * count
+        found = kernels.sample_free_configurations(
+            rng, count, self._centre_low, self._centre_high, self._radii, self._bounds, self._circles, self._polygons, max_draws
+        )
+        if len(found) < count:
+            raise shortfall(found, count, max_draws)
+        return found
 
     def explain_invalid(self, q: Array) -> str | None:
         """Why a configuration is invalid, naming disks and obstacles; None if it is valid."""

@@ -13,6 +13,22 @@ REJECTION_ROUNDS = 32
 """Rounds of ``count`` draws tried before giving up: a free-space fraction below about 1/32 then fails."""
 
 
+def shortfall(found: Array, count: int, draws: int) -> SamplingError:
+    """The error of a rejection sampler that found only ``found`` (k, d) of ``count`` configurations in ``draws`` draws."""
+    return SamplingError(
+        f"sample_free: found {len(found)} of {count} free configurations in {draws} draws; "
+        "the free space is too small for rejection sampling",
+        found=found,
+    )
+
+
+def require_count(count: object) -> int:
+    """``count`` as an int, or ``InputError`` unless it is a non-negative integer."""
+    if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 0:
+        raise InputError(f"count: expected a non-negative integer, got {count!r}")
+    return int(count)
+
+
 def fill_by_rejection(free_among: Callable[[int], Array], count: int, dimension: int, rounds: int = REJECTION_ROUNDS) -> Array:
     """(count, d) free configurations collected from ``free_among(n)``, the free ones among n fresh draws.
 
@@ -24,8 +40,7 @@ def fill_by_rejection(free_among: Callable[[int], Array], count: int, dimension:
         If ``rounds`` rounds of ``count`` draws found fewer than ``count``;
         ``error.found`` holds the ones found.
     """
-    if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 0:
-        raise InputError(f"count: expected a non-negative integer, got {count!r}")
+    require_count(count)
     found: list[Array] = []
     have = 0
     for _ in range(rounds):
@@ -36,9 +51,5 @@ def fill_by_rejection(free_among: Callable[[int], Array], count: int, dimension:
         have += len(batch)
     if have < count:
         kept = np.concatenate(found) if found else np.zeros((0, dimension))
-        raise SamplingError(
-            f"sample_free: found {have} of {count} free configurations in {rounds * count} draws; "
-            "the free space is too small for rejection sampling",
-            found=kept,
-        )
+        raise shortfall(kept, count, rounds * count)
     return np.concatenate(found)[:count] if found else np.zeros((0, dimension))

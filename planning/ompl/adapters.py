@@ -36,11 +36,19 @@ from motionlab.planning.ompl.compiled_checks import (
     state_check,
 )
 from motionlab.planning.ompl.first_connection import RoadmapConnectivity
+from motionlab.planning.ompl.reuse_kernel import mix_references
 from motionlab.planning.ompl.state_memory import StateMemory, write_python_state
 from motionlab.planning.ompl.termination import Stopper, StopReason
 
 REFERENCE_POOL = 2048
 """Most reference configurations a reusing ``FreeSpaceSampler`` keeps (the newest samples after the start and goals)."""
+
+FIRST_BATCH = 32
+"""States in a ``FreeSpaceSampler``'s first batch; each later batch doubles, up to its ``batch``.
+
+A batch of 256 costs about 2.5 ms to draw (four disks), more than a whole
+solve of an open problem needs, so batches start small and grow.
+"""
 
 
 class ValidityChecker(ob.StateValidityChecker):
@@ -229,7 +237,8 @@ class FreeSpaceSampler(ob.StateSampler):
         Functions called after every sample (on the planning thread, between
         planner iterations); the list may grow after construction.
     batch
-        States drawn per ``sample_free`` call.
+        Most states drawn per ``sample_free`` call: the first call draws
+        ``FIRST_BATCH`` (or ``batch`` if smaller) and each later one twice as many.
     """
 
     def __init__(
@@ -247,7 +256,8 @@ class FreeSpaceSampler(ob.StateSampler):
     ) -> None:
         super().__init__(state_space)
         self._cspace, self._memory, self._rng, self._buffers, self._stopper = cspace, memory, rng, buffers, stopper
-        self._batch_size = batch
+        self._largest_batch = batch
+        self._batch_size = min(FIRST_BATCH, batch)
         dimension = memory.space.dimension
         self._batch = np.zeros((0, dimension))
         self._next = 0
@@ -255,12 +265,13 @@ class FreeSpaceSampler(ob.StateSampler):
         self._observers = [] if observers is None else observers
         self._references = np.asarray(references, dtype=float).reshape(-1, dimension)
         self._fixed_references = len(self._references)
+        self._pending: list[Array] = []
+        self._pending_count = 0
         topology = memory.space.topology
         widths = [factor.dimension for factor in topology]
-        self._factors = len(widths)
-        self._factor_of_column = np.repeat(np.arange(len(widths)), widths)
-        extents = [float(np.linalg.norm(np.subtract(f.high, f.low))) for f in topology]
-        self._column_extent = np.repeat(extents, widths)
+        self._factor_columns = np.concatenate([[0], np.cumsum(widths)]).astype(np.int64)
+        self._factor_extents = np.array([float(np.linalg.norm(np.subtract(f.high, f.low))) for f in topology])
+        self._low, self._high = np.ascontiguousarray(cspace.low, dtype=float), np.ascontiguousarray(cspace.high, dtype=float)
 
     def _free_draws(self) -> Array:
         try:
@@ -271,40 +282,44 @@ class FreeSpaceSampler(ob.StateSampler):
             return np.concatenate([found, uniform])
 
     def _reused(self, draws: Array, reuse: Reuse) -> Array:
-        """Draws built from references and ``draws`` (see the class notes), the ones still free, topped up by fresh free draws."""
-        rng = self._rng
-        chosen = self._references[rng.integers(0, len(self._references), size=len(draws))]
-        roll = rng.random((len(draws), self._factors))
-        all_kept = np.flatnonzero(np.all(roll < reuse.keep, axis=1))
-        roll[all_kept, rng.integers(0, self._factors, size=len(all_kept))] = 1.0  # a copy of a reference is no new sample
-        keep, near = roll < reuse.keep, roll < reuse.keep + (1.0 - reuse.keep) * reuse.local
-        moved = chosen + rng.normal(0.0, 1.0, chosen.shape) * reuse.scale * self._column_extent
-        columns = self._factor_of_column
-        outside = (moved < self._cspace.low) | (moved > self._cspace.high)
-        leaving = np.zeros_like(near)
-        np.logical_or.at(leaving.T, columns, outside.T)  # per factor: any coordinate outside the bounds (leaving.T is a view)
-        near &= ~leaving  # a move that leaves the bounds takes the uniform draw instead (clipping would pile samples on the walls)
-        mixed = np.ascontiguousarray(np.where(keep[:, columns], chosen, np.where(near[:, columns], moved, draws)))
+        """Draws built from references and ``draws`` (see the class notes), the ones still free, topped up by fresh free draws.
+
+        Every row differs from its reference in at least one factor, by a
+        fresh draw or a Gaussian move, so no two rows coincide.
+        """
+        mixed = mix_references(
+            self._rng, self._references, draws, self._factor_columns, self._factor_extents, self._low, self._high, reuse.keep, reuse.local, reuse.scale
+        )
         free = mixed[self._cspace.state_clearance(mixed) >= 0.0]
-        _, first = np.unique(free, axis=0, return_index=True)  # two rows can meet on one pooled position and one reference
-        free = free[np.sort(first)]
-        self._remember(free)
+        self._remember(free, len(draws))
         return np.concatenate([free, self._free_draws()[: self._batch_size - len(free)]])
 
-    def _remember(self, samples: Array) -> None:
-        """Keep up to ``REFERENCE_POOL`` references: the fixed ones, then the newest samples."""
-        pool = np.concatenate([self._references, samples])
+    def _remember(self, samples: Array, drawn: int) -> None:
+        """Keep up to ``REFERENCE_POOL`` references: the fixed ones, then the newest samples.
+
+        ``samples`` (the free ones of ``drawn`` rows) join the pool once
+        ``batch`` rows have been drawn since the last time, as they would with
+        full batches from the start: growing batches change the cost of the
+        first draws, not which references they use.
+        """
+        self._pending.append(samples)
+        self._pending_count += drawn
+        if self._pending_count < self._largest_batch:
+            return
+        pool = np.concatenate([self._references, *self._pending])
+        self._pending, self._pending_count = [], 0
         if len(pool) > REFERENCE_POOL:
             pool = np.concatenate([pool[: self._fixed_references], pool[-(REFERENCE_POOL - self._fixed_references) :]])
         self._references = pool
 
     def _refill(self) -> None:
         draws = self._free_draws()
-        if self._reuse is not None and self._factors > 1 and len(self._references):
+        if self._reuse is not None and len(self._factor_extents) > 1 and len(self._references):
             draws = self._reused(draws, self._reuse)
         self._buffers.counts[SAMPLED_STATES] += len(draws)
         self._batch = np.ascontiguousarray(draws, dtype=float)
         self._next = 0
+        self._batch_size = min(2 * self._batch_size, self._largest_batch)
 
     def sampleUniform(self, state: ob.State) -> None:  # noqa: N802
         try:

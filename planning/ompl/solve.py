@@ -172,51 +172,62 @@ class _Setup:
                 raise InputError(f"planner: {spec.name} cannot plan in this C-space; OMPL says: {error}") from None
             self.params = effective_params(self.planner)
         self._warm_up(start, self.sampler != "uniform")
-        if spec.roadmap_phases:
-            self._add_every_goal()
 
     def _state(self, q: Array) -> ob.State:
         state = ob.State(self.space.space)
         self.memory.write(q, state())
         return state
 
-    def _allocate_sampler(self, state_space: ob.StateSpace) -> FreeSpaceSampler:
+    def _allocate_sampler(self, state_space: ob.StateSpace, rng: np.random.Generator | None = None, keep: bool = True) -> FreeSpaceSampler:
+        """The free-space sampler OMPL asks for: on the planning generator unless ``rng`` is given."""
         references = np.concatenate([self.start[None, :], self.goals])
         sampler = FreeSpaceSampler(
-            state_space, self.cspace, self.memory, self._sampler_rng, self.checks.buffers, self.stopper, references, self.reuse, self.sample_observers
+            state_space, self.cspace, self.memory, self._sampler_rng if rng is None else rng, self.checks.buffers, self.stopper,
+            references, self.reuse, self.sample_observers,
         )
-        self._samplers.append(sampler)  # OMPL holds a raw reference; keep the Python object alive
+        if keep:
+            self._samplers.append(sampler)  # OMPL holds a raw reference; keep the Python object alive
         return sampler
 
     def _warm_up(self, start: Array, sampling: bool) -> None:
-        """Compile (or load) every kernel the callbacks use, then zero the counters, before the clock starts."""
+        """Pay every first-call cost before the clock starts, then zero the counters.
+
+        The kernels compile (or load from numba's cache) on their first call;
+        the checks are called through OMPL, so its C++-to-Python dispatch is
+        warm too; a throwaway sampler on its own generator draws one batch,
+        so the first draw inside the budget finds numpy and the kernels
+        warm (the planner's sampler and generator are untouched); and
+        ``_prime`` runs the planner's own set-up.
+        """
         handle = self._state(start)
         state = handle()
-        self.checks.validity.isValid(state)
-        self.checks.motion.checkMotion(state, state)
+        self.si.isValid(state)
+        self.si.checkMotion(state, state)
         if sampling:
-            try:
-                self.cspace.sample_free(np.random.default_rng(0), 1)
-            except SamplingError:
-                pass  # compiled all the same; the sampler copes with a shortfall
+            self._allocate_sampler(self.space.space, np.random.default_rng(0), keep=False).sampleUniform(state)
         self.stopper.reraise()
+        if not self.is_python:
+            self._prime()
         self.checks.buffers.counts[:] = 0
 
-    def _add_every_goal(self) -> None:
-        """Give PRM every goal state now.
+    def _prime(self) -> None:
+        """Run the planner's set-up inside ``solve`` with an already-terminated condition.
 
-        PRM adds one goal when ``solve`` starts and one more per roadmap phase
-        (0.05-0.1 s), so with many goal states (a free heading) most would
-        arrive late. A ``solve`` call with an already-terminated condition adds
-        the next goal and returns at once; the approximate path it may leave
-        is cleared.
+        A planner's first ``solve`` call takes its start and goal states and
+        allocates its sampler and data structures before it looks at the
+        condition, about 1 ms the first time in a process. A call whose
+        condition has already fired does exactly that and returns; the
+        approximate path it may leave is cleared. PRM adds one goal per call
+        (and one more per roadmap phase, 0.05-0.1 s), so with many goal
+        states (a free heading) most would arrive late: it is given one call
+        per goal.
         """
         stop_now = ob.timedPlannerTerminationCondition(0.0)
         stop_now.terminate()
-        for _ in range(len(self.goals) - 1):
+        for _ in range(len(self.goals) if self.spec.roadmap_phases else 1):
             self.planner.solve(stop_now)
         self.pdef.clearSolutionPaths()
-        self.checks.buffers.counts[:] = 0
+        self.stopper.reraise()
 
     def ompl_path(self, path: Array) -> og.PathGeometric:
         """``path`` (k, d) as an OMPL path on this space (for OMPL's simplifier)."""

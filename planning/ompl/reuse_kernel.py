@@ -1,0 +1,65 @@
+"""The compiled draw of the ``"reuse"`` sampler: configurations built factor by factor from reference configurations.
+
+``adapters.FreeSpaceSampler`` explains the scheme; this is its inner loop,
+one compiled call per batch drawing from the sampler's own
+``numpy.random.Generator``, so a batch of 8 costs tens of microseconds
+instead of the ~0.5 ms of a dozen small numpy calls.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+from numpy.typing import NDArray
+
+
+@njit(cache=True)
+def mix_references(
+    rng: np.random.Generator,
+    references: NDArray[np.float64],
+    draws: NDArray[np.float64],
+    factor_columns: NDArray[np.int64],
+    factor_extents: NDArray[np.float64],
+    low: NDArray[np.float64],
+    high: NDArray[np.float64],
+    keep: float,
+    local: float,
+    scale: float,
+) -> NDArray[np.float64]:
+    """(B, d) configurations, one per row of ``draws`` (B, d), each built from a random row of ``references`` (R, d).
+
+    Factor ``f`` spans columns ``factor_columns[f]:factor_columns[f + 1]``.
+    For each row and factor: with probability ``keep`` the reference's
+    coordinates are kept (in every row at least one factor is not); else,
+    with probability ``local``, they move by a Gaussian of standard deviation
+    ``scale * factor_extents[f]`` per coordinate, unless that leaves
+    ``low``-``high``; else the row of ``draws`` gives them.
+    """
+    rows, factors = draws.shape[0], factor_extents.shape[0]
+    out = np.empty_like(draws)
+    rolls = np.empty(factors)
+    for row in range(rows):
+        reference = references[rng.integers(0, references.shape[0])]
+        kept_all = True
+        for f in range(factors):
+            rolls[f] = rng.random()
+            kept_all = kept_all and rolls[f] < keep
+        if kept_all:
+            rolls[rng.integers(0, factors)] = 1.0  # a copy of a reference is no new sample
+        for f in range(factors):
+            start, stop = factor_columns[f], factor_columns[f + 1]
+            source = 0  # 0: the draw, 1: the reference, 2: a move near it
+            if rolls[f] < keep:
+                source = 1
+            elif rolls[f] < keep + (1.0 - keep) * local:
+                source = 2
+                for c in range(start, stop):
+                    out[row, c] = reference[c] + rng.standard_normal() * scale * factor_extents[f]
+                    if out[row, c] < low[c] or out[row, c] > high[c]:
+                        source = 0  # leaving the bounds takes the draw instead (clipping would pile samples on the walls)
+            for c in range(start, stop):
+                if source == 0:
+                    out[row, c] = draws[row, c]
+                elif source == 1:
+                    out[row, c] = reference[c]
+    return out
