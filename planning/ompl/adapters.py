@@ -185,11 +185,17 @@ class Reuse:
         reference instead of a uniform free draw, in [0, 1].
     scale
         Standard deviation of that move, as a fraction of the factor's extent (> 0).
+    anchor
+        Chance that the reference is the start or a goal rather than any
+        configuration of the pool, in [0, 1]. At 0 they are drawn like every
+        other reference, so once the pool holds thousands of samples they are
+        almost never used again.
     """
 
     keep: float = 0.5
     local: float = 0.5
     scale: float = 0.1
+    anchor: float = 0.0
 
 
 class FreeSpaceSampler(ob.StateSampler):
@@ -204,8 +210,9 @@ class FreeSpaceSampler(ob.StateSampler):
     planner then checks as usual.
 
     With ``reuse`` (for C-spaces of several factors, such as one plane per
-    disk) each draw starts from a reference configuration: the start, a goal
-    or an earlier sample. Each factor keeps the reference's coordinates with
+    disk) each draw starts from a reference configuration: the start or a goal
+    (with probability ``reuse.anchor``), else any of the start, the goals and
+    the earlier samples. Each factor keeps the reference's coordinates with
     probability ``reuse.keep`` (at least one factor changes); otherwise, with probability ``reuse.local``,
     it moves to a Gaussian neighbour of them (standard deviation
     ``reuse.scale`` times the factor's extent), and else it takes a uniform
@@ -273,26 +280,27 @@ class FreeSpaceSampler(ob.StateSampler):
         self._factor_extents = np.array([float(np.linalg.norm(np.subtract(f.high, f.low))) for f in topology])
         self._low, self._high = np.ascontiguousarray(cspace.low, dtype=float), np.ascontiguousarray(cspace.high, dtype=float)
 
-    def _free_draws(self) -> Array:
+    def _free_draws(self, count: int) -> Array:
         try:
-            return self._cspace.sample_free(self._rng, self._batch_size)
+            return self._cspace.sample_free(self._rng, count)
         except SamplingError as shortfall:
             found = np.asarray(shortfall.found, dtype=float).reshape(-1, self._memory.space.dimension)
-            uniform = self._rng.uniform(self._cspace.low, self._cspace.high, size=(self._batch_size - len(found), len(self._cspace.low)))
+            uniform = self._rng.uniform(self._cspace.low, self._cspace.high, size=(count - len(found), len(self._cspace.low)))
             return np.concatenate([found, uniform])
 
-    def _reused(self, draws: Array, reuse: Reuse) -> Array:
-        """Draws built from references and ``draws`` (see the class notes), the ones still free, topped up by fresh free draws.
+    def _reused(self, draws: Array, spare: Array, reuse: Reuse) -> Array:
+        """Draws built from references and ``draws`` (see the class notes), the ones still free, topped up from ``spare``.
 
         Every row differs from its reference in at least one factor, by a
         fresh draw or a Gaussian move, so no two rows coincide.
         """
         mixed = mix_references(
-            self._rng, self._references, draws, self._factor_columns, self._factor_extents, self._low, self._high, reuse.keep, reuse.local, reuse.scale
+            self._rng, self._references, self._fixed_references, draws, self._factor_columns, self._factor_extents, self._low, self._high,
+            reuse.keep, reuse.local, reuse.scale, reuse.anchor,
         )
         free = mixed[self._cspace.state_clearance(mixed) >= 0.0]
         self._remember(free, len(draws))
-        return np.concatenate([free, self._free_draws()[: self._batch_size - len(free)]])
+        return np.concatenate([free, spare[: len(draws) - len(free)]])
 
     def _remember(self, samples: Array, drawn: int) -> None:
         """Keep up to ``REFERENCE_POOL`` references: the fixed ones, then the newest samples.
@@ -313,13 +321,16 @@ class FreeSpaceSampler(ob.StateSampler):
         self._references = pool
 
     def _refill(self) -> None:
-        draws = self._free_draws()
+        size = self._batch_size
         if self._reuse is not None and len(self._factor_extents) > 1 and len(self._references):
-            draws = self._reused(draws, self._reuse)
-        self._buffers.counts[SAMPLED_STATES] += len(draws)
-        self._batch = np.ascontiguousarray(draws, dtype=float)
+            draws = self._free_draws(2 * size)  # one call: the rows to mix, then the spares that replace mixed rows that collide
+            batch = self._reused(draws[:size], draws[size:], self._reuse)
+        else:
+            batch = self._free_draws(size)
+        self._buffers.counts[SAMPLED_STATES] += len(batch)
+        self._batch = np.ascontiguousarray(batch, dtype=float)
         self._next = 0
-        self._batch_size = min(2 * self._batch_size, self._largest_batch)
+        self._batch_size = min(2 * size, self._largest_batch)
 
     def sampleUniform(self, state: ob.State) -> None:  # noqa: N802
         try:

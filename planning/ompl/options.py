@@ -36,12 +36,13 @@ class PlanOptions:
         which each factor (each disk) may be put back where the start, a goal
         or an earlier sample has it (``adapters.FreeSpaceSampler``). None:
         the planner's default (``PlannerSpec.sampler``).
-    reuse_keep, reuse_local, reuse_scale
+    reuse_keep, reuse_local, reuse_scale, reuse_anchor
         For the ``"reuse"`` sampler (``adapters.Reuse``): the chance that a
         factor keeps a reference configuration's coordinates, in [0, 1); the
         chance that one not kept moves to a Gaussian neighbour of them, in
-        [0, 1]; and that move's standard deviation as a fraction of the
-        factor's extent, > 0.
+        [0, 1]; that move's standard deviation as a fraction of the
+        factor's extent, > 0; and the chance that the reference is the start
+        or a goal rather than any earlier sample, in [0, 1].
     allow_approximate
         Return OMPL's approximate solutions (paths that end short of the goal) with ``exact=False``.
     record_graph
@@ -67,6 +68,7 @@ class PlanOptions:
     reuse_keep: float = 0.5
     reuse_local: float = 0.5
     reuse_scale: float = 0.1
+    reuse_anchor: float = 0.0
     allow_approximate: bool = False
     record_graph: bool = False
     progress_interval: float = 0.05
@@ -86,7 +88,7 @@ class PlanOptions:
                 raise InputError(f"{flag}: expected True or False, got {getattr(self, flag)!r}")
         if self.iterations is not None and (isinstance(self.iterations, bool) or not isinstance(self.iterations, int) or self.iterations < 1):
             raise InputError(f"iterations: expected a positive whole number of collision checks, got {self.iterations!r}")
-        for field, low, high, closed in (("reuse_keep", 0.0, 1.0, False), ("reuse_local", 0.0, 1.0, True)):
+        for field, low, high, closed in (("reuse_keep", 0.0, 1.0, False), ("reuse_local", 0.0, 1.0, True), ("reuse_anchor", 0.0, 1.0, True)):
             value = getattr(self, field)
             inside = isinstance(value, (int, float)) and not isinstance(value, bool) and low <= value and (value <= high if closed else value < high)
             if not inside:

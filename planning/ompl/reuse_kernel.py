@@ -17,6 +17,7 @@ from numpy.typing import NDArray
 def mix_references(
     rng: np.random.Generator,
     references: NDArray[np.float64],
+    anchors: int,
     draws: NDArray[np.float64],
     factor_columns: NDArray[np.int64],
     factor_extents: NDArray[np.float64],
@@ -25,8 +26,12 @@ def mix_references(
     keep: float,
     local: float,
     scale: float,
+    anchor: float,
 ) -> NDArray[np.float64]:
     """(B, d) configurations, one per row of ``draws`` (B, d), each built from a random row of ``references`` (R, d).
+
+    The reference is one of the first ``anchors`` rows (the start and the
+    goals) with probability ``anchor``, else any row.
 
     Factor ``f`` spans columns ``factor_columns[f]:factor_columns[f + 1]``.
     For each row and factor: with probability ``keep`` the reference's
@@ -39,7 +44,8 @@ def mix_references(
     out = np.empty_like(draws)
     rolls = np.empty(factors)
     for row in range(rows):
-        reference = references[rng.integers(0, references.shape[0])]
+        pool = anchors if anchors > 0 and rng.random() < anchor else references.shape[0]
+        reference = references[rng.integers(0, pool)]
         kept_all = True
         for f in range(factors):
             rolls[f] = rng.random()
