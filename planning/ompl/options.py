@@ -42,7 +42,8 @@ class PlanOptions:
         chance that one not kept moves to a Gaussian neighbour of them, in
         [0, 1]; that move's standard deviation as a fraction of the
         factor's extent, > 0; and the chance that the reference is the start
-        or a goal rather than any earlier sample, in [0, 1].
+        or a goal rather than any earlier sample, in [0, 1] (None: the
+        planner's default, ``PlannerSpec.reuse_anchor``).
     allow_approximate
         Return OMPL's approximate solutions (paths that end short of the goal) with ``exact=False``.
     record_graph
@@ -68,7 +69,7 @@ class PlanOptions:
     reuse_keep: float = 0.5
     reuse_local: float = 0.5
     reuse_scale: float = 0.1
-    reuse_anchor: float = 0.0
+    reuse_anchor: float | None = None
     allow_approximate: bool = False
     record_graph: bool = False
     progress_interval: float = 0.05
@@ -90,6 +91,8 @@ class PlanOptions:
             raise InputError(f"iterations: expected a positive whole number of collision checks, got {self.iterations!r}")
         for field, low, high, closed in (("reuse_keep", 0.0, 1.0, False), ("reuse_local", 0.0, 1.0, True), ("reuse_anchor", 0.0, 1.0, True)):
             value = getattr(self, field)
+            if field == "reuse_anchor" and value is None:
+                continue
             inside = isinstance(value, (int, float)) and not isinstance(value, bool) and low <= value and (value <= high if closed else value < high)
             if not inside:
                 raise InputError(f"{field}: expected a number in [{low:g}, {high:g}{']' if closed else ')'}, got {value!r}")

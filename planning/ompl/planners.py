@@ -77,6 +77,9 @@ class PlannerSpec:
         fraction of the space's maximum extent; None keeps OMPL's 0.2.
     defaults
         Other parameter defaults motionlab sets, as (name, value) pairs.
+    reuse_anchor
+        The planner's default ``PlanOptions.reuse_anchor``: the chance that a
+        ``"reuse"`` draw starts from the start or a goal (``adapters.Reuse``).
     factory
         For a registered planner: builds it on the space information.
     """
@@ -89,6 +92,7 @@ class PlannerSpec:
     roadmap_phases: bool = False
     range_fraction: float | None = None
     defaults: tuple[tuple[str, ParamValue], ...] = ()
+    reuse_anchor: float = 0.0
     factory: PlannerFactory | None = None
 
     def create(self, si: ob.SpaceInformation, params: Mapping[str, ParamValue]) -> Any:
@@ -112,7 +116,7 @@ class PlannerSpec:
 
 _BUILT_IN = (
     PlannerSpec("prm", "PRM", False, "reuse", "Kavraki et al. 1996", roadmap_phases=True),
-    PlannerSpec("rrt", "RRT", False, "reuse", "LaValle 1998"),
+    PlannerSpec("rrt", "RRT", False, "reuse", "LaValle 1998", reuse_anchor=0.3),  # README: planner defaults, stage 4
     PlannerSpec("rrtconnect", "RRTConnect", False, "reuse", "Kuffner & LaValle 2000"),
     PlannerSpec("prmstar", "PRMstar", True, "reuse", "Karaman & Frazzoli 2011", roadmap_phases=True),
     PlannerSpec("lazyprmstar", "LazyPRMstar", True, "reuse", "Bohlin & Kavraki 2000; Karaman & Frazzoli 2011"),

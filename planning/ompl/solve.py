@@ -135,7 +135,8 @@ class _Setup:
         self.sample_observers: list[Callable[[], None]] = []
         """Called after every sample our sampler hands OMPL (see ``progress``)."""
         self.sampler = spec.sampler if options.sampler is None else options.sampler
-        self.reuse = Reuse(options.reuse_keep, options.reuse_local, options.reuse_scale, options.reuse_anchor) if self.sampler == "reuse" else None
+        anchor = spec.reuse_anchor if options.reuse_anchor is None else options.reuse_anchor
+        self.reuse = Reuse(options.reuse_keep, options.reuse_local, options.reuse_scale, anchor) if self.sampler == "reuse" else None
         if self.sampler != "uniform":
             self._sampler_rng = np.random.default_rng(seed)
             self.space.space.setStateSamplerAllocator(ob.StateSamplerAllocator(self._allocate_sampler))

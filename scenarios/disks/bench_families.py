@@ -50,14 +50,14 @@ def comparison_table(summaries: Sequence[ConfigSummary]) -> str:
     for family in dict.fromkeys(s.scenario for s in summaries):
         rows = [s for s in summaries if s.scenario == family]
         for s in rows:
-            time = f"{s.time.median:.3f}" if s.successes else "-"
+            time = f"{s.time.median:.3g}" if s.successes else "-"
             lines.append(f"| {family} | {s.config} | {s.successes}/{s.runs} ({100 * s.success_rate:.0f}%) | {time} |")
         ours = [s for s in rows if not s.config.startswith(PEER_PREFIX) and s.successes]
         peers = [s for s in rows if s.config.startswith(PEER_PREFIX) and s.successes]
         if ours and peers:
             best, peer = min(ours, key=_median_time), min(peers, key=_median_time)
             ratio = best.time.median / peer.time.median
-            ratios.append(f"| {family} | {best.config} | {best.time.median:.3f} | {peer.config} | {peer.time.median:.3f} | {ratio:.2f}x |")
+            ratios.append(f"| {family} | {best.config} | {best.time.median:.3g} | {peer.config} | {peer.time.median:.3g} | {ratio:.2f}x |")
     return "\n".join(lines + (ratios if len(ratios) > 3 else []))
 
 

@@ -46,19 +46,31 @@ def test_every_sample_is_collision_free(reuse: Reuse | None) -> None:
     assert len(np.unique(draws, axis=0)) == len(draws)  # no configuration handed out twice
 
 
-def test_reuse_puts_disks_where_references_have_them() -> None:
-    draws, references, _ = _draws(Reuse(keep=0.5, local=0.0, scale=0.1), 800)
+def _share_kept_from(draws: np.ndarray, references: np.ndarray) -> float:
+    """Fraction of the disks of ``draws`` sitting exactly where some reference has that disk."""
     per_disk = draws.reshape(len(draws), -1, 2)
     kept = np.zeros(per_disk.shape[:2], dtype=bool)
     for reference in references.reshape(len(references), -1, 2):
         kept |= np.all(per_disk == reference, axis=-1)
-    share = kept.mean()
-    assert 0.1 < share < 0.6  # reused from the start or goal (not the later samples counted here) at a real rate
+    return float(kept.mean())
+
+
+def test_reuse_puts_disks_where_references_have_them() -> None:
+    draws, references, _ = _draws(Reuse(keep=0.5, local=0.0, scale=0.1), 800)
+    assert 0.1 < _share_kept_from(draws, references) < 0.6  # reused from the start or goal (not the later samples counted here) at a real rate
     plain, _, _ = _draws(None, 800)
-    plain_kept = np.zeros(plain.reshape(len(plain), -1, 2).shape[:2], dtype=bool)
-    for reference in references.reshape(len(references), -1, 2):
-        plain_kept |= np.all(plain.reshape(len(plain), -1, 2) == reference, axis=-1)
-    assert not plain_kept.any()
+    assert _share_kept_from(plain, references) == 0.0
+
+
+def test_anchor_keeps_drawing_from_the_start_and_goal_after_the_pool_fills() -> None:
+    # After 1000 draws the pool holds hundreds of samples. Always anchored, draws keep start or goal positions
+    # as often as the first draws did (about keep x (1 - 1/disks)); from the pool they do so only through
+    # samples that inherited them, which grow rarer.
+    anchored, references, _ = _draws(Reuse(keep=0.5, local=0.0, anchor=1.0), 1600)
+    pooled, _, _ = _draws(Reuse(keep=0.5, local=0.0, anchor=0.0), 1600)
+    first_draws = _share_kept_from(anchored[:200], references)
+    assert abs(_share_kept_from(anchored[1000:], references) - first_draws) < 0.05
+    assert _share_kept_from(pooled[1000:], references) < 0.5 * first_draws
 
 
 def test_local_moves_stay_near_the_reference_they_came_from() -> None:
