@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from motionlab import __version__
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import finite_array, finite_float, integer, short_repr
 
@@ -70,6 +71,9 @@ class RunRecord:
         ``peak_rss_mb`` minus the resident memory when the run started: what planning added.
     worker_time_s
         Wall time inside the worker for this run: rebuilding the scenario, planning, measuring.
+    motionlab_version
+        The motionlab that made the run, so a resumed directory says which rows
+        came from which version; "" in rows written before it was recorded.
     progress
         (t, best cost) samples of optimizing planners.
     path
@@ -112,6 +116,7 @@ class RunRecord:
     peak_rss_mb: float
     run_memory_mb: float
     worker_time_s: float
+    motionlab_version: str = ""
     progress: tuple[tuple[float, float], ...] = ()
     path: tuple[tuple[float, ...], ...] = ()
     scenario_json: str = ""
@@ -133,10 +138,10 @@ class RunRecord:
         """
         if not isinstance(data, dict):
             raise InputError(f"expected a JSON object, got {short_repr(data)}")
-        missing = [f.name for f in fields(cls) if f.name not in data]
+        missing = [f.name for f in fields(cls) if f.name not in data and f.name not in _ADDED_LATER]
         if missing:
             raise InputError(f"{missing[0]}: missing")
-        values = {f.name: _FIELD_READERS[f.type](data[f.name], f.name) for f in fields(cls)}
+        values = {f.name: _FIELD_READERS[f.type](data[f.name], f.name) for f in fields(cls) if f.name in data}
         if values["status"] not in STATUSES:
             raise InputError(f"status: expected one of {', '.join(STATUSES)}, got {short_repr(values['status'])}")
         return cls(**values)
@@ -178,6 +183,9 @@ def _read_path(value: object, field: str) -> tuple[tuple[float, ...], ...]:
     return tuple(tuple(float(x) for x in row) for row in rows)
 
 
+_ADDED_LATER = frozenset({"motionlab_version"})
+"""Fields older results.jsonl rows lack; such rows are read with the field's default."""
+
 _FIELD_READERS: dict[object, Callable[[object, str], Any]] = {
     "str": _read_str,
     "bool": _read_bool,
@@ -214,7 +222,10 @@ def format_params(params: dict[str, str]) -> str:
 _RUN_FIELDS = frozenset({"key", "scenario", "config", "planner", "shortcut", "seed", "time_limit_s"})
 """Fields that come from the run itself (``RunSpec``)."""
 _MEASURED_FIELDS = frozenset(
-    {"solved", "params", "invalid_path", "status", "waypoints", "peak_rss_mb", "run_memory_mb", "worker_time_s", "progress", "path", "scenario_json"}
+    {
+        "solved", "params", "invalid_path", "status", "waypoints", "peak_rss_mb", "run_memory_mb", "worker_time_s", "motionlab_version",
+        "progress", "path", "scenario_json",
+    }
 )
 """Fields the worker measures or derives; every other field is copied from the ``PlanResult`` of the same name."""
 _RESULT_FIELDS = tuple(f.name for f in fields(RunRecord) if f.name not in _RUN_FIELDS | _MEASURED_FIELDS)
@@ -245,6 +256,7 @@ def run_record(spec: RunSpec, result: PlanResult, peak_rss_mb: float, run_memory
         peak_rss_mb=peak_rss_mb,
         run_memory_mb=run_memory_mb,
         worker_time_s=worker_time_s,
+        motionlab_version=__version__,
         progress=tuple(result.progress),
         path=tuple(tuple(row) for row in result.path.tolist()),
         scenario_json=spec.scenario_json,

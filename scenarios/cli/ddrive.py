@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 from motionlab.geometry.budget import Cost, require_affordable
 from motionlab.geometry.errors import InputError
-from motionlab.planning.ompl.planners import PLANNERS
+from motionlab.planning.ompl.planners import PLANNERS, planner_spec
 from motionlab.scenarios.cli.conventions import (
     add_out_option,
     command_parser,
@@ -69,7 +69,7 @@ def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
     parser.add_argument("--scenario", type=Path, default=None, metavar="FILE", help="room TOML file (default: the built-in room)")
     parser.add_argument("--res", type=float, default=0.1, help="lattice cell size (workspace units, default 0.1)")
     parser.add_argument("--headings", type=int, default=8, help="lattice headings, 4 or 8 (default 8)")
-    parser.add_argument("--planner", default="grid", help=f"grid, or an OMPL planner: {', '.join(PLANNERS)}")
+    parser.add_argument("--planner", default="grid", help=f"grid, or an OMPL planner: {', '.join(PLANNERS)} or an OMPL class such as RRTstar")
     parser.add_argument("--algorithm", choices=("astar", "dijkstra"), default="astar", help="grid search (default astar)")
     parser.add_argument(
         "--edge-check", choices=("sampled", "swept"), default="sampled", help="grid edge check (default sampled: 10 configurations)"
@@ -190,8 +190,13 @@ def _write_outputs(
 
 def run(args: argparse.Namespace) -> int:
     """Plan, report, and write the files asked for; exit 1 unless solved."""
-    if args.planner != "grid" and args.planner not in PLANNERS:
-        raise InputError(f"--planner: expected grid or one of {', '.join(PLANNERS)}, got {args.planner!r}")
+    if args.planner != "grid":
+        try:
+            planner_spec(args.planner)  # a registered name or an OMPL class such as RRTstar, as for `plan`
+        except InputError:
+            raise InputError(
+                f"--planner: expected grid, one of {', '.join(PLANNERS)}, or an OMPL geometric planner class such as RRTstar; got {args.planner!r}"
+            ) from None
     out = output_directory(args, wanted=args.view)
     import numpy as np
 

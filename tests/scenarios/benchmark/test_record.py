@@ -14,6 +14,7 @@ import sys
 
 import numpy as np
 
+import motionlab
 from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.benchmark.report import ReportInputs, write_report
 from motionlab.scenarios.benchmark.stats import summarize
@@ -46,6 +47,7 @@ def test_a_colliding_path_is_recorded_as_an_invalid_path_failure(tmp_path) -> No
     assert not all(cspace.is_motion_valid(a, b) for a, b in zip(returned[:-1], returned[1:]))  # the oracle: it collides
     record = RunRecord.from_json(output["record"])
     assert record.invalid_path and not record.solved and not record.verified
+    assert record.motionlab_version == motionlab.__version__  # a saved row says what produced it
     [summary] = summarize([record])
     assert summary.successes == 0 and summary.invalid_paths == 1
     report = write_report([summary], ReportInputs(command="test"), tmp_path / "report.md").read_text()

@@ -108,6 +108,14 @@ def test_a_results_file_that_is_not_a_regular_file_is_refused(tmp_path: Path) ->
         ResultStore(tmp_path)
 
 
+def test_rows_written_before_the_version_was_recorded_still_read(tmp_path: Path) -> None:
+    old = _record("a", True).to_json()
+    del old["motionlab_version"]
+    (tmp_path / "results.jsonl").write_text(json.dumps(old) + "\n")
+    assert ResultStore(tmp_path).records["a"].motionlab_version == ""
+    assert "motionlab_version" in SCALAR_FIELDS  # and every new row has the column
+
+
 def test_duplicate_keys_keep_the_first_row(tmp_path: Path) -> None:
     store = ResultStore(tmp_path)
     store.append(_record("a", True))

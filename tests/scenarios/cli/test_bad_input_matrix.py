@@ -227,7 +227,7 @@ FLAG_CASES = [
     (["ddrive", "--res", "nan"], "--res"),
     (["ddrive", "--res", "0.0001"], "--res: a 50,002 x 30,002 x 8 lattice needs"),
     (["ddrive", "--headings", "5"], "--headings"),
-    (["ddrive", "--planner", "bogus"], "--planner: expected grid or one of"),
+    (["ddrive", "--planner", "bogus"], "--planner: expected grid, one of"),
     (["ddrive", "--planner", "rrtconnect", "--time", "0"], "--time"),
     (["ddrive", "--planner", "rrtconnect", "--time", "86400"], "--time: a 86400 s planning budget"),
     (["ddrive", "--planner", "rrtconnect", "--seed", "-2"], "--seed"),

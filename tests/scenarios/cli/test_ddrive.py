@@ -39,9 +39,10 @@ def test_grid_json_reaches_the_goal(cli, tmp_path):
     assert json.loads((tmp_path / "result.json").read_text()) == record
 
 
-def test_ompl_planner_through_the_cli(cli):
-    code, record = _json(cli, "--planner", "rrtconnect", "--seed", "7", "--time", "5")
-    assert code == 0 and record["status"] == "solved"
+@pytest.mark.parametrize("planner", ["rrtconnect", "RRTstar"])  # a registered name, and an OMPL class by name as `plan` takes
+def test_ompl_planner_through_the_cli(cli, planner):
+    code, record = _json(cli, "--planner", planner, "--seed", "7", "--time", "5")
+    assert code == 0 and record["status"] == "solved" and record["inputs"]["planner"] == planner
     np.testing.assert_allclose(record["final_pose"][:2], [3.2, 1.3], atol=1e-6)
 
 
@@ -60,7 +61,7 @@ def test_unreachable_goal_is_a_status_not_a_crash(cli, tmp_path):
         (("--res", "0"), "--res: expected a positive"),
         (("--res", "-0.1"), "--res: expected a positive"),
         (("--headings", "6"), "headings: expected 4 or 8"),
-        (("--planner", "bogus"), "--planner: expected grid or one of"),
+        (("--planner", "bogus"), "--planner: expected grid, one of"),
         (("--scenario", "/nonexistent/room.toml"), "no such scenario file"),
     ],
 )
