@@ -80,6 +80,12 @@ class PlannerSpec:
     reuse_anchor
         The planner's default ``PlanOptions.reuse_anchor``: the chance that a
         ``"reuse"`` draw starts from the start or a goal (``adapters.Reuse``).
+    resumable
+        A second ``solve`` call continues from what the first one built (its
+        start states, tree or roadmap), so ``solve`` may run the planner's
+        set-up in a first call before the clock. Not every OMPL planner can:
+        FMT*, for one, takes its start state in the call and finds none the
+        second time.
     factory
         For a registered planner: builds it on the space information.
     """
@@ -93,6 +99,7 @@ class PlannerSpec:
     range_fraction: float | None = None
     defaults: tuple[tuple[str, ParamValue], ...] = ()
     reuse_anchor: float = 0.0
+    resumable: bool = False
     factory: PlannerFactory | None = None
 
     def create(self, si: ob.SpaceInformation, params: Mapping[str, ParamValue]) -> Any:
@@ -115,11 +122,11 @@ class PlannerSpec:
 
 
 _BUILT_IN = (
-    PlannerSpec("prm", "PRM", False, "reuse", "Kavraki et al. 1996", roadmap_phases=True),
-    PlannerSpec("rrt", "RRT", False, "reuse", "LaValle 1998", reuse_anchor=0.3),  # README: planner defaults, stage 4
-    PlannerSpec("rrtconnect", "RRTConnect", False, "reuse", "Kuffner & LaValle 2000"),
-    PlannerSpec("prmstar", "PRMstar", True, "reuse", "Karaman & Frazzoli 2011", roadmap_phases=True),
-    PlannerSpec("lazyprmstar", "LazyPRMstar", True, "reuse", "Bohlin & Kavraki 2000; Karaman & Frazzoli 2011"),
+    PlannerSpec("prm", "PRM", False, "reuse", "Kavraki et al. 1996", roadmap_phases=True, resumable=True),
+    PlannerSpec("rrt", "RRT", False, "reuse", "LaValle 1998", reuse_anchor=0.3, resumable=True),  # README: planner defaults, stage 4
+    PlannerSpec("rrtconnect", "RRTConnect", False, "reuse", "Kuffner & LaValle 2000", resumable=True),
+    PlannerSpec("prmstar", "PRMstar", True, "reuse", "Karaman & Frazzoli 2011", roadmap_phases=True, resumable=True),
+    PlannerSpec("lazyprmstar", "LazyPRMstar", True, "reuse", "Bohlin & Kavraki 2000; Karaman & Frazzoli 2011", resumable=True),
 )
 _REGISTRY: dict[str, PlannerSpec] = {spec.name: spec for spec in _BUILT_IN}
 PLANNERS: Mapping[str, PlannerSpec] = MappingProxyType(_REGISTRY)
@@ -178,9 +185,9 @@ def _ompl_class_spec(name: str) -> PlannerSpec | None:
     except Exception:  # noqa: BLE001 - planners that need more than a SpaceInformation are not usable by name
         return None
     optimizing = bool(probe.getSpecs().optimizingPaths)
-    base = _REGISTRY.get({"PRM": "prm", "PRMstar": "prmstar"}.get(name, ""))
+    base = next((spec for spec in _BUILT_IN if spec.ompl_name == name), None)
     spec = PlannerSpec(name, name, optimizing, "reuse", f"OMPL {name}")
-    return replace(spec, roadmap_phases=base.roadmap_phases) if base is not None else spec
+    return replace(spec, roadmap_phases=base.roadmap_phases, resumable=base.resumable) if base is not None else spec
 
 
 def planner_spec(name: str) -> PlannerSpec:

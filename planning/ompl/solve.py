@@ -53,7 +53,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from motionlab.geometry.errors import InputError, PlanningError, SamplingError, SeedError
+from motionlab.geometry.errors import InputError, PlanningError, SeedError
 from motionlab.geometry.types import Array
 from motionlab.planning.cspace.protocol import CSpace, FullCSpace, full_cspace, require_valid_endpoints
 from motionlab.planning.cspace.topology import RealVectorBlock
@@ -207,12 +207,12 @@ class _Setup:
         if sampling:
             self._allocate_sampler(self.space.space, np.random.default_rng(0), keep=False).sampleUniform(state)
         self.stopper.reraise()
-        if not self.is_python:
+        if self.spec.resumable:
             self._prime()
         self.checks.buffers.counts[:] = 0
 
     def _prime(self) -> None:
-        """Run the planner's set-up inside ``solve`` with an already-terminated condition.
+        """Run a resumable planner's set-up inside ``solve`` with an already-terminated condition.
 
         A planner's first ``solve`` call takes its start and goal states and
         allocates its sampler and data structures before it looks at the

@@ -61,8 +61,9 @@ class TinyRRT:
         return None
 
 
-@pytest.mark.parametrize("name", ["RRTstar", "LBTRRT", "TRRT", "RRTsharp"])
+@pytest.mark.parametrize("name", ["RRTstar", "LBTRRT", "TRRT", "RRTsharp", "FMT", "EST", "BiEST"])
 def test_any_ompl_geometric_planner_class_resolves_and_solves(name: str) -> None:
+    # FMT* takes its start state inside each solve call: it must not be primed with a first call (PlannerSpec.resumable)
     spec = planner_spec(name)
     assert spec.ompl_name == name
     scenario = builtin_scenario("empty")
