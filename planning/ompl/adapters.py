@@ -16,7 +16,6 @@ edge checks (``first_connection``).
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
@@ -36,6 +35,7 @@ from motionlab.planning.ompl.compiled_checks import (
     state_check,
 )
 from motionlab.planning.ompl.first_connection import RoadmapConnectivity
+from motionlab.planning.ompl.options import Reuse
 from motionlab.planning.ompl.reuse_kernel import mix_references
 from motionlab.planning.ompl.state_memory import StateMemory, write_python_state
 from motionlab.planning.ompl.termination import Stopper, StopReason
@@ -170,32 +170,6 @@ class Checks:
     def edge_checks(self) -> int:
         """Edge checks made so far."""
         return int(self.buffers.counts[EDGE_CHECKS])
-
-
-@dataclass(frozen=True)
-class Reuse:
-    """How the ``"reuse"`` sampler builds draws from reference configurations (``FreeSpaceSampler``).
-
-    Attributes
-    ----------
-    keep
-        Chance that a factor keeps the reference's coordinates, in [0, 1).
-    local
-        Chance that a factor not kept moves to a Gaussian neighbour of the
-        reference instead of a uniform free draw, in [0, 1].
-    scale
-        Standard deviation of that move, as a fraction of the factor's extent (> 0).
-    anchor
-        Chance that the reference is the start or a goal rather than any
-        configuration of the pool, in [0, 1]. At 0 they are drawn like every
-        other reference, so once the pool holds thousands of samples they are
-        almost never used again.
-    """
-
-    keep: float = 0.5
-    local: float = 0.5
-    scale: float = 0.1
-    anchor: float = 0.0
 
 
 class FreeSpaceSampler(ob.StateSampler):

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields, replace
 from typing import Literal
 
 import numpy as np
@@ -16,6 +16,50 @@ MotionCheck = Literal["exact", "discrete"]
 Sampler = Literal["uniform", "free", "reuse"]
 SAMPLERS: tuple[Sampler, ...] = ("uniform", "free", "reuse")
 StateChecker = Literal["compiled", "fcl"]
+
+
+@dataclass(frozen=True)
+class Reuse:
+    """How the ``"reuse"`` sampler builds draws from reference configurations (``adapters.FreeSpaceSampler``).
+
+    Attributes
+    ----------
+    keep
+        Chance that a factor keeps the reference's coordinates, in [0, 1).
+    local
+        Chance that a factor not kept moves to a Gaussian neighbour of the
+        reference instead of a uniform free draw, in [0, 1].
+    scale
+        Standard deviation of that move, as a fraction of the factor's extent (> 0).
+    anchor
+        Chance that the reference is the start or a goal rather than any
+        configuration of the pool, in [0, 1]. At 0 they are drawn like every
+        other reference, so once the pool holds thousands of samples they are
+        almost never used again.
+
+    Raises
+    ------
+    InputError
+        Naming the field (as ``reuse_<field>``, the ``PlanOptions`` name) that is out of range.
+    """
+
+    keep: float = 0.5
+    local: float = 0.5
+    scale: float = 0.1
+    anchor: float = 0.0
+
+    def __post_init__(self) -> None:
+        for field, high, closed in (("keep", 1.0, False), ("local", 1.0, True), ("anchor", 1.0, True)):
+            value = getattr(self, field)
+            inside = isinstance(value, (int, float)) and not isinstance(value, bool) and 0.0 <= value and (value <= high if closed else value < high)
+            if not inside:
+                raise InputError(f"reuse_{field}: expected a number in [0, {high:g}{']' if closed else ')'}, got {value!r}")
+        positive_float(self.scale, "reuse_scale")
+
+    def overridden(self, options: PlanOptions) -> Reuse:
+        """These settings with every ``options.reuse_<field>`` that is not None in its place."""
+        given = {f.name: getattr(options, f"reuse_{f.name}") for f in fields(self)}
+        return replace(self, **{name: value for name, value in given.items() if value is not None})
 
 
 @dataclass(frozen=True)
@@ -37,13 +81,13 @@ class PlanOptions:
         or an earlier sample has it (``adapters.FreeSpaceSampler``). None:
         the planner's default (``PlannerSpec.sampler``).
     reuse_keep, reuse_local, reuse_scale, reuse_anchor
-        For the ``"reuse"`` sampler (``adapters.Reuse``): the chance that a
-        factor keeps a reference configuration's coordinates, in [0, 1); the
-        chance that one not kept moves to a Gaussian neighbour of them, in
-        [0, 1]; that move's standard deviation as a fraction of the
-        factor's extent, > 0; and the chance that the reference is the start
-        or a goal rather than any earlier sample, in [0, 1] (None: the
-        planner's default, ``PlannerSpec.reuse_anchor``).
+        For the ``"reuse"`` sampler (``Reuse``): the chance that a factor
+        keeps a reference configuration's coordinates, in [0, 1); the chance
+        that one not kept moves to a Gaussian neighbour of them, in [0, 1];
+        that move's standard deviation as a fraction of the factor's extent,
+        > 0; and the chance that the reference is the start or a goal rather
+        than any earlier sample, in [0, 1]. None (each): the planner's own
+        setting (``PlannerSpec.reuse``).
     allow_approximate
         Return OMPL's approximate solutions (paths that end short of the goal) with ``exact=False``.
     record_graph
@@ -66,9 +110,9 @@ class PlanOptions:
     motion_check: MotionCheck = "exact"
     resolution: float = 0.01
     sampler: Sampler | None = None
-    reuse_keep: float = 0.5
-    reuse_local: float = 0.5
-    reuse_scale: float = 0.1
+    reuse_keep: float | None = None
+    reuse_local: float | None = None
+    reuse_scale: float | None = None
     reuse_anchor: float | None = None
     allow_approximate: bool = False
     record_graph: bool = False
@@ -89,14 +133,7 @@ class PlanOptions:
                 raise InputError(f"{flag}: expected True or False, got {getattr(self, flag)!r}")
         if self.iterations is not None and (isinstance(self.iterations, bool) or not isinstance(self.iterations, int) or self.iterations < 1):
             raise InputError(f"iterations: expected a positive whole number of collision checks, got {self.iterations!r}")
-        for field, low, high, closed in (("reuse_keep", 0.0, 1.0, False), ("reuse_local", 0.0, 1.0, True), ("reuse_anchor", 0.0, 1.0, True)):
-            value = getattr(self, field)
-            if field == "reuse_anchor" and value is None:
-                continue
-            inside = isinstance(value, (int, float)) and not isinstance(value, bool) and low <= value and (value <= high if closed else value < high)
-            if not inside:
-                raise InputError(f"{field}: expected a number in [{low:g}, {high:g}{']' if closed else ')'}, got {value!r}")
-        positive_float(self.reuse_scale, "reuse_scale")
+        Reuse().overridden(self)  # each reuse_* given is checked as Reuse checks it
         if self.sampler is not None and self.sampler not in SAMPLERS:
             raise InputError(f"sampler: expected one of {', '.join(SAMPLERS)}, got {self.sampler!r}")
 

@@ -31,6 +31,7 @@ from typing import TYPE_CHECKING, Any, Protocol
 
 from motionlab.geometry.errors import InputError, UnknownPlannerError
 from motionlab.planning import ompl as ompl_bindings
+from motionlab.planning.ompl.options import Reuse
 
 if TYPE_CHECKING:
     from motionlab.geometry.types import Array
@@ -77,9 +78,8 @@ class PlannerSpec:
         fraction of the space's maximum extent; None keeps OMPL's 0.2.
     defaults
         Other parameter defaults motionlab sets, as (name, value) pairs.
-    reuse_anchor
-        The planner's default ``PlanOptions.reuse_anchor``: the chance that a
-        ``"reuse"`` draw starts from the start or a goal (``adapters.Reuse``).
+    reuse
+        The planner's own settings of the ``"reuse"`` sampler (``PlanOptions.reuse_*`` override them).
     resumable
         A second ``solve`` call continues from what the first one built (its
         start states, tree or roadmap), so ``solve`` may run the planner's
@@ -98,7 +98,7 @@ class PlannerSpec:
     roadmap_phases: bool = False
     range_fraction: float | None = None
     defaults: tuple[tuple[str, ParamValue], ...] = ()
-    reuse_anchor: float = 0.0
+    reuse: Reuse = Reuse()
     resumable: bool = False
     factory: PlannerFactory | None = None
 
@@ -123,7 +123,7 @@ class PlannerSpec:
 
 _BUILT_IN = (
     PlannerSpec("prm", "PRM", False, "reuse", "Kavraki et al. 1996", roadmap_phases=True, resumable=True),
-    PlannerSpec("rrt", "RRT", False, "reuse", "LaValle 1998", reuse_anchor=0.3, resumable=True),  # README: planner defaults, stage 4
+    PlannerSpec("rrt", "RRT", False, "reuse", "LaValle 1998", reuse=Reuse(anchor=0.3), resumable=True),  # README: planner defaults, stage 4
     PlannerSpec("rrtconnect", "RRTConnect", False, "reuse", "Kuffner & LaValle 2000", resumable=True),
     PlannerSpec("prmstar", "PRMstar", True, "reuse", "Karaman & Frazzoli 2011", roadmap_phases=True, resumable=True),
     PlannerSpec("lazyprmstar", "LazyPRMstar", True, "reuse", "Bohlin & Kavraki 2000; Karaman & Frazzoli 2011", resumable=True),

@@ -59,7 +59,7 @@ from motionlab.planning.cspace.protocol import CSpace, FullCSpace, full_cspace, 
 from motionlab.planning.cspace.topology import RealVectorBlock
 from motionlab.planning.cspace.verification import Collision, first_collision
 from motionlab.planning.ompl import ob, og, ou
-from motionlab.planning.ompl.adapters import Checks, FreeSpaceSampler, Reuse
+from motionlab.planning.ompl.adapters import Checks, FreeSpaceSampler
 from motionlab.planning.ompl.compiled_checks import SAMPLED_STATES
 from motionlab.planning.ompl.first_connection import RoadmapConnectivity
 from motionlab.planning.ompl.options import PlanOptions, validate_budget
@@ -135,8 +135,7 @@ class _Setup:
         self.sample_observers: list[Callable[[], None]] = []
         """Called after every sample our sampler hands OMPL (see ``progress``)."""
         self.sampler = spec.sampler if options.sampler is None else options.sampler
-        anchor = spec.reuse_anchor if options.reuse_anchor is None else options.reuse_anchor
-        self.reuse = Reuse(options.reuse_keep, options.reuse_local, options.reuse_scale, anchor) if self.sampler == "reuse" else None
+        self.reuse = spec.reuse.overridden(options) if self.sampler == "reuse" else None
         if self.sampler != "uniform":
             self._sampler_rng = np.random.default_rng(seed)
             self.space.space.setStateSamplerAllocator(ob.StateSamplerAllocator(self._allocate_sampler))

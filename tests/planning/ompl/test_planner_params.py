@@ -55,7 +55,7 @@ def test_bench_configs_carry_parameters_and_the_sampler_in_their_name() -> None:
     assert (options.sampler, options.reuse_keep, options.reuse_local, options.reuse_scale, options.reuse_anchor) == ("reuse", 0.75, 0.2, 0.05, 0.4)
     assert config.params == (("range", "0.3"),)
     assert config.name == "rrtconnect[range=0.3,sampler=reuse,keep=0.75,local=0.2,scale=0.05,anchor=0.4]+shortcut"
-    assert parse_config("rrt").options().reuse_anchor is None  # the planner's own default (PlannerSpec.reuse_anchor)
+    assert parse_config("rrt").options().reuse_anchor is None  # the planner's own setting (PlannerSpec.reuse)
     with pytest.raises(InputError, match=r"reuse_anchor: expected a number in \[0, 1\]"):
         parse_config("rrt[anchor=-0.1]")
     with pytest.raises(InputError, match="sampler: expected one of uniform, free, reuse"):

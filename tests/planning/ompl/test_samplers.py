@@ -13,7 +13,8 @@ from motionlab import PlanOptions, plan
 from motionlab.geometry.errors import SamplingError
 from motionlab.planning.cspace.protocol import full_cspace
 from motionlab.planning.ompl import ob
-from motionlab.planning.ompl.adapters import FreeSpaceSampler, Reuse
+from motionlab.planning.ompl.adapters import FreeSpaceSampler
+from motionlab.planning.ompl.options import Reuse
 from motionlab.planning.ompl.compiled_checks import SAMPLED_STATES, CheckBuffers
 from motionlab.planning.ompl.spaces import OmplSpace
 from motionlab.planning.ompl.state_memory import StateMemory
