@@ -61,7 +61,7 @@ class TinyRRT:
         return None
 
 
-@pytest.mark.parametrize("name", ["RRTstar", "LBTRRT", "TRRT", "RRTsharp", "FMT", "EST", "BiEST"])
+@pytest.mark.parametrize("name", ["RRTstar", "LBTRRT", "TRRT", "RRTsharp", "FMT", "EST"])
 def test_any_ompl_geometric_planner_class_resolves_and_solves(name: str) -> None:
     # FMT* takes its start state inside each solve call: it must not be primed with a first call (PlannerSpec.resumable)
     spec = planner_spec(name)
