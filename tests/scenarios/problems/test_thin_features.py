@@ -100,7 +100,10 @@ def test_the_library_never_reports_a_colliding_path_solved(problem: Scenario, pl
         assert result.verified and collisions(problem, result.path) == []
     if len(result.unverified_path):
         assert not result.solved and result.first_collision is not None
-        assert collisions(problem, result.unverified_path), "a path the exact check refused is collision-free to the oracle"
+        # A refused path collides by the oracle, or grazes within the oracle's own tolerance: a disk rolling
+        # exactly through a gap of its diameter has a rounding-level depth (1e-17) that the exact check refuses.
+        grazes = result.first_collision.depth <= PENETRATION
+        assert grazes or collisions(problem, result.unverified_path), "a path the exact check refused is collision-free to the oracle"
 
 
 @settings(max_examples=6, deadline=None, suppress_health_check=[HealthCheck.too_slow])
