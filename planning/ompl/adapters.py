@@ -46,8 +46,10 @@ REFERENCE_POOL = 2048
 FIRST_BATCH = 32
 """States in a ``FreeSpaceSampler``'s first batch; each later batch doubles, up to its ``batch``.
 
-A batch of 256 costs about 2.5 ms to draw (four disks), more than a whole
-solve of an open problem needs, so batches start small and grow.
+An open four-disk problem is solved with a few dozen samples in well under
+a millisecond, and drawing (and mixing) 256 would cost a good part of that,
+so batches start small and grow; the largest batches amortise the per-call
+cost on problems that need thousands.
 """
 
 
