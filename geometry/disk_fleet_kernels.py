@@ -166,6 +166,8 @@ def sample_free_configurations(
             x = low[2 * placed] + rng.random() * (high[2 * placed] - low[2 * placed])
             y = low[2 * placed + 1] + rng.random() * (high[2 * placed + 1] - low[2 * placed + 1])
             r = radii[placed]
+            # The per-disk gap of state_clearance, written out: a shared numba helper measured 12-20% slower
+            # in state_clearance, which every isValid calls.
             gap = _wall_gap(x, y, r, bounds)
             for c in range(circles.shape[0]):
                 gap = min(gap, math.hypot(x - circles[c, 0], y - circles[c, 1]) - circles[c, 2] - r)
