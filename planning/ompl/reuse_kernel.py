@@ -2,7 +2,7 @@
 
 ``adapters.FreeSpaceSampler`` explains the scheme; this is its inner loop,
 one compiled call per batch drawing from the sampler's own
-``numpy.random.Generator``, so a batch of 8 costs tens of microseconds
+``numpy.random.Generator``, so a batch costs tens of microseconds
 instead of the ~0.5 ms of a dozen small numpy calls.
 """
 

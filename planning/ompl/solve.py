@@ -178,15 +178,17 @@ class _Setup:
         self.memory.write(q, state())
         return state
 
-    def _allocate_sampler(self, state_space: ob.StateSpace, rng: np.random.Generator | None = None, keep: bool = True) -> FreeSpaceSampler:
-        """The free-space sampler OMPL asks for: on the planning generator unless ``rng`` is given."""
+    def _free_space_sampler(self, state_space: ob.StateSpace, rng: np.random.Generator) -> FreeSpaceSampler:
+        """A free-space sampler on ``state_space`` drawing from ``rng``."""
         references = np.concatenate([self.start[None, :], self.goals])
-        sampler = FreeSpaceSampler(
-            state_space, self.cspace, self.memory, self._sampler_rng if rng is None else rng, self.checks.buffers, self.stopper,
-            references, self.reuse, self.sample_observers,
+        return FreeSpaceSampler(
+            state_space, self.cspace, self.memory, rng, self.checks.buffers, self.stopper, references, self.reuse, self.sample_observers
         )
-        if keep:
-            self._samplers.append(sampler)  # OMPL holds a raw reference; keep the Python object alive
+
+    def _allocate_sampler(self, state_space: ob.StateSpace) -> FreeSpaceSampler:
+        """The sampler OMPL asks for, on the planning generator."""
+        sampler = self._free_space_sampler(state_space, self._sampler_rng)
+        self._samplers.append(sampler)  # OMPL holds a raw reference; keep the Python object alive
         return sampler
 
     def _warm_up(self, start: Array, sampling: bool) -> None:
@@ -204,7 +206,7 @@ class _Setup:
         self.si.isValid(state)
         self.si.checkMotion(state, state)
         if sampling:
-            self._allocate_sampler(self.space.space, np.random.default_rng(0), keep=False).sampleUniform(state)
+            self._free_space_sampler(self.space.space, np.random.default_rng(0)).sampleUniform(state)
         self.stopper.reraise()
         if self.spec.resumable:
             self._prime()
