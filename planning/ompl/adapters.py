@@ -183,7 +183,9 @@ class FreeSpaceSampler(ob.StateSampler):
     never reach. This sampler writes rows of a batch straight into OMPL's
     states. When the C-space finds fewer free states than a batch asks for
     (``SamplingError``), the shortfall is filled with uniform draws, which the
-    planner then checks as usual.
+    planner then checks as usual. The first ``lead`` draws are plain
+    uniform ones in the bounds, drawn in one numpy call and checked by the
+    planner (``options.UNIFORM_LEAD`` says why).
 
     With ``reuse`` (for C-spaces of several factors, such as one plane per
     disk) each draw starts from a reference configuration: the start or a goal
@@ -222,6 +224,8 @@ class FreeSpaceSampler(ob.StateSampler):
     batch
         Most states drawn per ``sample_free`` call: the first call draws
         ``FIRST_BATCH`` (or ``batch`` if smaller) and each later one twice as many.
+    lead
+        Plain uniform draws handed out before the first free batch.
     """
 
     def __init__(
@@ -236,12 +240,15 @@ class FreeSpaceSampler(ob.StateSampler):
         reuse: Reuse | None = None,
         observers: list[Callable[[], None]] | None = None,
         batch: int = 256,
+        lead: int = 0,
     ) -> None:
         super().__init__(state_space)
         self._cspace, self._memory, self._rng, self._buffers, self._stopper = cspace, memory, rng, buffers, stopper
         self._largest_batch = batch
         self._batch_size = min(FIRST_BATCH, batch)
         dimension = memory.space.dimension
+        self._low, self._high = np.ascontiguousarray(cspace.low, dtype=float), np.ascontiguousarray(cspace.high, dtype=float)
+        self._lead = lead
         self._batch = np.zeros((0, dimension))
         self._next = 0
         self._reuse = reuse
@@ -254,7 +261,6 @@ class FreeSpaceSampler(ob.StateSampler):
         widths = [factor.dimension for factor in topology]
         self._factor_columns = np.concatenate([[0], np.cumsum(widths)]).astype(np.int64)
         self._factor_extents = np.array([float(np.linalg.norm(np.subtract(f.high, f.low))) for f in topology])
-        self._low, self._high = np.ascontiguousarray(cspace.low, dtype=float), np.ascontiguousarray(cspace.high, dtype=float)
 
     def _free_draws(self, count: int) -> Array:
         try:
@@ -297,16 +303,20 @@ class FreeSpaceSampler(ob.StateSampler):
         self._references = pool
 
     def _refill(self) -> None:
+        if self._lead:
+            self._batch, self._lead = self._rng.uniform(self._low, self._high, size=(self._lead, len(self._low))), 0
+        else:
+            self._batch = np.ascontiguousarray(self._free_batch(), dtype=float)
+        self._buffers.counts[SAMPLED_STATES] += len(self._batch)
+        self._next = 0
+
+    def _free_batch(self) -> Array:
         size = self._batch_size
+        self._batch_size = min(2 * size, self._largest_batch)
         if self._reuse is not None and len(self._factor_extents) > 1 and len(self._references):
             draws = self._free_draws(2 * size)  # one call: the rows to mix, then the spares that replace mixed rows that collide
-            batch = self._reused(draws[:size], draws[size:], self._reuse)
-        else:
-            batch = self._free_draws(size)
-        self._buffers.counts[SAMPLED_STATES] += len(batch)
-        self._batch = np.ascontiguousarray(batch, dtype=float)
-        self._next = 0
-        self._batch_size = min(2 * size, self._largest_batch)
+            return self._reused(draws[:size], draws[size:], self._reuse)
+        return self._free_draws(size)
 
     def sampleUniform(self, state: ob.State) -> None:  # noqa: N802
         try:

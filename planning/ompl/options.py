@@ -10,12 +10,25 @@ import numpy as np
 
 from motionlab.geometry.errors import InputError
 
-from motionlab.geometry.validation import positive_float
+from motionlab.geometry.validation import integer, positive_float
 
 MotionCheck = Literal["exact", "discrete"]
 Sampler = Literal["uniform", "free", "reuse"]
 SAMPLERS: tuple[Sampler, ...] = ("uniform", "free", "reuse")
 StateChecker = Literal["compiled", "fcl"]
+
+UNIFORM_LEAD = 32
+"""Plain uniform draws the ``"free"`` and ``"reuse"`` samplers hand out before their first free batch (``PlanOptions.uniform_lead``).
+
+Chosen on the families' tuning seeds (README, planner defaults, stage 5).
+An open four-disk problem is solved within a few dozen samples; drawing
+them in the bounds costs one numpy call, where the first free batch costs
+about 0.2 ms inside the solve (three compiled calls, each slow the first
+time). The planner checks the plain draws itself, as it would OMPL's own.
+"""
+
+MAX_UNIFORM_LEAD = 1_000_000
+"""Largest ``uniform_lead`` accepted: the lead is drawn in one array of that many states."""
 
 
 @dataclass(frozen=True)
@@ -88,6 +101,10 @@ class PlanOptions:
         > 0; and the chance that the reference is the start or a goal rather
         than any earlier sample, in [0, 1]. None (each): the planner's own
         setting (``PlannerSpec.reuse``).
+    uniform_lead
+        The ``"free"`` and ``"reuse"`` samplers' first this many draws are
+        plain uniform ones in the bounds, which the planner checks itself
+        (``UNIFORM_LEAD``); 0 makes every draw free.
     allow_approximate
         Return OMPL's approximate solutions (paths that end short of the goal) with ``exact=False``.
     record_graph
@@ -114,6 +131,7 @@ class PlanOptions:
     reuse_local: float | None = None
     reuse_scale: float | None = None
     reuse_anchor: float | None = None
+    uniform_lead: int = UNIFORM_LEAD
     allow_approximate: bool = False
     record_graph: bool = False
     progress_interval: float = 0.05
@@ -133,6 +151,9 @@ class PlanOptions:
                 raise InputError(f"{flag}: expected True or False, got {getattr(self, flag)!r}")
         if self.iterations is not None and (isinstance(self.iterations, bool) or not isinstance(self.iterations, int) or self.iterations < 1):
             raise InputError(f"iterations: expected a positive whole number of collision checks, got {self.iterations!r}")
+        integer(self.uniform_lead, "uniform_lead", minimum=0, expected=f"a whole number of draws in [0, {MAX_UNIFORM_LEAD:,}]")
+        if self.uniform_lead > MAX_UNIFORM_LEAD:
+            raise InputError(f"uniform_lead: expected a whole number of draws in [0, {MAX_UNIFORM_LEAD:,}], got {self.uniform_lead!r}")
         Reuse().overridden(self)  # each reuse_* given is checked as Reuse checks it
         if self.sampler is not None and self.sampler not in SAMPLERS:
             raise InputError(f"sampler: expected one of {', '.join(SAMPLERS)}, got {self.sampler!r}")

@@ -136,6 +136,7 @@ class _Setup:
         """Called after every sample our sampler hands OMPL (see ``progress``)."""
         self.sampler = spec.sampler if options.sampler is None else options.sampler
         self.reuse = spec.reuse.overridden(options) if self.sampler == "reuse" else None
+        self.uniform_lead = options.uniform_lead
         if self.sampler != "uniform":
             self._sampler_rng = np.random.default_rng(seed)
             self.space.space.setStateSamplerAllocator(ob.StateSamplerAllocator(self._allocate_sampler))
@@ -178,16 +179,17 @@ class _Setup:
         self.memory.write(q, state())
         return state
 
-    def _free_space_sampler(self, state_space: ob.StateSpace, rng: np.random.Generator) -> FreeSpaceSampler:
-        """A free-space sampler on ``state_space`` drawing from ``rng``."""
+    def _free_space_sampler(self, state_space: ob.StateSpace, rng: np.random.Generator, lead: int) -> FreeSpaceSampler:
+        """A free-space sampler on ``state_space`` drawing from ``rng``, ``lead`` plain uniform draws first."""
         references = np.concatenate([self.start[None, :], self.goals])
         return FreeSpaceSampler(
-            state_space, self.cspace, self.memory, rng, self.checks.buffers, self.stopper, references, self.reuse, self.sample_observers
+            state_space, self.cspace, self.memory, rng, self.checks.buffers, self.stopper, references, self.reuse, self.sample_observers,
+            lead=lead,
         )
 
     def _allocate_sampler(self, state_space: ob.StateSpace) -> FreeSpaceSampler:
         """The sampler OMPL asks for, on the planning generator."""
-        sampler = self._free_space_sampler(state_space, self._sampler_rng)
+        sampler = self._free_space_sampler(state_space, self._sampler_rng, self.uniform_lead)
         self._samplers.append(sampler)  # OMPL holds a raw reference; keep the Python object alive
         return sampler
 
@@ -196,8 +198,8 @@ class _Setup:
 
         The kernels compile (or load from numba's cache) on their first call;
         the checks are called through OMPL, so its C++-to-Python dispatch is
-        warm too; a throwaway sampler on its own generator draws one batch,
-        so the first draw inside the budget finds numpy and the kernels
+        warm too; a throwaway sampler on its own generator draws one free
+        batch (no uniform lead), so the first free batch inside the budget finds numpy and the kernels
         warm (the planner's sampler and generator are untouched); and
         ``_prime`` runs the planner's own set-up.
         """
@@ -206,7 +208,7 @@ class _Setup:
         self.si.isValid(state)
         self.si.checkMotion(state, state)
         if sampling:
-            self._free_space_sampler(self.space.space, np.random.default_rng(0)).sampleUniform(state)
+            self._free_space_sampler(self.space.space, np.random.default_rng(0), lead=0).sampleUniform(state)
         self.stopper.reraise()
         if self.spec.resumable:
             self._prime()

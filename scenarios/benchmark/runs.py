@@ -28,7 +28,7 @@ if TYPE_CHECKING:
 
 KLAMPT_PREFIX = "klampt:"
 """Configs named ``klampt:PLANNER`` run Klampt's planners (the optional extra ``motionlab[peers]``)."""
-MOTIONLAB_KEYS = {"sampler": "sampler", "keep": "reuse_keep", "local": "reuse_local", "scale": "reuse_scale", "anchor": "reuse_anchor", "stop": "stop_at_first_solution"}
+MOTIONLAB_KEYS = {"sampler": "sampler", "keep": "reuse_keep", "local": "reuse_local", "scale": "reuse_scale", "anchor": "reuse_anchor", "lead": "uniform_lead", "stop": "stop_at_first_solution"}
 """motionlab settings written among a config's OMPL parameters (``rrt[sampler=reuse,keep=0.75]``) -> ``PlanOptions`` field.
 
 ``stop=first`` ends an optimizing planner's run at its first solution
@@ -62,7 +62,8 @@ class PlannerConfig:
         checked against the planner's own parameters.
     settings
         motionlab's own options (``MOTIONLAB_KEYS``: ``sampler``, the
-        ``keep``, ``local``, ``scale`` of the reuse sampler, and ``stop``) as
+        ``keep``, ``local``, ``scale``, ``anchor`` of the reuse sampler, the
+        uniform ``lead`` of the free-space samplers, and ``stop``) as
         (key, value text) pairs, written among the params.
     """
 
@@ -108,9 +109,10 @@ class PlannerConfig:
                 values[field] = True
                 continue
             try:
-                values[field] = float(text)
+                values[field] = int(text) if field == "uniform_lead" else float(text)
             except ValueError:
-                raise InputError(f"{key}: expected a number, got {text!r}") from None
+                kind = "a whole number" if field == "uniform_lead" else "a number"
+                raise InputError(f"{key}: expected {kind}, got {text!r}") from None
         return PlanOptions(**values)  # type: ignore[arg-type]
 
     @property
