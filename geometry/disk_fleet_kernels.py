@@ -21,6 +21,8 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
+from motionlab.geometry.compiled_random import stream, uniform
+
 
 @njit(cache=True, inline="always")
 def _point_segment(px: float, py: float, ax: float, ay: float, bx: float, by: float) -> float:
@@ -137,7 +139,7 @@ def state_clearance(
 
 @njit(cache=True)
 def sample_free_configurations(
-    rng: np.random.Generator,
+    seed: int,
     count: int,
     low: NDArray[np.float64],
     high: NDArray[np.float64],
@@ -154,17 +156,19 @@ def sample_free_configurations(
     and is kept if no two disks overlap. Both steps are exact rejection, so
     the kept rows are uniform on the free space. Drawing stops after
     ``max_draws`` disk positions in all, so fewer than ``count`` rows come
-    back when the free space is too small.
+    back when the free space is too small. The draws come from the stream
+    of ``seed`` (``compiled_random``).
     """
     n = radii.shape[0]
+    state = stream(seed)
     out = np.empty((count, 2 * n))
     found, draws = 0, 0
     while found < count and draws < max_draws:
         placed = 0
         while placed < n and draws < max_draws:
             draws += 1
-            x = low[2 * placed] + rng.random() * (high[2 * placed] - low[2 * placed])
-            y = low[2 * placed + 1] + rng.random() * (high[2 * placed + 1] - low[2 * placed + 1])
+            x = low[2 * placed] + uniform(state) * (high[2 * placed] - low[2 * placed])
+            y = low[2 * placed + 1] + uniform(state) * (high[2 * placed + 1] - low[2 * placed + 1])
             r = radii[placed]
             # The per-disk gap of state_clearance, written out: a shared numba helper measured 12-20% slower
             # in state_clearance, which every isValid calls.

@@ -14,6 +14,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from motionlab.geometry import disk_fleet_kernels as kernels
+from motionlab.geometry.compiled_random import seed_from
 from motionlab.geometry.obstacle_set import ObstacleSet
 from motionlab.geometry.shapes import Rectangle, Shape
 from motionlab.geometry.types import Array, BoolArray
@@ -84,7 +85,7 @@ class DiskFleetChecker:
     def sample_free(self, rng: np.random.Generator, count: int) -> Array:
         """Exactly ``count`` collision-free configurations (count, 2N), uniform over the free space.
 
-        One compiled call draws from ``rng`` itself
+        One compiled call, seeded from ``rng``, draws them
         (``kernels.sample_free_configurations``): each disk's position by
         rejection against the walls and the obstacles alone, then whole
         configurations rejected if two disks overlap. Both steps are exact
@@ -103,7 +104,7 @@ class DiskFleetChecker:
         count = require_count(count)
         max_draws = REJECTION_ROUNDS * 4 * self.fleet.count * count
         found = kernels.sample_free_configurations(
-            rng, count, self._centre_low, self._centre_high, self._radii, self._bounds, self._circles, self._polygons, max_draws
+            seed_from(rng), count, self._centre_low, self._centre_high, self._radii, self._bounds, self._circles, self._polygons, max_draws
         )
         if len(found) < count:
             raise shortfall(found, count, max_draws)

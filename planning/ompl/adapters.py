@@ -20,6 +20,7 @@ from typing import Protocol
 
 import numpy as np
 
+from motionlab.geometry.compiled_random import seed_from, uniform_box
 from motionlab.geometry.errors import SamplingError
 from motionlab.geometry.types import Array
 from motionlab.planning.cspace.protocol import FullCSpace
@@ -183,9 +184,10 @@ class FreeSpaceSampler(ob.StateSampler):
     never reach. This sampler writes rows of a batch straight into OMPL's
     states. When the C-space finds fewer free states than a batch asks for
     (``SamplingError``), the shortfall is filled with uniform draws, which the
-    planner then checks as usual. The first ``lead`` draws are plain
-    uniform ones in the bounds, drawn in one numpy call and checked by the
-    planner (``options.UNIFORM_LEAD`` says why).
+    planner then checks as usual. The first ``lead`` draws skip the free-space
+    filter: uniform in the bounds, mixed from the references like the others
+    (with ``reuse``), and checked by the planner (``options.UNCHECKED_LEAD``
+    says why).
 
     With ``reuse`` (for C-spaces of several factors, such as one plane per
     disk) each draw starts from a reference configuration: the start or a goal
@@ -225,7 +227,7 @@ class FreeSpaceSampler(ob.StateSampler):
         Most states drawn per ``sample_free`` call: the first call draws
         ``FIRST_BATCH`` (or ``batch`` if smaller) and each later one twice as many.
     lead
-        Plain uniform draws handed out before the first free batch.
+        Unchecked draws handed out before the first free batch.
     """
 
     def __init__(
@@ -276,10 +278,7 @@ class FreeSpaceSampler(ob.StateSampler):
         Every row differs from its reference in at least one factor, by a
         fresh draw or a Gaussian move, so no two rows coincide.
         """
-        mixed = mix_references(
-            self._rng, self._references, self._fixed_references, draws, self._factor_columns, self._factor_extents, self._low, self._high,
-            reuse.keep, reuse.local, reuse.scale, reuse.anchor,
-        )
+        mixed = self._mixed(draws, reuse)
         free = mixed[self._cspace.state_clearance(mixed) >= 0.0]
         self._remember(free, len(draws))
         return np.concatenate([free, spare[: len(draws) - len(free)]])
@@ -304,16 +303,29 @@ class FreeSpaceSampler(ob.StateSampler):
 
     def _refill(self) -> None:
         if self._lead:
-            self._batch, self._lead = self._rng.uniform(self._low, self._high, size=(self._lead, len(self._low))), 0
+            self._batch, self._lead = self._unfiltered_batch(self._lead), 0
         else:
             self._batch = np.ascontiguousarray(self._free_batch(), dtype=float)
         self._buffers.counts[SAMPLED_STATES] += len(self._batch)
         self._next = 0
 
+    def _mixing(self) -> bool:
+        return self._reuse is not None and len(self._factor_extents) > 1 and len(self._references) > 0
+
+    def _mixed(self, draws: Array, reuse: Reuse) -> Array:
+        return mix_references(
+            seed_from(self._rng), self._references, self._fixed_references, draws, self._factor_columns, self._factor_extents, self._low, self._high,
+            reuse.keep, reuse.local, reuse.scale, reuse.anchor,
+        )
+
+    def _unfiltered_batch(self, size: int) -> Array:
+        uniform = uniform_box(seed_from(self._rng), size, self._low, self._high)
+        return self._mixed(uniform, self._reuse) if self._mixing() and self._reuse is not None else uniform
+
     def _free_batch(self) -> Array:
         size = self._batch_size
         self._batch_size = min(2 * size, self._largest_batch)
-        if self._reuse is not None and len(self._factor_extents) > 1 and len(self._references):
+        if self._mixing() and self._reuse is not None:
             draws = self._free_draws(2 * size)  # one call: the rows to mix, then the spares that replace mixed rows that collide
             return self._reused(draws[:size], draws[size:], self._reuse)
         return self._free_draws(size)

@@ -17,18 +17,20 @@ Sampler = Literal["uniform", "free", "reuse"]
 SAMPLERS: tuple[Sampler, ...] = ("uniform", "free", "reuse")
 StateChecker = Literal["compiled", "fcl"]
 
-UNIFORM_LEAD = 32
-"""Plain uniform draws the ``"free"`` and ``"reuse"`` samplers hand out before their first free batch (``PlanOptions.uniform_lead``).
+UNCHECKED_LEAD = 32
+"""Draws the ``"free"`` and ``"reuse"`` samplers hand out before their first free batch, unchecked (``PlanOptions.unchecked_lead``).
 
-Chosen on the families' tuning seeds (README, planner defaults, stage 5).
-An open four-disk problem is solved within a few dozen samples; drawing
-them in the bounds costs one numpy call, where the first free batch costs
-about 0.2 ms inside the solve (three compiled calls, each slow the first
-time). The planner checks the plain draws itself, as it would OMPL's own.
+These draws skip the free-space filter: uniform in the bounds (then mixed
+from the start and goals, for ``"reuse"``), one or two compiled calls, and
+the planner checks them itself, as it would OMPL's own samples. An open
+four-disk problem is solved within a few dozen samples, where the first
+free batch cost about 0.15 ms inside the solve (three compiled calls, each
+slow the first time). Chosen on the families' tuning seeds (README,
+planner defaults, stage 5).
 """
 
-MAX_UNIFORM_LEAD = 1_000_000
-"""Largest ``uniform_lead`` accepted: the lead is drawn in one array of that many states."""
+MAX_UNCHECKED_LEAD = 1_000_000
+"""Largest ``unchecked_lead`` accepted: the lead is drawn in one array of that many states."""
 
 
 @dataclass(frozen=True)
@@ -91,8 +93,9 @@ class PlanOptions:
         (uniform in the bounds); ``"free"``, collision-free states drawn in
         batches by the C-space's ``sample_free``; ``"reuse"``, free states in
         which each factor (each disk) may be put back where the start, a goal
-        or an earlier sample has it (``adapters.FreeSpaceSampler``). None:
-        the planner's default (``PlannerSpec.sampler``).
+        or an earlier sample has it (``adapters.FreeSpaceSampler``). Both
+        begin with ``unchecked_lead`` unchecked draws. None: the planner's default
+        (``PlannerSpec.sampler``).
     reuse_keep, reuse_local, reuse_scale, reuse_anchor
         For the ``"reuse"`` sampler (``Reuse``): the chance that a factor
         keeps a reference configuration's coordinates, in [0, 1); the chance
@@ -101,10 +104,10 @@ class PlanOptions:
         > 0; and the chance that the reference is the start or a goal rather
         than any earlier sample, in [0, 1]. None (each): the planner's own
         setting (``PlannerSpec.reuse``).
-    uniform_lead
-        The ``"free"`` and ``"reuse"`` samplers' first this many draws are
-        plain uniform ones in the bounds, which the planner checks itself
-        (``UNIFORM_LEAD``); 0 makes every draw free.
+    unchecked_lead
+        The ``"free"`` and ``"reuse"`` samplers' first this many draws skip
+        the free-space filter (``UNCHECKED_LEAD``); the planner checks them
+        itself. 0 makes every draw free.
     allow_approximate
         Return OMPL's approximate solutions (paths that end short of the goal) with ``exact=False``.
     record_graph
@@ -131,7 +134,7 @@ class PlanOptions:
     reuse_local: float | None = None
     reuse_scale: float | None = None
     reuse_anchor: float | None = None
-    uniform_lead: int = UNIFORM_LEAD
+    unchecked_lead: int = UNCHECKED_LEAD
     allow_approximate: bool = False
     record_graph: bool = False
     progress_interval: float = 0.05
@@ -151,9 +154,9 @@ class PlanOptions:
                 raise InputError(f"{flag}: expected True or False, got {getattr(self, flag)!r}")
         if self.iterations is not None and (isinstance(self.iterations, bool) or not isinstance(self.iterations, int) or self.iterations < 1):
             raise InputError(f"iterations: expected a positive whole number of collision checks, got {self.iterations!r}")
-        integer(self.uniform_lead, "uniform_lead", minimum=0, expected=f"a whole number of draws in [0, {MAX_UNIFORM_LEAD:,}]")
-        if self.uniform_lead > MAX_UNIFORM_LEAD:
-            raise InputError(f"uniform_lead: expected a whole number of draws in [0, {MAX_UNIFORM_LEAD:,}], got {self.uniform_lead!r}")
+        integer(self.unchecked_lead, "unchecked_lead", minimum=0, expected=f"a whole number of draws in [0, {MAX_UNCHECKED_LEAD:,}]")
+        if self.unchecked_lead > MAX_UNCHECKED_LEAD:
+            raise InputError(f"unchecked_lead: expected a whole number of draws in [0, {MAX_UNCHECKED_LEAD:,}], got {self.unchecked_lead!r}")
         Reuse().overridden(self)  # each reuse_* given is checked as Reuse checks it
         if self.sampler is not None and self.sampler not in SAMPLERS:
             raise InputError(f"sampler: expected one of {', '.join(SAMPLERS)}, got {self.sampler!r}")

@@ -1,9 +1,10 @@
 """The compiled draw of the ``"reuse"`` sampler: configurations built factor by factor from reference configurations.
 
 ``adapters.FreeSpaceSampler`` explains the scheme; this is its inner loop,
-one compiled call per batch drawing from the sampler's own
-``numpy.random.Generator``, so a batch costs tens of microseconds
-instead of the ~0.5 ms of a dozen small numpy calls.
+one compiled call per batch, seeded from the sampler's own
+``numpy.random.Generator`` (``geometry.compiled_random`` says why it takes
+a seed), so a batch costs tens of microseconds instead of the ~0.5 ms of a
+dozen small numpy calls.
 """
 
 from __future__ import annotations
@@ -12,10 +13,12 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
+from motionlab.geometry.compiled_random import below, standard_normal, stream, uniform
+
 
 @njit(cache=True)
 def mix_references(
-    rng: np.random.Generator,
+    seed: int,
     references: NDArray[np.float64],
     anchors: int,
     draws: NDArray[np.float64],
@@ -38,20 +41,22 @@ def mix_references(
     coordinates are kept (in every row at least one factor is not); else,
     with probability ``local``, they move by a Gaussian of standard deviation
     ``scale * factor_extents[f]`` per coordinate, unless that leaves
-    ``low``-``high``; else the row of ``draws`` gives them.
+    ``low``-``high``; else the row of ``draws`` gives them. The choices
+    come from the stream of ``seed`` (``compiled_random``).
     """
     rows, factors = draws.shape[0], factor_extents.shape[0]
+    state = stream(seed)
     out = np.empty_like(draws)
     rolls = np.empty(factors)
     for row in range(rows):
-        pool = anchors if anchors > 0 and rng.random() < anchor else references.shape[0]
-        reference = references[rng.integers(0, pool)]
+        pool = anchors if anchors > 0 and uniform(state) < anchor else references.shape[0]
+        reference = references[below(state, pool)]
         kept_all = True
         for f in range(factors):
-            rolls[f] = rng.random()
+            rolls[f] = uniform(state)
             kept_all = kept_all and rolls[f] < keep
         if kept_all:
-            rolls[rng.integers(0, factors)] = 1.0  # a copy of a reference is no new sample
+            rolls[below(state, factors)] = 1.0  # a copy of a reference is no new sample
         for f in range(factors):
             start, stop = factor_columns[f], factor_columns[f + 1]
             source = 0  # 0: the draw, 1: the reference, 2: a move near it
@@ -60,7 +65,7 @@ def mix_references(
             elif rolls[f] < keep + (1.0 - keep) * local:
                 source = 2
                 for c in range(start, stop):
-                    out[row, c] = reference[c] + rng.standard_normal() * scale * factor_extents[f]
+                    out[row, c] = reference[c] + standard_normal(state) * scale * factor_extents[f]
                     if out[row, c] < low[c] or out[row, c] > high[c]:
                         source = 0  # leaving the bounds takes the draw instead (clipping would pile samples on the walls)
             for c in range(start, stop):

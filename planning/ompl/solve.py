@@ -136,7 +136,7 @@ class _Setup:
         """Called after every sample our sampler hands OMPL (see ``progress``)."""
         self.sampler = spec.sampler if options.sampler is None else options.sampler
         self.reuse = spec.reuse.overridden(options) if self.sampler == "reuse" else None
-        self.uniform_lead = options.uniform_lead
+        self.unchecked_lead = options.unchecked_lead
         if self.sampler != "uniform":
             self._sampler_rng = np.random.default_rng(seed)
             self.space.space.setStateSamplerAllocator(ob.StateSamplerAllocator(self._allocate_sampler))
@@ -189,7 +189,7 @@ class _Setup:
 
     def _allocate_sampler(self, state_space: ob.StateSpace) -> FreeSpaceSampler:
         """The sampler OMPL asks for, on the planning generator."""
-        sampler = self._free_space_sampler(state_space, self._sampler_rng, self.uniform_lead)
+        sampler = self._free_space_sampler(state_space, self._sampler_rng, self.unchecked_lead)
         self._samplers.append(sampler)  # OMPL holds a raw reference; keep the Python object alive
         return sampler
 
@@ -198,9 +198,10 @@ class _Setup:
 
         The kernels compile (or load from numba's cache) on their first call;
         the checks are called through OMPL, so its C++-to-Python dispatch is
-        warm too; a throwaway sampler on its own generator draws one free
-        batch (no uniform lead), so the first free batch inside the budget finds numpy and the kernels
-        warm (the planner's sampler and generator are untouched); and
+        warm too; a throwaway sampler on its own generator draws a lead of
+        one and a free batch, so the first batches inside the budget find
+        numpy and the kernels warm (the planner's sampler and generator are
+        untouched); and
         ``_prime`` runs the planner's own set-up.
         """
         handle = self._state(start)
@@ -208,7 +209,9 @@ class _Setup:
         self.si.isValid(state)
         self.si.checkMotion(state, state)
         if sampling:
-            self._free_space_sampler(self.space.space, np.random.default_rng(0), lead=0).sampleUniform(state)
+            throwaway = self._free_space_sampler(self.space.space, np.random.default_rng(0), lead=1)
+            for _ in range(2):  # the lead's one draw, then a free batch
+                throwaway.sampleUniform(state)
         self.stopper.reraise()
         if self.spec.resumable:
             self._prime()

@@ -28,7 +28,7 @@ if TYPE_CHECKING:
 
 KLAMPT_PREFIX = "klampt:"
 """Configs named ``klampt:PLANNER`` run Klampt's planners (the optional extra ``motionlab[peers]``)."""
-MOTIONLAB_KEYS = {"sampler": "sampler", "keep": "reuse_keep", "local": "reuse_local", "scale": "reuse_scale", "anchor": "reuse_anchor", "lead": "uniform_lead", "stop": "stop_at_first_solution"}
+MOTIONLAB_KEYS = {"sampler": "sampler", "keep": "reuse_keep", "local": "reuse_local", "scale": "reuse_scale", "anchor": "reuse_anchor", "lead": "unchecked_lead", "stop": "stop_at_first_solution"}
 """motionlab settings written among a config's OMPL parameters (``rrt[sampler=reuse,keep=0.75]``) -> ``PlanOptions`` field.
 
 ``stop=first`` ends an optimizing planner's run at its first solution
@@ -63,7 +63,7 @@ class PlannerConfig:
     settings
         motionlab's own options (``MOTIONLAB_KEYS``: ``sampler``, the
         ``keep``, ``local``, ``scale``, ``anchor`` of the reuse sampler, the
-        uniform ``lead`` of the free-space samplers, and ``stop``) as
+        unchecked ``lead`` of the free-space samplers, and ``stop``) as
         (key, value text) pairs, written among the params.
     """
 
@@ -109,9 +109,9 @@ class PlannerConfig:
                 values[field] = True
                 continue
             try:
-                values[field] = int(text) if field == "uniform_lead" else float(text)
+                values[field] = int(text) if field == "unchecked_lead" else float(text)
             except ValueError:
-                kind = "a whole number" if field == "uniform_lead" else "a number"
+                kind = "a whole number" if field == "unchecked_lead" else "a number"
                 raise InputError(f"{key}: expected {kind}, got {text!r}") from None
         return PlanOptions(**values)  # type: ignore[arg-type]
 

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from motionlab import plan
+from motionlab import PlanOptions, plan
 from motionlab.geometry.errors import InputError
+from motionlab.planning.ompl.options import UNCHECKED_LEAD
 from motionlab.planning.ompl.planner_params import check_params, parse_assignment
 from motionlab.scenarios.benchmark.runs import parse_config
 from motionlab.scenarios.disks.builtin import builtin_scenario
@@ -64,3 +65,19 @@ def test_bench_configs_carry_parameters_and_the_sampler_in_their_name() -> None:
         parse_config("rrt[sampler=reuse,keep=1.5]")
     with pytest.raises(InputError, match="param rang: rrt has no parameter"):
         parse_config("rrt[rang=1]")
+
+
+def test_bench_configs_set_the_unchecked_lead_as_a_whole_number() -> None:
+    assert parse_config("rrtconnect[lead=0]").options().unchecked_lead == 0
+    assert parse_config("rrtconnect").options().unchecked_lead == UNCHECKED_LEAD
+    for text in ("1.5", "many"):
+        with pytest.raises(InputError, match=f"lead: expected a whole number, got '{text}'"):
+            parse_config(f"rrtconnect[lead={text}]")
+    with pytest.raises(InputError, match=r"unchecked_lead: expected a whole number of draws in \[0, 1,000,000\], got -1"):
+        parse_config("rrtconnect[lead=-1]")
+
+
+@pytest.mark.parametrize("lead", [-1, True, 2.0, "8", 1_000_001])
+def test_plan_options_refuse_a_lead_that_is_not_a_bounded_count(lead: object) -> None:
+    with pytest.raises(InputError, match=r"unchecked_lead: expected a whole number of draws in \[0, 1,000,000\]"):
+        PlanOptions(unchecked_lead=lead)  # type: ignore[arg-type]

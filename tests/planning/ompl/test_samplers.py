@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from scipy import stats
 
 from motionlab import PlanOptions, plan
 from motionlab.geometry.errors import SamplingError
@@ -23,14 +24,14 @@ from motionlab.scenarios.disks.builtin import builtin_scenario
 from motionlab.scenarios.problems.robot_kinds import cspace_for
 
 
-def _draws(reuse: Reuse | None, count: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray, object]:
+def _draws(reuse: Reuse | None, count: int, seed: int = 0, lead: int = 0) -> tuple[np.ndarray, np.ndarray, object]:
     scenario = builtin_scenario("big_circle")
     cspace = cspace_for(scenario)
     space = OmplSpace(cspace.topology)
     memory = StateMemory.for_space(space)
     buffers = CheckBuffers(space.dimension)
     references = np.array([scenario.start, scenario.goal])
-    sampler = FreeSpaceSampler(space.space, cspace, memory, np.random.default_rng(seed), buffers, Stopper(), references, reuse)
+    sampler = FreeSpaceSampler(space.space, cspace, memory, np.random.default_rng(seed), buffers, Stopper(), references, reuse, lead=lead)
     handle = ob.State(space.space)
     rows = []
     for _ in range(count):
@@ -45,6 +46,27 @@ def test_every_sample_is_collision_free(reuse: Reuse | None) -> None:
     draws, _, cspace = _draws(reuse, 600)
     assert cspace.are_valid(draws).all()
     assert len(np.unique(draws, axis=0)) == len(draws)  # no configuration handed out twice
+
+
+@pytest.mark.parametrize("reuse", [None, Reuse()])
+def test_the_unchecked_lead_comes_first_then_every_sample_is_free(reuse: Reuse | None) -> None:
+    draws, _, cspace = _draws(reuse, 300, lead=100)
+    lead, rest = draws[:100], draws[100:]
+    assert np.all((lead >= cspace.low) & (lead <= cspace.high))
+    assert not cspace.are_valid(lead).all()  # unfiltered draws in big_circle's bounds: some hit the circle or another disk
+    assert cspace.are_valid(rest).all()
+
+
+def test_an_unchecked_lead_without_reuse_is_uniform_in_the_bounds() -> None:
+    draws, _, cspace = _draws(None, 2000, lead=2000)
+    for column in range(draws.shape[1]):  # Kolmogorov-Smirnov against the uniform law on each coordinate's interval
+        law = stats.uniform(cspace.low[column], cspace.high[column] - cspace.low[column])
+        assert stats.kstest(draws[:, column], law.cdf).pvalue > 1e-3
+
+
+def test_an_unchecked_lead_with_reuse_is_mixed_from_the_references() -> None:
+    draws, references, _ = _draws(Reuse(keep=0.5, local=0.0), 200, lead=200)
+    assert 0.1 < _share_kept_from(draws, references) < 0.6
 
 
 def _share_kept_from(draws: np.ndarray, references: np.ndarray) -> float:
