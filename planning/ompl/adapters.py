@@ -45,12 +45,12 @@ REFERENCE_POOL = 2048
 """Most reference configurations a reusing ``FreeSpaceSampler`` keeps (the newest samples after the start and goals)."""
 
 FIRST_BATCH = 32
-"""States in a ``FreeSpaceSampler``'s first batch; each later batch doubles, up to its ``batch``.
+"""States in a ``FreeSpaceSampler``'s first free batch (after its unchecked lead); each later batch doubles, up to its ``batch``.
 
-An open four-disk problem is solved with a few dozen samples in well under
-a millisecond, and drawing (and mixing) 256 would cost a good part of that,
-so batches start small and grow; the largest batches amortise the per-call
-cost on problems that need thousands.
+Problems that outlast the lead may still need few samples, and drawing
+(and mixing) 256 would cost a good part of their solve, so batches start
+small and grow; the largest batches amortise the per-call cost on problems
+that need thousands.
 """
 
 
@@ -303,14 +303,15 @@ class FreeSpaceSampler(ob.StateSampler):
 
     def _refill(self) -> None:
         if self._lead:
-            self._batch, self._lead = self._unfiltered_batch(self._lead), 0
+            self._batch, self._lead = self._unchecked_batch(self._lead), 0
         else:
             self._batch = np.ascontiguousarray(self._free_batch(), dtype=float)
         self._buffers.counts[SAMPLED_STATES] += len(self._batch)
         self._next = 0
 
-    def _mixing(self) -> bool:
-        return self._reuse is not None and len(self._factor_extents) > 1 and len(self._references) > 0
+    def _mix_settings(self) -> Reuse | None:
+        """The reuse settings when draws are mixed from references (several factors, some references), else None."""
+        return self._reuse if self._reuse is not None and len(self._factor_extents) > 1 and len(self._references) else None
 
     def _mixed(self, draws: Array, reuse: Reuse) -> Array:
         return mix_references(
@@ -318,17 +319,20 @@ class FreeSpaceSampler(ob.StateSampler):
             reuse.keep, reuse.local, reuse.scale, reuse.anchor,
         )
 
-    def _unfiltered_batch(self, size: int) -> Array:
+    def _unchecked_batch(self, size: int) -> Array:
+        """The lead: ``size`` draws uniform in the bounds, mixed from the references with ``reuse``; they do not join the pool (some collide)."""
         uniform = uniform_box(seed_from(self._rng), size, self._low, self._high)
-        return self._mixed(uniform, self._reuse) if self._mixing() and self._reuse is not None else uniform
+        reuse = self._mix_settings()
+        return uniform if reuse is None else self._mixed(uniform, reuse)
 
     def _free_batch(self) -> Array:
         size = self._batch_size
         self._batch_size = min(2 * size, self._largest_batch)
-        if self._mixing() and self._reuse is not None:
-            draws = self._free_draws(2 * size)  # one call: the rows to mix, then the spares that replace mixed rows that collide
-            return self._reused(draws[:size], draws[size:], self._reuse)
-        return self._free_draws(size)
+        reuse = self._mix_settings()
+        if reuse is None:
+            return self._free_draws(size)
+        draws = self._free_draws(2 * size)  # one call: the rows to mix, then the spares that replace mixed rows that collide
+        return self._reused(draws[:size], draws[size:], reuse)
 
     def sampleUniform(self, state: ob.State) -> None:  # noqa: N802
         try:
