@@ -186,8 +186,10 @@ class FreeSpaceSampler(ob.StateSampler):
     (``SamplingError``), the shortfall is filled with uniform draws, which the
     planner then checks as usual. The first ``lead`` draws skip the free-space
     filter: uniform in the bounds, mixed from the references like the others
-    (with ``reuse``), and checked by the planner (``options.UNCHECKED_LEAD``
-    says why).
+    (with ``reuse``), and checked by the planner. They cost one or two
+    compiled calls where a free batch costs three and the filtering, about
+    0.15 ms in all the first time inside a solve: on a problem solved
+    within a few dozen samples that is a good part of the solve.
 
     With ``reuse`` (for C-spaces of several factors, such as one plane per
     disk) each draw starts from a reference configuration: the start or a goal
@@ -227,7 +229,7 @@ class FreeSpaceSampler(ob.StateSampler):
         Most states drawn per ``sample_free`` call: the first call draws
         ``FIRST_BATCH`` (or ``batch`` if smaller) and each later one twice as many.
     lead
-        Unchecked draws handed out before the first free batch.
+        Unchecked draws handed out before the first free batch, in batches of at most ``batch``.
     """
 
     def __init__(
@@ -303,7 +305,8 @@ class FreeSpaceSampler(ob.StateSampler):
 
     def _refill(self) -> None:
         if self._lead:
-            self._batch, self._lead = self._unchecked_batch(self._lead), 0
+            size = min(self._lead, self._largest_batch)
+            self._batch, self._lead = self._unchecked_batch(size), self._lead - size
         else:
             self._batch = np.ascontiguousarray(self._free_batch(), dtype=float)
         self._buffers.counts[SAMPLED_STATES] += len(self._batch)

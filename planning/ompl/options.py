@@ -17,20 +17,8 @@ Sampler = Literal["uniform", "free", "reuse"]
 SAMPLERS: tuple[Sampler, ...] = ("uniform", "free", "reuse")
 StateChecker = Literal["compiled", "fcl"]
 
-UNCHECKED_LEAD = 32
-"""Draws the ``"free"`` and ``"reuse"`` samplers hand out before their first free batch, unchecked (``PlanOptions.unchecked_lead``).
-
-These draws skip the free-space filter: uniform in the bounds (then mixed
-from the start and goals, for ``"reuse"``), one or two compiled calls, and
-the planner checks them itself, as it would OMPL's own samples. An open
-four-disk problem is solved within a few dozen samples, where the first
-free batch cost about 0.15 ms inside the solve (three compiled calls, each
-slow the first time). Chosen on the families' tuning seeds (README,
-planner defaults, stage 5).
-"""
-
 MAX_UNCHECKED_LEAD = 1_000_000
-"""Largest ``unchecked_lead`` accepted: the lead is drawn in one array of that many states."""
+"""Largest ``unchecked_lead`` accepted (the lead is drawn batch by batch, like free draws)."""
 
 
 @dataclass(frozen=True)
@@ -106,8 +94,11 @@ class PlanOptions:
         setting (``PlannerSpec.reuse``).
     unchecked_lead
         The ``"free"`` and ``"reuse"`` samplers' first this many draws skip
-        the free-space filter (``UNCHECKED_LEAD``); the planner checks them
-        itself. 0 makes every draw free.
+        the free-space filter: drawn uniformly in the bounds (and mixed from
+        the start and goals, for ``"reuse"``) in one or two compiled calls,
+        they cost a fraction of a free batch, and the planner checks them
+        itself. 0: every draw is free. None: the planner's own setting
+        (``PlannerSpec.unchecked_lead``).
     allow_approximate
         Return OMPL's approximate solutions (paths that end short of the goal) with ``exact=False``.
     record_graph
@@ -134,7 +125,7 @@ class PlanOptions:
     reuse_local: float | None = None
     reuse_scale: float | None = None
     reuse_anchor: float | None = None
-    unchecked_lead: int = UNCHECKED_LEAD
+    unchecked_lead: int | None = None
     allow_approximate: bool = False
     record_graph: bool = False
     progress_interval: float = 0.05
@@ -154,9 +145,10 @@ class PlanOptions:
                 raise InputError(f"{flag}: expected True or False, got {getattr(self, flag)!r}")
         if self.iterations is not None and (isinstance(self.iterations, bool) or not isinstance(self.iterations, int) or self.iterations < 1):
             raise InputError(f"iterations: expected a positive whole number of collision checks, got {self.iterations!r}")
-        integer(self.unchecked_lead, "unchecked_lead", minimum=0, expected=f"a whole number of draws in [0, {MAX_UNCHECKED_LEAD:,}]")
-        if self.unchecked_lead > MAX_UNCHECKED_LEAD:
-            raise InputError(f"unchecked_lead: expected a whole number of draws in [0, {MAX_UNCHECKED_LEAD:,}], got {self.unchecked_lead!r}")
+        if self.unchecked_lead is not None:
+            expected = f"a whole number of draws in [0, {MAX_UNCHECKED_LEAD:,}]"
+            if integer(self.unchecked_lead, "unchecked_lead", minimum=0, expected=expected) > MAX_UNCHECKED_LEAD:
+                raise InputError(f"unchecked_lead: expected {expected}, got {self.unchecked_lead!r}")
         Reuse().overridden(self)  # each reuse_* given is checked as Reuse checks it
         if self.sampler is not None and self.sampler not in SAMPLERS:
             raise InputError(f"sampler: expected one of {', '.join(SAMPLERS)}, got {self.sampler!r}")

@@ -80,6 +80,10 @@ class PlannerSpec:
         Other parameter defaults motionlab sets, as (name, value) pairs.
     reuse
         The planner's own settings of the ``"reuse"`` sampler (``PlanOptions.reuse_*`` override them).
+    unchecked_lead
+        Draws of the ``"free"`` and ``"reuse"`` samplers handed out before
+        the first free batch, unchecked (``PlanOptions.unchecked_lead``
+        overrides it).
     resumable
         A second ``solve`` call continues from what the first one built (its
         start states, tree or roadmap), so ``solve`` may run the planner's
@@ -99,6 +103,7 @@ class PlannerSpec:
     range_fraction: float | None = None
     defaults: tuple[tuple[str, ParamValue], ...] = ()
     reuse: Reuse = Reuse()
+    unchecked_lead: int = 0
     resumable: bool = False
     factory: PlannerFactory | None = None
 
@@ -124,7 +129,7 @@ class PlannerSpec:
 _BUILT_IN = (
     PlannerSpec("prm", "PRM", False, "reuse", "Kavraki et al. 1996", roadmap_phases=True, resumable=True),
     PlannerSpec("rrt", "RRT", False, "reuse", "LaValle 1998", reuse=Reuse(anchor=0.3), resumable=True),  # README: planner defaults, stage 4
-    PlannerSpec("rrtconnect", "RRTConnect", False, "reuse", "Kuffner & LaValle 2000", resumable=True),
+    PlannerSpec("rrtconnect", "RRTConnect", False, "reuse", "Kuffner & LaValle 2000", unchecked_lead=32, resumable=True),  # README: stage 5
     PlannerSpec("prmstar", "PRMstar", True, "reuse", "Karaman & Frazzoli 2011", roadmap_phases=True, resumable=True),
     PlannerSpec("lazyprmstar", "LazyPRMstar", True, "reuse", "Bohlin & Kavraki 2000; Karaman & Frazzoli 2011", resumable=True),
 )

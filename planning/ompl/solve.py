@@ -136,7 +136,7 @@ class _Setup:
         """Called after every sample our sampler hands OMPL (see ``progress``)."""
         self.sampler = spec.sampler if options.sampler is None else options.sampler
         self.reuse = spec.reuse.overridden(options) if self.sampler == "reuse" else None
-        self.unchecked_lead = options.unchecked_lead
+        self.unchecked_lead = spec.unchecked_lead if options.unchecked_lead is None else options.unchecked_lead
         if self.sampler != "uniform":
             self._sampler_rng = np.random.default_rng(seed)
             self.space.space.setStateSamplerAllocator(ob.StateSamplerAllocator(self._allocate_sampler))

@@ -6,7 +6,6 @@ import pytest
 
 from motionlab import PlanOptions, plan
 from motionlab.geometry.errors import InputError
-from motionlab.planning.ompl.options import UNCHECKED_LEAD
 from motionlab.planning.ompl.planner_params import check_params, parse_assignment
 from motionlab.scenarios.benchmark.runs import parse_config
 from motionlab.scenarios.disks.builtin import builtin_scenario
@@ -69,7 +68,7 @@ def test_bench_configs_carry_parameters_and_the_sampler_in_their_name() -> None:
 
 def test_bench_configs_set_the_unchecked_lead_as_a_whole_number() -> None:
     assert parse_config("rrtconnect[lead=0]").options().unchecked_lead == 0
-    assert parse_config("rrtconnect").options().unchecked_lead == UNCHECKED_LEAD
+    assert parse_config("rrtconnect").options().unchecked_lead is None  # the planner's own (PlannerSpec.unchecked_lead)
     for text in ("1.5", "many"):
         with pytest.raises(InputError, match=f"lead: expected a whole number, got '{text}'"):
             parse_config(f"rrtconnect[lead={text}]")

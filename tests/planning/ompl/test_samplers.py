@@ -16,6 +16,7 @@ from motionlab.planning.cspace.protocol import full_cspace
 from motionlab.planning.ompl import ob
 from motionlab.planning.ompl.adapters import FreeSpaceSampler
 from motionlab.planning.ompl.options import Reuse
+from motionlab.planning.ompl.planners import planner_spec
 from motionlab.planning.ompl.compiled_checks import SAMPLED_STATES, CheckBuffers
 from motionlab.planning.ompl.spaces import OmplSpace
 from motionlab.planning.ompl.state_memory import StateMemory
@@ -140,3 +141,11 @@ def test_every_sampler_plans_a_verified_path(sampler: str) -> None:
     result = plan(builtin_scenario("narrow_passage"), "rrtconnect", 20.0, options=PlanOptions(sampler=sampler))
     assert result.solved and result.verified
     assert (result.sampled_states > 0) == (sampler != "uniform")
+
+
+def test_a_planner_fed_only_unchecked_draws_still_returns_a_verified_path() -> None:
+    # rrtconnect's own lead is 32 draws; here every draw of a 2 s plan is unchecked, and the planner's checks must keep it collision-free
+    assert planner_spec("rrtconnect").unchecked_lead == 32 and planner_spec("prm").unchecked_lead == 0
+    result = plan(builtin_scenario("narrow_passage"), "rrtconnect", 20.0, options=PlanOptions(unchecked_lead=1_000_000))
+    assert result.solved and result.verified
+    assert 0 < result.sampled_states < 1_000_000  # the lead never ran out: no draw was free
