@@ -69,7 +69,8 @@ def test_any_ompl_geometric_planner_class_resolves_and_solves(name: str) -> None
     spec = planner_spec(name)
     assert spec.ompl_name == name
     scenario = builtin_scenario("empty")
-    result = plan(scenario, name, 10.0, options=PlanOptions(stop_at_first_solution=True))
+    # a cap, not a timing: FMT* alone spends about 4 s in its own tree expansion here, and a loaded machine doubles that
+    result = plan(scenario, name, 30.0, options=PlanOptions(stop_at_first_solution=True))
     assert result.solved and result.verified
     verify_with_fcl(scenario, result.path)
 
