@@ -180,7 +180,7 @@ class _Setup:
         return state
 
     def _free_space_sampler(self, state_space: ob.StateSpace, rng: np.random.Generator, lead: int) -> FreeSpaceSampler:
-        """A free-space sampler on ``state_space`` drawing from ``rng``, ``lead`` plain uniform draws first."""
+        """A free-space sampler on ``state_space`` drawing from ``rng``, its first ``lead`` draws unchecked."""
         references = np.concatenate([self.start[None, :], self.goals])
         return FreeSpaceSampler(
             state_space, self.cspace, self.memory, rng, self.checks.buffers, self.stopper, references, self.reuse, self.sample_observers,

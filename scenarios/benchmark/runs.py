@@ -108,10 +108,10 @@ class PlannerConfig:
                     raise InputError(f"stop: expected {STOP_AT_FIRST!r} (end at the first solution), got {text!r}")
                 values[field] = True
                 continue
+            parse, kind = (int, "a whole number") if field == "unchecked_lead" else (float, "a number")
             try:
-                values[field] = int(text) if field == "unchecked_lead" else float(text)
+                values[field] = parse(text)
             except ValueError:
-                kind = "a whole number" if field == "unchecked_lead" else "a number"
                 raise InputError(f"{key}: expected {kind}, got {text!r}") from None
         return PlanOptions(**values)  # type: ignore[arg-type]
 
