@@ -10,7 +10,8 @@ mistyped field (``"solved": "false"``) is skipped with a warning naming
 gets its line end first, so new rows start on their own line.
 ``results.csv`` holds the readable rows' scalar fields; it is rewritten
 atomically (temporary file plus ``os.replace``) when the store opens and
-appended to with each record.
+appended to with each record. A Ctrl-C that arrives between a record's two
+writes is held until both are done, so the files never disagree.
 
 The store assumes one writer per directory (``directory_lock``).
 """
@@ -22,8 +23,11 @@ import io
 import json
 import logging
 import os
+import signal
 import tempfile
-from collections.abc import Iterable
+import threading
+from collections.abc import Iterable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 from motionlab.geometry.errors import InputError
@@ -117,6 +121,27 @@ def _append(path: Path, text: str) -> None:
         os.close(fd)
 
 
+@contextmanager
+def _ctrl_c_held() -> Iterator[None]:
+    """Hold a SIGINT that arrives inside the block, then deliver it to the handler that was in place.
+
+    Only the main thread gets ``KeyboardInterrupt`` and may set handlers, so
+    elsewhere (and under a handler not set from Python) the block runs as is.
+    """
+    previous = signal.getsignal(signal.SIGINT)
+    if threading.current_thread() is not threading.main_thread() or previous is None:
+        yield
+        return
+    held: list[int] = []
+    signal.signal(signal.SIGINT, lambda signum, _frame: held.append(signum))
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+        if held:
+            signal.raise_signal(signal.SIGINT)
+
+
 class ResultStore:
     """The result files of one output directory.
 
@@ -140,7 +165,8 @@ class ResultStore:
         _atomic_write(self.csv_path, _csv_text(self.records.values(), header=True))
 
     def append(self, record: RunRecord) -> None:
-        """Append one finished run to both files (one ``write`` call per file)."""
-        _append(self.jsonl_path, _json_line(record))
-        _append(self.csv_path, _csv_text([record], header=False))
-        self.records[record.key] = record
+        """Append one finished run to both files (one ``write`` call per file, Ctrl-C held in between)."""
+        with _ctrl_c_held():
+            _append(self.jsonl_path, _json_line(record))
+            _append(self.csv_path, _csv_text([record], header=False))
+            self.records[record.key] = record

@@ -6,11 +6,13 @@ import csv
 import json
 import logging
 import math
+import signal
 from dataclasses import replace
 from pathlib import Path
 
 import pytest
 
+from motionlab.scenarios.benchmark import store as store_module
 from motionlab.scenarios.benchmark.store import ResultStore, read_records
 from motionlab.scenarios.benchmark.record import SCALAR_FIELDS, RunRecord
 
@@ -121,3 +123,22 @@ def test_duplicate_keys_keep_the_first_row(tmp_path: Path) -> None:
     store.append(_record("a", True))
     store.append(replace(_record("a", False)))
     assert read_records(tmp_path / "results.jsonl")["a"].solved
+
+
+def test_ctrl_c_between_the_two_writes_waits_until_both_rows_are_written(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    store = ResultStore(tmp_path)
+    real_append = store_module._append
+
+    def append_then_ctrl_c(path: Path, text: str) -> None:  # the key press lands right after the jsonl write
+        real_append(path, text)
+        if path.name == "results.jsonl":
+            signal.raise_signal(signal.SIGINT)
+
+    monkeypatch.setattr(store_module, "_append", append_then_ctrl_c)
+    with pytest.raises(KeyboardInterrupt):
+        store.append(_record("a", True))
+    assert list(store.records) == ["a"]
+    with open(tmp_path / "results.csv", newline="") as handle:
+        assert [row["key"] for row in csv.DictReader(handle)] == ["a"]
+    assert list(read_records(tmp_path / "results.jsonl")) == ["a"]
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
