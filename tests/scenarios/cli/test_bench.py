@@ -67,8 +67,10 @@ def test_interrupted_benchmark_keeps_complete_rows_and_resumes(tmp_path: Path, s
     assert text.endswith("\n")
     survivors = {row["key"]: row for row in map(json.loads, text.splitlines())}
     assert 2 <= len(survivors) < 6
-    csv_rows = (tmp_path / "results.csv").read_text().splitlines()[1:]
-    assert len(csv_rows) >= len(survivors)
+    csv_keys = {line.split(",")[0] for line in (tmp_path / "results.csv").read_text().splitlines()[1:]}
+    assert csv_keys <= set(survivors)
+    # kill -9 can land between a run's two writes and cut its CSV row; a Ctrl-C there waits for both
+    assert len(csv_keys) >= len(survivors) - (1 if sig == signal.SIGKILL else 0)
 
     second = subprocess.run([sys.executable, *BENCH, "--out", str(tmp_path)], capture_output=True, text=True, timeout=120)
     assert second.returncode == 0, second.stderr
