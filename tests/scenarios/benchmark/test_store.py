@@ -127,7 +127,7 @@ def test_duplicate_keys_keep_the_first_row(tmp_path: Path) -> None:
 
 def test_ctrl_c_between_the_two_writes_waits_until_both_rows_are_written(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     store = ResultStore(tmp_path)
-    real_append = store_module._append
+    real_append, handler = store_module._append, signal.getsignal(signal.SIGINT)
 
     def append_then_ctrl_c(path: Path, text: str) -> None:  # the key press lands right after the jsonl write
         real_append(path, text)
@@ -141,4 +141,4 @@ def test_ctrl_c_between_the_two_writes_waits_until_both_rows_are_written(tmp_pat
     with open(tmp_path / "results.csv", newline="") as handle:
         assert [row["key"] for row in csv.DictReader(handle)] == ["a"]
     assert list(read_records(tmp_path / "results.jsonl")) == ["a"]
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    assert signal.getsignal(signal.SIGINT) is handler  # put back
