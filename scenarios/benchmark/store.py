@@ -11,7 +11,8 @@ gets its line end first, so new rows start on their own line.
 ``results.csv`` holds the readable rows' scalar fields; it is rewritten
 atomically (temporary file plus ``os.replace``) when the store opens and
 appended to with each record. A Ctrl-C that arrives between a record's two
-writes is held until both are done, so the files never disagree.
+writes is held until both are done, so it never leaves the files disagreeing
+(a SIGKILL there can cut the CSV's last row; the next open rewrites it).
 
 The store assumes one writer per directory (``directory_lock``).
 """
