@@ -195,7 +195,7 @@ class FreeSpaceSampler(ob.StateSampler):
     disk) each draw starts from a reference configuration: the start or a goal
     (with probability ``reuse.anchor``), else any of the start, the goals and
     the earlier samples. Each factor keeps the reference's coordinates with
-    probability ``reuse.keep`` (at least one factor changes); otherwise, with probability ``reuse.local``,
+    probability ``reuse.keep_for(factors)`` (at least one factor changes); otherwise, with probability ``reuse.local``,
     it moves to a Gaussian neighbour of them (standard deviation
     ``reuse.scale`` times the factor's extent), and else it takes a uniform
     free draw. Draws that are no longer free are replaced by uniform free
@@ -319,7 +319,7 @@ class FreeSpaceSampler(ob.StateSampler):
     def _mixed(self, draws: Array, reuse: Reuse) -> Array:
         return mix_references(
             seed_from(self._rng), self._references, self._fixed_references, draws, self._factor_columns, self._factor_extents, self._low, self._high,
-            reuse.keep, reuse.local, reuse.scale, reuse.anchor,
+            reuse.keep_for(len(self._factor_extents)), reuse.local, reuse.scale, reuse.anchor,
         )
 
     def _unchecked_batch(self, size: int) -> Array:

@@ -19,6 +19,8 @@ StateChecker = Literal["compiled", "fcl"]
 
 MAX_UNCHECKED_LEAD = 1_000_000
 """Largest ``unchecked_lead`` accepted (the lead is drawn batch by batch, like free draws)."""
+MOVED_FACTORS = 2.0
+"""Factors (disks) a reuse draw changes on average when ``Reuse.keep`` is not given, with at least half kept."""
 
 
 @dataclass(frozen=True)
@@ -29,6 +31,8 @@ class Reuse:
     ----------
     keep
         Chance that a factor keeps the reference's coordinates, in [0, 1).
+        None: ``keep_for`` the number of factors, so that a draw changes
+        ``MOVED_FACTORS`` of them on average and keeps at least half.
     local
         Chance that a factor not kept moves to a Gaussian neighbour of the
         reference instead of a uniform free draw, in [0, 1].
@@ -46,7 +50,7 @@ class Reuse:
         Naming the field (as ``reuse_<field>``, the ``PlanOptions`` name) that is out of range.
     """
 
-    keep: float = 0.5
+    keep: float | None = None
     local: float = 0.5
     scale: float = 0.1
     anchor: float = 0.0
@@ -54,10 +58,25 @@ class Reuse:
     def __post_init__(self) -> None:
         for field, high, closed in (("keep", 1.0, False), ("local", 1.0, True), ("anchor", 1.0, True)):
             value = getattr(self, field)
+            if field == "keep" and value is None:
+                continue
             inside = isinstance(value, (int, float)) and not isinstance(value, bool) and 0.0 <= value and (value <= high if closed else value < high)
             if not inside:
                 raise InputError(f"reuse_{field}: expected a number in [0, {high:g}{']' if closed else ')'}, got {value!r}")
         positive_float(self.scale, "reuse_scale")
+
+    def keep_for(self, factors: int) -> float:
+        """The chance a factor is kept in a configuration of ``factors`` factors: ``keep``, else max(1/2, 1 - ``MOVED_FACTORS``/factors).
+
+        Half the factors suit four disks (tuned there, README "planner
+        defaults"); with more disks that would move more of them at once, and
+        an edge that moves more disks collides more often.
+        """
+        if isinstance(factors, bool) or not isinstance(factors, int) or factors < 1:
+            raise InputError(f"factors: expected a positive whole number of factors, got {factors!r}")
+        if self.keep is not None:
+            return self.keep
+        return max(0.5, 1.0 - MOVED_FACTORS / factors)
 
     def overridden(self, options: PlanOptions) -> Reuse:
         """These settings with every ``options.reuse_<field>`` that is not None in its place."""
@@ -91,7 +110,8 @@ class PlanOptions:
         that move's standard deviation as a fraction of the factor's extent,
         > 0; and the chance that the reference is the start or a goal rather
         than any earlier sample, in [0, 1]. None (each): the planner's own
-        setting (``PlannerSpec.reuse``).
+        setting (``PlannerSpec.reuse``); the built-in planners keep each
+        factor with chance max(1/2, 1 - 2/factors) (``Reuse.keep_for``).
     unchecked_lead
         The ``"free"`` and ``"reuse"`` samplers' first this many draws skip
         the free-space filter: drawn uniformly in the bounds (and mixed from

@@ -21,8 +21,10 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
+from motionlab.geometry.budget import require_affordable
+from motionlab.geometry.errors import InputError
 from motionlab.scenarios.benchmark.api import run_specs
-from motionlab.scenarios.benchmark.runs import FIRST_SEED, PlannerConfig, RunSpec, parse_config
+from motionlab.scenarios.benchmark.runs import FIRST_SEED, PlannerConfig, RunSpec, parse_config, sweep_cost, validate_sweep
 from motionlab.scenarios.benchmark.stats import ConfigSummary
 from motionlab.scenarios.disks.families import EVALUATION_SEEDS, FAMILIES, TUNING_SEEDS, family_scenario
 from motionlab.scenarios.problems.json_format import scenario_to_json
@@ -71,10 +73,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--time", type=float, default=5.0, help="budget per run (s)")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--out", type=Path, default=Path("out/families"))
+    parser.add_argument("--force", action="store_true", help="run a sweep estimated at over an hour of one core")
     args = parser.parse_args(argv)
-    seeds = list(SEED_RANGES[args.seeds])[: args.first]
-    configs = [parse_config(name) for name in args.planners]
-    specs = family_runs(args.families, seeds, configs, args.disks, args.time)
+    for flag, value in (("--first", args.first), ("--jobs", args.jobs)):
+        if value is not None and value < 1:
+            parser.error(f"{flag}: expected a positive whole number, got {value}")
+    try:  # bad configs, budgets, disk counts and unplaceable seeds are refused before any run starts
+        seeds = list(SEED_RANGES[args.seeds])[: args.first]
+        validate_sweep(len(seeds), args.time)
+        configs = [parse_config(name) for name in args.planners]
+        what = f"{len(seeds)} seeds x {len(args.families)} families x {len(configs)} planners"
+        require_affordable([sweep_cost(len(seeds) * len(args.families) * len(configs), args.time, what)], args.force)
+        specs = family_runs(args.families, seeds, configs, args.disks, args.time)
+    except InputError as error:
+        parser.error(str(error))
     args.out.mkdir(parents=True, exist_ok=True)
     command = "python -m motionlab.scenarios.disks.bench_families " + " ".join(argv if argv is not None else sys.argv[1:])
     infeasible = frozenset(f for f in args.families if FAMILIES[f].infeasible)

@@ -31,6 +31,11 @@ problem with the same seed (they are drawn valid against both obstacle sets).
 It is infeasible by construction: every passage between the two halves is
 narrower than the smallest disk, so no disk can cross at all.
 
+How many disks fit: the corridor and open families place up to ``MAX_DISKS``.
+Around the circle the wall bands are short, so it places 6 disks for every
+seed tried, 8 for about half the seeds, and 10 for none; a seed that cannot be
+placed is an ``InputError`` naming the scenario.
+
 Seed ranges
 -----------
 Defaults are tuned on ``TUNING_SEEDS`` only. Results are reported on
@@ -220,4 +225,7 @@ def family_scenario(family: str, seed: int, disks: int = 4) -> Scenario:
             start=_quarter_turns(starts, turns).reshape(-1),
             goal=_quarter_turns(goals, turns).reshape(-1),
         )
-    raise InputError(f"seed: could not place {disks} disks for {family_name(family, seed, disks)} in {PROBLEM_ATTEMPTS} attempts")
+    raise InputError(
+        f"scenario: could not place {disks} disks for {family_name(family, seed, disks)} in {PROBLEM_ATTEMPTS} attempts; "
+        "try another seed or fewer disks"
+    )

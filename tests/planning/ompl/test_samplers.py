@@ -11,7 +11,7 @@ import pytest
 from scipy import stats
 
 from motionlab import PlanOptions, plan
-from motionlab.geometry.errors import SamplingError
+from motionlab.geometry.errors import InputError, SamplingError
 from motionlab.planning.cspace.protocol import full_cspace
 from motionlab.planning.ompl import ob
 from motionlab.planning.ompl.adapters import FreeSpaceSampler
@@ -22,11 +22,13 @@ from motionlab.planning.ompl.spaces import OmplSpace
 from motionlab.planning.ompl.state_memory import StateMemory
 from motionlab.planning.ompl.termination import Stopper
 from motionlab.scenarios.disks.builtin import builtin_scenario
+from motionlab.scenarios.disks.families import family_scenario, parse_family_name
 from motionlab.scenarios.problems.robot_kinds import cspace_for
 
 
-def _draws(reuse: Reuse | None, count: int, seed: int = 0, lead: int = 0) -> tuple[np.ndarray, np.ndarray, object]:
-    scenario = builtin_scenario("big_circle")
+def _draws(reuse: Reuse | None, count: int, seed: int = 0, lead: int = 0, scenario_name: str = "big_circle") -> tuple[np.ndarray, np.ndarray, object]:
+    family = parse_family_name(scenario_name)
+    scenario = family_scenario(*family) if family else builtin_scenario(scenario_name)
     cspace = cspace_for(scenario)
     space = OmplSpace(cspace.topology)
     memory = StateMemory.for_space(space)
@@ -68,6 +70,23 @@ def test_an_unchecked_lead_without_reuse_is_uniform_in_the_bounds() -> None:
 def test_an_unchecked_lead_with_reuse_is_mixed_from_the_references() -> None:
     draws, references, _ = _draws(Reuse(keep=0.5, local=0.0), 200, lead=200)
     assert 0.1 < _share_kept_from(draws, references) < 0.6
+
+
+@pytest.mark.parametrize(("scenario_name", "disks"), [("big_circle", 4), ("crossing-open:6@0", 6), ("crossing-open:8@0", 8)])
+def test_by_default_a_draw_changes_two_disks_on_average_and_keeps_at_least_half(scenario_name: str, disks: int) -> None:
+    # Unchecked lead draws are mixed from the start and goal only and never filtered, so with no local moves a disk
+    # sits where a reference has it exactly when it was kept: chance p each, one disk redrawn when all were kept.
+    draws, references, _ = _draws(Reuse(local=0.0), 2000, lead=2000, scenario_name=scenario_name)
+    assert draws.shape[1] == 2 * disks
+    keep = max(0.5, 1.0 - 2.0 / disks)
+    assert abs(_share_kept_from(draws, references) - (keep - keep**disks / disks)) < 0.02
+
+
+def test_keep_for_is_the_given_keep_or_the_rule_for_that_many_factors() -> None:
+    assert [Reuse().keep_for(factors) for factors in (1, 2, 4, 6, 8, 12)] == pytest.approx([0.5, 0.5, 0.5, 2 / 3, 0.75, 5 / 6])
+    assert Reuse(keep=0.25).keep_for(8) == 0.25
+    with pytest.raises(InputError, match="factors: expected a positive whole number"):
+        Reuse().keep_for(0)
 
 
 def _share_kept_from(draws: np.ndarray, references: np.ndarray) -> float:

@@ -162,6 +162,37 @@ def test_bad_family_arguments_are_refused_by_name(call, message: str) -> None:
         call()
 
 
+def test_a_seed_whose_disks_do_not_fit_is_refused_naming_the_scenario() -> None:
+    # ten disks never fit the short wall bands beside the circle (module notes); they fit without it
+    with pytest.raises(InputError, match=r"scenario: could not place 10 disks for crossing-circle:10@0 .*fewer disks"):
+        family_scenario("crossing-circle", 0, 10)
+    assert len(family_scenario("crossing-corridor", 0, 10).start) == 20
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["--first", "0"], "--first: expected a positive whole number, got 0"),
+        (["--jobs", "0"], "--jobs: expected a positive whole number, got 0"),
+        (["--time", "-1"], "--time: expected a positive time budget in seconds"),
+        (["--time", "nan"], "--time: expected a positive time budget in seconds"),
+        (["--planners", "rrt[range=-1]"], "range"),
+        (["--disks", "13"], "disks: expected at most 12"),
+        (["--families", "crossing-circle", "--disks", "10", "--first", "1"], "could not place 10 disks for crossing-circle:10@0"),
+        (["--time", "60"], "pass --force to run it anyway"),
+    ],
+)
+def test_bench_families_refuses_bad_arguments_before_any_run(tmp_path, capsys, argv: list[str], message: str) -> None:
+    from motionlab.scenarios.disks import bench_families
+
+    out = tmp_path / "families"
+    with pytest.raises(SystemExit) as exit_info:
+        bench_families.main([*argv, "--out", str(out)])
+    assert exit_info.value.code == 2
+    assert message in capsys.readouterr().err
+    assert not out.exists()
+
+
 def test_bench_families_runs_the_chosen_seeds_and_reports_per_family(tmp_path, capsys) -> None:
     from motionlab.scenarios.disks import bench_families
     from motionlab.scenarios.benchmark.store import ResultStore
