@@ -176,9 +176,9 @@ def test_a_seed_whose_disks_do_not_fit_is_refused_naming_the_scenario() -> None:
         (["--jobs", "0"], "--jobs: expected a positive whole number, got 0"),
         (["--time", "-1"], "--time: expected a positive time budget in seconds"),
         (["--time", "nan"], "--time: expected a positive time budget in seconds"),
-        (["--planners", "rrt[range=-1]"], "range"),
-        (["--disks", "13"], "disks: expected at most 12"),
-        (["--families", "crossing-circle", "--disks", "10", "--first", "1"], "could not place 10 disks for crossing-circle:10@0"),
+        (["--planners", "rrt[range=-1]"], "param range: expected a number"),
+        (["--disks", "13", "--first", "1"], "disks: expected at most 12"),
+        (["--families", "crossing-circle", "--disks", "10", "--first", "1"], "could not place 10 disks for crossing-circle:10@1000"),
         (["--time", "60"], "pass --force to run it anyway"),
     ],
 )
