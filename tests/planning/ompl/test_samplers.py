@@ -83,7 +83,8 @@ def test_by_default_a_draw_changes_two_disks_on_average_and_keeps_at_least_half(
 
 
 def test_keep_for_is_the_given_keep_or_the_rule_for_that_many_factors() -> None:
-    assert [Reuse().keep_for(factors) for factors in (1, 2, 4, 6, 8, 12)] == pytest.approx([0.5, 0.5, 0.5, 2 / 3, 0.75, 5 / 6])
+    assert [Reuse().keep_for(factors) for factors in (1, 2, 3, 4)] == [0.5] * 4  # exactly: the draws stages 1-7 tuned
+    assert [Reuse().keep_for(factors) for factors in (6, 8, 12)] == pytest.approx([2 / 3, 0.75, 5 / 6])
     assert Reuse(keep=0.25).keep_for(8) == 0.25
     with pytest.raises(InputError, match="factors: expected a positive whole number"):
         Reuse().keep_for(0)
