@@ -72,8 +72,7 @@ class Reuse:
         defaults"); with more disks that would move more of them at once, and
         an edge that moves more disks collides more often.
         """
-        if isinstance(factors, bool) or not isinstance(factors, int) or factors < 1:
-            raise InputError(f"factors: expected a positive whole number of factors, got {factors!r}")
+        integer(factors, "factors", 1, "a positive whole number of factors")
         if self.keep is not None:
             return self.keep
         return max(0.5, 1.0 - MOVED_FACTORS / factors)

@@ -23,7 +23,9 @@ from pathlib import Path
 
 from motionlab.geometry.budget import require_affordable
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import integer
 from motionlab.scenarios.benchmark.api import run_specs
+from motionlab.scenarios.benchmark.executors import validate_jobs
 from motionlab.scenarios.benchmark.runs import FIRST_SEED, PlannerConfig, RunSpec, parse_config, sweep_cost, validate_sweep
 from motionlab.scenarios.benchmark.stats import ConfigSummary
 from motionlab.scenarios.disks.families import EVALUATION_SEEDS, FAMILIES, TUNING_SEEDS, family_scenario
@@ -75,10 +77,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=Path("out/families"))
     parser.add_argument("--force", action="store_true", help="run a sweep estimated at over an hour of one core")
     args = parser.parse_args(argv)
-    for flag, value in (("--first", args.first), ("--jobs", args.jobs)):
-        if value is not None and value < 1:
-            parser.error(f"{flag}: expected a positive whole number, got {value}")
     try:  # bad configs, budgets, disk counts and unplaceable seeds are refused before any run starts
+        if args.first is not None:
+            integer(args.first, "--first", 1, "a positive whole number of seeds")
+        validate_jobs(args.jobs)
         seeds = list(SEED_RANGES[args.seeds])[: args.first]
         validate_sweep(len(seeds), args.time)
         configs = [parse_config(name) for name in args.planners]

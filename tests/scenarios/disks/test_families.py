@@ -172,8 +172,8 @@ def test_a_seed_whose_disks_do_not_fit_is_refused_naming_the_scenario() -> None:
 @pytest.mark.parametrize(
     ("argv", "message"),
     [
-        (["--first", "0"], "--first: expected a positive whole number, got 0"),
-        (["--jobs", "0"], "--jobs: expected a positive whole number, got 0"),
+        (["--first", "0"], "--first: expected a positive whole number of seeds, got 0"),
+        (["--jobs", "0"], "--jobs: expected a positive number of worker processes, got 0"),
         (["--time", "-1"], "--time: expected a positive time budget in seconds"),
         (["--time", "nan"], "--time: expected a positive time budget in seconds"),
         (["--planners", "rrt[range=-1]"], "param range: expected a number"),
