@@ -33,7 +33,10 @@ from motionlab.scenarios.problems.json_format import scenario_to_json
 
 SEED_RANGES = {"tuning": TUNING_SEEDS, "evaluation": EVALUATION_SEEDS}
 PEER_PREFIX = "klampt:"
-DEFAULT_FAMILIES = ("crossing-corridor", "crossing-circle", "crossing-open", "crossing-corridor-infeasible", "crossing-circle-infeasible")
+DEFAULT_FAMILIES = (
+    "crossing-corridor", "crossing-circle", "crossing-doors", "crossing-open",
+    "crossing-corridor-infeasible", "crossing-circle-infeasible", "crossing-doors-infeasible",
+)
 DEFAULT_PLANNERS = ("prm", "rrt", "rrtconnect", "prmstar", "lazyprmstar")
 
 

@@ -21,9 +21,13 @@ family                          obstacles
                                 in [1.1 d1, d1 + d2) (d1 >= d2 the two largest diameters, so
                                 those two cannot pass side by side) and its length in [0.15, 0.5]
 ``crossing-circle``             a central disk leaving gaps along the walls of 1.05 to 1.5 d1
+``crossing-doors``              a wall across the middle, its thickness in [0.05, 0.15], with two
+                                doors, each of width in [1.05 d1, 1.25 d1], centred in [0.15, 0.35]
+                                and in [0.65, 0.85] along it
 ``crossing-open``               none
 ``crossing-corridor-infeasible`` the corridor narrowed below the smallest diameter
 ``crossing-circle-infeasible``  the circle grown until every gap is below the smallest diameter
+``crossing-doors-infeasible``   both doors narrowed below the smallest diameter
 ==============================  ============================================================
 
 An infeasible twin has exactly the radii, starts and goals of the feasible
@@ -39,7 +43,9 @@ placed is an ``InputError`` naming the scenario.
 Seed ranges
 -----------
 Defaults are tuned on ``TUNING_SEEDS`` only. Results are reported on
-``EVALUATION_SEEDS``, which nothing is tuned against.
+``EVALUATION_SEEDS``, which nothing is tuned against. ``crossing-doors`` was
+added after every default was chosen, as a held-out check: nothing has been
+tuned on any of its seeds.
 """
 
 from __future__ import annotations
@@ -88,9 +94,11 @@ class Family:
 FAMILIES: dict[str, Family] = {
     "crossing-corridor": Family("corridor", False),
     "crossing-circle": Family("circle", False),
+    "crossing-doors": Family("doors", False),
     "crossing-open": Family("open", False),
     "crossing-corridor-infeasible": Family("corridor", True),
     "crossing-circle-infeasible": Family("circle", True),
+    "crossing-doors-infeasible": Family("doors", True),
 }
 """Family name -> layout."""
 
@@ -161,6 +169,19 @@ def _layout(layout: str, rng: np.random.Generator, diameters: Array) -> _Layout:
         too_narrow = rng.uniform(0.6, 0.95) * smallest
         circle = ("circle",)
         return _Layout((Disk(0.5 - wide_enough, Pose2(0.5, 0.5)),), (Disk(0.5 - too_narrow, Pose2(0.5, 0.5)),), circle, 0.5)
+    if layout == "doors":
+        thickness = rng.uniform(0.05, 0.15)
+        centres = (rng.uniform(0.15, 0.35), rng.uniform(0.65, 0.85))
+        wide_enough = rng.uniform(1.05, 1.25, size=2) * largest[0]
+        too_narrow = rng.uniform(0.5, 0.95, size=2) * smallest
+        low, high = 0.5 - thickness / 2, 0.5 + thickness / 2
+
+        def wall(widths: Array) -> tuple[Shape, ...]:
+            door_edges = [(c - w / 2, c + w / 2) for c, w in zip(centres, widths)]
+            xs = [0.0, *door_edges[0], *door_edges[1], 1.0]
+            return tuple(Rectangle(xs[i], low, xs[i + 1], high) for i in (0, 2, 4))
+
+        return _Layout(wall(wide_enough), wall(too_narrow), ("left_wall", "middle_wall", "right_wall"), low)
     return _Layout((), (), (), 0.5)
 
 
