@@ -31,8 +31,12 @@ from motionlab.scenarios.problems.robot_kinds import cspace_for
 from motionlab.scenarios.problems.toml_format import load_scenario, scenario_to_toml
 
 SEEDS = range(0, 12)
-FEASIBLE = ["crossing-corridor", "crossing-circle", "crossing-open"]
-TWINS = {"crossing-corridor-infeasible": "crossing-corridor", "crossing-circle-infeasible": "crossing-circle"}
+FEASIBLE = ["crossing-corridor", "crossing-circle", "crossing-doors", "crossing-open"]
+TWINS = {
+    "crossing-corridor-infeasible": "crossing-corridor",
+    "crossing-circle-infeasible": "crossing-circle",
+    "crossing-doors-infeasible": "crossing-doors",
+}
 
 
 def _free_region(scenario: Scenario, radius: float) -> shapely.Geometry:
@@ -107,6 +111,28 @@ def test_circle_gaps_along_the_walls_are_in_the_promised_range(seed: int) -> Non
     gap = 0.5 - circle.radius
     d_max = 2.0 * scenario.robot.radii.max()
     assert 1.05 * d_max - 1e-12 <= gap <= 1.5 * d_max + 1e-12
+
+
+def _doors(scenario: Scenario) -> tuple[list[float], float]:
+    """(door widths, wall thickness) of the three wall pieces, whatever the quarter turn."""
+    pieces = scenario.obstacles
+    assert len(pieces) == 3 and all(isinstance(p, Rectangle) for p in pieces)
+    along_x = all(np.isclose(p.ymin, pieces[0].ymin) and np.isclose(p.ymax, pieces[0].ymax) for p in pieces)
+    spans = sorted((p.xmin, p.xmax) if along_x else (p.ymin, p.ymax) for p in pieces)
+    thickness = pieces[0].ymax - pieces[0].ymin if along_x else pieces[0].xmax - pieces[0].xmin
+    assert spans[0][0] == 0.0 and spans[-1][1] == 1.0, "the wall runs from wall to wall"
+    return [spans[i + 1][0] - spans[i][1] for i in (0, 1)], thickness
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_doors_widths_and_wall_thickness_are_in_the_promised_ranges(seed: int) -> None:
+    scenario = family_scenario("crossing-doors", seed)
+    widths, thickness = _doors(scenario)
+    d_max = 2.0 * scenario.robot.radii.max()
+    assert all(1.05 * d_max - 1e-12 <= w <= 1.25 * d_max + 1e-12 for w in widths)
+    assert 0.05 <= thickness <= 0.15
+    twin_widths, _ = _doors(family_scenario("crossing-doors-infeasible", seed))
+    assert all(0.0 < w < 2.0 * scenario.robot.radii.min() for w in twin_widths)
 
 
 @pytest.mark.parametrize("family", FEASIBLE)
