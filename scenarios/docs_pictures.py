@@ -15,6 +15,7 @@ from pathlib import Path
 DOMAINS = {
     "bug": "motionlab.scenarios.bug.figures",
     "cobstacle": "motionlab.scenarios.cobstacle.figures",
+    "disks": "motionlab.scenarios.disks.figures",
     "gripper": "motionlab.scenarios.gripper.figures",
     "traffic": "motionlab.scenarios.traffic.figures",
 }

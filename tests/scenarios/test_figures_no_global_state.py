@@ -12,6 +12,7 @@ MODULES = (
     "motionlab.scenarios.bug.figures",
     "motionlab.scenarios.cobstacle.figures",
     "motionlab.scenarios.ddrive.figures",
+    "motionlab.scenarios.disks.figures",
     "motionlab.scenarios.gripper.figures",
     "motionlab.scenarios.traffic.figures",
 )
