@@ -172,8 +172,8 @@ def _layout(layout: str, rng: np.random.Generator, diameters: Array) -> _Layout:
     if layout == "doors":
         thickness = rng.uniform(0.05, 0.15)
         centres = (rng.uniform(0.15, 0.35), rng.uniform(0.65, 0.85))
-        wide_enough = rng.uniform(1.05, 1.25, size=2) * largest[0]
-        too_narrow = rng.uniform(0.5, 0.95, size=2) * smallest
+        open_widths = rng.uniform(1.05, 1.25, size=2) * largest[0]
+        shut_widths = rng.uniform(0.5, 0.95, size=2) * smallest
         low, high = 0.5 - thickness / 2, 0.5 + thickness / 2
 
         def wall(widths: Array) -> tuple[Shape, ...]:
@@ -181,7 +181,7 @@ def _layout(layout: str, rng: np.random.Generator, diameters: Array) -> _Layout:
             xs = [0.0, *door_edges[0], *door_edges[1], 1.0]
             return tuple(Rectangle(xs[i], low, xs[i + 1], high) for i in (0, 2, 4))
 
-        return _Layout(wall(wide_enough), wall(too_narrow), ("left_wall", "middle_wall", "right_wall"), low)
+        return _Layout(wall(open_widths), wall(shut_widths), ("left_wall", "middle_wall", "right_wall"), low)
     return _Layout((), (), (), 0.5)
 
 
