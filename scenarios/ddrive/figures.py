@@ -10,27 +10,20 @@ import matplotlib
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
-from matplotlib.patches import Circle, Polygon
+from matplotlib.patches import Polygon
 
 from motionlab.geometry.footprint_kernels import place
-from motionlab.geometry.shapes import Disk
 from motionlab.geometry.types import Array
 from motionlab.planning.problem import Scenario
 from motionlab.planning.cobstacles.diff_drive import SE2CObstacles
 from motionlab.robots.diff_drive import Command, DiffDrive
+from motionlab.scenarios.figure_shapes import draw_obstacles
 
 
 def _draw_room(ax: Axes, scenario: Scenario) -> None:
     ws = scenario.workspace
     ax.add_patch(Polygon(ws.vertices(), closed=True, fill=False, edgecolor="black", linestyle="--", linewidth=0.8))
-    for name, shape in zip(scenario.obstacle_names, scenario.obstacles):
-        if isinstance(shape, Disk):
-            ax.add_patch(Circle(tuple(shape.center), shape.radius, color="0.55"))
-            centre = shape.center
-        else:
-            ax.add_patch(Polygon(shape.vertices(), closed=True, color="0.55"))
-            centre = shape.vertices().mean(axis=0)
-        ax.annotate(name, (float(centre[0]), float(centre[1])), ha="center", va="center", fontsize=7)
+    draw_obstacles(ax, scenario.obstacles, scenario.obstacle_names)
     ax.set_aspect("equal")
     ax.set_xlim(ws.xmin - 0.4, ws.xmax + 0.4)
     ax.set_ylim(ws.ymin - 0.4, ws.ymax + 0.4)

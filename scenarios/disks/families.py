@@ -35,7 +35,7 @@ problem with the same seed (they are drawn valid against both obstacle sets).
 It is infeasible by construction: every passage between the two halves is
 narrower than the smallest disk, so no disk can cross at all.
 
-How many disks fit: the corridor and open families place up to ``MAX_DISKS``.
+How many disks fit: the corridor, doors and open families place up to ``MAX_DISKS``.
 Around the circle the wall bands are short, so it places 6 disks for every
 seed tried, 8 for about half the seeds, and 10 for none; a seed that cannot be
 placed is an ``InputError`` naming the scenario.
@@ -150,6 +150,12 @@ class _Layout:
     half_top: float
 
 
+def _wall(low: float, high: float, centres: tuple[float, ...], widths: tuple[float, ...]) -> tuple[Rectangle, ...]:
+    """The pieces of a wall across the square between heights ``low`` and ``high``, with doors of ``widths`` at x = ``centres`` (increasing)."""
+    edges = [0.0, *(x for c, w in zip(centres, widths) for x in (c - w / 2, c + w / 2)), 1.0]
+    return tuple(Rectangle(edges[i], low, edges[i + 1], high) for i in range(0, len(edges), 2))
+
+
 def _layout(layout: str, rng: np.random.Generator, diameters: Array) -> _Layout:
     largest = np.sort(diameters)[::-1]
     smallest = float(largest[-1])
@@ -159,11 +165,9 @@ def _layout(layout: str, rng: np.random.Generator, diameters: Array) -> _Layout:
         too_narrow = rng.uniform(0.5, 0.95) * smallest
         centre = rng.uniform(0.3, 0.7)
         low, high = 0.5 - length / 2, 0.5 + length / 2
-
-        def blocks(width: float) -> tuple[Shape, ...]:
-            return (Rectangle(0.0, low, centre - width / 2, high), Rectangle(centre + width / 2, low, 1.0, high))
-
-        return _Layout(blocks(wide_enough), blocks(too_narrow), ("left_block", "right_block"), low)
+        return _Layout(
+            _wall(low, high, (centre,), (wide_enough,)), _wall(low, high, (centre,), (too_narrow,)), ("left_block", "right_block"), low
+        )
     if layout == "circle":
         wide_enough = rng.uniform(1.05, 1.5) * largest[0]
         too_narrow = rng.uniform(0.6, 0.95) * smallest
@@ -171,17 +175,13 @@ def _layout(layout: str, rng: np.random.Generator, diameters: Array) -> _Layout:
         return _Layout((Disk(0.5 - wide_enough, Pose2(0.5, 0.5)),), (Disk(0.5 - too_narrow, Pose2(0.5, 0.5)),), circle, 0.5)
     if layout == "doors":
         thickness = rng.uniform(0.05, 0.15)
+        # A door is at most 1.25 * 2 * 0.08 = 0.2 wide (RADIUS_RANGE), so these centres leave every piece >= 0.05 wide.
         centres = (rng.uniform(0.15, 0.35), rng.uniform(0.65, 0.85))
         open_widths = rng.uniform(1.05, 1.25, size=2) * largest[0]
         shut_widths = rng.uniform(0.5, 0.95, size=2) * smallest
         low, high = 0.5 - thickness / 2, 0.5 + thickness / 2
-
-        def wall(widths: Array) -> tuple[Shape, ...]:
-            door_edges = [(c - w / 2, c + w / 2) for c, w in zip(centres, widths)]
-            xs = [0.0, *door_edges[0], *door_edges[1], 1.0]
-            return tuple(Rectangle(xs[i], low, xs[i + 1], high) for i in (0, 2, 4))
-
-        return _Layout(wall(open_widths), wall(shut_widths), ("left_wall", "middle_wall", "right_wall"), low)
+        names = ("divider_0", "divider_1", "divider_2")
+        return _Layout(_wall(low, high, centres, tuple(open_widths)), _wall(low, high, centres, tuple(shut_widths)), names, low)
     return _Layout((), (), (), 0.5)
 
 
