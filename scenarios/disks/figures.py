@@ -40,7 +40,7 @@ def draw_disk_scenario(ax: Axes, scenario: Scenario) -> None:
     starts, goals = scenario.start.reshape(-1, 2), scenario.goal.reshape(-1, 2)
     for k, (radius, start, goal) in enumerate(zip(scenario.robot.radii, starts, goals)):
         color = rgb01(robot_color(k))
-        ax.plot([start[0], goal[0]], [start[1], goal[1]], color=color, lw=0.8, alpha=0.5, zorder=2)
+        ax.plot([start[0], goal[0]], [start[1], goal[1]], color=color, lw=0.8, alpha=0.5, zorder=0.5)  # under the obstacles
         ax.add_patch(Circle(tuple(goal), radius, fill=False, color=color, lw=1.2, ls="--", zorder=3))
         ax.add_patch(Circle(tuple(start), radius, color=color, zorder=4))
     ax.set_xlim(ws.xmin, ws.xmax)
