@@ -20,6 +20,7 @@ from motionlab.planning.problem import Scenario
 from motionlab.scenarios.disks.families import (
     EVALUATION_SEEDS,
     FAMILIES,
+    MAX_DISKS,
     RADIUS_RANGE,
     TUNING_SEEDS,
     family_name,
@@ -113,26 +114,31 @@ def test_circle_gaps_along_the_walls_are_in_the_promised_range(seed: int) -> Non
     assert 1.05 * d_max - 1e-12 <= gap <= 1.5 * d_max + 1e-12
 
 
-def _doors(scenario: Scenario) -> tuple[list[float], float]:
-    """(door widths, wall thickness) of the three wall pieces, whatever the quarter turn."""
+def _doors(scenario: Scenario) -> tuple[list[tuple[float, float]], float]:
+    """((start, end) of each door along the wall, wall thickness) of the three wall pieces, whatever the quarter turn."""
     pieces = scenario.obstacles
     assert len(pieces) == 3 and all(isinstance(p, Rectangle) for p in pieces)
     along_x = all(np.isclose(p.ymin, pieces[0].ymin) and np.isclose(p.ymax, pieces[0].ymax) for p in pieces)
     spans = sorted((p.xmin, p.xmax) if along_x else (p.ymin, p.ymax) for p in pieces)
     thickness = pieces[0].ymax - pieces[0].ymin if along_x else pieces[0].xmax - pieces[0].xmin
-    assert spans[0][0] == 0.0 and spans[-1][1] == 1.0, "the wall runs from wall to wall"
-    return [spans[i + 1][0] - spans[i][1] for i in (0, 1)], thickness
+    assert spans[0][0] == 0.0 and spans[-1][1] == 1.0, "the wall runs from side to side"
+    return [(spans[i][1], spans[i + 1][0]) for i in (0, 1)], thickness
 
 
+@pytest.mark.parametrize("disks", [1, 4, MAX_DISKS])
 @pytest.mark.parametrize("seed", SEEDS)
-def test_doors_widths_and_wall_thickness_are_in_the_promised_ranges(seed: int) -> None:
-    scenario = family_scenario("crossing-doors", seed)
-    widths, thickness = _doors(scenario)
+def test_doors_widths_places_and_wall_thickness_are_in_the_promised_ranges(seed: int, disks: int) -> None:
+    scenario = family_scenario("crossing-doors", seed, disks)
+    doors, thickness = _doors(scenario)
     d_max = 2.0 * scenario.robot.radii.max()
-    assert all(1.05 * d_max - 1e-12 <= w <= 1.25 * d_max + 1e-12 for w in widths)
+    assert all(1.05 * d_max - 1e-12 <= end - start <= 1.25 * d_max + 1e-12 for start, end in doors)
     assert 0.05 <= thickness <= 0.15
-    twin_widths, _ = _doors(family_scenario("crossing-doors-infeasible", seed))
-    assert all(0.0 < w < 2.0 * scenario.robot.radii.min() for w in twin_widths)
+    first, second = sorted((start + end) / 2 for start, end in doors)  # a quarter turn may mirror them: same ranges
+    assert 0.15 - 1e-12 <= first <= 0.35 + 1e-12 and 0.65 - 1e-12 <= second <= 0.85 + 1e-12
+    twin = family_scenario("crossing-doors-infeasible", seed, disks)
+    twin_doors, _ = _doors(twin)
+    assert all(0.0 < end - start < 2.0 * twin.robot.radii.min() for start, end in twin_doors)
+    np.testing.assert_array_equal(twin.start, scenario.start)
 
 
 @pytest.mark.parametrize("family", FEASIBLE)
