@@ -13,15 +13,15 @@ OBSTACLE_GREY = "0.55"
 """Fill colour of obstacles (a matplotlib grey level)."""
 
 
-def draw_obstacles(ax: Axes, shapes: Sequence[Shape], names: Sequence[str] | None = None, zorder: float = 1.0) -> None:
+def draw_obstacles(ax: Axes, shapes: Sequence[Shape], names: Sequence[str] | None = None) -> None:
     """Fill each shape grey: a disk as a circle, any other shape as its polygon; label it at its centre when ``names`` are given."""
     for k, shape in enumerate(shapes):
         if isinstance(shape, Disk):
-            ax.add_patch(Circle(tuple(shape.center), shape.radius, color=OBSTACLE_GREY, zorder=zorder))
+            ax.add_patch(Circle(tuple(shape.center), shape.radius, color=OBSTACLE_GREY))
             centre = shape.center
         else:
             vertices = polygon_vertices(shape)
-            ax.add_patch(Polygon(vertices, closed=True, color=OBSTACLE_GREY, zorder=zorder))
+            ax.add_patch(Polygon(vertices, closed=True, color=OBSTACLE_GREY))
             centre = vertices.mean(axis=0)
         if names is not None:
             ax.annotate(names[k], (float(centre[0]), float(centre[1])), ha="center", va="center", fontsize=7)

@@ -24,8 +24,9 @@ from motionlab.planning.cobstacles.pr_arm import pr_cobstacle
 from motionlab.robots.pr_arm import PRArm
 from motionlab.scenarios.cobstacle import examples
 from motionlab.scenarios.cobstacle.mesh import grid_surface
+from motionlab.scenarios.figure_shapes import OBSTACLE_GREY
 
-OBSTACLE = "0.55"
+OBSTACLE = OBSTACLE_GREY
 COBSTACLE = "tab:orange"
 
 

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from matplotlib.colors import to_rgb
 from matplotlib.figure import Figure
 from PIL import Image
 
@@ -19,17 +20,14 @@ from motionlab.scenarios import docs_pictures
 from motionlab.scenarios.ddrive.room import load_ddrive_scenario
 from motionlab.scenarios.disks.families import FAMILIES
 from motionlab.scenarios.disks.figures import FAMILY_PICTURE_SEED, draw_disk_scenario, families_figure
-from motionlab.scenarios.viewer.palette import robot_color
+from motionlab.scenarios.figure_shapes import OBSTACLE_GREY
+from motionlab.scenarios.viewer.palette import rgb01, robot_color
 
-GREY = (140, 140, 140)  # OBSTACLE_GREY, "0.55" of 255
-
-
-def _rgb(color: int) -> tuple[int, int, int]:
-    return (color >> 16) & 255, (color >> 8) & 255, color & 255
+GREY = 255.0 * np.array(to_rgb(OBSTACLE_GREY))
 
 
-def _near(pixel: np.ndarray, rgb: tuple[int, int, int]) -> bool:
-    return bool(np.abs(pixel.astype(int) - np.array(rgb)).sum() <= 6)
+def _near(pixel: np.ndarray, rgb: np.ndarray) -> bool:
+    return bool(np.abs(pixel.astype(int) - rgb).sum() <= 6)
 
 
 def test_every_obstacle_is_grey_and_every_start_is_filled_in_its_colour(tmp_path: Path) -> None:
@@ -48,7 +46,7 @@ def test_every_obstacle_is_grey_and_every_start_is_filled_in_its_colour(tmp_path
             centre = shape.center if isinstance(shape, Disk) else np.array([shape.pose.x, shape.pose.y])
             assert isinstance(shape, (Disk, Rectangle)) and _near(pixel(centre), GREY), (scenario.name, shape)
         for k, start in enumerate(scenario.start.reshape(-1, 2)):
-            assert _near(pixel(start), _rgb(robot_color(k))), (scenario.name, k)
+            assert _near(pixel(start), 255.0 * rgb01(robot_color(k))), (scenario.name, k)
 
 
 def test_docs_pictures_writes_the_families_picture(tmp_path: Path, capsys) -> None:
