@@ -1,4 +1,4 @@
-"""Vectorized oriented-box (OBB) kernels: separating-axis overlap and point distance.
+"""Vectorized oriented-box (OBB) kernels: separating-axis overlap, point distance and box distance.
 
 A box is a row ``(cx, cy, half_x, half_y, angle)``: centre, half-extents along
 its own axes, and heading in radians counter-clockwise from the world x axis.
@@ -9,7 +9,9 @@ Two convex polygons are disjoint exactly when some edge normal of one of them
 separates their projections (the separating-axis theorem, Gottschalk, Lin &
 Manocha 1996, "OBBTree: a hierarchical structure for rapid interference
 detection", SIGGRAPH). Two planar boxes have four candidate axes. Boxes are
-closed sets: touching boxes overlap.
+closed sets: touching boxes overlap. The distance between two disjoint convex
+polygons is attained at a vertex of one of them, so the distance between
+boxes is the least of their eight corner-to-box distances.
 """
 
 from __future__ import annotations
@@ -116,6 +118,34 @@ def point_box_distance(points: Array, boxes: Array) -> Array:
     outside_x = np.maximum(np.abs(dx * c + dy * s) - boxes[..., 2], 0.0)
     outside_y = np.maximum(np.abs(-dx * s + dy * c) - boxes[..., 3], 0.0)
     return np.hypot(outside_x, outside_y)
+
+
+def box_corners(boxes: Array) -> Array:
+    """The four corners (..., 4, 2) of boxes (..., 5), counter-clockwise, workspace units (inputs not validated)."""
+    c, s = np.cos(boxes[..., 4, None]), np.sin(boxes[..., 4, None])
+    local_x = boxes[..., 2, None] * np.array([-1.0, 1.0, 1.0, -1.0])
+    local_y = boxes[..., 3, None] * np.array([-1.0, -1.0, 1.0, 1.0])
+    return np.stack([boxes[..., 0, None] + c * local_x - s * local_y, boxes[..., 1, None] + s * local_x + c * local_y], axis=-1)
+
+
+def box_distance(a: Array, b: Array) -> Array:
+    """Exact Euclidean distance between closed boxes ``a`` and ``b`` (0 where they overlap), broadcasting.
+
+    Parameters
+    ----------
+    a, b : ndarray (..., 5)
+        Box rows; leading dimensions broadcast together.
+
+    Returns
+    -------
+    ndarray
+        Distances in workspace units, the broadcast leading shape.
+    """
+    a = as_boxes(a, "a")
+    b = as_boxes(b, "b")
+    a_to_b = point_box_distance(box_corners(a), b[..., None, :]).min(axis=-1)
+    b_to_a = point_box_distance(box_corners(b), a[..., None, :]).min(axis=-1)
+    return np.where(overlap_unchecked(a, b), 0.0, np.minimum(a_to_b, b_to_a))
 
 
 def place_boxes(local: Array, origin: Array, heading: Array) -> Array:

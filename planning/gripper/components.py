@@ -4,7 +4,8 @@ Two free cells are neighbours when they differ by one step along one axis,
 with wrap-around: index ``n - 1`` neighbours index 0 (angle 2 pi is angle 0).
 Components are found by ``scipy.ndimage.label`` on the grid and then merged
 across the three seams; paths are breadth-first (fewest grid steps) on the
-same neighbour graph.
+same neighbour graph. Both are statements about grid cells only;
+``connect`` proves the motions between them.
 """
 
 from __future__ import annotations
@@ -45,11 +46,14 @@ class GridPath:
     start_cell, goal_cell : tuple of int
         Grid cells nearest to the two configurations.
     connected : bool
-        Whether both cells are free and in the same component.
+        Whether a path of free cells joins them (``grid_path``), and with
+        ``connect.connect_configurations`` also every motion along it is proven free.
     cells : ndarray of int (k, 3)
         Grid cells from start to goal, one axis step apart (empty when not connected).
     reason : str
         Why they are not connected ("" when they are).
+    blocked_steps : int
+        Grid steps between two free cells found to collide (``connect_configurations`` only).
     """
 
     start_cell: tuple[int, int, int]
@@ -57,10 +61,15 @@ class GridPath:
     connected: bool
     cells: NDArray[np.int64]
     reason: str = ""
+    blocked_steps: int = 0
 
     def configurations(self, resolution: Sequence[int]) -> Array:
         """The path cells as joint angles (k, 3), radians in [0, 2 pi)."""
         return 2.0 * math.pi * self.cells / np.asarray(resolution, dtype=float)
+
+
+NO_CELLS = np.empty((0, 3), dtype=np.int64)
+NO_CELLS.setflags(write=False)
 
 
 def _check_free(free: NDArray[np.bool_]) -> NDArray[np.bool_]:
@@ -114,26 +123,61 @@ def nearest_cell(
     return int(cell[0]), int(cell[1]), int(cell[2])
 
 
-def _neighbour_graph(free: NDArray[np.bool_]) -> tuple[sparse.csr_matrix, NDArray[np.int64]]:
-    """Free cells as graph nodes (node -> flat index) with one edge per free wrap-around neighbour pair."""
-    flat_free = np.flatnonzero(free)
-    node_grid = np.full(free.shape, -1, dtype=np.int32)
-    node_grid.ravel()[flat_free] = np.arange(len(flat_free), dtype=np.int32)
-    rows, cols = [], []
-    for axis in range(3):
-        shifted = np.roll(node_grid, -1, axis=axis)
-        both = (node_grid >= 0) & (shifted >= 0)
-        rows.append(node_grid[both])
-        cols.append(shifted[both])
-    r, c = np.concatenate(rows), np.concatenate(cols)
-    graph = sparse.csr_matrix((np.ones(len(r), dtype=np.int8), (r, c)), shape=(len(flat_free),) * 2)
-    return graph, flat_free
+class TorusGraph:
+    """The free cells of a grid as a graph: one edge per pair of free wrap-around neighbours.
+
+    Steps can be removed (``remove_steps``), for grid steps whose motion turns
+    out to collide between two free cells (``motionlab.planning.gripper.connect``).
+    """
+
+    def __init__(self, free: NDArray[np.bool_]) -> None:
+        free = _check_free(free)
+        self.shape: tuple[int, int, int] = (free.shape[0], free.shape[1], free.shape[2])
+        self.flat_free = np.flatnonzero(free)
+        node_grid = np.full(free.shape, -1, dtype=np.int32)
+        node_grid.ravel()[self.flat_free] = np.arange(len(self.flat_free), dtype=np.int32)
+        rows, cols = [], []
+        for axis in range(3):
+            shifted = np.roll(node_grid, -1, axis=axis)
+            both = (node_grid >= 0) & (shifted >= 0)
+            rows.append(node_grid[both])
+            cols.append(shifted[both])
+        r, c = np.concatenate(rows), np.concatenate(cols)
+        self._graph = sparse.csr_matrix((np.ones(len(r), dtype=np.int8), (r, c)), shape=(len(self.flat_free),) * 2)
+        # One entry per pair, searched as undirected; a grid of two cells along an axis stores the pair twice.
+
+    def _node(self, cell: NDArray[np.int64]) -> NDArray[np.int64]:
+        return np.searchsorted(self.flat_free, np.ravel_multi_index(tuple(np.asarray(cell).T), self.shape))
+
+    def remove_steps(self, a: NDArray[np.int64], b: NDArray[np.int64]) -> None:
+        """Remove the steps between free cells ``a[i]`` and ``b[i]`` (each (m, 3)), both ways."""
+        graph = self._graph
+        for node_a, node_b in zip(self._node(a), self._node(b)):
+            for row, col in ((node_a, node_b), (node_b, node_a)):
+                entries = slice(graph.indptr[row], graph.indptr[row + 1])
+                graph.data[entries][graph.indices[entries] == col] = 0
+        graph.eliminate_zeros()
+
+    def path(self, start: tuple[int, int, int], goal: tuple[int, int, int]) -> NDArray[np.int64] | None:
+        """Fewest-steps cells (k, 3) from free cell ``start`` to free cell ``goal``, or None when none is left."""
+        start_node, goal_node = (int(n) for n in self._node(np.array([start, goal])))
+        _, predecessors = csgraph.breadth_first_order(self._graph, start_node, directed=False, return_predecessors=True)
+        if start_node != goal_node and predecessors[goal_node] < 0:
+            return None
+        chain = [goal_node]
+        while chain[-1] != start_node:
+            chain.append(int(predecessors[chain[-1]]))
+        return np.column_stack(np.unravel_index(self.flat_free[chain[::-1]], self.shape)).astype(np.int64)
 
 
 def grid_path(
     free: NDArray[np.bool_], q_start: Array | Sequence[float], q_goal: Array | Sequence[float]
 ) -> GridPath:
-    """A fewest-steps path of free grid cells between two configurations, if one exists.
+    """A fewest-steps path of free grid cells between two configurations, if one exists on the grid.
+
+    Only the grid cells are checked, not the motions between them: on a
+    coarse grid a step can cross a thin obstacle. ``connect.connect_configurations``
+    certifies every step and gives the answer for the continuous C-space.
 
     Parameters
     ----------
@@ -151,18 +195,10 @@ def grid_path(
     free = _check_free(free)
     start = nearest_cell(q_start, free.shape, "start configuration")
     goal = nearest_cell(q_goal, free.shape, "goal configuration")
-    empty = np.empty((0, 3), dtype=np.int64)
     for name, cell in (("start", start), ("goal", goal)):
         if not free[cell]:
-            return GridPath(start, goal, False, empty, f"the {name} cell {cell} is in collision")
-    graph, flat_free = _neighbour_graph(free)
-    start_node = int(np.searchsorted(flat_free, np.ravel_multi_index(start, free.shape)))
-    goal_node = int(np.searchsorted(flat_free, np.ravel_multi_index(goal, free.shape)))
-    _, predecessors = csgraph.breadth_first_order(graph, start_node, directed=False, return_predecessors=True)
-    if start_node != goal_node and predecessors[goal_node] < 0:
-        return GridPath(start, goal, False, empty, "start and goal are in different free components")
-    chain = [goal_node]
-    while chain[-1] != start_node:
-        chain.append(int(predecessors[chain[-1]]))
-    cells = np.column_stack(np.unravel_index(flat_free[chain[::-1]], free.shape)).astype(np.int64)
+            return GridPath(start, goal, False, NO_CELLS, f"the {name} cell {cell} is in collision")
+    cells = TorusGraph(free).path(start, goal)
+    if cells is None:
+        return GridPath(start, goal, False, NO_CELLS, "start and goal are in different free components")
     return GridPath(start, goal, True, cells)

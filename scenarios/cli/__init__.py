@@ -34,6 +34,7 @@ from motionlab.scenarios.cli.conventions import (
     FOUND,
     INTERNAL_ERROR,
     NOT_FOUND,
+    Parser,
     add_verbosity_options,
     verbosity,
 )
@@ -67,7 +68,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
 
     So ``motionlab --help`` imports no command module, and ``motionlab CMD`` imports only CMD's.
     """
-    parser = argparse.ArgumentParser(prog="motionlab", description=DESCRIPTION, epilog=EPILOG)
+    parser = Parser(prog="motionlab", description=DESCRIPTION, epilog=EPILOG)
     parser.add_argument("--version", action="version", version=f"motionlab {__version__}")
     add_verbosity_options(parser)
     subparsers = parser.add_subparsers(dest="command", required=True)

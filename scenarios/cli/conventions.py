@@ -16,6 +16,9 @@ Output files
 JSON
     ``json_envelope`` puts ``motionlab_version``, the command and its echoed
     inputs in front of a command's own keys.
+Negative values
+    ``Parser`` reads a word such as ``-1,0,0`` or ``-.5`` after an option as
+    its value, not as an unknown option.
 Stages
     ``stage`` logs a piece of work with its timing at INFO and hands it a
     progress callback that draws a tqdm bar on stderr, unless ``-q`` is given
@@ -28,6 +31,7 @@ import argparse
 import json
 import logging
 import os
+import re
 import sys
 import time
 from collections.abc import Iterator, Mapping
@@ -51,6 +55,21 @@ DEFAULT_OUT_ROOT = Path("motionlab-out")
 
 NOT_ECHOED = frozenset({"handler", "flag_names", "command", "json", "verbose", "quiet"})
 """Parsed arguments that say how to report rather than what to compute; left out of ``inputs``."""
+
+
+class Parser(argparse.ArgumentParser):
+    """``argparse.ArgumentParser`` that takes any word starting with ``-`` and a digit (``-1,0,0``) as a value.
+
+    argparse treats such a word as a value only when it is a single number
+    (its private ``_negative_number_matcher``); a comma-separated list such as a
+    configuration ``-1.57,0,0`` would otherwise be an unknown option. No
+    motionlab option starts with a digit, so nothing becomes ambiguous.
+    Sub-command parsers inherit the class.
+    """
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = re.compile(r"^-\.?\d")
 
 
 def exit_status(found: bool) -> int:

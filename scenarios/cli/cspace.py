@@ -45,7 +45,9 @@ def parse_resolution(text: str) -> tuple[int, int, int]:
 
 
 def parse_configuration(text: str, field: str) -> tuple[float, float, float]:
-    """``"0.1,2,3.1"`` -> three joint angles in radians."""
+    """``"0.1,2,3.1"`` -> three joint angles in radians, each within +-``MAX_COORDINATE``."""
+    from motionlab.geometry.validation import MAX_COORDINATE
+
     parts = text.split(",")
     try:
         values = [float(p) for p in parts]
@@ -53,6 +55,8 @@ def parse_configuration(text: str, field: str) -> tuple[float, float, float]:
         values = []
     if len(values) != 3 or not all(math.isfinite(v) for v in values):
         raise InputError(f"{field}: expected 3 comma-separated angles in radians like 0,1.5,3, got {text!r}")
+    if any(abs(v) > MAX_COORDINATE for v in values):
+        raise InputError(f"{field}: expected angles within +-{MAX_COORDINATE:g} rad, got {text!r}")
     return values[0], values[1], values[2]
 
 
@@ -85,7 +89,7 @@ def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
         "--connect",
         nargs=2,
         metavar=("Q1", "Q2"),
-        help="two configurations a,b,c (radians): same free component? then a grid path",
+        help="two configurations a,b,c (radians): a grid path between them whose every motion is proven collision-free",
     )
     add_force_option(parser)
     parser.set_defaults(handler=run)
@@ -109,6 +113,7 @@ def _summary(env: GripperEnv, grid: CSpaceGrid, components: TorusComponents, pat
             "goal_cell": list(path.goal_cell),
             "connected": path.connected,
             "path_cells": len(path.cells),
+            "blocked_steps": path.blocked_steps,
             "reason": path.reason,
         }
     return summary
@@ -163,7 +168,8 @@ def run(args: argparse.Namespace) -> int:
     require_affordable([cspace_cost(resolution, "--res")], args.force)
     configs = [parse_configuration(q, f"--connect Q{i}") for i, q in enumerate(args.connect or (), start=1)]
     out = output_directory(args, wanted=args.view)
-    from motionlab.planning.gripper.components import grid_path, torus_components
+    from motionlab.planning.gripper.components import torus_components
+    from motionlab.planning.gripper.connect import connect_configurations
     from motionlab.planning.gripper.grid import cspace_grid
     from motionlab.scenarios.gripper.env import resolve_gripper_env
 
@@ -176,8 +182,8 @@ def run(args: argparse.Namespace) -> int:
         components = torus_components(grid.free)
     path = None
     if configs:
-        with stage(args, "grid path"):
-            path = grid_path(grid.free, configs[0], configs[1])
+        with stage(args, "grid path, every step checked"):
+            path = connect_configurations(env, grid, configs[0], configs[1])
     written = {} if out is None else _write_outputs(args, created(out), env, grid, components, path)
     summary = _summary(env, grid, components, path)
     if args.json:
@@ -191,7 +197,7 @@ def run(args: argparse.Namespace) -> int:
         if path is not None:
             verdict = f"not connected: {path.reason}"
             if path.connected:
-                verdict = f"connected by a {len(path.cells)}-cell grid path"
+                verdict = f"connected by a {len(path.cells)}-cell grid path, every step proven collision-free"
             print(f"connect {path.start_cell} -> {path.goal_cell}: {verdict}")
     report_written(args, written)
     if args.view:

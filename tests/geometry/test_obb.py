@@ -13,6 +13,8 @@ from hypothesis import strategies as st
 from motionlab.geometry.fcl_shapes import fcl_collide
 from motionlab.geometry.obb import (
     as_boxes,
+    box_corners,
+    box_distance,
     boxes_from_shapes,
     obb_overlap,
     place_boxes,
@@ -93,6 +95,29 @@ def test_overlap_broadcasts() -> None:
 def test_point_distance_matches_shapely(box: np.ndarray, x: float, y: float) -> None:
     expected = shapely_box(box).distance(shapely.Point(x, y))
     assert point_box_distance(np.array([x, y]), box) == pytest.approx(expected, abs=1e-9)
+
+
+def test_box_corners_are_the_shape_vertices() -> None:
+    rows = random_boxes(np.random.default_rng(3), 20)
+    for row, corners in zip(rows, box_corners(rows)):
+        np.testing.assert_allclose(corners, shapes_from_boxes(row[None])[0].vertices(), atol=1e-12)
+
+
+@settings(max_examples=300, deadline=None)
+@given(box_rows, box_rows)
+def test_box_distance_matches_shapely(a: np.ndarray, b: np.ndarray) -> None:
+    expected = shapely_box(a).distance(shapely_box(b))
+    assert box_distance(a, b) == pytest.approx(expected, abs=1e-9)
+
+
+def test_box_distance_broadcasts_and_is_zero_on_overlap() -> None:
+    rng = np.random.default_rng(11)
+    a, b = random_boxes(rng, 5), random_boxes(rng, 4)
+    grid = box_distance(a[:, None, :], b[None, :, :])
+    assert grid.shape == (5, 4)
+    expected = [[shapely_box(x).distance(shapely_box(y)) for y in b] for x in a]
+    np.testing.assert_allclose(grid, expected, atol=1e-9)
+    np.testing.assert_array_equal(grid == 0.0, obb_overlap(a[:, None, :], b[None, :, :]))
 
 
 def test_place_boxes_matches_pose_composition() -> None:

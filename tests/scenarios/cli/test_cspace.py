@@ -50,6 +50,22 @@ def test_connect_reports_components(capsys: pytest.CaptureFixture[str]) -> None:
     assert together["connect"]["connected"] is True and together["connect"]["path_cells"] > 1
 
 
+def test_connect_takes_negative_angles(capsys: pytest.CaptureFixture[str]) -> None:
+    summary = run_json(capsys, DISCONNECTED, "--res", "40", "--connect", "-1.2,1,0.5", "-.5,-1,0.5")
+    assert summary["connect"]["start_cell"][0] == round((2 * math.pi - 1.2) * 40 / (2 * math.pi))
+    assert summary["connect"]["goal_cell"][0] == round((2 * math.pi - 0.5) * 40 / (2 * math.pi))
+
+
+def test_connect_does_not_step_over_thin_obstacles(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # Link 1 cannot pass either post (tests/planning/gripper/test_joint_steps.py shows it with fcl);
+    # a 16-point grid has free cells on both sides of each, so only the step check tells them apart.
+    posts = tmp_path / "posts.env"
+    posts.write_text("0 0 2 1.5 0\n-0.198 0.9802 0.03 0.03 0\n0.198 -0.9802 0.03 0.03 0\n")
+    summary = run_json(capsys, str(posts), "--res", "16", "--connect", "0,1.5,1", f"{math.pi},1.5,1", status=1)
+    assert summary["components"] == 1  # the grid alone joins the two sides
+    assert summary["connect"]["connected"] is False and summary["connect"]["blocked_steps"] > 0
+
+
 def test_out_directory_gets_grid_meshes_and_page(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "run"
     assert main(["cspace", DISCONNECTED, "--res", "24", "--out", str(out), "--connect", "0,1,0.5", "0,-1,0.5"]) == 0
@@ -76,6 +92,7 @@ def test_out_directory_gets_grid_meshes_and_page(tmp_path: Path, capsys: pytest.
         (["--res", "100000"], "GiB available"),
         (["--connect", "0,1", "0,0,0"], "--connect Q1: expected 3 comma-separated angles"),
         (["--connect", "0,0,0", "0,nan,0"], "--connect Q2"),
+        (["--connect", "0,0,0", "1e20,0,0"], "--connect Q2: expected angles within +-1e+06 rad, got '1e20,0,0'"),
     ],
 )
 def test_bad_arguments_exit_2_with_one_line(capsys: pytest.CaptureFixture[str], args: list[str], message: str) -> None:
