@@ -188,5 +188,6 @@ def bounded_array(value: Any, field: str, shape: Sequence[int | None], limit: fl
     array = finite_array(value, field, shape)
     beyond = np.flatnonzero(np.abs(array) > limit)
     if len(beyond):
-        raise InputError(f"{field}: expected numbers within +-{limit:.0e}, got {array.ravel()[beyond[0]]:g}".replace("e+0", "e"))
+        limit_text = f"{limit:.0e}".replace("e+0", "e")
+        raise InputError(f"{field}: expected numbers within +-{limit_text}, got {float(array.ravel()[beyond[0]])!r}")
     return array

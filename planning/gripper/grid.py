@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from motionlab.geometry.budget import Cost, cells_text, require_grid_fits
+from motionlab.geometry.budget import Cost, cells_text, require_grid_fits, require_memory
 from motionlab.geometry.obb import as_boxes, overlap_unchecked, place_boxes, point_box_distance
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array, ProgressCallback
@@ -57,10 +57,26 @@ CELL_S = 2e-6
 components, surface and files (~1.5 us), rounded up."""
 
 
+BYTES_PER_LINK2_TEST = 64
+"""Peak memory per (angle 1, angle 2, obstacle) triple of ``cspace_grid``, bytes: the link-2 tests
+and the near-joint-3 mask hold one entry per triple (measured 57 with 200-2,000 obstacles)."""
+
+CELL_OBSTACLE_S = 3e-8
+"""Time per (grid cell, obstacle) pair at worst, seconds: every obstacle within reach of the gripper
+at every (angle 1, angle 2), so swept over angle 3 (measured 1.2-1.9e-8 with 50-1,000 such obstacles)."""
+
+
 def cspace_cost(resolution: tuple[int, int, int], field: str = "resolution") -> Cost:
-    """Estimated cost of the whole C-space pipeline (grid, components, surface, path) at ``resolution``."""
+    """Estimated cost of the whole C-space pipeline (grid, components, surface, path) at ``resolution``, without obstacles."""
     cells = float(math.prod(resolution))
     return Cost(field, cells_text(resolution), cells * BYTES_PER_CELL, cells * CELL_S)
+
+
+def obstacle_cost(resolution: tuple[int, int, int], obstacles: int, field: str = "obstacles") -> Cost:
+    """What ``obstacles`` boxes add to the C-space grid at ``resolution``: memory per link-2 test, sweeps at worst."""
+    n1, n2, n3 = resolution
+    what = f"{obstacles:,} obstacles on {cells_text(resolution)}"
+    return Cost(field, what, float(n1 * n2 * obstacles) * BYTES_PER_LINK2_TEST, float(n1 * n2 * n3 * obstacles) * CELL_OBSTACLE_S)
 
 _CHUNK = 1 << 18
 """Box pairs per vectorized batch in the angle-3 sweep (bounds temporary memory)."""
@@ -76,7 +92,11 @@ class GripperEnv:
     name: str = "gripper"
 
     def __post_init__(self) -> None:
-        boxes = as_boxes(np.asarray(self.obstacles, dtype=float).reshape(-1, 5), f"{self.name}: obstacles").copy()
+        field = f"{self.name}: obstacles"
+        given = self.obstacles
+        boxes = np.empty((0, 5)) if isinstance(given, (list, tuple)) and not given else as_boxes(given, field).copy()
+        if boxes.ndim != 2:
+            raise InputError(f"{field}: expected an array of shape (K, 5), one row (cx, cy, half_x, half_y, angle) per box, got shape {boxes.shape}")
         boxes.setflags(write=False)
         object.__setattr__(self, "obstacles", boxes)
         names = tuple(self.obstacle_names) or tuple(f"obstacle {k}" for k in range(len(boxes)))
@@ -153,7 +173,12 @@ def check_resolution(resolution: int | Sequence[int], bytes_per_cell: int = BYTE
         If a value is not an integer >= 2, or the estimated memory
         ``n1 n2 n3 bytes_per_cell`` exceeds the machine's available RAM.
     """
-    values = [resolution] * 3 if isinstance(resolution, (int, np.integer)) else list(resolution)
+    if isinstance(resolution, (int, np.integer)):
+        values = [resolution] * 3
+    elif isinstance(resolution, (list, tuple, np.ndarray)):
+        values = list(resolution)
+    else:
+        raise InputError(f"resolution: expected an integer or 3 integers (n1, n2, n3), got {resolution!r}")
     if len(values) != 3:
         raise InputError(f"resolution: expected 3 values (n1, n2, n3), got {len(values)}")
     checked = []
@@ -245,6 +270,7 @@ def cspace_grid(
     if not isinstance(self_collision, (bool, np.bool_)):
         raise InputError(f"self_collision: expected True or False, got {self_collision!r}")
     res = check_resolution(resolution, GRID_BYTES_PER_CELL)
+    require_memory(obstacle_cost(res, len(env.obstacles), f"{env.name}: obstacles"))
     started = time.perf_counter()
     robot, obstacles = env.robot, env.obstacles
     count = len(obstacles)

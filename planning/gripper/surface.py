@@ -7,7 +7,9 @@ resolution 3D surface construction algorithm", SIGGRAPH; scikit-image's
 implementation follows Lewiner et al. 2003, "Efficient implementation of
 marching cubes' cases with topological guarantees", J. Graphics Tools). The
 mesh therefore lives in the cube [0, 2 pi]^3 and
-its pieces on opposite faces match: glued along the seams, it is closed.
+its pieces on opposite faces match: glued along the seams, it is closed,
+for every grid of at least 3 points per axis (along a 2-point axis both
+neighbours of a cell are the same cell, and the glued surface folds).
 """
 
 from __future__ import annotations

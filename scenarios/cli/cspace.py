@@ -46,7 +46,7 @@ def parse_resolution(text: str) -> tuple[int, int, int]:
 
 def parse_configuration(text: str, field: str) -> tuple[float, float, float]:
     """``"0.1,2,3.1"`` -> three joint angles in radians, each within +-``MAX_COORDINATE``."""
-    from motionlab.geometry.validation import MAX_COORDINATE
+    from motionlab.geometry.validation import bounded_array
 
     parts = text.split(",")
     try:
@@ -55,9 +55,8 @@ def parse_configuration(text: str, field: str) -> tuple[float, float, float]:
         values = []
     if len(values) != 3 or not all(math.isfinite(v) for v in values):
         raise InputError(f"{field}: expected 3 comma-separated angles in radians like 0,1.5,3, got {text!r}")
-    if any(abs(v) > MAX_COORDINATE for v in values):
-        raise InputError(f"{field}: expected angles within +-{MAX_COORDINATE:g} rad, got {text!r}")
-    return values[0], values[1], values[2]
+    angles = bounded_array(values, field, (3,))
+    return float(angles[0]), float(angles[1]), float(angles[2])
 
 
 def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
@@ -165,17 +164,17 @@ def run(args: argparse.Namespace) -> int:
     if args.envfile is None:
         raise InputError("expected a built-in environment name or an environment file; --list prints the names", field="ENV")
     resolution = parse_resolution(args.res)
-    require_affordable([cspace_cost(resolution, "--res")], args.force)
     configs = [parse_configuration(q, f"--connect Q{i}") for i, q in enumerate(args.connect or (), start=1)]
     out = output_directory(args, wanted=args.view)
     from motionlab.planning.gripper.components import torus_components
     from motionlab.planning.gripper.connect import connect_configurations
-    from motionlab.planning.gripper.grid import cspace_grid
+    from motionlab.planning.gripper.grid import cspace_grid, obstacle_cost
     from motionlab.scenarios.gripper.env import resolve_gripper_env
 
     env = resolve_gripper_env(args.envfile, "degrees" if args.degrees else None)
     if args.self_only:
         env = env.without_obstacles()
+    require_affordable([cspace_cost(resolution, "--res"), obstacle_cost(resolution, len(env.obstacles), "ENV")], args.force)
     with stage(args, "C-space grid", unit="batch") as progress:
         grid = cspace_grid(env, resolution, self_collision=not args.no_self, progress=progress)
     with stage(args, "free components"):

@@ -46,8 +46,12 @@ OrientationUnit = Literal["radians", "degrees"]
 BUILTIN_ENVS = {path.stem.removeprefix("gripper_"): path for path in sorted(DATA_DIR.glob("gripper_*.env"))}
 """Built-in environment name -> its file: ``empty``, ``one_box``, ``cluttered``, ``disconnected``."""
 
-UNIT_HEADER = re.compile(r"#\s*orientation\s*:\s*(\S+)\s*$", re.IGNORECASE)
-"""The header line that declares the orientation unit, ``# orientation: degrees`` (or ``radians``)."""
+UNIT_HEADER = re.compile(r"#\s*orientation\s*:\s*([^\s#]+)\s*(#.*)?$", re.IGNORECASE)
+"""The header line that declares the orientation unit, ``# orientation: degrees`` (or ``radians``), maybe with a comment after it."""
+
+MAX_OBSTACLES = 10_000
+"""Most obstacle records a file may hold: refused before any number is parsed. The grid's cost grows
+with resolution x obstacles (``grid.cspace_cost``); course environments hold tens."""
 
 ROBOT_COLUMNS = ("robot_x", "robot_y", "length_j12", "length_j23", "0")
 OBSTACLE_COLUMNS = ("x", "y", "extent_x", "extent_y", "orientation")
@@ -74,17 +78,25 @@ def _parse_record(tokens: list[str], columns: tuple[str, ...], where: str) -> li
 
 
 def _declared_unit(lines: list[str], source: str) -> tuple[OrientationUnit, int] | None:
-    """The unit a header line declares before the first record, with its line number."""
+    """The unit the header line declares, with its line number; the header must come before the first record, once."""
+    headers: list[tuple[str, int]] = []
+    first_record = None
     for number, line in enumerate(lines, start=1):
-        if line.split("#", 1)[0].strip():
-            return None
         match = UNIT_HEADER.match(line.strip())
         if match:
-            unit = match.group(1).lower()
-            if unit not in ("radians", "degrees"):
-                raise GripperEnvError(f"{source}:{number}: orientation unit: expected 'degrees' or 'radians', got {match.group(1)!r}")
-            return unit, number  # type: ignore[return-value]
-    return None
+            headers.append((match.group(1), number))
+            if first_record is not None:
+                raise GripperEnvError(f"{source}:{number}: orientation header: expected it before the first record (line {first_record})")
+        elif first_record is None and line.split("#", 1)[0].strip():
+            first_record = number
+    if not headers:
+        return None
+    if len(headers) > 1:
+        raise GripperEnvError(f"{source}:{headers[1][1]}: orientation header: expected one, already given on line {headers[0][1]}")
+    unit, number = headers[0][0].lower(), headers[0][1]
+    if unit not in ("radians", "degrees"):
+        raise GripperEnvError(f"{source}:{number}: orientation unit: expected 'degrees' or 'radians', got {headers[0][0]!r}")
+    return unit, number  # type: ignore[return-value]
 
 
 def _orientation_unit(lines: list[str], source: str, unit: OrientationUnit | None) -> OrientationUnit | None:
@@ -121,7 +133,8 @@ def parse_gripper_env(text: str, source: str = "<string>", unit: OrientationUnit
     ------
     GripperEnvError
         On a wrong column count, a non-number, NaN/inf, a non-positive length or
-        extent, a file without a robot line, or a header unit that is unknown or
+        extent, a file without a robot line, more than ``MAX_OBSTACLES`` obstacles,
+        or a header that is unknown, repeated, after the first record or
         contradicts ``unit``; the message is ``source:line: ...``.
     """
     lines = text.splitlines()
@@ -135,6 +148,8 @@ def parse_gripper_env(text: str, source: str = "<string>", unit: OrientationUnit
         raise GripperEnvError(
             f"{source}: empty file: expected a first line '{' '.join(ROBOT_COLUMNS)}'"
         )
+    if len(records) - 1 > MAX_OBSTACLES:
+        raise GripperEnvError(f"{source}: {len(records) - 1:,} obstacle records: expected at most {MAX_OBSTACLES:,}")
     robot_line, robot_tokens = records[0]
     x, y, length_12, length_23, _ = _parse_record(robot_tokens, ROBOT_COLUMNS, f"{source}:{robot_line}")
     rows = [_parse_record(tokens, OBSTACLE_COLUMNS, f"{source}:{n}") for n, tokens in records[1:]]

@@ -102,10 +102,10 @@ def read_input_bytes(
 def read_input_text(
     path: str | Path, what: str, error: type[InputError] = InputError, limit: int = MAX_INPUT_BYTES
 ) -> str:
-    """``read_input_bytes`` decoded as UTF-8; undecodable bytes are an ``error`` naming the file and the byte offset."""
+    """``read_input_bytes`` decoded as UTF-8 without a leading byte-order mark; undecodable bytes are an ``error`` naming the file and the byte offset."""
     data = read_input_bytes(path, what, error, limit)
     try:
-        return data.decode("utf-8")
+        return data.decode("utf-8").removeprefix("\ufeff")
     except UnicodeDecodeError as failure:
         raise error(
             f"not UTF-8 text (byte {failure.start} is {data[failure.start]:#04x}), expected {_a(what)}", file=path

@@ -128,6 +128,8 @@ def test_lowest_obstacle_index_wins_over_later_ones_and_self() -> None:
         ((10, 10, 2.5), "n3: expected an integer >= 2"),
         ((10, True, 10), "n2"),
         ((10, 10), "expected 3 values"),
+        (8.0, r"resolution: expected an integer or 3 integers \(n1, n2, n3\), got 8.0"),
+        ("64", "resolution: expected an integer or 3 integers"),
         ((100_000, 100_000, 100_000), "GiB available"),
     ],
 )
@@ -156,6 +158,36 @@ def test_memory_estimate_uses_available_ram() -> None:
         check_resolution((side, side, side))
     with pytest.raises(InputError, match="of memory, more than the"):
         cspace_grid(ENVS["gripper_empty"], (side, side, 8 * side))  # refused before anything is allocated
+
+
+def test_many_obstacles_are_refused_by_their_memory_before_any_work(monkeypatch: pytest.MonkeyPatch) -> None:
+    def no_work(*args: object) -> None:
+        raise AssertionError("collision work started before the obstacles' memory was checked")
+
+    side = 64
+    count = int(2 * available_memory() / (side * side * cspace_grid_module.BYTES_PER_LINK2_TEST)) + 1
+    env = GripperEnv(Gripper(0.0, 0.0, 2.0, 1.5), np.broadcast_to([5.0, 5.0, 0.1, 0.1, 0.0], (count, 5)))
+    monkeypatch.setattr(cspace_grid_module, "overlap_unchecked", no_work)
+    with pytest.raises(InputError, match=rf"gripper: obstacles: {count:,} obstacles on a 64 x 64 x 8 grid needs ~[\d.,]+ GiB of memory"):
+        cspace_grid(env, (side, side, 8))
+
+
+@pytest.mark.parametrize(
+    ("obstacles", "message"),
+    [
+        (np.ones((5, 4)), r"gripper: obstacles: expected an array of shape \(\.\.\., 5\), got shape \(5, 4\)"),
+        ([[1.0, 1.0, 0.2, 1.0]], r"got shape \(1, 4\)"),
+        ([2.0, 0.0, 0.5, 0.3, 0.1], r"gripper: obstacles: expected an array of shape \(K, 5\), one row \(cx, cy, half_x, half_y, angle\) per box, got shape \(5,\)"),
+        ([["a", "b", "c", "d", "e"]], "gripper: obstacles: expected numbers"),
+    ],
+)
+def test_obstacle_arrays_of_the_wrong_shape_are_refused(obstacles: object, message: str) -> None:
+    with pytest.raises(InputError, match=message):
+        GripperEnv(Gripper(0.0, 0.0, 2.0, 1.5), obstacles)  # type: ignore[arg-type]
+
+
+def test_no_obstacles_may_be_an_empty_list() -> None:
+    assert GripperEnv(Gripper(0.0, 0.0, 2.0, 1.5), []).obstacles.shape == (0, 5)  # type: ignore[arg-type]
 
 
 def test_grid_points_are_at_2_pi_k_over_n() -> None:

@@ -55,6 +55,15 @@ def test_sample_surfaces_close_across_the_seams(path: Path) -> None:
     assert torus.is_watertight and edge_face_counts(torus) == {2}
 
 
+@pytest.mark.parametrize("seed", range(40))
+def test_random_small_grids_close_on_the_torus(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    free = rng.random(tuple(rng.integers(3, 7, 3))) < rng.uniform(0.2, 0.8)
+    mesh = free_surface(free)
+    if len(mesh.faces):
+        assert edge_face_counts(glued(mesh, free.shape)) == {2}
+
+
 def test_slab_crossing_the_seam_closes_only_when_glued() -> None:
     free = np.zeros((12, 12, 12), dtype=bool)
     free[:, :, 4:8] = True  # a slab through the whole torus along axes 1 and 2

@@ -92,7 +92,7 @@ def test_out_directory_gets_grid_meshes_and_page(tmp_path: Path, capsys: pytest.
         (["--res", "100000"], "GiB available"),
         (["--connect", "0,1", "0,0,0"], "--connect Q1: expected 3 comma-separated angles"),
         (["--connect", "0,0,0", "0,nan,0"], "--connect Q2"),
-        (["--connect", "0,0,0", "1e20,0,0"], "--connect Q2: expected angles within +-1e+06 rad, got '1e20,0,0'"),
+        (["--connect", "0,0,0", "1e20,0,0"], "--connect Q2: expected numbers within +-1e6, got 1e+20"),
     ],
 )
 def test_bad_arguments_exit_2_with_one_line(capsys: pytest.CaptureFixture[str], args: list[str], message: str) -> None:

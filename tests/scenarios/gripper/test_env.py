@@ -8,7 +8,14 @@ import numpy as np
 import pytest
 
 from motionlab.geometry.errors import InputError
-from motionlab.scenarios.gripper.env import BUILTIN_ENVS, load_gripper_env, parse_gripper_env, resolve_gripper_env, sample_env_paths
+from motionlab.scenarios.gripper.env import (
+    BUILTIN_ENVS,
+    MAX_OBSTACLES,
+    load_gripper_env,
+    parse_gripper_env,
+    resolve_gripper_env,
+    sample_env_paths,
+)
 
 ROBOT_LINE = "0 0 2.0 1.5 0"
 
@@ -126,9 +133,35 @@ def test_bad_or_contradicting_unit_header(text: str, unit: str | None, expected:
     assert str(error.value) == expected
 
 
-def test_a_unit_line_after_the_first_record_is_only_a_comment(caplog: pytest.LogCaptureFixture) -> None:
-    env = parse_gripper_env(f"{ROBOT_LINE}\n# orientation: degrees\n2 0 0.5 0.3 0.5\n", "late.env")
-    assert env.obstacles[0, 4] == 0.5
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        (f"{ROBOT_LINE}\n# orientation: degrees\n2 0 0.5 0.3 0.5\n", "late.env:2: orientation header: expected it before the first record (line 1)"),
+        ("# orientation: degrees\n# orientation: radians\n" + OBSTACLE_45, "late.env:2: orientation header: expected one, already given on line 1"),
+        ("# orientation: degrees\n# orientation: degrees\n" + OBSTACLE_45, "late.env:2: orientation header: expected one, already given on line 1"),
+    ],
+)
+def test_a_unit_header_comes_once_before_the_first_record(text: str, expected: str) -> None:
+    with pytest.raises(InputError) as error:
+        parse_gripper_env(text, "late.env")
+    assert str(error.value) == expected
+
+
+def test_a_unit_header_may_carry_a_comment() -> None:
+    env = parse_gripper_env("# orientation: degrees  # the CAD export's unit\n" + OBSTACLE_45, "note.env")
+    assert env.obstacles[0, 4] == pytest.approx(np.pi / 4)
+
+
+def test_a_byte_order_mark_is_not_part_of_the_first_number(tmp_path: Path) -> None:
+    path = tmp_path / "bom.env"
+    path.write_bytes(b"\xef\xbb\xbf" + OBSTACLE_45.encode())
+    np.testing.assert_array_equal(load_gripper_env(path).obstacles, parse_gripper_env(OBSTACLE_45).obstacles)
+
+
+def test_more_obstacles_than_the_cap_are_refused_before_parsing() -> None:
+    text = ROBOT_LINE + "\n" + "5 5 0.1 0.1 zero\n" * (MAX_OBSTACLES + 1)  # not even numbers: never parsed
+    with pytest.raises(InputError, match=rf"^many.env: {MAX_OBSTACLES + 1:,} obstacle records: expected at most {MAX_OBSTACLES:,}$"):
+        parse_gripper_env(text, "many.env")
 
 
 def test_builtin_names_and_paths_resolve(tmp_path: Path) -> None:
