@@ -67,6 +67,15 @@ class FclFootprint:
             if fcl.collide(robot, obj, fcl.CollisionRequest(), fcl.CollisionResult())
         ]
 
+    def names_within(self, pose: Array, clearance: float) -> list[str]:
+        """Names of every obstacle at most ``clearance`` (workspace units) from the footprint at ``pose``, in order; overlap counts."""
+        robot = self._place(pose)
+        return [
+            name
+            for name, obj in zip(self._names, self._objects)
+            if fcl.distance(robot, obj, fcl.DistanceRequest(), fcl.DistanceResult()) <= clearance
+        ]
+
     def collision_matrix(self, poses: Array) -> NDArray[np.bool_]:
         """(N, M) whether the footprint at each pose overlaps each obstacle (one fcl call per pair)."""
         poses = np.asarray(poses, dtype=float).reshape(-1, 3)

@@ -48,7 +48,7 @@ def finite_float(value: Any, field: str) -> float:
         raise InputError(f"{field}: expected a number, got {short_repr(value)}")
     number = float(value)
     if not math.isfinite(number):
-        raise InputError(f"{field}: expected a finite number, got {short_repr(value)}")
+        raise InputError(f"{field}: expected a finite number, got {number!r}")
     return number
 
 

@@ -68,6 +68,10 @@ class SteerMotion:
         return abs(self.turn_first) + abs(self.turn_last)
 
 
+MIN_WHEEL_SPEED = 1e-3
+"""Slowest wheel speed a robot or a command may use, rad/s (one wheel turn in about 100 minutes); slower ones
+give durations that stop meaning anything (1e-300 rad/s is 1e300 s per metre)."""
+
 ANGLE_EPS = 1e-12
 """Turns smaller than this (rad) are rounding noise and become zero."""
 
@@ -100,6 +104,14 @@ def steer(q0: Array, q1: Array) -> SteerMotion:
     return SteerMotion(forward[0], t0 + forward[0], distance, forward[1])
 
 
+def wheel_speed_value(value: object, field: str) -> float:
+    """``value`` as a wheel speed (rad/s) of at least ``MIN_WHEEL_SPEED``; raises naming ``field``."""
+    speed = positive_float(value, field)
+    if speed < MIN_WHEEL_SPEED:
+        raise InputError(f"{field}: expected a wheel speed of at least {MIN_WHEEL_SPEED:g} rad/s, got {speed:g}")
+    return speed
+
+
 @dataclass(frozen=True, eq=False)
 class DiffDrive:
     """A differential-drive robot.
@@ -128,7 +140,7 @@ class DiffDrive:
         object.__setattr__(self, "wheel_base", positive_float(self.wheel_base, "robot.wheel_base"))
         object.__setattr__(self, "wheel_radius", positive_float(self.wheel_radius, "robot.wheel_radius"))
         if self.max_wheel_speed is not None:
-            object.__setattr__(self, "max_wheel_speed", positive_float(self.max_wheel_speed, "robot.max_wheel_speed"))
+            object.__setattr__(self, "max_wheel_speed", wheel_speed_value(self.max_wheel_speed, "robot.max_wheel_speed"))
         try:
             polygon = ConvexPolygon(finite_array(self.footprint, "robot.footprint", (None, 2)))
         except InputError as error:

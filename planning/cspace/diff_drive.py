@@ -8,6 +8,11 @@ Conventions
 - **States** are checked by python-fcl (``motionlab.geometry.footprint_fcl``); batches
   (free-space sampling) by the vectorized SAT kernel
   (``motionlab.geometry.footprint_kernels``), which the tests hold against fcl.
+- **Touching is a collision**, for states and motions alike: shapes are
+  closed sets, as in the SAT kernel. fcl's collision query misses some exact
+  contacts (a box's top face but not its bottom one), so a state is valid
+  only when fcl's distance exceeds ``CONTACT`` times the workspace size,
+  rounding noise at exact contact.
 - **Edges** mean what the robot can execute: ``motionlab.robots.diff_drive.steer``,
   turn in place, drive straight, turn in place. ``is_motion_valid`` checks
   that motion swept: the drive exactly (hull of the two end footprints), the
@@ -43,6 +48,8 @@ from motionlab.robots.diff_drive import DiffDrive, steer, wrap_angle
 
 SE2_HEADING_WEIGHT = 0.5
 """Weight of the heading in OMPL's SE(2) distance (its ``SE2StateSpace`` adds SO(2) with weight 0.5)."""
+CONTACT = 1e-12
+"""Clearance, as a fraction of the workspace size (at least 1), at or below which a footprint touches an obstacle."""
 GOAL_HEADING_CANDIDATES = 72
 """Headings tried (every 5 degrees) when choosing a concrete heading for a free goal."""
 
@@ -65,6 +72,8 @@ class SE2CSpace:
         self.fcl = FclFootprint(robot.footprint, scenario.obstacles, scenario.obstacle_names)
         self.kernel = FootprintKernel(robot.footprint, scenario.obstacles)
         ws = scenario.workspace
+        self.contact = CONTACT * max(1.0, ws.xmax - ws.xmin, ws.ymax - ws.ymin)
+        """Clearance (workspace units) at or below which the footprint touches an obstacle."""
         self.low = np.array([ws.xmin, ws.ymin, -math.pi])
         self.high = np.array([ws.xmax, ws.ymax, math.pi])
         self.topology: Topology = (SE2Block((ws.xmin, ws.ymin), (ws.xmax, ws.ymax), "pose"),)
@@ -110,7 +119,7 @@ class SE2CSpace:
         candidates = wrap_angle(bearing + np.linspace(-math.pi, math.pi, GOAL_HEADING_CANDIDATES, endpoint=False))
         order = np.argsort(np.abs(wrap_angle(candidates - bearing)), kind="stable")
         for theta in candidates[order]:
-            if not self.fcl.collides(np.array([goal[0], goal[1], theta])):
+            if not self._touches(np.array([goal[0], goal[1], theta])):
                 return float(theta)
         return float(bearing)
 
@@ -146,10 +155,14 @@ class SE2CSpace:
         rows = np.asarray(q, dtype=float).reshape(-1, 3)
         return np.array([self.fcl.distance(p) if self._inside(p) else self._bound_margin(p) for p in rows])
 
+    def _touches(self, q: Array) -> bool:
+        """Whether the footprint at pose ``q`` overlaps or touches an obstacle (fcl distance, module notes)."""
+        return self.fcl.distance(q) <= self.contact
+
     def is_valid(self, q: Array) -> bool:
-        """Whether the reference point is inside the workspace and the footprint hits nothing (fcl)."""
+        """Whether the reference point is inside the workspace and the footprint touches nothing (fcl)."""
         q = self.resolve(q)
-        return self._inside(q) and not self.fcl.collides(q)
+        return self._inside(q) and not self._touches(q)
 
     def is_motion_valid(self, q0: Array, q1: Array) -> bool:
         """Whether the swept turn-drive-turn motion from q0 to q1 stays free (module notes).
@@ -161,7 +174,7 @@ class SE2CSpace:
             return False
         pieces = self.swept_pieces(q0, q1)
         if len(pieces) == 0:
-            return not self.fcl.collides(q0)
+            return not self._touches(q0)
         return not bool(self.kernel.hull_hits(pieces, pair_normals(pieces)).any())
 
     def path_clearance(self, path: Array) -> float:
@@ -214,15 +227,15 @@ class SE2CSpace:
             )
         if math.isnan(q[2]):
             pose = self.resolve(q)
-            if not self.fcl.collides(pose):
+            if not self._touches(pose):
                 return None
             return f"at ({q[0]:g}, {q[1]:g}) the footprint collides at every heading, e.g. with {self._blame(pose)}"
-        if self.fcl.collides(q):
+        if self._touches(q):
             return f"the footprint at ({q[0]:g}, {q[1]:g}, {q[2]:g} rad) collides with {self._blame(q)}"
         return None
 
     def _blame(self, q: Array) -> str:
-        return ", ".join(f"obstacle '{name}'" for name in self.fcl.colliding_names(q))
+        return ", ".join(f"obstacle '{name}'" for name in self.fcl.names_within(q, self.contact))
 
     def sample_free(self, rng: np.random.Generator, count: int) -> Array:
         """Exactly ``count`` collision-free poses (count, 3), uniform in the bounds (kernel rejection).

@@ -16,18 +16,22 @@ vectorized batches before the search (so the counts do not depend on the
 algorithm; A* and Dijkstra differ in expansions). An edge is checked either
 at ``edge_samples`` static configurations (``"sampled"``, may tunnel between
 samples) or swept (``"swept"``: drives exactly, turns conservatively; see
-``motionlab.geometry.footprint_kernels``).
+``motionlab.geometry.footprint_kernels``). Either way the edges of the path
+found are checked swept once more; a sampled edge that fails leaves the
+lattice and the search repeats, so a path is never returned through an
+obstacle.
 
-The lattice goal is any heading at the cell nearest the goal position (only
-the nearest heading if the goal fixes one). From the vertex the search ends
-at, one swept-checked turn-drive-turn motion reaches the exact goal position;
-if it is blocked, the path ends at that vertex and the result says so. The
-result is ``"solved"`` only when the path ends within ``GOAL_TOLERANCE`` of
-the goal position. A* (Hart, Nilsson & Raphael 1968,
-"A formal basis for the heuristic determination of minimum cost paths") uses
-the octile (H = 8) or Manhattan (H = 4) cell distance times the resolution,
-a lower bound on the translation cost of any lattice path, hence admissible
-and consistent. Dijkstra (1959) is A* with a zero heuristic.
+The search leaves the lattice by one swept-checked turn-drive-turn motion
+to the exact goal position (and heading, when the goal fixes one), tried
+from every vertex in the 3 x 3 cells around the goal: a virtual goal node
+behind them, at the cost of that motion. When none is free, the motion is
+tried from every reachable vertex, cheapest first. The result is
+``"solved"`` only when the path ends at the goal position and every motion
+of it passed the swept check. A* (Hart, Nilsson & Raphael 1968, "A formal
+basis for the heuristic determination of minimum cost paths") uses the
+straight-line distance to the goal position, a lower bound on the cost of
+every move, the final motion included, hence admissible and consistent.
+Dijkstra (1959) is A* with a zero heuristic.
 """
 
 from __future__ import annotations
@@ -54,7 +58,7 @@ from motionlab.robots.diff_drive import DiffDrive, wrap_angle
 
 Algorithm = Literal["astar", "dijkstra"]
 EdgeCheck = Literal["sampled", "swept"]
-Status = Literal["solved", "unreachable"]
+Status = Literal["solved", "unreachable", "unverified"]
 
 
 @dataclass(frozen=True)
@@ -103,7 +107,8 @@ class LatticeResult:
     ----------
     status
         ``"solved"`` if the path ends within ``GOAL_TOLERANCE`` of the goal
-        position, else ``"unreachable"``.
+        position and every motion of it passed the swept check; else
+        ``"unreachable"``, or ``"unverified"`` (see ``lattice_search``).
     path
         (k, 3) poses from the exact start: the turn onto the lattice (if the
         start heading is off it), lattice poses, then the exact goal. When
@@ -118,7 +123,10 @@ class LatticeResult:
     vertex_checks, edge_checks
         Lattice vertices and edges checked for collision.
     expansions
-        Vertices the search popped and expanded.
+        Vertices the searches popped and expanded.
+    repaired_edges
+        Lattice edges of found paths that passed the lattice's own check but
+        not the swept one, and were removed before searching again.
     seconds
         Wall time of checking plus search (s).
     free
@@ -135,6 +143,7 @@ class LatticeResult:
     vertex_checks: int
     edge_checks: int
     expansions: int
+    repaired_edges: int
     seconds: float
     free: NDArray[np.bool_]
     origin: Array
@@ -233,6 +242,17 @@ class _Lattice:
         hits = np.any(cspace.kernel.pose_hits(samples.reshape(-1, 3)), axis=1)
         return ~np.any(hits.reshape(samples.shape[:2]), axis=1)
 
+    def block(self, a: tuple[int, int, int], b: tuple[int, int, int]) -> None:
+        """Remove the edge between neighbours ``a`` and ``b`` (either way round)."""
+        h = self.shape[2]
+        if a[2] != b[2]:
+            low = a if (a[2] + 1) % h == b[2] else b  # the turn from heading low[2] to low[2] + 1
+            self.left_free[low] = False
+            return
+        dx, dy = (int(v) for v in self.step[a[2]])
+        forward = (b[0] - a[0], b[1] - a[1]) == (dx, dy)
+        self.forward_free[a if forward else b] = False
+
     def neighbours(self, node: tuple[int, int, int]) -> list[tuple[tuple[int, int, int], float]]:
         """Free successors of ``node`` with their move costs."""
         i, j, k = node
@@ -251,11 +271,13 @@ class _Lattice:
         return out
 
 
-def _heuristic(cell: tuple[int, int], goal: tuple[int, int], headings: int, resolution: float) -> float:
-    dx, dy = abs(cell[0] - goal[0]), abs(cell[1] - goal[1])
-    if headings == 4:
-        return resolution * (dx + dy)
-    return resolution * (max(dx, dy) + (math.sqrt(2.0) - 1.0) * min(dx, dy))
+GOAL = (-1, -1, -1)
+"""The search's virtual goal node: reached from any lattice vertex near the goal by one swept-checked final motion."""
+
+
+NEAR_GOAL_CELLS = 1
+"""The final motion is tried from every vertex whose cell is within this many cells (each axis) of the
+goal's nearest cell: the 3 x 3 block around it, every heading."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -263,72 +285,143 @@ class _Search:
     """Where an A* / Dijkstra run on the lattice ended."""
 
     nodes: list[tuple[int, int, int]]
-    cost: float
-    reached: bool
+    arrival: Array | None
+    """The exact goal pose the final motion reaches from ``nodes[-1]``; None when no final motion is free."""
     expansions: int
 
 
-def _search(lattice: _Lattice, goal_xy: Array, goal_heading: float, options: LatticeOptions) -> _Search:
-    """A* or Dijkstra from the lattice start to the cell nearest ``goal_xy``, else to the closest reachable vertex."""
-    res, h = float(options.resolution), options.headings
-    cell = np.clip(np.round((goal_xy - lattice.origin) / res).astype(int), 0, np.array(lattice.shape[:2]) - 1)
-    goal_cell = (int(cell[0]), int(cell[1]))
-    goal_k = None if math.isnan(goal_heading) else int(np.argmin(np.abs(wrap_angle(lattice.theta - goal_heading))))
+def _search(lattice: _Lattice, cspace: SE2CSpace, goal: Array, options: LatticeOptions) -> _Search:
+    """A* or Dijkstra from the lattice start to the exact goal, else to the reachable vertex closest to it.
 
-    def is_goal(node: tuple[int, int, int]) -> bool:
-        return node[:2] == goal_cell and (goal_k is None or node[2] == goal_k)
+    Every vertex of the cells around the goal (``NEAR_GOAL_CELLS``) is a way
+    out: when the search pops one, the final motion from it is checked, and
+    if free the virtual ``GOAL`` is queued at the cost through it. The
+    heuristic is the straight-line distance to the goal position: every move,
+    the final one included, costs at least the distance it covers, so it is
+    admissible and consistent, and the first time ``GOAL`` is popped its path
+    is the cheapest through those vertices. When no such final motion is free,
+    every reachable vertex is tried (``_farther_arrival``).
+    """
+    goal_xy = goal[:2]
+    res = float(options.resolution)
+    goal_cell = np.clip(np.round((goal_xy - lattice.origin) / res).astype(int), 0, np.array(lattice.shape[:2]) - 1)
 
     def h_cost(node: tuple[int, int, int]) -> float:
-        return 0.0 if options.algorithm == "dijkstra" else _heuristic(node[:2], goal_cell, h, res)
+        return 0.0 if options.algorithm == "dijkstra" else float(np.hypot(*(lattice.pose(node)[:2] - goal_xy)))
 
     start = lattice.start
     cost = {start: 0.0}
     parent: dict[tuple[int, int, int], tuple[int, int, int]] = {}
+    arrivals: dict[tuple[int, int, int], Array] = {}
     closed: set[tuple[int, int, int]] = set()
-    queue = [(h_cost(start), 0.0, start)]
+    order = 0  # ties pop first-queued first, and nodes are never compared
+    queue = [(h_cost(start), 0.0, order, start)]
     best, best_gap = start, math.inf
-    reached = None
     while queue:
-        _, g, node = heapq.heappop(queue)
+        _, g, _, node = heapq.heappop(queue)
+        if node == GOAL:
+            end = parent[GOAL]
+            return _Search(_chain(parent, end), arrivals[end], len(closed))
         if node in closed:
             continue
         closed.add(node)
         gap = float(np.hypot(*(lattice.pose(node)[:2] - goal_xy)))
         if gap < best_gap - 1e-12:
             best, best_gap = node, gap
-        if is_goal(node):
-            reached = node
-            break
+        if max(abs(node[0] - goal_cell[0]), abs(node[1] - goal_cell[1])) <= NEAR_GOAL_CELLS:
+            arrival = connect_to_goal(cspace, lattice.pose(node), goal)
+            if arrival is not None:
+                total = g + cspace.path_length(np.vstack([lattice.pose(node), arrival]))
+                if total < cost.get(GOAL, math.inf) - 1e-12:
+                    cost[GOAL], parent[GOAL], arrivals[node] = total, node, arrival
+                    order += 1
+                    heapq.heappush(queue, (total, total, order, GOAL))
         for nxt, step in lattice.neighbours(node):
             total = g + step
             if nxt not in closed and total < cost.get(nxt, math.inf) - 1e-12:
                 cost[nxt] = total
                 parent[nxt] = node
-                heapq.heappush(queue, (total + h_cost(nxt), total, nxt))
-    end = reached if reached is not None else best
+                order += 1
+                heapq.heappush(queue, (total + h_cost(nxt), total, order, nxt))
+    farther = _farther_arrival(lattice, cspace, goal, cost, closed)
+    if farther is not None:
+        return _Search(_chain(parent, farther[0]), farther[1], len(closed))
+    return _Search(_chain(parent, best), None, len(closed))
+
+
+def _farther_arrival(
+    lattice: _Lattice, cspace: SE2CSpace, goal: Array, cost: dict[tuple[int, int, int], float], closed: set[tuple[int, int, int]]
+) -> tuple[tuple[int, int, int], Array] | None:
+    """The cheapest final motion from any reachable vertex, once none near the goal has one.
+
+    The search has then closed every reachable vertex, each at its least
+    cost. A final motion drives the footprint straight to the goal position,
+    facing it or backing onto it, so a vertex whose both drives collide
+    (one vectorized exact check each) has none. The others are tried in the
+    order of the lower bound cost + distance, until that bound reaches the
+    cheapest total found.
+    """
+    nodes = [n for n in cost if n in closed]  # in the order the search reached them
+    poses = np.array([lattice.pose(n) for n in nodes])
+    offset = goal[:2] - poses[:, :2]
+    bearing = np.arctan2(offset[:, 1], offset[:, 0])
+    ends = np.broadcast_to(goal[:2], poses[:, :2].shape)
+    drive_free = np.zeros(len(nodes), dtype=bool)
+    for heading in (bearing, bearing + math.pi):
+        start = np.column_stack([poses[:, :2], heading])
+        drive_free |= ~np.any(cspace.kernel.translation_hits(start, np.column_stack([ends, heading])), axis=1)
+    bound = np.array([cost[n] for n in nodes]) + np.hypot(offset[:, 0], offset[:, 1])
+    best: tuple[float, tuple[int, int, int], Array] | None = None
+    for index in np.flatnonzero(drive_free)[np.argsort(bound[drive_free], kind="stable")]:
+        if best is not None and bound[index] >= best[0]:
+            break
+        arrival = connect_to_goal(cspace, poses[index], goal)
+        if arrival is not None:
+            total = cost[nodes[index]] + cspace.path_length(np.vstack([poses[index], arrival]))
+            if best is None or total < best[0]:
+                best = (total, nodes[index], arrival)
+    return None if best is None else (best[1], best[2])
+
+
+def _chain(parent: dict[tuple[int, int, int], tuple[int, int, int]], end: tuple[int, int, int]) -> list[tuple[int, int, int]]:
     nodes = [end]
     while nodes[-1] in parent:
         nodes.append(parent[nodes[-1]])
-    return _Search(nodes[::-1], cost[end], reached is not None, len(closed))
+    return nodes[::-1]
 
 
 def _where(xy: Array) -> str:
     return f"({xy[0]:.6g}, {xy[1]:.6g})"
 
 
+MAX_REPAIRS = 100
+"""Most searches of one ``lattice_search``: each removes the lattice edges of its path that the exact check refuses."""
+
+
+def _refused_edges(cspace: SE2CSpace, lattice: _Lattice, nodes: list[tuple[int, int, int]]) -> list[tuple[tuple[int, int, int], tuple[int, int, int]]]:
+    """The edges of a lattice path whose motion the exact swept check (``SE2CSpace.is_motion_valid``) refuses."""
+    return [(a, b) for a, b in zip(nodes[:-1], nodes[1:]) if not cspace.is_motion_valid(lattice.pose(a), lattice.pose(b))]
+
+
 def lattice_search(scenario: Scenario, options: LatticeOptions = LatticeOptions()) -> LatticeResult:
     """Plan from the exact start to the exact goal position through the SE(2) lattice of ``scenario``.
 
     The start turns in place onto the lattice, the lattice search runs, and
-    a final motion drives to the goal position; both extra motions are
-    swept-checked (module notes and ``motionlab.planning.lattice.connections``).
+    a final motion from a vertex near the goal drives to the goal position;
+    both extra motions are swept-checked (module notes and
+    ``motionlab.planning.lattice.connections``). Every edge of the path found
+    is then checked swept as well: with ``edge_check="sampled"`` an edge may
+    pass its samples and still collide between them, and such edges leave
+    the lattice and the search repeats (at most ``MAX_REPAIRS`` times).
 
     Returns
     -------
     LatticeResult
         ``status="solved"`` when the path ends within ``GOAL_TOLERANCE`` of
-        the goal position. Otherwise ``"unreachable"`` with the best reachable
-        path and a ``note`` saying why; never raises for that.
+        the goal position and every motion of it passed the swept check;
+        ``"unreachable"`` with the best reachable path and a ``note`` saying
+        why; ``"unverified"`` when ``MAX_REPAIRS`` searches all found paths
+        with refused edges. Never raises for those.
 
     Raises
     ------
@@ -346,41 +439,47 @@ def lattice_search(scenario: Scenario, options: LatticeOptions = LatticeOptions(
     goal_xy = goal[:2]
     heading = turn_onto_lattice(cspace, start, options.headings)
     lattice = _Lattice(cspace, start, 0 if heading is None else heading, options)
+    status: Status = "unreachable"
+    repaired, expansions = 0, 0
     if heading is None:
         path = start[None].copy()
-        search = _Search([lattice.start], 0.0, False, 0)
         note = f"the turn in place from the start heading {start[2]:.6g} rad to both adjacent lattice headings is blocked"
     else:
-        search = _search(lattice, goal_xy, float(goal[2]), options)
+        for _ in range(MAX_REPAIRS):
+            search = _search(lattice, cspace, goal, options)
+            expansions += search.expansions
+            refused = _refused_edges(cspace, lattice, search.nodes)
+            if not refused:
+                break
+            for a, b in refused:
+                lattice.block(a, b)
+            repaired += len(refused)
         path = np.vstack([start[None], [lattice.pose(n) for n in search.nodes]])
-        end = path[-1]
-        arrival = connect_to_goal(cspace, end, goal)
-        gap = float(np.hypot(*(end[:2] - goal_xy)))
-        if arrival is not None:
-            path = np.vstack([path, arrival[None]])
-            note = ""
-        elif search.reached:
-            note = (
-                f"the final motion from the lattice cell {_where(end)} to the goal {_where(goal_xy)} is blocked; "
-                f"the path ends at that cell, {gap:.6g} from the goal"
-            )
+        gap = float(np.hypot(*(path[-1, :2] - goal_xy)))
+        if refused:
+            status = "unverified"
+            note = f"{MAX_REPAIRS} searches found only paths through edges the swept check refuses ({repaired} removed); try --edge-check swept"
+        elif search.arrival is not None:  # connect_to_goal ends exactly at the goal position
+            path = np.vstack([path, search.arrival[None]])
+            status, note = "solved", ""
         else:
             note = (
-                f"the lattice cell nearest the goal is unreachable and the final motion from the closest reachable "
-                f"cell {_where(end)} to the goal is blocked; the path ends there, {gap:.6g} from the goal"
+                f"no reachable lattice vertex reaches the goal {_where(goal_xy)} by one free turn-drive-turn motion; "
+                f"the path ends at the reachable vertex closest to it, {_where(path[-1])}, {gap:.6g} away"
             )
     path[:, 2] = wrap_angle(path[:, 2])
     path = path[np.r_[True, np.any(np.abs(np.diff(path, axis=0)) > 1e-12, axis=1)]]  # drop repeated poses
     goal_error = float(np.hypot(*(path[-1, :2] - goal_xy)))
     return LatticeResult(
-        status="solved" if goal_error <= GOAL_TOLERANCE else "unreachable",
+        status=status,
         path=path,
         cost=cspace.path_length(path),
         goal_error=goal_error,
         note=note,
         vertex_checks=int(lattice.free.size),
         edge_checks=lattice.forward_checks + lattice.left_checks,
-        expansions=search.expansions,
+        expansions=expansions,
+        repaired_edges=repaired,
         seconds=time.perf_counter() - t0,
         free=lattice.free,
         origin=lattice.origin,

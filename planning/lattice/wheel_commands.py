@@ -20,9 +20,9 @@ import numpy as np
 from motionlab.geometry.errors import InputError
 
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import finite_array, positive_float
+from motionlab.geometry.validation import finite_array
 from motionlab.planning.cspace.diff_drive import SE2CSpace
-from motionlab.robots.diff_drive import Command, DiffDrive, steer
+from motionlab.robots.diff_drive import Command, DiffDrive, steer, wheel_speed_value
 
 DEFAULT_WHEEL_SPEED = 2.0 * math.pi
 """Wheel speed (rad/s, one revolution per second) used when neither the caller nor the robot sets one."""
@@ -55,11 +55,18 @@ class FollowPlan:
         return float(sum(c[2] for c in self.commands))
 
 
-def _wheel_speed(robot: DiffDrive, wheel_speed: float | None) -> float:
+def command_wheel_speed(robot: DiffDrive, wheel_speed: float | None) -> float:
+    """The wheel speed (rad/s) commands run at: ``wheel_speed``, checked against the robot's limit, else that limit.
+
+    Raises
+    ------
+    InputError
+        Naming ``wheel_speed`` when it is below ``MIN_WHEEL_SPEED`` or above the robot's limit.
+    """
     limit = robot.max_wheel_speed
     if wheel_speed is None:
         return DEFAULT_WHEEL_SPEED if limit is None else limit
-    speed = positive_float(wheel_speed, "wheel_speed")
+    speed = wheel_speed_value(wheel_speed, "wheel_speed")
     if limit is not None and speed > limit:
         raise InputError(f"wheel_speed: {speed:g} rad/s exceeds the robot's limit {limit:g} rad/s")
     return speed
@@ -96,7 +103,7 @@ def follow_plan(path: Array, robot: DiffDrive, wheel_speed: float | None = None)
     poses = finite_array(path, "path", (None, 3))
     if len(poses) == 0:
         raise InputError("path: expected at least one pose")
-    w = _wheel_speed(robot, wheel_speed)
+    w = command_wheel_speed(robot, wheel_speed)
     spin_time = 0.5 * robot.wheel_base / (robot.wheel_radius * w)  # s per rad
     drive_time = 1.0 / (robot.wheel_radius * w)  # s per unit distance
     raw: list[Command] = []

@@ -97,7 +97,15 @@ def _seed_ompl_once(seed: int | None) -> None:
             f"reseeded, so seed {seed} would not give what it gives in a fresh process; use plan_isolated, "
             "or run each seeded plan in a fresh process, as `motionlab plan` and `motionlab bench` do"
         )
-    ou.RNG.setSeed(seed)
+    # OMPL logs an error when some generator was made before the seed (the probe ``planner_spec`` builds of an
+    # OMPL class named by the user makes one). The seed still governs every generator made after it, which
+    # includes all of this plan's, so that message would only alarm; it is silenced for this one call.
+    previous = ou.getLogLevel()
+    ou.setLogLevel(ou.LOG_NONE)
+    try:
+        ou.RNG.setSeed(seed)
+    finally:
+        ou.setLogLevel(previous)
     _process_seed.append(seed)
 
 

@@ -35,7 +35,7 @@ if TYPE_CHECKING:
     from motionlab.planning.problem import Scenario
     from motionlab.robots.diff_drive import Command, DiffDrive
 
-JSON_KEYS = ("status", "goal_error", "note", "path", "commands", "final_pose", "length", "vertex_checks", "edge_checks", "seconds")
+JSON_KEYS = ("status", "goal_error", "note", "path", "commands", "final_pose", "commands_free", "length", "vertex_checks", "edge_checks", "seconds")
 CLOUD_RESOLUTION = (0.1, 0.1, math.pi / 12)
 """C-obstacle grid of the viewer page and figure (workspace units, workspace units, rad)."""
 
@@ -141,18 +141,26 @@ def drive(scenario: Scenario, args: argparse.Namespace) -> DriveOutcome:
 
 
 def _record(scenario: Scenario, outcome: DriveOutcome) -> dict[str, Any]:
-    """The result's keys. ``goal_error`` is the distance from the simulated final pose to the goal position, and
-    ``status`` is ``"solved"`` only when the planner solved it and that error is at most ``GOAL_TOLERANCE``."""
+    """The result's keys. ``goal_error`` is the distance from the simulated final pose to the goal position,
+    ``commands_free`` whether the simulated commands sweep no obstacle, and ``status`` is ``"solved"`` only when
+    the planner solved it, that error is at most ``GOAL_TOLERANCE`` and the commands are free (else
+    ``"unverified"``)."""
     import numpy as np
 
     from motionlab.planning.lattice.connections import GOAL_TOLERANCE
     from motionlab.robots.diff_drive import wrap_angle
 
+    from motionlab.planning.lattice.wheel_commands import commands_are_free
+    from motionlab.scenarios.ddrive.room import room_cspace
+
     final = _robot(scenario).simulate(outcome.path[0], outcome.commands)[-1] if len(outcome.path) else None
     goal_error = None if final is None else float(np.hypot(*(final[:2] - scenario.goal[:2])))
+    free = final is not None and commands_are_free(room_cspace(scenario), outcome.path[0], outcome.commands)
     status, note = outcome.status, outcome.note
     if status == "solved" and (goal_error is None or goal_error > GOAL_TOLERANCE):
         status, note = "unsolved", f"the wheel commands end {goal_error:.3g} from the goal position"
+    elif status == "solved" and not free:
+        status, note = "unverified", "the swept trajectory of the wheel commands meets an obstacle"
     if final is not None:
         final[2] = float(wrap_angle(final[2]))
     return {
@@ -162,6 +170,7 @@ def _record(scenario: Scenario, outcome: DriveOutcome) -> dict[str, Any]:
         "path": outcome.path.tolist(),
         "commands": [list(c) for c in outcome.commands],
         "final_pose": None if final is None else final.tolist(),
+        "commands_free": free,
         "length": outcome.length if math.isfinite(outcome.length) else None,
         "vertex_checks": outcome.vertex_checks,
         "edge_checks": outcome.edge_checks,
@@ -200,26 +209,25 @@ def run(args: argparse.Namespace) -> int:
     out = output_directory(args, wanted=args.view)
     import numpy as np
 
-    from motionlab.planning.lattice.wheel_commands import commands_are_free
-    from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario, room_cspace
+    from motionlab.planning.lattice.wheel_commands import command_wheel_speed
+    from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario
 
     source = ROOM_FILE if args.scenario is None else args.scenario
     scenario = load_ddrive_scenario(source)
+    command_wheel_speed(_robot(scenario), args.wheel_speed)  # refused before planning, naming --wheel-speed
     require_affordable(_costs(scenario, source, args), args.force)
     outcome = drive(scenario, args)
     record = _record(scenario, outcome)
     if args.json:
         print_json(args, {key: record[key] for key in JSON_KEYS})
     else:
-        cspace = room_cspace(scenario)
-        free = bool(len(outcome.path)) and commands_are_free(cspace, outcome.path[0], outcome.commands)
         print(f"{scenario.name} / {args.planner}: {record['status']} in {outcome.seconds:.3f} s")
         if record["note"]:
             print(f"  note            {record['note']}")
         if len(outcome.path):
             duration = sum(c[2] for c in outcome.commands)
             print(f"  path            {len(outcome.path)} poses, wheel travel {outcome.length:.3f}")
-            print(f"  commands        {len(outcome.commands)} (spin / drive), {duration:.2f} s, swept trajectory free: {free}")
+            print(f"  commands        {len(outcome.commands)} (spin / drive), {duration:.2f} s, swept trajectory free: {record['commands_free']}")
             print(f"  final pose      {np.array2string(np.array(record['final_pose']), precision=4)}")
             print(f"  goal error      {record['goal_error']:.3g} (distance to the goal position)")
         print(f"  checks          {outcome.vertex_checks} vertices/states, {outcome.edge_checks} edges")

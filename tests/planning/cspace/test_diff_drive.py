@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+import shapely
 
 from motionlab.geometry.footprint_fcl import FclFootprint
 from motionlab.geometry.errors import InputError
@@ -16,6 +17,9 @@ from motionlab.planning.ompl.options import PlanOptions
 from motionlab.scenarios.problems.plan import plan
 from motionlab.planning.ompl.planners import PLANNERS
 from motionlab.planning.problem import Scenario
+from motionlab.geometry.shapes import Disk, Pose2, Rectangle
+from motionlab.robots.diff_drive import DiffDrive
+from motionlab.planning.cspace.diff_drive import SE2CSpace
 from motionlab.robots.diff_drive import steer
 from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario
 from motionlab.scenarios.problems.toml_format import ScenarioFileError, load_scenario
@@ -65,6 +69,41 @@ def test_is_valid_agrees_with_fcl(room, space):
     assert 0.2 < np.mean(expected) < 0.9
     clearance = space.state_clearance(poses)
     np.testing.assert_array_equal(clearance >= 0, expected)
+
+
+SQUARE = np.array([[-0.2, -0.2], [0.3, -0.2], [0.3, 0.2], [-0.2, 0.2]])
+"""A footprint whose faces at the pose (1, 1, 0) lie on x = 0.8, x = 1.3, y = 0.8 and y = 1.2, exactly."""
+
+
+def _shapely_gap(footprint: shapely.Polygon, obstacle: Rectangle | Disk) -> float:
+    if isinstance(obstacle, Disk):
+        return footprint.distance(shapely.Point(obstacle.pose.x, obstacle.pose.y)) - obstacle.radius
+    return footprint.distance(shapely.box(obstacle.xmin, obstacle.ymin, obstacle.xmax, obstacle.ymax))
+
+
+@pytest.mark.parametrize(
+    ("obstacle", "away"),
+    [
+        (Rectangle(0.0, 1.2, 3.0, 2.0), (0.0, -1.0)),  # a wall on the footprint's top face
+        (Rectangle(0.0, 0.0, 3.0, 0.8), (0.0, 1.0)),  # on its bottom face
+        (Rectangle(0.0, 0.0, 0.8, 3.0), (1.0, 0.0)),  # on its back face
+        (Rectangle(1.3, 0.0, 3.0, 3.0), (-1.0, 0.0)),  # on its front face
+        (Disk(0.1, Pose2(1.4, 1.0)), (-1.0, 0.0)),  # a disk on the front face
+        (Disk(0.1, Pose2(1.0, 1.3)), (0.0, -1.0)),  # a disk on the top face
+    ],
+)
+def test_touching_is_a_collision_on_every_side_for_states_and_motions(obstacle, away):
+    scenario = Scenario(
+        "touch", Rectangle(0, 0, 3, 3), DiffDrive(0.4, 0.1, SQUARE), (obstacle,), ("o",), np.array([1.0, 1.01, 0.0]), np.array([1.0, 0.99, 0.0])
+    )
+    space = SE2CSpace(scenario)
+    pose = np.array([1.0, 1.0, 0.0])
+    assert abs(_shapely_gap(shapely.Polygon(SQUARE + pose[:2]), obstacle)) < 1e-12  # the oracle: they touch
+    assert not space.is_valid(pose)
+    assert "obstacle 'o'" in (space.explain_invalid(pose) or "")
+    assert not space.is_motion_valid(pose, pose)
+    moved = pose + 0.01 * np.array([*away, 0.0])
+    assert space.is_valid(moved) and space.is_motion_valid(moved, moved)
 
 
 def test_motion_check_is_sound_against_dense_fcl(room, space):

@@ -15,7 +15,7 @@ import pytest
 
 from motionlab.geometry.footprint_fcl import FclFootprint
 from motionlab.geometry.shapes import Disk, Pose2, Rectangle
-from motionlab.planning.lattice.connections import GOAL_TOLERANCE, lattice_heading_candidates, turn_onto_lattice
+from motionlab.planning.lattice.connections import GOAL_TOLERANCE, connect_to_goal, lattice_heading_candidates, turn_onto_lattice
 from motionlab.planning.lattice.search import LatticeOptions, lattice_search
 from motionlab.planning.lattice.wheel_commands import dd_path_follow
 from motionlab.planning.problem import Scenario
@@ -102,20 +102,37 @@ def _corridor(start, goal, walls=()) -> Scenario:
     return _scenario(Rectangle(0, 0, 2, 0.2), [*sides, *walls], start, goal)
 
 
-def test_blocked_final_motion_falls_back_to_the_nearest_cell_and_says_so():
-    # Reaching (0.53, 0.12, 0) means turning by 34 degrees first, which the corridor forbids.
-    result = lattice_search(_corridor([1.0, 0.1, 0.0], [0.53, 0.12, 0.0]))
-    assert result.status == "unreachable"
-    np.testing.assert_allclose(result.path[-1], [0.5, 0.1, 0.0], atol=1e-12)
-    assert result.goal_error == pytest.approx(math.hypot(0.03, 0.02))
-    assert "final motion from the lattice cell (0.5, 0.1) to the goal (0.53, 0.12) is blocked" in result.note
+def test_a_blocked_final_motion_from_the_nearest_cell_is_tried_from_farther_cells():
+    # From the nearest cell (0.5, 0.1) the goal (0.53, 0.12) needs a 34-degree turn the corridor forbids;
+    # from a cell farther along the row the bearing differs from the row's by a few degrees, which fits.
+    scenario = _corridor([1.0, 0.1, 0.0], [0.53, 0.12, 0.0])
+    assert connect_to_goal(cspace_for(scenario), np.array([0.5, 0.1, 0.0]), scenario.goal) is None
+    _assert_executes_to_goal(scenario)
+    assert math.hypot(*(lattice_search(scenario).path[-2][:2] - [0.5, 0.1])) > 0.2
+
+
+def test_a_goal_at_the_end_of_a_robot_wide_corridor_is_reached():
+    # The outside tester's case: a corridor 0.52 wide for a 0.4-wide, 0.6-long robot. The cell nearest the goal
+    # cannot turn onto its bearing, the cells a few back can; one final motion from there reaches the goal.
+    robot = DiffDrive(0.35, 0.1, np.array([[-0.2, -0.2], [0.4, -0.2], [0.4, 0.2], [-0.2, 0.2]]), max_wheel_speed=4.0)
+    walls = (Rectangle(1.5, 0.0, 4.5, 0.99), Rectangle(1.5, 1.51, 4.5, 3.0))
+    scenario = Scenario("corridor", Rectangle(0, 0, 5, 3), robot, walls, ("low", "high"), np.array([0.5, 1.2, 0.0]), np.array([3.03, 1.25, np.nan]))
+    _assert_executes_to_goal(scenario)
+
+
+def test_a_finer_lattice_does_not_give_a_longer_path():
+    room = load_ddrive_scenario()
+    scenario = Scenario(room.name, room.workspace, room.robot, room.obstacles, room.obstacle_names, room.start, np.array([3.87, 1.61, np.nan]))
+    coarse, fine = (lattice_search(scenario, LatticeOptions(resolution=r)) for r in (0.1, 0.05))
+    assert coarse.status == fine.status == "solved"
+    assert fine.cost <= coarse.cost + 1e-9
 
 
 def test_unreachable_goal_cell_but_the_goal_is_reached_from_the_closest_cell():
     # The nose (0.35 ahead) hits the end wall at the goal's nearest cell x = 1.1, but not at the goal x = 1.07.
     scenario = _corridor([0.5, 0.1, 0.0], [1.07, 0.1], walls=[Rectangle(1.43, -0.4, 2.0, 0.6)])
     _assert_executes_to_goal(scenario)
-    np.testing.assert_allclose(lattice_search(scenario).path[-2], [1.0, 0.1, 0.0], atol=1e-12)
+    assert lattice_search(scenario).cost == pytest.approx(0.57)  # straight along the row, from whichever vertex
 
 
 @pytest.mark.parametrize(

@@ -91,9 +91,13 @@ def test_swept_edges_catch_an_obstacle_the_samples_skip():
     space = cspace_for(scenario)
     sampled = lattice_search(scenario, LatticeOptions(resolution=0.1, edge_check="sampled"))
     swept = lattice_search(scenario, LatticeOptions(resolution=0.1, edge_check="swept"))
-    assert sampled.cost == pytest.approx(TURN_45) and len(sampled.path) == 2  # turns through the pebble
-    assert not commands_are_free(space, sampled.path[0], dd_path_follow(sampled.path, ROBOT))
-    assert swept.status == "solved" and swept.cost > sampled.cost
+    through_pebble = np.array([[1.0, 1.0, 0.0], [1.0, 1.0, math.pi / 4]])
+    assert not commands_are_free(space, through_pebble[0], dd_path_follow(through_pebble, ROBOT))
+    # The 10 samples pass the direct 45-degree spin; the swept check of the path found refuses it, the
+    # spin leaves the lattice and the search runs again.
+    assert sampled.status == "solved" and sampled.repaired_edges == 1 and sampled.cost > TURN_45
+    assert commands_are_free(space, sampled.path[0], dd_path_follow(sampled.path, ROBOT))
+    assert swept.status == "solved" and swept.repaired_edges == 0 and swept.cost > TURN_45
     assert commands_are_free(space, swept.path[0], dd_path_follow(swept.path, ROBOT))
 
 

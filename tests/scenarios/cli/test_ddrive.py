@@ -14,7 +14,7 @@ from motionlab.planning.cobstacles.diff_drive import se2_cobstacles
 from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario
 from motionlab.scenarios.ddrive.scene import ddrive_scene
 
-KEYS = {"status", "goal_error", "note", "path", "commands", "final_pose", "length", "vertex_checks", "edge_checks", "seconds"}
+KEYS = {"status", "goal_error", "note", "path", "commands", "final_pose", "commands_free", "length", "vertex_checks", "edge_checks", "seconds"}
 
 
 def _json(cli, *args):
@@ -26,6 +26,7 @@ def _json(cli, *args):
 def test_grid_json_reaches_the_goal(cli, tmp_path):
     code, record = _json(cli, "--res", "0.1", "--headings", "8", "--out", str(tmp_path))
     assert code == 0 and set(record) == KEYS | {"motionlab_version", "command", "inputs"} and record["status"] == "solved"
+    assert record["commands_free"] is True
     path = np.array(record["path"])
     np.testing.assert_allclose(path[0], [0.0, 0.0, 0.0])
     np.testing.assert_allclose(path[-1][:2], [3.2, 1.3], atol=1e-9)
@@ -41,7 +42,9 @@ def test_grid_json_reaches_the_goal(cli, tmp_path):
 
 @pytest.mark.parametrize("planner", ["rrtconnect", "RRTstar"])  # a registered name, and an OMPL class by name as `plan` takes
 def test_ompl_planner_through_the_cli(cli, planner):
-    code, record = _json(cli, "--planner", planner, "--seed", "7", "--time", "5")
+    completed = cli("ddrive", "--json", "--planner", planner, "--seed", "7", "--time", "5")
+    assert completed.stderr == ""  # no OMPL message about reseeding after the class was probed
+    code, record = completed.returncode, json.loads(completed.stdout)
     assert code == 0 and record["status"] == "solved" and record["inputs"]["planner"] == planner
     np.testing.assert_allclose(record["final_pose"][:2], [3.2, 1.3], atol=1e-6)
 
@@ -63,6 +66,8 @@ def test_unreachable_goal_is_a_status_not_a_crash(cli, tmp_path):
         (("--headings", "6"), "headings: expected 4 or 8"),
         (("--planner", "bogus"), "--planner: expected grid, one of"),
         (("--scenario", "/nonexistent/room.toml"), "no such scenario file"),
+        (("--wheel-speed", "1e-300"), "--wheel-speed: expected a wheel speed of at least 0.001 rad/s, got 1e-300"),
+        (("--wheel-speed", "0"), "--wheel-speed: expected a positive number"),
     ],
 )
 def test_bad_arguments_exit_2_with_one_line(cli, args, message):
@@ -107,4 +112,7 @@ def test_a_path_that_stops_short_is_not_solved(cli):
     assert code == 1 and record["status"] == "unreachable"
     assert record["path"] == [[0.0, 0.0, 0.0]]
     assert record["goal_error"] == pytest.approx(math.hypot(3.2, 1.3))
-    assert "is blocked" in record["note"] and "3.45398 from the goal" in record["note"]
+    assert record["note"] == (
+        "no reachable lattice vertex reaches the goal (3.2, 1.3) by one free turn-drive-turn motion; "
+        "the path ends at the reachable vertex closest to it, (0, 0), 3.45398 away"
+    )
