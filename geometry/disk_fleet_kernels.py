@@ -138,6 +138,18 @@ def state_clearance(
 
 
 @njit(cache=True)
+def _pairwise_apart(q: NDArray[np.float64], radii: NDArray[np.float64]) -> bool:
+    """Whether no two disks of configuration ``q`` (2N,) overlap; stops at the first pair that does."""
+    n = radii.shape[0]
+    for i in range(n):
+        for j in range(i + 1, n):
+            dx, dy, reach = q[2 * i] - q[2 * j], q[2 * i + 1] - q[2 * j + 1], radii[i] + radii[j]
+            if dx * dx + dy * dy < reach * reach:
+                return False
+    return True
+
+
+@njit(cache=True)
 def sample_free_configurations(
     seed: int,
     count: int,
@@ -182,12 +194,7 @@ def sample_free_configurations(
                 placed += 1
         if placed < n:
             break
-        apart = True
-        for i in range(n):
-            for j in range(i + 1, n):
-                if math.hypot(out[found, 2 * i] - out[found, 2 * j], out[found, 2 * i + 1] - out[found, 2 * j + 1]) < radii[i] + radii[j]:
-                    apart = False
-        if apart:
+        if _pairwise_apart(out[found], radii):
             found += 1
     return out[:found]
 

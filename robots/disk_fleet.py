@@ -17,6 +17,11 @@ from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import short_repr, finite_array, numeric_array
 
 
+MAX_DISKS = 100
+"""Most disks in a fleet. Every check costs O(N^2) disk pairs and free sampling worse, so a budget of
+seconds cannot hold beyond about this; course problems use 4 to a few dozen."""
+
+
 @dataclass(frozen=True, eq=False)
 class DiskFleet:
     """N disk robots with their own ``radii`` (N,), in workspace units."""
@@ -27,6 +32,8 @@ class DiskFleet:
         radii = finite_array(self.radii, "robot.radii", (None,))
         if len(radii) == 0:
             raise InputError("robot.radii: expected at least one disk")
+        if len(radii) > MAX_DISKS:
+            raise InputError(f"robot.radii: expected at most {MAX_DISKS} disks, got {len(radii):,}")
         bad = np.flatnonzero(radii <= 0.0)
         if len(bad):
             raise InputError(f"robot.radii[{bad[0]}]: expected a positive radius, got {radii[bad[0]]}")

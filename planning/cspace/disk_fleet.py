@@ -26,6 +26,10 @@ from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
 
 
+SAMPLING_CHECKS_PER_CALL = 3_000_000
+"""Disk checks one free-sampling call may make at worst (about 3 ms compiled); see ``free_batch_limit``."""
+
+
 def _rows(q: Array, dimension: int) -> Array:
     return np.ascontiguousarray(np.asarray(q, dtype=float).reshape(-1, dimension))
 
@@ -82,6 +86,19 @@ class DiskFleetChecker:
             return float(self.state_clearance(path)[0])
         return float(self.motion_clearance(path[:-1], path[1:]).min())
 
+    @property
+    def free_batch_limit(self) -> int:
+        """Most rows one ``sample_free`` call should be asked for, so that a call stays within about 3 ms.
+
+        A call may spend ``REJECTION_ROUNDS * 4 * N`` disk draws per row, each
+        checked against every obstacle (a polygon counts once per vertex) and,
+        once all N are placed, against the other disks; at ~1 ns per check that
+        bounds the rows. Deterministic (no clock), so seeded runs repeat.
+        """
+        obstacle_work = len(self._circles) + int(np.prod(self._polygons.shape[:2]))
+        per_row = REJECTION_ROUNDS * 4 * self.fleet.count * (obstacle_work + self.fleet.count)
+        return max(1, int(SAMPLING_CHECKS_PER_CALL // per_row))
+
     def sample_free(self, rng: np.random.Generator, count: int) -> Array:
         """Exactly ``count`` collision-free configurations (count, 2N), uniform over the free space.
 
@@ -125,11 +142,12 @@ class DiskFleetChecker:
         if len(hit):
             k, o = hit[0]
             return f"disk {k} at ({c[k, 0]:g}, {c[k, 1]:g}) collides with obstacle '{self._column_names[o]}'"
-        for i in range(self.fleet.count):
-            for j in range(i + 1, self.fleet.count):
-                apart = float(np.linalg.norm(c[i] - c[j]))
-                if apart < r[i] + r[j]:
-                    return f"disks {i} and {j} collide (centres {apart:g} apart, radii {r[i]:g} + {r[j]:g})"
+        i, j = np.triu_indices(self.fleet.count, 1)
+        apart = np.hypot(*(c[i] - c[j]).T)
+        overlapping = np.flatnonzero(apart < r[i] + r[j])
+        if len(overlapping):
+            a, b, d = i[overlapping[0]], j[overlapping[0]], float(apart[overlapping[0]])
+            return f"disks {a} and {b} collide (centres {d:g} apart, radii {r[a]:g} + {r[b]:g})"
         return None
 
 

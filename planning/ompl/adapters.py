@@ -226,8 +226,10 @@ class FreeSpaceSampler(ob.StateSampler):
         Functions called after every sample (on the planning thread, between
         planner iterations); the list may grow after construction.
     batch
-        Most states drawn per ``sample_free`` call: the first call draws
-        ``FIRST_BATCH`` (or ``batch`` if smaller) and each later one twice as many.
+        Most states drawn per ``sample_free`` call (fewer if the C-space's
+        optional ``free_batch_limit`` says so, to keep one call short): the
+        first call draws ``FIRST_BATCH`` (or that most, if smaller) and each
+        later one twice as many.
     lead
         Unchecked draws handed out before the first free batch, in batches of at most ``batch``.
     """
@@ -248,8 +250,8 @@ class FreeSpaceSampler(ob.StateSampler):
     ) -> None:
         super().__init__(state_space)
         self._cspace, self._memory, self._rng, self._buffers, self._stopper = cspace, memory, rng, buffers, stopper
-        self._largest_batch = batch
-        self._batch_size = min(FIRST_BATCH, batch)
+        self._largest_batch = min(batch, getattr(cspace, "free_batch_limit", batch))
+        self._batch_size = min(FIRST_BATCH, self._largest_batch)
         dimension = memory.space.dimension
         self._low, self._high = np.ascontiguousarray(cspace.low, dtype=float), np.ascontiguousarray(cspace.high, dtype=float)
         self._lead = lead
@@ -304,6 +306,13 @@ class FreeSpaceSampler(ob.StateSampler):
         self._references = pool
 
     def _refill(self) -> None:
+        if self._stopper.expired:
+            # The clock ran out inside a planner loop that keeps sampling until it finds a valid state (OMPL's
+            # valid-state samplers try 100 times between termination checks): cheap unchecked draws let it
+            # return at once, where a free batch could cost milliseconds per try with many disks.
+            self._batch = uniform_box(seed_from(self._rng), 1, self._low, self._high)
+            self._next = 0
+            return
         if self._lead:
             size = min(self._lead, self._largest_batch)
             self._batch, self._lead = self._unchecked_batch(size), self._lead - size

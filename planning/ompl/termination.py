@@ -60,6 +60,11 @@ class Stopper:
             self._ptc.terminate()
         return self._ptc
 
+    @property
+    def expired(self) -> bool:
+        """Whether the running solve's termination condition has fired (its clock ran out, or it was stopped)."""
+        return self._ptc is not None and bool(self._ptc())
+
     def stop(self, reason: StopReason) -> None:
         """End the running solve at the planner's next termination check."""
         if not self.stopped:

@@ -6,12 +6,18 @@ import numpy as np
 import pytest
 
 from motionlab.geometry.errors import InputError
-from motionlab.robots.disk_fleet import DiskFleet
+from motionlab.robots.disk_fleet import MAX_DISKS, DiskFleet
 
 
 @pytest.mark.parametrize(
     ("radii", "message"),
-    [([], "at least one disk"), ([0.1, 0.0], r"robot.radii\[1\]"), ([0.1, np.inf], "finite"), ([[0.1]], "shape")],
+    [
+        ([], "at least one disk"),
+        ([0.1, 0.0], r"robot.radii\[1\]"),
+        ([0.1, np.inf], "finite"),
+        ([[0.1]], "shape"),
+        ([0.01] * (MAX_DISKS + 1), rf"^robot.radii: expected at most {MAX_DISKS} disks, got {MAX_DISKS + 1}$"),
+    ],
 )
 def test_bad_radii(radii, message: str) -> None:
     with pytest.raises(InputError, match=message):

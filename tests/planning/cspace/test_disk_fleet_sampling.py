@@ -14,10 +14,10 @@ import shapely
 from scipy.stats import ks_2samp
 
 from motionlab.geometry.errors import InputError, SamplingError
-from motionlab.geometry.shapes import Disk
+from motionlab.geometry.shapes import Disk, Rectangle
 from motionlab.planning.cspace.disk_fleet import DiskFleetChecker
 from motionlab.planning.problem import Scenario
-from motionlab.robots.disk_fleet import DiskFleet
+from motionlab.robots.disk_fleet import MAX_DISKS, DiskFleet
 from motionlab.scenarios.disks.families import family_scenario
 from motionlab.scenarios.problems.robot_kinds import cspace_for
 
@@ -92,3 +92,34 @@ def test_a_fleet_that_cannot_fit_stops_with_what_it_found() -> None:
 def test_a_bad_count_is_refused_by_name(count: object) -> None:
     with pytest.raises(InputError, match="count: expected a non-negative integer"):
         cspace_for(family_scenario("crossing-open", 0)).sample_free(np.random.default_rng(0), count)  # type: ignore[arg-type]
+
+
+def test_explain_invalid_names_the_first_overlapping_pair_like_shapely() -> None:
+    scenario = family_scenario("crossing-open", 1000, 12)
+    checker = DiskFleetChecker(scenario.workspace, scenario.robot, scenario.obstacles, scenario.obstacle_names)
+    rng = np.random.default_rng(3)
+    radii = scenario.robot.radii
+    for _ in range(200):
+        q = rng.uniform(checker._centre_low, checker._centre_high)
+        centres = q.reshape(-1, 2)
+        disks = [shapely.Point(*c).buffer(r, 256) for c, r in zip(centres, radii)]
+        # shapely's first overlapping pair in (i, j) order; the buffered circles are inscribed polygons, so pairs
+        # within 1e-4 of touching are left out of the comparison
+        gaps = {(i, j): float(np.hypot(*(centres[i] - centres[j]))) - radii[i] - radii[j] for i in range(len(disks)) for j in range(i + 1, len(disks))}
+        if any(abs(g) < 1e-4 for g in gaps.values()):
+            continue
+        overlapping = [pair for pair in gaps if disks[pair[0]].intersects(disks[pair[1]])]
+        reason = checker.explain_invalid(q)
+        if overlapping:
+            i, j = overlapping[0]
+            assert reason is not None and reason.startswith(f"disks {i} and {j} collide")
+        else:
+            assert reason is None
+
+
+def test_free_batches_shrink_with_the_fleet_and_four_disks_keep_full_batches() -> None:
+    limits = [cspace_for(family_scenario("crossing-corridor", 1000, disks)).free_batch_limit for disks in (1, 4, 8, 12)]
+    assert limits == sorted(limits, reverse=True) and limits[-1] < limits[0]
+    assert limits[1] >= 256  # four disks: the batches the defaults were tuned with
+    crowd = DiskFleetChecker(Rectangle(0.0, 0.0, 1.0, 1.0), DiskFleet(np.full(MAX_DISKS, 0.01)), [], [])
+    assert 1 <= crowd.free_batch_limit <= 2  # a few rows per call at most

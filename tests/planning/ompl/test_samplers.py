@@ -156,6 +156,30 @@ def test_a_cspace_that_finds_too_few_free_states_gets_uniform_draws_for_the_rest
     assert np.all((memory.to_array(handle()) >= 0.0) & (memory.to_array(handle()) <= 1.0))
 
 
+def test_once_the_clock_has_run_out_the_sampler_stops_asking_the_cspace_for_free_states() -> None:
+    scenario = builtin_scenario("big_circle")
+    cspace = cspace_for(scenario)
+    calls: list[int] = []
+
+    class Counted(type(cspace)):  # type: ignore[misc]
+        def sample_free(self, rng: np.random.Generator, count: int) -> np.ndarray:
+            calls.append(count)
+            return super().sample_free(rng, count)
+
+    counted = Counted(scenario)
+    space = OmplSpace(counted.topology)
+    memory = StateMemory.for_space(space)
+    stopper = Stopper()
+    stopper.timed(0.0)  # a solve whose clock has already run out
+    sampler = FreeSpaceSampler(space.space, counted, memory, np.random.default_rng(0), CheckBuffers(space.dimension), stopper, np.zeros((0, space.dimension)))
+    handle = ob.State(space.space)
+    for _ in range(100):  # what one of OMPL's valid-state samplers may ask for between two termination checks
+        sampler.sampleUniform(handle())
+        assert np.all((memory.to_array(handle()) >= counted.low) & (memory.to_array(handle()) <= counted.high))
+    assert calls == []
+    assert stopper.error is None
+
+
 @pytest.mark.parametrize("sampler", ["uniform", "free", "reuse"])
 def test_every_sampler_plans_a_verified_path(sampler: str) -> None:
     result = plan(builtin_scenario("narrow_passage"), "rrtconnect", 20.0, options=PlanOptions(sampler=sampler))
