@@ -1,7 +1,9 @@
 """Bug algorithms for a point robot among simple polygonal obstacles, with exact boundary following.
 
 One algorithm per module (``bug_a``, ``bug1``, ``bug2``); ``boundary`` holds the
-shared exact geometry and ``result`` the options, result and common driver.
+shared exact geometry, ``loops`` the loops that bound the free space (obstacles
+touching the world border merge with it) and ``result`` the options, result and
+common driver.
 ``ALGORITHMS`` maps the CLI names to the functions.
 """
 

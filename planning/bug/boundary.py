@@ -1,10 +1,12 @@
-"""Exact geometry shared by the bug algorithms: straight moves and walks along obstacle boundaries.
+"""Exact geometry shared by the bug algorithms: straight moves and walks along the free space's boundary.
 
-Every obstacle boundary is a *loop* stored in walking order: the robot
-follows boundaries "to the left" (it turns left on contact), so the obstacle
-is always on its right. Outer boundaries are therefore walked clockwise and
-hole boundaries counter-clockwise. A position on a loop is its arc length
-``s`` in [0, perimeter) from the loop's first vertex.
+The free space is bounded by *loops* (``loops``) stored in walking order: the
+robot follows boundaries "to the left" (it turns left on contact), so the
+obstacle, or the world border, is always on its right. Outer boundaries are
+therefore walked clockwise and hole boundaries counter-clockwise, and an
+obstacle that touches the border merges with it into loops that run along the
+border. A position on a loop is its arc length ``s`` in [0, perimeter) from the
+loop's first vertex.
 
 A straight move from p to q is blocked where it first enters an obstacle's
 *interior*; sliding along an edge or grazing a vertex is free. That point is
@@ -16,6 +18,7 @@ decides.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -24,7 +27,23 @@ from numpy.typing import NDArray
 from motionlab.geometry.disk_kernels import point_segment_distance
 from motionlab.geometry.segments import cross2
 from motionlab.geometry.types import Array
+from motionlab.planning.bug.loops import free_space_loops, pinch_visits
 from motionlab.planning.bug.world import BugWorld
+
+ANGLE_SLACK = 1e-9
+"""Angle (radians) by which a direction may stray outside a pinch visit's side and still count as on it."""
+
+
+def _edges(rings: Sequence[Array]) -> tuple[Array, Array]:
+    """Start and end points, each (n, 2), of the edges of closed ``rings`` (each (k, 2))."""
+    if not rings:
+        return np.zeros((0, 2)), np.zeros((0, 2))
+    return np.vstack(rings), np.vstack([np.roll(ring, -1, axis=0) for ring in rings])
+
+
+def _ccw_angle(a: Array, b: Array) -> float:
+    """Counter-clockwise angle in [0, 2 pi) from direction ``a`` to direction ``b`` (each (2,)), radians."""
+    return float(np.arctan2(cross2(a, b), a @ b) % (2 * np.pi))
 
 
 @dataclass(frozen=True, eq=False)
@@ -42,20 +61,16 @@ class BoundaryGeometry:
     def __init__(self, world: BugWorld) -> None:
         self.world = world
         self.tolerance = world.tolerance
-        loops: list[Array] = []
-        for obstacle in world.obstacles:
-            loops.append(obstacle.outer[::-1].copy())  # clockwise: obstacle on the right
-            loops.extend(hole.copy() for hole in obstacle.holes)  # counter-clockwise around a hole
-        self.loops = tuple(loops)
+        self.loops = free_space_loops(world)
         self.cumulative = tuple(
-            np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.roll(v, -1, axis=0) - v, axis=1))]) for v in loops
+            np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.roll(v, -1, axis=0) - v, axis=1))]) for v in self.loops
         )
         self.perimeters = tuple(float(c[-1]) for c in self.cumulative)
-        empty = np.zeros((0, 2))
-        self.edge_starts = np.vstack(loops) if loops else empty
-        self.edge_ends = np.vstack([np.roll(v, -1, axis=0) for v in loops]) if loops else empty
-        self.edge_loop = np.concatenate([np.full(len(v), i) for i, v in enumerate(loops)]) if loops else np.zeros(0, int)
-        self.edge_index = np.concatenate([np.arange(len(v)) for v in loops]) if loops else np.zeros(0, int)
+        self.pinches = pinch_visits(self.loops)
+        self.ring_starts, self.ring_ends = _edges([ring for obstacle in world.obstacles for ring in obstacle.rings()])
+        self.edge_starts, self.edge_ends = _edges(self.loops)
+        self.edge_loop = np.concatenate([np.full(len(v), i) for i, v in enumerate(self.loops)]) if self.loops else np.zeros(0, int)
+        self.edge_index = np.concatenate([np.arange(len(v)) for v in self.loops]) if self.loops else np.zeros(0, int)
 
     def interior(self, points: Array) -> NDArray[np.bool_]:
         """(k,) whether each (k, 2) point lies strictly inside some obstacle (beyond the tolerance)."""
@@ -65,14 +80,14 @@ class BoundaryGeometry:
             covered |= obstacle.covers(points)
         if not np.any(covered):
             return covered
-        gap = point_segment_distance(points[:, None], self.edge_starts[None], self.edge_ends[None]).min(axis=1)
+        gap = point_segment_distance(points[:, None], self.ring_starts[None], self.ring_ends[None]).min(axis=1)
         return covered & (gap > self.tolerance)
 
     def _candidates(self, p: Array, q: Array) -> Array:
         """Sorted parameters t in [0, 1] where [p, q] may cross a boundary (a superset is harmless)."""
         r = q - p
         rr = float(r @ r)
-        a, b = self.edge_starts, self.edge_ends
+        a, b = self.ring_starts, self.ring_ends
         s = b - a
         w = a - p
         denom = cross2(r[None], s)
@@ -87,7 +102,7 @@ class BoundaryGeometry:
 
     def first_entry(self, p: Array, q: Array) -> float | None:
         """Parameter t in [0, 1) where the move p -> q first enters an obstacle interior, or None if free."""
-        if len(self.edge_starts) == 0 or np.array_equal(p, q):
+        if len(self.ring_starts) == 0 or np.array_equal(p, q):
             return None
         ts = self._candidates(p, q)
         mids = 0.5 * (ts[:-1] + ts[1:])
@@ -99,6 +114,29 @@ class BoundaryGeometry:
         """Whether the robot at ``p`` can move a positive distance toward ``q`` without entering an obstacle."""
         t = self.first_entry(p, q)
         return t is None or t * float(np.linalg.norm(q - p)) > self.tolerance
+
+    def leaves(self, loop: int, s: float, target: Array) -> bool:
+        """Whether the robot at arc length ``s`` on ``loop`` can move a positive distance toward ``target``.
+
+        Besides entering no obstacle (``free_toward``), at a pinch point (an obstacle
+        vertex on the world border, passed once on each side) the direction must point
+        into this visit's side: counter-clockwise from the outgoing edge to the incoming
+        one. The robot never slips through the point to the free space beyond.
+        """
+        point = self.point_at(loop, s)
+        return self._on_own_side(loop, s, target - point) and self.free_toward(point, target)
+
+    def _on_own_side(self, loop: int, s: float, direction: Array) -> bool:
+        """Whether ``direction`` (2,) points into the side of ``loop`` at ``s`` (always, away from pinch points)."""
+        vertices, perimeter = self.loops[loop], self.perimeters[loop]
+        apart = np.abs((self.cumulative[loop][:-1] - s + 0.5 * perimeter) % perimeter - 0.5 * perimeter)
+        at = np.flatnonzero(self.pinches[loop] & (apart <= self.tolerance))
+        if len(at) == 0:
+            return True
+        i = int(at[0])
+        outgoing = vertices[(i + 1) % len(vertices)] - vertices[i]
+        turn = _ccw_angle(outgoing, direction)
+        return turn <= _ccw_angle(outgoing, vertices[i - 1] - vertices[i]) + ANGLE_SLACK or turn >= 2 * np.pi - ANGLE_SLACK
 
     def locate(self, point: Array) -> Contact:
         """The boundary contact at ``point`` (the nearest edge's loop and arc length)."""

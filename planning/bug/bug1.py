@@ -10,7 +10,8 @@ blocked at that point the goal is enclosed and the run stops with status
 Reference: V. J. Lumelsky and A. A. Stepanov, "Path-planning strategies for a
 point mobile automaton moving amidst unknown obstacles of arbitrary shape",
 Algorithmica 2, 403-430, 1987. Bug1 is complete: each loop is met at most
-once and its path is at most |start - goal| + 1.5 * (sum of perimeters met).
+once and its path is at most |start - goal| + 1.5 * (sum of the perimeters of
+the loops met; a loop merged with the world border includes its border stretches).
 """
 
 from __future__ import annotations
@@ -38,7 +39,7 @@ def _follow(geometry: BoundaryGeometry, contact: Contact, path: list[Array]) -> 
         loop, contact.s, perimeter - best, -1
     )
     walked = np.vstack([lap, back[1:]])
-    if not geometry.free_toward(walked[-1], goal):
+    if not geometry.leaves(loop, contact.s + best, goal):
         return Follow(walked, "unreachable")
     return Follow(walked)
 

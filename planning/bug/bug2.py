@@ -54,7 +54,7 @@ def _follow(geometry: BoundaryGeometry, contact: Contact, path: list[Array]) -> 
     for offset in offsets[offsets > geometry.tolerance]:
         point = geometry.point_at(loop, contact.s + float(offset))
         closer = float(np.linalg.norm(point - goal)) < hit_distance - geometry.tolerance
-        if closer and geometry.free_toward(point, goal):
+        if closer and geometry.leaves(loop, contact.s + float(offset), goal):
             return Follow(geometry.walk(loop, contact.s, float(offset)))
     return Follow(geometry.walk(loop, contact.s, perimeter), "unreachable")
 

@@ -52,7 +52,7 @@ class _BugAFollower:
         goal = np.asarray(geometry.world.goal)
         offsets, order = geometry.vertex_offsets(contact.loop, contact.s)
         for offset, vertex in zip(offsets, order):
-            if geometry.free_toward(geometry.loops[contact.loop][vertex], goal):
+            if geometry.leaves(contact.loop, float(geometry.cumulative[contact.loop][vertex]), goal):
                 return Follow(geometry.walk(contact.loop, contact.s, float(offset)))
         lap = geometry.walk(contact.loop, contact.s, geometry.perimeters[contact.loop])
         return Follow(lap, "cycles", lap)

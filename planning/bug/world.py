@@ -2,9 +2,10 @@
 
 Obstacles are simple polygons, convex or not, optionally with holes (a ring
 with a hole is how a goal or a start gets enclosed). Obstacles must be
-pairwise disjoint and lie inside the bounds; start and goal must lie in free
-space (not on a boundary). Every check names the offending item by its
-``label`` (a file loader puts ``file:line`` there).
+pairwise disjoint and lie inside the bounds; they may touch its border, which
+is a wall like any obstacle boundary. Start and goal must lie in free space
+(neither on an obstacle boundary nor on the border). Every check names the
+offending item by its ``label`` (a file loader puts ``file:line`` there).
 """
 
 from __future__ import annotations
@@ -96,9 +97,11 @@ class BugWorld:
     Parameters
     ----------
     bounds
-        The world rectangle; obstacles lie inside it (touching its border is allowed).
+        The world rectangle; obstacles lie inside it. Its border is a wall: an obstacle
+        touching it closes the free space there.
     start, goal
-        (2,) points in free space, at least the tolerance away from every obstacle.
+        (2,) points in free space, more than the tolerance away from every obstacle and
+        from the border.
     obstacles
         Pairwise disjoint obstacles.
     start_label, goal_label
@@ -107,8 +110,8 @@ class BugWorld:
     Raises
     ------
     InputError
-        Naming the offending item, for NaN, a point outside the bounds or not in free
-        space, an obstacle outside the bounds, or two obstacles that overlap or touch.
+        Naming the offending item, for NaN, a point outside the bounds, on its border or
+        not in free space, an obstacle outside the bounds, or two obstacles that overlap or touch.
     """
 
     bounds: Rectangle
@@ -144,6 +147,8 @@ class BugWorld:
     def _check_free(self, point: Array, label: str) -> None:
         if not self.bounds.contains(point[None])[0]:
             raise InputError(f"{label}: {point.tolist()} lies outside the bounds")
+        if not self.bounds.contains(point[None], margin=self.tolerance)[0]:
+            raise InputError(f"{label}: {point.tolist()} lies on the border of the bounds; expected a point in free space")
         for obstacle in self.obstacles:
             for ring in obstacle.rings():
                 gap = float(point_segment_distance(point, ring, np.roll(ring, -1, axis=0)).min())

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 from pathlib import Path
 
 from motionlab.planning.bug import ALGORITHMS
@@ -34,6 +35,12 @@ def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
     parser.set_defaults(handler=run, flag_names=FLAG_NAMES)
 
 
+def names_a_file(word: str) -> bool:
+    """Whether ``--world WORD`` is a path (a ``.world`` name, a path separator, or an existing file), not a built-in name."""
+    has_separator = any(sep is not None and sep in word for sep in (os.sep, os.altsep))
+    return Path(word).suffix == ".world" or has_separator or Path(word).exists()
+
+
 def run(args: argparse.Namespace) -> int:
     """Run the algorithm, write the picture and page, report; exit 1 unless the goal was reached."""
     out = output_directory(args, wanted=not args.json)
@@ -43,7 +50,7 @@ def run(args: argparse.Namespace) -> int:
     from motionlab.scenarios.bug.worlds import builtin_world, load_world
 
     source = Path(args.world)
-    world = load_world(source, args.force) if source.suffix == ".world" or source.exists() else builtin_world(args.world)
+    world = load_world(source, args.force) if names_a_file(args.world) else builtin_world(args.world)
     with stage(args, args.algorithm):
         result = run_bug(world, args.algorithm)
     files: dict[str, Path] = {}

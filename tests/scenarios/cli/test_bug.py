@@ -48,9 +48,17 @@ def test_bad_world_file_is_a_one_line_error_naming_file_and_line(capsys, tmp_pat
     assert "bad.world:4: polygon 'bow'" in err and "not simple" in err
 
 
-def test_missing_file_and_unknown_algorithm(capsys, tmp_path: Path) -> None:
-    assert main(["bug", "--world", str(tmp_path / "none.world"), "--algorithm", "bug1"]) == 2
-    assert "no such world file" in capsys.readouterr().err
+@pytest.mark.parametrize("name", ["none.world", "none", "sub/trap"])
+def test_missing_file_is_named_as_a_file(capsys, tmp_path: Path, name: str) -> None:
+    # Any word with a path separator is a path: a missing one is "no such world file", not an unknown built-in name.
+    assert main(["bug", "--world", str(tmp_path / name), "--algorithm", "bug1"]) == 2
+    err = capsys.readouterr().err
+    assert f"{tmp_path / name}: no such world file" in err and "expected one of" not in err
+
+
+def test_unknown_builtin_name_and_unknown_algorithm(capsys) -> None:
+    assert main(["bug", "--world", "nowhere", "--algorithm", "bug1"]) == 2
+    assert "--world: unknown 'nowhere'; expected one of open, maze, trap, enclosed" in capsys.readouterr().err
     with pytest.raises(SystemExit):
         main(["bug", "--world", "trap", "--algorithm", "bug3"])
 
