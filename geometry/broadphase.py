@@ -15,8 +15,20 @@ a reference point (x, y) falls in cell (i, j) = (round(x/d), round(y/d)),
 rounding halves up: i = floor(x/d + 1/2). Two vehicles can only touch when
 their reference points are at most 2R apart (R = the fleet's largest
 circumradius), and then their cell indices differ by at most
-k = ceil(2R/d) on each axis, so (2k + 1)^2 cells are checked per vehicle.
-The default d = 2R gives k = 1: the cell and its 8 neighbours.
+k = ceil(2R/d) on each axis: the candidates are the pairs in cells at most
+k apart, a (2k + 1)^2 neighbourhood. The default d = 2R gives k = 1: the
+cell and its 8 neighbours.
+
+The neighbourhood is not scanned cell by cell. Cells are grouped into
+super-cells of k x k cells; two cells at most k apart lie in the same or in
+adjacent super-cells, so each vehicle looks up only the 3 x 3 super-cells
+around its own (one ``searchsorted`` per offset, for all vehicles at once)
+and keeps the partners whose cells are at most k apart. A super-cell is
+k d wide, between 2R and 2R + d, so for d <= 2R a vehicle examines only
+the vehicles within 3 (2R + d) <= 12 R of it, however small d is: the work
+per vehicle does not grow with (2k + 1)^2. Candidates are handed to the
+narrow phase in blocks of about ``PAIR_BLOCK`` pairs, so a coarse d (many
+vehicles per cell) costs time, not memory.
 
 Bounds, with r the fleet's smallest inradius, when no vehicles collide:
 
@@ -26,15 +38,15 @@ Bounds, with r the fleet's smallest inradius, when no vehicles collide:
 - *Packing bound on a W x H section.* The inscribed disks are disjoint and
   lie in the section grown by r on each side, so at most
   (W + 2r)(H + 2r) / (pi r^2) ~ W*H / (pi r^2) vehicles have their
-  reference point in it. Applied to a (2k + 1)d square this bounds the
-  candidates per vehicle by a constant, so the grid's work is O(N) after an
-  O(N log N) sort.
+  reference point in it. Applied to the 3 k d square of super-cells this bounds
+  the vehicles examined per vehicle by a constant, so the grid's work is
+  O(N) after an O(N log N) sort.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 
 import fcl
@@ -49,8 +61,17 @@ from motionlab.geometry.types import IntArray
 from motionlab.geometry.validation import finite_array, positive_float
 from motionlab.geometry.vehicles import Fleet
 
-ALL_PAIRS_BLOCK = 4_000_000
-"""About how many pairs ``all_pairs_collisions`` tests per vectorized block (bounds memory)."""
+PAIR_BLOCK = 4_000_000
+"""About how many candidate pairs one vectorized narrow-phase block holds, in ``all_pairs_collisions``
+and ``SpatialGrid.collisions`` (bounds their memory: ~60-80 bytes per pair)."""
+
+MAX_CELL_INDEX = 2.0**30
+"""Largest cell index |i| the grid accepts: keys (index pairs) stay far inside int64, and x/d keeps
+23 bits of fraction, so rounding never moves a vehicle to the wrong cell."""
+
+SUPER_CELL_OFFSETS = ((0, 0), (0, 1), (1, -1), (1, 0), (1, 1))
+"""Offsets (rows, columns) of the super-cells a vehicle's super-cell is paired with: itself and the
+four after it in key order, so each pair of neighbouring super-cells is met once."""
 
 
 @dataclass(frozen=True)
@@ -82,26 +103,31 @@ def _sorted_pairs(first: IntArray, second: IntArray) -> IntArray:
     return pairs[np.lexsort((pairs[:, 1], pairs[:, 0]))]
 
 
-def _narrow_phase(fleet: Fleet, poses: NDArray[np.float64], first: IntArray, second: IntArray) -> CollisionPairs:
-    """Circle prefilter, box prefilter, then the exact polygon test, on pairs (first[p], second[p])."""
-    offset = poses[first, :2] - poses[second, :2]
-    reach = fleet.radii[first] + fleet.radii[second]
-    close = np.einsum("pk,pk->p", offset, offset) <= reach * reach
-    i, j = first[close], second[close]
+def _narrow_phase(fleet: Fleet, poses: NDArray[np.float64], blocks: Iterable[tuple[IntArray, IntArray]]) -> CollisionPairs:
+    """Circle prefilter, box prefilter, then the exact polygon test, on each block of pairs (first[p], second[p])."""
     polygons = fleet.polygons(poses)
     low, high = polygons.min(axis=1), polygons.max(axis=1)  # padding repeats real vertices
-    boxes_overlap = np.all((low[i] <= high[j]) & (low[j] <= high[i]), axis=1)
-    i, j = i[boxes_overlap], j[boxes_overlap]
-    hits = padded_polygons_collide(polygons[i], fleet.counts[i], polygons[j], fleet.counts[j])
-    return CollisionPairs(_sorted_pairs(i[hits], j[hits]), len(first), len(i))
+    found, candidates, exact_tests = [], 0, 0
+    for first, second in blocks:
+        offset = poses[first, :2] - poses[second, :2]
+        reach = fleet.radii[first] + fleet.radii[second]
+        close = np.einsum("pk,pk->p", offset, offset) <= reach * reach
+        i, j = first[close], second[close]
+        boxes_overlap = np.all((low[i] <= high[j]) & (low[j] <= high[i]), axis=1)
+        i, j = i[boxes_overlap], j[boxes_overlap]
+        hits = padded_polygons_collide(polygons[i], fleet.counts[i], polygons[j], fleet.counts[j])
+        found.append(np.stack([i[hits], j[hits]], axis=1))
+        candidates += len(first)
+        exact_tests += len(i)
+    pairs = np.concatenate(found) if found else np.empty((0, 2), dtype=np.int64)
+    return CollisionPairs(_sorted_pairs(pairs[:, 0], pairs[:, 1]), candidates, exact_tests)
 
 
-def _expand_ranges(lo: IntArray, hi: IntArray) -> tuple[IntArray, IntArray]:
-    """(owner, position) for every position in [lo[n], hi[n]) of every n, vectorized."""
+def _expand_ranges(owners: IntArray, lo: IntArray, hi: IntArray) -> tuple[IntArray, IntArray]:
+    """(owners[n], position) for every position in [lo[n], hi[n]) of every n, vectorized."""
     counts = hi - lo
-    owner = np.repeat(np.arange(len(lo)), counts)
     first = np.cumsum(counts) - counts
-    return owner, lo[owner] + np.arange(int(counts.sum())) - first[owner]
+    return np.repeat(owners, counts), np.repeat(lo - first, counts) + np.arange(int(counts.sum()))
 
 
 @dataclass(frozen=True, init=False)
@@ -153,7 +179,10 @@ class SpatialGrid:
 
     @property
     def cells_checked(self) -> int:
-        """(2 ceil(2R/d) + 1)^2: cells examined around each vehicle's own cell."""
+        """(2 ceil(2R/d) + 1)^2: the cells around each vehicle's own cell whose vehicles are its candidates.
+
+        The search examines 3 x 3 super-cells of k x k cells, not these cells one by one (module notes).
+        """
         return (2 * self.reach + 1) ** 2
 
     @property
@@ -173,45 +202,81 @@ class SpatialGrid:
         return math.floor((w + 2 * r) * (h + 2 * r) / (math.pi * r * r))
 
     def cells(self, centers: NDArray[np.float64]) -> IntArray:
-        """(N, 2) cell indices (floor(x/d + 1/2), floor(y/d + 1/2)) of reference points (N, 2)."""
-        scaled = np.floor(finite_array(centers, "centers", (None, 2)) / self.spacing + 0.5)
-        if len(scaled) and np.abs(scaled).max() > 2.0**30:
+        """(N, 2) cell indices (floor(x/d + 1/2), floor(y/d + 1/2)) of reference points (N, 2).
+
+        Raises
+        ------
+        InputError
+            Naming ``grid.spacing (d)`` when an index would pass ``MAX_CELL_INDEX``:
+            d is too fine for coordinates that large.
+        """
+        points = finite_array(centers, "centers", (None, 2))
+        scaled = np.floor(points / self.spacing + 0.5)
+        if len(scaled) and np.abs(scaled).max() > MAX_CELL_INDEX:
+            largest = float(np.abs(points).max())
             raise InputError(
-                f"centers: coordinates up to {np.abs(centers).max():g} m need more than 2^30 cells of "
-                f"d = {self.spacing:g} m; use a larger spacing"
+                f"d = {self.spacing:g} m is too fine for reference points up to {largest:g} m from the origin: "
+                f"their cell indices would pass 2^30; use d >= {2.0 * largest / MAX_CELL_INDEX:.2g} m",
+                field="grid.spacing (d)",
             )
         return scaled.astype(np.int64)
 
-    def _candidates(self, centers: NDArray[np.float64]) -> tuple[IntArray, IntArray]:
-        """Unordered candidate pairs as two index arrays; each pair appears once."""
+    def _partner_ranges(self, cells: IntArray) -> tuple[IntArray, IntArray, IntArray]:
+        """Sort-based hashing of super-cells (module notes): (order, lo, hi).
+
+        ``order`` sorts the vehicles by super-cell key. For offset o of
+        ``SUPER_CELL_OFFSETS`` and the n-th vehicle in that order, its
+        partners in that super-cell are order[lo[o, n]:hi[o, n]]; in its own
+        super-cell only those after it, so each pair appears once.
+        """
+        n, k = len(cells), self.reach
+        supers = cells // k
+        rows = supers[:, 0] - supers[:, 0].min()
+        columns = supers[:, 1] - supers[:, 1].min() + 1
+        stride = int(columns.max()) + 2  # neighbouring keys never wrap into another row
+        order = np.argsort(rows * stride + columns, kind="stable")
+        keys = (rows * stride + columns)[order]
+        targets = keys[None] + np.array([di * stride + dj for di, dj in SUPER_CELL_OFFSETS])[:, None]
+        hi = np.searchsorted(keys, targets, side="right")
+        lo = np.vstack([np.arange(1, n + 1), np.searchsorted(keys, targets[1:], side="left")])
+        return order, lo, np.maximum(hi, lo)
+
+    def _candidate_blocks(self, centers: NDArray[np.float64]) -> Iterator[tuple[IntArray, IntArray]]:
+        """Unordered candidate pairs as blocks of two index arrays, about ``PAIR_BLOCK`` pairs each; each pair appears once.
+
+        The partner ranges of ``_partner_ranges`` are expanded a run of
+        vehicles at a time and cut down to the cells at most k apart.
+        """
         cells = self.cells(centers)
         n, k = len(cells), self.reach
         if n < 2:
-            return np.empty(0, dtype=np.int64), np.empty(0, dtype=np.int64)
-        rows = cells[:, 0] - cells[:, 0].min()
-        columns = cells[:, 1] - cells[:, 1].min() + k
-        stride = int(columns.max()) + k + 1  # neighbouring keys never wrap into another row
-        order = np.argsort(rows * stride + columns, kind="stable")
-        keys = (rows * stride + columns)[order]
-        first, second = [], []
-        for di in range(0, k + 1):
-            for dj in range(-k if di else 0, k + 1):
-                target = keys + (di * stride + dj)
-                hi = np.searchsorted(keys, target, side="right")
-                lo = np.arange(1, n + 1) if di == dj == 0 else np.searchsorted(keys, target, side="left")
-                owner, partner = _expand_ranges(lo, np.maximum(hi, lo))
-                first.append(order[owner])
-                second.append(order[partner])
-        return np.concatenate(first), np.concatenate(second)
+            return
+        order, lo, hi = self._partner_ranges(cells)
+        done = np.cumsum((hi - lo).sum(axis=0))
+        start = 0
+        while start < n:
+            before = int(done[start - 1]) if start else 0
+            stop = max(start + 1, int(np.searchsorted(done, before + PAIR_BLOCK, side="right")))
+            owners = np.tile(order[start:stop], len(SUPER_CELL_OFFSETS))
+            first, partner = _expand_ranges(owners, lo[:, start:stop].ravel(), hi[:, start:stop].ravel())
+            second = order[partner]
+            if k > 1:  # with k = 1 a super-cell is one cell, and neighbouring cells are 1 apart
+                near = np.all(np.abs(cells[first] - cells[second]) <= k, axis=1)
+                first, second = first[near], second[near]
+            yield first, second
+            start = stop
 
     def candidate_pairs(self, centers: NDArray[np.float64]) -> IntArray:
         """(P, 2) sorted pairs (i, j), i < j, of reference points (N, 2) in cells at most ``reach`` apart.
 
-        Sort-based hashing: cells become integer keys, vehicles are sorted
-        by key, and each of the ((2k+1)^2 + 1)/2 half-neighbourhood offsets
-        is one ``searchsorted`` over all vehicles; no per-vehicle loop.
+        Sort-based hashing over super-cells of k x k cells (module notes):
+        one ``searchsorted`` per super-cell offset over all vehicles at once,
+        whatever d; no loop over vehicles or cells.
         """
-        return _sorted_pairs(*self._candidates(centers))
+        runs = list(self._candidate_blocks(centers))
+        if not runs:
+            return np.empty((0, 2), dtype=np.int64)
+        return _sorted_pairs(np.concatenate([f for f, _ in runs]), np.concatenate([s for _, s in runs]))
 
     def collisions(self, fleet: Fleet, poses: NDArray[np.float64]) -> CollisionPairs:
         """Colliding pairs of ``fleet`` at ``poses`` (N, 3): grid, circle prefilter, exact polygons.
@@ -228,7 +293,7 @@ class SpatialGrid:
                 f"grid: built for circumradius {self.circumradius} m but the fleet has a vehicle of "
                 f"circumradius {fleet.circumradius} m"
             )
-        return _narrow_phase(fleet, pose_array, *self._candidates(pose_array[:, :2]))
+        return _narrow_phase(fleet, pose_array, self._candidate_blocks(pose_array[:, :2]))
 
 
 def naive_segment_tests(vertex_counts: Sequence[int] | IntArray) -> int:
@@ -258,19 +323,15 @@ def all_pairs_collisions(fleet: Fleet, poses: NDArray[np.float64]) -> CollisionP
     O(N^2); the baseline the grid is checked and timed against.
     """
     pose_array = fleet.check_poses(poses)
-    n = len(fleet)
-    rows_per_block = max(1, ALL_PAIRS_BLOCK // max(n, 1))
-    parts = []
+    return _narrow_phase(fleet, pose_array, _all_pair_blocks(len(fleet)))
+
+
+def _all_pair_blocks(n: int) -> Iterator[tuple[IntArray, IntArray]]:
+    """All pairs (i, j), i < j, of n vehicles as runs of rows i, about ``PAIR_BLOCK`` pairs each."""
+    rows_per_block = max(1, PAIR_BLOCK // max(n, 1))
     for start in range(0, max(n - 1, 0), rows_per_block):
         rows = np.arange(start, min(start + rows_per_block, n - 1))
-        owner, partner = _expand_ranges(rows + 1, np.full(len(rows), n))
-        parts.append(_narrow_phase(fleet, pose_array, rows[owner], partner))
-    if not parts:
-        return CollisionPairs(np.empty((0, 2), dtype=np.int64), 0, 0)
-    pairs = np.concatenate([part.pairs for part in parts])
-    return CollisionPairs(
-        _sorted_pairs(pairs[:, 0], pairs[:, 1]), n * (n - 1) // 2, sum(part.exact_tests for part in parts)
-    )
+        yield _expand_ranges(rows, rows + 1, np.full(len(rows), n))
 
 
 class FclBroadphase:

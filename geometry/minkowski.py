@@ -31,13 +31,18 @@ from numpy.typing import NDArray
 from motionlab.geometry.disk_kernels import point_segment_distance
 from motionlab.geometry.polygons import points_in_padded_polygons, validate_simple_polygon
 from motionlab.geometry.segments import cross2
-from motionlab.geometry.shapes import ConvexPolygon
+from motionlab.geometry.shapes import ConvexPolygon, squared_size
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
 from motionlab.geometry.validation import finite_array, positive_float
 
 MAX_BOUNDARY_SAMPLES = 1_000_000
 """Most samples ``DiskMinkowskiSum.boundary`` draws (a finer spacing is refused)."""
+
+FLAT_TURN = 1e-14
+"""A vertex of a convex sum whose turn (cross product of its two edges) is at most this times the
+sum's squared size (``squared_size``) is dropped as collinear: ten times the tolerance below which
+``ConvexPolygon`` rejects a vertex, so every sum is a valid ``ConvexPolygon``."""
 
 
 def polygon_distance(points: Array, vertices: Array) -> Array:
@@ -168,14 +173,48 @@ def _bottom_index(vertices: Array) -> int:
     return int(order[0])
 
 
+def _merge_by_angle(a: Array, b: Array) -> Array:
+    """The vertices a[i] + b[j] met while walking both counter-clockwise rings by edge angle, (m + n, 2).
+
+    Both rings start at their lowest (then leftmost) vertex, so every edge
+    angle lies in [0, 2 pi) and the two edges compared always differ by less
+    than pi: the sign of their cross product says which comes first. Equal
+    angles take ``a``'s edge first; the collinear vertex that leaves is
+    dropped by ``_without_flat_vertices``.
+    """
+    m, n = len(a), len(b)
+    ea, eb = np.roll(a, -1, axis=0) - a, np.roll(b, -1, axis=0) - b
+    ring = np.empty((m + n, 2))
+    i = j = 0
+    for k in range(m + n):
+        ring[k] = a[i % m] + b[j % n]
+        if j == n or (i < m and float(cross2(ea[i], eb[j])) >= 0.0):
+            i += 1
+        else:
+            j += 1
+    return ring
+
+
+def _without_flat_vertices(ring: Array) -> Array:
+    """``ring`` without the vertices where it turns by at most ``FLAT_TURN`` x its squared size (repeated until none)."""
+    while True:
+        turns = cross2(ring - np.roll(ring, 1, axis=0), np.roll(ring, -1, axis=0) - ring)
+        flat = turns <= FLAT_TURN * squared_size(ring)
+        if not flat.any() or flat.all():  # all flat: no area, which ConvexPolygon reports
+            return ring
+        ring = ring[~flat]
+
+
 def convex_minkowski_sum(p: ConvexPolygon, q: ConvexPolygon) -> ConvexPolygon:
     """The Minkowski sum of two convex polygons by merging their edges by angle, O(m + n).
 
-    Both vertex rings are started at their lowest (then leftmost) vertex, where
-    every edge direction angle lies in [0, 2 pi); walking both rings and always
-    taking the edge of smaller angle (both when parallel) traces the sum's
-    boundary counter-clockwise. Parallel edges merge, so the result has at most
-    m + n vertices and no collinear ones.
+    Walking both vertex rings and always taking the edge of smaller angle
+    traces the sum's boundary counter-clockwise (``_merge_by_angle``); each
+    vertex is computed as a[i] + b[j], not accumulated. Vertices where the sum
+    turns by at most ``FLAT_TURN`` of its squared size are dropped: those of
+    parallel edges, and any that ``ConvexPolygon`` would reject as collinear.
+    Every test is relative to the polygons' own size, so the result is the
+    same shape at any scale (checked from 1e-6 to 1e6).
 
     Parameters
     ----------
@@ -185,36 +224,14 @@ def convex_minkowski_sum(p: ConvexPolygon, q: ConvexPolygon) -> ConvexPolygon:
     Returns
     -------
     ConvexPolygon
-        The sum, with world-frame vertices (identity pose).
+        The sum, at most m + n vertices, with world-frame vertices (identity pose).
     """
     _require_convex(p, "p")
     _require_convex(q, "q")
     a, b = p.vertices(), q.vertices()
     a = np.roll(a, -_bottom_index(a), axis=0)
     b = np.roll(b, -_bottom_index(b), axis=0)
-    m, n = len(a), len(b)
-    ea, eb = np.roll(a, -1, axis=0) - a, np.roll(b, -1, axis=0) - b
-    out = [a[0] + b[0]]
-    i = j = 0
-    while i < m or j < n:
-        if j == n:
-            turn = 1.0
-        elif i == m:
-            turn = -1.0
-        else:
-            turn = float(cross2(ea[i], eb[j]))
-        scale = max(1.0, float(np.abs(ea[i % m]).max()), float(np.abs(eb[j % n]).max()))
-        if abs(turn) <= 1e-12 * scale * scale:
-            step = ea[i] + eb[j]
-            i, j = i + 1, j + 1
-        elif turn > 0.0:
-            step = ea[i]
-            i += 1
-        else:
-            step = eb[j]
-            j += 1
-        out.append(out[-1] + step)
-    return ConvexPolygon(np.array(out[:-1]))
+    return ConvexPolygon(_without_flat_vertices(_merge_by_angle(a, b)))
 
 
 def translating_cobstacle(obstacle: ConvexPolygon, robot: ConvexPolygon) -> ConvexPolygon:

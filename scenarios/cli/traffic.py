@@ -80,7 +80,7 @@ def run(args: argparse.Namespace) -> int:
     methods = ["grid", *(["fcl"] if args.fcl else []), *(["all_pairs"] if all_pairs else [])]
     integer(args.n, "--n", 1, "a positive number of vehicles")
     integer(args.steps, "--steps", 1, "a positive number of steps")
-    require_affordable(traffic_cost(args.n, args.steps, methods, "--n", "--steps"), args.force)
+    require_affordable(traffic_cost(args.n, args.steps, methods, args.d, fields=("--n", "--steps", "--d")), args.force)
     out = output_directory(args, wanted=not args.json)
     with stage(args, "traffic simulation") as progress:
         result = simulate_traffic(args.n, args.steps, seed=args.seed, spacing=args.d, methods=methods, progress=progress)
@@ -104,6 +104,6 @@ def run(args: argparse.Namespace) -> int:
         print(f"  colliding pairs  {total} in total, at most {worst} per step")
         print(f"  per step         {per_step}")
         print(f"  methods agree    {result.agree}")
-        print(f"  grid             d = {result.grid.spacing:.2f} m, {result.grid.cells_checked} cells per vehicle")
+        print(f"  grid             d = {result.grid.spacing:.4g} m, {result.grid.cells_checked:,} cells per vehicle")
     report_written(args, files)
     return exit_status(result.agree)

@@ -75,7 +75,11 @@ def sampled_grid(
 ) -> CObstacleGrid:
     """A polygon robot's sampled (x, y, theta) C-obstacle grid over the obstacles' box grown by the robot's reach + 0.5.
 
-    ``prefilter`` and ``progress`` are ``sampled_cobstacle``'s.
+    The reach is the robot's circumradius about its reference point (its
+    farthest vertex from the origin of its frame): turned to any theta, the
+    robot stays within it, so the C-obstacle stays inside the window and no
+    border cell is occupied. ``prefilter`` and ``progress`` are ``sampled_cobstacle``'s.
     """
-    x_range, y_range = bounds_around(obstacles, float(np.abs(robot).max()) + 0.5)
+    reach = float(np.linalg.norm(robot, axis=1).max())
+    x_range, y_range = bounds_around(obstacles, reach + 0.5)
     return sampled_cobstacle(robot, obstacles, x_range, y_range, counts, prefilter=prefilter, progress=progress)

@@ -29,6 +29,9 @@ from motionlab.scenarios.traffic.simulation import TrafficRun, simulate_traffic
 KIND_COLORS = ("tab:blue", "tab:olive")
 """Face colours of cars and trucks; colliding vehicles are drawn red."""
 
+MAX_CELL_LINES = 300
+"""Most cell boundaries a grid panel draws along an axis (~3 px apart); finer cells would only grey the picture."""
+
 
 def focus_step(run: TrafficRun) -> int:
     """The step with the most colliding pairs (the first such step; 0 when nothing collides)."""
@@ -140,10 +143,7 @@ def _draw_grid_panel(ax: Axes, run: TrafficRun, step: int, grid: SpatialGrid, x0
     vehicles = _draw_road(ax, run, x0, x1)
     _update_vehicles(vehicles, run, step, x0, x1)
     d, k = grid.spacing, grid.reach
-    for i in range(int(np.floor(x0 / d)), int(np.ceil(x1 / d)) + 1):
-        ax.axvline((i + 0.5) * d, color="0.5", lw=0.4, zorder=1.5)
-    for j in range(-1, int(np.ceil(run.height / d)) + 2):
-        ax.axhline((j + 0.5) * d, color="0.5", lw=0.4, zorder=1.5)
+    drawn = _draw_cell_lines(ax, d, (x0, x1), (-1.0, run.height + 1.0))
     poses = run.poses[step]
     pairs = run.pairs[step]
     me = int(pairs[0, 0]) if len(pairs) else int(np.argmin(np.abs(poses[:, 0] - 0.5 * (x0 + x1))))
@@ -158,11 +158,25 @@ def _draw_grid_panel(ax: Axes, run: TrafficRun, step: int, grid: SpatialGrid, x0
     colors = ["tab:red" if p in hits else "0.2" for p in partners]
     ax.add_collection(LineCollection(segments, colors=colors, linewidths=1.0, zorder=4))
     ax.set_title(
-        f"d = {d:.2f} m: (2k+1)^2 = {grid.cells_checked} cells per vehicle; vehicle {me} has "
+        f"d = {d:.4g} m: (2k+1)^2 = {grid.cells_checked:,} cells per vehicle; vehicle {me} has "
         f"{len(partners)} candidates, {len(hits)} collide"
-        + (" (d < r*sqrt(2): one vehicle per cell)" if grid.single_occupancy else ""),
+        + (" (d < r*sqrt(2): one vehicle per cell)" if grid.single_occupancy else "")
+        + ("" if drawn else "; cells too fine to draw"),
         fontsize=9,
+        wrap=True,
     )
+
+
+def _draw_cell_lines(ax: Axes, d: float, x_range: tuple[float, float], y_range: tuple[float, float]) -> bool:
+    """Draw the cell boundaries (i + 1/2) d across the panel, or nothing when more than ``MAX_CELL_LINES`` per axis; whether drawn."""
+    first = [math.floor(low / d) - 1 for low in (x_range[0], y_range[0])]
+    last = [math.ceil(high / d) for high in (x_range[1], y_range[1])]
+    if max(b - a for a, b in zip(first, last)) > MAX_CELL_LINES:
+        return False
+    xs, ys = ((np.arange(a, b + 1) + 0.5) * d for a, b in zip(first, last))
+    ax.vlines(xs, *y_range, color="0.5", lw=0.4, zorder=1.5)
+    ax.hlines(ys, *x_range, color="0.5", lw=0.4, zorder=1.5)
+    return True
 
 
 def save_grid_png(

@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from motionlab.geometry.broadphase import CollisionPairs, FclBroadphase, SpatialGrid, all_pairs_collisions
+from motionlab.geometry.broadphase import PAIR_BLOCK, CollisionPairs, FclBroadphase, SpatialGrid, all_pairs_collisions
 from motionlab.geometry.budget import Cost, require_memory
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import ProgressCallback
@@ -53,27 +53,71 @@ VEHICLE_STEP_BYTES = 200
 """Memory per vehicle and step: the pose history (kept twice while the run is assembled) and the pairs (measured <= 160)."""
 STEP_BYTES = 500
 """Memory per step besides the vehicles: the history's array objects (bytes)."""
-ALL_PAIRS_BYTES = 300 * 2**20
-"""The all-pairs check's blocks, bytes (measured ~220 MB at 4,000 vehicles; blocked, so it does not grow)."""
+PAIR_BYTES = 100
+"""Memory per pair of a narrow-phase block (``motionlab.geometry.broadphase.PAIR_BLOCK`` pairs at most), bytes
+(tracemalloc on full 4,000,000-pair blocks: ~60 for all pairs, ~80 for the grid)."""
 STEP_S = 0.01
 """Time per step besides the vehicles (seconds)."""
 VEHICLE_STEP_S = {"grid": 1e-5, "fcl": 2e-4, "all_pairs": 0.0}
 """Time per vehicle and step of each method (measured ~5 us for the grid and ~100-190 us for fcl on 2 busy cores)."""
 PAIR_STEP_S = 2e-7
-"""Time per vehicle pair and step of the all-pairs check (measured ~0.11 us)."""
+"""Time per pair and step of the narrow phase: every pair for all pairs, the candidates for the grid
+(measured ~0.05-0.11 us for all pairs and ~0.06-0.11 us for the grid, every pair a candidate)."""
 
 
-def traffic_cost(n: int, steps: int, methods: Sequence[str], n_field: str = "n", steps_field: str = "steps") -> tuple[Cost, Cost]:
-    """Estimated cost of ``simulate_traffic(n, steps, methods=methods)``: (the vehicles' set-up, the steps).
+def grid_pairs(n: int, spacing: float | None, options: HighwayOptions) -> float:
+    """Expected pairs the spatial grid examines per step on ``n`` vehicles spread evenly over the highway.
 
-    The first names ``n_field``, the second ``steps_field`` (the CLI passes ``--n`` and ``--steps``).
+    Each vehicle examines the vehicles in the 3 x 3 super-cells of k x k
+    cells around it (``motionlab.geometry.broadphase``), a square of side 3 k d,
+    k = ceil(2R/d), R the truck's circumradius; on the W x H section that
+    holds the share min(1, 3kd/W) min(1, 3kd/H) of the others, and each pair
+    is examined once. It grows with d beyond 2R (up to all N (N - 1) / 2
+    pairs) and stays near its d = 2R value for any smaller d.
+
+    Raises
+    ------
+    InputError
+        Naming ``grid.spacing (d)`` if ``spacing`` is not a positive number.
     """
+    grid = SpatialGrid(TRUCK.circumradius, CAR.inradius, spacing)
+    side = 3.0 * grid.reach * grid.spacing
+    share = min(1.0, side / options.length(n)) * min(1.0, side / options.height)
+    return 0.5 * n * (n - 1) * share
+
+
+def traffic_cost(
+    n: int,
+    steps: int,
+    methods: Sequence[str],
+    spacing: float | None = None,
+    options: HighwayOptions | None = None,
+    fields: tuple[str, str, str] = ("n", "steps", "grid.spacing (d)"),
+) -> tuple[Cost, Cost, Cost]:
+    """Estimated cost of ``simulate_traffic(n, steps, options=options, spacing=spacing, methods=methods)``.
+
+    Three pieces: the vehicles' set-up, the steps, and the grid's pairs at
+    spacing d (``grid_pairs``); they name ``fields`` in that order (the CLI
+    passes ``--n``, ``--steps`` and ``--d``). A narrow phase holds one block
+    of pairs at a time, so the pairs' memory stops growing at a block.
+    """
+    options = HighwayOptions() if options is None else options
+    n_field, steps_field, spacing_field = fields
     chosen = {"grid", *methods}
     per_vehicle = sum(VEHICLE_BYTES[m] for m in chosen)
-    per_step_s = STEP_S + n * sum(VEHICLE_STEP_S[m] for m in chosen) + ("all_pairs" in chosen) * PAIR_STEP_S * n * (n - 1) / 2
-    setup = Cost(n_field, f"{n:,} vehicles", float(n) * per_vehicle + ("all_pairs" in chosen) * ALL_PAIRS_BYTES, 0.0)
+    all_pairs = ("all_pairs" in chosen) * n * (n - 1) / 2
+    per_step_s = STEP_S + n * sum(VEHICLE_STEP_S[m] for m in chosen) + PAIR_STEP_S * all_pairs
+    setup = Cost(n_field, f"{n:,} vehicles", float(n) * per_vehicle + _block_bytes(all_pairs, n), 0.0)
     run = Cost(steps_field, f"{steps:,} steps of {n:,} vehicles", float(steps) * (n * VEHICLE_STEP_BYTES + STEP_BYTES), steps * per_step_s)
-    return setup, run
+    pairs = grid_pairs(n, spacing, options)
+    d = "2R" if spacing is None else f"{spacing:g} m"
+    grid = Cost(spacing_field, f"{steps:,} steps of ~{pairs:,.0f} grid pairs (d = {d})", _block_bytes(pairs, n), steps * PAIR_STEP_S * pairs)
+    return setup, run, grid
+
+
+def _block_bytes(pairs: float, n: int) -> float:
+    """Peak memory of a narrow phase over ``pairs`` pairs of ``n`` vehicles, in blocks of ``PAIR_BLOCK`` (+ one vehicle's)."""
+    return min(pairs, PAIR_BLOCK + n) * PAIR_BYTES
 
 
 @dataclass(frozen=True)
@@ -394,7 +438,7 @@ def simulate_traffic(
     if not isinstance(options, HighwayOptions):
         raise InputError(f"options: expected a HighwayOptions, got {options!r}")
     integer(n, "n", 1, "a positive number of vehicles")
-    for cost in traffic_cost(n, steps, methods):
+    for cost in traffic_cost(n, steps, methods, spacing, options):
         require_memory(cost)
     rng = np.random.default_rng(seed)
     fleet, state, width = initial_traffic(n, options, rng)

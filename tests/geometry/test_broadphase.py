@@ -71,19 +71,46 @@ def test_fcl_broadphase_reuses_objects_across_steps() -> None:
         assert manager.collisions(poses).as_set() == _shapely_pairs(fleet, poses)
 
 
-@settings(max_examples=60, deadline=None)
-@given(st.integers(0, 2**32 - 1), st.floats(0.3, 12.0))
-def test_candidates_cover_every_pair_within_twice_the_circumradius(seed, spacing) -> None:
+@settings(max_examples=80, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.floats(-4.0, 1.2))
+def test_candidates_are_exactly_the_pairs_in_cells_at_most_k_apart(seed, log_spacing) -> None:
+    """Brute force over all pairs, for d from 1e-4 (k = 50,000) to 16 (k = 1)."""
     rng = np.random.default_rng(seed)
     centers = rng.uniform(-20, 20, (120, 2))
-    grid = SpatialGrid(2.5, 0.9, spacing)
+    grid = SpatialGrid(2.5, 0.9, 10.0**log_spacing)
     candidates = {tuple(p) for p in grid.candidate_pairs(centers).tolist()}
     i, j = np.triu_indices(len(centers), 1)
-    close = np.linalg.norm(centers[i] - centers[j], axis=1) <= 2 * grid.circumradius
-    assert {(int(a), int(b)) for a, b in zip(i[close], j[close])} <= candidates
     cells = grid.cells(centers)
-    far = np.abs(cells[i] - cells[j]).max(axis=1) > grid.reach
-    assert not ({(int(a), int(b)) for a, b in zip(i[far], j[far])} & candidates)
+    near = np.abs(cells[i] - cells[j]).max(axis=1) <= grid.reach
+    assert candidates == {(int(a), int(b)) for a, b in zip(i[near], j[near])}
+    close = np.linalg.norm(centers[i] - centers[j], axis=1) <= 2 * grid.circumradius
+    assert not np.any(close & ~near)  # every pair within 2R is a candidate
+
+
+@pytest.mark.parametrize("spacing", [1e-3, 1e-4, 1e-6])
+def test_tiny_spacings_find_the_pairs_shapely_finds(spacing) -> None:
+    """A (2k+1)^2 neighbourhood of up to 6e14 cells is searched as 3 x 3 super-cells: it took hours cell by cell."""
+    two = Fleet.of([VehicleShape.rectangle(4.0, 2.0)], [0, 0])
+    assert SpatialGrid(5.0, 1.0, spacing).collisions(two, [[0, 0, 0], [3, 0, 0]]).as_set() == {(0, 1)}
+    fleet, poses = _crowd(np.random.default_rng(9), 400, [CAR, TRUCK], area=400 * 30.0)
+    grid = SpatialGrid.for_fleet(fleet, spacing)
+    assert grid.collisions(fleet, poses).as_set() == _shapely_pairs(fleet, poses)
+    assert len(grid.candidate_pairs(poses[:, :2])) < 10 * len(fleet)  # neighbours within ~2R only
+
+
+def test_a_coarse_grid_gives_the_same_answer_in_small_blocks(monkeypatch) -> None:
+    """With d = 1 km every pair is a candidate; blocks of ~1000 candidates bound the memory, not the answer."""
+    from motionlab.geometry import broadphase
+
+    fleet, poses = _crowd(np.random.default_rng(4), 300, [CAR, TRUCK], area=300 * 30.0)
+    grid = SpatialGrid.for_fleet(fleet, 1000.0)
+    whole = grid.collisions(fleet, poses)
+    monkeypatch.setattr(broadphase, "PAIR_BLOCK", 1000)
+    blocked = grid.collisions(fleet, poses)
+    assert blocked.as_set() == whole.as_set() == _shapely_pairs(fleet, poses)
+    assert blocked.candidates == whole.candidates == 300 * 299 // 2
+    assert blocked.exact_tests == whole.exact_tests
+    np.testing.assert_array_equal(grid.candidate_pairs(poses[:, :2]), np.column_stack(np.triu_indices(300, 1)))
 
 
 def test_reach_and_cells_checked() -> None:
@@ -141,7 +168,7 @@ def test_vehicle_radii_against_closed_forms() -> None:
         (lambda: Fleet.of([CAR], [0, 0]).polygons([[0.0, 0.0, 0.0]]), r"poses: expected an array of shape \(2x3\)"),
         (lambda: FclBroadphase(Fleet.of([ARROW], [0])), "needs convex vehicles"),
         (lambda: SpatialGrid(1.0, 0.5).collisions(Fleet.of([CAR], [0]), [[0, 0, 0]]), "circumradius"),
-        (lambda: SpatialGrid(3.0, 0.5, 1e-9).cells([[1e3, 0.0]]), "larger spacing"),
+        (lambda: SpatialGrid(3.0, 0.5, 1e-9).cells([[1e3, 0.0]]), r"^grid.spacing \(d\): d = 1e-09 m is too fine .* use d >= 1.9e-06 m$"),
     ],
 )
 def test_bad_input_gets_a_clear_error(build, message) -> None:
@@ -154,7 +181,7 @@ def test_all_pairs_gives_the_same_answer_in_small_blocks(monkeypatch) -> None:
 
     fleet, poses = _crowd(np.random.default_rng(4), 300, [CAR, TRUCK], area=300 * 30.0)
     whole = all_pairs_collisions(fleet, poses)
-    monkeypatch.setattr(broadphase, "ALL_PAIRS_BLOCK", 1000)  # ~3 rows per block
+    monkeypatch.setattr(broadphase, "PAIR_BLOCK", 1000)  # ~3 rows per block
     blocked = all_pairs_collisions(fleet, poses)
     np.testing.assert_array_equal(blocked.pairs, whole.pairs)
     assert blocked.candidates == whole.candidates == 300 * 299 // 2

@@ -157,3 +157,63 @@ def test_tiny_boundary_spacing_is_refused_naming_spacing(spacing: float) -> None
     with pytest.raises(InputError, match=r"^spacing: .* boundary samples, more than 1,000,000"):
         grown.boundary(spacing)
     assert sum(len(p) for p in grown.boundary(1e-4)) > 150_000  # ~1.8e5 samples within the cap are still drawn
+
+
+def _random_convex(rng: np.random.Generator, scale: float, centre: np.ndarray) -> np.ndarray:
+    """Vertices of the hull of 3-11 random points of size ``scale`` around ``centre * scale``; some are squares (parallel edges)."""
+    if rng.random() < 0.2:
+        return (centre + rng.uniform(0.1, 2.0) * np.array([[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]])) * scale
+    points = (centre + rng.uniform(-1.0, 1.0, (int(rng.integers(3, 12)), 2))) * scale
+    return points[ConvexHull(points).vertices]
+
+
+def _assert_is_the_hull_of_differences(cobstacle: ConvexPolygon, obstacle: np.ndarray, robot: np.ndarray) -> None:
+    """O - A against shapely's hull of all pairwise vertex differences: same region and no vertex missed or invented."""
+    differences = (obstacle[:, None] - robot[None]).reshape(-1, 2)
+    hull = shapely.MultiPoint(differences).convex_hull
+    ours = shapely.Polygon(cobstacle.vertices())
+    size = float(np.linalg.norm(np.ptp(differences, axis=0)))
+    assert len(cobstacle.local_vertices) <= len(obstacle) + len(robot)
+    assert ours.is_valid and ours.symmetric_difference(hull).area <= 1e-9 * hull.area
+    assert shapely.hausdorff_distance(ours, hull) <= 1e-9 * size  # a missed vertex is far from our boundary
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.integers(-6, 6))
+def test_translating_cobstacle_is_the_hull_of_differences_at_every_scale(seed: int, exponent: int) -> None:
+    """From 1e-6 to 1e6: the parallel-edge test is relative to the polygons' size (it was absolute below 1 and
+    compared the end-of-ring marker with a tolerance that reached 1 above 1e6)."""
+    rng = np.random.default_rng(seed)
+    scale = 10.0**exponent
+    obstacle = _random_convex(rng, scale, rng.uniform(-3.0, 3.0, 2))
+    robot = _random_convex(rng, scale, np.zeros(2))
+    _assert_is_the_hull_of_differences(translating_cobstacle(ConvexPolygon(obstacle), ConvexPolygon(robot)), obstacle, robot)
+
+
+@pytest.mark.parametrize(
+    ("obstacle", "robot"),
+    [
+        ([[0, 0], [1e6, 0], [0, 1e6]], [[0, 0], [1, 0], [0, 1]]),  # an edge of 1e6: was an IndexError
+        ([[1.3e-6, 3.3e-6], [6.1e-6, 7.3e-6], [6.9e-6, 3.3e-6]], [[4.9e-6, -4.6e-6], [3.3e-6, 4.4e-6], [4.4e-6, 4.7e-6]]),  # lost a vertex
+        ([[0, 0], [2e-7, 0], [2e-7, 1e-7], [0, 1e-7]], [[0, 0], [1e-7, 0], [1e-7, 1e-7], [0, 1e-7]]),  # parallel edges merge
+    ],
+    ids=["huge-edge", "micrometre-triangles", "tiny-rectangles"],
+)
+def test_reported_cobstacles_are_the_hull_of_differences(obstacle: list, robot: list) -> None:
+    o, a = np.array(obstacle, dtype=float), np.array(robot, dtype=float)
+    cobstacle = translating_cobstacle(ConvexPolygon(o), ConvexPolygon(a))
+    _assert_is_the_hull_of_differences(cobstacle, o, a)
+    assert len(cobstacle.local_vertices) == len(shapely.MultiPoint((o[:, None] - a[None]).reshape(-1, 2)).convex_hull.exterior.coords) - 1
+
+
+def test_nearly_flat_vertices_are_dropped_so_the_sum_is_a_valid_polygon() -> None:
+    # The robot's vertex at (1, -1e-9) turns by ~2e-9 rad: strictly convex at its own size (2), but within
+    # ConvexPolygon's tolerance at the size of the sum (1e6), where it is a bump of 1e-9 on an edge of 1e6.
+    robot = ConvexPolygon(np.array([[0.0, 0.0], [1.0, -1e-9], [2.0, 0.0], [1.0, 1.0]]))
+    obstacle = ConvexPolygon(np.array([[0.0, 0.0], [1e6, 0.0], [1e6, 1e6], [0.0, 1e6]]))
+    total = convex_minkowski_sum(obstacle, robot)
+    sums = (obstacle.vertices()[:, None] + robot.vertices()[None]).reshape(-1, 2)
+    hull = shapely.MultiPoint(sums).convex_hull
+    assert shapely.hausdorff_distance(shapely.Polygon(total.vertices()), hull) <= 1e-9 * 1e6
+    assert len(total.local_vertices) == 6  # the exact sum's 8 less the two 1e-9 below its bottom edge
+    assert total.vertices()[:, 1].min() == 0.0

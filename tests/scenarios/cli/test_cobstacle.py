@@ -40,6 +40,24 @@ def test_polygon_square_robot_by_hand(capsys, tmp_path: Path) -> None:
     assert summary["vertex_count"] == 4
 
 
+@pytest.mark.parametrize(
+    ("obstacle", "robot"),
+    [
+        ("0,0 1000000,0 0,1000000", "0,0 1,0 0,1"),  # exited 3 (IndexError)
+        ("0.0000013,0.0000033 0.0000061,0.0000073 0.0000069,0.0000033", "0.0000049,-0.0000046 0.0000033,0.0000044 0.0000044,0.0000047"),
+    ],
+    ids=["edge-of-1e6", "micrometres"],
+)
+def test_polygon_at_extreme_scales_is_the_hull_of_differences(capsys, obstacle: str, robot: str) -> None:
+    assert main(["cobstacle", "polygon", "--obstacle", obstacle, "--robot", robot, "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    o, a = np.array(summary["obstacle"]), np.array(summary["robot"])
+    hull = shapely.MultiPoint((o[:, None] - a[None]).reshape(-1, 2)).convex_hull
+    size = float(np.linalg.norm(np.ptp(np.asarray(hull.exterior.coords), axis=0)))
+    assert shapely.hausdorff_distance(shapely.Polygon(summary["cobstacle"]), hull) <= 1e-9 * size
+    assert summary["vertex_count"] == len(hull.exterior.coords) - 1 == 6
+
+
 def test_rotating_disk_is_an_extrusion(capsys, tmp_path: Path) -> None:
     summary = run_json(capsys, tmp_path, "rotating-disk", "--counts", "20", "16", "6")
     assert summary["extrusion_mismatch"] == 0 and summary["shape"] == [6, 16, 20]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 
 import pytest
 from PIL import Image
@@ -45,6 +46,28 @@ def test_spacing_sets_the_neighbourhood_and_keeps_the_pairs(capsys, tmp_path) ->
     assert fine["pairs_per_step"] == default["pairs_per_step"] and sum(fine["pairs_per_step"]) > 0
     assert fine["agree"] and default["agree"]  # all pairs ran too (N <= 2000)
     assert fine["grid_spacing"] == 3.0 and fine["cells_checked"] == 11**2  # truck R = 6.13 m: ceil(2R / 3) = 5
+
+
+@pytest.mark.parametrize("spacing", ["0.01", "1e-6"])
+def test_tiny_spacings_run_and_keep_the_pairs(capsys, spacing) -> None:
+    common = ["--n", "10", "--steps", "2", "--seed", "4", "--no-gif"]
+    fine = run_json(capsys, *common, "--d", spacing)
+    assert fine["pairs_per_step"] == run_json(capsys, *common)["pairs_per_step"] and fine["agree"]
+    assert fine["cells_checked"] > 10**6
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--n", "20000", "--steps", "400", "--d", "1e5"], r"^motionlab traffic: error: --d: 400 steps of ~199,990,000 grid pairs .* --force"),
+        (["--n", "10", "--steps", "2", "--d", "1e-9"], r"^motionlab traffic: error: --d: d = 1e-09 m is too fine for reference points up to"),
+    ],
+    ids=["coarse-cells-over-the-work-limit", "cells-beyond-2^30"],
+)
+def test_spacings_that_cannot_run_are_refused_naming_d(capsys, args, message) -> None:
+    assert main(["traffic", *args, "--json", "--no-gif"]) == 2
+    err = capsys.readouterr().err
+    assert re.match(message, err) and len(err.strip().splitlines()) == 1
 
 
 def test_writes_gif_and_text_summary(capsys, tmp_path) -> None:

@@ -11,7 +11,8 @@ from PIL import Image
 
 from motionlab.geometry.broadphase import all_pairs_collisions
 from motionlab.geometry.errors import InputError
-from motionlab.scenarios.traffic.simulation import HighwayOptions, initial_traffic, poses, simulate_traffic
+from motionlab.geometry.broadphase import SpatialGrid
+from motionlab.scenarios.traffic.simulation import HighwayOptions, grid_pairs, initial_traffic, poses, simulate_traffic, traffic_cost
 from motionlab.scenarios.traffic.figures import focus_step, save_grid_png, save_traffic_gif, save_traffic_png
 from motionlab.scenarios.traffic.scene import PARKED_Z, shown_frames, traffic_viewer, vehicle_tracks
 
@@ -134,3 +135,32 @@ def test_viewer_overlays_sit_on_vehicles_exactly_while_they_collide(busy_run) ->
         np.testing.assert_allclose(vehicle[:, :2, 3], busy_run.poses[frames, n, :2])
     viewer = traffic_viewer(busy_run, max_frames=50)
     assert viewer.animation_frames == 50 and "workspace/road" in viewer.nodes
+
+
+@pytest.mark.parametrize("spacing", [None, 1e-4, 0.5, 5.0, 30.0, 300.0, 1e4])
+def test_grid_pairs_estimate_bounds_the_pairs_the_grid_examines(spacing) -> None:
+    """Brute force: the grid examines every pair in the same or adjacent super-cells of k x k cells."""
+    options = HighwayOptions()
+    fleet, state, _ = initial_traffic(500, options, np.random.default_rng(3))
+    grid = SpatialGrid.for_fleet(fleet, spacing)
+    supers = grid.cells(poses(state, options)[:, :2]) // grid.reach
+    i, j = np.triu_indices(len(fleet), 1)
+    examined = np.count_nonzero(np.abs(supers[i] - supers[j]).max(axis=1) <= 1)
+    assert examined <= grid_pairs(500, spacing, options) <= 1.5 * examined
+
+
+def test_grid_cost_names_the_spacing_and_grows_only_with_coarse_cells() -> None:
+    setup, run, grid = traffic_cost(20_000, 400, ["grid"], 1e5)
+    assert grid.field == "grid.spacing (d)" and grid.work_s > 3600  # every pair of 20,000 vehicles, 400 times
+    fine = traffic_cost(20_000, 400, ["grid"], 1e-4)[2]
+    default = traffic_cost(20_000, 400, ["grid"])[2]
+    assert fine.work_s == pytest.approx(default.work_s, rel=0.05) and fine.work_s < 0.1 * run.work_s
+
+
+@pytest.mark.parametrize("spacing", [None, 0.01, 1e-5])
+def test_grid_panel_keeps_the_road_visible_for_fine_cells(tmp_path, busy_run, spacing) -> None:
+    """Cells finer than ~3 px are not drawn: at d = 1 cm their lines turned the road grey, at 1e-5 m there were 7 million."""
+    with Image.open(save_grid_png(busy_run, tmp_path / "grid.png", spacings=(spacing,))) as image:
+        pixels = np.asarray(image.convert("RGB"))
+    road = np.count_nonzero(np.all(pixels == (217, 217, 217), axis=-1))  # the road's light grey, matplotlib "0.85"
+    assert road > 0.1 * pixels.shape[0] * pixels.shape[1]  # ~19 % at d = 2R
