@@ -25,6 +25,7 @@ from motionlab.scenarios.problems.json_format import scenario_to_json
 
 if TYPE_CHECKING:
     from motionlab.planning.interop.klampt import KlamptPlanner
+    from motionlab.scenarios.benchmark.record import RunRecord
 
 KLAMPT_PREFIX = "klampt:"
 """Configs named ``klampt:PLANNER`` run Klampt's planners (the optional extra ``motionlab[peers]``)."""
@@ -218,16 +219,42 @@ def build_runs(
 ) -> list[RunSpec]:
     """Every (scenario, configuration, seed) combination, seeds ``FIRST_SEED .. FIRST_SEED + seeds - 1``.
 
-    Runs are ordered seed-major so a partial sweep covers every planner evenly.
+    Runs are ordered seed-major so a partial sweep covers every planner evenly. A scenario given
+    twice is run once.
     """
     validate_sweep(seeds, time_limit)
-    texts = [(scenario.name, scenario_to_json(scenario)) for scenario in scenarios]
+    texts = list(dict.fromkeys((scenario.name, scenario_to_json(scenario)) for scenario in scenarios))  # a scenario given twice runs once
     return [
         RunSpec(name, text, config, seed, float(time_limit))
         for seed in range(FIRST_SEED, FIRST_SEED + seeds)
         for name, text in texts
         for config in configs
     ]
+
+
+def require_one_problem_per_name(specs: Sequence[RunSpec], stored: Iterable[RunRecord]) -> None:
+    """Refuse a sweep whose summaries would mix different problems under one scenario name.
+
+    Results are summarised per scenario name, so two different problems with
+    one name, in this sweep or between it and the results already in the
+    output directory (a scenario file edited between two runs), would be
+    counted as one.
+
+    Raises
+    ------
+    InputError
+        Naming ``--scenarios`` or ``--out`` and the scenario.
+    """
+    problems: dict[str, str] = {}
+    for spec in specs:
+        if problems.setdefault(spec.scenario, spec.scenario_json) != spec.scenario_json:
+            raise InputError(f"--scenarios: two different problems are both named {spec.scenario!r}; give each its own name")
+    for record in stored:
+        if record.scenario_json and problems.get(record.scenario, record.scenario_json) != record.scenario_json:
+            raise InputError(
+                f"--out: it holds results of a different problem also named {record.scenario!r} (the scenario changed since); "
+                "use another --out, or give the scenario a new name"
+            )
 
 
 def spec_to_json(spec: RunSpec) -> dict[str, object]:
