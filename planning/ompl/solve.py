@@ -68,6 +68,7 @@ from motionlab.planning.ompl.planners import PlannerSpec, planner_spec
 from motionlab.planning.ompl.progress import BestCostWatch
 from motionlab.planning.ompl.python_planners import GOAL_TOLERANCE, PlanningProblem, run_python_planner
 from motionlab.planning.ompl.python_overrides import detach_python_overrides
+from motionlab.planning.ompl.quiet import ompl_silenced
 from motionlab.planning.ompl.spaces import OmplSpace
 from motionlab.planning.ompl.state_memory import StateMemory
 from motionlab.planning.ompl.termination import Stopper
@@ -99,13 +100,9 @@ def _seed_ompl_once(seed: int | None) -> None:
         )
     # OMPL logs an error when some generator was made before the seed (the probe ``planner_spec`` builds of an
     # OMPL class named by the user makes one). The seed still governs every generator made after it, which
-    # includes all of this plan's, so that message would only alarm; it is silenced for this one call.
-    previous = ou.getLogLevel()
-    ou.setLogLevel(ou.LOG_NONE)
-    try:
+    # includes all of this plan's, so that message would only alarm.
+    with ompl_silenced():
         ou.RNG.setSeed(seed)
-    finally:
-        ou.setLogLevel(previous)
     _process_seed.append(seed)
 
 
@@ -176,7 +173,8 @@ class _Setup:
         if not self.is_python:
             self.planner.setProblemDefinition(self.pdef)
             try:
-                self.planner.setup()
+                with ompl_silenced():  # a refusal is logged by OMPL and raised; the InputError below reports it
+                    self.planner.setup()
             except RuntimeError as error:  # OMPL refuses the space (e.g. an informed sampler on a compound space)
                 raise InputError(f"planner: {spec.name} cannot plan in this C-space; OMPL says: {error}") from None
             self.params = effective_params(self.planner)

@@ -89,7 +89,10 @@ class PlannerConfig:
         except InputError as error:
             raise InputError(f"planner {self.name}: {error}") from None
         if self.params:
-            check_params(self.planner, dict(self.params))
+            try:
+                check_params(self.planner, dict(self.params))
+            except InputError as error:
+                raise InputError(f"planner {self.name}: {error}") from None
 
     @property
     def is_klampt(self) -> bool:

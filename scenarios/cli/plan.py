@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from motionlab.geometry.budget import Cost, require_affordable
+from motionlab.geometry.errors import InputError
 from motionlab.planning.ompl.planners import PLANNERS
 from motionlab.scenarios.cli.conventions import (
     add_out_option,
@@ -52,6 +53,19 @@ FLAG_NAMES = {
 """Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
 
 
+def _params(texts: list[str]) -> dict[str, str]:
+    """``--param NAME=VALUE`` flags as a dict; a name given twice is refused rather than silently overwritten."""
+    from motionlab.planning.ompl.planner_params import parse_assignment
+
+    params: dict[str, str] = {}
+    for text in texts:
+        name, value = parse_assignment(text, "--param")
+        if name in params:
+            raise InputError(f"--param {name}: given twice ({params[name]} and {value}); give it once")
+        params[name] = value
+    return params
+
+
 def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
     """Add the ``plan`` sub-command."""
     parser = command_parser(subparsers, "plan", help=summary, description=summary)
@@ -63,7 +77,9 @@ def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
     parser.add_argument("--iterations", type=int, default=None, metavar="N", help="also stop after N collision checks: a budget that does not depend on machine load")
     parser.add_argument("--seed", type=int, default=None, metavar="K", help="seed OMPL and our samplers")
     parser.add_argument("--motion", choices=("exact", "discrete"), default="exact", help="edge checking (default exact)")
-    parser.add_argument("--resolution", type=float, default=0.01, help="step of the discrete edge check (workspace units)")
+    parser.add_argument(
+        "--resolution", type=float, default=None, help="step of the discrete edge check, with --motion discrete (workspace units, default 0.01)"
+    )
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     add_out_option(parser, "plan", "result.json and view.html", by_default=False)
     parser.add_argument("--view", type=Path, default=None, metavar="OUT.html", help="write the scene, planner graph and animated path as a self-contained page")
@@ -101,7 +117,6 @@ def run(args: argparse.Namespace) -> int:
     out = output_directory(args, wanted=args.serve and view is None)
     serve_page = view if view is not None else None if out is None else out / "view.html"  # left by a --serve that cannot start
     from motionlab.planning.ompl.options import PlanOptions
-    from motionlab.planning.ompl.planner_params import parse_assignment
     from motionlab.scenarios.problems.catalog import resolve_scenario
     from motionlab.scenarios.problems.plan import plan
     from motionlab.scenarios.problems.robot_kinds import kind_of
@@ -109,8 +124,11 @@ def run(args: argparse.Namespace) -> int:
     with stage(args, "load scenario"):
         scenario = resolve_scenario(args.scenario)
     drawing = view is not None or args.serve or args.out is not None
-    options = PlanOptions(motion_check=args.motion, resolution=args.resolution, record_graph=drawing, iterations=args.iterations)
-    params = dict(parse_assignment(text, "--param") for text in args.param)
+    if args.resolution is not None and args.motion != "discrete":
+        raise InputError("--resolution: only the discrete edge check has a step; add --motion discrete (the exact check needs none)")
+    resolution = PlanOptions.resolution if args.resolution is None else args.resolution
+    options = PlanOptions(motion_check=args.motion, resolution=resolution, record_graph=drawing, iterations=args.iterations)
+    params = _params(args.param)
     with stage(args, "plan"):
         result = plan(scenario, args.planner, time_limit=args.time, seed=args.seed, shortcut=args.shortcut, options=options, params=params)
     full = result.to_json()

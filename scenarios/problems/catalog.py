@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from motionlab.geometry.errors import InputError
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.disks.builtin import BUILDERS, builtin_scenario
 from motionlab.scenarios.disks.families import family_scenario, parse_family_name
@@ -15,15 +16,22 @@ def resolve_scenario(name_or_file: str) -> Scenario:
 
     Raises
     ------
+    InputError
+        For an empty name, or a family problem that cannot be made (naming it).
     FileNotFoundError
         If it is neither a built-in name nor an existing file (the message lists the names).
     """
+    if not name_or_file.strip():
+        raise InputError(f"scenario: expected a built-in name, a family problem (FAMILY@SEED) or a file, got {name_or_file!r}")
     if name_or_file in BUILDERS:
         return builtin_scenario(name_or_file)
     family = parse_family_name(name_or_file)
     if family is not None:
         name, seed, disks = family
-        return family_scenario(name, seed, disks)
+        try:
+            return family_scenario(name, seed, disks)
+        except InputError as error:
+            raise InputError(f"scenario: {name_or_file}: {error}") from None
     path = Path(name_or_file)
     if path.suffix == ".toml" or path.exists():
         return load_scenario(path)

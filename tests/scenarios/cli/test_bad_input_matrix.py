@@ -197,6 +197,7 @@ FLAG_CASES = [
     (["bench", "--jobs", "-3", "--out", "{out}"], "--jobs"),
     (["bench", "--planners", "bogus", "--out", "{out}"], "--planners: unknown planner 'bogus'"),
     (["bench", "--planners", "prm+fast", "--out", "{out}"], "--planners: unknown option '+fast'"),
+    (["bench", "--planners", "rrtconnect[range=abc]", "--out", "{out}"], "--planners rrtconnect[range=abc]: param range: expected a number"),
     (["bench", "--scenarios", "nowhere", "--out", "{out}"], "--scenarios: 'nowhere' is neither a built-in scenario"),
     (["bench", "--demo", "--seeds", "3", "--out", "{out}"], "--demo"),
     (["bench", "--scaling", "--scenarios", "empty", "--out", "{out}"], "--scaling"),

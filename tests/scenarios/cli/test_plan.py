@@ -84,6 +84,10 @@ def test_scenarios_lists_every_builtin(cli) -> None:
         (["--param", "range"], "--param: expected NAME=VALUE, got 'range'"),
         (["--param", "range=-1"], "--param range: expected a number in [0."),
         (["--iterations", "0"], "--iterations: expected a positive whole number of collision checks, got 0"),
+        (["--resolution", "0.01"], "--resolution: only the discrete edge check has a step; add --motion discrete"),
+        (["--scenario", ""], "--scenario: expected a built-in name, a family problem (FAMILY@SEED) or a file, got ''"),
+        (["--scenario", "crossing-circle:0@3"], "--scenario: crossing-circle:0@3: disks: expected a positive integer, got 0"),
+        (["--planner", "KPIECE1"], "--planner: KPIECE1 cannot plan in this C-space; OMPL says: No projection evaluator"),  # and no OMPL line
     ],
 )
 def test_bad_arguments_get_one_clear_line(cli, args: list[str], message: str) -> None:
@@ -95,6 +99,12 @@ def test_bad_arguments_get_one_clear_line(cli, args: list[str], message: str) ->
     lines = completed.stderr.strip().splitlines()
     assert len(lines) == 1 and message in lines[0], completed.stderr
     assert "Traceback" not in completed.stderr
+
+
+def test_a_parameter_given_twice_is_refused(cli) -> None:
+    completed = cli("plan", "--scenario", "empty", "--param", "range=0.3", "--param", "range=0.5")
+    assert completed.returncode == 2
+    assert completed.stderr.strip() == "motionlab plan: error: --param range: given twice (0.3 and 0.5); give it once"
 
 
 def test_bad_scenario_file_gets_one_line_naming_the_field(cli, tmp_path: Path) -> None:
