@@ -305,9 +305,11 @@ def _search(lattice: _Lattice, cspace: SE2CSpace, goal: Array, options: LatticeO
     goal_xy = goal[:2]
     res = float(options.resolution)
     goal_cell = np.clip(np.round((goal_xy - lattice.origin) / res).astype(int), 0, np.array(lattice.shape[:2]) - 1)
+    cell_xy = lattice.poses[:, :, 0, :2]
+    gaps: list[list[float]] = np.hypot(cell_xy[..., 0] - goal_xy[0], cell_xy[..., 1] - goal_xy[1]).tolist()  # per cell, for fast lookups
 
     def h_cost(node: tuple[int, int, int]) -> float:
-        return 0.0 if options.algorithm == "dijkstra" else float(np.hypot(*(lattice.pose(node)[:2] - goal_xy)))
+        return 0.0 if options.algorithm == "dijkstra" else gaps[node[0]][node[1]]
 
     start = lattice.start
     cost = {start: 0.0}
@@ -325,7 +327,7 @@ def _search(lattice: _Lattice, cspace: SE2CSpace, goal: Array, options: LatticeO
         if node in closed:
             continue
         closed.add(node)
-        gap = float(np.hypot(*(lattice.pose(node)[:2] - goal_xy)))
+        gap = gaps[node[0]][node[1]]
         if gap < best_gap - 1e-12:
             best, best_gap = node, gap
         if max(abs(node[0] - goal_cell[0]), abs(node[1] - goal_cell[1])) <= NEAR_GOAL_CELLS:

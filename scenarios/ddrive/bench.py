@@ -2,7 +2,10 @@
 
 Run ``python -m motionlab.scenarios.ddrive.bench [--time S] [--seed K]``. Prints, for
 the lattice at resolutions 0.1 and 0.05 (A* and Dijkstra, sampled and swept
-edges) and for every registered OMPL planner: status, wall time, path length
+edges) and for every registered OMPL planner (each in a fresh process,
+``plan_isolated``, since OMPL seeds once per process): status, time (the
+lattice's wall time, its up-front checks included; a planner's planning
+time, its set-up excluded as from its budget), path length
 (mean wheel travel), vertex/state checks, edge checks, lattice expansions or
 roadmap vertices, and the time ratio
 against the baseline (lattice A*, resolution 0.1, sampled edges). Every path
@@ -12,13 +15,12 @@ is converted to wheel commands and its simulated sweep re-checked.
 from __future__ import annotations
 
 import argparse
-import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 
 from motionlab.planning.lattice.wheel_commands import commands_are_free, dd_path_follow
 from motionlab.planning.lattice.search import LatticeOptions, lattice_search
-from motionlab.scenarios.problems.plan import plan
+from motionlab.scenarios.problems.isolated import plan_isolated
 from motionlab.planning.ompl.planners import PLANNERS
 from motionlab.planning.problem import robot_of
 from motionlab.robots.diff_drive import DiffDrive
@@ -53,9 +55,8 @@ def run_benchmark(time_limit: float, seed: int) -> list[Row]:
                 name = f"grid {algorithm} res={res:g} {edge_check}"
                 rows.append(Row(name, r.status, r.seconds, r.cost, r.vertex_checks, r.edge_checks, r.expansions, free))
     for planner in PLANNERS:
-        t0 = time.perf_counter()
-        result = plan(room, planner, time_limit=time_limit, seed=seed)
-        seconds = time.perf_counter() - t0
+        result = plan_isolated(room, planner, time_limit=time_limit, seed=seed)
+        seconds = result.total_time_s
         free = result.solved and commands_are_free(space, result.path[0], dd_path_follow(result.path, robot))
         status = "solved" if result.solved else "unsolved"
         checks = (result.state_checks, result.edge_checks, result.roadmap_vertices)
