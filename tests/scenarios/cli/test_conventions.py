@@ -275,7 +275,7 @@ def test_checked_directory_creates_nothing_and_created_makes_the_parents(tmp_pat
 
 
 JSON_RUNS = {
-    "plan": (["plan", "--scenario", "empty", "--seed", "2", "--time", "2"], {"scenario": "empty", "planner": "rrtconnect", "seed": 2, "time": 2.0, "resolution": 0.01}),
+    "plan": (["plan", "--scenario", "empty", "--seed", "2", "--time", "2"], {"scenario": "empty", "planner": "rrtconnect", "seed": 2, "time": 2.0, "resolution": None}),
     "cspace": (["cspace", DISCONNECTED, "--res", "20"], {"envfile": DISCONNECTED, "res": "20"}),
     "ddrive": (["ddrive", "--res", "0.2", "--seed", "3"], {"scenario": None, "res": 0.2, "planner": "grid", "seed": 3}),
     "bug": (["bug", "--world", "trap", "--algorithm", "bug1"], {"world": "trap", "algorithm": "bug1", "out": None}),

@@ -115,7 +115,8 @@ def test_motionlab_plan_never_reports_a_colliding_path_solved(problem: Scenario,
         scenario_file.write_text(scenario_to_toml(problem), encoding="utf-8")
         printed = io.StringIO()
         with contextlib.redirect_stdout(printed):
-            status = motionlab_main(["plan", "--scenario", str(scenario_file), "--time", "0.3", "--motion", motion, "--resolution", str(resolution), "--json"])
+            step = ["--resolution", str(resolution)] if motion == "discrete" else []  # the exact check has no step
+            status = motionlab_main(["plan", "--scenario", str(scenario_file), "--time", "0.3", "--motion", motion, *step, "--json"])
     reply = json.loads(printed.getvalue())
     assert status == (0 if reply["solved"] else 1)
     if reply["solved"]:
