@@ -20,7 +20,10 @@ sharing only an endpoint all count as a collision.
 The collision test multiplies through by ``|r x s|`` instead of dividing, so
 it decides with the signs of exact cross products whenever those are exactly
 representable in float64 (for instance integer coordinates below 2**26).
-Lengths are in any consistent unit.
+Lengths are in any consistent unit: the public functions first divide each
+pair's four points by the power of two nearest their largest coordinate
+(exact in binary), so cross products neither overflow (coordinates near
+1e160) nor underflow (near 1e-170) and every answer is the one at unit scale.
 """
 
 from __future__ import annotations
@@ -72,6 +75,14 @@ class LineIntersection:
     v: float | None
 
 
+def _unit_scaled(*points: Array) -> tuple[list[Array], NDArray[np.int32]]:
+    """The (..., 2) points, broadcast, each pair's four divided by the same power of two 2**e (exact) so that
+    their largest coordinate magnitude lies in [0.5, 1), and e (...); rows of zeros stay as they are."""
+    stacked = np.broadcast_arrays(*points)
+    _, exponent = np.frexp(np.max([np.abs(p).max(axis=-1) for p in stacked], axis=0))
+    return [np.ldexp(p, -exponent[..., None]) for p in stacked], exponent
+
+
 def _point(value: Any, field: str) -> Array:
     return finite_array(value, field, (2,))
 
@@ -100,12 +111,13 @@ def line_intersection(a: Any, b: Any, c: Any, d: Any) -> LineIntersection:
     InputError
         If a point is not a finite (2,) array, or ``a == b`` or ``c == d``.
     """
-    a, b, c, d = _point(a, "a"), _point(b, "b"), _point(c, "c"), _point(d, "d")
+    given = [_point(p, name) for p, name in ((a, "a"), (b, "b"), (c, "c"), (d, "d"))]
+    (a, b, c, d), exponent = _unit_scaled(*given)
     r, s, w = b - a, d - c, c - a
     if not np.any(r):
-        raise InputError(f"b: expected a point different from a to define line 1, got a = b = {a.tolist()}")
+        raise InputError(f"b: expected a point different from a to define line 1, got a = b = {given[0].tolist()}")
     if not np.any(s):
-        raise InputError(f"d: expected a point different from c to define line 2, got c = d = {c.tolist()}")
+        raise InputError(f"d: expected a point different from c to define line 2, got c = d = {given[2].tolist()}")
     denom = float(cross2(r, s))
     norm_r, norm_s = float(np.hypot(*r)), float(np.hypot(*s))
     if abs(denom) <= PARALLEL_TOLERANCE * norm_r * norm_s:
@@ -115,7 +127,7 @@ def line_intersection(a: Any, b: Any, c: Any, d: Any) -> LineIntersection:
         return LineIntersection(kind, None, None, None)
     u = float(cross2(w, s)) / denom
     v = float(cross2(w, r)) / denom
-    return LineIntersection("point", a + u * r, u, v)
+    return LineIntersection("point", np.ldexp(a + u * r, exponent), u, v)
 
 
 def segments_collide_kernel(a: Array, b: Array, c: Array, d: Array) -> NDArray[np.bool_]:
@@ -178,7 +190,8 @@ def segments_collide_batch(a: Any, b: Any, c: Any, d: Any) -> NDArray[np.bool_]:
             raise InputError(
                 f"{name}: segment {index} has zero length (both endpoints {start[index].tolist()})"
             )
-    return segments_collide_kernel(a, b, c, d)
+    scaled, _ = _unit_scaled(a, b, c, d)
+    return segments_collide_kernel(*scaled)
 
 
 def segments_collide(a: Any, b: Any, c: Any, d: Any) -> bool:

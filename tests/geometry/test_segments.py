@@ -43,6 +43,19 @@ def test_segments_collide_batch_matches_shapely_on_100k_cases() -> None:
     assert 0.2 < expected.mean() < 0.8  # both outcomes are well represented
 
 
+@pytest.mark.parametrize("exponent", [-560, -300, 0, 300, 560])
+def test_answers_do_not_depend_on_scale(exponent: int) -> None:
+    # The oracle is shapely at unit scale; scaling by a power of two changes no real-number answer. Products of
+    # coordinates near 2**-560 underflow and near 2**560 overflow, unless the points are rescaled first.
+    a, b, c, d = (p[:20_000] for p in _random_segment_cases(np.random.default_rng(11)))
+    expected = shapely.intersects(shapely.linestrings(np.stack([a, b], axis=1)), shapely.linestrings(np.stack([c, d], axis=1)))
+    scaled = [np.ldexp(p, exponent) for p in (a, b, c, d)]
+    np.testing.assert_array_equal(segments_collide_batch(*scaled), expected)
+    crossing = line_intersection(*[np.ldexp(p, exponent) for p in ([0.0, 0.0], [1.0, 1.0], [0.0, 1.0], [1.0, 0.0])])
+    assert crossing.kind == "point" and crossing.u == crossing.v == 0.5
+    np.testing.assert_array_equal(crossing.point, np.ldexp([0.5, 0.5], exponent))
+
+
 @pytest.mark.parametrize(
     ("a", "b", "c", "d", "expected"),
     [
