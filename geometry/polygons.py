@@ -16,6 +16,11 @@ crosses the ray y = p_y, x > p_x only if exactly one endpoint has y > p_y.
 A ray through a vertex then counts the two edges meeting there once or
 twice as the polygon passes or only touches the ray, so the parity stays
 right, and horizontal edges never count.
+
+The public functions rescale each polygon (each pair, for collision) whose
+largest used coordinate lies beyond 2**+-400 by an exact power of two, as
+``segments`` does: the answers are the ones at unit scale, with no overflow
+of cross products near 1e160 and no underflow near 1e-170.
 """
 
 from __future__ import annotations
@@ -28,13 +33,25 @@ import numpy as np
 from numpy.typing import NDArray
 
 from motionlab.geometry.budget import Cost
-from motionlab.geometry.segments import cross2, dot2, segments_collide_kernel
+from motionlab.geometry.segments import cross2, dot2, scale_exponent, segments_collide_kernel
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array, IntArray
 from motionlab.geometry.validation import finite_array, finite_points
 
 AREA_TOLERANCE = 1e-12
 """|area| below this times the squared bounding-box diagonal counts as zero area."""
+
+
+def _scale_exponents(vertices: Array, counts: IntArray) -> NDArray[np.int32]:
+    """Per padded polygon (N, K, 2), ``segments.scale_exponent`` of its largest used coordinate magnitude."""
+    used = np.arange(vertices.shape[1]) < counts[:, None]
+    magnitude = np.where(used, np.abs(vertices).max(axis=-1, initial=0.0), 0.0).max(axis=1, initial=0.0)
+    return scale_exponent(magnitude)
+
+
+def _unit_scaled(vertices: Array, exponents: NDArray[np.int32]) -> Array:
+    """``vertices`` (N, K, 2) with polygon n divided by 2**exponents[n] (exact)."""
+    return np.ldexp(vertices, -exponents[:, None, None])
 
 
 def padded_edges(vertices: Array, counts: IntArray) -> tuple[Array, Array, NDArray[np.bool_]]:
@@ -169,7 +186,7 @@ def validate_simple_polygons(vertices: Any, counts: Any = None, field: str = "po
                 f"{field} counts: expected at most {k} vertices per polygon, got {count_array.max()}"
             )
         count_array = count_array.astype(np.int64)
-    problem = _first_problem(array, count_array)
+    problem = _first_problem(_unit_scaled(array, _scale_exponents(array, count_array)), count_array)
     if problem is not None:
         index, reason = problem
         raise InputError(f"{field}[{index}]: {reason}")
@@ -286,6 +303,8 @@ def polygons_collide(p: Any, q: Any, *, check_input: bool = True) -> PolygonColl
     p_array = validate_simple_polygon(p, "p") if check_input else p
     q_array = validate_simple_polygon(q, "q") if check_input else q
     m, n = len(p_array), len(q_array)
+    exponent = np.maximum(_scale_exponents(p_array[None], np.array([m])), _scale_exponents(q_array[None], np.array([n])))
+    p_array, q_array = _unit_scaled(p_array[None], exponent)[0], _unit_scaled(q_array[None], exponent)[0]
     p_starts, p_ends = p_array[:, None], np.roll(p_array, -1, axis=0)[:, None]
     q_starts, q_ends = q_array[None], np.roll(q_array, -1, axis=0)[None]
     rows = max(1, PAIR_BLOCK // n)  # edge pairs in blocks, so two large polygons never need m * n at once
@@ -351,4 +370,5 @@ def polygons_collide_batch(
         q_count_array = np.full(len(q_array), q_array.shape[1]) if q_counts is None else np.asarray(q_counts)
     if len(p_array) != len(q_array):
         raise InputError(f"p, q: expected the same number of polygons, got {len(p_array)} and {len(q_array)}")
-    return padded_polygons_collide(p_array, p_count_array, q_array, q_count_array)
+    exponent = np.maximum(_scale_exponents(p_array, p_count_array), _scale_exponents(q_array, q_count_array))
+    return padded_polygons_collide(_unit_scaled(p_array, exponent), p_count_array, _unit_scaled(q_array, exponent), q_count_array)

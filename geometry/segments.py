@@ -20,10 +20,11 @@ sharing only an endpoint all count as a collision.
 The collision test multiplies through by ``|r x s|`` instead of dividing, so
 it decides with the signs of exact cross products whenever those are exactly
 representable in float64 (for instance integer coordinates below 2**26).
-Lengths are in any consistent unit: the public functions first divide each
-pair's four points by the power of two nearest their largest coordinate
-(exact in binary), so cross products neither overflow (coordinates near
-1e160) nor underflow (near 1e-170) and every answer is the one at unit scale.
+Lengths are in any consistent unit: the public functions divide a pair's
+four points whose largest coordinate lies beyond 2**+-400 by the power of two
+nearest it (exact in binary), so cross products neither overflow
+(coordinates near 1e160) nor underflow (near 1e-170), and the answer is the
+one at unit scale.
 """
 
 from __future__ import annotations
@@ -75,11 +76,22 @@ class LineIntersection:
     v: float | None
 
 
+SAFE_EXPONENTS = 400
+"""Coordinates whose largest magnitude is within 2**+-SAFE_EXPONENTS are used as given; products of their
+differences neither overflow nor reach the subnormal range that a rescaling could lose."""
+
+
+def scale_exponent(magnitude: Array) -> NDArray[np.int32]:
+    """e such that ``magnitude / 2**e`` lies in [0.5, 1) where it lies outside 2**+-``SAFE_EXPONENTS``, else 0."""
+    _, exponent = np.frexp(magnitude)
+    return np.where(np.abs(exponent) > SAFE_EXPONENTS, exponent, 0).astype(np.int32)
+
+
 def _unit_scaled(*points: Array) -> tuple[list[Array], NDArray[np.int32]]:
-    """The (..., 2) points, broadcast, each pair's four divided by the same power of two 2**e (exact) so that
-    their largest coordinate magnitude lies in [0.5, 1), and e (...); rows of zeros stay as they are."""
+    """The (..., 2) points, broadcast, each pair's four divided by 2**e (``scale_exponent`` of their largest
+    coordinate magnitude, exact in binary), and e (...)."""
     stacked = np.broadcast_arrays(*points)
-    _, exponent = np.frexp(np.max([np.abs(p).max(axis=-1) for p in stacked], axis=0))
+    exponent = scale_exponent(np.max([np.abs(p).max(axis=-1) for p in stacked], axis=0))
     return [np.ldexp(p, -exponent[..., None]) for p in stacked], exponent
 
 

@@ -93,6 +93,20 @@ def test_polygons_collide_batch_matches_shapely_on_100k_pairs() -> None:
     assert 0.2 < expected.mean() < 0.8
 
 
+@pytest.mark.parametrize("exponent", [-560, 560])
+def test_validation_and_collision_do_not_depend_on_scale(exponent: int) -> None:
+    # The oracle is shapely at unit scale: scaling by a power of two changes no answer, but products of
+    # coordinates near 2**-560 underflow and near 2**560 overflow unless the polygons are rescaled first.
+    p, p_counts, q, q_counts = (part[:4000] for part in _random_pairs(np.random.default_rng(13)))
+    expected = shapely.intersects(_shapely_polygons(p, p_counts), _shapely_polygons(q, q_counts))
+    scaled_p, scaled_q = np.ldexp(p, exponent), np.ldexp(q, exponent)
+    validated, _ = validate_simple_polygons(scaled_p, p_counts)  # none refused as degenerate at this scale
+    assert len(validated) == len(p)
+    np.testing.assert_array_equal(polygons_collide_batch(scaled_p, scaled_q, p_counts, q_counts), expected)
+    first = [polygons_collide(scaled_p[n, : p_counts[n]], scaled_q[n, : q_counts[n]]).collides for n in range(50)]
+    assert first == expected[:50].tolist()
+
+
 def test_point_in_polygon_matches_shapely_on_boundary_vertex_rays_and_interior() -> None:
     rng = np.random.default_rng(3)
     polygons, counts = _integer_star_polygons(rng, 400)
