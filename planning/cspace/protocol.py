@@ -23,6 +23,7 @@ from typing import Any, Protocol, cast, runtime_checkable
 import numpy as np
 
 from motionlab.geometry.errors import InputError, ScenarioError
+from motionlab.geometry.validation import short_repr
 from motionlab.geometry.types import Array, BoolArray
 from motionlab.planning.cspace.sampling import fill_by_rejection
 from motionlab.planning.cspace.topology import RealVectorBlock, Topology
@@ -193,6 +194,13 @@ def turning_angle(path: Array) -> float:
     return float(np.arccos(np.clip(np.sum(unit[:-1] * unit[1:], axis=1), -1.0, 1.0)).sum())
 
 
+def verdict(value: object, hook: str) -> bool:
+    """A user check's answer as a bool; anything but True or False (a NaN, a string, an array) is refused naming ``hook``."""
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    raise InputError(f"{hook}: expected True or False, got {short_repr(value)}")
+
+
 class _WithDefaults:
     """A user's ``CSpace`` with every optional member it lacks filled in (see ``FullCSpace``)."""
 
@@ -209,13 +217,23 @@ class _WithDefaults:
                 setattr(self, name, own)
 
     def is_valid(self, q: Array) -> bool:
-        return bool(self.user.is_valid(q))
+        return verdict(self.user.is_valid(q), "is_valid")
 
     def is_motion_valid(self, q0: Array, q1: Array) -> bool:
-        return bool(self.user.is_motion_valid(q0, q1))
+        return verdict(self.user.is_motion_valid(q0, q1), "is_motion_valid")
 
     def sample(self, rng: np.random.Generator) -> Array:
-        return np.asarray(self.user.sample(rng), dtype=float).reshape(self.dimension)
+        drawn = self.user.sample(rng)
+        try:
+            q = np.asarray(drawn, dtype=float)
+        except (TypeError, ValueError):
+            q = np.full(0, np.nan)
+        if q.size != self.dimension or not np.all(np.isfinite(q)):
+            raise InputError(f"sample: expected {self.dimension} finite numbers, got {short_repr(drawn)}")
+        q = q.reshape(self.dimension)
+        if np.any((q < self.low) | (q > self.high)):
+            raise InputError(f"sample: expected a configuration within low and high, got {q.tolist()}")
+        return q
 
     def distance(self, a: Array, b: Array) -> float:
         return float(np.linalg.norm(np.asarray(b, dtype=float) - np.asarray(a, dtype=float)))
@@ -290,10 +308,19 @@ def require_valid_endpoints(cspace: FullCSpace, name: str, start: Array, goal: A
     Raises
     ------
     ScenarioError
-        ``"scenario '<name>': start is invalid: <why>"`` (or goal), naming the
-        disks and obstacles involved.
+        ``"scenario '<name>': start is invalid: <why>"`` (or goal): a coordinate
+        outside ``low``/``high``, a NaN in the start, or what ``explain_invalid``
+        names (disks and obstacles).
     """
+    low, high = np.asarray(cspace.low, dtype=float), np.asarray(cspace.high, dtype=float)
     for field, q in (("start", start), ("goal", goal)):
-        reason = cspace.explain_invalid(q)
+        values = np.asarray(q, dtype=float).reshape(-1)
+        outside = np.flatnonzero((values < low) | (values > high))  # NaN (a free heading) compares False
+        if field == "start" and np.any(np.isnan(values)):
+            raise ScenarioError(f"scenario '{name}': start is invalid: it has NaN coordinates (only a goal may leave a heading free)")
+        reason = cspace.explain_invalid(q)  # the C-space's own words first
+        if reason is None and len(outside):
+            axis = int(outside[0])
+            reason = f"coordinate {axis} is {values[axis]:g}, outside the C-space bounds [{low[axis]:g}, {high[axis]:g}]"
         if reason is not None:
             raise ScenarioError(f"scenario '{name}': {field} is invalid: {reason}")

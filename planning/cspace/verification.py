@@ -1,7 +1,8 @@
 """The exact check of a returned path, and where it first collides when it fails.
 
-A path is *verified* when every configuration passes ``is_valid`` and every
-edge passes ``is_motion_valid``, the C-space's exact continuous checks.
+A path is *verified* when every configuration lies within the C-space's
+bounds and passes ``is_valid``, and every edge passes ``is_motion_valid``,
+the C-space's exact continuous checks.
 ``planning.ompl.solve`` reports a path as solved only when it is verified;
 a path that fails (possible with OMPL's discrete motion check, which only
 looks at states every ``resolution``) comes back with its first collision.
@@ -86,9 +87,32 @@ def _edge_collision(cspace: FullCSpace, segment: int, a: Array, b: Array) -> Col
     return Collision(segment, hi, segment + hi, what, depth)
 
 
+BOUNDS_SLACK = 1e-9
+"""How far past a bound, as a fraction of that axis's extent, a waypoint may lie (rounding) and still be inside."""
+
+
+def _outside_bounds(cspace: FullCSpace, path: Array) -> Collision | None:
+    """The first waypoint outside the C-space's ``low``/``high``, as a collision at the start of its edge."""
+    low, high = np.asarray(cspace.low, dtype=float), np.asarray(cspace.high, dtype=float)
+    slack = BOUNDS_SLACK * (high - low)
+    outside = (path < low - slack) | (path > high + slack)
+    if not np.any(outside):
+        return None
+    k, axis = (int(i) for i in np.argwhere(outside)[0])
+    what = f"configuration {k} is outside the C-space bounds on axis {axis} ({path[k, axis]:g} not in [{low[axis]:g}, {high[axis]:g}])"
+    return Collision(max(0, k - 1), 1.0 if k else 0.0, float(k), what, math.nan)
+
+
 def first_collision(cspace: FullCSpace, path: Array) -> Collision | None:
-    """The first collision along the (k, d) ``path`` under the exact checks, or None when it is verified."""
+    """The first collision along the (k, d) ``path`` under the exact checks, or None when it is verified.
+
+    A waypoint outside the C-space's bounds counts as one: the planners plan inside them, so such a path
+    came from a sampler or a planner that broke the protocol.
+    """
     path = np.asarray(path, dtype=float)
+    outside = _outside_bounds(cspace, path.reshape(-1, len(cspace.low))) if len(path) else None
+    if outside is not None:
+        return outside
     if len(path) == 1 and not cspace.is_valid(path[0]):
         return Collision(0, 0.0, 0.0, cspace.explain_invalid(path[0]) or "invalid configuration", 0.0)
     for k, (a, b) in enumerate(zip(path[:-1], path[1:])):

@@ -32,7 +32,7 @@ import numpy as np
 
 from motionlab.geometry.errors import InputError, PlanningError
 from motionlab.geometry.types import Array
-from motionlab.planning.cspace.protocol import FullCSpace, full_cspace, require_valid_endpoints
+from motionlab.planning.cspace.protocol import FullCSpace, full_cspace, require_valid_endpoints, verdict
 from motionlab.planning.cspace.verification import first_collision
 from motionlab.planning.ompl.options import validate_budget
 from motionlab.planning.result import PlanResult
@@ -157,13 +157,13 @@ class KlamptBackedCSpace:
 
     def is_valid(self, q: Array) -> bool:
         """The user's ``feasible(q)``."""
-        return bool(self.space.feasible(np.asarray(q, dtype=float).tolist()))
+        return verdict(self.space.feasible(np.asarray(q, dtype=float).tolist()), "feasible")
 
     def is_motion_valid(self, q0: Array, q1: Array) -> bool:
         """The user's ``visible(a, b)``, or Klampt's own rule: states every ``eps`` along the line are feasible."""
         a, b = np.asarray(q0, dtype=float), np.asarray(q1, dtype=float)
         if self._visible is not None:
-            return bool(self._visible(a.tolist(), b.tolist()))
+            return verdict(self._visible(a.tolist(), b.tolist()), "visible")
         steps = max(1, int(math.ceil(float(np.linalg.norm(b - a)) / self.eps)))
         return all(self.is_valid(a + (b - a) * (k / steps)) for k in range(steps + 1))
 

@@ -23,7 +23,7 @@ from numba import njit
 
 from motionlab.geometry import disk_fleet_kernels as fleet_kernels
 from motionlab.geometry.types import Array, IntArray
-from motionlab.planning.cspace.protocol import CompiledClearance, FullCSpace
+from motionlab.planning.cspace.protocol import CompiledClearance, FullCSpace, verdict
 from motionlab.planning.ompl import ob
 from motionlab.planning.ompl.state_memory import StateMemory, read_state, state_pointer
 
@@ -125,7 +125,7 @@ def state_check(cspace: FullCSpace, memory: StateMemory, buffers: CheckBuffers) 
         counts[STATE_CHECKS] += 1
         rows[0] = memory.to_array(state)
         pointers[0] = state_pointer(id(state)) if memory.fast else 0
-        return bool(cspace.is_valid(rows[0]))
+        return verdict(cspace.is_valid(rows[0]), "is_valid")
 
     return through_python
 
@@ -155,6 +155,6 @@ def motion_check(cspace: FullCSpace, memory: StateMemory, buffers: CheckBuffers)
         rows[0], rows[1] = memory.to_array(a), memory.to_array(b)
         if memory.fast:
             pointers[0], pointers[1] = state_pointer(id(a)), state_pointer(id(b))
-        return bool(cspace.is_motion_valid(rows[0], rows[1]))
+        return verdict(cspace.is_motion_valid(rows[0], rows[1]), "is_motion_valid")
 
     return through_python

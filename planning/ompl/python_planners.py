@@ -10,6 +10,7 @@ only if it passes and runs from the start to a goal.
 
 from __future__ import annotations
 
+import logging
 import time
 from dataclasses import dataclass, field
 
@@ -18,6 +19,8 @@ import numpy as np
 from motionlab.geometry.errors import PlanningError
 from motionlab.geometry.types import Array
 from motionlab.planning.cspace.protocol import FullCSpace
+
+logger = logging.getLogger(__name__)
 
 GOAL_TOLERANCE = 1e-9
 """How close (per coordinate) a path's last configuration must be to a goal configuration."""
@@ -93,8 +96,15 @@ class PlanningProblem:
         return spent or self.elapsed() >= self.time_limit
 
 
+LATE_S = 0.05
+"""A Python planner's path returned more than this past its budget (s) does not count, as for Klampt's planners."""
+
+
 def run_python_planner(planner: object, problem: PlanningProblem, name: str) -> tuple[Array | None, float]:
     """Run ``planner.solve(problem)``; returns its path as a (k, d) array (or None) and the seconds it took.
+
+    A path returned more than ``LATE_S`` after the budget is None, with a warning: like Klampt's
+    planners, a Python planner cannot be interrupted, and a late path would skew a benchmark.
 
     Raises
     ------
@@ -106,8 +116,14 @@ def run_python_planner(planner: object, problem: PlanningProblem, name: str) -> 
     took = problem.elapsed()
     if path is None:
         return None, took
+    d = problem.cspace.dimension
     try:
-        array = np.asarray(path, dtype=float).reshape(-1, problem.cspace.dimension)
+        array = np.asarray(path, dtype=float)
     except (TypeError, ValueError):
-        raise PlanningError(f"{name} returned {type(path).__name__}, not a (k, {problem.cspace.dimension}) path") from None
+        raise PlanningError(f"{name} returned {type(path).__name__}, not a (k, {d}) path") from None
+    if array.ndim != 2 or array.shape[1] != d:
+        raise PlanningError(f"{name} returned an array of shape {array.shape}, not a (k, {d}) path")
+    if took > problem.time_limit + LATE_S:
+        logger.warning("%s: returned its path %.3f s after its %.3g s budget; not counted as solved", name, took - problem.time_limit, problem.time_limit)
+        return None, took
     return (array if len(array) else None), took

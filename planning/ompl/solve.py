@@ -214,6 +214,9 @@ class _Setup:
         state = handle()
         self.si.isValid(state)
         self.si.checkMotion(state, state)
+        if self.is_python:  # a Python planner calls the C-space's own hooks, whose kernels compile on first use
+            self.cspace.is_valid(start)
+            self.cspace.is_motion_valid(start, start)
         if sampling:
             throwaway = self._free_space_sampler(self.space.space, np.random.default_rng(0), lead=1)
             for _ in range(2):  # the lead's one draw, then a free batch
@@ -260,7 +263,7 @@ class _Setup:
         """
         if self.is_python:
             return 0, 0, None
-        if not record and hasattr(self.planner, "milestoneCount"):
+        if not record and hasattr(self.planner, "milestoneCount") and hasattr(self.planner, "edgeCount"):  # SPARS has no edgeCount
             return int(self.planner.milestoneCount()), 2 * int(self.planner.edgeCount()), None
         data = ob.PlannerData(self.si)
         self.planner.getPlannerData(data)

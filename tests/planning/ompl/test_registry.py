@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from motionlab import PlanOptions, plan
-from motionlab.geometry.errors import InputError, UnknownPlannerError
+from motionlab.geometry.errors import InputError, PlanningError, UnknownPlannerError
 from motionlab.planning.ompl import og
 from motionlab.planning.ompl.planners import PLANNERS, planner_spec, register_planner, unregister_planner
 from motionlab.planning.ompl.python_planners import PlanningProblem
@@ -125,6 +125,41 @@ def test_a_python_planner_that_returns_a_colliding_path_is_not_solved() -> None:
         assert result.first_collision.fraction == pytest.approx(0.25, abs=1e-6)  # enters |x - 0.5| < 0.2 at x = 0.3
     finally:
         unregister_planner("straight_line")
+
+
+def test_a_python_planner_that_returns_after_its_budget_is_not_solved() -> None:
+    class Late:
+        def solve(self, problem: PlanningProblem) -> np.ndarray:
+            while problem.elapsed() < problem.time_limit + 0.2:  # cannot be interrupted, like Klampt's planners
+                pass
+            return np.array([problem.start, [0.1, 0.95], [0.9, 0.95], problem.goals[0]])  # a valid path, but late
+
+    register_planner("late", lambda si: Late())
+    try:
+        result = plan(PlainBox(), "late", 0.1, start=np.array([0.1, 0.5]), goal=np.array([0.9, 0.5]))
+        assert not result.solved and result.total_time_s > 0.3
+    finally:
+        unregister_planner("late")
+
+
+def test_a_python_planner_whose_path_has_the_wrong_width_is_refused() -> None:
+    class Wide:
+        def solve(self, problem: PlanningProblem) -> np.ndarray:
+            return np.zeros((4, 3))  # four configurations of 3 numbers in a 2-D C-space
+
+    register_planner("wide", lambda si: Wide())
+    try:
+        with pytest.raises(PlanningError, match=r"^wide returned an array of shape \(4, 3\), not a \(k, 2\) path$"):
+            plan(PlainBox(), "wide", 0.5, start=np.array([0.1, 0.5]), goal=np.array([0.9, 0.5]))
+    finally:
+        unregister_planner("wide")
+
+
+def test_spars_plans_and_counts_its_roadmap() -> None:
+    # SPARS has milestoneCount but no edgeCount, which counting the roadmap tripped over after planning.
+    result = plan(builtin_scenario("empty"), "SPARS", 0.3)
+    assert result.solved and result.roadmap_vertices > 0
+    verify_with_fcl(builtin_scenario("empty"), result.path)
 
 
 def test_a_users_plain_cspace_plans_with_ompl_planners() -> None:

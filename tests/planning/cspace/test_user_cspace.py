@@ -1,0 +1,89 @@
+"""A user's own C-space: answers that are not True or False, samples and paths outside the bounds.
+
+The oracle is the C-space's own honest geometry: a unit square with a wall
+x in [0.45, 0.55] for y < 0.9, checked exactly by segment tests.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from motionlab import plan
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.segments import segments_collide
+from motionlab.planning.cspace.protocol import full_cspace
+from motionlab.planning.cspace.verification import first_collision
+
+
+class WallSquare:
+    """A point in [0, 1]^2 with a wall it can only pass above (y > 0.9)."""
+
+    low, high = np.array([0.0, 0.0]), np.array([1.0, 1.0])
+
+    def is_valid(self, q: np.ndarray) -> bool:
+        return not (0.45 <= q[0] <= 0.55 and q[1] < 0.9)
+
+    def is_motion_valid(self, a: np.ndarray, b: np.ndarray) -> bool:
+        edges = [([0.45, 0.0], [0.45, 0.9]), ([0.55, 0.0], [0.55, 0.9]), ([0.45, 0.9], [0.55, 0.9])]
+        if not (self.is_valid(a) and self.is_valid(b)):
+            return False
+        return bool(np.array_equal(a, b)) or not any(segments_collide(a, b, c, d) for c, d in edges)
+
+    def sample(self, rng: np.random.Generator) -> np.ndarray:
+        return rng.uniform(self.low, self.high)
+
+
+START, GOAL = [0.2, 0.2], [0.8, 0.2]
+
+
+@pytest.mark.parametrize(("answer", "shown"), [(float("nan"), "nan"), ("no", "'no'"), (np.array([True, False]), "array")])
+@pytest.mark.parametrize("hook", ["is_valid", "is_motion_valid"])
+def test_a_check_that_answers_anything_but_true_or_false_is_refused(hook: str, answer: object, shown: str) -> None:
+    honest = WallSquare()
+    broken = type("Broken", (WallSquare,), {hook: lambda self, *q: answer})()
+    with pytest.raises(InputError, match=rf"^{hook}: expected True or False, got .*{shown}"):
+        plan(broken, "rrtconnect", time_limit=1.0, start=START, goal=GOAL)
+    assert plan(honest, "rrtconnect", time_limit=1.0, start=START, goal=GOAL).solved  # the honest one plans
+
+
+def test_numpy_booleans_are_answers() -> None:
+    numpy_answers = type("NumpyAnswers", (WallSquare,), {"is_valid": lambda self, q: np.bool_(WallSquare.is_valid(self, q))})()
+    result = plan(numpy_answers, "rrtconnect", time_limit=1.0, start=START, goal=GOAL)
+    assert result.solved and first_collision(full_cspace(WallSquare()), result.path) is None
+
+
+@pytest.mark.parametrize(
+    ("draw", "message"),
+    [
+        (lambda self, rng: rng.uniform(-100.0, 100.0, 2), r"^sample: expected a configuration within low and high"),
+        (lambda self, rng: rng.uniform(0.0, 1.0, 3), r"^sample: expected 2 finite numbers, got array"),
+        (lambda self, rng: [np.nan, 0.5], r"^sample: expected 2 finite numbers"),
+    ],
+)
+def test_samples_outside_the_cspace_are_refused(draw: object, message: str) -> None:
+    wild = type("Wild", (WallSquare,), {"sample": draw})()
+    with pytest.raises(InputError, match=message):
+        full_cspace(wild).sample(np.random.default_rng(0))
+
+
+def test_a_path_that_leaves_the_bounds_is_not_verified() -> None:
+    around = np.array([START, [0.2, -5.0], [0.8, -5.0], GOAL])  # collision-free by the wall, but outside [0, 1]^2
+    space = full_cspace(WallSquare())
+    assert all(space.is_motion_valid(a, b) for a, b in zip(around[:-1], around[1:]))
+    hit = first_collision(space, around)
+    assert hit is not None and hit.what == "configuration 1 is outside the C-space bounds on axis 1 (-5 not in [0, 1])"
+    assert first_collision(space, np.array([START, [0.2, 0.95], [0.8, 0.95], GOAL])) is None
+
+
+@pytest.mark.parametrize(
+    ("start", "goal", "message"),
+    [
+        (START, [20.0, 20.0], r"goal is invalid: coordinate 0 is 20, outside the C-space bounds \[0, 1\]"),
+        ([-5.0, 0.5], GOAL, r"start is invalid: coordinate 0 is -5, outside the C-space bounds \[0, 1\]"),
+        ([np.nan, 0.5], GOAL, r"start is invalid: it has NaN coordinates"),
+    ],
+)
+def test_endpoints_outside_the_cspace_are_refused_before_planning(start: list[float], goal: list[float], message: str) -> None:
+    with pytest.raises(InputError, match=message):
+        plan(WallSquare(), "rrtconnect", time_limit=5.0, start=start, goal=goal)
