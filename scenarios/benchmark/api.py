@@ -12,7 +12,7 @@ from motionlab.scenarios.benchmark.executors import capped_jobs, make_backend, v
 from motionlab.scenarios.benchmark.outputs import write_outputs
 from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.benchmark.report import ReportInputs
-from motionlab.scenarios.benchmark.runs import RunSpec, build_runs, parse_config, require_one_problem_per_name, validate_sweep
+from motionlab.scenarios.benchmark.runs import RunSpec, build_runs, parse_config, require_comparable_results, validate_sweep
 from motionlab.scenarios.benchmark.stats import ConfigSummary
 from motionlab.scenarios.benchmark.store import ResultStore
 from motionlab.scenarios.benchmark.sweep import run_sweep
@@ -67,7 +67,7 @@ def run_benchmark(
     configs = [parse_config(name) for name in planners]
     validate_sweep(seeds, time_limit)
     specs = build_runs(list(scenarios), configs, seeds, time_limit)
-    return run_specs(specs, out, jobs, dask, show_progress, infeasible, command, wait, one_problem_per_name=True)
+    return run_specs(specs, out, jobs, dask, show_progress, infeasible, command, wait, require_comparable=True)
 
 
 def run_specs(
@@ -79,20 +79,20 @@ def run_specs(
     infeasible: frozenset[str] = frozenset(),
     command: str = "run_specs",
     wait: bool = False,
-    one_problem_per_name: bool = False,
+    require_comparable: bool = False,
 ) -> tuple[list[RunRecord], list[ConfigSummary], Path]:
     """Run prepared runs (``RunSpec``) like ``run_benchmark``: one writer per ``out``, resumable, then the outputs.
 
     The arguments after ``specs`` and the return value are those of ``run_benchmark``. With
-    ``one_problem_per_name`` (``run_benchmark``'s case) each scenario name must stand for one problem,
-    here and in ``out`` (``require_one_problem_per_name``); ``bench_families`` groups a family's
-    problems under the family's name on purpose.
+    ``require_comparable`` (``run_benchmark``'s case) each scenario name must stand for one problem,
+    here and in ``out``, at one budget (``require_comparable_results``); ``bench_families`` groups a
+    family's problems under the family's name on purpose.
     """
     validate_jobs(jobs)
     with locked_directory(out, wait=wait, option="out"):
         store = ResultStore(out)
-        if one_problem_per_name:
-            require_one_problem_per_name(specs, store.records.values())
+        if require_comparable:
+            require_comparable_results(specs, store.records.values())
         todo = sum(spec.key not in store.records for spec in specs)
         with closing(make_backend(capped_jobs(jobs, todo), dask)) as backend:
             records = run_sweep(specs, store, backend, show_progress=show_progress)

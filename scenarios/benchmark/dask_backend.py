@@ -152,7 +152,7 @@ class DaskBackend:
             else:
                 try:
                     self._client = Client(address, timeout=10)
-                except (OSError, TimeoutError) as error:
+                except (OSError, TimeoutError, ValueError) as error:  # ValueError: an address distributed cannot parse
                     raise InputError(f"cannot connect to a Dask scheduler at {address!r} ({error})", field="--dask") from None
             self._client.register_plugin(WarmPoolPlugin(), name=PLUGIN_NAME)
         except BaseException:

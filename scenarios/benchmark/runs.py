@@ -153,6 +153,9 @@ def parse_config(name: str) -> PlannerConfig:
     if option and option != SHORTCUT_SUFFIX:
         raise InputError(f"planner: unknown option {option!r} in {name!r}; the only option is {SHORTCUT_SUFFIX!r}")
     settings = [parse_assignment(item, f"planner {name!r}") for item in match["params"].split(",")] if match["params"] else []
+    repeated = sorted({key for key, _ in settings if [k for k, _ in settings].count(key) > 1})
+    if repeated:
+        raise InputError(f"planner {name}: {repeated[0]} is given twice; give each parameter once")
     params = tuple((key, value) for key, value in settings if key not in MOTIONLAB_KEYS)
     ours = tuple((key, value) for key, value in settings if key in MOTIONLAB_KEYS)
     return PlannerConfig(match["planner"], shortcut=bool(option), params=params, settings=ours)
@@ -235,28 +238,37 @@ def build_runs(
     ]
 
 
-def require_one_problem_per_name(specs: Sequence[RunSpec], stored: Iterable[RunRecord]) -> None:
-    """Refuse a sweep whose summaries would mix different problems under one scenario name.
+def require_comparable_results(specs: Sequence[RunSpec], stored: Iterable[RunRecord]) -> None:
+    """Refuse a sweep whose summaries would pool runs that do not measure the same thing.
 
-    Results are summarised per scenario name, so two different problems with
-    one name, in this sweep or between it and the results already in the
-    output directory (a scenario file edited between two runs), would be
-    counted as one.
+    Results are summarised per scenario name and configuration, so these would be
+    counted as one: two different problems with one name, in this sweep or between
+    it and the results already in the output directory (a scenario file edited
+    between two runs); and runs of one scenario and configuration with different
+    budgets.
 
     Raises
     ------
     InputError
-        Naming ``--scenarios`` or ``--out`` and the scenario.
+        Naming ``--scenarios``, ``--time`` or ``--out`` and the scenario.
     """
     problems: dict[str, str] = {}
+    budgets: dict[tuple[str, str], float] = {}
     for spec in specs:
         if problems.setdefault(spec.scenario, spec.scenario_json) != spec.scenario_json:
             raise InputError(f"--scenarios: two different problems are both named {spec.scenario!r}; give each its own name")
+        budgets.setdefault((spec.scenario, spec.config.name), spec.time_limit)
     for record in stored:
         if record.scenario_json and problems.get(record.scenario, record.scenario_json) != record.scenario_json:
             raise InputError(
                 f"--out: it holds results of a different problem also named {record.scenario!r} (the scenario changed since); "
                 "use another --out, or give the scenario a new name"
+            )
+        budget = budgets.get((record.scenario, record.config))
+        if budget is not None and record.time_limit_s != budget:
+            raise InputError(
+                f"--time: --out holds {record.config} runs on {record.scenario!r} with a {record.time_limit_s:g} s budget, "
+                f"and this sweep's is {budget:g} s; summaries would pool them, so use another --out"
             )
 
 

@@ -130,7 +130,7 @@ def run(args: argparse.Namespace) -> int:
     from motionlab.scenarios.benchmark.outputs import DATABASE_NAME, LOG_DIRECTORY, write_outputs
     from motionlab.scenarios.benchmark.plots import scaling_plots
     from motionlab.scenarios.benchmark.report import ReportInputs, console_table
-    from motionlab.scenarios.benchmark.runs import build_runs, parse_config, sweep_cost, validate_sweep
+    from motionlab.scenarios.benchmark.runs import build_runs, parse_config, require_comparable_results, sweep_cost, validate_sweep
     from motionlab.scenarios.benchmark.scaling import ScalingOptions, run_scaling, scaling_section
     from motionlab.scenarios.benchmark.store import ResultStore
     from motionlab.scenarios.benchmark.sweep import run_sweep
@@ -166,6 +166,7 @@ def run(args: argparse.Namespace) -> int:
             extra: tuple[str, ...] = (scaling_section(result, plot.name),)
         else:
             specs = build_runs(scenarios, configs, seeds, time_limit)
+            require_comparable_results(specs, store.records.values())
             todo = sum(spec.key not in store.records for spec in specs)
             with stage(args, f"{todo} runs"), closing(_backend(args, todo)) as backend:
                 run_sweep(specs, store, backend, show_progress=show_progress)

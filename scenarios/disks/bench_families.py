@@ -82,7 +82,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:  # bad configs, budgets, disk counts and unplaceable seeds are refused before any run starts
         if args.first is not None:
+            available = len(SEED_RANGES[args.seeds])
             integer(args.first, "--first", 1, "a positive whole number of seeds")
+            if args.first > available:
+                raise InputError(f"--first: expected at most {available} {args.seeds} seeds, got {args.first}")
         validate_jobs(args.jobs)
         seeds = list(SEED_RANGES[args.seeds])[: args.first]
         validate_sweep(len(seeds), args.time)

@@ -104,3 +104,23 @@ def test_an_option_without_its_extra_is_one_line_naming_the_install(tmp_path: Pa
     assert completed.stderr.count("\n") == 1 and completed.stderr.startswith(f"motionlab bench: error: {flag}:")
     assert f"pip install 'motionlab[{extra}]'" in completed.stderr
     assert not (tmp_path / "results.jsonl").exists()
+
+
+ONE_DISK = 'name = "x"\nworkspace = [0.0, 0.0, 1.0, 1.0]\n[robot]\nkind = "disks"\nradii = [0.1]\nstart = [[0.2, 0.2]]\ngoal = [[{g}, {g}]]\n'
+
+
+def test_the_cli_refuses_two_problems_under_one_name_and_a_changed_budget(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    one, other = tmp_path / "one.toml", tmp_path / "other.toml"
+    one.write_text(ONE_DISK.format(g=0.8))
+    other.write_text(ONE_DISK.format(g=0.7))  # another problem, the same name
+    out = tmp_path / "out"
+    base = ["bench", "--planners", "rrtconnect", "--seeds", "1", "--out", str(out), "--quiet"]
+    assert main([*base, "--scenarios", str(one), str(other), "--time", "0.2"]) == 2
+    assert "--scenarios: two different problems are both named 'x'" in capsys.readouterr().err
+    assert main([*base, "--scenarios", str(one), "--time", "0.2"]) == 0
+    capsys.readouterr()
+    assert main([*base, "--scenarios", str(other), "--time", "0.2"]) == 2  # the file under that name changed
+    assert "--out: it holds results of a different problem also named 'x'" in capsys.readouterr().err
+    assert main([*base, "--scenarios", str(one), "--time", "0.4"]) == 2
+    assert "--time: --out holds rrtconnect runs on 'x' with a 0.2 s budget, and this sweep's is 0.4 s" in capsys.readouterr().err
+    assert len(read_records(out / "results.jsonl")) == 1

@@ -205,6 +205,7 @@ def test_a_seed_whose_disks_do_not_fit_is_refused_naming_the_scenario() -> None:
     ("argv", "message"),
     [
         (["--first", "0"], "--first: expected a positive whole number of seeds, got 0"),
+        (["--first", "51"], "--first: expected at most 50 evaluation seeds, got 51"),
         (["--jobs", "0"], "--jobs: expected a positive number of worker processes, got 0"),
         (["--time", "-1"], "--time: expected a positive time budget in seconds"),
         (["--time", "nan"], "--time: expected a positive time budget in seconds"),
