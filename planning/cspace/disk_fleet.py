@@ -128,15 +128,25 @@ class DiskFleetChecker:
         return found
 
     def explain_invalid(self, q: Array) -> str | None:
-        """Why a configuration is invalid, naming disks and obstacles; None if it is valid."""
-        c = _rows(q, self.fleet.dimension).reshape(self.fleet.count, 2)
+        """Why a configuration is invalid, naming disks and obstacles; None if it is valid.
+
+        Valid means what the planners' check says (``state_clearance`` >= 0), and each reason
+        below is that check's own arithmetic, so a disk exactly tangent to a wall is
+        judged the same way here as by the planners.
+        """
+        rows = _rows(q, self.fleet.dimension)
+        if self.state_clearance(rows)[0] >= 0.0:
+            return None
+        c = rows.reshape(self.fleet.count, 2)
         ws, r = self.workspace, self._radii
-        for k in range(self.fleet.count):
-            if not ws.contains(c[k : k + 1], margin=float(r[k]))[0]:
-                return (
-                    f"disk {k} at ({c[k, 0]:g}, {c[k, 1]:g}) with radius {r[k]:g} leaves the workspace "
-                    f"[{ws.xmin:g}, {ws.ymin:g}, {ws.xmax:g}, {ws.ymax:g}]"
-                )
+        wall_gap = np.min([c[:, 0] - ws.xmin - r, ws.xmax - c[:, 0] - r, c[:, 1] - ws.ymin - r, ws.ymax - c[:, 1] - r], axis=0)
+        outside = np.flatnonzero(wall_gap < 0.0)
+        if len(outside):
+            k = int(outside[0])
+            return (
+                f"disk {k} at ({c[k, 0]:g}, {c[k, 1]:g}) with radius {r[k]:g} leaves the workspace "
+                f"[{ws.xmin:g}, {ws.ymin:g}, {ws.xmax:g}, {ws.ymax:g}]"
+            )
         gaps = kernels.disk_obstacle_gaps(np.ascontiguousarray(c), r, self._circles, self._polygons)
         hit = np.argwhere(gaps < 0.0)
         if len(hit):
@@ -144,11 +154,11 @@ class DiskFleetChecker:
             return f"disk {k} at ({c[k, 0]:g}, {c[k, 1]:g}) collides with obstacle '{self._column_names[o]}'"
         i, j = np.triu_indices(self.fleet.count, 1)
         apart = np.hypot(*(c[i] - c[j]).T)
-        overlapping = np.flatnonzero(apart < r[i] + r[j])
+        overlapping = np.flatnonzero(apart - r[i] - r[j] < 0.0)
         if len(overlapping):
             a, b, d = i[overlapping[0]], j[overlapping[0]], float(apart[overlapping[0]])
             return f"disks {a} and {b} collide (centres {d:g} apart, radii {r[a]:g} + {r[b]:g})"
-        return None
+        return f"its clearance is {self.state_clearance(rows)[0]:g}, below zero"
 
 
 class DiskFleetCSpace(DiskFleetChecker):

@@ -123,3 +123,17 @@ def test_free_batches_shrink_with_the_fleet_and_four_disks_keep_full_batches() -
     assert limits[1] >= 256  # four disks: the batches the defaults were tuned with
     crowd = DiskFleetChecker(Rectangle(0.0, 0.0, 1.0, 1.0), DiskFleet(np.full(MAX_DISKS, 0.01)), [], [])
     assert 1 <= crowd.free_batch_limit <= 2  # a few rows per call at most
+
+
+def test_explain_invalid_judges_exactly_as_the_planners_check_does() -> None:
+    # A disk tangent to a wall by the decimal numbers (0.9 + 0.1 == 1.0) is, in floating point, 2.8e-17 past
+    # it; the loader and the planners must call it the same way, or a goal the file accepts is never reached.
+    fleet = DiskFleet(np.array([0.1]))
+    checker = DiskFleetChecker(Rectangle(0.0, 0.0, 1.0, 1.0), fleet, [], [])
+    for q in ([0.5, 0.9], [0.9, 0.5], [0.1, 0.5], [0.5, 0.1], [0.5, 0.5]):
+        valid = checker.state_clearance(np.array([q]))[0] >= 0.0
+        assert (checker.explain_invalid(np.array(q)) is None) == valid
+    scenario = family_scenario("crossing-open", 1000, 12)
+    crowd = DiskFleetChecker(scenario.workspace, scenario.robot, scenario.obstacles, scenario.obstacle_names)
+    for q in np.random.default_rng(5).uniform(crowd._centre_low, crowd._centre_high, (300, 24)):
+        assert (crowd.explain_invalid(q) is None) == (crowd.state_clearance(q[None])[0] >= 0.0)
