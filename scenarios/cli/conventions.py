@@ -156,7 +156,9 @@ def files_directory(args: argparse.Namespace) -> Path:
 
 
 def checked_directory(path: Path, option: str) -> Path:
-    """``path`` if it is a directory that exists or can be created, and can be written; nothing is created.
+    """``path`` if it is a directory that exists or can be created, and can be written; nothing is left created.
+
+    A missing directory is probed by creating its first missing component and removing it again.
 
     Raises
     ------
@@ -171,6 +173,14 @@ def checked_directory(path: Path, option: str) -> Path:
         raise InputError(f"cannot create {path}: {existing} is not a directory", field=option)
     if not os.access(existing, os.W_OK | os.X_OK):
         raise InputError(f"cannot write to {path}: {existing} is not writable", field=option)
+    target = path.absolute()
+    if target != existing:  # e.g. /proc is "writable" to root, yet nothing can be made in it: try, and undo
+        probe = existing / target.relative_to(existing).parts[0]
+        try:
+            probe.mkdir()
+        except OSError as error:
+            raise InputError(f"cannot create {path}: {error.strerror or error}", field=option) from None
+        probe.rmdir()
     return path
 
 
@@ -185,6 +195,12 @@ def checked_file(path: Path, option: str) -> Path:
     if path.is_dir():
         raise InputError(f"{path} is a directory; expected a file name", field=option)
     checked_directory(path.parent, option)
+    if path.parent.is_dir() and not path.exists():  # as for directories: try to make it, and undo
+        try:
+            path.touch(exist_ok=False)
+        except OSError as error:
+            raise InputError(f"cannot create {path}: {error.strerror or error}", field=option) from None
+        path.unlink()
     return path
 
 

@@ -6,7 +6,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import time
 import webbrowser
 from dataclasses import dataclass
 from pathlib import Path
@@ -122,9 +121,8 @@ def _solve(scenario: Scenario, args: argparse.Namespace) -> tuple[str, str, np.n
     if args.planner == "grid":
         r = lattice_search(scenario, _lattice_options(args))
         return r.status, r.note, r.path, r.cost, r.vertex_checks, r.edge_checks, r.seconds
-    t0 = time.perf_counter()
     result = plan(scenario, args.planner, time_limit=args.time, seed=args.seed)
-    seconds = time.perf_counter() - t0
+    seconds = result.total_time_s  # planning, as for the budget: set-up (kernels, OMPL) is not charged to it
     status = "solved" if result.solved else "unsolved"
     note = "" if result.solved else f"{args.planner} found no path within {args.time:g} s"
     return status, note, result.path, result.length, result.state_checks, result.edge_checks, seconds
