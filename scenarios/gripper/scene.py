@@ -114,9 +114,10 @@ def gripper_scene(
 
 
 def default_configuration(grid: CSpaceGrid, path: GridPath | None) -> Array:
-    """The path start when a path exists, else the first free grid point (else all zeros), radians."""
-    if path is not None and path.connected:
-        return path.configurations(grid.resolution)[0]
+    """The ``--connect`` start cell when there is a query, connected or not (a student asking why not wants to
+    see their own start), else the first free grid point (else all zeros), radians."""
+    if path is not None:
+        return 2.0 * math.pi * np.asarray(path.start_cell, dtype=float) / np.asarray(grid.resolution, dtype=float)
     free = np.argwhere(grid.free)
     cell = free[0] if len(free) else np.zeros(3)
     return 2.0 * math.pi * cell / np.asarray(grid.resolution, dtype=float)

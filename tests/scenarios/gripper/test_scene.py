@@ -37,3 +37,16 @@ def test_scene_animates_sweep_then_path() -> None:
     expected |= {f"workspace/obstacles/{k}" for k in range(len(env.obstacles))}
     expected |= {"cspace/free", "cspace/path", "cspace/marker"}
     assert expected <= viewer.nodes
+
+
+def test_the_page_shows_the_connect_start_even_when_not_connected() -> None:
+    from motionlab.planning.gripper.connect import connect_configurations
+    from motionlab.scenarios.gripper.scene import default_configuration
+
+    env = load_gripper_env(DATA_DIR / "gripper_disconnected.env")
+    grid = cspace_grid(env, 24)
+    apart = connect_configurations(env, grid, (0.0, 1.0, 0.5), (math.pi, 1.0, 0.5))
+    assert not apart.connected
+    np.testing.assert_allclose(default_configuration(grid, apart), 2 * math.pi * np.array(apart.start_cell) / 24)
+    together = connect_configurations(env, grid, (0.0, 1.0, 0.5), (0.0, -1.0, 0.5))
+    np.testing.assert_allclose(default_configuration(grid, together), together.configurations(grid.resolution)[0])
