@@ -186,11 +186,13 @@ def validate_simple_polygons(vertices: Any, counts: Any = None, field: str = "po
                 f"{field} counts: expected at most {k} vertices per polygon, got {count_array.max()}"
             )
         count_array = count_array.astype(np.int64)
-    problem = _first_problem(_unit_scaled(array, _scale_exponents(array, count_array)), count_array)
+    exponents = _scale_exponents(array, count_array)
+    scaled = _unit_scaled(array, exponents)
+    problem = _first_problem(scaled, count_array)
     if problem is not None:
         index, reason = problem
         raise InputError(f"{field}[{index}]: {reason}")
-    return _counter_clockwise(array, count_array), count_array
+    return _unit_scaled(_counter_clockwise(scaled, count_array), -exponents), count_array  # back to the given scale, exactly
 
 
 def validate_simple_polygon(vertices: Any, field: str = "polygon") -> Array:

@@ -100,8 +100,9 @@ def test_validation_and_collision_do_not_depend_on_scale(exponent: int) -> None:
     p, p_counts, q, q_counts = (part[:4000] for part in _random_pairs(np.random.default_rng(13)))
     expected = shapely.intersects(_shapely_polygons(p, p_counts), _shapely_polygons(q, q_counts))
     scaled_p, scaled_q = np.ldexp(p, exponent), np.ldexp(q, exponent)
-    validated, _ = validate_simple_polygons(scaled_p, p_counts)  # none refused as degenerate at this scale
-    assert len(validated) == len(p)
+    validated, _ = validate_simple_polygons(scaled_p, p_counts)  # none refused, each turned as at unit scale
+    at_unit_scale, _ = validate_simple_polygons(p, p_counts)
+    np.testing.assert_array_equal(validated, np.ldexp(at_unit_scale, exponent))
     np.testing.assert_array_equal(polygons_collide_batch(scaled_p, scaled_q, p_counts, q_counts), expected)
     first = [polygons_collide(scaled_p[n, : p_counts[n]], scaled_q[n, : q_counts[n]]).collides for n in range(50)]
     assert first == expected[:50].tolist()
