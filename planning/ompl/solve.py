@@ -465,7 +465,7 @@ def solve(
     setup.stopper.reraise()
     solution, exact = _ompl_solution(setup)
     paths = _returned_paths(setup, planner, solution, exact, shortcut, options, float(time_limit))
-    return _measured(setup, paths, _with_monitors(record, connectivity, watch), planner, name, seed, setup_s, options)
+    return _measured(setup, paths, _with_monitors(record, connectivity, watch, setup.stops_at_first), planner, name, seed, setup_s, options)
 
 
 def _solve_python(
@@ -506,10 +506,17 @@ def _monitors(setup: _Setup, options: PlanOptions, clock_start: float) -> tuple[
     return connectivity, watch
 
 
-def _with_monitors(record: SolveRecord, connectivity: RoadmapConnectivity | None, watch: BestCostWatch | None) -> SolveRecord:
-    """``record`` with the first-solution time and cost samples the monitors saw (they see them earlier)."""
+def _with_monitors(
+    record: SolveRecord, connectivity: RoadmapConnectivity | None, watch: BestCostWatch | None, stopped_at_first: bool
+) -> SolveRecord:
+    """``record`` with the first-solution time and cost samples the monitors saw (they see them earlier).
+
+    The roadmap monitor knows when start and goal first connected, not the cost of the path then: when the
+    planner went on optimizing after that (``stopped_at_first`` false), that cost is unknown (NaN), where
+    the path the planner returned at the end would overstate how good its first solution was.
+    """
     samples = tuple(watch.samples) if watch is not None and watch.samples else record.samples
     first = samples[0] if samples else record.first
-    if first is not None and connectivity is not None and connectivity.connected_at is not None:
-        first = (min(first[0], connectivity.connected_at), first[1])
+    if first is not None and connectivity is not None and connectivity.connected_at is not None and connectivity.connected_at < first[0]:
+        first = (connectivity.connected_at, first[1] if stopped_at_first else math.nan)
     return SolveRecord(record.solved, record.total_s, first, samples)

@@ -47,3 +47,14 @@ def test_prm_stops_at_the_connecting_edge(monkeypatch, planner: str, name: str) 
     neighbours = int(result.params.get("max_nearest_neighbors", 64))  # PRM*'s k grows with the roadmap; 64 bounds it here
     assert watch.edges_seen - watch.edges_at_connection < neighbours, "PRM kept growing after start and goal were connected"
     assert result.time_to_first_solution_s <= result.total_time_s
+
+
+def test_a_prmstar_that_kept_optimizing_does_not_claim_its_final_cost_as_its_first() -> None:
+    # The roadmap monitor knows when start and goal joined, not the path's cost then; the path returned
+    # after the whole budget costs less than that first one, so reporting it as the first would mislead.
+    scenario = builtin_scenario("big_circle")
+    full = plan(scenario, "prmstar", time_limit=0.5, options=PlanOptions(iterations=20_000))
+    assert full.solved and full.time_to_first_solution_s < full.total_time_s
+    assert np.isnan(full.first_solution_cost)
+    first = plan(scenario, "prmstar", time_limit=0.5, options=PlanOptions(stop_at_first_solution=True))
+    assert first.solved and first.first_solution_cost == pytest.approx(first.raw_length)
