@@ -60,7 +60,7 @@ def _lazyprmstar_with_objective(built_in: str, seed: int, time_limit: float) -> 
     connectivity, watch = _monitors(setup, options, time.perf_counter())
     solved = timed_solve(setup.planner, setup.pdef, setup.stopper, time_limit, True, options.progress_interval)
     setup.stopper.reraise()
-    record = _with_monitors(solved, connectivity, watch)
+    record = _with_monitors(solved, connectivity, watch, setup.stops_at_first)
     first = record.first[0] if record.first else time_limit
     return record.first is not None, first, setup.checks.edge_checks
 
