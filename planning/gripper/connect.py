@@ -54,12 +54,17 @@ def _snap_moves(q: Array, cell_angles: Array) -> tuple[Array, NDArray[np.int64],
     return np.array(starts), np.array(joints, dtype=np.int64), np.array(deltas)
 
 
+def _grid_moves(cells: NDArray[np.int64], resolution: tuple[int, int, int]) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    """Per step of a grid path: the axis it moves along and its signed step (-1 or +1), wrap-around included."""
+    moves = np.mod(cells[1:] - cells[:-1] + 1, np.asarray(resolution)) - 1  # -1, 0 or +1 per axis
+    axes = np.argmax(moves != 0, axis=1).astype(np.int64)
+    return axes, moves[np.arange(len(axes)), axes]
+
+
 def _path_steps(cells: NDArray[np.int64], resolution: tuple[int, int, int]) -> tuple[Array, NDArray[np.int64], Array]:
     """The single-joint moves (starts, joints, deltas) between consecutive cells of a grid path."""
     n = np.asarray(resolution)
-    moves = np.mod(cells[1:] - cells[:-1] + 1, n) - 1  # -1, 0 or +1 per axis, wrap-around included
-    joints = np.argmax(moves != 0, axis=1).astype(np.int64)
-    steps = moves[np.arange(len(joints)), joints]
+    joints, steps = _grid_moves(cells, resolution)
     return 2.0 * math.pi * cells[:-1] / n, joints, 2.0 * math.pi * steps / n[joints]
 
 
@@ -76,12 +81,11 @@ def _layer_steps(free: NDArray[np.bool_], axis: int, layer: int) -> tuple[NDArra
 
 def _failed_layers(cells: NDArray[np.int64], failed: NDArray[np.bool_], resolution: tuple[int, int, int]) -> set[tuple[int, int]]:
     """(axis, lower layer) of each failed path step: the step goes from that layer to the next along that axis."""
-    n = np.asarray(resolution)
-    moves = np.mod(cells[1:] - cells[:-1] + 1, n) - 1
+    axes, steps = _grid_moves(cells, resolution)
     layers = set()
     for index in np.flatnonzero(failed):
-        axis = int(np.argmax(moves[index] != 0))
-        lower = cells[index, axis] if moves[index, axis] > 0 else cells[index + 1, axis]
+        axis = int(axes[index])
+        lower = cells[index, axis] if steps[index] > 0 else cells[index + 1, axis]
         layers.add((axis, int(lower)))
     return layers
 
