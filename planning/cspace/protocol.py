@@ -23,7 +23,7 @@ from typing import Any, Protocol, cast, runtime_checkable
 import numpy as np
 
 from motionlab.geometry.errors import InputError, ScenarioError
-from motionlab.geometry.validation import short_repr
+from motionlab.geometry.validation import integer, short_repr
 from motionlab.geometry.types import Array, BoolArray
 from motionlab.planning.cspace.sampling import fill_by_rejection
 from motionlab.planning.cspace.topology import RealVectorBlock, Topology
@@ -201,6 +201,13 @@ def verdict(value: object, hook: str) -> bool:
     raise InputError(f"{hook}: expected True or False, got {short_repr(value)}")
 
 
+PER_ROW_BATCH_LIMIT = 4
+"""Most states one free-sampling call draws when every state costs a call of the user's Python ``is_valid``."""
+
+VECTORIZED_MEMBERS = ("are_valid", "state_clearance", "sample_free")
+"""Batch members: a C-space with any of them checks many states per call."""
+
+
 class _WithDefaults:
     """A user's ``CSpace`` with every optional member it lacks filled in (see ``FullCSpace``)."""
 
@@ -215,6 +222,22 @@ class _WithDefaults:
             own = getattr(user, name, None)
             if callable(own):
                 setattr(self, name, own)
+
+    @property
+    def free_batch_limit(self) -> int | None:
+        """Most rows a free-sampling call is asked for (``FreeSpaceSampler``); None: no limit.
+
+        The user's own limit, if it has one. Without batch members, a row
+        costs up to three ``is_valid`` calls in Python (a draw, a spare, a
+        mixed row), which can be milliseconds: a 256-row batch of a user's
+        arm took 0.11 s, so one begun just before the clock ran out overran
+        the budget by that much. So such a C-space draws
+        ``PER_ROW_BATCH_LIMIT`` rows per call.
+        """
+        own = getattr(self.user, "free_batch_limit", None)
+        if own is not None:
+            return integer(own, "free_batch_limit")
+        return None if any(callable(getattr(self.user, name, None)) for name in VECTORIZED_MEMBERS) else PER_ROW_BATCH_LIMIT
 
     def is_valid(self, q: Array) -> bool:
         return verdict(self.user.is_valid(q), "is_valid")

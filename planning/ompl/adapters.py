@@ -120,7 +120,7 @@ class Checks:
     def __init__(self, si: ob.SpaceInformation, cspace: FullCSpace, memory: StateMemory, stopper: Stopper) -> None:
         self.buffers = CheckBuffers(memory.space.dimension)
         self._stopper = stopper
-        state, motion = state_check(cspace, memory, self.buffers), motion_check(cspace, memory, self.buffers)
+        state, motion = state_check(cspace, memory, self.buffers, stopper), motion_check(cspace, memory, self.buffers, stopper)
         if stopper.check_budget is not None:
             state, motion = self._budgeted_state(state), self._budgeted_motion(motion)
         self.validity = ValidityChecker(si, state, stopper)
@@ -250,7 +250,8 @@ class FreeSpaceSampler(ob.StateSampler):
     ) -> None:
         super().__init__(state_space)
         self._cspace, self._memory, self._rng, self._buffers, self._stopper = cspace, memory, rng, buffers, stopper
-        self._largest_batch = min(batch, getattr(cspace, "free_batch_limit", batch))
+        limit = getattr(cspace, "free_batch_limit", None)
+        self._largest_batch = batch if limit is None else min(batch, limit)
         self._batch_size = min(FIRST_BATCH, self._largest_batch)
         dimension = memory.space.dimension
         self._low, self._high = np.ascontiguousarray(cspace.low, dtype=float), np.ascontiguousarray(cspace.high, dtype=float)

@@ -9,6 +9,14 @@ compiled call. Any other compiled kernel takes two (read, then check); a
 C-space without compiled kernels gets its arrays through ``StateMemory`` and
 its own ``is_valid``/``is_motion_valid``.
 
+Such Python hooks may take milliseconds per call, and an OMPL planner
+finishes its iteration after the clock runs out: RRT* rewiring dozens of
+neighbours overran a 1 s budget by 0.17 s with a user's arm C-space. So once
+the solve's termination condition has fired (``Stopper.expired``), a check
+through Python answers "invalid" without calling the hook: conservative, and
+nothing found after the budget would count. The compiled checks cost
+microseconds and are not cut short.
+
 Every check also stores the C++ addresses of the states it read in
 ``pointers`` (the roadmap monitor of ``first_connection`` keys on them) and
 counts itself in ``counts``: ``[state checks, edge checks, sampled states]``.
@@ -26,6 +34,7 @@ from motionlab.geometry.types import Array, IntArray
 from motionlab.planning.cspace.protocol import CompiledClearance, FullCSpace, verdict
 from motionlab.planning.ompl import ob
 from motionlab.planning.ompl.state_memory import StateMemory, read_state, state_pointer
+from motionlab.planning.ompl.termination import Stopper
 
 STATE_CHECKS, EDGE_CHECKS, SAMPLED_STATES = 0, 1, 2
 """Indices into the ``counts`` array."""
@@ -101,8 +110,11 @@ def _compiled(cspace: FullCSpace, method: str) -> CompiledClearance | None:
     return compiled
 
 
-def state_check(cspace: FullCSpace, memory: StateMemory, buffers: CheckBuffers) -> StateCheck:
-    """A function ``check(state) -> bool`` for ``isValid``: compiled where ``cspace`` and ``memory`` allow."""
+def state_check(cspace: FullCSpace, memory: StateMemory, buffers: CheckBuffers, stopper: Stopper) -> StateCheck:
+    """A function ``check(state) -> bool`` for ``isValid``: compiled where ``cspace`` and ``memory`` allow.
+
+    Through Python, it answers False once ``stopper`` has expired (module notes).
+    """
     compiled = _compiled(cspace, "is_valid")
     layout, rows, counts, pointers = memory.layout, buffers.rows, buffers.counts, buffers.pointers
     if memory.fast and compiled is not None and compiled.state is fleet_kernels.state_clearance:
@@ -122,6 +134,8 @@ def state_check(cspace: FullCSpace, memory: StateMemory, buffers: CheckBuffers) 
         return two_calls
 
     def through_python(state: ob.State) -> bool:
+        if stopper.expired:
+            return False
         counts[STATE_CHECKS] += 1
         rows[0] = memory.to_array(state)
         pointers[0] = state_pointer(id(state)) if memory.fast else 0
@@ -130,8 +144,11 @@ def state_check(cspace: FullCSpace, memory: StateMemory, buffers: CheckBuffers) 
     return through_python
 
 
-def motion_check(cspace: FullCSpace, memory: StateMemory, buffers: CheckBuffers) -> MotionCheck:
-    """A function ``check(a, b) -> bool`` for ``checkMotion``: compiled where ``cspace`` and ``memory`` allow."""
+def motion_check(cspace: FullCSpace, memory: StateMemory, buffers: CheckBuffers, stopper: Stopper) -> MotionCheck:
+    """A function ``check(a, b) -> bool`` for ``checkMotion``: compiled where ``cspace`` and ``memory`` allow.
+
+    Through Python, it answers False once ``stopper`` has expired (module notes).
+    """
     compiled = _compiled(cspace, "is_motion_valid")
     layout, rows, counts, pointers = memory.layout, buffers.rows, buffers.counts, buffers.pointers
     if memory.fast and compiled is not None and compiled.motion is fleet_kernels.motion_clearance:
@@ -151,6 +168,8 @@ def motion_check(cspace: FullCSpace, memory: StateMemory, buffers: CheckBuffers)
         return two_calls
 
     def through_python(a: ob.State, b: ob.State) -> bool:
+        if stopper.expired:
+            return False
         counts[EDGE_CHECKS] += 1
         rows[0], rows[1] = memory.to_array(a), memory.to_array(b)
         if memory.fast:

@@ -49,6 +49,9 @@ class PythonPlanner(Protocol):
         ...
 
 
+BEST_COST_PROPERTIES = ("best cost REAL", "best cost DOUBLE")
+"""The names OMPL planners give their best-cost progress property (BIT*, ABIT*, AIT*, EIT*: DOUBLE)."""
+
 PlannerFactory = Callable[["ob.SpaceInformation"], Any]
 """``factory(si)`` -> an ``ob.Planner`` on ``si``, or a ``PythonPlanner``."""
 
@@ -175,7 +178,14 @@ def unregister_planner(name: str) -> None:
 
 @functools.cache
 def _ompl_class_spec(name: str) -> PlannerSpec | None:
-    """A spec for the OMPL geometric planner class ``name``, optimizing as OMPL's planner specs say; None if there is none."""
+    """A spec for the OMPL geometric planner class ``name``; None if there is none.
+
+    A built-in's class optimizes as the built-in does (OMPL's specs call PRM
+    optimizing, but it stops at its first solution). Any other class is
+    optimizing when OMPL's planner specs say it optimizes paths or when it
+    publishes a best cost: LBTRRT, LazyLBTRRT and SST say they do not, yet
+    refine their path until the budget ends, like any optimizing planner.
+    """
     og, ob = ompl_bindings.og, ompl_bindings.ob
     cls = getattr(og, name, None)
     if not (isinstance(cls, type) and issubclass(cls, ob.Planner)):
@@ -189,10 +199,11 @@ def _ompl_class_spec(name: str) -> PlannerSpec | None:
         probe = cls(ob.SpaceInformation(space))
     except Exception:  # noqa: BLE001 - planners that need more than a SpaceInformation are not usable by name
         return None
-    optimizing = bool(probe.getSpecs().optimizingPaths)
     base = next((spec for spec in _BUILT_IN if spec.ompl_name == name), None)
-    spec = PlannerSpec(name, name, optimizing, "reuse", f"OMPL {name}")
-    return replace(spec, roadmap_phases=base.roadmap_phases, resumable=base.resumable) if base is not None else spec
+    if base is not None:
+        return PlannerSpec(name, name, base.optimizing, "reuse", f"OMPL {name}", roadmap_phases=base.roadmap_phases, resumable=base.resumable)
+    publishes_cost = any(prop in probe.getPlannerProgressProperties() for prop in BEST_COST_PROPERTIES)
+    return PlannerSpec(name, name, bool(probe.getSpecs().optimizingPaths) or publishes_cost, "reuse", f"OMPL {name}")
 
 
 def planner_spec(name: str) -> PlannerSpec:

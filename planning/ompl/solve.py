@@ -460,7 +460,7 @@ def solve(
     if setup.is_python:
         return _solve_python(setup, planner, float(time_limit), seed, shortcut, options, name, setup_s)
     connectivity, watch = _monitors(setup, options, clock_start)
-    one_call = setup.stops_at_first or options.iterations is not None or (watch is not None and setup.sampler != "uniform")
+    one_call = setup.stops_at_first or options.iterations is not None or (watch is not None and watch.reads_property and setup.sampler != "uniform")
     record = timed_solve(setup.planner, setup.pdef, setup.stopper, float(time_limit), one_call, options.progress_interval)
     setup.stopper.reraise()
     solution, exact = _ompl_solution(setup)
@@ -499,9 +499,10 @@ def _monitors(setup: _Setup, options: PlanOptions, clock_start: float) -> tuple[
     if setup.spec.roadmap_phases:
         connectivity = setup.checks.watch_connectivity(setup.start, setup.goals, clock_start, stop_when_connected=setup.stops_at_first)
     watch = None
-    if setup.spec.optimizing and setup.sampler != "uniform":
+    if setup.spec.optimizing:
         watch = BestCostWatch.of(setup.planner, clock_start, options.progress_interval, setup.stops_at_first, setup.stopper)
-        if watch is not None:
+        setup.pdef.setIntermediateSolutionCallback(ob.ReportIntermediateSolutionFn(watch.solution_reported))
+        if watch.reads_property and setup.sampler != "uniform":
             setup.sample_observers.append(watch.observe)
     return connectivity, watch
 

@@ -65,6 +65,10 @@ class Stopper:
         """Whether the running solve's termination condition has fired (its clock ran out, or it was stopped)."""
         return self._ptc is not None and bool(self._ptc())
 
+    def solve_ended(self) -> None:
+        """Forget the finished solve's termination condition, so checks made after it (a shortcut step) are not cut short."""
+        self._ptc = None
+
     def stop(self, reason: StopReason) -> None:
         """End the running solve at the planner's next termination check."""
         if not self.stopped:

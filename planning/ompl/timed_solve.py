@@ -69,6 +69,13 @@ def timed_solve(
 
     ``stopper`` can end the solve early (a callback error, a spent check budget).
     """
+    try:
+        return _timed_solve(planner, pdef, stopper, time_limit, one_call, interval)
+    finally:
+        stopper.solve_ended()
+
+
+def _timed_solve(planner: ob.Planner, pdef: ob.ProblemDefinition, stopper: Stopper, time_limit: float, one_call: bool, interval: float) -> SolveRecord:
     start = time.perf_counter()
 
     def elapsed() -> float:

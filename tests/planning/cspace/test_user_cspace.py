@@ -12,7 +12,7 @@ import pytest
 from motionlab import plan
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.segments import segments_collide
-from motionlab.planning.cspace.protocol import full_cspace
+from motionlab.planning.cspace.protocol import PER_ROW_BATCH_LIMIT, full_cspace
 from motionlab.planning.cspace.verification import first_collision
 
 
@@ -87,3 +87,29 @@ def test_a_path_that_leaves_the_bounds_is_not_verified() -> None:
 def test_endpoints_outside_the_cspace_are_refused_before_planning(start: list[float], goal: list[float], message: str) -> None:
     with pytest.raises(InputError, match=message):
         plan(WallSquare(), "rrtconnect", time_limit=5.0, start=start, goal=goal)
+
+
+def test_a_shortcut_step_checks_its_edges_with_the_users_hooks_after_the_solve() -> None:
+    # PRM* uses its whole budget, so its clock has run out when it returns, which cuts Python checks short
+    # (compiled_checks); the shortcut step after it must get real answers.
+    result = plan(WallSquare(), "prmstar", time_limit=0.3, seed=1, shortcut=True, start=START, goal=GOAL)
+    assert result.solved and result.verified
+    assert result.length < result.raw_length  # the simplifier removed detours, which takes valid edge checks
+    assert first_collision(full_cspace(WallSquare()), result.path) is None
+
+
+class VectorizedSquare(WallSquare):
+    def are_valid(self, q: np.ndarray) -> np.ndarray:
+        return np.array([self.is_valid(row) for row in q], dtype=bool)
+
+
+@pytest.mark.parametrize(("cspace", "limit"), [(WallSquare(), PER_ROW_BATCH_LIMIT), (VectorizedSquare(), None)])
+def test_free_sampling_draws_few_rows_per_call_when_each_costs_a_python_check(cspace: object, limit: int | None) -> None:
+    assert full_cspace(cspace).free_batch_limit == limit
+
+
+@pytest.mark.parametrize("bad", [0, 2.5, "8"])
+def test_a_users_own_free_batch_limit_must_be_a_positive_whole_number(bad: object) -> None:
+    with_limit = type("WithLimit", (WallSquare,), {"free_batch_limit": bad})()
+    with pytest.raises(InputError, match="^free_batch_limit: expected a positive integer"):
+        plan(with_limit, "rrtconnect", time_limit=1.0, start=START, goal=GOAL)

@@ -1,4 +1,5 @@
-"""Budgets: set-up is not charged to the clock, a check budget does not depend on machine load, cold caches still solve."""
+"""Budgets: set-up is not charged to the clock, a check budget does not depend on machine load, cold caches still solve,
+and a user's Python hooks are not called once the clock has run out."""
 
 from __future__ import annotations
 
@@ -14,7 +15,13 @@ import pytest
 from motionlab import PlanOptions
 from motionlab.geometry.errors import InputError
 from motionlab.planning.cspace.disk_fleet import DiskFleetCSpace
+from motionlab.planning.cspace.protocol import full_cspace
+from motionlab.planning.ompl import ob
+from motionlab.planning.ompl.adapters import Checks
 from motionlab.planning.ompl.solve import solve
+from motionlab.planning.ompl.spaces import OmplSpace
+from motionlab.planning.ompl.state_memory import StateMemory
+from motionlab.planning.ompl.termination import Stopper
 from motionlab.scenarios.disks.builtin import builtin_scenario
 from tests.conftest import REPO_ROOT
 
@@ -97,3 +104,41 @@ def test_discrete_resolutions_outside_what_ompl_can_do_are_refused(resolution: f
 def test_a_check_budget_must_be_a_positive_whole_number(bad: object) -> None:
     with pytest.raises(InputError, match="iterations: expected a positive whole number"):
         PlanOptions(iterations=bad)  # type: ignore[arg-type]
+
+
+class CountedSquare:
+    """A user's C-space (all of [0, 1]^2 free) that counts the calls of its Python hooks."""
+
+    low, high = np.array([0.0, 0.0]), np.array([1.0, 1.0])
+
+    def __init__(self) -> None:
+        self.calls = 0
+
+    def is_valid(self, q: np.ndarray) -> bool:
+        self.calls += 1
+        return True
+
+    def is_motion_valid(self, a: np.ndarray, b: np.ndarray) -> bool:
+        self.calls += 1
+        return True
+
+    def sample(self, rng: np.random.Generator) -> np.ndarray:
+        return rng.uniform(self.low, self.high)
+
+
+def test_python_hooks_are_not_called_once_the_clock_has_run_out_and_are_again_after_the_solve() -> None:
+    user = CountedSquare()
+    cspace = full_cspace(user)
+    space = OmplSpace(cspace.topology)
+    memory = StateMemory.for_space(space)
+    stopper = Stopper()
+    checks = Checks(ob.SpaceInformation(space.space), cspace, memory, stopper)
+    handle = ob.State(space.space)
+    memory.write(np.array([0.5, 0.5]), handle())
+    state = handle()
+    stopper.timed(0.0)  # a solve whose clock has run out: an iteration under way must not wait for the hooks
+    assert not checks.validity.isValid(state) and not checks.motion.checkMotion(state, state)
+    assert user.calls == 0 and checks.state_checks == checks.edge_checks == 0
+    stopper.solve_ended()  # the solve returned: a shortcut step's checks get the hooks' answers
+    assert checks.validity.isValid(state) and checks.motion.checkMotion(state, state)
+    assert user.calls == 2

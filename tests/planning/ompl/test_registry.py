@@ -87,6 +87,33 @@ def test_a_planner_that_cannot_plan_in_a_space_says_so_and_plans_where_it_can(na
 def test_whether_a_class_optimizes_comes_from_ompls_own_planner_specs() -> None:
     assert planner_spec("RRTstar").optimizing and planner_spec("PRMstar").optimizing
     assert not planner_spec("RRTConnect").optimizing and not planner_spec("EST").optimizing
+    # OMPL's specs say LBTRRT does not optimize, but it refines its path until the budget ends (it publishes a best cost)
+    assert planner_spec("LBTRRT").optimizing and planner_spec("LazyLBTRRT").optimizing
+    assert not planner_spec("PRM").optimizing  # PRM stops at its first solution, as the built-in prm does
+
+
+CHECK_CAP = 20_000
+"""A check budget far beyond what a first solution in ``PlainBox`` takes; a planner that ignored the stop would spend it."""
+
+
+@pytest.mark.parametrize("name", ["RRTstar", "InformedRRTstar", "BITstar", "AITstar", "LBTRRT"])
+def test_optimizing_classes_stop_at_their_first_solution_when_asked(name: str) -> None:
+    # BIT*, AIT* and the informed RRT* draw from their own samplers, where motionlab's best-cost monitor never looks;
+    # LBTRRT never asks its objective whether a path is good enough. Each is stopped all the same.
+    options = PlanOptions(stop_at_first_solution=True, iterations=CHECK_CAP)
+    result = plan(PlainBox(), name, 60.0, seed=None, options=options, start=np.array([0.1, 0.1]), goal=np.array([0.9, 0.9]))
+    assert result.solved and result.verified and not result.optimizing
+    assert result.state_checks + result.edge_checks < CHECK_CAP // 4
+    assert result.first_solution_cost == pytest.approx(result.final_cost)
+
+
+@pytest.mark.parametrize("name", ["BITstar", "InformedRRTstar"])
+def test_planners_with_their_own_samplers_report_each_better_path_as_they_find_it(name: str) -> None:
+    result = plan(PlainBox(), name, 0.5, seed=None, start=np.array([0.1, 0.1]), goal=np.array([0.9, 0.9]))
+    assert result.solved and result.verified and result.optimizing
+    costs = [cost for _, cost in result.progress]
+    assert len(costs) > 1 and costs == sorted(costs, reverse=True)  # several reports, each no worse than the last
+    assert result.first_solution_cost == costs[0] and result.final_cost <= costs[0]
 
 
 def test_ompl_class_names_take_their_own_parameters() -> None:
