@@ -53,7 +53,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from motionlab.geometry.errors import InputError, PlanningError, SeedError
+from motionlab.geometry.errors import InputError, SeedError
 from motionlab.geometry.types import Array
 from motionlab.planning.cspace.protocol import CSpace, FullCSpace, full_cspace, require_valid_endpoints
 from motionlab.planning.cspace.topology import RealVectorBlock
@@ -323,8 +323,6 @@ def _returned_paths(
         return _Paths(False, False, empty, empty, False, 0.0, empty, None)
     raw = setup.path_array(solution)
     collision = first_collision(setup.cspace, raw)
-    if collision is not None and options.motion_check == "exact" and not setup.is_python:
-        raise PlanningError(f"{planner} returned a path that fails the exact check it was planned with: {collision.what}")
     path, simplify_s = raw, 0.0
     if shortcut:
         t0 = time.perf_counter()
@@ -338,7 +336,11 @@ def _returned_paths(
         else:
             logger.warning("%s: shortcut path failed exact re-verification; keeping the raw path", planner)
     if collision is not None:
-        logger.warning("%s: the path fails the exact check (%s); not solved", planner, collision.what)
+        # With exact checks the planner's own checks passed every edge, so the C-space answered differently for the
+        # same edge (a direction-dependent or non-deterministic is_motion_valid). Unverified, like any other.
+        planned_exactly = options.motion_check == "exact" and not setup.is_python
+        hint = "; the C-space passed it while planning: is_motion_valid(a, b) must not depend on the direction or the call"
+        logger.warning("%s: the path fails the exact check (%s); not solved%s", planner, collision.what, hint if planned_exactly else "")
         return _Paths(False, exact, raw, empty, False, simplify_s, path, collision)
     return _Paths(True, exact, raw, path, True, simplify_s, empty, None)
 
@@ -441,7 +443,7 @@ def solve(
     SeedError
         A different seed than the one this process's OMPL was seeded with.
     PlanningError
-        The planner broke its contract (a path that fails the exact check it was planned with).
+        A Python planner returned something that is not a (k, d) path.
     Exception
         Whatever a C-space callback raised during the solve, re-raised here.
     """

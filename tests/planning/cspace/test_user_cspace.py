@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from motionlab import plan
+from motionlab import plan, plan_isolated
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.segments import segments_collide
 from motionlab.planning.cspace.protocol import PER_ROW_BATCH_LIMIT, full_cspace
@@ -113,3 +113,25 @@ def test_a_users_own_free_batch_limit_must_be_a_positive_whole_number(bad: objec
     with_limit = type("WithLimit", (WallSquare,), {"free_batch_limit": bad})()
     with pytest.raises(InputError, match="^free_batch_limit: expected a positive integer"):
         plan(with_limit, "rrtconnect", time_limit=1.0, start=START, goal=GOAL)
+
+
+class OneWayWall(WallSquare):
+    """A check that depends on the direction: a -> b ignores the wall when b is left of a."""
+
+    def is_motion_valid(self, a: np.ndarray, b: np.ndarray) -> bool:
+        return bool(b[0] < a[0] and self.is_valid(a) and self.is_valid(b)) or WallSquare.is_motion_valid(self, a, b)
+
+
+def test_a_direction_dependent_edge_check_gives_unverified_paths_never_errors_or_solved_ones() -> None:
+    honest = full_cspace(WallSquare())
+    outcomes = []
+    for seed in range(1, 4):
+        # prm checks an edge from each new milestone to its neighbours, so often right to left, where the wall is
+        # ignored; the path runs left to right, where the forward check sees it
+        result = plan_isolated(OneWayWall(), "prm", time_limit=0.5, seed=seed, start=START, goal=GOAL)
+        outcomes.append(result.solved)
+        if result.solved:
+            assert first_collision(honest, result.path) is None  # solved paths pass the honest check
+        else:
+            assert result.first_collision is not None and len(result.unverified_path) >= 2
+    assert not all(outcomes)  # the one-way shortcut through the wall was taken and caught
