@@ -43,11 +43,10 @@ from motionlab.geometry.footprint_kernels import FootprintKernel, pair_normals, 
 from motionlab.planning.problem import Scenario
 from motionlab.geometry.types import Array, BoolArray
 from motionlab.planning.cspace.sampling import fill_by_rejection
+from motionlab.planning.cspace.metric import topology_distance, topology_interpolate
 from motionlab.planning.cspace.topology import SE2Block, Topology
 from motionlab.robots.diff_drive import DiffDrive, steer, wrap_angle
 
-SE2_HEADING_WEIGHT = 0.5
-"""Weight of the heading in OMPL's SE(2) distance (its ``SE2StateSpace`` adds SO(2) with weight 0.5)."""
 CONTACT = 1e-12
 """Clearance, as a fraction of the workspace size (at least 1), at or below which a footprint touches an obstacle."""
 GOAL_HEADING_CANDIDATES = 72
@@ -89,9 +88,8 @@ class SE2CSpace:
         return rng.uniform(self.low, self.high)
 
     def distance(self, a: Array, b: Array) -> float:
-        """OMPL's SE(2) metric: the planar distance plus half the shortest heading difference (rad)."""
-        turn = abs(float(wrap_angle(float(b[2]) - float(a[2]))))
-        return float(math.hypot(float(b[0]) - float(a[0]), float(b[1]) - float(a[1]))) + SE2_HEADING_WEIGHT * turn
+        """OMPL's SE(2) metric: the planar distance plus half the shortest heading difference (``metric``)."""
+        return topology_distance(self.topology, a, b)
 
     def interpolate(self, a: Array, b: Array, t: float) -> Array:
         """OMPL's SE(2) interpolation: (x, y) on the straight line, the heading along the shorter arc.
@@ -99,9 +97,7 @@ class SE2CSpace:
         Planners use it to place new states; the robot's edge between two
         poses is ``steer``'s turn-drive-turn motion, which ``is_motion_valid`` checks.
         """
-        a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-        heading = float(wrap_angle(a[2] + t * float(wrap_angle(b[2] - a[2]))))
-        return np.array([a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), heading])
+        return topology_interpolate(self.topology, a, b, t)
 
     def are_valid(self, q: Array) -> BoolArray:
         """(M,) ``is_valid`` of (M, 3) poses."""

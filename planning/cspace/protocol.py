@@ -25,6 +25,7 @@ import numpy as np
 from motionlab.geometry.errors import InputError, ScenarioError
 from motionlab.geometry.validation import integer, short_repr
 from motionlab.geometry.types import Array, BoolArray
+from motionlab.planning.cspace.metric import topology_distance, topology_interpolate
 from motionlab.planning.cspace.sampling import fill_by_rejection
 from motionlab.planning.cspace.topology import RealVectorBlock, Topology
 
@@ -102,8 +103,9 @@ class FullCSpace(CSpace, Protocol):
         Why OMPL's discrete motion check would not check this C-space's edges; default None.
     ``distance(a, b)``, ``interpolate(a, b, t)``
         The planning metric and the point at fraction t of the edge a -> b.
-        Default Euclidean and straight-line, which is what OMPL's
-        ``RealVectorStateSpace`` does.
+        Default: what OMPL's space of the topology does (``metric``), so
+        Euclidean and straight-line in R^d, and the SE(2) metric with the
+        heading on the shorter arc for an ``SE2Block``.
     ``are_valid(q)``, ``are_motions_valid(q0, q1)``
         Batch versions over (M, d) rows, returning (M,) booleans. Default: one call per row.
     ``sample_free(rng, count)``
@@ -259,11 +261,10 @@ class _WithDefaults:
         return q
 
     def distance(self, a: Array, b: Array) -> float:
-        return float(np.linalg.norm(np.asarray(b, dtype=float) - np.asarray(a, dtype=float)))
+        return topology_distance(self.topology, a, b)
 
     def interpolate(self, a: Array, b: Array, t: float) -> Array:
-        a = np.asarray(a, dtype=float)
-        return a + t * (np.asarray(b, dtype=float) - a)
+        return topology_interpolate(self.topology, a, b, t)
 
     def are_valid(self, q: Array) -> BoolArray:
         return np.array([self.is_valid(row) for row in np.asarray(q, dtype=float).reshape(-1, self.dimension)], dtype=bool)

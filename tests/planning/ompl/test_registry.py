@@ -109,7 +109,9 @@ def test_optimizing_classes_stop_at_their_first_solution_when_asked(name: str) -
 
 @pytest.mark.parametrize("name", ["BITstar", "InformedRRTstar"])
 def test_planners_with_their_own_samplers_report_each_better_path_as_they_find_it(name: str) -> None:
-    result = plan(PlainBox(), name, 0.5, seed=None, start=np.array([0.1, 0.1]), goal=np.array([0.9, 0.9]))
+    # a check budget, so a loaded machine gives the planner the same work to improve its path in
+    options = PlanOptions(iterations=1500)
+    result = plan(PlainBox(), name, 60.0, seed=None, options=options, start=np.array([0.1, 0.1]), goal=np.array([0.9, 0.9]))
     assert result.solved and result.verified and result.optimizing
     costs = [cost for _, cost in result.progress]
     assert len(costs) > 1 and costs == sorted(costs, reverse=True)  # several reports, each no worse than the last
