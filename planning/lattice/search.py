@@ -290,7 +290,25 @@ class _Search:
     expansions: int
 
 
-def _search(lattice: _Lattice, cspace: SE2CSpace, goal: Array, options: LatticeOptions) -> _Search:
+class _FinalMotions:
+    """The swept-checked final motion from each lattice vertex to the exact goal, checked once per ``lattice_search``.
+
+    It depends on the vertex and the goal only, not on the lattice edges a
+    repair round removes, so every round after the first reuses the answers.
+    """
+
+    def __init__(self, lattice: _Lattice, cspace: SE2CSpace, goal: Array) -> None:
+        self._lattice, self._cspace, self._goal = lattice, cspace, goal
+        self._known: dict[tuple[int, int, int], Array | None] = {}
+
+    def from_vertex(self, node: tuple[int, int, int]) -> Array | None:
+        """The goal pose the final motion from ``node`` reaches (``connect_to_goal``), or None if it collides."""
+        if node not in self._known:
+            self._known[node] = connect_to_goal(self._cspace, self._lattice.pose(node), self._goal)
+        return self._known[node]
+
+
+def _search(lattice: _Lattice, cspace: SE2CSpace, goal: Array, options: LatticeOptions, finals: _FinalMotions) -> _Search:
     """A* or Dijkstra from the lattice start to the exact goal, else to the reachable vertex closest to it.
 
     Every vertex of the cells around the goal (``NEAR_GOAL_CELLS``) is a way
@@ -331,7 +349,7 @@ def _search(lattice: _Lattice, cspace: SE2CSpace, goal: Array, options: LatticeO
         if gap < best_gap - 1e-12:
             best, best_gap = node, gap
         if max(abs(node[0] - goal_cell[0]), abs(node[1] - goal_cell[1])) <= NEAR_GOAL_CELLS:
-            arrival = connect_to_goal(cspace, lattice.pose(node), goal)
+            arrival = finals.from_vertex(node)
             if arrival is not None:
                 total = g + cspace.path_length(np.vstack([lattice.pose(node), arrival]))
                 if total < cost.get(GOAL, math.inf) - 1e-12:
@@ -345,14 +363,19 @@ def _search(lattice: _Lattice, cspace: SE2CSpace, goal: Array, options: LatticeO
                 parent[nxt] = node
                 order += 1
                 heapq.heappush(queue, (total + h_cost(nxt), total, order, nxt))
-    farther = _farther_arrival(lattice, cspace, goal, cost, closed)
+    farther = _farther_arrival(lattice, cspace, goal, cost, closed, finals)
     if farther is not None:
         return _Search(_chain(parent, farther[0]), farther[1], len(closed))
     return _Search(_chain(parent, best), None, len(closed))
 
 
 def _farther_arrival(
-    lattice: _Lattice, cspace: SE2CSpace, goal: Array, cost: dict[tuple[int, int, int], float], closed: set[tuple[int, int, int]]
+    lattice: _Lattice,
+    cspace: SE2CSpace,
+    goal: Array,
+    cost: dict[tuple[int, int, int], float],
+    closed: set[tuple[int, int, int]],
+    finals: _FinalMotions,
 ) -> tuple[tuple[int, int, int], Array] | None:
     """The cheapest final motion from any reachable vertex, once none near the goal has one.
 
@@ -377,7 +400,7 @@ def _farther_arrival(
     for index in np.flatnonzero(drive_free)[np.argsort(bound[drive_free], kind="stable")]:
         if best is not None and bound[index] >= best[0]:
             break
-        arrival = connect_to_goal(cspace, poses[index], goal)
+        arrival = finals.from_vertex(nodes[index])
         if arrival is not None:
             total = cost[nodes[index]] + cspace.path_length(np.vstack([poses[index], arrival]))
             if best is None or total < best[0]:
@@ -447,8 +470,9 @@ def lattice_search(scenario: Scenario, options: LatticeOptions = LatticeOptions(
         path = start[None].copy()
         note = f"the turn in place from the start heading {start[2]:.6g} rad to both adjacent lattice headings is blocked"
     else:
+        finals = _FinalMotions(lattice, cspace, goal)
         for _ in range(MAX_REPAIRS):
-            search = _search(lattice, cspace, goal, options)
+            search = _search(lattice, cspace, goal, options, finals)
             expansions += search.expansions
             refused = _refused_edges(cspace, lattice, search.nodes)
             if not refused:

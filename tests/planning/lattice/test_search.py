@@ -12,6 +12,8 @@ from motionlab.geometry.shapes import Disk, Pose2, Rectangle
 from motionlab.geometry.errors import InputError
 from motionlab.scenarios.problems.robot_kinds import cspace_for
 from motionlab.planning.lattice.wheel_commands import commands_are_free, dd_path_follow
+from motionlab.planning.lattice import search as search_module
+from motionlab.planning.lattice.connections import connect_to_goal
 from motionlab.planning.lattice.search import LatticeOptions, lattice_search
 from motionlab.planning.problem import Scenario
 from motionlab.robots.diff_drive import DiffDrive
@@ -99,6 +101,29 @@ def test_swept_edges_catch_an_obstacle_the_samples_skip():
     assert commands_are_free(space, sampled.path[0], dd_path_follow(sampled.path, ROBOT))
     assert swept.status == "solved" and swept.repaired_edges == 0 and swept.cost > TURN_45
     assert commands_are_free(space, swept.path[0], dd_path_follow(swept.path, ROBOT))
+
+
+def test_repair_rounds_check_each_final_motion_once(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The pebble scenario searches twice; the final motions near the goal do not depend on the removed spin."""
+    corner = FOOTPRINT[3]
+    rho, phi = float(np.hypot(*corner)), float(np.arctan2(corner[1], corner[0]))
+    angle = phi + math.radians(2.5)
+    pebble = Disk(0.002, Pose2(1.0 + rho * math.cos(angle), 1.0 + rho * math.sin(angle)))
+    scenario = _scenario(Rectangle(0, 0, 2, 2), [pebble], [1.0, 1.0, 0.0], [1.05, 1.0, math.pi / 4])
+    options = LatticeOptions(resolution=0.1, edge_check="sampled")
+    uncounted = lattice_search(scenario, options)
+    checked: list[tuple[float, ...]] = []
+
+    def counted(cspace, pose, goal):  # type: ignore[no-untyped-def]
+        checked.append(tuple(pose))
+        return connect_to_goal(cspace, pose, goal)
+
+    monkeypatch.setattr(search_module, "connect_to_goal", counted)
+    result = lattice_search(scenario, options)
+    assert result.repaired_edges >= 1 and result.status == "solved"
+    assert len(checked) == len(set(checked))  # no vertex's final motion checked twice
+    np.testing.assert_array_equal(result.path, uncounted.path)  # and the same answer
+    assert commands_are_free(cspace_for(scenario), result.path[0], dd_path_follow(result.path, ROBOT))
 
 
 @pytest.mark.parametrize("resolution", [0.1, 0.05])
