@@ -62,12 +62,14 @@ def run_benchmark(
     Raises
     ------
     InputError
-        If another process is writing ``out`` and ``wait`` is false.
+        If two different scenarios share a name, ``out`` holds results of a different problem of
+        that name or of another budget (``require_comparable_results``), or another process is
+        writing ``out`` and ``wait`` is false.
     """
     configs = [parse_config(name) for name in planners]
     validate_sweep(seeds, time_limit)
     specs = build_runs(list(scenarios), configs, seeds, time_limit)
-    return run_specs(specs, out, jobs, dask, show_progress, infeasible, command, wait, require_comparable=True)
+    return run_specs(specs, out, jobs, dask, show_progress, infeasible, command, wait)
 
 
 def run_specs(
@@ -79,20 +81,24 @@ def run_specs(
     infeasible: frozenset[str] = frozenset(),
     command: str = "run_specs",
     wait: bool = False,
-    require_comparable: bool = False,
 ) -> tuple[list[RunRecord], list[ConfigSummary], Path]:
     """Run prepared runs (``RunSpec``) like ``run_benchmark``: one writer per ``out``, resumable, then the outputs.
 
-    The arguments after ``specs`` and the return value are those of ``run_benchmark``. With
-    ``require_comparable`` (``run_benchmark``'s case) each scenario name must stand for one problem,
-    here and in ``out``, at one budget (``require_comparable_results``); ``bench_families`` groups a
-    family's problems under the family's name on purpose.
+    The arguments after ``specs`` and the return value are those of ``run_benchmark``. Each problem
+    name must stand for one problem, here and in ``out``, and each scenario name and configuration
+    for one budget (``require_comparable_results``); several problems may share a scenario name,
+    as ``bench_families`` groups a family's problems under the family's name.
+
+    Raises
+    ------
+    InputError
+        If the runs are not comparable with each other or with the results in ``out``, or
+        another process is writing ``out`` and ``wait`` is false.
     """
     validate_jobs(jobs)
     with locked_directory(out, wait=wait, option="out"):
         store = ResultStore(out)
-        if require_comparable:
-            require_comparable_results(specs, store.records.values())
+        require_comparable_results(specs, store.records.values())
         todo = sum(spec.key not in store.records for spec in specs)
         with closing(make_backend(capped_jobs(jobs, todo), dask)) as backend:
             records = run_sweep(specs, store, backend, show_progress=show_progress)

@@ -7,6 +7,7 @@ from a run and its ``PlanResult``.
 
 from __future__ import annotations
 
+import json
 import math
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, fields
@@ -33,7 +34,14 @@ class RunRecord:
     Attributes
     ----------
     key, scenario, config, planner, shortcut, seed, time_limit_s
-        The run (see ``RunSpec``).
+        The run (see ``RunSpec``). ``scenario`` is the name the run is summarised under;
+        ``seed`` is the planner's seed.
+    problem
+        The name of the problem instance the run planned on, as its ``scenario_json`` records it
+        (``RunSpec.problem``): the same as ``scenario`` when a scenario is one problem, and e.g.
+        ``crossing-circle@26`` for a row ``bench_families`` summarises under ``crossing-circle``,
+        the name ``motionlab bench --scenarios`` reruns it by. Rows written before the field
+        existed are read with the name their ``scenario_json`` records.
     solved, exact, status
         Whether a path that passed the exact continuous check was returned, whether
         it reaches the goal, and OMPL's status string (what the planner itself claimed).
@@ -85,6 +93,7 @@ class RunRecord:
 
     key: str
     scenario: str
+    problem: str
     config: str
     planner: str
     shortcut: bool
@@ -142,9 +151,32 @@ class RunRecord:
         if missing:
             raise InputError(f"{missing[0]}: missing")
         values = {f.name: _FIELD_READERS[f.type](data[f.name], f.name) for f in fields(cls) if f.name in data}
+        if "problem" not in values:  # a row written before the field was recorded
+            try:
+                values["problem"] = problem_name(values["scenario_json"])
+            except InputError as error:
+                raise InputError(f"missing, and {error}", field="problem") from None
         if values["status"] not in STATUSES:
             raise InputError(f"status: expected one of {', '.join(STATUSES)}, got {short_repr(values['status'])}")
         return cls(**values)
+
+
+def problem_name(scenario_json: str) -> str:
+    """The name a scenario's canonical JSON text records (``scenario_to_json`` writes it), e.g. ``crossing-circle@26``.
+
+    Raises
+    ------
+    InputError
+        Naming ``scenario_json`` when the text is not a JSON object with a string ``name``.
+    """
+    try:
+        data = json.loads(scenario_json)
+    except (ValueError, RecursionError):  # json.JSONDecodeError is a ValueError
+        data = None
+    name = data.get("name") if isinstance(data, dict) else None
+    if not isinstance(name, str):
+        raise InputError(f"expected a scenario as a JSON object with a string name, got {short_repr(scenario_json)}", field="scenario_json")
+    return name
 
 
 def _read_str(value: object, field: str) -> str:
@@ -183,8 +215,9 @@ def _read_path(value: object, field: str) -> tuple[tuple[float, ...], ...]:
     return tuple(tuple(float(x) for x in row) for row in rows)
 
 
-_ADDED_LATER = frozenset({"motionlab_version"})
-"""Fields older results.jsonl rows lack; such rows are read with the field's default."""
+_ADDED_LATER = frozenset({"motionlab_version", "problem"})
+"""Fields older results.jsonl rows lack; such rows are read with the field's default, ``problem`` with the
+name their ``scenario_json`` records."""
 
 _FIELD_READERS: dict[object, Callable[[object, str], Any]] = {
     "str": _read_str,
@@ -219,7 +252,7 @@ def format_params(params: dict[str, str]) -> str:
     return ";".join(f"{name}={value}" for name, value in sorted(params.items()))
 
 
-_RUN_FIELDS = frozenset({"key", "scenario", "config", "planner", "shortcut", "seed", "time_limit_s"})
+_RUN_FIELDS = frozenset({"key", "scenario", "problem", "config", "planner", "shortcut", "seed", "time_limit_s"})
 """Fields that come from the run itself (``RunSpec``)."""
 _MEASURED_FIELDS = frozenset(
     {
@@ -243,6 +276,7 @@ def run_record(spec: RunSpec, result: PlanResult, peak_rss_mb: float, run_memory
     return RunRecord(
         key=spec.key,
         scenario=spec.scenario,
+        problem=spec.problem,
         config=spec.config.name,
         planner=spec.config.planner,
         shortcut=spec.config.shortcut,

@@ -21,6 +21,7 @@ from motionlab.planning.ompl.options import PlanOptions
 from motionlab.planning.ompl.planner_params import check_params, parse_assignment
 from motionlab.planning.ompl.planners import planner_spec
 from motionlab.planning.problem import Scenario
+from motionlab.scenarios.benchmark.record import problem_name
 from motionlab.scenarios.problems.json_format import scenario_to_json
 
 if TYPE_CHECKING:
@@ -168,7 +169,8 @@ class RunSpec:
     Attributes
     ----------
     scenario
-        Name used for grouping in tables and plots (several problem instances may share it).
+        Name the run is summarised under in tables and plots (several problem instances may
+        share it, each with its own ``problem`` name).
     scenario_json
         The scenario as canonical JSON text (``motionlab.scenarios.problems.json_format``).
     config
@@ -184,6 +186,11 @@ class RunSpec:
     config: PlannerConfig
     seed: int
     time_limit: float
+
+    @property
+    def problem(self) -> str:
+        """The problem instance's own name, the one ``scenario_json`` records (e.g. ``crossing-circle@26``)."""
+        return problem_name(self.scenario_json)
 
     @property
     def key(self) -> str:
@@ -241,11 +248,13 @@ def build_runs(
 def require_comparable_results(specs: Sequence[RunSpec], stored: Iterable[RunRecord]) -> None:
     """Refuse a sweep whose summaries would pool runs that do not measure the same thing.
 
-    Results are summarised per scenario name and configuration, so these would be
-    counted as one: two different problems with one name, in this sweep or between
-    it and the results already in the output directory (a scenario file edited
-    between two runs); and runs of one scenario and configuration with different
-    budgets.
+    Results are summarised per scenario name and configuration, and each row names
+    its problem instance (``RunSpec.problem``), so these would mislead: two different
+    problems with one problem name, in this sweep or between it and the results
+    already in the output directory (a scenario file edited between two runs, a
+    family generator changed since); and runs summarised under one scenario name
+    and configuration with different budgets. Several problems may share a
+    scenario name when each has its own problem name (``bench_families``).
 
     Raises
     ------
@@ -255,13 +264,13 @@ def require_comparable_results(specs: Sequence[RunSpec], stored: Iterable[RunRec
     problems: dict[str, str] = {}
     budgets: dict[tuple[str, str], float] = {}
     for spec in specs:
-        if problems.setdefault(spec.scenario, spec.scenario_json) != spec.scenario_json:
-            raise InputError(f"--scenarios: two different problems are both named {spec.scenario!r}; give each its own name")
+        if problems.setdefault(spec.problem, spec.scenario_json) != spec.scenario_json:
+            raise InputError(f"--scenarios: two different problems are both named {spec.problem!r}; give each its own name")
         budgets.setdefault((spec.scenario, spec.config.name), spec.time_limit)
     for record in stored:
-        if record.scenario_json and problems.get(record.scenario, record.scenario_json) != record.scenario_json:
+        if record.scenario_json and problems.get(record.problem, record.scenario_json) != record.scenario_json:
             raise InputError(
-                f"--out: it holds results of a different problem also named {record.scenario!r} (the scenario changed since); "
+                f"--out: it holds results of a different problem also named {record.problem!r} (the scenario changed since); "
                 "use another --out, or give the scenario a new name"
             )
         budget = budgets.get((record.scenario, record.config))

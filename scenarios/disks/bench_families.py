@@ -11,6 +11,23 @@ first solution, and the ratio of motionlab's best median to the best peer's
 
 ``--seeds tuning`` runs the tuning range instead (``families.TUNING_SEEDS``):
 defaults are chosen there, never on the evaluation range.
+
+Rows
+----
+Each row of results.csv and results.jsonl has the family as ``scenario``, the
+name every summary groups by, and the problem it ran as ``problem``:
+``FAMILY@SEED``, or ``FAMILY:N@SEED`` for N disks other than 4 (``family_name``),
+the name ``motionlab bench --scenarios`` and ``motionlab plan --scenario``
+rebuild it from. Its ``seed`` is the planner's seed.
+
+Workers
+-------
+Every benchmark worker re-imports the module ``python -m`` ran, as
+``__mp_main__``: ``multiprocessing`` does so in each forkserver child before
+the child runs anything. So this module's top level imports only what the
+workers' fork server has loaded already (``motionlab.scenarios.benchmark.preload``),
+and ``main`` imports the sweep machinery (report, plots, viewer pages,
+database: matplotlib, scipy, meshcat) when it runs the sweep.
 """
 
 from __future__ import annotations
@@ -20,16 +37,18 @@ import math
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from motionlab.geometry.budget import require_affordable
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import integer
-from motionlab.scenarios.benchmark.api import run_specs
 from motionlab.scenarios.benchmark.executors import validate_jobs
 from motionlab.scenarios.benchmark.runs import FIRST_SEED, PlannerConfig, RunSpec, parse_config, sweep_cost, validate_sweep
-from motionlab.scenarios.benchmark.stats import ConfigSummary
 from motionlab.scenarios.disks.families import EVALUATION_SEEDS, FAMILIES, TUNING_SEEDS, family_scenario
 from motionlab.scenarios.problems.json_format import scenario_to_json
+
+if TYPE_CHECKING:
+    from motionlab.scenarios.benchmark.stats import ConfigSummary
 
 SEED_RANGES = {"tuning": TUNING_SEEDS, "evaluation": EVALUATION_SEEDS}
 PEER_PREFIX = "klampt:"
@@ -41,7 +60,31 @@ DEFAULT_PLANNERS = ("prm", "rrt", "rrtconnect", "prmstar", "lazyprmstar")
 
 
 def family_runs(families: Sequence[str], seeds: Sequence[int], configs: Sequence[PlannerConfig], disks: int, time_limit: float) -> list[RunSpec]:
-    """One run per (family problem, configuration), grouped under the family's name, problem-major."""
+    """One run per (family problem, configuration), problem-major, with planner seed ``FIRST_SEED``.
+
+    Each run is summarised under its family's name (``RunSpec.scenario``) and names its problem,
+    ``family_name(family, seed, disks)`` (``RunSpec.problem``, recorded in every row).
+
+    Parameters
+    ----------
+    families, seeds, disks
+        Names from ``FAMILIES``, problem seeds (>= 0) and the number of disks of every problem.
+    configs
+        Planner configurations (``parse_config``).
+    time_limit
+        Budget of each run, seconds (> 0).
+
+    Raises
+    ------
+    InputError
+        Naming ``--families`` or ``--planners`` when none is given, ``--seeds`` for no seeds, ``--time``
+        for a budget that is not a positive number, or the family, seed or disk count ``family_scenario``
+        refuses (a seed whose disks do not fit).
+    """
+    for field, given in (("--families", families), ("--planners", configs)):
+        if not given:
+            raise InputError("expected at least one, got none", field=field)
+    validate_sweep(len(seeds), time_limit)
     problems = [(family, scenario_to_json(family_scenario(family, seed, disks))) for seed in seeds for family in families]
     return [RunSpec(family, text, config, FIRST_SEED, float(time_limit)) for family, text in problems for config in configs]
 
@@ -68,7 +111,7 @@ def comparison_table(summaries: Sequence[ConfigSummary]) -> str:
     return "\n".join(lines + (ratios if len(ratios) > 3 else []))
 
 
-def main(argv: Sequence[str] | None = None) -> int:
+def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", choices=sorted(SEED_RANGES), default="evaluation", help="seed range (default: evaluation)")
     parser.add_argument("--first", type=int, default=None, help="only the first K seeds of the range")
@@ -79,26 +122,47 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--out", type=Path, default=Path("out/families"))
     parser.add_argument("--force", action="store_true", help="run a sweep estimated at over an hour of one core")
+    return parser
+
+
+def _seeds(seed_range: str, first: int | None) -> list[int]:
+    """The problem seeds of ``seed_range`` (a key of ``SEED_RANGES``), only its first ``first`` if given."""
+    seeds = list(SEED_RANGES[seed_range])
+    if first is not None:
+        integer(first, "--first", 1, "a positive whole number of seeds")
+        if first > len(seeds):
+            raise InputError(f"--first: expected at most {len(seeds)} {seed_range} seeds, got {first}")
+    return seeds[:first]
+
+
+def _sweep(args: argparse.Namespace) -> list[RunSpec]:
+    """The runs the parsed arguments ask for; bad configs, budgets, disk counts and unplaceable seeds raise ``InputError``."""
+    seeds = _seeds(args.seeds, args.first)
+    validate_jobs(args.jobs)
+    validate_sweep(len(seeds), args.time)
+    configs = [parse_config(name) for name in args.planners]
+    what = f"{len(seeds)} seeds x {len(args.families)} families x {len(configs)} planners"
+    require_affordable([sweep_cost(len(seeds) * len(args.families) * len(configs), args.time, what)], args.force)
+    return family_runs(args.families, seeds, configs, args.disks, args.time)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the sweep the arguments ask for into ``--out``, print the per-family table; exit status 0, or 2 for bad input."""
+    parser = _parser()
     args = parser.parse_args(argv)
-    try:  # bad configs, budgets, disk counts and unplaceable seeds are refused before any run starts
-        if args.first is not None:
-            available = len(SEED_RANGES[args.seeds])
-            integer(args.first, "--first", 1, "a positive whole number of seeds")
-            if args.first > available:
-                raise InputError(f"--first: expected at most {available} {args.seeds} seeds, got {args.first}")
-        validate_jobs(args.jobs)
-        seeds = list(SEED_RANGES[args.seeds])[: args.first]
-        validate_sweep(len(seeds), args.time)
-        configs = [parse_config(name) for name in args.planners]
-        what = f"{len(seeds)} seeds x {len(args.families)} families x {len(configs)} planners"
-        require_affordable([sweep_cost(len(seeds) * len(args.families) * len(configs), args.time, what)], args.force)
-        specs = family_runs(args.families, seeds, configs, args.disks, args.time)
+    try:  # every argument is checked before any run starts
+        specs = _sweep(args)
     except InputError as error:
         parser.error(str(error))
+    from motionlab.scenarios.benchmark.api import run_specs  # here, not at the top: see "Workers" in the module notes
+
     args.out.mkdir(parents=True, exist_ok=True)
     command = "python -m motionlab.scenarios.disks.bench_families " + " ".join(argv if argv is not None else sys.argv[1:])
     infeasible = frozenset(f for f in args.families if FAMILIES[f].infeasible)
-    _, summaries, report = run_specs(specs, args.out, args.jobs, show_progress=sys.stderr.isatty(), infeasible=infeasible, command=command)
+    try:  # results in --out that these runs would be pooled with wrongly, or another writer of --out
+        _, summaries, report = run_specs(specs, args.out, args.jobs, show_progress=sys.stderr.isatty(), infeasible=infeasible, command=command)
+    except InputError as error:
+        parser.error(str(error))
     print(comparison_table(summaries))
     print(f"\nreport: {report}")
     return 0

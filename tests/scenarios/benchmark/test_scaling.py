@@ -49,6 +49,7 @@ class _FakeBackend:
             yield RunRecord(
                 key=spec.key,
                 scenario=spec.scenario,
+                problem=spec.problem,
                 config=spec.config.name,
                 planner=spec.config.planner,
                 shortcut=spec.config.shortcut,

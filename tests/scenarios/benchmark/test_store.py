@@ -20,7 +20,7 @@ from motionlab.scenarios.benchmark.record import SCALAR_FIELDS, RunRecord
 def _record(key: str, solved: bool) -> RunRecord:
     nan = math.nan
     return RunRecord(
-        key=key, scenario="empty", config="prm", planner="prm", shortcut=False, seed=1, time_limit_s=0.5,
+        key=key, scenario="empty", problem="empty", config="prm", planner="prm", shortcut=False, seed=1, time_limit_s=0.5,
         solved=solved, exact=solved, verified=solved, invalid_path=False, status="Exact solution" if solved else "Timeout",
         time_to_first_solution_s=0.1 if solved else nan, total_time_s=0.1, simplify_time_s=0.0,
         first_solution_cost=2.0 if solved else nan, final_cost=2.0 if solved else nan, raw_length=2.0 if solved else nan,
@@ -116,6 +116,19 @@ def test_rows_written_before_the_version_was_recorded_still_read(tmp_path: Path)
     (tmp_path / "results.jsonl").write_text(json.dumps(old) + "\n")
     assert ResultStore(tmp_path).records["a"].motionlab_version == ""
     assert "motionlab_version" in SCALAR_FIELDS  # and every new row has the column
+
+
+def test_rows_written_before_the_problem_column_read_with_the_name_their_scenario_records(tmp_path: Path, caplog) -> None:
+    old = {**_record("a", True).to_json(), "scenario": "crossing-circle", "scenario_json": '{"name": "crossing-circle@26"}'}
+    del old["problem"]
+    nameless = {**old, "key": "b", "scenario_json": "{}"}
+    (tmp_path / "results.jsonl").write_text(json.dumps(old) + "\n" + json.dumps(nameless) + "\n")
+    with caplog.at_level(logging.WARNING):
+        store = ResultStore(tmp_path)
+    assert list(store.records) == ["a"] and store.records["a"].problem == "crossing-circle@26"
+    assert "results.jsonl:2: skipping an unreadable row (problem: missing, and scenario_json: expected a scenario" in caplog.text
+    with open(tmp_path / "results.csv", newline="") as handle:
+        assert [row["problem"] for row in csv.DictReader(handle)] == ["crossing-circle@26"]  # the rewritten CSV has the column
 
 
 def test_duplicate_keys_keep_the_first_row(tmp_path: Path) -> None:
