@@ -224,6 +224,8 @@ class _WithDefaults:
             own = getattr(user, name, None)
             if callable(own):
                 setattr(self, name, own)
+        self.expired: Callable[[], bool] = lambda: False
+        """Once true, the checks answer False without calling the user's hooks (``cut_short_when``)."""
 
     @property
     def free_batch_limit(self) -> int | None:
@@ -242,10 +244,10 @@ class _WithDefaults:
         return None if any(callable(getattr(self.user, name, None)) for name in VECTORIZED_MEMBERS) else PER_ROW_BATCH_LIMIT
 
     def is_valid(self, q: Array) -> bool:
-        return verdict(self.user.is_valid(q), "is_valid")
+        return not self.expired() and verdict(self.user.is_valid(q), "is_valid")
 
     def is_motion_valid(self, q0: Array, q1: Array) -> bool:
-        return verdict(self.user.is_motion_valid(q0, q1), "is_motion_valid")
+        return not self.expired() and verdict(self.user.is_motion_valid(q0, q1), "is_motion_valid")
 
     def sample(self, rng: np.random.Generator) -> Array:
         drawn = self.user.sample(rng)
@@ -324,6 +326,21 @@ def full_cspace(cspace: object) -> FullCSpace:
     if all(hasattr(cspace, name) for name in OPTIONAL_MEMBERS):
         return cast(FullCSpace, cspace)  # every member is present, checked by name just above
     return _WithDefaults(cspace)
+
+
+def cut_short_when(cspace: FullCSpace, expired: Callable[[], bool]) -> None:
+    """Once ``expired()`` is true, the checks ``full_cspace`` filled in for ``cspace`` answer "invalid" unasked.
+
+    A solve passes its clock (``Stopper.expired``, false again once the solve
+    has returned). The free-space sampler of a C-space without batch members
+    calls the user's ``is_valid`` once per draw, up to ``REJECTION_ROUNDS``
+    rounds per batch: with a slow hook in a sparse free space, a batch begun
+    before the deadline overran a 0.5 s budget by 2 s. Refusing is
+    conservative, and nothing found after the budget counts. A C-space with
+    every member of its own is called as it is.
+    """
+    if isinstance(cspace, _WithDefaults):
+        cspace.expired = expired
 
 
 def require_valid_endpoints(cspace: FullCSpace, name: str, start: Array, goal: Array) -> None:

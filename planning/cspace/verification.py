@@ -92,10 +92,10 @@ BOUNDS_SLACK = 1e-9
 
 
 def _outside_bounds(cspace: FullCSpace, path: Array) -> Collision | None:
-    """The first waypoint outside the C-space's ``low``/``high``, as a collision at the start of its edge."""
+    """The first waypoint outside the C-space's ``low``/``high`` (or with a NaN), as a collision at the start of its edge."""
     low, high = np.asarray(cspace.low, dtype=float), np.asarray(cspace.high, dtype=float)
     slack = BOUNDS_SLACK * (high - low)
-    outside = (path < low - slack) | (path > high + slack)
+    outside = ~((path >= low - slack) & (path <= high + slack))  # a NaN is outside too
     if not np.any(outside):
         return None
     k, axis = (int(i) for i in np.argwhere(outside)[0])

@@ -55,7 +55,8 @@ import numpy as np
 
 from motionlab.geometry.errors import InputError, SeedError
 from motionlab.geometry.types import Array
-from motionlab.planning.cspace.protocol import CSpace, FullCSpace, full_cspace, require_valid_endpoints
+from motionlab.geometry.validation import short_repr
+from motionlab.planning.cspace.protocol import CSpace, FullCSpace, cut_short_when, full_cspace, require_valid_endpoints
 from motionlab.planning.cspace.topology import RealVectorBlock
 from motionlab.planning.cspace.verification import Collision, first_collision
 from motionlab.planning.ompl import ob, og, ou
@@ -132,10 +133,16 @@ class _Setup:
         self.spec = spec
         self.start = start
         self.goals = np.asarray(cspace.goal_configurations(goal), dtype=float).reshape(-1, len(start))
+        if not np.all(np.isfinite(self.goals)):
+            raise InputError(
+                f"goal: expected finite numbers, got {short_repr(goal.tolist())}; a NaN is allowed only where the C-space "
+                "completes the goal (the heading of an SE(2) goal)"
+            )
         self.space = OmplSpace(cspace.topology)
         fraction = _check_resolution(self.space, options.resolution) if options.motion_check == "discrete" else None
         self.memory = StateMemory.for_space(self.space)
         self.stopper = Stopper(options.iterations)
+        cut_short_when(cspace, lambda: self.stopper.expired)
         self._samplers: list[FreeSpaceSampler] = []
         self.sample_observers: list[Callable[[], None]] = []
         """Called after every sample our sampler hands OMPL (see ``progress``)."""

@@ -14,6 +14,7 @@ from motionlab.geometry.errors import InputError
 from motionlab.geometry.segments import segments_collide
 from motionlab.planning.cspace.protocol import PER_ROW_BATCH_LIMIT, full_cspace
 from motionlab.planning.cspace.verification import first_collision
+from motionlab.planning.ompl.planners import register_planner, unregister_planner
 
 
 class WallSquare:
@@ -135,3 +136,33 @@ def test_a_direction_dependent_edge_check_gives_unverified_paths_never_errors_or
         else:
             assert result.first_collision is not None and len(result.unverified_path) >= 2
     assert not all(outcomes)  # the one-way shortcut through the wall was taken and caught
+
+
+class NanBlind(WallSquare):
+    """The common ``not any(d < r)`` idiom: a NaN compares False, so a NaN configuration passes every check."""
+
+    def is_valid(self, q: np.ndarray) -> bool:
+        return bool(np.any(np.isnan(q))) or WallSquare.is_valid(self, q)
+
+    def is_motion_valid(self, a: np.ndarray, b: np.ndarray) -> bool:
+        return bool(np.any(np.isnan(a)) or np.any(np.isnan(b))) or WallSquare.is_motion_valid(self, a, b)
+
+
+class ThroughNan:
+    def solve(self, problem: object) -> np.ndarray:
+        return np.array([START, [np.nan, np.nan], GOAL])
+
+
+def test_a_path_with_a_nan_waypoint_is_not_verified_even_when_the_hooks_pass_it() -> None:
+    register_planner("through_nan", lambda si: ThroughNan())
+    try:
+        result = plan(NanBlind(), "through_nan", time_limit=1.0, start=START, goal=GOAL)
+    finally:
+        unregister_planner("through_nan")
+    assert not result.solved and not result.verified
+    assert result.first_collision is not None and "nan not in [0, 1]" in result.first_collision.what
+
+
+def test_a_nan_goal_coordinate_is_refused_where_nothing_completes_it() -> None:
+    with pytest.raises(InputError, match=r"^goal: expected finite numbers, got \[nan, 0.2\]; a NaN is allowed only where"):
+        plan(WallSquare(), "rrtconnect", time_limit=1.0, start=START, goal=[float("nan"), 0.2])

@@ -13,9 +13,9 @@ import numpy as np
 import pytest
 
 from motionlab import PlanOptions
-from motionlab.geometry.errors import InputError
+from motionlab.geometry.errors import InputError, SamplingError
 from motionlab.planning.cspace.disk_fleet import DiskFleetCSpace
-from motionlab.planning.cspace.protocol import full_cspace
+from motionlab.planning.cspace.protocol import cut_short_when, full_cspace
 from motionlab.planning.ompl import ob
 from motionlab.planning.ompl.adapters import Checks
 from motionlab.planning.ompl.solve import solve
@@ -142,3 +142,17 @@ def test_python_hooks_are_not_called_once_the_clock_has_run_out_and_are_again_af
     stopper.solve_ended()  # the solve returned: a shortcut step's checks get the hooks' answers
     assert checks.validity.isValid(state) and checks.motion.checkMotion(state, state)
     assert user.calls == 2
+
+
+def test_free_sampling_of_a_cspace_without_batch_members_stops_calling_its_hooks_with_the_clock() -> None:
+    # the free-space sampler's batch of such a C-space is up to 32 rounds of is_valid calls, begun before the deadline
+    user = CountedSquare()
+    cspace = full_cspace(user)
+    stopper = Stopper()
+    cut_short_when(cspace, lambda: stopper.expired)
+    stopper.timed(0.0)  # the clock has run out while the batch is drawn
+    with pytest.raises(SamplingError, match="found 0 of 4"):
+        cspace.sample_free(np.random.default_rng(0), 4)
+    assert user.calls == 0
+    stopper.solve_ended()
+    assert len(cspace.sample_free(np.random.default_rng(0), 4)) == 4 and user.calls == 4
