@@ -61,3 +61,9 @@ def topology_interpolate(topology: Topology, a: Array, b: Array, t: float) -> Ar
             heading = columns.start + 2
             q[heading] = float(wrap_angle(a[heading] + t * float(wrap_angle(b[heading] - a[heading]))))
     return q
+
+
+def topology_path_length(topology: Topology, path: Array) -> float:
+    """Length of a (k, d) path in OMPL's metric of ``topology``: the sum of ``topology_distance`` over its edges."""
+    path = np.asarray(path, dtype=float)
+    return float(sum(topology_distance(topology, a, b) for a, b in zip(path[:-1], path[1:])))

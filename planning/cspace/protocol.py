@@ -196,12 +196,25 @@ def turning_angle(path: Array) -> float:
     return float(np.arccos(np.clip(np.sum(unit[:-1] * unit[1:], axis=1), -1.0, 1.0)).sum())
 
 
+def length_value(value: object, hook: str) -> float:
+    """A user hook's length as a float; anything but a finite number >= 0 is refused naming ``hook``."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)) or not 0.0 <= float(value) < math.inf:
+        raise InputError(f"{hook}: expected a finite length >= 0, got {short_repr(value)}")
+    return float(value)
+
+
 def verdict(value: object, hook: str) -> bool:
     """A user check's answer as a bool; anything but True or False (a NaN, a string, an array) is refused naming ``hook``."""
     if isinstance(value, (bool, np.bool_)):
         return bool(value)
     raise InputError(f"{hook}: expected True or False, got {short_repr(value)}")
 
+
+MAX_BOUND = 1e150
+"""Largest magnitude of a bound: squared in every distance, it stays finite."""
+
+MIN_EXTENT = 1e-9
+"""Smallest diagonal of the bounds: OMPL refuses a space whose motion-check step (a fraction of it) is below machine epsilon."""
 
 PER_ROW_BATCH_LIMIT = 4
 """Most states one free-sampling call draws when every state costs a call of the user's Python ``is_valid``."""
@@ -290,7 +303,7 @@ class _WithDefaults:
 
     def path_length(self, path: Array) -> float:
         path = np.asarray(path, dtype=float)
-        return float(sum(self.distance(a, b) for a, b in zip(path[:-1], path[1:]))) if len(path) else math.nan
+        return float(sum(length_value(self.distance(a, b), "distance") for a, b in zip(path[:-1], path[1:]))) if len(path) else math.nan
 
     def path_turning(self, path: Array) -> float:
         return turning_angle(path) if len(path) else math.nan
@@ -309,7 +322,8 @@ def full_cspace(cspace: object) -> FullCSpace:
     ------
     InputError
         ``cspace: ...`` if a required member is missing or the bounds are not
-        two equal-length finite arrays with low < high.
+        two equal-length finite arrays with low < high, within ``MAX_BOUND``
+        and with a diagonal of at least ``MIN_EXTENT``.
     """
     missing = [name for name in ("low", "high", "is_valid", "is_motion_valid", "sample") if not hasattr(cspace, name)]
     if missing:
@@ -323,6 +337,10 @@ def full_cspace(cspace: object) -> FullCSpace:
         raise InputError(f"cspace: low and high must be finite (d,) arrays of one length, got shapes {low.shape} and {high.shape}")
     if not np.all(low < high):
         raise InputError(f"cspace: every low bound must be below its high bound (axis {int(np.argmin(high - low))})")
+    if max(float(np.abs(low).max()), float(np.abs(high).max())) > MAX_BOUND:
+        raise InputError(f"cspace: bounds must lie within +-{MAX_BOUND:g} (distances square them), got low {low.tolist()}, high {high.tolist()}")
+    if float(np.linalg.norm(high - low)) < MIN_EXTENT:
+        raise InputError(f"cspace: the bounds' diagonal is {float(np.linalg.norm(high - low)):g}; expected at least {MIN_EXTENT:g} (OMPL steps motions by a fraction of it)")
     if all(hasattr(cspace, name) for name in OPTIONAL_MEMBERS):
         return cast(FullCSpace, cspace)  # every member is present, checked by name just above
     return _WithDefaults(cspace)

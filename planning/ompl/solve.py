@@ -56,7 +56,8 @@ import numpy as np
 from motionlab.geometry.errors import InputError, SeedError
 from motionlab.geometry.types import Array
 from motionlab.geometry.validation import short_repr
-from motionlab.planning.cspace.protocol import CSpace, FullCSpace, cut_short_when, full_cspace, require_valid_endpoints
+from motionlab.planning.cspace.metric import topology_path_length
+from motionlab.planning.cspace.protocol import CSpace, FullCSpace, cut_short_when, full_cspace, length_value, require_valid_endpoints
 from motionlab.planning.cspace.topology import RealVectorBlock
 from motionlab.planning.cspace.verification import Collision, first_collision
 from motionlab.planning.ompl import ob, og, ou
@@ -82,6 +83,16 @@ MAX_STATES_PER_EDGE = 1_000_000
 """Most states a discrete edge check may visit: finer resolutions are refused, since one check cannot be interrupted."""
 
 _process_seed: list[int] = []
+
+
+def validate_request(time_limit: float, seed: int | None, shortcut: bool, options: PlanOptions) -> None:
+    """Raise ``InputError`` naming the argument unless the budget and seed are valid (``validate_budget``),
+    ``shortcut`` is True or False and ``options`` is a ``PlanOptions``."""
+    validate_budget(time_limit, seed)
+    if not isinstance(shortcut, (bool, np.bool_)):
+        raise InputError(f"shortcut: expected True or False, got {short_repr(shortcut)}")
+    if not isinstance(options, PlanOptions):
+        raise InputError(f"options: expected a PlanOptions, got {type(options).__name__}")
 
 
 def _seed_ompl_once(seed: int | None) -> None:
@@ -184,7 +195,8 @@ class _Setup:
                     self.planner.setup()
             except RuntimeError as error:  # OMPL refuses the space (e.g. an informed sampler on a compound space)
                 raise InputError(f"planner: {spec.name} cannot plan in this C-space; OMPL says: {error}") from None
-            self.params = effective_params(self.planner)
+            with ompl_silenced():  # reading BIT*'s deprecated parameters makes OMPL warn that they do nothing
+                self.params = effective_params(self.planner)
         self._warm_up(start, self.sampler != "uniform")
 
     def _state(self, q: Array) -> ob.State:
@@ -252,6 +264,16 @@ class _Setup:
         self.pdef.clearSolutionPaths()
         self.stopper.reraise()
 
+    def cost(self, path: Array) -> float:
+        """Length of a (k, d) path in the metric the planner plans and prices its solutions in.
+
+        An OMPL planner: its state space's (``metric``), also when the C-space
+        gives a ``distance`` of its own, so ``final_cost`` compares with the
+        first solution's cost and the progress OMPL reports. A Python planner:
+        the C-space's ``path_length``, through the hooks it plans with.
+        """
+        return _length(self.cspace, path) if self.is_python else topology_path_length(self.cspace.topology, path)
+
     def ompl_path(self, path: Array) -> og.PathGeometric:
         """``path`` (k, d) as an OMPL path on this space (for OMPL's simplifier)."""
         geometric = og.PathGeometric(self.si)
@@ -305,6 +327,31 @@ class _Paths:
     collision: Collision | None
 
 
+def _start_at_a_goal(setup: _Setup) -> _Paths | None:
+    """The path of no motion when the start is a goal configuration (to ``GOAL_TOLERANCE``), checked exactly; else None.
+
+    No planner is run: several OMPL planners (RRT*, LBTRRT, SST, ...) never
+    report a zero-length solution and spend the whole budget, and AIT* raises.
+    """
+    near = np.flatnonzero(np.all(np.abs(setup.goals - setup.start) <= GOAL_TOLERANCE, axis=1))
+    if not len(near):
+        return None
+    path = np.array([setup.start, setup.goals[near[0]]])
+    if first_collision(setup.cspace, path) is not None:
+        return None
+    empty = np.zeros((0, setup.space.dimension))
+    return _Paths(True, True, path, path, True, 0.0, empty, None)
+
+
+def _why_unverified(setup: _Setup, planner: str, options: PlanOptions) -> str:
+    """What the warning about an unverified path adds: why an OMPL planner's own exact checks let it through."""
+    if options.motion_check != "exact" or setup.is_python:
+        return ""
+    if setup.checks.edge_checks == 0:  # EIT*, for one, checks its edges by states of its own
+        return f"; {planner} never called is_motion_valid: it checks edges by discrete states, which can miss thin obstacles"
+    return "; the C-space passed it while planning: is_motion_valid(a, b) must not depend on the direction or the call"
+
+
 def _ompl_solution(setup: _Setup) -> tuple[og.PathGeometric | None, bool]:
     """The OMPL planner's path, and whether it reaches the goal."""
     solution = setup.pdef.getSolutionPath() if setup.pdef.hasSolution() else None
@@ -343,21 +390,21 @@ def _returned_paths(
         else:
             logger.warning("%s: shortcut path failed exact re-verification; keeping the raw path", planner)
     if collision is not None:
-        # With exact checks the planner's own checks passed every edge, so the C-space answered differently for the
-        # same edge (a direction-dependent or non-deterministic is_motion_valid). Unverified, like any other.
-        planned_exactly = options.motion_check == "exact" and not setup.is_python
-        hint = "; the C-space passed it while planning: is_motion_valid(a, b) must not depend on the direction or the call"
-        logger.warning("%s: the path fails the exact check (%s); not solved%s", planner, collision.what, hint if planned_exactly else "")
+        logger.warning("%s: the path fails the exact check (%s); not solved%s", planner, collision.what, _why_unverified(setup, planner, options))
         return _Paths(False, exact, raw, empty, False, simplify_s, path, collision)
     return _Paths(True, exact, raw, path, True, simplify_s, empty, None)
+
+
+def _length(cspace: FullCSpace, path: Array) -> float:
+    """``cspace.path_length(path)``, or ``InputError`` naming the hook unless it is a finite length >= 0."""
+    return length_value(cspace.path_length(path), "path_length")
 
 
 def _measured(
     setup: _Setup, paths: _Paths, record: SolveRecord, planner: str, name: str, seed: int | None, setup_s: float, options: PlanOptions,
 ) -> PlanResult:
     """The ``PlanResult`` of a finished solve: paths, times, path metrics, graph size and check counts."""
-    cspace, solved = setup.cspace, paths.solved
-    raw_length = cspace.path_length(paths.raw) if solved else math.nan
+    solved = paths.solved
     first = record.first if (solved and record.first is not None) else (math.nan, math.nan)
     vertices, edges, graph = setup.graph(options.record_graph)
     return PlanResult(
@@ -373,11 +420,11 @@ def _measured(
         total_time_s=record.total_s,
         simplify_time_s=paths.simplify_s,
         first_solution_cost=first[1],
-        final_cost=raw_length,
-        length=cspace.path_length(paths.final) if solved else math.nan,
-        raw_length=raw_length,
-        min_clearance=cspace.path_clearance(paths.final) if solved else math.nan,
-        smoothness_rad=cspace.path_turning(paths.final) if solved else math.nan,
+        final_cost=setup.cost(paths.raw) if solved else math.nan,
+        length=_length(setup.cspace, paths.final) if solved else math.nan,
+        raw_length=_length(setup.cspace, paths.raw) if solved else math.nan,
+        min_clearance=setup.cspace.path_clearance(paths.final) if solved else math.nan,
+        smoothness_rad=setup.cspace.path_turning(paths.final) if solved else math.nan,
         roadmap_vertices=vertices,
         roadmap_edges=edges,
         state_checks=setup.checks.state_checks,
@@ -455,7 +502,8 @@ def solve(
         Whatever a C-space callback raised during the solve, re-raised here.
     """
     spec = planner_spec(planner)
-    validate_budget(time_limit, seed)
+    validate_request(time_limit, seed, shortcut, options)
+    seed = None if seed is None else int(seed)  # a numpy integer too: OMPL's RNG.setSeed takes a Python int only
     setup_start = time.perf_counter()
     full = full_cspace(cspace)
     if options.motion_check == "discrete" and full.discrete_motion_refusal is not None:
@@ -466,6 +514,9 @@ def solve(
     setup = _Setup(full, q_start, q_goal, spec, options, seed, params or {})
     clock_start = time.perf_counter()
     setup_s = clock_start - setup_start
+    at_goal = _start_at_a_goal(setup)
+    if at_goal is not None:
+        return _measured(setup, at_goal, SolveRecord(True, 0.0, (0.0, 0.0), ((0.0, 0.0),)), planner, name, seed, setup_s, options)
     if setup.is_python:
         return _solve_python(setup, planner, float(time_limit), seed, shortcut, options, name, setup_s)
     connectivity, watch = _monitors(setup, options, clock_start)
@@ -485,7 +536,7 @@ def _solve_python(
     path, took = run_python_planner(setup.planner, problem, planner)
     solution, exact = _python_solution(setup, path)
     paths = _returned_paths(setup, planner, solution, exact, shortcut, options, time_limit)
-    first = (took, setup.cspace.path_length(paths.raw)) if paths.solved else None
+    first = (took, setup.cost(paths.raw)) if paths.solved else None
     record = SolveRecord(paths.solved, took, first, () if first is None else (first,))
     setup.checks.buffers.counts[0], setup.checks.buffers.counts[1] = problem.state_checks, problem.edge_checks
     return _measured(setup, paths, record, planner, name, seed, setup_s, options)
@@ -529,4 +580,6 @@ def _with_monitors(
     first = samples[0] if samples else record.first
     if first is not None and connectivity is not None and connectivity.connected_at is not None and connectivity.connected_at < first[0]:
         first = (connectivity.connected_at, first[1] if stopped_at_first else math.nan)
+    if first is not None:  # the monitors' clock starts a few microseconds before the solve's own
+        first = (min(first[0], record.total_s), first[1])
     return SolveRecord(record.solved, record.total_s, first, samples)

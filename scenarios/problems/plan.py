@@ -19,8 +19,7 @@ from motionlab.planning.cspace.protocol import CSpace
 from motionlab.planning.ompl.options import PlanOptions, StateChecker
 from motionlab.planning.ompl.planner_params import ParamValue
 from motionlab.planning.ompl.planners import planner_spec
-from motionlab.planning.ompl.options import validate_budget
-from motionlab.planning.ompl.solve import solve
+from motionlab.planning.ompl.solve import solve, validate_request
 from motionlab.planning.problem import Scenario
 from motionlab.planning.result import PlanResult
 from motionlab.scenarios.problems.robot_kinds import cspace_for, kind_of
@@ -103,7 +102,7 @@ def plan(
         Whatever a C-space callback raised during the solve, re-raised here.
     """
     planner_spec(planner)
-    validate_budget(time_limit, seed)
+    validate_request(time_limit, seed, shortcut, options)
     if isinstance(problem, Scenario):
         if start is not None or goal is not None:
             raise InputError("start, goal: a scenario has its own start and goal; pass them only with a C-space")

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from motionlab import plan
+from motionlab.geometry.errors import InputError
 from motionlab.planning.cspace.metric import topology_distance, topology_interpolate
 from motionlab.planning.cspace.protocol import full_cspace
 from motionlab.planning.cspace.topology import RealVectorBlock, SE2Block
@@ -74,3 +75,27 @@ def test_a_user_se2_cspace_without_a_metric_measures_its_path_as_ompl_prices_it(
     assert result.length == pytest.approx(ompl_length) == pytest.approx(result.final_cost)
     straight = math.hypot(3.0, 2.0) + 0.5 * (2.0 * math.pi - 6.0)
     assert full_cspace(PointWithHeading()).distance(start, goal) == pytest.approx(straight)
+
+
+class ThreeTimesFarther(PointWithHeading):
+    """A user's own ``distance`` that OMPL does not plan with: three times the topology's metric."""
+
+    def distance(self, a: np.ndarray, b: np.ndarray) -> float:
+        return 3.0 * topology_distance(self.topology, a, b)
+
+
+def test_costs_are_in_the_metric_the_planner_prices_paths_in_and_length_in_the_users() -> None:
+    start, goal = np.array([0.5, 0.5, 0.0]), np.array([3.5, 2.5, 1.0])
+    result = plan(ThreeTimesFarther(), "RRTstar", 0.3, start=start, goal=goal)
+    assert result.solved and result.optimizing
+    ompl_cost = sum(topology_distance(ThreeTimesFarther.topology, a, b) for a, b in zip(result.raw_path[:-1], result.raw_path[1:]))
+    assert result.final_cost == pytest.approx(ompl_cost) and result.final_cost <= result.first_solution_cost + 1e-9
+    assert result.progress[-1][1] == pytest.approx(result.final_cost)  # OMPL's own report of the same path
+    assert result.raw_length == pytest.approx(3.0 * ompl_cost)  # the user's metric
+
+
+@pytest.mark.parametrize("bad", [float("nan"), -1.0, float("inf"), "far"])
+def test_a_distance_that_is_not_a_finite_nonnegative_number_is_refused_naming_it(bad: object) -> None:
+    broken = type("Broken", (PointWithHeading,), {"distance": lambda self, a, b: bad})()
+    with pytest.raises(InputError, match="^distance: expected a finite length >= 0, got"):
+        plan(broken, "rrtconnect", 1.0, start=np.array([0.5, 0.5, 0.0]), goal=np.array([3.5, 2.5, 1.0]))

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from motionlab import plan, plan_isolated
+from motionlab import PlanOptions, plan, plan_isolated
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.segments import segments_collide
 from motionlab.planning.cspace.protocol import PER_ROW_BATCH_LIMIT, full_cspace
@@ -166,3 +166,59 @@ def test_a_path_with_a_nan_waypoint_is_not_verified_even_when_the_hooks_pass_it(
 def test_a_nan_goal_coordinate_is_refused_where_nothing_completes_it() -> None:
     with pytest.raises(InputError, match=r"^goal: expected finite numbers, got \[nan, 0.2\]; a NaN is allowed only where"):
         plan(WallSquare(), "rrtconnect", time_limit=1.0, start=START, goal=[float("nan"), 0.2])
+
+
+class ZeroWidthWall:
+    """Every configuration is free, but no motion may cross x = 0.5: only ``is_motion_valid`` sees the wall."""
+
+    low, high = np.array([0.0, 0.0]), np.array([1.0, 1.0])
+
+    def is_valid(self, q: np.ndarray) -> bool:
+        return True
+
+    def is_motion_valid(self, a: np.ndarray, b: np.ndarray) -> bool:
+        return bool((a[0] - 0.5) * (b[0] - 0.5) > 0.0)
+
+    def sample(self, rng: np.random.Generator) -> np.ndarray:
+        return rng.uniform(self.low, self.high)
+
+
+def test_a_planner_that_never_calls_is_motion_valid_is_named_as_the_reason_its_path_fails(caplog: pytest.LogCaptureFixture) -> None:
+    options = PlanOptions(stop_at_first_solution=True)
+    result = plan(ZeroWidthWall(), "EITstar", time_limit=5.0, options=options, start=[0.2, 0.5], goal=[0.8, 0.5])
+    assert not result.solved and result.edge_checks == 0 and result.first_collision is not None  # crossing is refused
+    assert "EITstar never called is_motion_valid: it checks edges by discrete states" in caplog.text
+
+
+@pytest.mark.parametrize(
+    ("low", "high", "message"),
+    [
+        ([-1e308, -1e308], [1e308, 1e308], r"^cspace: bounds must lie within \+-1e\+150"),
+        ([0.0, 0.0], [1e-100, 1e-100], r"^cspace: the bounds' diagonal is 1.41421e-100; expected at least 1e-09"),
+    ],
+)
+def test_bounds_that_overflow_a_distance_or_leave_no_motion_step_are_refused(low: list[float], high: list[float], message: str) -> None:
+    extreme = type("Extreme", (WallSquare,), {"low": np.array(low), "high": np.array(high)})()
+    with pytest.raises(InputError, match=message):
+        full_cspace(extreme)
+
+
+@pytest.mark.parametrize("planner", ["RRTstar", "AITstar", "LBTRRT", "rrtconnect", "lazyprmstar"])
+def test_a_start_that_is_the_goal_is_solved_at_once_by_every_planner(planner: str) -> None:
+    # RRT*, LBTRRT and SST never reported a zero-length solution and spent their budget; AIT* raised
+    result = plan(WallSquare(), planner, time_limit=30.0, start=START, goal=START)
+    assert result.solved and result.verified and result.length == 0.0
+    np.testing.assert_array_equal(result.path, [START, START])
+    assert result.total_time_s == 0.0 and result.edge_checks == 0  # no planner ran
+
+
+@pytest.mark.parametrize(
+    ("arguments", "message"),
+    [
+        ({"shortcut": "no"}, r"^shortcut: expected True or False, got 'no'"),
+        ({"options": {"stop_at_first_solution": True}}, r"^options: expected a PlanOptions, got dict"),
+    ],
+)
+def test_plan_arguments_of_the_wrong_kind_are_refused_naming_them(arguments: dict, message: str) -> None:
+    with pytest.raises(InputError, match=message):
+        plan(WallSquare(), "rrtconnect", time_limit=1.0, start=START, goal=GOAL, **arguments)

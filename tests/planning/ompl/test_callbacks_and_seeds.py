@@ -88,6 +88,16 @@ def test_a_seeded_run_gives_the_same_path_in_every_fresh_process(scenario: str, 
     assert outputs.pop().startswith("True")
 
 
+def test_a_numpy_integer_seed_gives_the_path_of_the_same_python_integer() -> None:
+    digests = []
+    for seed in ("42", "numpy.int64(42)"):
+        code = PATH_DIGEST.replace("seed=int(sys.argv[3])", f"seed={seed}").replace("import hashlib, sys", "import hashlib, sys, numpy")
+        completed = subprocess.run([sys.executable, "-c", code, "big_circle", "rrtconnect"], capture_output=True, text=True, timeout=120, cwd=REPO_ROOT)
+        assert completed.returncode == 0, completed.stderr
+        digests.append(completed.stdout)
+    assert digests[0] == digests[1] and digests[0].startswith("True")
+
+
 def test_different_seeds_give_different_paths() -> None:
     outputs = []
     for seed in (1, 2):

@@ -105,6 +105,7 @@ def test_optimizing_classes_stop_at_their_first_solution_when_asked(name: str) -
     assert result.solved and result.verified and not result.optimizing
     assert result.state_checks + result.edge_checks < CHECK_CAP // 4
     assert result.first_solution_cost == pytest.approx(result.final_cost)
+    assert result.time_to_first_solution_s <= result.total_time_s  # the first solution is within the solve it ended
 
 
 @pytest.mark.parametrize("name", ["BITstar", "InformedRRTstar"])
