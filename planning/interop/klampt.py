@@ -32,6 +32,7 @@ import numpy as np
 
 from motionlab.geometry.errors import InputError, PlanningError
 from motionlab.geometry.types import Array
+from motionlab.geometry.validation import finite_array
 from motionlab.planning.cspace.protocol import FullCSpace, full_cspace, require_valid_endpoints, verdict
 from motionlab.planning.cspace.verification import first_collision
 from motionlab.planning.ompl.options import validate_budget
@@ -67,12 +68,16 @@ class KlamptPlanner:
         Klampt options set before the plan is built.
     optimizing
         True if it keeps improving its path until the budget ends.
+    edge_stat
+        The statistic (``MotionPlan.getStats``) that counts the roadmap's
+        edges, or None: the roadmap is then fetched to count them.
     """
 
     name: str
     plan_type: str
     options: tuple[tuple[str, float], ...]
     optimizing: bool
+    edge_stat: str | None = None
 
 
 KLAMPT_PLANNERS: dict[str, KlamptPlanner] = {
@@ -80,8 +85,8 @@ KLAMPT_PLANNERS: dict[str, KlamptPlanner] = {
     for planner in (
         KlamptPlanner("klampt:prm", "prm", (("knn", 10.0),), False),
         KlamptPlanner("klampt:rrt", "rrt", (("bidirectional", 1.0),), False),
-        KlamptPlanner("klampt:lazyprm*", "lazyprm*", (), True),
-        KlamptPlanner("klampt:lazyrrg*", "lazyrrg*", (), True),
+        KlamptPlanner("klampt:lazyprm*", "lazyprm*", (), True, "numLazyEdges"),
+        KlamptPlanner("klampt:lazyrrg*", "lazyrrg*", (), True, "numLazyEdges"),
     )
 }
 """Klampt planners by motionlab name; ``+shortcut`` adds Klampt's own shortcutting."""
@@ -217,13 +222,15 @@ def klampt_solve(
     Raises
     ------
     InputError
-        For an unknown planner, a bad budget, or an invalid start or goal.
+        For an unknown planner, a bad budget, or a start or goal that is not
+        ``dimension`` finite numbers, lies outside the bounds or is invalid
+        (Klampt plans to one goal configuration: no free heading).
     """
     spec = klampt_planner(planner)
     validate_budget(time_limit, seed)
     setup_start = time.perf_counter()
     full = full_cspace(cspace)
-    q_start, q_goal = np.asarray(start, dtype=float), np.asarray(goal, dtype=float)
+    q_start, q_goal = finite_array(start, "start", (full.dimension,)), finite_array(goal, "goal", (full.dimension,))
     require_valid_endpoints(full, name, q_start, q_goal)
     rng = np.random.default_rng(seed)
     if seed is not None:
@@ -261,17 +268,32 @@ def klampt_solve(
                 if not keep_going:
                     break
         total_s = time.perf_counter() - clock
-        roadmap = plan.getRoadmap()
+        roadmap = _roadmap_size(plan, spec)
     finally:
         plan.close()
         space.close()
     return _result(full, spec.name, name, seed, q_start, q_goal, path, first, tuple(progress), total_s, setup_s, roadmap, space.counts, options, keep_going)
 
 
+def _roadmap_size(plan: MotionPlan, spec: KlamptPlanner) -> tuple[int, int]:
+    """The planner's roadmap size: (vertices, edges), each edge counted twice, once per direction, as ``getRoadmap`` lists it.
+
+    Klampt's own counters where it keeps them (``KlamptPlanner.edge_stat``):
+    ``getRoadmap`` copies the graph into Python lists, which took 100 ms
+    after a 1 s ``klampt:lazyprm*`` run (3,300 vertices, 200,000 listed
+    edges), all of it after the budget; ``getStats`` took 6 ms.
+    """
+    if spec.edge_stat is None:
+        vertices, edges = plan.getRoadmap()
+        return len(vertices), len(edges)
+    stats = plan.getStats()
+    return int(stats["numMilestones"]), 2 * int(stats[spec.edge_stat])
+
+
 def _result(
     cspace: FullCSpace, planner: str, name: str, seed: int | None, start: Array, goal: Array, found: list[list[float]],
     first: tuple[float, float] | None, progress: tuple[tuple[float, float], ...], total_s: float, setup_s: float,
-    roadmap: tuple[list[Any], list[Any]], counts: _Counted, options: dict[str, float], optimizing: bool,
+    roadmap: tuple[int, int], counts: _Counted, options: dict[str, float], optimizing: bool,
 ) -> PlanResult:
     path = np.asarray(found, dtype=float).reshape(-1, cspace.dimension)
     reaches = len(path) >= 1 and np.allclose(path[0], start, rtol=0.0, atol=1e-9) and np.allclose(path[-1], goal, rtol=0.0, atol=1e-9)
@@ -302,8 +324,8 @@ def _result(
         raw_length=cspace.path_length(final) if solved else nan,
         min_clearance=cspace.path_clearance(final) if solved else nan,
         smoothness_rad=cspace.path_turning(final) if solved else nan,
-        roadmap_vertices=len(vertices),
-        roadmap_edges=len(edges),
+        roadmap_vertices=vertices,
+        roadmap_edges=edges,
         state_checks=counts.state_checks,
         edge_checks=counts.edge_checks,
         sampled_states=0,

@@ -173,9 +173,28 @@ class PlanOptions:
             raise InputError(f"sampler: expected one of {', '.join(SAMPLERS)}, got {self.sampler!r}")
 
 
+MAX_TIME_LIMIT_S = 1e6
+"""Largest time budget accepted, seconds (about 11.6 days).
+
+OMPL turns a budget into an end time: ``ompl::time::seconds`` converts it to
+``std::chrono::system_clock`` nanoseconds (a signed 64-bit count) and adds
+the current time since 1970. From about 7.4e9 s (in 2026; less every year)
+that sum overflows, and so does the conversion from about 9.2e9 s: the
+planner then stops at once and reports no solution. 1e6 s stays more than
+7,000 times below it.
+"""
+
+
+def validate_time_limit(time_limit: float, field: str = "time_limit") -> float:
+    """``time_limit`` as a float of seconds in (0, ``MAX_TIME_LIMIT_S``]; ``InputError`` naming ``field`` otherwise."""
+    number = time_limit if isinstance(time_limit, (int, float)) and not isinstance(time_limit, bool) else math.nan
+    if not 0.0 < number <= MAX_TIME_LIMIT_S:  # NaN compares False
+        raise InputError(f"{field}: expected a positive number of seconds, at most {MAX_TIME_LIMIT_S:,.0f}, got {time_limit!r}")
+    return float(number)
+
+
 def validate_budget(time_limit: float, seed: int | None) -> None:
-    """Raise ``InputError`` unless ``time_limit`` is a positive number of seconds and ``seed`` is None or in [0, 2^32)."""
-    if isinstance(time_limit, bool) or not isinstance(time_limit, (int, float)) or not math.isfinite(time_limit) or time_limit <= 0:
-        raise InputError(f"time_limit: expected a positive number of seconds, got {time_limit!r}")
+    """Raise ``InputError`` unless ``time_limit`` is a positive number of seconds up to ``MAX_TIME_LIMIT_S`` and ``seed`` is None or in [0, 2^32)."""
+    validate_time_limit(time_limit)
     if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed < 2**32):
         raise InputError(f"seed: expected an integer in [0, 2^32), got {seed!r}")

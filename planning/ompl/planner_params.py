@@ -1,11 +1,12 @@
 """Planner parameters: OMPL's ``ParamSet`` of a planner, validated by name and value.
 
 Every OMPL planner declares its parameters (``planner.params()``), each with
-a range suggestion such as ``"0.:1.:10000."`` (low:step:high) or ``"0,1"``
-(booleans). ``apply_params`` checks each requested name against them, checks
-the value against its type and range, and sets it; an unknown name is an
-error that lists the valid ones. ``NAME=VALUE`` text from the command line
-or a benchmark config is split by ``parse_assignment``.
+a range suggestion such as ``"0.:1.:10000."`` (low:step:high, a real),
+``"1:1:1000000"`` (an integer: no decimal point) or ``"0,1"`` (booleans).
+``apply_params`` checks each requested name against them, checks the value
+against the type and range its suggestion gives, and sets it; an unknown
+name is an error that lists the valid ones. ``NAME=VALUE`` text from the
+command line or a benchmark config is split by ``parse_assignment``.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from collections.abc import Mapping
 from typing import TYPE_CHECKING
 
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import decimal_number, finite_float, short_repr
 from motionlab.planning import ompl as bindings
 
 if TYPE_CHECKING:
@@ -58,23 +60,54 @@ def _as_text(name: str, value: ParamValue) -> str:
     raise InputError(f"param {name}: expected a number, a boolean or text, got {value!r}")
 
 
-def _check_range(name: str, text: str, suggestion: str) -> None:
-    """Refuse ``text`` outside OMPL's range suggestion ``low:step:high`` / ``low:high``, or not in ``a,b,c``."""
-    if not suggestion:
-        return
+def _checked_text(name: str, value: ParamValue, suggestion: str) -> str:
+    """``value`` as the text OMPL is given, after checking it against the parameter's kind and range suggestion.
+
+    OMPL's convention (``GenericParam::rangeSuggestion_``, which every
+    geometric planner of 1.7.0 follows): ``"0,1"`` for a boolean, ``"a,b,c"``
+    for a choice, ``"low:high"`` or ``"low:step:high"`` for a number, written
+    with a decimal point for a real parameter (``"0.:1.:10000."``) and without
+    for an integer one (``"1:1:1000000"``). A Python boolean is taken only by a
+    boolean or choice parameter: for a number it would silently become 1 or 0.
+    """
     if "," in suggestion:
+        text = _as_text(name, value)
         allowed = [choice.strip() for choice in suggestion.split(",")]
         if text not in allowed:
             raise InputError(f"param {name}: expected one of {', '.join(allowed)}, got {text!r}")
-        return
+        return text
+    if suggestion:
+        return _number_text(name, value, suggestion)
+    if isinstance(value, bool):  # no range declared (KPIECE1's and TRRT's reals in 1.7.0): OMPL checks the text itself
+        raise InputError(f"param {name}: expected a number or text (OMPL declares no boolean range for it), got {value!r}")
+    return _as_text(name, value)
+
+
+def _number_text(name: str, value: ParamValue, suggestion: str) -> str:
+    """``value`` checked against the range ``low:step:high`` / ``low:high``, as the text of the number Python read.
+
+    OMPL reads an integer parameter with ``std::stoi`` and friends, which stop
+    at the first character that is not a digit: ``"2.5"`` would become 2 and
+    ``"1e3"`` 1. So a non-integral value of an integer parameter is refused,
+    and every number is handed on in plain digits, or as ``repr`` of a real.
+    Text must be a plain decimal number (``decimal_number``): Python's
+    ``float`` also reads ``"1_000"``, which OMPL's reader of reals cannot.
+    """
     parts = suggestion.split(":")
+    whole = "." not in suggestion
+    expected = f"{'a whole number' if whole else 'a number'} in [{parts[0]}, {parts[-1]}]"
+    number = _finite_number(value)
+    if number is None or not float(parts[0]) <= number <= float(parts[-1]) or (whole and not number.is_integer()):
+        raise InputError(f"param {name}: expected {expected}, got {short_repr(value)}")
+    return str(int(number)) if whole else repr(number)
+
+
+def _finite_number(value: ParamValue) -> float | None:
+    """``value`` as a finite float: a number (not a boolean) or text in plain decimal notation; None for anything else."""
     try:
-        value = float(text)
-    except ValueError:
-        raise InputError(f"param {name}: expected a number in [{parts[0]}, {parts[-1]}], got {text!r}") from None
-    low, high = float(parts[0]), float(parts[-1])
-    if not (math.isfinite(value) and low <= value <= high):
-        raise InputError(f"param {name}: expected a number in [{parts[0]}, {parts[-1]}], got {text!r}")
+        return decimal_number(value.strip(), "param") if isinstance(value, str) else finite_float(value, "param")
+    except InputError:
+        return None
 
 
 def apply_params(planner: ob.Planner, params: Mapping[str, ParamValue], planner_name: str) -> None:
@@ -93,8 +126,7 @@ def apply_params(planner: ob.Planner, params: Mapping[str, ParamValue], planner_
         if name not in valid:
             choices = ", ".join(valid) if valid else "none (this planner has no parameters)"
             raise InputError(f"param {name}: {planner_name} has no parameter {name!r}; valid: {choices}")
-        text = _as_text(name, value)
-        _check_range(name, text, ompl_params.getParam(name).getRangeSuggestion())
+        text = _checked_text(name, value, ompl_params.getParam(name).getRangeSuggestion())
         if not ompl_params.setParam(name, text):
             raise InputError(f"param {name}: OMPL refused the value {text!r}")
 
@@ -105,12 +137,6 @@ def check_params(planner_name: str, params: Mapping[str, ParamValue]) -> None:
     Builds the planner on a throwaway R^2 space and applies them (see
     ``apply_params``), so a bad name or value is caught before any run starts.
     """
-    from motionlab.planning.ompl.planners import planner_spec
+    from motionlab.planning.ompl.planners import planner_spec, probe_space_information
 
-    spec = planner_spec(planner_name)
-    space = bindings.ob.RealVectorStateSpace(2)
-    bounds = bindings.ob.RealVectorBounds(2)
-    bounds.setLow(0.0)
-    bounds.setHigh(1.0)
-    space.setBounds(bounds)
-    spec.create(bindings.ob.SpaceInformation(space), params)
+    planner_spec(planner_name).create(probe_space_information(), params)

@@ -114,7 +114,7 @@ class PlannerSpec:
         """A fresh planner on ``si``: an OMPL planner with motionlab's defaults, then ``params``, applied (validated), or a Python planner."""
         from motionlab.planning.ompl.planner_params import apply_params
 
-        planner = self.factory(si) if self.factory is not None else getattr(ompl_bindings.og, self.ompl_name)(si)
+        planner = self.factory(si) if self.factory is not None else self._construct(si)
         if not isinstance(planner, ompl_bindings.ob.Planner):
             if params:
                 raise InputError(f"params: {self.name} is a Python planner and takes no OMPL parameters")
@@ -127,6 +127,21 @@ class PlannerSpec:
         chosen.update(params)
         apply_params(planner, chosen, self.name)
         return planner
+
+    def _construct(self, si: ob.SpaceInformation) -> ob.Planner:
+        """OMPL's ``ompl_name`` class on ``si``; a constructor that refuses the space (STRRTstar wants a space-time one) is an ``InputError``."""
+        from motionlab.planning.ompl.quiet import ompl_silenced  # loads OMPL: not at import (module notes)
+
+        try:
+            with ompl_silenced():  # OMPL logs the refusal before raising it; the InputError reports it once
+                return getattr(ompl_bindings.og, self.ompl_name)(si)
+        except RuntimeError as error:
+            raise cannot_plan(self.name, error) from None
+
+
+def cannot_plan(planner: str, reason: object) -> InputError:
+    """The error for a planner that OMPL refuses to build or set up on a C-space's space, quoting OMPL's ``reason``."""
+    return InputError(f"planner: {planner} cannot plan in this C-space; OMPL says: {reason}")
 
 
 _BUILT_IN = (
@@ -151,13 +166,17 @@ def register_planner(
     Raises
     ------
     InputError
-        If ``name`` is not a plain identifier, is already registered, or
+        If ``name`` is not a plain identifier, is already registered, is the
+        name of an OMPL geometric planner class (``planner_spec`` resolves
+        those, so a planner of the user's must not shadow one), or
         ``factory`` is not callable.
     """
     if not isinstance(name, str) or not _NAME.match(name) or "[" in name or "+" in name:
         raise InputError(f"name: expected a planner name of letters, digits and _.:*-, got {name!r}")
     if name in _REGISTRY:
         raise InputError(f"name: a planner called {name!r} is already registered")
+    if _ompl_planner_class(name) is not None:
+        raise InputError(f"name: {name!r} is an OMPL geometric planner class, which that name already resolves to; choose another name")
     if not callable(factory):
         raise InputError(f"factory: expected a callable factory(si), got {type(factory).__name__}")
     from motionlab.planning.ompl.options import SAMPLERS
@@ -176,34 +195,72 @@ def unregister_planner(name: str) -> None:
     del _REGISTRY[name]
 
 
-@functools.cache
-def _ompl_class_spec(name: str) -> PlannerSpec | None:
-    """A spec for the OMPL geometric planner class ``name``; None if there is none.
+FIRST_SOLUTION_CLASSES = frozenset({"PRM", "LazyPRM"})
+"""OMPL classes whose planner specs say they optimize, but that stop at their first solution.
 
-    A built-in's class optimizes as the built-in does (OMPL's specs call PRM
-    optimizing, but it stops at its first solution). Any other class is
-    optimizing when OMPL's planner specs say it optimizes paths or when it
-    publishes a best cost: LBTRRT, LazyLBTRRT and SST say they do not, yet
-    refine their path until the budget ends, like any optimizing planner.
-    """
-    og, ob = ompl_bindings.og, ompl_bindings.ob
-    cls = getattr(og, name, None)
-    if not (isinstance(cls, type) and issubclass(cls, ob.Planner)):
+Without the star strategy, ``PRM::setup`` and ``LazyPRM::setup`` (OMPL 1.7.0,
+``PRM.cpp`` and ``LazyPRM.cpp``) give the path-length objective they allocate
+an infinite cost threshold: the first path satisfies it, and the solve ends
+(LazyPRM breaks out of its loop, PRM's solution thread stops it). SPARS and
+SPARStwo, which say they optimize too, keep OMPL's default threshold, which
+no path meets, and grow their roadmap until the budget or their failure
+limit ends it.
+"""
+
+
+def _ompl_planner_class(name: str) -> type | None:
+    """The OMPL geometric planner class called ``name`` (``"RRTstar"``), or None."""
+    if not (_NAME.match(name) and name[0].isupper()):
         return None
+    cls = getattr(ompl_bindings.og, name, None)
+    return cls if isinstance(cls, type) and issubclass(cls, ompl_bindings.ob.Planner) else None
+
+
+def probe_space_information() -> ob.SpaceInformation:
+    """A throwaway ``SpaceInformation`` on the unit square R^2, to build a planner on without a problem to plan."""
+    ob = ompl_bindings.ob
     space = ob.RealVectorStateSpace(2)
     bounds = ob.RealVectorBounds(2)
     bounds.setLow(0.0)
     bounds.setHigh(1.0)
     space.setBounds(bounds)
+    return ob.SpaceInformation(space)
+
+
+def _says_it_optimizes(cls: type) -> bool:
+    """Whether OMPL's planner specs of ``cls`` say it optimizes paths, or it publishes a best cost.
+
+    LBTRRT, LazyLBTRRT and SST say they do not, yet refine their path until
+    the budget ends, like any optimizing planner. The specs are read from a
+    planner on a plain R^2 space; a class whose constructor refuses that
+    space (STRRTstar wants a space-time one) is taken as not optimizing: it
+    cannot plan in a motionlab C-space either, and ``create`` says so.
+    """
+    from motionlab.planning.ompl.quiet import ompl_silenced
+
     try:
-        probe = cls(ob.SpaceInformation(space))
-    except Exception:  # noqa: BLE001 - planners that need more than a SpaceInformation are not usable by name
-        return None
-    base = next((spec for spec in _BUILT_IN if spec.ompl_name == name), None)
-    if base is not None:
-        return PlannerSpec(name, name, base.optimizing, "reuse", f"OMPL {name}", roadmap_phases=base.roadmap_phases, resumable=base.resumable)
+        with ompl_silenced():  # a refusal is logged by OMPL before it raises
+            probe = cls(probe_space_information())
+    except RuntimeError:
+        return False
     publishes_cost = any(prop in probe.getPlannerProgressProperties() for prop in BEST_COST_PROPERTIES)
-    return PlannerSpec(name, name, bool(probe.getSpecs().optimizingPaths) or publishes_cost, "reuse", f"OMPL {name}")
+    return bool(probe.getSpecs().optimizingPaths) or publishes_cost
+
+
+@functools.cache
+def _ompl_class_spec(name: str) -> PlannerSpec | None:
+    """A spec for the OMPL geometric planner class ``name``; None if there is none.
+
+    It optimizes when OMPL says it does (``_says_it_optimizes``), unless it is
+    one of the ``FIRST_SOLUTION_CLASSES``. A built-in's class also takes the
+    built-in's ``roadmap_phases`` and ``resumable``.
+    """
+    cls = _ompl_planner_class(name)
+    if cls is None:
+        return None
+    spec = PlannerSpec(name, name, name not in FIRST_SOLUTION_CLASSES and _says_it_optimizes(cls), "reuse", f"OMPL {name}")
+    base = next((built_in for built_in in _BUILT_IN if built_in.ompl_name == name), None)
+    return spec if base is None else replace(spec, roadmap_phases=base.roadmap_phases, resumable=base.resumable)
 
 
 def planner_spec(name: str) -> PlannerSpec:
@@ -217,10 +274,9 @@ def planner_spec(name: str) -> PlannerSpec:
     if isinstance(name, str):
         if name in _REGISTRY:
             return _REGISTRY[name]
-        if _NAME.match(name) and name[0].isupper():
-            spec = _ompl_class_spec(name)
-            if spec is not None:
-                return spec
+        spec = _ompl_class_spec(name)
+        if spec is not None:
+            return spec
     raise UnknownPlannerError(
         f"planner: unknown planner {name!r}; expected one of: {', '.join(sorted(_REGISTRY))}, "
         "or an OMPL geometric planner class such as RRTstar, BITstar, KPIECE1"

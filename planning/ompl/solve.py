@@ -66,7 +66,7 @@ from motionlab.planning.ompl.compiled_checks import SAMPLED_STATES
 from motionlab.planning.ompl.first_connection import RoadmapConnectivity
 from motionlab.planning.ompl.options import PlanOptions, validate_budget
 from motionlab.planning.ompl.planner_params import ParamValue, effective_params
-from motionlab.planning.ompl.planners import PlannerSpec, planner_spec
+from motionlab.planning.ompl.planners import PlannerSpec, cannot_plan, planner_spec
 from motionlab.planning.ompl.progress import BestCostWatch
 from motionlab.planning.ompl.python_planners import GOAL_TOLERANCE, PlanningProblem, run_python_planner
 from motionlab.planning.ompl.python_overrides import detach_python_overrides
@@ -194,7 +194,7 @@ class _Setup:
                 with ompl_silenced():  # a refusal is logged by OMPL and raised; the InputError below reports it
                     self.planner.setup()
             except RuntimeError as error:  # OMPL refuses the space (e.g. an informed sampler on a compound space)
-                raise InputError(f"planner: {spec.name} cannot plan in this C-space; OMPL says: {error}") from None
+                raise cannot_plan(spec.name, error) from None
             with ompl_silenced():  # reading BIT*'s deprecated parameters makes OMPL warn that they do nothing
                 self.params = effective_params(self.planner)
         self._warm_up(start, self.sampler != "uniform")

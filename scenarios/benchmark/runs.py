@@ -8,7 +8,6 @@ same output directory recognises finished runs even if scenario names repeat.
 from __future__ import annotations
 
 import hashlib
-import math
 import re
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
@@ -17,7 +16,7 @@ from typing import TYPE_CHECKING, Any
 from motionlab.geometry.budget import WORK_LIMIT_S, Cost
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import integer
-from motionlab.planning.ompl.options import PlanOptions
+from motionlab.planning.ompl.options import PlanOptions, validate_time_limit
 from motionlab.planning.ompl.planner_params import check_params, parse_assignment
 from motionlab.planning.ompl.planners import planner_spec
 from motionlab.planning.problem import Scenario
@@ -218,10 +217,9 @@ def sweep_cost(runs: int, time_limit: float, what: str) -> Cost:
 
 
 def validate_sweep(seeds: int, time_limit: float) -> None:
-    """Reject a sweep with no runs or a non-positive budget; messages name the CLI flag."""
+    """Reject a sweep with no runs or a budget that is not in (0, ``MAX_TIME_LIMIT_S``] seconds; messages name the CLI flag."""
     integer(seeds, "--seeds", 1, "a positive number of runs per planner and scenario")
-    if not (isinstance(time_limit, (int, float)) and math.isfinite(time_limit) and time_limit > 0):
-        raise InputError(f"--time: expected a positive time budget in seconds, got {time_limit!r}")
+    validate_time_limit(time_limit, "--time")
 
 
 def build_runs(

@@ -108,6 +108,9 @@ def _costs(scenario: Scenario, source: Path, args: argparse.Namespace) -> list[C
     if args.planner == "grid":
         costs = [lattice_cost(scenario.workspace, _lattice_options(args), "--res")]
     else:
+        from motionlab.planning.ompl.options import validate_time_limit
+
+        validate_time_limit(args.time, "--time")  # before the work estimate: --force does not lift the largest budget
         costs = [Cost("--time", f"a {args.time:g} s planning budget", 0.0, float(args.time))]
     if args.out is not None or args.view:
         costs.append(se2_cobstacles_cost(scenario.workspace, len(scenario.obstacles), CLOUD_RESOLUTION, f"{source}: workspace"))

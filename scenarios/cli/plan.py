@@ -112,6 +112,9 @@ def summary_lines(result: PlanResult) -> list[str]:
 
 def run(args: argparse.Namespace) -> int:
     """Plan, print the result, then write and show what was asked for."""
+    from motionlab.planning.ompl.options import validate_time_limit
+
+    validate_time_limit(args.time, "--time")  # before the work estimate: --force does not lift the largest budget
     require_affordable([Cost("--time", f"a {args.time:g} s planning budget", 0.0, float(args.time))], args.force)
     view = None if args.view is None else checked_file(args.view, "--view")
     out = output_directory(args, wanted=args.serve and view is None)

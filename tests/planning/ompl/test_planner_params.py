@@ -28,11 +28,11 @@ def test_booleans_become_ompl_flags() -> None:
     [
         ("rrtconnect", {"rnage": 0.3}, "param rnage: rrtconnect has no parameter 'rnage'; valid: intermediate_states, range"),
         ("prmstar", {"range": 1.0}, "param range: prmstar has no parameter 'range'; valid: none"),
-        ("rrt", {"goal_bias": 1.5}, r"param goal_bias: expected a number in \[0., 1.\], got '1.5'"),
+        ("rrt", {"goal_bias": 1.5}, r"param goal_bias: expected a number in \[0., 1.\], got 1.5"),
         ("rrt", {"range": "far"}, r"param range: expected a number in \[0., 10000.\], got 'far'"),
-        ("rrt", {"range": float("nan")}, "param range: expected a finite number"),
+        ("rrt", {"range": float("nan")}, r"param range: expected a number in \[0., 10000.\], got nan"),
         ("rrt", {"intermediate_states": 2}, "param intermediate_states: expected one of 0, 1, got '2'"),
-        ("prm", {"max_nearest_neighbors": [3]}, "param max_nearest_neighbors: expected a number, a boolean or text"),
+        ("prm", {"max_nearest_neighbors": [3]}, r"param max_nearest_neighbors: expected a whole number in \[8, 1000\], got \[3\]"),
     ],
 )
 def test_bad_names_and_values_are_refused_naming_the_parameter(planner: str, params: dict, message: str) -> None:

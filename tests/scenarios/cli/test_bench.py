@@ -21,7 +21,8 @@ from motionlab.scenarios.cli import main
     [
         (["--planners", "rrtstar"], "unknown planner 'rrtstar'; expected one of:"),
         (["--seeds", "0"], "--seeds: expected a positive number of runs"),
-        (["--time", "-1"], "--time: expected a positive time budget"),
+        (["--time", "-1"], "--time: expected a positive number of seconds"),
+        (["--time", "1e10"], "--time: expected a positive number of seconds, at most 1,000,000, got 10000000000.0"),
         (["--scenarios", "missing.toml"], "missing.toml: no such scenario file"),
         (["--scenarios", "nowhere"], "neither a built-in scenario"),
         (["--jobs", "0"], "--jobs: expected a positive number of worker processes"),

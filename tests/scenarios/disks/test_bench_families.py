@@ -67,8 +67,8 @@ def _csv_rows(out: Path) -> dict[str, dict[str, str]]:
         (["--first", "0"], "--first: expected a positive whole number of seeds, got 0"),
         (["--first", "51"], "--first: expected at most 50 evaluation seeds, got 51"),
         (["--jobs", "0"], "--jobs: expected a positive number of worker processes, got 0"),
-        (["--time", "-1"], "--time: expected a positive time budget in seconds"),
-        (["--time", "nan"], "--time: expected a positive time budget in seconds"),
+        (["--time", "-1"], "--time: expected a positive number of seconds"),
+        (["--time", "nan"], "--time: expected a positive number of seconds"),
         (["--planners", "rrt[range=-1]"], "param range: expected a number"),
         (["--disks", "13", "--first", "1"], "disks: expected at most 12"),
         (["--families", "crossing-circle", "--disks", "10", "--first", "1"], "could not place 10 disks for crossing-circle:10@1000"),
@@ -146,7 +146,8 @@ def test_a_family_holds_many_problems_but_a_problem_name_stands_for_one() -> Non
     [
         ([], ["rrtconnect"], 0.5, "--families: expected at least one, got none"),
         (["crossing-open"], [], 0.5, "--planners: expected at least one, got none"),
-        (["crossing-open"], ["rrtconnect"], 0, "--time: expected a positive time budget in seconds, got 0"),
+        (["crossing-open"], ["rrtconnect"], 0, "--time: expected a positive number of seconds, at most 1,000,000, got 0"),
+        (["crossing-open"], ["rrtconnect"], 1e10, "--time: expected a positive number of seconds, at most 1,000,000, got 10000000000.0"),
         (["crossing-nowhere"], ["rrtconnect"], 0.5, "family: unknown family 'crossing-nowhere'"),
     ],
 )
