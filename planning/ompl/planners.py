@@ -132,11 +132,21 @@ class PlannerSpec:
         """OMPL's ``ompl_name`` class on ``si``; a constructor that refuses the space (STRRTstar wants a space-time one) is an ``InputError``."""
         from motionlab.planning.ompl.quiet import ompl_silenced  # loads OMPL: not at import (module notes)
 
+        if self.ompl_name in EXACT_GOAL_REFUSALS:
+            raise InputError(f"planner: {self.name} cannot plan to motionlab's goals: {EXACT_GOAL_REFUSALS[self.ompl_name]}")
+
         try:
             with ompl_silenced():  # OMPL logs the refusal before raising it; the InputError reports it once
                 return getattr(ompl_bindings.og, self.ompl_name)(si)
         except RuntimeError as error:
             raise cannot_plan(self.name, error) from None
+
+
+EXACT_GOAL_REFUSALS = {
+    "SST": "SST ends only within a goal region's threshold, since each new state is a random draw near an old one, "
+    "and a motionlab goal is an exact configuration, which it never reaches",
+}
+"""OMPL classes that can never reach motionlab's goals, with the reason: refused up front rather than spending every budget."""
 
 
 def cannot_plan(planner: str, reason: object) -> InputError:
@@ -230,7 +240,7 @@ def probe_space_information() -> ob.SpaceInformation:
 def _says_it_optimizes(cls: type) -> bool:
     """Whether OMPL's planner specs of ``cls`` say it optimizes paths, or it publishes a best cost.
 
-    LBTRRT, LazyLBTRRT and SST say they do not, yet refine their path until
+    LBTRRT and LazyLBTRRT say they do not, yet refine their path until
     the budget ends, like any optimizing planner. The specs are read from a
     planner on a plain R^2 space; a class whose constructor refuses that
     space (STRRTstar wants a space-time one) is taken as not optimizing: it

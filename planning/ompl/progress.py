@@ -35,7 +35,7 @@ class BestCostWatch:
     Two sources feed it. ``observe``, called after each of motionlab's
     samples, reads the planner's best-cost property every ``interval``
     seconds (and at its first finite value). ``solution_reported`` is OMPL's
-    intermediate-solution callback, which RRT*, BIT*, AIT*, EIT* and SST call
+    intermediate-solution callback, which RRT*, BIT*, AIT* and EIT* call
     with each better path they find, at the moment they find it, also when
     they draw from their own samplers.
 

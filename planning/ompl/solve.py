@@ -330,7 +330,7 @@ class _Paths:
 def _start_at_a_goal(setup: _Setup) -> _Paths | None:
     """The path of no motion when the start is a goal configuration (to ``GOAL_TOLERANCE``), checked exactly; else None.
 
-    No planner is run: several OMPL planners (RRT*, LBTRRT, SST, ...) never
+    No planner is run: several OMPL planners (RRT*, LBTRRT, ...) never
     report a zero-length solution and spend the whole budget, and AIT* raises.
     """
     near = np.flatnonzero(np.all(np.abs(setup.goals - setup.start) <= GOAL_TOLERANCE, axis=1))

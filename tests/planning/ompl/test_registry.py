@@ -262,3 +262,8 @@ def test_the_public_ompl_handle_is_the_safe_one() -> None:
     )
     assert completed.returncode == 0, completed.stderr
     assert completed.stdout.strip() == "RRTConnect"
+
+
+def test_a_class_that_never_reaches_an_exact_goal_is_refused_up_front() -> None:
+    with pytest.raises(InputError, match=r"^planner: SST cannot plan to motionlab's goals: SST ends only within a goal region"):
+        plan(PlainBox(), "SST", 1.0, start=np.array([0.1, 0.1]), goal=np.array([0.9, 0.9]))
