@@ -41,7 +41,7 @@ def test_memory_the_machine_does_not_have_is_refused_even_with_force(capsys, tmp
 
 WORK = [
     (["bench", "--seeds", "10000"], "--seeds: 200,000 runs (10,000 seeds x 4 planners x 5 scenarios) of 2 s is ~"),
-    (["plan", "--scenario", "empty", "--time", "1e9"], "--time: a 1e+09 s planning budget is ~31.7 years"),
+    (["plan", "--scenario", "empty", "--time", "1e6"], "--time: a 1e+06 s planning budget is ~11.6 days"),
     (["ddrive", "--planner", "rrtconnect", "--time", "86400"], "--time: a 86400 s planning budget is ~24.0 h"),
 ]
 
