@@ -158,7 +158,8 @@ def files_directory(args: argparse.Namespace) -> Path:
 def checked_directory(path: Path, option: str) -> Path:
     """``path`` if it is a directory that exists or can be created, and can be written; nothing is left created.
 
-    A missing directory is probed by creating its first missing component and removing it again.
+    A missing directory is probed by creating each of its missing components in turn (so a name too long
+    for the file system is found too) and removing them again.
 
     Raises
     ------
@@ -168,19 +169,23 @@ def checked_directory(path: Path, option: str) -> Path:
     """
     if path.exists() and not path.is_dir():
         raise InputError(f"{path} exists and is not a directory", field=option)
-    existing = next(p for p in (path, *path.absolute().parents) if p.exists())
+    target = path.absolute()
+    existing = next(p for p in (target, *target.parents) if p.exists())
     if not existing.is_dir():
         raise InputError(f"cannot create {path}: {existing} is not a directory", field=option)
     if not os.access(existing, os.W_OK | os.X_OK):
         raise InputError(f"cannot write to {path}: {existing} is not writable", field=option)
-    target = path.absolute()
-    if target != existing:  # e.g. /proc is "writable" to root, yet nothing can be made in it: try, and undo
-        probe = existing / target.relative_to(existing).parts[0]
-        try:
-            probe.mkdir()
-        except OSError as error:
-            raise InputError(f"cannot create {path}: {error.strerror or error}", field=option) from None
-        probe.rmdir()
+    made: list[Path] = []
+    try:  # e.g. /proc is "writable" to root, yet nothing can be made in it: try, and undo
+        for part in target.relative_to(existing).parts:
+            made.append((made[-1] if made else existing) / part)
+            made[-1].mkdir()
+    except OSError as error:
+        made.pop()  # the one that failed was not made
+        raise InputError(f"cannot create {path}: {error.strerror or error}", field=option) from None
+    finally:
+        for directory in reversed(made):
+            directory.rmdir()
     return path
 
 

@@ -20,6 +20,7 @@ from pathlib import Path
 import pytest
 
 from motionlab.scenarios.cli import COMMANDS, main
+from motionlab.geometry.errors import InputError
 from motionlab.scenarios.cli.conventions import checked_directory, created
 from motionlab.scenarios.gripper.env import DATA_DIR
 
@@ -272,6 +273,30 @@ def test_checked_directory_creates_nothing_and_created_makes_the_parents(tmp_pat
     assert checked_directory(target, "--out") == target and not (tmp_path / "a").exists()
     assert created(target) == target and target.is_dir()
     assert created(target) == target  # an existing directory is fine
+
+
+@pytest.mark.parametrize("relative", [".", "out", "out/sub", ""])
+def test_a_relative_output_directory_that_exists_or_not_is_accepted(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, relative: str) -> None:
+    # the second run into the default ./motionlab-out/<command>/ (and `make demo`'s out/demo) crashed here
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "out").mkdir()
+    before = sorted(tmp_path.rglob("*"))
+    assert checked_directory(Path(relative), "--out") == Path(relative)
+    assert sorted(tmp_path.rglob("*")) == before  # nothing left created
+
+
+def test_a_name_too_long_for_the_file_system_is_refused_naming_the_flag_and_leaves_nothing(tmp_path: Path) -> None:
+    target = tmp_path / "a" / "b" / ("L" * 300)
+    with pytest.raises(InputError, match=r"^--out: cannot create .*: File name too long"):
+        checked_directory(target, "--out")
+    assert not (tmp_path / "a").exists()
+
+
+def test_running_a_command_twice_into_its_default_directory_works(tmp_path: Path) -> None:
+    for _ in range(2):
+        completed = _cli(tmp_path, "-q", "bug", "--world", "trap", "--algorithm", "bug1")
+        assert completed.returncode == 0, completed.stderr
+    assert (tmp_path / "motionlab-out" / "bug").is_dir()
 
 
 JSON_RUNS = {
