@@ -6,6 +6,7 @@ from collections.abc import Sequence
 from contextlib import closing
 from pathlib import Path
 
+from motionlab.geometry.errors import InputError
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.benchmark.directory_lock import locked_directory
 from motionlab.scenarios.benchmark.executors import capped_jobs, make_backend, validate_jobs
@@ -96,6 +97,10 @@ def run_specs(
         another process is writing ``out`` and ``wait`` is false.
     """
     validate_jobs(jobs)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as error:  # a file in the way, no permission, a name too long
+        raise InputError(f"cannot create {out}: {error.strerror or error}", field="out") from None
     with locked_directory(out, wait=wait, option="out"):
         store = ResultStore(out)
         require_comparable_results(specs, store.records.values())

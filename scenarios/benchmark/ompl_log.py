@@ -19,6 +19,7 @@ from motionlab.scenarios.benchmark.experiments import (
     Experiment,
     Value,
 )
+from motionlab.scenarios.benchmark.file_names import file_stem
 
 
 def _data(value: Value) -> str:
@@ -69,7 +70,7 @@ def write_logs(experiments: Sequence[Experiment], directory: Path) -> list[Path]
     directory.mkdir(parents=True, exist_ok=True)
     paths = []
     for experiment in experiments:
-        path = directory / f"{experiment.name}.log"
+        path = directory / f"{file_stem(experiment.name)}.log"
         tmp = path.with_name(path.name + ".tmp")
         tmp.write_text(format_log(experiment), encoding="utf-8")
         tmp.replace(path)

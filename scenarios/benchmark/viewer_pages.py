@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import re
 from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 
 from motionlab.scenarios.problems.json_format import scenario_from_json
+from motionlab.scenarios.benchmark.file_names import file_stem
 from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.disks.scene import add_scenario, animate_disk_path
 from motionlab.scenarios.viewer.scene import Viewer
@@ -21,11 +21,6 @@ def best_records(records: Sequence[RunRecord]) -> dict[str, RunRecord]:
         if record.solved and record.exact and (record.scenario not in best or record.length < best[record.scenario].length):
             best[record.scenario] = record
     return best
-
-
-def file_stem(name: str) -> str:
-    """``name`` as a file-name stem (letters, digits, ``_.-``)."""
-    return re.sub(r"[^A-Za-z0-9_.-]", "_", name) or "_"
 
 
 def write_best_paths(records: Sequence[RunRecord], directory: Path) -> dict[str, Path]:

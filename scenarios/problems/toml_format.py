@@ -120,6 +120,10 @@ def parse_obstacles(tables: Any, field: str = "obstacles") -> tuple[tuple[Shape,
     return tuple(shapes), tuple(names)
 
 
+MAX_NAME_LENGTH = 100
+"""Longest scenario name, in characters."""
+
+
 def _string(value: Any, field: str) -> str:
     if not isinstance(value, str):
         raise InputError(f"{field}: expected a string, got {short_repr(value)}")
@@ -148,6 +152,8 @@ def scenario_from_dict(data: Mapping[str, Any], default_name: str) -> Scenario:
         raise InputError("workspace: missing (expected [xmin, ymin, xmax, ymax])")
     require_nesting(data)
     name = _string(data.get("name", default_name), "name")
+    if len(name) > MAX_NAME_LENGTH:  # it names report rows and output files
+        raise InputError(f"name: expected at most {MAX_NAME_LENGTH} characters, got {len(name):,}")
     _string(data.get("description", ""), "description")
     workspace = _rect(data["workspace"], "workspace")
     robot, start, goal = parse_robot(data.get("robot"))

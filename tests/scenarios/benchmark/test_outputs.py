@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import sqlite3
 from pathlib import Path
@@ -9,7 +10,9 @@ from pathlib import Path
 import pytest
 from plannerarena.database import load_database
 
+from motionlab import builtin_scenario, run_benchmark
 from motionlab.scenarios.benchmark.experiments import PLANNER_STATUSES, RUN_PROPERTIES
+from motionlab.scenarios.benchmark.file_names import file_stem
 from motionlab.scenarios.benchmark.record import RunRecord
 
 from .conftest import PLANNERS, SCENARIOS, SEEDS
@@ -132,3 +135,14 @@ def test_report_comparison_is_the_one_derived_from_its_table(bench_dir: Path, be
     section = comparison_section(summarize(bench_records))
     assert section in report and report.index("## Summary") < report.index("## Comparison") < report.index("## Metrics")
     assert "### barrier\n\n- No configuration found a path" in section
+
+
+@pytest.mark.parametrize("name", ["../../escaped", "/tmp/absolute", ".."])
+def test_a_scenario_name_that_reads_as_a_path_writes_inside_out(tmp_path: Path, name: str) -> None:
+    # the OMPL log and viewer page file names come from the scenario's name
+    scenario = dataclasses.replace(builtin_scenario("empty"), name=name)
+    out = tmp_path / "deep" / "out"
+    run_benchmark([scenario], ["rrtconnect"], seeds=1, time_limit=0.5, out=out)
+    written = [p for p in tmp_path.rglob("*") if p.is_file()]
+    assert written and all(out in p.parents for p in written)
+    assert (out / "logs" / f"{file_stem(name)}.log").is_file() and file_stem(name) not in ("", ".", "..")

@@ -76,6 +76,7 @@ def test_builtins_round_trip_through_toml(tmp_path: Path, name: str) -> None:
         ('kind = "disks"', 'kind = "arm"', "robot.kind: expected one of disks"),
         ("radii = [0.1, 0.05]", 'radii = "big"', "robot.radii: expected a list of numbers"),
         ('name = "example"', 'name = "example"\ncolour = "red"', "unknown top-level keys: colour"),
+        ('name = "example"', f'name = "{"n" * 101}"', "name: expected at most 100 characters, got 101"),
         ("radii = [0.1, 0.05]", "radii = [0.1, 0.05]\nradius = 3", "robot: unknown keys radius; expected kind, radii, start, goal"),
         ("radii = [0.1, 0.05]", "radii = [true, 0.05]", "robot.radii: expected numbers, got a boolean"),
         ("circle = [1.0, 0.8, 0.1]", "circle = [1.0, 0.8, 0.1]\ncolour = 3", r"obstacles\[1\]: unknown keys colour"),
