@@ -46,7 +46,10 @@ def finite_float(value: Any, field: str) -> float:
     """
     if not _is_real_number(value):
         raise InputError(f"{field}: expected a number, got {short_repr(value)}")
-    number = float(value)
+    try:
+        number = float(value)
+    except OverflowError:  # an integer beyond the float range
+        raise InputError(f"{field}: expected a finite number, got an integer of {len(str(abs(int(value))))} digits") from None
     if not math.isfinite(number):
         raise InputError(f"{field}: expected a finite number, got {number!r}")
     return number
@@ -115,7 +118,10 @@ def _float_array(value: Any, field: str, copy: bool) -> NDArray[np.float64]:
     numeric = raw.dtype.kind in "iuf" or (raw.dtype.kind == "O" and all(_is_real_number(v) for v in raw.ravel()))
     if not numeric:
         raise InputError(f"{field}: expected numbers, got {short_repr(value)}")
-    return np.array(raw, dtype=float) if copy else np.asarray(raw, dtype=float)
+    try:
+        return np.array(raw, dtype=float) if copy else np.asarray(raw, dtype=float)
+    except OverflowError:  # an integer beyond the float range
+        raise InputError(f"{field}: expected finite numbers, got an integer beyond the float range in {short_repr(value)}") from None
 
 
 def _require_finite(array: NDArray[np.float64], field: str) -> NDArray[np.float64]:

@@ -162,7 +162,7 @@ def lattice_cost(workspace: Rectangle, options: LatticeOptions, field: str = "re
     """Estimated cost of ``lattice_search`` over ``workspace`` with ``options`` (an upper bound on the vertex count)."""
     res = float(options.resolution)
     counts = (math.floor((workspace.xmax - workspace.xmin) / res) + 2, math.floor((workspace.ymax - workspace.ymin) / res) + 2, options.headings)
-    cells = float(math.prod(counts))
+    cells = math.prod(float(count) for count in counts)  # in floats: a tiny resolution gives inf, refused as such
     return Cost(field, cells_text(counts, "lattice"), cells * BYTES_PER_CELL, cells * CELL_S)
 
 

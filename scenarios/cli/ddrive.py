@@ -108,9 +108,6 @@ def _costs(scenario: Scenario, source: Path, args: argparse.Namespace) -> list[C
     if args.planner == "grid":
         costs = [lattice_cost(scenario.workspace, _lattice_options(args), "--res")]
     else:
-        from motionlab.planning.ompl.options import validate_time_limit
-
-        validate_time_limit(args.time, "--time")  # before the work estimate: --force does not lift the largest budget
         costs = [Cost("--time", f"a {args.time:g} s planning budget", 0.0, float(args.time))]
     if args.out is not None or args.view:
         costs.append(se2_cobstacles_cost(scenario.workspace, len(scenario.obstacles), CLOUD_RESOLUTION, f"{source}: workspace"))
@@ -200,6 +197,9 @@ def _write_outputs(
 
 def run(args: argparse.Namespace) -> int:
     """Plan, report, and write the files asked for; exit 1 unless solved."""
+    from motionlab.planning.ompl.options import validate_time_limit
+
+    validate_time_limit(args.time, "--time")  # also for the grid, whose JSON echoes it; before the work estimate
     if args.planner != "grid":
         try:
             planner_spec(args.planner)  # a registered name or an OMPL class such as RRTstar, as for `plan`

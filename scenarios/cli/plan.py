@@ -115,6 +115,10 @@ def run(args: argparse.Namespace) -> int:
     from motionlab.planning.ompl.options import validate_time_limit
 
     validate_time_limit(args.time, "--time")  # before the work estimate: --force does not lift the largest budget
+    if args.port is not None:  # before planning, not when the server starts after it
+        from motionlab.scenarios.viewer.live_server import checked_port
+
+        checked_port(args.port)
     require_affordable([Cost("--time", f"a {args.time:g} s planning budget", 0.0, float(args.time))], args.force)
     view = None if args.view is None else checked_file(args.view, "--view")
     out = output_directory(args, wanted=args.serve and view is None)

@@ -10,16 +10,18 @@ table, obstacle tables), written with exact float reprs, so
 from __future__ import annotations
 
 import json
+
+from motionlab.geometry.errors import InputError
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.problems.toml_format import scenario_from_dict, scenario_to_dict
 
 
 def scenario_to_json(scenario: Scenario) -> str:
-    """Canonical JSON text of a disk-fleet scenario (sorted keys, exact floats)."""
+    """Canonical JSON text of a disk-fleet scenario (sorted keys, exact floats); ``InputError`` for another robot."""
     try:
         return json.dumps(scenario_to_dict(scenario), sort_keys=True)
     except TypeError:
-        raise TypeError(f"scenario '{scenario.name}': only disk-fleet scenarios can be benchmarked") from None
+        raise InputError(f"scenario '{scenario.name}': only disk-fleet scenarios can be benchmarked, got a {type(scenario.robot).__name__} robot") from None
 
 
 def scenario_from_json(text: str) -> Scenario:

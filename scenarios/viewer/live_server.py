@@ -112,6 +112,13 @@ def _interrupt(signum: int, frame: FrameType | None) -> None:
     raise KeyboardInterrupt(f"signal {signal.Signals(signum).name}")
 
 
+def checked_port(port: object) -> int:
+    """``port`` if it is a TCP port number in [1, 65535]; ``InputError`` naming the live server port otherwise."""
+    if not isinstance(port, int) or isinstance(port, bool) or not 1 <= port <= 65535:
+        raise InputError(f"live server port: expected an integer in [1, 65535], got {port!r}")
+    return port
+
+
 class LiveServer:
     """Serve a ``Viewer`` live at ``http://127.0.0.1:<port>/``.
 
@@ -137,8 +144,7 @@ class LiveServer:
     def __init__(
         self, viewer: Viewer, port: int = DEFAULT_PORT, host: str = "127.0.0.1", idle_timeout: float = IDLE_TIMEOUT_S
     ) -> None:
-        if not isinstance(port, int) or isinstance(port, bool) or not 1 <= port <= 65535:
-            raise InputError(f"live server port: expected an integer in [1, 65535], got {port!r}")
+        checked_port(port)
         self.viewer = viewer
         self.idle_timeout = positive_float(idle_timeout, "live server idle_timeout")
         self.host = loopback_host(host)

@@ -7,7 +7,7 @@ import pytest
 
 from motionlab.geometry.errors import InputError
 
-from motionlab.geometry.validation import finite_array, finite_points
+from motionlab.geometry.validation import finite_array, finite_float, finite_points
 
 
 @pytest.mark.parametrize("shape", [(2,), (4, 2), (3, 5, 2)])
@@ -37,3 +37,11 @@ def test_nan_message_matches_finite_array() -> None:
 def test_bad_values_are_refused_naming_the_field(value: object, message: str) -> None:
     with pytest.raises(InputError, match=message):
         finite_points(value, "boxes", 5)
+
+
+def test_an_integer_beyond_the_float_range_is_refused_naming_the_field() -> None:
+    # TOML reads 10**400 as a Python int, which float() cannot hold
+    with pytest.raises(InputError, match=r"^wheel_base: expected a finite number, got an integer of 401 digits$"):
+        finite_float(10**400, "wheel_base")
+    with pytest.raises(InputError, match=r"^workspace: expected finite numbers, got an integer beyond the float range"):
+        finite_array([0, 0, 10**400, 1], "workspace", (4,))

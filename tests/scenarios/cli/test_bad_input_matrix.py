@@ -182,6 +182,8 @@ FLAG_CASES = [
     (["plan", "--scenario", "empty", "--time", "1e5"], "--time: a 100000 s planning budget is"),
     (["plan", "--scenario", "empty", "--time", "1e10", "--force"], "--time: expected a positive number of seconds, at most 1,000,000"),
     (["ddrive", "--planner", "rrt", "--time", "1e10", "--force"], "--time: expected a positive number of seconds, at most 1,000,000"),
+    (["ddrive", "--res", "0.25", "--time", "nan", "--json"], "--time: expected a positive number of seconds"),  # the grid too
+    (["ddrive", "--res", "1e-300"], "--res: a "),  # an estimate, not an OverflowError
     (["plan", "--scenario", "empty", "--planner", "bogus"], "--planner: unknown planner 'bogus'"),
     (["plan", "--scenario", "empty", "--seed", "-1"], "--seed"),
     (["plan", "--scenario", "empty", "--seed", "4294967296"], "--seed"),

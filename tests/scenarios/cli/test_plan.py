@@ -101,6 +101,13 @@ def test_bad_arguments_get_one_clear_line(cli, args: list[str], message: str) ->
     assert "Traceback" not in completed.stderr
 
 
+def test_a_bad_port_is_refused_before_planning(cli) -> None:
+    completed = cli("plan", "--scenario", "empty", "--json", "--serve", "--port", "70000")
+    assert completed.returncode == 2
+    assert completed.stderr.strip() == "motionlab plan: error: --port: expected an integer in [1, 65535], got 70000"
+    assert completed.stdout == ""  # no result printed: nothing was planned
+
+
 def test_a_parameter_given_twice_is_refused(cli) -> None:
     completed = cli("plan", "--scenario", "empty", "--param", "range=0.3", "--param", "range=0.5")
     assert completed.returncode == 2

@@ -9,7 +9,9 @@ import pytest
 
 from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle
 from motionlab.geometry.errors import InputError
+from motionlab.scenarios.ddrive.room import load_ddrive_scenario
 from motionlab.scenarios.disks.builtin import BUILDERS, builtin_scenario
+from motionlab.scenarios.problems.json_format import scenario_to_json
 from motionlab.scenarios.problems.toml_format import load_scenario, scenario_to_toml
 
 EXAMPLE = """
@@ -154,3 +156,8 @@ def test_a_5000_deep_array_is_refused_without_recursion_error(tmp_path: Path) ->
     deep = EXAMPLE.replace("radii = [0.1, 0.05]", "radii = " + "[" * 5000 + "]" * 5000)
     with pytest.raises(InputError, match="scenario.toml: arrays or tables nested too deeply to parse"):
         load_scenario(write(tmp_path, deep))
+
+
+def test_a_scenario_that_is_not_a_disk_fleet_is_refused_for_benchmarking_in_one_line() -> None:
+    with pytest.raises(InputError, match=r"^scenario '.*': only disk-fleet scenarios can be benchmarked, got a DiffDrive robot$"):
+        scenario_to_json(load_ddrive_scenario())
