@@ -55,7 +55,7 @@ def finite_float(value: Any, field: str) -> float:
     return number
 
 
-_DECIMAL = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
+_DECIMAL = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?", re.ASCII)  # ASCII: \d is no Arabic or full-width digit
 _NON_FINITE = frozenset({"nan", "inf", "infinity"})
 
 

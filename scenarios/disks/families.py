@@ -102,7 +102,7 @@ FAMILIES: dict[str, Family] = {
 }
 """Family name -> layout."""
 
-_NAME = re.compile(r"^(?P<family>[a-z-]+)(?::(?P<disks>\d+))?@(?P<seed>\d+)$")
+_NAME = re.compile(r"^(?P<family>[a-z-]+)(?::(?P<disks>\d+))?@(?P<seed>\d+)$", re.ASCII)
 
 
 def family_name(family: str, seed: int, disks: int = 4) -> str:

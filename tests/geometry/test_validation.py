@@ -7,7 +7,7 @@ import pytest
 
 from motionlab.geometry.errors import InputError
 
-from motionlab.geometry.validation import finite_array, finite_float, finite_points
+from motionlab.geometry.validation import decimal_number, finite_array, finite_float, finite_points
 
 
 @pytest.mark.parametrize("shape", [(2,), (4, 2), (3, 5, 2)])
@@ -45,3 +45,11 @@ def test_an_integer_beyond_the_float_range_is_refused_naming_the_field() -> None
         finite_float(10**400, "wheel_base")
     with pytest.raises(InputError, match=r"^workspace: expected finite numbers, got an integer beyond the float range"):
         finite_array([0, 0, 10**400, 1], "workspace", (4,))
+
+
+@pytest.mark.parametrize("text", ["\u0662.63", "\uff12.63", "1e\u0663"])
+def test_plain_decimals_are_ascii_digits_only(text: str) -> None:
+    # Python's float() and regex \d read Arabic-Indic and full-width digits; the file formats promise plain decimals
+    with pytest.raises(InputError, match="^x: expected a decimal number, got"):
+        decimal_number(text, "x")
+    assert decimal_number("2.63", "x") == 2.63
