@@ -206,13 +206,14 @@ RUN_OVERHEAD_S = 0.1
 (measured 16-36 ms, see ``throughput``), rounded up."""
 
 
-def sweep_cost(runs: int, time_limit: float, what: str) -> Cost:
+def sweep_cost(runs: int, time_limit: float, what: str, count_flag: str = "--seeds") -> Cost:
     """Estimated cost of ``runs`` runs of ``time_limit`` s each: their records in memory, their budgets plus overhead.
 
     ``what`` says where the count comes from (``"1,000 seeds x 4 planners x 5 scenarios"``). The cost
-    names ``--time`` when one run's budget alone is over the work limit, else ``--seeds``.
+    names ``--time`` when one run's budget alone is over the work limit, else ``count_flag``, the flag
+    that multiplies the runs most (``--max-disks`` for a scaling study).
     """
-    field = "--time" if time_limit > WORK_LIMIT_S else "--seeds"
+    field = "--time" if time_limit > WORK_LIMIT_S else count_flag
     return Cost(field, f"{runs:,} runs ({what}) of {time_limit:g} s", float(runs) * RUN_MEMORY_BYTES, runs * (time_limit + RUN_OVERHEAD_S))
 
 

@@ -17,6 +17,7 @@ import numpy as np
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.shapes import Disk, Pose2
 from motionlab.planning.problem import Scenario
+from motionlab.robots.disk_fleet import MAX_DISKS
 from motionlab.scenarios.benchmark.executors import Backend
 from motionlab.scenarios.benchmark.runs import FIRST_SEED, PlannerConfig, RunSpec, validate_sweep
 from motionlab.scenarios.problems.json_format import scenario_to_json
@@ -54,6 +55,8 @@ class ScalingOptions:
             raise InputError("scaling: expected disk and obstacle radii below 0.5 (the workspace is the unit square)")
         if not 1 <= self.first_disks <= self.max_disks:
             raise InputError(f"--max-disks: expected at least {self.first_disks}, got {self.max_disks}")
+        if self.max_disks > MAX_DISKS:
+            raise InputError(f"--max-disks: expected at most {MAX_DISKS}, the largest fleet, got {self.max_disks:,}")
         if not 0 <= self.collapse_rate < 1:
             raise InputError(f"scaling: collapse_rate must be in [0, 1), got {self.collapse_rate}")
 

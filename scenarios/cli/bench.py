@@ -153,7 +153,8 @@ def run(args: argparse.Namespace) -> int:
     else:
         sizes = (seeds, len(configs), len(sweep.scenarios))
         what = f"{sizes[0]:,} seeds x {sizes[1]} planners x {sizes[2]} scenarios"
-    require_affordable([sweep_cost(math.prod(sizes), time_limit, what)], args.force)
+    count_flag = "--max-disks" if options is not None and sizes[2] > seeds else "--seeds"
+    require_affordable([sweep_cost(math.prod(sizes), time_limit, what, count_flag)], args.force)
     scenarios = [] if args.scaling else [resolve_scenario(name) for name in sweep.scenarios]
     out = files_directory(args)
     show_progress = progress_enabled(args)  # run_sweep draws its own bar, with the running runs

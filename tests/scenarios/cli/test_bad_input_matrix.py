@@ -208,6 +208,7 @@ FLAG_CASES = [
     (["bench", "--demo", "--seeds", "3", "--out", "{out}"], "--demo"),
     (["bench", "--scaling", "--scenarios", "empty", "--out", "{out}"], "--scaling"),
     (["bench", "--scaling", "--max-disks", "1", "--out", "{out}"], "--max-disks"),
+    (["bench", "--scaling", "--max-disks", "1000000", "--out", "{out}"], "--max-disks: expected at most 100, the largest fleet"),
     (["bench", "--dask-dashboard", "--out", "{out}"], "--dask-dashboard: only with --dask local"),
     (["bench", "--out", "{file}"], "--out"),
     (["plan", "--scenario", "empty", "--out", "/proc/motionlab-out"], "--out: cannot create /proc/motionlab-out"),
