@@ -79,7 +79,7 @@ def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
         help=f"run on a Dask scheduler at ADDRESS, or '{HELP_LOCAL_CLUSTER}' for a loopback LocalCluster (needs motionlab[dask])",
     )
     parser.add_argument("--dask-dashboard", action="store_true", help="with --dask local: serve Dask's dashboard on 127.0.0.1 (default: none)")
-    add_out_option(parser, "bench", "the results, logs, database, plots, pages and report.md", by_default=True)
+    add_out_option(parser, "bench", "the results, logs, database, plots, pages and report.md", by_default=True, has_json=False)
     parser.add_argument("--wait", action="store_true", help="if another motionlab bench is writing --out, wait for it instead of failing")
     parser.add_argument("--demo", action="store_true", help="the short demo: all built-ins, default planners, 10 seeds, 2 s")
     parser.add_argument("--scaling", action="store_true", help="N-disk scaling study (N = 2, 3, ... until success collapses)")

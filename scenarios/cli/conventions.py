@@ -120,7 +120,7 @@ def verbosity(args: argparse.Namespace) -> Iterator[None]:
         logger.setLevel(previous)
 
 
-def add_out_option(parser: argparse.ArgumentParser, command: str, files: str, *, by_default: bool) -> None:
+def add_out_option(parser: argparse.ArgumentParser, command: str, files: str, *, by_default: bool, has_json: bool = True) -> None:
     """Add ``--out DIR``.
 
     Parameters
@@ -133,9 +133,14 @@ def add_out_option(parser: argparse.ArgumentParser, command: str, files: str, *,
         True for commands whose job includes files (they write to the default
         directory without ``--out`` unless ``--json`` is given); False for
         commands that write only when ``--out`` or a viewing option asks.
+    has_json
+        Whether the command has ``--json`` (``bench`` has not), which the help text then mentions.
     """
     default = f"{DEFAULT_OUT_ROOT}/{command}/"
-    when = f"default {default}; with --json and no --out nothing is written" if by_default else f"only when asked; --view alone uses {default}"
+    if by_default:
+        when = f"default {default}" + ("; with --json and no --out nothing is written" if has_json else "")
+    else:
+        when = f"only when asked; --view alone uses {default}"
     parser.add_argument("--out", type=Path, default=None, metavar="DIR", help=f"write {files} into DIR ({when})")
 
 

@@ -299,6 +299,16 @@ def test_running_a_command_twice_into_its_default_directory_works(tmp_path: Path
     assert (tmp_path / "motionlab-out" / "bug").is_dir()
 
 
+@pytest.mark.parametrize("command", sorted(COMMANDS))
+def test_a_help_text_mentions_json_only_where_the_command_has_it(capsys: pytest.CaptureFixture[str], command: str) -> None:
+    with pytest.raises(SystemExit) as done:
+        main([command, "--help"])
+    assert done.value.code == 0
+    text = capsys.readouterr().out
+    usage = text.split("\n\n")[0]
+    assert ("--json" in text) == ("[--json]" in usage), text
+
+
 JSON_RUNS = {
     "plan": (["plan", "--scenario", "empty", "--seed", "2", "--time", "2"], {"scenario": "empty", "planner": "rrtconnect", "seed": 2, "time": 2.0, "resolution": None}),
     "cspace": (["cspace", DISCONNECTED, "--res", "20"], {"envfile": DISCONNECTED, "res": "20"}),
