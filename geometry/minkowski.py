@@ -23,11 +23,13 @@ Lengths are in workspace units, angles in radians.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
+from motionlab.geometry.budget import Cost
 from motionlab.geometry.disk_kernels import point_segment_distance
 from motionlab.geometry.polygons import points_in_padded_polygons, validate_simple_polygon
 from motionlab.geometry.segments import cross2
@@ -62,8 +64,58 @@ def polygon_distance(points: Array, vertices: Array) -> Array:
     """
     p = np.asarray(points, dtype=float).reshape(-1, 2)
     start, end = vertices, np.roll(vertices, -1, axis=0)
-    edge = point_segment_distance(p[:, None, :], start[None], end[None]).min(axis=1)
-    return np.where(points_in_padded_polygons(p, vertices, np.asarray(len(vertices))), 0.0, edge)
+    count = np.asarray(len(vertices))
+    rows = max(1, DISTANCE_BLOCK // max(len(vertices), 1))  # point-edge pairs in blocks: memory stays bounded
+    distances = [
+        np.where(
+            points_in_padded_polygons(p[r : r + rows], vertices, count),
+            0.0,
+            point_segment_distance(p[r : r + rows, None, :], start[None], end[None]).min(axis=1),
+        )
+        for r in range(0, len(p), rows)
+    ]
+    return np.concatenate(distances) if distances else np.zeros(0)
+
+
+DISTANCE_BLOCK = 1 << 18
+"""Point-edge pairs ``polygon_distance`` evaluates at once, so its memory does not grow with points x edges."""
+
+DISTANCE_BLOCK_BYTES = 200.0 * DISTANCE_BLOCK
+"""Peak memory of one block of ``polygon_distance``, bytes (tracemalloc: 20 MiB in all for a
+5,000-vertex boundary, i.e. under 80 bytes per pair; rounded up)."""
+
+DISTANCE_PAIR_S = 3e-7
+"""Time per point-edge pair of ``polygon_distance``, seconds (measured ~150 ns at 5,000 edges and
+~290 ns at 500, where per-block overhead counts; rounded up)."""
+
+
+def boundary_sample_count(vertices: Array, radius: float, spacing: float) -> float:
+    """Samples ``DiskMinkowskiSum.boundary(spacing)`` draws on the polygon ``vertices`` grown by ``radius``."""
+    v = np.asarray(vertices, dtype=float)
+    edges = np.roll(v, -1, axis=0) - v
+    lengths = np.linalg.norm(edges, axis=1)
+    normals = np.column_stack([edges[:, 1], -edges[:, 0]]) / np.where(lengths > 0.0, lengths, 1.0)[:, None]
+    a_in = np.arctan2(np.roll(normals, 1, axis=0)[:, 1], np.roll(normals, 1, axis=0)[:, 0])
+    turns = np.remainder(np.arctan2(normals[:, 1], normals[:, 0]) - a_in + math.pi, math.tau) - math.pi
+    arc_counts = np.maximum(2, np.ceil(np.abs(turns) * radius / spacing) + 1)
+    edge_counts = np.maximum(2, np.ceil(lengths / spacing) + 1)
+    return float(arc_counts.sum() + edge_counts.sum())
+
+
+def disk_boundary_cost(vertices: Array, radius: float, spacings: Sequence[float], queries: int, field: str) -> Cost:
+    """Estimated cost of ``DiskMinkowskiSum(vertices, radius).boundary(s)`` for each of ``spacings`` and of
+    ``queries`` distance queries: every boundary sample and query against every edge, in blocks of
+    ``DISTANCE_BLOCK`` pairs."""
+    n = len(vertices)
+    drawn = sum(min(boundary_sample_count(vertices, radius, s), float(MAX_BOUNDARY_SAMPLES)) for s in spacings)
+    samples = drawn + max(queries, 0)
+    pairs = samples * n
+    return Cost(
+        field,
+        f"a polygon of {n:,} vertices ({samples:,.0f} boundary samples and queries x {n:,} edges)",
+        DISTANCE_BLOCK_BYTES + samples * 64.0,
+        pairs * DISTANCE_PAIR_S,
+    )
 
 
 def _signed_area(vertices: Array) -> float:

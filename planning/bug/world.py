@@ -10,6 +10,7 @@ offending item by its ``label`` (a file loader puts ``file:line`` there).
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -29,6 +30,71 @@ RELATIVE_TOLERANCE = 1e-9
 
 def _inside(points: Array, vertices: Array) -> NDArray[np.bool_]:
     return points_in_padded_polygons(np.atleast_2d(points), vertices, np.asarray(len(vertices)))
+
+
+BOX_PAIR_BLOCK = 1 << 20
+"""Candidate pairs expanded at a time by ``box_overlap_pairs``, so memory stays bounded (~50 bytes each)."""
+
+
+def _box_sweep(lo: Array, hi: Array) -> tuple[int, NDArray[np.intp], NDArray[np.intp]]:
+    """The sweep axis (0 or 1) with fewer overlapping intervals, the order along it and each item's range end."""
+    best: tuple[int, NDArray[np.intp], NDArray[np.intp]] | None = None
+    best_count = -1
+    for axis in (0, 1):
+        order = np.argsort(lo[:, axis], kind="stable")
+        ends = np.searchsorted(lo[order, axis], hi[order, axis], side="right")
+        count = int(np.sum(ends - np.arange(1, len(order) + 1)))
+        if best is None or count < best_count:
+            best, best_count = (axis, order, ends), count
+    assert best is not None
+    return best
+
+
+def box_sweep_pairs(lo: Array, hi: Array) -> int:
+    """How many pairs ``box_overlap_pairs`` examines: pairs whose closed boxes overlap on its sweep axis."""
+    if len(lo) < 2:
+        return 0
+    _, order, ends = _box_sweep(np.asarray(lo, dtype=float), np.asarray(hi, dtype=float))
+    return int(np.sum(ends - np.arange(1, len(order) + 1)))
+
+
+def box_overlap_pairs(lo: Array, hi: Array) -> Iterator[tuple[NDArray[np.intp], NDArray[np.intp]]]:
+    """Blocks of index pairs (i, j), i != j, whose closed axis-aligned boxes ``[lo, hi]`` share a point.
+
+    Sort and sweep along the axis with fewer overlapping intervals, then keep the pairs that
+    overlap on the other axis too. Touching boxes count, so every pair of closed polygons
+    that shares a point is among the pairs returned (each pair once, in either order).
+    """
+    lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+    if len(lo) < 2:
+        return
+    axis, order, ends = _box_sweep(lo, hi)
+    other = 1 - axis
+    starts = np.arange(1, len(order) + 1)
+    counts = np.maximum(ends - starts, 0)
+    first = 0
+    while first < len(order):
+        total = np.cumsum(counts[first:])
+        last = first + max(1, int(np.searchsorted(total, BOX_PAIR_BLOCK, side="right")))
+        block = counts[first:last]
+        owners = np.repeat(np.arange(first, last), block)
+        offsets = np.arange(len(owners)) - np.repeat(np.cumsum(block) - block, block)
+        partners = starts[owners] + offsets
+        i, j = order[owners], order[partners]
+        keep = (lo[j, other] <= hi[i, other]) & (lo[i, other] <= hi[j, other])
+        if np.any(keep):
+            yield i[keep], j[keep]
+        first = last
+
+
+def _overlapping_rings(rings: Sequence[Array]) -> Iterator[tuple[int, int]]:
+    """Pairs (i, j), i > j, of rings whose bounding boxes overlap: the only ones that can collide."""
+    lo = np.array([r.min(axis=0) for r in rings]).reshape(-1, 2)
+    hi = np.array([r.max(axis=0) for r in rings]).reshape(-1, 2)
+    pairs = [np.stack([np.maximum(i, j), np.minimum(i, j)], axis=1) for i, j in box_overlap_pairs(lo, hi)]
+    if pairs:
+        for i, j in sorted(map(tuple, np.concatenate(pairs).tolist())):
+            yield int(i), int(j)
 
 
 def _edges_meet(p: Array, q: Array) -> bool:
@@ -66,9 +132,9 @@ class BugObstacle:
         for i, hole in enumerate(holes):
             if _edges_meet(hole, outer) or not np.all(_inside(hole, outer)):
                 raise InputError(f"{label} hole {i}: expected a hole strictly inside the outer boundary")
-            for j in range(i):
-                if polygons_collide(hole, holes[j], check_input=False).collides:
-                    raise InputError(f"{label} hole {i}: overlaps or touches hole {j}")
+        for i, j in _overlapping_rings(holes):
+            if polygons_collide(holes[i], holes[j], check_input=False).collides:
+                raise InputError(f"{label} hole {i}: overlaps or touches hole {j}")
         for ring in (outer, *holes):
             ring.setflags(write=False)
         object.__setattr__(self, "outer", outer)
@@ -133,10 +199,10 @@ class BugWorld:
                 raise InputError(f"obstacles: expected BugObstacle items, got {type(obstacle).__name__}")
             if not np.all(self.bounds.contains(obstacle.outer)):
                 raise InputError(f"{obstacle.label}: expected all vertices inside the bounds")
-        for i, obstacle in enumerate(obstacles):
-            for other in obstacles[:i]:
-                if polygons_collide(obstacle.outer, other.outer, check_input=False).collides:
-                    raise InputError(f"{obstacle.label}: overlaps or touches {other.label}")
+        # Only obstacles whose bounding boxes overlap can collide (sort and sweep, then the exact test).
+        for i, j in _overlapping_rings([o.outer for o in obstacles]):
+            if polygons_collide(obstacles[i].outer, obstacles[j].outer, check_input=False).collides:
+                raise InputError(f"{obstacles[i].label}: overlaps or touches {obstacles[j].label}")
         object.__setattr__(self, "obstacles", obstacles)
         for name, label in (("start", self.start_label), ("goal", self.goal_label)):
             point = finite_array(getattr(self, name), label, (2,))

@@ -158,12 +158,35 @@ CELL_S = 5e-5
 """Time per lattice vertex of checking plus search, seconds (measured ~38 us on the built-in room at 0.025)."""
 
 
-def lattice_cost(workspace: Rectangle, options: LatticeOptions, field: str = "resolution") -> Cost:
-    """Estimated cost of ``lattice_search`` over ``workspace`` with ``options`` (an upper bound on the vertex count)."""
+BYTES_PER_CELL_VERTEX = 500
+"""Peak memory per lattice vertex and footprint vertex, bytes, for footprints of many vertices
+(tracemalloc: ~400 with a 100-vertex footprint in the built-in room at resolution 0.1 and 0.5)."""
+
+CELL_VERTEX_S = 1e-5
+"""Time per lattice vertex and footprint vertex, seconds (measured ~4.3 us with 100 vertices, ~7 us with 5)."""
+
+OBSTACLE_S = 5e-3
+"""Time per obstacle of the batched checks whatever the lattice size, seconds (measured ~3.8 ms with
+2,005 obstacles at resolution 0.25 and 0.5: one Python pass over the obstacles per batch)."""
+
+CELL_OBSTACLE_S = 2e-6
+"""Time per lattice vertex and obstacle, seconds (measured at most ~1.6 us, setup included)."""
+
+CELL_OBSTACLE_BYTES = 16
+"""Peak memory per lattice vertex and obstacle, bytes (tracemalloc ~5 with 2,005 obstacles)."""
+
+
+def lattice_cost(
+    workspace: Rectangle, options: LatticeOptions, field: str = "resolution", obstacles: int = 0, footprint_vertices: int = 0
+) -> Cost:
+    """Estimated cost of ``lattice_search`` over ``workspace`` with ``options`` (an upper bound on the vertex count),
+    among ``obstacles`` obstacles with a footprint of ``footprint_vertices`` vertices (both grow the checks)."""
     res = float(options.resolution)
     counts = (math.floor((workspace.xmax - workspace.xmin) / res) + 2, math.floor((workspace.ymax - workspace.ymin) / res) + 2, options.headings)
     cells = math.prod(float(count) for count in counts)  # in floats: a tiny resolution gives inf, refused as such
-    return Cost(field, cells_text(counts, "lattice"), cells * BYTES_PER_CELL, cells * CELL_S)
+    per_cell_bytes = max(BYTES_PER_CELL, BYTES_PER_CELL_VERTEX * footprint_vertices) + CELL_OBSTACLE_BYTES * obstacles
+    per_cell_s = max(CELL_S, CELL_VERTEX_S * footprint_vertices) + CELL_OBSTACLE_S * obstacles
+    return Cost(field, cells_text(counts, "lattice"), cells * per_cell_bytes, cells * per_cell_s + obstacles * OBSTACLE_S)
 
 
 def _axis(start: float, low: float, high: float, resolution: float) -> tuple[int, int]:

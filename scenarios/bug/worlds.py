@@ -13,7 +13,7 @@ Coordinates are workspace units::
 ``polygon NAME x1 y1 x2 y2 ...`` is a simple polygon (convex or not, at least
 three vertices, either orientation). ``hole NAME ...`` cuts a hole in an
 earlier polygon of that name. ``bounds``, ``start`` and ``goal`` appear
-exactly once. Numbers are plain decimals (``3``, ``-0.5``, ``1e-3``; not ``nan``
+exactly once; a file holds at most ``MAX_POLYGONS`` (10,000) polygons. Numbers are plain decimals (``3``, ``-0.5``, ``1e-3``; not ``nan``
 or ``inf``) within +-1e6. Every error names the file, the line and the field, e.g.
 ``trap.world:4: polygon 'u': not simple: edges 0 and 2 intersect``.
 """
@@ -30,7 +30,7 @@ from motionlab.geometry.polygons import PAIR_TEST_S, simple_polygon_cost
 from motionlab.geometry.shapes import Rectangle
 from motionlab.geometry.errors import InputError, WorldFileError
 from motionlab.geometry.validation import bounded_array, decimal_number
-from motionlab.planning.bug.world import BugObstacle, BugWorld
+from motionlab.planning.bug.world import BugObstacle, BugWorld, box_sweep_pairs
 from motionlab.scenarios.problems.input_file import read_input_text
 
 DATA = Path(__file__).parent / "data"
@@ -68,14 +68,43 @@ def _vertices(words: list[str], where: str, item: str) -> np.ndarray:
     return values.reshape(-1, 2)
 
 
+MAX_POLYGONS = 10_000
+"""Most ``polygon`` lines in one world file. Loading checks each polygon (simplicity, start and goal
+against it: ~1.2 ms each, measured), so 10,000 load in ~12 s; more are refused naming the file."""
+
+PAIR_CALL_S = 1e-3
+"""Seconds per exact overlap test of two small polygons (measured 0.6 ms for triangles, rounded up);
+their edge pairs add ``PAIR_TEST_S`` each."""
+
+
+def _ring_pairs(rings: list[np.ndarray]) -> tuple[float, float]:
+    """(pairs tested exactly, their edge pairs), upper bounds: the pairs whose boxes overlap on the sweep axis."""
+    if len(rings) < 2:
+        return 0.0, 0.0
+    lo = np.array([r.min(axis=0) for r in rings])
+    hi = np.array([r.max(axis=0) for r in rings])
+    candidates = float(box_sweep_pairs(lo, hi))
+    k = np.array([len(r) for r in rings], dtype=float)
+    all_edge_pairs = (float(k.sum()) ** 2 - float(k @ k)) / 2.0
+    return candidates, min(all_edge_pairs, candidates * float(k.max()) ** 2)
+
+
 def world_costs(polygons: list[tuple[np.ndarray, list[np.ndarray]]], source: str) -> list[Cost]:
     """Estimated cost of validating a world's (outer, holes) polygons: each ring's simple-polygon check
-    and the edge pairs between every two obstacles (and every two holes of one obstacle)."""
+    and the exact tests of the pairs of obstacles (and of holes of one obstacle) whose bounding
+    boxes overlap (``motionlab.planning.bug.world.box_overlap_pairs``; the count of pairs that overlap
+    on the sweep axis bounds them)."""
     rings = [len(r) for outer, holes in polygons for r in (outer, *holes)]
-    outers = np.array([len(outer) for outer, _ in polygons], dtype=float)
-    holes = [np.array([len(h) for h in hs], dtype=float) for _, hs in polygons]
-    pairs = sum((float(k.sum()) ** 2 - float(k @ k)) / 2.0 for k in (outers, *holes))
-    between = Cost(source, f"{len(polygons):,} polygons ({pairs:,.0f} edge pairs between them)", 0.0, pairs * PAIR_TEST_S)
+    tests, pairs = _ring_pairs([outer for outer, _ in polygons])
+    for _, hs in polygons:
+        more = _ring_pairs(list(hs))
+        tests, pairs = tests + more[0], pairs + more[1]
+    between = Cost(
+        source,
+        f"{len(polygons):,} polygons ({tests:,.0f} pairs with overlapping bounding boxes, {pairs:,.0f} edge pairs)",
+        0.0,
+        tests * PAIR_CALL_S + pairs * PAIR_TEST_S,
+    )
     return [simple_polygon_cost(rings, source, "polygons"), between]
 
 
@@ -131,6 +160,8 @@ def parse_world(text: str, source: str = "<string>", force: bool = False) -> Bug
     for keyword in counts:
         if keyword not in singles:
             raise WorldFileError(f"{source}: {keyword}: missing (expected one '{keyword}' line)")
+    if len(polygons) > MAX_POLYGONS:
+        raise WorldFileError(f"{source}: {len(polygons):,} polygons: expected at most {MAX_POLYGONS:,}")
     require_affordable(world_costs([(p.outer, p.holes) for p in polygons.values()], source), force)
     xmin, ymin, xmax, ymax = (float(v) for v in singles["bounds"][1])
     try:

@@ -126,6 +126,7 @@ def _polygons(args: argparse.Namespace) -> dict[str, list[np.ndarray]]:
 
 def _costs(args: argparse.Namespace, polygons: dict[str, list[np.ndarray]]) -> list[Cost]:
     """Estimated cost of the run: validating the polygons, the grid and its surface."""
+    from motionlab.geometry.minkowski import disk_boundary_cost
     from motionlab.geometry.polygons import simple_polygon_cost
     from motionlab.planning.cobstacles.pr_arm import pr_cost
     from motionlab.planning.cobstacles.rotating_disk import rotating_disk_cost
@@ -133,6 +134,10 @@ def _costs(args: argparse.Namespace, polygons: dict[str, list[np.ndarray]]) -> l
     from motionlab.scenarios.cobstacle.mesh import surface_cost
 
     costs = [simple_polygon_cost([len(p) for p in ps], option, f"{option} polygons") for option, ps in polygons.items()]
+    if args.kind == "disk":  # the boundary for the summary, then (counted always) for the figure and the page
+        queries = len(parse_polygon(args.query, "--query")) if args.query.strip() else 0
+        spacings = (0.05 * args.radius, 0.02 * args.radius + 1e-3, 0.02 * args.radius + 1e-3)
+        costs.append(disk_boundary_cost(polygons["--polygon"][0], args.radius, spacings, queries, "--polygon"))
     if args.kind in ("disk", "polygon"):
         return costs
     counts = _counts(args)

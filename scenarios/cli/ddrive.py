@@ -106,7 +106,8 @@ def _costs(scenario: Scenario, source: Path, args: argparse.Namespace) -> list[C
     from motionlab.planning.lattice.search import lattice_cost
 
     if args.planner == "grid":
-        costs = [lattice_cost(scenario.workspace, _lattice_options(args), "--res")]
+        footprint = len(_robot(scenario).footprint)
+        costs = [lattice_cost(scenario.workspace, _lattice_options(args), "--res", len(scenario.obstacles), footprint)]
     else:
         costs = [Cost("--time", f"a {args.time:g} s planning budget", 0.0, float(args.time))]
     if args.out is not None or args.view:

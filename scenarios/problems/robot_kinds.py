@@ -131,6 +131,13 @@ def _disk_table(scenario: Scenario) -> dict[str, Any]:
     }
 
 
+MAX_FOOTPRINT_VERTICES = 100
+"""Most vertices of a differential drive's footprint. Every pose check and edge check costs in
+proportion to them, and the lattice and C-obstacle estimates were measured on footprints of a few
+vertices: 100 plan the built-in room at ``--res 0.25`` in ~2 s and ~260 MB (300 took 15 s and 1 GB,
+1,000 ran out of memory)."""
+
+
 _DIFF_DRIVE_KEYS = {"kind", "wheel_base", "wheel_radius", "max_wheel_speed", "footprint", "start", "goal"}
 
 
@@ -142,6 +149,8 @@ def _diff_drive_robot(table: RobotTable) -> ParsedRobot:
         if key not in table:
             raise InputError(f"robot.{key}: missing")
     sizes = {key: bounded_float(table[key], f"robot.{key}") for key in ("wheel_base", "wheel_radius")}
+    if isinstance(table["footprint"], list) and len(table["footprint"]) > MAX_FOOTPRINT_VERTICES:
+        raise InputError(f"robot.footprint: {len(table['footprint']):,} vertices: expected at most {MAX_FOOTPRINT_VERTICES}")
     speed = table.get("max_wheel_speed")
     robot = DiffDrive(
         sizes["wheel_base"],

@@ -217,3 +217,37 @@ def test_nearly_flat_vertices_are_dropped_so_the_sum_is_a_valid_polygon() -> Non
     assert shapely.hausdorff_distance(shapely.Polygon(total.vertices()), hull) <= 1e-9 * 1e6
     assert len(total.local_vertices) == 6  # the exact sum's 8 less the two 1e-9 below its bottom edge
     assert total.vertices()[:, 1].min() == 0.0
+
+
+def test_polygon_distance_in_small_blocks_matches_shapely(monkeypatch: pytest.MonkeyPatch) -> None:
+    import motionlab.geometry.minkowski as minkowski
+
+    rng = np.random.default_rng(11)
+    polygon = star_polygon(rng, 40)
+    points = rng.uniform(-3.0, 3.0, (500, 2))
+    monkeypatch.setattr(minkowski, "DISTANCE_BLOCK", 7)  # fewer pairs than one point's edges: one point per block
+    shape = shapely.Polygon(polygon)
+    expected = np.array([shape.distance(shapely.Point(p)) for p in points])
+    np.testing.assert_allclose(polygon_distance(points, polygon), expected, atol=1e-12)
+    assert polygon_distance(np.zeros((0, 2)), polygon).shape == (0,)
+
+
+def test_disk_boundary_estimate_bounds_the_measured_peak_memory() -> None:
+    import tracemalloc
+
+    from motionlab.geometry.minkowski import disk_boundary_cost
+
+    rng = np.random.default_rng(5)
+    angles = np.linspace(0.0, 2 * np.pi, 800, endpoint=False)
+    polygon = (2.0 + 0.02 * rng.uniform(size=800))[:, None] * np.column_stack([np.cos(angles), np.sin(angles)])
+    grown = DiskMinkowskiSum(polygon, 0.6)
+    queries = rng.uniform(-3.0, 3.0, (1000, 2))
+    cost = disk_boundary_cost(grown.vertices, grown.radius, [0.05 * grown.radius], len(queries), "--polygon")
+    tracemalloc.start()
+    try:
+        grown.boundary(0.05 * grown.radius)
+        grown.distance(queries)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak <= cost.memory_bytes  # all at once (samples x edges) it took several hundred MB

@@ -194,3 +194,23 @@ def test_grid_points_are_at_2_pi_k_over_n() -> None:
     grid = cspace_grid(ENVS["gripper_one_box"], (4, 5, 6))
     for axis, n in zip(grid.axes(), (4, 5, 6)):
         np.testing.assert_allclose(axis, 2 * math.pi * np.arange(n) / n)
+
+
+@pytest.mark.parametrize(("count", "side"), [(1, 24), (400, 24), (2000, 16)])
+def test_grid_memory_estimate_with_obstacles_bounds_the_measured_peak(count: int, side: int) -> None:
+    import tracemalloc
+
+    from motionlab.planning.gripper.grid import cspace_cost, obstacle_cost
+
+    rng = np.random.default_rng(count)
+    boxes = np.column_stack([rng.uniform(-2.5, 2.5, (count, 2)), np.full((count, 2), 0.01), rng.uniform(0.0, np.pi, count)])
+    env = GripperEnv(Gripper(0.0, 0.0, 2.0, 1.5), boxes)
+    resolution = (side, side, side)
+    estimate = cspace_cost(resolution).memory_bytes + obstacle_cost(resolution, count).memory_bytes
+    tracemalloc.start()
+    try:
+        cspace_grid(env, resolution)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak <= estimate  # ~57 bytes per (angle 1, angle 2, obstacle): the obstacle count dominates

@@ -154,3 +154,32 @@ def test_room_astar_matches_dijkstra_with_fewer_expansions(resolution):
 def test_bad_options_are_rejected(kwargs, message):
     with pytest.raises(InputError, match=message):
         LatticeOptions(**kwargs)
+
+
+@pytest.mark.parametrize(("vertices", "extra_obstacles", "resolution"), [(5, 0, 0.25), (64, 0, 0.5), (5, 300, 0.5)])
+def test_lattice_estimate_bounds_the_measured_peak_memory_with_footprint_and_obstacles(
+    vertices: int, extra_obstacles: int, resolution: float
+) -> None:
+    import dataclasses
+    import tracemalloc
+
+    from motionlab.planning.lattice.search import LatticeOptions, lattice_cost, lattice_search
+    from motionlab.robots.diff_drive import DiffDrive
+
+    room = load_ddrive_scenario()
+    angles = 2 * np.pi * np.arange(vertices) / vertices
+    robot = DiffDrive(room.robot.wheel_base, room.robot.wheel_radius, 0.25 * np.column_stack([np.cos(angles), np.sin(angles)]))
+    rng = np.random.default_rng(vertices + extra_obstacles)
+    disks = tuple(Disk(0.005, Pose2(float(x), float(y))) for x, y in rng.uniform([0.6, 0.6], [2.6, 2.2], (extra_obstacles, 2)))
+    scenario = dataclasses.replace(
+        room, robot=robot, obstacles=room.obstacles + disks, obstacle_names=room.obstacle_names + tuple(f"d{k}" for k in range(len(disks)))
+    )
+    options = LatticeOptions(resolution=resolution)
+    cost = lattice_cost(scenario.workspace, options, "--res", len(scenario.obstacles), vertices)
+    tracemalloc.start()
+    try:
+        lattice_search(scenario, options)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak <= cost.memory_bytes  # with 64 vertices and no vertex term the estimate was ~20x too small

@@ -48,3 +48,22 @@ def test_parse_by_hand() -> None:
 def test_errors_name_file_line_and_field(text: str, message: str) -> None:
     with pytest.raises(WorldFileError, match=message):
         parse_world(text, "w.world")
+
+
+def test_more_polygons_than_the_maximum_are_refused_naming_the_file() -> None:
+    from motionlab.scenarios.bug.worlds import MAX_POLYGONS
+
+    rows = "".join(f"polygon p{k} 1 1 1.01 1 1.01 1.01\n" for k in range(MAX_POLYGONS + 1))
+    with pytest.raises(WorldFileError, match=rf"^many\.world: {MAX_POLYGONS + 1:,} polygons: expected at most {MAX_POLYGONS:,}$"):
+        parse_world(HEADER + rows, "many.world")
+
+
+def test_overlap_estimate_counts_one_exact_test_per_pair_of_overlapping_boxes() -> None:
+    from motionlab.scenarios.bug.worlds import PAIR_CALL_S, world_costs
+
+    square = np.array([[0.0, 0.0], [0.5, 0.0], [0.5, 0.5], [0.0, 0.5]])
+    apart = [(square + [2.0 * i, 2.0 * j], []) for i in range(30) for j in range(30)]  # 900 disjoint boxes
+    stacked = [(square + [0.0001 * k, 0.0], []) for k in range(900)]  # every box meets every other
+    cheap, dear = world_costs(apart, "a.world")[1], world_costs(stacked, "b.world")[1]
+    assert dear.work_s >= 900 * 899 / 2 * PAIR_CALL_S  # all pairs tested exactly: the estimate says so
+    assert cheap.work_s < dear.work_s / 20  # a sweep along x sees only each column of 30

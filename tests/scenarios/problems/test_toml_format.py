@@ -161,3 +161,37 @@ def test_a_5000_deep_array_is_refused_without_recursion_error(tmp_path: Path) ->
 def test_a_scenario_that_is_not_a_disk_fleet_is_refused_for_benchmarking_in_one_line() -> None:
     with pytest.raises(InputError, match=r"^scenario '.*': only disk-fleet scenarios can be benchmarked, got a DiffDrive robot$"):
         scenario_to_json(load_ddrive_scenario())
+
+
+def test_more_obstacles_than_the_maximum_are_refused_at_load_naming_the_file(tmp_path: Path) -> None:
+    from motionlab.scenarios.problems.toml_format import MAX_OBSTACLES, parse_obstacles
+
+    many = EXAMPLE + "[[obstacles]]\ncircle = [1.9, 0.1, 0.01]\n" * (MAX_OBSTACLES + 1 - EXAMPLE.count("[[obstacles]]"))
+    path = tmp_path / "many.toml"
+    path.write_text(many)
+    with pytest.raises(InputError, match=rf"many\.toml: obstacles: {MAX_OBSTACLES + 1:,} obstacle tables: expected at most {MAX_OBSTACLES:,}"):
+        load_scenario(path)
+    head, robot = EXAMPLE.split("[[obstacles]]")[0].split("[robot]")
+    inline = head + "obstacles = [" + ",".join(["{circle = [1.9, 0.1, 0.01]}"] * (MAX_OBSTACLES + 1)) + "]\n[robot]" + robot
+    path.write_text(inline)  # inline tables are counted before parsing too
+    with pytest.raises(InputError, match=rf"many\.toml: obstacles: {MAX_OBSTACLES + 1:,} obstacle tables: expected at most {MAX_OBSTACLES:,}"):
+        load_scenario(path)
+    with pytest.raises(InputError, match=f"^obstacles: {MAX_OBSTACLES + 1:,} obstacles"):  # the library's entry point too
+        parse_obstacles([{"circle": [0.5, 0.5, 0.1]}] * (MAX_OBSTACLES + 1))
+
+
+def test_a_footprint_of_more_vertices_than_the_maximum_is_refused_naming_the_file_and_field(tmp_path: Path) -> None:
+    from motionlab.scenarios.ddrive.room import ROOM_FILE
+    from motionlab.scenarios.problems.robot_kinds import MAX_FOOTPRINT_VERTICES
+
+    def room_with(count: int) -> Path:
+        angles = 2 * np.pi * np.arange(count) / count
+        circle = ", ".join(f"[{0.25 * np.cos(a):.6f}, {0.25 * np.sin(a):.6f}]" for a in angles)
+        lines = [f"footprint = [{circle}]" if line.startswith("footprint =") else line for line in ROOM_FILE.read_text().splitlines()]
+        path = tmp_path / f"fp_{count}.toml"
+        path.write_text("\n".join(lines) + "\n")
+        return path
+
+    assert len(load_ddrive_scenario(room_with(MAX_FOOTPRINT_VERTICES)).robot.footprint) == MAX_FOOTPRINT_VERTICES
+    with pytest.raises(InputError, match=rf"fp_101\.toml: robot\.footprint: 101 vertices: expected at most {MAX_FOOTPRINT_VERTICES}"):
+        load_ddrive_scenario(room_with(MAX_FOOTPRINT_VERTICES + 1))
