@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+import tracemalloc
 from collections.abc import Callable
 from pathlib import Path
 
@@ -24,6 +25,16 @@ def narrow_passage() -> Scenario:
 @pytest.fixture(scope="session")
 def big_circle() -> Scenario:
     return builtin_scenario("big_circle")
+
+
+def traced_peak_bytes(run: Callable[[], object]) -> int:
+    """Peak memory Python allocated while ``run()`` ran (tracemalloc), bytes: the oracle of the memory estimates."""
+    tracemalloc.start()
+    try:
+        run()
+        return int(tracemalloc.get_traced_memory()[1])
+    finally:
+        tracemalloc.stop()
 
 
 def run_cli(*args: str, timeout: float = 120.0) -> subprocess.CompletedProcess[str]:

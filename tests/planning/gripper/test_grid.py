@@ -13,10 +13,13 @@ from motionlab.geometry.obb import obb_overlap, shapes_from_boxes
 from motionlab.geometry.errors import InputError
 from motionlab.planning.gripper import grid as cspace_grid_module
 from motionlab.geometry.budget import available_memory
-from motionlab.planning.gripper.grid import FREE, SELF, CSpaceGrid, GripperEnv, check_resolution, cspace_grid, self_collision_map
+from motionlab.planning.gripper.grid import (
+    FREE, SELF, CSpaceGrid, GripperEnv, check_resolution, cspace_cost, cspace_grid, obstacle_cost, self_collision_map,
+)
 from motionlab.planning.gripper.fcl_oracle import FclGripperChecker
 from motionlab.robots.gripper import GRIPPER_BOXES, Gripper
 from motionlab.scenarios.gripper.env import load_gripper_env, sample_env_paths
+from tests.conftest import traced_peak_bytes
 
 ENVS = {path.stem: load_gripper_env(path) for path in sample_env_paths()}
 
@@ -198,19 +201,9 @@ def test_grid_points_are_at_2_pi_k_over_n() -> None:
 
 @pytest.mark.parametrize(("count", "side"), [(1, 24), (400, 24), (2000, 16)])
 def test_grid_memory_estimate_with_obstacles_bounds_the_measured_peak(count: int, side: int) -> None:
-    import tracemalloc
-
-    from motionlab.planning.gripper.grid import cspace_cost, obstacle_cost
-
     rng = np.random.default_rng(count)
     boxes = np.column_stack([rng.uniform(-2.5, 2.5, (count, 2)), np.full((count, 2), 0.01), rng.uniform(0.0, np.pi, count)])
     env = GripperEnv(Gripper(0.0, 0.0, 2.0, 1.5), boxes)
     resolution = (side, side, side)
     estimate = cspace_cost(resolution).memory_bytes + obstacle_cost(resolution, count).memory_bytes
-    tracemalloc.start()
-    try:
-        cspace_grid(env, resolution)
-        peak = tracemalloc.get_traced_memory()[1]
-    finally:
-        tracemalloc.stop()
-    assert peak <= estimate  # ~57 bytes per (angle 1, angle 2, obstacle): the obstacle count dominates
+    assert traced_peak_bytes(lambda: cspace_grid(env, resolution)) <= estimate  # ~57 bytes per (angle 1, angle 2, obstacle): the obstacle count dominates

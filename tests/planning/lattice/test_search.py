@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -14,10 +15,11 @@ from motionlab.scenarios.problems.robot_kinds import cspace_for
 from motionlab.planning.lattice.wheel_commands import commands_are_free, dd_path_follow
 from motionlab.planning.lattice import search as search_module
 from motionlab.planning.lattice.connections import connect_to_goal
-from motionlab.planning.lattice.search import LatticeOptions, lattice_search
+from motionlab.planning.lattice.search import LatticeOptions, lattice_cost, lattice_search
 from motionlab.planning.problem import Scenario
 from motionlab.robots.diff_drive import DiffDrive
 from motionlab.scenarios.ddrive.room import load_ddrive_scenario
+from tests.conftest import traced_peak_bytes
 
 FOOTPRINT = np.array([[-0.25, -0.25], [0.3, -0.25], [0.35, 0.0], [0.3, 0.25], [-0.25, 0.25]])
 ROBOT = DiffDrive(0.4, 0.2, FOOTPRINT)
@@ -160,12 +162,6 @@ def test_bad_options_are_rejected(kwargs, message):
 def test_lattice_estimate_bounds_the_measured_peak_memory_with_footprint_and_obstacles(
     vertices: int, extra_obstacles: int, resolution: float
 ) -> None:
-    import dataclasses
-    import tracemalloc
-
-    from motionlab.planning.lattice.search import LatticeOptions, lattice_cost, lattice_search
-    from motionlab.robots.diff_drive import DiffDrive
-
     room = load_ddrive_scenario()
     angles = 2 * np.pi * np.arange(vertices) / vertices
     robot = DiffDrive(room.robot.wheel_base, room.robot.wheel_radius, 0.25 * np.column_stack([np.cos(angles), np.sin(angles)]))
@@ -176,10 +172,4 @@ def test_lattice_estimate_bounds_the_measured_peak_memory_with_footprint_and_obs
     )
     options = LatticeOptions(resolution=resolution)
     cost = lattice_cost(scenario.workspace, options, "--res", len(scenario.obstacles), vertices)
-    tracemalloc.start()
-    try:
-        lattice_search(scenario, options)
-        peak = tracemalloc.get_traced_memory()[1]
-    finally:
-        tracemalloc.stop()
-    assert peak <= cost.memory_bytes  # with 64 vertices and no vertex term the estimate was ~20x too small
+    assert traced_peak_bytes(lambda: lattice_search(scenario, options)) <= cost.memory_bytes  # with 64 vertices and no vertex term the estimate was ~20x too small
