@@ -9,9 +9,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial import ConvexHull
 
-from motionlab.geometry.minkowski import DiskMinkowskiSum, convex_minkowski_sum, polygon_distance, translating_cobstacle
+from motionlab.geometry.minkowski import DiskMinkowskiSum, convex_minkowski_sum, disk_boundary_cost, polygon_distance, translating_cobstacle
 from motionlab.geometry.shapes import ConvexPolygon
 from motionlab.geometry.errors import InputError
+from tests.conftest import traced_peak_bytes
 
 
 def star_polygon(rng: np.random.Generator, k: int) -> np.ndarray:
@@ -233,21 +234,14 @@ def test_polygon_distance_in_small_blocks_matches_shapely(monkeypatch: pytest.Mo
 
 
 def test_disk_boundary_estimate_bounds_the_measured_peak_memory() -> None:
-    import tracemalloc
-
-    from motionlab.geometry.minkowski import disk_boundary_cost
-
     rng = np.random.default_rng(5)
     angles = np.linspace(0.0, 2 * np.pi, 800, endpoint=False)
     polygon = (2.0 + 0.02 * rng.uniform(size=800))[:, None] * np.column_stack([np.cos(angles), np.sin(angles)])
     grown = DiskMinkowskiSum(polygon, 0.6)
     queries = rng.uniform(-3.0, 3.0, (1000, 2))
     cost = disk_boundary_cost(grown.vertices, grown.radius, [0.05 * grown.radius], len(queries), "--polygon")
-    tracemalloc.start()
-    try:
+    def boundary_and_distances() -> None:
         grown.boundary(0.05 * grown.radius)
         grown.distance(queries)
-        peak = tracemalloc.get_traced_memory()[1]
-    finally:
-        tracemalloc.stop()
-    assert peak <= cost.memory_bytes  # all at once (samples x edges) it took several hundred MB
+
+    assert traced_peak_bytes(boundary_and_distances) <= cost.memory_bytes  # all at once (samples x edges) it took several hundred MB
