@@ -238,7 +238,7 @@ class _WithDefaults:
             if callable(own):
                 setattr(self, name, own)
         self.expired: Callable[[], bool] = lambda: False
-        """Once true, the checks answer False without calling the user's hooks (``cut_short_when``)."""
+        """Once true, ``are_valid`` answers False without calling the user's hook (``cut_short_when``)."""
 
     @property
     def free_batch_limit(self) -> int | None:
@@ -257,10 +257,10 @@ class _WithDefaults:
         return None if any(callable(getattr(self.user, name, None)) for name in VECTORIZED_MEMBERS) else PER_ROW_BATCH_LIMIT
 
     def is_valid(self, q: Array) -> bool:
-        return not self.expired() and verdict(self.user.is_valid(q), "is_valid")
+        return verdict(self.user.is_valid(q), "is_valid")
 
     def is_motion_valid(self, q0: Array, q1: Array) -> bool:
-        return not self.expired() and verdict(self.user.is_motion_valid(q0, q1), "is_motion_valid")
+        return verdict(self.user.is_motion_valid(q0, q1), "is_motion_valid")
 
     def sample(self, rng: np.random.Generator) -> Array:
         drawn = self.user.sample(rng)
@@ -282,7 +282,8 @@ class _WithDefaults:
         return topology_interpolate(self.topology, a, b, t)
 
     def are_valid(self, q: Array) -> BoolArray:
-        return np.array([self.is_valid(row) for row in np.asarray(q, dtype=float).reshape(-1, self.dimension)], dtype=bool)
+        rows = np.asarray(q, dtype=float).reshape(-1, self.dimension)
+        return np.array([not self.expired() and self.is_valid(row) for row in rows], dtype=bool)
 
     def are_motions_valid(self, q0: Array, q1: Array) -> BoolArray:
         rows = zip(np.asarray(q0, dtype=float).reshape(-1, self.dimension), np.asarray(q1, dtype=float).reshape(-1, self.dimension))
@@ -347,15 +348,17 @@ def full_cspace(cspace: object) -> FullCSpace:
 
 
 def cut_short_when(cspace: FullCSpace, expired: Callable[[], bool]) -> None:
-    """Once ``expired()`` is true, the checks ``full_cspace`` filled in for ``cspace`` answer "invalid" unasked.
+    """Once ``expired()`` is true, the batch check ``full_cspace`` filled in (``are_valid``) answers "invalid" unasked.
 
     A solve passes its clock (``Stopper.expired``, false again once the solve
     has returned). The free-space sampler of a C-space without batch members
-    calls the user's ``is_valid`` once per draw, up to ``REJECTION_ROUNDS``
-    rounds per batch: with a slow hook in a sparse free space, a batch begun
-    before the deadline overran a 0.5 s budget by 2 s. Refusing is
-    conservative, and nothing found after the budget counts. A C-space with
-    every member of its own is called as it is.
+    reaches the user's ``is_valid`` through it, once per draw, up to
+    ``REJECTION_ROUNDS`` rounds per batch: with a slow hook in a sparse free
+    space, a batch begun before the deadline overran a 0.5 s budget by 2 s.
+    Refusing is conservative, and nothing found after the budget counts.
+    OMPL's own checks are cut short where they call the hooks
+    (``compiled_checks``), so ``is_valid`` itself is not checked twice. A
+    C-space with every member of its own is called as it is.
     """
     if isinstance(cspace, _WithDefaults):
         cspace.expired = expired
