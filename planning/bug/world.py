@@ -36,26 +36,31 @@ BOX_PAIR_BLOCK = 1 << 20
 """Candidate pairs expanded at a time by ``box_overlap_pairs``, so memory stays bounded (~50 bytes each)."""
 
 
-def _box_sweep(lo: Array, hi: Array) -> tuple[int, NDArray[np.intp], NDArray[np.intp]]:
-    """The sweep axis (0 or 1) with fewer overlapping intervals, the order along it and each item's range end."""
-    best: tuple[int, NDArray[np.intp], NDArray[np.intp]] | None = None
-    best_count = -1
+def _box_sweep(lo: Array, hi: Array) -> tuple[int, int, NDArray[np.intp], NDArray[np.intp]]:
+    """(pairs overlapping on the sweep axis, that axis, the order along it, each item's range end).
+
+    The sweep axis is the one (0 or 1, 0 on a tie) with fewer overlapping intervals.
+    """
+    sweeps = []
     for axis in (0, 1):
         order = np.argsort(lo[:, axis], kind="stable")
         ends = np.searchsorted(lo[order, axis], hi[order, axis], side="right")
-        count = int(np.sum(ends - np.arange(1, len(order) + 1)))
-        if best is None or count < best_count:
-            best, best_count = (axis, order, ends), count
-    assert best is not None
-    return best
+        sweeps.append((int(np.sum(ends - np.arange(1, len(order) + 1))), axis, order, ends))
+    return min(sweeps, key=lambda sweep: sweep[0])
+
+
+def ring_boxes(rings: Sequence[Array]) -> tuple[Array, Array]:
+    """(k, 2) lower and upper corners of the bounding boxes of ``rings`` ((n_i, 2) vertex arrays)."""
+    lo = np.array([r.min(axis=0) for r in rings]).reshape(-1, 2)
+    hi = np.array([r.max(axis=0) for r in rings]).reshape(-1, 2)
+    return lo, hi
 
 
 def box_sweep_pairs(lo: Array, hi: Array) -> int:
     """How many pairs ``box_overlap_pairs`` examines: pairs whose closed boxes overlap on its sweep axis."""
     if len(lo) < 2:
         return 0
-    _, order, ends = _box_sweep(np.asarray(lo, dtype=float), np.asarray(hi, dtype=float))
-    return int(np.sum(ends - np.arange(1, len(order) + 1)))
+    return _box_sweep(np.asarray(lo, dtype=float), np.asarray(hi, dtype=float))[0]
 
 
 def box_overlap_pairs(lo: Array, hi: Array) -> Iterator[tuple[NDArray[np.intp], NDArray[np.intp]]]:
@@ -68,7 +73,7 @@ def box_overlap_pairs(lo: Array, hi: Array) -> Iterator[tuple[NDArray[np.intp], 
     lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
     if len(lo) < 2:
         return
-    axis, order, ends = _box_sweep(lo, hi)
+    _, axis, order, ends = _box_sweep(lo, hi)
     other = 1 - axis
     starts = np.arange(1, len(order) + 1)
     counts = np.maximum(ends - starts, 0)
@@ -89,9 +94,7 @@ def box_overlap_pairs(lo: Array, hi: Array) -> Iterator[tuple[NDArray[np.intp], 
 
 def _overlapping_rings(rings: Sequence[Array]) -> Iterator[tuple[int, int]]:
     """Pairs (i, j), i > j, of rings whose bounding boxes overlap: the only ones that can collide."""
-    lo = np.array([r.min(axis=0) for r in rings]).reshape(-1, 2)
-    hi = np.array([r.max(axis=0) for r in rings]).reshape(-1, 2)
-    pairs = [np.stack([np.maximum(i, j), np.minimum(i, j)], axis=1) for i, j in box_overlap_pairs(lo, hi)]
+    pairs = [np.stack([np.maximum(i, j), np.minimum(i, j)], axis=1) for i, j in box_overlap_pairs(*ring_boxes(rings))]
     if pairs:
         for i, j in sorted(map(tuple, np.concatenate(pairs).tolist())):
             yield int(i), int(j)

@@ -30,7 +30,7 @@ from motionlab.geometry.polygons import PAIR_TEST_S, simple_polygon_cost
 from motionlab.geometry.shapes import Rectangle
 from motionlab.geometry.errors import InputError, WorldFileError
 from motionlab.geometry.validation import bounded_array, decimal_number
-from motionlab.planning.bug.world import BugObstacle, BugWorld, box_sweep_pairs
+from motionlab.planning.bug.world import BugObstacle, BugWorld, box_sweep_pairs, ring_boxes
 from motionlab.scenarios.problems.input_file import read_input_text
 
 DATA = Path(__file__).parent / "data"
@@ -81,9 +81,7 @@ def _ring_pairs(rings: list[np.ndarray]) -> tuple[float, float]:
     """(pairs tested exactly, their edge pairs), upper bounds: the pairs whose boxes overlap on the sweep axis."""
     if len(rings) < 2:
         return 0.0, 0.0
-    lo = np.array([r.min(axis=0) for r in rings])
-    hi = np.array([r.max(axis=0) for r in rings])
-    candidates = float(box_sweep_pairs(lo, hi))
+    candidates = float(box_sweep_pairs(*ring_boxes(rings)))
     k = np.array([len(r) for r in rings], dtype=float)
     all_edge_pairs = (float(k.sum()) ** 2 - float(k @ k)) / 2.0
     return candidates, min(all_edge_pairs, candidates * float(k.max()) ** 2)
