@@ -12,7 +12,7 @@ command line or a benchmark config is split by ``parse_assignment``.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 
 from typing import TYPE_CHECKING
 
@@ -33,6 +33,17 @@ def parse_assignment(text: str, field: str = "param") -> tuple[str, str]:
     if not equals or not name.strip() or not value.strip():
         raise InputError(f"{field}: expected NAME=VALUE, got {text!r}")
     return name.strip(), value.strip()
+
+
+def parse_assignments(texts: Iterable[str], field: str) -> dict[str, str]:
+    """``NAME=VALUE`` texts as a dict, in their order; a name given twice is refused naming ``field``, not overwritten."""
+    assignments: dict[str, str] = {}
+    for text in texts:
+        name, value = parse_assignment(text, field)
+        if name in assignments:
+            raise InputError(f"{field} {name}: given twice ({assignments[name]} and {value}); give it once")
+        assignments[name] = value
+    return assignments
 
 
 def param_names(planner: ob.Planner) -> list[str]:

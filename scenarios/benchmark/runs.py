@@ -17,7 +17,7 @@ from motionlab.geometry.budget import WORK_LIMIT_S, Cost
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import integer
 from motionlab.planning.ompl.options import PlanOptions, validate_time_limit
-from motionlab.planning.ompl.planner_params import check_params, parse_assignment
+from motionlab.planning.ompl.planner_params import check_params, parse_assignments
 from motionlab.planning.ompl.planners import planner_spec
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.benchmark.record import problem_name
@@ -152,10 +152,7 @@ def parse_config(name: str) -> PlannerConfig:
     option = match["option"]
     if option and option != SHORTCUT_SUFFIX:
         raise InputError(f"planner: unknown option {option!r} in {name!r}; the only option is {SHORTCUT_SUFFIX!r}")
-    settings = [parse_assignment(item, f"planner {name!r}") for item in match["params"].split(",")] if match["params"] else []
-    repeated = sorted({key for key, _ in settings if [k for k, _ in settings].count(key) > 1})
-    if repeated:
-        raise InputError(f"planner {name}: {repeated[0]} is given twice; give each parameter once")
+    settings = list(parse_assignments(match["params"].split(","), f"planner {name!r}").items()) if match["params"] else []
     params = tuple((key, value) for key, value in settings if key not in MOTIONLAB_KEYS)
     ours = tuple((key, value) for key, value in settings if key in MOTIONLAB_KEYS)
     return PlannerConfig(match["planner"], shortcut=bool(option), params=params, settings=ours)

@@ -53,17 +53,6 @@ FLAG_NAMES = {
 """Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
 
 
-def _params(texts: list[str]) -> dict[str, str]:
-    """``--param NAME=VALUE`` flags as a dict; a name given twice is refused rather than silently overwritten."""
-    from motionlab.planning.ompl.planner_params import parse_assignment
-
-    params: dict[str, str] = {}
-    for text in texts:
-        name, value = parse_assignment(text, "--param")
-        if name in params:
-            raise InputError(f"--param {name}: given twice ({params[name]} and {value}); give it once")
-        params[name] = value
-    return params
 
 
 def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
@@ -124,6 +113,7 @@ def run(args: argparse.Namespace) -> int:
     out = output_directory(args, wanted=args.serve and view is None)
     serve_page = view if view is not None else None if out is None else out / "view.html"  # left by a --serve that cannot start
     from motionlab.planning.ompl.options import PlanOptions
+    from motionlab.planning.ompl.planner_params import parse_assignments
     from motionlab.scenarios.problems.catalog import resolve_scenario
     from motionlab.scenarios.problems.plan import plan
     from motionlab.scenarios.problems.robot_kinds import kind_of
@@ -135,7 +125,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("--resolution: only the discrete edge check has a step; add --motion discrete (the exact check needs none)")
     resolution = PlanOptions.resolution if args.resolution is None else args.resolution
     options = PlanOptions(motion_check=args.motion, resolution=resolution, record_graph=drawing, iterations=args.iterations)
-    params = _params(args.param)
+    params = parse_assignments(args.param, "--param")  # a name given twice is refused, not overwritten
     with stage(args, "plan"):
         result = plan(scenario, args.planner, time_limit=args.time, seed=args.seed, shortcut=args.shortcut, options=options, params=params)
     full = result.to_json()

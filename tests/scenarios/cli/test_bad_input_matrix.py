@@ -202,7 +202,7 @@ FLAG_CASES = [
     (["bench", "--planners", "bogus", "--out", "{out}"], "--planners: unknown planner 'bogus'"),
     (["bench", "--planners", "prm+fast", "--out", "{out}"], "--planners: unknown option '+fast'"),
     (["bench", "--planners", "rrtconnect[range=abc]", "--out", "{out}"], "--planners rrtconnect[range=abc]: param range: expected a number"),
-    (["bench", "--planners", "rrtconnect[range=0.3,range=0.5]", "--out", "{out}"], "range is given twice; give each parameter once"),
+    (["bench", "--planners", "rrtconnect[range=0.3,range=0.5]", "--out", "{out}"], "range: given twice (0.3 and 0.5); give it once"),
     (["bench", "--dask", "bogus", "--seeds", "1", "--out", "{out}"], "--dask: cannot connect to a Dask scheduler at 'bogus'"),
     (["bench", "--scenarios", "nowhere", "--out", "{out}"], "--scenarios: 'nowhere' is neither a built-in scenario"),
     (["bench", "--demo", "--seeds", "3", "--out", "{out}"], "--demo"),
