@@ -76,7 +76,9 @@ class PlanResult:
     min_clearance
         Exact minimum clearance along ``path`` (nan when not solved).
     roadmap_vertices, roadmap_edges
-        Size of the planner's graph when it stopped.
+        Size of the planner's graph when it stopped; None when it was not
+        counted (EIT*, whose graph copy would run far past the budget:
+        ``planners.UNCOUNTED_GRAPH_CLASSES``).
     state_checks, edge_checks, sampled_states
         Per-state callback calls, per-edge callback calls (or OMPL's discrete
         motion count), and states drawn by the batch free-space sampler.
@@ -109,8 +111,8 @@ class PlanResult:
     raw_length: float
     min_clearance: float
     smoothness_rad: float
-    roadmap_vertices: int
-    roadmap_edges: int
+    roadmap_vertices: int | None
+    roadmap_edges: int | None
     state_checks: int
     edge_checks: int
     sampled_states: int

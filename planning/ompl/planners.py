@@ -149,6 +149,17 @@ EXACT_GOAL_REFUSALS = {
 """OMPL classes that can never reach motionlab's goals, with the reason: refused up front rather than spending every budget."""
 
 
+UNCOUNTED_GRAPH_CLASSES = frozenset({"EITstar"})
+"""OMPL classes whose graph is not counted unless it is recorded (``PlanOptions.record_graph``).
+
+Counting a graph copies it into ``PlannerData`` after the budget, and EIT*'s
+copy is slow: 0.25 s after a 1 s budget and 0.67 s after 2 s (6,000 states,
+the tester's ring C-space; README "how far past --time a plan runs"), where
+every other class, tree or roadmap, takes at most 20 ms. Its size is then
+reported as unknown (None) rather than paid for past the budget.
+"""
+
+
 def cannot_plan(planner: str, reason: object) -> InputError:
     """The error for a planner that OMPL refuses to build or set up on a C-space's space, quoting OMPL's ``reason``."""
     return InputError(f"planner: {planner} cannot plan in this C-space; OMPL says: {reason}")

@@ -66,7 +66,7 @@ from motionlab.planning.ompl.compiled_checks import SAMPLED_STATES
 from motionlab.planning.ompl.first_connection import RoadmapConnectivity
 from motionlab.planning.ompl.options import PlanOptions, validate_budget
 from motionlab.planning.ompl.planner_params import ParamValue, effective_params
-from motionlab.planning.ompl.planners import PlannerSpec, cannot_plan, planner_spec
+from motionlab.planning.ompl.planners import UNCOUNTED_GRAPH_CLASSES, PlannerSpec, cannot_plan, planner_spec
 from motionlab.planning.ompl.progress import BestCostWatch
 from motionlab.planning.ompl.python_planners import GOAL_TOLERANCE, PlanningProblem, run_python_planner
 from motionlab.planning.ompl.python_overrides import detach_python_overrides
@@ -282,16 +282,19 @@ class _Setup:
             geometric.append(state())  # copies the state
         return geometric
 
-    def graph(self, record: bool) -> tuple[int, int, PlannerGraph | None]:
+    def graph(self, record: bool) -> tuple[int | None, int | None, PlannerGraph | None]:
         """Roadmap or tree size, and the graph itself with its edges checked when ``record``.
 
         Without ``record``, the PRM family is counted by its own milestone and
         edge counters (each edge twice, once per direction, as ``PlannerData``
         lists it): copying a 1 s roadmap into ``PlannerData`` just to count it
-        took 60 ms, all of it after the budget. Other planners are counted there.
+        took 60 ms, all of it after the budget. The ``UNCOUNTED_GRAPH_CLASSES``
+        are not counted (None), and other planners are counted there.
         """
         if self.is_python:
             return 0, 0, None
+        if not record and self.spec.ompl_name in UNCOUNTED_GRAPH_CLASSES:
+            return None, None, None
         if not record and hasattr(self.planner, "milestoneCount") and hasattr(self.planner, "edgeCount"):  # SPARS has no edgeCount
             return int(self.planner.milestoneCount()), 2 * int(self.planner.edgeCount()), None
         data = ob.PlannerData(self.si)

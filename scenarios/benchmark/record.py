@@ -63,7 +63,7 @@ class RunRecord:
     waypoints
         States on the final path.
     roadmap_vertices, roadmap_edges
-        Size of the planner's graph.
+        Size of the planner's graph; null when the planner's graph is not counted (EIT*).
     state_checks, edge_checks, sampled_states
         Validity-callback calls, edge-callback calls, states drawn by the batch sampler.
     optimizing
@@ -114,8 +114,8 @@ class RunRecord:
     smoothness_rad: float
     min_clearance: float
     waypoints: int
-    roadmap_vertices: int
-    roadmap_edges: int
+    roadmap_vertices: int | None
+    roadmap_edges: int | None
     state_checks: int
     edge_checks: int
     sampled_states: int
@@ -195,6 +195,11 @@ def _read_int(value: object, field: str) -> int:
     return integer(value, field, 0, "a non-negative integer")
 
 
+def _read_count(value: object, field: str) -> int | None:
+    """A non-negative JSON integer, or null for a count not taken."""
+    return None if value is None else _read_int(value, field)
+
+
 def _read_float(value: object, field: str) -> float:
     """A JSON number, or null for NaN (``to_json`` writes NaN as null)."""
     return math.nan if value is None else finite_float(value, field)
@@ -223,6 +228,7 @@ _FIELD_READERS: dict[object, Callable[[object, str], Any]] = {
     "str": _read_str,
     "bool": _read_bool,
     "int": _read_int,
+    "int | None": _read_count,
     "float": _read_float,
     "tuple[tuple[float, float], ...]": _read_progress,
     "tuple[tuple[float, ...], ...]": _read_path,

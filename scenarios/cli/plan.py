@@ -93,10 +93,17 @@ def summary_lines(result: PlanResult) -> list[str]:
             f"  waypoints        {len(result.path)}",
         ]
     lines += [
-        f"  roadmap          {result.roadmap_vertices} vertices, {result.roadmap_edges} edges",
+        f"  roadmap          {_graph_size(result)}",
         f"  checks           {result.state_checks} states, {result.edge_checks} edges, {result.sampled_states} batch-sampled",
     ]
     return lines
+
+
+def _graph_size(result: PlanResult) -> str:
+    """The planner's graph size for the summary; EIT*'s is not counted (``PlanResult.roadmap_vertices`` is None)."""
+    if result.roadmap_vertices is None or result.roadmap_edges is None:
+        return "not counted (its copy would run past the budget)"
+    return f"{result.roadmap_vertices} vertices, {result.roadmap_edges} edges"
 
 
 def run(args: argparse.Namespace) -> int:

@@ -37,7 +37,7 @@ class Row:
     length: float
     vertex_checks: int
     edge_checks: int
-    graph_size: int
+    graph_size: int | None
     follow_free: bool
 
 
@@ -75,7 +75,7 @@ def format_rows(rows: Sequence[Row]) -> list[str]:
     for r in rows:
         lines.append(
             f"| {r.method} | {r.status} | {r.seconds:.3f} | {r.seconds / base:.2f} | {r.length:.3f} | "
-            f"{r.vertex_checks} | {r.edge_checks} | {r.graph_size} | {'yes' if r.follow_free else 'no'} |"
+            f"{r.vertex_checks} | {r.edge_checks} | {'-' if r.graph_size is None else r.graph_size} | {'yes' if r.follow_free else 'no'} |"
         )
     return lines
 

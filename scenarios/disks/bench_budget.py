@@ -33,11 +33,15 @@ import math
 
 import numpy as np
 
+from motionlab.geometry.budget import require_affordable
 from motionlab.geometry.errors import InputError, PlanningError
 from motionlab.geometry.shapes import Rectangle
-from motionlab.planning.ompl.options import PlanOptions
+from motionlab.geometry.validation import integer
+from motionlab.planning.ompl.options import PlanOptions, validate_time_limit
+from motionlab.planning.ompl.planners import planner_spec
 from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
+from motionlab.scenarios.benchmark.runs import sweep_cost
 from motionlab.scenarios.disks.families import TUNING_SEEDS, family_scenario
 from motionlab.scenarios.problems.plan import plan
 
@@ -55,13 +59,19 @@ def packed_grid(disks: int) -> Scenario:
     return Scenario(f"packed-{disks}", Rectangle(0.0, 0.0, 1.0, 1.0), fleet, (), (), centres.ravel(), centres[::-1].ravel())
 
 
-def overrun_s(config: str, scenario: Scenario, budget_s: float) -> float:
-    """Seconds past ``budget_s`` that one plan of ``config`` (``NAME[+shortcut][/discrete]``) took, set-up excluded."""
+def parsed_config(config: str) -> tuple[str, bool, PlanOptions]:
+    """``NAME[+shortcut][/discrete]`` as (planner name, shortcut, options); ``InputError`` naming ``--configs`` otherwise."""
     name, _, motion = config.partition("/")
     planner, shortcut = name.removesuffix("+shortcut"), name.endswith("+shortcut")
     if motion not in ("", "discrete"):
         raise InputError(f"--configs: expected NAME[+shortcut][/discrete], got {config!r}")
-    options = PlanOptions(motion_check="discrete" if motion else "exact")
+    planner_spec(planner)  # an unknown name is refused before any plan runs
+    return planner, shortcut, PlanOptions(motion_check="discrete" if motion else "exact")
+
+
+def overrun_s(config: str, scenario: Scenario, budget_s: float) -> float:
+    """Seconds past ``budget_s`` that one plan of ``config`` (``NAME[+shortcut][/discrete]``) took, set-up excluded."""
+    planner, shortcut, options = parsed_config(config)
     start = time.perf_counter()
     result = plan(scenario, planner, time_limit=budget_s, shortcut=shortcut, options=options)
     wall = time.perf_counter() - start
@@ -70,23 +80,44 @@ def overrun_s(config: str, scenario: Scenario, budget_s: float) -> float:
     return wall - result.setup_s - budget_s
 
 
+def _scenarios(args: argparse.Namespace) -> list[Scenario]:
+    """The problems every configuration and budget runs on; every argument is checked first (``InputError``)."""
+    if integer(args.problems, "--problems", 1, "a positive whole number of problems per family") > len(TUNING_SEEDS):
+        raise InputError(f"--problems: expected at most {len(TUNING_SEEDS)} (the tuning seeds), got {args.problems}")
+    for budget in args.budgets:
+        validate_time_limit(budget, "--budgets")
+    for config in args.configs:
+        parsed_config(config)
+    if args.packed is not None:
+        integer(args.packed, "--packed", 1, "a positive whole number of disks")
+        scenarios = [packed_grid(args.packed)] * args.problems
+    else:
+        scenarios = [family_scenario(family, seed) for family in FAMILIES for seed in list(TUNING_SEEDS)[: args.problems]]
+    runs = len(scenarios) * len(args.configs) * len(args.budgets)
+    require_affordable([sweep_cost(runs, max(args.budgets), "problems x configs x budgets", "--problems")], force=False)
+    return scenarios
+
+
 def main(argv: Sequence[str] | None = None) -> int:
+    """Print the overrun table; exit status 0, or 2 for bad arguments or a configuration OMPL cannot plan with."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--configs", nargs="+", default=list(DEFAULT_CONFIGS), help="NAME[+shortcut][/discrete]")
     parser.add_argument("--budgets", nargs="+", type=float, default=list(DEFAULT_BUDGETS), help="time budgets (s)")
     parser.add_argument("--problems", type=int, default=3, help="problems per family (tuning seeds)")
     parser.add_argument("--packed", type=int, default=None, metavar="N", help="plan N packed disks instead of the families")
     args = parser.parse_args(argv)
-    seeds = list(TUNING_SEEDS)[: args.problems]
-    if args.packed is None:
-        scenarios = [family_scenario(family, seed) for family in FAMILIES for seed in seeds]
-    else:
-        scenarios = [packed_grid(args.packed)] * args.problems
+    try:
+        scenarios = _scenarios(args)
+    except InputError as error:
+        parser.error(str(error))
     print("| config | budget s | runs | median overrun ms | worst overrun ms |")
     print("|---|---:|---:|---:|---:|")
     for config in args.configs:
         for budget in args.budgets:
-            overruns = [overrun_s(config, scenario, budget) for scenario in scenarios]
+            try:  # e.g. KPIECE1 without a projection: OMPL refuses it only when it is set up
+                overruns = [overrun_s(config, scenario, budget) for scenario in scenarios]
+            except InputError as error:
+                parser.error(str(error))
             print(f"| {config} | {budget:g} | {len(overruns)} | {1e3 * statistics.median(overruns):.1f} | {1e3 * max(overruns):.1f} |", flush=True)
     return 0
 

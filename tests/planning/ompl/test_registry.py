@@ -192,6 +192,18 @@ def test_spars_plans_and_counts_its_roadmap() -> None:
     verify_with_fcl(builtin_scenario("empty"), result.path)
 
 
+def test_eit_stars_graph_is_counted_only_when_recorded() -> None:
+    # Copying EIT*'s graph into PlannerData took 0.25-0.67 s after 1-2 s budgets; unrecorded, its size is unknown.
+    budget = PlanOptions(iterations=400)
+    unrecorded = plan(PlainBox(), "EITstar", 10.0, options=budget, start=np.array([0.1, 0.1]), goal=np.array([0.9, 0.9]))
+    assert unrecorded.roadmap_vertices is None and unrecorded.roadmap_edges is None and unrecorded.graph is None
+    recorded = plan(PlainBox(), "EITstar", 10.0, options=PlanOptions(iterations=400, record_graph=True), start=np.array([0.1, 0.1]), goal=np.array([0.9, 0.9]))
+    assert recorded.graph is not None and recorded.roadmap_vertices == len(recorded.graph.vertices) > 2
+    assert recorded.roadmap_edges == len(recorded.graph.edges)
+    tree = plan(PlainBox(), "RRT", 10.0, options=budget, start=np.array([0.1, 0.1]), goal=np.array([0.9, 0.9]))
+    assert tree.roadmap_vertices is not None and tree.roadmap_vertices > 2  # every other class is still counted
+
+
 def test_a_users_plain_cspace_plans_with_ompl_planners() -> None:
     for planner in ("rrtconnect", "prm", "lazyprmstar"):
         result = plan(PlainBox(), planner, 10.0, options=PlanOptions(stop_at_first_solution=True), start=np.array([0.1, 0.1]), goal=np.array([0.9, 0.9]))

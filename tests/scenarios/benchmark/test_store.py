@@ -47,6 +47,16 @@ def test_rows_round_trip_and_csv_matches_jsonl(tmp_path: Path) -> None:
     assert rows[1]["length"] == "" and float(rows[0]["length"]) == 2.0
 
 
+def test_a_graph_that_was_not_counted_round_trips_as_null(tmp_path: Path) -> None:
+    store = ResultStore(tmp_path)
+    store.append(replace(_record("a", True), roadmap_vertices=None, roadmap_edges=None))
+    again = ResultStore(tmp_path).records["a"]
+    assert again.roadmap_vertices is None and again.roadmap_edges is None
+    with open(tmp_path / "results.csv", newline="") as handle:
+        row = next(csv.DictReader(handle))
+    assert row["roadmap_vertices"] == "" and row["roadmap_edges"] == ""
+
+
 def test_a_torn_last_line_is_skipped_kept_and_ended(tmp_path: Path, caplog) -> None:
     store = ResultStore(tmp_path)
     store.append(_record("a", True))
