@@ -25,6 +25,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -36,7 +37,7 @@ from motionlab.geometry.segments import cross2
 from motionlab.geometry.shapes import ConvexPolygon, squared_size
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import finite_array, positive_float
+from motionlab.geometry.validation import bounded_float, finite_array, meaningful_length, positive_float, rounded_up
 
 MAX_BOUNDARY_SAMPLES = 1_000_000
 """Most samples ``DiskMinkowskiSum.boundary`` draws (a finer spacing is refused)."""
@@ -89,17 +90,74 @@ DISTANCE_PAIR_S = 3e-7
 ~290 ns at 500, where per-block overhead counts; rounded up)."""
 
 
-def boundary_sample_count(vertices: Array, radius: float, spacing: float) -> float:
-    """Samples ``DiskMinkowskiSum.boundary(spacing)`` draws on the polygon ``vertices`` grown by ``radius``."""
+class _EdgeGeometry(NamedTuple):
+    """A polygon's (n, 2) edge vectors, (n,) lengths, (n, 2) outward unit normals, and at each vertex the
+    (n,) angle of the incoming edge's normal and the (n,) signed turn (rad) to the outgoing one's."""
+
+    edges: Array
+    lengths: Array
+    normals: Array
+    incoming: Array
+    turns: Array
+
+
+def _edge_geometry(vertices: Array) -> _EdgeGeometry:
     v = np.asarray(vertices, dtype=float)
     edges = np.roll(v, -1, axis=0) - v
     lengths = np.linalg.norm(edges, axis=1)
     normals = np.column_stack([edges[:, 1], -edges[:, 0]]) / np.where(lengths > 0.0, lengths, 1.0)[:, None]
-    a_in = np.arctan2(np.roll(normals, 1, axis=0)[:, 1], np.roll(normals, 1, axis=0)[:, 0])
-    turns = np.remainder(np.arctan2(normals[:, 1], normals[:, 0]) - a_in + math.pi, math.tau) - math.pi
-    arc_counts = np.maximum(2, np.ceil(np.abs(turns) * radius / spacing) + 1)
-    edge_counts = np.maximum(2, np.ceil(lengths / spacing) + 1)
+    incoming = np.arctan2(np.roll(normals, 1, axis=0)[:, 1], np.roll(normals, 1, axis=0)[:, 0])
+    turns = np.remainder(np.arctan2(normals[:, 1], normals[:, 0]) - incoming + math.pi, math.tau) - math.pi
+    return _EdgeGeometry(edges, lengths, normals, incoming, turns)
+
+
+def _sample_counts(geometry: _EdgeGeometry, radius: float, spacing: float) -> tuple[Array, Array]:
+    """(n,) samples on each vertex's arc and (n,) on each edge of the boundary drawn every ``spacing``."""
+    arc_counts = np.maximum(2, np.ceil(np.abs(geometry.turns) * radius / spacing) + 1)
+    edge_counts = np.maximum(2, np.ceil(geometry.lengths / spacing) + 1)
+    return arc_counts, edge_counts
+
+
+def boundary_sample_count(vertices: Array, radius: float, spacing: float) -> float:
+    """Samples ``DiskMinkowskiSum.boundary(spacing)`` draws on the polygon ``vertices`` grown by ``radius``."""
+    arc_counts, edge_counts = _sample_counts(_edge_geometry(vertices), radius, spacing)
     return float(arc_counts.sum() + edge_counts.sum())
+
+
+def smallest_drawable_radius(vertices: Array, fraction: float) -> float:
+    """Smallest radius R whose ``boundary(fraction * R)`` on the polygon ``vertices`` stays within ``MAX_BOUNDARY_SAMPLES``.
+
+    The arcs take the same samples at any R (their spacing shrinks with R);
+    an edge of length l takes at most l / (fraction R) + 2. So any R at
+    least perimeter / (fraction (MAX_BOUNDARY_SAMPLES - arcs - 2 n)) fits;
+    inf if the arcs alone exceed the cap.
+    """
+    geometry = _edge_geometry(vertices)
+    arc_counts, _ = _sample_counts(geometry, 1.0, fraction)  # the same at any radius
+    room = MAX_BOUNDARY_SAMPLES - float(arc_counts.sum()) - 2.0 * len(geometry.lengths)
+    return float(geometry.lengths.sum()) / (fraction * room) if room > 0.0 else math.inf
+
+
+def disk_radius(value: object, vertices: Array, field: str, fraction: float) -> float:
+    """``value`` as the radius of a disk grown around the polygon ``vertices``, drawn at a spacing of ``fraction`` of it.
+
+    Raises
+    ------
+    InputError
+        Naming ``field`` and the smallest accepted radius, if ``value`` is not
+        a finite positive number within ``MAX_COORDINATE``, is below
+        ``MIN_RELATIVE_SIZE`` of the polygon's diagonal, or is too small for
+        its boundary to be drawn within ``MAX_BOUNDARY_SAMPLES`` samples.
+    """
+    radius = bounded_float(positive_float(value, field), field)
+    smallest = rounded_up(smallest_drawable_radius(vertices, fraction))
+    if radius < smallest:
+        raise InputError(
+            f"{field}: expected a radius of at least {smallest:g} for this polygon (its boundary, drawn every "
+            f"{fraction:g} radius, would need more than {MAX_BOUNDARY_SAMPLES:,} samples), got {radius:.3g}"
+        )
+    diagonal = math.sqrt(squared_size(np.asarray(vertices, dtype=float)))
+    return meaningful_length(radius, field, diagonal, "the polygon's diagonal", "a radius")
 
 
 def disk_boundary_cost(vertices: Array, radius: float, spacings: Sequence[float], queries: int, field: str) -> Cost:
@@ -187,13 +245,8 @@ class DiskMinkowskiSum:
         """
         step = positive_float(spacing, "spacing")
         v, r = self.vertices, self.radius
-        edges = np.roll(v, -1, axis=0) - v
-        normals = np.column_stack([edges[:, 1], -edges[:, 0]]) / np.linalg.norm(edges, axis=1)[:, None]
-        a_in = np.arctan2(np.roll(normals, 1, axis=0)[:, 1], np.roll(normals, 1, axis=0)[:, 0])
-        turns = np.remainder(np.arctan2(normals[:, 1], normals[:, 0]) - a_in + math.pi, math.tau) - math.pi
-        lengths = np.linalg.norm(edges, axis=1)
-        arc_counts = np.maximum(2, np.ceil(np.abs(turns) * r / step) + 1)
-        edge_counts = np.maximum(2, np.ceil(lengths / step) + 1)
+        geometry = _edge_geometry(v)
+        arc_counts, edge_counts = _sample_counts(geometry, r, step)
         total = float(arc_counts.sum() + edge_counts.sum())
         if total > MAX_BOUNDARY_SAMPLES:
             raise InputError(
@@ -202,10 +255,10 @@ class DiskMinkowskiSum:
             )
         pieces: list[Array] = []
         for i in range(len(v)):
-            angles = a_in[i] + np.linspace(0.0, turns[i], int(arc_counts[i]))
+            angles = geometry.incoming[i] + np.linspace(0.0, geometry.turns[i], int(arc_counts[i]))
             pieces.append(v[i] + r * np.column_stack([np.cos(angles), np.sin(angles)]))
             u = np.linspace(0.0, 1.0, int(edge_counts[i]))
-            pieces.append(v[i] + r * normals[i] + u[:, None] * edges[i])
+            pieces.append(v[i] + r * geometry.normals[i] + u[:, None] * geometry.edges[i])
         curve = np.vstack(pieces + [pieces[0][:1]])
         keep = polygon_distance(curve, v) >= r * (1.0 - 1e-9)
         breaks = np.flatnonzero(np.diff(keep.astype(np.int8)))

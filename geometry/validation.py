@@ -124,6 +124,11 @@ def _float_array(value: Any, field: str, copy: bool) -> NDArray[np.float64]:
         raise InputError(f"{field}: expected finite numbers, got an integer beyond the float range in {short_repr(value)}") from None
 
 
+def numbers_found(value: Any) -> str:
+    """What a numeric ``value`` (a number or nested sequence) holds, for a count mismatch: ``the number 7``, or ``3 numbers``."""
+    return f"the number {short_repr(value)}" if np.ndim(value) == 0 else f"{np.size(value)} numbers"
+
+
 def _require_finite(array: NDArray[np.float64], field: str) -> NDArray[np.float64]:
     """``array`` itself if it holds no NaN/inf; otherwise an error naming the first bad index."""
     bad = np.argwhere(~np.isfinite(array))
@@ -197,3 +202,61 @@ def bounded_array(value: Any, field: str, shape: Sequence[int | None], limit: fl
         limit_text = f"{limit:.0e}".replace("e+0", "e")
         raise InputError(f"{field}: expected numbers within +-{limit_text}, got {float(array.ravel()[beyond[0]])!r}")
     return array
+
+
+MIN_RELATIVE_SIZE = 1e-7
+"""Smallest length a file or command line may give, as a fraction of the extent it lives in (the
+workspace's diagonal, or the robot body or polygon it belongs to).
+
+Below it a size is noise next to the coordinates around it: the relative tolerances of the geometry
+(about 1e-9 of the world's size) would be a hundredth of it, and a differential drive's wheel of
+radius 1e-300 asks for wheel speeds of 1e300 rad/s. Walls and gaps of 1e-6 in a unit room (the
+thin-feature tests) stay well above it.
+"""
+
+MIN_SIZE = 1e-9
+"""Smallest length where no extent is known (workspace units): the smallest bounds diagonal a C-space
+accepts (``motionlab.planning.cspace.protocol.MIN_EXTENT``)."""
+
+
+def rounded_up(value: float, digits: int = 3) -> float:
+    """A positive finite ``value`` rounded up to ``digits`` significant digits: a lower bound a user can type back."""
+    scale = 10.0 ** (math.floor(math.log10(value)) - digits + 1)
+    return float(f"{math.ceil(round(value / scale, 6)) * scale:.{digits}g}")  # round(): 5e-06 / 1e-08 is 500.00000000000006
+
+
+def smallest_size(extent: float | None) -> float:
+    """The smallest meaningful length in something of ``extent`` (workspace units)."""
+    return MIN_SIZE if extent is None else max(MIN_RELATIVE_SIZE * extent, MIN_SIZE)
+
+
+def meaningful_length(value: Any, field: str, extent: float | None = None, of: str = "", quantity: str = "a length") -> float:
+    """``value`` as a length (workspace units) of at least ``smallest_size(extent)`` (rounded up to 3 digits), at most ``MAX_COORDINATE``.
+
+    Parameters
+    ----------
+    value
+        The length as given.
+    field
+        Its name in messages (``robot.wheel_radius``, ``--radius``).
+    extent
+        The size of what the length lives in, e.g. the workspace's diagonal;
+        None for the absolute floor ``MIN_SIZE``.
+    of
+        What ``extent`` measures, for the message (``"the workspace's diagonal"``).
+    quantity
+        What ``value`` is, for the message (``"a radius"``, ``"a bounding-box diagonal"``).
+
+    Raises
+    ------
+    InputError
+        Naming ``field`` and the smallest accepted value, if ``value`` is not a
+        finite number, is not positive, or is below that size.
+    """
+    length = bounded_float(positive_float(value, field), field)
+    floor = smallest_size(extent)
+    smallest = rounded_up(floor)  # the bound printed is the bound applied
+    if length < smallest:
+        scale = "" if floor == MIN_SIZE else f" ({MIN_RELATIVE_SIZE:g} of {of or 'the extent'} {extent:.6g})"
+        raise InputError(f"{field}: expected {quantity} of at least {smallest:g}{scale}, got {length:.3g}")
+    return length

@@ -30,7 +30,7 @@ import numpy as np
 from motionlab.geometry.shapes import ConvexPolygon, Pose2, squared_size
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import short_repr, finite_array, finite_float, numeric_array, positive_float
+from motionlab.geometry.validation import short_repr, finite_array, finite_float, meaningful_length, numbers_found, numeric_array, positive_float
 
 Command = tuple[float, float, float]
 """One piecewise-constant wheel command ``(vl, vr, dt)`` in rad/s, rad/s, s."""
@@ -137,10 +137,6 @@ class DiffDrive:
     max_wheel_speed: float | None = None
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "wheel_base", positive_float(self.wheel_base, "robot.wheel_base"))
-        object.__setattr__(self, "wheel_radius", positive_float(self.wheel_radius, "robot.wheel_radius"))
-        if self.max_wheel_speed is not None:
-            object.__setattr__(self, "max_wheel_speed", wheel_speed_value(self.max_wheel_speed, "robot.max_wheel_speed"))
         try:
             polygon = ConvexPolygon(finite_array(self.footprint, "robot.footprint", (None, 2)))
         except InputError as error:
@@ -150,6 +146,11 @@ class DiffDrive:
         if np.any(edges[:, 0] * (-v[:, 1]) - edges[:, 1] * (-v[:, 0]) < -1e-12 * squared_size(v)):
             raise InputError("robot.footprint: expected a polygon containing the reference point (0, 0), the axle midpoint")
         object.__setattr__(self, "footprint", v)
+        size = math.sqrt(squared_size(v))  # its size against the workspace is the scenario's check (robot_kinds)
+        for name in ("wheel_base", "wheel_radius"):
+            object.__setattr__(self, name, meaningful_length(getattr(self, name), f"robot.{name}", size, "the footprint's diagonal"))
+        if self.max_wheel_speed is not None:
+            object.__setattr__(self, "max_wheel_speed", wheel_speed_value(self.max_wheel_speed, "robot.max_wheel_speed"))
 
     @property
     def radius(self) -> float:
@@ -253,7 +254,7 @@ class DiffDrive:
             array = np.append(array, np.nan)
         if array.size != 3:
             expected = "[x, y, theta] or [x, y]" if free_allowed else "[x, y, theta]"
-            raise InputError(f"{field}: expected {expected}, got {array.size} numbers")
+            raise InputError(f"{field}: expected {expected}, got {numbers_found(q)}")
         finite_array(array[:2], f"{field} position", (2,))
         if math.isnan(array[2]) and free_allowed:
             return array.copy()

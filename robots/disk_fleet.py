@@ -14,7 +14,7 @@ from numpy.typing import NDArray
 
 from motionlab.geometry.shapes import Disk, Pose2, Rectangle
 from motionlab.geometry.errors import InputError
-from motionlab.geometry.validation import short_repr, finite_array, numeric_array
+from motionlab.geometry.validation import short_repr, finite_array, numbers_found, numeric_array
 
 
 MAX_DISKS = 100
@@ -61,7 +61,7 @@ class DiskFleet:
         if array.size != self.dimension:
             raise InputError(
                 f"{field}: expected {self.count} points of 2 coordinates ({self.dimension} numbers), "
-                f"got {array.size} numbers"
+                f"got {numbers_found(q)}"
             )
         return finite_array(array.reshape(self.count, 2), field, (self.count, 2))
 

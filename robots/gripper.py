@@ -23,13 +23,17 @@ from numpy.typing import ArrayLike
 from motionlab.geometry.obb import place_boxes, shapes_from_boxes
 from motionlab.geometry.shapes import OrientedBox
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import finite_array, finite_float, positive_float
+from motionlab.geometry.validation import finite_array, finite_float, meaningful_length
 
 HALF_WIDTH = 0.1
 """Smaller half-width of every robot box (workspace units)."""
 
 PALM_HALF_LENGTH = 0.5
 """Palm half-extent across the link-3 axis (its half-extent along the axis is ``HALF_WIDTH``)."""
+
+PALM_WIDTH = 2.0 * PALM_HALF_LENGTH
+"""The gripper's own scale (workspace units): link lengths and environment box extents are at least
+``MIN_RELATIVE_SIZE`` of it (``motionlab.geometry.validation.meaningful_length``)."""
 
 FINGER_HALF_LENGTH = 0.3
 """Finger half-extent along the link-3 axis (its half-extent across is ``HALF_WIDTH``)."""
@@ -70,8 +74,8 @@ class Gripper:
     def __post_init__(self) -> None:
         object.__setattr__(self, "base_x", finite_float(self.base_x, "gripper.base_x"))
         object.__setattr__(self, "base_y", finite_float(self.base_y, "gripper.base_y"))
-        object.__setattr__(self, "length_12", positive_float(self.length_12, "gripper.length_12"))
-        object.__setattr__(self, "length_23", positive_float(self.length_23, "gripper.length_23"))
+        for name in ("length_12", "length_23"):
+            object.__setattr__(self, name, meaningful_length(getattr(self, name), f"gripper.{name}", PALM_WIDTH, "the palm's width"))
 
     @property
     def base(self) -> Array:

@@ -16,7 +16,7 @@ import numpy as np
 from motionlab.geometry.errors import InputError
 
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import finite_array, finite_float, positive_float
+from motionlab.geometry.validation import finite_array, finite_float, meaningful_length
 
 
 @dataclass(frozen=True)
@@ -31,12 +31,13 @@ class PRArm:
     def __post_init__(self) -> None:
         object.__setattr__(self, "x_min", finite_float(self.x_min, "pr_arm.x_min"))
         object.__setattr__(self, "x_max", finite_float(self.x_max, "pr_arm.x_max"))
-        object.__setattr__(self, "bar_length", positive_float(self.bar_length, "pr_arm.bar_length"))
         object.__setattr__(self, "base_y", finite_float(self.base_y, "pr_arm.base_y"))
         if not self.x_min < self.x_max:
             raise InputError(
                 f"pr_arm.x_max: expected x_max > x_min = {self.x_min}, got {self.x_max}"
             )
+        rail = self.x_max - self.x_min
+        object.__setattr__(self, "bar_length", meaningful_length(self.bar_length, "pr_arm.bar_length", rail, "the rail's length"))
 
     @property
     def low(self) -> Array:

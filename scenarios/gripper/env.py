@@ -31,9 +31,9 @@ from typing import Literal
 import numpy as np
 
 from motionlab.geometry.errors import GripperEnvError, InputError
-from motionlab.geometry.validation import bounded_float, decimal_number
+from motionlab.geometry.validation import bounded_float, decimal_number, meaningful_length
 from motionlab.planning.gripper.grid import GripperEnv
-from motionlab.robots.gripper import Gripper
+from motionlab.robots.gripper import PALM_WIDTH, Gripper
 from motionlab.scenarios.problems.input_file import read_input_text
 
 DATA_DIR = Path(__file__).resolve().parent / "data"
@@ -71,6 +71,11 @@ def _parse_record(tokens: list[str], columns: tuple[str, ...], where: str) -> li
             raise GripperEnvError(f"{where}: {error}") from None
         if column in _POSITIVE and value <= 0.0:
             raise GripperEnvError(f"{where}: column '{column}': expected a positive number, got {token!r}")
+        if column in _POSITIVE:
+            try:
+                meaningful_length(value, f"column '{column}'", PALM_WIDTH, "the palm's width")
+            except InputError as error:
+                raise GripperEnvError(f"{where}: {error}") from None
         if column == "0" and value != 0.0:
             raise GripperEnvError(f"{where}: column 5: expected 0 on the robot line, got {token!r}")
         values.append(value)

@@ -39,7 +39,8 @@ from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 from motionlab.geometry.errors import InputError
-from motionlab.geometry.validation import bounded_array, bounded_float, short_repr
+from motionlab.geometry.shapes import squared_size
+from motionlab.geometry.validation import bounded_array, bounded_float, meaningful_length, short_repr
 from motionlab.planning.cspace.diff_drive import SE2CSpace
 from motionlab.planning.cspace.disk_fleet import DiskFleetCSpace
 from motionlab.planning.cspace.disk_fleet_fcl import FclDiskFleetCSpace
@@ -68,7 +69,9 @@ class RobotKind:
     model
         The robot model class in ``motionlab.robots``.
     parse
-        ``[robot]`` table -> (robot, start, goal); raises ``InputError`` naming ``robot.<key>``.
+        (``[robot]`` table, workspace diagonal) -> (robot, start, goal); raises
+        ``InputError`` naming ``robot.<key>``, also for a size below
+        ``MIN_RELATIVE_SIZE`` of the workspace's diagonal.
     cspace
         Scenario -> its C-space (the compiled checks).
     scene
@@ -83,7 +86,7 @@ class RobotKind:
 
     name: str
     model: type
-    parse: Callable[[RobotTable], ParsedRobot]
+    parse: Callable[[RobotTable, float], ParsedRobot]
     cspace: Callable[[Scenario], FullCSpace]
     scene: str
     write: Callable[[Scenario], dict[str, Any]] | None = None
@@ -107,7 +110,11 @@ def _configurations(robot: Robot, table: RobotTable) -> ParsedRobot:
     return robot, configurations[0], configurations[1]
 
 
-def _disk_robot(table: RobotTable) -> ParsedRobot:
+WORKSPACE = "the workspace's diagonal"
+"""What the extent of a scenario's sizes is, in messages."""
+
+
+def _disk_robot(table: RobotTable, extent: float) -> ParsedRobot:
     unknown = set(table) - {"kind", "radii", "start", "goal"}
     if unknown:
         raise InputError(f"robot: unknown keys {', '.join(sorted(unknown))}; expected kind, radii, start, goal")
@@ -117,7 +124,10 @@ def _disk_robot(table: RobotTable) -> ParsedRobot:
     radii = table["radii"]
     if not isinstance(radii, list):
         raise InputError(f"robot.radii: expected a list of numbers, got {short_repr(radii)}")
-    return _configurations(DiskFleet(bounded_array(radii, "robot.radii", (None,))), table)
+    fleet = DiskFleet(bounded_array(radii, "robot.radii", (None,)))
+    for k, radius in enumerate(fleet.radii):
+        meaningful_length(radius, f"robot.radii[{k}]", extent, WORKSPACE, "a radius")
+    return _configurations(fleet, table)
 
 
 def _disk_table(scenario: Scenario) -> dict[str, Any]:
@@ -141,23 +151,23 @@ vertices: 100 plan the built-in room at ``--res 0.25`` in ~2 s and ~260 MB (300 
 _DIFF_DRIVE_KEYS = {"kind", "wheel_base", "wheel_radius", "max_wheel_speed", "footprint", "start", "goal"}
 
 
-def _diff_drive_robot(table: RobotTable) -> ParsedRobot:
+def _diff_drive_robot(table: RobotTable, extent: float) -> ParsedRobot:
     unknown = set(table) - _DIFF_DRIVE_KEYS
     if unknown:
         raise InputError(f"robot: unknown keys for kind 'diff_drive': {', '.join(sorted(unknown))}")
     for key in ("wheel_base", "wheel_radius", "footprint", "start", "goal"):
         if key not in table:
             raise InputError(f"robot.{key}: missing")
-    sizes = {key: bounded_float(table[key], f"robot.{key}") for key in ("wheel_base", "wheel_radius")}
     if isinstance(table["footprint"], list) and len(table["footprint"]) > MAX_FOOTPRINT_VERTICES:
         raise InputError(f"robot.footprint: {len(table['footprint']):,} vertices: expected at most {MAX_FOOTPRINT_VERTICES}")
     speed = table.get("max_wheel_speed")
     robot = DiffDrive(
-        sizes["wheel_base"],
-        sizes["wheel_radius"],
+        table["wheel_base"],
+        table["wheel_radius"],
         bounded_array(table["footprint"], "robot.footprint", (None, 2)),
         None if speed is None else bounded_float(speed, "robot.max_wheel_speed"),
     )
+    meaningful_length(squared_size(robot.footprint) ** 0.5, "robot.footprint", extent, WORKSPACE, "a bounding-box diagonal")
     return _configurations(robot, table)
 
 
@@ -179,14 +189,14 @@ KINDS: Mapping[str, RobotKind] = MappingProxyType({
 """``[robot] kind`` -> its registration."""
 
 
-def parse_robot(table: object) -> ParsedRobot:
-    """Parse a ``[robot]`` table of any registered kind into (robot, start, goal)."""
+def parse_robot(table: object, extent: float) -> ParsedRobot:
+    """Parse a ``[robot]`` table of any registered kind into (robot, start, goal); ``extent`` is the workspace's diagonal."""
     if not isinstance(table, Mapping):
         raise InputError("robot: missing [robot] table")
     kind = table.get("kind")
     if not isinstance(kind, str) or kind not in KINDS:
         raise InputError(f"robot.kind: expected one of {', '.join(KINDS)}, got {short_repr(kind)}")
-    return KINDS[kind].parse(table)
+    return KINDS[kind].parse(table, extent)
 
 
 def kind_of(scenario: Scenario) -> RobotKind:

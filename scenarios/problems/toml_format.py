@@ -32,6 +32,7 @@ and descriptions are strings; at most ``MAX_OBSTACLES`` (10,000) obstacles.
 from __future__ import annotations
 
 import json
+import math
 import re
 import tomllib
 from collections.abc import Callable, Mapping
@@ -39,55 +40,79 @@ from pathlib import Path
 from typing import Any
 
 
-from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle, Shape
+from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle, Shape, squared_size
 from motionlab.geometry.errors import InputError, ScenarioFileError
-from motionlab.geometry.validation import bounded_array, short_repr
+from motionlab.geometry.validation import bounded_array, meaningful_length, short_repr
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.problems.input_file import read_input_text
-from motionlab.scenarios.problems.robot_kinds import cspace_for, kind_of, parse_robot
+from motionlab.scenarios.problems.robot_kinds import WORKSPACE, cspace_for, kind_of, parse_robot
 
 MAX_NESTING = 4
 """Deepest nesting of arrays and tables below the top level a scenario file needs:
 ``obstacles`` (array) > obstacle (table) > ``polygon`` (array) > vertex (array)."""
 
 
+def described(value: Any) -> str:
+    """What a TOML value is, for messages: ``the number 7``, ``the string 'a'``, ``a table {...}``."""
+    if isinstance(value, bool):
+        return f"the boolean {str(value).lower()}"
+    if isinstance(value, (int, float)):
+        return f"the number {short_repr(value)}"
+    if isinstance(value, str):
+        return f"the string {short_repr(value)}"
+    if isinstance(value, Mapping):
+        return f"a table {short_repr(dict(value))}"
+    return short_repr(value)
+
+
 def _numbers(value: Any, field: str, count: int) -> list[float]:
-    if not isinstance(value, list) or len(value) != count:
-        got = f"{len(value)}" if isinstance(value, list) else repr(value)
-        raise InputError(f"{field}: expected {count} numbers, got {got}")
+    """``value`` as a list of ``count`` numbers within ``MAX_COORDINATE``; a non-list is named for what it is."""
+    if not isinstance(value, list):
+        raise InputError(f"{field}: expected {count} numbers in a list, got {described(value)}")
+    if len(value) != count:
+        raise InputError(f"{field}: expected {count} numbers, got {len(value)}")
     return [float(v) for v in bounded_array(value, field, (count,))]
 
 
-def _circle(value: Any, field: str) -> Shape:
+def _size(value: float, field: str, extent: float | None, quantity: str) -> float:
+    """A size of a shape at least ``MIN_RELATIVE_SIZE`` of ``extent`` (the workspace's diagonal; None: ``MIN_SIZE``)."""
+    return meaningful_length(value, field, extent, WORKSPACE, quantity)
+
+
+def _circle(value: Any, field: str, extent: float | None) -> Shape:
     cx, cy, r = _numbers(value, field, 3)
     if r <= 0:
         raise InputError(f"{field}: expected a positive radius, got {r:g}")
-    return Disk(r, Pose2(cx, cy))
+    return Disk(_size(r, field, extent, "a radius"), Pose2(cx, cy))
 
 
-def _rect(value: Any, field: str) -> Rectangle:
+def _rect(value: Any, field: str, extent: float | None) -> Rectangle:
     xmin, ymin, xmax, ymax = _numbers(value, field, 4)
     if not (xmin < xmax and ymin < ymax):
         raise InputError(f"{field}: expected xmin < xmax and ymin < ymax, got {value}")
+    _size(min(xmax - xmin, ymax - ymin), field, extent, "a width and height")
     return Rectangle(xmin, ymin, xmax, ymax)
 
 
-def _box(value: Any, field: str) -> Shape:
+def _box(value: Any, field: str, extent: float | None) -> Shape:
     cx, cy, hx, hy, angle = _numbers(value, field, 5)
     if hx <= 0 or hy <= 0:
         raise InputError(f"{field}: expected positive half-extents, got {hx:g}, {hy:g}")
+    _size(min(hx, hy), field, extent, "half-extents")
     return OrientedBox(hx, hy, Pose2(cx, cy, angle))
 
 
-def _polygon(value: Any, field: str) -> Shape:
+def _polygon(value: Any, field: str, extent: float | None) -> Shape:
     vertices = bounded_array(value, field, (None, 2))
     try:
-        return ConvexPolygon(vertices)
+        polygon = ConvexPolygon(vertices)
     except InputError as error:
         raise InputError(f"{field}: {str(error).removeprefix('polygon: ')}") from None
+    _size(squared_size(polygon.local_vertices) ** 0.5, field, extent, "a bounding-box diagonal")
+    return polygon
 
 
-OBSTACLE_KINDS: dict[str, Callable[[Any, str], Shape]] = {
+OBSTACLE_KINDS: dict[str, Callable[[Any, str, float | None], Shape]] = {
     "rect": _rect,
     "circle": _circle,
     "box": _box,
@@ -108,8 +133,11 @@ _INLINE_OBSTACLE = re.compile(r"""\{[ \t]*["']?(?:circle|rect|box|polygon|name)[
 """The start of an inline obstacle table (``{circle = ...}``), counted before parsing."""
 
 
-def parse_obstacles(tables: Any, field: str = "obstacles") -> tuple[tuple[Shape, ...], tuple[str, ...]]:
-    """Parse a list of at most ``MAX_OBSTACLES`` ``[[obstacles]]`` tables into shapes and unique names."""
+def parse_obstacles(tables: Any, field: str = "obstacles", extent: float | None = None) -> tuple[tuple[Shape, ...], tuple[str, ...]]:
+    """Parse a list of at most ``MAX_OBSTACLES`` ``[[obstacles]]`` tables into shapes and unique names.
+
+    Every size is at least ``smallest_size(extent)``; ``extent`` is the workspace's diagonal (None: unknown).
+    """
     if not isinstance(tables, list):
         raise InputError(f"{field}: expected an array of tables ([[obstacles]])")
     if len(tables) > MAX_OBSTACLES:
@@ -128,7 +156,7 @@ def parse_obstacles(tables: Any, field: str = "obstacles") -> tuple[tuple[Shape,
                 f"{where}: expected exactly one obstacle kind out of {', '.join(OBSTACLE_KINDS)}, got {', '.join(kinds) or 'none'}"
             )
         kind = kinds[0]
-        shapes.append(OBSTACLE_KINDS[kind](table[kind], f"{where}.{kind}"))
+        shapes.append(OBSTACLE_KINDS[kind](table[kind], f"{where}.{kind}", extent))
         names.append(_string(table.get("name", f"{kind}{i}"), f"{where}.name"))
     if len(set(names)) != len(names):
         raise InputError(f"{field}: obstacle names must be unique, got {names}")
@@ -170,9 +198,10 @@ def scenario_from_dict(data: Mapping[str, Any], default_name: str) -> Scenario:
     if len(name) > MAX_NAME_LENGTH:  # it names report rows and output files
         raise InputError(f"name: expected at most {MAX_NAME_LENGTH} characters, got {len(name):,}")
     _string(data.get("description", ""), "description")
-    workspace = _rect(data["workspace"], "workspace")
-    robot, start, goal = parse_robot(data.get("robot"))
-    obstacles, names = parse_obstacles(data.get("obstacles", []))
+    workspace = _rect(data["workspace"], "workspace", None)
+    extent = 2.0 * math.hypot(workspace.half_x, workspace.half_y)
+    robot, start, goal = parse_robot(data.get("robot"), extent)
+    obstacles, names = parse_obstacles(data.get("obstacles", []), extent=extent)
     scenario = Scenario(name, workspace, robot, obstacles, names, start, goal)
     cspace_for(scenario)
     return scenario

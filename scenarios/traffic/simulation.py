@@ -20,6 +20,7 @@ Lengths in metres, speeds in m/s, times in seconds, angles in radians.
 from __future__ import annotations
 
 import logging
+import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -217,6 +218,30 @@ def _lengths(fleet: Fleet) -> NDArray[np.float64]:
     return np.ptp(fleet.local_vertices[..., 0], axis=1)
 
 
+def _no_room(n: int, options: HighwayOptions, slot: float, longest: float) -> InputError:
+    """The error for a lane that leaves ``slot`` m per vehicle, less than ``longest`` (m) plus ``min_gap``.
+
+    It names what the user can change: ``n`` where too few vehicles make the
+    section W too short (a lane filled at ``density`` would have room: one
+    vehicle in fewer than every lane), else ``highway.density``. The fewest
+    vehicles it gives put at most one in each lane, on a section long enough
+    for the longest vehicle type that can be drawn.
+    """
+    need = longest + options.min_gap
+    if 1000.0 / options.density < need:
+        return InputError(
+            f"highway.density: {options.density} vehicles/km/lane leaves {slot:.1f} m per vehicle, "
+            f"less than the longest vehicle ({longest:.1f} m) plus min_gap"
+        )
+    lengths = _lengths(Fleet.of([CAR, TRUCK], [0, 1] if options.truck_share > 0.0 else [0]))
+    fewest = math.ceil((lengths.max() + options.min_gap) * options.lanes * options.density / 1000.0)
+    return InputError(
+        f"n: {n} vehicles on {options.lanes} lanes at {options.density} vehicles/km/lane make a section of "
+        f"{options.length(n):.1f} m, {slot:.1f} m per vehicle, less than the longest vehicle ({longest:.1f} m) "
+        f"plus min_gap ({options.min_gap:g} m); expected at least {fewest} vehicles"
+    )
+
+
 def initial_traffic(
     n: int, options: HighwayOptions, rng: np.random.Generator
 ) -> tuple[Fleet, TrafficState, float]:
@@ -238,10 +263,7 @@ def initial_traffic(
         slot = width / max(len(members), 1)
         slack = slot - longest - options.min_gap
         if slack < 0.0:
-            raise InputError(
-                f"highway.density: {options.density} vehicles/km/lane leaves {slot:.1f} m per vehicle, "
-                f"less than the longest vehicle ({longest:.1f} m) plus min_gap"
-            )
+            raise _no_room(n, options, slot, longest)
         x[members] = np.arange(len(members)) * slot + rng.uniform(0.0, slack, len(members))
     desired = rng.uniform(*options.speed_range, n)
     state = TrafficState(x, lane, lane.copy(), np.ones(n), desired.copy(), desired)
