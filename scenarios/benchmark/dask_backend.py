@@ -40,7 +40,7 @@ from distributed import Client, LocalCluster, Worker, as_completed, get_worker
 from distributed.diagnostics.plugin import WorkerPlugin
 
 from motionlab.geometry.errors import InputError
-from motionlab.scenarios.benchmark.executors import LOCAL_CLUSTER, validate_jobs
+from motionlab.scenarios.benchmark.executors import LOCAL_CLUSTER, validate_dashboard, validate_jobs
 from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.benchmark.runs import RunSpec, spec_from_json, spec_to_json
 from motionlab.scenarios.benchmark.warm_processes import WarmProcesses
@@ -123,8 +123,7 @@ class DaskBackend:
 
     def __init__(self, address: str, jobs: int, quiet: bool = False, dashboard: bool = False) -> None:
         validate_jobs(jobs)
-        if dashboard and address != LOCAL_CLUSTER:
-            raise InputError("only with --dask local (a cluster of your own serves its own dashboard)", field="--dask-dashboard")
+        validate_dashboard(address, dashboard)
         self._dashboard = dashboard
         level = logging.ERROR if quiet else logging.WARNING
         self._logger = logging.getLogger("distributed")

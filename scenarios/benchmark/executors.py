@@ -120,6 +120,18 @@ class LocalPool:
         self._processes.close()
 
 
+def validate_dashboard(dask: str | None, dashboard: bool) -> None:
+    """Check that a Dask dashboard (``dashboard``) is asked for only with ``dask`` ``"local"``, before anything runs.
+
+    Raises
+    ------
+    InputError
+        Naming ``--dask-dashboard`` when it is given without ``--dask local``.
+    """
+    if dashboard and dask != LOCAL_CLUSTER:
+        raise InputError("only with --dask local (the dashboard of a cluster of your own is its scheduler's)", field="--dask-dashboard")
+
+
 def make_backend(jobs: int, dask: str | None, quiet: bool = False, dashboard: bool = False) -> Backend:
     """The local pool, or the Dask back end when ``dask`` is an address or ``"local"``.
 
@@ -132,9 +144,8 @@ def make_backend(jobs: int, dask: str | None, quiet: bool = False, dashboard: bo
         Naming ``--dask`` when Dask is not installed, or ``--dask-dashboard``
         when it is asked for without ``--dask local``.
     """
+    validate_dashboard(dask, dashboard)
     if dask is None:
-        if dashboard:
-            raise InputError("only with --dask local (the dashboard is Dask's)", field="--dask-dashboard")
         return LocalPool(jobs)
     require_dask()
     from motionlab.scenarios.benchmark.dask_backend import DaskBackend  # imports distributed: only --dask pays it

@@ -65,12 +65,17 @@ def format_log(experiment: Experiment) -> str:
     return "\n".join(lines) + "\n"
 
 
+def log_name(experiment: str) -> str:
+    """The file name of experiment ``experiment``'s log: ``<experiment>.log`` (``file_stem``)."""
+    return f"{file_stem(experiment)}.log"
+
+
 def write_logs(experiments: Sequence[Experiment], directory: Path) -> list[Path]:
     """Write ``<experiment>.log`` for each experiment into ``directory``; returns the paths."""
     directory.mkdir(parents=True, exist_ok=True)
     paths = []
     for experiment in experiments:
-        path = directory / f"{file_stem(experiment.name)}.log"
+        path = directory / log_name(experiment.name)
         tmp = path.with_name(path.name + ".tmp")
         tmp.write_text(format_log(experiment), encoding="utf-8")
         tmp.replace(path)

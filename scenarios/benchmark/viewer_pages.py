@@ -23,6 +23,11 @@ def best_records(records: Sequence[RunRecord]) -> dict[str, RunRecord]:
     return best
 
 
+def page_name(scenario: str) -> str:
+    """The file name of ``scenario``'s best-path page: ``best_<scenario>.html`` (``file_stem``)."""
+    return f"best_{file_stem(scenario)}.html"
+
+
 def write_best_paths(records: Sequence[RunRecord], directory: Path) -> dict[str, Path]:
     """Write ``best_<scenario>.html`` per scenario with a solution; returns scenario -> page.
 
@@ -34,5 +39,5 @@ def write_best_paths(records: Sequence[RunRecord], directory: Path) -> dict[str,
         viewer = Viewer(title=f"{scenario_name}: {record.config}, seed {record.seed}, length {record.length:.3f}")
         add_scenario(viewer, scenario)
         animate_disk_path(viewer, scenario, np.array(record.path))
-        pages[scenario_name] = viewer.save_html(directory / f"best_{file_stem(scenario_name)}.html")
+        pages[scenario_name] = viewer.save_html(directory / page_name(scenario_name))
     return pages

@@ -126,8 +126,8 @@ def _backend(args: argparse.Namespace, runs: int) -> Backend:
 def run(args: argparse.Namespace) -> int:
     """Check everything, then run the sweep or the scaling study and write the outputs."""
     from motionlab.scenarios.benchmark.directory_lock import locked_directory
-    from motionlab.scenarios.benchmark.executors import require_dask, validate_jobs
-    from motionlab.scenarios.benchmark.outputs import DATABASE_NAME, LOG_DIRECTORY, write_outputs
+    from motionlab.scenarios.benchmark.executors import require_dask, validate_dashboard, validate_jobs
+    from motionlab.scenarios.benchmark.outputs import DATABASE_NAME, LOG_DIRECTORY, SCALING_PLOT_NAME, bench_file_names, write_outputs
     from motionlab.scenarios.benchmark.plots import scaling_plots
     from motionlab.scenarios.benchmark.report import ReportInputs, console_table
     from motionlab.scenarios.benchmark.runs import build_runs, parse_config, require_comparable_results, sweep_cost, validate_sweep
@@ -142,6 +142,7 @@ def run(args: argparse.Namespace) -> int:
     seeds, time_limit = sweep.seeds, sweep.time
     validate_sweep(seeds, time_limit)
     validate_jobs(args.jobs)
+    validate_dashboard(args.dask, args.dask_dashboard)
     if args.scaling and args.scenarios is not None:
         raise InputError("--scaling: generates its own random problems; drop --scenarios")
     if args.dask is not None:
@@ -156,14 +157,14 @@ def run(args: argparse.Namespace) -> int:
     count_flag = "--max-disks" if options is not None and sizes[2] > seeds else "--seeds"
     require_affordable([sweep_cost(math.prod(sizes), time_limit, what, count_flag)], args.force)
     scenarios = [] if args.scaling else [resolve_scenario(name) for name in sweep.scenarios]
-    out = files_directory(args)
+    out = files_directory(args, bench_file_names([scenario.name for scenario in scenarios], scaling=options is not None))
     show_progress = progress_enabled(args)  # run_sweep draws its own bar, with the running runs
     with locked_directory(created(out), wait=args.wait):
         store = ResultStore(out)
         if options is not None:
             with stage(args, "scaling study"), closing(_backend(args, seeds * len(configs))) as backend:  # jobs capped at the runs of one N
                 result = run_scaling(configs, seeds, time_limit, store, backend, options, show_progress=show_progress)
-            plot = scaling_plots(result.summaries, result.disk_counts, out / "scaling.png")
+            plot = scaling_plots(result.summaries, result.disk_counts, out / SCALING_PLOT_NAME)
             extra: tuple[str, ...] = (scaling_section(result, plot.name),)
         else:
             specs = build_runs(scenarios, configs, seeds, time_limit)

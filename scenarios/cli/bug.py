@@ -41,9 +41,16 @@ def names_a_file(word: str) -> bool:
     return Path(word).suffix == ".world" or has_separator or Path(word).exists()
 
 
+def file_names(args: argparse.Namespace) -> dict[str, str]:
+    """What ``bug`` writes into its output directory, by kind of file: ``bug_<world>_<algorithm>.png`` and ``.html``."""
+    stem = f"bug_{Path(args.world).stem.removeprefix('bug_')}_{args.algorithm}"
+    return {"png": f"{stem}.png", "html": f"{stem}.html"}
+
+
 def run(args: argparse.Namespace) -> int:
     """Run the algorithm, write the picture and page, report; exit 1 unless the goal was reached."""
-    out = output_directory(args, wanted=not args.json)
+    names = file_names(args)
+    out = output_directory(args, wanted=not args.json, names=names.values())
     from motionlab.planning.bug import run_bug
     from motionlab.scenarios.bug.figures import save_bug_figure
     from motionlab.scenarios.bug.scene import bug_scene
@@ -55,10 +62,9 @@ def run(args: argparse.Namespace) -> int:
         result = run_bug(world, args.algorithm)
     files: dict[str, Path] = {}
     if out is not None:
-        stem = f"bug_{source.stem.removeprefix('bug_')}_{args.algorithm}"
         with stage(args, "figure and viewer page"):
-            files["png"] = save_bug_figure(world, [result], created(out) / f"{stem}.png", f"{source.stem}: {args.algorithm}")
-            files["html"] = bug_scene(world, [result], f"motionlab bug: {source.stem} / {args.algorithm}").save_html(out / f"{stem}.html")
+            files["png"] = save_bug_figure(world, [result], created(out) / names["png"], f"{source.stem}: {args.algorithm}")
+            files["html"] = bug_scene(world, [result], f"motionlab bug: {source.stem} / {args.algorithm}").save_html(out / names["html"])
     if args.json:
         print_json(args, {"status": result.status, "length": result.length, "path": result.path.tolist(), "hits": result.hits,
                           "cycle": None if result.cycle is None else result.cycle.tolist(),

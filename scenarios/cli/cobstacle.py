@@ -18,7 +18,7 @@ import numpy as np
 
 from motionlab.geometry.budget import Cost, require_affordable
 from motionlab.geometry.errors import InputError
-from motionlab.geometry.validation import bounded_float, integer, positive_float
+from motionlab.geometry.validation import integer
 from motionlab.scenarios.cobstacle.examples import (
     CONVEX_OBSTACLE,
     CONVEX_ROBOT,
@@ -50,6 +50,11 @@ FLAG_NAMES = {"radius": "--radius", "points": "--query"}
 if TYPE_CHECKING:
     from motionlab.geometry.shapes import ConvexPolygon
     from motionlab.planning.cobstacles.grid import CObstacleGrid
+
+
+BOUNDARY_SPACING = 0.05
+"""Spacing of the drawn boundary of a disk's C-obstacle, as a fraction of the disk's radius."""
+
 
 def convex_argument(vertices: np.ndarray, option: str) -> ConvexPolygon:
     """The convex polygon ``vertices`` of ``option``; errors name the option and say "not simple" for a bow-tie."""
@@ -136,7 +141,7 @@ def _costs(args: argparse.Namespace, polygons: dict[str, list[np.ndarray]]) -> l
     costs = [simple_polygon_cost([len(p) for p in ps], option, f"{option} polygons") for option, ps in polygons.items()]
     if args.kind == "disk":  # the boundary for the summary, then (counted always) for the figure and the page
         queries = len(parse_polygon(args.query, "--query")) if args.query.strip() else 0
-        spacings = (0.05 * args.radius, 0.02 * args.radius + 1e-3, 0.02 * args.radius + 1e-3)
+        spacings = (BOUNDARY_SPACING * args.radius, 0.02 * args.radius + 1e-3, 0.02 * args.radius + 1e-3)
         costs.append(disk_boundary_cost(polygons["--polygon"][0], args.radius, spacings, queries, "--polygon"))
     if args.kind in ("disk", "polygon"):
         return costs
@@ -177,7 +182,7 @@ def compute(args: argparse.Namespace, polygons: dict[str, list[np.ndarray]]) -> 
         if args.kind == "disk":
             queries = parse_polygon(args.query, "--query") if args.query.strip() else np.zeros((0, 2))
             with stage(args, "disk C-obstacle boundary and queries"):
-                summary["boundary_pieces"] = len(grown.boundary(0.05 * grown.radius))
+                summary["boundary_pieces"] = len(grown.boundary(BOUNDARY_SPACING * grown.radius))
                 summary["queries"] = [{"point": q.tolist(), "distance": float(d), "inside": bool(d <= grown.radius)}
                                       for q, d in zip(queries, grown.distance(queries) if len(queries) else [])]
             return Computed(summary, lambda png: figures.save_disk_figure(grown, png), lambda html: scenes.disk_scene(grown).save_html(html))
@@ -187,7 +192,7 @@ def compute(args: argparse.Namespace, polygons: dict[str, list[np.ndarray]]) -> 
         return Computed(
             summary,
             lambda png: figures.save_surface_figure(grid, [grown.vertices], png, "rotating disk: the 2-D C-obstacle extruded along θ",
-                                                    grown.boundary(0.05 * grown.radius)),
+                                                    grown.boundary(BOUNDARY_SPACING * grown.radius)),
             lambda html: scenes.surface_scene(grid, [grown.vertices], "motionlab cobstacle: rotating disk").save_html(html),
         )
     if args.kind == "polygon":
@@ -222,21 +227,29 @@ def compute(args: argparse.Namespace, polygons: dict[str, list[np.ndarray]]) -> 
     )
 
 
+def file_names(args: argparse.Namespace) -> dict[str, str]:
+    """What ``cobstacle KIND`` writes into its output directory, by kind of file: ``cobstacle_<kind>.png`` and ``.html``."""
+    stem = f"cobstacle_{args.kind.replace('-', '_')}"
+    return {"png": f"{stem}.png", "html": f"{stem}.html"}
+
+
 def run(args: argparse.Namespace) -> int:
     """Check the cost, compute, draw where the output rules say, report."""
+    from motionlab.geometry.minkowski import disk_radius
+
     polygons = _polygons(args)
     if args.kind in ("disk", "rotating-disk"):
-        bounded_float(positive_float(args.radius, "--radius"), "--radius")
+        disk_radius(args.radius, polygons["--polygon"][0], "--radius", fraction=BOUNDARY_SPACING)
     require_affordable(_costs(args, polygons), args.force)
-    out = output_directory(args, wanted=not args.json)
+    names = file_names(args)
+    out = output_directory(args, wanted=not args.json, names=names.values())
     computed = compute(args, polygons)
     summary = computed.summary
     files: dict[str, Path] = {}
     if out is not None:
-        stem = created(out) / f"cobstacle_{args.kind.replace('-', '_')}"
         with stage(args, "figure and viewer page"):
-            files["png"] = computed.save_png(stem.with_suffix(".png"))
-            files["html"] = computed.save_html(stem.with_suffix(".html"))
+            files["png"] = computed.save_png(created(out) / names["png"])
+            files["html"] = computed.save_html(out / names["html"])
     summary["files"] = {kind: str(path) for kind, path in files.items()}
     if args.json:
         print_json(args, summary)

@@ -11,8 +11,9 @@ Verbosity
 Output files
     Written only under ``--out DIR``. Without it, ``--json`` writes nothing and
     the other runs write to ``./motionlab-out/<command>/``. ``output_directory``
-    and ``files_directory`` check the directory before any work starts; ``created`` makes it when the
-    first file is written, so bad input leaves nothing behind.
+    and ``files_directory`` check the directory, and each name the command declares it may write there
+    (``checked_outputs``: anything but a regular file at one is refused), before any work starts;
+    ``created`` makes the directory when the first file is written, so bad input leaves nothing behind.
 JSON
     ``json_envelope`` puts ``motionlab_version``, the command and its echoed
     inputs in front of a command's own keys.
@@ -32,9 +33,10 @@ import json
 import logging
 import os
 import re
+import stat
 import sys
 import time
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -144,20 +146,23 @@ def add_out_option(parser: argparse.ArgumentParser, command: str, files: str, *,
     parser.add_argument("--out", type=Path, default=None, metavar="DIR", help=f"write {files} into DIR ({when})")
 
 
-def output_directory(args: argparse.Namespace, wanted: bool) -> Path | None:
-    """``files_directory(args)`` when ``--out`` is given or ``wanted``, else None (the run writes nothing).
+def output_directory(args: argparse.Namespace, wanted: bool, names: Iterable[str]) -> Path | None:
+    """``files_directory(args, names)`` when ``--out`` is given or ``wanted``, else None (the run writes nothing).
 
     Raises
     ------
     InputError
-        Naming ``--out`` if the directory cannot be created or written (see ``checked_directory``).
+        Naming ``--out`` if the directory cannot be created or written (``checked_directory``), or one of
+        ``names`` in it is not a regular file (``checked_outputs``).
     """
-    return files_directory(args) if args.out is not None or wanted else None
+    return files_directory(args, names) if args.out is not None or wanted else None
 
 
-def files_directory(args: argparse.Namespace) -> Path:
-    """``--out``, else ``./motionlab-out/<command>/``; checked now (``checked_directory``) but not yet created."""
-    return checked_directory(DEFAULT_OUT_ROOT / args.command if args.out is None else args.out, "--out")
+def files_directory(args: argparse.Namespace, names: Iterable[str]) -> Path:
+    """``--out``, else ``./motionlab-out/<command>/``; checked now with the ``names`` the command may write
+    there (``checked_directory``, ``checked_outputs``) but not yet created."""
+    directory = checked_directory(DEFAULT_OUT_ROOT / args.command if args.out is None else args.out, "--out")
+    return checked_outputs(directory, names, "--out")
 
 
 def checked_directory(path: Path, option: str) -> Path:
@@ -194,17 +199,66 @@ def checked_directory(path: Path, option: str) -> Path:
     return path
 
 
-def checked_file(path: Path, option: str) -> Path:
-    """``path`` if a file can be written there (its directory is checked as ``checked_directory`` does).
+def _kind(mode: int) -> str:
+    """What a file of ``st_mode`` ``mode`` is, in words (``"a directory"``, ``"a FIFO"``, ...)."""
+    kinds = ((stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a FIFO"), (stat.S_ISSOCK, "a socket"),
+             (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"))
+    return next((word for test, word in kinds if test(mode)), "a special file")
+
+
+def checked_regular(path: Path, option: str) -> Path:
+    """``path`` if nothing is there yet or it is a regular file (symlinks followed), so writing it cannot block or fail on its kind.
+
+    A dangling symlink counts as nothing there: writing it creates its target.
 
     Raises
     ------
     InputError
-        Naming ``option`` if ``path`` is a directory or its directory cannot be created or written.
+        Naming ``option`` and ``path`` if ``path`` is a directory, FIFO, socket or device (or a symlink to one),
+        or cannot be looked at (e.g. a symlink loop).
     """
-    if path.is_dir():
-        raise InputError(f"{path} is a directory; expected a file name", field=option)
+    try:
+        mode = path.stat().st_mode
+    except FileNotFoundError:
+        return path
+    except OSError as error:
+        raise InputError(f"cannot write {path}: {error.strerror or error}", field=option) from None
+    if not stat.S_ISREG(mode):
+        raise InputError(f"{path} is {_kind(mode)}; expected a regular file there, or nothing", field=option)
+    return path
+
+
+def checked_outputs(directory: Path, names: Iterable[str], option: str) -> Path:
+    """``directory`` if each of ``names`` in it (relative paths such as ``logs/x.log``) can be written as a regular file.
+
+    Each name's own parents inside ``directory`` must be directories where they exist; the file itself must be
+    missing or a regular file (``checked_regular``). Nothing is created.
+
+    Raises
+    ------
+    InputError
+        Naming ``option`` and the first offending path.
+    """
+    for name in names:
+        path = directory / name
+        for parent in reversed(path.relative_to(directory).parents[:-1]):  # e.g. logs, for logs/x.log
+            if (directory / parent).exists() and not (directory / parent).is_dir():
+                raise InputError(f"{directory / parent} exists and is not a directory", field=option)
+        checked_regular(path, option)
+    return directory
+
+
+def checked_file(path: Path, option: str) -> Path:
+    """``path`` if a regular file can be written there (its directory is checked as ``checked_directory`` does).
+
+    Raises
+    ------
+    InputError
+        Naming ``option`` if ``path`` exists and is not a regular file (``checked_regular``), or its directory
+        cannot be created or written.
+    """
     checked_directory(path.parent, option)
+    checked_regular(path, option)
     if path.parent.is_dir() and not path.exists():  # as for directories: try to make it, and undo
         try:
             path.touch(exist_ok=False)

@@ -31,6 +31,13 @@ if TYPE_CHECKING:
     from motionlab.planning.gripper.grid import CSpaceGrid, GripperEnv
 
 
+SURFACE_STEM = "free"
+"""The stem of the free-space surface files: ``export_surface`` writes ``<stem>.stl`` and ``<stem>.glb``."""
+
+FILE_NAMES = {"grid": "grid.npz", "stl": f"{SURFACE_STEM}.stl", "glb": f"{SURFACE_STEM}.glb", "png": "cspace.png", "page": "view.html"}
+"""What ``cspace`` writes into its output directory, by the kind ``report_written`` prints."""
+
+
 def parse_resolution(text: str) -> tuple[int, int, int]:
     """``"100,100,100"`` or ``"64"`` -> validated (n1, n2, n3)."""
     from motionlab.planning.gripper.grid import check_resolution
@@ -81,8 +88,8 @@ def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
     mode = parser.add_mutually_exclusive_group()
     mode.add_argument("--no-self", action="store_true", help="ignore self-collision (link 1 against the gripper)")
     mode.add_argument("--self-only", action="store_true", help="ignore obstacles: the self-collision-only map")
-    add_out_option(parser, "cspace", "grid.npz, free.stl, free.glb, cspace.png and view.html", by_default=False)
-    parser.add_argument("--view", action="store_true", help="open view.html in a web browser")
+    add_out_option(parser, "cspace", ", ".join(FILE_NAMES.values()), by_default=False)
+    parser.add_argument("--view", action="store_true", help=f"open {FILE_NAMES['page']} in a web browser")
     parser.add_argument("--json", action="store_true", help="print the summary as JSON")
     parser.add_argument(
         "--connect",
@@ -128,7 +135,7 @@ def _write_outputs(
     from motionlab.scenarios.gripper.scene import cspace_view_html
 
     np.savez_compressed(
-        out / "grid.npz",
+        out / FILE_NAMES["grid"],
         free=grid.free,
         labels=grid.labels,
         components=components.labels,
@@ -138,11 +145,11 @@ def _write_outputs(
     )
     with stage(args, "free-space surface"):
         mesh = free_surface(grid.free)
-    meshes = export_surface(mesh, out)
+    meshes = export_surface(mesh, out, SURFACE_STEM)
     with stage(args, "figure and viewer page"):
-        figure = save_cspace_figure(out / "cspace.png", env, grid)
-        page = cspace_view_html(env, grid, mesh, path, out / "view.html")
-    return {"grid": out / "grid.npz", **{mesh_file.suffix[1:]: mesh_file for mesh_file in meshes}, "png": figure, "page": page}
+        figure = save_cspace_figure(out / FILE_NAMES["png"], env, grid)
+        page = cspace_view_html(env, grid, mesh, path, out / FILE_NAMES["page"])
+    return {"grid": out / FILE_NAMES["grid"], **{mesh_file.suffix[1:]: mesh_file for mesh_file in meshes}, "png": figure, "page": page}
 
 
 def _list_builtin() -> int:
@@ -165,7 +172,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("expected a built-in environment name or an environment file; --list prints the names", field="ENV")
     resolution = parse_resolution(args.res)
     configs = [parse_configuration(q, f"--connect Q{i}") for i, q in enumerate(args.connect or (), start=1)]
-    out = output_directory(args, wanted=args.view)
+    out = output_directory(args, wanted=args.view, names=FILE_NAMES.values())
     from motionlab.planning.gripper.components import torus_components
     from motionlab.planning.gripper.connect import connect_configurations
     from motionlab.planning.gripper.grid import cspace_grid, obstacle_cost

@@ -38,6 +38,9 @@ JSON_KEYS = ("status", "goal_error", "note", "path", "commands", "final_pose", "
 CLOUD_RESOLUTION = (0.1, 0.1, math.pi / 12)
 """C-obstacle grid of the viewer page and figure (workspace units, workspace units, rad)."""
 
+FILE_NAMES = {"result": "result.json", "cobstacles": "cobstacles.png", "path": "path.png", "page": "view.html"}
+"""What ``ddrive`` writes into its output directory, by the kind ``report_written`` prints."""
+
 FLAG_NAMES = {"time_limit": "--time", "seed": "--seed", "planner": "--planner", "wheel_speed": "--wheel-speed", "resolution": "--res", "headings": "--headings"}
 """Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
 
@@ -78,7 +81,7 @@ def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
     parser.add_argument(
         "--wheel-speed", type=float, default=None, metavar="RAD_S", help="wheel speed of the commands (default: the robot's limit)"
     )
-    add_out_option(parser, "ddrive", "path.png, cobstacles.png, view.html and result.json", by_default=False)
+    add_out_option(parser, "ddrive", ", ".join(FILE_NAMES.values()), by_default=False)
     parser.add_argument("--view", action="store_true", help="open the viewer page in a web browser")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     add_force_option(parser)
@@ -186,13 +189,13 @@ def _write_outputs(
 
     with stage(args, "C-obstacles for the figures"):
         cobstacles = se2_cobstacles(_robot(scenario), scenario.workspace, scenario.obstacles, scenario.obstacle_names, CLOUD_RESOLUTION)
-    files = {"result": directory / "result.json"}
+    files = {"result": directory / FILE_NAMES["result"]}
     files["result"].write_text(json.dumps(json_envelope(args, record)), encoding="utf-8")
     with stage(args, "figures and viewer page"):
-        files["cobstacles"] = save_cobstacle_figure(cobstacles, directory / "cobstacles.png")
+        files["cobstacles"] = save_cobstacle_figure(cobstacles, directory / FILE_NAMES["cobstacles"])
         if len(outcome.path):
-            files["path"] = save_path_figure(scenario, outcome.path, outcome.commands, directory / "path.png", title)
-            files["page"] = ddrive_scene(scenario, outcome.path, outcome.commands, cobstacles).save_html(directory / "view.html")
+            files["path"] = save_path_figure(scenario, outcome.path, outcome.commands, directory / FILE_NAMES["path"], title)
+            files["page"] = ddrive_scene(scenario, outcome.path, outcome.commands, cobstacles).save_html(directory / FILE_NAMES["page"])
     return files
 
 
@@ -208,7 +211,7 @@ def run(args: argparse.Namespace) -> int:
             raise InputError(
                 f"--planner: expected grid, one of {', '.join(PLANNERS)}, or an OMPL geometric planner class such as RRTstar; got {args.planner!r}"
             ) from None
-    out = output_directory(args, wanted=args.view)
+    out = output_directory(args, wanted=args.view, names=FILE_NAMES.values())
     import numpy as np
 
     from motionlab.planning.lattice.wheel_commands import command_wheel_speed

@@ -52,7 +52,8 @@ FLAG_NAMES = {
 }
 """Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
 
-
+RESULT_NAME, PAGE_NAME = "result.json", "view.html"
+"""The files ``plan`` writes into its output directory: the JSON record (``--out``) and the viewer page."""
 
 
 def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
@@ -70,7 +71,7 @@ def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
         "--resolution", type=float, default=None, help="step of the discrete edge check, with --motion discrete (workspace units, default 0.01)"
     )
     parser.add_argument("--json", action="store_true", help="print one JSON object")
-    add_out_option(parser, "plan", "result.json and view.html", by_default=False)
+    add_out_option(parser, "plan", f"{RESULT_NAME} and {PAGE_NAME}", by_default=False)
     parser.add_argument("--view", type=Path, default=None, metavar="OUT.html", help="write the scene, planner graph and animated path as a self-contained page")
     parser.add_argument("--serve", action="store_true", help="serve the scene live on 127.0.0.1 until Ctrl-C (falls back to writing the page)")
     parser.add_argument("--port", type=int, default=None, help="first port to try for --serve (default: the live viewer's, 7000; busy ports fall back to the next)")
@@ -117,8 +118,8 @@ def run(args: argparse.Namespace) -> int:
         checked_port(args.port)
     require_affordable([Cost("--time", f"a {args.time:g} s planning budget", 0.0, float(args.time))], args.force)
     view = None if args.view is None else checked_file(args.view, "--view")
-    out = output_directory(args, wanted=args.serve and view is None)
-    serve_page = view if view is not None else None if out is None else out / "view.html"  # left by a --serve that cannot start
+    out = output_directory(args, wanted=args.serve and view is None, names=(RESULT_NAME, PAGE_NAME) if args.out is not None else (PAGE_NAME,))
+    serve_page = view if view is not None else None if out is None else out / PAGE_NAME  # left by a --serve that cannot start
     from motionlab.planning.ompl.options import PlanOptions
     from motionlab.planning.ompl.planner_params import parse_assignments
     from motionlab.scenarios.problems.catalog import resolve_scenario
@@ -149,9 +150,9 @@ def run(args: argparse.Namespace) -> int:
     if view is not None:
         written["page"] = viewer.save_html(view)
     if args.out is not None:
-        written["result"] = created(args.out) / "result.json"
+        written["result"] = created(args.out) / RESULT_NAME
         written["result"].write_text(json.dumps(json_envelope(args, record)), encoding="utf-8")
-        written["page"] = viewer.save_html(args.out / "view.html")
+        written["page"] = viewer.save_html(args.out / PAGE_NAME)
     report_written(args, written)
     if args.serve and serve_page is not None:
         serve(args, viewer, serve_page)

@@ -30,6 +30,9 @@ if TYPE_CHECKING:
 ALL_PAIRS_DEFAULT_LIMIT = 2000
 """Without --all-pairs/--no-all-pairs, all pairs runs only up to this many vehicles."""
 
+FILE_NAMES = {"png": "traffic.png", "grid_png": "traffic_grid.png", "gif": "traffic.gif", "html": "traffic.html"}
+"""What ``traffic`` writes into its output directory, by the kind ``report_written`` prints (the GIF unless ``--no-gif``)."""
+
 FLAG_NAMES = {"seed": "--seed", "grid.spacing (d)": "--d", "n": "--n", "steps": "--steps"}
 """Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
 
@@ -48,7 +51,7 @@ def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
         help=f"also run the O(N^2) all-pairs check (default: only when N <= {ALL_PAIRS_DEFAULT_LIMIT})",
     )
     parser.add_argument("--fcl", action=argparse.BooleanOptionalAction, default=True, help="also run fcl's manager")
-    add_out_option(parser, "traffic", "traffic.png, traffic_grid.png, traffic.gif and traffic.html", by_default=True)
+    add_out_option(parser, "traffic", ", ".join(FILE_NAMES.values()), by_default=True)
     parser.add_argument("--no-gif", action="store_true", help="skip the (slow) GIF animation")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     add_force_option(parser)
@@ -61,14 +64,14 @@ def _write_outputs(args: argparse.Namespace, run_result: TrafficRun, out: Path) 
 
     with stage(args, "figures"):
         files = {
-            "png": save_traffic_png(run_result, out / "traffic.png"),
-            "grid_png": save_grid_png(run_result, out / "traffic_grid.png", spacings=(run_result.grid.spacing,)),
+            "png": save_traffic_png(run_result, out / FILE_NAMES["png"]),
+            "grid_png": save_grid_png(run_result, out / FILE_NAMES["grid_png"], spacings=(run_result.grid.spacing,)),
         }
     if not args.no_gif:
         with stage(args, "traffic GIF", unit="frame") as progress:
-            files["gif"] = save_traffic_gif(run_result, out / "traffic.gif", progress=progress)
+            files["gif"] = save_traffic_gif(run_result, out / FILE_NAMES["gif"], progress=progress)
     with stage(args, "viewer page"):
-        files["html"] = save_traffic_html(run_result, out / "traffic.html")
+        files["html"] = save_traffic_html(run_result, out / FILE_NAMES["html"])
     return files
 
 
@@ -81,7 +84,8 @@ def run(args: argparse.Namespace) -> int:
     integer(args.n, "--n", 1, "a positive number of vehicles")
     integer(args.steps, "--steps", 1, "a positive number of steps")
     require_affordable(traffic_cost(args.n, args.steps, methods, args.d, fields=("--n", "--steps", "--d")), args.force)
-    out = output_directory(args, wanted=not args.json)
+    names = [name for kind, name in FILE_NAMES.items() if kind != "gif" or not args.no_gif]
+    out = output_directory(args, wanted=not args.json, names=names)
     with stage(args, "traffic simulation") as progress:
         result = simulate_traffic(args.n, args.steps, seed=args.seed, spacing=args.d, methods=methods, progress=progress)
     files = {} if out is None else _write_outputs(args, result, created(out))

@@ -265,7 +265,7 @@ def test_a_bad_out_is_refused_before_any_work(tmp_path: Path, args: list[str], p
 def test_plan_view_naming_a_directory_is_refused_before_planning(tmp_path: Path) -> None:
     completed = _cli(tmp_path, "-v", "plan", "--scenario", "big_circle", "--view", str(tmp_path))
     assert completed.returncode == 2
-    assert completed.stderr == f"motionlab plan: error: --view: {tmp_path} is a directory; expected a file name\n"
+    assert completed.stderr == f"motionlab plan: error: --view: {tmp_path} is a directory; expected a regular file there, or nothing\n"
 
 
 def test_checked_directory_creates_nothing_and_created_makes_the_parents(tmp_path: Path) -> None:
