@@ -17,7 +17,7 @@ from numpy.typing import NDArray
 
 from motionlab.geometry.errors import InputError
 
-from motionlab.geometry.validation import finite_array, finite_float, positive_float
+from motionlab.geometry.validation import above_floor, finite_array, finite_float, positive_float
 
 
 @dataclass(frozen=True)
@@ -140,6 +140,24 @@ def squared_size(vertices: NDArray[np.float64]) -> float:
     """
     extent = np.ptp(vertices, axis=0)
     return float(extent @ extent)
+
+
+def meaningful_polygon(vertices: NDArray[np.float64], field: str, extent: float | None = None, of: str = "") -> float:
+    """The bounding-box diagonal of (k, 2) ``vertices`` (workspace units), refused below ``smallest_size(extent)``.
+
+    ``field``, ``extent`` and ``of`` are ``meaningful_length``'s: the polygon's name in messages, the size of the
+    world it lives in (None: the absolute floor ``MIN_SIZE``) and what that size measures. The diagonal itself may
+    exceed ``MAX_COORDINATE`` (a triangle with legs of 1e6), so only the floor applies.
+
+    Raises
+    ------
+    InputError
+        Naming ``field``, if all vertices are one point or the diagonal is below the smallest meaningful length.
+    """
+    diagonal = math.sqrt(squared_size(vertices))
+    if diagonal == 0.0:
+        raise InputError(f"{field}: expected a polygon, got all its vertices at one point")
+    return above_floor(diagonal, field, extent, of, "a bounding-box diagonal")
 
 
 def _cross(o: NDArray[np.float64], a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.float64]:

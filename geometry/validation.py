@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -17,6 +17,22 @@ def short_repr(value: Any, limit: int = 60) -> str:
     """A one-line, length-limited repr for error messages."""
     text = " ".join(repr(value).split())
     return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def described(value: Any) -> str:
+    """What a value read from a file or call is, for messages: ``the number 7``, ``the string 'a'``, ``a table {...}``.
+
+    Anything else (a list, an array) is its ``short_repr``.
+    """
+    if isinstance(value, (bool, np.bool_)):
+        return f"the boolean {str(bool(value)).lower()}"
+    if _is_real_number(value):
+        return f"the number {short_repr(value.item() if isinstance(value, (np.ndarray, np.generic)) else value)}"
+    if isinstance(value, str):
+        return f"the string {short_repr(value)}"
+    if isinstance(value, Mapping):
+        return f"a table {short_repr(dict(value))}"
+    return short_repr(value)
 
 
 def _has_bool(value: Any) -> bool:
@@ -126,7 +142,12 @@ def _float_array(value: Any, field: str, copy: bool) -> NDArray[np.float64]:
 
 def numbers_found(value: Any) -> str:
     """What a numeric ``value`` (a number or nested sequence) holds, for a count mismatch: ``the number 7``, or ``3 numbers``."""
-    return f"the number {short_repr(value)}" if np.ndim(value) == 0 else f"{np.size(value)} numbers"
+    return described(value) if np.ndim(value) == 0 else f"{np.size(value)} numbers"
+
+
+def _shape_found(value: Any, array: NDArray[np.float64]) -> str:
+    """What a numeric ``value`` (read as ``array``) is, for a shape mismatch: ``the number 7``, or ``shape (3,)``."""
+    return described(value) if array.ndim == 0 else f"shape {array.shape}"
 
 
 def _require_finite(array: NDArray[np.float64], field: str) -> NDArray[np.float64]:
@@ -150,7 +171,7 @@ def finite_array(value: Any, field: str, shape: Sequence[int | None]) -> NDArray
     expected = "x".join("N" if n is None else str(n) for n in shape)
     if array.ndim != len(shape) or any(n is not None and n != m for n, m in zip(shape, array.shape)):
         raise InputError(
-            f"{field}: expected an array of shape ({expected}), got shape {array.shape}"
+            f"{field}: expected an array of shape ({expected}), got {_shape_found(value, array)}"
         )
     return _require_finite(array, field)
 
@@ -169,7 +190,7 @@ def finite_points(value: Any, field: str, last_axis: int) -> NDArray[np.float64]
     """
     array = _float_array(value, field, copy=False)
     if array.ndim == 0 or array.shape[-1] != last_axis:
-        raise InputError(f"{field}: expected an array of shape (..., {last_axis}), got shape {array.shape}")
+        raise InputError(f"{field}: expected an array of shape (..., {last_axis}), got {_shape_found(value, array)}")
     return _require_finite(array, field)
 
 
@@ -253,7 +274,20 @@ def meaningful_length(value: Any, field: str, extent: float | None = None, of: s
         Naming ``field`` and the smallest accepted value, if ``value`` is not a
         finite number, is not positive, or is below that size.
     """
-    length = bounded_float(positive_float(value, field), field)
+    return above_floor(bounded_float(positive_float(value, field), field), field, extent, of, quantity)
+
+
+def above_floor(length: float, field: str, extent: float | None = None, of: str = "", quantity: str = "a length") -> float:
+    """A finite ``length`` (workspace units) if it is at least ``smallest_size(extent)`` rounded up to 3 digits.
+
+    The floor of ``meaningful_length``, for a length derived from checked input rather than given, such as a
+    polygon's bounding-box diagonal (which may exceed ``MAX_COORDINATE``); the arguments are ``meaningful_length``'s.
+
+    Raises
+    ------
+    InputError
+        Naming ``field`` and the smallest accepted value, if ``length`` is below it.
+    """
     floor = smallest_size(extent)
     smallest = rounded_up(floor)  # the bound printed is the bound applied
     if length < smallest:

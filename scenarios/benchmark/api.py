@@ -10,13 +10,14 @@ from motionlab.geometry.errors import InputError
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.benchmark.directory_lock import locked_directory
 from motionlab.scenarios.benchmark.executors import capped_jobs, make_backend, validate_jobs
-from motionlab.scenarios.benchmark.outputs import write_outputs
+from motionlab.scenarios.benchmark.outputs import bench_file_names, write_outputs
 from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.benchmark.report import ReportInputs
 from motionlab.scenarios.benchmark.runs import RunSpec, build_runs, parse_config, require_comparable_results, validate_sweep
 from motionlab.scenarios.benchmark.stats import ConfigSummary
 from motionlab.scenarios.benchmark.store import ResultStore
 from motionlab.scenarios.benchmark.sweep import run_sweep
+from motionlab.scenarios.output_files import checked_outputs
 
 
 def run_benchmark(
@@ -64,8 +65,9 @@ def run_benchmark(
     ------
     InputError
         If two different scenarios share a name, ``out`` holds results of a different problem of
-        that name or of another budget (``require_comparable_results``), or another process is
-        writing ``out`` and ``wait`` is false.
+        that name or of another budget (``require_comparable_results``), a file it writes is there
+        but is not a regular file (a directory, FIFO, ...: checked before any run), or another
+        process is writing ``out`` and ``wait`` is false.
     """
     configs = [parse_config(name) for name in planners]
     validate_sweep(seeds, time_limit)
@@ -93,7 +95,8 @@ def run_specs(
     Raises
     ------
     InputError
-        If the runs are not comparable with each other or with the results in ``out``, or
+        If the runs are not comparable with each other or with the results in ``out``, a name
+        ``motionlab bench`` would write there for them (``bench_file_names``) is not a regular file, or
         another process is writing ``out`` and ``wait`` is false.
     """
     validate_jobs(jobs)
@@ -101,6 +104,7 @@ def run_specs(
         out.mkdir(parents=True, exist_ok=True)
     except OSError as error:  # a file in the way, no permission, a name too long
         raise InputError(f"cannot create {out}: {error.strerror or error}", field="out") from None
+    checked_outputs(out, bench_file_names(dict.fromkeys(spec.scenario for spec in specs), scaling=False), "out")  # before any run
     with locked_directory(out, wait=wait, option="out"):
         store = ResultStore(out)
         require_comparable_results(specs, store.records.values())

@@ -14,12 +14,15 @@ Coordinates are workspace units::
 three vertices, either orientation). ``hole NAME ...`` cuts a hole in an
 earlier polygon of that name. ``bounds``, ``start`` and ``goal`` appear
 exactly once; a file holds at most ``MAX_POLYGONS`` (10,000) polygons. Numbers are plain decimals (``3``, ``-0.5``, ``1e-3``; not ``nan``
-or ``inf``) within +-1e6. Every error names the file, the line and the field, e.g.
+or ``inf``) within +-1e6. A polygon or hole whose bounding-box diagonal is below ``MIN_RELATIVE_SIZE`` (1e-7) of
+the bounds' diagonal is refused (``motionlab.geometry.shapes.meaningful_polygon``). Every error names the file,
+the line and the field, e.g.
 ``trap.world:4: polygon 'u': not simple: edges 0 and 2 intersect``.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -27,7 +30,7 @@ import numpy as np
 
 from motionlab.geometry.budget import Cost, require_affordable
 from motionlab.geometry.polygons import PAIR_TEST_S, simple_polygon_cost
-from motionlab.geometry.shapes import Rectangle
+from motionlab.geometry.shapes import Rectangle, meaningful_polygon
 from motionlab.geometry.errors import InputError, WorldFileError
 from motionlab.geometry.validation import bounded_array, decimal_number
 from motionlab.planning.bug.world import BugObstacle, BugWorld, box_sweep_pairs, ring_boxes
@@ -49,6 +52,7 @@ class _Polygon:
     line: int
     outer: np.ndarray
     holes: list[np.ndarray] = field(default_factory=list)
+    hole_lines: list[int] = field(default_factory=list)
 
 
 def _numbers(words: list[str], where: str, item: str, count: int | None) -> np.ndarray:
@@ -106,6 +110,15 @@ def world_costs(polygons: list[tuple[np.ndarray, list[np.ndarray]]], source: str
     return [simple_polygon_cost(rings, source, "polygons"), between]
 
 
+def _require_meaningful_sizes(polygons: dict[str, _Polygon], source: str, extent: float) -> None:
+    """Raise ``InputError`` naming ``source:line`` for a polygon or hole whose bounding-box diagonal is below
+    ``MIN_RELATIVE_SIZE`` of ``extent``, the bounds' diagonal (``meaningful_polygon``)."""
+    for name, polygon in polygons.items():
+        rings = [(polygon.line, "polygon", polygon.outer), *((line, "hole", hole) for line, hole in zip(polygon.hole_lines, polygon.holes))]
+        for line, keyword, vertices in rings:
+            meaningful_polygon(vertices, f"{source}:{line}: {keyword} {name!r}", extent, "the bounds' diagonal")
+
+
 def parse_world(text: str, source: str = "<string>", force: bool = False) -> BugWorld:
     """Parse ``.world`` text (module docstring) into a validated ``BugWorld``.
 
@@ -151,6 +164,7 @@ def parse_world(text: str, source: str = "<string>", force: bool = False) -> Bug
                 raise WorldFileError(f"{where}: hole {name!r}: no earlier polygon named {name!r}")
             else:
                 polygons[name].holes.append(vertices)
+                polygons[name].hole_lines.append(number)
         else:
             raise WorldFileError(
                 f"{where}: unknown keyword {keyword!r}; expected bounds, start, goal, polygon or hole"
@@ -171,6 +185,7 @@ def parse_world(text: str, source: str = "<string>", force: bool = False) -> Bug
             BugObstacle(name, p.outer, tuple(p.holes), label=f"{source}:{p.line}: polygon {name!r}")
             for name, p in polygons.items()
         )
+        _require_meaningful_sizes(polygons, source, math.hypot(xmax - xmin, ymax - ymin))  # simple polygons, before the pairs are tested
         return BugWorld(
             bounds,
             singles["start"][1],

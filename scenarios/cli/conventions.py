@@ -33,7 +33,6 @@ import json
 import logging
 import os
 import re
-import stat
 import sys
 import time
 from collections.abc import Iterable, Iterator, Mapping
@@ -43,6 +42,7 @@ from typing import TYPE_CHECKING, Any
 
 from motionlab import __version__
 from motionlab.geometry.errors import InputError
+from motionlab.scenarios.output_files import checked_outputs, checked_regular
 
 if TYPE_CHECKING:
     from tqdm import tqdm
@@ -199,73 +199,37 @@ def checked_directory(path: Path, option: str) -> Path:
     return path
 
 
-def _kind(mode: int) -> str:
-    """What a file of ``st_mode`` ``mode`` is, in words (``"a directory"``, ``"a FIFO"``, ...)."""
-    kinds = ((stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a FIFO"), (stat.S_ISSOCK, "a socket"),
-             (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"))
-    return next((word for test, word in kinds if test(mode)), "a special file")
-
-
-def checked_regular(path: Path, option: str) -> Path:
-    """``path`` if nothing is there yet or it is a regular file (symlinks followed), so writing it cannot block or fail on its kind.
-
-    A dangling symlink counts as nothing there: writing it creates its target.
-
-    Raises
-    ------
-    InputError
-        Naming ``option`` and ``path`` if ``path`` is a directory, FIFO, socket or device (or a symlink to one),
-        or cannot be looked at (e.g. a symlink loop).
-    """
-    try:
-        mode = path.stat().st_mode
-    except FileNotFoundError:
-        return path
-    except OSError as error:
-        raise InputError(f"cannot write {path}: {error.strerror or error}", field=option) from None
-    if not stat.S_ISREG(mode):
-        raise InputError(f"{path} is {_kind(mode)}; expected a regular file there, or nothing", field=option)
-    return path
-
-
-def checked_outputs(directory: Path, names: Iterable[str], option: str) -> Path:
-    """``directory`` if each of ``names`` in it (relative paths such as ``logs/x.log``) can be written as a regular file.
-
-    Each name's own parents inside ``directory`` must be directories where they exist; the file itself must be
-    missing or a regular file (``checked_regular``). Nothing is created.
-
-    Raises
-    ------
-    InputError
-        Naming ``option`` and the first offending path.
-    """
-    for name in names:
-        path = directory / name
-        for parent in reversed(path.relative_to(directory).parents[:-1]):  # e.g. logs, for logs/x.log
-            if (directory / parent).exists() and not (directory / parent).is_dir():
-                raise InputError(f"{directory / parent} exists and is not a directory", field=option)
-        checked_regular(path, option)
-    return directory
-
-
 def checked_file(path: Path, option: str) -> Path:
     """``path`` if a regular file can be written there (its directory is checked as ``checked_directory`` does).
 
+    A dangling symlink is accepted as ``checked_regular`` accepts it (writing it creates its target), if its
+    target can be created: that is what is tried.
+
     Raises
     ------
     InputError
-        Naming ``option`` if ``path`` exists and is not a regular file (``checked_regular``), or its directory
-        cannot be created or written.
+        Naming ``option`` if ``path`` exists and is not a regular file (``checked_regular``), its directory
+        cannot be created or written, or it is a dangling symlink whose target cannot be created.
     """
     checked_directory(path.parent, option)
     checked_regular(path, option)
-    if path.parent.is_dir() and not path.exists():  # as for directories: try to make it, and undo
-        try:
-            path.touch(exist_ok=False)
-        except OSError as error:
-            raise InputError(f"cannot create {path}: {error.strerror or error}", field=option) from None
-        path.unlink()
+    if path.is_symlink() and not path.exists():  # dangling (a loop was refused above): writing it creates its target
+        target = path.resolve()
+        if not target.parent.is_dir():
+            raise InputError(f"{path} is a dangling symlink to {target}, whose directory does not exist", field=option)
+        _creatable(target, option, f" (the target of the dangling symlink {path})")
+    elif path.parent.is_dir() and not path.exists():
+        _creatable(path, option)
     return path
+
+
+def _creatable(path: Path, option: str, note: str = "") -> None:
+    """Create the missing file ``path`` and remove it again, as ``checked_directory`` tries directories; ``note`` ends the message."""
+    try:
+        path.touch(exist_ok=False)
+    except OSError as error:
+        raise InputError(f"cannot create {path}{note}: {error.strerror or error}", field=option) from None
+    path.unlink()
 
 
 def created(directory: Path) -> Path:

@@ -13,6 +13,7 @@ import numpy as np
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import bounded_array, decimal_number, short_repr
 from motionlab.geometry.minkowski import DiskMinkowskiSum
+from motionlab.geometry.shapes import meaningful_polygon
 from motionlab.geometry.types import Array, ProgressCallback
 from motionlab.planning.cobstacles.grid import CObstacleGrid
 from motionlab.planning.cobstacles.rotating_disk import rotating_disk_cobstacle
@@ -50,11 +51,14 @@ SAMPLED_COUNTS = (60, 50, 36)
 
 
 def parse_polygon(text: str, field: str) -> Array:
-    """Parse ``"x,y x,y ..."`` into a (k, 2) array of decimals within +-1e6; InputError naming ``field`` otherwise."""
+    """Parse ``"x,y x,y ..."`` into a (k, 2) array of decimals within +-1e6, of a bounding-box diagonal of at least
+    ``MIN_SIZE`` (``meaningful_polygon``: the command has no world to measure against); InputError naming ``field`` otherwise."""
     pairs = [pair.split(",") for pair in text.split()]
     if not pairs or any(len(p) != 2 for p in pairs):
         raise InputError(f"{field}: expected 'x,y' pairs separated by spaces, got {short_repr(text)}")
-    return bounded_array([[decimal_number(v, field) for v in pair] for pair in pairs], field, (None, 2))
+    vertices = bounded_array([[decimal_number(v, field) for v in pair] for pair in pairs], field, (None, 2))
+    meaningful_polygon(vertices, field)
+    return vertices
 
 
 def bounds_around(polygons: Sequence[Array], margin: float) -> tuple[tuple[float, float], tuple[float, float]]:

@@ -39,8 +39,8 @@ from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 from motionlab.geometry.errors import InputError
-from motionlab.geometry.shapes import squared_size
-from motionlab.geometry.validation import bounded_array, bounded_float, meaningful_length, short_repr
+from motionlab.geometry.shapes import meaningful_polygon
+from motionlab.geometry.validation import bounded_array, bounded_float, described, meaningful_length, short_repr
 from motionlab.planning.cspace.diff_drive import SE2CSpace
 from motionlab.planning.cspace.disk_fleet import DiskFleetCSpace
 from motionlab.planning.cspace.disk_fleet_fcl import FclDiskFleetCSpace
@@ -123,7 +123,7 @@ def _disk_robot(table: RobotTable, extent: float) -> ParsedRobot:
             raise InputError(f"robot.{key}: missing")
     radii = table["radii"]
     if not isinstance(radii, list):
-        raise InputError(f"robot.radii: expected a list of numbers, got {short_repr(radii)}")
+        raise InputError(f"robot.radii: expected a list of numbers, got {described(radii)}")
     fleet = DiskFleet(bounded_array(radii, "robot.radii", (None,)))
     for k, radius in enumerate(fleet.radii):
         meaningful_length(radius, f"robot.radii[{k}]", extent, WORKSPACE, "a radius")
@@ -167,7 +167,7 @@ def _diff_drive_robot(table: RobotTable, extent: float) -> ParsedRobot:
         bounded_array(table["footprint"], "robot.footprint", (None, 2)),
         None if speed is None else bounded_float(speed, "robot.max_wheel_speed"),
     )
-    meaningful_length(squared_size(robot.footprint) ** 0.5, "robot.footprint", extent, WORKSPACE, "a bounding-box diagonal")
+    meaningful_polygon(robot.footprint, "robot.footprint", extent, WORKSPACE)
     return _configurations(robot, table)
 
 
@@ -191,8 +191,10 @@ KINDS: Mapping[str, RobotKind] = MappingProxyType({
 
 def parse_robot(table: object, extent: float) -> ParsedRobot:
     """Parse a ``[robot]`` table of any registered kind into (robot, start, goal); ``extent`` is the workspace's diagonal."""
-    if not isinstance(table, Mapping):
+    if table is None:
         raise InputError("robot: missing [robot] table")
+    if not isinstance(table, Mapping):
+        raise InputError(f"robot: expected a [robot] table, got {described(table)}")
     kind = table.get("kind")
     if not isinstance(kind, str) or kind not in KINDS:
         raise InputError(f"robot.kind: expected one of {', '.join(KINDS)}, got {short_repr(kind)}")

@@ -40,9 +40,9 @@ from pathlib import Path
 from typing import Any
 
 
-from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle, Shape, squared_size
+from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle, Shape, meaningful_polygon
 from motionlab.geometry.errors import InputError, ScenarioFileError
-from motionlab.geometry.validation import bounded_array, meaningful_length, short_repr
+from motionlab.geometry.validation import above_floor, bounded_array, described, meaningful_length, short_repr
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.problems.input_file import read_input_text
 from motionlab.scenarios.problems.robot_kinds import WORKSPACE, cspace_for, kind_of, parse_robot
@@ -50,19 +50,6 @@ from motionlab.scenarios.problems.robot_kinds import WORKSPACE, cspace_for, kind
 MAX_NESTING = 4
 """Deepest nesting of arrays and tables below the top level a scenario file needs:
 ``obstacles`` (array) > obstacle (table) > ``polygon`` (array) > vertex (array)."""
-
-
-def described(value: Any) -> str:
-    """What a TOML value is, for messages: ``the number 7``, ``the string 'a'``, ``a table {...}``."""
-    if isinstance(value, bool):
-        return f"the boolean {str(value).lower()}"
-    if isinstance(value, (int, float)):
-        return f"the number {short_repr(value)}"
-    if isinstance(value, str):
-        return f"the string {short_repr(value)}"
-    if isinstance(value, Mapping):
-        return f"a table {short_repr(dict(value))}"
-    return short_repr(value)
 
 
 def _numbers(value: Any, field: str, count: int) -> list[float]:
@@ -90,7 +77,7 @@ def _rect(value: Any, field: str, extent: float | None) -> Rectangle:
     xmin, ymin, xmax, ymax = _numbers(value, field, 4)
     if not (xmin < xmax and ymin < ymax):
         raise InputError(f"{field}: expected xmin < xmax and ymin < ymax, got {value}")
-    _size(min(xmax - xmin, ymax - ymin), field, extent, "a width and height")
+    above_floor(min(xmax - xmin, ymax - ymin), field, extent, WORKSPACE, "a width and height")  # up to 2e6: only the floor applies
     return Rectangle(xmin, ymin, xmax, ymax)
 
 
@@ -108,7 +95,7 @@ def _polygon(value: Any, field: str, extent: float | None) -> Shape:
         polygon = ConvexPolygon(vertices)
     except InputError as error:
         raise InputError(f"{field}: {str(error).removeprefix('polygon: ')}") from None
-    _size(squared_size(polygon.local_vertices) ** 0.5, field, extent, "a bounding-box diagonal")
+    meaningful_polygon(polygon.local_vertices, field, extent, WORKSPACE)
     return polygon
 
 
@@ -139,14 +126,14 @@ def parse_obstacles(tables: Any, field: str = "obstacles", extent: float | None 
     Every size is at least ``smallest_size(extent)``; ``extent`` is the workspace's diagonal (None: unknown).
     """
     if not isinstance(tables, list):
-        raise InputError(f"{field}: expected an array of tables ([[obstacles]])")
+        raise InputError(f"{field}: expected an array of tables ([[obstacles]]), got {described(tables)}")
     if len(tables) > MAX_OBSTACLES:
         raise InputError(f"{field}: {len(tables):,} obstacles: expected at most {MAX_OBSTACLES:,}")
     shapes, names = [], []
     for i, table in enumerate(tables):
         where = f"{field}[{i}]"
         if not isinstance(table, Mapping):
-            raise InputError(f"{where}: expected a table")
+            raise InputError(f"{where}: expected a table, got {described(table)}")
         unknown = [key for key in table if key != "name" and key not in OBSTACLE_KINDS]
         if unknown:
             raise InputError(f"{where}: unknown keys {', '.join(unknown)}; expected one of {', '.join(OBSTACLE_KINDS)} and optionally name")

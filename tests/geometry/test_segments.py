@@ -164,7 +164,7 @@ def test_segments_collide_batch_broadcasts_one_against_many() -> None:
         ((np.zeros((3, 2)), np.ones((3, 2)), [[0, 0], [1, 1], [2, float("nan")]], np.ones((3, 2))),
          r"^c: expected finite numbers, found NaN or inf \(nan at index 2, 1\)$"),
         (((0, 0), (1, 0, 2), (0, 1), (1, 1)), r"^b: expected an array of shape \(\.\.\., 2\), got shape \(3,\)$"),
-        ((0.0, (1, 0), (0, 1), (1, 1)), r"^a: expected an array of shape \(\.\.\., 2\), got shape \(\)$"),
+        ((0.0, (1, 0), (0, 1), (1, 1)), r"^a: expected an array of shape \(\.\.\., 2\), got the number 0.0$"),
     ],
 )
 def test_batch_rejects_bad_points_naming_the_index(args, message) -> None:

@@ -29,7 +29,7 @@ def test_nan_message_matches_finite_array() -> None:
     ("value", "message"),
     [
         ([1.0, 2.0, 3.0], r"^boxes: expected an array of shape \(\.\.\., 5\), got shape \(3,\)$"),
-        (7.0, r"got shape \(\)$"),
+        (7.0, r"got the number 7.0$"),
         ("abc", "boxes: expected numbers"),
         ([[1, 2, 3, 4, False]], "boxes: expected numbers, got a boolean"),
     ],

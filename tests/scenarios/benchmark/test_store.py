@@ -94,7 +94,7 @@ def _row_with(**changes: object) -> bytes:
         (_row_with(length="2.0"), "length: expected a number, got '2.0'"),
         (_row_with(status="Solved!"), "status: expected one of Exact solution, Approximate solution, Timeout"),
         (_row_with(path=[[0.0, "1"]]), "path: expected numbers"),
-        (_row_with(progress=0), r"progress: expected an array of shape (Nx2), got shape ()"),
+        (_row_with(progress=0), r"progress: expected an array of shape (Nx2), got the number 0"),
         (_row_with(scenario_json=None), "scenario_json: expected a string, got None"),
     ],
     ids=["utf8", "json", "deep", "not-object", "solved-str", "seed-str", "seed-bool", "length-str", "status",

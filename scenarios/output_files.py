@@ -1,0 +1,63 @@
+"""Checks of the files a run will write, made before any work: anything but a regular file at one of their names is refused.
+
+The command line (``motionlab.scenarios.cli.conventions``) and the library entry points that write a
+directory (``motionlab.scenarios.benchmark.api.run_benchmark``) share them, so a directory or a FIFO at
+an output name fails up front, not after the work.
+"""
+
+from __future__ import annotations
+
+import stat
+from collections.abc import Iterable
+from pathlib import Path
+
+from motionlab.geometry.errors import InputError
+
+
+def file_kind(mode: int) -> str:
+    """What a file of ``st_mode`` ``mode`` is, in words (``"a directory"``, ``"a FIFO"``, ...)."""
+    kinds = ((stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a FIFO"), (stat.S_ISSOCK, "a socket"),
+             (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"))
+    return next((word for test, word in kinds if test(mode)), "a special file")
+
+
+def checked_regular(path: Path, option: str) -> Path:
+    """``path`` if nothing is there yet or it is a regular file (symlinks followed), so writing it cannot block or fail on its kind.
+
+    A dangling symlink counts as nothing there: writing it creates its target.
+
+    Raises
+    ------
+    InputError
+        Naming ``option`` and ``path`` if ``path`` is a directory, FIFO, socket or device (or a symlink to one),
+        or cannot be looked at (e.g. a symlink loop).
+    """
+    try:
+        mode = path.stat().st_mode
+    except FileNotFoundError:
+        return path
+    except OSError as error:
+        raise InputError(f"cannot write {path}: {error.strerror or error}", field=option) from None
+    if not stat.S_ISREG(mode):
+        raise InputError(f"{path} is {file_kind(mode)}; expected a regular file there, or nothing", field=option)
+    return path
+
+
+def checked_outputs(directory: Path, names: Iterable[str], option: str) -> Path:
+    """``directory`` if each of ``names`` in it (relative paths such as ``logs/x.log``) can be written as a regular file.
+
+    Each name's own parents inside ``directory`` must be directories where they exist; the file itself must be
+    missing or a regular file (``checked_regular``). Nothing is created.
+
+    Raises
+    ------
+    InputError
+        Naming ``option`` and the first offending path.
+    """
+    for name in names:
+        path = directory / name
+        for parent in reversed(path.relative_to(directory).parents[:-1]):  # e.g. logs, for logs/x.log
+            if (directory / parent).exists() and not (directory / parent).is_dir():
+                raise InputError(f"{directory / parent} exists and is not a directory", field=option)
+        checked_regular(path, option)
+    return directory
