@@ -19,6 +19,7 @@ from collections.abc import Callable
 from typing import Protocol
 
 import numpy as np
+from numpy.typing import NDArray
 
 from motionlab.geometry.compiled_random import seed_from, uniform_box
 from motionlab.geometry.errors import SamplingError
@@ -41,6 +42,8 @@ from motionlab.planning.ompl.reuse_kernel import mix_references
 from motionlab.planning.ompl.state_memory import StateMemory, write_python_state
 from motionlab.planning.ompl.termination import Stopper, StopReason
 
+PARKED_TOLERANCE = 1e-9
+"""Largest difference (C-space units) between a factor's start and goal coordinates for it to count as parked."""
 REFERENCE_POOL = 2048
 """Most reference configurations a reusing ``FreeSpaceSampler`` keeps (the newest samples after the start and goals)."""
 
@@ -175,6 +178,19 @@ class Checks:
         return int(self.buffers.counts[EDGE_CHECKS])
 
 
+def parked_factors(references: Array, factor_columns: NDArray[np.int64]) -> NDArray[np.bool_]:
+    """Which factors the start (row 0 of ``references``) and every goal (the other rows) place alike: disks that need not move.
+
+    ``factor_columns[f]:factor_columns[f + 1]`` are factor ``f``'s columns.
+    With no goal row nothing is parked.
+    """
+    factors = len(factor_columns) - 1
+    if len(references) < 2:
+        return np.zeros(factors, dtype=bool)
+    same = np.all(np.abs(references[1:] - references[0]) <= PARKED_TOLERANCE, axis=0)
+    return np.array([bool(same[factor_columns[f] : factor_columns[f + 1]].all()) for f in range(factors)])
+
+
 class FreeSpaceSampler(ob.StateSampler):
     """Hands OMPL collision-free states drawn in batches by the C-space's ``sample_free``.
 
@@ -195,7 +211,9 @@ class FreeSpaceSampler(ob.StateSampler):
     disk) each draw starts from a reference configuration: the start or a goal
     (with probability ``reuse.anchor``), else any of the start, the goals and
     the earlier samples. Each factor keeps the reference's coordinates with
-    probability ``reuse.keep_for(factors)`` (at least one factor changes); otherwise, with probability ``reuse.local``,
+    probability ``reuse.keep_rows(parked)`` gives it (at least one factor changes; in half the draws a parked
+    factor, placed alike by the start and every goal, changes ``reuse.parked`` times as often as the others);
+    otherwise, with probability ``reuse.local``,
     it moves to a Gaussian neighbour of them (standard deviation
     ``reuse.scale`` times the factor's extent), and else it takes a uniform
     free draw. Draws that are no longer free are replaced by uniform free
@@ -268,6 +286,10 @@ class FreeSpaceSampler(ob.StateSampler):
         widths = [factor.dimension for factor in topology]
         self._factor_columns = np.concatenate([[0], np.cumsum(widths)]).astype(np.int64)
         self._factor_extents = np.array([float(np.linalg.norm(np.subtract(f.high, f.low))) for f in topology])
+        parked = parked_factors(self._references, self._factor_columns)
+        self._keep_rows = np.zeros((1, len(widths))) if reuse is None else reuse.keep_rows(parked)
+        must_move = ~parked if not parked.all() else np.ones_like(parked)  # start = goal: any factor may change
+        self._movers = np.flatnonzero(must_move).astype(np.int64)
 
     def _free_draws(self, count: int) -> Array:
         try:
@@ -329,7 +351,7 @@ class FreeSpaceSampler(ob.StateSampler):
     def _mixed(self, draws: Array, reuse: Reuse) -> Array:
         return mix_references(
             seed_from(self._rng), self._references, self._fixed_references, draws, self._factor_columns, self._factor_extents, self._low, self._high,
-            reuse.keep_for(len(self._factor_extents)), reuse.local, reuse.scale, reuse.anchor,
+            self._keep_rows, self._movers, reuse.local, reuse.scale, reuse.anchor,
         )
 
     def _unchecked_batch(self, size: int) -> Array:

@@ -7,6 +7,7 @@ from dataclasses import dataclass, fields, replace
 from typing import Literal
 
 import numpy as np
+from numpy.typing import NDArray
 
 from motionlab.geometry.errors import InputError
 
@@ -21,6 +22,8 @@ MAX_UNCHECKED_LEAD = 1_000_000
 """Largest ``unchecked_lead`` accepted (the lead is drawn batch by batch, like free draws)."""
 MOVED_FACTORS = 2.0
 """Factors (disks) a reuse draw changes on average when ``Reuse.keep`` is not given, with at least half kept."""
+PARKED_WEIGHT = 0.1
+"""``Reuse.parked``'s default: a parked disk changes a tenth as often as one that must move (README "planner defaults")."""
 
 
 @dataclass(frozen=True)
@@ -30,9 +33,10 @@ class Reuse:
     Attributes
     ----------
     keep
-        Chance that a factor keeps the reference's coordinates, in [0, 1).
-        None: ``keep_for`` the number of factors, so that a draw changes
-        ``MOVED_FACTORS`` of them on average and keeps at least half.
+        Chance that a factor that must move keeps the reference's
+        coordinates, in [0, 1). None: so that a draw changes
+        ``MOVED_FACTORS`` factors on average and keeps at least half of them
+        (``keeps``).
     local
         Chance that a factor not kept moves to a Gaussian neighbour of the
         reference instead of a uniform free draw, in [0, 1].
@@ -43,6 +47,12 @@ class Reuse:
         configuration of the pool, in [0, 1]. At 0 they are drawn like every
         other reference, so once the pool holds thousands of samples they are
         almost never used again.
+    parked
+        How often a parked factor (one the start and every goal place alike:
+        a disk that need not move) changes, relative to a factor that must
+        move, in [0, 1]. At 1 every factor is alike; lower, the draws move
+        mostly the disks that have somewhere to go, and the parked ones only
+        now and then, to make way.
 
     Raises
     ------
@@ -54,9 +64,10 @@ class Reuse:
     local: float = 0.5
     scale: float = 0.1
     anchor: float = 0.0
+    parked: float = PARKED_WEIGHT
 
     def __post_init__(self) -> None:
-        for field, high, closed in (("keep", 1.0, False), ("local", 1.0, True), ("anchor", 1.0, True)):
+        for field, high, closed in (("keep", 1.0, False), ("local", 1.0, True), ("anchor", 1.0, True), ("parked", 1.0, True)):
             value = getattr(self, field)
             if field == "keep" and value is None:
                 continue
@@ -65,17 +76,34 @@ class Reuse:
                 raise InputError(f"reuse_{field}: expected a number in [0, {high:g}{']' if closed else ')'}, got {value!r}")
         positive_float(self.scale, "reuse_scale")
 
-    def keep_for(self, factors: int) -> float:
-        """The chance a factor is kept in a configuration of ``factors`` factors: ``keep``, else max(1/2, 1 - ``MOVED_FACTORS``/factors).
+    def keeps(self, parked: NDArray[np.bool_]) -> NDArray[np.float64]:
+        """Each factor's chance of keeping the reference's coordinates, given which factors are ``parked``.
 
-        Half the factors suit four disks (tuned there, README "planner
-        defaults"); with more disks that would move more of them at once, and
-        an edge that moves more disks collides more often.
+        A factor's weight is 1, or ``parked`` if it is parked; its chance of
+        changing is ``1 - keep`` times its weight over the largest, or, with
+        ``keep`` None, min(1/2, ``MOVED_FACTORS`` x its weight / the sum of
+        the weights). With no factor parked that is max(1/2, 1 - 2/factors)
+        for every factor: half the factors suit four disks (tuned there,
+        README "planner defaults"); with more disks that would move more of
+        them at once, and an edge that moves more disks collides more often.
+        With every factor parked (the start is the goal), all are alike.
         """
-        integer(factors, "factors", 1, "a positive whole number of factors")
+        mask = np.asarray(parked, dtype=bool).reshape(-1)
+        integer(len(mask), "factors", 1, "a positive whole number of factors")
+        weights = np.where(mask, self.parked, 1.0) if not mask.all() else np.ones(len(mask))
         if self.keep is not None:
-            return self.keep
-        return max(0.5, 1.0 - MOVED_FACTORS / factors)
+            return 1.0 - (1.0 - self.keep) * weights / weights.max()
+        return 1.0 - np.minimum(0.5, MOVED_FACTORS * weights / weights.sum())
+
+    def keep_rows(self, parked: NDArray[np.bool_]) -> NDArray[np.float64]:
+        """(K, factors) keep chances a draw picks one row of uniformly: ``keeps(parked)``, and when some factor is
+        parked and ``parked`` < 1, also the chances with every factor alike, so half the draws treat parked
+        factors like the others (a parked disk in the way must still move)."""
+        mask = np.asarray(parked, dtype=bool).reshape(-1)
+        weighted = self.keeps(mask)
+        if not mask.any() or mask.all() or self.parked == 1.0:
+            return weighted[None, :]
+        return np.vstack([weighted, replace(self, parked=1.0).keeps(mask)])
 
     def overridden(self, options: PlanOptions) -> Reuse:
         """These settings with every ``options.reuse_<field>`` that is not None in its place."""
@@ -102,15 +130,17 @@ class PlanOptions:
         or an earlier sample has it (``adapters.FreeSpaceSampler``). Both
         begin with ``unchecked_lead`` unchecked draws. None: the planner's default
         (``PlannerSpec.sampler``).
-    reuse_keep, reuse_local, reuse_scale, reuse_anchor
+    reuse_keep, reuse_local, reuse_scale, reuse_anchor, reuse_parked
         For the ``"reuse"`` sampler (``Reuse``): the chance that a factor
         keeps a reference configuration's coordinates, in [0, 1); the chance
         that one not kept moves to a Gaussian neighbour of them, in [0, 1];
         that move's standard deviation as a fraction of the factor's extent,
-        > 0; and the chance that the reference is the start or a goal rather
-        than any earlier sample, in [0, 1]. None (each): the planner's own
-        setting (``PlannerSpec.reuse``); the built-in planners keep each
-        factor with chance max(1/2, 1 - 2/factors) (``Reuse.keep_for``).
+        > 0; the chance that the reference is the start or a goal rather
+        than any earlier sample, in [0, 1]; and how often a parked factor
+        changes relative to one that must move, in [0, 1]. None (each): the
+        planner's own setting (``PlannerSpec.reuse``); the built-in planners
+        keep each factor with chance max(1/2, 1 - 2/factors) when none is
+        parked (``Reuse.keeps``).
     unchecked_lead
         The ``"free"`` and ``"reuse"`` samplers' first this many draws skip
         the free-space filter: drawn uniformly in the bounds (and mixed from
@@ -144,6 +174,7 @@ class PlanOptions:
     reuse_local: float | None = None
     reuse_scale: float | None = None
     reuse_anchor: float | None = None
+    reuse_parked: float | None = None
     unchecked_lead: int | None = None
     allow_approximate: bool = False
     record_graph: bool = False

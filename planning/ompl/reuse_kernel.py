@@ -26,7 +26,8 @@ def mix_references(
     factor_extents: NDArray[np.float64],
     low: NDArray[np.float64],
     high: NDArray[np.float64],
-    keep: float,
+    keep_rows: NDArray[np.float64],
+    movers: NDArray[np.int64],
     local: float,
     scale: float,
     anchor: float,
@@ -37,8 +38,10 @@ def mix_references(
     goals) with probability ``anchor``, else any row.
 
     Factor ``f`` spans columns ``factor_columns[f]:factor_columns[f + 1]``.
-    For each row and factor: with probability ``keep`` the reference's
-    coordinates are kept (in every row at least one factor is not); else,
+    Each row draws one row ``keeps`` of ``keep_rows`` (K, F) uniformly (none
+    when K is 1). For each row and factor: with probability ``keeps[f]`` the reference's
+    coordinates are kept (in a row that would keep them all, one factor of
+    ``movers`` drawn uniformly changes instead); else,
     with probability ``local``, they move by a Gaussian of standard deviation
     ``scale * factor_extents[f]`` per coordinate, unless that leaves
     ``low``-``high``; else the row of ``draws`` gives them. The choices
@@ -51,18 +54,19 @@ def mix_references(
     for row in range(rows):
         pool = anchors if anchors > 0 and uniform(state) < anchor else references.shape[0]
         reference = references[below(state, pool)]
+        keeps = keep_rows[0] if keep_rows.shape[0] == 1 else keep_rows[below(state, keep_rows.shape[0])]
         kept_all = True
         for f in range(factors):
             rolls[f] = uniform(state)
-            kept_all = kept_all and rolls[f] < keep
+            kept_all = kept_all and rolls[f] < keeps[f]
         if kept_all:
-            rolls[below(state, factors)] = 1.0  # a copy of a reference is no new sample
+            rolls[movers[below(state, movers.shape[0])]] = 1.0  # a copy of a reference is no new sample
         for f in range(factors):
             start, stop = factor_columns[f], factor_columns[f + 1]
             source = 0  # 0: the draw, 1: the reference, 2: a move near it
-            if rolls[f] < keep:
+            if rolls[f] < keeps[f]:
                 source = 1
-            elif rolls[f] < keep + (1.0 - keep) * local:
+            elif rolls[f] < keeps[f] + (1.0 - keeps[f]) * local:
                 source = 2
                 for c in range(start, stop):
                     out[row, c] = reference[c] + standard_normal(state) * scale * factor_extents[f]

@@ -29,7 +29,7 @@ if TYPE_CHECKING:
 
 KLAMPT_PREFIX = "klampt:"
 """Configs named ``klampt:PLANNER`` run Klampt's planners (the optional extra ``motionlab[peers]``)."""
-MOTIONLAB_KEYS = {"sampler": "sampler", "keep": "reuse_keep", "local": "reuse_local", "scale": "reuse_scale", "anchor": "reuse_anchor", "lead": "unchecked_lead", "stop": "stop_at_first_solution"}
+MOTIONLAB_KEYS = {"sampler": "sampler", "keep": "reuse_keep", "local": "reuse_local", "scale": "reuse_scale", "anchor": "reuse_anchor", "parked": "reuse_parked", "lead": "unchecked_lead", "stop": "stop_at_first_solution"}
 """motionlab settings written among a config's OMPL parameters (``rrt[sampler=reuse,keep=0.75]``) -> ``PlanOptions`` field.
 
 ``stop=first`` ends an optimizing planner's run at its first solution

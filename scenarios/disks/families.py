@@ -25,6 +25,11 @@ family                          obstacles
                                 doors, each of width in [1.05 d1, 1.25 d1], centred in [0.15, 0.35]
                                 and in [0.65, 0.85] along it
 ``crossing-open``               none
+``crossing-corridor-parked``    the corridor (sized for the movers), but only the first ``PARKED_MOVERS``
+                                (2) disks cross; the others are parked (their start is their goal)
+                                anywhere in the square
+``crossing-corridor-blocked``   the same, with the first parked disk in the middle of the corridor,
+                                too wide for a mover to pass beside it: it has to get out of the way
 ``crossing-corridor-infeasible`` the corridor narrowed below the smallest diameter
 ``crossing-circle-infeasible``  the circle grown until every gap is below the smallest diameter
 ``crossing-doors-infeasible``   both doors narrowed below the smallest diameter
@@ -35,10 +40,20 @@ problem with the same seed (they are drawn valid against both obstacle sets).
 It is infeasible by construction: every passage between the two halves is
 narrower than the smallest disk, so no disk can cross at all.
 
+Parked disks: in ``crossing-corridor-parked`` every parked disk keeps a gap of at least ``PARKED_GAP``
+(1.1) times the largest mover's diameter to every other parked disk, to the walls, to the blocks and
+to each mover's start and goal. So a mover passes between any two of them, and no parked disk ever
+has to move: the problem is as feasible as ``crossing-corridor`` with two disks, in a space of 2N
+dimensions. In ``crossing-corridor-blocked`` the first parked disk (the blocker) sits in the middle of
+the corridor instead, its radius drawn so that no mover fits beside it (``BLOCKER_RANGE``): it has to
+leave the corridor and come back. That it can is not proved by construction; the README's runs solved
+every problem they tried.
+
 How many disks fit: the corridor, doors and open families place up to ``MAX_DISKS``.
 Around the circle the wall bands are short, so it places 6 disks for every
-seed tried, 8 for about half the seeds, and 10 for none; a seed that cannot be
-placed is an ``InputError`` naming the scenario.
+seed tried, 8 for about half the seeds, and 10 for none; ``crossing-corridor-parked``
+needs at least 3 disks and places up to ``MAX_DISKS`` (every seed tried). A seed
+that cannot be placed is an ``InputError`` naming the scenario.
 
 Seed ranges
 -----------
@@ -80,15 +95,25 @@ MAX_DISKS = 12
 PLACEMENT_CANDIDATES = 4000
 """Candidate centres drawn per disk when placing starts or goals."""
 PROBLEM_ATTEMPTS = 200
+PARKED_MOVERS = 2
+"""Disks that cross in ``crossing-parked``; the others are parked."""
+PARKED_GAP = 1.1
+"""Smallest gap around a parked disk, in largest mover diameters (module notes)."""
+BLOCKER_RANGE = (0.25, 0.75)
+"""Where the blocker's radius falls between the smallest that leaves no mover room beside it,
+(corridor width - smallest mover diameter) / 2, and the largest that fits the corridor with
+``PLACEMENT_MARGIN`` to spare."""
 """Fresh draws of radii and obstacles before a seed is declared unplaceable."""
 
 
 @dataclass(frozen=True)
 class Family:
-    """A problem family: its obstacle layout and whether it is the infeasible twin."""
+    """A problem family: its obstacle layout, whether it is the infeasible twin, and whether all but two disks are parked."""
 
     layout: str
     infeasible: bool
+    parked: bool = False
+    blocked: bool = False
 
 
 FAMILIES: dict[str, Family] = {
@@ -96,6 +121,8 @@ FAMILIES: dict[str, Family] = {
     "crossing-circle": Family("circle", False),
     "crossing-doors": Family("doors", False),
     "crossing-open": Family("open", False),
+    "crossing-corridor-parked": Family("corridor", False, parked=True),
+    "crossing-corridor-blocked": Family("corridor", False, parked=True, blocked=True),
     "crossing-corridor-infeasible": Family("corridor", True),
     "crossing-circle-infeasible": Family("circle", True),
     "crossing-doors-infeasible": Family("doors", True),
@@ -118,9 +145,10 @@ def parse_family_name(name: str) -> tuple[str, int, int] | None:
     return match["family"], int(match["seed"]), int(match["disks"] or 4)
 
 
-def _rng(layout: str, disks: int, seed: int) -> np.random.Generator:
-    """The same stream for a family and its infeasible twin (keyed by layout, not by name)."""
-    return np.random.default_rng(np.random.SeedSequence([zlib.crc32(layout.encode()), disks, seed]))
+def _rng(spec: Family, disks: int, seed: int) -> np.random.Generator:
+    """The same stream for a family and its infeasible twin (keyed by layout, not by name), another with parked disks."""
+    key = spec.layout + ("-parked" if spec.parked else "") + ("-blocked" if spec.blocked else "")
+    return np.random.default_rng(np.random.SeedSequence([zlib.crc32(key.encode()), disks, seed]))
 
 
 def _quarter_turns(points: Array, turns: int) -> Array:
@@ -148,6 +176,8 @@ class _Layout:
     infeasible: tuple[Shape, ...]
     names: tuple[str, ...]
     half_top: float
+    passage: tuple[float, float] | None = None
+    """The corridor's centre x (its centre y is 0.5, before the quarter turn) and its width."""
 
 
 def _wall(low: float, high: float, centres: tuple[float, ...], widths: tuple[float, ...]) -> tuple[Rectangle, ...]:
@@ -166,7 +196,8 @@ def _layout(layout: str, rng: np.random.Generator, diameters: Array) -> _Layout:
         centre = rng.uniform(0.3, 0.7)
         low, high = 0.5 - length / 2, 0.5 + length / 2
         return _Layout(
-            _wall(low, high, (centre,), (wide_enough,)), _wall(low, high, (centre,), (too_narrow,)), ("left_block", "right_block"), low
+            _wall(low, high, (centre,), (wide_enough,)), _wall(low, high, (centre,), (too_narrow,)), ("left_block", "right_block"), low,
+            (centre, wide_enough),
         )
     if layout == "circle":
         wide_enough = rng.uniform(1.05, 1.5) * largest[0]
@@ -208,6 +239,33 @@ def _place(rng: np.random.Generator, radii: Array, half_top: float, obstacle_set
     return np.array(centres)
 
 
+def _place_parked(
+    rng: np.random.Generator, radii: Array, taken: Array, taken_radii: Array, obstacles: tuple[Shape, ...], gap: float
+) -> Array | None:
+    """Centres (P, 2) anywhere in the unit square, each ``gap`` clear of the walls, the obstacles, each other and the ``taken`` disks."""
+    centres, centre_radii = [*taken], [*taken_radii]
+    for r in radii:
+        candidates = rng.uniform(r + gap, 1.0 - r - gap, size=(PLACEMENT_CANDIDATES, 2))
+        checker = DiskFleetChecker(UNIT_SQUARE, DiskFleet(np.array([r + gap])), obstacles, [f"o{i}" for i in range(len(obstacles))])
+        ok = checker.state_clearance(np.ascontiguousarray(candidates)) >= 0.0  # the disk grown by the gap is clear of every obstacle
+        for other, other_r in zip(centres, centre_radii):
+            ok &= np.linalg.norm(candidates - other, axis=1) >= r + other_r + gap
+        chosen = np.flatnonzero(ok)
+        if len(chosen) == 0:
+            return None
+        centres.append(candidates[chosen[0]])
+        centre_radii.append(r)
+    return np.array(centres[len(taken) :]).reshape(-1, 2)
+
+
+def _blocker(rng: np.random.Generator, layout: _Layout, smallest_mover: float) -> tuple[float, Array]:
+    """The blocker's radius and centre: in the middle of the corridor, too wide for a mover of diameter ``smallest_mover`` beside it."""
+    assert layout.passage is not None
+    centre, width = layout.passage
+    low, high = (width - smallest_mover) / 2.0, width / 2.0 - PLACEMENT_MARGIN
+    return float(low + rng.uniform(*BLOCKER_RANGE) * (high - low)), np.array([centre, 0.5])
+
+
 def family_scenario(family: str, seed: int, disks: int = 4) -> Scenario:
     """Problem ``seed`` of ``family`` with ``disks`` disks (see the module notes).
 
@@ -225,16 +283,31 @@ def family_scenario(family: str, seed: int, disks: int = 4) -> Scenario:
     if disks > MAX_DISKS:
         raise InputError(f"disks: expected at most {MAX_DISKS} disks for a family problem, got {disks}")
     spec = FAMILIES[family]
-    rng = _rng(spec.layout, disks, seed)
+    if spec.parked and disks <= PARKED_MOVERS:
+        raise InputError(f"disks: expected more than {PARKED_MOVERS} disks for {family} (the movers and a parked one), got {disks}")
+    movers = PARKED_MOVERS if spec.parked else disks
+    rng = _rng(spec, disks, seed)
     for _ in range(PROBLEM_ATTEMPTS):
         radii = rng.uniform(*RADIUS_RANGE, size=disks)
-        layout = _layout(spec.layout, rng, 2.0 * radii)
+        layout = _layout(spec.layout, rng, 2.0 * radii[:movers])
         both = (layout.feasible, layout.infeasible)
-        starts = _place(rng, radii, layout.half_top, both)
-        goals = _place(rng, radii, layout.half_top, both)
+        starts = _place(rng, radii[:movers], layout.half_top, both)
+        goals = _place(rng, radii[:movers], layout.half_top, both)
         if starts is None or goals is None:
             continue
         goals[:, 1] = 1.0 - goals[:, 1]  # the same band, mirrored into the other half
+        if spec.parked:
+            gap = PARKED_GAP * 2.0 * float(radii[:movers].max())
+            taken, taken_radii = np.concatenate([starts, goals]), np.concatenate([radii[:movers], radii[:movers]])
+            if spec.blocked:
+                radii[movers], blocker = _blocker(rng, layout, 2.0 * float(radii[:movers].min()))
+                taken, taken_radii = np.concatenate([taken, blocker[None, :]]), np.append(taken_radii, radii[movers])
+            free = radii[movers + int(spec.blocked) :]
+            parked = _place_parked(rng, free, taken, taken_radii, layout.feasible, gap)
+            if parked is None:
+                continue
+            parked = np.concatenate([blocker[None, :], parked]) if spec.blocked else parked
+            starts, goals = np.concatenate([starts, parked]), np.concatenate([goals, parked])
         turns = int(rng.integers(4))
         obstacles = layout.infeasible if spec.infeasible else layout.feasible
         return Scenario(

@@ -14,7 +14,7 @@ from motionlab import PlanOptions, plan
 from motionlab.geometry.errors import InputError, SamplingError
 from motionlab.planning.cspace.protocol import full_cspace
 from motionlab.planning.ompl import ob
-from motionlab.planning.ompl.adapters import FreeSpaceSampler
+from motionlab.planning.ompl.adapters import FreeSpaceSampler, parked_factors
 from motionlab.planning.ompl.options import Reuse
 from motionlab.planning.ompl.planners import planner_spec
 from motionlab.planning.ompl.compiled_checks import SAMPLED_STATES, CheckBuffers
@@ -82,12 +82,57 @@ def test_by_default_a_draw_changes_two_disks_on_average_and_keeps_at_least_half(
     assert abs(_share_kept_from(draws, references) - (keep - keep**disks / disks)) < 0.02
 
 
-def test_keep_for_is_the_given_keep_or_the_rule_for_that_many_factors() -> None:
-    assert [Reuse().keep_for(factors) for factors in (1, 2, 3, 4)] == [0.5] * 4  # exactly: the draws stages 1-7 tuned
-    assert [Reuse().keep_for(factors) for factors in (6, 8, 12)] == pytest.approx([2 / 3, 0.75, 5 / 6])
-    assert Reuse(keep=0.25).keep_for(8) == 0.25
+def test_with_nothing_parked_keeps_is_the_given_keep_or_the_rule_for_that_many_factors() -> None:
+    none_parked = lambda factors: np.zeros(factors, dtype=bool)  # noqa: E731
+    for factors in (1, 2, 3, 4):  # exactly: the draws stages 1-7 tuned
+        assert Reuse().keeps(none_parked(factors)).tolist() == [0.5] * factors
+    for factors in (6, 8, 12):
+        np.testing.assert_allclose(Reuse().keeps(none_parked(factors)), 1.0 - 2.0 / factors, rtol=0.0, atol=1e-15)
+    assert Reuse(keep=0.25).keeps(none_parked(8)).tolist() == [0.25] * 8
     with pytest.raises(InputError, match="factors: expected a positive whole number"):
-        Reuse().keep_for(0)
+        Reuse().keeps(none_parked(0))
+
+
+def test_parked_factors_change_parked_times_as_often_and_two_change_on_average() -> None:
+    parked = np.array([False, False] + [True] * 6)
+    chances = 1.0 - Reuse(parked=0.1).keeps(parked)
+    assert chances[0] == chances[1] == 0.5  # capped: at least half of the movers kept
+    np.testing.assert_allclose(chances[2:], 2.0 * 0.1 / (2.0 + 0.6))
+    np.testing.assert_allclose(1.0 - Reuse(parked=0.25).keeps(np.array([False] * 4 + [True] * 4)), [2 / 5] * 4 + [0.1] * 4)
+    assert Reuse(parked=1.0).keeps(parked).tolist() == Reuse().keeps(np.zeros(8, dtype=bool)).tolist()  # all alike
+    np.testing.assert_allclose(1.0 - Reuse(keep=0.6, parked=0.5).keeps(parked), [0.4, 0.4] + [0.2] * 6)
+    assert Reuse(parked=0.1).keeps(np.ones(3, dtype=bool)).tolist() == [0.5] * 3  # start = goal: nothing to prefer
+    with pytest.raises(InputError, match=r"reuse_parked: expected a number in \[0, 1\], got 1.5"):
+        Reuse(parked=1.5)
+
+
+def test_parked_factors_are_the_ones_the_start_and_every_goal_place_alike() -> None:
+    columns = np.array([0, 2, 4, 6])
+    start = np.array([0.1, 0.1, 0.5, 0.5, 0.9, 0.9])
+    goals = np.array([[0.2, 0.1, 0.5, 0.5, 0.9, 0.9], [0.1, 0.1, 0.5, 0.5, 0.9, 0.8]])
+    assert parked_factors(np.vstack([start, goals]), columns).tolist() == [False, True, False]
+    assert parked_factors(start[None, :], columns).tolist() == [False, False, False]  # no goal: nothing parked
+
+
+def test_half_the_draws_treat_parked_factors_like_the_others() -> None:
+    parked = np.array([False, False] + [True] * 5)
+    rows = Reuse(parked=0.1).keep_rows(parked)
+    np.testing.assert_array_equal(rows, [Reuse(parked=0.1).keeps(parked), Reuse(parked=1.0).keeps(parked)])
+    assert Reuse(parked=1.0).keep_rows(parked).shape == (1, 7)
+    assert Reuse(parked=0.1).keep_rows(np.zeros(7, dtype=bool)).shape == (1, 7)  # nothing parked: one row, the old draws
+
+
+def test_draws_move_the_parked_disks_as_often_as_the_keep_rows_say() -> None:
+    # As above: unchecked lead draws, no local moves, so a disk sits where the start (its goal too, if parked) has it
+    # exactly when it was kept; a row that kept every disk has one of the two movers redrawn instead.
+    draws, references, _ = _draws(Reuse(local=0.0), 4000, lead=4000, scenario_name="crossing-corridor-parked:7@0")
+    per_disk = draws.reshape(len(draws), -1, 2)
+    kept = np.zeros(per_disk.shape[:2], dtype=bool)
+    for reference in references.reshape(len(references), -1, 2):
+        kept |= np.all(per_disk == reference, axis=-1)
+    movers = np.arange(7) < 2
+    expected = np.mean([keeps - np.where(movers, np.prod(keeps) / 2.0, 0.0) for keeps in Reuse().keep_rows(~movers)], axis=0)
+    np.testing.assert_allclose(kept.mean(axis=0), expected, atol=0.025)
 
 
 def _share_kept_from(draws: np.ndarray, references: np.ndarray) -> float:

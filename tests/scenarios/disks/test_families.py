@@ -9,18 +9,22 @@ different pieces for every disk, so not even one disk can cross.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 import shapely
 from shapely.geometry import Point, box
 
 from motionlab.geometry.errors import InputError
-from motionlab.geometry.shapes import Disk, Rectangle
+from motionlab.geometry.shapes import Disk, Pose2, Rectangle
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.disks.families import (
     EVALUATION_SEEDS,
     FAMILIES,
     MAX_DISKS,
+    PARKED_GAP,
+    PARKED_MOVERS,
     RADIUS_RANGE,
     TUNING_SEEDS,
     family_name,
@@ -149,6 +153,49 @@ def test_each_disk_alone_can_reach_its_goal_in_a_feasible_family(family: str, se
         assert _same_piece(_free_region(scenario, float(r)), a, b)
 
 
+def _parked_as_obstacles(scenario: Scenario, first: int = PARKED_MOVERS) -> Scenario:
+    """The movers alone, with parked disks ``first`` onwards turned into obstacles where they stand."""
+    parked = [Disk(float(r), Pose2(*c)) for r, c in zip(scenario.robot.radii[first:], _centres(scenario, "start")[first:])]
+    names = scenario.obstacle_names + tuple(f"parked{k}" for k in range(len(parked)))
+    return replace(scenario, obstacles=scenario.obstacles + tuple(parked), obstacle_names=names)
+
+
+@pytest.mark.parametrize("family", ["crossing-corridor-parked", "crossing-corridor-blocked"])
+@pytest.mark.parametrize("disks", [3, 4, 7])
+@pytest.mark.parametrize("seed", SEEDS)
+def test_parked_disks_stay_put_with_wide_gaps_and_each_mover_can_pass_them(family: str, seed: int, disks: int) -> None:
+    scenario = family_scenario(family, seed, disks)
+    cspace_for(scenario)  # raises if a start or goal collides
+    starts, goals, radii = _centres(scenario, "start"), _centres(scenario, "goal"), scenario.robot.radii
+    np.testing.assert_array_equal(starts[PARKED_MOVERS:], goals[PARKED_MOVERS:])
+    assert np.all(np.linalg.norm(starts[:PARKED_MOVERS] - goals[:PARKED_MOVERS], axis=1) > 0.2)  # the movers cross
+    width, _ = _corridor(scenario)
+    d = np.sort(2.0 * radii[:PARKED_MOVERS])[::-1]
+    assert 1.1 * d[0] - 1e-12 <= width < d[0] + d[1]  # sized for the movers, whatever the parked disks' radii
+    gap = PARKED_GAP * d[0]
+    others = [Point(*c).buffer(float(r), quad_segs=64) for r, c in zip(radii, starts)]
+    others += [Point(*c).buffer(float(r), quad_segs=64) for r, c in zip(radii[:PARKED_MOVERS], goals[:PARKED_MOVERS])]
+    others += [box(o.xmin, o.ymin, o.xmax, o.ymax) for o in scenario.obstacles] + [box(-1, -1, 2, 2).difference(box(0, 0, 1, 1))]
+    free_parked = PARKED_MOVERS + int(FAMILIES[family].blocked)  # the blocker keeps no gap: it fills the corridor
+    for k in range(free_parked, disks):
+        assert all(others[k].distance(other) >= gap - 1e-9 for j, other in enumerate(others) if j != k)
+    past_the_others = _parked_as_obstacles(scenario, free_parked)
+    for r, a, b in zip(radii[:PARKED_MOVERS], starts, goals):
+        assert _same_piece(_free_region(past_the_others, float(r)), a, b)
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_the_blocker_sits_in_the_corridor_and_no_mover_can_pass_it(seed: int) -> None:
+    scenario = family_scenario("crossing-corridor-blocked", seed, 5)
+    blocked = _parked_as_obstacles(scenario)
+    starts, goals, radii = _centres(scenario, "start"), _centres(scenario, "goal"), scenario.robot.radii
+    blocks = shapely.union_all([box(o.xmin, o.ymin, o.xmax, o.ymax) for o in scenario.obstacles])
+    corridor = blocks.envelope.difference(blocks)
+    np.testing.assert_allclose(starts[PARKED_MOVERS], corridor.centroid.coords[0], atol=1e-12)  # it may stick out of a short one
+    for r, a, b in zip(radii[:PARKED_MOVERS], starts, goals):
+        assert not _same_piece(_free_region(blocked, float(r)), a, b)  # it has to get out of the way
+
+
 @pytest.mark.parametrize(("twin", "family"), sorted(TWINS.items()))
 @pytest.mark.parametrize("seed", SEEDS)
 def test_infeasible_twins_share_the_crossing_and_no_disk_can_cross(twin: str, family: str, seed: int) -> None:
@@ -187,6 +234,8 @@ def test_tuning_and_evaluation_seeds_are_disjoint() -> None:
         (lambda: family_scenario("crossing-open", 1, 0), "disks: expected a positive integer"),
         (lambda: family_scenario("crossing-open", 1, 13), "disks: expected at most 12"),
         (lambda: family_scenario("crossing-open", True), "seed: expected an integer >= 0"),
+        (lambda: family_scenario("crossing-corridor-parked", 1, 2), "disks: expected more than 2 disks for crossing-corridor-parked"),
+        (lambda: family_scenario("crossing-corridor-blocked", 1, 1), "disks: expected more than 2 disks for crossing-corridor-blocked"),
     ],
 )
 def test_bad_family_arguments_are_refused_by_name(call, message: str) -> None:
