@@ -12,13 +12,7 @@ from collections.abc import Iterable
 from pathlib import Path
 
 from motionlab.geometry.errors import InputError
-
-
-def file_kind(mode: int) -> str:
-    """What a file of ``st_mode`` ``mode`` is, in words (``"a directory"``, ``"a FIFO"``, ...)."""
-    kinds = ((stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a FIFO"), (stat.S_ISSOCK, "a socket"),
-             (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"))
-    return next((word for test, word in kinds if test(mode)), "a special file")
+from motionlab.scenarios.problems.input_file import file_kind
 
 
 def checked_regular(path: Path, option: str) -> Path:

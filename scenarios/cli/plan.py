@@ -148,7 +148,7 @@ def run(args: argparse.Namespace) -> int:
         viewer = kind_of(scenario).plan_scene(scenario, result.path, result.graph, f"motionlab plan: {result.scenario} / {result.planner}")
     written: dict[str, Path] = {}
     if view is not None:
-        written["page"] = viewer.save_html(view)
+        written["page"] = viewer.save_html(created(view.parent) / view.name)  # checked up front: it can be created
     if args.out is not None:
         written["result"] = created(args.out) / RESULT_NAME
         written["result"].write_text(json.dumps(json_envelope(args, record)), encoding="utf-8")

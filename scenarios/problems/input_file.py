@@ -22,18 +22,11 @@ MAX_INPUT_BYTES = 16 * 2**20
 """Largest input file read (16 MiB): far beyond any scenario, environment or world file written by hand."""
 
 
-def _kind(mode: int) -> str:
-    """What a non-regular file is, in words."""
-    for test, name in (
-        (stat.S_ISDIR, "a directory"),
-        (stat.S_ISCHR, "a character device"),
-        (stat.S_ISBLK, "a block device"),
-        (stat.S_ISFIFO, "a FIFO"),
-        (stat.S_ISSOCK, "a socket"),
-    ):
-        if test(mode):
-            return name
-    return "not a regular file"
+def file_kind(mode: int) -> str:
+    """What a file of ``st_mode`` ``mode`` is, in words (``"a directory"``, ``"a FIFO"``, ...)."""
+    kinds = ((stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a FIFO"), (stat.S_ISSOCK, "a socket"),
+             (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"))
+    return next((word for test, word in kinds if test(mode)), "a special file")
 
 
 def _a(what: str) -> str:
@@ -79,7 +72,7 @@ def read_input_bytes(
     try:
         status = os.fstat(fd)
         if not stat.S_ISREG(status.st_mode):
-            raise error(f"is {_kind(status.st_mode)}, expected {_a(what)}", file=file)
+            raise error(f"is {file_kind(status.st_mode)}, expected {_a(what)}", file=file)
         if status.st_size > limit:
             raise error(f"{_mebibytes(status.st_size)} is larger than the {_mebibytes(limit)} limit of {_a(what)}", file=file)
         chunks, size = [], 0

@@ -190,6 +190,13 @@ def test_plan_view_at_an_existing_regular_file_overwrites_it(tmp_path: Path, cap
     assert "stale" not in page and "<html" in page.lower()
 
 
+def test_plan_view_into_missing_directories_creates_them(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # The up-front check finds that they can be created; the page used to fail after planning ("does not exist").
+    view = tmp_path / "new" / "deeper" / "view.html"
+    assert main(["-q", "plan", "--scenario", "empty", "--time", "1", "--view", str(view)]) == 0, capsys.readouterr().err
+    assert "<html" in view.read_text(encoding="utf-8").lower()
+
+
 def test_checked_outputs_names_each_kind_of_non_regular_file(tmp_path: Path) -> None:
     with socket.socket(socket.AF_UNIX) as server:
         server.bind(str(tmp_path / "socket"))
