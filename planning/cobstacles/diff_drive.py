@@ -72,11 +72,17 @@ def _samples(low: float, high: float, step: float) -> Array:
 CELL_OBSTACLE_BYTES = 120
 """Peak memory per grid cell and obstacle of ``se2_cobstacles``, bytes (tracemalloc ~60), rounded up."""
 CELL_OBSTACLE_S = 3e-6
-"""Time per grid cell and obstacle, seconds (measured ~1.3 us)."""
+"""Least time per grid cell and obstacle, seconds (measured ~1.3 us with a 4-vertex footprint)."""
+CELL_OBSTACLE_VERTEX_S = 1e-6
+"""Time per grid cell, obstacle and footprint vertex, seconds: ``FootprintKernel.pose_hits`` took 0.39 us per
+vertex with 4 vertices and 0.79 us with 100 (80 us per pose and obstacle), rounded up."""
 
 
-def se2_cobstacles_cost(workspace: Rectangle, obstacles: int, resolution: tuple[float, float, float], field: str = "resolution") -> Cost:
-    """Estimated cost of ``se2_cobstacles`` over ``workspace`` with ``obstacles`` obstacles at ``resolution`` (dx, dy, dtheta)."""
+def se2_cobstacles_cost(
+    workspace: Rectangle, obstacles: int, resolution: tuple[float, float, float], field: str = "resolution", footprint_vertices: int = 4
+) -> Cost:
+    """Estimated cost of ``se2_cobstacles`` over ``workspace`` with ``obstacles`` obstacles at ``resolution`` (dx, dy, dtheta)
+    for a footprint of ``footprint_vertices`` vertices."""
     dx, dy, dt = (positive_float(r, f"{field}[{i}]") for i, r in enumerate(resolution))
     counts = (
         math.floor((workspace.xmax - workspace.xmin) / dx) + 1,
@@ -85,7 +91,8 @@ def se2_cobstacles_cost(workspace: Rectangle, obstacles: int, resolution: tuple[
     )
     cells = float(math.prod(counts)) * max(obstacles, 1)
     what = f"the C-obstacles of {obstacles} obstacle{'s' * (obstacles != 1)} on {cells_text(counts)}"
-    return Cost(field, what, cells * CELL_OBSTACLE_BYTES, cells * CELL_OBSTACLE_S)
+    per_cell_s = max(CELL_OBSTACLE_S, CELL_OBSTACLE_VERTEX_S * footprint_vertices)
+    return Cost(field, what, cells * CELL_OBSTACLE_BYTES, cells * per_cell_s)
 
 
 def se2_cobstacles(
@@ -119,7 +126,7 @@ def se2_cobstacles(
     dx, dy, dt = (positive_float(r, f"resolution[{i}]") for i, r in enumerate(resolution))
     if len(names) != len(obstacles):
         raise InputError("names: expected one name per obstacle")
-    require_memory(se2_cobstacles_cost(workspace, len(obstacles), (dx, dy, dt)))
+    require_memory(se2_cobstacles_cost(workspace, len(obstacles), (dx, dy, dt), footprint_vertices=len(robot.footprint)))
     xs, ys = _samples(workspace.xmin, workspace.xmax, dx), _samples(workspace.ymin, workspace.ymax, dy)
     thetas = periodic_axis(math.ceil(2.0 * math.pi / dt - 1e-9))
     t, y, x = np.meshgrid(thetas, ys, xs, indexing="ij")

@@ -108,13 +108,13 @@ def _costs(scenario: Scenario, source: Path, args: argparse.Namespace) -> list[C
     from motionlab.planning.cobstacles.diff_drive import se2_cobstacles_cost
     from motionlab.planning.lattice.search import lattice_cost
 
+    footprint = len(_robot(scenario).footprint)
     if args.planner == "grid":
-        footprint = len(_robot(scenario).footprint)
         costs = [lattice_cost(scenario.workspace, _lattice_options(args), "--res", len(scenario.obstacles), footprint)]
     else:
         costs = [Cost("--time", f"a {args.time:g} s planning budget", 0.0, float(args.time))]
     if args.out is not None or args.view:
-        costs.append(se2_cobstacles_cost(scenario.workspace, len(scenario.obstacles), CLOUD_RESOLUTION, f"{source}: workspace"))
+        costs.append(se2_cobstacles_cost(scenario.workspace, len(scenario.obstacles), CLOUD_RESOLUTION, f"{source}: workspace", footprint))
     return costs
 
 
