@@ -94,7 +94,7 @@ def _scenarios(args: argparse.Namespace) -> list[Scenario]:
     else:
         scenarios = [family_scenario(family, seed) for family in FAMILIES for seed in list(TUNING_SEEDS)[: args.problems]]
     runs = len(scenarios) * len(args.configs) * len(args.budgets)
-    require_affordable([sweep_cost(runs, max(args.budgets), "problems x configs x budgets", "--problems")], force=False)
+    require_affordable([sweep_cost(runs, max(args.budgets), "problems x configs x budgets", "--problems")], args.force)
     return scenarios
 
 
@@ -105,6 +105,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--budgets", nargs="+", type=float, default=list(DEFAULT_BUDGETS), help="time budgets (s)")
     parser.add_argument("--problems", type=int, default=3, help="problems per family (tuning seeds)")
     parser.add_argument("--packed", type=int, default=None, metavar="N", help="plan N packed disks instead of the families")
+    parser.add_argument("--force", action="store_true", help="run a sweep estimated at over an hour of one core")
     args = parser.parse_args(argv)
     try:
         scenarios = _scenarios(args)

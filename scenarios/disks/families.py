@@ -51,9 +51,11 @@ every problem they tried.
 
 How many disks fit: the corridor, doors and open families place up to ``MAX_DISKS``.
 Around the circle the wall bands are short, so it places 6 disks for every
-seed tried, 8 for about half the seeds, and 10 for none; ``crossing-corridor-parked``
-needs at least 3 disks and places up to ``MAX_DISKS`` (every seed tried). A seed
-that cannot be placed is an ``InputError`` naming the scenario.
+seed tried, 8 for about half the seeds, and 10 for none. The parked families
+need at least 3 disks; with their wide gaps ``crossing-corridor-parked`` places
+7 for every seed of both ranges and 8 for 141 of their 150, and
+``crossing-corridor-blocked`` 8 for all 150. A seed that cannot be placed is an
+``InputError`` naming the scenario.
 
 Seed ranges
 -----------
@@ -95,15 +97,15 @@ MAX_DISKS = 12
 PLACEMENT_CANDIDATES = 4000
 """Candidate centres drawn per disk when placing starts or goals."""
 PROBLEM_ATTEMPTS = 200
+"""Fresh draws of radii and obstacles before a seed is declared unplaceable."""
 PARKED_MOVERS = 2
-"""Disks that cross in ``crossing-parked``; the others are parked."""
+"""Disks that cross in ``crossing-corridor-parked`` and ``crossing-corridor-blocked``; the others are parked."""
 PARKED_GAP = 1.1
 """Smallest gap around a parked disk, in largest mover diameters (module notes)."""
 BLOCKER_RANGE = (0.25, 0.75)
 """Where the blocker's radius falls between the smallest that leaves no mover room beside it,
 (corridor width - smallest mover diameter) / 2, and the largest that fits the corridor with
 ``PLACEMENT_MARGIN`` to spare."""
-"""Fresh draws of radii and obstacles before a seed is declared unplaceable."""
 
 
 @dataclass(frozen=True)

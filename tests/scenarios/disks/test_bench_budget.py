@@ -17,6 +17,7 @@ from motionlab.scenarios.disks import bench_budget
         (["--budgets", "-1"], "--budgets"),
         (["--packed", "0"], "--packed: expected a positive whole number of disks, got 0"),
         (["--packed", "1000"], "expected at most 100 disks"),
+        (["--budgets", "3600", "--problems", "3"], "--problems"),  # 48 runs of an hour: over the work limit without --force
     ],
 )
 def test_bad_arguments_exit_2_before_any_plan(argv: list[str], message: str, capsys: pytest.CaptureFixture[str]) -> None:
