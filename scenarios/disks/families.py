@@ -268,6 +268,22 @@ def _blocker(rng: np.random.Generator, layout: _Layout, smallest_mover: float) -
     return float(low + rng.uniform(*BLOCKER_RANGE) * (high - low)), np.array([centre, 0.5])
 
 
+def _parked_centres(rng: np.random.Generator, spec: Family, layout: _Layout, radii: Array, starts: Array, goals: Array) -> Array | None:
+    """Centres of the parked disks ``radii[PARKED_MOVERS:]``, the blocker first if ``spec.blocked``; None if they do not fit.
+
+    The movers' ``starts`` and ``goals`` are placed. The blocker's radius is drawn here and written into ``radii``.
+    """
+    movers = len(starts)
+    gap = PARKED_GAP * 2.0 * float(radii[:movers].max())
+    taken, taken_radii = np.concatenate([starts, goals]), np.concatenate([radii[:movers], radii[:movers]])
+    if not spec.blocked:
+        return _place_parked(rng, radii[movers:], taken, taken_radii, layout.feasible, gap)
+    radii[movers], blocker = _blocker(rng, layout, 2.0 * float(radii[:movers].min()))
+    taken, taken_radii = np.concatenate([taken, blocker[None, :]]), np.append(taken_radii, radii[movers])
+    others = _place_parked(rng, radii[movers + 1 :], taken, taken_radii, layout.feasible, gap)
+    return None if others is None else np.concatenate([blocker[None, :], others])
+
+
 def family_scenario(family: str, seed: int, disks: int = 4) -> Scenario:
     """Problem ``seed`` of ``family`` with ``disks`` disks (see the module notes).
 
@@ -299,16 +315,9 @@ def family_scenario(family: str, seed: int, disks: int = 4) -> Scenario:
             continue
         goals[:, 1] = 1.0 - goals[:, 1]  # the same band, mirrored into the other half
         if spec.parked:
-            gap = PARKED_GAP * 2.0 * float(radii[:movers].max())
-            taken, taken_radii = np.concatenate([starts, goals]), np.concatenate([radii[:movers], radii[:movers]])
-            if spec.blocked:
-                radii[movers], blocker = _blocker(rng, layout, 2.0 * float(radii[:movers].min()))
-                taken, taken_radii = np.concatenate([taken, blocker[None, :]]), np.append(taken_radii, radii[movers])
-            free = radii[movers + int(spec.blocked) :]
-            parked = _place_parked(rng, free, taken, taken_radii, layout.feasible, gap)
+            parked = _parked_centres(rng, spec, layout, radii, starts, goals)
             if parked is None:
                 continue
-            parked = np.concatenate([blocker[None, :], parked]) if spec.blocked else parked
             starts, goals = np.concatenate([starts, parked]), np.concatenate([goals, parked])
         turns = int(rng.integers(4))
         obstacles = layout.infeasible if spec.infeasible else layout.feasible
