@@ -61,7 +61,7 @@ def finite_float(value: Any, field: str) -> float:
     has made a mistake worth reporting.
     """
     if not _is_real_number(value):
-        raise InputError(f"{field}: expected a number, got {short_repr(value)}")
+        raise InputError(f"{field}: expected a number, got {described(value)}")
     try:
         number = float(value)
     except OverflowError:  # an integer beyond the float range
@@ -98,9 +98,10 @@ def integer(value: Any, field: str, minimum: int = 1, expected: str | None = Non
     The message says ``expected <expected>``: by default "a positive integer"
     for ``minimum`` 1, else "an integer >= <minimum>".
     """
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
+    is_integer = isinstance(value, (int, np.integer)) and not isinstance(value, bool)
+    if not is_integer or value < minimum:
         wanted = expected or ("a positive integer" if minimum == 1 else f"an integer >= {minimum}")
-        raise InputError(f"{field}: expected {wanted}, got {value!r}")
+        raise InputError(f"{field}: expected {wanted}, got {int(value) if is_integer else described(value)}")
     return int(value)
 
 

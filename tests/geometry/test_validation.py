@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 import pytest
 
 from motionlab.geometry.errors import InputError
 
-from motionlab.geometry.validation import decimal_number, finite_array, finite_float, finite_points
+from motionlab.geometry.validation import decimal_number, finite_array, finite_float, finite_points, integer, meaningful_length
 
 
 @pytest.mark.parametrize("shape", [(2,), (4, 2), (3, 5, 2)])
@@ -45,6 +47,24 @@ def test_an_integer_beyond_the_float_range_is_refused_naming_the_field() -> None
         finite_float(10**400, "wheel_base")
     with pytest.raises(InputError, match=r"^workspace: expected finite numbers, got an integer beyond the float range"):
         finite_array([0, 0, 10**400, 1], "workspace", (4,))
+
+
+@pytest.mark.parametrize(
+    ("check", "message"),
+    [
+        (lambda: finite_float(True, "wheel_base"), "wheel_base: expected a number, got the boolean true"),
+        (lambda: meaningful_length(False, "radius"), "radius: expected a number, got the boolean false"),
+        (lambda: finite_float("0.2", "wheel_radius"), "wheel_radius: expected a number, got the string '0.2'"),
+        (lambda: integer(True, "disks"), "disks: expected a positive integer, got the boolean true"),
+        (lambda: integer(2.0, "disks"), "disks: expected a positive integer, got the number 2.0"),
+        (lambda: integer(0, "disks"), "disks: expected a positive integer, got 0"),
+    ],
+)
+def test_a_value_of_the_wrong_kind_is_named_as_a_file_would_write_it(check: Callable[[], object], message: str) -> None:
+    # TOML and JSON write true/false: Python's repr (True) would name a value the user never wrote
+    with pytest.raises(InputError) as refused:
+        check()
+    assert str(refused.value) == message
 
 
 @pytest.mark.parametrize("text", ["\u0662.63", "\uff12.63", "1e\u0663"])

@@ -99,8 +99,8 @@ SCENARIO_CASES = {
 }
 
 ROOM_CASES = {
-    "wheel-radius-string": (("wheel_radius = 0.2 ", 'wheel_radius = "0.2" '), "robot.wheel_radius: expected a number, got '0.2'"),
-    "wheel-base-bool": (("wheel_base = 0.4 ", "wheel_base = true "), "robot.wheel_base: expected a number, got True"),
+    "wheel-radius-string": (("wheel_radius = 0.2 ", 'wheel_radius = "0.2" '), "robot.wheel_radius: expected a number, got the string '0.2'"),
+    "wheel-base-bool": (("wheel_base = 0.4 ", "wheel_base = true "), "robot.wheel_base: expected a number, got the boolean true"),
     "wheel-base-zero": (("wheel_base = 0.4 ", "wheel_base = 0.0 "), "robot.wheel_base: expected a positive number"),
     "wheel-base-huge": (("wheel_base = 0.4 ", "wheel_base = 1e9 "), "robot.wheel_base: expected numbers within +-1e6"),
     "speed-negative": (("max_wheel_speed = 3.0 ", "max_wheel_speed = -3.0 "), "robot.max_wheel_speed: expected a positive number"),

@@ -140,8 +140,8 @@ def test_wrong_types_and_sizes_are_refused_naming_the_field(tmp_path: Path, old:
 @pytest.mark.parametrize(
     ("old", "new", "message"),
     [
-        ("wheel_radius = 0.2 ", 'wheel_radius = "0.2" ', "robot.wheel_radius: expected a number, got '0.2'"),
-        ("wheel_base = 0.4 ", "wheel_base = true ", "robot.wheel_base: expected a number, got True"),
+        ("wheel_radius = 0.2 ", 'wheel_radius = "0.2" ', "robot.wheel_radius: expected a number, got the string '0.2'"),
+        ("wheel_base = 0.4 ", "wheel_base = true ", "robot.wheel_base: expected a number, got the boolean true"),
         ("start = [0.0, 0.0, 0.0]", 'start = [0.0, "0", 0.0]', r"robot.start: expected \[x, y, theta\]"),
         ("goal = [3.2, 1.3]", "goal = [3.2, 1e400]", r"robot.goal position: expected finite numbers"),
     ],
