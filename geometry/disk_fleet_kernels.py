@@ -104,6 +104,15 @@ def _wall_gap(x: float, y: float, r: float, bounds: NDArray[np.float64]) -> floa
     return min(x - bounds[0] - r, bounds[2] - x - r, y - bounds[1] - r, bounds[3] - y - r)
 
 
+@njit(cache=True, inline="always")
+def _finite_row(q: NDArray[np.float64], row: int) -> bool:
+    """Whether every coordinate of configuration ``q[row]`` is finite (a NaN slips through ``min`` unseen)."""
+    for k in range(q.shape[1]):
+        if not math.isfinite(q[row, k]):
+            return False
+    return True
+
+
 @njit(cache=True)
 def state_clearance(
     q: NDArray[np.float64],
@@ -116,11 +125,15 @@ def state_clearance(
     """(M,) clearance of configurations ``q`` (M, 2N).
 
     A row's scan stops as soon as its clearance drops below ``stop_below``
-    (pass ``-inf`` for exact minima, 0 for a fast validity test).
+    (pass ``-inf`` for exact minima, 0 for a fast validity test). A row with a
+    coordinate that is not finite scores ``-inf``: it is nowhere, so it collides.
     """
     m, n = q.shape[0], radii.shape[0]
     out = np.empty(m)
     for row in range(m):
+        if not _finite_row(q, row):
+            out[row] = -np.inf
+            continue
         best = np.inf
         for i in range(n):
             x, y, r = q[row, 2 * i], q[row, 2 * i + 1], radii[i]
@@ -218,11 +231,15 @@ def motion_clearance(
     The workspace is convex, so wall gaps are checked at the endpoints. A disk
     sweeping a segment misses an obstacle when the segment's distance to it is
     at least the radius. Two disks' offset is linear in time, so their closest
-    approach is at the clamped vertex of a quadratic.
+    approach is at the clamped vertex of a quadratic. A motion with an endpoint
+    coordinate that is not finite scores ``-inf``.
     """
     m, n = q0.shape[0], radii.shape[0]
     out = np.empty(m)
     for row in range(m):
+        if not (_finite_row(q0, row) and _finite_row(q1, row)):
+            out[row] = -np.inf
+            continue
         best = np.inf
         for i in range(n):
             ax, ay = q0[row, 2 * i], q0[row, 2 * i + 1]

@@ -95,3 +95,21 @@ def test_state_clearance_is_the_minimum_of_walls_obstacles_and_pairs() -> None:
         pairs = min(np.linalg.norm(centres[i] - centres[j]) - radii[i] - radii[j] for i in range(3) for j in range(i + 1, 3))
         obstacles = kernels.disk_obstacle_gaps(centres, radii, packed.circles, packed.polygons).min()
         assert value == pytest.approx(min(walls, pairs, obstacles), abs=1e-12)
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+@pytest.mark.parametrize("coordinate", range(4))
+def test_a_configuration_that_is_not_finite_collides_in_both_kernels(bad: float, coordinate: int) -> None:
+    """``min`` drops a NaN, so the motion kernel passed ``q -> NaN`` as free; such a row is nowhere and scores -inf."""
+    radii, bounds = np.array([0.1, 0.1]), np.array([0.0, 0.0, 1.0, 1.0])
+    circles, polygons = np.array([[0.5, 0.5, 0.1]]), np.zeros((0, 4, 2))
+    good = np.array([[0.2, 0.2, 0.8, 0.8]])
+    broken = good.copy()
+    broken[0, coordinate] = bad
+    expected_good = min(0.1, np.hypot(0.3, 0.3) - 0.2, np.hypot(0.6, 0.6) - 0.2)  # walls, the circle, the pair
+    assert kernels.state_clearance(good, radii, bounds, circles, polygons, -np.inf)[0] == pytest.approx(expected_good)
+    assert kernels.state_clearance(broken, radii, bounds, circles, polygons, -np.inf)[0] == -np.inf
+    for q0, q1 in ((good, broken), (broken, good)):
+        assert kernels.motion_clearance(q0, q1, radii, bounds, circles, polygons, -np.inf)[0] == -np.inf
+        assert kernels.motion_clearance(q0, q1, radii, bounds, circles, polygons, 0.0)[0] == -np.inf
+    assert kernels.motion_clearance(good, good, radii, bounds, circles, polygons, -np.inf)[0] == pytest.approx(expected_good)
