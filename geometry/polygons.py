@@ -109,6 +109,8 @@ def _first_problem(vertices: Array, counts: IntArray) -> tuple[int, str] | None:
     repeated = np.argwhere(valid & np.all(starts == ends, axis=-1))
     if len(repeated):
         p, i = repeated[0]
+        if int(i) == int(counts[p]) - 1:  # the ring closed by hand: the first vertex given again at the end
+            return int(p), f"the last vertex repeats the first, {starts[p, i].tolist()}; expected each vertex once (rings close themselves)"
         return int(p), f"vertex {int(i)} repeats the next vertex {starts[p, i].tolist()} (zero-length edge)"
     last = counts[:, None] - 1
     first: tuple[int, int, int] | None = None  # (polygon, edge, edge) of the lowest polygon with a crossing

@@ -195,12 +195,14 @@ def segments_collide_batch(a: Any, b: Any, c: Any, d: Any) -> NDArray[np.bool_]:
         raise InputError(
             f"a, b, c, d: shapes {a.shape}, {b.shape}, {c.shape}, {d.shape} do not broadcast together"
         ) from None
-    for start, end, name in ((a, b, "[a, b]"), (c, d, "[c, d]")):
+    for start, end, (first, second) in ((a, b, "ab"), (c, d, "cd")):
         degenerate = np.all(start == end, axis=-1)
         if np.any(degenerate):
             index = tuple(int(i) for i in np.argwhere(degenerate)[0])
+            where = "".join(f"[{i}]" for i in index)
             raise InputError(
-                f"{name}: segment {index} has zero length (both endpoints {start[index].tolist()})"
+                f"{second}{where}: expected an endpoint different from {first}{where} (a segment of non-zero length), "
+                f"got {first}{where} = {second}{where} = {start[index].tolist()}"
             )
     scaled, _ = _unit_scaled(a, b, c, d)
     return segments_collide_kernel(*scaled)

@@ -34,6 +34,15 @@ ANGLE_SLACK = 1e-9
 """Angle (radians) by which a direction may stray outside a pinch visit's side and still count as on it."""
 
 
+FIRST_GAPS = 8
+"""Gaps between candidate parameters that ``first_entry`` tests first; each next block is four times larger."""
+
+
+def _boxes_meet(lo: Array, hi: Array, box_lo: Array, box_hi: Array) -> NDArray[np.bool_]:
+    """(n,) whether each closed box [lo, hi] (n, 2) meets the closed box [box_lo, box_hi] ((2,) each)."""
+    return np.all((lo <= box_hi) & (box_lo <= hi), axis=1)
+
+
 def _edges(rings: Sequence[Array]) -> tuple[Array, Array]:
     """Start and end points, each (n, 2), of the edges of closed ``rings`` (each (k, 2))."""
     if not rings:
@@ -68,32 +77,50 @@ class BoundaryGeometry:
         self.perimeters = tuple(float(c[-1]) for c in self.cumulative)
         self.pinches = pinch_visits(self.loops)
         self.ring_starts, self.ring_ends = _edges([ring for obstacle in world.obstacles for ring in obstacle.rings()])
+        self.ring_lo, self.ring_hi = np.minimum(self.ring_starts, self.ring_ends), np.maximum(self.ring_starts, self.ring_ends)
+        self.longest_edge = float(np.max(self.ring_hi - self.ring_lo, initial=0.0)) * np.sqrt(2.0)
+        self.obstacle_edges = np.cumsum([0] + [sum(len(ring) for ring in obstacle.rings()) for obstacle in world.obstacles])
+        outer = [obstacle.outer for obstacle in world.obstacles]
+        self.obstacle_lo = np.array([v.min(axis=0) for v in outer]).reshape(-1, 2) - self.tolerance
+        self.obstacle_hi = np.array([v.max(axis=0) for v in outer]).reshape(-1, 2) + self.tolerance
         self.edge_starts, self.edge_ends = _edges(self.loops)
         self.edge_loop = np.concatenate([np.full(len(v), i) for i, v in enumerate(self.loops)]) if self.loops else np.zeros(0, int)
         self.edge_index = np.concatenate([np.arange(len(v)) for v in self.loops]) if self.loops else np.zeros(0, int)
 
     def interior(self, points: Array) -> NDArray[np.bool_]:
-        """(k,) whether each (k, 2) point lies strictly inside some obstacle (beyond the tolerance)."""
+        """(k,) whether each (k, 2) point lies strictly inside some obstacle (beyond the tolerance).
+
+        Only the obstacles whose bounding box (widened by the tolerance) holds a point
+        are tested, each on the points in its box, and so is a point's clearance to
+        their edges: the other obstacles and edges are farther than the tolerance, so
+        the answer is the one of testing everything.
+        """
         points = np.atleast_2d(points)
         covered = np.zeros(len(points), dtype=bool)
-        for obstacle in self.world.obstacles:
-            covered |= obstacle.covers(points)
-        if not np.any(covered):
-            return covered
-        gap = point_segment_distance(points[:, None], self.ring_starts[None], self.ring_ends[None]).min(axis=1)
+        gap = np.full(len(points), np.inf)
+        for o in np.flatnonzero(_boxes_meet(self.obstacle_lo, self.obstacle_hi, points.min(axis=0), points.max(axis=0))):
+            held = np.flatnonzero(np.all((self.obstacle_lo[o] <= points) & (points <= self.obstacle_hi[o]), axis=1))
+            if len(held) == 0:
+                continue
+            edges = slice(self.obstacle_edges[o], self.obstacle_edges[o + 1])
+            covered[held] |= self.world.obstacles[o].covers(points[held])
+            distance = point_segment_distance(points[held][:, None], self.ring_starts[edges][None], self.ring_ends[edges][None])
+            gap[held] = np.minimum(gap[held], distance.min(axis=1))
         return covered & (gap > self.tolerance)
 
     def _candidates(self, p: Array, q: Array) -> Array:
         """Sorted parameters t in [0, 1] where [p, q] may cross a boundary (a superset is harmless)."""
         r = q - p
         rr = float(r @ r)
-        a, b = self.ring_starts, self.ring_ends
+        slack = 1e-9
+        margin = self.tolerance + slack * (float(np.sqrt(rr)) + self.longest_edge)  # reach of the slack and of `near`
+        close = _boxes_meet(self.ring_lo, self.ring_hi, np.minimum(p, q) - margin, np.maximum(p, q) + margin)
+        a, b = self.ring_starts[close], self.ring_ends[close]
         s = b - a
         w = a - p
         denom = cross2(r[None], s)
         safe = np.where(denom != 0.0, denom, 1.0)
         t, u = cross2(w, s) / safe, cross2(w, r[None]) / safe
-        slack = 1e-9
         crossing = (denom != 0.0) & (t >= -slack) & (t <= 1 + slack) & (u >= -slack) & (u <= 1 + slack)
         near = point_segment_distance(a, p[None], q[None]) <= self.tolerance
         along = (a - p) @ r / rr
@@ -106,9 +133,14 @@ class BoundaryGeometry:
             return None
         ts = self._candidates(p, q)
         mids = 0.5 * (ts[:-1] + ts[1:])
-        inside = self.interior(p + mids[:, None] * (q - p))
-        hit = np.flatnonzero(inside)
-        return float(ts[hit[0]]) if len(hit) else None
+        first, size = 0, FIRST_GAPS
+        while first < len(mids):  # the gaps in order, in blocks of growing size: the first entry is usually near p
+            chunk = mids[first:first + size]
+            hit = np.flatnonzero(self.interior(p + chunk[:, None] * (q - p)))
+            if len(hit):
+                return float(ts[first + hit[0]])
+            first, size = first + size, 4 * size
+        return None
 
     def free_toward(self, p: Array, q: Array) -> bool:
         """Whether the robot at ``p`` can move a positive distance toward ``q`` without entering an obstacle."""

@@ -44,6 +44,11 @@ def _follow(geometry: BoundaryGeometry, contact: Contact, path: list[Array]) -> 
     return Follow(walked)
 
 
+def hit_bound(geometry: BoundaryGeometry) -> int:
+    """Most obstacle encounters of Bug1 on ``geometry``'s world: each loop is met at most once, plus one of slack."""
+    return len(geometry.loops) + 1
+
+
 def bug1(world: BugWorld, options: BugOptions = BugOptions()) -> BugResult:
     """Run Bug1 on ``world``.
 
@@ -53,4 +58,4 @@ def bug1(world: BugWorld, options: BugOptions = BugOptions()) -> BugResult:
         ``"reached"`` or ``"unreachable"`` (never ``"cycles"``).
     """
     geometry = geometry_for(world)
-    return drive(geometry, options, "bug1", partial(_follow, geometry))
+    return drive(geometry, options, "bug1", partial(_follow, geometry), hit_bound(geometry))

@@ -58,6 +58,16 @@ class _BugAFollower:
         return Follow(lap, "cycles", lap)
 
 
+def hit_bound(geometry: BoundaryGeometry) -> int:
+    """Most obstacle encounters of Bug A on ``geometry``'s world.
+
+    After the first hit every hit point is where the move from a leave vertex
+    toward the goal stops, so there are at most (loop vertices + 1) distinct ones,
+    and the next one repeats: a cycle.
+    """
+    return sum(len(loop) for loop in geometry.loops) + 2
+
+
 def bug_a(world: BugWorld, options: BugOptions = BugOptions()) -> BugResult:
     """Run Bug A on ``world``.
 
@@ -67,4 +77,4 @@ def bug_a(world: BugWorld, options: BugOptions = BugOptions()) -> BugResult:
         ``"reached"``, or ``"cycles"`` with the repeating polyline in ``cycle``.
     """
     geometry = geometry_for(world)
-    return drive(geometry, options, "bug_a", _BugAFollower(geometry))
+    return drive(geometry, options, "bug_a", _BugAFollower(geometry), hit_bound(geometry))

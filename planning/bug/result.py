@@ -25,14 +25,18 @@ class BugOptions:
     ----------
     max_hits
         Bound on obstacle encounters (each followed by one boundary walk of
-        at most 1.5 perimeters), so no run can hang. The algorithms finish
-        well within it on valid worlds; exceeding it raises ``PlanningError``.
+        at most 1.5 perimeters), so no run can hang. None (the default) takes
+        the algorithm's own bound for the world, which it never exceeds: the
+        number of loops (Bug1), of boundary points on the m-line (Bug2), of
+        loop vertices (Bug A), each plus slack. A smaller number caps the run;
+        exceeding it raises ``PlanningError``.
     """
 
-    max_hits: int = 10_000
+    max_hits: int | None = None
 
     def __post_init__(self) -> None:
-        integer(self.max_hits, "max_hits", 1)
+        if self.max_hits is not None:
+            integer(self.max_hits, "max_hits", 1)
 
 
 @dataclass(frozen=True, eq=False)
@@ -85,7 +89,7 @@ OnHit = Callable[[Contact, list[Array]], Follow]
 """Boundary behaviour of an algorithm: given the contact and the path so far (ending at the hit point)."""
 
 
-def drive(geometry: BoundaryGeometry, options: BugOptions, algorithm: str, on_hit: OnHit) -> BugResult:
+def drive(geometry: BoundaryGeometry, options: BugOptions, algorithm: str, on_hit: OnHit, bound: int) -> BugResult:
     """Run the common loop: head straight to the goal; on each hit, let ``on_hit`` follow the boundary.
 
     Parameters
@@ -98,24 +102,28 @@ def drive(geometry: BoundaryGeometry, options: BugOptions, algorithm: str, on_hi
         Name stored in the result.
     on_hit
         The algorithm's boundary behaviour.
+    bound
+        The most encounters the algorithm can have on this world (its ``hit_bound``),
+        used unless ``options.max_hits`` is set.
 
     Raises
     ------
     PlanningError
-        If ``options.max_hits`` encounters happen without a verdict.
+        If ``options.max_hits`` (or ``bound``) encounters happen without a verdict.
     """
     if not isinstance(options, BugOptions):
         raise InputError(f"options: expected BugOptions, got {type(options).__name__}")
     goal = np.asarray(geometry.world.goal, dtype=float)
     position = np.asarray(geometry.world.start, dtype=float)
     path: list[Array] = [position]
-    for hits in range(options.max_hits + 1):
+    max_hits = bound if options.max_hits is None else options.max_hits
+    for hits in range(max_hits + 1):
         t = geometry.first_entry(position, goal)
         if t is None:
             path.append(goal)
             points = np.array(path)
             return BugResult(algorithm, "reached", points, polyline_length(points), hits)
-        if hits == options.max_hits:
+        if hits == max_hits:
             break
         contact = geometry.locate(position + t * (goal - position))
         path.append(contact.point)
@@ -125,7 +133,7 @@ def drive(geometry: BoundaryGeometry, options: BugOptions, algorithm: str, on_hi
             points = np.array(path)
             return BugResult(algorithm, follow.status, points, polyline_length(points), hits + 1, follow.cycle)
         position = path[-1]
-    raise PlanningError(f"{algorithm}: no verdict after max_hits = {options.max_hits} obstacle encounters")
+    raise PlanningError(f"{algorithm}: no verdict after max_hits = {max_hits} obstacle encounters")
 
 
 def geometry_for(world: BugWorld) -> BoundaryGeometry:

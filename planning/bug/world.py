@@ -2,7 +2,8 @@
 
 Obstacles are simple polygons, convex or not, optionally with holes (a ring
 with a hole is how a goal or a start gets enclosed). Obstacles must be
-pairwise disjoint and lie inside the bounds; they may touch its border, which
+pairwise disjoint (an island strictly inside a ring's hole is apart from the
+ring) and lie inside the bounds; they may touch its border, which
 is a wall like any obstacle boundary. Start and goal must lie in free space
 (neither on an obstacle boundary nor on the border). Every check names the
 offending item by its ``label`` (a file loader puts ``file:line`` there).
@@ -106,6 +107,11 @@ def _edges_meet(p: Array, q: Array) -> bool:
     )))
 
 
+def _strictly_inside(inner: Array, outer: Array) -> bool:
+    """Whether the simple polygon ``inner`` lies inside ``outer`` without touching its boundary."""
+    return not _edges_meet(inner, outer) and bool(_inside(inner[:1], outer)[0])
+
+
 @dataclass(frozen=True, eq=False)
 class BugObstacle:
     """A simple polygon ``outer`` (k, 2) minus disjoint simple ``holes``, all stored counter-clockwise.
@@ -133,7 +139,7 @@ class BugObstacle:
         outer = validate_simple_polygon(self.outer, f"{label} outer boundary")
         holes = tuple(validate_simple_polygon(h, f"{label} hole {i}") for i, h in enumerate(self.holes))
         for i, hole in enumerate(holes):
-            if _edges_meet(hole, outer) or not np.all(_inside(hole, outer)):
+            if not _strictly_inside(hole, outer):
                 raise InputError(f"{label} hole {i}: expected a hole strictly inside the outer boundary")
         for i, j in _overlapping_rings(holes):
             if polygons_collide(holes[i], holes[j], check_input=False).collides:
@@ -157,6 +163,14 @@ class BugObstacle:
     def rings(self) -> tuple[Array, ...]:
         """Outer boundary then holes, counter-clockwise."""
         return (self.outer, *self.holes)
+
+    def meets(self, other: BugObstacle) -> bool:
+        """Whether the two closed obstacles share a point: their outer boundaries collide, and
+        neither lies strictly inside a hole of the other (an island in a ring's hole is apart from it)."""
+        if not polygons_collide(self.outer, other.outer, check_input=False).collides:
+            return False
+        in_hole = any(_strictly_inside(b.outer, hole) for a, b in ((self, other), (other, self)) for hole in a.holes)
+        return not in_hole
 
 
 @dataclass(frozen=True, eq=False)
@@ -204,7 +218,7 @@ class BugWorld:
                 raise InputError(f"{obstacle.label}: expected all vertices inside the bounds")
         # Only obstacles whose bounding boxes overlap can collide (sort and sweep, then the exact test).
         for i, j in _overlapping_rings([o.outer for o in obstacles]):
-            if polygons_collide(obstacles[i].outer, obstacles[j].outer, check_input=False).collides:
+            if obstacles[i].meets(obstacles[j]):
                 raise InputError(f"{obstacles[i].label}: overlaps or touches {obstacles[j].label}")
         object.__setattr__(self, "obstacles", obstacles)
         for name, label in (("start", self.start_label), ("goal", self.goal_label)):

@@ -218,6 +218,11 @@ def _lengths(fleet: Fleet) -> NDArray[np.float64]:
     return np.ptp(fleet.local_vertices[..., 0], axis=1)
 
 
+def _longest_drawable(options: HighwayOptions) -> float:
+    """Length (m) of the longest vehicle type ``options`` can draw: a truck unless ``truck_share`` is 0."""
+    return float(_lengths(Fleet.of([CAR, TRUCK], [0, 1] if options.truck_share > 0.0 else [0])).max())
+
+
 def _no_room(n: int, options: HighwayOptions, slot: float, longest: float) -> InputError:
     """The error for a lane that leaves ``slot`` m per vehicle, less than ``longest`` (m) plus ``min_gap``.
 
@@ -233,8 +238,7 @@ def _no_room(n: int, options: HighwayOptions, slot: float, longest: float) -> In
             f"highway.density: {options.density} vehicles/km/lane leaves {slot:.1f} m per vehicle, "
             f"less than the longest vehicle ({longest:.1f} m) plus min_gap"
         )
-    lengths = _lengths(Fleet.of([CAR, TRUCK], [0, 1] if options.truck_share > 0.0 else [0]))
-    fewest = math.ceil((lengths.max() + options.min_gap) * options.lanes * options.density / 1000.0)
+    fewest = math.ceil((_longest_drawable(options) + options.min_gap) * options.lanes * options.density / 1000.0)
     return InputError(
         f"n: {n} vehicles on {options.lanes} lanes at {options.density} vehicles/km/lane make a section of "
         f"{options.length(n):.1f} m, {slot:.1f} m per vehicle, less than the longest vehicle ({longest:.1f} m) "
@@ -257,7 +261,7 @@ def initial_traffic(
     width = options.length(n)
     lane = rng.permutation(np.arange(n) % options.lanes)
     x = np.empty(n)
-    longest = _lengths(fleet).max()
+    longest = _longest_drawable(options)  # whatever is drawn, so whether n fits does not depend on the seed
     for k in range(options.lanes):  # one iteration per lane, vectorized within
         members = np.flatnonzero(lane == k)
         slot = width / max(len(members), 1)

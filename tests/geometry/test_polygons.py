@@ -227,3 +227,13 @@ def test_blocked_pair_tests_find_what_testing_every_pair_finds(monkeypatch: pyte
     i, j = np.concatenate([np.stack(b) for b in polygons._edge_pair_blocks(9, 3)], axis=1)
     reference = np.triu_indices(9, 2)
     assert np.array_equal(i, reference[0]) and np.array_equal(j, reference[1])
+
+
+def test_a_ring_closed_by_hand_is_named_as_such() -> None:
+    """shapely's exterior coordinates repeat the first vertex at the end; passed as they are, the message says so."""
+    closed = np.asarray(shapely.Polygon([(0, 0), (4, 0), (4, 3), (2, 1.2), (0, 3)]).exterior.coords)
+    with pytest.raises(InputError) as error:
+        validate_simple_polygon(closed, "robot")
+    assert str(error.value) == "robot: the last vertex repeats the first, [0.0, 0.0]; expected each vertex once (rings close themselves)"
+    ccw = validate_simple_polygon(closed[:-1], "robot")
+    assert shapely.Polygon(ccw).area == pytest.approx(shapely.Polygon(closed).area)

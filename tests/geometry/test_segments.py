@@ -141,7 +141,8 @@ def test_line_intersection_rejects_bad_input(args, message) -> None:
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (([[0, 0]], [[0, 0]], [[1, 0]], [[1, 1]]), r"\[a, b\]: segment \(0,\) has zero length"),
+        (([[0, 0]], [[0, 0]], [[1, 0]], [[1, 1]]), r"^b\[0\]: expected an endpoint different from a\[0\] .*, got a\[0\] = b\[0\] = \[0\.0, 0\.0\]$"),
+        (([0, 0], [1, 0], [[2, 2], [3, 3]], [[2, 2], [4, 3]]), r"^d\[0\]: expected an endpoint different from c\[0\] "),
         (([0, 0], [1, 0], [np.inf, 0], [1, 1]), "c: expected finite"),
         ((np.zeros((3, 2)), np.ones((4, 2)), np.zeros((3, 2)), np.ones((3, 2))), "do not broadcast"),
         (([0, 0, 1], [1, 0, 1], [0, 1, 1], [1, 1, 1]), r"shape \(\.\.\., 2\)"),
@@ -150,6 +151,17 @@ def test_line_intersection_rejects_bad_input(args, message) -> None:
 def test_segments_collide_batch_rejects_bad_input(args, message) -> None:
     with pytest.raises(InputError, match=message):
         segments_collide_batch(*args)
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (([0.5, 0], [0.5, 0], [0, 0], [1, 0]), "b: expected an endpoint different from a (a segment of non-zero length), got a = b = [0.5, 0.0]"),
+    (([0, 0], [1, 0], [2, 2], [2, 2]), "d: expected an endpoint different from c (a segment of non-zero length), got c = d = [2.0, 2.0]"),
+])
+def test_a_zero_length_segment_is_named_by_its_endpoint(args, message) -> None:
+    """One pair of points names the repeated endpoint itself (the message used to read ``segment ()``)."""
+    with pytest.raises(InputError) as error:
+        segments_collide(*args)
+    assert str(error.value) == message
 
 
 def test_segments_collide_batch_broadcasts_one_against_many() -> None:

@@ -88,3 +88,36 @@ def test_holes_of_one_obstacle_are_checked_pairwise() -> None:
     BugObstacle("ring", outer, (hole, hole + 4.0))
     with pytest.raises(InputError, match="hole 1: overlaps or touches hole 0"):
         BugObstacle("ring", outer, (hole, hole + 1.0))
+
+
+RING = BugObstacle("ring", [[10, 10], [20, 10], [20, 20], [10, 20]], ([[11, 11], [19, 11], [19, 19], [11, 19]],))
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_an_island_in_a_hole_is_apart_from_the_ring_as_shapely_says(seed: int) -> None:
+    """Islands strictly inside a ring's hole are accepted (they used to be refused as overlapping the ring,
+    whose outer boundary contains them); islands touching or crossing the ring are refused."""
+    rng = np.random.default_rng(seed)
+    ring = shapely.Polygon(RING.outer, holes=list(RING.holes))
+    outcomes = set()
+    for n in range(40):
+        x, y = rng.uniform(9.0, 19.5, 2)
+        side = rng.choice([0.5, 1.0, 2.0])
+        square = [[x, y], [x + side, y], [x + side, y + side], [x, y + side]]
+        if n % 4 == 0:  # exactly on the hole's boundary: touching
+            square = [[11.0, y], [11.0 + side, y], [11.0 + side, y + side], [11.0, y + side]]
+        apart = not ring.intersects(shapely.Polygon(square))
+        outcomes.add(apart)
+        for obstacles in ((RING, BugObstacle("island", square)), (BugObstacle("island", square), RING)):
+            if apart:
+                BugWorld(Rectangle(0, 0, 30, 30), [1, 1], [29, 29], obstacles)
+            else:
+                with pytest.raises(InputError, match="overlaps or touches"):
+                    BugWorld(Rectangle(0, 0, 30, 30), [1, 1], [29, 29], obstacles)
+    assert outcomes == {True, False}
+
+
+def test_an_island_larger_than_the_hole_overlaps_the_ring() -> None:
+    ring = BugObstacle("ring", [[10, 10], [20, 10], [20, 20], [10, 20]], ([[14, 14], [16, 14], [16, 16], [14, 16]],))
+    with pytest.raises(InputError, match="overlaps or touches"):
+        BugWorld(Rectangle(0, 0, 30, 30), [1, 1], [29, 29], (ring, BugObstacle("island", [[12, 12], [18, 12], [18, 18], [12, 18]])))

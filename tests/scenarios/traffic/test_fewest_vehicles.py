@@ -42,3 +42,14 @@ def test_the_cli_names_the_flag_the_user_gave(capsys: pytest.CaptureFixture[str]
     assert len(err.splitlines()) == 1
     assert err.startswith("motionlab traffic: error: --n: 1 vehicles on 4 lanes"), err
     assert "highway.density" not in err and err.endswith("expected at least 2 vehicles")
+
+
+def test_whether_n_fits_does_not_depend_on_the_draw() -> None:
+    """With the default 15 % trucks, one vehicle on 4 lanes (an 8.3 m section) is refused for every seed: a truck
+    (12 m + 2 m gap) could be drawn. It used to pass on the seeds that drew a car (4.5 m + 2 m) and fail on the others."""
+    options = HighwayOptions()
+    fewest = math.ceil((TRUCK_LENGTH + options.min_gap) * options.lanes * options.density / 1000.0)  # by hand: 2
+    for seed in range(20):
+        with pytest.raises(InputError, match=rf"^n: 1 vehicles on 4 lanes .* expected at least {fewest} vehicles$"):
+            initial_traffic(1, options, np.random.default_rng(seed))
+        initial_traffic(fewest, options, np.random.default_rng(seed))
