@@ -137,8 +137,9 @@ class DiffDrive:
     max_wheel_speed: float | None = None
 
     def __post_init__(self) -> None:
+        vertices = finite_array(self.footprint, "robot.footprint", (None, 2))  # its message names the field
         try:
-            polygon = ConvexPolygon(finite_array(self.footprint, "robot.footprint", (None, 2)))
+            polygon = ConvexPolygon(vertices)
         except InputError as error:
             raise InputError(f"robot.footprint: {error}") from None
         v = polygon.local_vertices
@@ -215,6 +216,8 @@ class DiffDrive:
     def simulate(self, start: Array, commands: Sequence[Sequence[float]]) -> Array:
         """Poses (n + 1, 3) at the start and after each of ``n`` wheel commands (exact)."""
         pose = self.validate_configuration(start, "start")
+        if isinstance(commands, str) or not hasattr(commands, "__iter__"):
+            raise InputError(f"commands: expected a sequence of (vl, vr, dt), got {short_repr(commands)}")
         poses = [pose]
         for i, command in enumerate(commands):
             vl, vr, dt = self.check_command(command, f"commands[{i}]")
@@ -243,7 +246,9 @@ class DiffDrive:
         """Validate a pose ``[x, y, theta]`` and return it as a (3,) array.
 
         Only a ``goal`` may leave its heading free, written ``[x, y]`` (or with
-        a NaN heading); it is returned with ``theta = NaN``.
+        a NaN heading); it is returned with ``theta = NaN``. A heading outside
+        [-pi, pi] (rad) is the same heading wrapped into [-pi, pi), e.g.
+        3 pi / 2 -> -pi / 2, and is returned wrapped.
         """
         try:
             array = numeric_array(q, field).reshape(-1)
@@ -258,7 +263,9 @@ class DiffDrive:
         finite_array(array[:2], f"{field} position", (2,))
         if math.isnan(array[2]) and free_allowed:
             return array.copy()
-        finite_float(array[2], f"{field} heading")
+        heading = finite_float(array[2], f"{field} heading")
+        if abs(heading) > math.pi:
+            array[2] = float(wrap_angle(heading))
         return array.copy()
 
     def footprint_at(self, q: Array) -> ConvexPolygon:

@@ -92,6 +92,8 @@ class GripperEnv:
     name: str = "gripper"
 
     def __post_init__(self) -> None:
+        if not isinstance(self.robot, Gripper):
+            raise InputError(f"{self.name}: robot: expected a Gripper, got {type(self.robot).__name__}")
         field = f"{self.name}: obstacles"
         given = self.obstacles
         boxes = np.empty((0, 5)) if isinstance(given, (list, tuple)) and not given else as_boxes(given, field).copy()

@@ -25,7 +25,9 @@ The search leaves the lattice by one swept-checked turn-drive-turn motion
 to the exact goal position (and heading, when the goal fixes one), tried
 from every vertex in the 3 x 3 cells around the goal: a virtual goal node
 behind them, at the cost of that motion. When none is free, the motion is
-tried from every reachable vertex, cheapest first. The result is
+tried from every reachable vertex, cheapest first. When the exact start
+lies in those cells, the same motion straight from it is a candidate too,
+taken when it is cheaper (a start at the goal does not move). The result is
 ``"solved"`` only when the path ends at the goal position and every motion
 of it passed the swept check. A* (Hart, Nilsson & Raphael 1968, "A formal
 basis for the heuristic determination of minimum cost paths") uses the
@@ -39,6 +41,7 @@ from __future__ import annotations
 import heapq
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
 
@@ -47,6 +50,7 @@ from numpy.typing import NDArray
 
 from motionlab.geometry.budget import Cost, cells_text, require_grid_fits
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.footprint_kernels import rotation_steps
 from motionlab.geometry.shapes import Rectangle
 from motionlab.geometry.validation import integer
 from motionlab.geometry.types import Array
@@ -54,7 +58,7 @@ from motionlab.planning.cspace.protocol import require_valid_endpoints
 from motionlab.planning.lattice.connections import GOAL_TOLERANCE, connect_to_goal, turn_onto_lattice
 from motionlab.planning.problem import Scenario
 from motionlab.planning.cspace.diff_drive import SE2CSpace
-from motionlab.robots.diff_drive import DiffDrive, wrap_angle
+from motionlab.robots.diff_drive import ANGLE_EPS, DiffDrive, wrap_angle
 
 Algorithm = Literal["astar", "dijkstra"]
 EdgeCheck = Literal["sampled", "swept"]
@@ -176,17 +180,70 @@ CELL_OBSTACLE_BYTES = 16
 """Peak memory per lattice vertex and obstacle, bytes (tracemalloc ~5 with 2,005 obstacles)."""
 
 
+SWEPT_BATCH_ELEMENTS = 1 << 22
+"""Most (point set, axis, point) projections one swept-check call of the footprint kernel computes at once
+(~32 MB per float64 temporary). A swept drive tests the hull of 2k points (k footprint vertices) on its
+k (2k - 1) pair axes, so a footprint of 100 vertices gets batches of 5 edges, the built-in one of 5 vertices
+thousands; without that bound one call for every edge of a heading needed tens of GB."""
+
+
+SWEPT_ELEMENT_S = 4e-9
+"""Time per projection of a swept check (one point of a hull on one of its axes), seconds: measured 0.8-2.6 ns
+(cpu time) with footprints of 24, 50 and 100 vertices between two walls, rounded up with a margin for a busy machine."""
+
+SWEPT_ELEMENT_BYTES = 16
+"""Peak memory per projection of one swept-check call, bytes: measured ~8.5 (541 MB for the 16 steps of one
+90-degree turn of a 100-vertex footprint, the one-edge floor of ``swept_batch_size``), doubled."""
+
+TURN_STEP = math.pi / 32
+"""Largest rotation step of the swept turn check, rad (``FootprintKernel``'s default, which ``SE2CSpace`` uses)."""
+
+
+def _hull_projections(footprint_vertices: int) -> int:
+    """Projections of one swept hull: its 2k points on its k (2k - 1) pair axes (k footprint vertices)."""
+    points = 2 * footprint_vertices
+    return points * points * (points - 1) // 2
+
+
+def swept_batch_size(footprint_vertices: int, sets_per_edge: int = 1) -> int:
+    """Edges per swept-check call so that its projections stay within ``SWEPT_BATCH_ELEMENTS`` (at least one edge).
+
+    ``sets_per_edge`` is the number of hulls one edge is tested as (a turn: its rotation steps).
+    """
+    return max(1, SWEPT_BATCH_ELEMENTS // max(1, sets_per_edge * _hull_projections(footprint_vertices)))
+
+
+def _swept_cost(cells: float, headings: int, footprint_vertices: int) -> tuple[float, float]:
+    """(peak bytes, seconds) of the swept checks of ``cells`` lattice vertices: one drive and one turn each."""
+    steps = rotation_steps(2.0 * math.pi / headings, TURN_STEP)
+    per_turn = steps * _hull_projections(footprint_vertices)
+    peak = max(SWEPT_BATCH_ELEMENTS, per_turn) * SWEPT_ELEMENT_BYTES
+    return float(peak), cells * (per_turn + _hull_projections(footprint_vertices)) * SWEPT_ELEMENT_S
+
+
 def lattice_cost(
     workspace: Rectangle, options: LatticeOptions, field: str = "resolution", obstacles: int = 0, footprint_vertices: int = 0
 ) -> Cost:
     """Estimated cost of ``lattice_search`` over ``workspace`` with ``options`` (an upper bound on the vertex count),
-    among ``obstacles`` obstacles with a footprint of ``footprint_vertices`` vertices (both grow the checks)."""
+    among ``obstacles`` obstacles with a footprint of ``footprint_vertices`` vertices (both grow the checks).
+
+    Swept edges (``edge_check="swept"``) add ``_swept_cost``: cubic in the footprint's vertices, since a swept
+    hull of 2k points is tested on all k (2k - 1) of its pair axes."""
     res = float(options.resolution)
     counts = (math.floor((workspace.xmax - workspace.xmin) / res) + 2, math.floor((workspace.ymax - workspace.ymin) / res) + 2, options.headings)
     cells = math.prod(float(count) for count in counts)  # in floats: a tiny resolution gives inf, refused as such
     per_cell_bytes = max(BYTES_PER_CELL, BYTES_PER_CELL_VERTEX * footprint_vertices) + CELL_OBSTACLE_BYTES * obstacles
     per_cell_s = max(CELL_S, CELL_VERTEX_S * footprint_vertices) + CELL_OBSTACLE_S * obstacles
-    return Cost(field, cells_text(counts, "lattice"), cells * per_cell_bytes, cells * per_cell_s + obstacles * OBSTACLE_S)
+    swept_bytes, swept_s = _swept_cost(cells, options.headings, footprint_vertices) if options.edge_check == "swept" else (0.0, 0.0)
+    memory = cells * per_cell_bytes + swept_bytes
+    return Cost(field, cells_text(counts, "lattice"), memory, cells * per_cell_s + obstacles * OBSTACLE_S + swept_s)
+
+
+def any_hit_in_batches(hits: Callable[[Array, Array], NDArray[np.bool_]], a: Array, b: Array, size: int) -> NDArray[np.bool_]:
+    """(N,) whether ``hits(a[s], b[s])``, a kernel's (n, M) obstacle hits, has a hit in row s, ``size`` rows per call."""
+    if len(a) == 0:
+        return np.zeros(0, dtype=bool)
+    return np.concatenate([np.any(hits(a[s : s + size], b[s : s + size]), axis=1) for s in range(0, len(a), size)])
 
 
 def _axis(start: float, low: float, high: float, resolution: float) -> tuple[int, int]:
@@ -219,6 +276,15 @@ class _Lattice:
     def pose(self, node: tuple[int, int, int]) -> Array:
         return self.poses[node]
 
+    def nearest_cell(self, xy: Array) -> NDArray[np.int64]:
+        """The (i, j) index of the lattice cell nearest the position ``xy`` (workspace units), clipped to the lattice."""
+        cell = np.round((np.asarray(xy, dtype=float) - self.origin) / float(self.options.resolution)).astype(np.int64)
+        return np.clip(cell, 0, np.array(self.shape[:2]) - 1)
+
+    def near_goal(self, cell: tuple[int, ...], goal_cell: NDArray[np.int64]) -> bool:
+        """Whether the cell of ``cell``, an (i, j) or a node (i, j, k), is within ``NEAR_GOAL_CELLS`` of ``goal_cell`` on each axis."""
+        return max(abs(int(cell[0]) - int(goal_cell[0])), abs(int(cell[1]) - int(goal_cell[1]))) <= NEAR_GOAL_CELLS
+
     def _forward_edges(self, cspace: SE2CSpace) -> tuple[NDArray[np.bool_], int]:
         """(nx, ny, H): the edge from (i, j, k) forward to (i, j, k) + step[k] is free."""
         nx, ny, h = self.shape
@@ -246,14 +312,16 @@ class _Lattice:
 
     def _check_translation(self, cspace: SE2CSpace, a: Array, b: Array) -> NDArray[np.bool_]:
         if self.options.edge_check == "swept":
-            return ~np.any(cspace.kernel.translation_hits(a, b), axis=1)
+            return ~any_hit_in_batches(cspace.kernel.translation_hits, a, b, swept_batch_size(len(cspace.robot.footprint)))
         t = np.linspace(0.0, 1.0, self.options.edge_samples)
         samples = a[:, None] + t[None, :, None] * (b - a)[:, None]
         return self._samples_free(cspace, samples)
 
     def _check_turn(self, cspace: SE2CSpace, a: Array, turn: float) -> NDArray[np.bool_]:
         if self.options.edge_check == "swept":
-            return ~np.any(cspace.kernel.rotation_hits(a, np.full(len(a), turn)), axis=1)
+            steps = rotation_steps(turn, cspace.kernel.max_turn_step)
+            size = swept_batch_size(len(cspace.robot.footprint), steps)
+            return ~any_hit_in_batches(cspace.kernel.rotation_hits, a, np.full(len(a), turn), size)
         t = np.linspace(0.0, 1.0, self.options.edge_samples)
         samples = np.repeat(a[:, None], len(t), axis=1)
         samples[..., 2] += turn * t[None]
@@ -344,8 +412,7 @@ def _search(lattice: _Lattice, cspace: SE2CSpace, goal: Array, options: LatticeO
     every reachable vertex is tried (``_farther_arrival``).
     """
     goal_xy = goal[:2]
-    res = float(options.resolution)
-    goal_cell = np.clip(np.round((goal_xy - lattice.origin) / res).astype(int), 0, np.array(lattice.shape[:2]) - 1)
+    goal_cell = lattice.nearest_cell(goal_xy)
     cell_xy = lattice.poses[:, :, 0, :2]
     gaps: list[list[float]] = np.hypot(cell_xy[..., 0] - goal_xy[0], cell_xy[..., 1] - goal_xy[1]).tolist()  # per cell, for fast lookups
 
@@ -371,7 +438,7 @@ def _search(lattice: _Lattice, cspace: SE2CSpace, goal: Array, options: LatticeO
         gap = gaps[node[0]][node[1]]
         if gap < best_gap - 1e-12:
             best, best_gap = node, gap
-        if max(abs(node[0] - goal_cell[0]), abs(node[1] - goal_cell[1])) <= NEAR_GOAL_CELLS:
+        if lattice.near_goal(node, goal_cell):
             arrival = finals.from_vertex(node)
             if arrival is not None:
                 total = g + cspace.path_length(np.vstack([lattice.pose(node), arrival]))
@@ -417,7 +484,8 @@ def _farther_arrival(
     drive_free = np.zeros(len(nodes), dtype=bool)
     for heading in (bearing, bearing + math.pi):
         start = np.column_stack([poses[:, :2], heading])
-        drive_free |= ~np.any(cspace.kernel.translation_hits(start, np.column_stack([ends, heading])), axis=1)
+        ends_at = np.column_stack([ends, heading])
+        drive_free |= ~any_hit_in_batches(cspace.kernel.translation_hits, start, ends_at, swept_batch_size(len(cspace.robot.footprint)))
     bound = np.array([cost[n] for n in nodes]) + np.hypot(offset[:, 0], offset[:, 1])
     best: tuple[float, tuple[int, int, int], Array] | None = None
     for index in np.flatnonzero(drive_free)[np.argsort(bound[drive_free], kind="stable")]:
@@ -449,6 +517,22 @@ MAX_REPAIRS = 100
 def _refused_edges(cspace: SE2CSpace, lattice: _Lattice, nodes: list[tuple[int, int, int]]) -> list[tuple[tuple[int, int, int], tuple[int, int, int]]]:
     """The edges of a lattice path whose motion the exact swept check (``SE2CSpace.is_motion_valid``) refuses."""
     return [(a, b) for a, b in zip(nodes[:-1], nodes[1:]) if not cspace.is_motion_valid(lattice.pose(a), lattice.pose(b))]
+
+
+def _direct_motion(cspace: SE2CSpace, lattice: _Lattice, start: Array, goal: Array) -> Array | None:
+    """The path ``[start, goal pose]`` of one swept-checked turn-drive-turn motion from the exact start, or None.
+
+    The exact start is a way out like the lattice vertices around the goal, so
+    it is tried only when its cell is one of them (``NEAR_GOAL_CELLS``): a
+    start at (or beside) the goal then neither turns onto the lattice nor
+    leaves its cell. A start on a lattice heading is the lattice's start
+    vertex, whose final motion the search tries itself.
+    """
+    on_lattice = abs(float(wrap_angle(lattice.pose(lattice.start)[2] - start[2]))) <= ANGLE_EPS
+    if on_lattice or not lattice.near_goal(lattice.start, lattice.nearest_cell(goal[:2])):
+        return None
+    arrival = connect_to_goal(cspace, start, goal)
+    return None if arrival is None else np.vstack([start, arrival])
 
 
 def lattice_search(scenario: Scenario, options: LatticeOptions = LatticeOptions()) -> LatticeResult:
@@ -516,6 +600,9 @@ def lattice_search(scenario: Scenario, options: LatticeOptions = LatticeOptions(
                 f"no reachable lattice vertex reaches the goal {_where(goal_xy)} by one free turn-drive-turn motion; "
                 f"the path ends at the reachable vertex closest to it, {_where(path[-1])}, {gap:.6g} away"
             )
+    direct = _direct_motion(cspace, lattice, start, goal)
+    if direct is not None and (status != "solved" or cspace.path_length(direct) < cspace.path_length(path) - 1e-12):
+        path, status, note = direct, "solved", ""
     path[:, 2] = wrap_angle(path[:, 2])
     path = path[np.r_[True, np.any(np.abs(np.diff(path, axis=0)) > 1e-12, axis=1)]]  # drop repeated poses
     goal_error = float(np.hypot(*(path[-1, :2] - goal_xy)))

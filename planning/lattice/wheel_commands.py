@@ -98,8 +98,10 @@ def follow_plan(path: Array, robot: DiffDrive, wheel_speed: float | None = None)
     Raises
     ------
     InputError
-        For a malformed path or a wheel speed above the robot's limit.
+        For a robot that is not a ``DiffDrive``, a malformed path or a wheel speed above the robot's limit.
     """
+    if not isinstance(robot, DiffDrive):
+        raise InputError(f"robot: expected a DiffDrive, got {type(robot).__name__}")
     poses = finite_array(path, "path", (None, 3))
     if len(poses) == 0:
         raise InputError("path: expected at least one pose")

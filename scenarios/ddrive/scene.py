@@ -81,7 +81,6 @@ def ddrive_scene(
     poses = robot.trajectory(path[0], commands, times)
     viewer.add_shape("workspace/robots/robot0", ConvexPolygon(robot.footprint), color=ROBOT_COLOR, z=0.02)
     viewer.add_polyline("workspace/traces/robot0", np.column_stack([poses[:, :2], np.full(len(poses), 0.03)]), color=TRACE_COLOR)
-    viewer.add_polyline("workspace/path", np.column_stack([path[:, :2], np.full(len(path), 0.035)]), color=PATH_COLOR)
 
     ws = scenario.workspace
     if cobstacles is not None:
@@ -90,7 +89,8 @@ def ddrive_scene(
             if len(points):
                 colour = np.tile(rgb01(TAB10[m % len(TAB10)]), (len(points), 1))
                 viewer.add_point_cloud(f"cspace/cobstacles/{m}_{name}", _lifted(points), colour, point_size=0.03)
-    if len(path) >= 2:
+    if len(path) >= 2:  # a one-pose path (a start at the goal) has no line to draw
+        viewer.add_polyline("workspace/path", np.column_stack([path[:, :2], np.full(len(path), 0.035)]), color=PATH_COLOR)
         starts, ends = _seam_free_segments(path)
         if len(starts):
             viewer.add_segments("cspace/path", starts, ends, color=PATH_COLOR)

@@ -201,11 +201,15 @@ def resolve_gripper_env(name_or_path: str | Path, unit: OrientationUnit | None =
 
     Raises
     ------
+    InputError
+        If ``name_or_path`` is neither a string nor a path.
     FileNotFoundError
         If a path names no file, or a bare word is no built-in name (the message lists the names).
     GripperEnvError
         On malformed content (see ``parse_gripper_env``).
     """
+    if not isinstance(name_or_path, (str, Path)):
+        raise InputError(f"environment: expected a built-in name ({', '.join(BUILTIN_ENVS)}) or a file path, got {type(name_or_path).__name__}")
     text = str(name_or_path)
     if text in BUILTIN_ENVS:
         return load_gripper_env(BUILTIN_ENVS[text], unit)

@@ -33,6 +33,7 @@ about. The workspace bounds that reference point (see
 from __future__ import annotations
 
 import importlib
+import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
@@ -168,7 +169,14 @@ def _diff_drive_robot(table: RobotTable, extent: float) -> ParsedRobot:
         None if speed is None else bounded_float(speed, "robot.max_wheel_speed"),
     )
     meaningful_polygon(robot.footprint, "robot.footprint", extent, WORKSPACE)
+    _refuse_nan_heading(table["goal"])
     return _configurations(robot, table)
+
+
+def _refuse_nan_heading(goal: object) -> None:
+    """Refuse a file's ``goal = [x, y, nan]``: the library reads a NaN heading as free, a file writes ``[x, y]`` for that."""
+    if isinstance(goal, list) and len(goal) == 3 and isinstance(goal[2], float) and math.isnan(goal[2]):
+        raise InputError("robot.goal heading: expected a finite number, got nan; write goal = [x, y] for a free heading")
 
 
 KINDS: Mapping[str, RobotKind] = MappingProxyType({

@@ -112,3 +112,19 @@ def test_only_a_goal_may_leave_its_heading_free():
         ROBOT.validate_configuration([1.0, 2.0], "start")
     with pytest.raises(InputError, match="start heading"):
         ROBOT.validate_configuration([1.0, 2.0, float("nan")], "start")
+
+
+@pytest.mark.parametrize("heading", [1.5 * math.pi, -4.0, 7.0, 1e5])
+def test_a_heading_beyond_pi_is_wrapped(heading):
+    pose = ROBOT.validate_configuration([1.0, 2.0, heading], "start")
+    assert -math.pi <= pose[2] < math.pi
+    assert (math.cos(pose[2]), math.sin(pose[2])) == pytest.approx((math.cos(heading), math.sin(heading)), abs=1e-9)
+    assert ROBOT.validate_configuration([1.0, 2.0, math.pi], "start")[2] == math.pi  # [-pi, pi] is left alone
+
+
+def test_bad_footprints_and_commands_name_the_field_once():
+    with pytest.raises(InputError, match=r"^robot\.footprint: expected numbers"):
+        DiffDrive(0.4, 0.2, None)
+    with pytest.raises(InputError, match=r"^commands: expected a sequence of \(vl, vr, dt\), got 5"):
+        ROBOT.simulate([0, 0, 0], 5)
+    np.testing.assert_allclose(ROBOT.simulate([0, 0, 0], np.array([[1.0, 1.0, 1.0]]))[-1], [0.2, 0.0, 0.0])

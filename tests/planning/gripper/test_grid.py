@@ -207,3 +207,8 @@ def test_grid_memory_estimate_with_obstacles_bounds_the_measured_peak(count: int
     resolution = (side, side, side)
     estimate = cspace_cost(resolution).memory_bytes + obstacle_cost(resolution, count).memory_bytes
     assert traced_peak_bytes(lambda: cspace_grid(env, resolution)) <= estimate  # ~57 bytes per (angle 1, angle 2, obstacle): the obstacle count dominates
+
+
+def test_an_environment_without_a_gripper_is_refused_by_name() -> None:
+    with pytest.raises(InputError, match="^cell: robot: expected a Gripper, got str"):
+        GripperEnv("gripper", np.zeros((0, 5)), name="cell")  # type: ignore[arg-type]

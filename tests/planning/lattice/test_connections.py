@@ -171,3 +171,36 @@ def test_start_turn_is_swept_and_falls_back_to_the_other_heading(pebbles, expect
     else:
         np.testing.assert_allclose(result.path[1], [1.0, 1.0, expected * math.pi / 4], atol=1e-12)
         _assert_executes_to_goal(scenario)
+
+
+def test_headings_beyond_pi_are_the_same_headings():
+    # 3 pi / 2 is a course's "facing down" and 7 rad is 7 - 2 pi; both used to be refused as outside [-pi, pi].
+    scenario = _scenario(Rectangle(0, 0, 3, 3), [], [0.5, 0.5, 1.5 * math.pi], [2.4, 2.1, 7.0])
+    assert scenario.start[2] == pytest.approx(-0.5 * math.pi) and scenario.goal[2] == pytest.approx(7.0 - 2 * math.pi)
+    _assert_executes_to_goal(scenario)
+
+
+def _steer_cost(start: np.ndarray, goal_xy: np.ndarray, wheel_base: float) -> float:
+    """Closed form: the cheaper of facing the goal or backing onto it, then driving; no final turn."""
+    offset = goal_xy - start[:2]
+    bearing = math.atan2(offset[1], offset[0])
+    turn = min(abs(math.remainder(bearing - start[2], 2 * math.pi)), abs(math.remainder(bearing + math.pi - start[2], 2 * math.pi)))
+    return 0.5 * wheel_base * turn + math.hypot(*offset)
+
+
+@pytest.mark.parametrize(
+    ("goal", "expected"),
+    [
+        ([1.0, 1.0, 0.3], 0.0),  # the goal is the start: nothing to do
+        ([1.0, 1.0], 0.0),  # the start's position, heading free
+        ([1.03, 1.02], _steer_cost(np.array([1.0, 1.0, 0.3]), np.array([1.03, 1.02]), ROBOT.wheel_base)),  # the same cell
+    ],
+)
+def test_a_start_beside_the_goal_goes_straight_there(goal, expected):
+    # Off the lattice heading 0.3, the robot used to turn onto the lattice (and, for a fixed goal heading, back).
+    scenario = _scenario(Rectangle(0, 0, 3, 3), [Disk(0.3, Pose2(2.0, 2.0))], [1.0, 1.0, 0.3], goal)
+    result = lattice_search(scenario)
+    assert result.status == "solved" and result.cost == pytest.approx(expected, abs=1e-12)
+    assert len(result.path) == (1 if expected == 0.0 else 2)
+    if expected:
+        _assert_executes_to_goal(scenario)

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from motionlab.geometry.footprint_fcl import FclFootprint
+from motionlab.geometry.footprint_kernels import FootprintKernel
 from motionlab.geometry.shapes import Disk, Pose2, Rectangle
 from motionlab.geometry.errors import InputError
 from motionlab.scenarios.problems.robot_kinds import cspace_for
@@ -173,3 +174,44 @@ def test_lattice_estimate_bounds_the_measured_peak_memory_with_footprint_and_obs
     options = LatticeOptions(resolution=resolution)
     cost = lattice_cost(scenario.workspace, options, "--res", len(scenario.obstacles), vertices)
     assert traced_peak_bytes(lambda: lattice_search(scenario, options)) <= cost.memory_bytes  # with 64 vertices and no vertex term the estimate was ~20x too small
+
+
+def _round_robot_between_walls(vertices: int) -> Scenario:
+    """A robot of radius 0.2 with ``vertices`` vertices, and a door 0.45 wide in a wall across a 3 x 2 room."""
+    angles = 2 * math.pi * np.arange(vertices) / vertices
+    robot = DiffDrive(0.4, 0.1, 0.2 * np.column_stack([np.cos(angles), np.sin(angles)]), 3.0)
+    walls = (Rectangle(1.5, 0.0, 1.6, 0.7), Rectangle(1.5, 1.15, 1.6, 2.0))
+    return Scenario("door", Rectangle(0, 0, 3, 2), robot, walls, ("low", "high"), np.array([0.5, 0.925, 0.0]), np.array([2.5, 0.925, np.nan]))
+
+
+def test_swept_checks_of_a_many_vertex_footprint_run_in_bounded_batches():
+    # One kernel call per heading used to project every edge's 48-point hull on its 1,128 pair axes at once
+    # (1.2 GB here; a 100-vertex footprint ran out of memory in a 6 x 3 room).
+    scenario = _round_robot_between_walls(24)
+    options = LatticeOptions(resolution=0.2, headings=4, edge_check="swept")
+    results = []
+    peak = traced_peak_bytes(lambda: results.append(lattice_search(scenario, options)))
+    assert peak < 200e6
+    result = results[0]
+    assert result.status == "solved"
+    oracle = FclFootprint(scenario.robot.footprint, scenario.obstacles, scenario.obstacle_names)
+    for a, b in zip(result.path[:-1], result.path[1:]):  # every edge of this path is a drive or a turn, sampled densely
+        assert not any(oracle.collides(a + t * (b - a)) for t in np.linspace(0.0, 1.0, 200))
+
+
+def test_the_swept_estimate_counts_every_projection_the_checks_make(monkeypatch: pytest.MonkeyPatch):
+    # The oracle: the projections (point sets x axes x points) the kernel is actually asked for, counted per call.
+    scenario = _round_robot_between_walls(12)
+    options = LatticeOptions(resolution=0.25, headings=8, edge_check="swept")
+    counted = [0]
+    kernel_hull_hits = FootprintKernel.hull_hits
+
+    def counting(self, points, axes):  # type: ignore[no-untyped-def]
+        counted[0] += points.shape[0] * axes.shape[1] * points.shape[1]
+        return kernel_hull_hits(self, points, axes)
+
+    monkeypatch.setattr(FootprintKernel, "hull_hits", counting)
+    lattice_search(scenario, options)
+    swept = lattice_cost(scenario.workspace, options, obstacles=2, footprint_vertices=12).work_s
+    sampled = lattice_cost(scenario.workspace, dataclasses.replace(options, edge_check="sampled"), obstacles=2, footprint_vertices=12).work_s
+    assert (swept - sampled) / search_module.SWEPT_ELEMENT_S >= counted[0] > 0

@@ -15,6 +15,7 @@ from motionlab.planning.lattice.wheel_commands import DEFAULT_WHEEL_SPEED, comma
 from motionlab.planning.lattice.search import LatticeOptions, lattice_search
 from motionlab.planning.problem import Scenario
 from motionlab.robots.diff_drive import DiffDrive
+from motionlab.robots.gripper import Gripper
 from motionlab.scenarios.ddrive.room import load_ddrive_scenario
 
 FOOTPRINT = [[-0.25, -0.25], [0.3, -0.25], [0.35, 0.0], [0.3, 0.25], [-0.25, 0.25]]
@@ -84,6 +85,11 @@ def test_backward_drive_uses_negative_wheel_speeds():
 def test_malformed_paths_are_rejected(bad):
     with pytest.raises(InputError, match="path"):
         dd_path_follow(bad, ROBOT)
+
+
+def test_a_robot_of_another_kind_is_refused_by_name():
+    with pytest.raises(InputError, match="^robot: expected a DiffDrive, got Gripper"):
+        dd_path_follow([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], Gripper(0.0, 0.0, 1.0, 1.0))  # type: ignore[arg-type]
 
 
 def test_curving_commands_cannot_be_sweep_checked(room):

@@ -116,3 +116,22 @@ def test_a_path_that_stops_short_is_not_solved(cli):
         "no reachable lattice vertex reaches the goal (3.2, 1.3) by one free turn-drive-turn motion; "
         "the path ends at the reachable vertex closest to it, (0, 0), 3.45398 away"
     )
+
+
+def test_a_start_at_the_goal_stays_put_and_writes_every_file(cli, tmp_path):
+    # The one-pose path used to stop the viewer page: "polyline points: expected at least 2 points, got 1".
+    room = tmp_path / "at_goal.toml"
+    room.write_text(ROOM_FILE.read_text().replace("start = [0.0, 0.0, 0.0]", "start = [1.0, 1.0, 0.3]").replace("goal = [3.2, 1.3]", "goal = [1.0, 1.0]"))
+    code, record = _json(cli, "--scenario", str(room), "--out", str(tmp_path / "o"))
+    assert code == 0 and record["status"] == "solved" and record["commands"] == [] and record["length"] == 0.0
+    np.testing.assert_allclose(record["path"], [[1.0, 1.0, 0.3]], atol=1e-12)
+    assert (tmp_path / "o" / "view.html").stat().st_size > 1000
+
+
+def test_a_room_file_heading_beyond_pi_is_that_heading(cli, tmp_path):
+    room = tmp_path / "headings.toml"
+    room.write_text(ROOM_FILE.read_text().replace("start = [0.0, 0.0, 0.0]", "start = [0.0, 0.0, 6.283185307179586]").replace("goal = [3.2, 1.3]", "goal = [3.2, 1.3, 4.71238898038469]"))
+    code, record = _json(cli, "--scenario", str(room))
+    assert code == 0 and record["status"] == "solved"
+    np.testing.assert_allclose(record["path"][0], [0.0, 0.0, 0.0], atol=1e-12)
+    assert math.remainder(record["final_pose"][2] - 1.5 * math.pi, 2 * math.pi) == pytest.approx(0.0, abs=1e-6)

@@ -175,3 +175,9 @@ def test_builtin_names_and_paths_resolve(tmp_path: Path) -> None:
         resolve_gripper_env("nope")
     with pytest.raises(FileNotFoundError, match="no such environment file"):
         resolve_gripper_env(tmp_path / "missing.env")
+
+
+@pytest.mark.parametrize("given", [5, None, ["one_box"]])
+def test_an_environment_that_is_no_name_or_path_is_refused_by_name(given):
+    with pytest.raises(InputError, match=r"^environment: expected a built-in name \(cluttered, .*\) or a file path, got "):
+        resolve_gripper_env(given)

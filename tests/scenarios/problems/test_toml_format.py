@@ -79,6 +79,8 @@ def test_builtins_round_trip_through_toml(tmp_path: Path, name: str) -> None:
         ("radii = [0.1, 0.05]", 'radii = "big"', "robot.radii: expected a list of numbers"),
         ('name = "example"', 'name = "example"\ncolour = "red"', "unknown top-level keys: colour"),
         ('name = "example"', f'name = "{"n" * 101}"', "name: expected at most 100 characters, got 101"),
+        ('name = "example"', 'name = ""', "name: expected a name with at least one character that is not a space, got ''"),
+        ('name = "example"', 'name = "  "', "name: expected a name with at least one character that is not a space, got '  '"),
         ("radii = [0.1, 0.05]", "radii = [0.1, 0.05]\nradius = 3", "robot: unknown keys radius; expected kind, radii, start, goal"),
         ("radii = [0.1, 0.05]", "radii = [true, 0.05]", "robot.radii: expected numbers, got a boolean"),
         ("circle = [1.0, 0.8, 0.1]", "circle = [1.0, 0.8, 0.1]\ncolour = 3", r"obstacles\[1\]: unknown keys colour"),
@@ -144,6 +146,8 @@ def test_wrong_types_and_sizes_are_refused_naming_the_field(tmp_path: Path, old:
         ("wheel_base = 0.4 ", "wheel_base = true ", "robot.wheel_base: expected a number, got the boolean true"),
         ("start = [0.0, 0.0, 0.0]", 'start = [0.0, "0", 0.0]', r"robot.start: expected \[x, y, theta\]"),
         ("goal = [3.2, 1.3]", "goal = [3.2, 1e400]", r"robot.goal position: expected finite numbers"),
+        ("goal = [3.2, 1.3]", "goal = [3.2, 1.3, nan]", r"robot.goal heading: expected a finite number, got nan; write goal = \[x, y\]"),
+        ("goal = [3.2, 1.3]", "goal = [3.2, 1.3, inf]", r"robot.goal heading: expected a finite number, got inf"),
     ],
 )
 def test_room_files_are_as_strict(tmp_path: Path, old: str, new: str, message: str) -> None:
