@@ -184,6 +184,8 @@ def scenario_from_dict(data: Mapping[str, Any], default_name: str) -> Scenario:
     name = _string(data.get("name", default_name), "name")
     if len(name) > MAX_NAME_LENGTH:  # it names report rows and output files
         raise InputError(f"name: expected at most {MAX_NAME_LENGTH} characters, got {len(name):,}")
+    if not name.strip():  # an empty row label, and bench's files best_.html, logs/.log
+        raise InputError(f"name: expected a name with at least one character that is not a space, got {name!r}")
     _string(data.get("description", ""), "description")
     workspace = _rect(data["workspace"], "workspace", None)
     extent = 2.0 * math.hypot(workspace.half_x, workspace.half_y)
