@@ -14,13 +14,16 @@ from collections.abc import Sequence
 import numpy as np
 
 from motionlab.geometry import disk_fleet_kernels as kernels
+from motionlab.geometry.budget import require_grid_fits
 from motionlab.geometry.compiled_random import seed_from
+from motionlab.geometry.errors import InputError
 from motionlab.geometry.obstacle_set import ObstacleSet
 from motionlab.geometry.shapes import Rectangle, Shape
 from motionlab.geometry.types import Array, BoolArray
+from motionlab.geometry.validation import short_repr
 from motionlab.planning.cspace.path_metrics import fleet_path_length, fleet_turning_angle
 from motionlab.planning.cspace.protocol import CompiledClearance
-from motionlab.planning.cspace.sampling import REJECTION_ROUNDS, require_count, shortfall
+from motionlab.planning.cspace.sampling import REJECTION_ROUNDS, require_count, require_generator, shortfall
 from motionlab.planning.cspace.topology import RealVectorBlock, Topology
 from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
@@ -30,8 +33,51 @@ SAMPLING_CHECKS_PER_CALL = 3_000_000
 """Disk checks one free-sampling call may make at worst (about 3 ms compiled); see ``free_batch_limit``."""
 
 
-def _rows(q: Array, dimension: int) -> Array:
-    return np.ascontiguousarray(np.asarray(q, dtype=float).reshape(-1, dimension))
+FLOAT_BYTES = 8
+"""Bytes of one float64 coordinate of a sampled configuration."""
+
+UNCHECKED_SAMPLE_BYTES = 64 * 2**20
+"""``sample_free`` asks for the available memory (``psutil``, ~170 us) only for a request larger than this.
+
+The planners' samplers call it for batches of at most 256 rows, which take less time than that question.
+"""
+
+
+def _rows(q: Array, dimension: int, field: str = "q") -> Array:
+    """``q``, one configuration (d,) or a batch (M, d), as contiguous float rows (M, d).
+
+    Raises
+    ------
+    InputError
+        Naming ``field`` if ``q`` is not numbers of either shape: 16 numbers for an
+        8-D fleet were read as two configurations, and (4, 4) as (2, 8).
+    """
+    if isinstance(q, np.ndarray) and q.dtype == np.float64 and q.flags.c_contiguous and q.shape[-1:] == (dimension,) and q.ndim <= 2:
+        return q.reshape(-1, dimension)  # the callers' usual case, without the conversions below (Klampt's hooks call this)
+    expected = f"an array of shape ({dimension},) or (M, {dimension})"
+    try:
+        rows = np.asarray(q, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"{field}: expected {expected} of numbers, got {short_repr(q)}") from None
+    if rows.ndim not in (1, 2) or rows.shape[-1] != dimension:
+        raise InputError(f"{field}: expected {expected}, got shape {rows.shape}")
+    return np.ascontiguousarray(rows.reshape(-1, dimension))
+
+
+def _one(q: Array, dimension: int, field: str = "q") -> Array:
+    """``q`` as the single row (1, d) of one configuration; a batch of several is an ``InputError`` naming ``field``."""
+    rows = _rows(q, dimension, field)
+    if len(rows) != 1:
+        raise InputError(f"{field}: expected one configuration of shape ({dimension},), got {len(rows)} rows")
+    return rows
+
+
+def _edges(q0: Array, q1: Array, dimension: int) -> tuple[Array, Array]:
+    """Start and end rows (M, d) of M motions; a different number of each is an ``InputError``."""
+    start, end = _rows(q0, dimension, "q0"), _rows(q1, dimension, "q1")
+    if start.shape != end.shape:
+        raise InputError(f"q0, q1: expected as many start as end configurations, got {len(start)} and {len(end)}")
+    return start, end
 
 
 class DiskFleetChecker:
@@ -54,9 +100,13 @@ class DiskFleetChecker:
         return kernels.state_clearance(rows, self._radii, self._bounds, self._circles, self._polygons, -np.inf)
 
     def motion_clearance(self, q0: Array, q1: Array) -> Array:
-        """(M,) exact minimum clearance along straight-line motions q0 -> q1, each (M, 2N)."""
-        d = self.fleet.dimension
-        return kernels.motion_clearance(_rows(q0, d), _rows(q1, d), self._radii, self._bounds, self._circles, self._polygons, -np.inf)
+        """(M,) exact minimum clearance along straight-line motions q0 -> q1, each (M, 2N); -inf for a non-finite endpoint."""
+        return self._motion_gaps(q0, q1, -np.inf)
+
+    def _motion_gaps(self, q0: Array, q1: Array, stop_below: float) -> Array:
+        """(M,) the kernel's clearance of motions q0 -> q1 (it may stop once below ``stop_below``)."""
+        start, end = _edges(q0, q1, self.fleet.dimension)
+        return kernels.motion_clearance(start, end, self._radii, self._bounds, self._circles, self._polygons, stop_below)
 
     def are_valid(self, q: Array) -> BoolArray:
         """(M,) whether each configuration of (M, 2N) is collision-free and inside the workspace."""
@@ -65,23 +115,24 @@ class DiskFleetChecker:
 
     def are_motions_valid(self, q0: Array, q1: Array) -> BoolArray:
         """(M,) whether each straight-line motion q0[i] -> q1[i] is collision-free throughout (exact)."""
-        d = self.fleet.dimension
-        return kernels.motion_clearance(_rows(q0, d), _rows(q1, d), self._radii, self._bounds, self._circles, self._polygons, 0.0) >= 0.0
+        return self._motion_gaps(q0, q1, 0.0) >= 0.0
 
     def is_valid(self, q: Array) -> bool:
         """Whether one configuration (2N,) is collision-free and inside the workspace."""
-        rows = _rows(q, self.fleet.dimension)
+        rows = _one(q, self.fleet.dimension)
         return bool(kernels.state_clearance(rows, self._radii, self._bounds, self._circles, self._polygons, 0.0)[0] >= 0.0)
 
     def is_motion_valid(self, q0: Array, q1: Array) -> bool:
-        """Whether the straight-line motion q0 -> q1 is collision-free throughout (exact)."""
+        """Whether the straight-line motion q0 -> q1 is collision-free throughout (exact); False for a non-finite endpoint."""
         d = self.fleet.dimension
-        gap = kernels.motion_clearance(_rows(q0, d), _rows(q1, d), self._radii, self._bounds, self._circles, self._polygons, 0.0)
-        return bool(gap[0] >= 0.0)
+        start, end = _one(q0, d, "q0"), _one(q1, d, "q1")
+        return bool(kernels.motion_clearance(start, end, self._radii, self._bounds, self._circles, self._polygons, 0.0)[0] >= 0.0)
 
     def path_clearance(self, path: Array) -> float:
-        """Exact minimum clearance along a piecewise-linear path (k, 2N)."""
-        path = _rows(path, self.fleet.dimension)
+        """Exact minimum clearance along a piecewise-linear path (k, 2N), k >= 1; -inf if a waypoint is not finite."""
+        path = _rows(path, self.fleet.dimension, "path")
+        if len(path) == 0:
+            raise InputError("path: expected at least one configuration, got none")
         if len(path) == 1:
             return float(self.state_clearance(path)[0])
         return float(self.motion_clearance(path[:-1], path[1:]).min())
@@ -114,11 +165,15 @@ class DiskFleetChecker:
         Raises
         ------
         InputError
-            If ``count`` is not a non-negative integer.
+            If ``rng`` is not a ``numpy.random.Generator``, ``count`` is not a non-negative integer,
+            or ``count`` rows would not fit in the memory available now.
         SamplingError
             If it finds fewer; ``error.found`` holds the ones it found.
         """
+        require_generator(rng)
         count = require_count(count)
+        if count * self.fleet.dimension * FLOAT_BYTES > UNCHECKED_SAMPLE_BYTES:
+            require_grid_fits(count, self.fleet.dimension * FLOAT_BYTES, "count", f"{count:,} configurations of {self.fleet.dimension} numbers")
         max_draws = REJECTION_ROUNDS * 4 * self.fleet.count * count
         found = kernels.sample_free_configurations(
             seed_from(rng), count, self._centre_low, self._centre_high, self._radii, self._bounds, self._circles, self._polygons, max_draws
@@ -134,7 +189,7 @@ class DiskFleetChecker:
         below is that check's own arithmetic, so a disk exactly tangent to a wall is
         judged the same way here as by the planners.
         """
-        rows = _rows(q, self.fleet.dimension)
+        rows = _one(q, self.fleet.dimension)
         if self.state_clearance(rows)[0] >= 0.0:
             return None
         c = rows.reshape(self.fleet.count, 2)
@@ -197,7 +252,7 @@ class DiskFleetCSpace(DiskFleetChecker):
 
     def sample(self, rng: np.random.Generator) -> Array:
         """One configuration (2N,) uniform in the bounds, valid or not."""
-        return rng.uniform(self.low, self.high)
+        return require_generator(rng).uniform(self.low, self.high)
 
     def distance(self, a: Array, b: Array) -> float:
         """Sum over disks of the distance between their centres in ``a`` and ``b``: OMPL's compound metric here."""

@@ -334,8 +334,11 @@ def full_cspace(cspace: object) -> FullCSpace:
         low, high = np.asarray(getattr(cspace, "low"), dtype=np.float64), np.asarray(getattr(cspace, "high"), dtype=np.float64)
     except (TypeError, ValueError):
         raise InputError("cspace: low and high must be arrays of numbers") from None
-    if low.ndim != 1 or low.shape != high.shape or len(low) == 0 or not (np.all(np.isfinite(low)) and np.all(np.isfinite(high))):
-        raise InputError(f"cspace: low and high must be finite (d,) arrays of one length, got shapes {low.shape} and {high.shape}")
+    if low.ndim != 1 or low.shape != high.shape or len(low) == 0:
+        raise InputError(f"cspace: low and high must be (d,) arrays of one length, got shapes {low.shape} and {high.shape}")
+    for name, bound in (("low", low), ("high", high)):
+        if not np.all(np.isfinite(bound)):
+            raise InputError(f"cspace: {name} must be finite numbers, got {short_repr(bound.tolist())}")
     if not np.all(low < high):
         raise InputError(f"cspace: every low bound must be below its high bound (axis {int(np.argmin(high - low))})")
     if max(float(np.abs(low).max()), float(np.abs(high).max())) > MAX_BOUND:

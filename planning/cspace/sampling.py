@@ -22,6 +22,13 @@ def shortfall(found: Array, count: int, draws: int) -> SamplingError:
     )
 
 
+def require_generator(rng: object) -> np.random.Generator:
+    """``rng`` itself, or ``InputError`` unless it is a ``numpy.random.Generator`` (``np.random.default_rng(seed)``)."""
+    if not isinstance(rng, np.random.Generator):
+        raise InputError(f"rng: expected a numpy.random.Generator such as numpy.random.default_rng(seed), got {type(rng).__name__}")
+    return rng
+
+
 def require_count(count: object) -> int:
     """``count`` as an int, or ``InputError`` unless it is a non-negative integer."""
     if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 0:

@@ -32,10 +32,11 @@ import numpy as np
 
 from motionlab.geometry.errors import InputError, PlanningError
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import finite_array
+from motionlab.geometry.validation import finite_array, short_repr
 from motionlab.planning.cspace.protocol import FullCSpace, full_cspace, require_valid_endpoints, verdict
+from motionlab.planning.cspace.sampling import require_generator
 from motionlab.planning.cspace.verification import first_collision
-from motionlab.planning.ompl.options import validate_budget
+from motionlab.planning.ompl.options import MAX_STATES_PER_EDGE, validate_budget
 from motionlab.planning.result import PlanResult
 
 try:
@@ -114,10 +115,11 @@ def to_klampt(cspace: object, rng: np.random.Generator | None = None) -> KlamptC
     Raises
     ------
     InputError
-        If ``cspace`` lacks a required member (see ``full_cspace``).
+        If ``cspace`` lacks a required member (see ``full_cspace``), or ``rng`` is neither None
+        nor a ``numpy.random.Generator``.
     """
     full = full_cspace(cspace)
-    draw = np.random.default_rng() if rng is None else rng
+    draw = np.random.default_rng() if rng is None else require_generator(rng)
     counts = _Counted()
 
     class MotionlabSpace(KlamptCSpace):
@@ -142,6 +144,25 @@ def to_klampt(cspace: object, rng: np.random.Generator | None = None) -> KlamptC
     return MotionlabSpace()
 
 
+def _edge_resolution(eps: object, diagonal: float) -> float:
+    """A Klampt space's ``eps`` (its edge-check step) as a float, refused unless it is a positive number
+    that puts at most ``MAX_STATES_PER_EDGE`` states on the longest edge, the bounds' ``diagonal``.
+
+    Raises
+    ------
+    InputError
+        Naming ``space.eps``: ``"a"`` raised ``float()``'s own error, and ``1e-12`` made one edge check run for hours.
+    """
+    if isinstance(eps, (bool, np.bool_)) or not isinstance(eps, (int, float, np.integer, np.floating)) or not 0.0 < float(eps) < math.inf:
+        raise InputError(f"space.eps: expected a positive edge-check resolution, got {short_repr(eps)}")
+    if math.isfinite(diagonal) and diagonal / float(eps) > MAX_STATES_PER_EDGE:  # bounds that are not finite are refused by name later
+        raise InputError(
+            f"space.eps: {float(eps):g} would check up to {diagonal / float(eps):.3g} states on an edge across the bounds "
+            f"(at most {MAX_STATES_PER_EDGE:,}); use an eps of at least {diagonal / MAX_STATES_PER_EDGE:.3g}"
+        )
+    return float(eps)
+
+
 class KlamptBackedCSpace:
     """A motionlab C-space over a user's Klampt ``CSpace`` (see ``from_klampt``)."""
 
@@ -155,9 +176,7 @@ class KlamptBackedCSpace:
             raise InputError(f"space.bound: expected a list of (low, high) pairs, got {bound!r}")
         self.space = space
         self.low, self.high = box[:, 0].copy(), box[:, 1].copy()
-        self.eps = float(getattr(space, "eps", 1e-3))
-        if not (math.isfinite(self.eps) and self.eps > 0.0):
-            raise InputError(f"space.eps: expected a positive edge-check resolution, got {self.eps!r}")
+        self.eps = _edge_resolution(getattr(space, "eps", 1e-3), float(np.linalg.norm(self.high - self.low)))
         self._visible = getattr(space, "visible", None)
 
     def is_valid(self, q: Array) -> bool:
@@ -222,12 +241,17 @@ def klampt_solve(
     Raises
     ------
     InputError
-        For an unknown planner, a bad budget, or a start or goal that is not
+        For an unknown planner, a bad budget, a ``shortcut`` or ``stop_at_first`` that is not True
+        or False, a ``name`` that is not a string, or a start or goal that is not
         ``dimension`` finite numbers, lies outside the bounds or is invalid
         (Klampt plans to one goal configuration: no free heading).
     """
     spec = klampt_planner(planner)
     validate_budget(time_limit, seed)
+    for flag, value in (("shortcut", shortcut), ("stop_at_first", stop_at_first)):
+        verdict(value, flag)
+    if not isinstance(name, str):
+        raise InputError(f"name: expected a string, got {short_repr(name)}")
     setup_start = time.perf_counter()
     full = full_cspace(cspace)
     q_start, q_goal = finite_array(start, "start", (full.dimension,)), finite_array(goal, "goal", (full.dimension,))

@@ -18,6 +18,9 @@ Sampler = Literal["uniform", "free", "reuse"]
 SAMPLERS: tuple[Sampler, ...] = ("uniform", "free", "reuse")
 StateChecker = Literal["compiled", "fcl"]
 
+MAX_STATES_PER_EDGE = 1_000_000
+"""Most states a discrete edge check may visit (OMPL's, or ``from_klampt``'s every ``eps``): finer steps are refused, since one check cannot be interrupted."""
+
 MAX_UNCHECKED_LEAD = 1_000_000
 """Largest ``unchecked_lead`` accepted (the lead is drawn batch by batch, like free draws)."""
 MOVED_FACTORS = 2.0

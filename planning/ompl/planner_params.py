@@ -121,6 +121,18 @@ def _finite_number(value: ParamValue) -> float | None:
         return None
 
 
+def require_mapping(params: object) -> None:
+    """Refuse ``params`` unless it is a mapping (a ``dict`` of parameter names to values).
+
+    Raises
+    ------
+    InputError
+        ``params: expected a mapping ...`` naming what was given (a list of pairs, a ``"name=value"`` string, ...).
+    """
+    if not isinstance(params, Mapping):
+        raise InputError(f"params: expected a mapping of parameter names to values such as {{'range': 0.3}}, got {short_repr(params)}")
+
+
 def apply_params(planner: ob.Planner, params: Mapping[str, ParamValue], planner_name: str) -> None:
     """Set each of ``params`` on ``planner`` after checking its name, type and range.
 
@@ -129,8 +141,7 @@ def apply_params(planner: ob.Planner, params: Mapping[str, ParamValue], planner_
     InputError
         ``param NAME: ...`` for an unknown name (listing the valid ones) or a bad value.
     """
-    if not isinstance(params, Mapping):
-        raise InputError(f"params: expected a mapping of parameter names to values, got {type(params).__name__}")
+    require_mapping(params)
     valid = param_names(planner)
     ompl_params = planner.params()
     for name, value in params.items():

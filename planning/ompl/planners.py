@@ -112,8 +112,9 @@ class PlannerSpec:
 
     def create(self, si: ob.SpaceInformation, params: Mapping[str, ParamValue]) -> Any:
         """A fresh planner on ``si``: an OMPL planner with motionlab's defaults, then ``params``, applied (validated), or a Python planner."""
-        from motionlab.planning.ompl.planner_params import apply_params
+        from motionlab.planning.ompl.planner_params import apply_params, require_mapping
 
+        require_mapping(params)  # before anything reads it: a list of pairs or a string is not a mapping
         planner = self.factory(si) if self.factory is not None else self._construct(si)
         if not isinstance(planner, ompl_bindings.ob.Planner):
             if params:

@@ -64,7 +64,7 @@ from motionlab.planning.ompl import ob, og, ou
 from motionlab.planning.ompl.adapters import Checks, FreeSpaceSampler
 from motionlab.planning.ompl.compiled_checks import SAMPLED_STATES
 from motionlab.planning.ompl.first_connection import RoadmapConnectivity
-from motionlab.planning.ompl.options import PlanOptions, validate_budget
+from motionlab.planning.ompl.options import MAX_STATES_PER_EDGE, PlanOptions, validate_budget
 from motionlab.planning.ompl.planner_params import ParamValue, effective_params
 from motionlab.planning.ompl.planners import UNCOUNTED_GRAPH_CLASSES, PlannerSpec, cannot_plan, planner_spec
 from motionlab.planning.ompl.progress import BestCostWatch
@@ -78,9 +78,6 @@ from motionlab.planning.ompl.timed_solve import SolveRecord, timed_solve
 from motionlab.planning.result import PlannerGraph, PlanResult, checked_planner_graph
 
 logger = logging.getLogger(__name__)
-
-MAX_STATES_PER_EDGE = 1_000_000
-"""Most states a discrete edge check may visit: finer resolutions are refused, since one check cannot be interrupted."""
 
 _process_seed: list[int] = []
 
@@ -514,7 +511,7 @@ def solve(
     q_start, q_goal = _endpoint(start, "start", full), _endpoint(goal, "goal", full)
     require_valid_endpoints(full, name, q_start, q_goal)
     _seed_ompl_once(seed)
-    setup = _Setup(full, q_start, q_goal, spec, options, seed, params or {})
+    setup = _Setup(full, q_start, q_goal, spec, options, seed, {} if params is None else params)
     clock_start = time.perf_counter()
     setup_s = clock_start - setup_start
     at_goal = _start_at_a_goal(setup)

@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import os
+from collections.abc import Iterable, Sequence
 from contextlib import closing
 from pathlib import Path
+from typing import TypeVar
 
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import described
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.benchmark.directory_lock import locked_directory
 from motionlab.scenarios.benchmark.executors import capped_jobs, make_backend, validate_jobs
@@ -19,13 +22,15 @@ from motionlab.scenarios.benchmark.store import ResultStore
 from motionlab.scenarios.benchmark.sweep import run_sweep
 from motionlab.scenarios.output_files import checked_outputs
 
+T = TypeVar("T")
+
 
 def run_benchmark(
     scenarios: Sequence[Scenario],
     planners: Sequence[str],
     seeds: int,
     time_limit: float,
-    out: Path,
+    out: Path | str,
     jobs: int = 1,
     dask: str | None = None,
     show_progress: bool = False,
@@ -44,7 +49,8 @@ def run_benchmark(
     seeds, time_limit
         Runs per config and scenario, and the budget of each (s).
     out
-        Output directory (must exist): results.csv/jsonl (a rerun resumes), logs, benchmark.db, plots, report.md.
+        Output directory (a ``Path`` or a string; created with its parents): results.csv/jsonl
+        (a rerun resumes), logs, benchmark.db, plots, report.md.
     jobs, dask
         Local worker processes, or a Dask scheduler address (``"local"`` for a loopback cluster).
     show_progress
@@ -64,20 +70,51 @@ def run_benchmark(
     Raises
     ------
     InputError
-        If two different scenarios share a name, ``out`` holds results of a different problem of
-        that name or of another budget (``require_comparable_results``), a file it writes is there
+        If ``scenarios`` or ``planners`` is empty or not a list of ``Scenario`` objects or config
+        strings (a single string or Scenario included), if two different scenarios share a name,
+        ``out`` holds results of a different problem of that name or of another budget
+        (``require_comparable_results``), a file it writes is there
         but is not a regular file (a directory, FIFO, ...: checked before any run), or another
         process is writing ``out`` and ``wait`` is false.
     """
-    configs = [parse_config(name) for name in planners]
+    configs = [parse_config(name) for name in _items(planners, "planners", str, "planner configs such as ['rrtconnect', 'prm+shortcut']")]
     validate_sweep(seeds, time_limit)
-    specs = build_runs(list(scenarios), configs, seeds, time_limit)
+    chosen = _items(scenarios, "scenarios", Scenario, "Scenario objects (builtin_scenario, load_scenario, resolve_scenario)")
+    specs = build_runs(chosen, configs, seeds, time_limit)
     return run_specs(specs, out, jobs, dask, show_progress, infeasible, command, wait)
+
+
+def _items(values: object, field: str, kind: type[T], expected: str) -> list[T]:
+    """``values`` as a non-empty list of ``kind``; anything else is an ``InputError`` naming ``field`` (or ``field[i]``).
+
+    A string is not a list of configs (``"rrt"`` ran as the planners 'r', 'r', 't'), nor a single Scenario a list of them.
+    """
+    if isinstance(values, (str, bytes, Scenario)) or not isinstance(values, Iterable):
+        raise InputError(f"{field}: expected a list of {expected}, got {described(values)}")
+    items = list(values)
+    if not items:
+        raise InputError(f"{field}: expected at least one, got none")
+    for index, item in enumerate(items):
+        if not isinstance(item, kind):
+            raise InputError(f"{field}[{index}]: expected a {kind.__name__}, got {described(item)}")
+    return items
+
+
+def _output_directory(out: object) -> Path:
+    """``out`` (a ``Path`` or a string) as a ``Path``, created with its parents; an ``InputError`` naming ``out`` otherwise."""
+    if not isinstance(out, (str, os.PathLike)) or not os.fspath(out):
+        raise InputError(f"expected a directory path, got {described(out)}", field="out")
+    directory = Path(out)
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+    except OSError as error:  # a file in the way, no permission, a name too long
+        raise InputError(f"cannot create {directory}: {error.strerror or error}", field="out") from None
+    return directory
 
 
 def run_specs(
     specs: Sequence[RunSpec],
-    out: Path,
+    out: Path | str,
     jobs: int = 1,
     dask: str | None = None,
     show_progress: bool = False,
@@ -95,17 +132,16 @@ def run_specs(
     Raises
     ------
     InputError
-        If the runs are not comparable with each other or with the results in ``out``, a name
-        ``motionlab bench`` would write there for them (``bench_file_names``) is not a regular file, or
+        If there are no runs, ``out`` is not a path or cannot be created, the runs are not
+        comparable with each other or with the results in ``out``, a name ``motionlab bench`` would write there for them (``bench_file_names``) is not a regular file, or
         another process is writing ``out`` and ``wait`` is false.
     """
     validate_jobs(jobs)
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as error:  # a file in the way, no permission, a name too long
-        raise InputError(f"cannot create {out}: {error.strerror or error}", field="out") from None
+    if not specs:
+        raise InputError("expected at least one run, got none", field="specs")
+    out = _output_directory(out)
     checked_outputs(out, bench_file_names(dict.fromkeys(spec.scenario for spec in specs), scaling=False), "out")  # before any run
-    with locked_directory(out, wait=wait, option="out"):
+    with locked_directory(out, wait=wait):
         store = ResultStore(out)
         require_comparable_results(specs, store.records.values())
         todo = sum(spec.key not in store.records for spec in specs)

@@ -39,7 +39,7 @@ def _holder(fd: int) -> str:
 
 
 @contextmanager
-def locked_directory(directory: Path, wait: bool = False, option: str = "--out") -> Iterator[Path]:
+def locked_directory(directory: Path, wait: bool = False, option: str = "out", wait_option: str = "wait=True") -> Iterator[Path]:
     """Hold the exclusive lock of benchmark ``directory`` (which must exist) for the ``with`` block.
 
     Parameters
@@ -48,13 +48,14 @@ def locked_directory(directory: Path, wait: bool = False, option: str = "--out")
         The output directory.
     wait
         Block until another holder releases the lock instead of failing.
-    option
-        The user-facing option that named the directory, for the error.
+    option, wait_option
+        How the caller's user names the directory and the waiting, for the error: the library's
+        ``out`` and ``wait=True`` by default, a command's ``--out`` and ``--wait``.
 
     Raises
     ------
     InputError
-        ``"--out: DIR is in use by another motionlab bench (PID N); ..."`` when
+        ``"out: DIR is in use by another motionlab bench (PID N); pass wait=True ..."`` when
         another process holds the lock and ``wait`` is false.
     """
     fd = os.open(directory / LOCK_NAME, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
@@ -66,7 +67,7 @@ def locked_directory(directory: Path, wait: bool = False, option: str = "--out")
             if not wait:
                 raise InputError(
                     f"{directory} is in use by another motionlab bench (PID {holder}); "
-                    "pass --wait to wait for it, or choose another directory",
+                    f"pass {wait_option} to wait for it, or choose another directory",
                     field=option,
                 ) from None
             logger.warning("waiting for the motionlab bench with PID %s to finish writing %s", holder, directory)

@@ -132,7 +132,7 @@ class PlannerConfig:
         return klampt_planner(self.planner).optimizing if self.is_klampt else planner_spec(self.planner).optimizing
 
 
-_CONFIG = re.compile(r"^(?P<planner>[^\[\]+]+)(?:\[(?P<params>[^\]]*)\])?(?P<option>\+.*)?$")
+_CONFIG = re.compile(r"^(?P<planner>[^\[\]+]+)(?:\[(?P<params>[^\]]+)\])?(?P<option>\+.*)?$")
 
 
 def parse_config(name: str) -> PlannerConfig:
@@ -255,25 +255,28 @@ def require_comparable_results(specs: Sequence[RunSpec], stored: Iterable[RunRec
     Raises
     ------
     InputError
-        Naming ``--scenarios``, ``--time`` or ``--out`` and the scenario.
+        Naming the library's parameter (``scenarios``, ``time_limit`` or ``out``, which a
+        command maps to its flag: ``motionlab.scenarios.cli.flags``) and the scenario.
     """
     problems: dict[str, str] = {}
     budgets: dict[tuple[str, str], float] = {}
     for spec in specs:
         if problems.setdefault(spec.problem, spec.scenario_json) != spec.scenario_json:
-            raise InputError(f"--scenarios: two different problems are both named {spec.problem!r}; give each its own name")
+            raise InputError(f"two different problems are both named {spec.problem!r}; give each its own name", field="scenarios")
         budgets.setdefault((spec.scenario, spec.config.name), spec.time_limit)
     for record in stored:
         if record.scenario_json and problems.get(record.problem, record.scenario_json) != record.scenario_json:
             raise InputError(
-                f"--out: it holds results of a different problem also named {record.problem!r} (the scenario changed since); "
-                "use another --out, or give the scenario a new name"
+                f"it holds results of a different problem also named {record.problem!r} (the scenario changed since); "
+                "use another output directory, or give the scenario a new name",
+                field="out",
             )
         budget = budgets.get((record.scenario, record.config))
         if budget is not None and record.time_limit_s != budget:
             raise InputError(
-                f"--time: --out holds {record.config} runs on {record.scenario!r} with a {record.time_limit_s:g} s budget, "
-                f"and this sweep's is {budget:g} s; summaries would pool them, so use another --out"
+                f"the output directory holds {record.config} runs on {record.scenario!r} with a {record.time_limit_s:g} s budget, "
+                f"and this sweep's is {budget:g} s; summaries would pool them, so use another output directory",
+                field="time_limit",
             )
 
 

@@ -38,7 +38,7 @@ HELP_LOCAL_CLUSTER = "local"
 HELP_MAX_DISKS = 12
 
 
-FLAG_NAMES = {"planner": "--planners", "scenario": "--scenarios", "time_limit": "--time"}
+FLAG_NAMES = {"planner": "--planners", "scenario": "--scenarios", "scenarios": "--scenarios", "time_limit": "--time", "out": "--out"}
 """Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
 
 
@@ -159,7 +159,7 @@ def run(args: argparse.Namespace) -> int:
     scenarios = [] if args.scaling else [resolve_scenario(name) for name in sweep.scenarios]
     out = files_directory(args, bench_file_names([scenario.name for scenario in scenarios], scaling=options is not None))
     show_progress = progress_enabled(args)  # run_sweep draws its own bar, with the running runs
-    with locked_directory(created(out), wait=args.wait):
+    with locked_directory(created(out), wait=args.wait, option="--out", wait_option="--wait"):
         store = ResultStore(out)
         if options is not None:
             with stage(args, "scaling study"), closing(_backend(args, seeds * len(configs))) as backend:  # jobs capped at the runs of one N

@@ -52,6 +52,8 @@ if TYPE_CHECKING:
 
 SEED_RANGES = {"tuning": TUNING_SEEDS, "evaluation": EVALUATION_SEEDS}
 PEER_PREFIX = "klampt:"
+FLAG_NAMES = {"out": "--out", "time_limit": "--time"}
+"""``run_specs``'s parameter names in its errors -> this script's flags."""
 DEFAULT_FAMILIES = (
     "crossing-corridor", "crossing-circle", "crossing-doors", "crossing-open",
     "crossing-corridor-infeasible", "crossing-circle-infeasible", "crossing-doors-infeasible",
@@ -161,8 +163,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     infeasible = frozenset(f for f in args.families if FAMILIES[f].infeasible)
     try:  # results in --out that these runs would be pooled with wrongly, or another writer of --out
         _, summaries, report = run_specs(specs, args.out, args.jobs, show_progress=sys.stderr.isatty(), infeasible=infeasible, command=command)
-    except InputError as error:
-        parser.error(str(error))
+    except InputError as error:  # run_specs names its parameters (out, time_limit); this script's user typed flags
+        parser.error(str(error) if error.field not in FLAG_NAMES else f"{FLAG_NAMES[error.field]}: {error.message}")
     print(comparison_table(summaries))
     print(f"\nreport: {report}")
     return 0

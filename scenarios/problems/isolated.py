@@ -21,12 +21,14 @@ from __future__ import annotations
 
 import functools
 import multiprocessing
+import pickle
 from collections.abc import Mapping
 from multiprocessing.connection import Connection
 from multiprocessing.context import ForkServerContext
+from multiprocessing.reduction import ForkingPickler
 from typing import Any
 
-from motionlab.geometry.errors import PlanningError
+from motionlab.geometry.errors import InputError, PlanningError
 from motionlab.geometry.types import Array
 from motionlab.planning.cspace.protocol import CSpace
 from motionlab.planning.ompl.options import PlanOptions
@@ -54,6 +56,20 @@ def _plan_in_child(conn: Connection, problem: Any, planner: str, arguments: dict
     conn.close()
 
 
+def _require_sendable(value: object, field: str) -> None:
+    """Raise ``InputError`` naming ``field`` unless ``value`` pickles as the fork server will send it.
+
+    ``Process.start`` raised pickle's own error (``Can't pickle <function <lambda>>: attribute lookup ... failed``).
+    """
+    try:
+        ForkingPickler.dumps(value)
+    except (pickle.PicklingError, AttributeError, TypeError) as error:
+        raise InputError(
+            f"cannot be sent to the worker process ({error}); define it at the top level of a module the worker can import",
+            field=field,
+        ) from None
+
+
 def plan_isolated(
     problem: Scenario | CSpace,
     planner: str = "rrtconnect",
@@ -70,13 +86,17 @@ def plan_isolated(
 
     Raises
     ------
+    InputError
+        Naming the argument that cannot be sent to the worker (a lambda, a class defined inside a function).
     Exception
         Whatever ``plan`` raised in the worker (``InputError``, ``PlanningError``, a hook's own error).
     PlanningError
         If the worker died without an answer.
     """
     arguments = {"time_limit": time_limit, "seed": seed, "shortcut": shortcut, "options": options,
-                 "params": dict(params or {}), "start": start, "goal": goal}
+                 "params": params, "start": start, "goal": goal}  # checked by plan() in the worker, as given
+    for field, value in (("problem", problem), ("planner", planner), *arguments.items()):
+        _require_sendable(value, field)
     context = _context()
     ours, theirs = context.Pipe(duplex=False)
     worker = context.Process(target=_plan_in_child, args=(theirs, problem, planner, arguments), daemon=True)

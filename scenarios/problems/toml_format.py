@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import re
 import tomllib
 from collections.abc import Callable, Mapping
@@ -197,7 +198,13 @@ def scenario_from_dict(data: Mapping[str, Any], default_name: str) -> Scenario:
 
 
 def load_scenario(path: str | Path) -> Scenario:
-    """Load a scenario TOML file; every error names the file and the field."""
+    """Load a scenario TOML file; every error names the file and the field.
+
+    A ``path`` that is neither a string nor a path (``None``, a number) or is empty (which
+    pathlib reads as ``.``, the current directory) is an ``InputError`` naming ``path``.
+    """
+    if not isinstance(path, (str, os.PathLike)) or not os.fspath(path):
+        raise ScenarioFileError(f"path: expected the path of a scenario file, got {described(path)}")
     path = Path(path)
     text = read_input_text(path, "scenario file", ScenarioFileError)
     tables = len(_OBSTACLE_HEADER.findall(text)) + len(_INLINE_OBSTACLE.findall(text))  # before tomllib: ~35,000 tables/s

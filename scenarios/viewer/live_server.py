@@ -125,7 +125,7 @@ class LiveServer:
     Parameters
     ----------
     viewer
-        The scene to serve; commands recorded into it later reach open pages.
+        The scene to serve (a ``Viewer``, else ``InputError``); commands recorded into it later reach open pages.
     port
         First port to try; the next free one is used when it is busy.
     host
@@ -144,6 +144,8 @@ class LiveServer:
     def __init__(
         self, viewer: Viewer, port: int = DEFAULT_PORT, host: str = "127.0.0.1", idle_timeout: float = IDLE_TIMEOUT_S
     ) -> None:
+        if not isinstance(viewer, Viewer):  # an AttributeError on .title otherwise
+            raise InputError(f"live server viewer: expected a Viewer, got {type(viewer).__name__}")
         checked_port(port)
         self.viewer = viewer
         self.idle_timeout = positive_float(idle_timeout, "live server idle_timeout")

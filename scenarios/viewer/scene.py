@@ -340,10 +340,21 @@ class Viewer:
         return notebook_iframe(self.static_html(), self.title)
 
     def save_html(self, path: str | Path) -> Path:
-        """Write ``static_html()`` to ``path``; it opens offline. Returns the path written."""
+        """Write ``static_html()`` to ``path``; it opens offline. Returns the path written.
+
+        Raises
+        ------
+        FileNotFoundError
+            If ``path``'s directory does not exist.
+        InputError
+            Naming ``path`` if something other than a regular file is there (symlinks followed): a
+            directory raised ``IsADirectoryError``, and writing a FIFO blocked until someone read it.
+        """
         out = Path(path)
         if not out.parent.is_dir():
             raise FileNotFoundError(f"{out}: directory {out.parent} does not exist")
+        if out.exists() and not out.is_file():
+            raise InputError(f"{out} is not a regular file (a directory, FIFO, socket or device); expected a regular file there, or nothing", field="path")
         out.write_text(self.static_html(), encoding="utf-8")
         return out
 

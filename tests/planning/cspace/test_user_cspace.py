@@ -195,6 +195,10 @@ def test_a_planner_that_never_calls_is_motion_valid_is_named_as_the_reason_its_p
     [
         ([-1e308, -1e308], [1e308, 1e308], r"^cspace: bounds must lie within \+-1e\+150"),
         ([0.0, 0.0], [1e-100, 1e-100], r"^cspace: the bounds' diagonal is 1.41421e-100; expected at least 1e-09"),
+        # these were "low and high must be finite (d,) arrays of one length, got shapes (2,) and (2,)": the shapes were fine
+        ([float("nan"), 0.0], [1.0, 1.0], r"^cspace: low must be finite numbers, got \[nan, 0.0\]$"),
+        ([0.0, 0.0], [1.0, float("inf")], r"^cspace: high must be finite numbers, got \[1.0, inf\]$"),
+        ([0.0, 0.0], [1.0, 1.0, 1.0], r"^cspace: low and high must be \(d,\) arrays of one length, got shapes \(2,\) and \(3,\)$"),
     ],
 )
 def test_bounds_that_overflow_a_distance_or_leave_no_motion_step_are_refused(low: list[float], high: list[float], message: str) -> None:

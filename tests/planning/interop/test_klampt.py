@@ -143,3 +143,57 @@ def test_a_klampt_path_that_appears_after_the_budget_is_not_counted() -> None:
     result = klampt_solve(from_klampt(SlowOpenSquare()), scenario.start, scenario.goal, "klampt:rrt", time_limit=0.01)
     assert result.total_time_s > 0.01  # the first Klampt iteration alone outlasts the budget
     assert not result.solved and len(result.path) == 0 and np.isnan(result.time_to_first_solution_s)
+
+
+class OpenSquare(CSpace):
+    """Every configuration of the unit square free; its edge-check step ``eps`` as given."""
+
+    def __init__(self, eps: object) -> None:
+        super().__init__()
+        self.setBounds([(0.0, 1.0), (0.0, 1.0)])
+        self.eps = eps
+
+    def feasible(self, q: list[float]) -> bool:
+        return True
+
+
+@pytest.mark.parametrize(
+    ("eps", "message"),
+    [
+        ("a", r"^space.eps: expected a positive edge-check resolution, got 'a'$"),  # float()'s own ValueError before
+        (True, r"^space.eps: expected a positive edge-check resolution, got True$"),
+        (0.0, r"^space.eps: expected a positive edge-check resolution, got 0.0$"),
+        # an edge across the unit square (diagonal sqrt 2) at 1e-12 is 1.4e12 feasible() calls: a hang, past any budget
+        (1e-12, r"^space.eps: 1e-12 would check up to 1.41e\+12 states on an edge across the bounds \(at most 1,000,000\); use an eps of at least 1.41e-06$"),
+    ],
+)
+def test_an_edge_step_that_is_no_number_or_too_fine_to_finish_is_refused(eps: object, message: str) -> None:
+    with pytest.raises(InputError, match=message):
+        from_klampt(OpenSquare(eps))
+
+
+def test_the_finest_edge_step_accepted_checks_at_most_a_million_states_per_edge() -> None:
+    """Closed form: at the floor eps = sqrt(2) / 1e6, the diagonal edge visits ceil(sqrt 2 / eps) + 1 states."""
+    space = from_klampt(OpenSquare(np.sqrt(2.0) / 1e6))
+    calls = []
+    space.space.feasible = lambda q: calls.append(q) or True
+    assert space.is_motion_valid(np.zeros(2), np.ones(2))
+    assert len(calls) <= 1_000_001
+
+
+EMPTY = builtin_scenario("empty")
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda space: to_klampt(space, 3), r"^rng: expected a numpy.random.Generator .*got int$"),  # AttributeError at the first sample() before
+        (lambda space: klampt_solve(space, EMPTY.start, EMPTY.goal, "klampt:rrt", 0.2, shortcut="yes"), r"^shortcut: expected True or False, got 'yes'$"),
+        (lambda space: klampt_solve(space, EMPTY.start, EMPTY.goal, "klampt:rrt", 0.2, stop_at_first="no"), r"^stop_at_first: expected True or False, got 'no'$"),
+        (lambda space: klampt_solve(space, EMPTY.start, EMPTY.goal, "klampt:rrt", 0.2, name=3), r"^name: expected a string, got 3$"),
+    ],
+)
+def test_klampt_solve_and_to_klampt_refuse_what_plan_refuses(call, message: str) -> None:
+    """A truthy string was read as shortcut=True (plan() refuses it), and an int rng failed deep inside Klampt's sampling."""
+    with pytest.raises(InputError, match=message):
+        call(cspace_for(EMPTY))

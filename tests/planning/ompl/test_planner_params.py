@@ -42,6 +42,16 @@ def test_bad_names_and_values_are_refused_naming_the_parameter(planner: str, par
         plan(builtin_scenario("empty"), planner, 1.0, params=params)
 
 
+@pytest.mark.parametrize("params", [[("range", 0.3)], [1, 2], "range=0.3", [], 0])
+@pytest.mark.parametrize("planner", ["rrtconnect", "RRTstar"])
+def test_params_that_are_not_a_mapping_are_refused_not_read_as_pairs_or_as_none(planner: str, params: object) -> None:
+    """A list of pairs was applied as if it were a dict, a string or a list of numbers raised dict()'s TypeError, and [] or 0 meant none."""
+    with pytest.raises(InputError, match=r"^params: expected a mapping of parameter names to values such as \{'range': 0.3\}, got "):
+        check_params(planner, params)  # type: ignore[arg-type]
+    with pytest.raises(InputError, match=r"^params: expected a mapping"):
+        plan(builtin_scenario("empty"), planner, 1.0, params=params)  # type: ignore[arg-type]
+
+
 @pytest.mark.parametrize("text", ["range", "=0.3", "range=", ""])
 def test_assignments_need_a_name_and_a_value(text: str) -> None:
     with pytest.raises(InputError, match="param: expected NAME=VALUE"):

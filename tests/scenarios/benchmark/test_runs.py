@@ -36,6 +36,13 @@ def test_unknown_planner_lists_the_registered_names() -> None:
         parse_config("prm+smooth")
 
 
+@pytest.mark.parametrize("name", ["rrtconnect[]", "rrtconnect[]+shortcut"])
+def test_empty_brackets_are_refused_not_a_second_name_for_the_same_config(name: str) -> None:
+    """``rrtconnect[]`` ran as ``rrtconnect`` under another name: its own row in every table, and its runs done again."""
+    with pytest.raises(InputError, match=r"^planner: expected NAME, NAME\[PARAM=VALUE,...\] or either with \+shortcut, got 'rrtconnect\[\]"):
+        parse_config(name)
+
+
 def test_stop_first_ends_an_optimizing_config_at_its_first_solution_for_ompl_and_klampt() -> None:
     ours, peer = parse_config("prmstar[stop=first]"), parse_config("klampt:lazyprm*[stop=first]")
     assert ours.name == "prmstar[stop=first]" and ours.options().stop_at_first_solution

@@ -123,5 +123,5 @@ def test_the_cli_refuses_two_problems_under_one_name_and_a_changed_budget(tmp_pa
     assert main([*base, "--scenarios", str(other), "--time", "0.2"]) == 2  # the file under that name changed
     assert "--out: it holds results of a different problem also named 'x'" in capsys.readouterr().err
     assert main([*base, "--scenarios", str(one), "--time", "0.4"]) == 2
-    assert "--time: --out holds rrtconnect runs on 'x' with a 0.2 s budget, and this sweep's is 0.4 s" in capsys.readouterr().err
+    assert "--time: the output directory holds rrtconnect runs on 'x' with a 0.2 s budget, and this sweep's is 0.4 s" in capsys.readouterr().err
     assert len(read_records(out / "results.jsonl")) == 1

@@ -128,7 +128,7 @@ def test_a_rerun_with_another_budget_into_the_same_out_is_refused_before_any_run
     with pytest.raises(SystemExit) as exit_info:
         bench_families.main(argv)
     assert exit_info.value.code == 2
-    assert "--time: --out holds rrtconnect runs on 'crossing-open' with a 0.3 s budget, and this sweep's is 0.4 s" in capsys.readouterr().err
+    assert "--time: the output directory holds rrtconnect runs on 'crossing-open' with a 0.3 s budget, and this sweep's is 0.4 s" in capsys.readouterr().err
     assert (out / "results.jsonl").read_bytes() == before
 
 
@@ -137,7 +137,7 @@ def test_a_family_holds_many_problems_but_a_problem_name_stands_for_one() -> Non
     assert [(s.scenario, s.problem) for s in specs] == [("crossing-open", "crossing-open@0"), ("crossing-open", "crossing-open@1")]
     require_comparable_results(specs, [])  # two problems summarised under one family name
     impostor = replace(specs[1], scenario_json=specs[1].scenario_json.replace('"crossing-open@1"', '"crossing-open@0"'))
-    with pytest.raises(InputError, match=r"^--scenarios: two different problems are both named 'crossing-open@0'"):
+    with pytest.raises(InputError, match=r"^scenarios: two different problems are both named 'crossing-open@0'"):
         require_comparable_results([specs[0], impostor], [])
 
 

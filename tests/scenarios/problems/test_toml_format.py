@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -12,6 +13,7 @@ from motionlab.geometry.errors import InputError
 from motionlab.scenarios.ddrive.room import load_ddrive_scenario
 from motionlab.scenarios.disks.builtin import BUILDERS, builtin_scenario
 from motionlab.scenarios.problems.json_format import scenario_to_json
+from motionlab.scenarios.problems.catalog import resolve_scenario
 from motionlab.scenarios.problems.toml_format import load_scenario, scenario_to_toml
 
 EXAMPLE = """
@@ -199,3 +201,22 @@ def test_a_footprint_of_more_vertices_than_the_maximum_is_refused_naming_the_fil
     assert len(load_ddrive_scenario(room_with(MAX_FOOTPRINT_VERTICES)).robot.footprint) == MAX_FOOTPRINT_VERTICES
     with pytest.raises(InputError, match=rf"fp_101\.toml: robot\.footprint: 101 vertices: expected at most {MAX_FOOTPRINT_VERTICES}"):
         load_ddrive_scenario(room_with(MAX_FOOTPRINT_VERTICES + 1))
+
+
+@pytest.mark.parametrize(("given", "shown"), [(123, "the number 123"), (None, "None"), ("", "the string ''")])
+def test_a_path_that_is_no_path_is_refused_by_name(given: object, shown: str) -> None:
+    """pathlib raised TypeError for 123 and None, and read '' as '.', reported as 'is a directory'."""
+    with pytest.raises(InputError, match=rf"^path: expected the path of a scenario file, got {re.escape(shown)}$"):
+        load_scenario(given)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("given", [5, None])
+def test_resolve_scenario_refuses_what_is_neither_a_name_nor_a_path(given: object) -> None:
+    """An AttributeError ('int' object has no attribute 'strip') before."""
+    with pytest.raises(InputError, match=rf"^scenario: expected a built-in name, a family problem \(FAMILY@SEED\) or a file, got {given}$"):
+        resolve_scenario(given)  # type: ignore[arg-type]
+
+
+def test_resolve_scenario_loads_a_path_object_as_a_file(tmp_path: Path) -> None:
+    path = write(tmp_path, EXAMPLE)
+    assert scenario_to_json(resolve_scenario(path)) == scenario_to_json(load_scenario(path))

@@ -10,6 +10,7 @@ import urllib.request
 import psutil
 import pytest
 
+from motionlab.geometry.errors import InputError
 from motionlab.geometry.shapes import Disk
 from motionlab.scenarios.viewer.live_server import LiveServer, loopback_host
 from motionlab.scenarios.viewer.scene import Viewer
@@ -105,3 +106,10 @@ def test_a_silent_connection_is_closed_after_the_idle_timeout(viewer: Viewer, se
 def test_bad_idle_timeouts_are_refused(viewer: Viewer, idle_timeout: object) -> None:
     with pytest.raises(ValueError, match="idle_timeout"):
         LiveServer(viewer, idle_timeout=idle_timeout)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("given", [3, None, "scene"])
+def test_what_is_not_a_viewer_is_refused_by_name(given: object) -> None:
+    """An AttributeError (``'int' object has no attribute 'title'``) before."""
+    with pytest.raises(InputError, match=rf"^live server viewer: expected a Viewer, got {type(given).__name__}$"):
+        LiveServer(given)  # type: ignore[arg-type]

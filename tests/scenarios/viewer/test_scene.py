@@ -5,6 +5,7 @@ from __future__ import annotations
 import base64
 import json
 import math
+import os
 import re
 
 import numpy as np
@@ -281,3 +282,13 @@ def test_notebook_repr_is_an_iframe_holding_the_whole_page() -> None:
     assert int(match.group(3)) == NOTEBOOK_HEIGHT
     with pytest.raises(InputError, match="height"):
         notebook_iframe("<html></html>", "t", height=0)
+
+
+@pytest.mark.parametrize("kind", ["directory", "fifo"])
+def test_save_html_refuses_what_is_not_a_regular_file_before_writing(tmp_path, kind: str) -> None:
+    """A directory raised IsADirectoryError from pathlib, and a FIFO blocked the write until a reader came."""
+    target = tmp_path / "view.html"
+    target.mkdir() if kind == "directory" else os.mkfifo(target)
+    with pytest.raises(InputError, match=rf"^path: {target} is not a regular file .*; expected a regular file there, or nothing$"):
+        _viewer_with_robot().save_html(target)
+    assert not target.is_file()
