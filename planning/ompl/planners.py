@@ -79,6 +79,9 @@ class PlannerSpec:
     range_fraction
         Default of the ``range`` parameter (the longest edge a tree adds) as a
         fraction of the space's maximum extent; None keeps OMPL's 0.2.
+    neighbors
+        Default of the ``max_nearest_neighbors`` parameter given the space's
+        dimension; None keeps OMPL's.
     defaults
         Other parameter defaults motionlab sets, as (name, value) pairs.
     reuse
@@ -104,6 +107,7 @@ class PlannerSpec:
     citation: str
     roadmap_phases: bool = False
     range_fraction: float | None = None
+    neighbors: Callable[[int], int] | None = None
     defaults: tuple[tuple[str, ParamValue], ...] = ()
     reuse: Reuse = Reuse()
     unchecked_lead: int = 0
@@ -125,6 +129,8 @@ class PlannerSpec:
         chosen = dict(self.defaults)
         if self.range_fraction is not None and "range" not in params:
             chosen["range"] = self.range_fraction * si.getMaximumExtent()
+        if self.neighbors is not None and "max_nearest_neighbors" not in params:
+            chosen["max_nearest_neighbors"] = self.neighbors(si.getStateDimension())
         chosen.update(params)
         apply_params(planner, chosen, self.name)
         return planner
@@ -150,6 +156,25 @@ EXACT_GOAL_REFUSALS = {
 """OMPL classes that can never reach motionlab's goals, with the reason: refused up front rather than spending every budget."""
 
 
+PRM_NEIGHBORS = 10
+"""PRM's ``max_nearest_neighbors`` up to ``PRM_WIDE_DIMENSION - 1`` dimensions: OMPL's own default."""
+PRM_WIDE_NEIGHBORS = 40
+"""PRM's ``max_nearest_neighbors`` from ``PRM_WIDE_DIMENSION`` dimensions on (README: planner defaults, stage 11)."""
+PRM_WIDE_DIMENSION = 12
+"""The dimension (six disks) from which PRM tries ``PRM_WIDE_NEIGHBORS`` edges per milestone."""
+
+
+def prm_neighbors(dimension: int) -> int:
+    """PRM's default ``max_nearest_neighbors`` in a C-space of ``dimension``.
+
+    With six and seven disks, 10 neighbours (OMPL's default) left most
+    milestones in components that never joined: 40 solved 35 and 12 of 40
+    tuning problems where 10 solved 24 and 2; with four and five disks 10 is
+    as good and faster (stage 11).
+    """
+    return PRM_WIDE_NEIGHBORS if dimension >= PRM_WIDE_DIMENSION else PRM_NEIGHBORS
+
+
 UNCOUNTED_GRAPH_CLASSES = frozenset({"EITstar"})
 """OMPL classes whose graph is not counted unless it is recorded (``PlanOptions.record_graph``).
 
@@ -167,7 +192,7 @@ def cannot_plan(planner: str, reason: object) -> InputError:
 
 
 _BUILT_IN = (
-    PlannerSpec("prm", "PRM", False, "reuse", "Kavraki et al. 1996", roadmap_phases=True, resumable=True),
+    PlannerSpec("prm", "PRM", False, "reuse", "Kavraki et al. 1996", roadmap_phases=True, neighbors=prm_neighbors, resumable=True),
     PlannerSpec("rrt", "RRT", False, "reuse", "LaValle 1998", reuse=Reuse(anchor=0.3), resumable=True),  # README: planner defaults, stage 4
     PlannerSpec("rrtconnect", "RRTConnect", False, "reuse", "Kuffner & LaValle 2000", unchecked_lead=32, resumable=True),  # README: stage 5
     PlannerSpec("prmstar", "PRMstar", True, "reuse", "Karaman & Frazzoli 2011", roadmap_phases=True, resumable=True),

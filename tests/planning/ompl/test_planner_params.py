@@ -9,6 +9,7 @@ from motionlab.geometry.errors import InputError
 from motionlab.planning.ompl.planner_params import check_params, parse_assignment
 from motionlab.scenarios.benchmark.runs import parse_config
 from motionlab.scenarios.disks.builtin import builtin_scenario
+from motionlab.scenarios.disks.families import family_scenario
 
 
 def test_a_parameter_reaches_the_planner_and_is_recorded() -> None:
@@ -16,6 +17,13 @@ def test_a_parameter_reaches_the_planner_and_is_recorded() -> None:
     assert result.solved
     assert float(result.params["range"]) == pytest.approx(0.3)
     assert set(result.params) == {"range", "intermediate_states"}
+
+
+@pytest.mark.parametrize(("disks", "params", "neighbours"), [(4, {}, "10"), (5, {}, "10"), (6, {}, "40"), (7, {}, "40"), (6, {"max_nearest_neighbors": 25}, "25")])
+def test_prm_tries_more_neighbours_from_six_disks_on_unless_told(disks: int, params: dict, neighbours: str) -> None:
+    """Stage 11's rule, read back from OMPL's own ParamSet of the planner that ran (10 is OMPL's default)."""
+    result = plan(family_scenario("crossing-open", 0, disks=disks), "prm", 0.2, params=params)
+    assert result.params["max_nearest_neighbors"] == neighbours
 
 
 def test_booleans_become_ompl_flags() -> None:
