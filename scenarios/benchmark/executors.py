@@ -54,8 +54,8 @@ class Backend(Protocol):
 
 
 def validate_jobs(jobs: int) -> int:
-    """``jobs`` if it is a positive integer; raises naming ``--jobs`` otherwise."""
-    integer(jobs, "--jobs", 1, "a positive number of worker processes")
+    """``jobs`` if it is a positive integer; raises naming ``jobs`` otherwise."""
+    integer(jobs, "jobs", 1, "a positive number of worker processes")
     return jobs
 
 

@@ -215,9 +215,9 @@ def sweep_cost(runs: int, time_limit: float, what: str, count_flag: str = "--see
 
 
 def validate_sweep(seeds: int, time_limit: float) -> None:
-    """Reject a sweep with no runs or a budget that is not in (0, ``MAX_TIME_LIMIT_S``] seconds; messages name the CLI flag."""
-    integer(seeds, "--seeds", 1, "a positive number of runs per planner and scenario")
-    validate_time_limit(time_limit, "--time")
+    """Reject a sweep with no runs or a budget that is not in (0, ``MAX_TIME_LIMIT_S``] seconds, naming ``seeds`` or ``time_limit``."""
+    integer(seeds, "seeds", 1, "a positive number of runs per planner and scenario")
+    validate_time_limit(time_limit, "time_limit")
 
 
 def build_runs(
@@ -256,7 +256,7 @@ def require_comparable_results(specs: Sequence[RunSpec], stored: Iterable[RunRec
     ------
     InputError
         Naming the library's parameter (``scenarios``, ``time_limit`` or ``out``, which a
-        command maps to its flag: ``motionlab.scenarios.cli.flags``) and the scenario.
+        command maps to its flag: ``motionlab.scenarios.flag_names``) and the scenario.
     """
     problems: dict[str, str] = {}
     budgets: dict[tuple[str, str], float] = {}

@@ -27,7 +27,7 @@ from collections.abc import Sequence
 
 from motionlab import __version__
 from motionlab.geometry.errors import InputError
-from motionlab.scenarios.cli.flags import naming_flags
+from motionlab.scenarios.flag_names import naming_flags
 from motionlab.scenarios.cli.conventions import (
     BAD_INPUT,
     DEFAULT_OUT_ROOT,

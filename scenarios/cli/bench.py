@@ -38,8 +38,11 @@ HELP_LOCAL_CLUSTER = "local"
 HELP_MAX_DISKS = 12
 
 
-FLAG_NAMES = {"planner": "--planners", "scenario": "--scenarios", "scenarios": "--scenarios", "time_limit": "--time", "out": "--out"}
-"""Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
+FLAG_NAMES = {
+    "planner": "--planners", "scenario": "--scenarios", "scenarios": "--scenarios", "time_limit": "--time", "out": "--out",
+    "seeds": "--seeds", "jobs": "--jobs",
+}
+"""Library parameter names in error messages -> this command's flags (``motionlab.scenarios.flag_names``)."""
 
 
 @dataclass(frozen=True)

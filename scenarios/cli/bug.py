@@ -21,7 +21,7 @@ from motionlab.scenarios.cli.conventions import (
 from motionlab.scenarios.cli.force import add_force_option
 
 FLAG_NAMES = {"world": "--world", "algorithm": "--algorithm"}
-"""Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
+"""Library parameter names in error messages -> this command's flags (``motionlab.scenarios.flag_names``)."""
 
 
 def register(subparsers: argparse._SubParsersAction, summary: str) -> None:

@@ -45,7 +45,7 @@ from motionlab.scenarios.cli.conventions import (
 from motionlab.scenarios.cli.force import add_force_option
 
 FLAG_NAMES = {"radius": "--radius", "points": "--query"}
-"""Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
+"""Library parameter names in error messages -> this command's flags (``motionlab.scenarios.flag_names``)."""
 
 if TYPE_CHECKING:
     from motionlab.geometry.shapes import ConvexPolygon

@@ -42,7 +42,7 @@ FILE_NAMES = {"result": "result.json", "cobstacles": "cobstacles.png", "path": "
 """What ``ddrive`` writes into its output directory, by the kind ``report_written`` prints."""
 
 FLAG_NAMES = {"time_limit": "--time", "seed": "--seed", "planner": "--planner", "wheel_speed": "--wheel-speed", "resolution": "--res", "headings": "--headings"}
-"""Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
+"""Library parameter names in error messages -> this command's flags (``motionlab.scenarios.flag_names``)."""
 
 
 @dataclass(frozen=True)

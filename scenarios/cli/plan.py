@@ -50,7 +50,7 @@ FLAG_NAMES = {
     "time_limit": "--time", "planner": "--planner", "seed": "--seed", "scenario": "--scenario", "resolution": "--resolution",
     "live server port": "--port", "iterations": "--iterations", "param": "--param",
 }
-"""Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
+"""Library parameter names in error messages -> this command's flags (``motionlab.scenarios.flag_names``)."""
 
 RESULT_NAME, PAGE_NAME = "result.json", "view.html"
 """The files ``plan`` writes into its output directory: the JSON record (``--out``) and the viewer page."""

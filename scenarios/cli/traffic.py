@@ -34,7 +34,7 @@ FILE_NAMES = {"png": "traffic.png", "grid_png": "traffic_grid.png", "gif": "traf
 """What ``traffic`` writes into its output directory, by the kind ``report_written`` prints (the GIF unless ``--no-gif``)."""
 
 FLAG_NAMES = {"seed": "--seed", "grid.spacing (d)": "--d", "n": "--n", "steps": "--steps"}
-"""Library parameter names in error messages -> this command's flags (``motionlab.scenarios.cli.flags``)."""
+"""Library parameter names in error messages -> this command's flags (``motionlab.scenarios.flag_names``)."""
 
 
 def register(subparsers: argparse._SubParsersAction, summary: str) -> None:

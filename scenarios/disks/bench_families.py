@@ -45,6 +45,7 @@ from motionlab.geometry.validation import integer
 from motionlab.scenarios.benchmark.executors import validate_jobs
 from motionlab.scenarios.benchmark.runs import FIRST_SEED, PlannerConfig, RunSpec, parse_config, sweep_cost, validate_sweep
 from motionlab.scenarios.disks.families import EVALUATION_SEEDS, FAMILIES, TUNING_SEEDS, family_scenario
+from motionlab.scenarios.flag_names import naming_flags
 from motionlab.scenarios.problems.json_format import scenario_to_json
 
 if TYPE_CHECKING:
@@ -52,7 +53,7 @@ if TYPE_CHECKING:
 
 SEED_RANGES = {"tuning": TUNING_SEEDS, "evaluation": EVALUATION_SEEDS}
 PEER_PREFIX = "klampt:"
-FLAG_NAMES = {"out": "--out", "time_limit": "--time"}
+FLAG_NAMES = {"out": "--out", "time_limit": "--time", "seeds": "--seeds", "jobs": "--jobs", "families": "--families", "configs": "--planners"}
 """``run_specs``'s parameter names in its errors -> this script's flags."""
 DEFAULT_FAMILIES = (
     "crossing-corridor", "crossing-circle", "crossing-doors", "crossing-open",
@@ -79,11 +80,11 @@ def family_runs(families: Sequence[str], seeds: Sequence[int], configs: Sequence
     Raises
     ------
     InputError
-        Naming ``--families`` or ``--planners`` when none is given, ``--seeds`` for no seeds, ``--time``
-        for a budget that is not a positive number, or the family, seed or disk count ``family_scenario``
+        Naming ``families`` or ``configs`` when none is given, ``seeds`` for no seeds, ``time_limit``
+        for a budget that is not a positive number (``main`` names them by this script's flags), or the family, seed or disk count ``family_scenario``
         refuses (a seed whose disks do not fit).
     """
-    for field, given in (("--families", families), ("--planners", configs)):
+    for field, given in (("families", families), ("configs", configs)):
         if not given:
             raise InputError("expected at least one, got none", field=field)
     validate_sweep(len(seeds), time_limit)
@@ -155,7 +156,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:  # every argument is checked before any run starts
         specs = _sweep(args)
     except InputError as error:
-        parser.error(str(error))
+        parser.error(naming_flags(str(error), FLAG_NAMES))
     from motionlab.scenarios.benchmark.api import run_specs  # here, not at the top: see "Workers" in the module notes
 
     args.out.mkdir(parents=True, exist_ok=True)
@@ -164,7 +165,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:  # results in --out that these runs would be pooled with wrongly, or another writer of --out
         _, summaries, report = run_specs(specs, args.out, args.jobs, show_progress=sys.stderr.isatty(), infeasible=infeasible, command=command)
     except InputError as error:  # run_specs names its parameters (out, time_limit); this script's user typed flags
-        parser.error(str(error) if error.field not in FLAG_NAMES else f"{FLAG_NAMES[error.field]}: {error.message}")
+        parser.error(naming_flags(str(error), FLAG_NAMES))
     print(comparison_table(summaries))
     print(f"\nreport: {report}")
     return 0

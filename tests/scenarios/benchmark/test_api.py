@@ -62,6 +62,22 @@ def test_every_error_about_the_output_directory_names_the_library_parameter(tmp_
     assert len(read_records(out / "results.jsonl")) == 1
 
 
+@pytest.mark.parametrize(
+    ("arguments", "message"),
+    [
+        ({"seeds": 0}, r"^seeds: expected a positive number of runs per planner and scenario, got 0$"),
+        ({"jobs": 0}, r"^jobs: expected a positive number of worker processes, got 0$"),
+        ({"time_limit": -1.0}, r"^time_limit: expected a positive number of seconds"),
+    ],
+)
+def test_a_bad_sweep_is_refused_naming_the_library_parameter(tmp_path: Path, arguments: dict, message: str) -> None:
+    """``seeds`` and ``jobs`` were named ``--seeds:`` and ``--jobs:``, flags a library caller never typed."""
+    given = {"seeds": 1, "time_limit": 0.2, "jobs": 1} | arguments
+    with pytest.raises(InputError, match=message):
+        run_benchmark([builtin_scenario("empty")], ["rrtconnect"], out=tmp_path / "out", **given)
+    assert not (tmp_path / "out" / "results.jsonl").exists()
+
+
 EMPTY = builtin_scenario("empty")
 
 

@@ -144,10 +144,10 @@ def test_a_family_holds_many_problems_but_a_problem_name_stands_for_one() -> Non
 @pytest.mark.parametrize(
     ("families", "configs", "time_limit", "message"),
     [
-        ([], ["rrtconnect"], 0.5, "--families: expected at least one, got none"),
-        (["crossing-open"], [], 0.5, "--planners: expected at least one, got none"),
-        (["crossing-open"], ["rrtconnect"], 0, "--time: expected a positive number of seconds, at most 1,000,000, got 0"),
-        (["crossing-open"], ["rrtconnect"], 1e10, "--time: expected a positive number of seconds, at most 1,000,000, got 10000000000.0"),
+        ([], ["rrtconnect"], 0.5, "families: expected at least one, got none"),
+        (["crossing-open"], [], 0.5, "configs: expected at least one, got none"),
+        (["crossing-open"], ["rrtconnect"], 0, "time_limit: expected a positive number of seconds, at most 1,000,000, got 0"),
+        (["crossing-open"], ["rrtconnect"], 1e10, "time_limit: expected a positive number of seconds, at most 1,000,000, got 10000000000.0"),
         (["crossing-nowhere"], ["rrtconnect"], 0.5, "family: unknown family 'crossing-nowhere'"),
     ],
 )

@@ -5,7 +5,8 @@ Library functions name their own parameters in errors (``time_limit:``,
 the user typed (``--time:``, ``--seed:``). Each command module declares the
 mapping (``FLAG_NAMES``) and passes it to ``set_defaults(flag_names=...)``;
 ``motionlab.scenarios.cli.main`` rewrites the leading name of a one-line
-error with it before printing.
+error with it before printing. Scripts outside ``cli/`` (``bench_families``)
+rewrite their errors with it too.
 """
 
 from __future__ import annotations
