@@ -87,9 +87,13 @@ def test_key_is_stable_across_processes() -> None:
     assert other == build_runs([builtin_scenario("empty")], [parse_config("rrt")], 1, 0.5)[0].key
 
 
-@pytest.mark.parametrize(("seeds", "time", "flag"), [(0, 1.0, "--seeds"), (-2, 1.0, "--seeds"), (1, 0.0, "--time"), (1, -1.0, "--time"), (1, float("nan"), "--time")])
-def test_sweep_validation_names_the_flag(seeds: int, time: float, flag: str) -> None:
-    with pytest.raises(ValueError, match=flag):
+@pytest.mark.parametrize(
+    ("seeds", "time", "parameter"),
+    [(0, 1.0, "seeds"), (-2, 1.0, "seeds"), (1, 0.0, "time_limit"), (1, -1.0, "time_limit"), (1, float("nan"), "time_limit")],
+)
+def test_sweep_validation_names_the_library_parameter(seeds: int, time: float, parameter: str) -> None:
+    """The commands name their flags instead (``scenarios/flag_names.py``; tests/scenarios/cli/test_bench.py)."""
+    with pytest.raises(ValueError, match=f"^{parameter}: "):
         build_runs([builtin_scenario("empty")], [parse_config("rrt")], seeds, time)
 
 
