@@ -21,6 +21,7 @@ from motionlab.planning.bug.boundary import BoundaryGeometry
 from motionlab.planning.bug.bug1 import hit_bound as bug1_hits
 from motionlab.planning.bug.bug2 import hit_bound as bug2_hits
 from motionlab.planning.bug.bug_a import hit_bound as bug_a_hits
+from motionlab.planning.bug.result import geometry_for
 from motionlab.planning.bug.world import BugWorld
 
 MOVE_TEST_S = 5e-3
@@ -49,9 +50,7 @@ def bug_cost(world: BugWorld, algorithm: str, field: str = "world") -> Cost:
     """
     if algorithm not in HIT_BOUNDS:
         raise InputError(f"algorithm: unknown {algorithm!r}; expected one of {', '.join(HIT_BOUNDS)}")
-    if not isinstance(world, BugWorld):
-        raise InputError(f"world: expected a BugWorld, got {type(world).__name__}")
-    geometry = BoundaryGeometry(world)
+    geometry = geometry_for(world)
     hits = HIT_BOUNDS[algorithm](geometry)
     tests = hits * TESTS_PER_HIT[algorithm] + 1.0
     edges = len(geometry.ring_starts)

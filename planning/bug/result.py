@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
@@ -137,7 +138,17 @@ def drive(geometry: BoundaryGeometry, options: BugOptions, algorithm: str, on_hi
 
 
 def geometry_for(world: BugWorld) -> BoundaryGeometry:
-    """The boundary geometry of ``world`` (validated type)."""
+    """The boundary geometry of ``world`` (validated type), built once for the last world asked about.
+
+    ``motionlab bug`` asks for it twice, for the run's estimate (``cost.bug_cost``)
+    and for the run: about 4 s each at 10,000 polygons. A world is frozen and
+    its geometry never changes after it is built, so one serves both.
+    """
     if not isinstance(world, BugWorld):
         raise InputError(f"world: expected a BugWorld, got {type(world).__name__}")
+    return _geometry(world)
+
+
+@functools.lru_cache(maxsize=1)
+def _geometry(world: BugWorld) -> BoundaryGeometry:
     return BoundaryGeometry(world)

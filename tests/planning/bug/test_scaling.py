@@ -148,3 +148,23 @@ def test_islands_in_a_hole_run_as_shapely_connects_them(algorithm: str, start: l
     assert_valid_path(world, result)
     if algorithm != "bug_a":
         assert (result.status == "reached") == goal_connected(world)
+
+
+def test_the_estimate_and_the_run_build_the_boundary_geometry_once(monkeypatch: pytest.MonkeyPatch) -> None:
+    """``motionlab bug`` estimates, then runs: the geometry (seconds at 10,000 polygons) was built for each."""
+    from motionlab.planning.bug import boundary, run_bug
+    from motionlab.planning.bug.cost import bug_cost
+    from motionlab.scenarios.bug.worlds import builtin_world
+
+    built = []
+    original = boundary.BoundaryGeometry.__init__
+
+    def counted(self: boundary.BoundaryGeometry, world: object) -> None:
+        built.append(world)
+        original(self, world)
+
+    monkeypatch.setattr(boundary.BoundaryGeometry, "__init__", counted)
+    world = builtin_world("maze")
+    bug_cost(world, "bug2")
+    assert run_bug(world, "bug2").status == "reached"
+    assert built == [world]
