@@ -76,9 +76,6 @@ class PlannerSpec:
         True for OMPL's PRM and PRM*, which (in the Python bindings) grow the
         roadmap in timed phases and look for a solution only between them
         (``first_connection``).
-    range_fraction
-        Default of the ``range`` parameter (the longest edge a tree adds) as a
-        fraction of the space's maximum extent; None keeps OMPL's 0.2.
     neighbors
         Default of the ``max_nearest_neighbors`` parameter given the space's
         dimension; None keeps OMPL's.
@@ -106,7 +103,6 @@ class PlannerSpec:
     sampler: Sampler
     citation: str
     roadmap_phases: bool = False
-    range_fraction: float | None = None
     neighbors: Callable[[int], int] | None = None
     defaults: tuple[tuple[str, ParamValue], ...] = ()
     reuse: Reuse = Reuse()
@@ -127,8 +123,6 @@ class PlannerSpec:
                 raise InputError(f"planner {self.name}: its factory returned {type(planner).__name__}, neither an OMPL planner nor an object with solve(problem)")
             return planner
         chosen = dict(self.defaults)
-        if self.range_fraction is not None and "range" not in params:
-            chosen["range"] = self.range_fraction * si.getMaximumExtent()
         if self.neighbors is not None and "max_nearest_neighbors" not in params:
             chosen["max_nearest_neighbors"] = self.neighbors(si.getStateDimension())
         chosen.update(params)
