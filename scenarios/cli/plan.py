@@ -123,7 +123,6 @@ def run(args: argparse.Namespace) -> int:
     from motionlab.planning.ompl.options import PlanOptions
     from motionlab.planning.ompl.planner_params import parse_assignments
     from motionlab.scenarios.problems.catalog import resolve_scenario
-    from motionlab.scenarios.problems.plan import plan
     from motionlab.scenarios.problems.robot_kinds import kind_of
 
     with stage(args, "load scenario"):
@@ -134,6 +133,8 @@ def run(args: argparse.Namespace) -> int:
     resolution = PlanOptions.resolution if args.resolution is None else args.resolution
     options = PlanOptions(motion_check=args.motion, resolution=resolution, record_graph=drawing, iterations=args.iterations)
     params = parse_assignments(args.param, "--param")  # a name given twice is refused, not overwritten
+    from motionlab.scenarios.problems.plan import plan  # after the file is read: it loads OMPL and the kernels
+
     with stage(args, "plan"):
         result = plan(scenario, args.planner, time_limit=args.time, seed=args.seed, shortcut=args.shortcut, options=options, params=params)
     full = result.to_json()

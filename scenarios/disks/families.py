@@ -77,7 +77,6 @@ from motionlab.geometry.errors import InputError
 from motionlab.geometry.shapes import Disk, Pose2, Rectangle, Shape
 from motionlab.geometry.types import Array
 from motionlab.geometry.validation import integer
-from motionlab.planning.cspace.disk_fleet import DiskFleetChecker
 from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
 
@@ -218,6 +217,18 @@ def _layout(layout: str, rng: np.random.Generator, diameters: Array) -> _Layout:
     return _Layout((), (), (), 0.5)
 
 
+def _clearance(centres: Array, radius: float, obstacles: tuple[Shape, ...]) -> Array:
+    """(M,) clearance of a disk of ``radius`` at each of ``centres`` (M, 2) to the walls of the unit square and ``obstacles``.
+
+    The compiled disk checker is imported here, on the first problem made, so that reading or refusing a
+    scenario name or file (``resolve_scenario``) loads no numba.
+    """
+    from motionlab.planning.cspace.disk_fleet import DiskFleetChecker
+
+    checker = DiskFleetChecker(UNIT_SQUARE, DiskFleet(np.array([radius])), obstacles, [f"o{i}" for i in range(len(obstacles))])
+    return checker.state_clearance(np.ascontiguousarray(centres))
+
+
 def _place(rng: np.random.Generator, radii: Array, half_top: float, obstacle_sets: tuple[tuple[Shape, ...], ...]) -> Array | None:
     """Centres (N, 2) in the strip y <= ``half_top``, near a wall, clear of each other and of every obstacle set."""
     centres: list[Array] = []
@@ -232,8 +243,7 @@ def _place(rng: np.random.Generator, radii: Array, half_top: float, obstacle_set
         for j, other in enumerate(centres):
             ok &= np.linalg.norm(candidates - other, axis=1) >= r + radii[j] + PLACEMENT_MARGIN
         for obstacles in obstacle_sets:
-            checker = DiskFleetChecker(UNIT_SQUARE, DiskFleet(radii[k : k + 1]), obstacles, [f"o{i}" for i in range(len(obstacles))])
-            ok &= checker.state_clearance(np.ascontiguousarray(candidates)) >= PLACEMENT_MARGIN
+            ok &= _clearance(candidates, radii[k], obstacles) >= PLACEMENT_MARGIN
         chosen = np.flatnonzero(ok)
         if len(chosen) == 0:
             return None
@@ -248,8 +258,7 @@ def _place_parked(
     centres, centre_radii = [*taken], [*taken_radii]
     for r in radii:
         candidates = rng.uniform(r + gap, 1.0 - r - gap, size=(PLACEMENT_CANDIDATES, 2))
-        checker = DiskFleetChecker(UNIT_SQUARE, DiskFleet(np.array([r + gap])), obstacles, [f"o{i}" for i in range(len(obstacles))])
-        ok = checker.state_clearance(np.ascontiguousarray(candidates)) >= 0.0  # the disk grown by the gap is clear of every obstacle
+        ok = _clearance(candidates, r + gap, obstacles) >= 0.0  # the disk grown by the gap is clear of every obstacle
         for other, other_r in zip(centres, centre_radii):
             ok &= np.linalg.norm(candidates - other, axis=1) >= r + other_r + gap
         chosen = np.flatnonzero(ok)

@@ -42,9 +42,6 @@ from typing import TYPE_CHECKING, Any
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.shapes import meaningful_polygon
 from motionlab.geometry.validation import bounded_array, bounded_float, described, meaningful_length, short_repr
-from motionlab.planning.cspace.diff_drive import SE2CSpace
-from motionlab.planning.cspace.disk_fleet import DiskFleetCSpace
-from motionlab.planning.cspace.disk_fleet_fcl import FclDiskFleetCSpace
 from motionlab.planning.cspace.protocol import FullCSpace, require_valid_endpoints
 from motionlab.planning.problem import Robot, Scenario, robot_of
 from motionlab.robots.diff_drive import DiffDrive
@@ -95,9 +92,29 @@ class RobotKind:
 
     def plan_scene(self, scenario: Scenario, path: object, graph: PlannerGraph | None = None, title: str | None = None) -> Viewer:
         """The viewer scene of a plan of ``scenario`` (the kind's ``scene`` builder)."""
-        module, function = self.scene.split(":")
-        builder: Callable[..., Viewer] = getattr(importlib.import_module(module), function)
+        builder: Callable[..., Viewer] = _imported(self.scene)
         return builder(scenario, path, graph, title)
+
+
+def _imported(target: str) -> Any:
+    """The attribute named by ``"module:attribute"``, importing its module now."""
+    module, attribute = target.split(":")
+    return getattr(importlib.import_module(module), attribute)
+
+
+def _built_on_use(target: str) -> Callable[[Scenario], FullCSpace]:
+    """The C-space class named by ``"module:Class"`` as a builder that imports it on its first call.
+
+    So reading or refusing a scenario file loads none of the compiled kernels (numba, scipy, fcl):
+    that took about 2 s before ``motionlab plan`` could name a bad field.
+    """
+
+    def build(scenario: Scenario) -> FullCSpace:
+        cspace: FullCSpace = _imported(target)(scenario)
+        return cspace
+
+    build.__qualname__ = build.__name__ = target.rsplit(":", 1)[1]
+    return build
 
 
 def _configurations(robot: Robot, table: RobotTable) -> ParsedRobot:
@@ -186,12 +203,18 @@ KINDS: Mapping[str, RobotKind] = MappingProxyType({
             "disks",
             DiskFleet,
             _disk_robot,
-            DiskFleetCSpace,
+            _built_on_use("motionlab.planning.cspace.disk_fleet:DiskFleetCSpace"),
             "motionlab.scenarios.disks.scene:plan_scene",
             write=_disk_table,
-            fcl_cspace=FclDiskFleetCSpace,
+            fcl_cspace=_built_on_use("motionlab.planning.cspace.disk_fleet_fcl:FclDiskFleetCSpace"),
         ),
-        RobotKind("diff_drive", DiffDrive, _diff_drive_robot, SE2CSpace, "motionlab.scenarios.ddrive.scene:plan_scene"),
+        RobotKind(
+            "diff_drive",
+            DiffDrive,
+            _diff_drive_robot,
+            _built_on_use("motionlab.planning.cspace.diff_drive:SE2CSpace"),
+            "motionlab.scenarios.ddrive.scene:plan_scene",
+        ),
     )
 })
 """``[robot] kind`` -> its registration."""
