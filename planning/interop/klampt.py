@@ -236,7 +236,13 @@ def klampt_solve(
     a path that appears after it is not counted. ``stop_at_first`` ends
     every planner at its first path. A path
     is solved only when it passes ``cspace``'s exact checks and starts and
-    ends at ``start`` and ``goal``.
+    ends at ``start`` and ``goal``. The result's ``params`` are the Klampt options the
+    planner ran with (``KlamptPlanner.options`` and ``restart``); ``shortcut`` is not among
+    them, since it is this call's own argument (a benchmark records it once, as the run's).
+    Klampt shortcuts between its planning iterations and returns only its best path, so with
+    ``shortcut`` the result has no ``raw_path`` (0 rows), and ``raw_length`` and
+    ``simplify_time_s`` are NaN: not measured, rather than a raw length equal to the
+    shortcut one and 0 s of shortcutting.
 
     Raises
     ------
@@ -261,8 +267,8 @@ def klampt_solve(
         motionplanning.set_random_seed(int(seed))
         random.seed(int(seed))
     space = to_klampt(full, rng)
-    options = dict(spec.options, shortcut=1.0 if shortcut else 0.0, restart=0.0)
-    MotionPlan.setOptions(type=spec.plan_type, **options)
+    options = dict(spec.options, restart=0.0)  # the result's params; shortcut is recorded as the caller's own setting
+    MotionPlan.setOptions(type=spec.plan_type, shortcut=1.0 if shortcut else 0.0, **options)
     plan = MotionPlan(space)
     try:
         plan.setEndpoints(q_start.tolist(), q_goal.tolist())
@@ -296,7 +302,9 @@ def klampt_solve(
     finally:
         plan.close()
         space.close()
-    return _result(full, spec.name, name, seed, q_start, q_goal, path, first, tuple(progress), total_s, setup_s, roadmap, space.counts, options, keep_going)
+    return _result(
+        full, spec.name, name, seed, q_start, q_goal, path, first, tuple(progress), total_s, setup_s, roadmap, space.counts, options, keep_going, shortcut,
+    )
 
 
 def _roadmap_size(plan: MotionPlan, spec: KlamptPlanner) -> tuple[int, int]:
@@ -317,8 +325,10 @@ def _roadmap_size(plan: MotionPlan, spec: KlamptPlanner) -> tuple[int, int]:
 def _result(
     cspace: FullCSpace, planner: str, name: str, seed: int | None, start: Array, goal: Array, found: list[list[float]],
     first: tuple[float, float] | None, progress: tuple[tuple[float, float], ...], total_s: float, setup_s: float,
-    roadmap: tuple[int, int], counts: _Counted, options: dict[str, float], optimizing: bool,
+    roadmap: tuple[int, int], counts: _Counted, options: dict[str, float], optimizing: bool, shortcut: bool,
 ) -> PlanResult:
+    """The ``PlanResult`` of a finished Klampt plan; with ``shortcut``, the path before shortcutting and the time the
+    shortcutting took are unknown (Klampt shortcuts between its planning iterations and returns only its best path)."""
     path = np.asarray(found, dtype=float).reshape(-1, cspace.dimension)
     reaches = len(path) >= 1 and np.allclose(path[0], start, rtol=0.0, atol=1e-9) and np.allclose(path[-1], goal, rtol=0.0, atol=1e-9)
     collision = first_collision(cspace, path) if len(path) else None
@@ -327,6 +337,7 @@ def _result(
         raise PlanningError(f"{planner} returned a path that does not run from start to goal")
     empty = np.zeros((0, cspace.dimension))
     final = path if solved else empty
+    raw = empty if shortcut else final
     nan = math.nan
     first_t, first_cost = first if (solved and first is not None) else (nan, nan)
     vertices, edges = roadmap
@@ -335,17 +346,17 @@ def _result(
         scenario=name,
         seed=seed,
         path=final,
-        raw_path=final,
+        raw_path=raw,
         solved=solved,
         exact=solved,
         verified=solved,
         time_to_first_solution_s=first_t,
         total_time_s=total_s,
-        simplify_time_s=0.0,
+        simplify_time_s=nan if shortcut else 0.0,
         first_solution_cost=first_cost,
         final_cost=cspace.path_length(final) if solved else nan,
         length=cspace.path_length(final) if solved else nan,
-        raw_length=cspace.path_length(final) if solved else nan,
+        raw_length=cspace.path_length(raw) if solved and not shortcut else nan,
         min_clearance=cspace.path_clearance(final) if solved else nan,
         smoothness_rad=cspace.path_turning(final) if solved else nan,
         roadmap_vertices=vertices,

@@ -53,7 +53,7 @@ RUN_PROPERTIES: tuple[tuple[str, str, Callable[[RunRecord], Value]], ...] = (
     ("time to first solution", "REAL", lambda r: _finite(r.time_to_first_solution_s)),
     ("first solution cost", "REAL", lambda r: _finite(r.first_solution_cost)),
     ("solution length", "REAL", lambda r: _finite(r.raw_length)),
-    ("simplification time", "REAL", lambda r: r.simplify_time_s if r.shortcut else None),
+    ("simplification time", "REAL", lambda r: _finite(r.simplify_time_s) if r.shortcut else None),
     ("simplified solution length", "REAL", lambda r: _finite(r.length) if r.shortcut else None),
     ("solution clearance", "REAL", lambda r: _finite(r.min_clearance)),
     ("solution turning angle", "REAL", lambda r: _finite(r.smoothness_rad)),
@@ -74,7 +74,12 @@ PROGRESS_PROPERTIES = (("time", "REAL"), ("best cost", "REAL"))
 
 @dataclass(frozen=True)
 class PlannerBlock:
-    """One planner configuration's runs within an experiment."""
+    """The runs of one planner configuration within an experiment that planned with the same settings.
+
+    A configuration's runs may differ in their settings: OMPL's default ``range`` follows the
+    problem's bounds, so the problems ``bench_families`` groups under one family can each have
+    their own. Each distinct set of settings is then a block of its own, under the same name.
+    """
 
     name: str
     settings: tuple[tuple[str, str], ...]
@@ -103,17 +108,33 @@ def experiment_name(scenario: str) -> str:
     return "_".join(scenario.split()) or "NO_NAME"
 
 
-def _block(config: str, rows: Sequence[RunRecord]) -> PlannerBlock:
-    first = rows[0]
-    params = tuple((key, value) for key, _, value in (item.partition("=") for item in first.params.split(";") if item))
-    settings = (("planner", first.planner), ("shortcut", str(first.shortcut).lower()), ("time_limit", repr(first.time_limit_s)), *params)
-    optimizing = first.optimizing
-    return PlannerBlock(
-        name=f"geometric_{config}",
-        settings=settings,
-        runs=tuple(tuple(get(r) for _, _, get in RUN_PROPERTIES) for r in rows),
-        progress=tuple(r.progress for r in rows) if optimizing else None,
-    )
+def _planner_settings(record: RunRecord) -> tuple[tuple[str, str], ...]:
+    """The settings run ``record`` planned with, each name once: the run's own, then its recorded parameters.
+
+    The run's own are ``planner``, ``shortcut`` and ``time_limit`` (s); the parameters are its
+    ``params`` (``name=value;...``) in their recorded order. A parameter of the same name as one of
+    the run's own settings states it again (Klampt runs recorded ``shortcut=1.0`` among their
+    params before they left it to the run's ``shortcut``), so it is not written a second time.
+    """
+    own = {"planner": record.planner, "shortcut": str(record.shortcut).lower(), "time_limit": repr(record.time_limit_s)}
+    params = (item.partition("=") for item in record.params.split(";") if item)
+    return (*own.items(), *((name, value) for name, _, value in params if name not in own))
+
+
+def _blocks(config: str, rows: Sequence[RunRecord]) -> list[PlannerBlock]:
+    """The blocks of configuration ``config``'s runs ``rows``: one per distinct ``_planner_settings``, in order of first appearance."""
+    by_settings: dict[tuple[tuple[str, str], ...], list[RunRecord]] = {}
+    for record in rows:
+        by_settings.setdefault(_planner_settings(record), []).append(record)
+    return [
+        PlannerBlock(
+            name=f"geometric_{config}",
+            settings=settings,
+            runs=tuple(tuple(get(r) for _, _, get in RUN_PROPERTIES) for r in group),
+            progress=tuple(r.progress for r in group) if group[0].optimizing else None,
+        )
+        for settings, group in by_settings.items()
+    ]
 
 
 def group_experiments(records: Sequence[RunRecord]) -> list[Experiment]:
@@ -138,7 +159,7 @@ def group_experiments(records: Sequence[RunRecord]) -> list[Experiment]:
                 time_limit_s=max(r.time_limit_s for r in rows),
                 run_count=max(len(group) for group in configs.values()),
                 total_time_s=sum(r.worker_time_s for r in rows),
-                planners=tuple(_block(config, group) for config, group in configs.items()),
+                planners=tuple(block for config, group in configs.items() for block in _blocks(config, group)),
             )
         )
     return experiments

@@ -51,11 +51,13 @@ class RunRecord:
         The planner returned a path that fails the exact check (possible with
         discrete edge checks): the run counts as a failure, ``solved`` is false.
     time_to_first_solution_s, total_time_s, simplify_time_s
-        First solution, the whole solve, and the shortcut step.
+        First solution, the whole solve, and the shortcut step (NaN for Klampt's ``+shortcut``
+        runs, which shortcut while they plan: not measured).
     first_solution_cost, final_cost
         Path length at the first solution and when the planner stopped.
     raw_length, length
-        Length before and after shortcutting.
+        Length before and after shortcutting (``raw_length`` is NaN for Klampt's ``+shortcut``
+        runs: Klampt returns only the shortcut path).
     smoothness_rad
         Sum of turning angles along the final path.
     min_clearance
@@ -242,10 +244,17 @@ STATUSES = ("Exact solution", "Approximate solution", "Timeout")
 """The OMPL statuses a run records: what the planner returned, before our exact check."""
 
 
-def _status(returned: bool, exact: bool) -> str:
-    if returned:
-        return STATUSES[0] if exact else STATUSES[1]
-    return STATUSES[2]
+def _status(result: PlanResult, invalid: bool) -> str:
+    """OMPL's status of what the planner returned (``STATUSES``), before our exact check.
+
+    A path the exact check refused (``invalid``) is one the planner returned as an exact solution:
+    ``solve`` keeps such a path only when it reaches the goal or approximate solutions are allowed,
+    and no benchmark run allows them (``PlannerConfig.options`` has no such setting). Its
+    ``result.exact`` is false, as for every unsolved run, so it does not say what the planner claimed.
+    """
+    if result.solved:
+        return STATUSES[0] if result.exact else STATUSES[1]
+    return STATUSES[0] if invalid else STATUSES[2]
 
 
 def _invalid_path(result: PlanResult) -> bool:
@@ -290,7 +299,7 @@ def run_record(spec: RunSpec, result: PlanResult, peak_rss_mb: float, run_memory
         time_limit_s=spec.time_limit,
         solved=result.solved and not invalid,
         invalid_path=invalid,
-        status=_status(result.solved or invalid, result.exact),
+        status=_status(result, invalid),
         waypoints=len(result.path),
         params=format_params(result.params),
         peak_rss_mb=peak_rss_mb,

@@ -18,7 +18,8 @@ METRICS = """\
   within the time budget, with a Wilson 95% score interval (Wilson 1927), which stays
   meaningful at 0 and 100%. Infeasible scenarios must show 0% and no path in any row.
   A path that fails the exact continuous check (possible with discrete edge checks) is
-  a failure, counted in the `invalid_path` column of the CSV and under "Invalid paths".
+  a failure, counted in the `invalid_path` column of the CSV, the `invalid` column of the
+  table and under "Invalid paths".
 - **time**: seconds from the start of `solve` to the first solution, over successful
   runs: median and interquartile range [Q1-Q3]. Feasible planners (prm, rrt, rrtconnect)
   stop there; optimizing ones (prmstar, lazyprmstar) keep improving until the budget
@@ -26,7 +27,8 @@ METRICS = """\
   `benchmark.db`.
 - **length**: the final path's length, the sum over disks of the distance each disk
   travels (OMPL's path length in the compound space), after shortcutting for `+shortcut`
-  configurations. `raw_length` in the CSV is the length before shortcutting.
+  configurations. `raw_length` in the CSV is the length before shortcutting (empty for Klampt's
+  `+shortcut` configurations, which shortcut while they plan and return only the shortcut path).
 - **clearance**: the smallest gap, computed exactly, between any disk and an obstacle, a
   wall or another disk anywhere along the path (not only at its waypoints). Larger is
   safer; a short path is usually a close one.
@@ -107,7 +109,8 @@ def _success(s: ConfigSummary) -> str:
     return f"{100 * s.success_rate:.0f}% [{100 * low:.0f}-{100 * high:.0f}]"
 
 
-HEADERS = ("scenario", "planner", "runs", "success [95% CI]", "time s [IQR]", "length [IQR]", "clearance", "turning rad", "peak MB")
+HEADERS = ("scenario", "planner", "runs", "success [95% CI]", "invalid", "time s [IQR]", "length [IQR]", "clearance", "turning rad", "peak MB")
+"""Columns of the summary table; ``invalid`` counts the runs whose returned path failed the exact check (failures)."""
 
 
 def _rows(summaries: Sequence[ConfigSummary]) -> list[tuple[str, ...]]:
@@ -117,6 +120,7 @@ def _rows(summaries: Sequence[ConfigSummary]) -> list[tuple[str, ...]]:
             s.config,
             str(s.runs),
             _success(s),
+            str(s.invalid_paths),
             _range(s.time, 3),
             _range(s.length, 2),
             _median(s.clearance, 4),
@@ -160,7 +164,7 @@ def write_report(summaries: Sequence[ConfigSummary], inputs: ReportInputs, path:
     infeasible = sorted({s.scenario for s in summaries} & inputs.infeasible)
     if infeasible:
         solved = sum(s.successes for s in summaries if s.scenario in inputs.infeasible)
-        lines += [f"Infeasible by construction: {', '.join(infeasible)} ({solved} runs returned a path; expected 0).", ""]
+        lines += [f"Infeasible by construction: {', '.join(infeasible)} ({solved} runs returned a verified path; expected 0).", ""]
     invalid = sum(s.invalid_paths for s in summaries)
     lines += [
         f"Invalid paths: {invalid} runs returned a path that fails the exact continuous check; they count as failures."

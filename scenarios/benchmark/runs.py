@@ -203,14 +203,15 @@ RUN_OVERHEAD_S = 0.1
 (measured 16-36 ms, see ``throughput``), rounded up."""
 
 
-def sweep_cost(runs: int, time_limit: float, what: str, count_flag: str = "--seeds") -> Cost:
+def sweep_cost(runs: int, time_limit: float, what: str, count_field: str = "seeds") -> Cost:
     """Estimated cost of ``runs`` runs of ``time_limit`` s each: their records in memory, their budgets plus overhead.
 
     ``what`` says where the count comes from (``"1,000 seeds x 4 planners x 5 scenarios"``). The cost
-    names ``--time`` when one run's budget alone is over the work limit, else ``count_flag``, the flag
-    that multiplies the runs most (``--max-disks`` for a scaling study).
+    names the library's parameter ``time_limit`` when one run's budget alone is over the work limit,
+    else ``count_field``, the parameter that multiplies the runs most (``max_disks`` for a scaling
+    study); a command maps them to its flags (``motionlab.scenarios.flag_names``).
     """
-    field = "--time" if time_limit > WORK_LIMIT_S else count_flag
+    field = "time_limit" if time_limit > WORK_LIMIT_S else count_field
     return Cost(field, f"{runs:,} runs ({what}) of {time_limit:g} s", float(runs) * RUN_MEMORY_BYTES, runs * (time_limit + RUN_OVERHEAD_S))
 
 

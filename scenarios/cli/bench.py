@@ -40,7 +40,7 @@ HELP_MAX_DISKS = 12
 
 FLAG_NAMES = {
     "planner": "--planners", "scenario": "--scenarios", "scenarios": "--scenarios", "time_limit": "--time", "out": "--out",
-    "seeds": "--seeds", "jobs": "--jobs",
+    "seeds": "--seeds", "jobs": "--jobs", "max_disks": "--max-disks",
 }
 """Library parameter names in error messages -> this command's flags (``motionlab.scenarios.flag_names``)."""
 
@@ -157,8 +157,8 @@ def run(args: argparse.Namespace) -> int:
     else:
         sizes = (seeds, len(configs), len(sweep.scenarios))
         what = f"{sizes[0]:,} seeds x {sizes[1]} planners x {sizes[2]} scenarios"
-    count_flag = "--max-disks" if options is not None and sizes[2] > seeds else "--seeds"
-    require_affordable([sweep_cost(math.prod(sizes), time_limit, what, count_flag)], args.force)
+    count_field = "max_disks" if options is not None and sizes[2] > seeds else "seeds"
+    require_affordable([sweep_cost(math.prod(sizes), time_limit, what, count_field)], args.force)
     scenarios = [] if args.scaling else [resolve_scenario(name) for name in sweep.scenarios]
     out = files_directory(args, bench_file_names([scenario.name for scenario in scenarios], scaling=options is not None))
     show_progress = progress_enabled(args)  # run_sweep draws its own bar, with the running runs

@@ -43,11 +43,14 @@ from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
 from motionlab.scenarios.benchmark.runs import sweep_cost
 from motionlab.scenarios.disks.families import TUNING_SEEDS, family_scenario
+from motionlab.scenarios.flag_names import naming_flags
 from motionlab.scenarios.problems.plan import plan
 
 FAMILIES = ("crossing-corridor-infeasible", "crossing-circle-infeasible")
 DEFAULT_CONFIGS = ("prm", "rrt", "rrtconnect", "prmstar", "lazyprmstar", "rrtconnect+shortcut", "RRTstar", "rrtconnect/discrete")
 DEFAULT_BUDGETS = (0.2, 1.0)
+FLAG_NAMES = {"problems": "--problems", "time_limit": "--budgets"}
+"""``sweep_cost``'s parameter names in its errors -> this script's flags."""
 
 
 def packed_grid(disks: int) -> Scenario:
@@ -94,7 +97,7 @@ def _scenarios(args: argparse.Namespace) -> list[Scenario]:
     else:
         scenarios = [family_scenario(family, seed) for family in FAMILIES for seed in list(TUNING_SEEDS)[: args.problems]]
     runs = len(scenarios) * len(args.configs) * len(args.budgets)
-    require_affordable([sweep_cost(runs, max(args.budgets), "problems x configs x budgets", "--problems")], args.force)
+    require_affordable([sweep_cost(runs, max(args.budgets), "problems x configs x budgets", "problems")], args.force)
     return scenarios
 
 
@@ -110,7 +113,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         scenarios = _scenarios(args)
     except InputError as error:
-        parser.error(str(error))
+        parser.error(naming_flags(str(error), FLAG_NAMES))
     print("| config | budget s | runs | median overrun ms | worst overrun ms |")
     print("|---|---:|---:|---:|---:|")
     for config in args.configs:

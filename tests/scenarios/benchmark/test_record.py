@@ -12,11 +12,17 @@ import json
 import subprocess
 import sys
 
+import sqlite3
+from typing import Any
+
 import numpy as np
+import pytest
 
 import motionlab
+from motionlab.scenarios.benchmark.arena_db import write_database
+from motionlab.scenarios.benchmark.experiments import group_experiments
 from motionlab.scenarios.benchmark.record import RunRecord
-from motionlab.scenarios.benchmark.report import ReportInputs, write_report
+from motionlab.scenarios.benchmark.report import ReportInputs, console_table, write_report
 from motionlab.scenarios.benchmark.stats import summarize
 from motionlab.scenarios.disks.builtin import builtin_scenario
 from motionlab.scenarios.problems.robot_kinds import cspace_for
@@ -38,10 +44,16 @@ json.dump({"record": run_record(spec, result, 1.0, 1.0, 1.0).to_json(), "returne
 """
 
 
-def test_a_colliding_path_is_recorded_as_an_invalid_path_failure(tmp_path) -> None:
+@pytest.fixture(scope="module")
+def discrete_run() -> dict[str, Any]:
     done = subprocess.run([sys.executable, "-c", DISCRETE_RUN], capture_output=True, text=True, timeout=300, cwd=REPO_ROOT)
     assert done.returncode == 0, done.stderr
-    output = json.loads(done.stdout)
+    output: dict[str, Any] = json.loads(done.stdout)
+    return output
+
+
+def test_a_colliding_path_is_recorded_as_an_invalid_path_failure(tmp_path, discrete_run: dict[str, Any]) -> None:
+    output = discrete_run
     returned = np.array(output["returned"])
     cspace = cspace_for(builtin_scenario("barrier"))
     assert not all(cspace.is_motion_valid(a, b) for a, b in zip(returned[:-1], returned[1:]))  # the oracle: it collides
@@ -52,3 +64,27 @@ def test_a_colliding_path_is_recorded_as_an_invalid_path_failure(tmp_path) -> No
     assert summary.successes == 0 and summary.invalid_paths == 1
     report = write_report([summary], ReportInputs(command="test"), tmp_path / "report.md").read_text()
     assert "Invalid paths: 1 runs returned a path that fails the exact continuous check; they count as failures." in report
+
+
+def test_an_invalid_path_keeps_the_planners_exact_claim_and_its_own_key_in_every_output(tmp_path, discrete_run: dict[str, Any]) -> None:
+    """Its status was "Approximate solution", though the planner returned the path as reaching the goal;
+    and the tables printed the failure without saying which configuration's paths failed the check."""
+    returned = np.array(discrete_run["returned"])
+    barrier = builtin_scenario("barrier")
+    np.testing.assert_allclose(returned[[0, -1]], [barrier.start, barrier.goal], atol=1e-9)  # the oracle: start to goal, an exact claim
+    record = RunRecord.from_json(discrete_run["record"])
+    assert record.status == "Exact solution" and not record.solved
+    database = write_database(group_experiments([record]), tmp_path / "benchmark.db")
+    with sqlite3.connect(database) as conn:
+        row = conn.execute(
+            "SELECT enums.description, runs.solved, runs.invalid_path, runs.approximate_solution FROM runs "
+            "JOIN enums ON enums.name = 'status' AND enums.value = runs.status"
+        ).fetchone()
+    assert row == ("Exact solution", 0, 1, 0)
+    [summary] = summarize([record])
+    header, line = console_table([summary]).splitlines()
+    start = header.index("invalid")  # the printed table's columns are left-aligned under their headers
+    assert line[start:].split("  ")[0] == "1"
+    report = write_report([summary], ReportInputs(command="test", infeasible=frozenset({"barrier"})), tmp_path / "report.md").read_text()
+    assert "| barrier | rrtconnect | 1 | 0% [0-79] | 1 |" in report
+    assert "Infeasible by construction: barrier (0 runs returned a verified path; expected 0)." in report

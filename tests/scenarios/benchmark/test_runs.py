@@ -11,11 +11,21 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from motionlab.geometry.budget import WORK_LIMIT_S, require_affordable
 from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle
 from motionlab.geometry.errors import InputError, UnknownPlannerError
 from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
-from motionlab.scenarios.benchmark.runs import FIRST_SEED, PlannerConfig, build_runs, parse_config, spec_from_json, spec_to_json
+from motionlab.scenarios.benchmark.runs import (
+    FIRST_SEED,
+    RUN_OVERHEAD_S,
+    PlannerConfig,
+    build_runs,
+    parse_config,
+    spec_from_json,
+    spec_to_json,
+    sweep_cost,
+)
 from motionlab.scenarios.problems.json_format import scenario_from_json, scenario_to_json
 from motionlab.scenarios.disks.builtin import BUILDERS, builtin_scenario
 
@@ -95,6 +105,24 @@ def test_sweep_validation_names_the_library_parameter(seeds: int, time: float, p
     """The commands name their flags instead (``scenarios/flag_names.py``; tests/scenarios/cli/test_bench.py)."""
     with pytest.raises(ValueError, match=f"^{parameter}: "):
         build_runs([builtin_scenario("empty")], [parse_config("rrt")], seeds, time)
+
+
+@pytest.mark.parametrize(
+    ("runs", "time_limit", "count_field", "parameter"),
+    [
+        (10, 2 * WORK_LIMIT_S, "seeds", "time_limit"),  # one run's budget alone is over the limit
+        (10**6, 1.0, "seeds", "seeds"),
+        (10**6, 1.0, "max_disks", "max_disks"),
+        (2, WORK_LIMIT_S, "seeds", "seeds"),  # at the limit, the budget is not the cause
+    ],
+)
+def test_sweep_cost_names_the_library_parameter_that_sets_the_size(runs: int, time_limit: float, count_field: str, parameter: str) -> None:
+    """It named the flags ``--time`` and ``--seeds`` from the library layer; the commands map the parameters to their flags."""
+    cost = sweep_cost(runs, time_limit, "a sweep", count_field)
+    assert cost.field == parameter
+    assert cost.work_s == pytest.approx(runs * (time_limit + RUN_OVERHEAD_S), rel=1e-12)  # the closed form
+    with pytest.raises(InputError, match=f"^{parameter}: {runs:,} runs \\(a sweep\\) of {time_limit:g} s is ~"):
+        require_affordable([cost])
 
 
 def _same(a: Scenario, b: Scenario) -> None:

@@ -27,10 +27,13 @@ from motionlab.scenarios.cli import main
         (["--scenarios", "nowhere"], "neither a built-in scenario"),
         (["--jobs", "0"], "--jobs: expected a positive number of worker processes"),
         (["--demo", "--seeds", "3"], "--demo: fixes scenarios"),
+        (["--time", "4000"], "--time: 40 runs (10 seeds x 4 planners x 1 scenarios) of 4000 s is ~44.4 h of computation"),
+        (["--seeds", "10000"], "--seeds: 40,000 runs (10,000 seeds x 4 planners x 1 scenarios) of 2 s is ~23.3 h"),
+        (["--scaling", "--max-disks", "100", "--seeds", "1", "--time", "100"], "--max-disks: 396 runs (1 seeds x 4 planners x 99 disk counts)"),
     ],
 )
 def test_bad_arguments_give_one_clear_line(tmp_path: Path, capsys: pytest.CaptureFixture[str], extra: list[str], message: str) -> None:
-    scenarios = [] if "--scenarios" in extra or "--demo" in extra else ["--scenarios", "empty"]
+    scenarios = [] if {"--scenarios", "--demo", "--scaling"} & set(extra) else ["--scenarios", "empty"]
     code = main(["bench", *scenarios, "--out", str(tmp_path / "out"), "--quiet", *extra])
     err = capsys.readouterr().err
     assert code == 2

@@ -17,7 +17,8 @@ from motionlab.scenarios.disks import bench_budget
         (["--budgets", "-1"], "--budgets"),
         (["--packed", "0"], "--packed: expected a positive whole number of disks, got 0"),
         (["--packed", "1000"], "expected at most 100 disks"),
-        (["--budgets", "3600", "--problems", "3"], "--problems"),  # 48 runs of an hour: over the work limit without --force
+        (["--budgets", "3600", "--problems", "3"], "--problems: 48 runs"),  # 48 runs of an hour: over the work limit without --force
+        (["--budgets", "4000"], "--budgets: 48 runs (problems x configs x budgets) of 4000 s"),  # one run alone is over it
     ],
 )
 def test_bad_arguments_exit_2_before_any_plan(argv: list[str], message: str, capsys: pytest.CaptureFixture[str]) -> None:

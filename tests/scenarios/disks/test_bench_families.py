@@ -15,9 +15,11 @@ import io
 import json
 import re
 import shutil
+import sqlite3
 import subprocess
 import sys
 import textwrap
+from collections import Counter
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -25,6 +27,7 @@ import pytest
 
 from motionlab.geometry.errors import InputError
 from motionlab.scenarios.benchmark.runs import parse_config, require_comparable_results
+from motionlab.scenarios.benchmark.stats import summarize
 from motionlab.scenarios.benchmark.store import read_records
 from motionlab.scenarios.disks import bench_families
 from motionlab.scenarios.disks.bench_families import family_runs
@@ -72,7 +75,8 @@ def _csv_rows(out: Path) -> dict[str, dict[str, str]]:
         (["--planners", "rrt[range=-1]"], "param range: expected a number"),
         (["--disks", "13", "--first", "1"], "disks: expected at most 12"),
         (["--families", "crossing-circle", "--disks", "10", "--first", "1"], "could not place 10 disks for crossing-circle:10@1000"),
-        (["--time", "60"], "pass --force to run it anyway"),
+        (["--time", "60"], "--seeds: 1,750 runs (50 seeds x 7 families x 5 planners) of 60 s is ~29.2 h"),
+        (["--time", "4000", "--first", "1"], "--time: 35 runs (1 seeds x 7 families x 5 planners) of 4000 s"),
     ],
 )
 def test_bench_families_refuses_bad_arguments_before_any_run(tmp_path, capsys, argv: list[str], message: str) -> None:
@@ -90,10 +94,38 @@ def test_the_summaries_group_each_familys_problems_under_the_family(sweep: Sweep
     assert not any(r.solved for r in records if r.scenario == "crossing-corridor-infeasible")
     solved_open = sum(r.solved for r in records if r.scenario == "crossing-open")
     assert f"| crossing-open | rrtconnect | {solved_open}/2 " in sweep.table
-    assert "| crossing-corridor-infeasible | rrtconnect | 0/2 (0%) | - |" in sweep.table
+    assert "| crossing-corridor-infeasible | rrtconnect | 0/2 (0%) | 0 | - |" in sweep.table
     report = (sweep.out / "report.md").read_text()
     assert "bench_families --seeds tuning" in report
     assert "| crossing-open | rrtconnect | 2 |" in report and "| crossing-open:3@0 |" not in report  # one row per family
+
+
+def test_the_database_gives_each_problems_run_the_parameters_its_row_records(sweep: Sweep) -> None:
+    """OMPL's range follows each problem's bounds; plannerConfigs gave every run of a family the first problem's."""
+    records = read_records(sweep.out / "results.jsonl").values()
+    recorded = Counter((r.scenario, f"geometric_{r.config}", f"range={_param(r.params, 'range')}") for r in records)
+    with sqlite3.connect(sweep.out / "benchmark.db") as conn:
+        rows = conn.execute(
+            "SELECT experiments.name, plannerConfigs.name, plannerConfigs.settings FROM runs "
+            "JOIN plannerConfigs ON plannerConfigs.id = runs.plannerid JOIN experiments ON experiments.id = runs.experimentid"
+        ).fetchall()
+    stored = Counter((experiment, name, f"range={_param(settings.replace(' = ', '='), 'range')}") for experiment, name, settings in rows)
+    assert stored == recorded and len({key[2] for key in recorded}) > 1  # the problems do differ
+
+
+def _param(text: str, name: str) -> str:
+    """The value of ``name`` in ``a=1;b=2`` (``;``-separated, optional trailing ``;``)."""
+    [value] = [item.split("=", 1)[1] for item in text.split(";") if item.split("=", 1)[0] == name]
+    return value
+
+
+def test_the_table_counts_each_configs_invalid_paths_among_its_failures(sweep: Sweep) -> None:
+    records = list(read_records(sweep.out / "results.jsonl").values())
+    first = next(r for r in records if r.scenario == "crossing-open")
+    marked = [replace(r, solved=False, invalid_path=True) if r is first else r for r in records]
+    table = bench_families.comparison_table(summarize(marked))
+    solved = sum(r.solved for r in marked if r.scenario == "crossing-open")
+    assert f"| crossing-open | rrtconnect | {solved}/2 ({50 * solved:.0f}%) | 1 |" in table
 
 
 def test_every_row_names_the_problem_that_rebuilds_the_scenario_it_ran(sweep: Sweep) -> None:
