@@ -5,6 +5,13 @@ touches or overlaps it (closed sets), computed by the vectorized SAT kernel
 (``motionlab.geometry.footprint_kernels``) in one batch over all poses. The grid spans
 the workspace (the range of the reference point) with its own resolution per
 axis; theta covers [-pi, pi).
+
+A picture of them needs no particular grid, so ``picture_resolution`` picks
+one that fits ``PICTURE_WORK_S``: the asked-for steps where they fit,
+otherwise square (x, y) cells just coarse enough (the heading step kept),
+or none at all when fewer than ``MIN_PICTURE_CELLS`` (x, y) cells would fit
+(many obstacles, a footprint of many vertices). A large room thus gets a
+coarser picture instead of refusing the run that wanted it.
 """
 
 from __future__ import annotations
@@ -21,7 +28,7 @@ from motionlab.geometry.footprint_kernels import FootprintKernel
 from motionlab.geometry.shapes import Rectangle, Shape
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import positive_float
+from motionlab.geometry.validation import integer, positive_float
 from motionlab.planning.cobstacles.grid import CObstacleGrid, periodic_axis
 from motionlab.robots.diff_drive import DiffDrive
 
@@ -54,9 +61,17 @@ class SE2CObstacles:
         return CObstacleGrid(("theta", "y", "x"), (self.thetas, self.ys, self.xs), self.occupied[self.names.index(name)])
 
     def points(self, index: int) -> Array:
-        """(P, 3) poses (x, y, theta) of the occupied cells of C-obstacle ``index``."""
+        """(P, 3) poses (x, y, theta) of the occupied cells of C-obstacle ``index`` (``InputError`` outside 0..M-1)."""
+        index = integer(index, "index", 0)
+        if index >= len(self.names):
+            raise InputError(f"index: expected a C-obstacle index from 0 to {len(self.names) - 1}, got {index}")
         k, j, i = np.nonzero(self.occupied[index])
         return np.column_stack([self.xs[i], self.ys[j], self.thetas[k]])
+
+    @property
+    def resolution(self) -> tuple[float, float, float]:
+        """Grid steps (dx, dy, dtheta) in workspace units and rad (an axis of one sample has step 0)."""
+        return tuple(float(axis[1] - axis[0]) if len(axis) > 1 else 0.0 for axis in (self.xs, self.ys, self.thetas))  # type: ignore[return-value]
 
     @property
     def union(self) -> NDArray[np.bool_]:
@@ -93,6 +108,68 @@ def se2_cobstacles_cost(
     what = f"the C-obstacles of {obstacles} obstacle{'s' * (obstacles != 1)} on {cells_text(counts)}"
     per_cell_s = max(CELL_OBSTACLE_S, CELL_OBSTACLE_VERTEX_S * footprint_vertices)
     return Cost(field, what, cells * CELL_OBSTACLE_BYTES, cells * per_cell_s)
+
+
+PICTURE_WORK_S = 2.0
+"""Budget of a picture's C-obstacle grid, estimated single-core seconds (``se2_cobstacles_cost``, which
+overestimates about 2-6x): the built-in room's 0.1 x 0.1 x 15 deg grid is estimated at ~1 s, and its peak
+memory stays under 100 MB."""
+
+MIN_PICTURE_CELLS = 64
+"""Fewest (x, y) grid cells (8 x 8) that make a picture worth drawing."""
+
+
+def _square_step(width: float, height: float, cells: int) -> float:
+    """The smallest step d with (width / d + 1) (height / d + 1) <= cells, for positive sides and ``cells`` >= 1
+    (workspace units): the positive root in 1 / d of that quadratic."""
+    area, perimeter = width * height, width + height
+    inverse = (-perimeter + math.sqrt(perimeter * perimeter + 4.0 * area * (cells - 1))) / (2.0 * area)
+    return 1.0 / inverse
+
+
+def picture_resolution(
+    workspace: Rectangle,
+    obstacles: int,
+    footprint_vertices: int,
+    finest: tuple[float, float, float] = (0.1, 0.1, math.pi / 12),
+    work_s: float = PICTURE_WORK_S,
+) -> tuple[float, float, float] | None:
+    """The grid steps (dx, dy, dtheta) of a C-obstacle picture over ``workspace`` that fit ``work_s`` (module notes).
+
+    Parameters
+    ----------
+    workspace
+        Range of the reference point.
+    obstacles, footprint_vertices
+        Number of obstacles, and of the footprint's vertices (both scale the cost).
+    finest
+        Steps wanted (workspace units, workspace units, rad), each > 0.
+    work_s
+        Estimated seconds the grid may take (``se2_cobstacles_cost``), > 0.
+
+    Returns
+    -------
+    tuple or None
+        ``finest`` if it fits; else square (x, y) steps, the coarsest needed and no finer than ``finest``,
+        with ``finest``'s heading step; None if fewer than ``MIN_PICTURE_CELLS`` (x, y) cells fit.
+
+    Raises
+    ------
+    InputError
+        For a non-positive step or budget.
+    """
+    dx, dy, dt = (positive_float(r, f"finest[{i}]") for i, r in enumerate(finest))
+    work_s = positive_float(work_s, "work_s")
+    wanted = se2_cobstacles_cost(workspace, obstacles, (dx, dy, dt), "finest", footprint_vertices)
+    if wanted.work_s <= work_s:
+        return (dx, dy, dt)
+    width, height = workspace.xmax - workspace.xmin, workspace.ymax - workspace.ymin
+    xy_cells = (math.floor(width / dx) + 1) * (math.floor(height / dy) + 1)
+    fitting = math.floor(work_s / (wanted.work_s / xy_cells))
+    if fitting < MIN_PICTURE_CELLS:
+        return None
+    step = max(dx, dy, _square_step(width, height, fitting))
+    return (step, step, dt)
 
 
 def se2_cobstacles(

@@ -30,6 +30,12 @@ Conventions
   ends at whichever it reaches. Where a single pose is needed (error
   messages), ``goal_heading`` stands in: the free candidate
   closest to the bearing from the start to the goal.
+- **Non-finite poses are invalid.** The checkers a planner calls
+  (``is_valid``, ``is_motion_valid``, ``state_clearance``, ``path_clearance``)
+  read a NaN or infinite coordinate, the heading included, as invalid
+  (clearance -inf), as the disk kernels do: a free heading means something
+  only for a goal, and only ``goal_configurations``, ``explain_invalid`` and
+  ``resolve`` read it so. A caller with a free-heading goal resolves it first.
 """
 
 from __future__ import annotations
@@ -38,10 +44,12 @@ import math
 
 import numpy as np
 
+from motionlab.geometry.errors import InputError
 from motionlab.geometry.footprint_fcl import FclFootprint
 from motionlab.geometry.footprint_kernels import FootprintKernel, pair_normals, place, rotation_steps
-from motionlab.planning.problem import Scenario
+from motionlab.planning.problem import Scenario, robot_of
 from motionlab.geometry.types import Array, BoolArray
+from motionlab.geometry.validation import finite_float, numeric_array
 from motionlab.planning.cspace.sampling import fill_by_rejection
 from motionlab.planning.cspace.metric import topology_distance, topology_interpolate
 from motionlab.planning.cspace.topology import SE2Block, Topology
@@ -53,6 +61,65 @@ GOAL_HEADING_CANDIDATES = 72
 """Headings tried (every 5 degrees) when choosing a concrete heading for a free goal."""
 
 
+def _pose(q: Array, field: str = "q") -> Array:
+    """``q`` as one pose (3,) of floats; NaN and inf are kept (the checkers call them invalid).
+
+    Raises
+    ------
+    InputError
+        Naming ``field`` if ``q`` is not three numbers (x, y, theta).
+    """
+    if isinstance(q, np.ndarray) and q.dtype == np.float64 and q.shape == (3,):
+        return q  # the planners' usual case, without the conversion below
+    pose = numeric_array(q, field)
+    if pose.shape != (3,):
+        raise InputError(f"{field}: expected one pose (x, y, theta) of shape (3,), got shape {pose.shape}")
+    return pose
+
+
+def _rows(q: Array, field: str) -> Array:
+    """``q``, one pose (3,) or a batch (M, 3), as float rows (M, 3); NaN and inf are kept.
+
+    Raises
+    ------
+    InputError
+        Naming ``field`` if ``q`` is not numbers of either shape.
+    """
+    if isinstance(q, np.ndarray) and q.dtype == np.float64 and q.ndim == 2 and q.shape[1] == 3:
+        return q
+    rows = numeric_array(q, field)
+    if rows.shape != (3,) and (rows.ndim != 2 or rows.shape[1] != 3):
+        raise InputError(f"{field}: expected poses (x, y, theta) of shape (3,) or (M, 3), got shape {rows.shape}")
+    return rows.reshape(-1, 3)
+
+
+def _finite(q: Array) -> bool:
+    return bool(np.isfinite(q).all())
+
+
+def _finite_pose(q: Array, field: str) -> Array:
+    """``_pose(q, field)``, refusing a NaN or infinite coordinate (``InputError`` naming ``field``)."""
+    pose = _pose(q, field)
+    if not _finite(pose):
+        raise InputError(f"{field}: expected finite poses, got {pose.tolist()}")
+    return pose
+
+
+def _finite_rows(q: Array, field: str) -> Array:
+    """``_rows(q, field)``, refusing a NaN or infinite coordinate (for measures, which have no "invalid" answer).
+
+    Raises
+    ------
+    InputError
+        Naming ``field`` for another shape, or the first pose with a non-finite coordinate.
+    """
+    rows = _rows(q, field)
+    bad = np.flatnonzero(~np.isfinite(rows).all(axis=1))
+    if len(bad):
+        raise InputError(f"{field}: expected finite poses, got {rows[bad[0]].tolist()} at row {int(bad[0])}")
+    return rows
+
+
 class SE2CSpace:
     """The SE(2) C-space of a ``DiffDrive`` among obstacles: fcl-backed checks and turn-drive-turn edges."""
 
@@ -62,9 +129,16 @@ class SE2CSpace:
     )
 
     def __init__(self, scenario: Scenario) -> None:
-        robot = scenario.robot
-        if not isinstance(robot, DiffDrive):
-            raise TypeError("SE2CSpace needs a DiffDrive robot")
+        """The C-space of ``scenario``, whose robot is a ``DiffDrive``.
+
+        Raises
+        ------
+        InputError
+            If ``scenario`` is not a ``Scenario`` or its robot is another model.
+        """
+        if not isinstance(scenario, Scenario):
+            raise InputError(f"scenario: expected a Scenario, got {type(scenario).__name__}")
+        robot = robot_of(scenario, DiffDrive)
         self.robot = robot
         self.workspace = scenario.workspace
         self.obstacle_names = scenario.obstacle_names
@@ -84,29 +158,50 @@ class SE2CSpace:
         return 3
 
     def sample(self, rng: np.random.Generator) -> Array:
-        """One pose uniform in the bounds (heading in [-pi, pi)), valid or not."""
+        """One pose uniform in the bounds (heading in [-pi, pi)), valid or not.
+
+        Raises
+        ------
+        InputError
+            If ``rng`` is not a ``numpy.random.Generator``.
+        """
+        if not isinstance(rng, np.random.Generator):
+            raise InputError(f"rng: expected a numpy.random.Generator, got {type(rng).__name__}")
         return rng.uniform(self.low, self.high)
 
     def distance(self, a: Array, b: Array) -> float:
-        """OMPL's SE(2) metric: the planar distance plus half the shortest heading difference (``metric``)."""
-        return topology_distance(self.topology, a, b)
+        """OMPL's SE(2) metric: the planar distance plus half the shortest heading difference (``metric``).
+
+        Raises
+        ------
+        InputError
+            If ``a`` or ``b`` is not three numbers.
+        """
+        return topology_distance(self.topology, _pose(a, "a"), _pose(b, "b"))
 
     def interpolate(self, a: Array, b: Array, t: float) -> Array:
         """OMPL's SE(2) interpolation: (x, y) on the straight line, the heading along the shorter arc.
 
         Planners use it to place new states; the robot's edge between two
         poses is ``steer``'s turn-drive-turn motion, which ``is_motion_valid`` checks.
+
+        Raises
+        ------
+        InputError
+            If ``a`` or ``b`` is not three numbers, or ``t`` is not a finite number.
         """
-        return topology_interpolate(self.topology, a, b, t)
+        return topology_interpolate(self.topology, _pose(a, "a"), _pose(b, "b"), finite_float(t, "t"))
 
     def are_valid(self, q: Array) -> BoolArray:
-        """(M,) ``is_valid`` of (M, 3) poses."""
-        return np.array([self.is_valid(row) for row in np.asarray(q, dtype=float).reshape(-1, 3)], dtype=bool)
+        """(M,) ``is_valid`` of (M, 3) poses (``InputError`` for another shape)."""
+        return np.array([self.is_valid(row) for row in _rows(q, "q")], dtype=bool)
 
     def are_motions_valid(self, q0: Array, q1: Array) -> BoolArray:
-        """(M,) ``is_motion_valid`` of the edges q0[i] -> q1[i]."""
-        rows = zip(np.asarray(q0, dtype=float).reshape(-1, 3), np.asarray(q1, dtype=float).reshape(-1, 3))
-        return np.array([self.is_motion_valid(a, b) for a, b in rows], dtype=bool)
+        """(M,) ``is_motion_valid`` of the edges q0[i] -> q1[i], each (M, 3) (``InputError`` for other shapes or counts)."""
+        starts, ends = _rows(q0, "q0"), _rows(q1, "q1")
+        if starts.shape != ends.shape:
+            raise InputError(f"q0, q1: expected as many start as end poses, got {len(starts)} and {len(ends)}")
+        return np.array([self.is_motion_valid(a, b) for a, b in zip(starts, ends)], dtype=bool)
 
     def _free_heading(self, start: Array, goal: Array) -> float:
         if not math.isnan(goal[2]):
@@ -125,7 +220,7 @@ class SE2CSpace:
         A goal with a fixed heading is itself. OMPL then plans to whichever of
         these goal states it reaches first (an ``ob.GoalStates`` set).
         """
-        goal = np.asarray(goal, dtype=float)
+        goal = _pose(goal, "goal")
         if not math.isnan(goal[2]):
             return goal.reshape(1, 3)
         thetas = wrap_angle(np.linspace(-math.pi, math.pi, GOAL_HEADING_CANDIDATES, endpoint=False))
@@ -134,8 +229,8 @@ class SE2CSpace:
         return free if len(free) else self.resolve(goal).reshape(1, 3)
 
     def resolve(self, q: Array) -> Array:
-        """``q`` with a free (NaN) heading replaced by ``goal_heading``."""
-        q = np.asarray(q, dtype=float)
+        """``q`` with a free (NaN) heading replaced by ``goal_heading`` (the scenario goal's stand-in heading)."""
+        q = _pose(q)
         return np.array([q[0], q[1], self.goal_heading]) if math.isnan(q[2]) else q
 
     def _inside(self, q: Array) -> bool:
@@ -146,27 +241,45 @@ class SE2CSpace:
         return float(min(q[0] - ws.xmin, ws.xmax - q[0], q[1] - ws.ymin, ws.ymax - q[1]))
 
     def state_clearance(self, q: Array) -> Array:
-        """(M,) clearance of poses (M, 3): the fcl distance of the footprint to the nearest obstacle
-        (-1 on overlap), or the reference point's negative margin when it is outside the workspace."""
-        rows = np.asarray(q, dtype=float).reshape(-1, 3)
-        return np.array([self.fcl.distance(p) if self._inside(p) else self._bound_margin(p) for p in rows])
+        """(M,) clearance of poses (M, 3) (workspace units): the fcl distance of the footprint to the nearest
+        obstacle (-1 on overlap), the reference point's negative margin when it is outside the workspace,
+        or -inf for a pose with a NaN or infinite coordinate (``InputError`` for another shape)."""
+        return np.array([self._clearance(p) for p in _rows(q, "q")])
+
+    def _clearance(self, q: Array) -> float:
+        if not _finite(q):
+            return -math.inf
+        return self.fcl.distance(q) if self._inside(q) else self._bound_margin(q)
 
     def _touches(self, q: Array) -> bool:
         """Whether the footprint at pose ``q`` overlaps or touches an obstacle (fcl distance, module notes)."""
         return self.fcl.distance(q) <= self.contact
 
     def is_valid(self, q: Array) -> bool:
-        """Whether the reference point is inside the workspace and the footprint touches nothing (fcl)."""
-        q = self.resolve(q)
-        return self._inside(q) and not self._touches(q)
+        """Whether pose ``q`` (3,) is finite, its reference point inside the workspace and its footprint touches nothing (fcl).
+
+        A NaN or infinite coordinate is invalid, the heading included (module notes).
+
+        Raises
+        ------
+        InputError
+            If ``q`` is not three numbers.
+        """
+        q = _pose(q)
+        return _finite(q) and self._inside(q) and not self._touches(q)
 
     def is_motion_valid(self, q0: Array, q1: Array) -> bool:
         """Whether the swept turn-drive-turn motion from q0 to q1 stays free (module notes).
 
-        Endpoints must be inside the workspace; the drive segment then is too.
+        Endpoints must be finite and inside the workspace; the drive segment then is too.
+
+        Raises
+        ------
+        InputError
+            If ``q0`` or ``q1`` is not three numbers.
         """
-        q0, q1 = self.resolve(q0), self.resolve(q1)
-        if not (self._inside(q0) and self._inside(q1)):
+        q0, q1 = _pose(q0, "q0"), _pose(q1, "q1")
+        if not (_finite(q0) and _finite(q1) and self._inside(q0) and self._inside(q1)):
             return False
         pieces = self.swept_pieces(q0, q1)
         if len(pieces) == 0:
@@ -178,10 +291,15 @@ class SE2CSpace:
 
         The minimum over the swept pieces (drive hulls exactly, turn hulls
         conservatively) of the fcl distance, and over the vertices of the
-        workspace margin of the reference point.
+        workspace margin of the reference point; -inf if a vertex is not finite.
+        ``InputError`` if ``path`` is not poses (k, 3).
         """
-        path = np.asarray(path, dtype=float).reshape(-1, 3)
+        path = _rows(path, "path")
+        if len(path) == 0:
+            raise InputError("path: expected at least one pose, got none")
         best = float(self.state_clearance(path).min())
+        if not math.isfinite(best):
+            return best
         for q0, q1 in zip(path[:-1], path[1:]):
             for points in self.swept_pieces(q0, q1):
                 best = min(best, self.fcl.hull_distance(points))
@@ -192,7 +310,9 @@ class SE2CSpace:
 
         Rotation steps as in ``FootprintKernel.rotation_hulls`` (conservative), and
         the hull of the two end footprints of the drive (exact). Empty for q0 == q1.
+        ``InputError`` if ``q0`` or ``q1`` is not three finite numbers.
         """
+        q0, q1 = _finite_pose(q0, "q0"), _finite_pose(q1, "q1")
         motion = steer(q0, q1)
         kernel, pieces = self.kernel, []
         drive_start = np.array([q0[0], q0[1], motion.heading])
@@ -212,17 +332,28 @@ class SE2CSpace:
     def explain_invalid(self, q: Array) -> str | None:
         """Why a pose is invalid, naming the obstacles the footprint hits; None if valid.
 
-        A free (NaN) heading is invalid only if no candidate heading is free.
+        A free (NaN) heading reads as a free-heading goal: invalid only if no
+        candidate heading at its position is free (``goal_configurations``).
+        An infinite heading, or a NaN or infinite position, is invalid.
+
+        Raises
+        ------
+        InputError
+            If ``q`` is not three numbers.
         """
-        q = np.asarray(q, dtype=float)
+        q = _pose(q)
         ws = self.workspace
+        if not _finite(q[:2]):
+            return f"position ({q[0]:g}, {q[1]:g}) is not finite"
         if not self._inside(q):
             return (
                 f"position ({q[0]:g}, {q[1]:g}) is outside the workspace "
                 f"[{ws.xmin:g}, {ws.ymin:g}, {ws.xmax:g}, {ws.ymax:g}]"
             )
+        if math.isinf(q[2]):
+            return f"heading {q[2]:g} is not finite"
         if math.isnan(q[2]):
-            pose = self.resolve(q)
+            pose = self.goal_configurations(q)[0]
             if not self._touches(pose):
                 return None
             return f"at ({q[0]:g}, {q[1]:g}) the footprint collides at every heading, e.g. with {self._blame(pose)}"
@@ -249,11 +380,16 @@ class SE2CSpace:
         return fill_by_rejection(free_among, count, 3)
 
     def path_length(self, path: Array) -> float:
-        """Mean wheel travel along a path (k, 3) of turn-drive-turn edges (workspace units; module notes)."""
+        """Mean wheel travel along a path (k, 3) of turn-drive-turn edges (workspace units; module notes).
+
+        ``InputError`` if ``path`` is not finite poses (k, 3).
+        """
+        path = _finite_rows(path, "path")
         half_base = 0.5 * self.robot.wheel_base
         motions = [steer(a, b) for a, b in zip(path[:-1], path[1:])]
         return float(sum(abs(m.distance) + half_base * m.rotation for m in motions))
 
     def path_turning(self, path: Array) -> float:
-        """Total rotation in place along a path (k, 3) (rad)."""
+        """Total rotation in place along a path (k, 3) (rad); ``InputError`` if ``path`` is not finite poses (k, 3)."""
+        path = _finite_rows(path, "path")
         return float(sum(steer(a, b).rotation for a, b in zip(path[:-1], path[1:])))

@@ -34,6 +34,13 @@ basis for the heuristic determination of minimum cost paths") uses the
 straight-line distance to the goal position, a lower bound on the cost of
 every move, the final motion included, hence admissible and consistent.
 Dijkstra (1959) is A* with a zero heuristic.
+
+Progress is reported in lattice vertices over ``PROGRESS_PASSES`` passes of
+all N of them: the vertex checks, the drives (one report per heading), the
+turns (one per heading), then the search (the vertices it has closed, at
+most N per search). So ``progress(done, 4 N)``: ``done`` never decreases,
+and a run that ends (the goal found early, or nothing left to search)
+reports ``4 N`` last.
 """
 
 from __future__ import annotations
@@ -53,7 +60,7 @@ from motionlab.geometry.errors import InputError
 from motionlab.geometry.footprint_kernels import rotation_steps
 from motionlab.geometry.shapes import Rectangle
 from motionlab.geometry.validation import integer
-from motionlab.geometry.types import Array
+from motionlab.geometry.types import Array, ProgressCallback
 from motionlab.planning.cspace.protocol import require_valid_endpoints
 from motionlab.planning.lattice.connections import GOAL_TOLERANCE, connect_to_goal, turn_onto_lattice
 from motionlab.planning.problem import Scenario
@@ -246,6 +253,43 @@ def any_hit_in_batches(hits: Callable[[Array, Array], NDArray[np.bool_]], a: Arr
     return np.concatenate([np.any(hits(a[s : s + size], b[s : s + size]), axis=1) for s in range(0, len(a), size)])
 
 
+PROGRESS_PASSES = 4
+"""Passes over the lattice vertices that ``lattice_search`` reports: vertex checks, drives, turns, search."""
+
+PROGRESS_REPORTS = 100
+"""Reports per pass of the search, at most (one per closed vertex would cost more than the search)."""
+
+
+class _Progress:
+    """A ``ProgressCallback`` fed monotone, bounded counts: ``PROGRESS_PASSES`` passes over ``vertices`` vertices."""
+
+    def __init__(self, callback: ProgressCallback | None, vertices: int) -> None:
+        self._callback, self.vertices = callback, vertices
+        self.total = PROGRESS_PASSES * vertices
+        self._done = -1
+        self._stride = max(1, vertices // PROGRESS_REPORTS)
+
+    def reach(self, done: int) -> None:
+        """Report ``done`` of ``total``, clipped to [what was reported, total]; nothing if that is no further."""
+        done = min(self.total, done)
+        if self._callback is not None and done > self._done:
+            self._done = done
+            self._callback(done, self.total)
+
+    def passed(self, passes: float) -> None:
+        """Report ``passes`` whole passes (a fraction for part of one)."""
+        self.reach(int(passes * self.vertices))
+
+    def searched(self, closed: int) -> None:
+        """Report the search's ``closed`` vertices, every ``PROGRESS_REPORTS``-th of a pass."""
+        if closed % self._stride == 0:
+            self.reach((PROGRESS_PASSES - 1) * self.vertices + closed)
+
+    def finish(self) -> None:
+        """Report ``total``."""
+        self.reach(self.total)
+
+
 def _axis(start: float, low: float, high: float, resolution: float) -> tuple[int, int]:
     """Index range [lo, hi] of lattice coordinates start + i * resolution inside [low, high]."""
     return math.ceil((low - start) / resolution - 1e-9), math.floor((high - start) / resolution + 1e-9)
@@ -254,7 +298,7 @@ def _axis(start: float, low: float, high: float, resolution: float) -> tuple[int
 class _Lattice:
     """Lattice geometry and vectorized validity of all vertices and edges."""
 
-    def __init__(self, cspace: SE2CSpace, start: Array, start_heading: int, options: LatticeOptions) -> None:
+    def __init__(self, cspace: SE2CSpace, start: Array, start_heading: int, options: LatticeOptions, progress: ProgressCallback | None) -> None:
         self.options = options
         h, res = options.headings, float(options.resolution)
         ws = cspace.workspace
@@ -262,6 +306,8 @@ class _Lattice:
         self.origin = np.array([start[0] + ix[0] * res, start[1] + iy[0] * res])
         self.shape = (ix[1] - ix[0] + 1, iy[1] - iy[0] + 1, h)
         require_grid_fits(math.prod(self.shape), BYTES_PER_CELL, "resolution")
+        self.progress = _Progress(progress, math.prod(self.shape))
+        self.progress.reach(0)
         self.start = (-ix[0], -iy[0], start_heading)
         angles = 2.0 * math.pi * np.arange(h) / h
         self.theta = angles
@@ -270,6 +316,7 @@ class _Lattice:
         i, j, k = np.meshgrid(*(np.arange(n) for n in self.shape), indexing="ij")
         self.poses = np.stack([self.origin[0] + i * res, self.origin[1] + j * res, angles[k]], axis=-1)
         self.free: NDArray[np.bool_] = ~np.any(cspace.kernel.pose_hits(self.poses.reshape(-1, 3)), axis=1).reshape(self.shape)
+        self.progress.passed(1)
         self.forward_free, self.forward_checks = self._forward_edges(cspace)
         self.left_free, self.left_checks = self._left_edges(cspace)
 
@@ -300,15 +347,21 @@ class _Lattice:
             b = self.poses[ii[both] + dx, jj[both] + dy, k]
             out[ii[both], jj[both], k] = self._check_translation(cspace, a, b)
             checks += len(a)
+            self.progress.passed(1 + (k + 1) / h)
         return out, checks
 
     def _left_edges(self, cspace: SE2CSpace) -> tuple[NDArray[np.bool_], int]:
         """(nx, ny, H): the turn from heading k to k + 1 at (i, j) is free."""
+        h = self.shape[2]
         both = self.free & np.roll(self.free, -1, axis=2)
-        ii, jj, kk = np.nonzero(both)
         out = np.zeros(self.shape, dtype=bool)
-        out[ii, jj, kk] = self._check_turn(cspace, self.poses[ii, jj, kk], 2.0 * math.pi / self.shape[2])
-        return out, len(ii)
+        checks = 0
+        for k in range(h):  # one heading per batch, for progress
+            ii, jj = np.nonzero(both[:, :, k])
+            out[ii, jj, k] = self._check_turn(cspace, self.poses[ii, jj, k], 2.0 * math.pi / h)
+            checks += len(ii)
+            self.progress.passed(2 + (k + 1) / h)
+        return out, checks
 
     def _check_translation(self, cspace: SE2CSpace, a: Array, b: Array) -> NDArray[np.bool_]:
         if self.options.edge_check == "swept":
@@ -435,6 +488,7 @@ def _search(lattice: _Lattice, cspace: SE2CSpace, goal: Array, options: LatticeO
         if node in closed:
             continue
         closed.add(node)
+        lattice.progress.searched(len(closed))
         gap = gaps[node[0]][node[1]]
         if gap < best_gap - 1e-12:
             best, best_gap = node, gap
@@ -535,7 +589,7 @@ def _direct_motion(cspace: SE2CSpace, lattice: _Lattice, start: Array, goal: Arr
     return None if arrival is None else np.vstack([start, arrival])
 
 
-def lattice_search(scenario: Scenario, options: LatticeOptions = LatticeOptions()) -> LatticeResult:
+def lattice_search(scenario: Scenario, options: LatticeOptions = LatticeOptions(), progress: ProgressCallback | None = None) -> LatticeResult:
     """Plan from the exact start to the exact goal position through the SE(2) lattice of ``scenario``.
 
     The start turns in place onto the lattice, the lattice search runs, and
@@ -545,6 +599,17 @@ def lattice_search(scenario: Scenario, options: LatticeOptions = LatticeOptions(
     is then checked swept as well: with ``edge_check="sampled"`` an edge may
     pass its samples and still collide between them, and such edges leave
     the lattice and the search repeats (at most ``MAX_REPAIRS`` times).
+
+    Parameters
+    ----------
+    scenario
+        A differential-drive scenario with a valid start and goal.
+    options
+        Lattice and search options.
+    progress
+        Called as ``progress(done, total)`` with ``total`` = ``PROGRESS_PASSES``
+        times the lattice's vertex count, ``done`` never decreasing and
+        ``total`` last (module notes).
 
     Returns
     -------
@@ -558,10 +623,12 @@ def lattice_search(scenario: Scenario, options: LatticeOptions = LatticeOptions(
     Raises
     ------
     InputError
-        Bad options, or an invalid start or goal (``ScenarioError``; the
-        message says what collides).
+        Bad options, a ``progress`` that is not callable, or an invalid start
+        or goal (``ScenarioError``; the message says what collides).
     """
     t0 = time.perf_counter()
+    if progress is not None and not callable(progress):
+        raise InputError(f"progress: expected None or a callable progress(done, total), got {type(progress).__name__}")
     if not isinstance(scenario.robot, DiffDrive):
         raise InputError("robot: lattice search needs a differential-drive robot")
     cspace = SE2CSpace(scenario)
@@ -570,7 +637,7 @@ def lattice_search(scenario: Scenario, options: LatticeOptions = LatticeOptions(
     goal = np.asarray(scenario.goal, dtype=float)
     goal_xy = goal[:2]
     heading = turn_onto_lattice(cspace, start, options.headings)
-    lattice = _Lattice(cspace, start, 0 if heading is None else heading, options)
+    lattice = _Lattice(cspace, start, 0 if heading is None else heading, options, progress)
     status: Status = "unreachable"
     repaired, expansions = 0, 0
     if heading is None:
@@ -606,6 +673,7 @@ def lattice_search(scenario: Scenario, options: LatticeOptions = LatticeOptions(
     path[:, 2] = wrap_angle(path[:, 2])
     path = path[np.r_[True, np.any(np.abs(np.diff(path, axis=0)) > 1e-12, axis=1)]]  # drop repeated poses
     goal_error = float(np.hypot(*(path[-1, :2] - goal_xy)))
+    lattice.progress.finish()
     return LatticeResult(
         status=status,
         path=path,

@@ -82,6 +82,20 @@ def _merge(commands: list[Command]) -> list[Command]:
     return merged
 
 
+def path_poses(path: Array) -> Array:
+    """``path`` as finite poses (k, 3), k >= 1 (x, y in workspace units, theta in rad).
+
+    Raises
+    ------
+    InputError
+        Naming ``path`` for another shape, no pose, or a NaN or infinite coordinate.
+    """
+    poses = finite_array(path, "path", (None, 3))
+    if len(poses) == 0:
+        raise InputError("path: expected at least one pose (x, y, theta), got none")
+    return poses
+
+
 def follow_plan(path: Array, robot: DiffDrive, wheel_speed: float | None = None) -> FollowPlan:
     """Piecewise-constant wheel commands along ``path`` (spin, drive, spin per edge).
 
@@ -102,9 +116,7 @@ def follow_plan(path: Array, robot: DiffDrive, wheel_speed: float | None = None)
     """
     if not isinstance(robot, DiffDrive):
         raise InputError(f"robot: expected a DiffDrive, got {type(robot).__name__}")
-    poses = finite_array(path, "path", (None, 3))
-    if len(poses) == 0:
-        raise InputError("path: expected at least one pose")
+    poses = path_poses(path)
     w = command_wheel_speed(robot, wheel_speed)
     spin_time = 0.5 * robot.wheel_base / (robot.wheel_radius * w)  # s per rad
     drive_time = 1.0 / (robot.wheel_radius * w)  # s per unit distance

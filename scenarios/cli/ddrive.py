@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import math
 import webbrowser
 from dataclasses import dataclass
@@ -30,13 +31,18 @@ from motionlab.scenarios.cli.force import add_force_option
 if TYPE_CHECKING:
     import numpy as np
 
+    from motionlab.geometry.types import ProgressCallback
+    from motionlab.planning.cobstacles.diff_drive import SE2CObstacles
     from motionlab.planning.lattice.search import LatticeOptions
     from motionlab.planning.problem import Scenario
     from motionlab.robots.diff_drive import Command, DiffDrive
 
 JSON_KEYS = ("status", "goal_error", "note", "path", "commands", "final_pose", "commands_free", "length", "vertex_checks", "edge_checks", "seconds")
 CLOUD_RESOLUTION = (0.1, 0.1, math.pi / 12)
-"""C-obstacle grid of the viewer page and figure (workspace units, workspace units, rad)."""
+"""Finest C-obstacle grid of the viewer page and figure (workspace units, workspace units, rad); a room too large
+for it within ``PICTURE_WORK_S`` gets coarser square cells (``picture_resolution``)."""
+
+logger = logging.getLogger("motionlab.ddrive")
 
 FILE_NAMES = {"result": "result.json", "cobstacles": "cobstacles.png", "path": "path.png", "page": "view.html"}
 """What ``ddrive`` writes into its output directory, by the kind ``report_written`` prints."""
@@ -103,8 +109,16 @@ def _lattice_options(args: argparse.Namespace) -> LatticeOptions:
     return LatticeOptions(resolution=args.res, headings=args.headings, algorithm=args.algorithm, edge_check=args.edge_check)
 
 
+def _picture_resolution(scenario: Scenario) -> tuple[float, float, float] | None:
+    """The C-obstacle picture's grid steps (``picture_resolution`` from ``CLOUD_RESOLUTION``), or None to skip it."""
+    from motionlab.planning.cobstacles.diff_drive import picture_resolution
+
+    return picture_resolution(scenario.workspace, len(scenario.obstacles), len(_robot(scenario).footprint), CLOUD_RESOLUTION)
+
+
 def _costs(scenario: Scenario, source: Path, args: argparse.Namespace) -> list[Cost]:
-    """The estimated cost of planning (the lattice or the OMPL budget) and of the C-obstacle picture."""
+    """The estimated cost of planning (the lattice or the OMPL budget) and of the C-obstacle picture, which
+    ``_picture_resolution`` keeps within ``PICTURE_WORK_S`` so that it never refuses the run."""
     from motionlab.planning.cobstacles.diff_drive import se2_cobstacles_cost
     from motionlab.planning.lattice.search import lattice_cost
 
@@ -113,17 +127,19 @@ def _costs(scenario: Scenario, source: Path, args: argparse.Namespace) -> list[C
         costs = [lattice_cost(scenario.workspace, _lattice_options(args), "--res", len(scenario.obstacles), footprint)]
     else:
         costs = [Cost("--time", f"a {args.time:g} s planning budget", 0.0, float(args.time))]
-    if args.out is not None or args.view:
-        costs.append(se2_cobstacles_cost(scenario.workspace, len(scenario.obstacles), CLOUD_RESOLUTION, f"{source}: workspace", footprint))
+    resolution = _picture_resolution(scenario) if args.out is not None or args.view else None
+    if resolution is not None:
+        costs.append(se2_cobstacles_cost(scenario.workspace, len(scenario.obstacles), resolution, f"{source}: workspace", footprint))
     return costs
 
 
-def _solve(scenario: Scenario, args: argparse.Namespace) -> tuple[str, str, np.ndarray, float, int, int, float]:
+def _solve(scenario: Scenario, args: argparse.Namespace, progress: ProgressCallback) -> tuple[str, str, np.ndarray, float, int, int, float]:
+    """Plan with the lattice (its progress drawn by ``progress``) or with OMPL."""
     from motionlab.planning.lattice.search import lattice_search
     from motionlab.scenarios.problems.plan import plan
 
     if args.planner == "grid":
-        r = lattice_search(scenario, _lattice_options(args))
+        r = lattice_search(scenario, _lattice_options(args), progress)
         return r.status, r.note, r.path, r.cost, r.vertex_checks, r.edge_checks, r.seconds
     result = plan(scenario, args.planner, time_limit=args.time, seed=args.seed)
     seconds = result.total_time_s  # planning, as for the budget: set-up (kernels, OMPL) is not charged to it
@@ -136,8 +152,8 @@ def drive(scenario: Scenario, args: argparse.Namespace) -> DriveOutcome:
     """Plan and convert to wheel commands as the arguments say."""
     from motionlab.planning.lattice.wheel_commands import follow_plan
 
-    with stage(args, f"plan ({args.planner})"):
-        status, note, path, length, vertex_checks, edge_checks, seconds = _solve(scenario, args)
+    with stage(args, f"plan ({args.planner})", unit="vertex") as progress:  # the lattice counts each vertex in 4 passes
+        status, note, path, length, vertex_checks, edge_checks, seconds = _solve(scenario, args, progress)
     commands = follow_plan(path, _robot(scenario), args.wheel_speed).commands if len(path) else ()
     return DriveOutcome(status, note, path, commands, length, vertex_checks, edge_checks, seconds)
 
@@ -180,19 +196,34 @@ def _record(scenario: Scenario, outcome: DriveOutcome) -> dict[str, Any]:
     }
 
 
+def _picture_cobstacles(args: argparse.Namespace, scenario: Scenario) -> SE2CObstacles | None:
+    """The C-obstacles of the figure and the viewer page on ``_picture_resolution``'s grid; None, with a warning, to skip them."""
+    from motionlab.planning.cobstacles.diff_drive import MIN_PICTURE_CELLS, PICTURE_WORK_S, se2_cobstacles
+
+    resolution = _picture_resolution(scenario)
+    if resolution is None:
+        logger.warning(
+            "no C-obstacle picture (%s, the viewer's clouds): with %d obstacles and a %d-vertex footprint fewer than %d "
+            "(x, y) cells fit its %g s budget", FILE_NAMES["cobstacles"], len(scenario.obstacles), len(_robot(scenario).footprint),
+            MIN_PICTURE_CELLS, PICTURE_WORK_S,
+        )
+        return None
+    with stage(args, "C-obstacles for the figures"):
+        return se2_cobstacles(_robot(scenario), scenario.workspace, scenario.obstacles, scenario.obstacle_names, resolution)
+
+
 def _write_outputs(
     args: argparse.Namespace, scenario: Scenario, outcome: DriveOutcome, record: dict[str, Any], directory: Path, title: str
 ) -> dict[str, Path]:
-    from motionlab.planning.cobstacles.diff_drive import se2_cobstacles
     from motionlab.scenarios.ddrive.figures import save_cobstacle_figure, save_path_figure
     from motionlab.scenarios.ddrive.scene import ddrive_scene
 
-    with stage(args, "C-obstacles for the figures"):
-        cobstacles = se2_cobstacles(_robot(scenario), scenario.workspace, scenario.obstacles, scenario.obstacle_names, CLOUD_RESOLUTION)
+    cobstacles = _picture_cobstacles(args, scenario)
     files = {"result": directory / FILE_NAMES["result"]}
     files["result"].write_text(json.dumps(json_envelope(args, record)), encoding="utf-8")
     with stage(args, "figures and viewer page"):
-        files["cobstacles"] = save_cobstacle_figure(cobstacles, directory / FILE_NAMES["cobstacles"])
+        if cobstacles is not None:
+            files["cobstacles"] = save_cobstacle_figure(cobstacles, directory / FILE_NAMES["cobstacles"])
         if len(outcome.path):
             files["path"] = save_path_figure(scenario, outcome.path, outcome.commands, directory / FILE_NAMES["path"], title)
             files["page"] = ddrive_scene(scenario, outcome.path, outcome.commands, cobstacles).save_html(directory / FILE_NAMES["page"])
