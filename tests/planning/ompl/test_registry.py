@@ -7,6 +7,7 @@ import sys
 
 import numpy as np
 import pytest
+import shapely
 
 from motionlab import PlanOptions, plan
 from motionlab.geometry.errors import InputError, PlanningError, UnknownPlannerError
@@ -28,7 +29,21 @@ class PlainBox:
         return not bool(np.all(np.abs(np.asarray(q) - 0.5) < 0.2))
 
     def is_motion_valid(self, a: np.ndarray, b: np.ndarray) -> bool:
-        return all(self.is_valid(a + t * (b - a)) for t in np.linspace(0.0, 1.0, 200))
+        """Exact: whether segment a-b misses the open hole (0.3, 0.7)^2 (slab clipping, Liang & Barsky 1984).
+
+        A check at 200 points let an edge clip a corner between them, which a denser oracle then caught.
+        """
+        a, d = np.asarray(a, dtype=float), np.asarray(b, dtype=float) - np.asarray(a, dtype=float)
+        enter, leave = 0.0, 1.0
+        for k in range(2):
+            low, high = 0.3 - a[k], 0.7 - a[k]
+            if d[k] == 0.0:
+                if not low < 0.0 < high:
+                    return True
+                continue
+            t_low, t_high = sorted((low / d[k], high / d[k]))
+            enter, leave = max(enter, t_low), min(leave, t_high)
+        return not enter < leave
 
     def sample(self, rng: np.random.Generator) -> np.ndarray:
         return rng.uniform(self.low, self.high)
@@ -208,8 +223,8 @@ def test_a_users_plain_cspace_plans_with_ompl_planners() -> None:
     for planner in ("rrtconnect", "prm", "lazyprmstar"):
         result = plan(PlainBox(), planner, 10.0, options=PlanOptions(stop_at_first_solution=True), start=np.array([0.1, 0.1]), goal=np.array([0.9, 0.9]))
         assert result.solved and result.verified
-        dense = [a + t * (b - a) for a, b in zip(result.path[:-1], result.path[1:]) for t in np.linspace(0, 1, 400)]
-        assert all(PlainBox().is_valid(q) for q in dense)
+        hole = shapely.box(0.3, 0.3, 0.7, 0.7)
+        assert not any(shapely.relate_pattern(shapely.LineString([a, b]), hole, "T********") for a, b in zip(result.path[:-1], result.path[1:]))
 
 
 def test_a_registered_ompl_factory_is_used_with_its_own_settings() -> None:
