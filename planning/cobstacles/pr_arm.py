@@ -16,6 +16,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from motionlab.geometry.budget import Cost, cells_text, require_memory
+from motionlab.geometry.errors import InputError
 from motionlab.geometry.polygons import points_in_padded_polygons
 from motionlab.geometry.segments import segments_collide_kernel
 from motionlab.geometry.types import Array, ProgressCallback
@@ -86,7 +87,15 @@ def pr_cobstacle(
     -------
     CObstacleGrid
         Axes ``("theta", "x")``; ``occupied[i, j]`` for ``theta_i``, ``x_j``.
+
+    Raises
+    ------
+    InputError
+        If ``arm`` is not a ``PRArm``, an obstacle is not a simple polygon, a count is below 2 (x) or 1 (theta),
+        or the grid would not fit in memory.
     """
+    if not isinstance(arm, PRArm):
+        raise InputError(f"arm: expected a PRArm, got {type(arm).__name__}")
     polygons = validated_obstacles(obstacles)
     xs = grid_axis(arm.x_min, arm.x_max, x_count, "x")
     thetas = periodic_axis(theta_count)

@@ -19,8 +19,8 @@ from numpy.typing import NDArray
 from scipy import ndimage, sparse
 from scipy.sparse import csgraph
 
+from motionlab.geometry.budget import cells_text, require_grid_fits
 from motionlab.geometry.errors import InputError
-
 from motionlab.geometry.types import Array
 from motionlab.geometry.validation import finite_array
 
@@ -72,10 +72,19 @@ NO_CELLS = np.empty((0, 3), dtype=np.int64)
 NO_CELLS.setflags(write=False)
 
 
-def _check_free(free: NDArray[np.bool_]) -> NDArray[np.bool_]:
+COMPONENTS_BYTES_PER_CELL = 40
+"""Peak memory per grid cell of ``torus_components``, bytes (tracemalloc: 31 on an all-free grid)."""
+
+GRAPH_BYTES_PER_CELL = 128
+"""Peak memory per grid cell of a ``TorusGraph`` and one search on it, bytes (tracemalloc: 115 on an all-free grid)."""
+
+
+def _check_free(free: NDArray[np.bool_], bytes_per_cell: int, use: str) -> NDArray[np.bool_]:
+    """``free`` as a 3-D bool array, once ``use`` of it (``bytes_per_cell`` per cell) is known to fit in memory."""
     array = np.asarray(free)
     if array.ndim != 3 or array.dtype != np.bool_:
         raise InputError(f"free: expected a 3-D bool grid, got {array.dtype} of shape {array.shape}")
+    require_grid_fits(array.size, bytes_per_cell, "free", f"{use} of {cells_text(array.shape)}")
     return array
 
 
@@ -91,8 +100,14 @@ def torus_components(free: NDArray[np.bool_]) -> TorusComponents:
     -------
     TorusComponents
         Labels numbered 1..count in order of first appearance (C order).
+
+    Raises
+    ------
+    InputError
+        Naming ``free`` if it is not a 3-D bool grid, or its components would need more memory
+        (``COMPONENTS_BYTES_PER_CELL`` per cell) than is available.
     """
-    free = _check_free(free)
+    free = _check_free(free, COMPONENTS_BYTES_PER_CELL, "the components")
     labels, count = ndimage.label(free)  # face neighbours, no wrap
     seam_a, seam_b = [], []
     for axis in range(3):
@@ -128,10 +143,12 @@ class TorusGraph:
 
     Steps can be removed (``remove_steps``), for grid steps whose motion turns
     out to collide between two free cells (``motionlab.planning.gripper.connect``).
+    A grid whose graph would need more memory (``GRAPH_BYTES_PER_CELL`` per cell)
+    than is available is refused with an ``InputError`` naming ``free``.
     """
 
     def __init__(self, free: NDArray[np.bool_]) -> None:
-        free = _check_free(free)
+        free = _check_free(free, GRAPH_BYTES_PER_CELL, "the path graph")
         self.shape: tuple[int, int, int] = (free.shape[0], free.shape[1], free.shape[2])
         self.flat_free = np.flatnonzero(free)
         node_grid = np.full(free.shape, -1, dtype=np.int32)
@@ -192,7 +209,7 @@ def grid_path(
         ``connected`` is False (with a ``reason``) when a cell is blocked or the
         two cells lie in different components.
     """
-    free = _check_free(free)
+    free = _check_free(free, GRAPH_BYTES_PER_CELL, "the path graph")
     start = nearest_cell(q_start, free.shape, "start configuration")
     goal = nearest_cell(q_goal, free.shape, "goal configuration")
     for name, cell in (("start", start), ("goal", goal)):

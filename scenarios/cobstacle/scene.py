@@ -83,7 +83,8 @@ def surface_scene(grid: CObstacleGrid, obstacles: Sequence[np.ndarray], title: s
 
 
 def pr_scene(arm: PRArm, obstacles: Sequence[np.ndarray], grid: CObstacleGrid) -> Viewer:
-    """The PR arm sweeping its bar at mid-rail, the obstacles, and the (x, theta) C-obstacle as a cloud beside them."""
+    """The PR arm sliding along the rail while its bar turns twice, the obstacles, and the (x, theta) C-obstacle as a
+    cloud beside them (no cloud when the grid has no occupied cell)."""
     viewer = Viewer(title="motionlab cobstacle: pr")
     points = np.vstack([*obstacles, [[arm.x_min, arm.base_y - arm.bar_length], [arm.x_max, arm.base_y + arm.bar_length]]])
     _walls(viewer, obstacles, 1.0)
@@ -96,7 +97,8 @@ def pr_scene(arm: PRArm, obstacles: Sequence[np.ndarray], grid: CObstacleGrid) -
     thetas, xs = grid.values
     index = np.argwhere(grid.occupied)
     cloud = np.column_stack([xs[index[:, 1]] - xs[0], thetas[index[:, 0]] + np.pi, np.zeros(len(index))])
-    viewer.add_point_cloud("cspace/cobstacle", cloud, np.tile(rgb01(COBSTACLE_COLOR), (len(cloud), 1)), point_size=0.15)
+    if len(cloud):  # empty when every obstacle is out of the bar's reach
+        viewer.add_point_cloud("cspace/cobstacle", cloud, np.tile(rgb01(COBSTACLE_COLOR), (len(cloud), 1)), point_size=0.15)
     viewer.add_axis_labels("cspace/axes", ("x", "theta", "-"), extent=(xs[-1] - xs[0], 2 * np.pi, 0.5))
     lo, hi = points.min(axis=0), points.max(axis=0)
     place_beside_workspace(viewer, "cspace", Rectangle(lo[0], lo[1], hi[0], hi[1]), (xs[-1] - xs[0], 2 * np.pi, 1.0))

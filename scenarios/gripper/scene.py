@@ -91,7 +91,9 @@ def gripper_scene(
     if path is not None and path.connected:
         configs = path.configurations(grid.resolution)
         frames = np.vstack([frames, configs])
-        viewer.add_segments("cspace/path", *_path_segments(configs), color=PATH_COLOR)
+        starts, ends = _path_segments(configs)
+        if len(starts):  # none when start and goal share one cell, or every step jumps a 2 pi seam
+            viewer.add_segments("cspace/path", starts, ends, color=PATH_COLOR)
     boxes = robot.fk_batch(frames)  # (T, 5, 5)
     tracks = {}
     for b, name in enumerate(BOX_NAMES):

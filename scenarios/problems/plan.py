@@ -15,7 +15,8 @@ from collections.abc import Mapping
 
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.planning.cspace.protocol import CSpace
+from motionlab.geometry.validation import described
+from motionlab.planning.cspace.protocol import CSpace, full_cspace
 from motionlab.planning.ompl.options import PlanOptions, StateChecker
 from motionlab.planning.ompl.planner_params import ParamValue
 from motionlab.planning.ompl.planners import planner_spec
@@ -93,7 +94,8 @@ def plan(
     Raises
     ------
     InputError
-        Bad budget, seed, options or parameters, an unknown planner
+        A ``problem`` that is neither a ``Scenario`` nor a C-space (a scenario's name included: resolve it
+        first), bad budget, seed, options or parameters, an unknown planner
         (``UnknownPlannerError``), a missing or extra start/goal, or an
         invalid start/goal (``ScenarioError``, the message says what collides).
     SeedError
@@ -111,6 +113,11 @@ def plan(
         built_s = time.perf_counter() - built
         result = solve(cspace, problem.start, problem.goal, planner, time_limit, seed, shortcut, options, name=problem.name, params=params)
         return dataclasses.replace(result, setup_s=result.setup_s + built_s)  # building the C-space is set-up too
+    if not isinstance(problem, CSpace):  # a scenario's name, say: checked before start and goal, which it cannot have
+        try:
+            full_cspace(problem)  # names the members it lacks
+        except InputError as error:
+            raise InputError(f"{error}; or a Scenario (builtin_scenario, load_scenario, resolve_scenario), not {described(problem)}") from None
     if start is None or goal is None:
         raise InputError("start, goal: planning in a C-space needs both start= and goal= configurations")
     return solve(problem, start, goal, planner, time_limit, seed, shortcut, options, name=type(problem).__name__, params=params)

@@ -7,10 +7,10 @@ headway (it never drives closer than ``min_gap + time_headway * v`` to the
 vehicle ahead). Now and then a vehicle changes to a neighbouring lane along
 a smooth (half-cosine) lateral profile *without* checking the target lane,
 as careless drivers do; those merges are where collisions come from. The
-section is a ring in x for traffic flow (vehicles leaving at x = W re-enter
-at x = 0 and follow across the seam), while collision detection sees the
-straight W x H section, so two vehicles straddling the seam are not
-compared.
+section is a ring in x (vehicles leaving at x = W re-enter at x = 0 and
+follow across the seam), and so is collision detection: besides the pairs in
+the W x H section, the vehicles near the seam are compared across it
+(``ring_collisions``).
 
 Every step the colliding pairs are found by the spatial grid and, when
 asked, by fcl's dynamic AABB tree and by all pairs, timed separately.
@@ -28,11 +28,18 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from motionlab.geometry.broadphase import PAIR_BLOCK, CollisionPairs, FclBroadphase, SpatialGrid, all_pairs_collisions
+from motionlab.geometry.broadphase import (
+    PAIR_BLOCK,
+    CollisionPairs,
+    FclBroadphase,
+    SpatialGrid,
+    all_pairs_collisions,
+    fcl_manager_collisions,
+)
 from motionlab.geometry.budget import Cost, require_memory
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import ProgressCallback
-from motionlab.geometry.validation import finite_float, integer, positive_float
+from motionlab.geometry.validation import described, finite_float, integer, positive_float
 from motionlab.geometry.vehicles import Fleet, VehicleShape
 
 LOGGER = logging.getLogger(__name__)
@@ -395,7 +402,7 @@ class TrafficRun:
     poses
         (steps, N, 3) vehicle poses per step (24 N steps bytes, kept for the pictures).
     pairs
-        Per step, the (P, 2) colliding pairs found by the grid.
+        Per step, the (P, 2) colliding pairs found by the grid, across the ring's seam included.
     seconds
         Total collision-detection time (s) per method run ("grid", "fcl",
         "all_pairs"); fcl includes registering the objects once.
@@ -419,6 +426,58 @@ class TrafficRun:
     def pairs_per_step(self) -> list[int]:
         """Number of colliding pairs at each step."""
         return [len(p) for p in self.pairs]
+
+
+Detector = Callable[[Fleet, NDArray[np.float64]], CollisionPairs]
+"""A collision detector for any fleet: its colliding pairs at (N, 3) poses."""
+
+
+SEAM_TOLERANCE = 1e-9
+"""Widening of the bounding-circle test across the seam, relative to the section's length (at least 1 m):
+moving a vehicle on by W rounds its x, and a pair left out must be one the exact test would refuse."""
+
+
+def seam_candidates(fleet: Fleet, poses_now: NDArray[np.float64], width: float) -> tuple[NDArray[np.int64], NDArray[np.float64]]:
+    """The vehicles that may touch across the ring's seam (x = W is x = 0), placed side by side.
+
+    Those with x >= W - 2R (R: the fleet's largest circumradius) stay where
+    they are and those with x < 2R move on by W; of them, only the ones whose
+    bounding circle meets one of the other group's are kept. Returns their
+    indices (M,) and poses (M, 3), M = 0 when no pair can touch across the
+    seam; on a ring shorter than 4R a vehicle can be in both groups (and
+    meet its own copy).
+    """
+    reach = 2.0 * fleet.circumradius
+    tail = np.flatnonzero(poses_now[:, 0] >= width - reach)
+    head = np.flatnonzero(poses_now[:, 0] < reach)
+    moved = poses_now[head].copy()
+    moved[:, 0] += width
+    gap = moved[None, :, :2] - poses_now[tail][:, None, :2]
+    sums = fleet.radii[tail][:, None] + fleet.radii[head][None, :] + SEAM_TOLERANCE * max(1.0, width)
+    meets = np.hypot(gap[..., 0], gap[..., 1]) <= sums  # (tail, head)
+    near_tail, near_head = np.flatnonzero(meets.any(axis=1)), np.flatnonzero(meets.any(axis=0))
+    return np.concatenate([tail[near_tail], head[near_head]]), np.vstack([poses_now[tail[near_tail]], moved[near_head]])
+
+
+def ring_collisions(
+    planar: Callable[[NDArray[np.float64]], CollisionPairs],
+    subset: Detector,
+    fleet: Fleet,
+    poses_now: NDArray[np.float64],
+    width: float,
+) -> NDArray[np.int64]:
+    """Colliding pairs (P, 2), i < j, sorted, of ``fleet`` at ``poses_now`` on the ring road of length ``width`` (m).
+
+    ``planar`` finds the pairs within the W x H section; ``subset``, the same
+    method on a sub-fleet, finds those across the seam among ``seam_candidates``.
+    """
+    pairs = planar(poses_now).pairs
+    index, moved = seam_candidates(fleet, poses_now, width)
+    if len(index) == 0:
+        return pairs
+    across = index[subset(Fleet.of(fleet.shapes, fleet.kinds[index]), moved).pairs]
+    across = np.sort(across[across[:, 0] != across[:, 1]], axis=1)  # not a vehicle against its own copy
+    return np.unique(np.vstack([pairs, across]), axis=0).astype(np.int64)
 
 
 def simulate_traffic(
@@ -457,6 +516,8 @@ def simulate_traffic(
     if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0):
         raise InputError(f"seed: expected a non-negative integer or None, got {seed!r}")
     integer(steps, "steps", 1, "a positive number of steps")
+    if isinstance(methods, str):  # a string is a sequence of its letters
+        raise InputError(f"methods: expected a list of method names such as ['grid', 'fcl'], got {described(methods)}")
     unknown = sorted(set(methods) - set(METHODS))
     if unknown:
         raise InputError(f"methods: unknown {unknown}; expected some of {list(METHODS)}")
@@ -471,26 +532,26 @@ def simulate_traffic(
     grid = SpatialGrid.for_fleet(fleet, spacing)
     chosen = ["grid", *(m for m in METHODS[1:] if m in methods)]
     seconds = dict.fromkeys(chosen, 0.0)
-    detectors: dict[str, Callable[[NDArray[np.float64]], CollisionPairs]] = {
-        "grid": lambda p: grid.collisions(fleet, p),
-        "all_pairs": lambda p: all_pairs_collisions(fleet, p),
+    detectors: dict[str, tuple[Callable[[NDArray[np.float64]], CollisionPairs], Detector]] = {
+        "grid": (lambda p: grid.collisions(fleet, p), grid.collisions),
+        "all_pairs": (lambda p: all_pairs_collisions(fleet, p), all_pairs_collisions),
     }
     if "fcl" in chosen:
         started = time.perf_counter()
-        detectors["fcl"] = FclBroadphase(fleet).collisions  # registering the objects counts as fcl time
+        detectors["fcl"] = (FclBroadphase(fleet).collisions, fcl_manager_collisions)  # registering counts as fcl time
         seconds["fcl"] += time.perf_counter() - started
     history, found, agree = [], [], True
     for step in range(steps):
         current = poses(state, options)
-        reports: dict[str, CollisionPairs] = {}
+        reports: dict[str, NDArray[np.int64]] = {}
         for method in chosen:
             started = time.perf_counter()
-            reports[method] = detectors[method](current)
+            reports[method] = ring_collisions(*detectors[method], fleet, current, width)
             seconds[method] += time.perf_counter() - started
-        agree &= all(np.array_equal(reports[m].pairs, reports["grid"].pairs) for m in chosen)
+        agree &= all(np.array_equal(reports[m], reports["grid"]) for m in chosen)
         history.append(current)
-        found.append(reports["grid"].pairs)
-        state = advance(state, fleet, width, options, rng, reports["grid"].pairs)
+        found.append(reports["grid"])
+        state = advance(state, fleet, width, options, rng, reports["grid"])
         if progress is not None:
             progress(step + 1, steps)
     LOGGER.info("traffic: %d vehicles, %d steps, %d colliding pairs in total", n, steps, sum(map(len, found)))
