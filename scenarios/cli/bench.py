@@ -126,17 +126,16 @@ def _backend(args: argparse.Namespace, runs: int) -> Backend:
     return backend
 
 
+def _scaling_options(max_disks: int | None) -> ScalingOptions:
+    """The scaling study's options, with ``--max-disks`` when given."""
+    from motionlab.scenarios.benchmark.scaling import ScalingOptions
+
+    return ScalingOptions() if max_disks is None else ScalingOptions(max_disks=max_disks)
+
+
 def run(args: argparse.Namespace) -> int:
     """Check everything, then run the sweep or the scaling study and write the outputs."""
-    from motionlab.scenarios.benchmark.directory_lock import locked_directory
-    from motionlab.scenarios.benchmark.executors import require_dask, validate_dashboard, validate_jobs
-    from motionlab.scenarios.benchmark.outputs import DATABASE_NAME, LOG_DIRECTORY, SCALING_PLOT_NAME, bench_file_names, write_outputs
-    from motionlab.scenarios.benchmark.plots import scaling_plots
-    from motionlab.scenarios.benchmark.report import ReportInputs, console_table
     from motionlab.scenarios.benchmark.runs import build_runs, parse_config, require_comparable_results, sweep_cost, validate_sweep
-    from motionlab.scenarios.benchmark.scaling import ScalingOptions, run_scaling, scaling_section
-    from motionlab.scenarios.benchmark.store import ResultStore
-    from motionlab.scenarios.benchmark.sweep import run_sweep
     from motionlab.scenarios.disks.builtin import INFEASIBLE
     from motionlab.scenarios.problems.catalog import resolve_scenario
 
@@ -144,13 +143,9 @@ def run(args: argparse.Namespace) -> int:
     configs = [parse_config(name) for name in sweep.planners]
     seeds, time_limit = sweep.seeds, sweep.time
     validate_sweep(seeds, time_limit)
-    validate_jobs(args.jobs)
-    validate_dashboard(args.dask, args.dask_dashboard)
     if args.scaling and args.scenarios is not None:
         raise InputError("--scaling: generates its own random problems; drop --scenarios")
-    if args.dask is not None:
-        require_dask()
-    options = (ScalingOptions() if args.max_disks is None else ScalingOptions(max_disks=args.max_disks)) if args.scaling else None
+    options = _scaling_options(args.max_disks) if args.scaling else None
     if options is not None:
         sizes = (seeds, len(configs), options.max_disks - options.first_disks + 1)
         what = f"{sizes[0]:,} seeds x {sizes[1]} planners x {sizes[2]} disk counts"
@@ -160,6 +155,22 @@ def run(args: argparse.Namespace) -> int:
     count_field = "max_disks" if options is not None and sizes[2] > seeds else "seeds"
     require_affordable([sweep_cost(math.prod(sizes), time_limit, what, count_field)], args.force)
     scenarios = [] if args.scaling else [resolve_scenario(name) for name in sweep.scenarios]
+    # After the scenario files are read, so that a bad one is named at once: the runners load OMPL and the
+    # kernels, and the outputs matplotlib and meshcat (about 3 s together).
+    from motionlab.scenarios.benchmark.executors import require_dask, validate_dashboard, validate_jobs
+
+    validate_jobs(args.jobs)
+    validate_dashboard(args.dask, args.dask_dashboard)
+    if args.dask is not None:
+        require_dask()
+    from motionlab.scenarios.benchmark.directory_lock import locked_directory
+    from motionlab.scenarios.benchmark.outputs import DATABASE_NAME, LOG_DIRECTORY, SCALING_PLOT_NAME, bench_file_names, write_outputs
+    from motionlab.scenarios.benchmark.plots import scaling_plots
+    from motionlab.scenarios.benchmark.report import ReportInputs, console_table
+    from motionlab.scenarios.benchmark.scaling import run_scaling, scaling_section
+    from motionlab.scenarios.benchmark.store import ResultStore
+    from motionlab.scenarios.benchmark.sweep import run_sweep
+
     out = files_directory(args, bench_file_names([scenario.name for scenario in scenarios], scaling=options is not None))
     show_progress = progress_enabled(args)  # run_sweep draws its own bar, with the running runs
     with locked_directory(created(out), wait=args.wait, option="--out", wait_option="--wait"):

@@ -375,3 +375,35 @@ def test_quiet_before_or_after_the_command_draws_no_progress_bar(tmp_path: Path,
 def test_no_progress_bar_off_a_terminal(tmp_path: Path) -> None:
     piped = _cli(tmp_path, *SLICES)
     assert piped.returncode == 0 and piped.stderr == ""
+
+
+BAD_FILES = {
+    "a missing field": ('name = "x"\n[robot]\nkind = "disks"\n', "workspace: missing (expected [xmin, ymin, xmax, ymax])"),
+    "an unknown robot": ('name = "x"\nworkspace = [0, 0, 1, 1]\n[robot]\nkind = "wheels"\n', "robot.kind: expected one of disks, diff_drive, got 'wheels'"),
+    "a boolean radius": (
+        'name = "x"\nworkspace = [0, 0, 1, 1]\n[robot]\nkind = "disks"\nradii = [true]\nstart = [[0.5, 0.5]]\ngoal = [[0.5, 0.5]]\n',
+        "robot.radii",
+    ),
+    "malformed TOML": ("robot = [\n", "malformed TOML"),
+}
+
+
+@pytest.mark.parametrize("command", ["plan --scenario", "bench --seeds 1 --time 0.1 --scenarios"])
+@pytest.mark.parametrize("case", BAD_FILES)
+def test_a_bad_scenario_file_is_refused_before_heavy_modules_load(tmp_path: Path, command: str, case: str) -> None:
+    """The file is read before OMPL, numba, fcl and the plotting are imported: they took 2.4 s (plan) and about 3 s
+    (bench) before a typo was named."""
+    text, message = BAD_FILES[case]
+    path = tmp_path / "bad.toml"
+    path.write_text(text)
+    words = [*command.split(), str(path)]
+    code = (
+        "import sys\n"
+        "from motionlab.scenarios.cli import main\n"
+        f"rc = main({words!r})\n"
+        f"print('rc', rc, sorted(name for name in {HEAVY!r} if name in sys.modules))\n"
+    )
+    completed = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert completed.returncode == 0, completed.stderr
+    assert completed.stdout.strip().splitlines()[-1] == "rc 2 []"
+    assert completed.stderr.startswith(f"motionlab {words[0]}: error: {path}: {message}")

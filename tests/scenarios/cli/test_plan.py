@@ -137,28 +137,3 @@ def test_ompl_free_commands_do_not_load_ompl(tmp_path: Path) -> None:
     assert completed.returncode == 0, completed.stderr
     assert completed.stdout.strip().endswith("ompl loaded: False rc: 0")
 
-
-@pytest.mark.parametrize(
-    ("text", "message"),
-    [
-        ('name = "x"\n[robot]\nkind = "disks"\n', "workspace: missing (expected [xmin, ymin, xmax, ymax])"),
-        ('name = "x"\nworkspace = [0, 0, 1, 1]\n[robot]\nkind = "wheels"\n', "robot.kind: expected one of disks, diff_drive, got 'wheels'"),
-        ('name = "x"\nworkspace = [0, 0, 1, 1]\n[robot]\nkind = "disks"\nradii = [true]\nstart = [[0.5, 0.5]]\ngoal = [[0.5, 0.5]]\n', "robot.radii"),
-    ],
-)
-def test_a_bad_file_is_refused_before_ompl_and_the_kernels_load(tmp_path: Path, text: str, message: str) -> None:
-    """The file is read before OMPL, numba and fcl are imported (they took about 2 s before a typo was named)."""
-    from tests.scenarios.cli.test_conventions import HEAVY
-
-    path = tmp_path / "bad.toml"
-    path.write_text(text)
-    code = (
-        "import sys\n"
-        "from motionlab.scenarios.cli import main\n"
-        f"rc = main(['plan', '--scenario', {str(path)!r}])\n"
-        f"print('rc', rc, sorted(name for name in {HEAVY!r} if name in sys.modules))\n"
-    )
-    completed = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=REPO_ROOT)
-    assert completed.returncode == 0, completed.stderr
-    assert completed.stdout.strip().splitlines()[-1] == "rc 2 []"
-    assert completed.stderr.startswith(f"motionlab plan: error: {path}: {message}")
