@@ -136,8 +136,6 @@ class SE2CSpace:
         InputError
             If ``scenario`` is not a ``Scenario`` or its robot is another model.
         """
-        if not isinstance(scenario, Scenario):
-            raise InputError(f"scenario: expected a Scenario, got {type(scenario).__name__}")
         robot = robot_of(scenario, DiffDrive)
         self.robot = robot
         self.workspace = scenario.workspace

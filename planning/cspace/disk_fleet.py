@@ -25,7 +25,7 @@ from motionlab.planning.cspace.path_metrics import fleet_path_length, fleet_turn
 from motionlab.planning.cspace.protocol import CompiledClearance
 from motionlab.planning.cspace.sampling import REJECTION_ROUNDS, require_count, require_generator, shortfall
 from motionlab.planning.cspace.topology import RealVectorBlock, Topology
-from motionlab.planning.problem import Scenario
+from motionlab.planning.problem import Scenario, robot_of
 from motionlab.robots.disk_fleet import DiskFleet
 
 
@@ -228,8 +228,7 @@ class DiskFleetCSpace(DiskFleetChecker):
     discrete_motion_refusal: str | None = None
 
     def __init__(self, scenario: Scenario) -> None:
-        if not isinstance(scenario.robot, DiskFleet):
-            raise TypeError("DiskFleetCSpace needs a DiskFleet robot")
+        robot_of(scenario, DiskFleet)  # an InputError naming the scenario's other model
         super().__init__(scenario.workspace, scenario.robot, scenario.obstacles, scenario.obstacle_names)
         self.low, self.high = scenario.robot.center_bounds(scenario.workspace)
         self.topology: Topology = tuple(
