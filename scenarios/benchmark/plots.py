@@ -82,6 +82,15 @@ def length_boxplots(records: Sequence[RunRecord], path: Path) -> Path:
     return _boxplots(records, lambda r: r.length, "path length", "Path length (solved runs)", path, log=False)
 
 
+def success_labels(scenario: str, rows: Sequence[ConfigSummary]) -> tuple[str, list[str]]:
+    """The title and bar labels of one scenario's success panel: the run count in the title when every
+    configuration has the same, else beside each configuration (a resumed or merged sweep can differ)."""
+    counts = {s.runs for s in rows}
+    if len(counts) == 1:
+        return f"{scenario} (n = {counts.pop()})", [s.config for s in rows]
+    return scenario, [f"{s.config} (n = {s.runs})" for s in rows]
+
+
 def success_bars(summaries: Sequence[ConfigSummary], path: Path) -> Path:
     """Success rate (%) per configuration with Wilson 95% interval error bars."""
     scenarios = _ordered([s.scenario for s in summaries])
@@ -95,10 +104,11 @@ def success_bars(summaries: Sequence[ConfigSummary], path: Path) -> Path:
         ax.bar(x, rate, color="tab:blue", alpha=0.75)
         errors = np.clip([rate - low, high - rate], 0.0, None)  # rounding may put the rate a hair outside
         ax.errorbar(x, rate, yerr=errors, fmt="none", ecolor="black", capsize=4)
-        ax.set_xticks(x, [s.config for s in rows], rotation=25, ha="right", fontsize=8)
+        title, labels = success_labels(scenario, rows)
+        ax.set_xticks(x, labels, rotation=25, ha="right", fontsize=8)
         ax.set_ylim(0, 105)
         ax.set_ylabel("success (%)")
-        ax.set_title(f"{scenario} (n = {rows[0].runs})", fontsize=10)
+        ax.set_title(title, fontsize=10)
         ax.grid(axis="y", alpha=0.3)
     return _save(fig, path)
 

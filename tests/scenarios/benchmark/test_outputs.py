@@ -13,7 +13,9 @@ from plannerarena.database import load_database
 from motionlab import builtin_scenario, run_benchmark
 from motionlab.scenarios.benchmark.experiments import PLANNER_STATUSES, RUN_PROPERTIES
 from motionlab.scenarios.benchmark.file_names import file_stem
+from motionlab.scenarios.benchmark.plots import success_labels
 from motionlab.scenarios.benchmark.record import RunRecord
+from tests.scenarios.benchmark.test_comparison import _summary
 
 from .conftest import PLANNERS, SCENARIOS, SEEDS
 
@@ -146,3 +148,11 @@ def test_a_scenario_name_that_reads_as_a_path_writes_inside_out(tmp_path: Path, 
     written = [p for p in tmp_path.rglob("*") if p.is_file()]
     assert written and all(out in p.parents for p in written)
     assert (out / "logs" / f"{file_stem(name)}.log").is_file() and file_stem(name) not in ("", ".", "..")
+
+
+def test_the_success_panel_names_each_run_count_when_they_differ() -> None:
+    """The title gave the first configuration's count for all of them (e.g. 10 for a config run 50 times)."""
+    same = [_summary("prm", 9, 10), _summary("rrt", 10, 10)]
+    assert success_labels("s", same) == ("s (n = 10)", ["prm", "rrt"])
+    mixed = [_summary("prm", 9, 10), _summary("rrt", 40, 50)]
+    assert success_labels("s", mixed) == ("s", ["prm (n = 10)", "rrt (n = 50)"])
