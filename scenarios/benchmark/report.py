@@ -80,7 +80,8 @@ def _listing(values: Sequence[float], unit: str) -> str:
 
 
 def setup_sentence(records: Sequence[RunRecord]) -> str:
-    """Which runs the report covers, e.g. ``"40 runs: seeds 1-10 per planner and scenario, 2 s budget per run."``.
+    """Which runs the report covers, e.g. ``"40 runs: seeds 1-10 per planner and scenario, 2 s budget per run."``,
+    or ``"... seed 1 per planner and problem (100 problems in 2 families) ..."`` for family sweeps.
 
     The report covers every readable row of the directory, which may come from
     several commands (one after the other, see ``directory_lock``).
@@ -91,7 +92,12 @@ def setup_sentence(records: Sequence[RunRecord]) -> str:
     budgets = [r.time_limit_s for r in records]
     span = f"seed {seeds[0]}" if min(seeds) == max(seeds) else f"seeds {min(seeds)}-{max(seeds)}"
     plural = "budget" if len(set(budgets)) == 1 else "budgets"
-    return f"{len(records)} runs: {span} per planner and scenario, {_listing(budgets, ' s')} {plural} per run."
+    problems, scenarios = len({r.problem for r in records}), len({r.scenario for r in records})
+    if problems > scenarios:  # a family's problems grouped under its name (bench_families)
+        each = f"per planner and problem ({problems:,} problems in {scenarios} {'family' if scenarios == 1 else 'families'})"
+    else:
+        each = "per planner and scenario"
+    return f"{len(records)} runs: {span} {each}, {_listing(budgets, ' s')} {plural} per run."
 
 
 def _range(q: Quartiles, digits: int) -> str:

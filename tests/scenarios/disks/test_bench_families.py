@@ -97,6 +97,9 @@ def test_the_summaries_group_each_familys_problems_under_the_family(sweep: Sweep
     assert "| crossing-corridor-infeasible | rrtconnect | 0/2 (0%) | 0 | - |" in sweep.table
     report = (sweep.out / "report.md").read_text()
     assert "bench_families --seeds tuning" in report
+    problems = {r.problem for r in records}
+    assert len(problems) == 4  # two seeds of each family, each its own problem
+    assert "4 runs: seed 1 per planner and problem (4 problems in 2 families), " in report
     assert "| crossing-open | rrtconnect | 2 |" in report and "| crossing-open:3@0 |" not in report  # one row per family
 
 
