@@ -228,12 +228,12 @@ class DiskFleetCSpace(DiskFleetChecker):
     discrete_motion_refusal: str | None = None
 
     def __init__(self, scenario: Scenario) -> None:
-        robot_of(scenario, DiskFleet)  # an InputError naming the scenario's other model
-        super().__init__(scenario.workspace, scenario.robot, scenario.obstacles, scenario.obstacle_names)
-        self.low, self.high = scenario.robot.center_bounds(scenario.workspace)
+        fleet = robot_of(scenario, DiskFleet)  # an InputError naming the scenario's other model
+        super().__init__(scenario.workspace, fleet, scenario.obstacles, scenario.obstacle_names)
+        self.low, self.high = fleet.center_bounds(scenario.workspace)
         self.topology: Topology = tuple(
             RealVectorBlock(tuple(self.low[2 * k : 2 * k + 2].tolist()), tuple(self.high[2 * k : 2 * k + 2].tolist()), f"disk{k}")
-            for k in range(scenario.robot.count)
+            for k in range(fleet.count)
         )
         self.compiled_clearance = CompiledClearance(
             kernels.state_clearance,
