@@ -162,6 +162,7 @@ def run(args: argparse.Namespace) -> int:
 
 def serve(args: argparse.Namespace, viewer: Viewer, page: Path) -> None:
     """Serve ``viewer`` live until Ctrl-C; a server that cannot start still leaves a page at ``page``."""
+    from motionlab.scenarios.flag_names import naming_flags
     from motionlab.scenarios.viewer.live_server import DEFAULT_PORT, LiveServer, LiveServerError
 
     out = sys.stderr if args.json else sys.stdout
@@ -170,7 +171,8 @@ def serve(args: argparse.Namespace, viewer: Viewer, page: Path) -> None:
     except (LiveServerError, OSError) as error:
         if not page.exists():
             viewer.save_html(created(page.parent) / page.name)
-        print(f"live viewer could not start ({error}); open the static page instead: {page}", file=out)
+        reason = naming_flags(str(error), FLAG_NAMES)  # "live server port: every port ... is busy" -> "--port: ..."
+        print(f"live viewer could not start ({reason}); open the static page instead: {page}", file=out)
         return
     with server:
         try:  # the announcement is inside: a Ctrl-C or SIGTERM right after it still ends here

@@ -9,20 +9,22 @@ small tornado app instead, run on its own event loop in a daemon thread:
   forwards every command recorded afterwards.
 
 The listening socket is bound to 127.0.0.1 (or another loopback address) and
-nothing else; a busy port falls back to the next free one. Requests whose
-``Host`` header is not the loopback address or ``localhost`` get 403, so a web
+nothing else; a busy port falls back to the next free one, never past 65535.
+Requests whose ``Host`` header is not the loopback address or ``localhost`` get 403, so a web
 page elsewhere cannot reach the server through DNS rebinding. A connection
 that sends no complete request within ``idle_timeout`` seconds is closed, and
 an open websocket whose page stops answering pings for that long is dropped,
 so half-open connections are not held forever. ``stop()`` (also run by the
 context manager and at interpreter exit) closes the connections, the socket
-and the thread. ``wait()`` ends on Ctrl-C or SIGTERM alike.
+and the thread; a stopped server cannot be started again. ``wait()`` ends on
+Ctrl-C or SIGTERM alike, for as many servers as run at once.
 """
 
 from __future__ import annotations
 
 import asyncio
 import atexit
+import errno
 import ipaddress
 import logging
 import signal
@@ -62,14 +64,69 @@ def loopback_host(host: str) -> str:
     return host
 
 
+MAX_PORT = 65535
+
+
+def checked_port(port: object) -> int:
+    """``port`` if it is a TCP port number in [1, 65535]; ``InputError`` naming the live server port otherwise."""
+    if not isinstance(port, int) or isinstance(port, bool) or not 1 <= port <= MAX_PORT:
+        raise InputError(f"live server port: expected an integer in [1, 65535], got {port!r}")
+    return port
+
+
 def bind_loopback(host: str, port: int, attempts: int = PORT_ATTEMPTS) -> tuple[list[socket.socket], int]:
-    """Listening sockets on ``host`` at the first free port in [port, port + attempts)."""
-    for candidate in range(port, port + attempts):
+    """Listening sockets on ``host`` at the first free port in [port, min(port + attempts - 1, 65535)], and that port.
+
+    Raises
+    ------
+    LiveServerError
+        Starting ``live server port:`` when every port there is busy (the CLI names it ``--port``), or
+        ``live server host:`` when ``host`` cannot be listened on at all (e.g. ``::1`` without IPv6).
+    """
+    address = loopback_host(host)
+    last = min(checked_port(port) + attempts - 1, MAX_PORT)  # the OS reads 65536 as 0, "any port"
+    for candidate in range(port, last + 1):
         try:
-            return tornado.netutil.bind_sockets(candidate, address=loopback_host(host)), candidate
-        except OSError:
-            logger.info("port %d on %s is busy, trying %d", candidate, host, candidate + 1)
-    raise LiveServerError(f"no free port on {host} in [{port}, {port + attempts})")
+            return tornado.netutil.bind_sockets(candidate, address=address), candidate
+        except OSError as error:
+            if error.errno != errno.EADDRINUSE:
+                raise LiveServerError(f"live server host: cannot listen on {address} port {candidate}: {error.strerror}") from error
+            logger.info("port %d on %s is busy", candidate, address)
+    raise LiveServerError(f"live server port: every port from {port} to {last} on {address} is busy; choose a free one")
+
+
+class _SigtermAsInterrupt:
+    """SIGTERM raises ``KeyboardInterrupt`` while at least one server started from the main thread runs.
+
+    The handler is process-wide, so it is installed when the first such server
+    starts and the previous one restored when the last stops (Python only lets
+    the main thread change handlers; a last stop elsewhere leaves it installed
+    until the next one from the main thread).
+    """
+
+    def __init__(self) -> None:
+        self._holders: set[object] = set()
+        self._previous: signal.Handlers | Callable[[int, FrameType | None], object] | int | None = None
+        self._installed = False
+
+    def acquire(self, holder: object) -> None:
+        """Install the handler for ``holder`` if called from the main thread."""
+        if threading.current_thread() is not threading.main_thread():
+            return
+        if not self._installed:
+            self._previous = signal.signal(signal.SIGTERM, _interrupt)
+            self._installed = True
+        self._holders.add(holder)
+
+    def release(self, holder: object) -> None:
+        """Drop ``holder``; the last one restores the previous handler (from the main thread)."""
+        self._holders.discard(holder)
+        if not self._holders and self._installed and threading.current_thread() is threading.main_thread():
+            signal.signal(signal.SIGTERM, self._previous)
+            self._installed = False
+
+
+_SIGTERM = _SigtermAsInterrupt()
 
 
 class _Guarded(tornado.web.RequestHandler):
@@ -112,13 +169,6 @@ def _interrupt(signum: int, frame: FrameType | None) -> None:
     raise KeyboardInterrupt(f"signal {signal.Signals(signum).name}")
 
 
-def checked_port(port: object) -> int:
-    """``port`` if it is a TCP port number in [1, 65535]; ``InputError`` naming the live server port otherwise."""
-    if not isinstance(port, int) or isinstance(port, bool) or not 1 <= port <= 65535:
-        raise InputError(f"live server port: expected an integer in [1, 65535], got {port!r}")
-    return port
-
-
 class LiveServer:
     """Serve a ``Viewer`` live at ``http://127.0.0.1:<port>/``.
 
@@ -158,7 +208,6 @@ class LiveServer:
         self._http: tornado.httpserver.HTTPServer | None = None
         self._thread: threading.Thread | None = None
         self._stopped = threading.Event()
-        self._previous_sigterm: signal.Handlers | Callable[[int, FrameType | None], object] | int | None = None
 
     @property
     def url(self) -> str:
@@ -177,8 +226,15 @@ class LiveServer:
 
         Started from the main thread, the server turns SIGTERM into
         ``KeyboardInterrupt`` until ``stop()``, so a service manager's stop
-        request ends it the way Ctrl-C does; ``stop()`` restores the previous handler.
+        request ends it the way Ctrl-C does; the last server's ``stop()`` restores the previous handler.
+
+        Raises
+        ------
+        LiveServerError
+            If no port is free (see ``bind_loopback``), or the server was stopped (create a new one).
         """
+        if self._stopped.is_set():
+            raise LiveServerError("live server: this server was stopped and cannot start again; create a new LiveServer")
         if self._thread is not None:
             return self
         sockets, self.port = bind_loopback(self.host, self.requested_port)
@@ -189,8 +245,7 @@ class LiveServer:
             raise LiveServerError("live server event loop did not start within 10 s")
         self.viewer.recorder.subscribe(self._forward)
         atexit.register(self.stop)
-        if threading.current_thread() is threading.main_thread():
-            self._previous_sigterm = signal.signal(signal.SIGTERM, _interrupt)
+        _SIGTERM.acquire(self)
         logger.info("live viewer at %s", self.url)
         return self
 
@@ -234,9 +289,7 @@ class LiveServer:
         self._stopped.set()
         self.viewer.recorder.unsubscribe(self._forward)
         atexit.unregister(self.stop)
-        if self._previous_sigterm is not None and threading.current_thread() is threading.main_thread():
-            signal.signal(signal.SIGTERM, self._previous_sigterm)
-            self._previous_sigterm = None
+        _SIGTERM.release(self)
         if self._loop is not None and self._loop.is_running():
             asyncio.run_coroutine_threadsafe(self._shutdown(), self._loop)
         self._thread.join(timeout=5.0)

@@ -3,14 +3,18 @@
 from __future__ import annotations
 
 import ipaddress
+import signal
 import socket
+import threading
+import time
 import urllib.error
 import urllib.request
+from collections.abc import Callable
 
 import psutil
 import pytest
 
-from motionlab.geometry.errors import InputError
+from motionlab.geometry.errors import InputError, LiveServerError
 from motionlab.geometry.shapes import Disk
 from motionlab.scenarios.viewer.live_server import LiveServer, loopback_host
 from motionlab.scenarios.viewer.scene import Viewer
@@ -113,3 +117,96 @@ def test_what_is_not_a_viewer_is_refused_by_name(given: object) -> None:
     """An AttributeError (``'int' object has no attribute 'title'``) before."""
     with pytest.raises(InputError, match=rf"^live server viewer: expected a Viewer, got {type(given).__name__}$"):
         LiveServer(given)  # type: ignore[arg-type]
+
+
+def listening(port: int) -> list[str]:
+    """Addresses any process on this machine listens on at ``port`` (psutil)."""
+    return [c.laddr.ip for c in psutil.net_connections("inet") if c.status == psutil.CONN_LISTEN and c.laddr.port == port]
+
+
+@pytest.mark.parametrize("host", ["127.0.0.1", "::1"])
+def test_nothing_listens_on_a_wildcard_address(viewer: Viewer, host: str) -> None:
+    """Needs no second interface, unlike the reachability probe above: meshcat's own server would show 0.0.0.0 or ::."""
+    try:
+        server = LiveServer(viewer, port=7650, host=host).start()
+    except LiveServerError as error:  # a machine without IPv6
+        pytest.skip(str(error))
+    with server:
+        assert listening(server.port) == [host]
+
+
+def our_threads() -> set[str]:
+    return {thread.name for thread in threading.enumerate()}
+
+
+def settled(read: Callable[[], int], expected: int, polls: int = 50) -> bool:
+    """Whether ``read()`` returns ``expected`` within ``polls`` tries 0.1 s apart."""
+    for _ in range(polls):
+        if read() == expected:
+            return True
+        time.sleep(0.1)
+    return False
+
+
+def test_stop_leaves_no_thread_and_no_socket_behind(viewer: Viewer) -> None:
+    process = psutil.Process()
+    threads, count = our_threads(), process.num_threads()
+    server = LiveServer(viewer, port=7700).start()
+    with urllib.request.urlopen(server.url, timeout=5) as response:
+        assert response.status == 200
+    assert "motionlab-live-viewer" in our_threads() and process.num_threads() > count
+    server.stop()
+    assert our_threads() == threads
+    assert settled(process.num_threads, count)  # the OS thread ends a moment after Python's join returns
+    assert [c for c in process.net_connections("inet") if c.laddr.port == server.port] == []
+    assert process.children(recursive=True) == []
+    with pytest.raises(LiveServerError, match="was stopped and cannot start again"):  # it answered with a dead URL before
+        server.start()
+
+
+def page_of(server: LiveServer) -> bytes:
+    with urllib.request.urlopen(server.url, timeout=5) as response:
+        return response.read()
+
+
+def test_two_servers_at_once_serve_and_stop_independently(viewer: Viewer) -> None:
+    """SIGTERM was left raising KeyboardInterrupt after both stopped, and was the default while the second ran."""
+    original = signal.getsignal(signal.SIGTERM)
+    first = LiveServer(viewer, port=7750).start()
+    second = LiveServer(Viewer(title="second"), port=7750).start()
+    assert first.port != second.port
+    assert b"<title>live test</title>" in page_of(first) and b"<title>second</title>" in page_of(second)
+    first.stop()
+    assert refused("127.0.0.1", first.port) and b"<title>second</title>" in page_of(second)
+    assert signal.getsignal(signal.SIGTERM) is not original  # the second server still turns SIGTERM into Ctrl-C
+    second.stop()
+    assert signal.getsignal(signal.SIGTERM) is original
+
+
+def test_ports_run_out_at_65535_not_on_a_random_port(viewer: Viewer) -> None:
+    """65536 reached the OS as port 0, so the server listened on a random port and printed :65536 as its URL."""
+    with socket.socket() as blocker:
+        try:
+            blocker.bind(("127.0.0.1", 65535))
+        except OSError:
+            pytest.skip("port 65535 is taken by another process")
+        blocker.listen()
+        before = {c.laddr.port for c in psutil.Process().net_connections("inet") if c.status == psutil.CONN_LISTEN}
+        with pytest.raises(LiveServerError, match=r"^live server port: every port from 65535 to 65535 on 127.0.0.1 is busy"):
+            LiveServer(viewer, port=65535).start()
+        after = {c.laddr.port for c in psutil.Process().net_connections("inet") if c.status == psutil.CONN_LISTEN}
+        assert after == before
+
+
+def test_plan_serve_names_the_port_flag_when_no_port_is_free(cli, tmp_path) -> None:
+    with socket.socket() as blocker:
+        try:
+            blocker.bind(("127.0.0.1", 65535))
+        except OSError:
+            pytest.skip("port 65535 is taken by another process")
+        blocker.listen()
+        page = tmp_path / "scene.html"
+        completed = cli("plan", "--scenario", "empty", "--seed", "1", "--view", str(page), "--serve", "--port", "65535")
+    assert completed.returncode == 0, completed.stderr
+    assert "live viewer could not start (--port: every port from 65535 to 65535 on 127.0.0.1 is busy; choose a free one)" in completed.stdout
+    assert page.stat().st_size > 0
