@@ -28,12 +28,21 @@ from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import integer
 from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.benchmark.runs import RunSpec
-from motionlab.scenarios.benchmark.warm_processes import WarmProcesses, Worker
+from motionlab.scenarios.benchmark.warm_processes import WarmProcesses, Worker, WorkerDied
 
 logger = logging.getLogger(__name__)
 
 LOCAL_CLUSTER = "local"
 """``--dask`` value that starts a loopback ``LocalCluster``."""
+
+
+class RunsLost(OSError):
+    """Runs that could not finish for a reason outside the input and the code: a lost Dask scheduler or worker,
+    a planning process that died (killed, out of memory).
+
+    The records yielded before stay valid and stored; the lost runs are not recorded, so a rerun into the
+    same output directory does them. An ``OSError``, so the CLI reports it in one line.
+    """
 
 
 class Backend(Protocol):
@@ -96,7 +105,13 @@ class LocalPool:
         self._busy[worker.conn] = (worker, spec)
 
     def run(self, specs: Sequence[RunSpec]) -> Generator[RunRecord, None, None]:
-        """Run the specs, ``jobs`` at a time, yielding records in completion order."""
+        """Run the specs, ``jobs`` at a time, yielding records in completion order.
+
+        Raises
+        ------
+        RunsLost
+            When a worker process dies without a record (killed, out of memory); the records yielded before stay valid.
+        """
         queue = deque(specs)
         try:
             while queue or self._busy:
@@ -105,7 +120,11 @@ class LocalPool:
                     self._dispatch(spec, len(queue))
                 for conn in wait(list(self._busy)):
                     worker, spec = self._busy.pop(conn)  # type: ignore[call-overload]
-                    yield self._processes.collect(worker, spec)
+                    try:
+                        record = self._processes.collect(worker, spec)
+                    except WorkerDied as error:
+                        raise RunsLost(f"{error}; finished runs are stored, rerun to do the rest") from None
+                    yield record
         finally:
             self._stop_busy()
 

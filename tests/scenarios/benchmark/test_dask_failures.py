@@ -1,0 +1,322 @@
+"""What a researcher hits on a real loopback Dask cluster: nothing listening, no workers, a scheduler or a worker
+that dies mid-sweep, a planning process killed (as the OOM killer does), a worker with another motionlab.
+
+Each ends with one clear error naming --dask or a correct record; the oracles are the results file read back, the
+specs of the sweep, and psutil (no process of ours left, no connection left open).
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+import uuid
+from collections.abc import Callable, Iterator
+from pathlib import Path
+
+import dask
+import psutil
+import pytest
+
+from motionlab import __version__
+from motionlab.geometry.errors import InputError
+from motionlab.scenarios.benchmark import dask_backend
+from motionlab.scenarios.benchmark.dask_backend import DaskBackend
+from motionlab.scenarios.benchmark.executors import Backend, LocalPool, RunsLost
+from motionlab.scenarios.benchmark.runs import PlannerConfig, RunSpec, build_runs
+from motionlab.scenarios.benchmark.store import JSONL_NAME, ResultStore, read_records
+from motionlab.scenarios.benchmark.sweep import run_sweep
+from motionlab.scenarios.disks.builtin import builtin_scenario
+
+TAG = "MOTIONLAB_DASK_TEST_TAG"
+
+
+def free_port() -> int:
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return int(probe.getsockname()[1])
+
+
+def tagged(tag: str) -> list[psutil.Process]:
+    """Live processes whose environment carries ``tag`` (started by one test, and anything they forked)."""
+    found = []
+    for process in psutil.process_iter():
+        try:
+            if process.environ().get(TAG) == tag and process.status() != psutil.STATUS_ZOMBIE:
+                found.append(process)
+        except (psutil.NoSuchProcess, psutil.AccessDenied):
+            pass
+    return found
+
+
+def alive(processes: list[psutil.Process]) -> list[psutil.Process]:
+    return [p for p in processes if p.is_running() and p.status() != psutil.STATUS_ZOMBIE]
+
+
+def descendants() -> list[psutil.Process]:
+    """This process's descendants but its own multiprocessing helpers (resource tracker, fork server), which live as long as it."""
+    own_helpers = {p.pid for p in psutil.Process().children() if {"resource_tracker", "forkserver"} & set(" ".join(p.cmdline()).replace(".", " ").split())}
+    return [p for p in psutil.Process().children(recursive=True) if p.pid not in own_helpers]
+
+
+def lingering(find: Callable[[], list[psutil.Process]], within_s: float = 30.0) -> list[psutil.Process]:
+    """What ``find`` still finds after waiting up to ``within_s`` for it to exit (a busy run ends with its budget)."""
+    deadline = time.monotonic() + within_s
+    while (left := alive(find())) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    return left
+
+
+class Cluster:
+    """A real ``dask scheduler`` and ``dask worker`` processes on 127.0.0.1, each in its own session."""
+
+    def __init__(self, cwd: Path) -> None:
+        self.tag = uuid.uuid4().hex
+        self.port = free_port()
+        self.address = f"tcp://127.0.0.1:{self.port}"
+        self.cwd = cwd  # not the repository root: its motionlab.egg-info would shadow an installed version
+        self.processes: list[subprocess.Popen[bytes]] = []
+
+    def _start(self, module: str, args: list[str], extra_env: dict[str, str]) -> subprocess.Popen[bytes]:
+        env = {**os.environ, TAG: self.tag, "DASK_DISTRIBUTED__WORKER__DAEMON": "False", **extra_env}
+        process = subprocess.Popen(
+            [sys.executable, "-m", module, *args], cwd=self.cwd, env=env,
+            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True,
+        )
+        self.processes.append(process)
+        return process
+
+    def scheduler(self, **env: str) -> subprocess.Popen[bytes]:
+        process = self._start("distributed.cli.dask_scheduler", ["--host", "127.0.0.1", "--port", str(self.port), "--no-dashboard"], env)
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline:
+            try:
+                socket.create_connection(("127.0.0.1", self.port), timeout=1).close()
+                return process
+            except OSError:
+                time.sleep(0.2)
+        raise AssertionError("the scheduler did not start")
+
+    def worker(self, **env: str) -> subprocess.Popen[bytes]:
+        args = [self.address, "--nthreads", "1", "--no-nanny", "--no-dashboard", "--host", "127.0.0.1"]
+        return self._start("distributed.cli.dask_worker", args, env)
+
+    def stop(self) -> None:
+        for process in self.processes:
+            if process.poll() is None:
+                process.kill()
+            process.wait()
+
+
+@pytest.fixture
+def cluster(tmp_path: Path) -> Iterator[Cluster]:
+    started = Cluster(tmp_path)
+    try:
+        yield started
+    finally:
+        started.stop()
+    assert lingering(lambda: tagged(started.tag)) == []  # nothing the cluster forked outlives it
+
+
+def connections_to(port: int) -> list[object]:
+    return [c for c in psutil.Process().net_connections("tcp") if c.raddr and c.raddr.port == port]
+
+
+def barrier_runs(seeds: int, time_limit: float = 0.5) -> list[RunSpec]:
+    # barrier is infeasible: every run uses its whole budget, so a run is going when something dies
+    return build_runs([builtin_scenario("barrier")], [PlannerConfig("rrtconnect")], seeds, time_limit)
+
+
+def after_rows(directory: Path, rows: int, act: Callable[[], None]) -> threading.Thread:
+    """A started thread that calls ``act`` once ``directory``'s results.jsonl has ``rows`` rows."""
+
+    def watch() -> None:
+        results = directory / JSONL_NAME
+        while not results.exists() or results.read_text().count("\n") < rows:
+            time.sleep(0.02)
+        act()
+
+    thread = threading.Thread(target=watch, daemon=True)
+    thread.start()
+    return thread
+
+
+def assert_stored_runs_are_a_clean_subset(directory: Path, specs: list[RunSpec]) -> dict[str, object]:
+    """Every stored row is a run of ``specs``, once; returns the records by key."""
+    lines = (directory / JSONL_NAME).read_text().splitlines()
+    records = read_records(directory / JSONL_NAME)
+    assert len(lines) == len(records)  # no run stored twice, no broken row
+    assert set(records) <= {s.key for s in specs}
+    assert not any(r.solved for r in records.values())  # barrier has no solution: nothing counted as solved
+    return dict(records)
+
+
+def test_an_address_with_nothing_listening_is_refused_at_once() -> None:
+    address = f"tcp://127.0.0.1:{free_port()}"
+    with pytest.raises(InputError, match=r"^--dask: cannot connect to a Dask scheduler at .*nothing accepts connections there \(Connection refused\)$"):
+        DaskBackend(address, 1, quiet=True)
+
+
+def test_a_listener_that_is_not_a_scheduler_times_out(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(dask_backend, "CONNECT_TIMEOUT_S", 1.0)
+    with socket.socket() as silent:  # accepts connections and says nothing, like a wrong port
+        silent.bind(("127.0.0.1", 0))
+        silent.listen()
+        with pytest.raises(InputError, match=r"^--dask: .tcp://127\.0\.0\.1:\d+. accepts connections but sent nothing in 1 s: it is not a Dask scheduler$"):
+            DaskBackend(f"tcp://127.0.0.1:{silent.getsockname()[1]}", 1, quiet=True)
+
+
+def test_a_scheduler_without_workers_is_a_bounded_wait(cluster: Cluster, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(dask_backend, "WORKER_WAIT_S", 2.0)
+    cluster.scheduler()
+    with pytest.raises(InputError, match=rf"^--dask: the Dask scheduler at '{cluster.address}' has no workers after 2 s; start some with dask worker "):
+        DaskBackend(cluster.address, 1, quiet=True)
+    assert connections_to(cluster.port) == []  # the client was closed, not left connected
+
+
+def test_a_worker_of_another_motionlab_version_is_refused(cluster: Cluster, tmp_path: Path) -> None:
+    other = tmp_path / "other-version"
+    (other / "motionlab-9.9.dist-info").mkdir(parents=True)
+    (other / "motionlab-9.9.dist-info" / "METADATA").write_text("Metadata-Version: 2.1\nName: motionlab\nVersion: 9.9\n")
+    cluster.scheduler()
+    cluster.worker(PYTHONPATH=str(other))
+    assert __version__ != "9.9"
+    with pytest.raises(InputError, match=rf"^--dask: Dask workers run another motionlab version than this one \({__version__}\): tcp://127\.0\.0\.1:\d+ has 9\.9; "):
+        DaskBackend(cluster.address, 1, quiet=True)
+    assert connections_to(cluster.port) == []
+
+
+def test_a_scheduler_that_dies_mid_sweep_stops_it_cleanly_and_a_rerun_finishes_it(cluster: Cluster, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    specs = barrier_runs(6, 0.3)
+    scheduler = cluster.scheduler()
+    cluster.worker()
+    backend = DaskBackend(cluster.address, 1, quiet=True)
+    try:
+        after_rows(out, 2, scheduler.kill)
+        with pytest.raises(RunsLost, match=rf"^--dask: the sweep on {cluster.address} stopped: the connection to the scheduler was lost "):
+            run_sweep(specs, ResultStore(out), backend, show_progress=False)
+    finally:
+        backend.close()
+    done = assert_stored_runs_are_a_clean_subset(out, specs)
+    assert 2 <= len(done) < len(specs)
+    cluster.stop()
+    cluster.scheduler()
+    cluster.worker()
+    backend = DaskBackend(cluster.address, 1, quiet=True)
+    try:
+        records = run_sweep(specs, ResultStore(out), backend, show_progress=False)
+    finally:
+        backend.close()
+    assert [r.key for r in records] == [s.key for s in specs]
+    assert assert_stored_runs_are_a_clean_subset(out, specs).keys() == {s.key for s in specs}
+    assert all(read_records(out / JSONL_NAME)[key] == record for key, record in done.items())  # the first rows were kept, not redone
+
+
+def test_a_run_whose_workers_keep_dying_is_reported_not_dropped(tmp_path: Path) -> None:
+    specs = barrier_runs(6)
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0}):  # the first death is final
+        backend = DaskBackend("local", 2, quiet=True)
+    ours = descendants()  # the cluster's processes and everything they forked
+    try:
+        victim = next(iter(backend.worker_pids().values()))
+        after_rows(tmp_path, 1, lambda: os.kill(victim, signal.SIGKILL))
+        with pytest.raises(RunsLost, match=r"^--dask: the sweep on local stopped: every Dask worker that ran rrtconnect on barrier with seed \d died"):
+            run_sweep(specs, ResultStore(tmp_path), backend, show_progress=False)
+    finally:
+        backend.close()
+    done = assert_stored_runs_are_a_clean_subset(tmp_path, specs)
+    assert 1 <= len(done) < len(specs)
+    assert lingering(lambda: ours) == []
+
+
+def busy_planning_process(parents: list[int]) -> psutil.Process:
+    """The planning process (a child of a fork server under one of ``parents``) that is using the CPU now."""
+    while True:
+        candidates = [
+            child
+            for parent in parents
+            for server in psutil.Process(parent).children()
+            if "forkserver" in " ".join(server.cmdline())
+            for child in server.children()
+        ]
+        for child in candidates:
+            child.cpu_percent()
+        time.sleep(0.2)
+        busy = [child for child in candidates if child.is_running() and child.cpu_percent() > 50]
+        if busy:
+            return busy[0]
+
+
+@pytest.mark.parametrize("kind", ["local pool", "dask local"])
+def test_a_planning_process_killed_mid_run_is_reported_not_dropped(kind: str, tmp_path: Path) -> None:
+    specs = barrier_runs(4)
+    backend: Backend = LocalPool(1) if kind == "local pool" else DaskBackend("local", 1, quiet=True)
+    parents = [os.getpid()] if isinstance(backend, LocalPool) else list(backend.worker_pids().values())
+    killed: list[int] = []
+
+    def kill_one() -> None:
+        victim = busy_planning_process(parents)
+        victim.kill()  # what the kernel's OOM killer does
+        killed.append(victim.pid)
+
+    try:
+        after_rows(tmp_path, 1, kill_one)
+        with pytest.raises(RunsLost, match=r"benchmark worker died \(exit code -9\) running rrtconnect on barrier with seed \d.*finished runs are stored, rerun to do the rest$"):
+            run_sweep(specs, ResultStore(tmp_path), backend, show_progress=False)
+    finally:
+        backend.close()
+    assert len(killed) == 1
+    done = assert_stored_runs_are_a_clean_subset(tmp_path, specs)
+    assert 1 <= len(done) < len(specs)
+    assert lingering(descendants) == []
+
+
+def bench(out: Path, backend: list[str], tag: str) -> subprocess.Popen[str]:
+    """A real ``motionlab bench`` of solvable and infeasible runs, in its own session, its processes tagged."""
+    argv = ["bench", "--scenarios", "empty", "barrier", "--planners", "rrt", "rrtconnect", "--seeds", "3", "--time", "0.2", "--quiet", "--out", str(out)]
+    return subprocess.Popen(
+        [sys.executable, "-m", "motionlab.scenarios.cli", *argv, *backend], cwd=out.parent, env={**os.environ, TAG: tag},
+        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, start_new_session=True,
+    )
+
+
+def test_a_dask_sweep_interrupted_and_resumed_gives_the_local_pools_rows(tmp_path: Path) -> None:
+    tag = uuid.uuid4().hex
+    dask_out, local_out = tmp_path / "dask", tmp_path / "local"
+    first = bench(dask_out, ["--dask", "local"], tag)
+    after_rows(dask_out, 2, lambda: os.killpg(first.pid, signal.SIGINT)).join(timeout=300)  # Ctrl-C reaches the whole group
+    assert first.wait(timeout=120) == 130, first.stderr.read() if first.stderr else ""
+    interrupted = read_records(dask_out / JSONL_NAME)
+    assert lingering(lambda: tagged(tag)) == []  # no Dask worker or planning process outlives the command
+    for command in (bench(dask_out, ["--dask", "local"], tag), bench(local_out, ["--jobs", "2"], tag)):
+        assert command.wait(timeout=300) == 0, command.stderr.read() if command.stderr else ""
+    assert lingering(lambda: tagged(tag)) == []
+    resumed, local = read_records(dask_out / JSONL_NAME), read_records(local_out / JSONL_NAME)
+    assert len((dask_out / JSONL_NAME).read_text().splitlines()) == len(resumed) == len(local) == 12  # no run done twice
+    assert all(resumed[key] == record for key, record in interrupted.items())  # the interrupted sweep's rows were kept
+    assert resumed.keys() == local.keys()
+    for key, record in local.items():
+        ours = resumed[key]
+        assert (ours.solved, ours.invalid_path, ours.params, ours.config, ours.seed) == (record.solved, record.invalid_path, record.params, record.config, record.seed)
+        if record.solved:  # rrt and rrtconnect repeat their seeded runs exactly, on any back end
+            assert ours.path == record.path
+
+
+def test_motionlab_bench_reports_a_lost_scheduler_in_one_line(cluster: Cluster, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    scheduler = cluster.scheduler()
+    cluster.worker()
+    command = bench(out, ["--dask", cluster.address], cluster.tag)
+    after_rows(out, 2, scheduler.kill).join(timeout=300)
+    _, stderr = command.communicate(timeout=120)
+    assert command.returncode == 2
+    assert stderr.splitlines() == [
+        f"motionlab bench: error: --dask: the sweep on {cluster.address} stopped: the connection to the scheduler was lost "
+        "while the runs ran; finished runs are stored, rerun to do the rest"
+    ]
+    assert 2 <= len(read_records(out / JSONL_NAME)) < 12
