@@ -9,7 +9,7 @@ import threading
 import time
 import urllib.error
 import urllib.request
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 
 import psutil
 import pytest
@@ -183,30 +183,30 @@ def test_two_servers_at_once_serve_and_stop_independently(viewer: Viewer) -> Non
     assert signal.getsignal(signal.SIGTERM) is original
 
 
-def test_ports_run_out_at_65535_not_on_a_random_port(viewer: Viewer) -> None:
+@pytest.fixture
+def last_port_taken() -> Iterator[int]:
+    """Port 65535 on loopback, held by a listening socket for the test."""
+    with socket.socket() as blocker:
+        try:
+            blocker.bind(("127.0.0.1", 65535))
+        except OSError:
+            pytest.skip("port 65535 is taken by another process")
+        blocker.listen()
+        yield 65535
+
+
+def test_ports_run_out_at_65535_not_on_a_random_port(viewer: Viewer, last_port_taken: int) -> None:
     """65536 reached the OS as port 0, so the server listened on a random port and printed :65536 as its URL."""
-    with socket.socket() as blocker:
-        try:
-            blocker.bind(("127.0.0.1", 65535))
-        except OSError:
-            pytest.skip("port 65535 is taken by another process")
-        blocker.listen()
-        before = {c.laddr.port for c in psutil.Process().net_connections("inet") if c.status == psutil.CONN_LISTEN}
-        with pytest.raises(LiveServerError, match=r"^live server port: every port from 65535 to 65535 on 127.0.0.1 is busy"):
-            LiveServer(viewer, port=65535).start()
-        after = {c.laddr.port for c in psutil.Process().net_connections("inet") if c.status == psutil.CONN_LISTEN}
-        assert after == before
+    before = {c.laddr.port for c in psutil.Process().net_connections("inet") if c.status == psutil.CONN_LISTEN}
+    with pytest.raises(LiveServerError, match=r"^live server port: every port from 65535 to 65535 on 127.0.0.1 is busy"):
+        LiveServer(viewer, port=last_port_taken).start()
+    after = {c.laddr.port for c in psutil.Process().net_connections("inet") if c.status == psutil.CONN_LISTEN}
+    assert after == before
 
 
-def test_plan_serve_names_the_port_flag_when_no_port_is_free(cli, tmp_path) -> None:
-    with socket.socket() as blocker:
-        try:
-            blocker.bind(("127.0.0.1", 65535))
-        except OSError:
-            pytest.skip("port 65535 is taken by another process")
-        blocker.listen()
-        page = tmp_path / "scene.html"
-        completed = cli("plan", "--scenario", "empty", "--seed", "1", "--view", str(page), "--serve", "--port", "65535")
+def test_plan_serve_names_the_port_flag_when_no_port_is_free(cli, tmp_path, last_port_taken: int) -> None:
+    page = tmp_path / "scene.html"
+    completed = cli("plan", "--scenario", "empty", "--seed", "1", "--view", str(page), "--serve", "--port", str(last_port_taken))
     assert completed.returncode == 0, completed.stderr
     assert "live viewer could not start (--port: every port from 65535 to 65535 on 127.0.0.1 is busy; choose a free one)" in completed.stdout
     assert page.stat().st_size > 0
