@@ -42,6 +42,10 @@ from motionlab.geometry.validation import finite_array, finite_points
 
 PARALLEL_TOLERANCE = 1e-12
 """|sin| of the angle between two lines below which ``line_intersection`` calls them parallel."""
+DIRECTION_FLOOR = 1e-12
+"""Least distance between the two points of a line in ``line_intersection``, relative to the largest coordinate
+magnitude: closer, rounding (about 1e-16 of it) decides the direction, and a line's parameter could overflow
+(c and d 2e-313 apart gave v = inf)."""
 
 
 def cross2(p: Array, q: Array) -> Array:
@@ -121,7 +125,8 @@ def line_intersection(a: Any, b: Any, c: Any, d: Any) -> LineIntersection:
     Raises
     ------
     InputError
-        If a point is not a finite (2,) array, or ``a == b`` or ``c == d``.
+        If a point is not a finite (2,) array, or ``a == b`` or ``c == d``, or the two points of a line are
+        closer than ``DIRECTION_FLOOR`` of the largest coordinate's magnitude.
     """
     given = [_point(p, name) for p, name in ((a, "a"), (b, "b"), (c, "c"), (d, "d"))]
     (a, b, c, d), exponent = _unit_scaled(*given)
@@ -130,8 +135,15 @@ def line_intersection(a: Any, b: Any, c: Any, d: Any) -> LineIntersection:
         raise InputError(f"b: expected a point different from a to define line 1, got a = b = {given[0].tolist()}")
     if not np.any(s):
         raise InputError(f"d: expected a point different from c to define line 2, got c = d = {given[2].tolist()}")
-    denom = float(cross2(r, s))
     norm_r, norm_s = float(np.hypot(*r)), float(np.hypot(*s))
+    magnitude = float(np.abs(np.array([a, b, c, d])).max())
+    for norm, (first, second), line in ((norm_r, "ab", 1), (norm_s, "cd", 2)):
+        if norm < DIRECTION_FLOOR * magnitude:
+            raise InputError(
+                f"{second}: expected a point farther from {first} to define line {line}: they are {norm / magnitude:.3g} of"
+                f" the largest coordinate apart, below {DIRECTION_FLOOR:g}, so rounding decides the line's direction"
+            )
+    denom = float(cross2(r, s))
     if abs(denom) <= PARALLEL_TOLERANCE * norm_r * norm_s:
         offset = abs(float(cross2(w, r))) / norm_r  # distance from c to line 1
         spread = norm_r + float(np.hypot(*w))

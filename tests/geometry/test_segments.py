@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 import shapely
 from hypothesis import given
 from hypothesis import strategies as st
 
-from motionlab.geometry.segments import line_intersection, segments_collide, segments_collide_batch
+from motionlab.geometry.segments import DIRECTION_FLOOR, line_intersection, segments_collide, segments_collide_batch
 from motionlab.geometry.errors import InputError
 
 
@@ -95,7 +97,12 @@ def test_line_intersection_point_lies_on_both_lines(a, b, c, d) -> None:
     a, b, c, d = map(np.asarray, (a, b, c, d))
     if not (np.any(a != b) and np.any(c != d)):
         return
-    result = line_intersection(a, b, c, d)
+    try:
+        result = line_intersection(a, b, c, d)
+    except InputError as error:  # refused only for two points of a line closer than DIRECTION_FLOOR of the coordinates
+        assert "rounding decides the line's direction" in str(error)
+        assert min(np.hypot(*(b - a)), np.hypot(*(d - c))) < DIRECTION_FLOOR * np.abs(np.array([a, b, c, d])).max()
+        return
     if result.kind != "point":
         assert result.point is None and result.u is None and result.v is None
         return
@@ -111,13 +118,25 @@ def test_uv_in_unit_interval_agrees_with_segments_collide(a, b, c, d) -> None:
     a, b, c, d = map(np.asarray, (a, b, c, d))
     if not (np.any(a != b) and np.any(c != d)):
         return
-    result = line_intersection(a, b, c, d)
+    try:
+        result = line_intersection(a, b, c, d)
+    except InputError:
+        assert min(np.hypot(*(b - a)), np.hypot(*(d - c))) < DIRECTION_FLOOR * np.abs(np.array([a, b, c, d])).max()
+        return
     if result.kind == "point" and abs(_cross(b - a, d - c)) > 1e-3 * np.linalg.norm(b - a) * np.linalg.norm(d - c):
         margin = 1e-9
         inside = -margin <= result.u <= 1 + margin and -margin <= result.v <= 1 + margin
         clearly_inside = margin <= result.u <= 1 - margin and margin <= result.v <= 1 - margin
         collides = segments_collide(a, b, c, d)
         assert collides <= inside and clearly_inside <= collides
+
+
+def test_line_intersection_refuses_a_line_whose_points_rounding_cannot_tell_apart() -> None:
+    """c and d 2.2e-313 apart made v = inf (found by hypothesis): the point was right, its parameter not."""
+    with pytest.raises(InputError, match=r"^d: expected a point farther from c to define line 2: they are 2.23e-313 of"):
+        line_intersection((0.0, 1.0), (1.0, 0.0), (0.0, 0.0), (0.0, 2.2250738585e-313))
+    near = line_intersection((0.0, 1.0), (1.0, 0.0), (0.0, 0.0), (0.0, 1e-9))  # far above the floor: still a point
+    assert near.kind == "point" and np.allclose(near.point, (0.0, 1.0)) and math.isclose(near.v, 1e9)
 
 
 @pytest.mark.parametrize(

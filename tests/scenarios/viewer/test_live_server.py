@@ -151,6 +151,7 @@ def settled(read: Callable[[], int], expected: int, polls: int = 50) -> bool:
 def test_stop_leaves_no_thread_and_no_socket_behind(viewer: Viewer) -> None:
     process = psutil.Process()
     threads, count = our_threads(), process.num_threads()
+    children = set(process.children(recursive=True))  # an earlier test's fork server may be running
     server = LiveServer(viewer, port=7700).start()
     with urllib.request.urlopen(server.url, timeout=5) as response:
         assert response.status == 200
@@ -159,7 +160,7 @@ def test_stop_leaves_no_thread_and_no_socket_behind(viewer: Viewer) -> None:
     assert our_threads() == threads
     assert settled(process.num_threads, count)  # the OS thread ends a moment after Python's join returns
     assert [c for c in process.net_connections("inet") if c.laddr.port == server.port] == []
-    assert process.children(recursive=True) == []
+    assert set(process.children(recursive=True)) <= children
     with pytest.raises(LiveServerError, match="was stopped and cannot start again"):  # it answered with a dead URL before
         server.start()
 
