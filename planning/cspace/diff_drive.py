@@ -50,7 +50,7 @@ from motionlab.geometry.footprint_kernels import FootprintKernel, pair_normals, 
 from motionlab.planning.problem import Scenario, robot_of
 from motionlab.geometry.types import Array, BoolArray
 from motionlab.geometry.validation import finite_float, numeric_array
-from motionlab.planning.cspace.sampling import fill_by_rejection
+from motionlab.planning.cspace.sampling import fill_by_rejection, require_generator
 from motionlab.planning.cspace.metric import topology_distance, topology_interpolate
 from motionlab.planning.cspace.topology import SE2Block, Topology
 from motionlab.robots.diff_drive import DiffDrive, steer, wrap_angle
@@ -163,9 +163,7 @@ class SE2CSpace:
         InputError
             If ``rng`` is not a ``numpy.random.Generator``.
         """
-        if not isinstance(rng, np.random.Generator):
-            raise InputError(f"rng: expected a numpy.random.Generator, got {type(rng).__name__}")
-        return rng.uniform(self.low, self.high)
+        return require_generator(rng).uniform(self.low, self.high)
 
     def distance(self, a: Array, b: Array) -> float:
         """OMPL's SE(2) metric: the planar distance plus half the shortest heading difference (``metric``).

@@ -76,10 +76,8 @@ POLL_S = 1.0
 
 
 def _motionlab_version() -> str:
-    """This process's motionlab version (run on every Dask worker)."""
-    from motionlab import __version__ as version  # the worker's own installation
-
-    return version
+    """This process's motionlab version: run on every Dask worker (sent by reference, so it reads the worker's own)."""
+    return __version__
 
 
 def check_listening(address: str) -> None:
