@@ -57,7 +57,8 @@ from distributed.scheduler import KilledWorker
 
 from motionlab import __version__
 from motionlab.geometry.errors import InputError
-from motionlab.scenarios.benchmark.executors import LOCAL_CLUSTER, RunsLost, validate_dashboard, validate_jobs
+from motionlab.scenarios.benchmark.errors import RunsLost
+from motionlab.scenarios.benchmark.executors import LOCAL_CLUSTER, validate_dashboard, validate_jobs
 from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.benchmark.runs import RunSpec, spec_from_json, spec_to_json
 from motionlab.scenarios.benchmark.warm_processes import WarmProcesses, WorkerDied

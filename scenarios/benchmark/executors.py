@@ -26,6 +26,7 @@ from typing import Protocol
 
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import integer
+from motionlab.scenarios.benchmark.errors import RunsLost
 from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.benchmark.runs import RunSpec
 from motionlab.scenarios.benchmark.warm_processes import WarmProcesses, Worker, WorkerDied
@@ -34,15 +35,6 @@ logger = logging.getLogger(__name__)
 
 LOCAL_CLUSTER = "local"
 """``--dask`` value that starts a loopback ``LocalCluster``."""
-
-
-class RunsLost(OSError):
-    """Runs that could not finish for a reason outside the input and the code: a lost Dask scheduler or worker,
-    a planning process that died (killed, out of memory).
-
-    The records yielded before stay valid and stored; the lost runs are not recorded, so a rerun into the
-    same output directory does them. An ``OSError``, so the CLI reports it in one line.
-    """
 
 
 class Backend(Protocol):

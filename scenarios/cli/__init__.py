@@ -13,7 +13,9 @@ its ``run``, so ``motionlab CMD --help`` loads none of them.
 Bad input (``InputError``, ``OSError`` such as a missing or unreadable file,
 and running out of memory on a request too large) prints one line to stderr
 and exits with status 2, with no traceback. Anything else is a bug: its
-traceback is printed and the exit status is 3. A closed output pipe exits 0,
+traceback is printed and the exit status is 3. Runs lost to the machine
+(``RunsLost``: a Dask cluster gone, a planning process killed) print one line
+and exit with status 4; rerunning resumes. A closed output pipe exits 0,
 Ctrl-C 130.
 """
 
@@ -27,6 +29,7 @@ from collections.abc import Sequence
 
 from motionlab import __version__
 from motionlab.geometry.errors import InputError
+from motionlab.scenarios.benchmark.errors import RunsLost
 from motionlab.scenarios.flag_names import naming_flags
 from motionlab.scenarios.cli.conventions import (
     BAD_INPUT,
@@ -34,6 +37,7 @@ from motionlab.scenarios.cli.conventions import (
     FOUND,
     INTERNAL_ERROR,
     NOT_FOUND,
+    RUNS_LOST,
     Parser,
     add_verbosity_options,
     verbosity,
@@ -55,7 +59,8 @@ COMMANDS = {
 DESCRIPTION = "Motion planning for planar robots on OMPL and python-fcl, verified against independent oracles."
 EPILOG = (
     f"Every command: -v/-q before or after it; exit status {FOUND} found, {NOT_FOUND} input fine but no such result, "
-    f"{BAD_INPUT} bad input, {INTERNAL_ERROR} internal error; files go to --out DIR, else {DEFAULT_OUT_ROOT}/COMMAND/, "
+    f"{BAD_INPUT} bad input, {INTERNAL_ERROR} internal error, {RUNS_LOST} runs lost (a Dask cluster or a planning process; "
+    f"rerun to resume); files go to --out DIR, else {DEFAULT_OUT_ROOT}/COMMAND/, "
     "and --json alone writes none. 'motionlab COMMAND --help' for its options."
 )
 
@@ -97,7 +102,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 0
     except (InputError, OSError) as error:
         print(f"motionlab {args.command}: error: {naming_flags(str(error), getattr(args, 'flag_names', {}))}", file=sys.stderr)
-        return BAD_INPUT
+        return RUNS_LOST if isinstance(error, RunsLost) else BAD_INPUT
     except MemoryError:
         print(f"motionlab {args.command}: error: out of memory; use a coarser resolution or fewer samples", file=sys.stderr)
         return BAD_INPUT

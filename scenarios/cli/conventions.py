@@ -3,7 +3,10 @@
 Exit statuses
     ``FOUND`` (0) when the asked-for result was found (solved, reached,
     connected, agree); ``NOT_FOUND`` (1) when the input was fine but there is
-    no such result; ``BAD_INPUT`` (2); ``INTERNAL_ERROR`` (3), a bug.
+    no such result; ``BAD_INPUT`` (2); ``INTERNAL_ERROR`` (3), a bug;
+    ``RUNS_LOST`` (4) when the input was fine but the work could not finish
+    for a reason outside it (a lost Dask cluster, a killed planning process):
+    the finished part is kept, and rerunning the same command resumes.
 Verbosity
     ``-v`` (log each stage with its timing) and ``-q`` (no progress bars;
     warnings and errors still print) are accepted before or after the sub-command: ``command_parser`` adds
@@ -49,7 +52,7 @@ if TYPE_CHECKING:
 
     from motionlab.geometry.types import ProgressCallback
 
-FOUND, NOT_FOUND, BAD_INPUT, INTERNAL_ERROR = 0, 1, 2, 3
+FOUND, NOT_FOUND, BAD_INPUT, INTERNAL_ERROR, RUNS_LOST = 0, 1, 2, 3, 4
 """The exit statuses of every command."""
 
 DEFAULT_OUT_ROOT = Path("motionlab-out")

@@ -314,7 +314,7 @@ def test_motionlab_bench_reports_a_lost_scheduler_in_one_line(cluster: Cluster, 
     command = bench(out, ["--dask", cluster.address], cluster.tag)
     after_rows(out, 2, scheduler.kill).join(timeout=300)
     _, stderr = command.communicate(timeout=120)
-    assert command.returncode == 2
+    assert command.returncode == 4  # runs lost, not bad input
     assert stderr.splitlines() == [
         f"motionlab bench: error: --dask: the sweep on {cluster.address} stopped: the connection to the scheduler was lost "
         "while the runs ran; finished runs are stored, rerun to do the rest"

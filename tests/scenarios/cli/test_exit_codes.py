@@ -1,4 +1,4 @@
-"""Exit statuses: bad input is one line and 2; a bug anywhere else keeps its traceback and exits 3."""
+"""Exit statuses: bad input is one line and 2; lost runs one line and 4; a bug anywhere else keeps its traceback and exits 3."""
 
 from __future__ import annotations
 
@@ -7,6 +7,7 @@ import argparse
 import pytest
 
 from motionlab.geometry.errors import InputError
+from motionlab.scenarios.benchmark.errors import RunsLost
 from motionlab.scenarios.cli import list_scenarios, main
 
 
@@ -38,6 +39,13 @@ def test_a_missing_file_exits_2(monkeypatch, capsys) -> None:
     monkeypatch.setattr(list_scenarios, "run", _planted(FileNotFoundError("nowhere.toml: no such scenario file")))
     assert main(["scenarios"]) == 2
     assert capsys.readouterr().err.count("\n") == 1
+
+
+def test_lost_runs_exit_4_with_one_line_not_as_bad_input(monkeypatch, capsys) -> None:
+    lost = RunsLost("--dask: the sweep on tcp://127.0.0.1:8786 stopped: the connection to the scheduler was lost; finished runs are stored, rerun to do the rest")
+    monkeypatch.setattr(list_scenarios, "run", _planted(lost))
+    assert main(["scenarios"]) == 4
+    assert capsys.readouterr().err == f"motionlab scenarios: error: {lost}\n"
 
 
 def test_ctrl_c_exits_130(monkeypatch, capsys) -> None:
