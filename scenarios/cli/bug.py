@@ -51,15 +51,18 @@ def run(args: argparse.Namespace) -> int:
     """Run the algorithm, write the picture and page, report; exit 1 unless the goal was reached."""
     names = file_names(args)
     out = output_directory(args, wanted=not args.json, names=names.values())
+    from motionlab.scenarios.bug.worlds import builtin_world, load_world
+
+    source = Path(args.world)
+    world = load_world(source, args.force) if names_a_file(args.world) else builtin_world(args.world)
+    # The figure and page modules load matplotlib and trimesh (over 1 s): imported once the world is read,
+    # so a bad world file is refused at once.
     from motionlab.geometry.budget import require_affordable
     from motionlab.planning.bug import run_bug
     from motionlab.planning.bug.cost import bug_cost
     from motionlab.scenarios.bug.figures import save_bug_figure
     from motionlab.scenarios.bug.scene import bug_scene
-    from motionlab.scenarios.bug.worlds import builtin_world, load_world
 
-    source = Path(args.world)
-    world = load_world(source, args.force) if names_a_file(args.world) else builtin_world(args.world)
     require_affordable([bug_cost(world, args.algorithm, "--world")], args.force)
     with stage(args, args.algorithm):
         result = run_bug(world, args.algorithm)

@@ -243,13 +243,14 @@ def run(args: argparse.Namespace) -> int:
                 f"--planner: expected grid, one of {', '.join(PLANNERS)}, or an OMPL geometric planner class such as RRTstar; got {args.planner!r}"
             ) from None
     out = output_directory(args, wanted=args.view, names=FILE_NAMES.values())
-    import numpy as np
-
-    from motionlab.planning.lattice.wheel_commands import command_wheel_speed
     from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario
 
     source = ROOM_FILE if args.scenario is None else args.scenario
-    scenario = load_ddrive_scenario(source)
+    scenario = load_ddrive_scenario(source)  # before the modules that load fcl and scipy, so a bad file is refused at once
+    import numpy as np
+
+    from motionlab.planning.lattice.wheel_commands import command_wheel_speed
+
     command_wheel_speed(_robot(scenario), args.wheel_speed)  # refused before planning, naming --wheel-speed
     require_affordable(_costs(scenario, source, args), args.force)
     outcome = drive(scenario, args)

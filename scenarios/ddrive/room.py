@@ -9,12 +9,16 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from typing import TYPE_CHECKING
+
 from motionlab.geometry.errors import InputError
-from motionlab.planning.cspace.diff_drive import SE2CSpace
 from motionlab.planning.problem import Scenario
 from motionlab.robots.diff_drive import DiffDrive
 from motionlab.scenarios.problems.robot_kinds import cspace_for
 from motionlab.scenarios.problems.toml_format import load_scenario
+
+if TYPE_CHECKING:
+    from motionlab.planning.cspace.diff_drive import SE2CSpace
 
 ROOM_FILE = Path(__file__).parent / "data" / "room.toml"
 """The built-in kitchen: room [0, 5] x [0, 3], start (0, 0, 0), goal position (3.2, 1.3), heading free."""
@@ -47,6 +51,8 @@ def room_cspace(scenario: Scenario) -> SE2CSpace:
     ScenarioError
         If its start or goal is invalid.
     """
+    from motionlab.planning.cspace.diff_drive import SE2CSpace  # loads fcl; on use, so reading a room file does not
+
     cspace = cspace_for(scenario)
     if not isinstance(cspace, SE2CSpace):
         raise InputError(f"scenario {scenario.name!r}: robot.kind: expected 'diff_drive', got another robot kind")

@@ -388,15 +388,8 @@ BAD_FILES = {
 }
 
 
-@pytest.mark.parametrize("command", ["plan --scenario", "bench --seeds 1 --time 0.1 --scenarios"])
-@pytest.mark.parametrize("case", BAD_FILES)
-def test_a_bad_scenario_file_is_refused_before_heavy_modules_load(tmp_path: Path, command: str, case: str) -> None:
-    """The file is read before OMPL, numba, fcl and the plotting are imported: they took 2.4 s (plan) and about 3 s
-    (bench) before a typo was named."""
-    text, message = BAD_FILES[case]
-    path = tmp_path / "bad.toml"
-    path.write_text(text)
-    words = [*command.split(), str(path)]
+def _refusal_loads_nothing_heavy(words: list[str], message: str) -> None:
+    """``motionlab WORDS`` exits 2, its error line starting with ``message``, having imported none of the ``HEAVY`` modules."""
     code = (
         "import sys\n"
         "from motionlab.scenarios.cli import main\n"
@@ -406,4 +399,22 @@ def test_a_bad_scenario_file_is_refused_before_heavy_modules_load(tmp_path: Path
     completed = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert completed.returncode == 0, completed.stderr
     assert completed.stdout.strip().splitlines()[-1] == "rc 2 []"
-    assert completed.stderr.startswith(f"motionlab {words[0]}: error: {path}: {message}")
+    assert completed.stderr.startswith(f"motionlab {words[0]}: error: {message}")
+
+
+@pytest.mark.parametrize("command", ["plan --scenario", "bench --seeds 1 --time 0.1 --scenarios", "ddrive --scenario"])
+@pytest.mark.parametrize("case", BAD_FILES)
+def test_a_bad_scenario_file_is_refused_before_heavy_modules_load(tmp_path: Path, command: str, case: str) -> None:
+    """The file is read before OMPL, numba, fcl and the plotting are imported: they took 2.4 s (plan), about 3 s
+    (bench) and 0.8 s (ddrive) before a typo was named."""
+    text, message = BAD_FILES[case]
+    path = tmp_path / "bad.toml"
+    path.write_text(text)
+    _refusal_loads_nothing_heavy([*command.split(), str(path)], f"{path}: {message}")
+
+
+def test_a_bad_bug_world_is_refused_before_the_plotting_loads(tmp_path: Path) -> None:
+    """matplotlib and trimesh (for the figure and the page) took 1.5 s to import before the typo was named."""
+    path = tmp_path / "bad.world"
+    path.write_text("bounds 0 0 10 10\nstrat 1 1\n")
+    _refusal_loads_nothing_heavy(["bug", "--algorithm", "bug1", "--world", str(path)], "bad.world:2: unknown keyword 'strat'")
