@@ -173,12 +173,13 @@ def run(args: argparse.Namespace) -> int:
     resolution = parse_resolution(args.res)
     configs = [parse_configuration(q, f"--connect Q{i}") for i, q in enumerate(args.connect or (), start=1)]
     out = output_directory(args, wanted=args.view, names=FILE_NAMES.values())
+    from motionlab.scenarios.gripper.env import resolve_gripper_env
+
+    env = resolve_gripper_env(args.envfile, "degrees" if args.degrees else None)  # before scipy.ndimage: a bad file is refused at once
     from motionlab.planning.gripper.components import torus_components
     from motionlab.planning.gripper.connect import connect_configurations
     from motionlab.planning.gripper.grid import cspace_grid, obstacle_cost
-    from motionlab.scenarios.gripper.env import resolve_gripper_env
 
-    env = resolve_gripper_env(args.envfile, "degrees" if args.degrees else None)
     if args.self_only:
         env = env.without_obstacles()
     require_affordable([cspace_cost(resolution, "--res"), obstacle_cost(resolution, len(env.obstacles), "ENV")], args.force)

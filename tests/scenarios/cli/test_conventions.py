@@ -418,3 +418,10 @@ def test_a_bad_bug_world_is_refused_before_the_plotting_loads(tmp_path: Path) ->
     path = tmp_path / "bad.world"
     path.write_text("bounds 0 0 10 10\nstrat 1 1\n")
     _refusal_loads_nothing_heavy(["bug", "--algorithm", "bug1", "--world", str(path)], "bad.world:2: unknown keyword 'strat'")
+
+
+def test_a_bad_gripper_environment_is_refused_before_scipy_loads(tmp_path: Path) -> None:
+    """scipy.ndimage (for the components) was imported before the file was read."""
+    path = tmp_path / "bad.env"
+    path.write_text("1 2 3\n")
+    _refusal_loads_nothing_heavy(["cspace", str(path)], f"{path}:1: expected 5 numbers")
