@@ -76,7 +76,8 @@ def guard_ompl_imports() -> None:
     if package is not None:
         if "ompl.util" in sys.modules and getattr(package, "dll_loader", None) is not _skip_duplicate_library_load:
             raise ImportError(
-                "motionlab: ompl was imported before motionlab, and its 1.7.0 wheel then loads libompl.so twice, "
+                "motionlab: an ompl submodule (ompl.base, ompl.geometric, ompl.util, ...) was imported before motionlab, "
+                "and its 1.7.0 wheel then loads libompl.so twice, "
                 "which crashes the process at exit (status 134 or 139). Import motionlab first (it makes a later "
                 "`import ompl` safe), or use the ob, og and ou of motionlab.planning.ompl."
             )

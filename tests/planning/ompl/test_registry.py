@@ -275,9 +275,17 @@ def test_importing_ompl_after_motionlab_is_safe_at_exit() -> None:
     assert completed.stdout.strip() == "True"
 
 
-def test_importing_ompl_before_motionlab_is_refused_with_what_to_do() -> None:
+def test_importing_an_ompl_submodule_before_motionlab_is_refused_with_what_to_do() -> None:
     completed = _exit("import ompl.base\nimport motionlab\n")
     assert "Import motionlab first" in completed.stderr and "ImportError" in completed.stderr
+    assert "an ompl submodule (ompl.base, ompl.geometric, ompl.util, ...) was imported before motionlab" in completed.stderr
+
+
+def test_a_bare_import_ompl_before_motionlab_is_harmless() -> None:
+    """The package alone loads no library; only its submodules do."""
+    completed = _exit("import ompl\nimport motionlab\nfrom motionlab import builtin_scenario, plan\nprint(plan(builtin_scenario('empty'), 'rrt', 1.0).solved)\n")
+    assert completed.returncode == 0, completed.stderr
+    assert completed.stdout.strip() == "True"
 
 
 def test_the_public_ompl_handle_is_the_safe_one() -> None:
