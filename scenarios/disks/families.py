@@ -340,6 +340,7 @@ def family_scenario(family: str, seed: int, disks: int = 4) -> Scenario:
             goal=_quarter_turns(goals, turns).reshape(-1),
         )
     raise InputError(
-        f"scenario: could not place {disks} disks for {family_name(family, seed, disks)} in {PROBLEM_ATTEMPTS} attempts; "
-        "try another seed or fewer disks"
+        f"could not place {disks} disks for {family_name(family, seed, disks)} in {PROBLEM_ATTEMPTS} attempts; "
+        "try another seed or fewer disks",
+        field="scenario",
     )

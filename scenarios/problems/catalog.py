@@ -36,6 +36,8 @@ def resolve_scenario(name_or_file: str | os.PathLike[str]) -> Scenario:
         try:
             return family_scenario(name, seed, disks)
         except InputError as error:
+            if error.field == "scenario":  # a problem that cannot be placed: its message names the problem already
+                raise
             raise InputError(f"scenario: {name_or_file}: {error}") from None
     path = Path(name_or_file)
     if path.suffix == ".toml" or path.exists():

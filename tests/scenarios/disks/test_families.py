@@ -248,3 +248,12 @@ def test_a_seed_whose_disks_do_not_fit_is_refused_naming_the_scenario() -> None:
     with pytest.raises(InputError, match=r"scenario: could not place 10 disks for crossing-circle:10@0 .*fewer disks"):
         family_scenario("crossing-circle", 0, 10)
     assert len(family_scenario("crossing-corridor", 0, 10).start) == 20
+
+
+def test_a_problem_that_cannot_be_placed_is_named_once_when_resolved_by_name() -> None:
+    with pytest.raises(InputError) as refused:
+        resolve_scenario("crossing-circle:10@0")
+    assert str(refused.value).startswith("scenario: could not place 10 disks for crossing-circle:10@0 in ")
+    assert str(refused.value).count("crossing-circle:10@0") == 1
+    with pytest.raises(InputError, match=r"^scenario: crossing-circle:0@0: disks: expected a positive integer, got 0$"):
+        resolve_scenario("crossing-circle:0@0")  # a bad part of the name is still named with the whole name
