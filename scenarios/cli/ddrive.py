@@ -215,6 +215,8 @@ def _picture_cobstacles(args: argparse.Namespace, scenario: Scenario) -> SE2CObs
 def _write_outputs(
     args: argparse.Namespace, scenario: Scenario, outcome: DriveOutcome, record: dict[str, Any], directory: Path, title: str
 ) -> dict[str, Path]:
+    import numpy as np
+
     from motionlab.scenarios.ddrive.figures import save_cobstacle_figure, save_path_figure
     from motionlab.scenarios.ddrive.scene import ddrive_scene
 
@@ -224,9 +226,10 @@ def _write_outputs(
     with stage(args, "figures and viewer page"):
         if cobstacles is not None:
             files["cobstacles"] = save_cobstacle_figure(cobstacles, directory / FILE_NAMES["cobstacles"])
-        if len(outcome.path):
-            files["path"] = save_path_figure(scenario, outcome.path, outcome.commands, directory / FILE_NAMES["path"], title)
-            files["page"] = ddrive_scene(scenario, outcome.path, outcome.commands, cobstacles).save_html(directory / FILE_NAMES["page"])
+        # Without a path (an OMPL planner that found none) the robot is drawn at its start, so the room still shows.
+        drawn = outcome.path if len(outcome.path) else np.asarray(scenario.start, dtype=float)[None, :]
+        files["path"] = save_path_figure(scenario, drawn, outcome.commands, directory / FILE_NAMES["path"], title)
+        files["page"] = ddrive_scene(scenario, drawn, outcome.commands, cobstacles).save_html(directory / FILE_NAMES["page"])
     return files
 
 
@@ -269,9 +272,10 @@ def run(args: argparse.Namespace) -> int:
             print(f"  goal error      {record['goal_error']:.3g} (distance to the goal position)")
         print(f"  checks          {outcome.vertex_checks} vertices/states, {outcome.edge_checks} edges")
     if out is not None:
-        title = f"{scenario.name} / {args.planner}: {record['status']}, wheel travel {outcome.length:.3f}"
+        drawn = f"wheel travel {outcome.length:.3f}" if len(outcome.path) else "no path; the robot at its start"
+        title = f"{scenario.name} / {args.planner}: {record['status']}, {drawn}"
         files = _write_outputs(args, scenario, outcome, record, created(out), title)
         report_written(args, files)
-        if args.view and "page" in files:
+        if args.view:
             webbrowser.open(files["page"].resolve().as_uri())
     return exit_status(record["status"] == "solved")

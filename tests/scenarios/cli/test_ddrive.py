@@ -106,6 +106,17 @@ def test_goal_off_the_lattice_and_any_start_heading_are_reached_exactly(cli, tmp
     assert math.hypot(record["final_pose"][0] - 3.23, record["final_pose"][1] - 1.27) == pytest.approx(record["goal_error"], abs=1e-12)
 
 
+def test_an_ompl_planner_that_finds_no_path_still_draws_the_room(cli, tmp_path):
+    """path.png and view.html were skipped without a word when OMPL found no path; they show the robot at its start."""
+    text = ROOM_FILE.read_text().replace('name = "stool"\ncircle = [3.3, 0.45, 0.15]', 'name = "wall"\nrect = [1.0, -1.0, 1.1, 4.0]')
+    room = tmp_path / "walled.toml"
+    room.write_text(text)
+    code, record = _json(cli, "--scenario", str(room), "--planner", "rrtconnect", "--time", "0.2", "--seed", "1", "--out", str(tmp_path / "o"))
+    assert code == 1 and record["status"] == "unsolved" and record["path"] == []
+    for name in ("path.png", "cobstacles.png", "view.html"):
+        assert (tmp_path / "o" / name).stat().st_size > 1000, name
+
+
 def test_a_path_that_stops_short_is_not_solved(cli):
     """With 10 m cells the lattice is the start alone, and the straight motion to the goal hits the table."""
     code, record = _json(cli, "--res", "10")
