@@ -148,5 +148,5 @@ def run_specs(
         with closing(make_backend(capped_jobs(jobs, todo), dask)) as backend:
             records = run_sweep(specs, store, backend, show_progress=show_progress)
         inputs = ReportInputs(command=command, infeasible=infeasible)
-        report, summaries = write_outputs(list(store.records.values()), out, inputs)
-    return records, summaries, report
+        written, summaries = write_outputs(list(store.records.values()), out, inputs)
+    return records, summaries, written["report"]

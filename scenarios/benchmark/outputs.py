@@ -39,29 +39,33 @@ def bench_file_names(scenarios: Iterable[str], scaling: bool) -> list[str]:
     return names
 
 
-def write_outputs(records: Sequence[RunRecord], out: Path, inputs: ReportInputs) -> tuple[Path, list[ConfigSummary]]:
+def write_outputs(records: Sequence[RunRecord], out: Path, inputs: ReportInputs) -> tuple[dict[str, Path], list[ConfigSummary]]:
     """Write OMPL logs, benchmark.db, PNG plots, best-path pages and report.md into ``out``.
 
     ``records`` are every readable row of the directory (``ResultStore.records``),
     not only this command's, so a second command into the same directory
-    adds to what the first wrote. Returns the report path and the
-    per-(scenario, configuration) summaries.
+    adds to what the first wrote. Returns what was written, by kind (``report``,
+    ``database``, ``logs``, each plot's key of ``PLOT_NAMES``, and ``page <scenario>``
+    per best-path page), and the per-(scenario, configuration) summaries.
     """
     summaries = summarize(records)
     experiments = group_experiments(records)
     write_logs(experiments, out / LOG_DIRECTORY)
     write_database(experiments, out / DATABASE_NAME)
-    figures = [
-        (plots.success_bars(summaries, out / PLOT_NAMES["success"]), "success rate with Wilson 95% intervals"),
-        (plots.time_boxplots(records, out / PLOT_NAMES["time"]), "time to first solution"),
-        (plots.length_boxplots(records, out / PLOT_NAMES["length"]), "path length"),
-        (plots.cost_over_time(records, out / PLOT_NAMES["cost_over_time"]), "best path length over time, optimizing planners"),
-    ]
+    figures = {
+        "success": (plots.success_bars(summaries, out / PLOT_NAMES["success"]), "success rate with Wilson 95% intervals"),
+        "time": (plots.time_boxplots(records, out / PLOT_NAMES["time"]), "time to first solution"),
+        "length": (plots.length_boxplots(records, out / PLOT_NAMES["length"]), "path length"),
+        "cost_over_time": (plots.cost_over_time(records, out / PLOT_NAMES["cost_over_time"]), "best path length over time, optimizing planners"),
+    }
+    drawn = {kind: path for kind, (path, _) in figures.items() if path is not None}
     pages = write_best_paths(records, out)
     inputs = replace(
         inputs,
         setup=setup_sentence(records),
-        plots=inputs.plots + tuple((path.name, caption) for path, caption in figures if path is not None),
+        plots=inputs.plots + tuple((path.name, caption) for path, caption in figures.values() if path is not None),
         viewers=tuple((scenario, path.name) for scenario, path in pages.items()),
     )
-    return write_report(summaries, inputs, out / REPORT_NAME), summaries
+    report = write_report(summaries, inputs, out / REPORT_NAME)
+    written = {"report": report, "database": out / DATABASE_NAME, "logs": out / LOG_DIRECTORY, **drawn}
+    return written | {f"page {scenario}": path for scenario, path in pages.items()}, summaries

@@ -164,7 +164,7 @@ def run(args: argparse.Namespace) -> int:
     if args.dask is not None:
         require_dask()
     from motionlab.scenarios.benchmark.directory_lock import locked_directory
-    from motionlab.scenarios.benchmark.outputs import DATABASE_NAME, LOG_DIRECTORY, SCALING_PLOT_NAME, bench_file_names, write_outputs
+    from motionlab.scenarios.benchmark.outputs import SCALING_PLOT_NAME, bench_file_names, write_outputs
     from motionlab.scenarios.benchmark.plots import scaling_plots
     from motionlab.scenarios.benchmark.report import ReportInputs, console_table
     from motionlab.scenarios.benchmark.scaling import run_scaling, scaling_section
@@ -180,16 +180,17 @@ def run(args: argparse.Namespace) -> int:
                 result = run_scaling(configs, seeds, time_limit, store, backend, options, show_progress=show_progress)
             plot = scaling_plots(result.summaries, result.disk_counts, out / SCALING_PLOT_NAME)
             extra: tuple[str, ...] = (scaling_section(result, plot.name),)
+            scaling_files = {"scaling": plot}
         else:
             specs = build_runs(scenarios, configs, seeds, time_limit)
             require_comparable_results(specs, store.records.values())
             todo = sum(spec.key not in store.records for spec in specs)
             with stage(args, f"{todo} runs"), closing(_backend(args, todo)) as backend:
                 run_sweep(specs, store, backend, show_progress=show_progress)
-            extra = ()
+            extra, scaling_files = (), {}
         inputs = ReportInputs(command=_command(args, sweep, out, options), infeasible=INFEASIBLE, extra_sections=extra)
         with stage(args, "report, database, plots and pages"):
-            report, summaries = write_outputs(list(store.records.values()), out, inputs)
+            written, summaries = write_outputs(list(store.records.values()), out, inputs)
     print(console_table(summaries))
-    report_written(args, {"report": report, "results": store.csv_path, "rows": store.jsonl_path, "database": out / DATABASE_NAME, "logs": out / LOG_DIRECTORY})
+    report_written(args, {"report": written["report"], "results": store.csv_path, "rows": store.jsonl_path, **written, **scaling_files})
     return FOUND

@@ -86,6 +86,18 @@ def test_interrupted_benchmark_keeps_complete_rows_and_resumes(tmp_path: Path, s
     assert f"wrote report     {tmp_path / 'report.md'}\n" in second.stdout
 
 
+@pytest.mark.parametrize("scaling", [False, True], ids=["sweep", "scaling"])
+def test_bench_prints_every_file_it_wrote(tmp_path: Path, capsys: pytest.CaptureFixture[str], scaling: bool) -> None:
+    """It printed the report, rows, database and logs, but not the plots and pages beside them."""
+    out = tmp_path / "out"
+    work = ["--scaling", "--max-disks", "3"] if scaling else ["--scenarios", "empty", "barrier"]
+    assert main(["bench", *work, "--planners", "rrtconnect", "--seeds", "1", "--time", "0.2", "--jobs", "1", "--quiet", "--out", str(out)]) == 0
+    printed = {Path(line.split()[-1]) for line in capsys.readouterr().out.splitlines() if line.startswith("wrote ")}
+    on_disk = {path for path in out.iterdir() if not path.name.startswith(".")}  # the lock file is not an output
+    assert printed == on_disk
+    assert scaling == (out / "scaling.png" in printed)
+
+
 EXTRAS = {
     "dask": ("distributed", ["--planners", "rrt", "--dask", "local"], "--dask"),
     "peers": ("klampt", ["--planners", "rrt", "klampt:prm"], "--planners"),
