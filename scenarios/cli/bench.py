@@ -36,6 +36,7 @@ HELP_DEFAULT_PLANNERS = "prm rrt prmstar+shortcut lazyprmstar"
 HELP_SHORTCUT_SUFFIX = "+shortcut"
 HELP_LOCAL_CLUSTER = "local"
 HELP_MAX_DISKS = 12
+HELP_KLAMPT_PLANNERS = "klampt:prm, klampt:rrt, klampt:lazyprm*, klampt:lazyrrg*"
 
 
 FLAG_NAMES = {
@@ -71,7 +72,11 @@ def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
         "--planners",
         nargs="+",
         metavar="CONFIG",
-        help=f"planner names ({', '.join(PLANNERS)}), each optionally with {HELP_SHORTCUT_SUFFIX} (default: {HELP_DEFAULT_PLANNERS})",
+        help=(
+            f"planner configs: a name ({', '.join(PLANNERS)}), an OMPL geometric planner class (RRTstar) or a Klampt "
+            f"planner ({HELP_KLAMPT_PLANNERS}), each optionally with parameters "
+            f"[NAME=VALUE,...] and {HELP_SHORTCUT_SUFFIX}, e.g. 'rrtconnect[range=0.3]+shortcut' (default: {HELP_DEFAULT_PLANNERS})"
+        ),
     )
     parser.add_argument("--seeds", type=int, metavar="N", help="runs per planner and scenario, seeds 1..N (default 10)")
     parser.add_argument("--time", type=float, metavar="S", help="time budget per run in seconds (default 2)")

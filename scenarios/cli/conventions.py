@@ -125,7 +125,9 @@ def verbosity(args: argparse.Namespace) -> Iterator[None]:
         logger.setLevel(previous)
 
 
-def add_out_option(parser: argparse.ArgumentParser, command: str, files: str, *, by_default: bool, has_json: bool = True) -> None:
+def add_out_option(
+    parser: argparse.ArgumentParser, command: str, files: str, *, by_default: bool, has_json: bool = True, viewing_flag: str = "--view"
+) -> None:
     """Add ``--out DIR``.
 
     Parameters
@@ -140,12 +142,14 @@ def add_out_option(parser: argparse.ArgumentParser, command: str, files: str, *,
         commands that write only when ``--out`` or a viewing option asks.
     has_json
         Whether the command has ``--json`` (``bench`` has not), which the help text then mentions.
+    viewing_flag
+        The option that, given alone, writes into the default directory (``by_default`` False only).
     """
     default = f"{DEFAULT_OUT_ROOT}/{command}/"
     if by_default:
         when = f"default {default}" + ("; with --json and no --out nothing is written" if has_json else "")
     else:
-        when = f"only when asked; --view alone uses {default}"
+        when = f"only when asked; {viewing_flag} alone uses {default}"
     parser.add_argument("--out", type=Path, default=None, metavar="DIR", help=f"write {files} into DIR ({when})")
 
 

@@ -71,7 +71,7 @@ def register(subparsers: argparse._SubParsersAction, summary: str) -> None:
         "--resolution", type=float, default=None, help="step of the discrete edge check, with --motion discrete (workspace units, default 0.01)"
     )
     parser.add_argument("--json", action="store_true", help="print one JSON object")
-    add_out_option(parser, "plan", f"{RESULT_NAME} and {PAGE_NAME}", by_default=False)
+    add_out_option(parser, "plan", f"{RESULT_NAME} and {PAGE_NAME}", by_default=False, viewing_flag="--serve")
     parser.add_argument("--view", type=Path, default=None, metavar="OUT.html", help="write the scene, planner graph and animated path as a self-contained page")
     parser.add_argument("--serve", action="store_true", help="serve the scene live on 127.0.0.1 until Ctrl-C (falls back to writing the page)")
     parser.add_argument("--port", type=int, default=None, help="first port to try for --serve (default: the live viewer's, 7000; busy ports fall back to the next)")

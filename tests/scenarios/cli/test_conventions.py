@@ -66,6 +66,7 @@ def test_help_loads_no_heavy_module(command: str | None) -> None:
 
 def test_help_texts_name_the_library_defaults(capsys: pytest.CaptureFixture[str]) -> None:
     # bench and plan write these values into their help without importing the modules that define them.
+    from motionlab.planning.interop.klampt import KLAMPT_PLANNERS
     from motionlab.scenarios.benchmark.executors import LOCAL_CLUSTER
     from motionlab.scenarios.benchmark.runs import DEFAULT_CONFIGS, SHORTCUT_SUFFIX
     from motionlab.scenarios.benchmark.scaling import ScalingOptions
@@ -74,6 +75,7 @@ def test_help_texts_name_the_library_defaults(capsys: pytest.CaptureFixture[str]
 
     assert bench.HELP_DEFAULT_PLANNERS.split() == list(DEFAULT_CONFIGS)
     assert (bench.HELP_SHORTCUT_SUFFIX, bench.HELP_LOCAL_CLUSTER, bench.HELP_MAX_DISKS) == (SHORTCUT_SUFFIX, LOCAL_CLUSTER, ScalingOptions().max_disks)
+    assert bench.HELP_KLAMPT_PLANNERS.split(", ") == list(KLAMPT_PLANNERS)
     with pytest.raises(SystemExit):
         main(["plan", "--help"])
     assert f"the live viewer's, {DEFAULT_PORT};" in " ".join(capsys.readouterr().out.split())
