@@ -49,6 +49,8 @@ from motionlab.scenarios.problems.plan import plan
 FAMILIES = ("crossing-corridor-infeasible", "crossing-circle-infeasible")
 DEFAULT_CONFIGS = ("prm", "rrt", "rrtconnect", "prmstar", "lazyprmstar", "rrtconnect+shortcut", "RRTstar", "rrtconnect/discrete")
 DEFAULT_BUDGETS = (0.2, 1.0)
+PROBE_BUDGET_S = 0.01
+"""Budget of the one plan per configuration that checks, before the table starts, that OMPL can set it up."""
 FLAG_NAMES = {"problems": "--problems", "time_limit": "--budgets"}
 """``sweep_cost``'s parameter names in its errors -> this script's flags."""
 
@@ -84,7 +86,7 @@ def overrun_s(config: str, scenario: Scenario, budget_s: float) -> float:
 
 
 def _scenarios(args: argparse.Namespace) -> list[Scenario]:
-    """The problems every configuration and budget runs on; every argument is checked first (``InputError``)."""
+    """The problems every configuration and budget runs on; every argument, and that OMPL can set up each configuration, is checked first (``InputError``)."""
     if integer(args.problems, "--problems", 1, "a positive whole number of problems per family") > len(TUNING_SEEDS):
         raise InputError(f"--problems: expected at most {len(TUNING_SEEDS)} (the tuning seeds), got {args.problems}")
     for budget in args.budgets:
@@ -98,6 +100,8 @@ def _scenarios(args: argparse.Namespace) -> list[Scenario]:
         scenarios = [family_scenario(family, seed) for family in FAMILIES for seed in list(TUNING_SEEDS)[: args.problems]]
     runs = len(scenarios) * len(args.configs) * len(args.budgets)
     require_affordable([sweep_cost(runs, max(args.budgets), "problems x configs x budgets", "problems")], args.force)
+    for config in args.configs:  # OMPL refuses some classes only when set up (KPIECE1 without a projection)
+        overrun_s(config, scenarios[0], PROBE_BUDGET_S)
     return scenarios
 
 
@@ -118,10 +122,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     print("|---|---:|---:|---:|---:|")
     for config in args.configs:
         for budget in args.budgets:
-            try:  # e.g. KPIECE1 without a projection: OMPL refuses it only when it is set up
-                overruns = [overrun_s(config, scenario, budget) for scenario in scenarios]
-            except InputError as error:
-                parser.error(str(error))
+            overruns = [overrun_s(config, scenario, budget) for scenario in scenarios]
             print(f"| {config} | {budget:g} | {len(overruns)} | {1e3 * statistics.median(overruns):.1f} | {1e3 * max(overruns):.1f} |", flush=True)
     return 0
 

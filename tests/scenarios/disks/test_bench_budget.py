@@ -29,11 +29,12 @@ def test_bad_arguments_exit_2_before_any_plan(argv: list[str], message: str, cap
     assert message in err and "| config |" not in out  # refused before the table starts
 
 
-def test_a_configuration_ompl_refuses_on_the_space_exits_2_naming_it(capsys: pytest.CaptureFixture[str]) -> None:
+def test_a_configuration_ompl_refuses_on_the_space_exits_2_naming_it_before_the_table(capsys: pytest.CaptureFixture[str]) -> None:
     with pytest.raises(SystemExit) as stop:
-        bench_budget.main(["--configs", "KPIECE1", "--budgets", "0.05", "--problems", "1"])
+        bench_budget.main(["--configs", "rrt", "KPIECE1", "--budgets", "0.05", "--problems", "1"])
     assert stop.value.code == 2
-    assert "KPIECE1 cannot plan in this C-space" in capsys.readouterr().err
+    out, err = capsys.readouterr()
+    assert "KPIECE1 cannot plan in this C-space" in err and out == ""  # no half table on stdout
 
 
 def test_a_run_prints_one_row_per_config_and_budget(capsys: pytest.CaptureFixture[str]) -> None:
