@@ -17,6 +17,7 @@ ratio. Usage::
 from __future__ import annotations
 
 import argparse
+import math
 import multiprocessing
 import statistics
 import sys
@@ -24,7 +25,7 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
 from motionlab.planning.ompl.options import PlanOptions
-
+from motionlab.scenarios.cli.conventions import ProgressBar
 from motionlab.scenarios.problems.plan import plan
 from motionlab.scenarios.disks.builtin import builtin_scenario
 
@@ -70,26 +71,28 @@ def main(argv: list[str] | None = None) -> int:
     outcomes: dict[tuple[str, str, str], list[tuple[bool, float]]] = {}
     clipping: dict[str, int] = {mode: 0 for mode in MODES}
     context = multiprocessing.get_context("spawn")
+    progress = ProgressBar("runs", "run", enabled=sys.stderr.isatty())
     with ProcessPoolExecutor(args.jobs, mp_context=context, max_tasks_per_child=1) as pool:
         for done, (run, solved, first, verified) in enumerate(pool.map(_one_run, runs), start=1):
             outcomes.setdefault((run.scenario, run.planner, run.mode), []).append((solved, first))
             clipping[run.mode] += solved and not verified
-            print(f"\r{done}/{len(runs)} runs", end="", file=sys.stderr, flush=True)
-    print(file=sys.stderr)
+            progress(done, len(runs))
+    progress.close()
 
     def describe(key: tuple[str, str, str]) -> tuple[str, float]:
         results = outcomes[key]
         times = [t for ok, t in results if ok]
         median = statistics.median(times) if times else float("nan")
-        return f"{sum(ok for ok, _ in results):>2}/{len(results)}  {median:8.3f}", median
+        median_text = f"{median:8.3f}" if times else f"{'-':>8}"
+        return f"{sum(ok for ok, _ in results):>2}/{len(results)}  {median_text}", median
 
     print(f"{'scenario':<15} {'planner':<12} {'exact: solved  median s':>24} {'fcl+discrete: solved  median s':>31} {'speed-up':>9}")
     for scenario in SCENARIOS:
         for planner in args.planners:
             exact_text, exact_median = describe((scenario, planner, "exact"))
             fcl_text, fcl_median = describe((scenario, planner, "fcl+discrete"))
-            ratio = fcl_median / exact_median if exact_median > 0 else float("nan")
-            print(f"{scenario:<15} {planner:<12} {exact_text:>24} {fcl_text:>31} {ratio:>8.1f}x")
+            ratio = f"{fcl_median / exact_median:.1f}x" if exact_median > 0 and math.isfinite(fcl_median) else "-"  # "-": either solved none
+            print(f"{scenario:<15} {planner:<12} {exact_text:>24} {fcl_text:>31} {ratio:>9}")
     for mode, count in clipping.items():
         print(f"{mode}: {count} solved paths clip an obstacle between checked states (exact re-check)")
     return 0
