@@ -23,11 +23,24 @@ Lost workers
     ``RunsLost``, one line naming ``--dask``: finished runs stay stored, the
     lost ones are not, so a rerun does them.
 Checked at connection
-    Nothing listening at the address fails at once; a listener that is not a
-    Dask scheduler after ``CONNECT_TIMEOUT_S``; a scheduler with no worker
-    after ``WORKER_WAIT_S``; a worker whose motionlab version differs from
-    this one is refused (its rows would be mislabelled), at connection and
-    for every record (a worker may join later).
+    Nothing listening at a ``tcp://``, ``tls://``, ``ws://`` or ``wss://``
+    address fails at once (a plain TCP connect, before any handshake); a
+    ``tcp://`` listener that is not a Dask scheduler after
+    ``CONNECT_TIMEOUT_S``, and so does an address that answers no
+    connection attempt; a ``tls://`` address without usable TLS client
+    settings in Dask's configuration at once; a scheduler with no worker
+    after ``WORKER_WAIT_S``.
+Other motionlab versions
+    A worker whose motionlab version differs from this one is refused (its
+    rows would be mislabelled, or unreadable): at connection, and for every
+    record, since a worker may join later. Such a record's version is read
+    before anything else in it; it is not stored, and the sweep ends with an
+    ``InputError`` naming ``--dask`` and the worker: finished runs stay
+    stored, so a rerun once every worker has this version does the rest. A
+    run that fails while such a worker is connected (its code differs) ends
+    the sweep the same way; with none, the failure is a bug and keeps its
+    traceback. A worker where motionlab cannot be imported counts as another
+    version.
 Loopback only, quiet
     ``--dask local`` binds the scheduler, the workers and every HTTP server to
     127.0.0.1. Dask's HTTP servers carry no routes (no dashboard, no metrics)
@@ -54,6 +67,7 @@ from distributed import Client, Future, LocalCluster, Worker, get_worker, wait
 from distributed.comm.addressing import parse_address, parse_host_port
 from distributed.diagnostics.plugin import WorkerPlugin
 from distributed.scheduler import KilledWorker
+from distributed.security import Security
 
 from motionlab import __version__
 from motionlab.geometry.errors import InputError
@@ -81,38 +95,95 @@ def _motionlab_version() -> str:
     return __version__
 
 
-def check_listening(address: str) -> None:
-    """Fail at once when nothing listens at a ``tcp://`` ``address``, and within ``CONNECT_TIMEOUT_S`` when what listens there is not a Dask server.
+TCP_SCHEMES = ("tcp", "tls", "ws", "wss")
+"""Dask address schemes that run over TCP: ``check_listening`` connects to them before Dask does."""
 
-    Dask itself retries a refused connection for its whole timeout, and waits for
-    ever on a listener that accepts and says nothing; a Dask server sends its
-    handshake as soon as it accepts, so one byte within the timeout tells them apart.
+
+def check_listening(address: str) -> None:
+    """Fail at once when nothing listens at an ``address`` of a ``TCP_SCHEMES`` scheme, and within
+    ``CONNECT_TIMEOUT_S`` when what listens at a ``tcp://`` one is not a Dask server.
+
+    Dask itself retries a refused connection for its whole timeout, and waits for ever on a ``tcp://``
+    listener that accepts and says nothing; a Dask server sends its handshake as soon as it accepts, so one
+    byte within the timeout tells them apart. Over TLS and websockets the server says nothing until the
+    client's hello, so those get the connection (a plain TCP connect, before any handshake) only, and Dask
+    bounds its own handshake by its timeout. ``inproc://`` and ``ucx://`` are left to Dask.
 
     Raises
     ------
     InputError
         Naming ``--dask``, when the address cannot be parsed, its host is unknown, nothing accepts a
-        connection there, or what does sends nothing.
+        connection there in ``CONNECT_TIMEOUT_S``, or what does at a ``tcp://`` address sends nothing.
     """
     try:
         scheme, location = parse_address(address)
         host, port = parse_host_port(location)
     except ValueError as error:
         raise InputError(f"cannot connect to a Dask scheduler at {address!r}: expected an address such as tcp://127.0.0.1:8786 or {LOCAL_CLUSTER!r} ({error})", field="--dask") from None
-    if scheme != "tcp":
-        return  # tls:// (the server waits for the client's hello), inproc://, ucx://: left to Dask
+    if scheme not in TCP_SCHEMES:
+        return
+    with _open_connection(address, host, int(port)) as probe:
+        if scheme == "tcp":
+            _require_greeting(address, probe)
+
+
+def _open_connection(address: str, host: str, port: int) -> socket.socket:
+    """A plain TCP connection to ``host:port`` (before any TLS handshake), within ``CONNECT_TIMEOUT_S``; ``InputError`` naming ``--dask`` otherwise."""
     try:
-        with socket.create_connection((host, int(port)), timeout=CONNECT_TIMEOUT_S) as probe:
-            greeting = probe.recv(1)
+        return socket.create_connection((host, port), timeout=CONNECT_TIMEOUT_S)
     except socket.gaierror as error:
         raise InputError(f"cannot connect to a Dask scheduler at {address!r}: unknown host {host!r} ({error.strerror})", field="--dask") from None
-    except TimeoutError:
-        raise InputError(f"{address!r} accepts connections but sent nothing in {CONNECT_TIMEOUT_S:g} s: it is not a Dask scheduler", field="--dask") from None
-    except OSError as error:
+    except TimeoutError:  # a host that drops the connection attempt, a listener whose queue is full
+        raise InputError(f"cannot connect to a Dask scheduler at {address!r}: no answer to a connection in {CONNECT_TIMEOUT_S:g} s", field="--dask") from None
+    except ConnectionResetError:  # accepted, then reset before the connect returned
+        raise _closed_at_once(address) from None
+    except OSError as error:  # refused, unreachable
         reason = error.strerror or str(error) or type(error).__name__
         raise InputError(f"cannot connect to a Dask scheduler at {address!r}: nothing accepts connections there ({reason})", field="--dask") from None
+
+
+def _require_greeting(address: str, probe: socket.socket) -> None:
+    """Wait up to ``CONNECT_TIMEOUT_S`` for the first byte of a Dask server's handshake on ``probe``; ``InputError`` naming ``--dask`` if none comes."""
+    try:
+        greeting = probe.recv(1)
+    except TimeoutError:
+        raise InputError(f"{address!r} accepts connections but sent nothing in {CONNECT_TIMEOUT_S:g} s: it is not a Dask scheduler", field="--dask") from None
+    except ConnectionResetError:
+        raise _closed_at_once(address) from None
     if not greeting:
-        raise InputError(f"{address!r} closed the connection at once: it is not a Dask scheduler", field="--dask")
+        raise _closed_at_once(address)
+
+
+def _closed_at_once(address: str) -> InputError:
+    """The error for a listener at ``address`` that closes or resets a connection as soon as it accepts it."""
+    return InputError(f"{address!r} closed the connection at once: it is not a Dask scheduler", field="--dask")
+
+
+def _require_tls_settings(address: str) -> None:
+    """Check that Dask's configuration holds usable TLS client settings when ``address`` is a ``tls://`` one.
+
+    Without them Dask's ``Client`` fails with a ``TypeError`` (a traceback) instead of connecting.
+
+    Raises
+    ------
+    InputError
+        Naming ``--dask`` and the configuration keys to set, or the files that cannot be loaded.
+    """
+    if parse_address(address)[0] != "tls":
+        return
+    try:
+        context = Security().get_connection_args("client")["ssl_context"]  # what Client(address) uses
+    except OSError as error:  # a missing or unreadable certificate or key (ssl.SSLError is an OSError)
+        keys = (f"distributed.comm.tls.{key}" for key in ("ca-file", "client.cert", "client.key"))
+        given = ", ".join(f"{key}={dask.config.get(key)}" for key in keys if dask.config.get(key, None))
+        raise InputError(f"cannot load Dask's TLS client settings for {address!r} ({given}): {error.strerror or error}", field="--dask") from None
+    if context is None:
+        raise InputError(
+            f"{address!r} is a TLS address, and Dask's configuration has no TLS client settings: set distributed.comm.tls.ca-file "
+            "and distributed.comm.tls.client.cert (and .key), e.g. DASK_DISTRIBUTED__COMM__TLS__CA_FILE=ca.pem "
+            "DASK_DISTRIBUTED__COMM__TLS__CLIENT__CERT=client.pem DASK_DISTRIBUTED__COMM__TLS__CLIENT__KEY=client-key.pem",
+            field="--dask",
+        )
 
 
 def run_in_subprocess(spec_json: dict[str, Any]) -> dict[str, Any]:
@@ -244,12 +315,20 @@ class DaskBackend:
                 field="--dask",
             ) from None
 
+    def _other_versions(self) -> str:
+        """The connected workers whose motionlab version differs from this process's, as ``"ADDRESS has VERSION, ..."``
+        (a worker where motionlab cannot be imported says why), or ``""`` when every worker runs this version."""
+        probed = self._client.run(_motionlab_version, on_error="return").items()  # an error: the probe cannot be imported there
+        others = {worker: found for worker, found in probed if found != __version__}
+        return ", ".join(
+            f"{worker} has {found}" if isinstance(found, str) else f"{worker} has no motionlab this can probe ({found})"
+            for worker, found in sorted(others.items())
+        )
+
     def _require_same_versions(self) -> None:
         """Refuse workers whose motionlab version differs from this process's (``InputError`` naming ``--dask``)."""
-        others = {worker: version for worker, version in self._client.run(_motionlab_version).items() if version != __version__}
-        if others:
-            listed = ", ".join(f"{worker} has {version}" for worker, version in sorted(others.items()))
-            raise InputError(f"Dask workers run another motionlab version than this one ({__version__}): {listed}; install {__version__} on every worker", field="--dask")
+        if others := self._other_versions():
+            raise InputError(f"Dask workers run another motionlab version than this one ({__version__}): {others}; install {__version__} on every worker", field="--dask")
 
     @property
     def dashboard_link(self) -> str | None:
@@ -269,7 +348,9 @@ class DaskBackend:
             When a run cannot finish (its workers keep dying, its planning process died), the scheduler
             goes away, or no worker is left for ``WORKER_WAIT_S``; the records yielded before stay valid.
         InputError
-            Naming ``--dask``, for a record made by another motionlab version (a worker that joined late).
+            Naming ``--dask`` and the worker, for a record made by another motionlab version (a worker that joined
+            after the connection check), or a run that failed while such a worker is connected; that record is not
+            stored, the records yielded before stay valid.
         """
         futures = {
             self._client.submit(run_on_worker, spec_to_json(spec), key=f"motionlab-bench-{spec.key}", pure=False): spec
@@ -304,22 +385,46 @@ class DaskBackend:
                 raise self._lost(f"no worker has been connected for {WORKER_WAIT_S:g} s")
 
     def _record(self, future: Future, spec: RunSpec) -> RunRecord:
-        """The record of a finished ``future``, or the error that says why ``spec``'s run is lost."""
+        """The record of a finished ``future``, or the error that says why ``spec``'s run is lost.
+
+        The record's ``motionlab_version`` is checked before the record is read: another version may write other fields.
+        """
         run = f"{spec.config.name} on {spec.scenario} with seed {spec.seed}"
         try:
-            record = RunRecord.from_json(future.result())
+            data = future.result()
         except CancelledError:
             raise self._lost(self._cancelled(run)) from None
         except KilledWorker:
             raise self._lost(f"every Dask worker that ran {run} died (killed, or out of memory)") from None
         except RunsLost as error:  # its planning process died (run_on_worker)
             raise self._lost(str(error)) from None
-        if record.motionlab_version != __version__:
+        except Exception as error:  # the task itself failed: a bug (traceback), unless a worker of another version ran it
+            self._blame_other_versions(run, error)
+            raise
+        version = data.get("motionlab_version") if isinstance(data, dict) else None
+        if version != __version__:
+            raise self._other_version(future, run, version)
+        return RunRecord.from_json(data)
+
+    def _blame_other_versions(self, run: str, error: Exception) -> None:
+        """Raise ``InputError`` naming ``--dask`` for ``run``'s failure ``error`` when workers of another motionlab version are connected."""
+        if others := self._other_versions():
             raise InputError(
-                f"a Dask worker ran {run} with motionlab {record.motionlab_version}, not {__version__}; install {__version__} on every worker",
+                f"{run} failed ({type(error).__name__}: {error}) with Dask workers of another motionlab version than this one ({__version__}) "
+                f"connected: {others}; finished runs are stored, so install {__version__} on every worker and rerun to do the rest",
                 field="--dask",
-            )
-        return record
+            ) from None
+
+    def _other_version(self, future: Future, run: str, version: object) -> InputError:
+        """The error for a ``run`` made by motionlab ``version`` (a worker that joined after the connection check), naming that worker."""
+        holders = sorted(self._client.who_has([future]).get(future.key, ()))
+        worker = f"Dask worker {', '.join(holders)}" if holders else "a Dask worker that has left since"
+        made_by = f"motionlab {version}" if isinstance(version, str) and version else "a motionlab that records no version"
+        return InputError(
+            f"{worker} ran {run} with {made_by}, not {__version__}: its record is not stored; finished runs are, "
+            f"so install {__version__} on every worker and rerun to do the rest",
+            field="--dask",
+        )
 
     def _cancelled(self, what: str) -> str:
         """Why ``what`` was cancelled: the connection to the scheduler was lost, or the scheduler cancelled it."""
@@ -357,6 +462,7 @@ class DaskBackend:
 def _connect(address: str) -> Client:
     """A client of the scheduler at ``address``, within ``CONNECT_TIMEOUT_S``; ``InputError`` naming ``--dask`` otherwise."""
     check_listening(address)
+    _require_tls_settings(address)
     try:
         return Client(address, timeout=CONNECT_TIMEOUT_S)
     except (OSError, TimeoutError, ValueError) as error:  # ValueError: an address distributed cannot parse

@@ -1,5 +1,7 @@
-"""What a researcher hits on a real loopback Dask cluster: nothing listening, no workers, a scheduler or a worker
-that dies mid-sweep, a planning process killed (as the OOM killer does), a worker with another motionlab.
+"""What a researcher hits on a real loopback Dask cluster: nothing listening (tcp://, tls://, ws://), a listener that
+is not a scheduler, tls:// without TLS settings, no workers, a scheduler or a worker that dies mid-sweep, every worker
+leaving mid-sweep, a planning process killed (as the OOM killer does), a worker with another motionlab, at connection
+or joining mid-sweep.
 
 Each ends with one clear error naming --dask or a correct record; the oracles are the results file read back, the
 specs of the sweep, and psutil (no process of ours left, no connection left open).
@@ -8,8 +10,10 @@ specs of the sweep, and psutil (no process of ours left, no connection left open
 from __future__ import annotations
 
 import os
+import re
 import signal
 import socket
+import struct
 import subprocess
 import sys
 import threading
@@ -26,7 +30,8 @@ from motionlab import __version__
 from motionlab.geometry.errors import InputError
 from motionlab.scenarios.benchmark import dask_backend
 from motionlab.scenarios.benchmark.dask_backend import DaskBackend
-from motionlab.scenarios.benchmark.executors import Backend, LocalPool, RunsLost
+from motionlab.scenarios.benchmark.errors import RunsLost
+from motionlab.scenarios.benchmark.executors import Backend, LocalPool
 from motionlab.scenarios.benchmark.runs import PlannerConfig, RunSpec, build_runs
 from motionlab.scenarios.benchmark.store import JSONL_NAME, ResultStore, read_records
 from motionlab.scenarios.benchmark.sweep import run_sweep
@@ -91,7 +96,7 @@ class Cluster:
         return process
 
     def scheduler(self, **env: str) -> subprocess.Popen[bytes]:
-        process = self._start("distributed.cli.dask_scheduler", ["--host", "127.0.0.1", "--port", str(self.port), "--no-dashboard"], env)
+        process = self._start("distributed.cli.dask_scheduler", ["--host", "127.0.0.1", "--port", str(self.port), "--no-dashboard", "--dashboard-address", "127.0.0.1:0"], env)
         deadline = time.monotonic() + 60
         while time.monotonic() < deadline:
             try:
@@ -101,8 +106,8 @@ class Cluster:
                 time.sleep(0.2)
         raise AssertionError("the scheduler did not start")
 
-    def worker(self, **env: str) -> subprocess.Popen[bytes]:
-        args = [self.address, "--nthreads", "1", "--no-nanny", "--no-dashboard", "--host", "127.0.0.1"]
+    def worker(self, *options: str, **env: str) -> subprocess.Popen[bytes]:
+        args = [self.address, "--nthreads", "1", "--no-nanny", "--no-dashboard", "--host", "127.0.0.1", *options]
         return self._start("distributed.cli.dask_worker", args, env)
 
     def stop(self) -> None:
@@ -155,10 +160,39 @@ def assert_stored_runs_are_a_clean_subset(directory: Path, specs: list[RunSpec])
     return dict(records)
 
 
-def test_an_address_with_nothing_listening_is_refused_at_once() -> None:
-    address = f"tcp://127.0.0.1:{free_port()}"
-    with pytest.raises(InputError, match=r"^--dask: cannot connect to a Dask scheduler at .*nothing accepts connections there \(Connection refused\)$"):
+@pytest.mark.parametrize("scheme", ["tcp", "tls", "ws", "wss"])  # tls:// and ws(s):// too: the check is a plain TCP connect, before any handshake
+def test_an_address_with_nothing_listening_is_refused_at_once(scheme: str) -> None:
+    address = f"{scheme}://127.0.0.1:{free_port()}"
+    with pytest.raises(InputError, match=rf"^--dask: cannot connect to a Dask scheduler at '{address}': nothing accepts connections there \(Connection refused\)$"):
         DaskBackend(address, 1, quiet=True)
+
+
+@pytest.mark.parametrize(("settings", "expected"), [
+    ({}, r"'ADDRESS' is a TLS address, and Dask's configuration has no TLS client settings: set distributed\.comm\.tls\.ca-file and distributed\.comm\.tls\.client\.cert "),
+    ({"ca-file": "/nonexistent/ca.pem", "client.cert": "/nonexistent/client.pem"}, (
+        r"cannot load Dask's TLS client settings for 'ADDRESS' \(distributed\.comm\.tls\.ca-file=/nonexistent/ca\.pem, "
+        r"distributed\.comm\.tls\.client\.cert=/nonexistent/client\.pem\): No such file or directory$"
+    )),
+])
+def test_a_tls_address_without_usable_dask_tls_settings_is_refused(settings: dict[str, str], expected: str) -> None:
+    assert dask.config.get("distributed.comm.tls.ca-file") is None  # no TLS settings but these, as on a fresh install
+    with socket.socket() as listener, dask.config.set({f"distributed.comm.tls.{key}": value for key, value in settings.items()}):
+        listener.bind(("127.0.0.1", 0))  # something listens, so the connection check passes
+        listener.listen()
+        address = f"tls://127.0.0.1:{listener.getsockname()[1]}"
+        with pytest.raises(InputError, match="^--dask: " + expected.replace("ADDRESS", re.escape(address))):
+            DaskBackend(address, 1, quiet=True)
+
+
+def test_a_listener_whose_queue_is_full_is_a_bounded_wait(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(dask_backend, "CONNECT_TIMEOUT_S", 1.0)
+    with socket.socket() as full:  # Linux drops connection attempts beyond the accept queue: they time out, unanswered
+        full.bind(("127.0.0.1", 0))
+        full.listen(0)
+        address = f"tcp://127.0.0.1:{full.getsockname()[1]}"
+        with socket.create_connection(full.getsockname(), timeout=1):  # fills the queue
+            with pytest.raises(InputError, match=rf"^--dask: cannot connect to a Dask scheduler at '{address}': no answer to a connection in 1 s$"):
+                DaskBackend(address, 1, quiet=True)
 
 
 def test_a_listener_that_is_not_a_scheduler_times_out(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -170,6 +204,22 @@ def test_a_listener_that_is_not_a_scheduler_times_out(monkeypatch: pytest.Monkey
             DaskBackend(f"tcp://127.0.0.1:{silent.getsockname()[1]}", 1, quiet=True)
 
 
+def test_a_listener_that_resets_the_connection_is_not_a_scheduler() -> None:
+    with socket.socket() as resetting:
+        resetting.bind(("127.0.0.1", 0))
+        resetting.listen()
+
+        def reset_one() -> None:
+            accepted, _ = resetting.accept()
+            accepted.setsockopt(socket.SOL_SOCKET, socket.SO_LINGER, struct.pack("ii", 1, 0))  # close with a reset
+            accepted.close()
+
+        threading.Thread(target=reset_one, daemon=True).start()
+        address = f"tcp://127.0.0.1:{resetting.getsockname()[1]}"
+        with pytest.raises(InputError, match=rf"^--dask: '{address}' closed the connection at once: it is not a Dask scheduler$"):
+            DaskBackend(address, 1, quiet=True)
+
+
 def test_a_scheduler_without_workers_is_a_bounded_wait(cluster: Cluster, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(dask_backend, "WORKER_WAIT_S", 2.0)
     cluster.scheduler()
@@ -178,15 +228,137 @@ def test_a_scheduler_without_workers_is_a_bounded_wait(cluster: Cluster, monkeyp
     assert connections_to(cluster.port) == []  # the client was closed, not left connected
 
 
-def test_a_worker_of_another_motionlab_version_is_refused(cluster: Cluster, tmp_path: Path) -> None:
-    other = tmp_path / "other-version"
-    (other / "motionlab-9.9.dist-info").mkdir(parents=True)
+def other_version(directory: Path) -> dict[str, str]:
+    """A worker environment in which motionlab reports version 9.9: a shadowing dist-info on PYTHONPATH (``importlib.metadata`` reads it)."""
+    other = directory / "other-version"
+    (other / "motionlab-9.9.dist-info").mkdir(parents=True, exist_ok=True)
     (other / "motionlab-9.9.dist-info" / "METADATA").write_text("Metadata-Version: 2.1\nName: motionlab\nVersion: 9.9\n")
-    cluster.scheduler()
-    cluster.worker(PYTHONPATH=str(other))
     assert __version__ != "9.9"
+    return {"PYTHONPATH": str(other)}
+
+
+RUN = r"rrtconnect on (barrier|empty) with seed \d"
+WORKER = r"tcp://127\.0\.0\.1:\d+"
+VERSION = re.escape(__version__)
+ROWS_WITHOUT = """
+# Preloaded into a Dask worker (dask worker --preload, which imports it twice): its records lack the field
+# DROPPED, as rows of another motionlab version may.
+from motionlab.scenarios.benchmark.record import RunRecord
+
+if not hasattr(RunRecord, "full_json"):
+    RunRecord.full_json = RunRecord.to_json
+    RunRecord.to_json = lambda record: {name: value for name, value in record.full_json().items() if name != "DROPPED"}
+"""
+ANOTHER_TASK_SIGNATURE = """
+# Preloaded into a Dask worker: the task the client sends (by reference) takes another argument there.
+import motionlab.scenarios.benchmark.dask_backend as backend
+
+
+def run_on_worker(spec_json, budget):
+    raise AssertionError("never called with one argument")
+
+
+backend.run_on_worker = run_on_worker
+"""
+
+
+def test_a_worker_of_another_motionlab_version_is_refused(cluster: Cluster, tmp_path: Path) -> None:
+    cluster.scheduler()
+    cluster.worker(**other_version(tmp_path))
     with pytest.raises(InputError, match=rf"^--dask: Dask workers run another motionlab version than this one \({__version__}\): tcp://127\.0\.0\.1:\d+ has 9\.9; "):
         DaskBackend(cluster.address, 1, quiet=True)
+    assert connections_to(cluster.port) == []
+
+
+def test_a_worker_with_an_unrelated_motionlab_is_refused(cluster: Cluster, tmp_path: Path) -> None:
+    unrelated = tmp_path / "unrelated"
+    (unrelated / "motionlab").mkdir(parents=True)
+    (unrelated / "motionlab" / "__init__.py").write_text("")  # another project's package of that name, without ours
+    cluster.scheduler()
+    cluster.worker(PYTHONPATH=str(unrelated))
+    with pytest.raises(InputError, match=(
+        rf"^--dask: Dask workers run another motionlab version than this one \({VERSION}\): {WORKER} has no motionlab "
+        rf"this can probe \(ImportError\(.cannot import name '__version__' from 'motionlab' .*.\)\); install {VERSION} on every worker$"
+    )):
+        DaskBackend(cluster.address, 1, quiet=True)
+    assert connections_to(cluster.port) == []
+
+
+@pytest.mark.parametrize(("preload", "refused"), [
+    (ROWS_WITHOUT.replace("DROPPED", "solved"), rf"Dask worker {WORKER} ran {RUN} with motionlab 9\.9, not {VERSION}: its record is not stored; finished runs are, "),
+    (ROWS_WITHOUT.replace("DROPPED", "motionlab_version"), rf"Dask worker {WORKER} ran {RUN} with a motionlab that records no version, not {VERSION}: its record is not stored; finished runs are, "),
+    (ANOTHER_TASK_SIGNATURE, (
+        rf"{RUN} failed \(TypeError: run_on_worker\(\) missing 1 required positional argument: 'budget'\) with Dask workers of another "
+        rf"motionlab version than this one \({VERSION}\) connected: {WORKER} has 9\.9; finished runs are stored, "
+    )),
+], ids=["rows lacking a field", "rows without a version", "a task of another signature"])
+def test_a_worker_of_another_version_that_joins_mid_sweep_stops_it_and_a_rerun_finishes_it(
+    cluster: Cluster, tmp_path: Path, preload: str, refused: str
+) -> None:
+    out = tmp_path / "out"
+    # barrier runs use their whole budget, so the second is going when the first row is stored; empty ones are solved
+    specs = barrier_runs(2) + build_runs([builtin_scenario("empty")], [PlannerConfig("rrtconnect")], 3, 0.2)
+    cluster.scheduler()
+    ours = cluster.worker()
+    backend = DaskBackend(cluster.address, 1, quiet=True)  # the connection check passes: one worker, this version
+    (tmp_path / "other_code.py").write_text(preload)
+
+    def swap_workers() -> None:  # the rest of the sweep can only run on a worker that joins now, with another version
+        ours.kill()
+        cluster.worker("--preload", str(tmp_path / "other_code.py"), **other_version(tmp_path))
+
+    try:
+        after_rows(out, 1, swap_workers)
+        with pytest.raises(InputError, match=rf"^--dask: {refused}so install {VERSION} on every worker and rerun to do the rest$"):
+            run_sweep(specs, ResultStore(out), backend, show_progress=False)
+    finally:
+        backend.close()
+    done = read_records(out / JSONL_NAME)
+    assert len((out / JSONL_NAME).read_text().splitlines()) == len(done)
+    assert 1 <= len(done) < len(specs)
+    assert {r.motionlab_version for r in done.values()} == {__version__}  # nothing the 9.9 worker made was stored
+    cluster.stop()
+    cluster.scheduler()
+    cluster.worker()
+    backend = DaskBackend(cluster.address, 1, quiet=True)
+    try:
+        records = run_sweep(specs, ResultStore(out), backend, show_progress=False)
+    finally:
+        backend.close()
+    assert [r.key for r in records] == [s.key for s in specs]
+    stored = read_records(out / JSONL_NAME)
+    assert len((out / JSONL_NAME).read_text().splitlines()) == len(stored) == len(specs)  # no run stored twice
+    assert all(stored[key] == record for key, record in done.items())  # the first sweep's rows were kept, not redone
+    assert {r.motionlab_version for r in stored.values()} == {__version__}
+    assert [r.solved for r in records] == [s.scenario == "empty" for s in specs]  # each solved row comes from this version
+
+
+def test_a_cluster_left_without_workers_mid_sweep_stops_it_after_the_wait(cluster: Cluster, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    out = tmp_path / "out"
+    specs = barrier_runs(6, 0.3)
+    scheduler = cluster.scheduler()
+    workers = [cluster.worker(), cluster.worker()]
+    backend = DaskBackend(cluster.address, 1, quiet=True)
+    while len(backend.worker_pids()) < len(workers):
+        time.sleep(0.2)
+    monkeypatch.setattr(dask_backend, "WORKER_WAIT_S", 2.0)  # after connecting: the workers took longer than that to start
+
+    def every_worker_leaves() -> None:  # one shuts down (SIGTERM: Dask's graceful close), one is killed; the scheduler stays
+        workers[0].terminate()
+        workers[1].kill()
+
+    try:
+        after_rows(out, 2, every_worker_leaves)
+        with pytest.raises(RunsLost, match=(
+            rf"^--dask: the sweep on {cluster.address} stopped: no worker has been connected for 2 s; finished runs are stored, rerun to do the rest$"
+        )):
+            run_sweep(specs, ResultStore(out), backend, show_progress=False)
+    finally:
+        backend.close()
+    done = assert_stored_runs_are_a_clean_subset(out, specs)
+    assert 2 <= len(done) < len(specs)
+    assert scheduler.poll() is None  # the scheduler is still up: the sweep gave up on workers, not on it
+    assert lingering(lambda: [p for p in tagged(cluster.tag) if p.pid != scheduler.pid]) == []  # no worker, fork server or run left
     assert connections_to(cluster.port) == []
 
 
