@@ -67,7 +67,7 @@ def test_the_wheel_installs_only_the_motionlab_namespace_with_its_license(built:
     assert {name.split("/")[0] for name in names} == {"motionlab", built["wheel"].name.split("-py3")[0] + ".dist-info"}
     assert "License-Expression: BSD-3-Clause" in metadata and "License-File: LICENSE" in metadata
     assert any(n.endswith(".dist-info/licenses/LICENSE") for n in names)
-    assert 'Requires-Dist: dask[distributed]>=2024.1; extra == "dask"' in metadata
+    assert 'Requires-Dist: dask[diagnostics,distributed]>=2024.1; extra == "dask"' in metadata  # diagnostics: bokeh, for the dashboard
     assert not any(line.startswith("Requires-Dist: dask") and "extra ==" not in line for line in metadata.splitlines())
 
 

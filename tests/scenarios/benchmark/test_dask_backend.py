@@ -67,6 +67,10 @@ def test_the_dashboard_is_served_on_loopback_when_asked_for() -> None:
         assert link is not None and link.startswith("http://127.0.0.1:") and link.endswith("/status")
         port = int(link.split(":")[2].split("/")[0])
         assert http_status(port, "/status") == 200
+        with urllib.request.urlopen(link, timeout=30) as response:
+            page = response.read().decode()
+        # the dask extra brings bokeh: without it the same address serves only "Dask needs bokeh>=3.1.0 for the dashboard"
+        assert "needs bokeh" not in page and "Bokeh" in page
     finally:
         backend.close()
 
