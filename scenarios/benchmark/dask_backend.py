@@ -459,10 +459,21 @@ class DaskBackend:
             self._restore()
 
 
-def _connect(address: str) -> Client:
-    """A client of the scheduler at ``address``, within ``CONNECT_TIMEOUT_S``; ``InputError`` naming ``--dask`` otherwise."""
+def check_address(address: str) -> None:
+    """What can be checked of a scheduler ``address`` before connecting (``check_listening``, and TLS settings for ``tls://``).
+
+    Raises
+    ------
+    InputError
+        Naming ``--dask``.
+    """
     check_listening(address)
     _require_tls_settings(address)
+
+
+def _connect(address: str) -> Client:
+    """A client of the scheduler at ``address``, within ``CONNECT_TIMEOUT_S``; ``InputError`` naming ``--dask`` otherwise."""
+    check_address(address)
     try:
         return Client(address, timeout=CONNECT_TIMEOUT_S)
     except (OSError, TimeoutError, ValueError) as error:  # ValueError: an address distributed cannot parse

@@ -86,6 +86,15 @@ def test_interrupted_benchmark_keeps_complete_rows_and_resumes(tmp_path: Path, s
     assert f"wrote report     {tmp_path / 'report.md'}\n" in second.stdout
 
 
+def test_an_unreachable_dask_scheduler_leaves_no_out_directory(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """It was refused after --out was made, leaving a lock file and a header-only results.csv."""
+    out = tmp_path / "out"
+    code = main(["bench", "--dask", "tcp://127.0.0.1:9", "--scenarios", "empty", "--planners", "rrt", "--seeds", "1", "--time", "0.2", "--out", str(out)])
+    assert code == 2
+    assert "--dask: cannot connect to a Dask scheduler at 'tcp://127.0.0.1:9'" in capsys.readouterr().err
+    assert not out.exists()
+
+
 @pytest.mark.parametrize("scaling", [False, True], ids=["sweep", "scaling"])
 def test_bench_prints_every_file_it_wrote(tmp_path: Path, capsys: pytest.CaptureFixture[str], scaling: bool) -> None:
     """It printed the report, rows, database and logs, but not the plots and pages beside them."""
