@@ -246,10 +246,11 @@ def created(directory: Path) -> Path:
 
 
 def report_written(args: argparse.Namespace, paths: Mapping[str, Path]) -> None:
-    """Print the files a run wrote, one per line (to stderr under ``--json``, so stdout stays one JSON object)."""
+    """Print the files a run wrote, one per line, their paths aligned (to stderr under ``--json``, so stdout stays one JSON object)."""
     out = sys.stderr if getattr(args, "json", False) else sys.stdout
+    width = max([10, *map(len, paths)])
     for kind, path in paths.items():
-        print(f"wrote {kind:<10} {path}", file=out)
+        print(f"wrote {kind:<{width}} {path}", file=out)
 
 
 def _plain(value: Any) -> Any:

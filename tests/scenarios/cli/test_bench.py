@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -83,7 +84,7 @@ def test_interrupted_benchmark_keeps_complete_rows_and_resumes(tmp_path: Path, s
     for key, row in survivors.items():  # finished runs were skipped, not rerun
         assert records[key].worker_time_s == row["worker_time_s"]
     assert (tmp_path / "results.csv").read_text().count("\n") == 7
-    assert f"wrote report     {tmp_path / 'report.md'}\n" in second.stdout
+    assert re.search(rf"^wrote report +{re.escape(str(tmp_path / 'report.md'))}$", second.stdout, re.MULTILINE)
 
 
 def test_an_unreachable_dask_scheduler_leaves_no_out_directory(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
