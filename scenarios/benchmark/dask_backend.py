@@ -171,19 +171,35 @@ def _require_tls_settings(address: str) -> None:
     """
     if parse_address(address)[0] != "tls":
         return
+    given = {key: value for key in TLS_CLIENT_KEYS if (value := dask.config.get(key, None))}
+    shown = ", ".join(f"{key}={_shown(value)}" for key, value in given.items())
     try:
         context = Security().get_connection_args("client")["ssl_context"]  # what Client(address) uses
     except OSError as error:  # a missing or unreadable certificate or key (ssl.SSLError is an OSError)
-        keys = (f"distributed.comm.tls.{key}" for key in ("ca-file", "client.cert", "client.key"))
-        given = ", ".join(f"{key}={dask.config.get(key)}" for key in keys if dask.config.get(key, None))
-        raise InputError(f"cannot load Dask's TLS client settings for {address!r} ({given}): {error.strerror or error}", field="--dask") from None
-    if context is None:
+        raise InputError(f"cannot load Dask's TLS client settings for {address!r} ({shown}): {error.strerror or error}", field="--dask") from None
+    if context is not None:
+        return
+    missing = [key for key in TLS_CLIENT_KEYS[:2] if key not in given]  # Dask builds a client context only from both
+    if given:
         raise InputError(
-            f"{address!r} is a TLS address, and Dask's configuration has no TLS client settings: set distributed.comm.tls.ca-file "
-            "and distributed.comm.tls.client.cert (and .key), e.g. DASK_DISTRIBUTED__COMM__TLS__CA_FILE=ca.pem "
-            "DASK_DISTRIBUTED__COMM__TLS__CLIENT__CERT=client.pem DASK_DISTRIBUTED__COMM__TLS__CLIENT__KEY=client-key.pem",
+            f"{address!r} is a TLS address, and Dask's TLS client settings are incomplete ({shown}): set {' and '.join(missing)} too",
             field="--dask",
         )
+    raise InputError(
+        f"{address!r} is a TLS address, and Dask's configuration has no TLS client settings: set distributed.comm.tls.ca-file "
+        "and distributed.comm.tls.client.cert (and .key), e.g. DASK_DISTRIBUTED__COMM__TLS__CA_FILE=ca.pem "
+        "DASK_DISTRIBUTED__COMM__TLS__CLIENT__CERT=client.pem DASK_DISTRIBUTED__COMM__TLS__CLIENT__KEY=client-key.pem",
+        field="--dask",
+    )
+
+
+TLS_CLIENT_KEYS = ("distributed.comm.tls.ca-file", "distributed.comm.tls.client.cert", "distributed.comm.tls.client.key")
+"""Dask's TLS client settings: a CA file and a certificate (both needed), and a key unless the certificate holds it."""
+
+
+def _shown(value: object) -> str:
+    """A TLS setting's value for a one-line message: a file name as it is, PEM text (Dask takes that too) as ``<PEM text>``."""
+    return "<PEM text>" if "\n" in str(value) else str(value)
 
 
 def run_in_subprocess(spec_json: dict[str, Any]) -> dict[str, Any]:
@@ -398,6 +414,8 @@ class DaskBackend:
             raise self._lost(f"every Dask worker that ran {run} died (killed, or out of memory)") from None
         except RunsLost as error:  # its planning process died (run_on_worker)
             raise self._lost(str(error)) from None
+        except OSError as error:  # the connection closed while the result was fetched (CommClosedError)
+            raise self._lost(f"the connection closed while the result of {run} was fetched ({type(error).__name__}: {error})") from None
         except Exception as error:  # the task itself failed: a bug (traceback), unless a worker of another version ran it
             self._blame_other_versions(run, error)
             raise
@@ -407,8 +425,15 @@ class DaskBackend:
         return RunRecord.from_json(data)
 
     def _blame_other_versions(self, run: str, error: Exception) -> None:
-        """Raise ``InputError`` naming ``--dask`` for ``run``'s failure ``error`` when workers of another motionlab version are connected."""
-        if others := self._other_versions():
+        """Raise ``InputError`` naming ``--dask`` for ``run``'s failure ``error`` when workers of another motionlab version are connected.
+
+        A probe that fails itself (the cluster going away) raises nothing, so the task's own error stands.
+        """
+        try:
+            others = self._other_versions()
+        except Exception:  # noqa: BLE001 - the task's error is the one to report
+            return
+        if others:
             raise InputError(
                 f"{run} failed ({type(error).__name__}: {error}) with Dask workers of another motionlab version than this one ({__version__}) "
                 f"connected: {others}; finished runs are stored, so install {__version__} on every worker and rerun to do the rest",

@@ -173,6 +173,14 @@ def test_an_address_with_nothing_listening_is_refused_at_once(scheme: str) -> No
         r"cannot load Dask's TLS client settings for 'ADDRESS' \(distributed\.comm\.tls\.ca-file=/nonexistent/ca\.pem, "
         r"distributed\.comm\.tls\.client\.cert=/nonexistent/client\.pem\): No such file or directory$"
     )),
+    ({"ca-file": "/nonexistent/ca.pem"}, (  # Dask builds no client context from one of the two: it said "no TLS client settings"
+        r"'ADDRESS' is a TLS address, and Dask's TLS client settings are incomplete \(distributed\.comm\.tls\.ca-file=/nonexistent/ca\.pem\): "
+        r"set distributed\.comm\.tls\.client\.cert too$"
+    )),
+    ({"ca-file": "-----BEGIN CERTIFICATE-----\nMIIB\n-----END CERTIFICATE-----\n"}, (  # PEM text stays off the one line
+        r"'ADDRESS' is a TLS address, and Dask's TLS client settings are incomplete \(distributed\.comm\.tls\.ca-file=<PEM text>\): "
+        r"set distributed\.comm\.tls\.client\.cert too$"
+    )),
 ])
 def test_a_tls_address_without_usable_dask_tls_settings_is_refused(settings: dict[str, str], expected: str) -> None:
     assert dask.config.get("distributed.comm.tls.ca-file") is None  # no TLS settings but these, as on a fresh install
@@ -296,8 +304,9 @@ def test_a_worker_of_another_version_that_joins_mid_sweep_stops_it_and_a_rerun_f
     cluster: Cluster, tmp_path: Path, preload: str, refused: str
 ) -> None:
     out = tmp_path / "out"
-    # barrier runs use their whole budget, so the second is going when the first row is stored; empty ones are solved
-    specs = barrier_runs(2) + build_runs([builtin_scenario("empty")], [PlannerConfig("rrtconnect")], 3, 0.2)
+    # barrier runs use their whole budget, so the second is 2 s from its end when the first row is stored (the
+    # swap has that long to land); empty ones are solved
+    specs = barrier_runs(2, 2.0) + build_runs([builtin_scenario("empty")], [PlannerConfig("rrtconnect")], 3, 0.2)
     cluster.scheduler()
     ours = cluster.worker()
     backend = DaskBackend(cluster.address, 1, quiet=True)  # the connection check passes: one worker, this version
@@ -335,11 +344,13 @@ def test_a_worker_of_another_version_that_joins_mid_sweep_stops_it_and_a_rerun_f
 
 def test_a_cluster_left_without_workers_mid_sweep_stops_it_after_the_wait(cluster: Cluster, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     out = tmp_path / "out"
-    specs = barrier_runs(6, 0.3)
+    specs = barrier_runs(6, 2.0)  # two at a time: the next two are 2 s from their end when the first two rows are stored
     scheduler = cluster.scheduler()
     workers = [cluster.worker(), cluster.worker()]
     backend = DaskBackend(cluster.address, 1, quiet=True)
+    deadline = time.monotonic() + 60
     while len(backend.worker_pids()) < len(workers):
+        assert time.monotonic() < deadline, "the second worker did not join within 60 s"
         time.sleep(0.2)
     monkeypatch.setattr(dask_backend, "WORKER_WAIT_S", 2.0)  # after connecting: the workers took longer than that to start
 
