@@ -12,7 +12,7 @@ from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import described
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.benchmark.directory_lock import locked_directory
-from motionlab.scenarios.benchmark.executors import capped_jobs, make_backend, validate_jobs
+from motionlab.scenarios.benchmark.executors import capped_jobs, check_dask_address, make_backend, validate_jobs
 from motionlab.scenarios.benchmark.outputs import bench_file_names, write_outputs
 from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.benchmark.report import ReportInputs
@@ -139,6 +139,7 @@ def run_specs(
     validate_jobs(jobs)
     if not specs:
         raise InputError("expected at least one run, got none", field="specs")
+    check_dask_address(dask)  # before out is created: an unreachable scheduler leaves nothing behind
     out = _output_directory(out)
     checked_outputs(out, bench_file_names(dict.fromkeys(spec.scenario for spec in specs), scaling=False), "out")  # before any run
     with locked_directory(out, wait=wait):

@@ -164,6 +164,23 @@ def make_backend(jobs: int, dask: str | None, quiet: bool = False, dashboard: bo
     return DaskBackend(dask, jobs, quiet=quiet, dashboard=dashboard)
 
 
+def check_dask_address(dask: str | None) -> None:
+    """Check a ``dask`` scheduler address before any output is created (nothing for None or ``"local"``).
+
+    Raises
+    ------
+    InputError
+        Naming ``--dask``: Dask is not installed, or nothing usable listens there (``dask_backend.check_address``).
+    """
+    if dask is None:
+        return
+    require_dask()
+    if dask != LOCAL_CLUSTER:
+        from motionlab.scenarios.benchmark.dask_backend import check_address  # imports distributed (about 1 s)
+
+        check_address(dask)
+
+
 def require_dask() -> None:
     """Check that Dask's ``distributed`` can be imported (about 1 s: only --dask pays it).
 

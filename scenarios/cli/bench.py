@@ -162,16 +162,11 @@ def run(args: argparse.Namespace) -> int:
     scenarios = [] if args.scaling else [resolve_scenario(name) for name in sweep.scenarios]
     # After the scenario files are read, so that a bad one is named at once: the runners load OMPL and the
     # kernels, and the outputs matplotlib and meshcat (about 3 s together).
-    from motionlab.scenarios.benchmark.executors import LOCAL_CLUSTER, require_dask, validate_dashboard, validate_jobs
+    from motionlab.scenarios.benchmark.executors import check_dask_address, validate_dashboard, validate_jobs
 
     validate_jobs(args.jobs)
     validate_dashboard(args.dask, args.dask_dashboard)
-    if args.dask is not None:
-        require_dask()
-        if args.dask != LOCAL_CLUSTER:
-            from motionlab.scenarios.benchmark.dask_backend import check_address
-
-            check_address(args.dask)  # before --out is created: an unreachable scheduler leaves nothing behind
+    check_dask_address(args.dask)  # before --out is created: an unreachable scheduler leaves nothing behind
     from motionlab.scenarios.benchmark.directory_lock import locked_directory
     from motionlab.scenarios.benchmark.outputs import SCALING_PLOT_NAME, bench_file_names, write_outputs
     from motionlab.scenarios.benchmark.plots import scaling_plots

@@ -24,8 +24,9 @@ import sys
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
+from tqdm import tqdm
+
 from motionlab.planning.ompl.options import PlanOptions
-from motionlab.scenarios.cli.conventions import ProgressBar
 from motionlab.scenarios.problems.plan import plan
 from motionlab.scenarios.disks.builtin import builtin_scenario
 
@@ -71,13 +72,13 @@ def main(argv: list[str] | None = None) -> int:
     outcomes: dict[tuple[str, str, str], list[tuple[bool, float]]] = {}
     clipping: dict[str, int] = {mode: 0 for mode in MODES}
     context = multiprocessing.get_context("spawn")
-    progress = ProgressBar("runs", "run", enabled=sys.stderr.isatty())
-    with ProcessPoolExecutor(args.jobs, mp_context=context, max_tasks_per_child=1) as pool:
-        for done, (run, solved, first, verified) in enumerate(pool.map(_one_run, runs), start=1):
+    with ProcessPoolExecutor(args.jobs, mp_context=context, max_tasks_per_child=1) as pool, tqdm(
+        total=len(runs), desc="runs", unit="run", disable=not sys.stderr.isatty(), file=sys.stderr
+    ) as progress:
+        for run, solved, first, verified in pool.map(_one_run, runs):
             outcomes.setdefault((run.scenario, run.planner, run.mode), []).append((solved, first))
             clipping[run.mode] += solved and not verified
-            progress(done, len(runs))
-    progress.close()
+            progress.update()
 
     def describe(key: tuple[str, str, str]) -> tuple[str, float]:
         results = outcomes[key]

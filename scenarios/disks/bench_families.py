@@ -42,9 +42,11 @@ from typing import TYPE_CHECKING
 from motionlab.geometry.budget import require_affordable
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import integer
+from motionlab.scenarios.benchmark.errors import RunsLost
 from motionlab.scenarios.benchmark.executors import validate_jobs
 from motionlab.scenarios.benchmark.runs import FIRST_SEED, PlannerConfig, RunSpec, parse_config, sweep_cost, validate_sweep
 from motionlab.scenarios.disks.families import EVALUATION_SEEDS, FAMILIES, TUNING_SEEDS, family_scenario
+from motionlab.scenarios.cli.conventions import RUNS_LOST  # the exit statuses every motionlab entry point shares
 from motionlab.scenarios.flag_names import naming_flags
 from motionlab.scenarios.problems.json_format import scenario_to_json
 
@@ -150,7 +152,8 @@ def _sweep(args: argparse.Namespace) -> list[RunSpec]:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the sweep the arguments ask for into ``--out``, print the per-family table; exit status 0, or 2 for bad input."""
+    """Run the sweep the arguments ask for into ``--out``, print the per-family table; exit status 0, 2 for bad input, or 4
+    (``RUNS_LOST``) when a planning process died mid-run (the finished runs are stored; rerunning resumes)."""
     parser = _parser()
     args = parser.parse_args(argv)
     try:  # every argument is checked before any run starts
@@ -166,6 +169,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         _, summaries, report = run_specs(specs, args.out, args.jobs, show_progress=sys.stderr.isatty(), infeasible=infeasible, command=command)
     except InputError as error:  # run_specs names its parameters (out, time_limit); this script's user typed flags
         parser.error(naming_flags(str(error), FLAG_NAMES))
+    except RunsLost as error:  # a planning process killed (out of memory): not bad input; a rerun resumes
+        print(f"{parser.prog}: error: {error}", file=sys.stderr)
+        return RUNS_LOST
     print(comparison_table(summaries))
     print(f"\nreport: {report}")
     return 0

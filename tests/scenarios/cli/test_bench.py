@@ -6,6 +6,7 @@ import json
 import os
 import re
 import signal
+import socket
 import subprocess
 import sys
 import time
@@ -13,6 +14,9 @@ from pathlib import Path
 
 import pytest
 
+from motionlab.geometry.errors import InputError
+from motionlab.scenarios.benchmark.api import run_benchmark
+from motionlab.scenarios.disks.builtin import builtin_scenario
 from motionlab.scenarios.benchmark.store import read_records
 from motionlab.scenarios.cli import main
 
@@ -87,12 +91,22 @@ def test_interrupted_benchmark_keeps_complete_rows_and_resumes(tmp_path: Path, s
     assert re.search(rf"^wrote report +{re.escape(str(tmp_path / 'report.md'))}$", second.stdout, re.MULTILINE)
 
 
+def _unused_port() -> int:
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return int(probe.getsockname()[1])
+
+
 def test_an_unreachable_dask_scheduler_leaves_no_out_directory(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    """It was refused after --out was made, leaving a lock file and a header-only results.csv."""
+    """It was refused after --out was made, leaving a lock file and a header-only results.csv: by the command and the library."""
+    address = f"tcp://127.0.0.1:{_unused_port()}"
     out = tmp_path / "out"
-    code = main(["bench", "--dask", "tcp://127.0.0.1:9", "--scenarios", "empty", "--planners", "rrt", "--seeds", "1", "--time", "0.2", "--out", str(out)])
+    code = main(["bench", "--dask", address, "--scenarios", "empty", "--planners", "rrt", "--seeds", "1", "--time", "0.2", "--out", str(out)])
     assert code == 2
-    assert "--dask: cannot connect to a Dask scheduler at 'tcp://127.0.0.1:9'" in capsys.readouterr().err
+    assert f"--dask: cannot connect to a Dask scheduler at '{address}'" in capsys.readouterr().err
+    assert not out.exists()
+    with pytest.raises(InputError, match=f"^--dask: cannot connect to a Dask scheduler at '{re.escape(address)}'"):
+        run_benchmark([builtin_scenario("empty")], ["rrt"], seeds=1, time_limit=0.2, out=out, dask=address)
     assert not out.exists()
 
 

@@ -211,3 +211,18 @@ def test_a_worker_imports_nothing_but_this_module_and_the_standard_library_with_
     assert prepared["main"] == "motionlab.scenarios.disks.bench_families"
     packages = {name.split(".")[0] for name in prepared["new"]} - {"__main__", "__mp_main__"}
     assert sorted(packages - set(sys.stdlib_module_names) - {"motionlab"}) == []
+
+
+def test_lost_runs_exit_4_with_one_line(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
+    """A planning process killed mid-sweep (RunsLost from the pool) was a traceback; it is one line and status 4, as in motionlab bench."""
+    from motionlab.scenarios.benchmark import api
+    from motionlab.scenarios.benchmark.errors import RunsLost
+
+    def killed(*_: object, **__: object) -> None:
+        raise RunsLost("benchmark worker died (exit code -9) running prm on crossing-open with seed 1; finished runs are stored, rerun to do the rest")
+
+    monkeypatch.setattr(api, "run_specs", killed)
+    code = bench_families.main(["--seeds", "tuning", "--first", "1", "--families", "crossing-open", "--planners", "prm", "--time", "0.1", "--jobs", "1", "--out", str(tmp_path)])
+    assert code == 4
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.endswith("finished runs are stored, rerun to do the rest\n") and "error: benchmark worker died" in err
