@@ -8,6 +8,7 @@
     │   ├── GripperEnvError       a gripper .env file
     │   ├── WorldFileError        a bug .world file
     │   ├── ScenarioError         a well-formed scenario whose start or goal is invalid
+    │   ├── PlacementError        a family problem whose disks do not fit (its message names the problem)
     │   └── UnknownPlannerError   a planner name that is not registered
     ├── PlanningError (also a RuntimeError): a failure inside planning, not the input's fault
     │   └── SeedError             a second, different OMPL seed in one process
@@ -68,6 +69,10 @@ class WorldFileError(InputError):
 
 class ScenarioError(InputError):
     """The scenario is well-formed but unusable, e.g. its start is in collision."""
+
+
+class PlacementError(InputError):
+    """A generated family problem whose disks cannot be placed; the message names the problem (``FAMILY:N@SEED``)."""
 
 
 class UnknownPlannerError(InputError):

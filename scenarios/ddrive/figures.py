@@ -49,8 +49,11 @@ def save_path_figure(scenario: Scenario, path: Array, commands: Sequence[Command
     poses = robot.trajectory(path[0], commands, np.linspace(0.0, duration, 600))
     for outline in place(robot.footprint, poses[:: max(1, len(poses) // 30)]):
         ax.add_patch(Polygon(outline, closed=True, fill=False, edgecolor="tab:blue", linewidth=0.5, alpha=0.6))
-    ax.plot(poses[:, 0], poses[:, 1], color="tab:green", linewidth=1.5, label="simulated wheel commands")
-    ax.plot(path[:, 0], path[:, 1], "o", color="tab:red", markersize=2.5, label="path vertices")
+    if commands:
+        ax.plot(poses[:, 0], poses[:, 1], color="tab:green", linewidth=1.5, label="simulated wheel commands")
+        ax.plot(path[:, 0], path[:, 1], "o", color="tab:red", markersize=2.5, label="path vertices")
+    else:  # nothing to drive: the robot stays where the path starts (at the goal, or with no path found)
+        ax.plot(*path[0, :2], "o", color="tab:blue", markersize=4, label="robot (no motion)")
     ax.plot(*scenario.goal[:2], marker="*", color="gold", markersize=14, markeredgecolor="black", label="goal")
     ax.legend(loc="lower right", fontsize=7)
     ax.set_title(title, fontsize=9)

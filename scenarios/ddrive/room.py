@@ -8,7 +8,6 @@ documented with every other robot kind in ``motionlab.scenarios.problems.robot_k
 from __future__ import annotations
 
 from pathlib import Path
-
 from typing import TYPE_CHECKING
 
 from motionlab.geometry.errors import InputError

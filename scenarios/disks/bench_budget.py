@@ -86,7 +86,7 @@ def overrun_s(config: str, scenario: Scenario, budget_s: float) -> float:
 
 
 def _scenarios(args: argparse.Namespace) -> list[Scenario]:
-    """The problems every configuration and budget runs on; every argument, and that OMPL can set up each configuration, is checked first (``InputError``)."""
+    """The problems every configuration and budget runs on; every argument is checked first (``InputError``)."""
     if integer(args.problems, "--problems", 1, "a positive whole number of problems per family") > len(TUNING_SEEDS):
         raise InputError(f"--problems: expected at most {len(TUNING_SEEDS)} (the tuning seeds), got {args.problems}")
     for budget in args.budgets:
@@ -100,9 +100,14 @@ def _scenarios(args: argparse.Namespace) -> list[Scenario]:
         scenarios = [family_scenario(family, seed) for family in FAMILIES for seed in list(TUNING_SEEDS)[: args.problems]]
     runs = len(scenarios) * len(args.configs) * len(args.budgets)
     require_affordable([sweep_cost(runs, max(args.budgets), "problems x configs x budgets", "problems")], args.force)
-    for config in args.configs:  # OMPL refuses some classes only when set up (KPIECE1 without a projection)
-        overrun_s(config, scenarios[0], PROBE_BUDGET_S)
     return scenarios
+
+
+def _require_set_up(configs: Sequence[str], scenario: Scenario) -> None:
+    """Plan each configuration once for ``PROBE_BUDGET_S`` on ``scenario``: OMPL refuses some classes only when it sets
+    them up (KPIECE1 without a projection), and that ``InputError`` should come before the table."""
+    for config in configs:
+        overrun_s(config, scenario, PROBE_BUDGET_S)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -116,6 +121,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         scenarios = _scenarios(args)
+        _require_set_up(args.configs, scenarios[0])
     except InputError as error:
         parser.error(naming_flags(str(error), FLAG_NAMES))
     print("| config | budget s | runs | median overrun ms | worst overrun ms |")

@@ -54,8 +54,8 @@ Around the circle the wall bands are short, so it places 6 disks for every
 seed tried, 8 for about half the seeds, and 10 for none. The parked families
 need at least 3 disks; with their wide gaps ``crossing-corridor-parked`` places
 7 for every seed of both ranges and 8 for 141 of their 150, and
-``crossing-corridor-blocked`` 8 for all 150. A seed that cannot be placed is an
-``InputError`` naming the scenario.
+``crossing-corridor-blocked`` 8 for all 150. A seed that cannot be placed is a
+``PlacementError`` (an ``InputError``) naming the scenario.
 
 Seed ranges
 -----------
@@ -73,7 +73,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from motionlab.geometry.errors import InputError
+from motionlab.geometry.errors import InputError, PlacementError
 from motionlab.geometry.shapes import Disk, Pose2, Rectangle, Shape
 from motionlab.geometry.types import Array
 from motionlab.geometry.validation import integer
@@ -299,9 +299,9 @@ def family_scenario(family: str, seed: int, disks: int = 4) -> Scenario:
     Raises
     ------
     InputError
-        For an unknown family, a seed that is not a non-negative integer, a
-        disk count outside [1, ``MAX_DISKS``], or a seed whose disks could not
-        be placed.
+        For an unknown family, a seed that is not a non-negative integer, or a
+        disk count outside [1, ``MAX_DISKS``]; a ``PlacementError`` for a seed
+        whose disks could not be placed.
     """
     if family not in FAMILIES:
         raise InputError(f"family: unknown family {family!r}; expected one of: {', '.join(FAMILIES)}")
@@ -339,7 +339,7 @@ def family_scenario(family: str, seed: int, disks: int = 4) -> Scenario:
             start=_quarter_turns(starts, turns).reshape(-1),
             goal=_quarter_turns(goals, turns).reshape(-1),
         )
-    raise InputError(
+    raise PlacementError(
         f"could not place {disks} disks for {family_name(family, seed, disks)} in {PROBLEM_ATTEMPTS} attempts; "
         "try another seed or fewer disks",
         field="scenario",

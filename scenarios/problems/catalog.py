@@ -5,7 +5,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from motionlab.geometry.errors import InputError
+from motionlab.geometry.errors import InputError, PlacementError
 from motionlab.geometry.validation import short_repr
 from motionlab.planning.problem import Scenario
 from motionlab.scenarios.disks.builtin import BUILDERS, builtin_scenario
@@ -35,9 +35,9 @@ def resolve_scenario(name_or_file: str | os.PathLike[str]) -> Scenario:
         name, seed, disks = family
         try:
             return family_scenario(name, seed, disks)
+        except PlacementError:  # its message names the problem already
+            raise
         except InputError as error:
-            if error.field == "scenario":  # a problem that cannot be placed: its message names the problem already
-                raise
             raise InputError(f"scenario: {name_or_file}: {error}") from None
     path = Path(name_or_file)
     if path.suffix == ".toml" or path.exists():
