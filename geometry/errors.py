@@ -14,8 +14,9 @@
     │   └── SeedError             a second, different OMPL seed in one process
     └── LiveServerError: the live viewer could not start
 
-The CLI turns ``InputError`` and ``OSError`` into one line and exit status 2;
-anything else is a bug and keeps its traceback (exit status 3).
+The CLI turns ``InputError`` and ``OSError`` into one line and exit status 2
+(the benchmark's ``RunsLost``, an ``OSError``, into status 4); anything else is
+a bug and keeps its traceback (exit status 3).
 """
 
 from __future__ import annotations
