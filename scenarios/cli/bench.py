@@ -196,5 +196,6 @@ def run(args: argparse.Namespace) -> int:
         with stage(args, "report, database, plots and pages"):
             written, summaries = write_outputs(list(store.records.values()), out, inputs)
     print(console_table(summaries))
+    # the report first, then the result rows, then the rest of what write_outputs wrote (the report's key again, in place)
     report_written(args, {"report": written["report"], "results": store.csv_path, "rows": store.jsonl_path, **written, **scaling_files})
     return FOUND
