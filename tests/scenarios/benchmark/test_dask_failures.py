@@ -32,6 +32,7 @@ from motionlab.scenarios.benchmark import dask_backend
 from motionlab.scenarios.benchmark.dask_backend import DaskBackend
 from motionlab.scenarios.benchmark.errors import RunsLost
 from motionlab.scenarios.benchmark.executors import Backend, LocalPool
+from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.benchmark.runs import PlannerConfig, RunSpec, build_runs
 from motionlab.scenarios.benchmark.store import JSONL_NAME, ResultStore, read_records
 from motionlab.scenarios.benchmark.sweep import run_sweep
@@ -134,6 +135,18 @@ def connections_to(port: int) -> list[object]:
 def barrier_runs(seeds: int, time_limit: float = 0.5) -> list[RunSpec]:
     # barrier is infeasible: every run uses its whole budget, so a run is going when something dies
     return build_runs([builtin_scenario("barrier")], [PlannerConfig("rrtconnect")], seeds, time_limit)
+
+
+def rerun_on_a_fresh_cluster(cluster: Cluster, out: Path, specs: list[RunSpec]) -> list[RunRecord]:
+    """Stop ``cluster``, start its scheduler and one worker of this version again, and rerun ``specs`` into ``out``."""
+    cluster.stop()
+    cluster.scheduler()
+    cluster.worker()
+    backend = DaskBackend(cluster.address, 1, quiet=True)
+    try:
+        return run_sweep(specs, ResultStore(out), backend, show_progress=False)
+    finally:
+        backend.close()
 
 
 def after_rows(directory: Path, rows: int, act: Callable[[], None]) -> threading.Thread:
@@ -326,14 +339,7 @@ def test_a_worker_of_another_version_that_joins_mid_sweep_stops_it_and_a_rerun_f
     assert len((out / JSONL_NAME).read_text().splitlines()) == len(done)
     assert 1 <= len(done) < len(specs)
     assert {r.motionlab_version for r in done.values()} == {__version__}  # nothing the 9.9 worker made was stored
-    cluster.stop()
-    cluster.scheduler()
-    cluster.worker()
-    backend = DaskBackend(cluster.address, 1, quiet=True)
-    try:
-        records = run_sweep(specs, ResultStore(out), backend, show_progress=False)
-    finally:
-        backend.close()
+    records = rerun_on_a_fresh_cluster(cluster, out, specs)
     assert [r.key for r in records] == [s.key for s in specs]
     stored = read_records(out / JSONL_NAME)
     assert len((out / JSONL_NAME).read_text().splitlines()) == len(stored) == len(specs)  # no run stored twice
@@ -387,14 +393,7 @@ def test_a_scheduler_that_dies_mid_sweep_stops_it_cleanly_and_a_rerun_finishes_i
         backend.close()
     done = assert_stored_runs_are_a_clean_subset(out, specs)
     assert 2 <= len(done) < len(specs)
-    cluster.stop()
-    cluster.scheduler()
-    cluster.worker()
-    backend = DaskBackend(cluster.address, 1, quiet=True)
-    try:
-        records = run_sweep(specs, ResultStore(out), backend, show_progress=False)
-    finally:
-        backend.close()
+    records = rerun_on_a_fresh_cluster(cluster, out, specs)
     assert [r.key for r in records] == [s.key for s in specs]
     assert assert_stored_runs_are_a_clean_subset(out, specs).keys() == {s.key for s in specs}
     assert all(read_records(out / JSONL_NAME)[key] == record for key, record in done.items())  # the first rows were kept, not redone
