@@ -125,8 +125,9 @@ def test_optimizing_classes_stop_at_their_first_solution_when_asked(name: str) -
 
 @pytest.mark.parametrize("name", ["BITstar", "InformedRRTstar"])
 def test_planners_with_their_own_samplers_report_each_better_path_as_they_find_it(name: str) -> None:
-    # a check budget, so a loaded machine gives the planner the same work to improve its path in
-    options = PlanOptions(iterations=1500)
+    # a check budget, so a loaded machine gives the planner the same work to improve its path in; 1500 checks left
+    # BIT* at its first path once in a full-suite run (40 runs here gave 3-4 reports at the least), 6000 gave 5 or more
+    options = PlanOptions(iterations=6000)
     result = plan(PlainBox(), name, 60.0, seed=None, options=options, start=np.array([0.1, 0.1]), goal=np.array([0.9, 0.9]))
     assert result.solved and result.verified and result.optimizing
     costs = [cost for _, cost in result.progress]
