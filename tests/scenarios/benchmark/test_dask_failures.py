@@ -137,6 +137,19 @@ def barrier_runs(seeds: int, time_limit: float = 0.5) -> list[RunSpec]:
     return build_runs([builtin_scenario("barrier")], [PlannerConfig("rrtconnect")], seeds, time_limit)
 
 
+def sweep_stopped(
+    specs: list[RunSpec], out: Path, backend: Backend, rows: int, act: Callable[[], None], error: type[Exception], match: str
+) -> None:
+    """Run ``specs`` on ``backend`` into ``out``, calling ``act`` once ``rows`` rows are stored; the sweep must stop with
+    ``error`` matching ``match``. Closes ``backend``."""
+    try:
+        after_rows(out, rows, act)
+        with pytest.raises(error, match=match):
+            run_sweep(specs, ResultStore(out), backend, show_progress=False)
+    finally:
+        backend.close()
+
+
 def rerun_on_a_fresh_cluster(cluster: Cluster, out: Path, specs: list[RunSpec]) -> list[RunRecord]:
     """Stop ``cluster``, start its scheduler and one worker of this version again, and rerun ``specs`` into ``out``."""
     cluster.stop()
@@ -329,12 +342,7 @@ def test_a_worker_of_another_version_that_joins_mid_sweep_stops_it_and_a_rerun_f
         ours.kill()
         cluster.worker("--preload", str(tmp_path / "other_code.py"), **other_version(tmp_path))
 
-    try:
-        after_rows(out, 1, swap_workers)
-        with pytest.raises(InputError, match=rf"^--dask: {refused}so install {VERSION} on every worker and rerun to do the rest$"):
-            run_sweep(specs, ResultStore(out), backend, show_progress=False)
-    finally:
-        backend.close()
+    sweep_stopped(specs, out, backend, 1, swap_workers, InputError, rf"^--dask: {refused}so install {VERSION} on every worker and rerun to do the rest$")
     done = read_records(out / JSONL_NAME)
     assert len((out / JSONL_NAME).read_text().splitlines()) == len(done)
     assert 1 <= len(done) < len(specs)
@@ -364,14 +372,9 @@ def test_a_cluster_left_without_workers_mid_sweep_stops_it_after_the_wait(cluste
         workers[0].terminate()
         workers[1].kill()
 
-    try:
-        after_rows(out, 2, every_worker_leaves)
-        with pytest.raises(RunsLost, match=(
-            rf"^--dask: the sweep on {cluster.address} stopped: no worker has been connected for 2 s; finished runs are stored, rerun to do the rest$"
-        )):
-            run_sweep(specs, ResultStore(out), backend, show_progress=False)
-    finally:
-        backend.close()
+    sweep_stopped(specs, out, backend, 2, every_worker_leaves, RunsLost, (
+        rf"^--dask: the sweep on {cluster.address} stopped: no worker has been connected for 2 s; finished runs are stored, rerun to do the rest$"
+    ))
     done = assert_stored_runs_are_a_clean_subset(out, specs)
     assert 2 <= len(done) < len(specs)
     assert scheduler.poll() is None  # the scheduler is still up: the sweep gave up on workers, not on it
@@ -385,12 +388,7 @@ def test_a_scheduler_that_dies_mid_sweep_stops_it_cleanly_and_a_rerun_finishes_i
     scheduler = cluster.scheduler()
     cluster.worker()
     backend = DaskBackend(cluster.address, 1, quiet=True)
-    try:
-        after_rows(out, 2, scheduler.kill)
-        with pytest.raises(RunsLost, match=rf"^--dask: the sweep on {cluster.address} stopped: the connection to the scheduler was lost "):
-            run_sweep(specs, ResultStore(out), backend, show_progress=False)
-    finally:
-        backend.close()
+    sweep_stopped(specs, out, backend, 2, scheduler.kill, RunsLost, rf"^--dask: the sweep on {cluster.address} stopped: the connection to the scheduler was lost ")
     done = assert_stored_runs_are_a_clean_subset(out, specs)
     assert 2 <= len(done) < len(specs)
     records = rerun_on_a_fresh_cluster(cluster, out, specs)
@@ -446,12 +444,7 @@ def test_a_planning_process_killed_mid_run_is_reported_not_dropped(kind: str, tm
         victim.kill()  # what the kernel's OOM killer does
         killed.append(victim.pid)
 
-    try:
-        after_rows(tmp_path, 1, kill_one)
-        with pytest.raises(RunsLost, match=r"benchmark worker died \(exit code -9\) running rrtconnect on barrier with seed \d.*finished runs are stored, rerun to do the rest$"):
-            run_sweep(specs, ResultStore(tmp_path), backend, show_progress=False)
-    finally:
-        backend.close()
+    sweep_stopped(specs, tmp_path, backend, 1, kill_one, RunsLost, r"benchmark worker died \(exit code -9\) running rrtconnect on barrier with seed \d.*finished runs are stored, rerun to do the rest$")
     assert len(killed) == 1
     done = assert_stored_runs_are_a_clean_subset(tmp_path, specs)
     assert 1 <= len(done) < len(specs)
