@@ -105,12 +105,22 @@ class ConfigSummary:
 
 
 def summarize(records: Sequence[RunRecord]) -> list[ConfigSummary]:
-    """One summary per (scenario, configuration), in order of first appearance."""
+    """One summary per (scenario, configuration), grouped by scenario.
+
+    Scenarios, and the configurations within each, come in the order they
+    first appear in ``records``. Runs finish out of order under parallel
+    workers, so the order of the groups' first rows alone would interleave
+    scenarios (a ``big_circle`` row between two ``narrow_passage`` ones).
+    """
     groups: dict[tuple[str, str], list[RunRecord]] = {}
+    scenario_rank: dict[str, int] = {}
+    config_rank: dict[str, int] = {}
     for record in records:
         groups.setdefault((record.scenario, record.config), []).append(record)
+        scenario_rank.setdefault(record.scenario, len(scenario_rank))
+        config_rank.setdefault(record.config, len(config_rank))
     summaries = []
-    for (scenario, config), rows in groups.items():
+    for (scenario, config), rows in sorted(groups.items(), key=lambda item: (scenario_rank[item[0][0]], config_rank[item[0][1]])):
         solved = [r for r in rows if r.solved and r.exact]
         summaries.append(
             ConfigSummary(

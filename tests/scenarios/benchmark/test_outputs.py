@@ -156,3 +156,15 @@ def test_the_success_panel_names_each_run_count_when_they_differ() -> None:
     assert success_labels("s", same) == ("s (n = 10)", ["prm", "rrt"])
     mixed = [_summary("prm", 9, 10), _summary("rrt", 40, 50)]
     assert success_labels("s", mixed) == ("s", ["prm (n = 10)", "rrt (n = 50)"])
+
+
+def test_summaries_are_grouped_by_scenario_whatever_order_the_runs_finished_in(bench_records: list[RunRecord]) -> None:
+    from motionlab.scenarios.benchmark.stats import summarize
+
+    # Parallel workers finish out of order: a run of the second scenario lands between two of the first's configs.
+    by_scenario = {s: [r for r in bench_records if r.scenario == s] for s in SCENARIOS}
+    first, second = by_scenario[SCENARIOS[0]], by_scenario[SCENARIOS[1]]
+    late_config = [r for r in first if r.config == PLANNERS[1]]
+    interleaved = [r for r in first if r.config == PLANNERS[0]] + second[:1] + late_config + second[1:]
+    order = [(s.scenario, s.config) for s in summarize(interleaved)]
+    assert order == [(scenario, planner) for scenario in SCENARIOS for planner in PLANNERS]
