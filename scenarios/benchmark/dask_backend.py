@@ -75,7 +75,7 @@ from motionlab.scenarios.benchmark.errors import RunsLost
 from motionlab.scenarios.benchmark.executors import LOCAL_CLUSTER, validate_dashboard, validate_jobs
 from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.benchmark.runs import RunSpec, spec_from_json, spec_to_json
-from motionlab.scenarios.benchmark.warm_processes import WarmProcesses, WorkerDied
+from motionlab.scenarios.benchmark.warm_processes import WarmProcesses, WorkerDied, overran, run_deadline_s
 
 logger = logging.getLogger(__name__)
 
@@ -209,14 +209,21 @@ def run_in_subprocess(spec_json: dict[str, Any]) -> dict[str, Any]:
     ------
     RuntimeError
         If the worker fails; the message carries its last stderr line.
+    RunOverran
+        If the worker is still running at the run's deadline (``warm_processes.run_deadline_s``); it is killed.
     """
-    done = subprocess.run(
-        [sys.executable, "-m", "motionlab.scenarios.benchmark.worker"],
-        input=json.dumps(spec_json),
-        capture_output=True,
-        text=True,
-        check=False,
-    )
+    spec = spec_from_json(spec_json)
+    try:
+        done = subprocess.run(
+            [sys.executable, "-m", "motionlab.scenarios.benchmark.worker"],
+            input=json.dumps(spec_json),
+            capture_output=True,
+            text=True,
+            check=False,
+            timeout=run_deadline_s(spec),
+        )
+    except subprocess.TimeoutExpired:
+        raise overran(spec) from None
     if done.returncode != 0:
         last = (done.stderr.strip().splitlines() or ["no output"])[-1]
         raise RuntimeError(f"benchmark worker exited with status {done.returncode}: {last}")
@@ -251,13 +258,14 @@ class WarmPoolPlugin(WorkerPlugin):
 def run_on_worker(spec_json: dict[str, Any]) -> dict[str, Any]:
     """A Dask task: run one spec in this worker's warm processes (or a fresh interpreter) and return its record as JSON.
 
-    A planning process that dies (``WorkerDied``) fails the task with ``RunsLost`` carrying its message;
-    Dask does not retry it, since the Dask worker itself is fine and the same seed would likely die again.
+    A planning process that dies or is killed at its run's deadline (``WorkerDied``) fails the task with
+    ``RunsLost`` carrying its message; Dask does not retry it, since the Dask worker itself is fine and the
+    same seed would likely die again.
     """
     plugin = get_worker().plugins.get(PLUGIN_NAME)
-    if not isinstance(plugin, WarmPoolPlugin) or plugin.processes is None:
-        return run_in_subprocess(spec_json)
     try:
+        if not isinstance(plugin, WarmPoolPlugin) or plugin.processes is None:
+            return run_in_subprocess(spec_json)
         return plugin.processes.run(spec_from_json(spec_json), spares=1).to_json()
     except WorkerDied as error:
         raise RunsLost(f"{error} on Dask worker {get_worker().address}") from None

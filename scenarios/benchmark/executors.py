@@ -19,6 +19,7 @@ Dask
 from __future__ import annotations
 
 import logging
+import time
 from collections import deque
 from collections.abc import Generator, Sequence
 from multiprocessing.connection import Connection, wait
@@ -93,8 +94,15 @@ class LocalPool:
     def _dispatch(self, spec: RunSpec, queued: int) -> None:
         """Send ``spec`` to a warm worker, keeping spares for the next runs (at most ``jobs``, none beyond the ``queued`` ones)."""
         worker = self._processes.take(min(self.jobs, queued))
-        worker.conn.send(spec)
+        worker.start(spec)
         self._busy[worker.conn] = (worker, spec)
+
+    def _ended(self) -> list[Connection]:
+        """Wait until a busy worker replies, exits or passes its run's deadline; those workers' pipes."""
+        deadline = min(worker.deadline for worker, _ in self._busy.values())
+        ready = set(wait(list(self._busy), timeout=max(0.0, deadline - time.monotonic())))
+        now = time.monotonic()
+        return [conn for conn, (worker, _) in self._busy.items() if conn in ready or worker.deadline <= now]
 
     def run(self, specs: Sequence[RunSpec]) -> Generator[RunRecord, None, None]:
         """Run the specs, ``jobs`` at a time, yielding records in completion order.
@@ -102,7 +110,8 @@ class LocalPool:
         Raises
         ------
         RunsLost
-            When a worker process dies without a record (killed, out of memory); the records yielded before stay valid.
+            When a worker process dies without a record (killed, out of memory) or is still running at its run's
+            deadline (``warm_processes.run_deadline_s``; it is killed); the records yielded before stay valid.
         """
         queue = deque(specs)
         try:
@@ -110,7 +119,7 @@ class LocalPool:
                 while queue and len(self._busy) < self.jobs:
                     spec = queue.popleft()
                     self._dispatch(spec, len(queue))
-                for conn in wait(list(self._busy)):
+                for conn in self._ended():
                     worker, spec = self._busy.pop(conn)  # type: ignore[call-overload]
                     try:
                         record = self._processes.collect(worker, spec)

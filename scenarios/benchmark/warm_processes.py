@@ -11,6 +11,11 @@ and exits. Spares are forked ahead so the next run does not wait for a fork.
 The local pool (``executors.LocalPool``) holds one ``WarmProcesses``; on Dask,
 each worker holds one through a worker plugin (``dask_backend``), so a run
 costs the same few milliseconds of overhead on both back ends.
+
+Every run has a deadline (``run_deadline_s``): a planning process still
+busy past it (a planner that ignores its termination condition, a C-space
+callback that never returns) is killed and the run reported as
+``RunOverran``, so no sweep waits for ever on one run.
 """
 
 from __future__ import annotations
@@ -18,6 +23,7 @@ from __future__ import annotations
 import multiprocessing
 import signal
 import threading
+import time
 from collections import deque
 from dataclasses import dataclass
 from multiprocessing.connection import Connection
@@ -29,6 +35,20 @@ from motionlab.scenarios.benchmark.worker import execute
 
 PRELOAD_MODULE = "motionlab.scenarios.benchmark.preload"
 """What the fork server imports before it forks any worker."""
+
+RUN_ALLOWANCE_S = 60.0
+"""Seconds a run may take beyond twice its budget before its planning process is killed (``run_deadline_s``)."""
+
+
+def run_deadline_s(spec: RunSpec) -> float:
+    """Wall-clock seconds ``spec``'s run may take in its planning process: twice its budget plus ``RUN_ALLOWANCE_S``.
+
+    The solve gets the budget and a shortcut step at most the budget again;
+    the allowance covers rebuilding the scenario, the set-up outside the
+    budget and measuring the path, which take well under a second on the
+    built-in and family problems.
+    """
+    return 2.0 * spec.time_limit + RUN_ALLOWANCE_S
 
 
 def _serve_one(conn: Connection) -> None:
@@ -52,14 +72,36 @@ def _serve_one(conn: Connection) -> None:
 
 @dataclass
 class Worker:
-    """A forked worker process and the parent's end of its pipe."""
+    """A forked worker process, the parent's end of its pipe, and when its run must end (``time.monotonic()``; inf until it has one)."""
 
     process: BaseProcess
     conn: Connection
+    deadline: float = float("inf")
+
+    def start(self, spec: RunSpec) -> None:
+        """Send ``spec`` to the worker; its run must end within ``run_deadline_s(spec)`` from now."""
+        self.deadline = time.monotonic() + run_deadline_s(spec)
+        self.conn.send(spec)
 
 
 class WorkerDied(RuntimeError):
     """A worker process ended without sending a record."""
+
+
+class RunOverran(WorkerDied):
+    """A worker was still running its spec at the run's deadline, and was killed."""
+
+
+def _run_name(spec: RunSpec) -> str:
+    return f"{spec.config.name} on {spec.scenario} with seed {spec.seed}"
+
+
+def overran(spec: RunSpec) -> RunOverran:
+    """The error for ``spec``'s run, still running at its deadline (``run_deadline_s``) and killed."""
+    return RunOverran(
+        f"benchmark worker was still running {_run_name(spec)} {run_deadline_s(spec):g} s after it started, "
+        f"with a {spec.time_limit:g} s budget (a run may take twice its budget plus {RUN_ALLOWANCE_S:g} s), so it was killed"
+    )
 
 
 class WarmProcesses:
@@ -98,21 +140,23 @@ class WarmProcesses:
         return worker
 
     def collect(self, worker: Worker, spec: RunSpec) -> RunRecord:
-        """The record ``worker`` sends for ``spec`` (blocks until it does); re-raises the worker's exception.
+        """The record ``worker`` sends for ``spec`` (blocks until it does, at most until the run's deadline); re-raises the worker's exception.
 
         Raises
         ------
+        RunOverran
+            If the worker is still running at the deadline; it is killed.
         WorkerDied
             If the worker exits without a record (killed, or crashed in C code).
         """
         try:
+            if not worker.conn.poll(max(0.0, worker.deadline - time.monotonic())):
+                worker.process.kill()
+                raise overran(spec)
             status, payload = worker.conn.recv()
         except EOFError:
             worker.process.join()
-            raise WorkerDied(
-                f"benchmark worker died (exit code {worker.process.exitcode}) running {spec.config.name} "
-                f"on {spec.scenario} with seed {spec.seed}"
-            ) from None
+            raise WorkerDied(f"benchmark worker died (exit code {worker.process.exitcode}) running {_run_name(spec)}") from None
         finally:
             self.retire(worker)
         if status == "error":
@@ -122,13 +166,13 @@ class WarmProcesses:
     def run(self, spec: RunSpec, spares: int = 1) -> RunRecord:
         """Run ``spec`` in a warm worker and return its record, keeping ``spares`` spares forked."""
         worker = self.take(spares)
-        worker.conn.send(spec)
+        worker.start(spec)
         return self.collect(worker, spec)
 
     def retire(self, worker: Worker, stop: bool = False) -> None:
-        """Close ``worker``'s pipe (terminating its process first if ``stop``); it is reaped by ``close``."""
+        """Close ``worker``'s pipe (killing its process first if ``stop``: SIGKILL, which a stopped process cannot hold back); it is reaped by ``close``."""
         if stop:
-            worker.process.terminate()
+            worker.process.kill()
         worker.conn.close()
         with self._lock:
             self._exited = [p for p in self._exited if p.is_alive()] + [worker.process]

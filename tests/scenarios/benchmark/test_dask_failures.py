@@ -28,12 +28,12 @@ import pytest
 
 from motionlab import __version__
 from motionlab.geometry.errors import InputError
-from motionlab.scenarios.benchmark import dask_backend
+from motionlab.scenarios.benchmark import dask_backend, warm_processes
 from motionlab.scenarios.benchmark.dask_backend import DaskBackend
 from motionlab.scenarios.benchmark.errors import RunsLost
 from motionlab.scenarios.benchmark.executors import Backend, LocalPool
 from motionlab.scenarios.benchmark.record import RunRecord
-from motionlab.scenarios.benchmark.runs import PlannerConfig, RunSpec, build_runs
+from motionlab.scenarios.benchmark.runs import PlannerConfig, RunSpec, build_runs, spec_to_json
 from motionlab.scenarios.benchmark.store import JSONL_NAME, ResultStore, read_records
 from motionlab.scenarios.benchmark.sweep import run_sweep
 from motionlab.scenarios.disks.builtin import builtin_scenario
@@ -449,6 +449,61 @@ def test_a_planning_process_killed_mid_run_is_reported_not_dropped(kind: str, tm
     done = assert_stored_runs_are_a_clean_subset(tmp_path, specs)
     assert 1 <= len(done) < len(specs)
     assert lingering(descendants) == []
+
+
+@pytest.mark.parametrize("kind", ["local pool", "dask local"])
+def test_a_planning_process_that_never_returns_is_killed_at_its_deadline(kind: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    specs = barrier_runs(4)
+    allowance = "import motionlab.scenarios.benchmark.warm_processes as w; w.RUN_ALLOWANCE_S = 3.0"
+    monkeypatch.setattr(warm_processes, "RUN_ALLOWANCE_S", 3.0)  # the local pool's deadlines are set in this process
+    backend: Backend = LocalPool(1) if kind == "local pool" else DaskBackend("local", 1, quiet=True)
+    if isinstance(backend, DaskBackend):
+        backend._client.run(exec, allowance)  # a Dask worker's runs are collected in its own process
+    parents = [os.getpid()] if isinstance(backend, LocalPool) else list(backend.worker_pids().values())
+    stopped: list[psutil.Process] = []
+    resume = threading.Timer(60.0, lambda: [p.resume() for p in alive(stopped)])  # without the deadline: the sweep ends, the test fails
+
+    def stop_one() -> None:
+        victim = busy_planning_process(parents)
+        victim.suspend()  # SIGSTOP: a run that never returns, whatever its budget says
+        stopped.append(victim)
+        resume.start()
+
+    try:
+        sweep_stopped(
+            specs, tmp_path, backend, 1, stop_one, RunsLost,
+            r"benchmark worker was still running rrtconnect on barrier with seed \d 4 s after it started, with a 0\.5 s budget "
+            r"\(a run may take twice its budget plus 3 s\), so it was killed.*finished runs are stored, rerun to do the rest$",
+        )
+    finally:
+        resume.cancel()
+    assert len(stopped) == 1 and not alive(stopped)
+    done = assert_stored_runs_are_a_clean_subset(tmp_path, specs)
+    assert 1 <= len(done) < len(specs)
+    assert lingering(descendants) == []
+
+
+def test_a_fresh_interpreter_run_that_never_returns_is_killed_at_its_deadline(monkeypatch: pytest.MonkeyPatch) -> None:
+    # what a daemonic Dask worker, which cannot fork, runs each spec in
+    monkeypatch.setattr(warm_processes, "RUN_ALLOWANCE_S", 3.0)
+    [spec] = barrier_runs(1)
+    stopped: list[psutil.Process] = []
+
+    def stop_the_interpreter() -> None:
+        while not (found := [p for p in psutil.Process().children() if "motionlab.scenarios.benchmark.worker" in p.cmdline()]):
+            time.sleep(0.05)
+        found[0].suspend()
+        stopped.append(found[0])
+
+    threading.Thread(target=stop_the_interpreter, daemon=True).start()
+    resume = threading.Timer(60.0, lambda: [p.resume() for p in alive(stopped)])  # without the deadline: the run ends, the test fails
+    resume.start()
+    try:
+        with pytest.raises(warm_processes.RunOverran, match=r"^benchmark worker was still running rrtconnect on barrier with seed 1 4 s after it started"):
+            dask_backend.run_in_subprocess(spec_to_json(spec))
+    finally:
+        resume.cancel()
+    assert len(stopped) == 1 and lingering(lambda: stopped) == []
 
 
 def bench(out: Path, backend: list[str], tag: str) -> subprocess.Popen[str]:
