@@ -17,17 +17,21 @@ built-in scenario:
   the goal of one inside a closed pen), so the trees keep growing.
 
 Each figure is the best of several repeats; ratios compare the two set-ups
-measured in the same process.
+measured in the same process. The whole run takes about 10 minutes on the
+2-core machine, most of it growing the first round's trees; each stage is
+announced on stderr as it starts.
 """
 
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 from collections.abc import Callable, Sequence
 
 import numpy as np
 
+from motionlab.geometry.errors import InputError
 from motionlab.geometry.shapes import Rectangle
 from motionlab.geometry.types import Array
 from motionlab.planning.problem import Scenario
@@ -40,9 +44,17 @@ from motionlab.planning.ompl.spaces import OmplSpace, _bounds
 from motionlab.planning.ompl.state_memory import StateMemory, read_python_state
 from motionlab.planning.ompl.termination import Stopper
 from motionlab.scenarios.disks.builtin import builtin_scenario
+from motionlab.scenarios.flag_names import naming_flags
 from motionlab.scenarios.problems.robot_kinds import cspace_for
 
 REPEATS = 5
+FIRST_SLICE_S = 0.01
+"""The first RRT-Connect solve slice (s); ``rrtconnect_us_per_iteration`` doubles it per slice."""
+MAX_CALLS = 1_000_000
+"""Most ``--calls`` per timing: 5 repeats of a million 40 µs calls already take 3 minutes."""
+TREE_SIZES = (1000, 100_000)
+"""Smallest and largest ``--sizes``: below 1,000 states one 0.25 s slice overshoots the size, and the first
+round's trees take most of an hour past 100,000."""
 
 
 def _best_us(call: Callable[[], object], count: int) -> float:
@@ -166,7 +178,12 @@ def penned_problem() -> Scenario:
 
 
 def rrtconnect_us_per_iteration(cspace: FullCSpace, start: Array, goal: Array, fast: bool, sizes: Sequence[int], slice_s: float = 0.25) -> dict[int, float]:
-    """µs of RRT-Connect solve time per extension attempt (edge check), around each tree size in ``sizes``."""
+    """µs of RRT-Connect solve time per extension attempt (edge check), around each tree size in ``sizes``.
+
+    The trees grow in solve slices of ``FIRST_SLICE_S`` at first, doubling up to ``slice_s``, and the tree size is read
+    after each; each figure spans the slices just before and after the size is reached. (With 0.25 s slices
+    from the start, the fast set-up's first slice grew past 1,200 states, and the 1,000-state figure read 0.)
+    """
     space, si, edge_checks, keep = _wired(cspace, fast)
     pdef = ob.ProblemDefinition(si)
     s, g = ob.State(space.space), ob.State(space.space)
@@ -177,9 +194,14 @@ def rrtconnect_us_per_iteration(cspace: FullCSpace, start: Array, goal: Array, f
     planner.setProblemDefinition(pdef)
     planner.setup()
     spent, points = 0.0, [(0.0, 0, 0)]
-    while points[-1][1] < 1.2 * max(sizes):
+    target = 1.2 * max(sizes)
+    reported = 0
+    while points[-1][1] < target:
+        if points[-1][1] >= reported + 10000:
+            reported = int(points[-1][1]) // 10000 * 10000
+            _stage(f"  {reported:,} of {target:,.0f} states")
         t0 = time.perf_counter()
-        planner.solve(ob.timedPlannerTerminationCondition(slice_s))
+        planner.solve(ob.timedPlannerTerminationCondition(min(slice_s, FIRST_SLICE_S * 2 ** (len(points) - 1))))
         spent += time.perf_counter() - t0
         data = ob.PlannerData(si)
         planner.getPlannerData(data)
@@ -188,10 +210,24 @@ def rrtconnect_us_per_iteration(cspace: FullCSpace, start: Array, goal: Array, f
     result = {}
     for size in sizes:
         k = int(np.searchsorted(states, size))
-        lo, hi = max(1, k - 1), min(len(states) - 1, k + 1)
+        lo, hi = max(0, k - 1), min(len(states) - 1, k + 1)  # states[0] is 0 < size, so lo < k <= hi
         result[size] = (times[hi] - times[lo]) / max(1.0, checks[hi] - checks[lo]) * 1e6
     del keep
     return result
+
+
+def _checked_cspace(args: argparse.Namespace) -> FullCSpace:
+    """The C-space of ``--scenario``, once ``--calls`` and ``--sizes`` are in range (``InputError`` naming the flag)."""
+    if not 1 <= args.calls <= MAX_CALLS:
+        raise InputError(f"--calls: expected 1 to {MAX_CALLS:,} calls per timing, got {args.calls:,}")
+    low, high = TREE_SIZES
+    if outside := [size for size in args.sizes if not low <= size <= high]:
+        raise InputError(f"--sizes: expected tree sizes from {low:,} to {high:,} states, got {', '.join(f'{size:,}' for size in outside)}")
+    return cspace_for(builtin_scenario(args.scenario))
+
+
+def _stage(what: str) -> None:
+    print(what, file=sys.stderr, flush=True)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -200,12 +236,18 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--calls", type=int, default=20000, help="calls per timing (default 20000)")
     parser.add_argument("--sizes", type=int, nargs="+", default=[1000, 10000, 50000], help="RRT-Connect tree sizes")
     args = parser.parse_args(argv)
+    try:
+        cspace = _checked_cspace(args)
+    except InputError as error:
+        parser.error(naming_flags(str(error), {"scenario": "--scenario"}))
     ou.setLogLevel(ou.LOG_ERROR)
-    cspace = cspace_for(builtin_scenario(args.scenario))
+    _stage("timing conversions and callbacks")
     rows = callback_costs(cspace, args.calls)
     penned = penned_problem()
     penned_space = cspace_for(penned)
+    _stage("growing RRT-Connect trees, first round's set-up")
     before = rrtconnect_us_per_iteration(penned_space, penned.start, penned.goal, False, args.sizes)
+    _stage("growing RRT-Connect trees, motionlab's set-up")
     after = rrtconnect_us_per_iteration(penned_space, penned.start, penned.goal, True, args.sizes)
     for size in args.sizes:
         rows[f"RRT-Connect iteration, trees of {size:,} states"] = (before[size], after[size])
