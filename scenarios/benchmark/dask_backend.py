@@ -22,6 +22,13 @@ Lost workers
     cluster left without workers for ``WORKER_WAIT_S`` end the sweep with
     ``RunsLost``, one line naming ``--dask``: finished runs stay stored, the
     lost ones are not, so a rerun does them.
+Stuck clusters
+    Every run ends within its deadline (``warm_processes.run_deadline_s``),
+    killed if need be, so some run must finish within the longest deadline
+    of the sweep plus ``STALL_SLACK_S`` while the same workers stay
+    connected. A sweep that goes that long without a finished run and
+    without a worker joining or leaving (a worker that hangs without dying,
+    a task the scheduler lost track of) ends with ``RunsLost`` too.
 Checked at connection
     Nothing listening at a ``tcp://``, ``tls://``, ``ws://`` or ``wss://``
     address fails at once (a plain TCP connect, before any handshake); a
@@ -88,6 +95,8 @@ WORKER_WAIT_S = 30.0
 """Seconds a cluster may have no worker (at connection, or mid-sweep) before the sweep gives up."""
 POLL_S = 1.0
 """Seconds between checks of the cluster while runs are going."""
+STALL_SLACK_S = 30.0
+"""Seconds, beyond the longest run's deadline, that a sweep may go without a finished run before it is declared stuck."""
 
 
 def _motionlab_version() -> str:
@@ -381,17 +390,23 @@ class DaskBackend:
             for spec in specs
         }
         pending = set(futures)
+        stall_limit = max(run_deadline_s(spec) for spec in specs) + STALL_SLACK_S if specs else 0.0
         try:
             while pending:
-                for future in self._finished(pending):
+                for future in self._finished(pending, stall_limit):
                     pending.discard(future)
                     yield self._record(future, futures[future])
         finally:
             self._client.cancel([f for f in futures if not f.done()])
 
-    def _finished(self, pending: set[Future]) -> set[Future]:
-        """Wait for at least one of ``pending`` to finish; raises ``RunsLost`` after ``WORKER_WAIT_S`` without a worker."""
+    def _finished(self, pending: set[Future], stall_limit: float) -> set[Future]:
+        """Wait for at least one of ``pending`` to finish.
+
+        Raises ``RunsLost`` after ``WORKER_WAIT_S`` without a worker, or after ``stall_limit`` seconds in which
+        no run finished and the connected workers stayed the same (the cluster is stuck).
+        """
         idle_since: float | None = None
+        waiting_since, workers_then = time.monotonic(), set(self._client.scheduler_info()["workers"])
         while True:
             try:
                 return set(wait(list(pending), timeout=POLL_S, return_when="FIRST_COMPLETED").done)
@@ -401,8 +416,16 @@ class DaskBackend:
                 pass
             if self._client.status != "running":
                 raise self._lost(self._cancelled("the runs"))
-            if self._client.scheduler_info()["workers"]:
+            workers = set(self._client.scheduler_info()["workers"])
+            if workers != workers_then:  # a run may have been restarted on another worker: its deadline starts again
+                waiting_since, workers_then = time.monotonic(), workers
+            if workers:
                 idle_since = None
+                if time.monotonic() - waiting_since > stall_limit:
+                    raise self._lost(
+                        f"no run has finished for {stall_limit:g} s with the same workers connected, where every run ends within "
+                        f"{stall_limit - STALL_SLACK_S:g} s (a Dask worker that hangs, or a task the scheduler lost)"
+                    )
                 continue
             idle_since = time.monotonic() if idle_since is None else idle_since
             if time.monotonic() - idle_since > WORKER_WAIT_S:

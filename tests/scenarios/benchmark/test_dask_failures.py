@@ -506,6 +506,28 @@ def test_a_fresh_interpreter_run_that_never_returns_is_killed_at_its_deadline(mo
     assert len(stopped) == 1 and lingering(lambda: stopped) == []
 
 
+def test_a_dask_worker_that_hangs_without_dying_stops_the_sweep(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    specs = barrier_runs(4)
+    monkeypatch.setattr(warm_processes, "RUN_ALLOWANCE_S", 3.0)  # the stall limit is set here: 0.5 s x 2 + 3 + 2 s
+    monkeypatch.setattr(dask_backend, "STALL_SLACK_S", 2.0)
+    backend = DaskBackend("local", 1, quiet=True)
+    [worker] = [psutil.Process(pid) for pid in backend.worker_pids().values()]
+    resume = threading.Timer(60.0, worker.resume)  # without the stall limit: the sweep ends, the test fails
+    try:
+        after_rows(tmp_path, 1, worker.suspend)  # SIGSTOP: still connected as far as the scheduler knows, but no run ends
+        resume.start()
+        with pytest.raises(RunsLost, match=r"^--dask: the sweep on local stopped: no run has finished for 6 s with the same workers connected, "
+                           r"where every run ends within 4 s \(a Dask worker that hangs, or a task the scheduler lost\); finished runs are stored"):
+            run_sweep(specs, ResultStore(tmp_path), backend, show_progress=False)
+    finally:
+        resume.cancel()
+        worker.resume()
+        backend.close()
+    done = assert_stored_runs_are_a_clean_subset(tmp_path, specs)
+    assert 1 <= len(done) < len(specs)
+    assert lingering(descendants) == []
+
+
 def bench(out: Path, backend: list[str], tag: str) -> subprocess.Popen[str]:
     """A real ``motionlab bench`` of solvable and infeasible runs, in its own session, its processes tagged."""
     argv = ["bench", "--scenarios", "empty", "barrier", "--planners", "rrt", "rrtconnect", "--seeds", "3", "--time", "0.2", "--quiet", "--out", str(out)]
