@@ -120,7 +120,7 @@ class LocalPool:
                     spec = queue.popleft()
                     self._dispatch(spec, len(queue))
                 for conn in self._ended():
-                    worker, spec = self._busy.pop(conn)  # type: ignore[call-overload]
+                    worker, spec = self._busy.pop(conn)
                     try:
                         record = self._processes.collect(worker, spec)
                     except WorkerDied as error:
