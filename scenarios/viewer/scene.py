@@ -22,7 +22,9 @@ own results into these calls.
 
 from __future__ import annotations
 
+import functools
 import html
+import importlib.util
 import io
 import logging
 import re
@@ -204,8 +206,20 @@ def _shape_geometry(shape: Shape, height: float) -> tuple[mg.Geometry, Array, Ar
     raise InputError(f"shape: expected a Disk, Rectangle, OrientedBox or ConvexPolygon, got {type(shape).__name__}")
 
 
+@functools.cache
+def _label_font() -> ImageFont.FreeTypeFont:
+    """DejaVu Sans at ``_LABEL_PX``, from matplotlib's own data (a core dependency), found without importing matplotlib.
+
+    PIL's built-in font has no Greek letters, arrows or accents: a joint named ``θ1`` was drawn as boxes.
+    """
+    spec = importlib.util.find_spec("matplotlib")
+    if spec is None or not spec.submodule_search_locations:
+        raise RuntimeError("matplotlib, a dependency of motionlab, is not installed")
+    return ImageFont.truetype(str(Path(spec.submodule_search_locations[0]) / "mpl-data" / "fonts" / "ttf" / "DejaVuSans.ttf"), _LABEL_PX)
+
+
 def _label_texture(text: str, color: int) -> mg.ImageTexture:
-    font = ImageFont.load_default(size=_LABEL_PX)
+    font = _label_font()
     left, top, right, bottom = font.getbbox(text)
     image = Image.new("RGBA", (int(right - left) + 8, int(bottom - top) + 8), (0, 0, 0, 0))
     rgb = ((color >> 16) & 255, (color >> 8) & 255, color & 255, 255)

@@ -292,3 +292,19 @@ def test_save_html_refuses_what_is_not_a_regular_file_before_writing(tmp_path, k
     with pytest.raises(InputError, match=rf"^path: {target} is not a regular file .*; expected a regular file there, or nothing$"):
         _viewer_with_robot().save_html(target)
     assert not target.is_file()
+
+
+def test_axis_labels_draw_greek_letters_arrows_and_accents_not_boxes() -> None:
+    from io import BytesIO
+
+    from PIL import Image
+
+    from motionlab.scenarios.viewer.scene import _label_texture
+
+    def drawn(text: str) -> bytes:
+        texture, _ = _label_texture(text, 0x000000)
+        return Image.open(BytesIO(texture.image.data)).tobytes()
+
+    # A font without these glyphs draws each as the same box ("tofu"): PIL's built-in font drew θ, → and ü alike.
+    glyphs = {text: drawn(text) for text in ("θ", "→", "ü", "u")}
+    assert len(set(glyphs.values())) == len(glyphs)
