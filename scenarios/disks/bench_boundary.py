@@ -17,7 +17,7 @@ built-in scenario:
   the goal of one inside a closed pen), so the trees keep growing.
 
 Each figure is the best of several repeats; ratios compare the two set-ups
-measured in the same process. The whole run takes about 10 minutes on the
+measured in the same process. The whole run takes 8-10 minutes on the
 2-core machine, most of it growing the first round's trees; each stage is
 announced on stderr as it starts.
 """
@@ -51,9 +51,9 @@ REPEATS = 5
 FIRST_SLICE_S = 0.01
 """The first RRT-Connect solve slice (s); ``rrtconnect_us_per_iteration`` doubles it per slice."""
 MAX_CALLS = 1_000_000
-"""Most ``--calls`` per timing: 5 repeats of a million 40 µs calls already take 3 minutes."""
+"""Most ``--calls`` per timing: 5 repeats of a million 40 µs calls take 3 minutes, for each of 3 rows x 2 set-ups."""
 TREE_SIZES = (1000, 100_000)
-"""Smallest and largest ``--sizes``: below 1,000 states one 0.25 s slice overshoots the size, and the first
+"""Smallest and largest ``--sizes``: below 1,000 states the first 10 ms slices overshoot the size, and the first
 round's trees take most of an hour past 100,000."""
 
 
@@ -182,7 +182,8 @@ def rrtconnect_us_per_iteration(cspace: FullCSpace, start: Array, goal: Array, f
 
     The trees grow in solve slices of ``FIRST_SLICE_S`` at first, doubling up to ``slice_s``, and the tree size is read
     after each; each figure spans the slices just before and after the size is reached. (With 0.25 s slices
-    from the start, the fast set-up's first slice grew past 1,200 states, and the 1,000-state figure read 0.)
+    from the start, the fast set-up's first slice grew past 1,000 states, so that figure was measured over later
+    slices, at a few thousand states, or read 0 when there were none.)
     """
     space, si, edge_checks, keep = _wired(cspace, fast)
     pdef = ob.ProblemDefinition(si)
@@ -193,7 +194,7 @@ def rrtconnect_us_per_iteration(cspace: FullCSpace, start: Array, goal: Array, f
     planner = og.RRTConnect(si)
     planner.setProblemDefinition(pdef)
     planner.setup()
-    spent, points = 0.0, [(0.0, 0, 0)]
+    spent, points, slice_now = 0.0, [(0.0, 0, 0)], FIRST_SLICE_S
     target = 1.2 * max(sizes)
     reported = 0
     while points[-1][1] < target:
@@ -201,8 +202,9 @@ def rrtconnect_us_per_iteration(cspace: FullCSpace, start: Array, goal: Array, f
             reported = int(points[-1][1]) // 10000 * 10000
             _stage(f"  {reported:,} of {target:,.0f} states")
         t0 = time.perf_counter()
-        planner.solve(ob.timedPlannerTerminationCondition(min(slice_s, FIRST_SLICE_S * 2 ** (len(points) - 1))))
+        planner.solve(ob.timedPlannerTerminationCondition(slice_now))
         spent += time.perf_counter() - t0
+        slice_now = min(slice_s, 2.0 * slice_now)
         data = ob.PlannerData(si)
         planner.getPlannerData(data)
         points.append((spent, data.numVertices(), edge_checks()))
