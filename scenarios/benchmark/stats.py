@@ -107,8 +107,9 @@ class ConfigSummary:
 def summarize(records: Sequence[RunRecord]) -> list[ConfigSummary]:
     """One summary per (scenario, configuration), grouped by scenario.
 
-    Scenarios, and the configurations within each, come in the order they
-    first appear in ``records``. Runs finish out of order under parallel
+    Scenarios come in the order they first appear in ``records``, and the
+    configurations within each in the order they first appear anywhere in
+    ``records``, so every scenario lists them alike. Runs finish out of order under parallel
     workers, so the order of the groups' first rows alone would interleave
     scenarios (a ``big_circle`` row between two ``narrow_passage`` ones).
     """
