@@ -82,7 +82,7 @@ from motionlab.scenarios.benchmark.errors import RunsLost
 from motionlab.scenarios.benchmark.executors import LOCAL_CLUSTER, validate_dashboard, validate_jobs
 from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.benchmark.runs import RunSpec, spec_from_json, spec_to_json
-from motionlab.scenarios.benchmark.warm_processes import WarmProcesses, WorkerDied, overran, run_deadline_s
+from motionlab.scenarios.benchmark.warm_processes import WarmProcesses, WorkerDied, died, overran, run_deadline_s, waited
 
 logger = logging.getLogger(__name__)
 
@@ -220,6 +220,8 @@ def run_in_subprocess(spec_json: dict[str, Any]) -> dict[str, Any]:
         If the worker fails; the message carries its last stderr line.
     RunOverran
         If the worker is still running at the run's deadline (``warm_processes.run_deadline_s``); it is killed.
+    WorkerDied
+        If a signal ended the worker (killed, out of memory).
     """
     spec = spec_from_json(spec_json)
     try:
@@ -233,6 +235,8 @@ def run_in_subprocess(spec_json: dict[str, Any]) -> dict[str, Any]:
         )
     except subprocess.TimeoutExpired:
         raise overran(spec) from None
+    if done.returncode < 0:
+        raise died(spec, done.returncode)
     if done.returncode != 0:
         last = (done.stderr.strip().splitlines() or ["no output"])[-1]
         raise RuntimeError(f"benchmark worker exited with status {done.returncode}: {last}")
@@ -378,8 +382,10 @@ class DaskBackend:
         Raises
         ------
         RunsLost
-            When a run cannot finish (its workers keep dying, its planning process died), the scheduler
-            goes away, or no worker is left for ``WORKER_WAIT_S``; the records yielded before stay valid.
+            When a run cannot finish (its workers keep dying, its planning process died or passed its deadline),
+            the scheduler goes away, no worker is left for ``WORKER_WAIT_S``, no run finishes for the longest
+            deadline plus ``STALL_SLACK_S`` while some are processing (a stuck worker), or a result cannot be
+            fetched within ``STALL_SLACK_S``; the records yielded before stay valid.
         InputError
             Naming ``--dask`` and the worker, for a record made by another motionlab version (a worker that joined
             after the connection check), or a run that failed while such a worker is connected; that record is not
@@ -403,17 +409,16 @@ class DaskBackend:
         """Wait for at least one of ``pending`` to finish.
 
         Raises ``RunsLost`` after ``WORKER_WAIT_S`` without a worker, or after ``stall_limit`` seconds in which
-        no run finished and the connected workers stayed the same (the cluster is stuck).
+        no run finished, the connected workers stayed the same and some of ``pending`` were processing (a
+        worker is stuck). Time this process spent stopped (Ctrl-Z) does not count (``warm_processes.waited``).
         """
         idle_since: float | None = None
         waiting_since, workers_then = time.monotonic(), set(self._client.scheduler_info()["workers"])
         while True:
-            try:
-                return set(wait(list(pending), timeout=POLL_S, return_when="FIRST_COMPLETED").done)
-            except CancelledError:
-                raise self._lost(self._cancelled("the runs")) from None
-            except TimeoutError:
-                pass
+            done, paused = waited(lambda seconds: self._wait_some(pending, seconds), POLL_S)
+            if done:
+                return done
+            waiting_since += paused  # this process was stopped (Ctrl-Z): so was a local cluster
             if self._client.status != "running":
                 raise self._lost(self._cancelled("the runs"))
             workers = set(self._client.scheduler_info()["workers"])
@@ -422,14 +427,31 @@ class DaskBackend:
             if workers:
                 idle_since = None
                 if time.monotonic() - waiting_since > stall_limit:
+                    if not self._any_running(pending):  # queued behind other work on a shared cluster: not stuck
+                        waiting_since = time.monotonic()
+                        continue
                     raise self._lost(
                         f"no run has finished for {stall_limit:g} s with the same workers connected, where every run ends within "
-                        f"{stall_limit - STALL_SLACK_S:g} s (a Dask worker that hangs, or a task the scheduler lost)"
+                        f"{stall_limit - STALL_SLACK_S:g} s (a Dask worker that hangs without dying)"
                     )
                 continue
             idle_since = time.monotonic() if idle_since is None else idle_since
             if time.monotonic() - idle_since > WORKER_WAIT_S:
                 raise self._lost(f"no worker has been connected for {WORKER_WAIT_S:g} s")
+
+    def _wait_some(self, pending: set[Future], seconds: float) -> set[Future]:
+        """The futures of ``pending`` that finish within ``seconds`` (waiting for at least one), or none."""
+        try:
+            return set(wait(list(pending), timeout=seconds, return_when="FIRST_COMPLETED").done)
+        except CancelledError:
+            raise self._lost(self._cancelled("the runs")) from None
+        except TimeoutError:
+            return set()
+
+    def _any_running(self, pending: set[Future]) -> bool:
+        """Whether the scheduler has any of ``pending`` processing on a worker (not only queued)."""
+        keys = {future.key for future in pending}
+        return any(keys.intersection(processing) for processing in self._client.processing().values())
 
     def _record(self, future: Future, spec: RunSpec) -> RunRecord:
         """The record of a finished ``future``, or the error that says why ``spec``'s run is lost.
@@ -438,13 +460,15 @@ class DaskBackend:
         """
         run = f"{spec.config.name} on {spec.scenario} with seed {spec.seed}"
         try:
-            data = future.result()
+            data = future.result(timeout=STALL_SLACK_S)
         except CancelledError:
             raise self._lost(self._cancelled(run)) from None
         except KilledWorker:
             raise self._lost(f"every Dask worker that ran {run} died (killed, or out of memory)") from None
         except RunsLost as error:  # its planning process died (run_on_worker)
             raise self._lost(str(error)) from None
+        except TimeoutError:  # an OSError too: the worker holding the result stopped answering
+            raise self._lost(f"the result of {run} could not be fetched within {STALL_SLACK_S:g} s") from None
         except OSError as error:  # the connection closed while the result was fetched (CommClosedError)
             raise self._lost(f"the connection closed while the result of {run} was fetched ({type(error).__name__}: {error})") from None
         except Exception as error:  # the task itself failed: a bug (traceback), unless a worker of another version ran it

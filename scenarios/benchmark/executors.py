@@ -30,7 +30,7 @@ from motionlab.geometry.validation import integer
 from motionlab.scenarios.benchmark.errors import RunsLost
 from motionlab.scenarios.benchmark.record import RunRecord
 from motionlab.scenarios.benchmark.runs import RunSpec
-from motionlab.scenarios.benchmark.warm_processes import WarmProcesses, Worker, WorkerDied
+from motionlab.scenarios.benchmark.warm_processes import WAIT_SLICE_S, WarmProcesses, Worker, WorkerDied, waited
 
 logger = logging.getLogger(__name__)
 
@@ -98,9 +98,14 @@ class LocalPool:
         self._busy[worker.conn] = (worker, spec)
 
     def _ended(self) -> list[Connection]:
-        """Wait until a busy worker replies, exits or passes its run's deadline; those workers' pipes."""
+        """Wait up to ``WAIT_SLICE_S`` for busy workers that reply, exit or pass their run's deadline; their pipes.
+
+        Time this process spent stopped meanwhile (Ctrl-Z) moves every deadline on (``warm_processes.waited``).
+        """
         deadline = min(worker.deadline for worker, _ in self._busy.values())
-        ready = set(wait(list(self._busy), timeout=max(0.0, deadline - time.monotonic())))
+        ready, paused = waited(lambda seconds: set(wait(list(self._busy), timeout=seconds)), min(WAIT_SLICE_S, max(0.0, deadline - time.monotonic())))
+        for worker, _ in self._busy.values():
+            worker.deadline += paused
         now = time.monotonic()
         return [conn for conn, (worker, _) in self._busy.items() if conn in ready or worker.deadline <= now]
 

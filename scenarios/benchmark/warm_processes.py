@@ -15,7 +15,9 @@ costs the same few milliseconds of overhead on both back ends.
 Every run has a deadline (``run_deadline_s``): a planning process still
 busy past it (a planner that ignores its termination condition, a C-space
 callback that never returns) is killed and the run reported as
-``RunOverran``, so no sweep waits for ever on one run.
+``RunOverran``, so no sweep waits for ever on one run. Time this process
+spends stopped (Ctrl-Z, SIGSTOP) moves the deadlines on (``waited``): a
+sweep suspended and resumed is not taken for a stuck one.
 """
 
 from __future__ import annotations
@@ -25,7 +27,9 @@ import signal
 import threading
 import time
 from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TypeVar
 from multiprocessing.connection import Connection
 from multiprocessing.process import BaseProcess
 
@@ -38,6 +42,27 @@ PRELOAD_MODULE = "motionlab.scenarios.benchmark.preload"
 
 RUN_ALLOWANCE_S = 60.0
 """Seconds a run may take beyond twice its budget before its planning process is killed (``run_deadline_s``)."""
+
+
+WAIT_SLICE_S = 1.0
+"""Longest single wait for a reply (s), so that a pause of this process is noticed within about that much."""
+PAUSE_GAP_S = 2.0
+"""A wait that returns more than this much later than it asked (s) means the process was stopped meanwhile."""
+
+_T = TypeVar("_T")
+
+
+def waited(wait: Callable[[float], _T], seconds: float) -> tuple[_T, float]:
+    """``wait(seconds)``, and how long this process was stopped during it (s): the lateness beyond ``PAUSE_GAP_S``, else 0.
+
+    A process stopped with Ctrl-Z or SIGSTOP keeps its monotonic clock running, and its waits return late
+    once it is resumed; the runs it was waiting for were stopped too (Ctrl-Z stops the whole process group),
+    so their deadlines move on by that time.
+    """
+    start = time.monotonic()
+    result = wait(seconds)
+    late = time.monotonic() - start - seconds
+    return result, (late if late > PAUSE_GAP_S else 0.0)
 
 
 def run_deadline_s(spec: RunSpec) -> float:
@@ -96,11 +121,17 @@ def _run_name(spec: RunSpec) -> str:
     return f"{spec.config.name} on {spec.scenario} with seed {spec.seed}"
 
 
+def died(spec: RunSpec, exit_code: int | None) -> WorkerDied:
+    """The error for ``spec``'s run, whose process exited with ``exit_code`` (negative: the signal) without a record."""
+    return WorkerDied(f"benchmark worker died (exit code {exit_code}) running {_run_name(spec)}")
+
+
 def overran(spec: RunSpec) -> RunOverran:
     """The error for ``spec``'s run, still running at its deadline (``run_deadline_s``) and killed."""
     return RunOverran(
-        f"benchmark worker was still running {_run_name(spec)} {run_deadline_s(spec):g} s after it started, "
-        f"with a {spec.time_limit:g} s budget (a run may take twice its budget plus {RUN_ALLOWANCE_S:g} s), so it was killed"
+        f"benchmark worker running {_run_name(spec)} was still busy {run_deadline_s(spec):g} s after the run started, "
+        f"with a {spec.time_limit:g} s budget (a run may take twice its budget plus {RUN_ALLOWANCE_S:g} s), so it was killed "
+        "(if it hangs again on a rerun, leave its configuration out)"
     )
 
 
@@ -150,18 +181,27 @@ class WarmProcesses:
             If the worker exits without a record (killed, or crashed in C code).
         """
         try:
-            if not worker.conn.poll(max(0.0, worker.deadline - time.monotonic())):
-                worker.process.kill()
-                raise overran(spec)
+            self._await_reply(worker, spec)
             status, payload = worker.conn.recv()
         except EOFError:
             worker.process.join()
-            raise WorkerDied(f"benchmark worker died (exit code {worker.process.exitcode}) running {_run_name(spec)}") from None
+            raise died(spec, worker.process.exitcode) from None
         finally:
             self.retire(worker)
         if status == "error":
             raise payload
         return payload
+
+    @staticmethod
+    def _await_reply(worker: Worker, spec: RunSpec) -> None:
+        """Return once ``worker`` has replied or exited; at its deadline (moved on by pauses, ``waited``) kill it and raise ``overran``."""
+        while not worker.conn.poll(0.0):
+            remaining = worker.deadline - time.monotonic()
+            if remaining <= 0.0:
+                worker.process.kill()
+                raise overran(spec)
+            _, paused = waited(worker.conn.poll, min(WAIT_SLICE_S, remaining))
+            worker.deadline += paused
 
     def run(self, spec: RunSpec, spares: int = 1) -> RunRecord:
         """Run ``spec`` in a warm worker and return its record, keeping ``spares`` spares forked."""

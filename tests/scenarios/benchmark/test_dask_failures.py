@@ -472,8 +472,9 @@ def test_a_planning_process_that_never_returns_is_killed_at_its_deadline(kind: s
     try:
         sweep_stopped(
             specs, tmp_path, backend, 1, stop_one, RunsLost,
-            r"benchmark worker was still running rrtconnect on barrier with seed \d 4 s after it started, with a 0\.5 s budget "
-            r"\(a run may take twice its budget plus 3 s\), so it was killed.*finished runs are stored, rerun to do the rest$",
+            r"benchmark worker running rrtconnect on barrier with seed \d was still busy 4 s after the run started, with a 0\.5 s budget "
+            r"\(a run may take twice its budget plus 3 s\), so it was killed \(if it hangs again on a rerun, leave its configuration out\)"
+            r".*finished runs are stored, rerun to do the rest$",
         )
     finally:
         resume.cancel()
@@ -483,6 +484,50 @@ def test_a_planning_process_that_never_returns_is_killed_at_its_deadline(kind: s
     assert lingering(descendants) == []
 
 
+PAUSE_S = 8.0
+"""How long ``ctrl_z`` stops this process and its descendants: twice the 4 s deadline the tests below set."""
+
+
+def ctrl_z() -> None:
+    """Stop this process and every descendant for ``PAUSE_S``, then resume them: what Ctrl-Z and ``fg`` do to a process group."""
+    script = (
+        "import os, psutil, time\n"
+        f"group = [psutil.Process({os.getpid()})] + psutil.Process({os.getpid()}).children(recursive=True)\n"
+        "group = [p for p in group if p.pid != os.getpid()]\n"
+        "for p in group: p.suspend()\n"
+        f"time.sleep({PAUSE_S})\n"
+        "for p in group: p.resume()\n"
+    )
+    subprocess.Popen([sys.executable, "-c", script])
+
+
+def test_a_sweep_stopped_and_resumed_is_not_taken_for_a_stuck_one(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(warm_processes, "RUN_ALLOWANCE_S", 3.0)  # each run's deadline: 4 s, half the pause
+    specs = barrier_runs(3)
+    backend = LocalPool(1)
+    try:
+        after_rows(tmp_path, 1, ctrl_z)
+        records = run_sweep(specs, ResultStore(tmp_path), backend, show_progress=False)
+    finally:
+        backend.close()
+    assert sorted(r.key for r in records) == sorted(s.key for s in specs)
+    assert len(assert_stored_runs_are_a_clean_subset(tmp_path, specs)) == len(specs)
+
+
+def fresh_interpreter() -> psutil.Process:
+    """The ``python -m motionlab.scenarios.benchmark.worker`` this process started (``run_in_subprocess``), once it has."""
+    while not (found := [p for p in psutil.Process().children() if "motionlab.scenarios.benchmark.worker" in p.cmdline()]):
+        time.sleep(0.05)
+    return found[0]
+
+
+def test_a_fresh_interpreter_killed_mid_run_is_a_dead_worker_not_a_bug() -> None:
+    [spec] = barrier_runs(1, time_limit=30.0)
+    threading.Thread(target=lambda: fresh_interpreter().kill(), daemon=True).start()  # what the OOM killer does
+    with pytest.raises(warm_processes.WorkerDied, match=r"^benchmark worker died \(exit code -9\) running rrtconnect on barrier with seed 1$"):
+        dask_backend.run_in_subprocess(spec_to_json(spec))
+
+
 def test_a_fresh_interpreter_run_that_never_returns_is_killed_at_its_deadline(monkeypatch: pytest.MonkeyPatch) -> None:
     # what a daemonic Dask worker, which cannot fork, runs each spec in
     monkeypatch.setattr(warm_processes, "RUN_ALLOWANCE_S", 3.0)
@@ -490,16 +535,15 @@ def test_a_fresh_interpreter_run_that_never_returns_is_killed_at_its_deadline(mo
     stopped: list[psutil.Process] = []
 
     def stop_the_interpreter() -> None:
-        while not (found := [p for p in psutil.Process().children() if "motionlab.scenarios.benchmark.worker" in p.cmdline()]):
-            time.sleep(0.05)
-        found[0].suspend()
-        stopped.append(found[0])
+        found = fresh_interpreter()
+        found.suspend()
+        stopped.append(found)
 
     threading.Thread(target=stop_the_interpreter, daemon=True).start()
     resume = threading.Timer(60.0, lambda: [p.resume() for p in alive(stopped)])  # without the deadline: the run ends, the test fails
     resume.start()
     try:
-        with pytest.raises(warm_processes.RunOverran, match=r"^benchmark worker was still running rrtconnect on barrier with seed 1 4 s after it started"):
+        with pytest.raises(warm_processes.RunOverran, match=r"^benchmark worker running rrtconnect on barrier with seed 1 was still busy 4 s after the run started"):
             dask_backend.run_in_subprocess(spec_to_json(spec))
     finally:
         resume.cancel()
@@ -517,7 +561,7 @@ def test_a_dask_worker_that_hangs_without_dying_stops_the_sweep(tmp_path: Path, 
         after_rows(tmp_path, 1, worker.suspend)  # SIGSTOP: still connected as far as the scheduler knows, but no run ends
         resume.start()
         with pytest.raises(RunsLost, match=r"^--dask: the sweep on local stopped: no run has finished for 6 s with the same workers connected, "
-                           r"where every run ends within 4 s \(a Dask worker that hangs, or a task the scheduler lost\); finished runs are stored"):
+                           r"where every run ends within 4 s \(a Dask worker that hangs without dying\); finished runs are stored"):
             run_sweep(specs, ResultStore(tmp_path), backend, show_progress=False)
     finally:
         resume.cancel()
