@@ -49,6 +49,9 @@ WAIT_SLICE_S = 1.0
 PAUSE_GAP_S = 2.0
 """A wait that returns more than this much later than it asked (s) means the process was stopped meanwhile."""
 
+REAP_WAIT_S = 5.0
+"""Seconds ``WarmProcesses.close`` waits for a released worker to exit before it kills it."""
+
 _T = TypeVar("_T")
 
 
@@ -218,11 +221,14 @@ class WarmProcesses:
             self._exited = [p for p in self._exited if p.is_alive()] + [worker.process]
 
     def close(self) -> None:
-        """Release the spares (each sees EOF and exits) and reap every worker."""
+        """Release the spares (each sees EOF and exits) and reap every worker, killing any still there after ``REAP_WAIT_S``."""
         with self._lock:
             spares, self._spares = list(self._spares), deque()
             exited, self._exited = self._exited + [w.process for w in spares], []
         for spare in spares:
             spare.conn.close()
         for process in exited:
-            process.join()
+            process.join(REAP_WAIT_S)
+            if process.is_alive():  # stopped (SIGSTOP) before it could see EOF or exit
+                process.kill()
+                process.join()

@@ -484,6 +484,23 @@ def test_a_planning_process_that_never_returns_is_killed_at_its_deadline(kind: s
     assert lingering(descendants) == []
 
 
+def test_closing_kills_a_released_worker_that_was_stopped_instead_of_waiting_for_it(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(warm_processes, "REAP_WAIT_S", 1.0)
+    processes = warm_processes.WarmProcesses()
+    worker = processes.take(spares=0)
+    stopped = psutil.Process(worker.process.pid)
+    stopped.suspend()  # it can no longer see the EOF that tells it to exit
+    processes.retire(worker)
+    closing = threading.Thread(target=processes.close, daemon=True)
+    closing.start()
+    closing.join(timeout=30)
+    if closing.is_alive():  # the old close() waits for ever: resume the worker so that the test ends, then fail
+        stopped.resume()
+        closing.join()
+        pytest.fail("close() waited for a stopped worker")
+    assert not alive([stopped])
+
+
 PAUSE_S = 8.0
 """How long ``ctrl_z`` stops this process and its descendants: twice the 4 s deadline the tests below set."""
 
