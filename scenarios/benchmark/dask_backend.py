@@ -26,9 +26,12 @@ Stuck clusters
     Every run ends within its deadline (``warm_processes.run_deadline_s``),
     killed if need be, so some run must finish within the longest deadline
     of the sweep plus ``STALL_SLACK_S`` while the same workers stay
-    connected. A sweep that goes that long without a finished run and
-    without a worker joining or leaving (a worker that hangs without dying,
-    a task the scheduler lost track of) ends with ``RunsLost`` too.
+    connected. A sweep that goes that long without a finished run, without
+    a worker joining or leaving, and with some of its runs processing on a
+    worker (one that hangs without dying) ends with ``RunsLost`` too; runs
+    only queued behind other work restart the count, and time this process
+    spent stopped (Ctrl-Z) does not count. A finished run's result that
+    cannot be fetched within ``STALL_SLACK_S`` is lost the same way.
 Checked at connection
     Nothing listening at a ``tcp://``, ``tls://``, ``ws://`` or ``wss://``
     address fails at once (a plain TCP connect, before any handshake); a
@@ -458,7 +461,7 @@ class DaskBackend:
 
         The record's ``motionlab_version`` is checked before the record is read: another version may write other fields.
         """
-        run = f"{spec.config.name} on {spec.scenario} with seed {spec.seed}"
+        run = spec.described
         try:
             data = future.result(timeout=STALL_SLACK_S)
         except CancelledError:

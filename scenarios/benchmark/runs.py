@@ -189,6 +189,11 @@ class RunSpec:
         return problem_name(self.scenario_json)
 
     @property
+    def described(self) -> str:
+        """The run in words, for messages: ``rrtconnect on barrier with seed 2``."""
+        return f"{self.config.name} on {self.scenario} with seed {self.seed}"
+
+    @property
     def key(self) -> str:
         """Stable 16-hex-digit key of scenario text, configuration, budget and seed."""
         text = "\n".join((self.scenario_json, self.config.name, repr(float(self.time_limit)), str(self.seed)))

@@ -120,19 +120,15 @@ class RunOverran(WorkerDied):
     """A worker was still running its spec at the run's deadline, and was killed."""
 
 
-def _run_name(spec: RunSpec) -> str:
-    return f"{spec.config.name} on {spec.scenario} with seed {spec.seed}"
-
-
 def died(spec: RunSpec, exit_code: int | None) -> WorkerDied:
     """The error for ``spec``'s run, whose process exited with ``exit_code`` (negative: the signal) without a record."""
-    return WorkerDied(f"benchmark worker died (exit code {exit_code}) running {_run_name(spec)}")
+    return WorkerDied(f"benchmark worker died (exit code {exit_code}) running {spec.described}")
 
 
 def overran(spec: RunSpec) -> RunOverran:
     """The error for ``spec``'s run, still running at its deadline (``run_deadline_s``) and killed."""
     return RunOverran(
-        f"benchmark worker running {_run_name(spec)} was still busy {run_deadline_s(spec):g} s after the run started, "
+        f"benchmark worker running {spec.described} was still busy {run_deadline_s(spec):g} s after the run started, "
         f"with a {spec.time_limit:g} s budget (a run may take twice its budget plus {RUN_ALLOWANCE_S:g} s), so it was killed "
         "(if it hangs again on a rerun, leave its configuration out)"
     )
