@@ -57,6 +57,12 @@ from motionlab.robots.diff_drive import DiffDrive, steer, wrap_angle
 
 CONTACT = 1e-12
 """Clearance, as a fraction of the workspace size (at least 1), at or below which a footprint touches an obstacle."""
+SPIN_MIN_HALF_WIDTH = 1e-9
+"""Narrowest sub-turn half-width (rad) ``is_spin_free`` still splits; a narrower undecided one counts as blocked."""
+
+SPIN_MAX_EVALUATIONS = 100_000
+"""Poses ``is_spin_free`` checks with fcl at most; a spin still undecided then counts as blocked."""
+
 GOAL_HEADING_CANDIDATES = 72
 """Headings tried (every 5 degrees) when choosing a concrete heading for a free goal."""
 
@@ -281,6 +287,48 @@ class SE2CSpace:
         if len(pieces) == 0:
             return not self._touches(q0)
         return not bool(self.kernel.hull_hits(pieces, pair_normals(pieces)).any())
+
+    def is_spin_free(self, pose: Array, turn: float) -> bool:
+        """Whether turning in place by ``turn`` rad from ``pose`` (3,) touches nothing, decided exactly.
+
+        Unlike the planners' conservative turning test, the answer does not
+        depend on how a turn is split: turning by at most ``h`` rad either way
+        of a heading moves every footprint point by at most ``rho h`` (a chord
+        is shorter than its arc; ``rho`` is the footprint's farthest vertex
+        from the reference point). So a sub-turn around a heading whose fcl
+        clearance exceeds ``rho h`` is free, a pose that touches an obstacle
+        blocks the turn, and anything else is split in two. A sub-turn still
+        undecided below ``SPIN_MIN_HALF_WIDTH``, or after
+        ``SPIN_MAX_EVALUATIONS`` poses, counts as blocked: "free" is always
+        proven. The reference point does not move, so only its own pose's
+        workspace bound is checked.
+
+        Raises
+        ------
+        InputError
+            If ``pose`` is not three finite numbers or ``turn`` is not a finite number (rad).
+        """
+        pose = _finite_pose(pose, "pose")
+        turn = finite_float(turn, "turn")
+        if not self._inside(pose):
+            return False
+        rho = float(np.linalg.norm(self.robot.footprint, axis=1).max())
+        pending = [(0.5 * turn, 0.5 * abs(turn))]  # (centre offset, half-width), rad
+        evaluations = 0
+        while pending:
+            centre, half = pending.pop()
+            evaluations += 1
+            if evaluations > SPIN_MAX_EVALUATIONS:
+                return False
+            clearance = self.fcl.distance(np.array([pose[0], pose[1], pose[2] + centre]))
+            if clearance <= self.contact:
+                return False
+            if clearance > rho * half:
+                continue
+            if half < SPIN_MIN_HALF_WIDTH:
+                return False
+            pending += [(centre - 0.5 * half, 0.5 * half), (centre + 0.5 * half, 0.5 * half)]
+        return True
 
     def path_clearance(self, path: Array) -> float:
         """Lower bound on the clearance along a path (k, 3) of turn-drive-turn edges.

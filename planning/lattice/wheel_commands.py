@@ -143,8 +143,13 @@ def dd_path_follow(path: Array, robot: DiffDrive, wheel_speed: float | None = No
 def commands_are_free(cspace: SE2CSpace, start: Array, commands: Sequence[Command]) -> bool:
     """Whether executing spin/straight ``commands`` from ``start`` sweeps no obstacle and stays in bounds.
 
-    Each command is simulated exactly and its sweep checked by the footprint
-    kernel: straight drives exactly, spins conservatively. A simulated
+    Each command is simulated exactly and its sweep checked exactly: straight
+    drives by the footprint kernel (the hull of the end footprints), spins by
+    ``SE2CSpace.is_spin_free``. A spin here may be two of the path's turns
+    merged (the last of one edge, the first of the next), and the exact test
+    gives the same answer however a turn is split, where the planners'
+    conservative test, which steps its turns differently, could refuse a
+    merged spin that it accepted as two. A simulated
     reference point within ``SIMULATION_ROUNDING`` outside the workspace (a
     path along its edge, after rounding) counts as on the edge.
 
@@ -165,11 +170,11 @@ def commands_are_free(cspace: SE2CSpace, start: Array, commands: Sequence[Comman
         if not (cspace.is_valid(a) and cspace.is_valid(b)):
             return False
         if vl == vr:
-            hit = cspace.kernel.translation_hits(a[None], b[None])
+            free = not cspace.kernel.translation_hits(a[None], b[None]).any()
         elif vl == -vr:
-            hit = cspace.kernel.rotation_hits(a[None], np.array([b[2] - a[2]]))
+            free = cspace.is_spin_free(a, b[2] - a[2])
         else:
             raise InputError(f"commands[{i}]: only spins (vl = -vr) and straight drives (vl = vr) can be sweep-checked")
-        if hit.any():
+        if not free:
             return False
     return True

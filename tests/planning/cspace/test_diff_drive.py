@@ -201,3 +201,75 @@ def test_ompl_paths_end_at_one_of_the_free_goal_headings(room, space):
     assert result.solved
     headings = space.goal_configurations(room.goal)[:, 2]
     assert np.min(np.abs(np.angle(np.exp(1j * (headings - result.path[-1][2]))))) < 1e-9
+
+
+ROUND_ROBOT = DiffDrive(0.4, 0.1, SQUARE)
+SQUARE_REACH = math.hypot(0.3, 0.2)
+"""Distance of SQUARE's farthest vertices, (0.3, +-0.2), from the reference point."""
+SPIN_POSE = np.array([1.5, 1.5, 0.0])
+
+
+def _pebble_room(gap: float, bearing: float) -> SE2CSpace:
+    """A 0.01-radius pebble ``gap`` beyond the circle SQUARE's corners sweep turning about (1.5, 1.5), at ``bearing``."""
+    centre = SPIN_POSE[:2] + (SQUARE_REACH + 0.01 + gap) * np.array([math.cos(bearing), math.sin(bearing)])
+    scenario = Scenario("spin", Rectangle(0, 0, 3, 3), ROUND_ROBOT, (Disk(0.01, Pose2(*centre)),), ("pebble",),
+                        SPIN_POSE, SPIN_POSE + [0.0, 0.0, math.pi / 4])
+    return SE2CSpace(scenario)
+
+
+def _dense_spin_clearance(space: SE2CSpace, pose: np.ndarray, turn: float, step: float) -> np.ndarray:
+    """fcl clearances at headings no more than ``step`` rad apart along the turn (the oracle)."""
+    headings = pose[2] + np.linspace(0.0, turn, max(2, math.ceil(abs(turn) / step) + 1))
+    return np.array([space.fcl.distance(np.array([pose[0], pose[1], h])) for h in headings])
+
+
+def test_an_exact_spin_clears_what_the_conservative_turning_test_over_reaches():
+    """The pebble is 0.0002 outside the corners' circle, where the conservative test's stepped hulls reach past it."""
+    corner_bearing = math.atan2(0.2, 0.3)
+    space = _pebble_room(0.0002, corner_bearing + math.pi / 8)  # where a step of pi/32 ends, at pi/8
+    assert space.kernel.rotation_hits(SPIN_POSE[None], np.array([math.pi / 4]))[0, 0]  # conservative: refused
+    assert _dense_spin_clearance(space, SPIN_POSE, math.pi / 4, 1e-4).min() > 1e-4  # the oracle: free
+    assert space.is_spin_free(SPIN_POSE, math.pi / 4)
+    assert space.is_spin_free(SPIN_POSE + [0.0, 0.0, math.pi / 4], -math.pi / 4)  # turning back
+    blocked = _pebble_room(-0.001, corner_bearing + math.pi / 8)
+    assert _dense_spin_clearance(blocked, SPIN_POSE, math.pi / 4, 1e-3).min() < 0.0
+    assert not blocked.is_spin_free(SPIN_POSE, math.pi / 4)
+
+
+def test_exact_spins_agree_with_dense_fcl_in_the_room(room, space):
+    """Every spin proven free is free at every densely checked heading, and every spin through a collision is refused."""
+    rng = np.random.default_rng(12)
+    poses = space.sample_free(rng, 1500)
+    poses = poses[space.state_clearance(poses) < 0.1][:120]  # near obstacles, where spins are decided narrowly
+    turns = rng.uniform(-math.pi, math.pi, len(poses))
+    reach = float(np.linalg.norm(room.robot.footprint, axis=1).max())
+    step = 0.005
+    verdicts = []
+    for pose, turn in zip(poses, turns):
+        free = space.is_spin_free(pose, turn)
+        clearance = _dense_spin_clearance(space, pose, turn, step).min()
+        if clearance <= 0.0:
+            assert not free  # a colliding heading inside the turn
+        elif clearance > reach * step:
+            assert free  # between two checked headings nothing moves farther than reach * step / 2
+        verdicts.append(free)
+    assert 0.2 < np.mean(verdicts) < 0.9
+
+
+def test_a_spin_is_free_however_it_is_split():
+    space = _pebble_room(0.0002, math.atan2(0.2, 0.3) + math.pi / 8)
+    for first in np.linspace(0.05, 0.75, 8):
+        assert space.is_spin_free(SPIN_POSE, first)
+        assert space.is_spin_free(SPIN_POSE + [0.0, 0.0, first], math.pi / 4 - first)
+    assert space.is_spin_free(SPIN_POSE, math.pi / 4)
+
+
+@pytest.mark.parametrize(("pose", "turn", "message"), [
+    ([1.5, 1.5], 0.1, "pose: expected one pose"),
+    ([1.5, math.nan, 0.0], 0.1, "pose: expected finite poses"),
+    (SPIN_POSE, math.inf, "turn"),
+    (SPIN_POSE, "a lot", "turn"),
+])
+def test_spin_checks_name_bad_input(pose, turn, message):
+    with pytest.raises(InputError, match=message):
+        _pebble_room(0.1, 0.0).is_spin_free(pose, turn)
