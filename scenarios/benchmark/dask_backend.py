@@ -24,7 +24,8 @@ Lost workers
     lost ones are not, so a rerun does them.
 Stuck clusters
     Every run ends within its deadline (``warm_processes.run_deadline_s``),
-    killed if need be, so some run must finish within the longest deadline
+    killed if need be (it then comes back as a stored failure that overran,
+    as on the local pool), so some run must finish within the longest deadline
     of the sweep plus ``STALL_SLACK_S`` while the same workers stay
     connected. A sweep that goes that long without a finished run, without
     a worker joining or leaving, and with some of its runs processing on a
@@ -217,12 +218,13 @@ def _shown(value: object) -> str:
 def run_in_subprocess(spec_json: dict[str, Any]) -> dict[str, Any]:
     """Run one spec in a fresh ``python -m motionlab.scenarios.benchmark.worker``; returns the record as JSON.
 
+    A worker still running at the run's deadline (``warm_processes.run_deadline_s``) is killed, and the
+    record is ``warm_processes.overran(spec)``.
+
     Raises
     ------
     RuntimeError
         If the worker fails; the message carries its last stderr line.
-    RunOverran
-        If the worker is still running at the run's deadline (``warm_processes.run_deadline_s``); it is killed.
     WorkerDied
         If a signal ended the worker (killed, out of memory).
     """
@@ -236,8 +238,8 @@ def run_in_subprocess(spec_json: dict[str, Any]) -> dict[str, Any]:
             check=False,
             timeout=run_deadline_s(spec),
         )
-    except subprocess.TimeoutExpired:
-        raise overran(spec) from None
+    except subprocess.TimeoutExpired:  # subprocess.run has killed it
+        return overran(spec).to_json()
     if done.returncode < 0:
         raise died(spec, done.returncode)
     if done.returncode != 0:
@@ -274,9 +276,9 @@ class WarmPoolPlugin(WorkerPlugin):
 def run_on_worker(spec_json: dict[str, Any]) -> dict[str, Any]:
     """A Dask task: run one spec in this worker's warm processes (or a fresh interpreter) and return its record as JSON.
 
-    A planning process that dies or is killed at its run's deadline (``WorkerDied``) fails the task with
-    ``RunsLost`` carrying its message; Dask does not retry it, since the Dask worker itself is fine and the
-    same seed would likely die again.
+    A planning process that dies (``WorkerDied``) fails the task with ``RunsLost`` carrying its message;
+    Dask does not retry it, since the Dask worker itself is fine and the same seed would likely die again.
+    One killed at its run's deadline gives a record that overran, as on the local pool.
     """
     plugin = get_worker().plugins.get(PLUGIN_NAME)
     try:
@@ -385,7 +387,7 @@ class DaskBackend:
         Raises
         ------
         RunsLost
-            When a run cannot finish (its workers keep dying, its planning process died or passed its deadline),
+            When a run cannot finish (its workers keep dying, its planning process died),
             the scheduler goes away, no worker is left for ``WORKER_WAIT_S``, no run finishes for the longest
             deadline plus ``STALL_SLACK_S`` while some are processing (a stuck worker), or a result cannot be
             fetched within ``STALL_SLACK_S``; the records yielded before stay valid.

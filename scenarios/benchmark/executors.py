@@ -115,8 +115,9 @@ class LocalPool:
         Raises
         ------
         RunsLost
-            When a worker process dies without a record (killed, out of memory) or is still running at its run's
-            deadline (``warm_processes.run_deadline_s``; it is killed); the records yielded before stay valid.
+            When a worker process dies without a record (killed, out of memory); the records yielded before
+            stay valid. One still running at its run's deadline (``warm_processes.run_deadline_s``) is killed,
+            and its run's record is one that overran.
         """
         queue = deque(specs)
         try:

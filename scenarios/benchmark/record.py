@@ -44,7 +44,8 @@ class RunRecord:
         existed are read with the name their ``scenario_json`` records.
     solved, exact, status
         Whether a path that passed the exact continuous check was returned, whether
-        it reaches the goal, and OMPL's status string (what the planner itself claimed).
+        it reaches the goal, and OMPL's status string (what the planner itself claimed;
+        ``Crash`` for a run that overran).
     verified
         Whether the returned path passed the exact check (false when there is none).
     invalid_path
@@ -67,7 +68,8 @@ class RunRecord:
     roadmap_vertices, roadmap_edges
         Size of the planner's graph; null when the planner's graph is not counted (EIT*).
     state_checks, edge_checks, sampled_states
-        Validity-callback calls, edge-callback calls, states drawn by the batch sampler.
+        Validity-callback calls, edge-callback calls, states drawn by the batch sampler
+        (null for a run that overran: not counted).
     optimizing
         Whether the planner kept improving its path until the budget ended.
     setup_s
@@ -84,6 +86,11 @@ class RunRecord:
     motionlab_version
         The motionlab that made the run, so a resumed directory says which rows
         came from which version; "" in rows written before it was recorded.
+    overran
+        The run's planning process was still busy at the run's deadline (twice its budget plus
+        a minute, ``warm_processes.run_deadline_s``) and was killed: a failure with its own key,
+        status ``Crash``, ``total_time_s`` and ``worker_time_s`` the deadline, and nothing else
+        measured (NaN, null counts, no path). False in rows written before it was recorded.
     progress
         (t, best cost) samples of optimizing planners.
     path
@@ -118,9 +125,9 @@ class RunRecord:
     waypoints: int
     roadmap_vertices: int | None
     roadmap_edges: int | None
-    state_checks: int
-    edge_checks: int
-    sampled_states: int
+    state_checks: int | None
+    edge_checks: int | None
+    sampled_states: int | None
     optimizing: bool
     setup_s: float
     params: str
@@ -128,6 +135,7 @@ class RunRecord:
     run_memory_mb: float
     worker_time_s: float
     motionlab_version: str = ""
+    overran: bool = False
     progress: tuple[tuple[float, float], ...] = ()
     path: tuple[tuple[float, ...], ...] = ()
     scenario_json: str = ""
@@ -222,7 +230,7 @@ def _read_path(value: object, field: str) -> tuple[tuple[float, ...], ...]:
     return tuple(tuple(float(x) for x in row) for row in rows)
 
 
-_ADDED_LATER = frozenset({"motionlab_version", "problem"})
+_ADDED_LATER = frozenset({"motionlab_version", "problem", "overran"})
 """Fields older results.jsonl rows lack; such rows are read with the field's default, ``problem`` with the
 name their ``scenario_json`` records."""
 
@@ -240,8 +248,8 @@ _FIELD_READERS: dict[object, Callable[[object, str], Any]] = {
 SCALAR_FIELDS = tuple(f.name for f in fields(RunRecord) if f.name not in ("progress", "path", "scenario_json"))
 """Columns of results.csv (the jsonl rows also carry ``progress``, ``path`` and ``scenario_json``)."""
 
-STATUSES = ("Exact solution", "Approximate solution", "Timeout")
-"""The OMPL statuses a run records: what the planner returned, before our exact check."""
+STATUSES = ("Exact solution", "Approximate solution", "Timeout", "Crash")
+"""The OMPL statuses a run records: what the planner returned, before our exact check (``Crash``: it overran)."""
 
 
 def _status(result: PlanResult, invalid: bool) -> str:
@@ -271,12 +279,28 @@ _RUN_FIELDS = frozenset({"key", "scenario", "problem", "config", "planner", "sho
 """Fields that come from the run itself (``RunSpec``)."""
 _MEASURED_FIELDS = frozenset(
     {
-        "solved", "params", "invalid_path", "status", "waypoints", "peak_rss_mb", "run_memory_mb", "worker_time_s", "motionlab_version",
+        "solved", "params", "invalid_path", "status", "overran", "waypoints", "peak_rss_mb", "run_memory_mb", "worker_time_s", "motionlab_version",
         "progress", "path", "scenario_json",
     }
 )
 """Fields the worker measures or derives; every other field is copied from the ``PlanResult`` of the same name."""
 _RESULT_FIELDS = tuple(f.name for f in fields(RunRecord) if f.name not in _RUN_FIELDS | _MEASURED_FIELDS)
+_FIELD_TYPES = {f.name: str(f.type) for f in fields(RunRecord)}
+"""``RunRecord`` field name -> its annotation (a string under ``from __future__ import annotations``)."""
+
+
+def _run_fields(spec: RunSpec) -> dict[str, Any]:
+    """The fields of a record that come from the run itself (``_RUN_FIELDS``)."""
+    return {
+        "key": spec.key,
+        "scenario": spec.scenario,
+        "problem": spec.problem,
+        "config": spec.config.name,
+        "planner": spec.config.planner,
+        "shortcut": spec.config.shortcut,
+        "seed": spec.seed,
+        "time_limit_s": spec.time_limit,
+    }
 
 
 def run_record(spec: RunSpec, result: PlanResult, peak_rss_mb: float, run_memory_mb: float, worker_time_s: float) -> RunRecord:
@@ -289,14 +313,7 @@ def run_record(spec: RunSpec, result: PlanResult, peak_rss_mb: float, run_memory
     """
     invalid = _invalid_path(result)
     return RunRecord(
-        key=spec.key,
-        scenario=spec.scenario,
-        problem=spec.problem,
-        config=spec.config.name,
-        planner=spec.config.planner,
-        shortcut=spec.config.shortcut,
-        seed=spec.seed,
-        time_limit_s=spec.time_limit,
+        **_run_fields(spec),
         solved=result.solved and not invalid,
         invalid_path=invalid,
         status=_status(result, invalid),
@@ -310,4 +327,32 @@ def run_record(spec: RunSpec, result: PlanResult, peak_rss_mb: float, run_memory
         path=tuple(tuple(row) for row in result.path.tolist()),
         scenario_json=spec.scenario_json,
         **{name: getattr(result, name) for name in _RESULT_FIELDS},
+    )
+
+
+_NOT_MEASURED: dict[str, Any] = {"float": math.nan, "int | None": None, "bool": False}
+"""What a record of a run that overran holds in a planning metric of each type: nothing was measured."""
+
+
+def overran_record(spec: RunSpec, deadline_s: float) -> RunRecord:
+    """The record of run ``spec``, whose planning process was killed still busy ``deadline_s`` s after the run started.
+
+    A failure with its own key (``overran``) and OMPL's ``Crash`` status. Its times are the
+    deadline; nothing else was measured (the process took its measurements with it).
+    """
+    planning: dict[str, Any] = {name: _NOT_MEASURED[_FIELD_TYPES[name]] for name in _RESULT_FIELDS}
+    return RunRecord(
+        **_run_fields(spec),
+        **{**planning, "total_time_s": deadline_s},
+        solved=False,
+        invalid_path=False,
+        status="Crash",
+        waypoints=0,
+        params="",
+        peak_rss_mb=math.nan,
+        run_memory_mb=math.nan,
+        worker_time_s=deadline_s,
+        motionlab_version=__version__,
+        overran=True,
+        scenario_json=spec.scenario_json,
     )

@@ -131,7 +131,7 @@ def _rows(summaries: Sequence[ConfigSummary]) -> list[tuple[str, ...]]:
             _range(s.length, 2),
             _median(s.clearance, 4),
             _median(s.smoothness, 1),
-            f"{s.peak_memory_mb:.0f}",
+            "-" if math.isnan(s.peak_memory_mb) else f"{s.peak_memory_mb:.0f}",
         )
         for s in summaries
     ]
@@ -177,8 +177,15 @@ def write_report(summaries: Sequence[ConfigSummary], inputs: ReportInputs, path:
         if invalid
         else "Invalid paths: none; every path a planner returned passed the exact continuous check.",
         "",
-        comparison_section(summaries),
     ]
+    overran = sum(s.overran for s in summaries)
+    if overran:
+        lines += [
+            f"Overran: {overran} runs were still busy at their deadline (twice the budget plus a minute) and were killed; "
+            "they count as failures (`overran` in results.csv, status Crash in benchmark.db).",
+            "",
+        ]
+    lines.append(comparison_section(summaries))
     if inputs.plots:
         lines += ["## Plots", ""]
         for file, caption in inputs.plots:

@@ -72,6 +72,8 @@ class ConfigSummary:
         Number of runs and of runs that returned an exact, verified path.
     invalid_paths
         Runs whose planner returned a path that fails the exact check (failures).
+    overran
+        Runs killed still busy at their deadline (failures; ``RunRecord.overran``).
     success_interval
         Wilson 95% interval of the success rate.
     time
@@ -83,7 +85,8 @@ class ConfigSummary:
     smoothness
         Sum of turning angles over successful runs (rad).
     peak_memory_mb
-        Median peak resident memory of the worker over all runs (MB).
+        Median peak resident memory of the worker over the runs that measured it (all but those that
+        overran; MB, NaN if none did).
     """
 
     scenario: str
@@ -97,6 +100,7 @@ class ConfigSummary:
     smoothness: Quartiles
     peak_memory_mb: float
     invalid_paths: int = 0
+    overran: int = 0
 
     @property
     def success_rate(self) -> float:
@@ -130,12 +134,13 @@ def summarize(records: Sequence[RunRecord]) -> list[ConfigSummary]:
                 runs=len(rows),
                 successes=len(solved),
                 invalid_paths=sum(r.invalid_path for r in rows),
+                overran=sum(r.overran for r in rows),
                 success_interval=wilson_interval(len(solved), len(rows)),
                 time=quartiles([r.time_to_first_solution_s for r in solved]),
                 length=quartiles([r.length for r in solved]),
                 clearance=quartiles([r.min_clearance for r in solved]),
                 smoothness=quartiles([r.smoothness_rad for r in solved]),
-                peak_memory_mb=float(np.median([r.peak_rss_mb for r in rows])),
+                peak_memory_mb=quartiles([r.peak_rss_mb for r in rows]).median,
             )
         )
     return summaries

@@ -12,6 +12,7 @@ from motionlab.scenarios.benchmark.executors import Backend
 from motionlab.scenarios.benchmark.runs import RunSpec
 from motionlab.scenarios.benchmark.store import ResultStore
 from motionlab.scenarios.benchmark.record import RunRecord
+from motionlab.scenarios.benchmark.warm_processes import overrun_message
 
 logger = logging.getLogger(__name__)
 
@@ -22,7 +23,9 @@ def run_sweep(
     """Run the specs not yet in ``store`` and return the records of all ``specs``.
 
     Each record is stored as soon as its run finishes, so an interrupted sweep
-    (``KeyboardInterrupt``) keeps every finished run; rerunning resumes.
+    (``KeyboardInterrupt``) keeps every finished run; rerunning resumes. A run
+    that overran its deadline is stored as a failure (``RunRecord.overran``),
+    with one warning line on stderr, and the sweep goes on.
     The progress bar (on stderr, with ``show_progress``) shows ``label``,
     done/total, running runs and the ETA.
     """
@@ -43,9 +46,12 @@ def run_sweep(
         remaining = len(todo)
         bar.set_postfix(running=min(backend.jobs, remaining))
         records = backend.run(todo)
+        by_key = {spec.key: spec for spec in todo}
         try:
             for record in records:
                 store.append(record)
+                if record.overran:
+                    bar.write(f"warning: {overrun_message(by_key[record.key], record)}", file=sys.stderr)
                 remaining -= 1
                 bar.update(1)
                 bar.set_postfix(running=min(backend.jobs, remaining), refresh=False)

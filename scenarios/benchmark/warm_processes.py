@@ -14,8 +14,9 @@ costs the same few milliseconds of overhead on both back ends.
 
 Every run has a deadline (``run_deadline_s``): a planning process still
 busy past it (a planner that ignores its termination condition, a C-space
-callback that never returns) is killed and the run reported as
-``RunOverran``, so no sweep waits for ever on one run. Time this process
+callback that never returns) is killed and the run stored as a failure of
+its own kind (``record.overran_record``), so no sweep waits for ever on one
+run and a sweep goes on past a planner that hangs. Time this process
 spends stopped (Ctrl-Z, SIGSTOP) moves the deadlines on (``waited``): a
 sweep suspended and resumed is not taken for a stuck one.
 """
@@ -33,7 +34,7 @@ from typing import TypeVar
 from multiprocessing.connection import Connection
 from multiprocessing.process import BaseProcess
 
-from motionlab.scenarios.benchmark.record import RunRecord
+from motionlab.scenarios.benchmark.record import RunRecord, overran_record
 from motionlab.scenarios.benchmark.runs import RunSpec
 from motionlab.scenarios.benchmark.worker import execute
 
@@ -116,21 +117,23 @@ class WorkerDied(RuntimeError):
     """A worker process ended without sending a record."""
 
 
-class RunOverran(WorkerDied):
-    """A worker was still running its spec at the run's deadline, and was killed."""
-
-
 def died(spec: RunSpec, exit_code: int | None) -> WorkerDied:
     """The error for ``spec``'s run, whose process exited with ``exit_code`` (negative: the signal) without a record."""
     return WorkerDied(f"benchmark worker died (exit code {exit_code}) running {spec.described}")
 
 
-def overran(spec: RunSpec) -> RunOverran:
-    """The error for ``spec``'s run, still running at its deadline (``run_deadline_s``) and killed."""
-    return RunOverran(
-        f"benchmark worker running {spec.described} was still busy {run_deadline_s(spec):g} s after the run started, "
-        f"with a {spec.time_limit:g} s budget (a run may take twice its budget plus {RUN_ALLOWANCE_S:g} s), so it was killed "
-        "(if it hangs again on a rerun, leave its configuration out)"
+def overran(spec: RunSpec) -> RunRecord:
+    """The record of ``spec``'s run, killed still running at its deadline (``run_deadline_s``): a failure that overran."""
+    return overran_record(spec, run_deadline_s(spec))
+
+
+def overrun_message(spec: RunSpec, record: RunRecord) -> str:
+    """One line for the user about ``spec``'s run, which overran (``record.overran``; its times are the deadline)."""
+    allowance = record.total_time_s - 2.0 * spec.time_limit
+    return (
+        f"{spec.described} was still busy {record.total_time_s:g} s after it started, with a {spec.time_limit:g} s budget "
+        f"(a run may take twice its budget plus {allowance:g} s): its planning process was killed, and the run is stored "
+        "as a failure (overran)"
     )
 
 
@@ -172,15 +175,16 @@ class WarmProcesses:
     def collect(self, worker: Worker, spec: RunSpec) -> RunRecord:
         """The record ``worker`` sends for ``spec`` (blocks until it does, at most until the run's deadline); re-raises the worker's exception.
 
+        A worker still running at the deadline is killed, and the run's record is ``overran(spec)``.
+
         Raises
         ------
-        RunOverran
-            If the worker is still running at the deadline; it is killed.
         WorkerDied
             If the worker exits without a record (killed, or crashed in C code).
         """
         try:
-            self._await_reply(worker, spec)
+            if not self._await_reply(worker):
+                return overran(spec)
             status, payload = worker.conn.recv()
         except EOFError:
             worker.process.join()
@@ -192,15 +196,16 @@ class WarmProcesses:
         return payload
 
     @staticmethod
-    def _await_reply(worker: Worker, spec: RunSpec) -> None:
-        """Return once ``worker`` has replied or exited; at its deadline (moved on by pauses, ``waited``) kill it and raise ``overran``."""
+    def _await_reply(worker: Worker) -> bool:
+        """True once ``worker`` has replied or exited; False, having killed it, at its deadline (moved on by pauses, ``waited``)."""
         while not worker.conn.poll(0.0):
             remaining = worker.deadline - time.monotonic()
             if remaining <= 0.0:
                 worker.process.kill()
-                raise overran(spec)
+                return False
             _, paused = waited(worker.conn.poll, min(WAIT_SLICE_S, remaining))
             worker.deadline += paused
+        return True
 
     def run(self, spec: RunSpec, spares: int = 1) -> RunRecord:
         """Run ``spec`` in a warm worker and return its record, keeping ``spares`` spares forked."""

@@ -452,7 +452,9 @@ def test_a_planning_process_killed_mid_run_is_reported_not_dropped(kind: str, tm
 
 
 @pytest.mark.parametrize("kind", ["local pool", "dask local"])
-def test_a_planning_process_that_never_returns_is_killed_at_its_deadline(kind: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+def test_a_planning_process_that_never_returns_is_killed_at_its_deadline_and_stored_as_overran(
+    kind: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
     specs = barrier_runs(4)
     allowance = "import motionlab.scenarios.benchmark.warm_processes as w; w.RUN_ALLOWANCE_S = 3.0"
     monkeypatch.setattr(warm_processes, "RUN_ALLOWANCE_S", 3.0)  # the local pool's deadlines are set in this process
@@ -470,17 +472,22 @@ def test_a_planning_process_that_never_returns_is_killed_at_its_deadline(kind: s
         resume.start()
 
     try:
-        sweep_stopped(
-            specs, tmp_path, backend, 1, stop_one, RunsLost,
-            r"benchmark worker running rrtconnect on barrier with seed \d was still busy 4 s after the run started, with a 0\.5 s budget "
-            r"\(a run may take twice its budget plus 3 s\), so it was killed \(if it hangs again on a rerun, leave its configuration out\)"
-            r".*finished runs are stored, rerun to do the rest$",
-        )
+        after_rows(tmp_path, 1, stop_one)
+        records = run_sweep(specs, ResultStore(tmp_path), backend, show_progress=False)
     finally:
         resume.cancel()
+        backend.close()
     assert len(stopped) == 1 and not alive(stopped)
-    done = assert_stored_runs_are_a_clean_subset(tmp_path, specs)
-    assert 1 <= len(done) < len(specs)
+    assert len(assert_stored_runs_are_a_clean_subset(tmp_path, specs)) == len(specs)  # the sweep went on past it
+    [hung] = [r for r in records if r.overran]
+    assert hung.status == "Crash" and not hung.solved and hung.total_time_s == 4.0 and hung.state_checks is None
+    assert all(r.status == "Timeout" and r.state_checks for r in records if r is not hung)
+    assert re.search(
+        rf"^warning: rrtconnect on barrier with seed {hung.seed} was still busy 4 s after it started, with a 0\.5 s budget \(a run "
+        r"may take twice its budget plus 3 s\): its planning process was killed, and the run is stored as a failure \(overran\)$",
+        capsys.readouterr().err, re.MULTILINE,
+    )
+    assert read_records(tmp_path / JSONL_NAME)[hung.key].to_json() == hung.to_json()  # stored with its own key, read back as written
     assert lingering(descendants) == []
 
 
@@ -545,7 +552,7 @@ def test_a_fresh_interpreter_killed_mid_run_is_a_dead_worker_not_a_bug() -> None
         dask_backend.run_in_subprocess(spec_to_json(spec))
 
 
-def test_a_fresh_interpreter_run_that_never_returns_is_killed_at_its_deadline(monkeypatch: pytest.MonkeyPatch) -> None:
+def test_a_fresh_interpreter_run_that_never_returns_is_killed_at_its_deadline_and_overran(monkeypatch: pytest.MonkeyPatch) -> None:
     # what a daemonic Dask worker, which cannot fork, runs each spec in
     monkeypatch.setattr(warm_processes, "RUN_ALLOWANCE_S", 3.0)
     [spec] = barrier_runs(1)
@@ -560,10 +567,10 @@ def test_a_fresh_interpreter_run_that_never_returns_is_killed_at_its_deadline(mo
     resume = threading.Timer(60.0, lambda: [p.resume() for p in alive(stopped)])  # without the deadline: the run ends, the test fails
     resume.start()
     try:
-        with pytest.raises(warm_processes.RunOverran, match=r"^benchmark worker running rrtconnect on barrier with seed 1 was still busy 4 s after the run started"):
-            dask_backend.run_in_subprocess(spec_to_json(spec))
+        record = RunRecord.from_json(dask_backend.run_in_subprocess(spec_to_json(spec)))
     finally:
         resume.cancel()
+    assert record.overran and record.status == "Crash" and record.key == spec.key and record.total_time_s == 4.0
     assert len(stopped) == 1 and lingering(lambda: stopped) == []
 
 

@@ -1,4 +1,4 @@
-"""``run_record``: a path that fails the exact check is an ``invalid_path`` failure, never a success.
+"""``run_record``: a path that fails the exact check is an ``invalid_path`` failure, never a success; a run that overran is one too.
 
 The run is real: OMPL with discrete edge checks at a coarse resolution on the
 infeasible ``barrier`` scenario, where the planner's path goes through the
@@ -21,10 +21,13 @@ import pytest
 import motionlab
 from motionlab.scenarios.benchmark.arena_db import write_database
 from motionlab.scenarios.benchmark.experiments import group_experiments
-from motionlab.scenarios.benchmark.record import RunRecord
+from motionlab.scenarios.benchmark.record import SCALAR_FIELDS, RunRecord, overran_record
 from motionlab.scenarios.benchmark.report import ReportInputs, console_table, write_report
+from motionlab.scenarios.benchmark.runs import PlannerConfig, RunSpec
 from motionlab.scenarios.benchmark.stats import summarize
+from motionlab.scenarios.benchmark.store import ResultStore, read_records
 from motionlab.scenarios.disks.builtin import builtin_scenario
+from motionlab.scenarios.problems.json_format import scenario_to_json
 from motionlab.scenarios.problems.robot_kinds import cspace_for
 from tests.conftest import REPO_ROOT
 
@@ -88,3 +91,39 @@ def test_an_invalid_path_keeps_the_planners_exact_claim_and_its_own_key_in_every
     report = write_report([summary], ReportInputs(command="test", infeasible=frozenset({"barrier"})), tmp_path / "report.md").read_text()
     assert "| barrier | rrtconnect | 1 | 0% [0-79] | 1 |" in report
     assert "Infeasible by construction: barrier (0 runs returned a verified path; expected 0)." in report
+
+
+
+def _overran() -> tuple[RunSpec, RunRecord]:
+    spec = RunSpec("barrier", scenario_to_json(builtin_scenario("barrier")), PlannerConfig("rrtconnect"), 3, 0.5)
+    return spec, overran_record(spec, 61.0)
+
+
+def test_a_run_that_overran_is_a_failure_with_its_own_key_in_every_output(tmp_path) -> None:
+    """A planning process killed at its deadline (killed for real in test_dask_failures) took its measurements with it."""
+    spec, record = _overran()
+    assert record.overran and not record.solved and record.status == "Crash" and record.key == spec.key
+    assert record.total_time_s == record.worker_time_s == 61.0 and np.isnan(record.time_to_first_solution_s)
+    assert record.state_checks is None and record.path == () and np.isnan(record.peak_rss_mb)
+    ResultStore(tmp_path).append(record)
+    assert read_records(tmp_path / "results.jsonl")[spec.key].to_json() == record.to_json()
+    header, row = (tmp_path / "results.csv").read_text().splitlines()
+    assert dict(zip(header.split(","), row.split(",")))["overran"] == "True" and "overran" in SCALAR_FIELDS
+    [summary] = summarize([record])
+    assert summary.successes == 0 and summary.overran == 1 and summary.invalid_paths == 0
+    assert np.isnan(summary.peak_memory_mb)
+    report = write_report([summary], ReportInputs(command="test"), tmp_path / "report.md").read_text()
+    assert "Overran: 1 runs were still busy at their deadline (twice the budget plus a minute) and were killed" in report
+    assert "| barrier | rrtconnect | 1 | 0% [0-79] | 0 | - | - | - | - | - |" in report
+    database = write_database(group_experiments([record]), tmp_path / "benchmark.db")
+    with sqlite3.connect(database) as conn:
+        row = conn.execute(
+            "SELECT enums.description, runs.solved, runs.time FROM runs JOIN enums ON enums.name = 'status' AND enums.value = runs.status"
+        ).fetchone()
+    assert row == ("Crash", 0, 61.0)
+
+
+def test_rows_written_before_overran_existed_are_read_as_not_overran() -> None:
+    _, record = _overran()
+    older = {name: value for name, value in record.to_json().items() if name != "overran"}
+    assert RunRecord.from_json(older).overran is False
