@@ -24,6 +24,10 @@ family                          obstacles
 ``crossing-doors``              a wall across the middle, its thickness in [0.05, 0.15], with two
                                 doors, each of width in [1.05 d1, 1.25 d1], centred in [0.15, 0.35]
                                 and in [0.65, 0.85] along it
+``crossing-zigzag``             an S-route: two walls across the middle, each of thickness in
+                                [0.03, 0.06], a channel between them of height in [1.3 d1, 2.2 d1],
+                                and one door in each, of width in [1.1 d1, 1.4 d1], at opposite
+                                ends (a door's outer edge 0.05 to 0.2 from the side wall)
 ``crossing-open``               none
 ``crossing-corridor-parked``    the corridor (sized for the movers), but only the first ``PARKED_MOVERS``
                                 (2) disks cross; the others are parked (their start is their goal)
@@ -33,6 +37,7 @@ family                          obstacles
 ``crossing-corridor-infeasible`` the corridor narrowed below the smallest diameter
 ``crossing-circle-infeasible``  the circle grown until every gap is below the smallest diameter
 ``crossing-doors-infeasible``   both doors narrowed below the smallest diameter
+``crossing-zigzag-infeasible``  both doors of the S-route narrowed below the smallest diameter
 ==============================  ============================================================
 
 An infeasible twin has exactly the radii, starts and goals of the feasible
@@ -62,7 +67,9 @@ Seed ranges
 Defaults are tuned on ``TUNING_SEEDS`` only. Results are reported on
 ``EVALUATION_SEEDS``, which nothing is tuned against. ``crossing-doors`` was
 added after every default was chosen, as a held-out check: nothing has been
-tuned on any of its seeds.
+tuned on any of its seeds. ``crossing-zigzag`` was added later still, after an outside
+evaluator's doors-in-series problems defeated the tree planners; its defaults were looked at
+on its tuning seeds only.
 """
 
 from __future__ import annotations
@@ -121,12 +128,14 @@ FAMILIES: dict[str, Family] = {
     "crossing-corridor": Family("corridor", False),
     "crossing-circle": Family("circle", False),
     "crossing-doors": Family("doors", False),
+    "crossing-zigzag": Family("zigzag", False),
     "crossing-open": Family("open", False),
     "crossing-corridor-parked": Family("corridor", False, parked=True),
     "crossing-corridor-blocked": Family("corridor", False, parked=True, blocked=True),
     "crossing-corridor-infeasible": Family("corridor", True),
     "crossing-circle-infeasible": Family("circle", True),
     "crossing-doors-infeasible": Family("doors", True),
+    "crossing-zigzag-infeasible": Family("zigzag", True),
 }
 """Family name -> layout."""
 
@@ -214,7 +223,28 @@ def _layout(layout: str, rng: np.random.Generator, diameters: Array) -> _Layout:
         low, high = 0.5 - thickness / 2, 0.5 + thickness / 2
         names = ("divider_0", "divider_1", "divider_2")
         return _Layout(_wall(low, high, centres, tuple(open_widths)), _wall(low, high, centres, tuple(shut_widths)), names, low)
+    if layout == "zigzag":
+        return _zigzag(rng, float(largest[0]), smallest)
     return _Layout((), (), (), 0.5)
+
+
+def _zigzag(rng: np.random.Generator, largest: float, smallest: float) -> _Layout:
+    """Two walls around y = 0.5 with a door at opposite ends of each (module notes); its twin's doors too narrow for any disk."""
+    thickness = rng.uniform(0.03, 0.06)
+    channel = rng.uniform(1.3, 2.2) * largest
+    open_widths = rng.uniform(1.1, 1.4, size=2) * largest
+    shut_widths = rng.uniform(0.5, 0.95, size=2) * smallest
+    edges = rng.uniform(0.05, 0.2, size=2)  # each door's outer edge from its side wall
+    first, second = edges[0] + open_widths[0] / 2, 1.0 - edges[1] - open_widths[1] / 2
+    if rng.random() < 0.5:  # the S or its mirror image
+        first, second = 1.0 - first, 1.0 - second
+    lower, upper = (0.5 - channel / 2 - thickness, 0.5 - channel / 2), (0.5 + channel / 2, 0.5 + channel / 2 + thickness)
+
+    def walls(widths: Array) -> tuple[Rectangle, ...]:
+        return _wall(*lower, (first,), (float(widths[0]),)) + _wall(*upper, (second,), (float(widths[1]),))
+
+    names = ("lower_wall_0", "lower_wall_1", "upper_wall_0", "upper_wall_1")
+    return _Layout(walls(open_widths), walls(shut_widths), names, lower[0])
 
 
 def _clearance(centres: Array, radius: float, obstacles: tuple[Shape, ...]) -> Array:

@@ -36,11 +36,12 @@ from motionlab.scenarios.problems.robot_kinds import cspace_for
 from motionlab.scenarios.problems.toml_format import load_scenario, scenario_to_toml
 
 SEEDS = range(0, 12)
-FEASIBLE = ["crossing-corridor", "crossing-circle", "crossing-doors", "crossing-open"]
+FEASIBLE = ["crossing-corridor", "crossing-circle", "crossing-doors", "crossing-zigzag", "crossing-open"]
 TWINS = {
     "crossing-corridor-infeasible": "crossing-corridor",
     "crossing-circle-infeasible": "crossing-circle",
     "crossing-doors-infeasible": "crossing-doors",
+    "crossing-zigzag-infeasible": "crossing-zigzag",
 }
 
 
@@ -143,6 +144,41 @@ def test_doors_widths_places_and_wall_thickness_are_in_the_promised_ranges(seed:
     twin_doors, _ = _doors(twin)
     assert all(0.0 < end - start < 2.0 * twin.robot.radii.min() for start, end in twin_doors)
     np.testing.assert_array_equal(twin.start, scenario.start)
+
+
+def _zigzag(scenario: Scenario) -> tuple[list[tuple[float, float, float]], float, float]:
+    """((wall position, door start, door end) of each wall, thickness, channel height) of the S-route, whatever the quarter turn."""
+    pieces = scenario.obstacles
+    assert len(pieces) == 4 and all(isinstance(p, Rectangle) for p in pieces)
+    along_x = np.isclose(pieces[0].xmin, 0.0) or np.isclose(pieces[0].xmax, 1.0)  # a wall piece touching a side wall
+    across = [(p.ymin, p.ymax) if along_x else (p.xmin, p.xmax) for p in pieces]
+    spans = [(p.xmin, p.xmax) if along_x else (p.ymin, p.ymax) for p in pieces]
+    walls = []
+    for band in sorted(set(across)):
+        (a, b), (c, d) = sorted(span for span, other in zip(spans, across) if other == band)
+        assert a == 0.0 and d == 1.0, "each wall runs from side to side"
+        walls.append((band[0], b, c))
+    (low0, high0), (low1, _) = sorted(set(across))
+    return walls, high0 - low0, low1 - high0
+
+
+@pytest.mark.parametrize("disks", [1, 4, MAX_DISKS])
+@pytest.mark.parametrize("seed", SEEDS)
+def test_zigzag_doors_are_at_opposite_ends_in_the_promised_ranges(seed: int, disks: int) -> None:
+    scenario = family_scenario("crossing-zigzag", seed, disks)
+    walls, thickness, channel = _zigzag(scenario)
+    d_max = 2.0 * scenario.robot.radii.max()
+    assert 0.03 <= thickness <= 0.06 and 1.3 * d_max - 1e-12 <= channel <= 2.2 * d_max + 1e-12
+    assert all(1.1 * d_max - 1e-12 <= end - start <= 1.4 * d_max + 1e-12 for _, start, end in walls)
+    (_, s0, e0), (_, s1, e1) = walls
+    near_low = [start for start in (s0, s1) if start <= 0.2 + 1e-12]
+    near_high = [end for end in (e0, e1) if end >= 0.8 - 1e-12]
+    assert len(near_low) == 1 and len(near_high) == 1, "one door at each end: an S-route"
+    assert all(0.05 - 1e-12 <= x <= 0.2 + 1e-12 for x in near_low) and all(0.8 - 1e-12 <= x <= 0.95 + 1e-12 for x in near_high)
+    twin = family_scenario("crossing-zigzag-infeasible", seed, disks)
+    twin_walls, _, _ = _zigzag(twin)
+    assert all(0.0 < end - start < 2.0 * twin.robot.radii.min() for _, start, end in twin_walls)
+    np.testing.assert_array_equal(twin.goal, scenario.goal)
 
 
 @pytest.mark.parametrize("family", FEASIBLE)
