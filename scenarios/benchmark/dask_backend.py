@@ -32,7 +32,10 @@ Stuck clusters
     worker (one that hangs without dying) ends with ``RunsLost`` too; runs
     only queued behind other work restart the count, and time this process
     spent stopped (Ctrl-Z) does not count. A finished run's result that
-    cannot be fetched within ``STALL_SLACK_S`` is lost the same way.
+    cannot be fetched within ``STALL_SLACK_S`` is lost the same way, and so
+    is the sweep when the scheduler does not answer one of the client's
+    questions (which workers are connected, which runs are processing)
+    within ``STALL_SLACK_S``: a stopped scheduler keeps its connections open.
 Checked at connection
     Nothing listening at a ``tcp://``, ``tls://``, ``ws://`` or ``wss://``
     address fails at once (a plain TCP connect, before any handshake); a
@@ -413,12 +416,12 @@ class DaskBackend:
     def _finished(self, pending: set[Future], stall_limit: float) -> set[Future]:
         """Wait for at least one of ``pending`` to finish.
 
-        Raises ``RunsLost`` after ``WORKER_WAIT_S`` without a worker, or after ``stall_limit`` seconds in which
+        Raises ``RunsLost`` after ``WORKER_WAIT_S`` without a worker, after ``stall_limit`` seconds in which
         no run finished, the connected workers stayed the same and some of ``pending`` were processing (a
-        worker is stuck). Time this process spent stopped (Ctrl-Z) does not count (``warm_processes.waited``).
+        worker is stuck), or when the scheduler does not answer (``_ask``). Time this process spent stopped (Ctrl-Z) does not count (``warm_processes.waited``).
         """
         idle_since: float | None = None
-        waiting_since, workers_then = time.monotonic(), set(self._client.scheduler_info()["workers"])
+        waiting_since, workers_then = time.monotonic(), self._connected_workers()
         while True:
             done, paused = waited(lambda seconds: self._wait_some(pending, seconds), POLL_S)
             if done:
@@ -426,7 +429,7 @@ class DaskBackend:
             waiting_since += paused  # this process was stopped (Ctrl-Z): so was a local cluster
             if self._client.status != "running":
                 raise self._lost(self._cancelled("the runs"))
-            workers = set(self._client.scheduler_info()["workers"])
+            workers = self._connected_workers()
             if workers != workers_then:  # a run may have been restarted on another worker: its deadline starts again
                 waiting_since, workers_then = time.monotonic(), workers
             if workers:
@@ -456,7 +459,25 @@ class DaskBackend:
     def _any_running(self, pending: set[Future]) -> bool:
         """Whether the scheduler has any of ``pending`` processing on a worker (not only queued)."""
         keys = {future.key for future in pending}
-        return any(keys.intersection(processing) for processing in self._client.processing().values())
+        return any(keys.intersection(processing) for processing in self._ask("processing", workers=None).values())
+
+    def _connected_workers(self) -> set[str]:
+        """The addresses of the workers connected to the scheduler now."""
+        return set(self._ask("identity", n_workers=-1)["workers"])
+
+    def _ask(self, method: str, **arguments: object) -> Any:
+        """The scheduler's answer to its RPC ``method`` called with ``arguments``, awaited at most ``STALL_SLACK_S``.
+
+        Raises ``RunsLost`` when it does not answer in time: a scheduler that stopped (SIGSTOP, a hung
+        process) keeps its connections open, and without a bound the client would wait for ever.
+        """
+        scheduler = self._client.scheduler
+        if scheduler is None:
+            raise self._lost(self._cancelled("the runs"))
+        try:
+            return self._client.sync(getattr(scheduler, method), callback_timeout=STALL_SLACK_S, **arguments)
+        except TimeoutError:
+            raise self._lost(f"the scheduler did not answer within {STALL_SLACK_S:g} s (a scheduler that hangs without dying)") from None
 
     def _record(self, future: Future, spec: RunSpec) -> RunRecord:
         """The record of a finished ``future``, or the error that says why ``spec``'s run is lost.

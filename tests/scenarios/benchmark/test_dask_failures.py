@@ -397,6 +397,26 @@ def test_a_scheduler_that_dies_mid_sweep_stops_it_cleanly_and_a_rerun_finishes_i
     assert all(read_records(out / JSONL_NAME)[key] == record for key, record in done.items())  # the first rows were kept, not redone
 
 
+def test_a_scheduler_that_stops_answering_stops_the_sweep(cluster: Cluster, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(dask_backend, "STALL_SLACK_S", 3.0)  # how long the client waits for an answer
+    specs = barrier_runs(6, 0.3)
+    scheduler = psutil.Process(cluster.scheduler().pid)
+    cluster.worker()
+    backend = DaskBackend(cluster.address, 1, quiet=True)
+    resume = threading.Timer(60.0, scheduler.resume)  # without a bound on its answers: the sweep ends, the test fails
+    try:
+        resume.start()
+        sweep_stopped(
+            specs, tmp_path, backend, 2, scheduler.suspend, RunsLost,  # SIGSTOP: its connections stay open, it answers nothing
+            rf"^--dask: the sweep on {cluster.address} stopped: the scheduler did not answer within 3 s \(a scheduler that hangs "
+            r"without dying\); finished runs are stored",
+        )
+    finally:
+        resume.cancel()
+        scheduler.resume()
+    assert 2 <= len(assert_stored_runs_are_a_clean_subset(tmp_path, specs)) < len(specs)
+
+
 def test_a_run_whose_workers_keep_dying_is_reported_not_dropped(tmp_path: Path) -> None:
     specs = barrier_runs(6)
     with dask.config.set({"distributed.scheduler.allowed-failures": 0}):  # the first death is final
