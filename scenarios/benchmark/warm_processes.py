@@ -30,7 +30,7 @@ import time
 from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TypeVar
+from typing import Any, TypeVar
 from multiprocessing.connection import Connection
 from multiprocessing.process import BaseProcess
 
@@ -175,18 +175,20 @@ class WarmProcesses:
     def collect(self, worker: Worker, spec: RunSpec) -> RunRecord:
         """The record ``worker`` sends for ``spec`` (blocks until it does, at most until the run's deadline); re-raises the worker's exception.
 
-        A worker still running at the deadline is killed, and the run's record is ``overran(spec)``.
+        A worker still running at the deadline, or still sending its record then, is killed, and the run's
+        record is ``overran(spec)``.
 
         Raises
         ------
         WorkerDied
-            If the worker exits without a record (killed, or crashed in C code).
+            If the worker exits without a record, or in the middle of sending it (killed, or crashed in C code).
         """
         try:
-            if not self._await_reply(worker):
+            reply = self._receive(worker) if self._await_reply(worker) else None
+            if reply is None:
                 return overran(spec)
-            status, payload = worker.conn.recv()
-        except EOFError:
+            status, payload = reply
+        except (EOFError, OSError):  # exited before or while replying
             worker.process.join()
             raise died(spec, worker.process.exitcode) from None
         finally:
@@ -206,6 +208,31 @@ class WarmProcesses:
             _, paused = waited(worker.conn.poll, min(WAIT_SLICE_S, remaining))
             worker.deadline += paused
         return True
+
+    @staticmethod
+    def _receive(worker: Worker) -> tuple[str, Any] | None:
+        """The reply ``worker`` has begun to send, or None if it is unread at the deadline (at least ``REAP_WAIT_S`` from now): it is then killed.
+
+        A worker stopped in the middle of a reply larger than the pipe's buffer (a long path) would leave
+        ``recv`` waiting for the rest for ever; killing it ends the read with EOF.
+        """
+        fired = threading.Event()
+
+        def kill() -> None:
+            fired.set()
+            worker.process.kill()
+
+        timer = threading.Timer(max(worker.deadline - time.monotonic(), REAP_WAIT_S), kill)
+        timer.start()
+        try:
+            reply: tuple[str, Any] = worker.conn.recv()
+        except (EOFError, OSError):  # OSError: the end of the pipe came in the middle of a reply
+            if fired.is_set():
+                return None
+            raise
+        finally:
+            timer.cancel()
+        return reply
 
     def run(self, spec: RunSpec, spares: int = 1) -> RunRecord:
         """Run ``spec`` in a warm worker and return its record, keeping ``spares`` spares forked."""

@@ -9,6 +9,7 @@ specs of the sweep, and psutil (no process of ours left, no connection left open
 
 from __future__ import annotations
 
+import multiprocessing
 import os
 import re
 import signal
@@ -20,6 +21,7 @@ import threading
 import time
 import uuid
 from collections.abc import Callable, Iterator
+from multiprocessing.connection import Connection
 from pathlib import Path
 
 import dask
@@ -526,6 +528,51 @@ def test_closing_kills_a_released_worker_that_was_stopped_instead_of_waiting_for
         closing.join()
         pytest.fail("close() waited for a stopped worker")
     assert not alive([stopped])
+
+
+def send_half_a_reply(conn: Connection, then: str) -> None:
+    """A worker that ``then`` stops or exits in the middle of a reply larger than the pipe's buffer: a 1 MB message's
+    header and its first 64 kB."""
+    os.write(conn.fileno(), struct.pack("!i", 1 << 20) + b"x" * (1 << 16))
+    if then == "stop":
+        os.kill(os.getpid(), signal.SIGSTOP)
+    os._exit(0)
+
+
+def collect_half_a_reply(then: str) -> tuple[RunSpec, Callable[[], RunRecord], multiprocessing.process.BaseProcess]:
+    """A real worker process sending half a reply (``send_half_a_reply``), its spec, and the call that collects its record."""
+    [spec] = barrier_runs(1)
+    context = multiprocessing.get_context("spawn")
+    ours, theirs = context.Pipe()
+    process = context.Process(target=send_half_a_reply, args=(theirs, then), daemon=True)
+    process.start()
+    theirs.close()
+    worker = warm_processes.Worker(process, ours, deadline=time.monotonic() + 3.0)
+
+    def collect() -> RunRecord:
+        guard = threading.Timer(60.0, process.kill)  # without the bound: the read ends as a dead worker, and the test fails
+        guard.start()
+        processes = warm_processes.WarmProcesses()
+        try:
+            return processes.collect(worker, spec)
+        finally:
+            guard.cancel()
+            processes.close()  # reaps it
+
+    return spec, collect, process
+
+
+def test_a_worker_stopped_while_sending_its_record_is_killed_at_the_deadline_and_overran() -> None:
+    spec, collect, process = collect_half_a_reply("stop")
+    record = collect()
+    assert record.overran and record.key == spec.key
+    assert process.exitcode == -signal.SIGKILL
+
+
+def test_a_worker_that_exits_while_sending_its_record_is_a_dead_worker() -> None:
+    _, collect, _ = collect_half_a_reply("exit")
+    with pytest.raises(warm_processes.WorkerDied, match=r"^benchmark worker died \(exit code 0\) running rrtconnect on barrier with seed 1$"):
+        collect()
 
 
 PAUSE_S = 8.0
