@@ -45,7 +45,7 @@ def _finite(value: float) -> float | None:
 
 RUN_PROPERTIES: tuple[tuple[str, str, Callable[[RunRecord], Value]], ...] = (
     ("time", "REAL", lambda r: r.total_time_s),
-    ("memory", "REAL", lambda r: r.run_memory_mb),
+    ("memory", "REAL", lambda r: _finite(r.run_memory_mb)),
     ("solved", "BOOLEAN", lambda r: int(r.solved)),
     ("invalid path", "BOOLEAN", lambda r: int(r.invalid_path)),
     ("approximate solution", "BOOLEAN", lambda r: int(r.solved and not r.exact)),
@@ -63,7 +63,7 @@ RUN_PROPERTIES: tuple[tuple[str, str, Callable[[RunRecord], Value]], ...] = (
     ("state checks", "INTEGER", lambda r: r.state_checks),
     ("edge checks", "INTEGER", lambda r: r.edge_checks),
     ("sampled states", "INTEGER", lambda r: r.sampled_states),
-    ("peak rss", "REAL", lambda r: r.peak_rss_mb),
+    ("peak rss", "REAL", lambda r: _finite(r.peak_rss_mb)),
     ("seed", "INTEGER", lambda r: r.seed),
 )
 """(name, type, value) of every per-run property, in column order."""
@@ -122,16 +122,25 @@ def _planner_settings(record: RunRecord) -> tuple[tuple[str, str], ...]:
 
 
 def _blocks(config: str, rows: Sequence[RunRecord]) -> list[PlannerBlock]:
-    """The blocks of configuration ``config``'s runs ``rows``: one per distinct ``_planner_settings``, in order of first appearance."""
+    """The blocks of configuration ``config``'s runs ``rows``: one per distinct ``_planner_settings``, in order of first appearance.
+
+    Runs that overran recorded no parameters (their process took them along), so they join the first
+    block of runs that did, or make one block of their own when none did.
+    """
     by_settings: dict[tuple[tuple[str, str], ...], list[RunRecord]] = {}
     for record in rows:
-        by_settings.setdefault(_planner_settings(record), []).append(record)
+        if not record.overran:
+            by_settings.setdefault(_planner_settings(record), []).append(record)
+    overran = [record for record in rows if record.overran]
+    if overran:
+        first = next(iter(by_settings), _planner_settings(overran[0]))
+        by_settings.setdefault(first, []).extend(overran)
     return [
         PlannerBlock(
             name=f"geometric_{config}",
             settings=settings,
             runs=tuple(tuple(get(r) for _, _, get in RUN_PROPERTIES) for r in group),
-            progress=tuple(r.progress for r in group) if group[0].optimizing else None,
+            progress=tuple(r.progress for r in group) if any(r.optimizing for r in group) else None,
         )
         for settings, group in by_settings.items()
     ]

@@ -13,6 +13,7 @@ import subprocess
 import sys
 
 import sqlite3
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -127,3 +128,16 @@ def test_rows_written_before_overran_existed_are_read_as_not_overran() -> None:
     _, record = _overran()
     older = {name: value for name, value in record.to_json().items() if name != "overran"}
     assert RunRecord.from_json(older).overran is False
+
+
+def test_a_run_that_overran_joins_its_configurations_block_in_the_arena_outputs(discrete_run: dict[str, Any]) -> None:
+    """It recorded no parameters: it must not start a block of its own, nor hide the block's progress."""
+    measured = replace(RunRecord.from_json(discrete_run["record"]), optimizing=True, progress=((0.1, 5.0), (0.2, 4.0)))
+    spec = RunSpec("barrier", scenario_to_json(builtin_scenario("barrier")), PlannerConfig("rrtconnect"), 3, 2.0)
+    hung = overran_record(spec, 64.0)
+    [experiment] = group_experiments([hung, measured])  # the run that overran first, as a sweep may return it
+    [block] = experiment.planners
+    assert dict(block.settings)["planner"] == "rrtconnect" and len(block.settings) > 3  # the measured run's parameters
+    assert len(block.runs) == 2 and block.progress == (measured.progress, ())
+    [alone] = group_experiments([hung])[0].planners
+    assert alone.progress is None and [name for name, _ in alone.settings] == ["planner", "shortcut", "time_limit"]
