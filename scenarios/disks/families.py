@@ -168,6 +168,18 @@ def _quarter_turns(points: Array, turns: int) -> Array:
     return p + 0.5
 
 
+def _mirrored(shapes: tuple[Shape, ...]) -> tuple[Shape, ...]:
+    """``shapes`` reflected in the line y = 0.5 (goals are placed in the start half, then reflected)."""
+    reflected: list[Shape] = []
+    for shape in shapes:
+        if isinstance(shape, Disk):
+            reflected.append(Disk(shape.radius, Pose2(shape.pose.x, 1.0 - shape.pose.y)))
+        else:
+            assert isinstance(shape, Rectangle)
+            reflected.append(Rectangle(shape.xmin, 1.0 - shape.ymax, shape.xmax, 1.0 - shape.ymin))
+    return tuple(reflected)
+
+
 def _turned(shape: Shape, turns: int) -> Shape:
     if isinstance(shape, Disk):
         x, y = _quarter_turns(shape.center, turns)[0]
@@ -349,10 +361,12 @@ def family_scenario(family: str, seed: int, disks: int = 4) -> Scenario:
         layout = _layout(spec.layout, rng, 2.0 * radii[:movers])
         both = (layout.feasible, layout.infeasible)
         starts = _place(rng, radii[:movers], layout.half_top, both)
-        goals = _place(rng, radii[:movers], layout.half_top, both)
+        # Goals are drawn in the same band and reflected into the other half, so they are checked against the
+        # reflected obstacles (the S-route's doors are not where its reflection has them).
+        goals = _place(rng, radii[:movers], layout.half_top, tuple(_mirrored(shapes) for shapes in both))
         if starts is None or goals is None:
             continue
-        goals[:, 1] = 1.0 - goals[:, 1]  # the same band, mirrored into the other half
+        goals[:, 1] = 1.0 - goals[:, 1]
         if spec.parked:
             parked = _parked_centres(rng, spec, layout, radii, starts, goals)
             if parked is None:

@@ -25,6 +25,7 @@ from motionlab.scenarios.disks.families import (
     MAX_DISKS,
     PARKED_GAP,
     PARKED_MOVERS,
+    PLACEMENT_MARGIN,
     RADIUS_RANGE,
     TUNING_SEEDS,
     family_name,
@@ -89,6 +90,31 @@ def test_problems_are_valid_and_every_disk_must_cross(family: str, seed: int) ->
     crossing_axes = [axis for axis in (0, 1) if (np.all(starts[:, axis] < 0.5) and np.all(goals[:, axis] > 0.5))
                      or (np.all(starts[:, axis] > 0.5) and np.all(goals[:, axis] < 0.5))]
     assert crossing_axes, "starts must fill one half and goals the other"
+
+
+def _gaps(scenario: Scenario, field: str) -> np.ndarray:
+    """(N,) each disk's gap at ``field`` (start or goal) to the walls, the obstacles and the other disks there (shapely)."""
+    centres, radii = _centres(scenario, field), scenario.robot.radii
+    square = box(0.0, 0.0, 1.0, 1.0).exterior
+    obstacles = [Point(*o.center).buffer(o.radius, quad_segs=256) if isinstance(o, Disk) else box(o.xmin, o.ymin, o.xmax, o.ymax)
+                 for o in scenario.obstacles]
+    gaps = []
+    for k, (c, r) in enumerate(zip(centres, radii)):
+        disk = Point(*c)
+        others = [np.linalg.norm(c - centres[j]) - radii[j] for j in range(len(radii)) if j != k]
+        gaps.append(min([square.distance(disk), *(o.distance(disk) for o in obstacles), *others]) - r)
+    return np.array(gaps)
+
+
+@pytest.mark.parametrize(("family", "seed", "disks"), [
+    *((family, seed, 4) for family in FEASIBLE + sorted(TWINS) for seed in SEEDS),
+    *((family, seed, MAX_DISKS) for family in ("crossing-zigzag", "crossing-zigzag-infeasible") for seed in (59, 1016, 1040)),
+])
+def test_starts_and_goals_keep_the_placement_margin(family: str, seed: int, disks: int) -> None:
+    """Regression: the S-route's goals were drawn against the walls unreflected, 7-9 mm from the wall at 12 disks."""
+    scenario = family_scenario(family, seed, disks)
+    assert _gaps(scenario, "start").min() >= PLACEMENT_MARGIN - 1e-9
+    assert _gaps(scenario, "goal").min() >= PLACEMENT_MARGIN - 1e-9
 
 
 def _corridor(scenario: Scenario) -> tuple[float, float]:
