@@ -17,7 +17,9 @@ Conventions
   turn in place, drive straight, turn in place. ``is_motion_valid`` checks
   that motion swept: the drive exactly (hull of the two end footprints), the
   turns conservatively (never misses a collision, over-reaches by at most
-  about ``rho_max * max_turn_step``). OMPL's own SE(2) interpolation (a
+  about ``rho_max * max_turn_step``). ``is_spin_free`` decides one turn
+  in place exactly, for checking wheel commands (whose spins may merge two
+  turns). OMPL's own SE(2) interpolation (a
   sideways slide) is only used by planners to place new states, never as
   an edge, so ``motion_check="discrete"`` is refused.
 - **Metric.** ``path_length`` is the mean wheel travel, the SE(2) metric
@@ -31,7 +33,7 @@ Conventions
   messages), ``goal_heading`` stands in: the free candidate
   closest to the bearing from the start to the goal.
 - **Non-finite poses are invalid.** The checkers a planner calls
-  (``is_valid``, ``is_motion_valid``, ``state_clearance``, ``path_clearance``)
+  (``is_valid``, ``is_motion_valid``, ``is_spin_free``, ``state_clearance``, ``path_clearance``)
   read a NaN or infinite coordinate, the heading included, as invalid
   (clearance -inf), as the disk kernels do: a free heading means something
   only for a goal, and only ``goal_configurations``, ``explain_invalid`` and
@@ -40,6 +42,7 @@ Conventions
 
 from __future__ import annotations
 
+import logging
 import math
 
 import numpy as np
@@ -54,6 +57,8 @@ from motionlab.planning.cspace.sampling import fill_by_rejection, require_genera
 from motionlab.planning.cspace.metric import topology_distance, topology_interpolate
 from motionlab.planning.cspace.topology import SE2Block, Topology
 from motionlab.robots.diff_drive import DiffDrive, steer, wrap_angle
+
+logger = logging.getLogger(__name__)
 
 CONTACT = 1e-12
 """Clearance, as a fraction of the workspace size (at least 1), at or below which a footprint touches an obstacle."""
@@ -289,46 +294,55 @@ class SE2CSpace:
         return not bool(self.kernel.hull_hits(pieces, pair_normals(pieces)).any())
 
     def is_spin_free(self, pose: Array, turn: float) -> bool:
-        """Whether turning in place by ``turn`` rad from ``pose`` (3,) touches nothing, decided exactly.
+        """Whether turning in place by ``turn`` rad from ``pose`` (3,) touches nothing, decided exactly (to fcl's distance).
 
         Unlike the planners' conservative turning test, the answer does not
         depend on how a turn is split: turning by at most ``h`` rad either way
         of a heading moves every footprint point by at most ``rho h`` (a chord
-        is shorter than its arc; ``rho`` is the footprint's farthest vertex
-        from the reference point). So a sub-turn around a heading whose fcl
-        clearance exceeds ``rho h`` is free, a pose that touches an obstacle
-        blocks the turn, and anything else is split in two. A sub-turn still
-        undecided below ``SPIN_MIN_HALF_WIDTH``, or after
-        ``SPIN_MAX_EVALUATIONS`` poses, counts as blocked: "free" is always
-        proven. The reference point does not move, so only its own pose's
-        workspace bound is checked.
+        is shorter than its arc; ``rho`` is ``DiffDrive.radius``, the
+        footprint's farthest vertex from the reference point). So a sub-turn
+        around a heading whose fcl clearance exceeds ``rho h`` plus the
+        contact tolerance (module notes) is free, a pose that touches an
+        obstacle blocks the turn, and anything else is split in two. A
+        sub-turn still undecided below ``SPIN_MIN_HALF_WIDTH``, or after
+        ``SPIN_MAX_EVALUATIONS`` poses (a few seconds of fcl queries), counts
+        as blocked, with a warning: "free" is always proven, to the accuracy
+        of fcl's distance (up to 5e-6 above the exact one for the tests'
+        pebble). The reference point does not move, so only its own pose's
+        workspace bound is checked. A non-finite pose or turn is not free.
 
         Raises
         ------
         InputError
-            If ``pose`` is not three finite numbers or ``turn`` is not a finite number (rad).
+            If ``pose`` is not three numbers or ``turn`` is not a number (rad).
         """
-        pose = _finite_pose(pose, "pose")
-        turn = finite_float(turn, "turn")
-        if not self._inside(pose):
+        pose = _pose(pose, "pose")
+        angle = numeric_array(turn, "turn")
+        if angle.shape != ():
+            raise InputError(f"turn: expected one angle (rad), got shape {angle.shape}")
+        turn = float(angle)
+        if not (_finite(pose) and math.isfinite(turn) and self._inside(pose)):
             return False
-        rho = float(np.linalg.norm(self.robot.footprint, axis=1).max())
+        rho = self.robot.radius
         pending = [(0.5 * turn, 0.5 * abs(turn))]  # (centre offset, half-width), rad
-        evaluations = 0
-        while pending:
+        for _ in range(SPIN_MAX_EVALUATIONS):
+            if not pending:
+                return True
             centre, half = pending.pop()
-            evaluations += 1
-            if evaluations > SPIN_MAX_EVALUATIONS:
-                return False
             clearance = self.fcl.distance(np.array([pose[0], pose[1], pose[2] + centre]))
             if clearance <= self.contact:
                 return False
-            if clearance > rho * half:
+            if clearance > rho * half + self.contact:
                 continue
             if half < SPIN_MIN_HALF_WIDTH:
+                logger.warning("a %g rad turn at pose %s grazes an obstacle more closely than a %g rad sub-turn can decide: counted as blocked",
+                               turn, pose.tolist(), SPIN_MIN_HALF_WIDTH)
                 return False
             pending += [(centre - 0.5 * half, 0.5 * half), (centre + 0.5 * half, 0.5 * half)]
-        return True
+        if not pending:
+            return True
+        logger.warning("a %g rad turn at pose %s is still undecided after %d fcl queries: counted as blocked", turn, pose.tolist(), SPIN_MAX_EVALUATIONS)
+        return False
 
     def path_clearance(self, path: Array) -> float:
         """Lower bound on the clearance along a path (k, 3) of turn-drive-turn edges.

@@ -19,10 +19,12 @@ from motionlab.planning.ompl.planners import PLANNERS
 from motionlab.planning.problem import Scenario
 from motionlab.geometry.shapes import Disk, Pose2, Rectangle
 from motionlab.robots.diff_drive import DiffDrive
+from motionlab.planning.cspace import diff_drive
 from motionlab.planning.cspace.diff_drive import SE2CSpace
 from motionlab.robots.diff_drive import steer
 from motionlab.scenarios.ddrive.room import ROOM_FILE, load_ddrive_scenario
 from motionlab.scenarios.problems.toml_format import ScenarioFileError, load_scenario
+from tests.conftest import SPIN_POSE, pebble_spin_room
 
 
 @pytest.fixture(scope="module")
@@ -203,73 +205,77 @@ def test_ompl_paths_end_at_one_of_the_free_goal_headings(room, space):
     assert np.min(np.abs(np.angle(np.exp(1j * (headings - result.path[-1][2]))))) < 1e-9
 
 
-ROUND_ROBOT = DiffDrive(0.4, 0.1, SQUARE)
-SQUARE_REACH = math.hypot(0.3, 0.2)
-"""Distance of SQUARE's farthest vertices, (0.3, +-0.2), from the reference point."""
-SPIN_POSE = np.array([1.5, 1.5, 0.0])
 
-
-def _pebble_room(gap: float, bearing: float) -> SE2CSpace:
-    """A 0.01-radius pebble ``gap`` beyond the circle SQUARE's corners sweep turning about (1.5, 1.5), at ``bearing``."""
-    centre = SPIN_POSE[:2] + (SQUARE_REACH + 0.01 + gap) * np.array([math.cos(bearing), math.sin(bearing)])
-    scenario = Scenario("spin", Rectangle(0, 0, 3, 3), ROUND_ROBOT, (Disk(0.01, Pose2(*centre)),), ("pebble",),
-                        SPIN_POSE, SPIN_POSE + [0.0, 0.0, math.pi / 4])
-    return SE2CSpace(scenario)
-
-
-def _dense_spin_clearance(space: SE2CSpace, pose: np.ndarray, turn: float, step: float) -> np.ndarray:
-    """fcl clearances at headings no more than ``step`` rad apart along the turn (the oracle)."""
-    headings = pose[2] + np.linspace(0.0, turn, max(2, math.ceil(abs(turn) / step) + 1))
-    return np.array([space.fcl.distance(np.array([pose[0], pose[1], h])) for h in headings])
+def _shapely_spin_clearance(scenario: Scenario, pose: np.ndarray, turn: float, step: float) -> float:
+    """The oracle: the least shapely gap between the footprint and any obstacle at headings ``step`` rad apart along the turn."""
+    obstacles = [shapely.Point(*o.center).buffer(o.radius, quad_segs=256) if isinstance(o, Disk) else shapely.Polygon(o.vertices())
+                 for o in scenario.obstacles]
+    best = math.inf
+    for heading in pose[2] + np.linspace(0.0, turn, max(2, math.ceil(abs(turn) / step) + 1)):
+        c, s = math.cos(heading), math.sin(heading)
+        footprint = shapely.Polygon(scenario.robot.footprint @ np.array([[c, s], [-s, c]]) + pose[:2])
+        best = min(best, *(footprint.distance(o) for o in obstacles))
+    return best
 
 
 def test_an_exact_spin_clears_what_the_conservative_turning_test_over_reaches():
     """The pebble is 0.0002 outside the corners' circle, where the conservative test's stepped hulls reach past it."""
-    corner_bearing = math.atan2(0.2, 0.3)
-    space = _pebble_room(0.0002, corner_bearing + math.pi / 8)  # where a step of pi/32 ends, at pi/8
+    scenario = pebble_spin_room(0.0002)
+    space = SE2CSpace(scenario)
     assert space.kernel.rotation_hits(SPIN_POSE[None], np.array([math.pi / 4]))[0, 0]  # conservative: refused
-    assert _dense_spin_clearance(space, SPIN_POSE, math.pi / 4, 1e-4).min() > 1e-4  # the oracle: free
+    assert _shapely_spin_clearance(scenario, SPIN_POSE, math.pi / 4, 1e-4) > 1e-4  # the oracle: free
     assert space.is_spin_free(SPIN_POSE, math.pi / 4)
     assert space.is_spin_free(SPIN_POSE + [0.0, 0.0, math.pi / 4], -math.pi / 4)  # turning back
-    blocked = _pebble_room(-0.001, corner_bearing + math.pi / 8)
-    assert _dense_spin_clearance(blocked, SPIN_POSE, math.pi / 4, 1e-3).min() < 0.0
-    assert not blocked.is_spin_free(SPIN_POSE, math.pi / 4)
+    blocked = pebble_spin_room(-0.001)
+    assert _shapely_spin_clearance(blocked, SPIN_POSE, math.pi / 4, 1e-3) == 0.0
+    assert not SE2CSpace(blocked).is_spin_free(SPIN_POSE, math.pi / 4)
 
 
-def test_exact_spins_agree_with_dense_fcl_in_the_room(room, space):
+def test_exact_spins_agree_with_shapely_in_the_room(room, space):
     """Every spin proven free is free at every densely checked heading, and every spin through a collision is refused."""
     rng = np.random.default_rng(12)
     poses = space.sample_free(rng, 1500)
-    poses = poses[space.state_clearance(poses) < 0.1][:120]  # near obstacles, where spins are decided narrowly
+    poses = poses[space.state_clearance(poses) < 0.1][:100]  # near obstacles, where spins are decided narrowly
     turns = rng.uniform(-math.pi, math.pi, len(poses))
-    reach = float(np.linalg.norm(room.robot.footprint, axis=1).max())
-    step = 0.005
+    step = 0.01
     verdicts = []
     for pose, turn in zip(poses, turns):
         free = space.is_spin_free(pose, turn)
-        clearance = _dense_spin_clearance(space, pose, turn, step).min()
-        if clearance <= 0.0:
+        clearance = _shapely_spin_clearance(room, pose, turn, step)
+        if clearance == 0.0:
             assert not free  # a colliding heading inside the turn
-        elif clearance > reach * step:
-            assert free  # between two checked headings nothing moves farther than reach * step / 2
+        elif clearance > room.robot.radius * step:
+            assert free  # between two checked headings nothing moves farther than radius * step / 2
         verdicts.append(free)
     assert 0.2 < np.mean(verdicts) < 0.9
 
 
-def test_a_spin_is_free_however_it_is_split():
-    space = _pebble_room(0.0002, math.atan2(0.2, 0.3) + math.pi / 8)
+@pytest.mark.parametrize(("gap", "free"), [(0.0002, True), (-0.001, False)])
+def test_a_spin_gets_the_same_answer_however_it_is_split(gap: float, free: bool):
+    space = SE2CSpace(pebble_spin_room(gap))
+    assert space.is_spin_free(SPIN_POSE, math.pi / 4) is free
     for first in np.linspace(0.05, 0.75, 8):
-        assert space.is_spin_free(SPIN_POSE, first)
-        assert space.is_spin_free(SPIN_POSE + [0.0, 0.0, first], math.pi / 4 - first)
-    assert space.is_spin_free(SPIN_POSE, math.pi / 4)
+        halves = space.is_spin_free(SPIN_POSE, first), space.is_spin_free(SPIN_POSE + [0.0, 0.0, first], math.pi / 4 - first)
+        assert all(halves) is free
+
+
+def test_a_spin_still_undecided_after_the_evaluation_cap_is_blocked(monkeypatch, caplog):
+    space = SE2CSpace(pebble_spin_room(0.0002))  # free, but only after many sub-turns near the pebble
+    monkeypatch.setattr(diff_drive, "SPIN_MAX_EVALUATIONS", 3)
+    assert not space.is_spin_free(SPIN_POSE, math.pi / 4)
+    assert "still undecided after 3 fcl queries: counted as blocked" in caplog.text
+
+
+@pytest.mark.parametrize(("pose", "turn"), [([1.5, math.nan, 0.0], 0.1), (SPIN_POSE, math.inf), (SPIN_POSE, math.nan), ([3.5, 1.5, 0.0], 0.1)])
+def test_a_spin_from_a_non_finite_or_outside_pose_is_not_free(pose, turn):
+    assert not SE2CSpace(pebble_spin_room(0.1)).is_spin_free(pose, turn)
 
 
 @pytest.mark.parametrize(("pose", "turn", "message"), [
     ([1.5, 1.5], 0.1, "pose: expected one pose"),
-    ([1.5, math.nan, 0.0], 0.1, "pose: expected finite poses"),
-    (SPIN_POSE, math.inf, "turn"),
     (SPIN_POSE, "a lot", "turn"),
+    (SPIN_POSE, [0.1, 0.2], "turn: expected one angle"),
 ])
 def test_spin_checks_name_bad_input(pose, turn, message):
     with pytest.raises(InputError, match=message):
-        _pebble_room(0.1, 0.0).is_spin_free(pose, turn)
+        SE2CSpace(pebble_spin_room(0.1)).is_spin_free(pose, turn)

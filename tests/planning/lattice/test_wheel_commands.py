@@ -14,11 +14,11 @@ from motionlab.scenarios.problems.robot_kinds import cspace_for
 from motionlab.planning.lattice.wheel_commands import DEFAULT_WHEEL_SPEED, commands_are_free, dd_path_follow, follow_plan
 from motionlab.planning.lattice.search import LatticeOptions, lattice_search
 from motionlab.planning.cspace.diff_drive import SE2CSpace
-from motionlab.geometry.shapes import Disk, Pose2, Rectangle
 from motionlab.planning.problem import Scenario
 from motionlab.robots.diff_drive import DiffDrive
 from motionlab.robots.gripper import Gripper
 from motionlab.scenarios.ddrive.room import load_ddrive_scenario
+from tests.conftest import SPIN_POSE, pebble_spin_room
 
 FOOTPRINT = [[-0.25, -0.25], [0.3, -0.25], [0.35, 0.0], [0.3, 0.25], [-0.25, 0.25]]
 ROBOT = DiffDrive(0.4, 0.2, FOOTPRINT)
@@ -124,16 +124,11 @@ def test_two_turns_merged_into_one_spin_still_execute_free():
     spin, checked with that test stepped from the first turn's start, over-reached onto an obstacle that neither
     turn touches, and the path's wheel commands were called not free.
     """
-    footprint = np.array([[-0.2, -0.2], [0.3, -0.2], [0.3, 0.2], [-0.2, 0.2]])
-    reach = math.hypot(0.3, 0.2)
-    bearing = math.atan2(0.2, 0.3) + math.pi / 8  # where the merged spin's pi/32 step ends at pi/8
-    pebble = Disk(0.01, Pose2(1.5 + (reach + 0.0102) * math.cos(bearing), 1.5 + (reach + 0.0102) * math.sin(bearing)))
-    start, goal = np.array([1.5, 1.5, 0.0]), np.array([1.5, 1.5, math.pi / 4])
-    scenario = Scenario("spin", Rectangle(0, 0, 3, 3), DiffDrive(0.4, 0.1, footprint), (pebble,), ("pebble",), start, goal)
+    scenario = pebble_spin_room(0.0002)
     space = SE2CSpace(scenario)
-    path = np.array([start, [1.5, 1.5, 0.05], goal])
+    path = np.array([SPIN_POSE, SPIN_POSE + [0.0, 0.0, 0.05], scenario.goal])
     assert all(space.is_motion_valid(a, b) for a, b in zip(path[:-1], path[1:]))  # as the planner saw it
     commands = dd_path_follow(path, scenario.robot)
     assert len(commands) == 1  # the two turns, merged
-    assert space.kernel.rotation_hits(start[None], np.array([math.pi / 4]))[0, 0]  # the old check of that spin
-    assert commands_are_free(space, start, commands)
+    assert space.kernel.rotation_hits(SPIN_POSE[None], np.array([math.pi / 4]))[0, 0]  # the old check of that spin
+    assert commands_are_free(space, SPIN_POSE, commands)
