@@ -87,9 +87,9 @@ from motionlab import __version__
 from motionlab.geometry.errors import InputError
 from motionlab.scenarios.benchmark.errors import RunsLost
 from motionlab.scenarios.benchmark.executors import LOCAL_CLUSTER, validate_dashboard, validate_jobs
-from motionlab.scenarios.benchmark.record import RunRecord
+from motionlab.scenarios.benchmark.record import RunRecord, overran_record
 from motionlab.scenarios.benchmark.runs import RunSpec, spec_from_json, spec_to_json
-from motionlab.scenarios.benchmark.warm_processes import WarmProcesses, WorkerDied, died, overran, run_deadline_s, waited
+from motionlab.scenarios.benchmark.warm_processes import WarmProcesses, WorkerDied, before_deadline, died, run_deadline_s, waited
 
 logger = logging.getLogger(__name__)
 
@@ -213,6 +213,11 @@ TLS_CLIENT_KEYS = ("distributed.comm.tls.ca-file", "distributed.comm.tls.client.
 """Dask's TLS client settings: a CA file and a certificate (both needed), and a key unless the certificate holds it."""
 
 
+def _connection_lost(what: str) -> str:
+    """Why a sweep stopped when the client lost its scheduler while ``what`` ran."""
+    return f"the connection to the scheduler was lost while {what} ran"
+
+
 def _shown(value: object) -> str:
     """A TLS setting's value for a one-line message: a file name as it is, PEM text (Dask takes that too) as ``<PEM text>``."""
     return "<PEM text>" if "\n" in str(value) else str(value)
@@ -222,7 +227,7 @@ def run_in_subprocess(spec_json: dict[str, Any]) -> dict[str, Any]:
     """Run one spec in a fresh ``python -m motionlab.scenarios.benchmark.worker``; returns the record as JSON.
 
     A worker still running at the run's deadline (``warm_processes.run_deadline_s``) is killed, and the
-    record is ``warm_processes.overran(spec)``.
+    record is one that overran (``record.overran_record``).
 
     Raises
     ------
@@ -232,23 +237,31 @@ def run_in_subprocess(spec_json: dict[str, Any]) -> dict[str, Any]:
         If a signal ended the worker (killed, out of memory).
     """
     spec = spec_from_json(spec_json)
-    try:
-        done = subprocess.run(
-            [sys.executable, "-m", "motionlab.scenarios.benchmark.worker"],
-            input=json.dumps(spec_json),
-            capture_output=True,
-            text=True,
-            check=False,
-            timeout=run_deadline_s(spec),
-        )
-    except subprocess.TimeoutExpired:  # subprocess.run has killed it
-        return overran(spec).to_json()
-    if done.returncode < 0:
-        raise died(spec, done.returncode)
-    if done.returncode != 0:
-        last = (done.stderr.strip().splitlines() or ["no output"])[-1]
-        raise RuntimeError(f"benchmark worker exited with status {done.returncode}: {last}")
-    result: dict[str, Any] = json.loads(done.stdout)
+    process = subprocess.Popen(
+        [sys.executable, "-m", "motionlab.scenarios.benchmark.worker"],
+        stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )
+    unsent: list[str] = [json.dumps(spec_json)]
+
+    def exchange(seconds: float) -> tuple[str, str] | None:
+        """The worker's output once it has exited, or None after ``seconds``; the spec goes in on the first call."""
+        try:
+            stdout, stderr = process.communicate(unsent.pop() if unsent else None, timeout=seconds)
+        except subprocess.TimeoutExpired:
+            return None
+        return stdout, stderr
+
+    output, _ = before_deadline(exchange, time.monotonic() + run_deadline_s(spec), process.kill)
+    if output is None:
+        process.communicate()  # reaps the killed worker
+        return overran_record(spec, run_deadline_s(spec)).to_json()
+    stdout, stderr = output
+    if process.returncode < 0:
+        raise died(spec, process.returncode)
+    if process.returncode != 0:
+        last = (stderr.strip().splitlines() or ["no output"])[-1]
+        raise RuntimeError(f"benchmark worker exited with status {process.returncode}: {last}")
+    result: dict[str, Any] = json.loads(stdout)
     return result
 
 
@@ -471,13 +484,16 @@ class DaskBackend:
         Raises ``RunsLost`` when it does not answer in time: a scheduler that stopped (SIGSTOP, a hung
         process) keeps its connections open, and without a bound the client would wait for ever.
         """
+        lost = _connection_lost("the runs")
         scheduler = self._client.scheduler
         if scheduler is None:
-            raise self._lost(self._cancelled("the runs"))
+            raise self._lost(lost)
         try:
             return self._client.sync(getattr(scheduler, method), callback_timeout=STALL_SLACK_S, **arguments)
-        except TimeoutError:
+        except TimeoutError:  # an OSError too
             raise self._lost(f"the scheduler did not answer within {STALL_SLACK_S:g} s (a scheduler that hangs without dying)") from None
+        except OSError:  # the connection closed (CommClosedError) before the client noticed it had
+            raise self._lost(lost) from None
 
     def _record(self, future: Future, spec: RunSpec) -> RunRecord:
         """The record of a finished ``future``, or the error that says why ``spec``'s run is lost.
@@ -535,7 +551,7 @@ class DaskBackend:
     def _cancelled(self, what: str) -> str:
         """Why ``what`` was cancelled: the connection to the scheduler was lost, or the scheduler cancelled it."""
         if self._client.status != "running":
-            return f"the connection to the scheduler was lost while {what} ran"
+            return _connection_lost(what)
         return f"the scheduler cancelled {what}"
 
     def _lost(self, why: str) -> RunsLost:

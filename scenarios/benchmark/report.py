@@ -181,8 +181,8 @@ def write_report(summaries: Sequence[ConfigSummary], inputs: ReportInputs, path:
     overran = sum(s.overran for s in summaries)
     if overran:
         lines += [
-            f"Overran: {overran} runs were still busy at their deadline (twice the budget plus a minute) and were killed; "
-            "they count as failures (`overran` in results.csv, status Crash in benchmark.db).",
+            f"Overran: {overran} {'run was' if overran == 1 else 'runs were'} still busy at the deadline (twice the budget "
+            "plus an allowance) and killed; they count as failures (`overran` in results.csv, status Crash in benchmark.db).",
             "",
         ]
     lines.append(comparison_section(summaries))

@@ -7,6 +7,7 @@ import sys
 from collections.abc import Sequence
 
 from tqdm import tqdm
+from tqdm.contrib.logging import logging_redirect_tqdm
 
 from motionlab.scenarios.benchmark.executors import Backend
 from motionlab.scenarios.benchmark.runs import RunSpec
@@ -25,7 +26,7 @@ def run_sweep(
     Each record is stored as soon as its run finishes, so an interrupted sweep
     (``KeyboardInterrupt``) keeps every finished run; rerunning resumes. A run
     that overran its deadline is stored as a failure (``RunRecord.overran``),
-    with one warning line on stderr, and the sweep goes on.
+    with one warning logged (through the bar, when it is shown), and the sweep goes on.
     The progress bar (on stderr, with ``show_progress``) shows ``label``,
     done/total, running runs and the ETA.
     """
@@ -42,7 +43,7 @@ def run_sweep(
         unit="run",
         dynamic_ncols=True,
         mininterval=redraw_s,
-    ) as bar:
+    ) as bar, logging_redirect_tqdm():
         remaining = len(todo)
         bar.set_postfix(running=min(backend.jobs, remaining))
         records = backend.run(todo)
@@ -51,7 +52,7 @@ def run_sweep(
             for record in records:
                 store.append(record)
                 if record.overran:
-                    bar.write(f"warning: {overrun_message(by_key[record.key], record)}", file=sys.stderr)
+                    logger.warning("%s", overrun_message(by_key[record.key], record))
                 remaining -= 1
                 bar.update(1)
                 bar.set_postfix(running=min(backend.jobs, remaining), refresh=False)

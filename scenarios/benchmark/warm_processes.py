@@ -69,6 +69,23 @@ def waited(wait: Callable[[float], _T], seconds: float) -> tuple[_T, float]:
     return result, (late if late > PAUSE_GAP_S else 0.0)
 
 
+def before_deadline(attempt: Callable[[float], _T | None], deadline: float, kill: Callable[[], None]) -> tuple[_T | None, float]:
+    """The first result of ``attempt(seconds)`` that is not None, tried in waits of at most ``WAIT_SLICE_S``, and the deadline.
+
+    ``deadline`` (``time.monotonic()``) moves on by the time this process spends stopped (``waited``).
+    At the deadline ``kill()`` is called and the result is None. ``attempt`` is always tried at least
+    once, with no wait if the deadline has passed already.
+    """
+    while True:
+        result, paused = waited(attempt, max(0.0, min(WAIT_SLICE_S, deadline - time.monotonic())))
+        deadline += paused
+        if result is not None:
+            return result, deadline
+        if time.monotonic() >= deadline:
+            kill()
+            return None, deadline
+
+
 def run_deadline_s(spec: RunSpec) -> float:
     """Wall-clock seconds ``spec``'s run may take in its planning process: twice its budget plus ``RUN_ALLOWANCE_S``.
 
@@ -122,11 +139,6 @@ def died(spec: RunSpec, exit_code: int | None) -> WorkerDied:
     return WorkerDied(f"benchmark worker died (exit code {exit_code}) running {spec.described}")
 
 
-def overran(spec: RunSpec) -> RunRecord:
-    """The record of ``spec``'s run, killed still running at its deadline (``run_deadline_s``): a failure that overran."""
-    return overran_record(spec, run_deadline_s(spec))
-
-
 def overrun_message(spec: RunSpec, record: RunRecord) -> str:
     """One line for the user about ``spec``'s run, which overran (``record.overran``; its times are the deadline)."""
     allowance = record.total_time_s - 2.0 * spec.time_limit
@@ -176,7 +188,7 @@ class WarmProcesses:
         """The record ``worker`` sends for ``spec`` (blocks until it does, at most until the run's deadline); re-raises the worker's exception.
 
         A worker still running at the deadline, or still sending its record then, is killed, and the run's
-        record is ``overran(spec)``.
+        record is one that overran (``record.overran_record``).
 
         Raises
         ------
@@ -186,7 +198,7 @@ class WarmProcesses:
         try:
             reply = self._receive(worker) if self._await_reply(worker) else None
             if reply is None:
-                return overran(spec)
+                return overran_record(spec, run_deadline_s(spec))
             status, payload = reply
         except (EOFError, OSError):  # exited before or while replying
             worker.process.join()
@@ -200,14 +212,8 @@ class WarmProcesses:
     @staticmethod
     def _await_reply(worker: Worker) -> bool:
         """True once ``worker`` has replied or exited; False, having killed it, at its deadline (moved on by pauses, ``waited``)."""
-        while not worker.conn.poll(0.0):
-            remaining = worker.deadline - time.monotonic()
-            if remaining <= 0.0:
-                worker.process.kill()
-                return False
-            _, paused = waited(worker.conn.poll, min(WAIT_SLICE_S, remaining))
-            worker.deadline += paused
-        return True
+        replied, worker.deadline = before_deadline(lambda seconds: worker.conn.poll(seconds) or None, worker.deadline, worker.process.kill)
+        return replied is not None
 
     @staticmethod
     def _receive(worker: Worker) -> tuple[str, Any] | None:

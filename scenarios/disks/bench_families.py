@@ -99,14 +99,14 @@ def _median_time(summary: ConfigSummary) -> float:
 
 
 def comparison_table(summaries: Sequence[ConfigSummary]) -> str:
-    """Per family: success, invalid paths (failures) and median first-solution time of every config, and best motionlab / best peer."""
-    lines = ["| family | config | verified success | invalid paths | median time s |", "|---|---|---:|---:|---:|"]
+    """Per family: success, invalid paths and overran runs (failures) and median first-solution time of every config, and best motionlab / best peer."""
+    lines = ["| family | config | verified success | invalid paths | overran | median time s |", "|---|---|---:|---:|---:|---:|"]
     ratios = ["", "| family | best motionlab | median s | best peer | median s | ratio |", "|---|---|---:|---|---:|---:|"]
     for family in dict.fromkeys(s.scenario for s in summaries):
         rows = [s for s in summaries if s.scenario == family]
         for s in rows:
             time = f"{s.time.median:.3g}" if s.successes else "-"
-            lines.append(f"| {family} | {s.config} | {s.successes}/{s.runs} ({100 * s.success_rate:.0f}%) | {s.invalid_paths} | {time} |")
+            lines.append(f"| {family} | {s.config} | {s.successes}/{s.runs} ({100 * s.success_rate:.0f}%) | {s.invalid_paths} | {s.overran} | {time} |")
         ours = [s for s in rows if not s.config.startswith(PEER_PREFIX) and s.successes]
         peers = [s for s in rows if s.config.startswith(PEER_PREFIX) and s.successes]
         if ours and peers:

@@ -475,7 +475,7 @@ def test_a_planning_process_killed_mid_run_is_reported_not_dropped(kind: str, tm
 
 @pytest.mark.parametrize("kind", ["local pool", "dask local"])
 def test_a_planning_process_that_never_returns_is_killed_at_its_deadline_and_stored_as_overran(
-    kind: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+    kind: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch, caplog: pytest.LogCaptureFixture
 ) -> None:
     specs = barrier_runs(4)
     allowance = "import motionlab.scenarios.benchmark.warm_processes as w; w.RUN_ALLOWANCE_S = 3.0"
@@ -504,10 +504,11 @@ def test_a_planning_process_that_never_returns_is_killed_at_its_deadline_and_sto
     [hung] = [r for r in records if r.overran]
     assert hung.status == "Crash" and not hung.solved and hung.total_time_s == 4.0 and hung.state_checks is None
     assert all(r.status == "Timeout" and r.state_checks for r in records if r is not hung)
-    assert re.search(
-        rf"^warning: rrtconnect on barrier with seed {hung.seed} was still busy 4 s after it started, with a 0\.5 s budget \(a run "
-        r"may take twice its budget plus 3 s\): its planning process was killed, and the run is stored as a failure \(overran\)$",
-        capsys.readouterr().err, re.MULTILINE,
+    [warning] = [r.getMessage() for r in caplog.records if r.levelname == "WARNING" and r.name == "motionlab.scenarios.benchmark.sweep"]
+    assert re.fullmatch(
+        rf"rrtconnect on barrier with seed {hung.seed} was still busy 4 s after it started, with a 0\.5 s budget \(a run "
+        r"may take twice its budget plus 3 s\): its planning process was killed, and the run is stored as a failure \(overran\)",
+        warning,
     )
     assert read_records(tmp_path / JSONL_NAME)[hung.key].to_json() == hung.to_json()  # stored with its own key, read back as written
     assert lingering(descendants) == []
@@ -589,7 +590,8 @@ def ctrl_z() -> None:
         f"time.sleep({PAUSE_S})\n"
         "for p in group: p.resume()\n"
     )
-    subprocess.Popen([sys.executable, "-c", script])
+    pauser = subprocess.Popen([sys.executable, "-c", script])
+    threading.Thread(target=pauser.wait, daemon=True).start()  # reaped when it ends: no zombie for later tests to trip on
 
 
 def test_a_sweep_stopped_and_resumed_is_not_taken_for_a_stuck_one(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
@@ -639,6 +641,14 @@ def test_a_fresh_interpreter_run_that_never_returns_is_killed_at_its_deadline_an
         resume.cancel()
     assert record.overran and record.status == "Crash" and record.key == spec.key and record.total_time_s == 4.0
     assert len(stopped) == 1 and lingering(lambda: stopped) == []
+
+
+def test_a_fresh_interpreter_run_stopped_and_resumed_is_not_taken_for_a_stuck_one(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(warm_processes, "RUN_ALLOWANCE_S", 3.0)  # the run's deadline: 4 s, half the pause
+    [spec] = barrier_runs(1)
+    threading.Thread(target=lambda: (fresh_interpreter(), ctrl_z()), daemon=True).start()
+    record = RunRecord.from_json(dask_backend.run_in_subprocess(spec_to_json(spec)))
+    assert not record.overran and record.status == "Timeout" and record.key == spec.key
 
 
 def test_a_dask_worker_that_hangs_without_dying_stops_the_sweep(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
@@ -701,7 +711,7 @@ def test_motionlab_bench_reports_a_lost_scheduler_in_one_line(cluster: Cluster, 
     command = bench(out, ["--dask", cluster.address], cluster.tag)
     after_rows(out, 2, scheduler.kill).join(timeout=300)
     _, stderr = command.communicate(timeout=120)
-    assert command.returncode == 4  # runs lost, not bad input
+    assert command.returncode == 4, stderr  # runs lost, not bad input
     assert stderr.splitlines() == [
         f"motionlab bench: error: --dask: the sweep on {cluster.address} stopped: the connection to the scheduler was lost "
         "while the runs ran; finished runs are stored, rerun to do the rest"

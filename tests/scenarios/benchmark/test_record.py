@@ -114,7 +114,7 @@ def test_a_run_that_overran_is_a_failure_with_its_own_key_in_every_output(tmp_pa
     assert summary.successes == 0 and summary.overran == 1 and summary.invalid_paths == 0
     assert np.isnan(summary.peak_memory_mb)
     report = write_report([summary], ReportInputs(command="test"), tmp_path / "report.md").read_text()
-    assert "Overran: 1 runs were still busy at their deadline (twice the budget plus a minute) and were killed" in report
+    assert "Overran: 1 run was still busy at the deadline (twice the budget plus an allowance) and killed; they count as failures" in report
     assert "| barrier | rrtconnect | 1 | 0% [0-79] | 0 | - | - | - | - | - |" in report
     database = write_database(group_experiments([record]), tmp_path / "benchmark.db")
     with sqlite3.connect(database) as conn:

@@ -94,7 +94,7 @@ def test_the_summaries_group_each_familys_problems_under_the_family(sweep: Sweep
     assert not any(r.solved for r in records if r.scenario == "crossing-corridor-infeasible")
     solved_open = sum(r.solved for r in records if r.scenario == "crossing-open")
     assert f"| crossing-open | rrtconnect | {solved_open}/2 " in sweep.table
-    assert "| crossing-corridor-infeasible | rrtconnect | 0/2 (0%) | 0 | - |" in sweep.table
+    assert "| crossing-corridor-infeasible | rrtconnect | 0/2 (0%) | 0 | 0 | - |" in sweep.table
     report = (sweep.out / "report.md").read_text()
     assert "bench_families --seeds tuning" in report
     problems = {r.problem for r in records}
@@ -128,7 +128,16 @@ def test_the_table_counts_each_configs_invalid_paths_among_its_failures(sweep: S
     marked = [replace(r, solved=False, invalid_path=True) if r is first else r for r in records]
     table = bench_families.comparison_table(summarize(marked))
     solved = sum(r.solved for r in marked if r.scenario == "crossing-open")
-    assert f"| crossing-open | rrtconnect | {solved}/2 ({50 * solved:.0f}%) | 1 |" in table
+    assert f"| crossing-open | rrtconnect | {solved}/2 ({50 * solved:.0f}%) | 1 | 0 |" in table
+
+
+def test_the_table_counts_each_configs_runs_that_overran_among_its_failures(sweep: Sweep) -> None:
+    records = list(read_records(sweep.out / "results.jsonl").values())
+    first = next(r for r in records if r.scenario == "crossing-open")
+    marked = [replace(r, solved=False, overran=True, status="Crash") if r is first else r for r in records]
+    table = bench_families.comparison_table(summarize(marked))
+    solved = sum(r.solved for r in marked if r.scenario == "crossing-open")
+    assert f"| crossing-open | rrtconnect | {solved}/2 ({50 * solved:.0f}%) | 0 | 1 |" in table
 
 
 def test_every_row_names_the_problem_that_rebuilds_the_scenario_it_ran(sweep: Sweep) -> None:
