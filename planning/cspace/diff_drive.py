@@ -325,9 +325,13 @@ class SE2CSpace:
             return False
         rho = self.robot.radius
         pending = [(0.5 * turn, 0.5 * abs(turn))]  # (centre offset, half-width), rad
-        for _ in range(SPIN_MAX_EVALUATIONS):
-            if not pending:
-                return True
+        evaluations = 0
+        while pending:
+            if evaluations == SPIN_MAX_EVALUATIONS:
+                logger.warning("a %g rad turn at pose %s is still undecided after %d fcl queries: counted as blocked",
+                               turn, pose.tolist(), SPIN_MAX_EVALUATIONS)
+                return False
+            evaluations += 1
             centre, half = pending.pop()
             clearance = self.fcl.distance(np.array([pose[0], pose[1], pose[2] + centre]))
             if clearance <= self.contact:
@@ -339,10 +343,7 @@ class SE2CSpace:
                                turn, pose.tolist(), SPIN_MIN_HALF_WIDTH)
                 return False
             pending += [(centre - 0.5 * half, 0.5 * half), (centre + 0.5 * half, 0.5 * half)]
-        if not pending:
-            return True
-        logger.warning("a %g rad turn at pose %s is still undecided after %d fcl queries: counted as blocked", turn, pose.tolist(), SPIN_MAX_EVALUATIONS)
-        return False
+        return True
 
     def path_clearance(self, path: Array) -> float:
         """Lower bound on the clearance along a path (k, 3) of turn-drive-turn edges.

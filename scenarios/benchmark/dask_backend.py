@@ -431,7 +431,8 @@ class DaskBackend:
 
         Raises ``RunsLost`` after ``WORKER_WAIT_S`` without a worker, after ``stall_limit`` seconds in which
         no run finished, the connected workers stayed the same and some of ``pending`` were processing (a
-        worker is stuck), or when the scheduler does not answer (``_ask``). Time this process spent stopped (Ctrl-Z) does not count (``warm_processes.waited``).
+        worker is stuck), or when the scheduler does not answer (``_ask``). Time this process spent stopped
+        (Ctrl-Z) does not count (``warm_processes.waited``).
         """
         idle_since: float | None = None
         waiting_since, workers_then = time.monotonic(), self._connected_workers()
