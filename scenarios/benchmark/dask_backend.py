@@ -43,7 +43,11 @@ Checked at connection
     ``CONNECT_TIMEOUT_S``, and so does an address that answers no
     connection attempt; a ``tls://`` address without usable TLS client
     settings in Dask's configuration at once; a scheduler with no worker
-    after ``WORKER_WAIT_S``.
+    after ``WORKER_WAIT_S``. The questions asked once connected (each
+    worker's motionlab version, installing the warm-process plugin on every
+    worker, the workers' threads) are answered within ``STALL_SLACK_S`` or
+    refused naming ``--dask``: a worker that hangs without dying (SIGSTOP)
+    stays connected and never answers.
 Other motionlab versions
     A worker whose motionlab version differs from this one is refused (its
     rows would be mislabelled, or unreadable): at connection, and for every
@@ -72,9 +76,9 @@ import socket
 import subprocess
 import sys
 import time
-from collections.abc import Generator, Sequence
-from concurrent.futures import CancelledError
-from typing import Any
+from collections.abc import Callable, Generator, Sequence
+from concurrent.futures import CancelledError, ThreadPoolExecutor
+from typing import Any, TypeVar
 
 import dask
 from distributed import Client, Future, LocalCluster, Worker, get_worker, wait
@@ -92,6 +96,8 @@ from motionlab.scenarios.benchmark.runs import RunSpec, spec_from_json, spec_to_
 from motionlab.scenarios.benchmark.warm_processes import WarmProcesses, WorkerDied, before_deadline, died, run_deadline_s, waited
 
 logger = logging.getLogger(__name__)
+
+Answer = TypeVar("Answer")
 
 PLUGIN_NAME = "motionlab-warm-processes"
 DASHBOARD_ADDRESS = "127.0.0.1:8787"
@@ -353,14 +359,34 @@ class DaskBackend:
             try:
                 self._require_workers()
                 self._require_same_versions()
-                self._client.register_plugin(WarmPoolPlugin(), name=PLUGIN_NAME)
+                self._answered("the warm-process plugin's installation", lambda: self._client.register_plugin(WarmPoolPlugin(), name=PLUGIN_NAME))
+                workers = self._answered("which workers it has", self._client.scheduler_info)["workers"]
             except BaseException:
                 self._client.close()
                 raise
         except BaseException:
             self._restore()
             raise
-        self.jobs = max(1, sum(w.get("nthreads", 1) for w in self._client.scheduler_info()["workers"].values()))
+        self.jobs = max(1, sum(w.get("nthreads", 1) for w in workers.values()))
+
+    def _answered(self, question: str, ask: Callable[[], Answer]) -> Answer:
+        """``ask()``'s answer, awaited at most ``STALL_SLACK_S`` (at connection: ``_ask`` serves the sweep).
+
+        Raises ``InputError`` naming ``--dask`` when the cluster does not answer in time: a worker or a
+        scheduler that hangs without dying keeps its connections open, and Dask's calls then wait for ever.
+        The call left waiting ends when the client closes.
+        """
+        pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="motionlab-dask-question")
+        try:
+            return pool.submit(ask).result(timeout=STALL_SLACK_S)
+        except TimeoutError:
+            raise InputError(
+                f"the Dask cluster at {self._address!r} did not answer {question} within {STALL_SLACK_S:g} s "
+                "(a worker or the scheduler hangs without dying)",
+                field="--dask",
+            ) from None
+        finally:
+            pool.shutdown(wait=False)
 
     def _require_workers(self) -> None:
         """Wait up to ``WORKER_WAIT_S`` for a worker; raises ``InputError`` naming ``--dask`` if none comes."""
@@ -376,7 +402,9 @@ class DaskBackend:
     def _other_versions(self) -> str:
         """The connected workers whose motionlab version differs from this process's, as ``"ADDRESS has VERSION, ..."``
         (a worker where motionlab cannot be imported says why), or ``""`` when every worker runs this version."""
-        probed = self._client.run(_motionlab_version, on_error="return").items()  # an error: the probe cannot be imported there
+        probed = self._answered(
+            "the workers' motionlab version", lambda: self._client.run(_motionlab_version, on_error="return")
+        ).items()  # an error: the probe cannot be imported there
         others = {worker: found for worker, found in probed if found != __version__}
         return ", ".join(
             f"{worker} has {found}" if isinstance(found, str) else f"{worker} has no motionlab this can probe ({found})"

@@ -27,6 +27,7 @@ from pathlib import Path
 import dask
 import psutil
 import pytest
+from distributed import Client
 
 from motionlab import __version__
 from motionlab.geometry.errors import InputError
@@ -261,6 +262,28 @@ def test_a_scheduler_without_workers_is_a_bounded_wait(cluster: Cluster, monkeyp
     cluster.scheduler()
     with pytest.raises(InputError, match=rf"^--dask: the Dask scheduler at '{cluster.address}' has no workers after 2 s; start some with dask worker "):
         DaskBackend(cluster.address, 1, quiet=True)
+    assert connections_to(cluster.port) == []  # the client was closed, not left connected
+
+
+def test_a_worker_that_hangs_at_connection_is_a_bounded_wait(cluster: Cluster, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(dask_backend, "STALL_SLACK_S", 3.0)  # how long each question asked at connection may take
+    cluster.scheduler()
+    worker = psutil.Process(cluster.worker().pid)
+    with Client(cluster.address, timeout=10) as client:
+        client.wait_for_workers(1, timeout=60)
+    resume = threading.Timer(60.0, worker.resume)  # without a bound the version probe waits for this, and the test fails
+    try:
+        worker.suspend()  # SIGSTOP: it stays connected and answers nothing
+        resume.start()
+        with pytest.raises(InputError, match=(
+            rf"^--dask: the Dask cluster at '{cluster.address}' did not answer the workers' motionlab version within 3 s "
+            r"\(a worker or the scheduler hangs without dying\)$"
+        )):
+            DaskBackend(cluster.address, 1, quiet=True)
+        assert resume.is_alive()  # refused before the worker came back
+    finally:
+        resume.cancel()
+        worker.resume()
     assert connections_to(cluster.port) == []  # the client was closed, not left connected
 
 
