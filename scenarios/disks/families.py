@@ -28,6 +28,11 @@ family                          obstacles
                                 [0.03, 0.06], a channel between them of height in [1.3 d1, 2.2 d1],
                                 and one door in each, of width in [1.1 d1, 1.4 d1], at opposite
                                 ends (a door's outer edge 0.05 to 0.2 from the side wall)
+``crossing-forest``             ``FOREST_TREES`` (14) disk trees, radii in [0.03, 0.08], anywhere in the band
+                                0.3 <= y <= 0.7 and ``TREE_SPACING`` apart, thinned (a random tree of a
+                                blocking chain removed, again and again) until the largest disk alone,
+                                grown by ``FOREST_SLACK`` (5%), can cross: no chain of trees from wall to
+                                wall with every gap in it below that diameter
 ``crossing-open``               none
 ``crossing-corridor-parked``    the corridor (sized for the movers), but only the first ``PARKED_MOVERS``
                                 (2) disks cross; the others are parked (their start is their goal)
@@ -38,12 +43,22 @@ family                          obstacles
 ``crossing-circle-infeasible``  the circle grown until every gap is below the smallest diameter
 ``crossing-doors-infeasible``   both doors narrowed below the smallest diameter
 ``crossing-zigzag-infeasible``  both doors of the S-route narrowed below the smallest diameter
+``crossing-forest-infeasible``  all 14 trees drawn (before thinning), every one grown by the least amount
+                                that closes a chain of gaps below 0.95 times the smallest diameter from
+                                wall to wall
 ==============================  ============================================================
 
 An infeasible twin has exactly the radii, starts and goals of the feasible
 problem with the same seed (they are drawn valid against both obstacle sets).
 It is infeasible by construction: every passage between the two halves is
 narrower than the smallest disk, so no disk can cross at all.
+
+The forest's crossing test: a disk of radius r can get past trees of radii
+r_i in the band exactly when no chain of trees joins the left wall to the
+right one, where two trees are joined when the gap between them is below
+2r, and a tree joins a wall when its gap to the wall is below 2r (the free
+space of its centre is then cut in two; above and below the band it is
+open). ``_blocking_chain`` finds such a chain with a union-find over the trees.
 
 Parked disks: in ``crossing-corridor-parked`` every parked disk keeps a gap of at least ``PARKED_GAP``
 (1.1) times the largest mover's diameter to every other parked disk, to the walls, to the blocks and
@@ -54,7 +69,7 @@ the corridor instead, its radius drawn so that no mover fits beside it (``BLOCKE
 leave the corridor and come back. That it can is not proved by construction; the README's runs solved
 every problem they tried.
 
-How many disks fit: the corridor, doors and open families place up to ``MAX_DISKS``.
+How many disks fit: the corridor, doors, zigzag, forest and open families place up to ``MAX_DISKS``.
 Around the circle the wall bands are short, so it places 6 disks for every
 seed tried, 8 for about half the seeds, and 10 for none. The parked families
 need at least 3 disks; with their wide gaps ``crossing-corridor-parked`` places
@@ -69,11 +84,12 @@ Defaults are tuned on ``TUNING_SEEDS`` only. Results are reported on
 added after every default was chosen, as a held-out check: nothing has been
 tuned on any of its seeds. ``crossing-zigzag`` was added later still, after an outside
 evaluator's doors-in-series problems defeated the tree planners; its defaults were looked at
-on its tuning seeds only.
+on its tuning seeds only. ``crossing-forest`` came last, and nothing has been tuned on it.
 """
 
 from __future__ import annotations
 
+import math
 import re
 import zlib
 from dataclasses import dataclass
@@ -108,6 +124,16 @@ PARKED_MOVERS = 2
 """Disks that cross in ``crossing-corridor-parked`` and ``crossing-corridor-blocked``; the others are parked."""
 PARKED_GAP = 1.1
 """Smallest gap around a parked disk, in largest mover diameters (module notes)."""
+FOREST_TREES = 14
+"""Trees of ``crossing-forest``."""
+FOREST_BAND = (0.3, 0.7)
+"""The band of the square (before the quarter turn) that holds every tree whole; starts and goals lie outside it."""
+TREE_SPACING = 0.02
+"""Smallest gap between two trees."""
+FOREST_SLACK = 1.05
+"""The largest disk grown by this factor can still cross a feasible forest."""
+FOREST_TWIN_GAP = 0.95
+"""Every crossing of an infeasible forest has a gap below this fraction of the smallest diameter."""
 BLOCKER_RANGE = (0.25, 0.75)
 """Where the blocker's radius falls between the smallest that leaves no mover room beside it,
 (corridor width - smallest mover diameter) / 2, and the largest that fits the corridor with
@@ -129,6 +155,7 @@ FAMILIES: dict[str, Family] = {
     "crossing-circle": Family("circle", False),
     "crossing-doors": Family("doors", False),
     "crossing-zigzag": Family("zigzag", False),
+    "crossing-forest": Family("forest", False),
     "crossing-open": Family("open", False),
     "crossing-corridor-parked": Family("corridor", False, parked=True),
     "crossing-corridor-blocked": Family("corridor", False, parked=True, blocked=True),
@@ -136,6 +163,7 @@ FAMILIES: dict[str, Family] = {
     "crossing-circle-infeasible": Family("circle", True),
     "crossing-doors-infeasible": Family("doors", True),
     "crossing-zigzag-infeasible": Family("zigzag", True),
+    "crossing-forest-infeasible": Family("forest", True),
 }
 """Family name -> layout."""
 
@@ -200,6 +228,8 @@ class _Layout:
     half_top: float
     passage: tuple[float, float] | None = None
     """The corridor's centre x (its centre y is 0.5, before the quarter turn) and its width."""
+    twin_names: tuple[str, ...] | None = None
+    """The twin's obstacle names where it has other obstacles than the feasible problem (the forest's unthinned trees)."""
 
 
 def _wall(low: float, high: float, centres: tuple[float, ...], widths: tuple[float, ...]) -> tuple[Rectangle, ...]:
@@ -208,7 +238,7 @@ def _wall(low: float, high: float, centres: tuple[float, ...], widths: tuple[flo
     return tuple(Rectangle(edges[i], low, edges[i + 1], high) for i in range(0, len(edges), 2))
 
 
-def _layout(layout: str, rng: np.random.Generator, diameters: Array) -> _Layout:
+def _layout(layout: str, rng: np.random.Generator, diameters: Array) -> _Layout | None:
     largest = np.sort(diameters)[::-1]
     smallest = float(largest[-1])
     if layout == "corridor":
@@ -237,6 +267,8 @@ def _layout(layout: str, rng: np.random.Generator, diameters: Array) -> _Layout:
         return _Layout(_wall(low, high, centres, tuple(open_widths)), _wall(low, high, centres, tuple(shut_widths)), names, low)
     if layout == "zigzag":
         return _zigzag(rng, float(largest[0]), smallest)
+    if layout == "forest":
+        return _forest(rng, float(largest[0]), smallest)
     return _Layout((), (), (), 0.5)
 
 
@@ -257,6 +289,82 @@ def _zigzag(rng: np.random.Generator, largest: float, smallest: float) -> _Layou
 
     names = ("lower_wall_0", "lower_wall_1", "upper_wall_0", "upper_wall_1")
     return _Layout(walls(open_widths), walls(shut_widths), names, lower[0])
+
+
+def _forest(rng: np.random.Generator, largest: float, smallest: float) -> _Layout | None:
+    """``FOREST_TREES`` trees thinned until the largest disk crosses with ``FOREST_SLACK`` to spare, and the twin's grown
+    trees (module notes); None if the trees could not be spaced."""
+    drawn = _draw_trees(rng)
+    if drawn is None:
+        return None
+    kept = np.arange(len(drawn))
+    while len(chain := _blocking_chain(drawn[kept], FOREST_SLACK * largest / 2.0)):
+        kept = np.delete(kept, rng.choice(chain))
+    grown = _closing_growth(drawn, FOREST_TWIN_GAP * smallest / 2.0)
+    names = tuple(f"tree_{k}" for k in range(len(drawn)))
+    return _Layout(
+        _tree_shapes(drawn[kept], 0.0), _tree_shapes(drawn, grown), tuple(names[k] for k in kept), FOREST_BAND[0], twin_names=names
+    )
+
+
+def _draw_trees(rng: np.random.Generator) -> Array | None:
+    """(``FOREST_TREES``, 3) trees as (x, y, radius), whole inside ``FOREST_BAND`` and ``TREE_SPACING`` apart, or None.
+
+    Each tree is the first of ``PLACEMENT_CANDIDATES`` draws that keeps the spacing to the trees before it.
+    """
+    r = rng.uniform(*RADIUS_RANGE, PLACEMENT_CANDIDATES)
+    x, y = rng.uniform(r, 1.0 - r), rng.uniform(FOREST_BAND[0] + r, FOREST_BAND[1] - r)
+    spaced = np.ones(PLACEMENT_CANDIDATES, dtype=bool)
+    trees = []
+    for _ in range(FOREST_TREES):
+        free = np.flatnonzero(spaced)
+        if len(free) == 0:
+            return None
+        k = free[0]
+        trees.append((x[k], y[k], r[k]))
+        spaced &= np.hypot(x - x[k], y - y[k]) - r - r[k] >= TREE_SPACING  # drops k itself
+    return np.array(trees)
+
+
+def _blocking_chain(trees: Array, radius: float) -> Array:
+    """Indices of the trees (x, y, r rows) joined to both walls x = 0 and x = 1 by gaps below 2 ``radius``; empty if none are.
+
+    A disk of ``radius`` can cross the band exactly when this is empty (module notes).
+    """
+    count = len(trees)
+    parent = list(range(count + 2))  # the trees, then the two walls
+
+    def root(k: int) -> int:
+        while parent[k] != k:
+            parent[k] = parent[parent[k]]
+            k = parent[k]
+        return k
+
+    reach = 2.0 * radius
+    for i, (x, y, r) in enumerate(trees):
+        if x - r < reach:
+            parent[root(i)] = root(count)
+        if 1.0 - x - r < reach:
+            parent[root(i)] = root(count + 1)
+        for j in range(i):
+            if math.hypot(x - trees[j, 0], y - trees[j, 1]) - r - trees[j, 2] < reach:
+                parent[root(i)] = root(j)
+    if root(count) != root(count + 1):
+        return np.zeros(0, dtype=int)
+    return np.array([k for k in range(count) if root(k) == root(count)], dtype=int)
+
+
+def _closing_growth(trees: Array, radius: float) -> float:
+    """The least growth of every tree's radius (to within 1e-9) after which the forest blocks a disk of ``radius``."""
+    low, high = 0.0, 0.5
+    while high - low > 1e-9:
+        middle = (low + high) / 2.0
+        low, high = (low, middle) if len(_blocking_chain(trees + [0.0, 0.0, middle], radius)) else (middle, high)
+    return high
+
+
+def _tree_shapes(trees: Array, growth: float) -> tuple[Disk, ...]:
+    return tuple(Disk(float(r + growth), Pose2(float(x), float(y))) for x, y, r in trees)
 
 
 def _clearance(centres: Array, radius: float, obstacles: tuple[Shape, ...]) -> Array:
@@ -359,6 +467,8 @@ def family_scenario(family: str, seed: int, disks: int = 4) -> Scenario:
     for _ in range(PROBLEM_ATTEMPTS):
         radii = rng.uniform(*RADIUS_RANGE, size=disks)
         layout = _layout(spec.layout, rng, 2.0 * radii[:movers])
+        if layout is None:
+            continue
         both = (layout.feasible, layout.infeasible)
         starts = _place(rng, radii[:movers], layout.half_top, both)
         # Goals are drawn in the same band and reflected into the other half, so they are checked against the
@@ -379,7 +489,7 @@ def family_scenario(family: str, seed: int, disks: int = 4) -> Scenario:
             workspace=UNIT_SQUARE,
             robot=DiskFleet(radii),
             obstacles=tuple(_turned(shape, turns) for shape in obstacles),
-            obstacle_names=layout.names,
+            obstacle_names=layout.twin_names if spec.infeasible and layout.twin_names is not None else layout.names,
             start=_quarter_turns(starts, turns).reshape(-1),
             goal=_quarter_turns(goals, turns).reshape(-1),
         )

@@ -22,11 +22,16 @@ from motionlab.planning.problem import Scenario
 from motionlab.scenarios.disks.families import (
     EVALUATION_SEEDS,
     FAMILIES,
+    FOREST_BAND,
+    FOREST_SLACK,
+    FOREST_TREES,
+    FOREST_TWIN_GAP,
     MAX_DISKS,
     PARKED_GAP,
     PARKED_MOVERS,
     PLACEMENT_MARGIN,
     RADIUS_RANGE,
+    TREE_SPACING,
     TUNING_SEEDS,
     family_name,
     family_scenario,
@@ -37,12 +42,13 @@ from motionlab.scenarios.problems.robot_kinds import cspace_for
 from motionlab.scenarios.problems.toml_format import load_scenario, scenario_to_toml
 
 SEEDS = range(0, 12)
-FEASIBLE = ["crossing-corridor", "crossing-circle", "crossing-doors", "crossing-zigzag", "crossing-open"]
+FEASIBLE = ["crossing-corridor", "crossing-circle", "crossing-doors", "crossing-zigzag", "crossing-forest", "crossing-open"]
 TWINS = {
     "crossing-corridor-infeasible": "crossing-corridor",
     "crossing-circle-infeasible": "crossing-circle",
     "crossing-doors-infeasible": "crossing-doors",
     "crossing-zigzag-infeasible": "crossing-zigzag",
+    "crossing-forest-infeasible": "crossing-forest",
 }
 
 
@@ -205,6 +211,47 @@ def test_zigzag_doors_are_at_opposite_ends_in_the_promised_ranges(seed: int, dis
     twin_walls, _, _ = _zigzag(twin)
     assert all(0.0 < end - start < 2.0 * twin.robot.radii.min() for _, start, end in twin_walls)
     np.testing.assert_array_equal(twin.goal, scenario.goal)
+
+
+def _band_axis(scenario: Scenario) -> int:
+    """The axis along which every tree lies whole inside ``FOREST_BAND`` (the forest may be turned by 90 degrees)."""
+    trees = [(o.center, o.radius) for o in scenario.obstacles]
+    axes = [axis for axis in (0, 1) if all(FOREST_BAND[0] - 1e-12 <= c[axis] - r and c[axis] + r <= FOREST_BAND[1] + 1e-12 for c, r in trees)]
+    assert len(axes) == 1
+    return axes[0]
+
+
+def _across(scenario: Scenario, radius: float, axis: int) -> bool:
+    """Whether a disk of ``radius`` alone can get from one side of the forest's band across ``axis`` to the other (shapely)."""
+    a, b = np.full(2, 0.5), np.full(2, 0.5)
+    a[axis], b[axis] = FOREST_BAND[0] / 2, (1.0 + FOREST_BAND[1]) / 2
+    return _same_piece(_free_region(scenario, radius), a, b)
+
+
+@pytest.mark.parametrize("disks", [1, 4, MAX_DISKS])
+@pytest.mark.parametrize("seed", SEEDS)
+def test_forest_trees_are_spaced_in_the_band_and_the_largest_disk_crosses_with_the_slack(seed: int, disks: int) -> None:
+    scenario = family_scenario("crossing-forest", seed, disks)
+    assert all(isinstance(o, Disk) and RADIUS_RANGE[0] <= o.radius <= RADIUS_RANGE[1] for o in scenario.obstacles)
+    assert 1 <= len(scenario.obstacles) <= FOREST_TREES
+    axis = _band_axis(scenario)
+    for i, a in enumerate(scenario.obstacles):
+        for b in scenario.obstacles[:i]:
+            assert np.linalg.norm(np.subtract(a.center, b.center)) - a.radius - b.radius >= TREE_SPACING - 1e-12
+    largest = float(scenario.robot.radii.max())
+    assert _across(scenario, FOREST_SLACK * largest - 1e-5, axis)  # shapely's polygons sit within 1e-6 of the circles
+
+
+@pytest.mark.parametrize("disks", [1, 4, MAX_DISKS])
+@pytest.mark.parametrize("seed", SEEDS)
+def test_the_infeasible_forest_has_every_tree_drawn_grown_and_shuts_out_a_disk_of_the_promised_size(seed: int, disks: int) -> None:
+    twin, feasible = family_scenario("crossing-forest-infeasible", seed, disks), family_scenario("crossing-forest", seed, disks)
+    assert len(twin.obstacles) == FOREST_TREES
+    kept = dict(zip(feasible.obstacle_names, feasible.obstacles))
+    grown = {name: tree.radius - kept[name].radius for name, tree in zip(twin.obstacle_names, twin.obstacles) if name in kept}
+    assert len(grown) == len(kept) and np.ptp(list(grown.values())) < 1e-12 and min(grown.values()) > 0.0  # the same trees, grown alike
+    assert all(np.array_equal(twin.obstacles[twin.obstacle_names.index(name)].center, tree.center) for name, tree in kept.items())
+    assert not _across(twin, FOREST_TWIN_GAP * float(twin.robot.radii.min()) + 1e-5, _band_axis(feasible))  # the twin's trees are grown
 
 
 @pytest.mark.parametrize("family", FEASIBLE)
