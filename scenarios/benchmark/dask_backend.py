@@ -72,13 +72,15 @@ import json
 import logging
 import multiprocessing
 import os
+import queue
 import socket
 import subprocess
 import sys
+import threading
 import time
 from collections.abc import Callable, Generator, Sequence
-from concurrent.futures import CancelledError, ThreadPoolExecutor
-from typing import Any, TypeVar
+from concurrent.futures import CancelledError
+from typing import Any, TypeVar, cast
 
 import dask
 from distributed import Client, Future, LocalCluster, Worker, get_worker, wait
@@ -98,6 +100,9 @@ from motionlab.scenarios.benchmark.warm_processes import WarmProcesses, WorkerDi
 logger = logging.getLogger(__name__)
 
 Answer = TypeVar("Answer")
+
+QUESTION_THREAD = "motionlab-dask-question"
+"""The name of the thread that asks a question the client's calls cannot bound (``DaskBackend._answered``)."""
 
 PLUGIN_NAME = "motionlab-warm-processes"
 DASHBOARD_ADDRESS = "127.0.0.1:8787"
@@ -370,23 +375,35 @@ class DaskBackend:
         self.jobs = max(1, sum(w.get("nthreads", 1) for w in workers.values()))
 
     def _answered(self, question: str, ask: Callable[[], Answer]) -> Answer:
-        """``ask()``'s answer, awaited at most ``STALL_SLACK_S`` (at connection: ``_ask`` serves the sweep).
+        """``ask()``'s answer (or its error), awaited at most ``STALL_SLACK_S``.
 
         Raises ``InputError`` naming ``--dask`` when the cluster does not answer in time: a worker or a
         scheduler that hangs without dying keeps its connections open, and Dask's calls then wait for ever.
-        The call left waiting ends when the client closes.
+        Dask's public calls take no timeout (``_ask`` bounds the scheduler's own RPCs, but these go through
+        the client to every worker), so ``ask`` runs in a daemon thread, which cannot hold up the
+        interpreter's exit; the call left waiting fails when the client closes. Used at connection, where
+        a cluster that cannot answer is refused like one without workers, and by ``_blame_other_versions``.
         """
-        pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="motionlab-dask-question")
+        answers: queue.Queue[tuple[bool, Any]] = queue.Queue(maxsize=1)
+
+        def asking() -> None:
+            try:
+                answers.put((True, ask()))
+            except BaseException as error:  # noqa: BLE001 - handed to the waiting thread, which raises it
+                answers.put((False, error))
+
+        threading.Thread(target=asking, name=QUESTION_THREAD, daemon=True).start()
         try:
-            return pool.submit(ask).result(timeout=STALL_SLACK_S)
-        except TimeoutError:
+            answered, answer = answers.get(timeout=STALL_SLACK_S)
+        except queue.Empty:
             raise InputError(
                 f"the Dask cluster at {self._address!r} did not answer {question} within {STALL_SLACK_S:g} s "
                 "(a worker or the scheduler hangs without dying)",
                 field="--dask",
             ) from None
-        finally:
-            pool.shutdown(wait=False)
+        if not answered:
+            raise answer
+        return cast(Answer, answer)
 
     def _require_workers(self) -> None:
         """Wait up to ``WORKER_WAIT_S`` for a worker; raises ``InputError`` naming ``--dask`` if none comes."""

@@ -29,10 +29,10 @@ family                          obstacles
                                 and one door in each, of width in [1.1 d1, 1.4 d1], at opposite
                                 ends (a door's outer edge 0.05 to 0.2 from the side wall)
 ``crossing-forest``             ``FOREST_TREES`` (14) disk trees, radii in [0.03, 0.08], anywhere in the band
-                                0.3 <= y <= 0.7 and ``TREE_SPACING`` apart, thinned (a random tree of a
-                                blocking chain removed, again and again) until the largest disk alone,
-                                grown by ``FOREST_SLACK`` (5%), can cross: no chain of trees from wall to
-                                wall with every gap in it below that diameter
+                                0.3 <= y <= 0.7 and ``FOREST_SPACING`` apart, thinned until the largest
+                                disk alone, grown by ``FOREST_SLACK`` (5%), can cross: a random tree of the
+                                group that joins wall to wall is removed until none does, then the removed
+                                trees are put back, in random order, wherever one closes no such group
 ``crossing-open``               none
 ``crossing-corridor-parked``    the corridor (sized for the movers), but only the first ``PARKED_MOVERS``
                                 (2) disks cross; the others are parked (their start is their goal)
@@ -44,8 +44,8 @@ family                          obstacles
 ``crossing-doors-infeasible``   both doors narrowed below the smallest diameter
 ``crossing-zigzag-infeasible``  both doors of the S-route narrowed below the smallest diameter
 ``crossing-forest-infeasible``  all 14 trees drawn (before thinning), every one grown by the least amount
-                                that closes a chain of gaps below 0.95 times the smallest diameter from
-                                wall to wall
+                                (none if they already do) that closes a chain of gaps below 0.95 times
+                                the smallest diameter from wall to wall
 ==============================  ============================================================
 
 An infeasible twin has exactly the radii, starts and goals of the feasible
@@ -58,7 +58,8 @@ r_i in the band exactly when no chain of trees joins the left wall to the
 right one, where two trees are joined when the gap between them is below
 2r, and a tree joins a wall when its gap to the wall is below 2r (the free
 space of its centre is then cut in two; above and below the band it is
-open). ``_blocking_chain`` finds such a chain with a union-find over the trees.
+open). ``_wall_to_wall_group`` finds the group of trees that such a chain
+belongs to with a union-find over the trees.
 
 Parked disks: in ``crossing-corridor-parked`` every parked disk keeps a gap of at least ``PARKED_GAP``
 (1.1) times the largest mover's diameter to every other parked disk, to the walls, to the blocks and
@@ -98,7 +99,7 @@ import numpy as np
 
 from motionlab.geometry.errors import InputError, PlacementError
 from motionlab.geometry.shapes import Disk, Pose2, Rectangle, Shape
-from motionlab.geometry.types import Array
+from motionlab.geometry.types import Array, IntArray
 from motionlab.geometry.validation import integer
 from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
@@ -125,15 +126,17 @@ PARKED_MOVERS = 2
 PARKED_GAP = 1.1
 """Smallest gap around a parked disk, in largest mover diameters (module notes)."""
 FOREST_TREES = 14
-"""Trees of ``crossing-forest``."""
+"""Trees drawn for ``crossing-forest`` (thinning keeps some of them; the twin has all)."""
 FOREST_BAND = (0.3, 0.7)
-"""The band of the square (before the quarter turn) that holds every tree whole; starts and goals lie outside it."""
-TREE_SPACING = 0.02
-"""Smallest gap between two trees."""
+"""The band of the square (before the quarter turn) that holds every tree whole (workspace units); starts and goals lie outside it."""
+FOREST_SPACING = 0.02
+"""Smallest gap between two trees (workspace units)."""
 FOREST_SLACK = 1.05
 """The largest disk grown by this factor can still cross a feasible forest."""
 FOREST_TWIN_GAP = 0.95
 """Every crossing of an infeasible forest has a gap below this fraction of the smallest diameter."""
+GROWTH_TOLERANCE = 1e-9
+"""How closely the twin's growth is bisected (workspace units): it is at most this much above the least that blocks."""
 BLOCKER_RANGE = (0.25, 0.75)
 """Where the blocker's radius falls between the smallest that leaves no mover room beside it,
 (corridor width - smallest mover diameter) / 2, and the largest that fits the corridor with
@@ -231,6 +234,10 @@ class _Layout:
     twin_names: tuple[str, ...] | None = None
     """The twin's obstacle names where it has other obstacles than the feasible problem (the forest's unthinned trees)."""
 
+    def obstacle_names(self, infeasible: bool) -> tuple[str, ...]:
+        """The names of the twin's obstacles if ``infeasible``, else of the feasible problem's."""
+        return self.twin_names if infeasible and self.twin_names is not None else self.names
+
 
 def _wall(low: float, high: float, centres: tuple[float, ...], widths: tuple[float, ...]) -> tuple[Rectangle, ...]:
     """The pieces of a wall across the square between heights ``low`` and ``high``, with doors of ``widths`` at x = ``centres`` (increasing)."""
@@ -297,9 +304,7 @@ def _forest(rng: np.random.Generator, largest: float, smallest: float) -> _Layou
     drawn = _draw_trees(rng)
     if drawn is None:
         return None
-    kept = np.arange(len(drawn))
-    while len(chain := _blocking_chain(drawn[kept], FOREST_SLACK * largest / 2.0)):
-        kept = np.delete(kept, rng.choice(chain))
+    kept = _thinned(rng, drawn, FOREST_SLACK * largest / 2.0)
     grown = _closing_growth(drawn, FOREST_TWIN_GAP * smallest / 2.0)
     names = tuple(f"tree_{k}" for k in range(len(drawn)))
     return _Layout(
@@ -308,7 +313,7 @@ def _forest(rng: np.random.Generator, largest: float, smallest: float) -> _Layou
 
 
 def _draw_trees(rng: np.random.Generator) -> Array | None:
-    """(``FOREST_TREES``, 3) trees as (x, y, radius), whole inside ``FOREST_BAND`` and ``TREE_SPACING`` apart, or None.
+    """(``FOREST_TREES``, 3) trees as (x, y, radius), whole inside ``FOREST_BAND`` and ``FOREST_SPACING`` apart, or None.
 
     Each tree is the first of ``PLACEMENT_CANDIDATES`` draws that keeps the spacing to the trees before it.
     """
@@ -322,14 +327,33 @@ def _draw_trees(rng: np.random.Generator) -> Array | None:
             return None
         k = free[0]
         trees.append((x[k], y[k], r[k]))
-        spaced &= np.hypot(x - x[k], y - y[k]) - r - r[k] >= TREE_SPACING  # drops k itself
+        spaced &= np.hypot(x - x[k], y - y[k]) - r - r[k] >= FOREST_SPACING  # drops k itself
     return np.array(trees)
 
 
-def _blocking_chain(trees: Array, radius: float) -> Array:
-    """Indices of the trees (x, y, r rows) joined to both walls x = 0 and x = 1 by gaps below 2 ``radius``; empty if none are.
+def _thinned(rng: np.random.Generator, trees: Array, radius: float) -> IntArray:
+    """Indices of the ``trees`` kept so that a disk of ``radius`` can cross, and so that any one tree left out would block it.
 
-    A disk of ``radius`` can cross the band exactly when this is empty (module notes).
+    Random trees of the wall-to-wall group are removed until there is none; then the removed trees are
+    put back, in random order, each one that closes no such group.
+    """
+    kept = np.arange(len(trees), dtype=np.int64)
+    while len(group := _wall_to_wall_group(trees[kept], radius)):
+        kept = np.delete(kept, rng.choice(group))
+    for k in rng.permutation(np.setdiff1d(np.arange(len(trees)), kept)):
+        candidate = np.sort(np.append(kept, k))
+        if not len(_wall_to_wall_group(trees[candidate], radius)):
+            kept = candidate
+    return kept
+
+
+def _wall_to_wall_group(trees: Array, radius: float) -> IntArray:
+    """Indices of the trees (x, y, r rows) of the group joined to both walls x = 0 and x = 1 by gaps below 2 ``radius``;
+    empty if there is none.
+
+    Two trees are joined when the gap between them is below 2 ``radius``, a tree and a wall when its gap to
+    the wall is. A disk of ``radius`` can cross the band exactly when this is empty (module notes); the
+    group holds a wall-to-wall chain of trees, and maybe other trees hanging from it.
     """
     count = len(trees)
     parent = list(range(count + 2))  # the trees, then the two walls
@@ -350,20 +374,27 @@ def _blocking_chain(trees: Array, radius: float) -> Array:
             if math.hypot(x - trees[j, 0], y - trees[j, 1]) - r - trees[j, 2] < reach:
                 parent[root(i)] = root(j)
     if root(count) != root(count + 1):
-        return np.zeros(0, dtype=int)
-    return np.array([k for k in range(count) if root(k) == root(count)], dtype=int)
+        return np.zeros(0, dtype=np.int64)
+    return np.array([k for k in range(count) if root(k) == root(count)], dtype=np.int64)
 
 
 def _closing_growth(trees: Array, radius: float) -> float:
-    """The least growth of every tree's radius (to within 1e-9) after which the forest blocks a disk of ``radius``."""
-    low, high = 0.0, 0.5
-    while high - low > 1e-9:
+    """The least growth of every tree's radius (workspace units, within ``GROWTH_TOLERANCE`` above it) after which the
+    ``trees`` block a disk of ``radius``: 0 if they already do.
+
+    A growth of 1 blocks any disk: every tree then reaches both walls.
+    """
+    if len(_wall_to_wall_group(trees, radius)):
+        return 0.0
+    low, high = 0.0, 1.0
+    while high - low > GROWTH_TOLERANCE:
         middle = (low + high) / 2.0
-        low, high = (low, middle) if len(_blocking_chain(trees + [0.0, 0.0, middle], radius)) else (middle, high)
+        low, high = (low, middle) if len(_wall_to_wall_group(trees + [0.0, 0.0, middle], radius)) else (middle, high)
     return high
 
 
 def _tree_shapes(trees: Array, growth: float) -> tuple[Disk, ...]:
+    """The (x, y, r) ``trees`` as disk obstacles, each radius grown by ``growth`` (workspace units)."""
     return tuple(Disk(float(r + growth), Pose2(float(x), float(y))) for x, y, r in trees)
 
 
@@ -489,7 +520,7 @@ def family_scenario(family: str, seed: int, disks: int = 4) -> Scenario:
             workspace=UNIT_SQUARE,
             robot=DiskFleet(radii),
             obstacles=tuple(_turned(shape, turns) for shape in obstacles),
-            obstacle_names=layout.twin_names if spec.infeasible and layout.twin_names is not None else layout.names,
+            obstacle_names=layout.obstacle_names(spec.infeasible),
             start=_quarter_turns(starts, turns).reshape(-1),
             goal=_quarter_turns(goals, turns).reshape(-1),
         )

@@ -281,6 +281,10 @@ def test_a_worker_that_hangs_at_connection_is_a_bounded_wait(cluster: Cluster, m
         )):
             DaskBackend(cluster.address, 1, quiet=True)
         assert resume.is_alive()  # refused before the worker came back
+        deadline = time.monotonic() + 10
+        while any(t.name == dask_backend.QUESTION_THREAD for t in threading.enumerate()):  # the question ends with the client
+            assert time.monotonic() < deadline, "the unanswered question outlived the client"
+            time.sleep(0.1)
     finally:
         resume.cancel()
         worker.resume()

@@ -24,6 +24,7 @@ from motionlab.scenarios.disks.families import (
     FAMILIES,
     FOREST_BAND,
     FOREST_SLACK,
+    FOREST_SPACING,
     FOREST_TREES,
     FOREST_TWIN_GAP,
     MAX_DISKS,
@@ -31,7 +32,6 @@ from motionlab.scenarios.disks.families import (
     PARKED_MOVERS,
     PLACEMENT_MARGIN,
     RADIUS_RANGE,
-    TREE_SPACING,
     TUNING_SEEDS,
     family_name,
     family_scenario,
@@ -213,45 +213,65 @@ def test_zigzag_doors_are_at_opposite_ends_in_the_promised_ranges(seed: int, dis
     np.testing.assert_array_equal(twin.goal, scenario.goal)
 
 
-def _band_axis(scenario: Scenario) -> int:
-    """The axis along which every tree lies whole inside ``FOREST_BAND`` (the forest may be turned by 90 degrees)."""
-    trees = [(o.center, o.radius) for o in scenario.obstacles]
-    axes = [axis for axis in (0, 1) if all(FOREST_BAND[0] - 1e-12 <= c[axis] - r and c[axis] + r <= FOREST_BAND[1] + 1e-12 for c, r in trees)]
+def _band_axis(trees: list[Disk]) -> int:
+    """The axis along which all ``trees`` lie whole inside ``FOREST_BAND`` (the forest may be turned by 90 degrees)."""
+    axes = [axis for axis in (0, 1) if all(FOREST_BAND[0] - 1e-12 <= t.center[axis] - t.radius and t.center[axis] + t.radius <= FOREST_BAND[1] + 1e-12 for t in trees)]
     assert len(axes) == 1
     return axes[0]
 
 
-def _across(scenario: Scenario, radius: float, axis: int) -> bool:
-    """Whether a disk of ``radius`` alone can get from one side of the forest's band across ``axis`` to the other (shapely)."""
+def _across(scenario: Scenario, trees: list[Disk], radius: float, axis: int) -> bool:
+    """Whether a disk of ``radius`` alone can get past ``trees`` from one side of the band across ``axis`` to the other (shapely).
+
+    shapely's circles are polygons about 3e-6 inside the true circles here, which makes crossing that much
+    easier: the callers leave 1e-5 of margin the other way.
+    """
     a, b = np.full(2, 0.5), np.full(2, 0.5)
     a[axis], b[axis] = FOREST_BAND[0] / 2, (1.0 + FOREST_BAND[1]) / 2
-    return _same_piece(_free_region(scenario, radius), a, b)
+    region = _free_region(replace(scenario, obstacles=tuple(trees), obstacle_names=tuple(f"t{k}" for k in range(len(trees)))), radius)
+    assert region.covers(Point(*a)) and region.covers(Point(*b))  # the question is the band's, not a tree over a probe point
+    return _same_piece(region, a, b)
 
 
-@pytest.mark.parametrize("disks", [1, 4, MAX_DISKS])
-@pytest.mark.parametrize("seed", SEEDS)
-def test_forest_trees_are_spaced_in_the_band_and_the_largest_disk_crosses_with_the_slack(seed: int, disks: int) -> None:
-    scenario = family_scenario("crossing-forest", seed, disks)
-    assert all(isinstance(o, Disk) and RADIUS_RANGE[0] <= o.radius <= RADIUS_RANGE[1] for o in scenario.obstacles)
-    assert 1 <= len(scenario.obstacles) <= FOREST_TREES
-    axis = _band_axis(scenario)
-    for i, a in enumerate(scenario.obstacles):
-        for b in scenario.obstacles[:i]:
-            assert np.linalg.norm(np.subtract(a.center, b.center)) - a.radius - b.radius >= TREE_SPACING - 1e-12
-    largest = float(scenario.robot.radii.max())
-    assert _across(scenario, FOREST_SLACK * largest - 1e-5, axis)  # shapely's polygons sit within 1e-6 of the circles
-
-
-@pytest.mark.parametrize("disks", [1, 4, MAX_DISKS])
-@pytest.mark.parametrize("seed", SEEDS)
-def test_the_infeasible_forest_has_every_tree_drawn_grown_and_shuts_out_a_disk_of_the_promised_size(seed: int, disks: int) -> None:
+def _forest_pair(seed: int, disks: int) -> tuple[Scenario, list[Disk], list[Disk], float]:
+    """A forest, its kept trees, every tree drawn (the twin's, shrunk back by its growth), and that growth."""
     twin, feasible = family_scenario("crossing-forest-infeasible", seed, disks), family_scenario("crossing-forest", seed, disks)
-    assert len(twin.obstacles) == FOREST_TREES
+    np.testing.assert_array_equal(twin.robot.radii, feasible.robot.radii)
     kept = dict(zip(feasible.obstacle_names, feasible.obstacles))
-    grown = {name: tree.radius - kept[name].radius for name, tree in zip(twin.obstacle_names, twin.obstacles) if name in kept}
-    assert len(grown) == len(kept) and np.ptp(list(grown.values())) < 1e-12 and min(grown.values()) > 0.0  # the same trees, grown alike
-    assert all(np.array_equal(twin.obstacles[twin.obstacle_names.index(name)].center, tree.center) for name, tree in kept.items())
-    assert not _across(twin, FOREST_TWIN_GAP * float(twin.robot.radii.min()) + 1e-5, _band_axis(feasible))  # the twin's trees are grown
+    growths = [tree.radius - kept[name].radius for name, tree in zip(twin.obstacle_names, twin.obstacles) if name in kept]
+    assert len(growths) == len(kept) and np.ptp(growths) < 1e-12, "the twin grows every kept tree alike"
+    growth = float(np.mean(growths))
+    drawn = {name: Disk(tree.radius - growth, tree.pose) for name, tree in zip(twin.obstacle_names, twin.obstacles)}
+    assert all(np.array_equal(drawn[name].center, tree.center) and abs(drawn[name].radius - tree.radius) < 1e-12 for name, tree in kept.items())
+    return feasible, list(kept.values()), list(drawn.values()), growth
+
+
+@pytest.mark.parametrize("disks", [1, 4, MAX_DISKS])
+@pytest.mark.parametrize("seed", SEEDS)
+def test_forest_trees_are_spaced_in_the_band_and_thinned_just_enough_for_the_largest_disk(seed: int, disks: int) -> None:
+    scenario, kept, drawn, _ = _forest_pair(seed, disks)
+    assert len(drawn) == FOREST_TREES and 1 <= len(kept) <= FOREST_TREES
+    assert all(RADIUS_RANGE[0] - 1e-12 <= t.radius <= RADIUS_RANGE[1] + 1e-12 for t in drawn)
+    axis = _band_axis(drawn)
+    for i, a in enumerate(drawn):
+        for b in drawn[:i]:
+            assert np.linalg.norm(np.subtract(a.center, b.center)) - a.radius - b.radius >= FOREST_SPACING - 1e-12
+    slack = FOREST_SLACK * float(scenario.robot.radii.max())
+    assert _across(scenario, kept, slack - 1e-5, axis)
+    left_out = [t for t in drawn if not any(np.array_equal(t.center, k.center) for k in kept)]
+    assert all(not _across(scenario, [*kept, tree], slack + 1e-5, axis) for tree in left_out)  # each tree left out would block it
+
+
+@pytest.mark.parametrize("disks", [1, 4, MAX_DISKS])
+@pytest.mark.parametrize("seed", SEEDS)
+def test_the_infeasible_forest_grows_every_tree_drawn_by_the_least_that_shuts_out_the_promised_disk(seed: int, disks: int) -> None:
+    scenario, _, drawn, growth = _forest_pair(seed, disks)
+    twin = family_scenario("crossing-forest-infeasible", seed, disks)
+    axis, shut_out = _band_axis(drawn), FOREST_TWIN_GAP * float(scenario.robot.radii.min())
+    assert growth >= 0.0
+    assert not _across(scenario, list(twin.obstacles), shut_out + 1e-5, axis)
+    if growth > 1e-4:  # any less growth lets that disk through
+        assert _across(scenario, [Disk(t.radius - 1e-4, t.pose) for t in twin.obstacles], shut_out, axis)
 
 
 @pytest.mark.parametrize("family", FEASIBLE)
