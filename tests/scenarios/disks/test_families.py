@@ -233,8 +233,8 @@ def _across(scenario: Scenario, trees: list[Disk], radius: float, axis: int) -> 
     return _same_piece(region, a, b)
 
 
-def _forest_pair(seed: int, disks: int) -> tuple[Scenario, list[Disk], list[Disk], float]:
-    """A forest, its kept trees, every tree drawn (the twin's, shrunk back by its growth), and that growth."""
+def _forest_pair(seed: int, disks: int) -> tuple[Scenario, Scenario, list[Disk], list[Disk], float]:
+    """A forest, its twin, its kept trees, every tree drawn (the twin's, shrunk back by its growth), and that growth."""
     twin, feasible = family_scenario("crossing-forest-infeasible", seed, disks), family_scenario("crossing-forest", seed, disks)
     np.testing.assert_array_equal(twin.robot.radii, feasible.robot.radii)
     kept = dict(zip(feasible.obstacle_names, feasible.obstacles))
@@ -243,13 +243,13 @@ def _forest_pair(seed: int, disks: int) -> tuple[Scenario, list[Disk], list[Disk
     growth = float(np.mean(growths))
     drawn = {name: Disk(tree.radius - growth, tree.pose) for name, tree in zip(twin.obstacle_names, twin.obstacles)}
     assert all(np.array_equal(drawn[name].center, tree.center) and abs(drawn[name].radius - tree.radius) < 1e-12 for name, tree in kept.items())
-    return feasible, list(kept.values()), list(drawn.values()), growth
+    return feasible, twin, list(kept.values()), list(drawn.values()), growth
 
 
 @pytest.mark.parametrize("disks", [1, 4, MAX_DISKS])
 @pytest.mark.parametrize("seed", SEEDS)
 def test_forest_trees_are_spaced_in_the_band_and_thinned_just_enough_for_the_largest_disk(seed: int, disks: int) -> None:
-    scenario, kept, drawn, _ = _forest_pair(seed, disks)
+    scenario, _, kept, drawn, _ = _forest_pair(seed, disks)
     assert len(drawn) == FOREST_TREES and 1 <= len(kept) <= FOREST_TREES
     assert all(RADIUS_RANGE[0] - 1e-12 <= t.radius <= RADIUS_RANGE[1] + 1e-12 for t in drawn)
     axis = _band_axis(drawn)
@@ -265,8 +265,7 @@ def test_forest_trees_are_spaced_in_the_band_and_thinned_just_enough_for_the_lar
 @pytest.mark.parametrize("disks", [1, 4, MAX_DISKS])
 @pytest.mark.parametrize("seed", SEEDS)
 def test_the_infeasible_forest_grows_every_tree_drawn_by_the_least_that_shuts_out_the_promised_disk(seed: int, disks: int) -> None:
-    scenario, _, drawn, growth = _forest_pair(seed, disks)
-    twin = family_scenario("crossing-forest-infeasible", seed, disks)
+    scenario, twin, _, drawn, growth = _forest_pair(seed, disks)
     axis, shut_out = _band_axis(drawn), FOREST_TWIN_GAP * float(scenario.robot.radii.min())
     assert growth >= 0.0
     assert not _across(scenario, list(twin.obstacles), shut_out + 1e-5, axis)
