@@ -65,7 +65,7 @@ def families_figure(families: Sequence[str], seed: int) -> tuple[Figure, list[Sc
     for ax, scenario in zip(fig.subplots(1, len(scenarios), squeeze=False)[0], scenarios):
         draw_disk_scenario(ax, scenario)
         ax.set_title(scenario.name, fontsize=9)
-    fig.suptitle("starts filled, goals dashed; every disk must cross, but a parked one (its start is its goal)", fontsize=9)
+    fig.suptitle("starts filled, goals dashed; every disk must reach its goal, but a parked one (its start is its goal)", fontsize=9)
     fig.tight_layout()
     return fig, scenarios
 
