@@ -88,7 +88,8 @@ Around the circle the wall bands are short, so it places 6 disks for every
 seed tried, 8 for about half the seeds, and 10 for none. The parked families
 need at least 3 disks; with their wide gaps ``crossing-corridor-parked`` places
 7 for every seed of both ranges and 8 for 141 of their 150, and
-``crossing-corridor-blocked`` 8 for all 150. A seed that cannot be placed is a
+``crossing-corridor-blocked`` 8 for all 150. ``thicket`` places 6 for all 150, and 7 and 8
+for every seed tried. A seed that cannot be placed is a
 ``PlacementError`` (an ``InputError``) naming the scenario.
 
 Seed ranges
