@@ -153,9 +153,9 @@ EXACT_GOAL_REFUSALS = {
 PRM_NEIGHBORS = 10
 """PRM's ``max_nearest_neighbors`` up to ``PRM_WIDE_DIMENSION - 1`` dimensions: OMPL's own default."""
 PRM_WIDE_NEIGHBORS = 40
-"""PRM's ``max_nearest_neighbors`` from ``PRM_WIDE_DIMENSION`` dimensions on (README: planner defaults, stage 11)."""
-PRM_WIDE_DIMENSION = 12
-"""The dimension (six disks) from which PRM tries ``PRM_WIDE_NEIGHBORS`` edges per milestone."""
+"""PRM's ``max_nearest_neighbors`` from ``PRM_WIDE_DIMENSION`` dimensions on (README: planner defaults, stages 11 and 13)."""
+PRM_WIDE_DIMENSION = 10
+"""The dimension (five disks) from which PRM tries ``PRM_WIDE_NEIGHBORS`` edges per milestone."""
 
 
 def prm_neighbors(dimension: int) -> int:
@@ -163,8 +163,9 @@ def prm_neighbors(dimension: int) -> int:
 
     With six and seven disks, 10 neighbours (OMPL's default) left most
     milestones in components that never joined: 40 solved 35 and 12 of 40
-    tuning problems where 10 solved 24 and 2; with four and five disks 10 is
-    as good and faster (stage 11).
+    tuning problems where 10 solved 24 and 2 (stage 11). With five disks 40
+    solved 38 of 40 thicket tuning problems where 10 solved 31, and as many
+    crossings (stage 13). With four disks 10 is as good and faster.
     """
     return PRM_WIDE_NEIGHBORS if dimension >= PRM_WIDE_DIMENSION else PRM_NEIGHBORS
 

@@ -99,7 +99,8 @@ Defaults are tuned on ``TUNING_SEEDS`` only. Results are reported on
 added after every default was chosen, as a held-out check: nothing has been
 tuned on any of its seeds. ``crossing-zigzag`` was added later still, after an outside
 evaluator's doors-in-series problems defeated the tree planners; its defaults were looked at
-on its tuning seeds only. Nothing has been tuned on ``crossing-forest`` or on ``thicket``, which came last.
+on its tuning seeds only. Nothing has been tuned on ``crossing-forest``. ``thicket`` came last; only PRM's
+neighbours were tuned on its tuning seeds.
 """
 
 from __future__ import annotations
@@ -160,7 +161,7 @@ THICKET_TRAVEL = 0.4
 THICKET_ORDERS = 24
 """Random orders of the disks tried for a thicket's sequential witness before the draw is dropped."""
 WITNESS_CELL = 0.004
-"""Cell side of the witness's route grid (``witness.disk_route``)."""
+"""Cell side (workspace units) of the grid the witness routes each disk on (``motionlab.scenarios.disks.witness``)."""
 BLOCKER_RANGE = (0.25, 0.75)
 """Where the blocker's radius falls between the smallest that leaves no mover room beside it,
 (corridor width - smallest mover diameter) / 2, and the largest that fits the corridor with

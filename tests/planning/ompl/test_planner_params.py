@@ -19,9 +19,9 @@ def test_a_parameter_reaches_the_planner_and_is_recorded() -> None:
     assert set(result.params) == {"range", "intermediate_states"}
 
 
-@pytest.mark.parametrize(("disks", "params", "neighbours"), [(4, {}, "10"), (5, {}, "10"), (6, {}, "40"), (7, {}, "40"), (6, {"max_nearest_neighbors": 25}, "25")])
-def test_prm_tries_more_neighbours_from_six_disks_on_unless_told(disks: int, params: dict, neighbours: str) -> None:
-    """Stage 11's rule, read back from OMPL's own ParamSet of the planner that ran (10 is OMPL's default)."""
+@pytest.mark.parametrize(("disks", "params", "neighbours"), [(4, {}, "10"), (5, {}, "40"), (6, {}, "40"), (7, {}, "40"), (6, {"max_nearest_neighbors": 25}, "25")])
+def test_prm_tries_more_neighbours_from_five_disks_on_unless_told(disks: int, params: dict, neighbours: str) -> None:
+    """Stages 11 and 13's rule, read back from OMPL's own ParamSet of the planner that ran (10 is OMPL's default)."""
     result = plan(family_scenario("crossing-open", 0, disks=disks), "prm", 0.2, params=params)
     assert result.params["max_nearest_neighbors"] == neighbours
 
