@@ -59,7 +59,7 @@ disks have to make way for each other. A draw is kept only if its generator find
 which the disks move one at a time in some order (the first of ``THICKET_ORDERS`` random orders that
 works), each along a grid route among the trees and the waiting disks that provably collides with nothing
 (``motionlab.scenarios.disks.witness``). So every thicket problem is feasible by construction, and
-``family_witness`` returns that path. It has no infeasible twin.
+``thicket_problem`` returns that path with the problem. It has no infeasible twin.
 
 An infeasible twin has exactly the radii, starts and goals of the feasible
 problem with the same seed (they are drawn valid against both obstacle sets).
@@ -444,9 +444,10 @@ def _place(
     obstacle_sets: tuple[tuple[Shape, ...], ...],
     near_walls: bool = True,
     away_from: Array | None = None,
+    travel: float = 0.0,
 ) -> Array | None:
     """Centres (N, 2) in the strip y <= ``half_top``, within ``WALL_BAND`` of a wall if ``near_walls``, clear of each
-    other and of every obstacle set by ``PLACEMENT_MARGIN``, and each at least ``THICKET_TRAVEL`` from its row of
+    other and of every obstacle set by ``PLACEMENT_MARGIN``, and each at least ``travel`` from its row of
     ``away_from`` (N, 2) if given."""
     centres: list[Array] = []
     for k, r in enumerate(radii):
@@ -458,7 +459,7 @@ def _place(
         wall_gap = np.minimum(np.minimum(candidates[:, 0] - r, 1.0 - r - candidates[:, 0]), candidates[:, 1] - r)
         ok = wall_gap <= (WALL_BAND if near_walls else math.inf)
         if away_from is not None:
-            ok &= np.linalg.norm(candidates - away_from[k], axis=1) >= THICKET_TRAVEL
+            ok &= np.linalg.norm(candidates - away_from[k], axis=1) >= travel
         for j, other in enumerate(centres):
             ok &= np.linalg.norm(candidates - other, axis=1) >= r + radii[j] + PLACEMENT_MARGIN
         for obstacles in obstacle_sets:
@@ -567,7 +568,7 @@ def _thicket(rng: np.random.Generator, radii: Array) -> _Drawn | None:
     starts = _place(rng, radii, 1.0, (shapes,), near_walls=False)
     if starts is None:
         return None
-    goals = _place(rng, radii, 1.0, (shapes,), near_walls=False, away_from=starts)
+    goals = _place(rng, radii, 1.0, (shapes,), near_walls=False, away_from=starts, travel=THICKET_TRAVEL)
     if goals is None:
         return None
     orders = [rng.permutation(len(radii)) for _ in range(THICKET_ORDERS)]
@@ -577,7 +578,7 @@ def _thicket(rng: np.random.Generator, radii: Array) -> _Drawn | None:
 
 def _generate(family: str, seed: int, disks: int) -> tuple[Scenario, Array | None]:
     """Problem ``seed`` of ``family`` with ``disks`` disks, and its witness path (None for the crossing families)."""
-    if family not in FAMILIES:
+    if not isinstance(family, str) or family not in FAMILIES:
         raise InputError(f"family: unknown family {family!r}; expected one of: {', '.join(FAMILIES)}")
     seed = integer(seed, "seed", minimum=0)
     disks = integer(disks, "disks", minimum=1)
@@ -621,17 +622,16 @@ def family_scenario(family: str, seed: int, disks: int = 4) -> Scenario:
     return _generate(family, seed, disks)[0]
 
 
-def family_witness(family: str, seed: int, disks: int = 4) -> Array:
-    """(K, 2N) configurations of a collision-free path of problem ``seed`` of ``family`` from its start to its goal, the
-    one its generator proved it feasible with: the disks move one at a time (the module notes on the thicket).
+def thicket_problem(seed: int, disks: int = 4) -> tuple[Scenario, Array]:
+    """Problem ``seed`` of ``thicket`` with ``disks`` disks, and the (K, 2N) collision-free path from its start to its
+    goal that its generator proved it feasible with: the disks move one at a time (the module notes on the thicket).
 
     Raises
     ------
     InputError
-        As ``family_scenario``, and for a family whose generator builds no witness (all but ``thicket``).
+        As ``family_scenario``.
     """
-    if family in FAMILIES and FAMILIES[family].layout != "thicket":
-        raise InputError(f"family: {family} builds no witness path; only thicket does")
-    witness = _generate(family, seed, disks)[1]
-    assert witness is not None  # the thicket always returns one
-    return witness
+    scenario, witness = _generate("thicket", seed, disks)
+    if witness is None:
+        raise AssertionError("the thicket generator returns a witness with every problem")
+    return scenario, witness

@@ -11,71 +11,76 @@ given order of the disks. The route of each disk is found on a grid of square ce
   The gap is 1-Lipschitz in p and every point of that segment lies within ``cell`` / sqrt(2) of one of its
   ends, so the gap stays above (1 - 1/sqrt(2)) ``cell`` > 0 all along: the segment collides with nothing.
 - A start or goal is joined to the centre of the cell holding it, within ``cell`` / sqrt(2) of it, when
-  that cell is free: the gap along the join stays above (1 - 1/sqrt(2)) ``cell`` for the same reason.
+  that cell is free: the gap along the join stays above (1 - 1/sqrt(2)) ``cell`` for the same reason. The
+  cells cover the whole square (the last row and column reach past it when ``cell`` does not divide 1), so
+  every point of the square has such a cell.
 
 So every witness returned collides with nothing, exactly, whatever the grid misses: the grid can only fail
-to find a route, never find a wrong one. Obstacles here are round (trees), given as (x, y, radius) rows.
+to find a route, never find a wrong one. Obstacles here are round (trees), given as (x, y, radius) rows, and
+every radius is positive.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 
 import numpy as np
-from scipy import ndimage
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import breadth_first_order
 
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array, IntArray
-from motionlab.geometry.validation import finite_array, finite_float
+from motionlab.geometry.validation import finite_array, finite_float, short_repr
 
 MIN_CELL = 1e-3
 """Smallest cell side accepted (workspace units): a grid of a million cells over the unit square."""
+MAX_DISCS = 256
+"""Most trees and disks together: each route costs a pass over every cell for each of them."""
+MAX_ORDERS = 1000
+"""Most orders tried: each costs up to one route per disk."""
 
 _NEIGHBOURS = ((0, 1), (1, 0), (1, 1), (1, -1))
 """Grid steps (row, column) that, with their opposites, join a cell to the 8 around it."""
 
 
+def _edge_distance(points: Array, discs: Array, walls: bool) -> Array:
+    """(M,) distance (workspace units) from each of ``points`` (M, 2) to the nearest edge of ``discs`` (x, y, r
+    rows; negative inside one) and, if ``walls``, of the unit square."""
+    nearest = np.minimum(points.min(axis=1), (1.0 - points).min(axis=1)) if walls else np.full(len(points), np.inf)
+    for x, y, r in discs:
+        np.minimum(nearest, np.hypot(points[:, 0] - x, points[:, 1] - y) - r, out=nearest)
+    return nearest
+
+
 class _Grid:
-    """The cells of side ``cell`` over the unit square, and each centre's distance to the walls and the trees."""
+    """The cells of side ``cell`` covering the unit square, and each centre's distance (workspace units) to the walls
+    and the trees' edges."""
 
     def __init__(self, trees: Array, cell: float) -> None:
         self.cell = cell
-        self.centres = (np.arange(int(round(1.0 / cell))) + 0.5) * cell
+        self.size = math.ceil(1.0 / cell - 1e-9)  # cells per side; the last ones reach past 1 unless cell divides it
+        self.centres = (np.arange(self.size) + 0.5) * cell
         self.points = np.stack(np.meshgrid(self.centres, self.centres, indexing="ij"), axis=-1).reshape(-1, 2)
-        field = np.minimum(self.points.min(axis=1), (1.0 - self.points).min(axis=1))
-        for x, y, r in trees:
-            np.minimum(field, np.hypot(self.points[:, 0] - x, self.points[:, 1] - y) - r, out=field)
-        self.field = field
-        self.trees = trees
+        self.tree_distance = _edge_distance(self.points, trees, walls=True)
 
     def cell_of(self, point: Array) -> tuple[int, int]:
-        """(row, column) of the cell holding ``point``."""
-        row, column = np.minimum((np.asarray(point) / self.cell).astype(np.int64), len(self.centres) - 1)
+        """(row, column) of the cell holding ``point`` (a point of the unit square), whose centre is within cell / sqrt(2) of it."""
+        row, column = np.minimum((np.asarray(point) / self.cell).astype(np.int64), self.size - 1)
         return int(row), int(column)
 
-    def gap(self, point: Array, radius: float, discs: Array) -> float:
-        """The gap of a disk of ``radius`` at ``point`` to the walls, the trees and ``discs`` (x, y, r rows)."""
-        everything = np.vstack([self.trees, discs])
-        apart = np.hypot(everything[:, 0] - point[0], everything[:, 1] - point[1]) - everything[:, 2]
-        return float(min(np.min(point), np.min(1.0 - point), *apart) - radius)
-
     def free(self, radius: float, discs: Array) -> np.ndarray:
-        """(M, M) whether each cell is free for a disk of ``radius`` among the trees and ``discs`` (module notes)."""
-        field = self.field.copy()
-        for x, y, r in discs:
-            np.minimum(field, np.hypot(self.points[:, 0] - x, self.points[:, 1] - y) - r, out=field)
-        return (field - radius >= self.cell).reshape(len(self.centres), len(self.centres))
+        """(size, size) whether each cell is free for a disk of ``radius`` among the trees and ``discs`` (module notes)."""
+        distance = np.minimum(self.tree_distance, _edge_distance(self.points, discs, walls=False))
+        return (distance - radius >= self.cell).reshape(self.size, self.size)
 
 
-def _route(free: np.ndarray, start_cell: tuple[int, int], goal_cell: tuple[int, int]) -> IntArray:
-    """(K, 2) cells (row, column) of a shortest 8-connected route through ``free`` (a square grid), ends included.
-
-    The two cells must be free and connected (``_disk_route`` checks that first).
-    """
+def _route(free: np.ndarray, start_cell: tuple[int, int], goal_cell: tuple[int, int]) -> IntArray | None:
+    """(K, 2) cells (row, column) of a shortest 8-connected route through ``free`` (a square grid) between two free
+    cells, ends included; None if they are not connected."""
     index = np.full(free.shape, -1, dtype=np.int64)
-    index[free] = np.arange(int(free.sum()))
+    count = int(free.sum())
+    index[free] = np.arange(count)
     size = free.shape[0]
     rows, columns = [], []
     for step_r, step_c in _NEIGHBOURS:  # step_r is 0 or 1
@@ -85,39 +90,37 @@ def _route(free: np.ndarray, start_cell: tuple[int, int], goal_cell: tuple[int, 
         both = (here >= 0) & (there >= 0)
         rows.append(here[both])
         columns.append(there[both])
-    count = int(free.sum())
     joined = np.concatenate(rows), np.concatenate(columns)
     graph = coo_matrix((np.ones(len(joined[0])), joined), shape=(count, count)).tocsr()
     source, target = int(index[start_cell]), int(index[goal_cell])
     _, predecessors = breadth_first_order(graph, source, directed=False, return_predecessors=True)
+    if target != source and predecessors[target] < 0:
+        return None
     chain = [target]
     while chain[-1] != source:
         chain.append(int(predecessors[chain[-1]]))
-    cells = np.argwhere(free)
-    return cells[np.array(chain[::-1])]
+    return np.argwhere(free)[np.array(chain[::-1])]
 
 
 def _corners(points: Array) -> Array:
-    """``points`` (K, 2) without the ones in the middle of a straight run (the path through them is the same)."""
+    """``points`` (K, 2) without repeats and without the ones in the middle of a straight run (the path is the same)."""
+    points = points[np.concatenate([[True], np.any(np.diff(points, axis=0) != 0.0, axis=1)])]
     if len(points) < 3:
         return points
     steps = np.diff(points, axis=0)
-    turning = np.abs(steps[1:, 0] * steps[:-1, 1] - steps[1:, 1] * steps[:-1, 0]) > 1e-12
+    turning = np.abs(steps[1:, 0] * steps[:-1, 1] - steps[1:, 1] * steps[:-1, 0]) > 0.0
     return np.concatenate([points[:1], points[1:-1][turning], points[-1:]])
 
 
 def _disk_route(grid: _Grid, radius: float, start: Array, goal: Array, discs: Array) -> Array | None:
     """(K, 2) waypoints from ``start`` to ``goal`` (ends included) of a disk of ``radius`` among the grid's trees and
     ``discs`` (x, y, r rows), every segment collision-free (module notes); None if the grid holds no route."""
-    ends = grid.cell_of(start), grid.cell_of(goal)
-    if any(grid.gap(grid.centres[list(end)], radius, discs) < grid.cell for end in ends):
-        return None  # an end cell is taken: the grid is not needed to say so
     free = grid.free(radius, discs)
-    labels, _ = ndimage.label(free, structure=np.ones((3, 3), dtype=bool))
-    if labels[ends[0]] != labels[ends[1]]:
+    ends = grid.cell_of(start), grid.cell_of(goal)
+    if not (free[ends[0]] and free[ends[1]]):
         return None
-    cells = _route(free, ends[0], ends[1])
-    return np.vstack([start, _corners(grid.centres[cells]), goal])
+    cells = _route(free, *ends)
+    return None if cells is None else _corners(np.vstack([start, grid.centres[cells], goal]))
 
 
 def _in_square(centres: Array, field: str, disks: int) -> Array:
@@ -129,6 +132,29 @@ def _in_square(centres: Array, field: str, disks: int) -> Array:
     return array
 
 
+def _positive_radii(array: Array, field: str) -> Array:
+    """``array`` itself, or ``InputError`` naming ``field`` and the first radius that is not positive."""
+    bad = np.flatnonzero(array <= 0.0)
+    if len(bad):
+        raise InputError(f"{field}: expected positive radii, got {float(array[bad[0]])!r} at row {int(bad[0])}")
+    return array
+
+
+def _orders(orders: Iterable[IntArray], disks: int) -> list[IntArray]:
+    """``orders`` as a list of permutations of the disks 0..``disks`` - 1, or ``InputError`` naming ``orders``."""
+    if isinstance(orders, (str, bytes)) or not isinstance(orders, Iterable):
+        raise InputError(f"orders: expected a list of orders, each a sequence of the disk indices, got {short_repr(orders)}")
+    checked = []
+    for order in orders:
+        array = np.asarray(order)
+        if array.ndim != 1 or array.dtype.kind not in "iu" or sorted(array.tolist()) != list(range(disks)):
+            raise InputError(f"orders: expected each order to hold the disk indices 0..{disks - 1} once each, got {short_repr(order)}")
+        checked.append(array)
+        if len(checked) > MAX_ORDERS:
+            raise InputError(f"orders: expected at most {MAX_ORDERS} orders")
+    return checked
+
+
 def sequential_witness(
     radii: Array, starts: Array, goals: Array, trees: Array, orders: Iterable[IntArray], cell: float
 ) -> Array | None:
@@ -136,25 +162,32 @@ def sequential_witness(
     among ``trees`` (x, y, r rows), moving one disk at a time in the first of ``orders`` that works; None if none does.
 
     Consecutive rows differ in one disk's centre only, so the path can be checked one moving disk at a time.
-    ``cell`` is the route grid's cell side (workspace units, module notes).
+    Every centre a disk passes on its way, apart from its start and goal, is a free cell's centre (module
+    notes). ``cell`` is the route grid's cell side (workspace units).
 
     Raises
     ------
     InputError
-        Naming the argument: radii, centres or trees of the wrong shape or not finite, centres outside the unit
-        square, a cell side outside [``MIN_CELL``, 0.5], or an order that is not a permutation of the disks.
+        Naming the argument: radii, centres or trees of the wrong shape or not finite, a radius that is not
+        positive, centres outside the unit square, more than ``MAX_DISCS`` trees and disks, a cell side outside
+        [``MIN_CELL``, 0.5], or an order that is not a permutation of the disks (at most ``MAX_ORDERS``).
     """
-    radii = finite_array(radii, "radii", (None,))
+    radii = _positive_radii(finite_array(radii, "radii", (None,)), "radii")
     disks = len(radii)
+    if disks == 0:
+        raise InputError("radii: expected at least one disk")
     starts, goals = (_in_square(p, name, disks) for p, name in ((starts, "starts"), (goals, "goals")))
+    trees = finite_array(trees, "trees", (None, 3))
+    _positive_radii(trees[:, 2], "trees")
+    if len(trees) + disks > MAX_DISCS:
+        raise InputError(f"trees: expected at most {MAX_DISCS} trees and disks together, got {len(trees)} and {disks}")
     cell = finite_float(cell, "cell")
     if not MIN_CELL <= cell <= 0.5:
         raise InputError(f"cell: expected a cell side in [{MIN_CELL:g}, 0.5] (workspace units), got {cell!r}")
-    grid = _Grid(finite_array(trees, "trees", (None, 3)), cell)
-    for order in orders:
-        if sorted(np.asarray(order).tolist()) != list(range(disks)):
-            raise InputError(f"orders: expected orders of the disks 0..{disks - 1}, each once, got {np.asarray(order).tolist()}")
-        config = np.array(starts, dtype=float)
+    checked = _orders(orders, disks)
+    grid = _Grid(trees, cell)
+    for order in checked:
+        config = starts.copy()
         rows = [config.reshape(-1).copy()]
         for k in order:
             others = np.delete(np.column_stack([config, radii]), k, axis=0)

@@ -25,40 +25,52 @@ from motionlab.scenarios.disks.families import (
     THICKET_TREES,
     WITNESS_CELL,
     family_scenario,
-    family_witness,
+    thicket_problem,
 )
-from motionlab.scenarios.disks.witness import sequential_witness
+from motionlab.scenarios.disks.witness import MAX_DISCS, sequential_witness
 
 SEEDS = range(0, 6)
 
 
 @functools.cache
 def _thicket(seed: int, disks: int) -> tuple[Scenario, np.ndarray]:
-    return family_scenario("thicket", seed, disks), family_witness("thicket", seed, disks)
+    return thicket_problem(seed, disks)
 
 
 def _trees(scenario: Scenario) -> np.ndarray:
     return np.array([(*shape.center, shape.radius) for shape in scenario.obstacles])
 
 
-def _collisions(path: np.ndarray, radii: np.ndarray, trees: np.ndarray) -> list[str]:
-    """What each step of ``path`` (K, 2N) hits, by shapely's distances; a step that moves two disks counts too."""
+def _collisions(path: np.ndarray, radii: np.ndarray, trees: np.ndarray, cell: float = WITNESS_CELL) -> list[str]:
+    """What each step of ``path`` (K, 2N) breaks of the witness's promises (module notes of ``witness``), by shapely's
+    exact distances: one disk moves per step; it stays in the square; every step keeps a gap of (1 - 1/sqrt 2) ``cell``
+    to the trees and the waiting disks; and every centre it passes, apart from its start and goal, keeps ``cell``."""
     found = []
+    start, goal = path[0].reshape(-1, 2), path[-1].reshape(-1, 2)
+    margin = (1.0 - 1.0 / np.sqrt(2.0)) * cell - 1e-12
+    for k, centre in enumerate(start):
+        if not (np.all(centre >= radii[k]) and np.all(centre <= 1.0 - radii[k])):
+            found.append(f"disk {k} starts outside the square at {centre.tolist()}")
     for step, (before, after) in enumerate(zip(path[:-1], path[1:])):
         a, b = before.reshape(-1, 2), after.reshape(-1, 2)
         moving = np.flatnonzero(np.any(a != b, axis=1))
-        if len(moving) > 1:
+        if len(moving) != 1:
             found.append(f"step {step} moves disks {moving.tolist()}")
             continue
-        for k in moving:
-            r = radii[k]
-            if not (np.all(b[k] >= r) and np.all(b[k] <= 1.0 - r)):
-                found.append(f"step {step}: disk {k} leaves the square at {b[k].tolist()}")
-            segment = LineString([a[k], b[k]])
-            waiting = [(*a[j], radii[j]) for j in range(len(radii)) if j != k]
-            for x, y, s in [*trees, *waiting]:
-                if shapely.distance(segment, Point(x, y)) < r + s:
-                    found.append(f"step {step}: disk {k} hits the disk of radius {s:.3f} at ({x:.3f}, {y:.3f})")
+        k = int(moving[0])
+        r = radii[k]
+        if not (np.all(b[k] >= r) and np.all(b[k] <= 1.0 - r)):
+            found.append(f"step {step}: disk {k} leaves the square at {b[k].tolist()}")
+        passing = not (np.array_equal(b[k], goal[k]) or np.array_equal(b[k], start[k]))
+        if passing and min(*(b[k] - r), *(1.0 - r - b[k])) < cell - 1e-12:
+            found.append(f"step {step}: disk {k} passes {b[k].tolist()}, within a cell of a wall")
+        segment = LineString([a[k], b[k]])
+        waiting = [(*a[j], radii[j]) for j in range(len(radii)) if j != k]
+        for x, y, s in [*trees, *waiting]:
+            if shapely.distance(segment, Point(x, y)) - r - s < margin:
+                found.append(f"step {step}: disk {k} comes within the margin of the disk of radius {s:.3f} at ({x:.3f}, {y:.3f})")
+            if passing and np.hypot(b[k, 0] - x, b[k, 1] - y) - r - s < cell - 1e-12:
+                found.append(f"step {step}: disk {k} passes {b[k].tolist()}, within a cell of the disk at ({x:.3f}, {y:.3f})")
     return found
 
 
@@ -105,13 +117,13 @@ def test_some_thicket_goals_lie_where_another_disk_starts() -> None:
     assert blocked >= 3
 
 
-def test_only_the_thicket_has_a_witness_and_bad_arguments_are_refused_by_name() -> None:
-    with pytest.raises(InputError, match="family: crossing-circle builds no witness path; only thicket does"):
-        family_witness("crossing-circle", 0)
-    with pytest.raises(InputError, match="family: unknown family 'jungle'"):
-        family_witness("jungle", 0)
+def test_bad_thicket_arguments_are_refused_by_name() -> None:
     with pytest.raises(InputError, match="seed"):
-        family_witness("thicket", -1)
+        thicket_problem(-1)
+    with pytest.raises(InputError, match="disks"):
+        thicket_problem(0, 13)
+    with pytest.raises(InputError, match=r"family: unknown family \['thicket'\]"):
+        family_scenario(["thicket"], 0)  # type: ignore[arg-type]
 
 
 def test_a_route_around_a_tree_keeps_clear_of_it() -> None:
@@ -144,10 +156,21 @@ def test_no_witness_when_a_goal_is_walled_in_or_every_order_is_blocked() -> None
         ({"goals": [[0.9, 0.9], [0.1, 0.1]]}, r"goals: expected an array of shape \(1x2\)"),
         ({"trees": [[0.5, 0.5]]}, r"trees: expected an array of shape \(Nx3\)"),
         ({"cell": 1e-6}, r"cell: expected a cell side in \[0.001, 0.5\]"),
-        ({"orders": [[1]]}, r"orders: expected orders of the disks 0..0, each once, got \[1\]"),
+        ({"orders": [[1]]}, r"orders: expected each order to hold the disk indices 0..0 once each, got \[1\]"),
+        ({"orders": [0]}, r"orders: expected each order to hold the disk indices 0..0 once each, got 0"),
+        ({"orders": [[0.0]]}, r"orders: expected each order to hold the disk indices"),
+        ({"orders": [[True]]}, r"orders: expected each order to hold the disk indices"),
+        ({"orders": None}, r"orders: expected a list of orders"),
+        ({"radii": [0.0]}, r"radii: expected positive radii, got 0.0 at row 0"),
+        ({"radii": []}, r"radii: expected at least one disk"),
+        ({"trees": [[0.5, 0.5, -0.1]]}, r"trees: expected positive radii, got -0.1 at row 0"),
+        ({"trees": np.full((MAX_DISCS, 3), 0.5)}, rf"trees: expected at most {MAX_DISCS} trees and disks together"),
     ],
 )
 def test_bad_witness_arguments_are_refused_by_name(change: dict, message: str) -> None:
     arguments = {"radii": [0.05], "starts": [[0.1, 0.1]], "goals": [[0.9, 0.9]], "trees": [[0.5, 0.5, 0.1]], "orders": [[0]], "cell": WITNESS_CELL}
+    if "radii" in change and len(change["radii"]) == 0:
+        arguments.update(starts=np.zeros((0, 2)), goals=np.zeros((0, 2)), orders=[])
     with pytest.raises(InputError, match=message):
         sequential_witness(**{**arguments, **change})
+
