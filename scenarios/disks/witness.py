@@ -69,10 +69,20 @@ class _Grid:
         row, column = np.minimum((np.asarray(point) / self.cell).astype(np.int64), self.size - 1)
         return int(row), int(column)
 
+    def _free_at(self, flat: IntArray | slice, radius: float, discs: Array) -> np.ndarray:
+        """Whether the cells at flat indices ``flat`` are free for a disk of ``radius`` among the trees and ``discs``
+        (module notes)."""
+        distance = np.minimum(self.tree_distance[flat], _edge_distance(self.points[flat], discs, walls=False))
+        return distance - radius >= self.cell
+
     def free(self, radius: float, discs: Array) -> np.ndarray:
-        """(size, size) whether each cell is free for a disk of ``radius`` among the trees and ``discs`` (module notes)."""
-        distance = np.minimum(self.tree_distance, _edge_distance(self.points, discs, walls=False))
-        return (distance - radius >= self.cell).reshape(self.size, self.size)
+        """(size, size) whether each cell is free for a disk of ``radius`` among the trees and ``discs``."""
+        return self._free_at(slice(None), radius, discs).reshape(self.size, self.size)
+
+    def all_free(self, cells: Iterable[tuple[int, int]], radius: float, discs: Array) -> bool:
+        """Whether every one of ``cells`` (row, column) is free, without testing the whole grid."""
+        flat = np.array([row * self.size + column for row, column in cells], dtype=np.int64)
+        return bool(self._free_at(flat, radius, discs).all())
 
 
 def _route(free: np.ndarray, start_cell: tuple[int, int], goal_cell: tuple[int, int]) -> IntArray | None:
@@ -115,11 +125,10 @@ def _corners(points: Array) -> Array:
 def _disk_route(grid: _Grid, radius: float, start: Array, goal: Array, discs: Array) -> Array | None:
     """(K, 2) waypoints from ``start`` to ``goal`` (ends included) of a disk of ``radius`` among the grid's trees and
     ``discs`` (x, y, r rows), every segment collision-free (module notes); None if the grid holds no route."""
-    free = grid.free(radius, discs)
     ends = grid.cell_of(start), grid.cell_of(goal)
-    if not (free[ends[0]] and free[ends[1]]):
-        return None
-    cells = _route(free, *ends)
+    if not grid.all_free(ends, radius, discs):
+        return None  # most orders that fail, fail here: a goal taken by a waiting disk
+    cells = _route(grid.free(radius, discs), *ends)
     return None if cells is None else _corners(np.vstack([start, grid.centres[cells], goal]))
 
 
