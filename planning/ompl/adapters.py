@@ -351,7 +351,7 @@ class FreeSpaceSampler(ob.StateSampler):
     def _mixed(self, draws: Array, reuse: Reuse) -> Array:
         return mix_references(
             seed_from(self._rng), self._references, self._fixed_references, draws, self._factor_columns, self._factor_extents, self._low, self._high,
-            self._keep_rows, self._movers, reuse.local, reuse.scale, reuse.anchor,
+            self._keep_rows, self._movers, reuse.local, reuse.scale, reuse.anchor, reuse.stations,
         )
 
     def _unchecked_batch(self, size: int) -> Array:

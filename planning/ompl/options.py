@@ -50,6 +50,11 @@ class Reuse:
         configuration of the pool, in [0, 1]. At 0 they are drawn like every
         other reference, so once the pool holds thousands of samples they are
         almost never used again.
+    stations
+        Chance that a draw puts every factor at its own start or goal, each
+        drawn alone, and one factor that must move anywhere free: the
+        configurations a plan that moves one factor at a time passes
+        through, in [0, 1]. The other settings shape the remaining draws.
     parked
         How often a parked factor (one the start and every goal place alike:
         a disk that need not move) changes, relative to a factor that must
@@ -67,10 +72,11 @@ class Reuse:
     local: float = 0.5
     scale: float = 0.1
     anchor: float = 0.0
+    stations: float = 0.0
     parked: float = PARKED_WEIGHT
 
     def __post_init__(self) -> None:
-        for field, high, closed in (("keep", 1.0, False), ("local", 1.0, True), ("anchor", 1.0, True), ("parked", 1.0, True)):
+        for field, high, closed in (("keep", 1.0, False), ("local", 1.0, True), ("anchor", 1.0, True), ("stations", 1.0, True), ("parked", 1.0, True)):
             value = getattr(self, field)
             if field == "keep" and value is None:
                 continue
@@ -133,13 +139,15 @@ class PlanOptions:
         or an earlier sample has it (``adapters.FreeSpaceSampler``). Both
         begin with ``unchecked_lead`` unchecked draws. None: the planner's default
         (``PlannerSpec.sampler``).
-    reuse_keep, reuse_local, reuse_scale, reuse_anchor, reuse_parked
+    reuse_keep, reuse_local, reuse_scale, reuse_anchor, reuse_stations, reuse_parked
         For the ``"reuse"`` sampler (``Reuse``): the chance that a factor
         keeps a reference configuration's coordinates, in [0, 1); the chance
         that one not kept moves to a Gaussian neighbour of them, in [0, 1];
         that move's standard deviation as a fraction of the factor's extent,
         > 0; the chance that the reference is the start or a goal rather
-        than any earlier sample, in [0, 1]; and how often a parked factor
+        than any earlier sample, in [0, 1]; the chance that a draw is a
+        station (every factor at its own start or goal but one), in [0, 1];
+        and how often a parked factor
         changes relative to one that must move, in [0, 1]. None (each): the
         planner's own setting (``PlannerSpec.reuse``); the built-in planners
         keep each factor with chance max(1/2, 1 - 2/factors) when none is
@@ -177,6 +185,7 @@ class PlanOptions:
     reuse_local: float | None = None
     reuse_scale: float | None = None
     reuse_anchor: float | None = None
+    reuse_stations: float | None = None
     reuse_parked: float | None = None
     unchecked_lead: int | None = None
     allow_approximate: bool = False

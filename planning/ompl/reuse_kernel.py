@@ -31,6 +31,7 @@ def mix_references(
     local: float,
     scale: float,
     anchor: float,
+    stations: float,
 ) -> NDArray[np.float64]:
     """(B, d) configurations, one per row of ``draws`` (B, d), each built from a random row of ``references`` (R, d).
 
@@ -44,14 +45,28 @@ def mix_references(
     ``movers`` drawn uniformly changes instead); else,
     with probability ``local``, they move by a Gaussian of standard deviation
     ``scale * factor_extents[f]`` per coordinate, unless that leaves
-    ``low``-``high``; else the row of ``draws`` gives them. The choices
-    come from the stream of ``seed`` (``compiled_random``).
+    ``low``-``high``; else the row of ``draws`` gives them.
+
+    With probability ``stations`` (when there are at least two anchors) a row
+    is a *station* instead: each factor takes its coordinates from an anchor
+    drawn for it alone, so every factor sits at its own start or goal, and
+    one factor of ``movers`` takes the row of ``draws``. Those are the
+    configurations a plan moving one factor at a time passes through. At 0
+    no extra choice is drawn, so the stream is that of the scheme above.
+    The choices come from the stream of ``seed`` (``compiled_random``).
     """
     rows, factors = draws.shape[0], factor_extents.shape[0]
     state = stream(seed)
     out = np.empty_like(draws)
     rolls = np.empty(factors)
     for row in range(rows):
+        if stations > 0.0 and anchors > 1 and uniform(state) < stations:
+            mover = movers[below(state, movers.shape[0])]
+            for f in range(factors):
+                station = references[below(state, anchors)]
+                for c in range(factor_columns[f], factor_columns[f + 1]):
+                    out[row, c] = draws[row, c] if f == mover else station[c]
+            continue
         pool = anchors if anchors > 0 and uniform(state) < anchor else references.shape[0]
         reference = references[below(state, pool)]
         keeps = keep_rows[0] if keep_rows.shape[0] == 1 else keep_rows[below(state, keep_rows.shape[0])]

@@ -29,7 +29,7 @@ if TYPE_CHECKING:
 
 KLAMPT_PREFIX = "klampt:"
 """Configs named ``klampt:PLANNER`` run Klampt's planners (the optional extra ``motionlab[peers]``)."""
-MOTIONLAB_KEYS = {"sampler": "sampler", "keep": "reuse_keep", "local": "reuse_local", "scale": "reuse_scale", "anchor": "reuse_anchor", "parked": "reuse_parked", "lead": "unchecked_lead", "stop": "stop_at_first_solution"}
+MOTIONLAB_KEYS = {"sampler": "sampler", "keep": "reuse_keep", "local": "reuse_local", "scale": "reuse_scale", "anchor": "reuse_anchor", "stations": "reuse_stations", "parked": "reuse_parked", "lead": "unchecked_lead", "stop": "stop_at_first_solution"}
 """motionlab settings written among a config's OMPL parameters (``rrt[sampler=reuse,keep=0.75]``) -> ``PlanOptions`` field.
 
 ``stop=first`` ends an optimizing planner's run at its first solution
@@ -63,7 +63,7 @@ class PlannerConfig:
         checked against the planner's own parameters.
     settings
         motionlab's own options (``MOTIONLAB_KEYS``: ``sampler``, the
-        ``keep``, ``local``, ``scale``, ``anchor`` of the reuse sampler, the
+        ``keep``, ``local``, ``scale``, ``anchor``, ``stations``, ``parked`` of the reuse sampler, the
         unchecked ``lead`` of the free-space samplers, and ``stop``) as
         (key, value text) pairs, written among the params.
     """

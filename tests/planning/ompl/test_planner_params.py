@@ -85,6 +85,9 @@ def test_bench_configs_carry_parameters_and_the_sampler_in_their_name() -> None:
     assert parse_config("prm[parked=1]").options().reuse_parked == 1.0
     with pytest.raises(InputError, match=r"reuse_parked: expected a number in \[0, 1\]"):
         parse_config("prm[parked=2]")
+    assert parse_config("rrtconnect[stations=0.5]").options().reuse_stations == 0.5
+    with pytest.raises(InputError, match=r"reuse_stations: expected a number in \[0, 1\]"):
+        parse_config("rrtconnect[stations=2]")
 
 
 def test_bench_configs_set_the_unchecked_lead_as_a_whole_number() -> None:

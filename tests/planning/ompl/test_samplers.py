@@ -44,7 +44,7 @@ def _draws(reuse: Reuse | None, count: int, seed: int = 0, lead: int = 0, scenar
     return np.array(rows), references, cspace
 
 
-@pytest.mark.parametrize("reuse", [None, Reuse(), Reuse(keep=0.25, local=0.5, scale=0.1)])
+@pytest.mark.parametrize("reuse", [None, Reuse(), Reuse(keep=0.25, local=0.5, scale=0.1), Reuse(stations=0.5)])
 def test_every_sample_is_collision_free(reuse: Reuse | None) -> None:
     draws, _, cspace = _draws(reuse, 600)
     assert cspace.are_valid(draws).all()
@@ -160,6 +160,56 @@ def test_anchor_keeps_drawing_from_the_start_and_goal_after_the_pool_fills() -> 
     first_draws = _share_kept_from(anchored[:200], references)
     assert abs(_share_kept_from(anchored[1000:], references) - first_draws) < 0.05
     assert _share_kept_from(pooled[1000:], references) < 0.5 * first_draws
+
+
+def _at_references(draws: np.ndarray, references: np.ndarray) -> np.ndarray:
+    """(draws, references, disks) booleans: disk k of a draw sits exactly where that reference has disk k."""
+    per_disk = draws.reshape(len(draws), 1, -1, 2)
+    return np.all(per_disk == references.reshape(1, len(references), -1, 2), axis=-1)
+
+
+def test_a_station_puts_each_disk_at_its_own_start_or_goal_and_one_anywhere() -> None:
+    # Unchecked lead draws are never filtered, so each row is the kernel's draw as it made it.
+    draws, references, _ = _draws(Reuse(stations=1.0), 3000, lead=3000, scenario_name="crossing-open:5@0")
+    at = _at_references(draws, references)  # (rows, start/goal, disks)
+    at_station = at.any(axis=1)
+    assert (at_station.sum(axis=1) == 4).all()  # every disk but one at its start or goal; that one is a fresh draw
+    movers = np.argmin(at_station, axis=1)
+    assert abs(np.bincount(movers, minlength=5) / len(draws) - 0.2).max() < 0.03  # the disk that moves is any of them
+    # Each waiting disk picks its start or its goal alone: a draw mixes them, and disk 0 at its goal says nothing of disk 1.
+    waiting = (movers != 0) & (movers != 1)
+    at_goal = at[waiting, 1, :2]
+    assert abs(at_goal.mean() - 0.5) < 0.04
+    assert abs(np.mean(at_goal[:, 0] & ~at_goal[:, 1]) - 0.25) < 0.04
+    assert abs(np.mean(at_goal[:, 0] & at_goal[:, 1]) - 0.25) < 0.04
+
+
+def test_a_share_of_stations_leaves_the_other_draws_as_the_mix_makes_them() -> None:
+    stations, references, _ = _draws(Reuse(stations=0.3, local=0.0), 4000, lead=4000, scenario_name="crossing-open:5@0")
+    plain, _, _ = _draws(Reuse(local=0.0), 4000, lead=4000, scenario_name="crossing-open:5@0")
+    one_moved = lambda draws: np.mean(_at_references(draws, references).any(axis=1).sum(axis=1) == 4)  # noqa: E731
+    # A mixed draw keeps each disk with chance 0.6 from one reference: four kept, exactly, in 0.6^4 x 0.4 x 5 of them,
+    # plus the ones that kept all five and had one redrawn.
+    mixed = 5 * 0.6**4 * 0.4 + 0.6**5
+    assert abs(one_moved(plain) - mixed) < 0.025
+    assert abs(one_moved(stations) - (0.3 + 0.7 * mixed)) < 0.025
+
+
+def test_stations_never_move_a_parked_disk() -> None:
+    draws, references, _ = _draws(Reuse(stations=1.0), 1000, lead=1000, scenario_name="crossing-corridor-parked:6@0")
+    at_start = _at_references(draws, references)[:, 0, :]
+    parked = parked_factors(references, np.arange(0, 13, 2))
+    assert parked.sum() == 4
+    assert at_start[:, parked].all()
+    assert (~_at_references(draws, references).any(axis=1)[:, ~parked]).sum(axis=1).tolist() == [1] * len(draws)
+
+
+def test_a_station_share_outside_0_to_1_is_refused_naming_the_field() -> None:
+    for bad in (-0.1, 1.5, True, "0.5"):
+        with pytest.raises(InputError, match=r"reuse_stations: expected a number in \[0, 1\]"):
+            Reuse(stations=bad)  # type: ignore[arg-type]
+    with pytest.raises(InputError, match="reuse_stations"):
+        PlanOptions(reuse_stations=2.0)
 
 
 def test_local_moves_stay_near_the_reference_they_came_from() -> None:
