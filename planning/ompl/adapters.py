@@ -290,6 +290,7 @@ class FreeSpaceSampler(ob.StateSampler):
         self._keep_rows = np.zeros((1, len(widths))) if reuse is None else reuse.keep_rows(parked)
         must_move = ~parked if not parked.all() else np.ones_like(parked)  # start = goal: any factor may change
         self._movers = np.flatnonzero(must_move).astype(np.int64)
+        self._stations = 0.0 if reuse is None else reuse.station_share(int(np.count_nonzero(~parked)))
 
     def _free_draws(self, count: int) -> Array:
         try:
@@ -351,7 +352,7 @@ class FreeSpaceSampler(ob.StateSampler):
     def _mixed(self, draws: Array, reuse: Reuse) -> Array:
         return mix_references(
             seed_from(self._rng), self._references, self._fixed_references, draws, self._factor_columns, self._factor_extents, self._low, self._high,
-            self._keep_rows, self._movers, reuse.local, reuse.scale, reuse.anchor, reuse.stations,
+            self._keep_rows, self._movers, reuse.local, reuse.scale, reuse.anchor, self._stations,
         )
 
     def _unchecked_batch(self, size: int) -> Array:

@@ -27,6 +27,10 @@ MOVED_FACTORS = 2.0
 """Factors (disks) a reuse draw changes on average when ``Reuse.keep`` is not given, with at least half kept."""
 PARKED_WEIGHT = 0.1
 """``Reuse.parked``'s default: a parked disk changes a tenth as often as one that must move (README "planner defaults")."""
+STATION_SHARE = 0.5
+"""``Reuse.stations``'s default from ``STATION_MOVERS`` factors that must move on (README "planner defaults", stage 14)."""
+STATION_MOVERS = 5
+"""The number of factors that must move (five disks) from which half the reuse draws are stations."""
 
 
 @dataclass(frozen=True)
@@ -55,6 +59,8 @@ class Reuse:
         drawn alone, and one factor that must move anywhere free: the
         configurations a plan that moves one factor at a time passes
         through, in [0, 1]. The other settings shape the remaining draws.
+        None: ``STATION_SHARE`` from ``STATION_MOVERS`` factors that must
+        move on, else 0 (``station_share``).
     parked
         How often a parked factor (one the start and every goal place alike:
         a disk that need not move) changes, relative to a factor that must
@@ -72,13 +78,13 @@ class Reuse:
     local: float = 0.5
     scale: float = 0.1
     anchor: float = 0.0
-    stations: float = 0.0
+    stations: float | None = None
     parked: float = PARKED_WEIGHT
 
     def __post_init__(self) -> None:
         for field, high, closed in (("keep", 1.0, False), ("local", 1.0, True), ("anchor", 1.0, True), ("stations", 1.0, True), ("parked", 1.0, True)):
             value = getattr(self, field)
-            if field == "keep" and value is None:
+            if field in ("keep", "stations") and value is None:
                 continue
             inside = isinstance(value, (int, float)) and not isinstance(value, bool) and 0.0 <= value and (value <= high if closed else value < high)
             if not inside:
@@ -103,6 +109,19 @@ class Reuse:
         if self.keep is not None:
             return 1.0 - (1.0 - self.keep) * weights / weights.max()
         return 1.0 - np.minimum(0.5, MOVED_FACTORS * weights / weights.sum())
+
+    def station_share(self, movers: int) -> float:
+        """The chance that a draw is a station when ``movers`` factors must move (not parked): ``stations`` if given.
+
+        Otherwise ``STATION_SHARE`` from ``STATION_MOVERS`` movers on, and 0
+        below. With five and six disks half the draws as stations solved
+        more of the tuning problems, and sooner, for every built-in planner
+        (stage 14); with four disks every planner solved as much without.
+        """
+        integer(movers, "movers", 0, "a whole number of factors that must move")
+        if self.stations is not None:
+            return self.stations
+        return STATION_SHARE if movers >= STATION_MOVERS else 0.0
 
     def keep_rows(self, parked: NDArray[np.bool_]) -> NDArray[np.float64]:
         """(K, factors) keep chances a draw picks one row of uniformly: ``keeps(parked)``, and when some factor is
@@ -151,7 +170,8 @@ class PlanOptions:
         changes relative to one that must move, in [0, 1]. None (each): the
         planner's own setting (``PlannerSpec.reuse``); the built-in planners
         keep each factor with chance max(1/2, 1 - 2/factors) when none is
-        parked (``Reuse.keeps``).
+        parked (``Reuse.keeps``), and make half the draws stations from
+        five factors that must move on (``Reuse.station_share``).
     unchecked_lead
         The ``"free"`` and ``"reuse"`` samplers' first this many draws skip
         the free-space filter: drawn uniformly in the bounds (and mixed from

@@ -76,7 +76,7 @@ def test_an_unchecked_lead_with_reuse_is_mixed_from_the_references() -> None:
 def test_by_default_a_draw_changes_two_disks_on_average_and_keeps_at_least_half(scenario_name: str, disks: int) -> None:
     # Unchecked lead draws are mixed from the start and goal only and never filtered, so with no local moves a disk
     # sits where a reference has it exactly when it was kept: chance p each, one disk redrawn when all were kept.
-    draws, references, _ = _draws(Reuse(local=0.0), 2000, lead=2000, scenario_name=scenario_name)
+    draws, references, _ = _draws(Reuse(local=0.0, stations=0.0), 2000, lead=2000, scenario_name=scenario_name)
     assert draws.shape[1] == 2 * disks
     keep = max(0.5, 1.0 - 2.0 / disks)
     assert abs(_share_kept_from(draws, references) - (keep - keep**disks / disks)) < 0.02
@@ -184,24 +184,44 @@ def test_a_station_puts_each_disk_at_its_own_start_or_goal_and_one_anywhere() ->
     assert abs(np.mean(at_goal[:, 0] & at_goal[:, 1]) - 0.25) < 0.04
 
 
+def _one_moved(draws: np.ndarray, references: np.ndarray) -> float:
+    """Share of draws with every disk but one where the start or the goal has it."""
+    return float(np.mean(_at_references(draws, references).any(axis=1).sum(axis=1) == draws.shape[1] // 2 - 1))
+
+
+def _mixed_one_moved(disks: int) -> float:
+    """The same share among mixed draws without local moves: each disk kept with chance k = max(1/2, 1 - 2/disks)
+    from one reference, so all but one kept in disks x k^(disks-1) x (1-k) of them, plus the ones that kept all and
+    had one redrawn (k^disks)."""
+    keep = max(0.5, 1.0 - 2.0 / disks)
+    return disks * keep ** (disks - 1) * (1.0 - keep) + keep**disks
+
+
 def test_a_share_of_stations_leaves_the_other_draws_as_the_mix_makes_them() -> None:
     stations, references, _ = _draws(Reuse(stations=0.3, local=0.0), 4000, lead=4000, scenario_name="crossing-open:5@0")
-    plain, _, _ = _draws(Reuse(local=0.0), 4000, lead=4000, scenario_name="crossing-open:5@0")
-    one_moved = lambda draws: np.mean(_at_references(draws, references).any(axis=1).sum(axis=1) == 4)  # noqa: E731
-    # A mixed draw keeps each disk with chance 0.6 from one reference: four kept, exactly, in 0.6^4 x 0.4 x 5 of them,
-    # plus the ones that kept all five and had one redrawn.
-    mixed = 5 * 0.6**4 * 0.4 + 0.6**5
-    assert abs(one_moved(plain) - mixed) < 0.025
-    assert abs(one_moved(stations) - (0.3 + 0.7 * mixed)) < 0.025
+    plain, _, _ = _draws(Reuse(stations=0.0, local=0.0), 4000, lead=4000, scenario_name="crossing-open:5@0")
+    assert abs(_one_moved(plain, references) - _mixed_one_moved(5)) < 0.025
+    assert abs(_one_moved(stations, references) - (0.3 + 0.7 * _mixed_one_moved(5))) < 0.025
 
 
-def test_stations_never_move_a_parked_disk() -> None:
-    draws, references, _ = _draws(Reuse(stations=1.0), 1000, lead=1000, scenario_name="crossing-corridor-parked:6@0")
-    at_start = _at_references(draws, references)[:, 0, :]
-    parked = parked_factors(references, np.arange(0, 13, 2))
-    assert parked.sum() == 4
-    assert at_start[:, parked].all()
-    assert (~_at_references(draws, references).any(axis=1)[:, ~parked]).sum(axis=1).tolist() == [1] * len(draws)
+@pytest.mark.parametrize(("disks", "share"), [(4, 0.0), (5, 0.5), (6, 0.5)])
+def test_by_default_half_the_draws_are_stations_from_five_disks_on(disks: int, share: float) -> None:
+    draws, references, _ = _draws(Reuse(local=0.0), 4000, lead=4000, scenario_name=f"crossing-open:{disks}@0")
+    assert abs(_one_moved(draws, references) - (share + (1.0 - share) * _mixed_one_moved(disks))) < 0.025
+
+
+def test_the_station_share_counts_only_the_disks_that_must_move() -> None:
+    assert [Reuse().station_share(movers) for movers in (0, 2, 4, 5, 9)] == [0.0, 0.0, 0.0, 0.5, 0.5]
+    assert Reuse(stations=0.2).station_share(2) == 0.2 and Reuse(stations=0.0).station_share(9) == 0.0
+    with pytest.raises(InputError, match="movers: expected a whole number"):
+        Reuse().station_share(-1)
+    # Six disks of which four are parked: two must move, so no stations, and at share 0 the kernel draws nothing
+    # extra, so the draws are exactly those with stations off.
+    default, _, _ = _draws(Reuse(), 500, lead=500, scenario_name="crossing-corridor-parked:6@0")
+    off, _, _ = _draws(Reuse(stations=0.0), 500, lead=500, scenario_name="crossing-corridor-parked:6@0")
+    on, _, _ = _draws(Reuse(stations=0.5), 500, lead=500, scenario_name="crossing-corridor-parked:6@0")
+    np.testing.assert_array_equal(default, off)
+    assert not np.array_equal(on, off)
 
 
 def test_a_station_share_outside_0_to_1_is_refused_naming_the_field() -> None:
