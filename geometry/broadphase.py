@@ -53,7 +53,7 @@ import fcl
 import numpy as np
 from numpy.typing import NDArray
 
-from motionlab.geometry.fcl_shapes import fcl_geometry
+from motionlab.geometry.fcl_shapes import collision_request, fcl_geometry
 from motionlab.geometry.polygons import padded_polygons_collide
 from motionlab.geometry.shapes import ConvexPolygon
 from motionlab.geometry.errors import InputError
@@ -374,7 +374,7 @@ class FclBroadphase:
         for obj, rotation, translation in zip(self.objects, rotations, translations):
             obj.setTransform(fcl.Transform(rotation, translation))
         self.manager.update()
-        request = fcl.CollisionRequest(num_max_contacts=1, enable_contact=True)
+        request = collision_request(num_max_contacts=1, enable_contact=True)
         found: list[tuple[int, int]] = []
         tested = 0
 

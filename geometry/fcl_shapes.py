@@ -24,6 +24,20 @@ THICKNESS = 1.0
 """Height of every extruded polygon prism (same units as the plane)."""
 
 
+def collision_request(**options: object) -> fcl.CollisionRequest:
+    """An fcl ``CollisionRequest`` (``options`` as python-fcl takes them) that uses fcl's own GJK solver.
+
+    fcl's default solver, libccd's GJK, reports some separated convex prisms
+    as colliding: a footprint 1.4 cm from a pentagonal counter in the
+    diff-drive room (pose (3.6192, 1.9498, 2.0787)), and 9 of 20,000 random
+    poses near it, all confirmed free by shapely (fcl issue #366 describes
+    ``__ccdGJK`` conflating its iteration limit with an intersection).
+    ``GST_INDEP`` agreed with shapely on all of them, as fcl's distance
+    query, which does not use libccd, already did.
+    """
+    return fcl.CollisionRequest(gjk_solver_type=fcl.GJKSolverType.GST_INDEP, **options)
+
+
 def _rotation_z(theta: float) -> NDArray[np.float64]:
     c, s = math.cos(theta), math.sin(theta)
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
@@ -73,4 +87,4 @@ def fcl_distance(a: Shape, b: Shape) -> float:
 def fcl_collide(a: Shape, b: Shape) -> bool:
     """Whether two shapes overlap, by fcl."""
     result = fcl.CollisionResult()
-    return bool(fcl.collide(to_fcl(a), to_fcl(b), fcl.CollisionRequest(), result))
+    return bool(fcl.collide(to_fcl(a), to_fcl(b), collision_request(), result))

@@ -14,7 +14,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.spatial import ConvexHull
 
-from motionlab.geometry.fcl_shapes import prism_from_polygon, to_fcl
+from motionlab.geometry.fcl_shapes import collision_request, prism_from_polygon, to_fcl
 from motionlab.geometry.shapes import Shape
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
@@ -54,7 +54,7 @@ class FclFootprint:
         """Whether the footprint at ``pose`` (x, y, theta) overlaps any obstacle."""
         if not self._objects:
             return False
-        data = fcl.CollisionData(request=fcl.CollisionRequest())
+        data = fcl.CollisionData(request=collision_request())
         self._manager.collide(self._place(pose), data, fcl.defaultCollisionCallback)
         return bool(data.result.is_collision)
 
@@ -64,7 +64,7 @@ class FclFootprint:
         return [
             name
             for name, obj in zip(self._names, self._objects)
-            if fcl.collide(robot, obj, fcl.CollisionRequest(), fcl.CollisionResult())
+            if fcl.collide(robot, obj, collision_request(), fcl.CollisionResult())
         ]
 
     def names_within(self, pose: Array, clearance: float) -> list[str]:
@@ -83,7 +83,7 @@ class FclFootprint:
         for n, pose in enumerate(poses):
             robot = self._place(pose)
             for m, obj in enumerate(self._objects):
-                out[n, m] = fcl.collide(robot, obj, fcl.CollisionRequest(), fcl.CollisionResult())
+                out[n, m] = fcl.collide(robot, obj, collision_request(), fcl.CollisionResult())
         return out
 
     def distance(self, pose: Array) -> float:

@@ -6,7 +6,7 @@ from collections.abc import Iterable, Mapping
 
 import fcl
 
-from motionlab.geometry.fcl_shapes import to_fcl
+from motionlab.geometry.fcl_shapes import collision_request, to_fcl
 from motionlab.geometry.shapes import Shape
 
 
@@ -46,14 +46,14 @@ class CollisionWorld:
         return [
             name
             for name, obj in self._objects.items()
-            if fcl.collide(query, obj, fcl.CollisionRequest(), fcl.CollisionResult())
+            if fcl.collide(query, obj, collision_request(), fcl.CollisionResult())
         ]
 
     def collides(self, shape: Shape) -> bool:
         """Whether ``shape`` overlaps any obstacle."""
         if not self._objects:
             return False
-        data = fcl.CollisionData(request=fcl.CollisionRequest())
+        data = fcl.CollisionData(request=collision_request())
         self._manager.collide(to_fcl(shape), data, fcl.defaultCollisionCallback)
         return bool(data.result.is_collision)
 

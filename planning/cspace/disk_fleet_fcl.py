@@ -13,7 +13,7 @@ import fcl
 import numpy as np
 from numpy.typing import NDArray
 
-from motionlab.geometry.fcl_shapes import to_fcl
+from motionlab.geometry.fcl_shapes import collision_request, to_fcl
 from motionlab.geometry.shapes import Disk, Pose2
 from motionlab.geometry.world import CollisionWorld
 from motionlab.planning.cspace.disk_fleet import DiskFleetCSpace
@@ -36,11 +36,11 @@ class FclDiskFleetCSpace(DiskFleetCSpace):
         for obj, (x, y) in zip(self._disks, centers):
             obj.setTranslation(np.array([x, y, 0.0]))
         for i, obj in enumerate(self._disks):
-            data = fcl.CollisionData(request=fcl.CollisionRequest())
+            data = fcl.CollisionData(request=collision_request())
             self._world.manager.collide(obj, data, fcl.defaultCollisionCallback)
             if data.result.is_collision:
                 return False
             for other in self._disks[i + 1 :]:
-                if fcl.collide(obj, other, fcl.CollisionRequest(), fcl.CollisionResult()):
+                if fcl.collide(obj, other, collision_request(), fcl.CollisionResult()):
                     return False
         return True

@@ -13,7 +13,7 @@ from collections.abc import Sequence
 import fcl
 import numpy as np
 
-from motionlab.geometry.fcl_shapes import to_fcl
+from motionlab.geometry.fcl_shapes import collision_request, to_fcl
 from motionlab.geometry.obb import shapes_from_boxes
 from motionlab.geometry.types import Array
 from motionlab.planning.gripper.grid import FREE, SELF, GripperEnv
@@ -39,7 +39,7 @@ class FclGripperChecker:
         self.self_collision = self_collision
         self.obstacles = [to_fcl(box) for box in shapes_from_boxes(env.obstacles)]
         self.robot_boxes = [to_fcl(box) for box in env.robot.shapes(np.zeros(3))]
-        self._request = fcl.CollisionRequest()
+        self._request = collision_request()
 
     def _collide(self, a: fcl.CollisionObject, b: fcl.CollisionObject) -> bool:
         return bool(fcl.collide(a, b, self._request, fcl.CollisionResult()))
