@@ -32,12 +32,12 @@ from numpy.typing import NDArray
 
 from motionlab.geometry.budget import Cost
 from motionlab.geometry.disk_kernels import point_segment_distance
-from motionlab.geometry.polygons import points_in_padded_polygons, validate_simple_polygon
+from motionlab.geometry.polygons import bounded_polygon, points_in_padded_polygons
 from motionlab.geometry.segments import cross2
-from motionlab.geometry.shapes import ConvexPolygon, squared_size
+from motionlab.geometry.shapes import ConvexPolygon, bounding_diagonal, meaningful_polygon, squared_size
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import bounded_float, finite_array, meaningful_length, positive_float, rounded_up
+from motionlab.geometry.validation import bounded_array, bounded_float, meaningful_length, positive_float, rounded_up
 
 MAX_BOUNDARY_SAMPLES = 1_000_000
 """Most samples ``DiskMinkowskiSum.boundary`` draws (a finer spacing is refused)."""
@@ -192,34 +192,46 @@ class DiskMinkowskiSum:
     Parameters
     ----------
     vertices
-        (n, 2) simple polygon, n >= 3, either orientation; stored counter-clockwise.
+        (n, 2) simple polygon, n >= 3, either orientation, coordinates within +-``MAX_COORDINATE`` and a
+        bounding-box diagonal of at least ``MIN_SIZE``, workspace units; stored counter-clockwise.
     radius
-        Disk radius R > 0, workspace units.
+        Disk radius R, workspace units: at most ``MAX_COORDINATE`` and at least ``MIN_RELATIVE_SIZE`` of
+        the polygon's diagonal (``meaningful_length``).
+
+    Beyond those scales the squares in ``polygon_distance`` overflow or underflow (a polygon of
+    1e160 answered NaN, one of 1e-200 counted outside points as inside).
 
     Raises
     ------
     InputError
-        For a degenerate polygon (fewer than 3 vertices, zero area,
-        self-intersecting), NaN/inf, or a radius that is not positive.
+        Naming ``vertices`` for a degenerate polygon (fewer than 3 vertices, zero area,
+        self-intersecting), NaN/inf or a size out of range, or ``radius`` for a radius out of range.
     """
 
     vertices: Array
     radius: float
 
     def __post_init__(self) -> None:
-        v = validate_simple_polygon(self.vertices, "minkowski.vertices")
+        v = bounded_polygon(self.vertices, "vertices")
+        diagonal = meaningful_polygon(v, "vertices")
         if _signed_area(v) < 0.0:
             v = v[::-1].copy()
         v.setflags(write=False)
         object.__setattr__(self, "vertices", v)
-        object.__setattr__(self, "radius", positive_float(self.radius, "minkowski.radius"))
+        object.__setattr__(self, "radius", meaningful_length(self.radius, "radius", diagonal, "the polygon's diagonal", "a radius"))
 
     def distance(self, points: Array) -> Array:
-        """(k,) distance from each (k, 2) point to the polygon (0 inside), workspace units."""
-        return polygon_distance(finite_array(points, "points", (None, 2)), self.vertices)
+        """(k,) distance from each (k, 2) point (within +-``MAX_COORDINATE``) to the polygon (0 inside), workspace units.
+
+        Raises
+        ------
+        InputError
+            Naming ``points`` if they are not (k, 2) finite numbers within the bound.
+        """
+        return polygon_distance(bounded_array(points, "points", (None, 2)), self.vertices)
 
     def contains(self, points: Array) -> NDArray[np.bool_]:
-        """(k,) whether each (k, 2) point lies in the grown polygon (closed set)."""
+        """(k,) whether each (k, 2) point (within +-``MAX_COORDINATE``) lies in the grown polygon (closed set)."""
         return self.distance(points) <= self.radius
 
     def boundary(self, spacing: float) -> list[Array]:
@@ -273,6 +285,23 @@ def _require_convex(value: object, field: str) -> None:
         raise InputError(f"{field}: expected a ConvexPolygon, got {type(value).__name__}")
 
 
+def _require_comparable_sizes(a: Array, b: Array, fields: tuple[str, str]) -> None:
+    """Refuse two polygons whose sizes differ too much for one float64 sum to hold both.
+
+    The sum's vertices a[i] + b[j] carry about 16 digits at the larger polygon's size, so the
+    smaller's shape is lost in rounding once it is below ``MIN_RELATIVE_SIZE`` of that size (a
+    1e-8 square on a 1e6 triangle came out not convex).
+
+    Raises
+    ------
+    InputError
+        Naming the smaller polygon's field, the smallest accepted diagonal and the larger's field.
+    """
+    sizes = (bounding_diagonal(a), bounding_diagonal(b))
+    small = 0 if sizes[0] <= sizes[1] else 1
+    meaningful_polygon((a, b)[small], fields[small], sizes[1 - small], f"{fields[1 - small]}'s bounding-box diagonal")
+
+
 def _bottom_index(vertices: Array) -> int:
     order = np.lexsort((vertices[:, 0], vertices[:, 1]))
     return int(order[0])
@@ -324,16 +353,23 @@ def convex_minkowski_sum(p: ConvexPolygon, q: ConvexPolygon) -> ConvexPolygon:
     Parameters
     ----------
     p, q
-        Convex polygons; their world-frame vertices are summed.
+        Convex polygons; their world-frame vertices are summed. The smaller's bounding-box diagonal
+        must be at least ``MIN_RELATIVE_SIZE`` of the larger's (``_require_comparable_sizes``).
 
     Returns
     -------
     ConvexPolygon
         The sum, at most m + n vertices, with world-frame vertices (identity pose).
+
+    Raises
+    ------
+    InputError
+        Naming ``p`` or ``q`` if it is not a ``ConvexPolygon`` or too small next to the other.
     """
     _require_convex(p, "p")
     _require_convex(q, "q")
     a, b = p.vertices(), q.vertices()
+    _require_comparable_sizes(a, b, ("p", "q"))
     a = np.roll(a, -_bottom_index(a), axis=0)
     b = np.roll(b, -_bottom_index(b), axis=0)
     return ConvexPolygon(_without_flat_vertices(_merge_by_angle(a, b)))
@@ -355,7 +391,14 @@ def translating_cobstacle(obstacle: ConvexPolygon, robot: ConvexPolygon) -> Conv
     ConvexPolygon
         The set of reference-point positions at which ``A`` touches or
         overlaps ``O`` (closed set), world frame.
+
+    Raises
+    ------
+    InputError
+        Naming ``obstacle`` or ``robot`` if it is not a ``ConvexPolygon`` or too small next to the
+        other (as ``convex_minkowski_sum``).
     """
     _require_convex(obstacle, "obstacle")
     _require_convex(robot, "robot")
+    _require_comparable_sizes(obstacle.vertices(), robot.local_vertices, ("obstacle", "robot"))
     return convex_minkowski_sum(obstacle, ConvexPolygon(-robot.local_vertices))

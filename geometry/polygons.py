@@ -36,7 +36,7 @@ from motionlab.geometry.budget import Cost
 from motionlab.geometry.segments import cross2, dot2, scale_exponent, segments_collide_kernel
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array, IntArray
-from motionlab.geometry.validation import finite_array, finite_points
+from motionlab.geometry.validation import bounded_array, finite_array, finite_points
 
 AREA_TOLERANCE = 1e-12
 """|area| below this times the squared bounding-box diagonal counts as zero area."""
@@ -212,6 +212,20 @@ def validate_simple_polygon(vertices: Any, field: str = "polygon") -> Array:
     except InputError as error:
         raise InputError(str(error).replace(f"{field}[0]", field, 1)) from None
     return checked[0]
+
+
+def bounded_polygon(vertices: Any, field: str = "polygon") -> Array:
+    """``validate_simple_polygon`` for vertices within +-``MAX_COORDINATE`` (workspace units).
+
+    The collision kernels square and cross-multiply raw coordinates: beyond the bound those
+    products overflow (a robot of 1e200 came back touching nothing).
+
+    Raises
+    ------
+    InputError
+        Naming ``field``, as ``validate_simple_polygon``, or for a coordinate beyond the bound.
+    """
+    return validate_simple_polygon(bounded_array(vertices, field, (None, 2)), field)
 
 
 def points_in_padded_polygons(points: Array, vertices: Array, counts: IntArray) -> NDArray[np.bool_]:

@@ -48,6 +48,12 @@ class Pose2:
         return np.asarray(points) @ self.rotation().T + self.position
 
 
+def _require_pose(pose: object, field: str) -> None:
+    """Refuse a shape's ``pose`` unless it is a ``Pose2``, naming ``field``."""
+    if not isinstance(pose, Pose2):
+        raise InputError(f"{field}: expected a Pose2, got {type(pose).__name__}")
+
+
 @dataclass(frozen=True)
 class Disk:
     """A disk of ``radius`` centred on its pose's position."""
@@ -57,6 +63,7 @@ class Disk:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "radius", positive_float(self.radius, "disk.radius"))
+        _require_pose(self.pose, "disk.pose")
 
     @property
     def center(self) -> NDArray[np.float64]:
@@ -79,6 +86,7 @@ class OrientedBox:
     def __post_init__(self) -> None:
         object.__setattr__(self, "half_x", positive_float(self.half_x, "box.half_x"))
         object.__setattr__(self, "half_y", positive_float(self.half_y, "box.half_y"))
+        _require_pose(self.pose, "box.pose")
 
     def vertices(self) -> NDArray[np.float64]:
         """World-frame corners, (4, 2), counter-clockwise."""
@@ -142,6 +150,12 @@ def squared_size(vertices: NDArray[np.float64]) -> float:
     return float(extent @ extent)
 
 
+def bounding_diagonal(vertices: NDArray[np.float64]) -> float:
+    """Diagonal of the bounding box of (k, 2) ``vertices`` (workspace units), without the overflow or underflow of
+    its square (``math.hypot``: a polygon of 1e-200 has a diagonal, though its ``squared_size`` is 0)."""
+    return math.hypot(*(float(e) for e in np.ptp(vertices, axis=0)))
+
+
 def meaningful_polygon(vertices: NDArray[np.float64], field: str, extent: float | None = None, of: str = "") -> float:
     """The bounding-box diagonal of (k, 2) ``vertices`` (workspace units), refused below ``smallest_size(extent)``.
 
@@ -154,7 +168,7 @@ def meaningful_polygon(vertices: NDArray[np.float64], field: str, extent: float 
     InputError
         Naming ``field``, if all vertices are one point or the diagonal is below the smallest meaningful length.
     """
-    diagonal = math.sqrt(squared_size(vertices))
+    diagonal = bounding_diagonal(vertices)
     if diagonal == 0.0:
         raise InputError(f"{field}: expected a polygon, got all its vertices at one point")
     return above_floor(diagonal, field, extent, of, "a bounding-box diagonal")
@@ -178,6 +192,7 @@ class ConvexPolygon:
     pose: Pose2 = field(default_factory=Pose2)
 
     def __post_init__(self) -> None:
+        _require_pose(self.pose, "polygon.pose")
         v = finite_array(self.local_vertices, "polygon", (None, 2))
         if len(v) < 3:
             raise InputError(f"polygon: expected at least 3 vertices, got {len(v)}")
@@ -202,6 +217,13 @@ class ConvexPolygon:
 
 Shape = Union[Disk, Rectangle, OrientedBox, ConvexPolygon]
 """Any planar shape."""
+
+
+def require_shape(value: object, field: str) -> Shape:
+    """``value`` if it is a ``Shape`` (a Disk, Rectangle, OrientedBox or ConvexPolygon), else raise naming ``field``."""
+    if not isinstance(value, (Disk, Rectangle, OrientedBox, ConvexPolygon)):
+        raise InputError(f"{field}: expected a Disk, Rectangle, OrientedBox or ConvexPolygon, got {type(value).__name__}")
+    return value
 
 
 def polygon_vertices(shape: Shape) -> NDArray[np.float64]:

@@ -11,6 +11,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.types import ProgressCallback
 
 
 def short_repr(value: Any, limit: int = 60) -> str:
@@ -103,6 +104,23 @@ def integer(value: Any, field: str, minimum: int = 1, expected: str | None = Non
         wanted = expected or ("a positive integer" if minimum == 1 else f"an integer >= {minimum}")
         raise InputError(f"{field}: expected {wanted}, got {int(value) if is_integer else described(value)}")
     return int(value)
+
+
+def is_sequence(value: Any, ndim: int = 1) -> bool:
+    """Whether ``value`` is a list, tuple or other sequence but a string, or an ``ndim``-dimensional array."""
+    if isinstance(value, np.ndarray):
+        return value.ndim == ndim
+    return isinstance(value, Sequence) and not isinstance(value, (str, bytes))
+
+
+def progress_callback(value: Any, field: str = "progress") -> ProgressCallback | None:
+    """``value`` if it is None or callable (a ``progress(done, total)`` callback), else raise naming ``field``.
+
+    Checked on entry, so a bad callback is refused before any work rather than on its first call.
+    """
+    if value is not None and not callable(value):
+        raise InputError(f"{field}: expected None or a callable progress(done, total), got {described(value)}")
+    return value
 
 
 def positive_float(value: Any, field: str) -> float:

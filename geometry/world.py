@@ -6,8 +6,10 @@ from collections.abc import Iterable, Mapping
 
 import fcl
 
+from motionlab.geometry.errors import InputError
 from motionlab.geometry.fcl_shapes import collision_request, to_fcl
-from motionlab.geometry.shapes import Shape
+from motionlab.geometry.shapes import Shape, require_shape
+from motionlab.geometry.validation import described
 
 
 class CollisionWorld:
@@ -16,10 +18,23 @@ class CollisionWorld:
     Parameters
     ----------
     obstacles
-        Mapping from a unique name to a shape.
+        Mapping from a unique name (a string) to a shape.
+
+    Raises
+    ------
+    InputError
+        Naming ``obstacles`` if it is not a mapping or a name is not a string, or
+        ``obstacles[name]`` for a value that is not a ``Shape``. Every query below
+        takes a ``Shape`` too, and raises naming ``shape`` for anything else.
     """
 
     def __init__(self, obstacles: Mapping[str, Shape]) -> None:
+        if not isinstance(obstacles, Mapping):
+            raise InputError(f"obstacles: expected a mapping of names to shapes, got {described(obstacles)}")
+        for name, shape in obstacles.items():
+            if not isinstance(name, str):
+                raise InputError(f"obstacles: expected names that are strings, got {described(name)}")
+            require_shape(shape, f"obstacles[{name!r}]")
         self._shapes = dict(obstacles)
         self._objects = {name: to_fcl(shape) for name, shape in self._shapes.items()}
         self._manager = fcl.DynamicAABBTreeCollisionManager()
@@ -42,7 +57,7 @@ class CollisionWorld:
         Used for error messages and labels, so it tests each obstacle by fcl's
         narrow phase directly rather than through the manager.
         """
-        query = to_fcl(shape)
+        query = _query(shape)
         return [
             name
             for name, obj in self._objects.items()
@@ -51,20 +66,27 @@ class CollisionWorld:
 
     def collides(self, shape: Shape) -> bool:
         """Whether ``shape`` overlaps any obstacle."""
+        query = _query(shape)
         if not self._objects:
             return False
         data = fcl.CollisionData(request=collision_request())
-        self._manager.collide(to_fcl(shape), data, fcl.defaultCollisionCallback)
+        self._manager.collide(query, data, fcl.defaultCollisionCallback)
         return bool(data.result.is_collision)
 
     def distance(self, shape: Shape) -> float:
         """Clearance from ``shape`` to the nearest obstacle (<= 0 when overlapping; inf if empty)."""
+        query = _query(shape)
         if not self._objects:
             return float("inf")
         data = fcl.DistanceData(request=fcl.DistanceRequest())
-        self._manager.distance(to_fcl(shape), data, fcl.defaultDistanceCallback)
+        self._manager.distance(query, data, fcl.defaultDistanceCallback)
         return float(data.result.min_distance)
 
     def names(self) -> Iterable[str]:
         """Obstacle names in insertion order."""
         return iter(self._shapes)
+
+
+def _query(shape: Shape) -> fcl.CollisionObject:
+    """The fcl object of a query ``shape``; ``InputError`` naming ``shape`` if it is not a ``Shape``."""
+    return to_fcl(require_shape(shape, "shape"))

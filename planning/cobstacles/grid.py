@@ -4,14 +4,15 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from motionlab.geometry.polygons import validate_simple_polygon
+from motionlab.geometry.polygons import bounded_polygon
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import finite_float, integer
+from motionlab.geometry.validation import described, finite_array, integer, is_sequence
 
 
 @dataclass(frozen=True, eq=False)
@@ -44,19 +45,34 @@ class CObstacleGrid:
         return np.column_stack([m.ravel() for m in mesh])
 
 
-def grid_axis(low: float, high: float, count: int, field: str) -> Array:
-    """``count`` evenly spaced samples from ``low`` to ``high`` (inclusive), validated.
+def grid_range(value: Any, field: str) -> tuple[float, float]:
+    """``value`` as an inclusive range ``(low, high)`` of a grid axis: two finite numbers with low < high (workspace units).
 
     Raises
     ------
     InputError
-        Naming ``field`` if the bounds are not finite with low < high or count < 2.
+        Naming ``field`` if ``value`` is not two finite numbers, or low >= high.
     """
-    lo, hi = finite_float(low, f"{field}.low"), finite_float(high, f"{field}.high")
-    if not lo < hi:
-        raise InputError(f"{field}: expected low < high, got {lo} and {hi}")
-    integer(count, f"{field}.count", 2)
-    return np.linspace(lo, hi, int(count))
+    low, high = (float(v) for v in finite_array(value, field, (2,)))
+    if not low < high:
+        raise InputError(f"{field}: expected low < high, got {low} and {high}")
+    return low, high
+
+
+def xyt_counts(counts: Any, field: str = "counts") -> tuple[int, int, int]:
+    """``counts`` as the samples ``(n_x, n_y, n_theta)`` of an (x, y, theta) grid: n_x, n_y >= 2 and n_theta >= 1.
+
+    Checked before anything is allocated, so that the grid's cost can be refused first.
+
+    Raises
+    ------
+    InputError
+        Naming ``field`` (or ``field[i]``) for anything but three such integers.
+    """
+    if not is_sequence(counts, 1) or len(counts) != 3:
+        raise InputError(f"{field}: expected (n_x, n_y, n_theta), got {described(counts)}")
+    nx, ny, nt = (integer(c, f"{field}[{i}]", minimum) for i, (c, minimum) in enumerate(zip(counts, (2, 2, 1))))
+    return nx, ny, nt
 
 
 def periodic_axis(count: int, field: str = "theta") -> Array:
@@ -66,14 +82,17 @@ def periodic_axis(count: int, field: str = "theta") -> Array:
 
 
 def validated_obstacles(obstacles: Sequence[Array], field: str = "obstacles") -> tuple[Array, ...]:
-    """Each obstacle checked as a simple polygon (k, 2), returned counter-clockwise.
+    """Each obstacle checked as a simple polygon (k, 2) within +-``MAX_COORDINATE``, returned counter-clockwise.
 
     Raises
     ------
     InputError
-        Naming ``field[i]`` for a degenerate, self-intersecting or non-finite polygon, or no obstacles.
+        Naming ``field`` if ``obstacles`` is no sequence or empty, or ``field[i]`` for a degenerate,
+        self-intersecting, non-finite or out-of-range polygon.
     """
-    checked = tuple(validate_simple_polygon(o, f"{field}[{i}]") for i, o in enumerate(obstacles))
+    if not is_sequence(obstacles, 3):
+        raise InputError(f"{field}: expected a sequence of polygons, got {described(obstacles)}")
+    checked = tuple(bounded_polygon(o, f"{field}[{i}]") for i, o in enumerate(obstacles))
     if not checked:
         raise InputError(f"{field}: expected at least one polygon")
     return checked

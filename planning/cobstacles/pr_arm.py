@@ -20,7 +20,8 @@ from motionlab.geometry.errors import InputError
 from motionlab.geometry.polygons import points_in_padded_polygons
 from motionlab.geometry.segments import segments_collide_kernel
 from motionlab.geometry.types import Array, ProgressCallback
-from motionlab.planning.cobstacles.grid import CObstacleGrid, grid_axis, periodic_axis, validated_obstacles
+from motionlab.geometry.validation import integer, progress_callback
+from motionlab.planning.cobstacles.grid import CObstacleGrid, periodic_axis, validated_obstacles
 from motionlab.robots.pr_arm import PRArm
 
 BYTES_PER_CELL_EDGE = 128
@@ -91,15 +92,17 @@ def pr_cobstacle(
     Raises
     ------
     InputError
-        If ``arm`` is not a ``PRArm``, an obstacle is not a simple polygon, a count is below 2 (x) or 1 (theta),
-        or the grid would not fit in memory.
+        If ``arm`` is not a ``PRArm``, an obstacle is not a simple polygon within +-``MAX_COORDINATE``, a count
+        is not an integer of at least 2 (x) or 1 (theta), ``progress`` is not callable, or the grid would not
+        fit in memory (checked before anything is allocated).
     """
     if not isinstance(arm, PRArm):
         raise InputError(f"arm: expected a PRArm, got {type(arm).__name__}")
     polygons = validated_obstacles(obstacles)
-    xs = grid_axis(arm.x_min, arm.x_max, x_count, "x")
-    thetas = periodic_axis(theta_count)
-    require_memory(pr_cost(len(xs), len(thetas), [len(p) for p in polygons]))
+    nx, nt = integer(x_count, "x_count", 2), integer(theta_count, "theta_count", 1)
+    progress_callback(progress)
+    require_memory(pr_cost(nx, nt, [len(p) for p in polygons], "x_count, theta_count"))
+    xs, thetas = np.linspace(arm.x_min, arm.x_max, nx), periodic_axis(nt)
     occupied = np.zeros((len(thetas), len(xs)), dtype=bool)
     rows = max(1, _BATCH_CELLS // len(xs))
     for first in range(0, len(thetas), rows):

@@ -18,11 +18,11 @@ from __future__ import annotations
 import numpy as np
 
 from motionlab.geometry.budget import Cost, cells_text, require_memory
-from motionlab.geometry.minkowski import DiskMinkowskiSum
+from motionlab.geometry.minkowski import DiskMinkowskiSum, polygon_distance
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import ProgressCallback
-from motionlab.geometry.validation import finite_array
-from motionlab.planning.cobstacles.grid import CObstacleGrid, grid_axis, periodic_axis
+from motionlab.geometry.validation import finite_array, progress_callback
+from motionlab.planning.cobstacles.grid import CObstacleGrid, grid_range, periodic_axis, xyt_counts
 
 PREFILTER_TOLERANCE = 1e-9
 """Widening of the prefilter box, relative to the largest coordinate (at least 1)."""
@@ -55,9 +55,9 @@ def rotating_disk_cobstacle(
     grown
         The obstacle grown by the disk radius (its 2-D C-obstacle).
     x_range, y_range
-        Inclusive ranges of the reference point, workspace units.
+        Inclusive ranges (low, high) of the reference point, workspace units.
     counts
-        Samples (n_x, n_y, n_theta); theta covers [-pi, pi).
+        Samples (n_x, n_y, n_theta), n_x, n_y >= 2; theta covers [-pi, pi).
     center
         Disk centre in the robot frame, workspace units.
     progress
@@ -67,16 +67,22 @@ def rotating_disk_cobstacle(
     -------
     CObstacleGrid
         Axes ``("theta", "y", "x")``.
+
+    Raises
+    ------
+    InputError
+        Naming the argument: a ``grown`` that is not a ``DiskMinkowskiSum``, a bad range, count or
+        centre, a ``progress`` that is not callable, or a grid that does not fit in memory.
     """
     if not isinstance(grown, DiskMinkowskiSum):
         raise InputError(f"grown: expected a DiskMinkowskiSum, got {type(grown).__name__}")
-    if len(counts) != 3:
-        raise InputError(f"counts: expected (n_x, n_y, n_theta), got {counts!r}")
+    nx, ny, nt = xyt_counts(counts)
     offset = finite_array(center, "center", (2,))
-    xs = grid_axis(*x_range, counts[0], "x")
-    ys = grid_axis(*y_range, counts[1], "y")
-    thetas = periodic_axis(counts[2])
-    require_memory(rotating_disk_cost((len(xs), len(ys), len(thetas)), len(grown.vertices)))
+    x_low, x_high = grid_range(x_range, "x_range")
+    y_low, y_high = grid_range(y_range, "y_range")
+    progress_callback(progress)
+    require_memory(rotating_disk_cost((nx, ny, nt), len(grown.vertices)))
+    xs, ys, thetas = np.linspace(x_low, x_high, nx), np.linspace(y_low, y_high, ny), periodic_axis(nt)
     y_grid, x_grid = np.meshgrid(ys, xs, indexing="ij")
     positions = np.column_stack([x_grid.ravel(), y_grid.ravel()])
     scale = max(1.0, *(float(np.abs(a).max()) for a in (xs, ys, offset, grown.vertices)))
@@ -87,7 +93,8 @@ def rotating_disk_cobstacle(
         c, s = np.cos(theta), np.sin(theta)
         centres = positions + np.array([c * offset[0] - s * offset[1], s * offset[0] + c * offset[1]])
         near = np.flatnonzero(np.all((centres >= low) & (centres <= high), axis=1))
-        occupied[i].ravel()[near] = grown.contains(centres[near])
+        # grown.contains without its +-MAX_COORDINATE check on points: a centre near the box may lie up to a radius beyond it
+        occupied[i].ravel()[near] = polygon_distance(centres[near], grown.vertices) <= grown.radius
         if progress is not None:
             progress(i + 1, len(thetas))
     return CObstacleGrid(("theta", "y", "x"), (thetas, ys, xs), occupied)

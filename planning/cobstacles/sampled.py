@@ -25,11 +25,11 @@ import numpy as np
 from numpy.typing import NDArray
 
 from motionlab.geometry.budget import Cost, cells_text, require_memory
-from motionlab.geometry.polygons import padded_polygons_collide, points_in_padded_polygons, validate_simple_polygon
+from motionlab.geometry.polygons import bounded_polygon, padded_polygons_collide, points_in_padded_polygons
 from motionlab.geometry.segments import segments_collide_kernel
-from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array, ProgressCallback
-from motionlab.planning.cobstacles.grid import CObstacleGrid, grid_axis, periodic_axis, validated_obstacles
+from motionlab.geometry.validation import progress_callback
+from motionlab.planning.cobstacles.grid import CObstacleGrid, grid_range, periodic_axis, validated_obstacles, xyt_counts
 
 SLICE_BYTES_PER_EDGE_PAIR = 140
 """Peak temporary memory of one theta slice per (x, y) cell and robot-obstacle edge pair, bytes
@@ -130,13 +130,14 @@ def sampled_cobstacle(
     Parameters
     ----------
     robot
-        (k, 2) simple polygon in the robot frame (reference point at the origin).
+        (k, 2) simple polygon in the robot frame (reference point at the origin), coordinates
+        within +-``MAX_COORDINATE``.
     obstacles
-        Simple polygons (n, 2), workspace frame.
+        Simple polygons (n, 2), workspace frame, coordinates within +-``MAX_COORDINATE``.
     x_range, y_range
-        Inclusive ranges of the reference point, workspace units.
+        Inclusive ranges (low, high) of the reference point, workspace units.
     counts
-        Samples (n_x, n_y, n_theta); theta covers [-pi, pi).
+        Samples (n_x, n_y, n_theta), n_x, n_y >= 2; theta covers [-pi, pi).
     prefilter
         Run the exact test only where bounding boxes allow (module notes). False
         runs it at every cell: the same cells, slower; the reference the tests
@@ -148,15 +149,21 @@ def sampled_cobstacle(
     -------
     CObstacleGrid
         Axes ``("theta", "y", "x")``.
+
+    Raises
+    ------
+    InputError
+        Naming the argument: a robot or obstacle that is not a simple polygon within the bound, a
+        bad range or count, a ``progress`` that is not callable, or a grid that does not fit in memory.
     """
-    local = validate_simple_polygon(robot, "robot")
+    local = bounded_polygon(robot, "robot")
     polygons = validated_obstacles(obstacles)
-    if len(counts) != 3:
-        raise InputError(f"counts: expected (n_x, n_y, n_theta), got {counts!r}")
-    xs = grid_axis(*x_range, counts[0], "x")
-    ys = grid_axis(*y_range, counts[1], "y")
-    thetas = periodic_axis(counts[2])
-    require_memory(sampled_cost((len(xs), len(ys), len(thetas)), len(local), [len(p) for p in polygons]))
+    nx, ny, nt = xyt_counts(counts)
+    x_low, x_high = grid_range(x_range, "x_range")
+    y_low, y_high = grid_range(y_range, "y_range")
+    progress_callback(progress)
+    require_memory(sampled_cost((nx, ny, nt), len(local), [len(p) for p in polygons]))
+    xs, ys, thetas = np.linspace(x_low, x_high, nx), np.linspace(y_low, y_high, ny), periodic_axis(nt)
     tolerance = PREFILTER_TOLERANCE * max(1.0, *(float(np.abs(a).max()) for a in (xs, ys, local, *polygons)))
     occupied = np.zeros((len(thetas), len(ys), len(xs)), dtype=bool)
     for i, theta in enumerate(thetas):

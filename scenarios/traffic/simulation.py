@@ -39,7 +39,7 @@ from motionlab.geometry.broadphase import (
 from motionlab.geometry.budget import Cost, require_memory
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import ProgressCallback
-from motionlab.geometry.validation import described, finite_float, integer, positive_float
+from motionlab.geometry.validation import described, finite_float, integer, positive_float, progress_callback
 from motionlab.geometry.vehicles import Fleet, VehicleShape
 
 LOGGER = logging.getLogger(__name__)
@@ -511,11 +511,12 @@ def simulate_traffic(
     Raises
     ------
     InputError
-        On a bad count, seed, option, spacing or method name.
+        On a bad count, seed, option, spacing, method name or progress callback.
     """
     if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0):
         raise InputError(f"seed: expected a non-negative integer or None, got {seed!r}")
     integer(steps, "steps", 1, "a positive number of steps")
+    progress_callback(progress)
     if isinstance(methods, str):  # a string is a sequence of its letters
         raise InputError(f"methods: expected a list of method names such as ['grid', 'fcl'], got {described(methods)}")
     unknown = sorted(set(methods) - set(METHODS))

@@ -70,6 +70,21 @@ def test_library_builders_refuse_before_allocating(kind: str) -> None:
         BUILDERS[kind]()
 
 
+@pytest.mark.parametrize(
+    ("build", "message"),
+    [
+        (lambda: pr_cobstacle(PRArm(), [SQUARE], x_count=10**12), r"^x_count, theta_count: a 1,000,000,000,000 x 360 grid needs"),
+        (lambda: rotating_disk_cobstacle(DiskMinkowskiSum(SQUARE, 0.5), (0, 6), (0, 6), (10**12, 2, 1)), r"^counts: a 1,000,000,000,000 x 2 x 1 grid needs"),
+        (lambda: sampled_cobstacle(TRIANGLE, [SQUARE], (0, 6), (0, 6), (2, 10**12, 1)), r"^counts: a 2 x 1,000,000,000,000 x 1 grid needs"),
+    ],
+    ids=["pr", "rotating-disk", "sampled"],
+)
+def test_one_huge_axis_is_refused_naming_its_argument_before_the_axis_is_built(build: Callable[[], object], message: str) -> None:
+    """An axis of 10^12 samples alone is 8 TB: building it before the grid's check was a MemoryError in numpy."""
+    with pytest.raises(InputError, match=message):
+        build()
+
+
 def test_the_grid_helper_keeps_its_message() -> None:
     with pytest.raises(InputError, match=r"^resolution: a grid of [\d,]+ cells needs"):
         require_grid_fits(available_memory(), 2, "resolution")

@@ -104,6 +104,33 @@ def test_disk_sum_rejects_nan_points() -> None:
         grown.contains(np.array([[np.nan, 0.0]]))
 
 
+UNIT_TRIANGLE = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
+
+
+@pytest.mark.parametrize(
+    ("vertices", "radius", "message"),
+    [
+        (UNIT_TRIANGLE * 1e160, 1e158, r"^vertices: expected numbers within \+-1e6, got 1e\+160$"),  # answered NaN for an inside point
+        (UNIT_TRIANGLE * 1e-200, 1e-201, r"^vertices: expected a bounding-box diagonal of at least 1e-09, got 1.41e-200$"),  # outside counted in
+        (UNIT_TRIANGLE, 2e6, r"^radius: expected numbers within \+-1e6, got 2000000.0$"),
+        (UNIT_TRIANGLE, 1e-12, r"^radius: expected a radius of at least 1.42e-07 \(1e-07 of the polygon's diagonal 1.41421\), got 1e-12$"),
+    ],
+    ids=["huge-polygon", "tiny-polygon", "huge-radius", "tiny-radius"],
+)
+def test_disk_sum_refuses_scales_its_squares_cannot_hold(vertices: np.ndarray, radius: float, message: str) -> None:
+    with pytest.raises(InputError, match=message):
+        DiskMinkowskiSum(vertices, radius)
+
+
+def test_disk_sum_refuses_points_beyond_the_bound_and_answers_at_it() -> None:
+    grown = DiskMinkowskiSum(UNIT_TRIANGLE * 1e6, 1e4)
+    with pytest.raises(InputError, match=r"^points: expected numbers within \+-1e6, got 1e\+160$"):
+        grown.distance(np.array([[1e160, 0.0]]))
+    inside, outside = [2.5e5, 2.5e5], [1e6, 1e6]
+    np.testing.assert_array_equal(grown.contains(np.array([inside, outside])), [True, False])
+    np.testing.assert_allclose(grown.distance(np.array([inside, outside])), [0.0, 0.5e6 * np.sqrt(2.0)])
+
+
 def test_polygon_distance_is_zero_inside() -> None:
     square = np.array([[0, 0], [2, 0], [2, 2], [0, 2]], dtype=float)
     np.testing.assert_allclose(polygon_distance(np.array([[1, 1], [3, 1], [3, 3]]), square), [0, 1, np.sqrt(2)])
@@ -218,6 +245,41 @@ def test_nearly_flat_vertices_are_dropped_so_the_sum_is_a_valid_polygon() -> Non
     assert shapely.hausdorff_distance(shapely.Polygon(total.vertices()), hull) <= 1e-9 * 1e6
     assert len(total.local_vertices) == 6  # the exact sum's 8 less the two 1e-9 below its bottom edge
     assert total.vertices()[:, 1].min() == 0.0
+
+
+SMALL_SQUARE = [[-1e-8, -1e-8], [1e-8, -1e-8], [1e-8, 1e-8], [-1e-8, 1e-8]]
+BIG_TRIANGLE = [[0.0, 0.0], [1e6, 0.0], [0.0, 1e6]]
+
+
+@pytest.mark.parametrize(
+    ("build", "small", "large"),
+    [
+        (lambda: convex_minkowski_sum(ConvexPolygon(BIG_TRIANGLE), ConvexPolygon(SMALL_SQUARE)), "q", "p"),
+        (lambda: convex_minkowski_sum(ConvexPolygon(SMALL_SQUARE), ConvexPolygon(BIG_TRIANGLE)), "p", "q"),
+        (lambda: translating_cobstacle(ConvexPolygon(BIG_TRIANGLE), ConvexPolygon(SMALL_SQUARE)), "robot", "obstacle"),
+        (lambda: translating_cobstacle(ConvexPolygon(SMALL_SQUARE), ConvexPolygon(BIG_TRIANGLE)), "obstacle", "robot"),
+    ],
+)
+def test_sums_of_polygons_too_different_in_size_name_the_smaller(build: object, small: str, large: str) -> None:
+    """A 1e-8 square on a 1e6 triangle is lost in the rounding of the sum: it raised "polygon: expected a strictly convex polygon", naming neither."""
+    message = rf"^{small}: expected a bounding-box diagonal of at least 0\.142 \(1e-07 of {large}'s bounding-box diagonal 1\.41421e\+06\), got 2\.83e-08$"
+    with pytest.raises(InputError, match=message):
+        build()  # type: ignore[operator]
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.floats(1.0, 100.0))
+def test_sums_just_within_the_size_ratio_are_valid_and_within_the_small_polygon_of_the_hull(seed: int, factor: float) -> None:
+    """At 1e-7 to 1e-5 of the obstacle's size, the robot's own corners fall under ``FLAT_TURN`` and merge: the sum is
+    then off by at most the robot's size, and always a valid polygon (no error naming neither input)."""
+    rng = np.random.default_rng(seed)
+    obstacle = _random_convex(rng, 1e6, rng.uniform(-3.0, 3.0, 2))
+    robot = _random_convex(rng, 1.0, np.zeros(2))
+    robot *= factor * 1.02e-7 * np.linalg.norm(np.ptp(obstacle, axis=0)) / np.linalg.norm(np.ptp(robot, axis=0))  # 1.02 to 102 times the floor
+    ours = shapely.Polygon(translating_cobstacle(ConvexPolygon(obstacle), ConvexPolygon(robot)).vertices())
+    hull = shapely.MultiPoint((obstacle[:, None] - robot[None]).reshape(-1, 2)).convex_hull
+    assert ours.is_valid and ours.symmetric_difference(hull).area <= 1e-9 * hull.area
+    assert shapely.hausdorff_distance(ours, hull) <= np.linalg.norm(np.ptp(robot, axis=0))
 
 
 def test_polygon_distance_in_small_blocks_matches_shapely(monkeypatch: pytest.MonkeyPatch) -> None:

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 import shapely
 
+from motionlab.geometry.errors import InputError
 from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, Rectangle
 from motionlab.geometry.world import CollisionWorld
 
@@ -58,3 +59,23 @@ def test_an_empty_world_never_collides() -> None:
     empty = CollisionWorld({})
     assert not empty.collides(Disk(1.0))
     assert empty.distance(Disk(1.0)) == float("inf")
+
+
+@pytest.mark.parametrize(
+    ("obstacles", "message"),
+    [
+        ([1, 2], r"^obstacles: expected a mapping of names to shapes, got \[1, 2\]$"),
+        ({"a": "x"}, r"^obstacles\['a'\]: expected a Disk, Rectangle, OrientedBox or ConvexPolygon, got str$"),
+        ({1: Disk(1.0)}, r"^obstacles: expected names that are strings, got the number 1$"),
+    ],
+)
+def test_bad_obstacles_are_refused_naming_the_argument(obstacles: object, message: str) -> None:
+    with pytest.raises(InputError, match=message):
+        CollisionWorld(obstacles)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("query", ["collides", "distance", "colliding_names"])
+@pytest.mark.parametrize("obstacles", [OBSTACLES, {}], ids=["full", "empty"])
+def test_a_query_that_is_not_a_shape_is_refused_naming_it(query: str, obstacles: dict) -> None:
+    with pytest.raises(InputError, match=r"^shape: expected a Disk, Rectangle, OrientedBox or ConvexPolygon, got list$"):
+        getattr(CollisionWorld(obstacles), query)([0, 0])

@@ -168,7 +168,7 @@ def test_off_centre_disk_is_not_an_extrusion() -> None:
         (lambda: pr_cobstacle(PRArm(), []), "at least one polygon"),
         (lambda: pr_cobstacle(PRArm(), OBSTACLES, x_count=1), "x.count"),
         (lambda: sampled_cobstacle(np.array([[0, 0], [2, 2], [2, 0], [0, 2.0]]), OBSTACLES, (0, 1), (0, 1)), "robot: not simple"),
-        (lambda: sampled_cobstacle(ROBOT_L, OBSTACLES, (1, 0), (0, 1)), "x: expected low < high"),
+        (lambda: sampled_cobstacle(ROBOT_L, OBSTACLES, (1, 0), (0, 1)), "^x_range: expected low < high"),
         (lambda: sampled_cobstacle(ROBOT_L, [np.array([[0, 0], [np.nan, 1], [1, 0.0]])], (0, 1), (0, 1)), "finite"),
         (lambda: rotating_disk_cobstacle(DiskMinkowskiSum(OBSTACLES[0], 1.0), (0, 1), (0, 1), center=(np.nan, 0)), "center"),
     ],
@@ -176,3 +176,56 @@ def test_off_centre_disk_is_not_an_extrusion() -> None:
 def test_bad_input(call: object, message: str) -> None:
     with pytest.raises(InputError, match=message):
         call()  # type: ignore[operator]
+
+
+GROWN = DiskMinkowskiSum(OBSTACLES[0], 1.0)
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda: rotating_disk_cobstacle(GROWN, (0, 1, 2), (0, 1)), r"^x_range: expected an array of shape \(2\), got shape \(3,\)$"),
+        (lambda: rotating_disk_cobstacle(GROWN, (0, 1), "ab"), r"^y_range: expected numbers, got 'ab'$"),
+        (lambda: rotating_disk_cobstacle(GROWN, (0, 1), (0, np.inf)), "^y_range: expected finite numbers"),
+        (lambda: sampled_cobstacle(ROBOT_L, OBSTACLES, None, (0, 1)), "^x_range: expected numbers, got None$"),
+        (lambda: sampled_cobstacle(ROBOT_L, OBSTACLES, (0, 1), (2, 2)), "^y_range: expected low < high, got 2.0 and 2.0$"),
+        (lambda: sampled_cobstacle(ROBOT_L, None, (0, 1), (0, 1)), "^obstacles: expected a sequence of polygons, got None$"),
+        (lambda: pr_cobstacle(PRArm(), None), "^obstacles: expected a sequence of polygons, got None$"),
+        (lambda: pr_cobstacle(PRArm(), OBSTACLES[0]), "^obstacles: expected a sequence of polygons"),  # one polygon, not a list of them
+        (lambda: rotating_disk_cobstacle(GROWN, (0, 1), (0, 1), (10, 10)), r"^counts: expected \(n_x, n_y, n_theta\), got \(10, 10\)$"),
+        (lambda: sampled_cobstacle(ROBOT_L, OBSTACLES, (0, 1), (0, 1), None), r"^counts: expected \(n_x, n_y, n_theta\), got None$"),
+        (lambda: sampled_cobstacle(ROBOT_L, OBSTACLES, (0, 1), (0, 1), (10, 1, 4)), r"^counts\[1\]: expected an integer >= 2, got 1$"),
+        (lambda: pr_cobstacle(PRArm(), OBSTACLES, theta_count=2.5), "^theta_count: expected a positive integer, got the number 2.5$"),
+    ],
+)
+def test_bad_ranges_counts_and_obstacle_lists_name_the_argument(call: object, message: str) -> None:
+    with pytest.raises(InputError, match=message):
+        call()  # type: ignore[operator]
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda: rotating_disk_cobstacle(GROWN, (0, 1), (0, 1), (4, 4, 2), progress=5),
+        lambda: sampled_cobstacle(ROBOT_L, OBSTACLES, (0, 1), (0, 1), (4, 4, 2), progress=5),
+        lambda: pr_cobstacle(PRArm(), OBSTACLES, 4, 2, progress=5),
+    ],
+    ids=["rotating-disk", "sampled", "pr"],
+)
+def test_a_progress_that_is_not_callable_is_refused_naming_it(call: object) -> None:
+    with pytest.raises(InputError, match=r"^progress: expected None or a callable progress\(done, total\), got the number 5$"):
+        call()  # type: ignore[operator]
+
+
+def test_coordinates_beyond_the_bound_are_refused_not_answered_wrongly() -> None:
+    """A robot of 1e200 covers the whole window, but the kernels' cross products overflowed and a slice came back empty."""
+    robot = np.array([[-1.0, -0.4], [1.0, -0.4], [1.0, 0.4], [-1.0, 0.4]])
+    obstacle = np.array([[3.0, 3.0], [6.0, 3.5], [5.0, 6.0], [2.5, 5.0]])
+    with pytest.raises(InputError, match=r"^robot: expected numbers within \+-1e6, got -1e\+200$"):
+        sampled_cobstacle(robot * 1e200, [obstacle], (0, 8), (0, 8), (10, 10, 4))
+    with pytest.raises(InputError, match=r"^obstacles\[1\]: expected numbers within \+-1e6"):
+        sampled_cobstacle(robot, [obstacle, obstacle * 1e200], (0, 8), (0, 8), (10, 10, 4))
+    with pytest.raises(InputError, match=r"^obstacles\[0\]: expected numbers within \+-1e6"):
+        pr_cobstacle(PRArm(), [obstacle * 1e7])
+    grid = sampled_cobstacle(robot * 1e5, [obstacle], (0, 8), (0, 8), (10, 10, 4))  # within the bound: covers the window
+    assert grid.occupied.all()

@@ -154,6 +154,15 @@ def test_bad_env_and_switch_rejected() -> None:
         cspace_grid(ENVS["gripper_empty"], 8, self_collision="no")  # type: ignore[arg-type]
 
 
+def test_a_progress_that_is_not_callable_is_refused_before_any_work(monkeypatch: pytest.MonkeyPatch) -> None:
+    def no_work(*args: object) -> None:
+        raise AssertionError("collision work started before progress was checked")
+
+    monkeypatch.setattr(cspace_grid_module, "overlap_unchecked", no_work)
+    with pytest.raises(InputError, match=r"^progress: expected None or a callable progress\(done, total\), got the number 5$"):
+        cspace_grid(ENVS["gripper_cluttered"], 8, progress=5)  # type: ignore[arg-type]
+
+
 def test_memory_estimate_uses_available_ram() -> None:
     side = round((2 * available_memory() / 128) ** (1 / 3)) + 1  # twice this machine's free RAM at 128 B per cell
     assert check_resolution((10, 10, 10)) == (10, 10, 10)  # 128 kB

@@ -92,6 +92,7 @@ def test_png_and_gif_are_written(tmp_path, busy_run) -> None:
         ({"options": "dense"}, "options: expected a HighwayOptions"),
         ({"seed": -1}, r"^seed: expected a non-negative integer or None, got -1$"),
         ({"seed": 1.5}, r"^seed: expected a non-negative integer"),
+        ({"progress": 5}, r"^progress: expected None or a callable progress\(done, total\), got the number 5$"),
     ],
 )
 def test_simulate_rejects_bad_arguments(kwargs, message) -> None:

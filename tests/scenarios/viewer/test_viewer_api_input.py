@@ -12,6 +12,7 @@ from scipy.spatial.transform import Rotation
 
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.shapes import ConvexPolygon, Disk, Pose2
+from motionlab.scenarios.viewer.resample import MAX_FRAMES, resample, resample_path
 from motionlab.scenarios.viewer.scene import Viewer, planar_transforms, unique_node_names
 
 BEYOND_FLOAT32 = 1e39
@@ -98,3 +99,37 @@ def test_axis_labels_that_sanitise_alike_are_all_kept() -> None:
 def test_unique_node_names_are_distinct_and_valid(names: tuple[str, ...]) -> None:
     nodes = unique_node_names(names)
     assert len(set(nodes)) == len(names) and all(re.fullmatch(r"[A-Za-z0-9_.-]+", node) for node in nodes)
+
+
+SQUARE_PATH = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]])
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda: resample(SQUARE_PATH, 10**12), r"^frames: expected an integer from 1 to 3600, got 1000000000000$"),  # was a MemoryError
+        (lambda: resample(SQUARE_PATH, -1), r"^frames: expected an integer from 1 to 3600, got -1$"),
+        (lambda: resample(SQUARE_PATH, 2.0), r"^frames: expected an integer from 1 to 3600, got the number 2.0$"),
+        (lambda: resample(np.zeros((0, 2)), 10), r"^path: expected at least one waypoint, got none$"),
+        (lambda: resample([[0.0, np.nan]], 10), r"^path: expected finite numbers"),
+        (lambda: resample(SQUARE_PATH * 1e160, 10), r"^path: expected numbers within \+-1e6"),
+        (lambda: resample_path(SQUARE_PATH, 1, float("nan")), r"^frames_per_unit: expected a finite number, got nan$"),
+        (lambda: resample_path(SQUARE_PATH, 1, -2.0), r"^frames_per_unit: expected a positive number, got -2.0$"),
+        (lambda: resample_path(SQUARE_PATH, 2, 30.0), r"^path: expected 4 columns \(x, y of each of robot_count = 2 robots\), got 2$"),
+        (lambda: resample_path(SQUARE_PATH, 0, 30.0), r"^robot_count: expected a positive integer, got 0$"),
+        (lambda: resample_path(SQUARE_PATH, "1", 30.0), r"^robot_count: expected a positive integer, got the string '1'$"),
+        (lambda: resample_path(np.zeros(4), 2, 30.0), r"^path: expected an array of shape \(NxN\), got shape \(4,\)$"),
+    ],
+)
+def test_resampling_refuses_bad_input_naming_the_argument(call: object, message: str) -> None:
+    with pytest.raises(InputError, match=message):
+        call()  # type: ignore[operator]
+
+
+def test_resampling_at_the_limits_stays_within_max_frames() -> None:
+    assert resample(SQUARE_PATH, MAX_FRAMES).shape == (MAX_FRAMES, 2)
+    np.testing.assert_allclose(resample(SQUARE_PATH, 3), [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]])
+    fast = resample_path(SQUARE_PATH, 1, 1e308)  # length x rate overflows to inf: was an OverflowError in math.ceil
+    assert fast.shape == (MAX_FRAMES, 2)
+    np.testing.assert_allclose(fast[[0, -1]], SQUARE_PATH[[0, -1]])
+    assert resample_path(SQUARE_PATH[:1], 1, 30.0).shape == (2, 2)  # one waypoint: two equal frames
