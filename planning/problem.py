@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TypeVar, Union
 
 import numpy as np
 from numpy.typing import NDArray
 
-from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangle, Shape
+from motionlab.geometry.shapes import Rectangle, Shape, require_shape
 from motionlab.geometry.errors import InputError
 from motionlab.robots.diff_drive import DiffDrive
 from motionlab.robots.disk_fleet import DiskFleet
@@ -50,30 +51,47 @@ class Scenario:
     goal: NDArray[np.float64]
 
     def __post_init__(self) -> None:
-        _require_type(self.name, str, "name", "a string")
-        _require_type(self.workspace, Rectangle, "workspace", "a Rectangle")
-        _require_type(self.robot, (DiskFleet, DiffDrive), "robot", "a DiskFleet or a DiffDrive")
-        for field in ("obstacles", "obstacle_names"):
-            _require_type(getattr(self, field), (tuple, list), field, "a tuple")
-            object.__setattr__(self, field, tuple(getattr(self, field)))
-        for k, shape in enumerate(self.obstacles):
-            _require_type(shape, (Disk, Rectangle, OrientedBox, ConvexPolygon), f"obstacles[{k}]", "a Disk, Rectangle, OrientedBox or ConvexPolygon")
-        for k, label in enumerate(self.obstacle_names):
-            _require_type(label, str, f"obstacle_names[{k}]", "a string")
-        if len(self.obstacle_names) != len(self.obstacles):
-            raise InputError("obstacle_names: expected one name per obstacle")
-        if len(set(self.obstacle_names)) != len(self.obstacle_names):
-            raise InputError("obstacle_names: names must be unique")
+        require_type(self.name, str, "name", "a string")
+        require_type(self.robot, (DiskFleet, DiffDrive), "robot", "a DiskFleet or a DiffDrive")
+        obstacles, names = named_obstacles(self.workspace, self.obstacles, self.obstacle_names)
+        object.__setattr__(self, "obstacles", obstacles)
+        object.__setattr__(self, "obstacle_names", names)
         for field in ("start", "goal"):
             q = self.robot.validate_configuration(getattr(self, field), field)
             q.setflags(write=False)
             object.__setattr__(self, field, q)
 
 
-def _require_type(value: object, expected: type | tuple[type, ...], field: str, what: str) -> None:
+def require_type(value: object, expected: type | tuple[type, ...], field: str, what: str) -> None:
     """Refuse ``value`` unless it is an ``expected`` instance, naming ``field`` and ``what`` was expected."""
     if not isinstance(value, expected):
         raise InputError(f"{field}: expected {what}, got {type(value).__name__}")
+
+
+def named_obstacles(workspace: object, obstacles: Sequence[Shape], obstacle_names: Sequence[str]) -> tuple[tuple[Shape, ...], tuple[str, ...]]:
+    """The obstacles and their names as tuples, checked as a ``Scenario`` (or a checker built without one) needs them.
+
+    Raises
+    ------
+    InputError
+        Naming the argument: ``workspace`` not a ``Rectangle``, ``obstacles`` or
+        ``obstacle_names`` not a tuple or list, an obstacle not a ``Disk``,
+        ``Rectangle``, ``OrientedBox`` or ``ConvexPolygon``, a name not a
+        string, not one name per obstacle, or a name used twice.
+    """
+    require_type(workspace, Rectangle, "workspace", "a Rectangle")
+    require_type(obstacles, (tuple, list), "obstacles", "a tuple")
+    require_type(obstacle_names, (tuple, list), "obstacle_names", "a tuple")
+    shapes, names = tuple(obstacles), tuple(obstacle_names)
+    for k, shape in enumerate(shapes):
+        require_shape(shape, f"obstacles[{k}]")
+    for k, label in enumerate(names):
+        require_type(label, str, f"obstacle_names[{k}]", "a string")
+    if len(names) != len(shapes):
+        raise InputError(f"obstacle_names: expected one name per obstacle ({len(shapes)}), got {len(names)}")
+    if len(set(names)) != len(names):
+        raise InputError("obstacle_names: names must be unique")
+    return shapes, names
 
 
 def robot_of(scenario: Scenario, model: type[RobotT]) -> RobotT:
@@ -85,7 +103,7 @@ def robot_of(scenario: Scenario, model: type[RobotT]) -> RobotT:
         Naming the scenario and both models, if its robot is another model, or naming ``scenario`` if it is
         not a ``Scenario``.
     """
-    _require_type(scenario, Scenario, "scenario", "a Scenario")
+    require_type(scenario, Scenario, "scenario", "a Scenario")
     robot = scenario.robot
     if not isinstance(robot, model):
         raise InputError(f"scenario {scenario.name!r}: expected a {model.__name__} robot, got a {type(robot).__name__}")

@@ -8,6 +8,8 @@ from typing import Any, Protocol
 import numpy as np
 from numpy.typing import NDArray
 
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import short_repr
 from motionlab.planning.cspace.verification import Collision
 
 
@@ -36,10 +38,39 @@ class _EdgeChecker(Protocol):
     def is_motion_valid(self, q0: NDArray[np.float64], q1: NDArray[np.float64]) -> bool: ...
 
 
+def _vertex_pairs(edges: object, vertex_count: int) -> NDArray[np.int64]:
+    """``edges`` as an (E, 2) int64 array of indices into ``vertex_count`` vertices.
+
+    Raises
+    ------
+    InputError
+        Naming ``edges`` unless it is integer pairs (no booleans or floats), each index in [0, ``vertex_count``):
+        a negative index would silently wrap around to a vertex from the end.
+    """
+    try:
+        pairs = np.asarray(edges)
+    except (TypeError, ValueError):  # ragged nesting
+        raise InputError(f"edges: expected an (E, 2) array of integer vertex indices, got {short_repr(edges)}") from None
+    if pairs.ndim != 2 or pairs.shape[1] != 2 or (pairs.size and pairs.dtype.kind not in "iu"):
+        raise InputError(f"edges: expected an (E, 2) array of integer vertex indices, got {short_repr(edges)}")
+    outside = np.flatnonzero(((pairs < 0) | (pairs >= vertex_count)).any(axis=1))
+    if len(outside):
+        row = int(outside[0])
+        raise InputError(f"edges: expected vertex indices in [0, {vertex_count}), got {pairs[row].tolist()} at row {row}")
+    return pairs.astype(np.int64)
+
+
 def checked_planner_graph(cspace: _EdgeChecker, vertices: NDArray[np.float64], edges: NDArray[np.int64]) -> PlannerGraph:
-    """A ``PlannerGraph`` whose ``colliding`` mask comes from ``cspace``'s exact motion check."""
-    colliding = np.array([not cspace.is_motion_valid(vertices[a], vertices[b]) for a, b in edges], dtype=bool)
-    return PlannerGraph(vertices, edges, colliding)
+    """A ``PlannerGraph`` whose ``colliding`` mask comes from ``cspace``'s exact motion check.
+
+    Raises
+    ------
+    InputError
+        If ``edges`` is not (E, 2) integer indices into ``vertices`` (``_vertex_pairs``).
+    """
+    pairs = _vertex_pairs(edges, len(vertices))
+    colliding = np.array([not cspace.is_motion_valid(vertices[a], vertices[b]) for a, b in pairs], dtype=bool)
+    return PlannerGraph(vertices, pairs, colliding)
 
 
 @dataclass(frozen=True, eq=False)

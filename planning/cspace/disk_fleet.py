@@ -20,12 +20,12 @@ from motionlab.geometry.errors import InputError
 from motionlab.geometry.obstacle_set import ObstacleSet
 from motionlab.geometry.shapes import Rectangle, Shape
 from motionlab.geometry.types import Array, BoolArray
-from motionlab.geometry.validation import short_repr
+from motionlab.geometry.validation import finite_float, short_repr
 from motionlab.planning.cspace.path_metrics import fleet_path_length, fleet_turning_angle
 from motionlab.planning.cspace.protocol import CompiledClearance
 from motionlab.planning.cspace.sampling import REJECTION_ROUNDS, require_count, require_generator, shortfall
 from motionlab.planning.cspace.topology import RealVectorBlock, Topology
-from motionlab.planning.problem import Scenario, robot_of
+from motionlab.planning.problem import Scenario, named_obstacles, require_type, robot_of
 from motionlab.robots.disk_fleet import DiskFleet
 
 
@@ -84,6 +84,16 @@ class DiskFleetChecker:
     """Validity, clearance and free-space sampling for ``fleet`` in ``workspace`` among ``obstacles``."""
 
     def __init__(self, workspace: Rectangle, fleet: DiskFleet, obstacles: Sequence[Shape], obstacle_names: Sequence[str]) -> None:
+        """The checker of ``fleet`` in ``workspace`` among ``obstacles``, one name each in ``obstacle_names``.
+
+        Raises
+        ------
+        InputError
+            Naming the argument, as a ``Scenario`` checks them (``named_obstacles``), or ``fleet``
+            if it is not a ``DiskFleet``.
+        """
+        obstacles, obstacle_names = named_obstacles(workspace, obstacles, obstacle_names)
+        require_type(fleet, DiskFleet, "fleet", "a DiskFleet")
         self.workspace = workspace
         self.fleet = fleet
         packed = ObstacleSet.from_shapes(list(obstacles))
@@ -254,22 +264,57 @@ class DiskFleetCSpace(DiskFleetChecker):
         return require_generator(rng).uniform(self.low, self.high)
 
     def distance(self, a: Array, b: Array) -> float:
-        """Sum over disks of the distance between their centres in ``a`` and ``b``: OMPL's compound metric here."""
-        return fleet_path_length(np.array([a, b], dtype=float))
+        """Sum over disks of the distance between their centres in ``a`` and ``b`` (workspace units): OMPL's compound metric here.
+
+        Raises
+        ------
+        InputError
+            If ``a`` or ``b`` is not one configuration (2N,).
+        """
+        d = self.fleet.dimension
+        return fleet_path_length(np.concatenate([_one(a, d, "a"), _one(b, d, "b")]))
 
     def interpolate(self, a: Array, b: Array, t: float) -> Array:
-        """Every disk a fraction ``t`` along its straight move from ``a`` to ``b``, as OMPL interpolates."""
-        a = np.asarray(a, dtype=float)
-        return a + t * (np.asarray(b, dtype=float) - a)
+        """Every disk a fraction ``t`` in [0, 1] along its straight move from ``a`` to ``b``, as OMPL interpolates.
+
+        Raises
+        ------
+        InputError
+            If ``a`` or ``b`` is not one configuration (2N,), or ``t`` is not a number in [0, 1].
+        """
+        d = self.fleet.dimension
+        start, end = _one(a, d, "a")[0], _one(b, d, "b")[0]
+        fraction = finite_float(t, "t")
+        if not 0.0 <= fraction <= 1.0:
+            raise InputError(f"t: expected a fraction in [0, 1], got {fraction!r}")
+        return start + fraction * (end - start)
 
     def path_length(self, path: Array) -> float:
-        """Sum over disks of the distance each travels (OMPL's compound path length)."""
-        return fleet_path_length(path)
+        """Sum over disks of the distance each travels (OMPL's compound path length, workspace units).
+
+        Raises
+        ------
+        InputError
+            If ``path`` is not configurations (k, 2N).
+        """
+        return fleet_path_length(_rows(path, self.fleet.dimension, "path"))
 
     def path_turning(self, path: Array) -> float:
-        """Sum over disks of the absolute turning angles along the path (rad)."""
-        return fleet_turning_angle(path)
+        """Sum over disks of the absolute turning angles along the path (rad).
+
+        Raises
+        ------
+        InputError
+            If ``path`` is not configurations (k, 2N).
+        """
+        return fleet_turning_angle(_rows(path, self.fleet.dimension, "path"))
 
     def goal_configurations(self, goal: Array) -> Array:
-        """The goal itself: a disk fleet's goal fixes every coordinate."""
-        return np.asarray(goal, dtype=float).reshape(1, -1)
+        """The goal itself, as one row (1, 2N): a disk fleet's goal fixes every coordinate.
+
+        Raises
+        ------
+        InputError
+            If ``goal`` is not one configuration (2N,).
+        """
+        return _one(goal, self.fleet.dimension, "goal")

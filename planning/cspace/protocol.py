@@ -23,11 +23,11 @@ from typing import Any, Protocol, cast, runtime_checkable
 import numpy as np
 
 from motionlab.geometry.errors import InputError, ScenarioError
-from motionlab.geometry.validation import integer, short_repr
+from motionlab.geometry.validation import integer, numeric_array, short_repr
 from motionlab.geometry.types import Array, BoolArray
 from motionlab.planning.cspace.metric import topology_distance, topology_interpolate
 from motionlab.planning.cspace.sampling import fill_by_rejection
-from motionlab.planning.cspace.topology import RealVectorBlock, Topology
+from motionlab.planning.cspace.topology import MAX_BOUND, RealVectorBlock, SE2Block, Topology
 
 
 @dataclass(frozen=True)
@@ -210,8 +210,17 @@ def verdict(value: object, hook: str) -> bool:
     raise InputError(f"{hook}: expected True or False, got {short_repr(value)}")
 
 
-MAX_BOUND = 1e150
-"""Largest magnitude of a bound: squared in every distance, it stays finite."""
+def verdicts(value: object, hook: str, count: int) -> BoolArray:
+    """A user batch check's answers as (count,) booleans, one per row asked about; anything else is refused naming ``hook``.
+
+    Integers are refused too: used as a mask, 0/1 would pick rows 0 and 1 instead of the valid ones.
+    """
+    answers = np.asarray(value)
+    if answers.dtype != bool or answers.shape != (count,):
+        found = f"shape {answers.shape} of {answers.dtype}" if answers.dtype.kind in "biuf" else short_repr(value)
+        raise InputError(f"{hook}: expected {count} booleans (an array of shape ({count},), one per row), got {found}")
+    return answers
+
 
 MIN_EXTENT = 1e-9
 """Smallest diagonal of the bounds: OMPL refuses a space whose motion-check step (a fraction of it) is below machine epsilon."""
@@ -289,15 +298,19 @@ class _WithDefaults:
         rows = zip(np.asarray(q0, dtype=float).reshape(-1, self.dimension), np.asarray(q1, dtype=float).reshape(-1, self.dimension))
         return np.array([self.is_motion_valid(a, b) for a, b in rows], dtype=bool)
 
+    def _rows_valid(self, rows: Array) -> BoolArray:
+        """(M,) ``are_valid`` of (M, d) ``rows``: the user's own batch check too, its answer checked (``verdicts``)."""
+        return verdicts(self.are_valid(rows), "are_valid", len(rows))
+
     def sample_free(self, rng: np.random.Generator, count: int) -> Array:
         def free_among(n: int) -> Array:
             draws = np.array([self.sample(rng) for _ in range(n)]).reshape(-1, self.dimension)
-            return draws[self.are_valid(draws)]
+            return draws[self._rows_valid(draws)]
 
         return fill_by_rejection(free_among, count, self.dimension)
 
     def state_clearance(self, q: Array) -> Array:
-        return np.where(self.are_valid(q), 0.0, -math.inf)
+        return np.where(self._rows_valid(np.asarray(q, dtype=float).reshape(-1, self.dimension)), 0.0, -math.inf)
 
     def path_clearance(self, path: Array) -> float:
         return math.nan
@@ -316,6 +329,23 @@ class _WithDefaults:
         return np.asarray(goal, dtype=float).reshape(1, self.dimension)
 
 
+def _require_topology(topology: object, dimension: int) -> None:
+    """``InputError`` naming ``topology`` unless it is a non-empty tuple (or list) of factors of ``dimension`` coordinates in all.
+
+    Each factor checked its own bounds when it was made (``topology.py``).
+    """
+    if not isinstance(topology, (tuple, list)):
+        raise InputError(f"topology: expected a tuple of RealVectorBlock and SE2Block factors, got {short_repr(topology)}")
+    if not topology:
+        raise InputError("topology: expected at least one factor (a RealVectorBlock or SE2Block), got none")
+    for k, factor in enumerate(topology):
+        if not isinstance(factor, (RealVectorBlock, SE2Block)):
+            raise InputError(f"topology[{k}]: expected a RealVectorBlock or SE2Block, got {type(factor).__name__}")
+    covered = sum(factor.dimension for factor in topology)
+    if covered != dimension:
+        raise InputError(f"topology: expected factors of {dimension} coordinates in all (the length of low and high), got {covered}")
+
+
 def full_cspace(cspace: object) -> FullCSpace:
     """``cspace`` itself if it has every ``FullCSpace`` member, else it with the missing ones filled in.
 
@@ -323,17 +353,16 @@ def full_cspace(cspace: object) -> FullCSpace:
     ------
     InputError
         ``cspace: ...`` if a required member is missing or the bounds are not
-        two equal-length finite arrays with low < high, within ``MAX_BOUND``
-        and with a diagonal of at least ``MIN_EXTENT``.
+        two equal-length finite arrays of numbers (not booleans) with low < high,
+        within ``MAX_BOUND`` and with a diagonal of at least ``MIN_EXTENT``;
+        ``topology...`` if the C-space's own topology is not a non-empty tuple
+        of ``RealVectorBlock`` and ``SE2Block`` factors covering its d coordinates.
     """
     missing = [name for name in ("low", "high", "is_valid", "is_motion_valid", "sample") if not hasattr(cspace, name)]
     if missing:
         raise InputError(f"cspace: {type(cspace).__name__} lacks {', '.join(missing)}; a C-space needs low, high, is_valid, is_motion_valid and sample")
-    try:
-        # getattr: ``cspace`` is any object, and the hasattr check above proved both exist.
-        low, high = np.asarray(getattr(cspace, "low"), dtype=np.float64), np.asarray(getattr(cspace, "high"), dtype=np.float64)
-    except (TypeError, ValueError):
-        raise InputError("cspace: low and high must be arrays of numbers") from None
+    # getattr: ``cspace`` is any object, and the hasattr check above proved both exist.
+    low, high = numeric_array(getattr(cspace, "low"), "cspace.low"), numeric_array(getattr(cspace, "high"), "cspace.high")
     if low.ndim != 1 or low.shape != high.shape or len(low) == 0:
         raise InputError(f"cspace: low and high must be (d,) arrays of one length, got shapes {low.shape} and {high.shape}")
     for name, bound in (("low", low), ("high", high)):
@@ -345,6 +374,8 @@ def full_cspace(cspace: object) -> FullCSpace:
         raise InputError(f"cspace: bounds must lie within +-{MAX_BOUND:g} (distances square them), got low {low.tolist()}, high {high.tolist()}")
     if float(np.linalg.norm(high - low)) < MIN_EXTENT:
         raise InputError(f"cspace: the bounds' diagonal is {float(np.linalg.norm(high - low)):g}; expected at least {MIN_EXTENT:g} (OMPL steps motions by a fraction of it)")
+    if hasattr(cspace, "topology"):
+        _require_topology(getattr(cspace, "topology"), len(low))
     if all(hasattr(cspace, name) for name in OPTIONAL_MEMBERS):
         return cast(FullCSpace, cspace)  # every member is present, checked by name just above
     return _WithDefaults(cspace)

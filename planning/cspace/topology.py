@@ -12,6 +12,38 @@ from typing import Union
 
 import numpy as np
 
+from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import bounded_array
+
+MAX_BOUND = 1e150
+"""Largest magnitude of a bound (of a C-space or a block): squared in every distance, it stays finite."""
+
+
+def _checked_bounds(low: object, high: object, length: int | None) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """A block's ``low`` and ``high`` as float tuples of one length (``length`` if given, else at least 1).
+
+    Raises
+    ------
+    InputError
+        Naming ``low`` or ``high`` unless both are finite numbers within
+        ``MAX_BOUND`` (no booleans or text), of that length, with every low below its high.
+    """
+    lows = bounded_array(low, "low", (length,), MAX_BOUND)
+    if len(lows) == 0:
+        raise InputError("low: expected at least one bound, got none")
+    highs = bounded_array(high, "high", (len(lows),), MAX_BOUND)
+    crossed = np.flatnonzero(lows >= highs)
+    if len(crossed):
+        axis = int(crossed[0])
+        raise InputError(f"high: expected every high bound above its low bound, got {float(highs[axis])!r} <= {float(lows[axis])!r} on axis {axis}")
+    return tuple(lows.tolist()), tuple(highs.tolist())
+
+
+def _require_name(name: object) -> None:
+    """``InputError`` naming ``name`` unless it is a string."""
+    if not isinstance(name, str):
+        raise InputError(f"name: expected a string, got {type(name).__name__}")
+
 
 @dataclass(frozen=True)
 class RealVectorBlock:
@@ -20,7 +52,8 @@ class RealVectorBlock:
     Attributes
     ----------
     low, high
-        Bounds of each coordinate, low < high.
+        Bounds of each coordinate, low < high, finite and within ``MAX_BOUND``
+        (``InputError`` otherwise, at construction).
     name
         Label of the block, e.g. ``"disk0"``.
     """
@@ -28,6 +61,13 @@ class RealVectorBlock:
     low: tuple[float, ...]
     high: tuple[float, ...]
     name: str = ""
+
+    def __post_init__(self) -> None:
+        """Check the bounds (``_checked_bounds``) and the name; stores the bounds as float tuples."""
+        low, high = _checked_bounds(self.low, self.high, None)
+        object.__setattr__(self, "low", low)
+        object.__setattr__(self, "high", high)
+        _require_name(self.name)
 
     @property
     def dimension(self) -> int:
@@ -47,7 +87,8 @@ class SE2Block:
     Attributes
     ----------
     low, high
-        Bounds of (x, y).
+        Bounds of (x, y): two each, low < high, finite and within ``MAX_BOUND``
+        (``InputError`` otherwise, at construction).
     name
         Label of the block.
     """
@@ -55,6 +96,13 @@ class SE2Block:
     low: tuple[float, float]
     high: tuple[float, float]
     name: str = ""
+
+    def __post_init__(self) -> None:
+        """Check the (x, y) bounds (``_checked_bounds``, two each) and the name; stores the bounds as float tuples."""
+        low, high = _checked_bounds(self.low, self.high, 2)
+        object.__setattr__(self, "low", low)
+        object.__setattr__(self, "high", high)
+        _require_name(self.name)
 
     @property
     def dimension(self) -> int:

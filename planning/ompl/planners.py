@@ -31,6 +31,7 @@ from typing import TYPE_CHECKING, Any, Protocol
 
 from motionlab.geometry.errors import InputError, UnknownPlannerError
 from motionlab.planning import ompl as ompl_bindings
+from motionlab.planning.cspace.protocol import verdict
 from motionlab.planning.ompl.options import Reuse
 
 if TYPE_CHECKING:
@@ -210,8 +211,9 @@ def register_planner(
     InputError
         If ``name`` is not a plain identifier, is already registered, is the
         name of an OMPL geometric planner class (``planner_spec`` resolves
-        those, so a planner of the user's must not shadow one), or
-        ``factory`` is not callable.
+        those, so a planner of the user's must not shadow one), ``factory``
+        is not callable, ``optimizing`` is not True or False, ``sampler`` is
+        not one of ``options.SAMPLERS`` or ``citation`` is not a string.
     """
     if not isinstance(name, str) or not _NAME.match(name) or "[" in name or "+" in name:
         raise InputError(f"name: expected a planner name of letters, digits and _.:*-, got {name!r}")
@@ -225,7 +227,9 @@ def register_planner(
 
     if sampler not in SAMPLERS:
         raise InputError(f"sampler: expected one of {', '.join(SAMPLERS)}, got {sampler!r}")
-    spec = PlannerSpec(name, "", bool(optimizing), sampler, citation, factory=factory)
+    if not isinstance(citation, str):
+        raise InputError(f"citation: expected a string, got {type(citation).__name__}")
+    spec = PlannerSpec(name, "", verdict(optimizing, "optimizing"), sampler, citation, factory=factory)
     _REGISTRY[name] = spec
     return spec
 

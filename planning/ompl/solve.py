@@ -55,7 +55,7 @@ import numpy as np
 
 from motionlab.geometry.errors import InputError, SeedError
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import short_repr
+from motionlab.geometry.validation import described, numeric_array, short_repr
 from motionlab.planning.cspace.metric import topology_path_length
 from motionlab.planning.cspace.protocol import CSpace, FullCSpace, cut_short_when, full_cspace, length_value, require_valid_endpoints
 from motionlab.planning.cspace.topology import RealVectorBlock
@@ -140,12 +140,7 @@ class _Setup:
         self.cspace = cspace
         self.spec = spec
         self.start = start
-        self.goals = np.asarray(cspace.goal_configurations(goal), dtype=float).reshape(-1, len(start))
-        if not np.all(np.isfinite(self.goals)):
-            raise InputError(
-                f"goal: expected finite numbers, got {short_repr(goal.tolist())}; a NaN is allowed only where the C-space "
-                "completes the goal (the heading of an SE(2) goal)"
-            )
+        self.goals = _goal_configurations(cspace, goal)
         self.space = OmplSpace(cspace.topology)
         fraction = _check_resolution(self.space, options.resolution) if options.motion_check == "discrete" else None
         self.memory = StateMemory.for_space(self.space)
@@ -543,14 +538,43 @@ def _solve_python(
 
 
 def _endpoint(q: object, field: str, cspace: FullCSpace) -> Array:
-    """``q`` as a (d,) float array, or ``InputError`` naming ``field``; NaN is allowed (a free heading)."""
-    try:
-        array = np.asarray(q, dtype=float).reshape(-1)
-    except (TypeError, ValueError):
-        raise InputError(f"{field}: expected {cspace.dimension} numbers, got {q!r}") from None
+    """``q`` as a (d,) float array, or ``InputError`` naming ``field`` (booleans and text too); NaN is allowed (a free heading)."""
+    array = numeric_array(q, field).reshape(-1)
     if array.shape != (cspace.dimension,) or np.any(np.isinf(array)):
         raise InputError(f"{field}: expected {cspace.dimension} finite numbers, got {array.size} values")
     return array
+
+
+def _goal_configurations(cspace: FullCSpace, goal: Array) -> Array:
+    """The (k, d) goal states of ``goal``: ``cspace.goal_configurations(goal)``, checked, since a user's C-space may give its own.
+
+    Raises
+    ------
+    InputError
+        ``goal: ...`` if a NaN of the goal is left in (nothing completed it);
+        ``goal_configurations: ...`` unless the answer is a (k, d) array of
+        finite numbers, k >= 1, every row within the C-space's ``low`` and ``high``.
+    """
+    answer = cspace.goal_configurations(goal)
+    goals = numeric_array(answer, "goal_configurations")
+    d = len(goal)
+    if goals.ndim != 2 or goals.shape[1] != d or len(goals) == 0:
+        shape = described(answer) if goals.ndim == 0 else f"shape {goals.shape}"
+        raise InputError(f"goal_configurations: expected an array of shape (k, {d}) with k >= 1, got {shape}")
+    if not np.all(np.isfinite(goals)):
+        if np.any(np.isnan(goal)):
+            raise InputError(
+                f"goal: expected finite numbers, got {short_repr(goal.tolist())}; a NaN is allowed only where the C-space "
+                "completes the goal (the heading of an SE(2) goal)"
+            )
+        row = int(np.flatnonzero(~np.isfinite(goals).all(axis=1))[0])
+        raise InputError(f"goal_configurations: expected finite numbers, got {short_repr(goals[row].tolist())} at row {row}")
+    low, high = np.asarray(cspace.low, dtype=float), np.asarray(cspace.high, dtype=float)
+    outside = np.flatnonzero(((goals < low) | (goals > high)).any(axis=1))
+    if len(outside):
+        row = int(outside[0])
+        raise InputError(f"goal_configurations: expected configurations within low and high, got {short_repr(goals[row].tolist())} at row {row}")
+    return goals
 
 
 def _monitors(setup: _Setup, options: PlanOptions, clock_start: float) -> tuple[RoadmapConnectivity | None, BestCostWatch | None]:

@@ -28,6 +28,7 @@ import math
 
 import numpy as np
 
+from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
 from motionlab.planning.cspace.topology import RealVectorBlock, SE2Block, Topology
 from motionlab.planning.ompl import ob
@@ -81,7 +82,7 @@ class OmplSpace:
 
     def __init__(self, topology: Topology) -> None:
         if not topology:
-            raise ValueError("topology: expected at least one factor")
+            raise InputError("topology: expected at least one factor (a RealVectorBlock or SE2Block), got none")
         self.topology = tuple(topology)
         self.dimension = sum(f.dimension for f in self.topology)
         self._single = len(self.topology) == 1

@@ -7,7 +7,9 @@ import pytest
 import shapely
 
 from motionlab.geometry.errors import InputError
-from motionlab.planning.cspace.disk_fleet import DiskFleetCSpace
+from motionlab.geometry.shapes import Disk, Rectangle
+from motionlab.planning.cspace.disk_fleet import DiskFleetChecker, DiskFleetCSpace
+from motionlab.robots.disk_fleet import DiskFleet
 from motionlab.scenarios.disks.builtin import builtin_scenario
 
 SCENARIO = builtin_scenario("narrow_passage")
@@ -53,6 +55,16 @@ def test_a_motion_to_or_from_a_nan_configuration_is_not_valid(coordinate: int, e
         (lambda: SPACE.sample(None), r"^rng: expected a numpy.random.Generator .*got NoneType$"),
         (lambda: SPACE.sample_free(3, 2), r"^rng: expected a numpy.random.Generator .*got int$"),
         (lambda: SPACE.sample_free(np.random.default_rng(0), 10**13), r"^count: 10,000,000,000,000 configurations of 8 numbers needs ~.* of memory"),
+        (lambda: SPACE.interpolate(START, START, np.nan), r"^t: expected a finite number, got nan$"),
+        (lambda: SPACE.interpolate(START, START, 2.0), r"^t: expected a fraction in \[0, 1\], got 2.0$"),
+        (lambda: SPACE.interpolate(START, START, -0.5), r"^t: expected a fraction in \[0, 1\], got -0.5$"),
+        (lambda: SPACE.interpolate(START, START, True), r"^t: expected a number, got the boolean true$"),
+        (lambda: SPACE.interpolate(START, START[:4], 0.5), r"^b: expected .* got shape \(4,\)$"),
+        (lambda: SPACE.distance(START, START[:4]), r"^b: expected .* got shape \(4,\)$"),
+        (lambda: SPACE.distance(np.array([START, START]), START), r"^a: expected one configuration of shape \(8,\), got 2 rows$"),
+        (lambda: SPACE.path_length(np.zeros((3, 7))), r"^path: expected .* got shape \(3, 7\)$"),
+        (lambda: SPACE.path_turning(np.zeros((3, 7))), r"^path: expected .* got shape \(3, 7\)$"),
+        (lambda: SPACE.goal_configurations(np.zeros(7)), r"^goal: expected .* got shape \(7,\)$"),
     ],
 )
 def test_misshapen_input_is_refused_by_name_not_read_as_other_rows(call, message: str) -> None:
@@ -66,3 +78,31 @@ def test_batches_answer_row_by_row_as_the_single_checks_do() -> None:
     others = np.array([SPACE.sample(np.random.default_rng(k)) for k in range(5)])
     assert SPACE.are_valid(others).tolist() == [SPACE.is_valid(q) for q in others]
     assert SPACE.are_motions_valid(rows, others).tolist() == [SPACE.is_motion_valid(a, b) for a, b in zip(rows, others)]
+
+
+def test_the_metric_hooks_answer_for_well_shaped_input() -> None:
+    goal = np.asarray(SCENARIO.goal, dtype=float)
+    np.testing.assert_array_equal(SPACE.interpolate(START, goal, 0.0), START)
+    np.testing.assert_allclose(SPACE.interpolate(list(START), goal, 1), goal, atol=1e-15)
+    assert SPACE.distance(START, goal) == pytest.approx(SPACE.path_length(np.array([START, goal])))
+    assert SPACE.goal_configurations(goal).shape == (1, SPACE.dimension)
+
+
+ROOM = Rectangle(0.0, 0.0, 1.0, 1.0)
+
+
+@pytest.mark.parametrize(
+    ("arguments", "message"),
+    [
+        ((ROOM, DiskFleet([0.1]), [Disk(0.1)], []), r"^obstacle_names: expected one name per obstacle \(1\), got 0$"),
+        (((0.0, 0.0, 1.0, 1.0), DiskFleet([0.1]), [], []), r"^workspace: expected a Rectangle, got tuple$"),
+        ((ROOM, [0.1], [], []), r"^fleet: expected a DiskFleet, got list$"),
+        ((ROOM, DiskFleet([0.1]), "ab", ["a", "b"]), r"^obstacles: expected a tuple, got str$"),
+        ((ROOM, DiskFleet([0.1]), [Disk(0.1), Disk(0.1)], ["a", "a"]), r"^obstacle_names: names must be unique$"),
+        ((ROOM, DiskFleet([0.1]), [Disk(0.1)], [3]), r"^obstacle_names\[0\]: expected a string, got int$"),
+    ],
+)
+def test_a_checker_of_misfitting_parts_is_refused_naming_the_argument(arguments: tuple, message: str) -> None:
+    """Without a ``Scenario`` to check them, a missing name was an IndexError and a tuple workspace an AttributeError."""
+    with pytest.raises(InputError, match=message):
+        DiskFleetChecker(*arguments)

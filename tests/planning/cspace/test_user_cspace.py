@@ -13,6 +13,7 @@ from motionlab import PlanOptions, plan, plan_isolated
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.segments import segments_collide
 from motionlab.planning.cspace.protocol import PER_ROW_BATCH_LIMIT, full_cspace
+from motionlab.planning.cspace.topology import RealVectorBlock, SE2Block
 from motionlab.planning.cspace.verification import first_collision
 from motionlab.planning.ompl.planners import register_planner, unregister_planner
 
@@ -226,3 +227,125 @@ def test_a_start_that_is_the_goal_is_solved_at_once_by_every_planner(planner: st
 def test_plan_arguments_of_the_wrong_kind_are_refused_naming_them(arguments: dict, message: str) -> None:
     with pytest.raises(InputError, match=message):
         plan(WallSquare(), "rrtconnect", time_limit=1.0, start=START, goal=GOAL, **arguments)
+
+
+@pytest.mark.parametrize(
+    ("answer", "message"),
+    [
+        (np.zeros((2, 3)), r"^goal_configurations: expected an array of shape \(k, 2\) with k >= 1, got shape \(2, 3\)$"),  # read as (3, 2)
+        (np.array([[0.5]]), r"^goal_configurations: expected an array of shape \(k, 2\) with k >= 1, got shape \(1, 1\)$"),
+        (np.zeros((0, 2)), r"^goal_configurations: expected an array of shape \(k, 2\) with k >= 1, got shape \(0, 2\)$"),
+        (np.array([0.8, 0.2]), r"^goal_configurations: expected an array of shape \(k, 2\) with k >= 1, got shape \(2,\)$"),
+        (None, r"^goal_configurations: expected numbers, got None$"),
+        ("ab", r"^goal_configurations: expected numbers, got 'ab'$"),
+        (np.array([[True, False]]), r"^goal_configurations: expected numbers, got a boolean"),
+        (np.array([[0.8, 0.2], [np.nan, 0.2]]), r"^goal_configurations: expected finite numbers, got \[nan, 0.2\] at row 1$"),
+        (np.array([[5.0, 5.0]]), r"^goal_configurations: expected configurations within low and high, got \[5.0, 5.0\] at row 0$"),
+    ],
+)
+def test_a_users_goal_configurations_must_be_goal_states_of_the_cspace(answer: object, message: str) -> None:
+    completing = type("Completing", (WallSquare,), {"goal_configurations": lambda self, goal: answer})()
+    with pytest.raises(InputError, match=message):
+        plan(completing, "rrtconnect", time_limit=1.0, start=START, goal=GOAL)
+
+
+def test_a_users_goal_configurations_may_offer_several_goal_states() -> None:
+    two = np.array([[0.8, 0.2], [0.2, 0.95]])
+    either = type("Either", (WallSquare,), {"goal_configurations": lambda self, goal: two})()
+    result = plan(either, "rrtconnect", time_limit=1.0, start=START, goal=GOAL)
+    assert result.solved and any(np.allclose(result.path[-1], q) for q in two)
+
+
+@pytest.mark.parametrize(
+    ("answer", "message"),
+    [
+        (lambda q: np.ones(1, bool), r"^are_valid: expected \d+ booleans \(an array of shape \(\d+,\), one per row\), got shape \(1,\) of bool$"),
+        (lambda q: np.ones(len(q), int), r"^are_valid: expected \d+ booleans .*got shape \(\d+,\) of int64$"),  # 0/1 would index rows
+        (lambda q: None, r"^are_valid: expected \d+ booleans .*got None$"),
+    ],
+)
+def test_a_users_batch_check_must_answer_one_boolean_per_row(answer: object, message: str) -> None:
+    batch = type("Batch", (WallSquare,), {"are_valid": lambda self, q: answer(q)})()
+    with pytest.raises(InputError, match=message):
+        plan(batch, "rrtconnect", time_limit=1.0, start=START, goal=GOAL)
+    with pytest.raises(InputError, match=message):
+        full_cspace(batch).state_clearance(np.array([START, GOAL, START]))
+
+
+def test_a_users_honest_batch_check_plans() -> None:
+    assert plan(VectorizedSquare(), "rrtconnect", time_limit=1.0, start=START, goal=GOAL).solved
+
+
+@pytest.mark.parametrize(
+    ("make", "message"),
+    [
+        (lambda: RealVectorBlock((1.0, 1.0), (0.0, 0.0)), r"^high: expected every high bound above its low bound, got 0.0 <= 1.0 on axis 0$"),
+        (lambda: RealVectorBlock((0.0, 0.0), (1.0, 0.0)), r"^high: expected every high bound above its low bound, got 0.0 <= 0.0 on axis 1$"),
+        (lambda: RealVectorBlock((np.nan, 0.0), (1.0, 1.0)), r"^low: expected finite numbers, found NaN or inf"),
+        (lambda: RealVectorBlock((0.0, 0.0), (np.inf, 1.0)), r"^high: expected finite numbers, found NaN or inf"),
+        (lambda: RealVectorBlock("ab", "cd"), r"^low: expected numbers, got 'ab'$"),
+        (lambda: RealVectorBlock((False, False), (True, True)), r"^low: expected numbers, got a boolean"),
+        (lambda: RealVectorBlock((), ()), r"^low: expected at least one bound, got none$"),
+        (lambda: RealVectorBlock((0.0, 0.0), (1.0, 1.0, 1.0)), r"^high: expected an array of shape \(2\), got shape \(3,\)$"),
+        (lambda: RealVectorBlock(((0.0, 0.0),), ((1.0, 1.0),)), r"^low: expected an array of shape \(N\), got shape \(1, 2\)$"),
+        (lambda: RealVectorBlock((0.0, 0.0), (1e300, 1e300)), r"^high: expected numbers within \+-1e\+150, got 1e\+300$"),
+        (lambda: RealVectorBlock((0.0, 0.0), (1.0, 1.0), 5), r"^name: expected a string, got int$"),
+        (lambda: SE2Block((0.0, 0.0, 0.0), (1.0, 1.0, 1.0)), r"^low: expected an array of shape \(2\), got shape \(3,\)$"),
+        (lambda: SE2Block((1.0, 1.0), (0.0, 0.0)), r"^high: expected every high bound above its low bound"),
+        (lambda: SE2Block((np.nan, 0.0), (1.0, 1.0)), r"^low: expected finite numbers, found NaN or inf"),
+    ],
+)
+def test_a_topology_block_with_bounds_ompl_could_not_hold_is_refused_when_made(make: object, message: str) -> None:
+    with pytest.raises(InputError, match=message):
+        make()
+
+
+def test_a_blocks_bounds_are_kept_as_floats() -> None:
+    block = RealVectorBlock([0, 0], np.array([1, 2]), "arm")
+    assert block.low == (0.0, 0.0) and block.high == (1.0, 2.0) and block.dimension == 2
+    assert SE2Block((0, 0), (4, 3)).high == (4.0, 3.0)
+
+
+@pytest.mark.parametrize(
+    ("topology", "message"),
+    [
+        ("x", r"^topology: expected a tuple of RealVectorBlock and SE2Block factors, got 'x'$"),
+        (None, r"^topology: expected a tuple of RealVectorBlock and SE2Block factors, got None$"),
+        ((), r"^topology: expected at least one factor \(a RealVectorBlock or SE2Block\), got none$"),
+        ((RealVectorBlock((0.0,), (1.0,)), object()), r"^topology\[1\]: expected a RealVectorBlock or SE2Block, got object$"),
+        ((SE2Block((0.0, 0.0), (1.0, 1.0)),), r"^topology: expected factors of 2 coordinates in all \(the length of low and high\), got 3$"),
+        ((RealVectorBlock((0.0,), (1.0,)),), r"^topology: expected factors of 2 coordinates in all \(the length of low and high\), got 1$"),
+    ],
+)
+def test_a_users_topology_must_be_factors_covering_its_coordinates(topology: object, message: str) -> None:
+    shaped = type("Shaped", (WallSquare,), {"topology": topology})()
+    with pytest.raises(InputError, match=message):
+        full_cspace(shaped)
+    with pytest.raises(InputError, match=message):
+        plan(shaped, "rrtconnect", time_limit=1.0, start=START, goal=GOAL)
+
+
+@pytest.mark.parametrize("topology", [(RealVectorBlock((0.0,), (1.0,)), RealVectorBlock((0.0,), (1.0,))), [RealVectorBlock((0.0, 0.0), (1.0, 1.0))]])
+def test_a_users_topology_of_its_own_factors_plans(topology: object) -> None:
+    shaped = type("Shaped", (WallSquare,), {"topology": topology})()
+    assert plan(shaped, "rrtconnect", time_limit=1.0, start=START, goal=GOAL).solved
+
+
+@pytest.mark.parametrize(
+    ("arguments", "message"),
+    [
+        ({"start": [True, False]}, r"^start: expected numbers, got a boolean in \[True, False\]$"),
+        ({"goal": np.array([True, True])}, r"^goal: expected numbers, got a boolean in array"),
+        ({"start": "0.2 0.2"}, r"^start: expected numbers, got '0.2 0.2'$"),
+    ],
+)
+def test_boolean_or_text_endpoints_are_refused_naming_them(arguments: dict, message: str) -> None:
+    with pytest.raises(InputError, match=message):
+        plan(WallSquare(), "rrtconnect", time_limit=1.0, **{"start": START, "goal": GOAL, **arguments})
+
+
+@pytest.mark.parametrize("bound", ["low", "high"])
+def test_boolean_bounds_are_refused_naming_them(bound: str) -> None:
+    flags = type("Flags", (WallSquare,), {bound: np.array([False, False]) if bound == "low" else np.array([True, True])})()
+    with pytest.raises(InputError, match=rf"^cspace\.{bound}: expected numbers, got a boolean in array"):
+        full_cspace(flags)

@@ -150,3 +150,25 @@ def test_classes_with_an_infinite_cost_threshold_stop_at_their_first_solution_an
     assert result.solved and result.verified
     assert result.state_checks + result.edge_checks < CHECK_CAP // 4
     assert not result.optimizing and not planner_spec(name).optimizing
+
+
+@pytest.mark.parametrize(
+    ("keywords", "message"),
+    [
+        ({"optimizing": "no"}, r"^optimizing: expected True or False, got 'no'$"),  # bool("no") is True
+        ({"optimizing": 1}, r"^optimizing: expected True or False, got 1$"),
+        ({"citation": None}, r"^citation: expected a string, got NoneType$"),
+        ({"citation": 5}, r"^citation: expected a string, got int$"),
+    ],
+)
+@pytest.mark.usefixtures("registry_left_as_found")
+def test_a_registered_planners_flags_must_be_of_their_kind(keywords: dict, message: str) -> None:
+    with pytest.raises(InputError, match=message):
+        register_planner("mine", lambda si: og.RRT(si), **keywords)
+    assert "mine" not in PLANNERS
+
+
+@pytest.mark.usefixtures("registry_left_as_found")
+def test_a_registered_planner_keeps_its_flags() -> None:
+    spec = register_planner("mine", lambda si: og.RRTstar(si), optimizing=np.True_, citation="Karaman & Frazzoli 2011")
+    assert spec.optimizing is True and spec.citation == "Karaman & Frazzoli 2011"

@@ -8,7 +8,9 @@ import pytest
 from motionlab.geometry.shapes import Rectangle
 from motionlab.geometry.errors import InputError
 from motionlab import PLANNERS, PlanOptions, UnknownPlannerError, plan
+from motionlab.planning.cspace.disk_fleet import DiskFleetCSpace
 from motionlab.planning.cspace.disk_fleet_fcl import FclDiskFleetCSpace
+from motionlab.planning.result import checked_planner_graph
 from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
 from motionlab.scenarios.disks.builtin import INFEASIBLE, builtin_scenario
@@ -151,3 +153,23 @@ def test_bad_options_name_the_field(field: str) -> None:
     bad = {"motion_check": "sometimes", "resolution": 0.0, "state_checker": "magic"}
     with pytest.raises(InputError, match=field):
         PlanOptions(**{field: bad[field]})
+
+
+@pytest.mark.parametrize(
+    ("edges", "message"),
+    [
+        (np.array([[0, 5]]), r"^edges: expected vertex indices in \[0, 3\), got \[0, 5\] at row 0$"),
+        (np.array([[0, 1], [-1, 2]]), r"^edges: expected vertex indices in \[0, 3\), got \[-1, 2\] at row 1$"),  # -1 wrapped to vertex 2
+        (np.array([[0.0, 1.0]]), r"^edges: expected an \(E, 2\) array of integer vertex indices, got array"),
+        (np.array([[True, False]]), r"^edges: expected an \(E, 2\) array of integer vertex indices"),
+        (np.array([0, 1, 2]), r"^edges: expected an \(E, 2\) array of integer vertex indices"),
+        ([[0, 1], [2]], r"^edges: expected an \(E, 2\) array of integer vertex indices"),
+    ],
+)
+def test_a_planner_graph_refuses_edges_that_are_not_vertex_pairs(edges: object, message: str) -> None:
+    space = DiskFleetCSpace(builtin_scenario("empty"))
+    vertices = np.full((3, space.dimension), 0.5)
+    with pytest.raises(InputError, match=message):
+        checked_planner_graph(space, vertices, edges)
+    graph = checked_planner_graph(space, vertices, np.array([[0, 1], [2, 0]]))
+    assert graph.edges.dtype == np.int64 and graph.colliding.shape == (2,)
