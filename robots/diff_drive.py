@@ -30,7 +30,7 @@ import numpy as np
 from motionlab.geometry.shapes import ConvexPolygon, Pose2, squared_size
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import short_repr, finite_array, finite_float, meaningful_length, numbers_found, numeric_array, positive_float
+from motionlab.geometry.validation import finite_array, finite_float, is_sequence, meaningful_length, numbers_found, numeric_array, positive_float, short_repr
 
 Command = tuple[float, float, float]
 """One piecewise-constant wheel command ``(vl, vr, dt)`` in rad/s, rad/s, s."""
@@ -81,6 +81,19 @@ def _turn(angle: float) -> float:
     return 0.0 if abs(wrapped) < ANGLE_EPS else wrapped
 
 
+def _pose_numbers(q: object, field: str) -> tuple[float, float, float]:
+    """``q`` as three finite floats (x, y, theta), or an ``InputError`` naming ``field``.
+
+    A float (3,) array, the planners' own pose, takes the fast path: ``steer`` runs in every motion check.
+    """
+    if isinstance(q, np.ndarray) and q.shape == (3,) and q.dtype == np.float64:
+        x, y, theta = q.tolist()
+        if math.isfinite(x + y + theta):  # NaN or inf anywhere makes the sum NaN or inf
+            return x, y, theta
+    x, y, theta = finite_array(q, field, (3,)).tolist()
+    return x, y, theta
+
+
 def steer(q0: Array, q1: Array) -> SteerMotion:
     """The turn-drive-turn motion from pose ``q0`` to pose ``q1`` with the least rotation.
 
@@ -88,9 +101,11 @@ def steer(q0: Array, q1: Array) -> SteerMotion:
     drive backwards, whichever needs less total rotation; forwards on a tie),
     drives straight, then turns to the target heading. Poses at the same
     position give a single rotation along the shorter arc.
+
+    ``InputError`` naming ``q0`` or ``q1`` if it is not three finite numbers (x, y, theta).
     """
-    x0, y0, t0 = (float(v) for v in q0)
-    x1, y1, t1 = (float(v) for v in q1)
+    x0, y0, t0 = _pose_numbers(q0, "q0")
+    x1, y1, t1 = _pose_numbers(q1, "q1")
     dx, dy = x1 - x0, y1 - y0
     distance = math.hypot(dx, dy)
     if distance <= 1e-12 * max(1.0, abs(x0), abs(y0), abs(x1), abs(y1)):  # rounding noise at these coordinates
@@ -173,9 +188,9 @@ class DiffDrive:
         return (v - half) / self.wheel_radius, (v + half) / self.wheel_radius
 
     def check_command(self, command: Sequence[float], field: str = "command") -> Command:
-        """Validate one ``(vl, vr, dt)``: finite, dt >= 0, wheel speeds within the limit."""
-        if len(command) != 3:
-            raise InputError(f"{field}: expected (vl, vr, dt), got {command!r}")
+        """Validate one ``(vl, vr, dt)`` (rad/s, rad/s, s): a sequence of three finite numbers, dt >= 0, wheel speeds within the limit."""
+        if not is_sequence(command) or len(command) != 3:
+            raise InputError(f"{field}: expected (vl, vr, dt), got {short_repr(command)}")
         vl, vr, dt = (finite_float(c, f"{field}[{i}]") for i, c in enumerate(command))
         if dt < 0.0:
             raise InputError(f"{field}: expected dt >= 0 s, got {dt:g}")
@@ -269,5 +284,6 @@ class DiffDrive:
         return array.copy()
 
     def footprint_at(self, q: Array) -> ConvexPolygon:
-        """The footprint placed at pose ``q`` as a shape."""
-        return ConvexPolygon(self.footprint, Pose2(float(q[0]), float(q[1]), float(q[2])))
+        """The footprint placed at pose ``q`` (x, y, theta) as a shape; ``InputError`` naming ``q`` unless it is a pose."""
+        x, y, theta = (float(v) for v in self.validate_configuration(q, "q"))
+        return ConvexPolygon(self.footprint, Pose2(x, y, theta))

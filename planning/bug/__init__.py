@@ -12,6 +12,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import described
 from motionlab.planning.bug.bug1 import bug1
 from motionlab.planning.bug.bug2 import bug2
 from motionlab.planning.bug.bug_a import bug_a
@@ -23,7 +24,15 @@ ALGORITHMS: dict[str, Callable[[BugWorld, BugOptions], BugResult]] = {"bug_a": b
 
 
 def run_bug(world: BugWorld, algorithm: str, options: BugOptions = BugOptions()) -> BugResult:
-    """Run the bug algorithm named ``algorithm`` (a key of ``ALGORITHMS``) on ``world``."""
+    """Run the bug algorithm named ``algorithm`` (a key of ``ALGORITHMS``) on ``world``.
+
+    Raises
+    ------
+    InputError
+        Naming ``algorithm`` if it is not a string or not a key of ``ALGORITHMS``.
+    """
+    if not isinstance(algorithm, str):
+        raise InputError(f"algorithm: expected the name of a bug algorithm ({', '.join(ALGORITHMS)}), got {described(algorithm)}")
     if algorithm not in ALGORITHMS:
         raise InputError(f"algorithm: unknown {algorithm!r}; expected one of {', '.join(ALGORITHMS)}")
     return ALGORITHMS[algorithm](world, options)

@@ -23,7 +23,7 @@ from motionlab.geometry.segments import segments_collide_kernel
 from motionlab.geometry.shapes import Rectangle
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import finite_array
+from motionlab.geometry.validation import finite_array, finite_points
 
 RELATIVE_TOLERANCE = 1e-9
 """Geometric tolerance of the bug algorithms, as a fraction of the bounds' diagonal."""
@@ -137,6 +137,8 @@ class BugObstacle:
         label = self.label or f"obstacle {self.name!r}"
         object.__setattr__(self, "label", label)
         outer = validate_simple_polygon(self.outer, f"{label} outer boundary")
+        if not isinstance(self.holes, (tuple, list)):
+            raise InputError(f"{label} holes: expected a tuple of hole boundaries, got {type(self.holes).__name__}")
         holes = tuple(validate_simple_polygon(h, f"{label} hole {i}") for i, h in enumerate(self.holes))
         for i, hole in enumerate(holes):
             if not _strictly_inside(hole, outer):
@@ -150,8 +152,11 @@ class BugObstacle:
         object.__setattr__(self, "holes", holes)
 
     def covers(self, points: Array) -> NDArray[np.bool_]:
-        """(k,) whether each (k, 2) point lies in the closed obstacle (boundary included)."""
-        points = np.atleast_2d(points)
+        """(k,) whether each (k, 2) point (or one (2,) point) lies in the closed obstacle (boundary included).
+
+        ``InputError`` naming ``points`` if they are not finite numbers of that shape.
+        """
+        points = np.atleast_2d(finite_points(points, "points", 2))
         inside = _inside(points, self.outer)
         for hole in self.holes:
             on_hole_boundary = point_segment_distance(
@@ -210,6 +215,8 @@ class BugWorld:
             raise InputError(f"bounds: expected a Rectangle, got {type(self.bounds).__name__}")
         diagonal = float(np.hypot(self.bounds.xmax - self.bounds.xmin, self.bounds.ymax - self.bounds.ymin))
         object.__setattr__(self, "tolerance", RELATIVE_TOLERANCE * diagonal)
+        if not isinstance(self.obstacles, (tuple, list)):
+            raise InputError(f"obstacles: expected a tuple of BugObstacle, got {type(self.obstacles).__name__}")
         obstacles = tuple(self.obstacles)
         for obstacle in obstacles:
             if not isinstance(obstacle, BugObstacle):

@@ -30,6 +30,7 @@ from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
 from motionlab.geometry.validation import integer, positive_float
 from motionlab.planning.cobstacles.grid import CObstacleGrid, periodic_axis
+from motionlab.planning.problem import require_type
 from motionlab.robots.diff_drive import DiffDrive
 
 
@@ -196,8 +197,11 @@ def se2_cobstacles(
     Raises
     ------
     InputError
-        For a non-positive resolution or mismatched names.
+        For a ``robot`` that is not a ``DiffDrive``, a ``workspace`` that is not a ``Rectangle``, a
+        non-positive resolution or mismatched names.
     """
+    require_type(robot, DiffDrive, "robot", "a DiffDrive")
+    require_type(workspace, Rectangle, "workspace", "a Rectangle")
     if len(resolution) != 3:
         raise InputError(f"resolution: expected (dx, dy, dtheta), got {resolution!r}")
     dx, dy, dt = (positive_float(r, f"resolution[{i}]") for i, r in enumerate(resolution))

@@ -22,7 +22,7 @@ from scipy.sparse import csgraph
 from motionlab.geometry.budget import cells_text, require_grid_fits
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import finite_array
+from motionlab.geometry.validation import finite_array, integer, short_repr
 
 
 @dataclass(frozen=True, eq=False)
@@ -80,10 +80,12 @@ GRAPH_BYTES_PER_CELL = 128
 
 
 def _check_free(free: NDArray[np.bool_], bytes_per_cell: int, use: str) -> NDArray[np.bool_]:
-    """``free`` as a 3-D bool array, once ``use`` of it (``bytes_per_cell`` per cell) is known to fit in memory."""
+    """``free`` as a 3-D bool array of at least one cell per axis, once ``use`` of it (``bytes_per_cell`` per cell) is known to fit in memory."""
     array = np.asarray(free)
     if array.ndim != 3 or array.dtype != np.bool_:
         raise InputError(f"free: expected a 3-D bool grid, got {array.dtype} of shape {array.shape}")
+    if min(array.shape) == 0:
+        raise InputError(f"free: expected a grid of at least one cell along every axis, got shape {array.shape}")
     require_grid_fits(array.size, bytes_per_cell, "free", f"{use} of {cells_text(array.shape)}")
     return array
 
@@ -104,7 +106,7 @@ def torus_components(free: NDArray[np.bool_]) -> TorusComponents:
     Raises
     ------
     InputError
-        Naming ``free`` if it is not a 3-D bool grid, or its components would need more memory
+        Naming ``free`` if it is not a 3-D bool grid of at least one cell per axis, or its components would need more memory
         (``COMPONENTS_BYTES_PER_CELL`` per cell) than is available.
     """
     free = _check_free(free, COMPONENTS_BYTES_PER_CELL, "the components")
@@ -131,9 +133,16 @@ def torus_components(free: NDArray[np.bool_]) -> TorusComponents:
 def nearest_cell(
     q: Array | Sequence[float], resolution: Sequence[int], field: str = "configuration"
 ) -> tuple[int, int, int]:
-    """The grid cell nearest to configuration ``q`` (3,) in radians, on the torus."""
+    """The grid cell nearest to configuration ``q`` (3,) in radians, on the torus of ``resolution`` (n1, n2, n3) cells.
+
+    ``InputError`` naming ``field`` for a ``q`` that is not three finite numbers, or naming ``resolution``
+    for anything but three positive integers.
+    """
     angles = finite_array(q, field, (3,))
-    n = np.asarray(resolution, dtype=int)
+    listed = isinstance(resolution, (list, tuple)) or (isinstance(resolution, np.ndarray) and resolution.ndim == 1)
+    if not listed or len(resolution) != 3:
+        raise InputError(f"resolution: expected 3 cell counts (n1, n2, n3), got {short_repr(resolution)}")
+    n = np.array([integer(count, f"resolution[{i}]") for i, count in enumerate(resolution)])
     cell = np.rint(np.mod(angles, 2.0 * math.pi) * n / (2.0 * math.pi)).astype(int) % n
     return int(cell[0]), int(cell[1]), int(cell[2])
 

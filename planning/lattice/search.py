@@ -59,17 +59,26 @@ from motionlab.geometry.budget import Cost, cells_text, require_grid_fits
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.footprint_kernels import rotation_steps
 from motionlab.geometry.shapes import Rectangle
-from motionlab.geometry.validation import integer
+from motionlab.geometry.validation import integer, progress_callback
 from motionlab.geometry.types import Array, ProgressCallback
 from motionlab.planning.cspace.protocol import require_valid_endpoints
 from motionlab.planning.lattice.connections import GOAL_TOLERANCE, connect_to_goal, turn_onto_lattice
-from motionlab.planning.problem import Scenario
+from motionlab.planning.problem import Scenario, require_type
 from motionlab.planning.cspace.diff_drive import SE2CSpace
 from motionlab.robots.diff_drive import ANGLE_EPS, DiffDrive, wrap_angle
 
 Algorithm = Literal["astar", "dijkstra"]
 EdgeCheck = Literal["sampled", "swept"]
 Status = Literal["solved", "unreachable", "unverified"]
+
+
+MAX_EDGE_SAMPLES = 1000
+"""Most configurations per sampled edge: a lattice step divided a thousand times; beyond it the swept check
+(``edge_check="swept"``), which is exact, is the better answer, and each sample adds to every edge's work
+(``lattice_cost``)."""
+
+DEFAULT_EDGE_SAMPLES = 10
+"""``LatticeOptions.edge_samples`` by default, the count the per-vertex constants below were measured with."""
 
 
 @dataclass(frozen=True)
@@ -88,14 +97,14 @@ class LatticeOptions:
         ``"sampled"``: ``edge_samples`` static configurations per edge;
         ``"swept"``: swept-volume check (module notes).
     edge_samples
-        Configurations per edge for ``"sampled"`` (>= 2, endpoints included).
+        Configurations per edge for ``"sampled"`` (2 to ``MAX_EDGE_SAMPLES``, endpoints included).
     """
 
     resolution: float = 0.1
     headings: int = 8
     algorithm: Algorithm = "astar"
     edge_check: EdgeCheck = "sampled"
-    edge_samples: int = 10
+    edge_samples: int = DEFAULT_EDGE_SAMPLES
 
     def __post_init__(self) -> None:
         r = self.resolution
@@ -107,7 +116,10 @@ class LatticeOptions:
             raise InputError(f"algorithm: expected 'astar' or 'dijkstra', got {self.algorithm!r}")
         if self.edge_check not in ("sampled", "swept"):
             raise InputError(f"edge_check: expected 'sampled' or 'swept', got {self.edge_check!r}")
-        integer(self.edge_samples, "edge_samples", 2)
+        if integer(self.edge_samples, "edge_samples", 2) > MAX_EDGE_SAMPLES:
+            raise InputError(
+                f"edge_samples: expected at most {MAX_EDGE_SAMPLES:,} configurations per edge (edge_check='swept' is exact), got {self.edge_samples:,}"
+            )
 
 
 @dataclass(frozen=True, eq=False)
@@ -235,15 +247,32 @@ def lattice_cost(
     among ``obstacles`` obstacles with a footprint of ``footprint_vertices`` vertices (both grow the checks).
 
     Swept edges (``edge_check="swept"``) add ``_swept_cost``: cubic in the footprint's vertices, since a swept
-    hull of 2k points is tested on all k (2k - 1) of its pair axes."""
+    hull of 2k points is tested on all k (2k - 1) of its pair axes. Sampled edges with more than
+    ``DEFAULT_EDGE_SAMPLES`` configurations add their extra checks (``_extra_samples``); the cost names
+    ``edge_samples`` instead of ``field`` when those make most of the work."""
     res = float(options.resolution)
     counts = (math.floor((workspace.xmax - workspace.xmin) / res) + 2, math.floor((workspace.ymax - workspace.ymin) / res) + 2, options.headings)
     cells = math.prod(float(count) for count in counts)  # in floats: a tiny resolution gives inf, refused as such
     per_cell_bytes = max(BYTES_PER_CELL, BYTES_PER_CELL_VERTEX * footprint_vertices) + CELL_OBSTACLE_BYTES * obstacles
     per_cell_s = max(CELL_S, CELL_VERTEX_S * footprint_vertices) + CELL_OBSTACLE_S * obstacles
     swept_bytes, swept_s = _swept_cost(cells, options.headings, footprint_vertices) if options.edge_check == "swept" else (0.0, 0.0)
-    memory = cells * per_cell_bytes + swept_bytes
-    return Cost(field, cells_text(counts, "lattice"), memory, cells * per_cell_s + obstacles * OBSTACLE_S + swept_s)
+    samples_s = cells * per_cell_s * _extra_samples(options)
+    memory = cells * per_cell_bytes + swept_bytes  # sampled edges are checked in batches of at most one pose per vertex
+    work = cells * per_cell_s + obstacles * OBSTACLE_S + swept_s + samples_s
+    named = "edge_samples" if samples_s > 0.5 * work else field
+    return Cost(named, cells_text(counts, "lattice"), memory, work)
+
+
+def _extra_samples(options: LatticeOptions) -> float:
+    """The static checks per lattice vertex beyond those the per-vertex constants were measured with, as a fraction of them.
+
+    A vertex is checked once, and its forward drive and its turn at ``edge_samples`` configurations each
+    when sampled: 2 S + 1 poses against 2 ``DEFAULT_EDGE_SAMPLES`` + 1. Zero for swept edges and for S at
+    most the default.
+    """
+    if options.edge_check != "sampled":
+        return 0.0
+    return max(0.0, (2 * options.edge_samples + 1) / (2 * DEFAULT_EDGE_SAMPLES + 1) - 1.0)
 
 
 def any_hit_in_batches(hits: Callable[[Array, Array], NDArray[np.bool_]], a: Array, b: Array, size: int) -> NDArray[np.bool_]:
@@ -366,25 +395,28 @@ class _Lattice:
     def _check_translation(self, cspace: SE2CSpace, a: Array, b: Array) -> NDArray[np.bool_]:
         if self.options.edge_check == "swept":
             return ~any_hit_in_batches(cspace.kernel.translation_hits, a, b, swept_batch_size(len(cspace.robot.footprint)))
-        t = np.linspace(0.0, 1.0, self.options.edge_samples)
-        samples = a[:, None] + t[None, :, None] * (b - a)[:, None]
-        return self._samples_free(cspace, samples)
+        return self._samples_free(cspace, a, b - a)
 
     def _check_turn(self, cspace: SE2CSpace, a: Array, turn: float) -> NDArray[np.bool_]:
         if self.options.edge_check == "swept":
             steps = rotation_steps(turn, cspace.kernel.max_turn_step)
             size = swept_batch_size(len(cspace.robot.footprint), steps)
             return ~any_hit_in_batches(cspace.kernel.rotation_hits, a, np.full(len(a), turn), size)
-        t = np.linspace(0.0, 1.0, self.options.edge_samples)
-        samples = np.repeat(a[:, None], len(t), axis=1)
-        samples[..., 2] += turn * t[None]
-        return self._samples_free(cspace, samples)
+        return self._samples_free(cspace, a, np.broadcast_to(np.array([0.0, 0.0, turn]), a.shape))
 
-    @staticmethod
-    def _samples_free(cspace: SE2CSpace, samples: Array) -> NDArray[np.bool_]:
-        """(E,) whether all static samples (E, S, 3) of each edge are free."""
-        hits = np.any(cspace.kernel.pose_hits(samples.reshape(-1, 3)), axis=1)
-        return ~np.any(hits.reshape(samples.shape[:2]), axis=1)
+    def _samples_free(self, cspace: SE2CSpace, a: Array, delta: Array) -> NDArray[np.bool_]:
+        """(E,) whether the ``edge_samples`` static poses ``a + t delta``, t in [0, 1], of each edge (E, 3) are all free.
+
+        Edges are checked in batches of at most one pose per lattice vertex (at least one edge), so that
+        no batch holds more poses than the vertex check did, whatever ``edge_samples``.
+        """
+        t = np.linspace(0.0, 1.0, self.options.edge_samples)
+
+        def sample_hits(start: Array, step: Array) -> NDArray[np.bool_]:
+            samples = start[:, None] + t[None, :, None] * step[:, None]
+            return np.any(cspace.kernel.pose_hits(samples.reshape(-1, 3)), axis=1).reshape(len(start), len(t))
+
+        return ~any_hit_in_batches(sample_hits, a, delta, max(1, math.prod(self.shape) // len(t)))
 
     def block(self, a: tuple[int, int, int], b: tuple[int, int, int]) -> None:
         """Remove the edge between neighbours ``a`` and ``b`` (either way round)."""
@@ -623,12 +655,14 @@ def lattice_search(scenario: Scenario, options: LatticeOptions = LatticeOptions(
     Raises
     ------
     InputError
-        Bad options, a ``progress`` that is not callable, or an invalid start
+        A ``scenario`` that is not a ``Scenario`` or ``options`` not a ``LatticeOptions``, bad options,
+        a ``progress`` that is not callable, or an invalid start
         or goal (``ScenarioError``; the message says what collides).
     """
     t0 = time.perf_counter()
-    if progress is not None and not callable(progress):
-        raise InputError(f"progress: expected None or a callable progress(done, total), got {type(progress).__name__}")
+    progress_callback(progress)
+    require_type(scenario, Scenario, "scenario", "a Scenario")
+    require_type(options, LatticeOptions, "options", "a LatticeOptions")
     if not isinstance(scenario.robot, DiffDrive):
         raise InputError("robot: lattice search needs a differential-drive robot")
     cspace = SE2CSpace(scenario)

@@ -13,7 +13,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from motionlab.geometry.budget import WORK_LIMIT_S, Cost
+from motionlab.geometry.budget import WORK_LIMIT_S, Cost, require_memory
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import integer
 from motionlab.planning.ompl.options import PlanOptions, validate_time_limit
@@ -236,9 +236,17 @@ def build_runs(
 
     Runs are ordered seed-major so a partial sweep covers every planner evenly. A scenario given
     twice is run once.
+
+    Raises
+    ------
+    InputError
+        As ``validate_sweep``, or naming ``seeds`` (``time_limit`` for a budget over the work limit) if the
+        runs' records would not fit in the memory available (``sweep_cost``), before any run is built.
     """
     validate_sweep(seeds, time_limit)
     texts = list(dict.fromkeys((scenario.name, scenario_to_json(scenario)) for scenario in scenarios))  # a scenario given twice runs once
+    what = f"{seeds:,} seeds x {len(configs)} planners x {len(texts)} scenarios"
+    require_memory(sweep_cost(seeds * len(configs) * len(texts), time_limit, what))
     return [
         RunSpec(name, text, config, seed, float(time_limit))
         for seed in range(FIRST_SEED, FIRST_SEED + seeds)

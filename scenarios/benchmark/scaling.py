@@ -14,12 +14,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from motionlab.geometry.budget import require_memory
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.shapes import Disk, Pose2
 from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import MAX_DISKS
 from motionlab.scenarios.benchmark.executors import Backend
-from motionlab.scenarios.benchmark.runs import FIRST_SEED, PlannerConfig, RunSpec, validate_sweep
+from motionlab.scenarios.benchmark.runs import FIRST_SEED, PlannerConfig, RunSpec, sweep_cost, validate_sweep
 from motionlab.scenarios.problems.json_format import scenario_to_json
 from motionlab.scenarios.benchmark.stats import ConfigSummary, summarize
 from motionlab.scenarios.benchmark.store import ResultStore
@@ -79,8 +80,13 @@ def scaling_scenario(disks: int, seed: int, options: ScalingOptions) -> Scenario
 
 
 def scaling_specs(disks: int, configs: Sequence[PlannerConfig], seeds: int, time_limit: float, options: ScalingOptions) -> list[RunSpec]:
-    """The runs for one N: one random problem per seed, every configuration on each."""
+    """The runs for one N: one random problem per seed, every configuration on each.
+
+    ``InputError`` as ``validate_sweep``, or naming ``seeds`` if the runs' records would not fit in memory
+    (``sweep_cost``), before any problem is drawn.
+    """
     validate_sweep(seeds, time_limit)
+    require_memory(sweep_cost(seeds * len(configs), time_limit, f"{seeds:,} seeds x {len(configs)} planners at {disks} disks"))
     specs = []
     for seed in range(FIRST_SEED, FIRST_SEED + seeds):
         text = scenario_to_json(scaling_scenario(disks, seed, options))

@@ -33,7 +33,7 @@ from pathlib import Path
 
 from motionlab.geometry.errors import InputError
 from motionlab.scenarios.benchmark.record import SCALAR_FIELDS, RunRecord
-from motionlab.scenarios.problems.input_file import read_input_bytes
+from motionlab.scenarios.problems.input_file import input_path, read_input_bytes
 
 logger = logging.getLogger(__name__)
 
@@ -87,14 +87,16 @@ def _row(line: bytes) -> RunRecord:
         raise ValueError(str(error)) from None
 
 
-def read_records(path: Path) -> dict[str, RunRecord]:
-    """The readable rows of a results.jsonl file by key (first occurrence wins); missing file: none.
+def read_records(path: Path | str) -> dict[str, RunRecord]:
+    """The readable rows of a results.jsonl file (a ``Path`` or a string) by key (first occurrence wins); missing file: none.
 
     Raises
     ------
     InputError
-        If ``path`` is not a regular file or is larger than ``MAX_RESULTS_BYTES``.
+        If ``path`` is neither a string nor a path (naming ``path``), is not a regular file, or is larger
+        than ``MAX_RESULTS_BYTES``.
     """
+    path = input_path(path, "results file")
     if not path.exists():
         return {}
     data = read_input_bytes(path, "results file", limit=MAX_RESULTS_BYTES)

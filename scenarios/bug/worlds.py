@@ -32,9 +32,9 @@ from motionlab.geometry.budget import Cost, require_affordable
 from motionlab.geometry.polygons import PAIR_TEST_S, simple_polygon_cost
 from motionlab.geometry.shapes import Rectangle, meaningful_polygon
 from motionlab.geometry.errors import InputError, WorldFileError
-from motionlab.geometry.validation import bounded_array, decimal_number
+from motionlab.geometry.validation import bounded_array, decimal_number, described
 from motionlab.planning.bug.world import BugObstacle, BugWorld, box_sweep_pairs, ring_boxes
-from motionlab.scenarios.problems.input_file import read_input_text
+from motionlab.scenarios.problems.input_file import input_path, input_text, read_input_text
 
 DATA = Path(__file__).parent / "data"
 
@@ -135,14 +135,15 @@ def parse_world(text: str, source: str = "<string>", force: bool = False) -> Bug
     Raises
     ------
     WorldFileError
-        Naming ``source:line`` and the field for any malformed or inconsistent item.
+        Naming ``source:line`` and the field for any malformed or inconsistent item, or naming ``text``
+        if it is not a string.
     InputError
         Naming ``source``, if validating the polygons would exceed the work limit.
     """
     singles: dict[str, tuple[int, np.ndarray]] = {}
     polygons: dict[str, _Polygon] = {}
     counts = {"bounds": 4, "start": 2, "goal": 2}
-    for number, raw in enumerate(text.splitlines(), start=1):
+    for number, raw in enumerate(input_text(text, "world file", WorldFileError).splitlines(), start=1):
         words = raw.split("#", 1)[0].split()
         if not words:
             continue
@@ -208,16 +209,18 @@ def load_world(path: str | Path, force: bool = False) -> BugWorld:
     FileNotFoundError
         If the file does not exist.
     WorldFileError
-        If it is not a regular file of at most 16 MiB of UTF-8 text (the
-        message names the file) or malformed (file, line and field).
+        If ``path`` is neither a string nor a path (naming ``path``), or the file is not a regular file of
+        at most 16 MiB of UTF-8 text (the message names the file) or malformed (file, line and field).
     """
-    file = Path(path)
+    file = input_path(path, "world file", WorldFileError)
     text = read_input_text(file, "world file", WorldFileError)
     return parse_world(text, file.name, force)
 
 
 def builtin_world(name: str) -> BugWorld:
-    """A built-in world by name (a key of ``WORLDS``)."""
+    """A built-in world by name (a key of ``WORLDS``); an ``InputError`` naming ``name`` for a non-string."""
+    if not isinstance(name, str):
+        raise InputError(f"name: expected the name of a built-in world ({', '.join(WORLDS)}), got {described(name)}")
     if name not in WORLDS:
         raise InputError(f"world: unknown {name!r}; expected one of {', '.join(WORLDS)}")
     return load_world(DATA / WORLDS[name])

@@ -25,6 +25,7 @@ from collections.abc import Callable
 import numpy as np
 
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import described
 from motionlab.geometry.shapes import Disk, Pose2, Rectangle, Shape
 from motionlab.scenarios.problems.robot_kinds import cspace_for
 from motionlab.planning.problem import Scenario
@@ -85,7 +86,9 @@ INFEASIBLE = frozenset({"barrier", "too_big_circle"})
 
 
 def builtin_scenario(name: str) -> Scenario:
-    """The built-in scenario called ``name``; raises listing the valid names otherwise."""
+    """The built-in scenario called ``name``; raises listing the valid names otherwise (naming ``name`` for a non-string)."""
+    if not isinstance(name, str):
+        raise InputError(f"name: expected the name of a built-in scenario ({', '.join(BUILDERS)}), got {described(name)}")
     try:
         return BUILDERS[name]()
     except KeyError:

@@ -34,7 +34,7 @@ from motionlab.geometry.errors import GripperEnvError, InputError
 from motionlab.geometry.validation import bounded_float, decimal_number, meaningful_length
 from motionlab.planning.gripper.grid import GripperEnv
 from motionlab.robots.gripper import PALM_WIDTH, Gripper
-from motionlab.scenarios.problems.input_file import read_input_text
+from motionlab.scenarios.problems.input_file import input_path, input_text, read_input_text
 
 DATA_DIR = Path(__file__).resolve().parent / "data"
 """Where the sample environment files ``gripper_*.env`` live."""
@@ -140,9 +140,9 @@ def parse_gripper_env(text: str, source: str = "<string>", unit: OrientationUnit
         On a wrong column count, a non-number, NaN/inf, a non-positive length or
         extent, a file without a robot line, more than ``MAX_OBSTACLES`` obstacles,
         or a header that is unknown, repeated, after the first record or
-        contradicts ``unit``; the message is ``source:line: ...``.
+        contradicts ``unit``; the message is ``source:line: ...``. Naming ``text`` if it is not a string.
     """
-    lines = text.splitlines()
+    lines = input_text(text, "environment file", GripperEnvError).splitlines()
     explicit = _orientation_unit(lines, source, unit)
     records = []
     for number, line in enumerate(lines, start=1):
@@ -184,10 +184,10 @@ def load_gripper_env(path: str | Path, unit: OrientationUnit | None = None) -> G
     FileNotFoundError
         If ``path`` does not exist (the message names it).
     GripperEnvError
-        Naming the file, if it is not a regular file of at most 16 MiB of UTF-8
-        text, or on malformed content (see ``parse_gripper_env``).
+        Naming ``path`` if it is neither a string nor a path; naming the file, if it is not a regular file
+        of at most 16 MiB of UTF-8 text, or on malformed content (see ``parse_gripper_env``).
     """
-    text = read_input_text(path, "environment file", GripperEnvError)
+    text = read_input_text(input_path(path, "environment file", GripperEnvError), "environment file", GripperEnvError)
     return parse_gripper_env(text, str(path), unit)
 
 

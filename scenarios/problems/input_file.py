@@ -17,6 +17,7 @@ import stat
 from pathlib import Path
 
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import described
 
 MAX_INPUT_BYTES = 16 * 2**20
 """Largest input file read (16 MiB): far beyond any scenario, environment or world file written by hand."""
@@ -32,6 +33,24 @@ def file_kind(mode: int) -> str:
 def _a(what: str) -> str:
     """``what`` with its indefinite article."""
     return f"{'an' if what[:1] in 'aeiou' else 'a'} {what}"
+
+
+def input_path(path: object, what: str, error: type[InputError] = InputError) -> Path:
+    """``path``, a string or an ``os.PathLike``, as a ``Path``; an ``error`` naming ``path`` for anything else.
+
+    An empty string (which pathlib reads as ``.``, the current directory) is refused too. ``what`` is what the
+    file should be, for the message: ``"path: expected the path of a scenario file, got None"``.
+    """
+    if not isinstance(path, (str, os.PathLike)) or not os.fspath(path):
+        raise error(f"path: expected the path of {_a(what)}, got {described(path)}")
+    return Path(path)
+
+
+def input_text(text: object, what: str, error: type[InputError] = InputError) -> str:
+    """``text`` if it is a string (the contents of a file, already read); an ``error`` naming ``text`` otherwise."""
+    if not isinstance(text, str):
+        raise error(f"text: expected the text of {_a(what)} (a string), got {described(text)}")
+    return text
 
 
 def _mebibytes(size: int) -> str:

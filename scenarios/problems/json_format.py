@@ -13,6 +13,7 @@ import json
 
 from motionlab.geometry.errors import InputError
 from motionlab.planning.problem import Scenario
+from motionlab.scenarios.problems.input_file import input_text
 from motionlab.scenarios.problems.toml_format import scenario_from_dict, scenario_to_dict
 
 
@@ -25,6 +26,18 @@ def scenario_to_json(scenario: Scenario) -> str:
 
 
 def scenario_from_json(text: str) -> Scenario:
-    """Rebuild (and re-validate) a scenario written by ``scenario_to_json``."""
-    data = json.loads(text)
-    return scenario_from_dict(data, default_name=str(data.get("name", "scenario")))
+    """Rebuild (and re-validate) a scenario written by ``scenario_to_json``.
+
+    Raises
+    ------
+    InputError
+        Naming ``text`` if it is not a string of JSON (or nests too deeply to parse), else naming the field
+        of the scenario that is wrong (``scenario_from_dict``; ``data`` if the JSON is not an object).
+    """
+    try:
+        data = json.loads(input_text(text, "JSON scenario"))
+    except json.JSONDecodeError as error:
+        raise InputError(f"text: expected a JSON scenario, got malformed JSON ({error.msg} at line {error.lineno}, column {error.colno})") from None
+    except RecursionError:
+        raise InputError("text: expected a JSON scenario, got arrays or objects nested too deeply to parse") from None
+    return scenario_from_dict(data, default_name="scenario")

@@ -43,7 +43,7 @@ from motionlab.geometry.errors import InputError
 from motionlab.geometry.shapes import meaningful_polygon
 from motionlab.geometry.validation import bounded_array, bounded_float, described, meaningful_length, short_repr
 from motionlab.planning.cspace.protocol import FullCSpace, require_valid_endpoints
-from motionlab.planning.problem import Robot, Scenario, robot_of
+from motionlab.planning.problem import Robot, Scenario, require_type, robot_of
 from motionlab.robots.diff_drive import DiffDrive
 from motionlab.robots.disk_fleet import DiskFleet
 
@@ -233,7 +233,8 @@ def parse_robot(table: object, extent: float) -> ParsedRobot:
 
 
 def kind_of(scenario: Scenario) -> RobotKind:
-    """The registered kind of ``scenario``'s robot."""
+    """The registered kind of ``scenario``'s robot; an ``InputError`` naming ``scenario`` if it is not a ``Scenario``."""
+    require_type(scenario, Scenario, "scenario", "a Scenario")
     for kind in KINDS.values():
         if type(scenario.robot) is kind.model:
             return kind

@@ -33,7 +33,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import re
 import tomllib
 from collections.abc import Callable, Mapping
@@ -45,7 +44,7 @@ from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Pose2, R
 from motionlab.geometry.errors import InputError, ScenarioFileError
 from motionlab.geometry.validation import above_floor, bounded_array, described, meaningful_length, short_repr
 from motionlab.planning.problem import Scenario
-from motionlab.scenarios.problems.input_file import read_input_text
+from motionlab.scenarios.problems.input_file import input_path, read_input_text
 from motionlab.scenarios.problems.robot_kinds import WORKSPACE, cspace_for, kind_of, parse_robot
 
 MAX_NESTING = 4
@@ -175,10 +174,17 @@ def require_nesting(data: Mapping[str, Any], limit: int = MAX_NESTING) -> None:
 
 
 def scenario_from_dict(data: Mapping[str, Any], default_name: str) -> Scenario:
-    """Build and validate a scenario from parsed TOML data (start/goal collisions included)."""
+    """Build and validate a scenario from parsed TOML data (start/goal collisions included).
+
+    ``data`` must be a table (a ``Mapping``) and ``default_name``, the name when ``data`` gives none, a string
+    (a file's stem); anything else is an ``InputError`` naming the argument.
+    """
+    if not isinstance(data, Mapping):
+        raise InputError(f"data: expected a table of scenario fields, got {described(data)}")
+    _string(default_name, "default_name")
     unknown = set(data) - {"name", "workspace", "robot", "obstacles", "description"}
     if unknown:
-        raise InputError(f"unknown top-level keys: {', '.join(sorted(unknown))}")
+        raise InputError(f"unknown top-level keys: {', '.join(sorted(map(str, unknown)))}")
     if "workspace" not in data:
         raise InputError("workspace: missing (expected [xmin, ymin, xmax, ymax])")
     require_nesting(data)
@@ -203,9 +209,7 @@ def load_scenario(path: str | Path) -> Scenario:
     A ``path`` that is neither a string nor a path (``None``, a number) or is empty (which
     pathlib reads as ``.``, the current directory) is an ``InputError`` naming ``path``.
     """
-    if not isinstance(path, (str, os.PathLike)) or not os.fspath(path):
-        raise ScenarioFileError(f"path: expected the path of a scenario file, got {described(path)}")
-    path = Path(path)
+    path = input_path(path, "scenario file", ScenarioFileError)
     text = read_input_text(path, "scenario file", ScenarioFileError)
     tables = len(_OBSTACLE_HEADER.findall(text)) + len(_INLINE_OBSTACLE.findall(text))  # before tomllib: ~35,000 tables/s
     if tables > MAX_OBSTACLES:

@@ -128,3 +128,29 @@ def test_bad_footprints_and_commands_name_the_field_once():
     with pytest.raises(InputError, match=r"^commands: expected a sequence of \(vl, vr, dt\), got 5"):
         ROBOT.simulate([0, 0, 0], 5)
     np.testing.assert_allclose(ROBOT.simulate([0, 0, 0], np.array([[1.0, 1.0, 1.0]]))[-1], [0.2, 0.0, 0.0])
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        # IndexError in footprint_at, TypeError (len of an int) in check_command, ValueError (float('a')) in steer
+        (lambda: ROBOT.footprint_at([1, 2]), r"^q: expected \[x, y, theta\], got 2 numbers$"),
+        (lambda: ROBOT.footprint_at("abc"), r"^q: expected \[x, y, theta\], got 'abc'$"),
+        (lambda: ROBOT.check_command(5), r"^command: expected \(vl, vr, dt\), got 5$"),
+        (lambda: ROBOT.check_command("abc"), r"^command: expected \(vl, vr, dt\), got 'abc'$"),
+        (lambda: ROBOT.check_command(np.array(5.0)), r"^command: expected \(vl, vr, dt\)"),
+        (lambda: ROBOT.simulate([0, 0, 0], [[1.0, 1.0, 1.0], 7]), r"^commands\[1\]: expected \(vl, vr, dt\), got 7$"),
+        (lambda: steer("abc", [0.0, 0.0, 0.0]), r"^q0: expected numbers, got 'abc'$"),
+        (lambda: steer([0.0, 0.0, 0.0], [1.0, 2.0]), r"^q1: expected an array of shape \(3\), got shape \(2,\)$"),
+        (lambda: steer([0.0, 0.0, 0.0], [1.0, math.inf, 0.0]), r"^q1: expected finite numbers"),
+    ],
+)
+def test_poses_and_commands_of_the_wrong_kind_are_named(call, message):
+    with pytest.raises(InputError, match=message):
+        call()
+
+
+def test_footprint_at_places_the_footprint_at_a_valid_pose():
+    placed = ROBOT.footprint_at(np.array([1.0, 2.0, math.pi / 2]))
+    np.testing.assert_allclose(placed.vertices()[0], [1.25, 1.75])  # (-0.25, -0.25) turned a quarter and moved
+    np.testing.assert_allclose(ROBOT.check_command(np.array([1.0, -1.0, 0.5])), (1.0, -1.0, 0.5))

@@ -188,3 +188,29 @@ def test_bad_worlds(kwargs: dict, message: str) -> None:
 def test_bad_obstacles(outer: list, holes: tuple, message: str) -> None:
     with pytest.raises(InputError, match=message):
         BugObstacle("bad", outer, holes)
+
+
+BOX = BugObstacle("box", [[11, 1], [19, 1], [19, 9], [11, 9]])
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        # TypeError (iterating one obstacle, or None) in BugWorld, (None holes) in BugObstacle, UFuncTypeError in covers
+        (lambda: BugWorld(Rectangle(0, 0, 20, 10), [1, 5], [10, 5], BOX), r"^obstacles: expected a tuple of BugObstacle, got BugObstacle$"),
+        (lambda: BugWorld(Rectangle(0, 0, 20, 10), [1, 5], [10, 5], None), r"^obstacles: expected a tuple of BugObstacle, got NoneType$"),
+        (lambda: BugObstacle("r", [[0, 0], [4, 0], [4, 4]], None), r"^obstacle 'r' holes: expected a tuple of hole boundaries, got NoneType$"),
+        (lambda: BOX.covers("ab"), r"^points: expected numbers, got 'ab'$"),
+        (lambda: BOX.covers([[12.0, 2.0, 0.0]]), r"^points: expected an array of shape \(\.\.\., 2\), got shape \(1, 3\)$"),
+        (lambda: BOX.covers([np.nan, 2.0]), r"^points: expected finite numbers"),
+        (lambda: run_bug(builtin_world("open"), ["bug1"]), r"^algorithm: expected the name of a bug algorithm \(bug_a, bug1, bug2\), got \['bug1'\]$"),  # unhashable
+    ],
+)
+def test_arguments_of_the_wrong_kind_are_named(call, message: str) -> None:
+    with pytest.raises(InputError, match=message):
+        call()
+
+
+def test_covers_takes_one_point_or_many() -> None:
+    assert BOX.covers([12.0, 2.0]).tolist() == [True]
+    assert BOX.covers(np.array([[12.0, 2.0], [1.0, 1.0], [11.0, 5.0]])).tolist() == [True, False, True]

@@ -125,3 +125,27 @@ def test_disconnected_sample_env_separates_link1_left_from_right() -> None:
 def test_bad_grid_rejected() -> None:
     with pytest.raises(InputError, match="3-D bool grid"):
         torus_components(np.zeros((3, 3)))
+
+
+@pytest.mark.parametrize("shape", [(0, 4, 4), (4, 0, 4), (4, 4, 0)])
+def test_a_grid_with_an_empty_axis_is_refused(shape: tuple[int, int, int]) -> None:
+    # numpy's IndexError (take from an empty axis) in torus_components
+    with pytest.raises(InputError, match=rf"^free: expected a grid of at least one cell along every axis, got shape \({shape[0]}, {shape[1]}, {shape[2]}\)$"):
+        torus_components(np.ones(shape, dtype=bool))
+    with pytest.raises(InputError, match=r"^free: expected a grid of at least one cell"):
+        grid_path(np.ones(shape, dtype=bool), [0.0, 0.0, 0.0], [1.0, 1.0, 1.0])
+
+
+@pytest.mark.parametrize(
+    ("resolution", "message"),
+    [
+        ([0, 8, 8], r"^resolution\[0\]: expected a positive integer, got 0$"),  # a divide-by-zero warning, then the cell (0, 3, 4)
+        ((8, -2, 8), r"^resolution\[1\]: expected a positive integer, got -2$"),
+        ((8, 8, 2.5), r"^resolution\[2\]: expected a positive integer, got the number 2.5$"),
+        ((8, 8), r"^resolution: expected 3 cell counts \(n1, n2, n3\), got \(8, 8\)$"),
+        (8, r"^resolution: expected 3 cell counts \(n1, n2, n3\), got 8$"),
+    ],
+)
+def test_nearest_cell_refuses_a_resolution_that_is_not_three_cell_counts(resolution: object, message: str) -> None:
+    with pytest.raises(InputError, match=message):
+        nearest_cell([1.0, 2.0, 3.0], resolution)  # type: ignore[arg-type]

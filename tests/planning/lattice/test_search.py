@@ -215,3 +215,38 @@ def test_the_swept_estimate_counts_every_projection_the_checks_make(monkeypatch:
     swept = lattice_cost(scenario.workspace, options, obstacles=2, footprint_vertices=12).work_s
     sampled = lattice_cost(scenario.workspace, dataclasses.replace(options, edge_check="sampled"), obstacles=2, footprint_vertices=12).work_s
     assert (swept - sampled) / search_module.SWEPT_ELEMENT_S >= counted[0] > 0
+
+
+@pytest.mark.parametrize("samples", [search_module.MAX_EDGE_SAMPLES + 1, 10**6])
+def test_more_edge_samples_than_the_bound_are_refused_up_front(samples: int) -> None:
+    # 10,000 samples ran for more than 15 s in the room, a million ran out of memory building the samples.
+    with pytest.raises(InputError, match=r"^edge_samples: expected at most 1,000 configurations per edge"):
+        LatticeOptions(edge_samples=samples)
+
+
+def test_the_estimate_counts_edge_samples_and_names_them_when_they_dominate() -> None:
+    room = load_ddrive_scenario()
+    default = lattice_cost(room.workspace, LatticeOptions(), "--res")
+    many = lattice_cost(room.workspace, LatticeOptions(edge_samples=search_module.MAX_EDGE_SAMPLES), "--res")
+    assert default.field == "--res" and many.field == "edge_samples"
+    assert many.work_s > 90 * default.work_s  # 2,001 poses per vertex against 21
+    assert lattice_cost(room.workspace, LatticeOptions(edge_samples=1000, edge_check="swept")).work_s == lattice_cost(
+        room.workspace, LatticeOptions(edge_check="swept")
+    ).work_s  # swept edges take no samples
+
+
+def test_sampled_edges_are_checked_in_batches_no_larger_than_the_vertex_check(monkeypatch: pytest.MonkeyPatch) -> None:
+    # One kernel call per heading took every edge's samples at once: 300 samples per edge held 300 / 8 times the vertex check's poses.
+    room = load_ddrive_scenario()
+    options = LatticeOptions(resolution=0.5, edge_samples=300)
+    rows: list[int] = []
+    kernel_pose_hits = FootprintKernel.pose_hits
+
+    def counting(self, poses):  # type: ignore[no-untyped-def]
+        rows.append(len(np.asarray(poses).reshape(-1, 3)))
+        return kernel_pose_hits(self, poses)
+
+    monkeypatch.setattr(FootprintKernel, "pose_hits", counting)
+    result = lattice_search(room, options)
+    assert result.status == "solved"
+    assert max(rows) == result.free.size  # the vertex check itself; no edge batch beyond it

@@ -110,3 +110,10 @@ def test_run_specs_refuses_an_empty_list_of_runs(tmp_path: Path) -> None:
     with pytest.raises(InputError, match=r"^specs: expected at least one run, got none$"):
         run_specs([], tmp_path)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_sweep_whose_runs_cannot_fit_in_memory_is_refused_before_they_are_built(tmp_path: Path) -> None:
+    # A trillion seeds spent minutes building RunSpec objects before anything was checked.
+    with pytest.raises(InputError, match=r"^seeds: 1,000,000,000,000 runs \(1,000,000,000,000 seeds x 1 planners x 1 scenarios\) of 0\.1 s needs ~.* of memory"):
+        run_benchmark([EMPTY], ["rrt"], 10**12, 0.1, tmp_path / "out")
+    assert not (tmp_path / "out").exists()

@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from motionlab.geometry.errors import InputError
 from motionlab.scenarios.benchmark.runs import RunSpec, parse_config
 from motionlab.scenarios.benchmark.scaling import ScalingOptions, run_scaling, scaling_scenario, scaling_specs
 from motionlab.scenarios.benchmark.store import ResultStore, read_records
@@ -114,3 +115,9 @@ def test_scaling_cli_writes_plot_and_report(tmp_path: Path) -> None:
     report = (tmp_path / "report.md").read_text()
     assert "## N-disk scaling" in report and "| 2 | " in report and "| 3 | " in report
     assert {r.scenario for r in read_records(tmp_path / "results.jsonl").values()} == {"2_disks", "3_disks"}
+
+
+def test_scaling_specs_that_cannot_fit_in_memory_are_refused_before_any_problem_is_drawn() -> None:
+    # A trillion seeds drew random problems, one by one, before anything was checked.
+    with pytest.raises(InputError, match=r"^seeds: 2,000,000,000,000 runs \(1,000,000,000,000 seeds x 2 planners at 3 disks\) of 0\.5 s needs ~"):
+        scaling_specs(3, [parse_config("rrt"), parse_config("prm")], 10**12, 0.5, ScalingOptions())

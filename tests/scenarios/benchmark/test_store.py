@@ -12,6 +12,7 @@ from pathlib import Path
 
 import pytest
 
+from motionlab.geometry.errors import InputError
 from motionlab.scenarios.benchmark import store as store_module
 from motionlab.scenarios.benchmark.store import ResultStore, read_records
 from motionlab.scenarios.benchmark.record import SCALAR_FIELDS, RunRecord
@@ -165,3 +166,13 @@ def test_ctrl_c_between_the_two_writes_waits_until_both_rows_are_written(tmp_pat
         assert [row["key"] for row in csv.DictReader(handle)] == ["a"]
     assert list(read_records(tmp_path / "results.jsonl")) == ["a"]
     assert signal.getsignal(signal.SIGINT) is handler  # put back
+
+
+def test_read_records_takes_a_string_path_and_names_a_path_of_another_type(tmp_path: Path) -> None:
+    # AttributeError: 'str' object has no attribute 'exists'
+    store = ResultStore(tmp_path)
+    store.append(_record("a", True))
+    assert list(read_records(str(tmp_path / "results.jsonl"))) == ["a"]
+    assert read_records(str(tmp_path / "missing.jsonl")) == {}
+    with pytest.raises(InputError, match=r"^path: expected the path of a results file, got None$"):
+        read_records(None)  # type: ignore[arg-type]

@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 
-from motionlab.scenarios.bug.worlds import WORLDS, WorldFileError, builtin_world, parse_world
+from motionlab.geometry.errors import InputError
+from motionlab.scenarios.bug.worlds import WORLDS, WorldFileError, builtin_world, load_world, parse_world
 
 HEADER = "bounds 0 0 20 10\nstart 1 5\ngoal 19 5\n"
 
@@ -67,3 +70,22 @@ def test_overlap_estimate_counts_one_exact_test_per_pair_of_overlapping_boxes() 
     cheap, dear = world_costs(apart, "a.world")[1], world_costs(stacked, "b.world")[1]
     assert dear.work_s >= 900 * 899 / 2 * PAIR_CALL_S  # all pairs tested exactly: the estimate says so
     assert cheap.work_s < dear.work_s / 20  # a sweep along x sees only each column of 30
+
+
+@pytest.mark.parametrize(("path", "shown"), [(None, "None"), (3, "the number 3"), ([], "[]"), ("", "the string ''")])
+def test_a_world_path_that_is_no_path_is_named(path: object, shown: str) -> None:
+    # pathlib's TypeError for None, 3 and []; "" read the current directory
+    with pytest.raises(WorldFileError, match=rf"^path: expected the path of a world file, got {re.escape(shown)}$"):
+        load_world(path)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize(("text", "shown"), [(None, "None"), (b"bounds 0 0 1 1", "b'bounds 0 0 1 1'")])
+def test_world_text_that_is_no_string_is_named(text: object, shown: str) -> None:
+    # AttributeError: no .splitlines on None; bytes split but failed later
+    with pytest.raises(WorldFileError, match=rf"^text: expected the text of a world file \(a string\), got {re.escape(shown)}$"):
+        parse_world(text)  # type: ignore[arg-type]
+
+
+def test_a_builtin_world_name_that_is_no_string_is_named() -> None:
+    with pytest.raises(InputError, match=r"^name: expected the name of a built-in world \(open, maze, trap, enclosed\), got \['open'\]$"):
+        builtin_world(["open"])  # type: ignore[arg-type]

@@ -14,7 +14,7 @@ from motionlab.geometry.errors import InputError
 from motionlab.planning.cobstacles.diff_drive import se2_cobstacles
 from motionlab.planning.lattice.search import LatticeOptions, lattice_search
 from motionlab.scenarios.ddrive.figures import save_cobstacle_figure, save_path_figure
-from motionlab.scenarios.ddrive.room import load_ddrive_scenario
+from motionlab.scenarios.ddrive.room import load_ddrive_scenario, room_cspace
 from motionlab.scenarios.ddrive.scene import ddrive_scene
 
 ROOM = load_ddrive_scenario()
@@ -29,6 +29,12 @@ CALLS: dict[str, tuple[Callable[[Path], Any], str]] = {
     "a zero frame rate (page)": (lambda out: ddrive_scene(ROOM, PATH, [], fps=0.0), "fps: expected"),
     "a C-obstacle index": (lambda out: CLOUDS.points(len(ROOM.obstacles)), "index: expected a C-obstacle index from 0 to 4, got 5"),
     "a progress that is no callable": (lambda out: lattice_search(ROOM, LatticeOptions(resolution=0.5), progress=5), "progress: expected None or a callable"),  # type: ignore[arg-type]
+    # these raised AttributeError (search.py, robot_kinds.py, cobstacles/diff_drive.py)
+    "a scenario name for the lattice": (lambda out: lattice_search("room"), "scenario: expected a Scenario, got str"),  # type: ignore[arg-type]
+    "a dict of lattice options": (lambda out: lattice_search(ROOM, {}), "options: expected a LatticeOptions, got dict"),  # type: ignore[arg-type]
+    "a string for the room's C-space": (lambda out: room_cspace("x"), "scenario: expected a Scenario, got str"),  # type: ignore[arg-type]
+    "a string robot for the C-obstacles": (lambda out: se2_cobstacles("x", ROOM.workspace, (), (), (0.5, 0.5, 1.0)), "robot: expected a DiffDrive, got str"),  # type: ignore[arg-type]
+    "a tuple workspace for the C-obstacles": (lambda out: se2_cobstacles(ROOM.robot, (0, 0, 5, 3), (), (), (0.5, 0.5, 1.0)), "workspace: expected a Rectangle, got tuple"),  # type: ignore[arg-type]
 }
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -181,3 +182,16 @@ def test_builtin_names_and_paths_resolve(tmp_path: Path) -> None:
 def test_an_environment_that_is_no_name_or_path_is_refused_by_name(given):
     with pytest.raises(InputError, match=r"^environment: expected a built-in name \(cluttered, .*\) or a file path, got "):
         resolve_gripper_env(given)
+
+
+@pytest.mark.parametrize(("text", "shown"), [(None, "None"), (ROBOT_LINE.encode(), repr(ROBOT_LINE.encode()))])
+def test_environment_text_that_is_no_string_is_named(text: object, shown: str) -> None:
+    # AttributeError (None has no splitlines), TypeError (bytes split against a str pattern)
+    with pytest.raises(InputError, match=rf"^text: expected the text of an environment file \(a string\), got {re.escape(shown)}$"):
+        parse_gripper_env(text)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize(("path", "shown"), [(None, "None"), (3, "the number 3"), ("", "the string ''")])
+def test_an_environment_path_that_is_no_path_is_named(path: object, shown: str) -> None:
+    with pytest.raises(InputError, match=rf"^path: expected the path of an environment file, got {re.escape(shown)}$"):
+        load_gripper_env(path)  # type: ignore[arg-type]

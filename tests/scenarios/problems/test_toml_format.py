@@ -12,9 +12,9 @@ from motionlab.geometry.shapes import ConvexPolygon, Disk, OrientedBox, Rectangl
 from motionlab.geometry.errors import InputError
 from motionlab.scenarios.ddrive.room import load_ddrive_scenario
 from motionlab.scenarios.disks.builtin import BUILDERS, builtin_scenario
-from motionlab.scenarios.problems.json_format import scenario_to_json
+from motionlab.scenarios.problems.json_format import scenario_from_json, scenario_to_json
 from motionlab.scenarios.problems.catalog import resolve_scenario
-from motionlab.scenarios.problems.toml_format import load_scenario, scenario_to_toml
+from motionlab.scenarios.problems.toml_format import load_scenario, scenario_from_dict, scenario_to_dict, scenario_to_toml
 
 EXAMPLE = """
 name = "example"
@@ -220,3 +220,52 @@ def test_resolve_scenario_refuses_what_is_neither_a_name_nor_a_path(given: objec
 def test_resolve_scenario_loads_a_path_object_as_a_file(tmp_path: Path) -> None:
     path = write(tmp_path, EXAMPLE)
     assert scenario_to_json(resolve_scenario(path)) == scenario_to_json(load_scenario(path))
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("[]", r"^data: expected a table of scenario fields, got \[\]$"),  # AttributeError: no .get on a list
+        ("null", r"^data: expected a table of scenario fields, got None$"),
+        ("", r"^text: expected a JSON scenario, got malformed JSON \(Expecting value at line 1, column 1\)$"),  # JSONDecodeError
+        (None, r"^text: expected the text of a JSON scenario \(a string\), got None$"),  # TypeError
+        ("[" * 100_000, r"^text: expected a JSON scenario, got arrays or objects nested too deeply to parse$"),  # RecursionError
+    ],
+)
+def test_scenario_json_that_is_no_scenario_object_is_named(text: object, message: str) -> None:
+    with pytest.raises(InputError, match=message):
+        scenario_from_json(text)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize(
+    ("data", "message"),
+    [
+        (None, r"^data: expected a table of scenario fields, got None$"),  # TypeError: iterating None
+        ([["workspace", [0, 0, 1, 1]]], r"^data: expected a table of scenario fields, got \[\['workspace'"),
+        ({1: 2}, r"^unknown top-level keys: 1$"),  # TypeError joining the int key
+    ],
+)
+def test_scenario_data_that_is_no_table_is_named(data: object, message: str) -> None:
+    with pytest.raises(InputError, match=message):
+        scenario_from_dict(data, "x")  # type: ignore[arg-type]
+
+
+def test_a_default_name_that_is_no_string_is_named() -> None:
+    data = {"workspace": [0, 0, 1, 1], "robot": {"kind": "disks", "radii": [0.1], "start": [[0.2, 0.2]], "goal": [[0.8, 0.8]]}}
+    assert scenario_from_dict(data, "x").name == "x"
+    with pytest.raises(InputError, match=r"^default_name: expected a string, got 7$"):
+        scenario_from_dict(data, 7)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("write", [scenario_to_toml, scenario_to_json, scenario_to_dict])
+@pytest.mark.parametrize(("given", "kind"), [("x", "str"), (None, "NoneType")])
+def test_writing_something_that_is_no_scenario_is_named(write, given: object, kind: str) -> None:
+    # AttributeError in robot_kinds.kind_of (no .robot)
+    with pytest.raises(InputError, match=rf"^scenario: expected a Scenario, got {kind}$"):
+        write(given)
+
+
+def test_a_builtin_scenario_name_that_is_no_string_is_named() -> None:
+    # TypeError: unhashable type 'list'
+    with pytest.raises(InputError, match=r"^name: expected the name of a built-in scenario \(empty, narrow_passage, .*\), got \['empty'\]$"):
+        builtin_scenario(["empty"])  # type: ignore[arg-type]
