@@ -47,22 +47,41 @@ def _context() -> ForkServerContext:
     return context
 
 
-def _plan_in_child(conn: Connection, problem: Any, planner: str, arguments: dict[str, Any]) -> None:
+def _plan_in_child(conn: Connection, sent: dict[str, bytes]) -> None:
     try:
-        reply: tuple[str, object] = ("ok", plan(problem, planner, **arguments))
+        values = {field: _rebuilt(field, data) for field, data in sent.items()}
+        problem, planner = values.pop("problem"), values.pop("planner")
+        reply: tuple[str, object] = ("ok", plan(problem, planner, **values))
     except BaseException as error:  # noqa: BLE001 - shipped to the caller and re-raised there
         reply = ("error", error)
     conn.send(reply)
     conn.close()
 
 
-def _require_sendable(value: object, field: str) -> None:
-    """Raise ``InputError`` naming ``field`` unless ``value`` pickles as the fork server will send it.
+def _rebuilt(field: str, data: bytes) -> object:
+    """Unpickle argument ``field`` in the worker, or raise ``InputError`` naming it.
+
+    A class defined under the main script's ``if __name__ == "__main__":`` pickles in the caller but does not
+    exist in the worker, which imports the script without running that block; unpickled by ``Process.start``,
+    it killed the worker with a traceback on its stderr.
+    """
+    try:
+        return pickle.loads(data)
+    except Exception as error:  # noqa: BLE001 - whatever the user's class raises on unpickling
+        raise InputError(
+            f"cannot be rebuilt in the worker process ({error}); define it at the top level of a module the worker "
+            "can import, not under `if __name__ == '__main__':`",
+            field=field,
+        ) from None
+
+
+def _sendable(value: object, field: str) -> bytes:
+    """``value`` pickled as the worker will receive it; ``InputError`` naming ``field`` if it does not pickle.
 
     ``Process.start`` raised pickle's own error (``Can't pickle <function <lambda>>: attribute lookup ... failed``).
     """
     try:
-        ForkingPickler.dumps(value)
+        return bytes(ForkingPickler.dumps(value))
     except (pickle.PicklingError, AttributeError, TypeError) as error:
         raise InputError(
             f"cannot be sent to the worker process ({error}); define it at the top level of a module the worker can import",
@@ -87,7 +106,8 @@ def plan_isolated(
     Raises
     ------
     InputError
-        Naming the argument that cannot be sent to the worker (a lambda, a class defined inside a function).
+        Naming the argument that cannot be sent to the worker (a lambda, a class defined inside a function)
+        or rebuilt there (a class defined under the script's ``if __name__ == "__main__":``).
     Exception
         Whatever ``plan`` raised in the worker (``InputError``, ``PlanningError``, a hook's own error).
     PlanningError
@@ -95,11 +115,10 @@ def plan_isolated(
     """
     arguments = {"time_limit": time_limit, "seed": seed, "shortcut": shortcut, "options": options,
                  "params": params, "start": start, "goal": goal}  # checked by plan() in the worker, as given
-    for field, value in (("problem", problem), ("planner", planner), *arguments.items()):
-        _require_sendable(value, field)
+    sent = {field: _sendable(value, field) for field, value in (("problem", problem), ("planner", planner), *arguments.items())}
     context = _context()
     ours, theirs = context.Pipe(duplex=False)
-    worker = context.Process(target=_plan_in_child, args=(theirs, problem, planner, arguments), daemon=True)
+    worker = context.Process(target=_plan_in_child, args=(theirs, sent), daemon=True)
     worker.start()
     theirs.close()
     try:

@@ -40,3 +40,38 @@ def test_a_module_level_cspace_with_mapped_params_plans_in_the_worker() -> None:
     assert result.solved and float(result.params["range"]) == pytest.approx(0.1)
     wall = shapely.box(0.45, -1.0, 0.55, 0.9 - 1e-9)  # WallSquare's wall: 0.45 <= x <= 0.55 and y < 0.9
     assert not any(shapely.LineString([a, b]).intersects(wall) for a, b in zip(result.path[:-1], result.path[1:]))
+
+
+GUARDED_SCRIPT = '''
+import os
+import numpy as np
+from motionlab import plan_isolated
+from motionlab.geometry.errors import InputError
+
+if __name__ == "__main__":
+    class Guarded:  # exists only when the script runs as __main__, not in the worker that imports it
+        low, high = np.zeros(2), np.ones(2)
+        def is_valid(self, q): return True
+        def is_motion_valid(self, a, b): return True
+        def sample(self, rng): return rng.uniform(self.low, self.high)
+
+    try:
+        plan_isolated(Guarded(), "rrt", 0.5, seed=1, start=np.array([0.1, 0.1]), goal=np.array([0.9, 0.9]))
+    except InputError as error:
+        print(f"refused: {error}", flush=True)
+    os._exit(0)
+'''
+
+
+def test_a_class_defined_under_the_main_guard_is_named_not_a_dead_worker(tmp_path) -> None:
+    # It pickles in the script, but the worker imports the script without running the guarded block: that
+    # killed the worker with a traceback on stderr and blamed the script for a guard it already had.
+    import subprocess
+    import sys
+
+    script = tmp_path / "guarded.py"
+    script.write_text(GUARDED_SCRIPT)
+    run = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120, cwd=tmp_path)
+    assert run.stdout.startswith("refused: problem: cannot be rebuilt in the worker process"), (run.stdout, run.stderr)
+    assert "not under `if __name__ == '__main__':`" in run.stdout
+    assert "Traceback" not in run.stderr
