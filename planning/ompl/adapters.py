@@ -22,8 +22,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from motionlab.geometry.compiled_random import seed_from, uniform_box
-from motionlab.geometry.errors import SamplingError
+from motionlab.geometry.errors import InputError, SamplingError
 from motionlab.geometry.types import Array
+from motionlab.geometry.validation import numeric_array
 from motionlab.planning.cspace.protocol import FullCSpace
 from motionlab.planning.ompl import ob
 from motionlab.planning.ompl.compiled_checks import (
@@ -191,6 +192,20 @@ def parked_factors(references: Array, factor_columns: NDArray[np.int64]) -> NDAr
     return np.array([bool(same[factor_columns[f] : factor_columns[f + 1]].all()) for f in range(factors)])
 
 
+def _answered_rows(answer: object, hook: str, rows: int, columns: int | None) -> Array:
+    """A C-space hook's batch answer as floats of shape (rows, columns), or (rows,) when ``columns`` is None.
+
+    The sampler writes these rows straight into OMPL's states (``write_python_state`` reads
+    ``columns`` numbers per row unchecked), so a user's hook answering another shape is refused,
+    naming it, rather than read past its end.
+    """
+    array = numeric_array(answer, hook)
+    shape = (rows,) if columns is None else (rows, columns)
+    if array.shape != shape:
+        raise InputError(f"{hook}: expected an array of shape {shape}, got shape {array.shape}")
+    return array
+
+
 class FreeSpaceSampler(ob.StateSampler):
     """Hands OMPL collision-free states drawn in batches by the C-space's ``sample_free``.
 
@@ -294,7 +309,7 @@ class FreeSpaceSampler(ob.StateSampler):
 
     def _free_draws(self, count: int) -> Array:
         try:
-            return self._cspace.sample_free(self._rng, count)
+            return _answered_rows(self._cspace.sample_free(self._rng, count), "sample_free", count, self._memory.space.dimension)
         except SamplingError as shortfall:
             found = np.asarray(shortfall.found, dtype=float).reshape(-1, self._memory.space.dimension)
             uniform = self._rng.uniform(self._cspace.low, self._cspace.high, size=(count - len(found), len(self._cspace.low)))
@@ -307,7 +322,7 @@ class FreeSpaceSampler(ob.StateSampler):
         fresh draw or a Gaussian move, so no two rows coincide.
         """
         mixed = self._mixed(draws, reuse)
-        free = mixed[self._cspace.state_clearance(mixed) >= 0.0]
+        free = mixed[_answered_rows(self._cspace.state_clearance(mixed), "state_clearance", len(mixed), None) >= 0.0]
         self._remember(free, len(draws))
         return np.concatenate([free, spare[: len(draws) - len(free)]])
 

@@ -349,3 +349,22 @@ def test_boolean_bounds_are_refused_naming_them(bound: str) -> None:
     flags = type("Flags", (WallSquare,), {bound: np.array([False, False]) if bound == "low" else np.array([True, True])})()
     with pytest.raises(InputError, match=rf"^cspace\.{bound}: expected numbers, got a boolean in array"):
         full_cspace(flags)
+
+
+@pytest.mark.parametrize(
+    ("hook", "answer", "message"),
+    [
+        # rows of three numbers for a 2-D C-space: the sampler wrote them into OMPL's states unchecked
+        ("sample_free", lambda self, rng, count: np.zeros((count, 3)), r"^sample_free: expected an array of shape \((\d+), 2\), got shape \(\1, 3\)$"),
+        ("sample_free", lambda self, rng, count: np.full((count, 2), 0.3)[:-1], r"^sample_free: expected an array of shape \((\d+), 2\), got shape"),
+        ("sample_free", lambda self, rng, count: "free", r"^sample_free: expected numbers, got 'free'$"),
+        ("state_clearance", lambda self, q: np.zeros(len(np.atleast_2d(q)) + 1), r"^state_clearance: expected an array of shape \(\d+,\), got shape"),
+    ],
+)
+def test_a_users_sampling_hooks_must_answer_one_row_per_draw(hook: str, answer: object, message: str) -> None:
+    # "rrt" draws through the reuse sampler; with two factors it mixes the free draws and filters them with
+    # state_clearance (one factor has nothing to mix).
+    two_factors = (RealVectorBlock((0.0,), (1.0,), "x"), RealVectorBlock((0.0,), (1.0,), "y"))
+    broken = type("Broken", (WallSquare,), {hook: answer, "topology": two_factors})()
+    with pytest.raises(InputError, match=message):
+        plan(broken, "rrt", time_limit=1.0, seed=None, start=START, goal=GOAL)
