@@ -134,6 +134,8 @@ class BugObstacle:
     label: str = ""
 
     def __post_init__(self) -> None:
+        if not isinstance(self.name, str):
+            raise InputError(f"name: expected the obstacle's name, a string, got {type(self.name).__name__}")
         label = self.label or f"obstacle {self.name!r}"
         object.__setattr__(self, "label", label)
         outer = validate_simple_polygon(self.outer, f"{label} outer boundary")

@@ -110,7 +110,7 @@ class LatticeOptions:
         r = self.resolution
         if isinstance(r, bool) or not isinstance(r, (int, float)) or not math.isfinite(r) or r <= 0:
             raise InputError(f"resolution: expected a positive cell size in workspace units, got {r!r}")
-        if self.headings not in (4, 8) or isinstance(self.headings, bool):
+        if self.headings not in (4, 8) or not isinstance(self.headings, (int, np.integer)) or isinstance(self.headings, bool):
             raise InputError(f"headings: expected 4 or 8, got {self.headings!r}")
         if self.algorithm not in ("astar", "dijkstra"):
             raise InputError(f"algorithm: expected 'astar' or 'dijkstra', got {self.algorithm!r}")

@@ -23,7 +23,7 @@ from numpy.typing import NDArray
 from motionlab.geometry.broadphase import SpatialGrid
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import ProgressCallback
-from motionlab.geometry.validation import integer, positive_float
+from motionlab.geometry.validation import integer, positive_float, progress_callback
 from motionlab.scenarios.traffic.simulation import TrafficRun, simulate_traffic
 
 KIND_COLORS = ("tab:blue", "tab:olive")
@@ -116,6 +116,7 @@ def save_traffic_gif(
     """
     integer(fps, "fps", 1)
     integer(max_frames, "max_frames", 1)
+    progress_callback(progress)
     x0, x1 = focus_window(run, window)
     frames = np.unique(np.linspace(0, len(run.pairs) - 1, min(max_frames, len(run.pairs))).astype(int))
     fig = Figure(figsize=(10, 2.0))

@@ -200,6 +200,8 @@ BOX = BugObstacle("box", [[11, 1], [19, 1], [19, 9], [11, 9]])
         (lambda: BugWorld(Rectangle(0, 0, 20, 10), [1, 5], [10, 5], BOX), r"^obstacles: expected a tuple of BugObstacle, got BugObstacle$"),
         (lambda: BugWorld(Rectangle(0, 0, 20, 10), [1, 5], [10, 5], None), r"^obstacles: expected a tuple of BugObstacle, got NoneType$"),
         (lambda: BugObstacle("r", [[0, 0], [4, 0], [4, 4]], None), r"^obstacle 'r' holes: expected a tuple of hole boundaries, got NoneType$"),
+        (lambda: BugObstacle(None, [[0, 0], [4, 0], [4, 4]]), r"^name: expected the obstacle's name, a string, got NoneType$"),
+        (lambda: BugObstacle(7, [[0, 0], [4, 0], [4, 4]]), r"^name: expected the obstacle's name, a string, got int$"),
         (lambda: BOX.covers("ab"), r"^points: expected numbers, got 'ab'$"),
         (lambda: BOX.covers([[12.0, 2.0, 0.0]]), r"^points: expected an array of shape \(\.\.\., 2\), got shape \(1, 3\)$"),
         (lambda: BOX.covers([np.nan, 2.0]), r"^points: expected finite numbers"),

@@ -149,6 +149,7 @@ def test_room_astar_matches_dijkstra_with_fewer_expansions(resolution):
         ({"resolution": -0.1}, "resolution: expected a positive"),
         ({"resolution": float("inf")}, "resolution: expected a positive"),
         ({"headings": 6}, "headings: expected 4 or 8, got 6"),
+        ({"headings": 8.0}, r"^headings: expected 4 or 8, got 8\.0$"),  # a float was taken for the count
         ({"algorithm": "bfs"}, "algorithm"),
         ({"edge_check": "exactish"}, "edge_check"),
         ({"edge_samples": 1}, "edge_samples"),

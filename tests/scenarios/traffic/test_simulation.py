@@ -80,6 +80,9 @@ def test_png_and_gif_are_written(tmp_path, busy_run) -> None:
     gif = save_traffic_gif(busy_run, tmp_path / "traffic.gif", max_frames=12)
     with Image.open(gif) as animation:
         assert animation.n_frames == 12
+    with pytest.raises(InputError, match=r"^progress: expected None or a callable progress\(done, total\), got the number 5$"):
+        save_traffic_gif(busy_run, tmp_path / "refused.gif", max_frames=12, progress=5)  # type: ignore[arg-type]
+    assert not (tmp_path / "refused.gif").exists()  # refused before any frame was drawn
 
 
 @pytest.mark.parametrize(
