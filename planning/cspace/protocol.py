@@ -329,10 +329,14 @@ class _WithDefaults:
         return np.asarray(goal, dtype=float).reshape(1, self.dimension)
 
 
-def _require_topology(topology: object, dimension: int) -> None:
-    """``InputError`` naming ``topology`` unless it is a non-empty tuple (or list) of factors of ``dimension`` coordinates in all.
+def _require_topology(topology: object, low: Array, high: Array) -> None:
+    """``InputError`` naming ``topology`` unless it is a non-empty tuple (or list) of factors covering the (d,)
+    bounds ``low``-``high``: d coordinates in all, each factor's bounds those of its coordinates (an SE(2)
+    factor's x and y; its heading is any angle).
 
-    Each factor checked its own bounds when it was made (``topology.py``).
+    Each factor checked its own bounds when it was made (``topology.py``). OMPL builds its space from the
+    factors and the samplers draw within ``low``-``high``, so bounds that differ would hand the checks
+    states outside one or the other.
     """
     if not isinstance(topology, (tuple, list)):
         raise InputError(f"topology: expected a tuple of RealVectorBlock and SE2Block factors, got {short_repr(topology)}")
@@ -342,8 +346,19 @@ def _require_topology(topology: object, dimension: int) -> None:
         if not isinstance(factor, (RealVectorBlock, SE2Block)):
             raise InputError(f"topology[{k}]: expected a RealVectorBlock or SE2Block, got {type(factor).__name__}")
     covered = sum(factor.dimension for factor in topology)
-    if covered != dimension:
-        raise InputError(f"topology: expected factors of {dimension} coordinates in all (the length of low and high), got {covered}")
+    if covered != len(low):
+        raise InputError(f"topology: expected factors of {len(low)} coordinates in all (the length of low and high), got {covered}")
+    column = 0
+    for k, factor in enumerate(topology):
+        bounded = slice(column, column + len(factor.low))  # an SE2Block bounds x and y only
+        tolerance = 1e-9 * max(1.0, float(np.max(np.abs(np.concatenate([low[bounded], high[bounded]])))))
+        if np.max(np.abs(np.subtract(factor.low, low[bounded]))) > tolerance or np.max(np.abs(np.subtract(factor.high, high[bounded]))) > tolerance:
+            where = f"coordinate {bounded.start}" if bounded.stop - bounded.start == 1 else f"coordinates {bounded.start}-{bounded.stop - 1}"
+            raise InputError(
+                f"topology[{k}]: expected the bounds of {where}, low "
+                f"{low[bounded].tolist()} and high {high[bounded].tolist()}, got {list(factor.low)} and {list(factor.high)}"
+            )
+        column += factor.dimension
 
 
 def full_cspace(cspace: object) -> FullCSpace:
@@ -375,7 +390,7 @@ def full_cspace(cspace: object) -> FullCSpace:
     if float(np.linalg.norm(high - low)) < MIN_EXTENT:
         raise InputError(f"cspace: the bounds' diagonal is {float(np.linalg.norm(high - low)):g}; expected at least {MIN_EXTENT:g} (OMPL steps motions by a fraction of it)")
     if hasattr(cspace, "topology"):
-        _require_topology(getattr(cspace, "topology"), len(low))
+        _require_topology(getattr(cspace, "topology"), low, high)
     if all(hasattr(cspace, name) for name in OPTIONAL_MEMBERS):
         return cast(FullCSpace, cspace)  # every member is present, checked by name just above
     return _WithDefaults(cspace)

@@ -315,6 +315,9 @@ def test_a_blocks_bounds_are_kept_as_floats() -> None:
         ((RealVectorBlock((0.0,), (1.0,)), object()), r"^topology\[1\]: expected a RealVectorBlock or SE2Block, got object$"),
         ((SE2Block((0.0, 0.0), (1.0, 1.0)),), r"^topology: expected factors of 2 coordinates in all \(the length of low and high\), got 3$"),
         ((RealVectorBlock((0.0,), (1.0,)),), r"^topology: expected factors of 2 coordinates in all \(the length of low and high\), got 1$"),
+        # blocks of [0, 10] on the [0, 1] square planned, OMPL sampling where the C-space's bounds do not reach
+        ((RealVectorBlock((0.0, 0.0), (10.0, 10.0)),), r"^topology\[0\]: expected the bounds of coordinates 0-1, low \[0.0, 0.0\] and high \[1.0, 1.0\], got \[0.0, 0.0\] and \[10.0, 10.0\]$"),
+        ((RealVectorBlock((0.0,), (1.0,)), RealVectorBlock((0.5,), (1.0,))), r"^topology\[1\]: expected the bounds of coordinate 1, low \[0.0\]"),
     ],
 )
 def test_a_users_topology_must_be_factors_covering_its_coordinates(topology: object, message: str) -> None:
