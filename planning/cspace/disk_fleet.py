@@ -202,6 +202,10 @@ class DiskFleetChecker:
         rows = _one(q, self.fleet.dimension)
         if self.state_clearance(rows)[0] >= 0.0:
             return None
+        unreal = np.flatnonzero(~np.isfinite(rows[0]))
+        if len(unreal):  # NaN compares false everywhere below, and was blamed on an obstacle
+            axis = int(unreal[0])
+            return f"coordinate {axis} of disk {axis // 2} is {rows[0, axis]:g}, not a finite number"
         c = rows.reshape(self.fleet.count, 2)
         ws, r = self.workspace, self._radii
         wall_gap = np.min([c[:, 0] - ws.xmin - r, ws.xmax - c[:, 0] - r, c[:, 1] - ws.ymin - r, ws.ymax - c[:, 1] - r], axis=0)

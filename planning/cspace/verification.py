@@ -21,8 +21,10 @@ from typing import Any
 
 import numpy as np
 
+from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.planning.cspace.protocol import FullCSpace
+from motionlab.geometry.validation import numeric_array
+from motionlab.planning.cspace.protocol import FullCSpace, full_cspace
 
 BISECTION_STEPS = 48
 """Halvings of the contact interval (fraction resolution 2^-48 of an edge)."""
@@ -108,8 +110,18 @@ def first_collision(cspace: FullCSpace, path: Array) -> Collision | None:
 
     A waypoint outside the C-space's bounds counts as one: the planners plan inside them, so such a path
     came from a sampler or a planner that broke the protocol.
+
+    Raises
+    ------
+    InputError
+        Naming ``cspace`` if it is not a C-space (``full_cspace``), or ``path`` unless it is numbers of
+        shape (k, d), d the C-space's dimension (k may be 0).
     """
-    path = np.asarray(path, dtype=float)
+    cspace = full_cspace(cspace)
+    path = numeric_array(path, "path")
+    d = len(cspace.low)
+    if path.size and (path.ndim != 2 or path.shape[1] != d):
+        raise InputError(f"path: expected an array of shape (k, {d}), got shape {path.shape}")
     outside = _outside_bounds(cspace, path.reshape(-1, len(cspace.low))) if len(path) else None
     if outside is not None:
         return outside

@@ -60,3 +60,26 @@ def test_disks_colliding_with_each_other_are_named() -> None:
     hit = first_collision(cspace, np.array([scenario.start, scenario.goal]))  # a head-on swap
     assert hit is not None and "disks 0 and 1 collide" in hit.what
     assert hit.fraction == pytest.approx((0.6 - 2 * R) / 1.2, abs=1e-9)  # the gap 0.6 closes at 1.2 per unit time
+
+
+@pytest.mark.parametrize(
+    ("cspace", "path", "message"),
+    [
+        ("wall", [[0.2, 0.3]], r"^cspace: str lacks low, high"),
+        (None, np.zeros((3, 3)), r"^path: expected an array of shape \(k, 2\), got shape \(3, 3\)$"),  # was reshaped into other waypoints
+        (None, [0.2, 0.3], r"^path: expected an array of shape \(k, 2\), got shape \(2,\)$"),
+        (None, "a path", r"^path: expected numbers, got 'a path'$"),
+    ],
+)
+def test_a_path_or_cspace_of_the_wrong_kind_is_named(cspace: object, path: object, message: str) -> None:
+    from motionlab.geometry.errors import InputError
+
+    with pytest.raises(InputError, match=message):
+        first_collision(_wall_world() if cspace is None else cspace, path)  # type: ignore[arg-type]
+
+
+def test_a_configuration_with_nan_is_explained_as_such_not_blamed_on_an_obstacle() -> None:
+    space = _wall_world()
+    assert space.explain_invalid(np.array([0.2, np.nan])) == "coordinate 1 of disk 0 is nan, not a finite number"
+    hit = first_collision(space, np.array([[0.2, 0.3], [np.nan, 0.3]]))
+    assert hit is not None and "outside the C-space bounds on axis 0" in hit.what
