@@ -58,7 +58,7 @@ def _plan_in_child(conn: Connection, sent: dict[str, bytes]) -> None:
     conn.close()
 
 
-def _rebuilt(field: str, data: bytes) -> object:
+def _rebuilt(field: str, data: bytes) -> Any:
     """Unpickle argument ``field`` in the worker, or raise ``InputError`` naming it.
 
     A class defined under the main script's ``if __name__ == "__main__":`` pickles in the caller but does not
