@@ -90,6 +90,22 @@ def _requested_command(argv: Sequence[str]) -> str | None:
     return next((word for word in argv if not word.startswith("-")), None)
 
 
+def _raised_by_an_interrupt(error: BaseException) -> bool:
+    """Whether ``error`` was raised while a Ctrl-C was being handled (a ``KeyboardInterrupt`` in its context chain).
+
+    A Ctrl-C that lands inside ``threading.Condition.wait`` (Dask's ``future.result``) unwinds into
+    ``RuntimeError: release unlocked lock``: that is the interrupt, not a bug.
+    """
+    seen: set[int] = set()
+    cause: BaseException | None = error
+    while cause is not None and id(cause) not in seen:
+        if isinstance(cause, KeyboardInterrupt):
+            return True
+        seen.add(id(cause))
+        cause = cause.__context__
+    return False
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; returns the process exit status."""
     words = list(sys.argv[1:] if argv is None else argv)
@@ -109,7 +125,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"motionlab {args.command}: interrupted", file=sys.stderr)
         return INTERRUPTED
-    except Exception:
+    except Exception as error:
+        if _raised_by_an_interrupt(error):
+            print(f"motionlab {args.command}: interrupted", file=sys.stderr)
+            return INTERRUPTED
         traceback.print_exc()
         print(f"motionlab {args.command}: internal error (a bug, not your input); please report the traceback above", file=sys.stderr)
         return INTERNAL_ERROR

@@ -52,3 +52,17 @@ def test_ctrl_c_exits_130(monkeypatch, capsys) -> None:
     monkeypatch.setattr(list_scenarios, "run", _planted(KeyboardInterrupt()))
     assert main(["scenarios"]) == 130
     assert "interrupted" in capsys.readouterr().err
+
+
+def _unlocked_after_ctrl_c(args: argparse.Namespace) -> int:
+    try:
+        raise KeyboardInterrupt
+    except KeyboardInterrupt:
+        raise RuntimeError("release unlocked lock")  # what threading.Condition.wait raised as Ctrl-C unwound it
+
+
+def test_an_error_raised_while_ctrl_c_unwinds_exits_130_not_as_a_bug(monkeypatch, capsys) -> None:
+    monkeypatch.setattr(list_scenarios, "run", _unlocked_after_ctrl_c)
+    assert main(["scenarios"]) == 130
+    err = capsys.readouterr().err
+    assert err == "motionlab scenarios: interrupted\n"  # no traceback, no "internal error"
