@@ -58,7 +58,7 @@ from motionlab.geometry.polygons import padded_polygons_collide
 from motionlab.geometry.shapes import ConvexPolygon
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import IntArray
-from motionlab.geometry.validation import finite_array, positive_float
+from motionlab.geometry.validation import finite_array, positive_float, require_type
 from motionlab.geometry.vehicles import Fleet
 
 PAIR_BLOCK = 4_000_000
@@ -345,10 +345,12 @@ class FclBroadphase:
     Raises
     ------
     InputError
-        If a vehicle shape is not strictly convex (fcl's ``Convex`` needs that).
+        Naming ``fleet`` if it is not a ``Fleet``, or a vehicle shape that is not strictly convex
+        (fcl's ``Convex`` needs that).
     """
 
     def __init__(self, fleet: Fleet) -> None:
+        require_type(fleet, Fleet, "fleet", "a Fleet")
         self.fleet = fleet
         prisms = []
         for shape in fleet.shapes:

@@ -106,6 +106,12 @@ def integer(value: Any, field: str, minimum: int = 1, expected: str | None = Non
     return int(value)
 
 
+def require_type(value: object, expected: type | tuple[type, ...], field: str, what: str) -> None:
+    """Refuse ``value`` unless it is an ``expected`` instance, naming ``field`` and ``what`` was expected."""
+    if not isinstance(value, expected):
+        raise InputError(f"{field}: expected {what}, got {type(value).__name__}")
+
+
 def is_sequence(value: Any, ndim: int = 1) -> bool:
     """Whether ``value`` is a list, tuple or other sequence but a string, or an ``ndim``-dimensional array."""
     if isinstance(value, np.ndarray):

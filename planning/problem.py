@@ -11,6 +11,7 @@ from numpy.typing import NDArray
 
 from motionlab.geometry.shapes import Rectangle, Shape, require_shape
 from motionlab.geometry.errors import InputError
+from motionlab.geometry.validation import require_type
 from motionlab.robots.diff_drive import DiffDrive
 from motionlab.robots.disk_fleet import DiskFleet
 
@@ -60,12 +61,6 @@ class Scenario:
             q = self.robot.validate_configuration(getattr(self, field), field)
             q.setflags(write=False)
             object.__setattr__(self, field, q)
-
-
-def require_type(value: object, expected: type | tuple[type, ...], field: str, what: str) -> None:
-    """Refuse ``value`` unless it is an ``expected`` instance, naming ``field`` and ``what`` was expected."""
-    if not isinstance(value, expected):
-        raise InputError(f"{field}: expected {what}, got {type(value).__name__}")
 
 
 def named_obstacles(workspace: object, obstacles: Sequence[Shape], obstacle_names: Sequence[str]) -> tuple[tuple[Shape, ...], tuple[str, ...]]:

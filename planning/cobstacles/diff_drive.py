@@ -30,7 +30,7 @@ from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
 from motionlab.geometry.validation import integer, positive_float
 from motionlab.planning.cobstacles.grid import CObstacleGrid, periodic_axis
-from motionlab.planning.problem import require_type
+from motionlab.geometry.validation import require_type
 from motionlab.robots.diff_drive import DiffDrive
 
 

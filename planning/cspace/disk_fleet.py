@@ -25,7 +25,8 @@ from motionlab.planning.cspace.path_metrics import fleet_path_length, fleet_turn
 from motionlab.planning.cspace.protocol import CompiledClearance
 from motionlab.planning.cspace.sampling import REJECTION_ROUNDS, require_count, require_generator, shortfall
 from motionlab.planning.cspace.topology import RealVectorBlock, Topology
-from motionlab.planning.problem import Scenario, named_obstacles, require_type, robot_of
+from motionlab.geometry.validation import require_type
+from motionlab.planning.problem import Scenario, named_obstacles, robot_of
 from motionlab.robots.disk_fleet import DiskFleet
 
 

@@ -16,6 +16,7 @@ import numpy as np
 from motionlab.geometry.fcl_shapes import collision_request, to_fcl
 from motionlab.geometry.obb import shapes_from_boxes
 from motionlab.geometry.types import Array
+from motionlab.geometry.validation import require_type
 from motionlab.planning.gripper.grid import FREE, SELF, GripperEnv
 from motionlab.robots.gripper import GRIPPER_BOXES
 
@@ -35,6 +36,7 @@ class FclGripperChecker:
     """
 
     def __init__(self, env: GripperEnv, self_collision: bool = True) -> None:
+        require_type(env, GripperEnv, "env", "a GripperEnv")
         self.env = env
         self.self_collision = self_collision
         self.obstacles = [to_fcl(box) for box in shapes_from_boxes(env.obstacles)]

@@ -59,11 +59,11 @@ from motionlab.geometry.budget import Cost, cells_text, require_grid_fits
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.footprint_kernels import rotation_steps
 from motionlab.geometry.shapes import Rectangle
-from motionlab.geometry.validation import integer, progress_callback
+from motionlab.geometry.validation import integer, progress_callback, require_type
 from motionlab.geometry.types import Array, ProgressCallback
 from motionlab.planning.cspace.protocol import require_valid_endpoints
 from motionlab.planning.lattice.connections import GOAL_TOLERANCE, connect_to_goal, turn_onto_lattice
-from motionlab.planning.problem import Scenario, require_type
+from motionlab.planning.problem import Scenario
 from motionlab.planning.cspace.diff_drive import SE2CSpace
 from motionlab.robots.diff_drive import ANGLE_EPS, DiffDrive, wrap_angle
 

@@ -20,7 +20,7 @@ import numpy as np
 from motionlab.geometry.errors import InputError
 
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import finite_array
+from motionlab.geometry.validation import finite_array, require_type
 from motionlab.planning.cspace.diff_drive import SE2CSpace
 from motionlab.robots.diff_drive import Command, DiffDrive, steer, wheel_speed_value
 
@@ -156,8 +156,10 @@ def commands_are_free(cspace: SE2CSpace, start: Array, commands: Sequence[Comman
     Raises
     ------
     InputError
-        For a command that is neither a spin (vl = -vr) nor a straight drive (vl = vr).
+        Naming ``cspace`` if it is not an ``SE2CSpace``, or for a command that is neither a spin
+        (vl = -vr) nor a straight drive (vl = vr).
     """
+    require_type(cspace, SE2CSpace, "cspace", "an SE2CSpace")
     robot = cspace.robot
     knots = robot.simulate(start, commands)
     ws = cspace.workspace

@@ -10,9 +10,9 @@ from numpy.typing import NDArray
 from motionlab.geometry.budget import Cost, require_affordable
 from motionlab.geometry.shapes import Disk, Rectangle, Shape
 from motionlab.geometry.errors import InputError
-from motionlab.geometry.validation import finite_array, integer
+from motionlab.geometry.validation import finite_array, integer, require_type
 from motionlab.planning.cspace.disk_fleet import DiskFleetChecker
-from motionlab.planning.problem import Scenario, require_type
+from motionlab.planning.problem import Scenario
 from motionlab.robots.disk_fleet import DiskFleet
 
 DRAW_BATCH = 1000

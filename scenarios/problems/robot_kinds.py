@@ -41,9 +41,9 @@ from typing import TYPE_CHECKING, Any
 
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.shapes import meaningful_polygon
-from motionlab.geometry.validation import bounded_array, bounded_float, described, meaningful_length, short_repr
+from motionlab.geometry.validation import bounded_array, bounded_float, described, meaningful_length, require_type, short_repr
 from motionlab.planning.cspace.protocol import FullCSpace, require_valid_endpoints
-from motionlab.planning.problem import Robot, Scenario, require_type, robot_of
+from motionlab.planning.problem import Robot, Scenario, robot_of
 from motionlab.robots.diff_drive import DiffDrive
 from motionlab.robots.disk_fleet import DiskFleet
 

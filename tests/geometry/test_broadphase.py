@@ -203,3 +203,9 @@ def test_naive_segment_tests_counts_every_edge_pair_of_every_polygon_pair() -> N
 def test_naive_segment_tests_rejects_non_polygon_counts(bad) -> None:
     with pytest.raises(InputError, match="vertex_counts: expected a list of integers >= 3"):
         naive_segment_tests(bad)
+
+
+@pytest.mark.parametrize("fleet", ["x", None, [VehicleShape]])
+def test_the_fcl_broadphase_names_a_fleet_that_is_not_one(fleet: object) -> None:
+    with pytest.raises(InputError, match=rf"^fleet: expected a Fleet, got {type(fleet).__name__}$"):
+        FclBroadphase(fleet)  # type: ignore[arg-type]

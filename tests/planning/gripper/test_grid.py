@@ -221,3 +221,9 @@ def test_grid_memory_estimate_with_obstacles_bounds_the_measured_peak(count: int
 def test_an_environment_without_a_gripper_is_refused_by_name() -> None:
     with pytest.raises(InputError, match="^cell: robot: expected a Gripper, got str"):
         GripperEnv("gripper", np.zeros((0, 5)), name="cell")  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("env", ["x", None, {"robot": None}])
+def test_the_fcl_oracle_names_an_environment_that_is_not_one(env: object) -> None:
+    with pytest.raises(InputError, match=rf"^env: expected a GripperEnv, got {type(env).__name__}$"):
+        FclGripperChecker(env)  # type: ignore[arg-type]

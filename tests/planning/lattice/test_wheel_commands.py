@@ -132,3 +132,9 @@ def test_two_turns_merged_into_one_spin_still_execute_free():
     assert len(commands) == 1  # the two turns, merged
     assert space.kernel.rotation_hits(SPIN_POSE[None], np.array([math.pi / 4]))[0, 0]  # the old check of that spin
     assert commands_are_free(space, SPIN_POSE, commands)
+
+
+@pytest.mark.parametrize("cspace", ["room", None])
+def test_commands_are_free_names_a_cspace_that_is_not_an_se2_cspace(cspace: object) -> None:
+    with pytest.raises(InputError, match=rf"^cspace: expected an SE2CSpace, got {type(cspace).__name__}$"):
+        commands_are_free(cspace, np.zeros(3), [])  # type: ignore[arg-type]
