@@ -28,9 +28,8 @@ from motionlab.geometry.footprint_kernels import FootprintKernel
 from motionlab.geometry.shapes import Rectangle, Shape
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import integer, positive_float
+from motionlab.geometry.validation import integer, positive_float, require_type
 from motionlab.planning.cobstacles.grid import CObstacleGrid, periodic_axis
-from motionlab.geometry.validation import require_type
 from motionlab.robots.diff_drive import DiffDrive
 
 

@@ -20,12 +20,11 @@ from motionlab.geometry.errors import InputError
 from motionlab.geometry.obstacle_set import ObstacleSet
 from motionlab.geometry.shapes import Rectangle, Shape
 from motionlab.geometry.types import Array, BoolArray
-from motionlab.geometry.validation import finite_float, short_repr
+from motionlab.geometry.validation import finite_float, require_type, short_repr
 from motionlab.planning.cspace.path_metrics import fleet_path_length, fleet_turning_angle
 from motionlab.planning.cspace.protocol import CompiledClearance
 from motionlab.planning.cspace.sampling import REJECTION_ROUNDS, require_count, require_generator, shortfall
 from motionlab.planning.cspace.topology import RealVectorBlock, Topology
-from motionlab.geometry.validation import require_type
 from motionlab.planning.problem import Scenario, named_obstacles, robot_of
 from motionlab.robots.disk_fleet import DiskFleet
 

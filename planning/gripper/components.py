@@ -22,7 +22,7 @@ from scipy.sparse import csgraph
 from motionlab.geometry.budget import cells_text, require_grid_fits
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import finite_array, integer, short_repr
+from motionlab.geometry.validation import finite_array, integer, is_sequence, short_repr
 
 
 @dataclass(frozen=True, eq=False)
@@ -139,8 +139,7 @@ def nearest_cell(
     for anything but three positive integers.
     """
     angles = finite_array(q, field, (3,))
-    listed = isinstance(resolution, (list, tuple)) or (isinstance(resolution, np.ndarray) and resolution.ndim == 1)
-    if not listed or len(resolution) != 3:
+    if not is_sequence(resolution) or len(resolution) != 3:
         raise InputError(f"resolution: expected 3 cell counts (n1, n2, n3), got {short_repr(resolution)}")
     n = np.array([integer(count, f"resolution[{i}]") for i, count in enumerate(resolution)])
     cell = np.rint(np.mod(angles, 2.0 * math.pi) * n / (2.0 * math.pi)).astype(int) % n
