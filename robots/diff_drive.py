@@ -37,8 +37,11 @@ Command = tuple[float, float, float]
 
 
 def wrap_angle(angle: Array | float) -> Array:
-    """Angles wrapped into [-pi, pi) (rad)."""
-    return np.mod(np.asarray(angle, dtype=float) + math.pi, 2.0 * math.pi) - math.pi
+    """Angles wrapped into [-pi, pi) (rad), of any shape; NaN stays NaN.
+
+    Raises ``InputError`` naming ``angle`` for anything but numbers (a string, a boolean, ragged nesting).
+    """
+    return np.mod(numeric_array(angle, "angle") + math.pi, 2.0 * math.pi) - math.pi
 
 
 @dataclass(frozen=True)
@@ -179,7 +182,9 @@ class DiffDrive:
         return 3
 
     def body_velocity(self, vl: float, vr: float) -> tuple[float, float]:
-        """Forward speed (units/s) and turn rate (rad/s) for wheel velocities (rad/s)."""
+        """Forward speed (units/s) and turn rate (rad/s) for wheel velocities (rad/s); ``InputError`` naming ``vl`` or ``vr``
+        unless each is a finite number."""
+        vl, vr = finite_float(vl, "vl"), finite_float(vr, "vr")
         return self.wheel_radius * (vl + vr) / 2.0, self.wheel_radius * (vr - vl) / self.wheel_base
 
     def wheel_velocities(self, v: float, omega: float) -> tuple[float, float]:
@@ -216,13 +221,20 @@ class DiffDrive:
         ndarray
             (3,) for scalar ``dt``, else (T, 3). The heading is not wrapped.
 
+        Raises
+        ------
+        InputError
+            Naming ``pose`` (not 3 finite numbers), ``vl``/``vr`` or ``dt`` (not finite numbers).
+
         The chord of the arc has length v dt sinc(omega dt / 2) and direction
         theta + omega dt / 2, which is exact for every omega including 0 and
         stable for tiny omega.
         """
-        x, y, theta = (float(p) for p in pose)
+        x, y, theta = finite_array(pose, "pose", (3,)).tolist()
         v, omega = self.body_velocity(vl, vr)
-        t = np.asarray(dt, dtype=float)
+        t = numeric_array(dt, "dt")
+        if not np.all(np.isfinite(t)):
+            raise InputError(f"dt: expected finite durations (s), got {short_repr(dt)}")
         half = 0.5 * omega * t
         chord = v * t * np.sinc(half / math.pi)
         out = np.stack([x + chord * np.cos(theta + half), y + chord * np.sin(theta + half), theta + 2.0 * half], axis=-1)

@@ -21,8 +21,10 @@ import math
 
 import numpy as np
 
+from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.planning.cspace.topology import SE2Block, Topology
+from motionlab.geometry.validation import finite_array, finite_float, short_repr
+from motionlab.planning.cspace.topology import RealVectorBlock, SE2Block, Topology
 from motionlab.robots.diff_drive import wrap_angle
 
 SE2_HEADING_WEIGHT = 0.5
@@ -30,7 +32,10 @@ SE2_HEADING_WEIGHT = 0.5
 
 
 def _factor_slices(topology: Topology) -> list[tuple[bool, slice]]:
-    """(is SE(2), the factor's columns) for each factor in turn."""
+    """(is SE(2), the factor's columns) for each factor in turn; ``InputError`` unless ``topology`` is a non-empty
+    tuple (or list) of ``RealVectorBlock``/``SE2Block`` factors."""
+    if not isinstance(topology, (tuple, list)) or not topology or not all(isinstance(f, (RealVectorBlock, SE2Block)) for f in topology):
+        raise InputError(f"topology: expected a non-empty tuple of RealVectorBlock and SE2Block factors, got {short_repr(topology)}")
     slices, offset = [], 0
     for factor in topology:
         slices.append((isinstance(factor, SE2Block), slice(offset, offset + factor.dimension)))
@@ -38,11 +43,26 @@ def _factor_slices(topology: Topology) -> list[tuple[bool, slice]]:
     return slices
 
 
+def _dimension(slices: list[tuple[bool, slice]]) -> int:
+    """The number of coordinates of the factors whose ``_factor_slices`` are ``slices``."""
+    return slices[-1][1].stop
+
+
+def _configuration(value: object, field: str, slices: list[tuple[bool, slice]]) -> Array:
+    """``value`` as a (d,) float array of finite numbers, d the factors' coordinates, or ``InputError`` naming ``field``."""
+    return finite_array(value, field, (_dimension(slices),))
+
+
 def topology_distance(topology: Topology, a: Array, b: Array) -> float:
-    """OMPL's distance between configurations ``a`` and ``b`` of ``topology`` (workspace units plus weighted rad)."""
-    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    """OMPL's distance between configurations ``a`` and ``b`` of ``topology`` (workspace units plus weighted rad).
+
+    Raises ``InputError`` naming ``topology``, ``a`` or ``b`` for a wrong topology, or a configuration that is not
+    finite numbers of its dimension.
+    """
+    slices = _factor_slices(topology)
+    a, b = _configuration(a, "a", slices), _configuration(b, "b", slices)
     total = 0.0
-    for is_se2, columns in _factor_slices(topology):
+    for is_se2, columns in slices:
         qa, qb = a[columns], b[columns]
         if is_se2:
             turn = abs(float(wrap_angle(qb[2] - qa[2])))
@@ -53,10 +73,17 @@ def topology_distance(topology: Topology, a: Array, b: Array) -> float:
 
 
 def topology_interpolate(topology: Topology, a: Array, b: Array, t: float) -> Array:
-    """The configuration at fraction ``t`` in [0, 1] of OMPL's interpolation from ``a`` to ``b``."""
-    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    """The configuration at fraction ``t`` in [0, 1] of OMPL's interpolation from ``a`` to ``b``.
+
+    Raises ``InputError`` naming the argument, as ``topology_distance`` does, and ``t`` outside [0, 1].
+    """
+    slices = _factor_slices(topology)
+    a, b = _configuration(a, "a", slices), _configuration(b, "b", slices)
+    t = finite_float(t, "t")
+    if not 0.0 <= t <= 1.0:
+        raise InputError(f"t: expected a fraction in [0, 1], got {t:g}")
     q = a + t * (b - a)
-    for is_se2, columns in _factor_slices(topology):
+    for is_se2, columns in slices:
         if is_se2:
             heading = columns.start + 2
             q[heading] = float(wrap_angle(a[heading] + t * float(wrap_angle(b[heading] - a[heading]))))
@@ -64,6 +91,9 @@ def topology_interpolate(topology: Topology, a: Array, b: Array, t: float) -> Ar
 
 
 def topology_path_length(topology: Topology, path: Array) -> float:
-    """Length of a (k, d) path in OMPL's metric of ``topology``: the sum of ``topology_distance`` over its edges."""
-    path = np.asarray(path, dtype=float)
+    """Length of a (k, d) path in OMPL's metric of ``topology``: the sum of ``topology_distance`` over its edges.
+
+    Raises ``InputError`` naming ``topology`` or ``path`` (not finite numbers of shape (k, d)).
+    """
+    path = finite_array(path, "path", (None, _dimension(_factor_slices(topology))))
     return float(sum(topology_distance(topology, a, b) for a, b in zip(path[:-1], path[1:])))

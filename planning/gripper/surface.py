@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import logging
 import math
-from pathlib import Path
 
 import numpy as np
 import trimesh
@@ -63,13 +62,3 @@ def free_surface(free: NDArray[np.bool_]) -> trimesh.Trimesh:
     mesh = trimesh.Trimesh(vertices, faces, process=True)
     logger.info("free surface: %d vertices, %d faces", len(mesh.vertices), len(mesh.faces))
     return mesh
-
-
-def export_surface(mesh: trimesh.Trimesh, directory: str | Path, stem: str = "free") -> tuple[Path, Path]:
-    """Write ``mesh`` as ``<stem>.stl`` and ``<stem>.glb`` into ``directory``; returns both paths."""
-    out = Path(directory)
-    out.mkdir(parents=True, exist_ok=True)
-    stl, glb = out / f"{stem}.stl", out / f"{stem}.glb"
-    mesh.export(stl, file_type="stl")
-    trimesh.Scene(mesh).export(glb, file_type="glb")
-    return stl, glb

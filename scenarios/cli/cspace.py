@@ -130,9 +130,10 @@ def _write_outputs(
 ) -> dict[str, Path]:
     import numpy as np
 
-    from motionlab.planning.gripper.surface import export_surface, free_surface
+    from motionlab.planning.gripper.surface import free_surface
     from motionlab.scenarios.gripper.figures import save_cspace_figure
     from motionlab.scenarios.gripper.scene import cspace_view_html
+    from motionlab.scenarios.gripper.surface_files import export_surface
 
     np.savez_compressed(
         out / FILE_NAMES["grid"],

@@ -47,9 +47,12 @@ from motionlab.geometry.validation import (
     bounded_float,
     finite_float,
     integer,
+    is_sequence,
     meaningful_length,
     numeric_array,
     positive_float,
+    require_type,
+    short_repr,
 )
 from motionlab.geometry.types import Array
 from motionlab.scenarios.viewer.palette import (
@@ -497,7 +500,12 @@ NOTEBOOK_HEIGHT = 520
 
 
 def notebook_iframe(page: str, title: str, height: int = NOTEBOOK_HEIGHT) -> str:
-    """An ``<iframe>`` whose ``srcdoc`` is the self-contained ``page`` (HTML-escaped), ``height`` pixels high."""
+    """An ``<iframe>`` whose ``srcdoc`` is the self-contained ``page`` (HTML-escaped), ``height`` pixels high.
+
+    Raises ``InputError`` naming ``page`` or ``title`` if it is not a string, or ``height`` if it is not an integer >= 1.
+    """
+    for field, text in (("page", page), ("title", title)):
+        require_type(text, str, field, "a string")
     return (
         f'<iframe srcdoc="{html.escape(page, quote=True)}" title="{html.escape(title, quote=True)}" '
         f'style="width: 100%; height: {integer(height, "height", 1)}px; border: 1px solid #ccc"></iframe>'
@@ -513,10 +521,15 @@ def unique_node_names(names: Sequence[str]) -> list[str]:
     """One distinct node name per entry of ``names``: unsafe characters become '_', a repeat gets ``_<index>``.
 
     ``("θ", "φ")`` would otherwise both be ``_``, and the second node would replace the first.
+    Raises ``InputError`` naming ``names`` if it is not a sequence (a string is not one), or ``names[k]`` for an
+    entry that is not a string.
     """
+    if not is_sequence(names):
+        raise InputError(f"names: expected a sequence of strings, got {short_repr(names)}")
     used: set[str] = set()
     nodes = []
     for k, name in enumerate(names):
+        require_type(name, str, f"names[{k}]", "a string")
         node = _safe_name(name)
         while node in used:  # ("a_2", "a", "a"): the third is "a_2_2"
             node = f"{node}_{k}"

@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
 from motionlab.geometry.errors import InputError
-from motionlab.robots.diff_drive import DiffDrive, steer
+from motionlab.robots.diff_drive import DiffDrive, steer, wrap_angle
 
 FOOTPRINT = [[-0.25, -0.25], [0.3, -0.25], [0.35, 0.0], [0.3, 0.25], [-0.25, 0.25]]
 ROBOT = DiffDrive(0.4, 0.2, FOOTPRINT)
@@ -143,6 +143,14 @@ def test_bad_footprints_and_commands_name_the_field_once():
         (lambda: steer("abc", [0.0, 0.0, 0.0]), r"^q0: expected numbers, got 'abc'$"),
         (lambda: steer([0.0, 0.0, 0.0], [1.0, 2.0]), r"^q1: expected an array of shape \(3\), got shape \(2,\)$"),
         (lambda: steer([0.0, 0.0, 0.0], [1.0, math.inf, 0.0]), r"^q1: expected finite numbers"),
+        # ValueError (float('a')) in propagate, TypeError from numpy in body_velocity and wrap_angle
+        (lambda: ROBOT.propagate("abc", 1.0, 1.0, 0.5), r"^pose: expected numbers, got 'abc'$"),
+        (lambda: ROBOT.propagate([0.0, 0.0], 1.0, 1.0, 0.5), r"^pose: expected an array of shape \(3\)"),
+        (lambda: ROBOT.propagate([0.0, 0.0, 0.0], 1.0, 1.0, [0.5, math.nan]), r"^dt: expected finite durations \(s\), got \[0.5, nan\]$"),
+        (lambda: ROBOT.propagate([0.0, 0.0, 0.0], 1.0, 1.0, "1"), r"^dt: expected numbers, got '1'$"),
+        (lambda: ROBOT.body_velocity(None, 1.0), r"^vl: expected a number, got None$"),
+        (lambda: ROBOT.body_velocity(1.0, math.inf), r"^vr: expected a finite number, got inf$"),
+        (lambda: wrap_angle("pi"), r"^angle: expected numbers, got 'pi'$"),
     ],
 )
 def test_poses_and_commands_of_the_wrong_kind_are_named(call, message):

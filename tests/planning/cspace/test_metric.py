@@ -13,7 +13,7 @@ import pytest
 
 from motionlab import plan
 from motionlab.geometry.errors import InputError
-from motionlab.planning.cspace.metric import topology_distance, topology_interpolate
+from motionlab.planning.cspace.metric import topology_distance, topology_interpolate, topology_path_length
 from motionlab.planning.cspace.protocol import full_cspace
 from motionlab.planning.cspace.topology import RealVectorBlock, SE2Block
 from motionlab.planning.ompl import ob
@@ -99,3 +99,31 @@ def test_a_distance_that_is_not_a_finite_nonnegative_number_is_refused_naming_it
     broken = type("Broken", (PointWithHeading,), {"distance": lambda self, a, b: bad})()
     with pytest.raises(InputError, match="^distance: expected a finite length >= 0, got"):
         plan(broken, "rrtconnect", 1.0, start=np.array([0.5, 0.5, 0.0]), goal=np.array([3.5, 2.5, 1.0]))
+
+
+PLANE = (SE2Block((0.0, 0.0), (4.0, 3.0)),)
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda: topology_distance("se2", [0, 0, 0], [1, 1, 1]), r"^topology: expected a non-empty tuple of RealVectorBlock and SE2Block factors, got 'se2'$"),
+        (lambda: topology_distance((), [0, 0, 0], [1, 1, 1]), r"^topology: expected a non-empty tuple"),
+        (lambda: topology_distance((SE2Block((0.0, 0.0), (1.0, 1.0)), "r2"), [0] * 5, [1] * 5), r"^topology: expected a non-empty tuple"),
+        (lambda: topology_distance(PLANE, [0, 0], [1, 1, 1]), r"^a: expected an array of shape \(3\), got"),
+        (lambda: topology_distance(PLANE, [0, 0, 0], ["1", 1, 1]), r"^b: expected numbers, got"),
+        (lambda: topology_interpolate(PLANE, [0, 0, 0], [1, 1, float("nan")], 0.5), r"^b: expected finite numbers"),
+        (lambda: topology_interpolate(PLANE, [0, 0, 0], [1, 1, 1], 1.5), r"^t: expected a fraction in \[0, 1\], got 1.5$"),
+        (lambda: topology_interpolate(PLANE, [0, 0, 0], [1, 1, 1], "half"), r"^t: expected a number, got the string 'half'$"),
+        (lambda: topology_path_length(PLANE, [[0, 0], [1, 1]]), r"^path: expected an array of shape \(Nx3\), got"),
+    ],
+)
+def test_the_metric_names_the_wrong_argument(call, message: str) -> None:
+    """A string topology raised AttributeError ('str' object has no attribute 'dimension'), and a short b an IndexError."""
+    with pytest.raises(InputError, match=message):
+        call()
+
+
+def test_the_path_length_is_the_sum_of_its_edges_distances() -> None:
+    path = np.array([[0.0, 0.0, 0.0], [3.0, 4.0, 0.0], [3.0, 4.0, math.pi / 2]])
+    assert topology_path_length(PLANE, path) == pytest.approx(5.0 + 0.5 * math.pi / 2)

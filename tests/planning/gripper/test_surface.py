@@ -10,7 +10,7 @@ import pytest
 import trimesh
 
 from motionlab.planning.gripper.grid import cspace_grid
-from motionlab.planning.gripper.surface import export_surface, free_surface
+from motionlab.planning.gripper.surface import free_surface
 from motionlab.scenarios.gripper.env import load_gripper_env, sample_env_paths
 
 
@@ -75,14 +75,3 @@ def test_slab_crossing_the_seam_closes_only_when_glued() -> None:
 @pytest.mark.parametrize("value", [True, False])
 def test_uniform_grid_has_no_surface(value: bool) -> None:
     assert len(free_surface(np.full((5, 5, 5), value)).faces) == 0
-
-
-def test_export_writes_stl_and_glb(tmp_path: Path) -> None:
-    free = np.zeros((10, 10, 10), dtype=bool)
-    free[2:6, 3:7, 1:5] = True
-    mesh = free_surface(free)
-    stl, glb = export_surface(mesh, tmp_path)
-    for file in (stl, glb):
-        loaded = trimesh.load(file, force="mesh")
-        assert len(loaded.faces) == len(mesh.faces)
-        assert loaded.volume == pytest.approx(mesh.volume, rel=1e-5)

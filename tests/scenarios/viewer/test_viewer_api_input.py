@@ -13,7 +13,7 @@ from scipy.spatial.transform import Rotation
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.shapes import ConvexPolygon, Disk, Pose2
 from motionlab.scenarios.viewer.resample import MAX_FRAMES, resample, resample_path
-from motionlab.scenarios.viewer.scene import Viewer, planar_transforms, unique_node_names
+from motionlab.scenarios.viewer.scene import Viewer, notebook_iframe, planar_transforms, unique_node_names
 
 BEYOND_FLOAT32 = 1e39
 """Finite in float64, inf in the float32 arrays the browser draws."""
@@ -133,3 +133,18 @@ def test_resampling_at_the_limits_stays_within_max_frames() -> None:
     assert fast.shape == (MAX_FRAMES, 2)
     np.testing.assert_allclose(fast[[0, -1]], SQUARE_PATH[[0, -1]])
     assert resample_path(SQUARE_PATH[:1], 1, 30.0).shape == (2, 2)  # one waypoint: two equal frames
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda: unique_node_names([1, 2]), r"^names\[0\]: expected a string, got int$"),
+        (lambda: unique_node_names("ab"), r"^names: expected a sequence of strings, got 'ab'$"),
+        (lambda: notebook_iframe(None, "t"), r"^page: expected a string, got NoneType$"),
+        (lambda: notebook_iframe("<html></html>", 3), r"^title: expected a string, got int$"),
+    ],
+)
+def test_node_names_and_the_notebook_frame_name_a_wrong_argument(call, message: str) -> None:
+    """[1, 2] raised TypeError from re.sub, a string became one node per character, and None an AttributeError from html.escape."""
+    with pytest.raises(InputError, match=message):
+        call()
