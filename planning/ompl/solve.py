@@ -147,6 +147,8 @@ class _Setup:
         self.stopper = Stopper(options.iterations)
         cut_short_when(cspace, lambda: self.stopper.expired)
         self._samplers: list[FreeSpaceSampler] = []
+        self._spare_sampler: FreeSpaceSampler | None = None
+        """The planner's first sampler, built before the clock starts (``_allocate_sampler``)."""
         self.sample_observers: list[Callable[[], None]] = []
         """Called after every sample our sampler hands OMPL (see ``progress``)."""
         self.sampler = spec.sampler if options.sampler is None else options.sampler
@@ -205,8 +207,15 @@ class _Setup:
         )
 
     def _allocate_sampler(self, state_space: ob.StateSpace) -> FreeSpaceSampler:
-        """The sampler OMPL asks for, on the planning generator."""
-        sampler = self._free_space_sampler(state_space, self._sampler_rng, self.unchecked_lead)
+        """The sampler OMPL asks for, on the planning generator: the one ``_warm_up`` built, the first time.
+
+        The built-in planners are primed (``_prime``) and ask before the clock starts; an OMPL planner given
+        by name (``RRTstar``, ``EST``, ...) asks inside its first ``solve``, on the clock, and building one
+        costs about 0.17 ms (0.7 ms the first time in a process). Building it draws nothing, so the one
+        built early draws what one built here would.
+        """
+        sampler = self._spare_sampler or self._free_space_sampler(state_space, self._sampler_rng, self.unchecked_lead)
+        self._spare_sampler = None
         self._samplers.append(sampler)  # OMPL holds a raw reference; keep the Python object alive
         return sampler
 
@@ -217,9 +226,9 @@ class _Setup:
         the checks are called through OMPL, so its C++-to-Python dispatch is
         warm too; a throwaway sampler on its own generator draws a lead of
         one and a free batch, so the first batches inside the budget find
-        numpy and the kernels warm (the planner's sampler and generator are
-        untouched); and
-        ``_prime`` runs the planner's own set-up.
+        numpy and the kernels warm (the planner's generator is untouched); the
+        planner's first sampler is built, unused, for ``_allocate_sampler``;
+        and ``_prime`` runs the planner's own set-up.
         """
         handle = self._state(start)
         state = handle()
@@ -232,6 +241,7 @@ class _Setup:
             throwaway = self._free_space_sampler(self.space.space, np.random.default_rng(0), lead=1)
             for _ in range(2):  # the lead's one draw, then a free batch
                 throwaway.sampleUniform(state)
+            self._spare_sampler = self._free_space_sampler(self.space.space, self._sampler_rng, self.unchecked_lead)
         self.stopper.reraise()
         if self.spec.resumable:
             self._prime()

@@ -156,3 +156,33 @@ def test_free_sampling_of_a_cspace_without_batch_members_stops_calling_its_hooks
     assert user.calls == 0
     stopper.solve_ended()
     assert len(cspace.sample_free(np.random.default_rng(0), 4)) == 4 and user.calls == 4
+
+
+@pytest.mark.parametrize("planner", ["rrtconnect", "prm", "lazyprmstar", "RRTstar", "EST"])
+def test_no_sampler_is_built_on_the_clock(monkeypatch: pytest.MonkeyPatch, planner: str) -> None:
+    """OMPL planners given by name (not primed before the clock, as the built-ins are) asked for their sampler inside their
+    first solve, and it was built there, 0.17-0.7 ms of their budget."""
+    import motionlab.planning.ompl.solve as solve_module
+    from motionlab.planning.ompl.adapters import FreeSpaceSampler
+
+    on_clock = {"now": False, "built": 0, "all": 0}
+    build, timed = FreeSpaceSampler.__init__, solve_module.timed_solve
+
+    def counted_build(self, *args, **kwargs) -> None:  # type: ignore[no-untyped-def]
+        on_clock["built"] += on_clock["now"]
+        on_clock["all"] += 1
+        build(self, *args, **kwargs)
+
+    def clocked(*args, **kwargs):  # type: ignore[no-untyped-def]
+        on_clock["now"] = True
+        try:
+            return timed(*args, **kwargs)
+        finally:
+            on_clock["now"] = False
+
+    monkeypatch.setattr(FreeSpaceSampler, "__init__", counted_build)
+    monkeypatch.setattr(solve_module, "timed_solve", clocked)
+    scenario = builtin_scenario("big_circle")
+    result = solve(DiskFleetCSpace(scenario), scenario.start, scenario.goal, planner, 0.5, options=PlanOptions(stop_at_first_solution=True))
+    assert result.total_time_s > 0.0
+    assert on_clock["all"] >= 2 and on_clock["built"] == 0  # the warm-up's throwaway and the planner's, all before the clock
