@@ -12,7 +12,7 @@ from numpy.typing import NDArray
 from motionlab.geometry.polygons import bounded_polygon
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import described, finite_array, integer, is_sequence
+from motionlab.geometry.validation import described, finite_array, integer, is_sequence, progress_callback
 
 
 @dataclass(frozen=True, eq=False)
@@ -73,6 +73,44 @@ def xyt_counts(counts: Any, field: str = "counts") -> tuple[int, int, int]:
         raise InputError(f"{field}: expected (n_x, n_y, n_theta), got {described(counts)}")
     nx, ny, nt = (integer(c, f"{field}[{i}]", minimum) for i, (c, minimum) in enumerate(zip(counts, (2, 2, 1))))
     return nx, ny, nt
+
+
+@dataclass(frozen=True)
+class XytGrid:
+    """The samples of an (x, y, theta) grid, checked (``xyt_grid``) but not yet allocated.
+
+    Attributes
+    ----------
+    counts
+        ``(n_x, n_y, n_theta)``.
+    x_range, y_range
+        Inclusive ``(low, high)`` of x and y (workspace units).
+    """
+
+    counts: tuple[int, int, int]
+    x_range: tuple[float, float]
+    y_range: tuple[float, float]
+
+    def axes(self) -> tuple[Array, Array, Array]:
+        """``(xs, ys, thetas)``: n_x and n_y samples spanning their ranges, and n_theta periodic angles (rad)."""
+        nx, ny, nt = self.counts
+        return np.linspace(*self.x_range, nx), np.linspace(*self.y_range, ny), periodic_axis(nt)
+
+
+def xyt_grid(counts: Any, x_range: Any, y_range: Any, progress: Any) -> XytGrid:
+    """The (x, y, theta) grid that ``counts``, ``x_range`` and ``y_range`` ask for, once ``progress`` is None or callable.
+
+    Every check is made before anything is allocated, so the grid's cost can be refused next.
+
+    Raises
+    ------
+    InputError
+        Naming the field (``xyt_counts``, ``grid_range``, ``progress_callback``).
+    """
+    counts = xyt_counts(counts)
+    x_range, y_range = grid_range(x_range, "x_range"), grid_range(y_range, "y_range")
+    progress_callback(progress)
+    return XytGrid(counts, x_range, y_range)
 
 
 def periodic_axis(count: int, field: str = "theta") -> Array:

@@ -21,8 +21,8 @@ from motionlab.geometry.budget import Cost, cells_text, require_memory
 from motionlab.geometry.minkowski import DiskMinkowskiSum, polygon_distance
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import ProgressCallback
-from motionlab.geometry.validation import finite_array, progress_callback
-from motionlab.planning.cobstacles.grid import CObstacleGrid, grid_range, periodic_axis, xyt_counts
+from motionlab.geometry.validation import finite_array
+from motionlab.planning.cobstacles.grid import CObstacleGrid, xyt_grid
 
 PREFILTER_TOLERANCE = 1e-9
 """Widening of the prefilter box, relative to the largest coordinate (at least 1)."""
@@ -76,13 +76,10 @@ def rotating_disk_cobstacle(
     """
     if not isinstance(grown, DiskMinkowskiSum):
         raise InputError(f"grown: expected a DiskMinkowskiSum, got {type(grown).__name__}")
-    nx, ny, nt = xyt_counts(counts)
+    grid = xyt_grid(counts, x_range, y_range, progress)
     offset = finite_array(center, "center", (2,))
-    x_low, x_high = grid_range(x_range, "x_range")
-    y_low, y_high = grid_range(y_range, "y_range")
-    progress_callback(progress)
-    require_memory(rotating_disk_cost((nx, ny, nt), len(grown.vertices)))
-    xs, ys, thetas = np.linspace(x_low, x_high, nx), np.linspace(y_low, y_high, ny), periodic_axis(nt)
+    require_memory(rotating_disk_cost(grid.counts, len(grown.vertices)))
+    xs, ys, thetas = grid.axes()
     y_grid, x_grid = np.meshgrid(ys, xs, indexing="ij")
     positions = np.column_stack([x_grid.ravel(), y_grid.ravel()])
     scale = max(1.0, *(float(np.abs(a).max()) for a in (xs, ys, offset, grown.vertices)))

@@ -28,8 +28,7 @@ from motionlab.geometry.budget import Cost, cells_text, require_memory
 from motionlab.geometry.polygons import bounded_polygon, padded_polygons_collide, points_in_padded_polygons
 from motionlab.geometry.segments import segments_collide_kernel
 from motionlab.geometry.types import Array, ProgressCallback
-from motionlab.geometry.validation import progress_callback
-from motionlab.planning.cobstacles.grid import CObstacleGrid, grid_range, periodic_axis, validated_obstacles, xyt_counts
+from motionlab.planning.cobstacles.grid import CObstacleGrid, validated_obstacles, xyt_grid
 
 SLICE_BYTES_PER_EDGE_PAIR = 140
 """Peak temporary memory of one theta slice per (x, y) cell and robot-obstacle edge pair, bytes
@@ -158,12 +157,9 @@ def sampled_cobstacle(
     """
     local = bounded_polygon(robot, "robot")
     polygons = validated_obstacles(obstacles)
-    nx, ny, nt = xyt_counts(counts)
-    x_low, x_high = grid_range(x_range, "x_range")
-    y_low, y_high = grid_range(y_range, "y_range")
-    progress_callback(progress)
-    require_memory(sampled_cost((nx, ny, nt), len(local), [len(p) for p in polygons]))
-    xs, ys, thetas = np.linspace(x_low, x_high, nx), np.linspace(y_low, y_high, ny), periodic_axis(nt)
+    grid = xyt_grid(counts, x_range, y_range, progress)
+    require_memory(sampled_cost(grid.counts, len(local), [len(p) for p in polygons]))
+    xs, ys, thetas = grid.axes()
     tolerance = PREFILTER_TOLERANCE * max(1.0, *(float(np.abs(a).max()) for a in (xs, ys, local, *polygons)))
     occupied = np.zeros((len(thetas), len(ys), len(xs)), dtype=bool)
     for i, theta in enumerate(thetas):
