@@ -56,6 +56,8 @@ Problems that outlast the lead may still need few samples, and drawing
 small and grow; the largest batches amortise the per-call cost on problems
 that need thousands.
 """
+LARGEST_BATCH = 256
+"""States in a ``FreeSpaceSampler``'s largest batch, by default."""
 
 
 class ValidityChecker(ob.StateValidityChecker):
@@ -278,7 +280,7 @@ class FreeSpaceSampler(ob.StateSampler):
         references: Array,
         reuse: Reuse | None = None,
         observers: list[Callable[[], None]] | None = None,
-        batch: int = 256,
+        batch: int = LARGEST_BATCH,
         lead: int = 0,
     ) -> None:
         super().__init__(state_space)

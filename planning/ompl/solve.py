@@ -61,7 +61,7 @@ from motionlab.planning.cspace.protocol import CSpace, FullCSpace, cut_short_whe
 from motionlab.planning.cspace.topology import RealVectorBlock
 from motionlab.planning.cspace.verification import Collision, first_collision
 from motionlab.planning.ompl import ob, og, ou
-from motionlab.planning.ompl.adapters import Checks, FreeSpaceSampler
+from motionlab.planning.ompl.adapters import LARGEST_BATCH, Checks, FreeSpaceSampler
 from motionlab.planning.ompl.compiled_checks import SAMPLED_STATES
 from motionlab.planning.ompl.first_connection import RoadmapConnectivity
 from motionlab.planning.ompl.options import MAX_STATES_PER_EDGE, PlanOptions, validate_budget
@@ -128,6 +128,15 @@ def _check_resolution(space: OmplSpace, resolution: float) -> float:
             f"(at most {MAX_STATES_PER_EDGE:,}); use a step of at least {finest:.3g}"
         )
     return fraction
+
+
+WARM_UP_CALLS = 10
+"""How often ``_Setup._warm_up`` runs each callback (state check, edge check, unchecked and free sampler batches)
+before the clock. CPython specialises a function's bytecode only after it has run a few times (its adaptive
+interpreter), so a callback first run inside the budget ran its first calls unspecialised. On ``crossing-open``,
+whose solves make a few dozen calls, 10 calls each instead of one or two took the first solutions of ``prm``,
+``rrt`` and ``rrtconnect`` to 0.84x, 0.90x and 0.97x (geometric means over two paired benchmark sweeps of its 50
+evaluation problems; Klampt's, in the same sweeps, 0.96-1.00x), with the same draws and checks (README)."""
 
 
 class _Setup:
@@ -198,12 +207,14 @@ class _Setup:
         self.memory.write(q, state())
         return state
 
-    def _free_space_sampler(self, state_space: ob.StateSpace, rng: np.random.Generator, lead: int) -> FreeSpaceSampler:
-        """A free-space sampler on ``state_space`` drawing from ``rng``, its first ``lead`` draws unchecked."""
+    def _free_space_sampler(
+        self, state_space: ob.StateSpace, rng: np.random.Generator, lead: int, batch: int = LARGEST_BATCH
+    ) -> FreeSpaceSampler:
+        """A free-space sampler on ``state_space`` drawing from ``rng``, its first ``lead`` draws unchecked, batches of at most ``batch``."""
         references = np.concatenate([self.start[None, :], self.goals])
         return FreeSpaceSampler(
             state_space, self.cspace, self.memory, rng, self.checks.buffers, self.stopper, references, self.reuse, self.sample_observers,
-            lead=lead,
+            lead=lead, batch=batch,
         )
 
     def _allocate_sampler(self, state_space: ob.StateSpace) -> FreeSpaceSampler:
@@ -224,22 +235,24 @@ class _Setup:
 
         The kernels compile (or load from numba's cache) on their first call;
         the checks are called through OMPL, so its C++-to-Python dispatch is
-        warm too; a throwaway sampler on its own generator draws a lead of
-        one and a free batch, so the first batches inside the budget find
-        numpy and the kernels warm (the planner's generator is untouched); the
-        planner's first sampler is built, unused, for ``_allocate_sampler``;
-        and ``_prime`` runs the planner's own set-up.
+        warm too; a throwaway sampler on its own generator draws unchecked and
+        free batches, so the first batches inside the budget find numpy and
+        the kernels warm (the planner's generator is untouched); each of these
+        runs ``WARM_UP_CALLS`` times; the planner's first sampler is built,
+        unused, for ``_allocate_sampler``; and ``_prime`` runs the planner's
+        own set-up.
         """
         handle = self._state(start)
         state = handle()
-        self.si.isValid(state)
-        self.si.checkMotion(state, state)
+        for _ in range(WARM_UP_CALLS):
+            self.si.isValid(state)
+            self.si.checkMotion(state, state)
         if self.is_python:  # a Python planner calls the C-space's own hooks, whose kernels compile on first use
             self.cspace.is_valid(start)
             self.cspace.is_motion_valid(start, start)
         if sampling:
-            throwaway = self._free_space_sampler(self.space.space, np.random.default_rng(0), lead=1)
-            for _ in range(2):  # the lead's one draw, then a free batch
+            throwaway = self._free_space_sampler(self.space.space, np.random.default_rng(0), lead=WARM_UP_CALLS, batch=1)
+            for _ in range(2 * WARM_UP_CALLS):  # the lead's draws one at a time, then as many free batches of one
                 throwaway.sampleUniform(state)
             self._spare_sampler = self._free_space_sampler(self.space.space, self._sampler_rng, self.unchecked_lead)
         self.stopper.reraise()
