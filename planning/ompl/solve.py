@@ -242,22 +242,23 @@ class _Setup:
         unused, for ``_allocate_sampler``; and ``_prime`` runs the planner's
         own set-up.
         """
-        handle = self._state(start)
-        state = handle()
-        for _ in range(WARM_UP_CALLS):
-            self.si.isValid(state)
-            self.si.checkMotion(state, state)
-        if self.is_python:  # a Python planner calls the C-space's own hooks, whose kernels compile on first use
-            self.cspace.is_valid(start)
-            self.cspace.is_motion_valid(start, start)
-        if sampling:
-            throwaway = self._free_space_sampler(self.space.space, np.random.default_rng(0), lead=WARM_UP_CALLS, batch=1)
-            for _ in range(2 * WARM_UP_CALLS):  # the lead's draws one at a time, then as many free batches of one
-                throwaway.sampleUniform(state)
-            self._spare_sampler = self._free_space_sampler(self.space.space, self._sampler_rng, self.unchecked_lead)
-        self.stopper.reraise()
-        if self.spec.resumable:
-            self._prime()
+        with self.stopper.budget_paused():  # none of these checks is the solve's
+            handle = self._state(start)
+            state = handle()
+            for _ in range(WARM_UP_CALLS):
+                self.si.isValid(state)
+                self.si.checkMotion(state, state)
+            if self.is_python:  # a Python planner calls the C-space's own hooks, whose kernels compile on first use
+                self.cspace.is_valid(start)
+                self.cspace.is_motion_valid(start, start)
+            if sampling:
+                throwaway = self._free_space_sampler(self.space.space, np.random.default_rng(0), lead=WARM_UP_CALLS, batch=1)
+                for _ in range(2 * WARM_UP_CALLS):  # the lead's draws one at a time, then as many free batches of one
+                    throwaway.sampleUniform(state)
+                self._spare_sampler = self._free_space_sampler(self.space.space, self._sampler_rng, self.unchecked_lead)
+            self.stopper.reraise()
+            if self.spec.resumable:
+                self._prime()
         self.checks.buffers.counts[:] = 0
 
     def _prime(self) -> None:

@@ -11,6 +11,8 @@ early, a callback that raised or a spent check budget, calls the PTC's
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
 from enum import Enum
 
 from motionlab.planning.ompl import ob
@@ -81,6 +83,15 @@ class Stopper:
         if self.error is None:
             self.error = error
         self.stop(StopReason.ERROR)
+
+    @contextmanager
+    def budget_paused(self) -> Iterator[None]:
+        """Checks made inside (the set-up's warm-up, before the clock) spend none of the check budget."""
+        budget, self.check_budget = self.check_budget, None
+        try:
+            yield
+        finally:
+            self.check_budget = budget
 
     def spend(self, checks_made: int) -> None:
         """Stop for good once ``checks_made`` reaches the check budget."""

@@ -100,6 +100,16 @@ def test_discrete_resolutions_outside_what_ompl_can_do_are_refused(resolution: f
               options=PlanOptions(motion_check="discrete", resolution=resolution))
 
 
+@pytest.mark.parametrize("planner", ["rrtconnect", "prm"])
+@pytest.mark.parametrize("budget", [1, 3, 15])
+def test_a_small_check_budget_is_spent_by_the_solve_not_by_the_warm_up(planner: str, budget: int) -> None:
+    """The warm-up's checks counted against the budget: the solve was stopped before its first check (with 3 or fewer, and
+    with up to 21 once the warm-up called each callback 10 times)."""
+    scenario = builtin_scenario("big_circle")
+    result = solve(DiskFleetCSpace(scenario), scenario.start, scenario.goal, planner, 5.0, options=PlanOptions(iterations=budget))
+    assert budget <= result.state_checks + result.edge_checks <= budget + 64  # the budget, plus the checks of the iteration under way
+
+
 @pytest.mark.parametrize("bad", [0, -3, 2.5, True, "100"])
 def test_a_check_budget_must_be_a_positive_whole_number(bad: object) -> None:
     with pytest.raises(InputError, match="iterations: expected a positive whole number"):
