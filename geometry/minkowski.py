@@ -37,7 +37,7 @@ from motionlab.geometry.segments import cross2
 from motionlab.geometry.shapes import ConvexPolygon, bounding_diagonal, meaningful_polygon, squared_size
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import bounded_array, bounded_float, meaningful_length, positive_float, rounded_up
+from motionlab.geometry.validation import bounded_array, bounded_float, meaningful_length, positive_float, require_type, rounded_up
 
 MAX_BOUNDARY_SAMPLES = 1_000_000
 """Most samples ``DiskMinkowskiSum.boundary`` draws (a finer spacing is refused)."""
@@ -280,11 +280,6 @@ class DiskMinkowskiSum:
         return [curve[run] for run in runs if keep[run[0]] and len(run) > 1]
 
 
-def _require_convex(value: object, field: str) -> None:
-    if not isinstance(value, ConvexPolygon):
-        raise InputError(f"{field}: expected a ConvexPolygon, got {type(value).__name__}")
-
-
 def _require_comparable_sizes(a: Array, b: Array, fields: tuple[str, str]) -> None:
     """Refuse two polygons whose sizes differ too much for one float64 sum to hold both.
 
@@ -366,8 +361,8 @@ def convex_minkowski_sum(p: ConvexPolygon, q: ConvexPolygon) -> ConvexPolygon:
     InputError
         Naming ``p`` or ``q`` if it is not a ``ConvexPolygon`` or too small next to the other.
     """
-    _require_convex(p, "p")
-    _require_convex(q, "q")
+    require_type(p, ConvexPolygon, "p", "a ConvexPolygon")
+    require_type(q, ConvexPolygon, "q", "a ConvexPolygon")
     a, b = p.vertices(), q.vertices()
     _require_comparable_sizes(a, b, ("p", "q"))
     a = np.roll(a, -_bottom_index(a), axis=0)
@@ -398,7 +393,7 @@ def translating_cobstacle(obstacle: ConvexPolygon, robot: ConvexPolygon) -> Conv
         Naming ``obstacle`` or ``robot`` if it is not a ``ConvexPolygon`` or too small next to the
         other (as ``convex_minkowski_sum``).
     """
-    _require_convex(obstacle, "obstacle")
-    _require_convex(robot, "robot")
+    require_type(obstacle, ConvexPolygon, "obstacle", "a ConvexPolygon")
+    require_type(robot, ConvexPolygon, "robot", "a ConvexPolygon")
     _require_comparable_sizes(obstacle.vertices(), robot.local_vertices, ("obstacle", "robot"))
     return convex_minkowski_sum(obstacle, ConvexPolygon(-robot.local_vertices))

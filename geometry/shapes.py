@@ -17,7 +17,7 @@ from numpy.typing import NDArray
 
 from motionlab.geometry.errors import InputError
 
-from motionlab.geometry.validation import above_floor, finite_array, finite_float, positive_float
+from motionlab.geometry.validation import above_floor, finite_array, finite_float, positive_float, require_type
 
 
 @dataclass(frozen=True)
@@ -48,12 +48,6 @@ class Pose2:
         return np.asarray(points) @ self.rotation().T + self.position
 
 
-def _require_pose(pose: object, field: str) -> None:
-    """Refuse a shape's ``pose`` unless it is a ``Pose2``, naming ``field``."""
-    if not isinstance(pose, Pose2):
-        raise InputError(f"{field}: expected a Pose2, got {type(pose).__name__}")
-
-
 @dataclass(frozen=True)
 class Disk:
     """A disk of ``radius`` centred on its pose's position."""
@@ -63,7 +57,7 @@ class Disk:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "radius", positive_float(self.radius, "disk.radius"))
-        _require_pose(self.pose, "disk.pose")
+        require_type(self.pose, Pose2, "disk.pose", "a Pose2")
 
     @property
     def center(self) -> NDArray[np.float64]:
@@ -86,7 +80,7 @@ class OrientedBox:
     def __post_init__(self) -> None:
         object.__setattr__(self, "half_x", positive_float(self.half_x, "box.half_x"))
         object.__setattr__(self, "half_y", positive_float(self.half_y, "box.half_y"))
-        _require_pose(self.pose, "box.pose")
+        require_type(self.pose, Pose2, "box.pose", "a Pose2")
 
     def vertices(self) -> NDArray[np.float64]:
         """World-frame corners, (4, 2), counter-clockwise."""
@@ -192,7 +186,7 @@ class ConvexPolygon:
     pose: Pose2 = field(default_factory=Pose2)
 
     def __post_init__(self) -> None:
-        _require_pose(self.pose, "polygon.pose")
+        require_type(self.pose, Pose2, "polygon.pose", "a Pose2")
         v = finite_array(self.local_vertices, "polygon", (None, 2))
         if len(v) < 3:
             raise InputError(f"polygon: expected at least 3 vertices, got {len(v)}")

@@ -23,7 +23,7 @@ from motionlab.geometry.segments import segments_collide_kernel
 from motionlab.geometry.shapes import Rectangle
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import finite_array, finite_points
+from motionlab.geometry.validation import finite_array, finite_points, require_type
 
 RELATIVE_TOLERANCE = 1e-9
 """Geometric tolerance of the bug algorithms, as a fraction of the bounds' diagonal."""
@@ -134,13 +134,11 @@ class BugObstacle:
     label: str = ""
 
     def __post_init__(self) -> None:
-        if not isinstance(self.name, str):
-            raise InputError(f"name: expected the obstacle's name, a string, got {type(self.name).__name__}")
+        require_type(self.name, str, "name", "the obstacle's name, a string")
         label = self.label or f"obstacle {self.name!r}"
         object.__setattr__(self, "label", label)
         outer = validate_simple_polygon(self.outer, f"{label} outer boundary")
-        if not isinstance(self.holes, (tuple, list)):
-            raise InputError(f"{label} holes: expected a tuple of hole boundaries, got {type(self.holes).__name__}")
+        require_type(self.holes, (tuple, list), f"{label} holes", "a tuple of hole boundaries")
         holes = tuple(validate_simple_polygon(h, f"{label} hole {i}") for i, h in enumerate(self.holes))
         for i, hole in enumerate(holes):
             if not _strictly_inside(hole, outer):
@@ -213,16 +211,13 @@ class BugWorld:
     tolerance: float = field(init=False)
 
     def __post_init__(self) -> None:
-        if not isinstance(self.bounds, Rectangle):
-            raise InputError(f"bounds: expected a Rectangle, got {type(self.bounds).__name__}")
+        require_type(self.bounds, Rectangle, "bounds", "a Rectangle")
         diagonal = float(np.hypot(self.bounds.xmax - self.bounds.xmin, self.bounds.ymax - self.bounds.ymin))
         object.__setattr__(self, "tolerance", RELATIVE_TOLERANCE * diagonal)
-        if not isinstance(self.obstacles, (tuple, list)):
-            raise InputError(f"obstacles: expected a tuple of BugObstacle, got {type(self.obstacles).__name__}")
+        require_type(self.obstacles, (tuple, list), "obstacles", "a tuple of BugObstacle")
         obstacles = tuple(self.obstacles)
         for obstacle in obstacles:
-            if not isinstance(obstacle, BugObstacle):
-                raise InputError(f"obstacles: expected BugObstacle items, got {type(obstacle).__name__}")
+            require_type(obstacle, BugObstacle, "obstacles", "BugObstacle items")
             if not np.all(self.bounds.contains(obstacle.outer)):
                 raise InputError(f"{obstacle.label}: expected all vertices inside the bounds")
         # Only obstacles whose bounding boxes overlap can collide (sort and sweep, then the exact test).

@@ -16,11 +16,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from motionlab.geometry.budget import Cost, cells_text, require_memory
-from motionlab.geometry.errors import InputError
 from motionlab.geometry.polygons import points_in_padded_polygons
 from motionlab.geometry.segments import segments_collide_kernel
 from motionlab.geometry.types import Array, ProgressCallback
-from motionlab.geometry.validation import integer, progress_callback
+from motionlab.geometry.validation import integer, progress_callback, require_type
 from motionlab.planning.cobstacles.grid import CObstacleGrid, periodic_axis, validated_obstacles
 from motionlab.robots.pr_arm import PRArm
 
@@ -96,8 +95,7 @@ def pr_cobstacle(
         is not an integer of at least 2 (x) or 1 (theta), ``progress`` is not callable, or the grid would not
         fit in memory (checked before anything is allocated).
     """
-    if not isinstance(arm, PRArm):
-        raise InputError(f"arm: expected a PRArm, got {type(arm).__name__}")
+    require_type(arm, PRArm, "arm", "a PRArm")
     polygons = validated_obstacles(obstacles)
     nx, nt = integer(x_count, "x_count", 2), integer(theta_count, "theta_count", 1)
     progress_callback(progress)

@@ -19,9 +19,8 @@ import numpy as np
 
 from motionlab.geometry.budget import Cost, cells_text, require_memory
 from motionlab.geometry.minkowski import DiskMinkowskiSum, polygon_distance
-from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import ProgressCallback
-from motionlab.geometry.validation import finite_array
+from motionlab.geometry.validation import finite_array, require_type
 from motionlab.planning.cobstacles.grid import CObstacleGrid, xyt_grid
 
 PREFILTER_TOLERANCE = 1e-9
@@ -74,8 +73,7 @@ def rotating_disk_cobstacle(
         Naming the argument: a ``grown`` that is not a ``DiskMinkowskiSum``, a bad range, count or
         centre, a ``progress`` that is not callable, or a grid that does not fit in memory.
     """
-    if not isinstance(grown, DiskMinkowskiSum):
-        raise InputError(f"grown: expected a DiskMinkowskiSum, got {type(grown).__name__}")
+    require_type(grown, DiskMinkowskiSum, "grown", "a DiskMinkowskiSum")
     grid = xyt_grid(counts, x_range, y_range, progress)
     offset = finite_array(center, "center", (2,))
     require_memory(rotating_disk_cost(grid.counts, len(grown.vertices)))

@@ -13,7 +13,7 @@ from typing import Union
 import numpy as np
 
 from motionlab.geometry.errors import InputError
-from motionlab.geometry.validation import bounded_array
+from motionlab.geometry.validation import bounded_array, require_type
 
 MAX_BOUND = 1e150
 """Largest magnitude of a bound (of a C-space or a block): squared in every distance, it stays finite."""
@@ -39,12 +39,6 @@ def _checked_bounds(low: object, high: object, length: int | None) -> tuple[tupl
     return tuple(lows.tolist()), tuple(highs.tolist())
 
 
-def _require_name(name: object) -> None:
-    """``InputError`` naming ``name`` unless it is a string."""
-    if not isinstance(name, str):
-        raise InputError(f"name: expected a string, got {type(name).__name__}")
-
-
 @dataclass(frozen=True)
 class RealVectorBlock:
     """R^k with box bounds (workspace units): ``k = len(low)`` coordinates, straight-line interpolation.
@@ -67,7 +61,7 @@ class RealVectorBlock:
         low, high = _checked_bounds(self.low, self.high, None)
         object.__setattr__(self, "low", low)
         object.__setattr__(self, "high", high)
-        _require_name(self.name)
+        require_type(self.name, str, "name", "a string")
 
     @property
     def dimension(self) -> int:
@@ -102,7 +96,7 @@ class SE2Block:
         low, high = _checked_bounds(self.low, self.high, 2)
         object.__setattr__(self, "low", low)
         object.__setattr__(self, "high", high)
-        _require_name(self.name)
+        require_type(self.name, str, "name", "a string")
 
     @property
     def dimension(self) -> int:

@@ -34,7 +34,7 @@ from motionlab.geometry.budget import Cost, cells_text, require_grid_fits, requi
 from motionlab.geometry.obb import as_boxes, overlap_unchecked, place_boxes, point_box_distance
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array, ProgressCallback
-from motionlab.geometry.validation import progress_callback
+from motionlab.geometry.validation import progress_callback, require_type
 from motionlab.robots.gripper import GRIPPER_LOCAL, Gripper
 
 logger = logging.getLogger(__name__)
@@ -274,8 +274,7 @@ def cspace_grid(
         For an ``env`` that is not a ``GripperEnv``, a bad resolution or ``self_collision``,
         a ``progress`` that is not callable, or a grid that does not fit in memory.
     """
-    if not isinstance(env, GripperEnv):
-        raise InputError(f"env: expected a GripperEnv, got {type(env).__name__}")
+    require_type(env, GripperEnv, "env", "a GripperEnv")
     if not isinstance(self_collision, (bool, np.bool_)):
         raise InputError(f"self_collision: expected True or False, got {self_collision!r}")
     progress_callback(progress)
