@@ -129,6 +129,14 @@ def progress_callback(value: Any, field: str = "progress") -> ProgressCallback |
     return value
 
 
+def unit_fraction(value: Any, field: str) -> float:
+    """``value`` as a float in [0, 1], a fraction of the way along a motion, or raise naming ``field``."""
+    fraction = finite_float(value, field)
+    if not 0.0 <= fraction <= 1.0:
+        raise InputError(f"{field}: expected a fraction in [0, 1], got {fraction!r}")
+    return fraction
+
+
 def positive_float(value: Any, field: str) -> float:
     """Return ``value`` as a finite float > 0 or raise naming ``field``."""
     number = finite_float(value, field)

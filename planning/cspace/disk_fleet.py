@@ -20,7 +20,7 @@ from motionlab.geometry.errors import InputError
 from motionlab.geometry.obstacle_set import ObstacleSet
 from motionlab.geometry.shapes import Rectangle, Shape
 from motionlab.geometry.types import Array, BoolArray
-from motionlab.geometry.validation import finite_float, require_type, short_repr
+from motionlab.geometry.validation import require_type, short_repr, unit_fraction
 from motionlab.planning.cspace.path_metrics import fleet_path_length, fleet_turning_angle
 from motionlab.planning.cspace.protocol import CompiledClearance
 from motionlab.planning.cspace.sampling import REJECTION_ROUNDS, require_count, require_generator, shortfall
@@ -288,10 +288,7 @@ class DiskFleetCSpace(DiskFleetChecker):
         """
         d = self.fleet.dimension
         start, end = _one(a, d, "a")[0], _one(b, d, "b")[0]
-        fraction = finite_float(t, "t")
-        if not 0.0 <= fraction <= 1.0:
-            raise InputError(f"t: expected a fraction in [0, 1], got {fraction!r}")
-        return start + fraction * (end - start)
+        return start + unit_fraction(t, "t") * (end - start)
 
     def path_length(self, path: Array) -> float:
         """Sum over disks of the distance each travels (OMPL's compound path length, workspace units).

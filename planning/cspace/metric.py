@@ -21,10 +21,9 @@ import math
 
 import numpy as np
 
-from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.geometry.validation import finite_array, finite_float, short_repr
-from motionlab.planning.cspace.topology import RealVectorBlock, SE2Block, Topology
+from motionlab.geometry.validation import finite_array, unit_fraction
+from motionlab.planning.cspace.topology import SE2Block, Topology, require_factors
 from motionlab.robots.diff_drive import wrap_angle
 
 SE2_HEADING_WEIGHT = 0.5
@@ -32,12 +31,10 @@ SE2_HEADING_WEIGHT = 0.5
 
 
 def _factor_slices(topology: Topology) -> list[tuple[bool, slice]]:
-    """(is SE(2), the factor's columns) for each factor in turn; ``InputError`` unless ``topology`` is a non-empty
-    tuple (or list) of ``RealVectorBlock``/``SE2Block`` factors."""
-    if not isinstance(topology, (tuple, list)) or not topology or not all(isinstance(f, (RealVectorBlock, SE2Block)) for f in topology):
-        raise InputError(f"topology: expected a non-empty tuple of RealVectorBlock and SE2Block factors, got {short_repr(topology)}")
+    """(is SE(2), the factor's columns) for each factor in turn; ``InputError`` as ``require_factors`` for anything
+    but a non-empty tuple (or list) of ``RealVectorBlock``/``SE2Block`` factors."""
     slices, offset = [], 0
-    for factor in topology:
+    for factor in require_factors(topology):
         slices.append((isinstance(factor, SE2Block), slice(offset, offset + factor.dimension)))
         offset += factor.dimension
     return slices
@@ -79,9 +76,7 @@ def topology_interpolate(topology: Topology, a: Array, b: Array, t: float) -> Ar
     """
     slices = _factor_slices(topology)
     a, b = _configuration(a, "a", slices), _configuration(b, "b", slices)
-    t = finite_float(t, "t")
-    if not 0.0 <= t <= 1.0:
-        raise InputError(f"t: expected a fraction in [0, 1], got {t:g}")
+    t = unit_fraction(t, "t")
     q = a + t * (b - a)
     for is_se2, columns in slices:
         if is_se2:

@@ -27,7 +27,7 @@ from motionlab.geometry.validation import integer, numeric_array, short_repr
 from motionlab.geometry.types import Array, BoolArray
 from motionlab.planning.cspace.metric import topology_distance, topology_interpolate
 from motionlab.planning.cspace.sampling import fill_by_rejection
-from motionlab.planning.cspace.topology import MAX_BOUND, RealVectorBlock, SE2Block, Topology
+from motionlab.planning.cspace.topology import MAX_BOUND, RealVectorBlock, Topology, require_factors
 
 
 @dataclass(frozen=True)
@@ -338,13 +338,7 @@ def _require_topology(topology: object, low: Array, high: Array) -> None:
     factors and the samplers draw within ``low``-``high``, so bounds that differ would hand the checks
     states outside one or the other.
     """
-    if not isinstance(topology, (tuple, list)):
-        raise InputError(f"topology: expected a tuple of RealVectorBlock and SE2Block factors, got {short_repr(topology)}")
-    if not topology:
-        raise InputError("topology: expected at least one factor (a RealVectorBlock or SE2Block), got none")
-    for k, factor in enumerate(topology):
-        if not isinstance(factor, (RealVectorBlock, SE2Block)):
-            raise InputError(f"topology[{k}]: expected a RealVectorBlock or SE2Block, got {type(factor).__name__}")
+    topology = require_factors(topology)
     covered = sum(factor.dimension for factor in topology)
     if covered != len(low):
         raise InputError(f"topology: expected factors of {len(low)} coordinates in all (the length of low and high), got {covered}")

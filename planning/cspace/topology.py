@@ -13,7 +13,7 @@ from typing import Union
 import numpy as np
 
 from motionlab.geometry.errors import InputError
-from motionlab.geometry.validation import bounded_array, require_type
+from motionlab.geometry.validation import bounded_array, require_type, short_repr
 
 MAX_BOUND = 1e150
 """Largest magnitude of a bound (of a C-space or a block): squared in every distance, it stays finite."""
@@ -107,3 +107,20 @@ class SE2Block:
 Factor = Union[RealVectorBlock, SE2Block]
 Topology = tuple[Factor, ...]
 """The factors of a C-space, in the order their coordinates appear in a configuration."""
+
+
+def require_factors(topology: object) -> Topology:
+    """``topology`` as a ``Topology``: a non-empty tuple (or list) of ``RealVectorBlock`` and ``SE2Block`` factors.
+
+    Raises
+    ------
+    InputError
+        Naming ``topology`` if it is no tuple or list or is empty, or ``topology[k]`` for a factor of another kind.
+    """
+    if not isinstance(topology, (tuple, list)):
+        raise InputError(f"topology: expected a tuple of RealVectorBlock and SE2Block factors, got {short_repr(topology)}")
+    if not topology:
+        raise InputError("topology: expected at least one factor (a RealVectorBlock or SE2Block), got none")
+    for k, factor in enumerate(topology):
+        require_type(factor, (RealVectorBlock, SE2Block), f"topology[{k}]", "a RealVectorBlock or SE2Block")
+    return tuple(topology)

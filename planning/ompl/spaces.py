@@ -28,9 +28,8 @@ import math
 
 import numpy as np
 
-from motionlab.geometry.errors import InputError
 from motionlab.geometry.types import Array
-from motionlab.planning.cspace.topology import RealVectorBlock, SE2Block, Topology
+from motionlab.planning.cspace.topology import RealVectorBlock, SE2Block, Topology, require_factors
 from motionlab.planning.ompl import ob
 from motionlab.planning.ompl.python_overrides import detach_python_overrides
 
@@ -81,9 +80,7 @@ class OmplSpace:
     """
 
     def __init__(self, topology: Topology) -> None:
-        if not topology:
-            raise InputError("topology: expected at least one factor (a RealVectorBlock or SE2Block), got none")
-        self.topology = tuple(topology)
+        self.topology = require_factors(topology)
         self.dimension = sum(f.dimension for f in self.topology)
         self._single = len(self.topology) == 1
         if self._single:

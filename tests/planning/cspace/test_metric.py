@@ -107,9 +107,9 @@ PLANE = (SE2Block((0.0, 0.0), (4.0, 3.0)),)
 @pytest.mark.parametrize(
     ("call", "message"),
     [
-        (lambda: topology_distance("se2", [0, 0, 0], [1, 1, 1]), r"^topology: expected a non-empty tuple of RealVectorBlock and SE2Block factors, got 'se2'$"),
-        (lambda: topology_distance((), [0, 0, 0], [1, 1, 1]), r"^topology: expected a non-empty tuple"),
-        (lambda: topology_distance((SE2Block((0.0, 0.0), (1.0, 1.0)), "r2"), [0] * 5, [1] * 5), r"^topology: expected a non-empty tuple"),
+        (lambda: topology_distance("se2", [0, 0, 0], [1, 1, 1]), r"^topology: expected a tuple of RealVectorBlock and SE2Block factors, got 'se2'$"),
+        (lambda: topology_distance((), [0, 0, 0], [1, 1, 1]), r"^topology: expected at least one factor \(a RealVectorBlock or SE2Block\), got none$"),
+        (lambda: topology_distance((SE2Block((0.0, 0.0), (1.0, 1.0)), "r2"), [0] * 5, [1] * 5), r"^topology\[1\]: expected a RealVectorBlock or SE2Block, got str$"),
         (lambda: topology_distance(PLANE, [0, 0], [1, 1, 1]), r"^a: expected an array of shape \(3\), got"),
         (lambda: topology_distance(PLANE, [0, 0, 0], ["1", 1, 1]), r"^b: expected numbers, got"),
         (lambda: topology_interpolate(PLANE, [0, 0, 0], [1, 1, float("nan")], 0.5), r"^b: expected finite numbers"),
