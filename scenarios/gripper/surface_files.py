@@ -11,6 +11,7 @@ import trimesh
 from motionlab.geometry.errors import InputError
 from motionlab.geometry.validation import described, require_type
 from motionlab.scenarios.output_files import checked_outputs
+from motionlab.scenarios.problems.input_file import input_path
 
 _STEM = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]*", re.ASCII)
 
@@ -26,11 +27,9 @@ def export_surface(mesh: trimesh.Trimesh, directory: str | os.PathLike[str], ste
         where a file would go, all before anything is written.
     """
     require_type(mesh, trimesh.Trimesh, "mesh", "a trimesh.Trimesh (free_surface's answer)")
-    if not isinstance(directory, (str, os.PathLike)) or not os.fspath(directory):
-        raise InputError(f"directory: expected the path of a directory, got {described(directory)}")
     if not isinstance(stem, str) or not _STEM.fullmatch(stem):
         raise InputError(f"stem: expected a file name of letters, digits, '_', '.' and '-', got {described(stem)}")
-    out = Path(directory)
+    out = input_path(directory, "directory", field="directory")
     if out.exists() and not out.is_dir():
         raise InputError(f"{out} exists and is not a directory", field="directory")
     stl, glb = out / f"{stem}.stl", out / f"{stem}.glb"

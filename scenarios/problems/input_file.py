@@ -35,14 +35,14 @@ def _a(what: str) -> str:
     return f"{'an' if what[:1] in 'aeiou' else 'a'} {what}"
 
 
-def input_path(path: object, what: str, error: type[InputError] = InputError) -> Path:
-    """``path``, a string or an ``os.PathLike``, as a ``Path``; an ``error`` naming ``path`` for anything else.
+def input_path(path: object, what: str, error: type[InputError] = InputError, field: str = "path") -> Path:
+    """``path``, a string or an ``os.PathLike``, as a ``Path``; an ``error`` naming ``field`` for anything else.
 
     An empty string (which pathlib reads as ``.``, the current directory) is refused too. ``what`` is what the
     file should be, for the message: ``"path: expected the path of a scenario file, got None"``.
     """
     if not isinstance(path, (str, os.PathLike)) or not os.fspath(path):
-        raise error(f"path: expected the path of {_a(what)}, got {described(path)}")
+        raise error(f"{field}: expected the path of {_a(what)}, got {described(path)}")
     return Path(path)
 
 
