@@ -80,7 +80,12 @@ ANGLE_EPS = 1e-12
 
 
 def _turn(angle: float) -> float:
-    wrapped = float(wrap_angle(angle))
+    """``angle`` (rad, a float) wrapped into [-pi, pi), zero below ``ANGLE_EPS``.
+
+    Plain float arithmetic, unchecked: ``steer`` turns five times in every motion check, and ``wrap_angle``'s
+    input check cost a microsecond each. Python's ``%`` is numpy's ``mod`` for floats, bit for bit.
+    """
+    wrapped = (angle + math.pi) % (2.0 * math.pi) - math.pi
     return 0.0 if abs(wrapped) < ANGLE_EPS else wrapped
 
 
