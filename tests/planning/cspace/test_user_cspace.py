@@ -259,7 +259,8 @@ def test_a_users_goal_configurations_may_offer_several_goal_states() -> None:
 @pytest.mark.parametrize(
     ("answer", "message"),
     [
-        (lambda q: np.ones(1, bool), r"^are_valid: expected \d+ booleans \(an array of shape \(\d+,\), one per row\), got shape \(1,\) of bool$"),
+        # one row too many: the warm-up's batches hold a single row, so a fixed-length answer could be right there
+        (lambda q: np.ones(len(q) + 1, bool), r"^are_valid: expected (\d+) booleans \(an array of shape \(\1,\), one per row\), got shape \(\d+,\) of bool$"),
         (lambda q: np.ones(len(q), int), r"^are_valid: expected \d+ booleans .*got shape \(\d+,\) of int64$"),  # 0/1 would index rows
         (lambda q: None, r"^are_valid: expected \d+ booleans .*got None$"),
     ],
