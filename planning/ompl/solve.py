@@ -623,8 +623,15 @@ def _with_monitors(
     The roadmap monitor knows when start and goal first connected, not the cost of the path then: when the
     planner went on optimizing after that (``stopped_at_first`` false), that cost is unknown (NaN), where
     the path the planner returned at the end would overstate how good its first solution was.
+
+    The best-cost watch reads at most once per interval, so a better path found after its last read would
+    be missing: the solve's own read at its end (the cost of the path returned) closes the samples then.
     """
-    samples = tuple(watch.samples) if watch is not None and watch.samples else record.samples
+    samples = record.samples
+    if watch is not None and watch.samples:
+        samples = tuple(watch.samples)
+        if record.samples and record.samples[-1][1] < samples[-1][1]:
+            samples += ((max(record.total_s, samples[-1][0]), record.samples[-1][1]),)
     first = samples[0] if samples else record.first
     if first is not None and connectivity is not None and connectivity.connected_at is not None and connectivity.connected_at < first[0]:
         first = (connectivity.connected_at, first[1] if stopped_at_first else math.nan)

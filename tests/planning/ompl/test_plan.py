@@ -65,6 +65,14 @@ def test_optimizing_planner_records_first_and_final_cost(narrow_passage: Scenari
     assert costs[-1] == pytest.approx(result.final_cost)
 
 
+def test_the_progress_samples_end_at_the_returned_cost_when_the_last_improvement_came_between_reads(narrow_passage: Scenario) -> None:
+    """An interval longer than the solve: the best-cost watch reads the first solution only, the solve's end read closes it."""
+    result = plan(narrow_passage, "lazyprmstar", time_limit=3.0, options=PlanOptions(progress_interval=60.0))
+    assert result.solved and result.progress[0][1] == result.first_solution_cost
+    assert result.progress[-1][1] == pytest.approx(result.final_cost)
+    assert [t for t, _ in result.progress] == sorted(t for t, _ in result.progress)
+
+
 def test_length_is_ompl_compound_length(big_circle: Scenario) -> None:
     """The reported length is the sum of per-disk distances, OMPL's compound path length."""
     result = plan(big_circle, "rrtconnect", time_limit=10.0)
