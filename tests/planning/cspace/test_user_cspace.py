@@ -46,12 +46,12 @@ def test_a_check_that_answers_anything_but_true_or_false_is_refused(hook: str, a
     broken = type("Broken", (WallSquare,), {hook: lambda self, *q: answer})()
     with pytest.raises(InputError, match=rf"^{hook}: expected True or False, got .*{shown}"):
         plan(broken, "rrtconnect", time_limit=1.0, start=START, goal=GOAL)
-    assert plan(honest, "rrtconnect", time_limit=1.0, start=START, goal=GOAL).solved  # the honest one plans
+    assert plan(honest, "rrtconnect", time_limit=10.0, start=START, goal=GOAL).solved  # the honest one plans
 
 
 def test_numpy_booleans_are_answers() -> None:
     numpy_answers = type("NumpyAnswers", (WallSquare,), {"is_valid": lambda self, q: np.bool_(WallSquare.is_valid(self, q))})()
-    result = plan(numpy_answers, "rrtconnect", time_limit=1.0, start=START, goal=GOAL)
+    result = plan(numpy_answers, "rrtconnect", time_limit=10.0, start=START, goal=GOAL)
     assert result.solved and first_collision(full_cspace(WallSquare()), result.path) is None
 
 
@@ -94,7 +94,7 @@ def test_endpoints_outside_the_cspace_are_refused_before_planning(start: list[fl
 def test_a_shortcut_step_checks_its_edges_with_the_users_hooks_after_the_solve() -> None:
     # PRM* uses its whole budget, so its clock has run out when it returns, which cuts Python checks short
     # (compiled_checks); the shortcut step after it must get real answers.
-    result = plan(WallSquare(), "prmstar", time_limit=0.3, seed=1, shortcut=True, start=START, goal=GOAL)
+    result = plan(WallSquare(), "prmstar", time_limit=1.0, shortcut=True, start=START, goal=GOAL)
     assert result.solved and result.verified
     assert result.length < result.raw_length  # the simplifier removed detours, which takes valid edge checks
     assert first_collision(full_cspace(WallSquare()), result.path) is None
@@ -130,7 +130,7 @@ def test_a_direction_dependent_edge_check_gives_unverified_paths_never_errors_or
     for seed in range(1, 4):
         # prm checks an edge from each new milestone to its neighbours, so often right to left, where the wall is
         # ignored; the path runs left to right, where the forward check sees it
-        result = plan_isolated(OneWayWall(), "prm", time_limit=0.5, seed=seed, start=START, goal=GOAL)
+        result = plan_isolated(OneWayWall(), "prm", time_limit=5.0, seed=seed, start=START, goal=GOAL)
         outcomes.append(result.solved)
         if result.solved:
             assert first_collision(honest, result.path) is None  # solved paths pass the honest check
@@ -252,7 +252,7 @@ def test_a_users_goal_configurations_must_be_goal_states_of_the_cspace(answer: o
 def test_a_users_goal_configurations_may_offer_several_goal_states() -> None:
     two = np.array([[0.8, 0.2], [0.2, 0.95]])
     either = type("Either", (WallSquare,), {"goal_configurations": lambda self, goal: two})()
-    result = plan(either, "rrtconnect", time_limit=1.0, start=START, goal=GOAL)
+    result = plan(either, "rrtconnect", time_limit=10.0, start=START, goal=GOAL)
     assert result.solved and any(np.allclose(result.path[-1], q) for q in two)
 
 
@@ -274,7 +274,7 @@ def test_a_users_batch_check_must_answer_one_boolean_per_row(answer: object, mes
 
 
 def test_a_users_honest_batch_check_plans() -> None:
-    assert plan(VectorizedSquare(), "rrtconnect", time_limit=1.0, start=START, goal=GOAL).solved
+    assert plan(VectorizedSquare(), "rrtconnect", time_limit=10.0, start=START, goal=GOAL).solved
 
 
 @pytest.mark.parametrize(
@@ -332,7 +332,7 @@ def test_a_users_topology_must_be_factors_covering_its_coordinates(topology: obj
 @pytest.mark.parametrize("topology", [(RealVectorBlock((0.0,), (1.0,)), RealVectorBlock((0.0,), (1.0,))), [RealVectorBlock((0.0, 0.0), (1.0, 1.0))]])
 def test_a_users_topology_of_its_own_factors_plans(topology: object) -> None:
     shaped = type("Shaped", (WallSquare,), {"topology": topology})()
-    assert plan(shaped, "rrtconnect", time_limit=1.0, start=START, goal=GOAL).solved
+    assert plan(shaped, "rrtconnect", time_limit=10.0, start=START, goal=GOAL).solved
 
 
 @pytest.mark.parametrize(

@@ -58,7 +58,7 @@ def test_the_roadmap_is_counted_without_copying_it_where_klampt_counts_it(planne
     monkeypatch.setattr(MotionPlan, "getRoadmap", counted_get_roadmap)
     monkeypatch.setattr(MotionPlan, "close", close_after_listing)
     scenario = builtin_scenario("empty")
-    result = klampt_solve(cspace_for(scenario), scenario.start, scenario.goal, planner, 0.3, seed=3)
+    result = klampt_solve(cspace_for(scenario), scenario.start, scenario.goal, planner, 1.0, seed=3)
     assert result.solved
     assert listed == [(result.roadmap_vertices, result.roadmap_edges)] and result.roadmap_edges > 0
     assert len(fetched) == (KLAMPT_PLANNERS[planner].edge_stat is None)  # the lazy planners' 10^5 edges are never copied

@@ -203,7 +203,7 @@ def test_a_python_planner_whose_path_has_the_wrong_width_is_refused() -> None:
 
 def test_spars_plans_and_counts_its_roadmap() -> None:
     # SPARS has milestoneCount but no edgeCount, which counting the roadmap tripped over after planning.
-    result = plan(builtin_scenario("empty"), "SPARS", 0.3)
+    result = plan(builtin_scenario("empty"), "SPARS", 1.0)  # SPARS spends its whole budget
     assert result.solved and result.roadmap_vertices > 0
     verify_with_fcl(builtin_scenario("empty"), result.path)
 

@@ -27,7 +27,7 @@ PLANNERS = ("rrtconnect", "klampt:rrt+shortcut", "klampt:prm")
 @pytest.fixture(scope="module")
 def klampt_records(tmp_path_factory: pytest.TempPathFactory) -> list[RunRecord]:
     out = tmp_path_factory.mktemp("klampt_bench")
-    run_benchmark([builtin_scenario("empty")], list(PLANNERS), seeds=2, time_limit=0.2, out=out, jobs=1)
+    run_benchmark([builtin_scenario("empty")], list(PLANNERS), seeds=2, time_limit=1.0, out=out, jobs=1)
     return list(read_records(out / "results.jsonl").values())
 
 

@@ -139,10 +139,10 @@ def our_threads() -> set[str]:
     return {thread.name for thread in threading.enumerate()}
 
 
-def settled(read: Callable[[], int], expected: int, polls: int = 50) -> bool:
-    """Whether ``read()`` returns ``expected`` within ``polls`` tries 0.1 s apart."""
+def settled(holds: Callable[[], bool], polls: int = 50) -> bool:
+    """Whether ``holds()`` comes true within ``polls`` tries 0.1 s apart."""
     for _ in range(polls):
-        if read() == expected:
+        if holds():
             return True
         time.sleep(0.1)
     return False
@@ -157,8 +157,8 @@ def test_stop_leaves_no_thread_and_no_socket_behind(viewer: Viewer) -> None:
         assert response.status == 200
     assert "motionlab-live-viewer" in our_threads() and process.num_threads() > count
     server.stop()
-    assert our_threads() == threads
-    assert settled(process.num_threads, count)  # the OS thread ends a moment after Python's join returns
+    assert our_threads() <= threads  # an earlier test's thread may end meanwhile, none may be left by this one
+    assert settled(lambda: process.num_threads() <= count)  # the OS thread ends a moment after Python's join returns
     assert [c for c in process.net_connections("inet") if c.laddr.port == server.port] == []
     assert set(process.children(recursive=True)) <= children
     with pytest.raises(LiveServerError, match="was stopped and cannot start again"):  # it answered with a dead URL before
