@@ -71,15 +71,22 @@ class DiskFleet:
         Raises
         ------
         InputError
-            Naming the first disk that does not fit.
+            Naming the first disk without room to move along both axes: its
+            diameter must be less than the workspace's width and height (a disk
+            that exactly fits could only slide along one line, which is no plane
+            for its C-space factor).
         """
         r = self.radii[:, None]
         low = (np.array([workspace.xmin, workspace.ymin]) + r).reshape(-1)
         high = (np.array([workspace.xmax, workspace.ymax]) - r).reshape(-1)
-        too_big = np.flatnonzero(np.any((low > high).reshape(-1, 2), axis=1))
+        too_big = np.flatnonzero(np.any((low >= high).reshape(-1, 2), axis=1))
         if len(too_big):
             k = int(too_big[0])
-            raise InputError(f"robot.radii[{k}]: a disk of radius {self.radii[k]:g} does not fit in the workspace")
+            raise InputError(
+                f"robot.radii[{k}]: a disk of radius {self.radii[k]:g} has no room to move in the "
+                f"{workspace.xmax - workspace.xmin:g} x {workspace.ymax - workspace.ymin:g} workspace; "
+                "expected a diameter less than its width and its height"
+            )
         return low, high
 
     def validate_configuration(self, q: object, field: str = "configuration") -> NDArray[np.float64]:

@@ -227,6 +227,8 @@ def parse_robot(table: object, extent: float) -> ParsedRobot:
     if not isinstance(table, Mapping):
         raise InputError(f"robot: expected a [robot] table, got {described(table)}")
     kind = table.get("kind")
+    if kind is None:
+        raise InputError(f"robot.kind: missing (expected one of {', '.join(KINDS)})")
     if not isinstance(kind, str) or kind not in KINDS:
         raise InputError(f"robot.kind: expected one of {', '.join(KINDS)}, got {short_repr(kind)}")
     return KINDS[kind].parse(table, extent)

@@ -53,5 +53,5 @@ def test_a_lone_se2_factor_is_ompls_se2_space_and_headings_wrap() -> None:
 
 
 def test_a_disk_larger_than_the_workspace_is_refused() -> None:
-    with pytest.raises(InputError, match=r"robot.radii\[0\]: a disk of radius 0.6 does not fit"):
+    with pytest.raises(InputError, match=r"^robot.radii\[0\]: a disk of radius 0.6 has no room to move in the 1 x 1 workspace"):
         _fleet_cspace(Rectangle(0.0, 0.0, 1.0, 1.0), [0.6])

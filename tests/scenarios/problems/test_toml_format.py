@@ -128,6 +128,7 @@ ROOM = (Path(__file__).resolve().parents[3] / "scenarios" / "ddrive" / "data" / 
         ("start = [[0.2, 0.2], [1.8, 0.8]]", 'start = [["0.2", "0.2"], [1.8, 0.8]]', "robot.start: expected 2 points"),
         ("radii = [0.1, 0.05]", "radii = [0.1, true]", "robot.radii: expected numbers, got a boolean"),
         ('kind = "disks"', 'kind = ["disks"]', r"robot.kind: expected one of disks, diff_drive, got \['disks'\]"),
+        ('kind = "disks"', 'type = "disks"', r"scenario.toml: robot.kind: missing \(expected one of disks, diff_drive\)$"),
         ('name = "example"', "name = 7", "name: expected a string, got 7"),
         ('name = "wedge"', "name = 1.5", r"obstacles\[3\].name: expected a string, got 1.5"),
         ("circle = [1.0, 0.8, 0.1]", 'circle = [1.0, 0.8, "0.1"]', r"obstacles\[1\].circle: expected numbers"),
