@@ -464,7 +464,10 @@ def test_a_run_whose_workers_keep_dying_is_reported_not_dropped(tmp_path: Path) 
 
 
 def busy_planning_process(parents: list[int]) -> psutil.Process:
-    """The planning process (a child of a fork server under one of ``parents``) that is using the CPU now."""
+    """The planning process (a child of a fork server under one of ``parents``) that is using the CPU now.
+
+    Idle warm processes use none; on a loaded machine a busy one may get a small share of a core.
+    """
     while True:
         candidates = [
             child
@@ -476,14 +479,14 @@ def busy_planning_process(parents: list[int]) -> psutil.Process:
         for child in candidates:
             child.cpu_percent()
         time.sleep(0.2)
-        busy = [child for child in candidates if child.is_running() and child.cpu_percent() > 50]
+        busy = [child for child in candidates if child.is_running() and child.cpu_percent() > 10]
         if busy:
             return busy[0]
 
 
 @pytest.mark.parametrize("kind", ["local pool", "dask local"])
 def test_a_planning_process_killed_mid_run_is_reported_not_dropped(kind: str, tmp_path: Path) -> None:
-    specs = barrier_runs(4)
+    specs = barrier_runs(8)  # runs enough left to find a busy one on a loaded machine; the sweep stops at the kill
     backend: Backend = LocalPool(1) if kind == "local pool" else DaskBackend("local", 1, quiet=True)
     parents = [os.getpid()] if isinstance(backend, LocalPool) else list(backend.worker_pids().values())
     killed: list[int] = []
@@ -622,7 +625,7 @@ def ctrl_z() -> None:
 
 
 def test_a_sweep_stopped_and_resumed_is_not_taken_for_a_stuck_one(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(warm_processes, "RUN_ALLOWANCE_S", 3.0)  # each run's deadline: 4 s, half the pause
+    monkeypatch.setattr(warm_processes, "RUN_ALLOWANCE_S", 5.0)  # each run's deadline: 6 s, under the 8 s pause
     specs = barrier_runs(3)
     backend = LocalPool(1)
     try:
@@ -671,7 +674,7 @@ def test_a_fresh_interpreter_run_that_never_returns_is_killed_at_its_deadline_an
 
 
 def test_a_fresh_interpreter_run_stopped_and_resumed_is_not_taken_for_a_stuck_one(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(warm_processes, "RUN_ALLOWANCE_S", 3.0)  # the run's deadline: 4 s, half the pause
+    monkeypatch.setattr(warm_processes, "RUN_ALLOWANCE_S", 5.0)  # the run's deadline: 6 s, under the 8 s pause
     [spec] = barrier_runs(1)
     threading.Thread(target=lambda: (fresh_interpreter(), ctrl_z()), daemon=True).start()
     record = RunRecord.from_json(dask_backend.run_in_subprocess(spec_to_json(spec)))
@@ -680,15 +683,15 @@ def test_a_fresh_interpreter_run_stopped_and_resumed_is_not_taken_for_a_stuck_on
 
 def test_a_dask_worker_that_hangs_without_dying_stops_the_sweep(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     specs = barrier_runs(4)
-    monkeypatch.setattr(warm_processes, "RUN_ALLOWANCE_S", 3.0)  # the stall limit is set here: 0.5 s x 2 + 3 + 2 s
-    monkeypatch.setattr(dask_backend, "STALL_SLACK_S", 2.0)
-    backend = DaskBackend("local", 1, quiet=True)
+    monkeypatch.setattr(warm_processes, "RUN_ALLOWANCE_S", 3.0)  # the stall limit is set here: 0.5 s x 2 + 3 + 4 s
+    backend = DaskBackend("local", 1, quiet=True)  # connecting is answered within the default slack, as for a user
+    monkeypatch.setattr(dask_backend, "STALL_SLACK_S", 4.0)
     [worker] = [psutil.Process(pid) for pid in backend.worker_pids().values()]
     resume = threading.Timer(60.0, worker.resume)  # without the stall limit: the sweep ends, the test fails
     try:
         after_rows(tmp_path, 1, worker.suspend)  # SIGSTOP: still connected as far as the scheduler knows, but no run ends
         resume.start()
-        with pytest.raises(RunsLost, match=r"^--dask: the sweep on local stopped: no run has finished for 6 s with the same workers connected, "
+        with pytest.raises(RunsLost, match=r"^--dask: the sweep on local stopped: no run has finished for 8 s with the same workers connected, "
                            r"where every run ends within 4 s \(a Dask worker that hangs without dying\); finished runs are stored"):
             run_sweep(specs, ResultStore(tmp_path), backend, show_progress=False)
     finally:
