@@ -124,12 +124,33 @@ def _step_values(samples: Sequence[tuple[float, float]], grid: np.ndarray) -> np
     return out
 
 
+def cost_quartiles(rows: Sequence[RunRecord], points: int = 200) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    """The time grid (s) and, per configuration, the (3, points) quartiles of the best path length on it.
+
+    The grid runs from 0 to the latest moment a run's best cost is known: its
+    budget, or its last progress sample when that came later (a full-budget
+    PRM*'s only sample is read as its solve ends, a few ms past the budget).
+    An unsolved run counts as infinitely long; a quartile that is infinite is NaN.
+    """
+    end = max(max(r.time_limit_s for r in rows), max((r.progress[-1][0] for r in rows if r.progress), default=0.0))
+    grid = np.linspace(0.0, end, points)
+    quartiles = {}
+    for config in _ordered([r.config for r in rows]):
+        curves = np.array([_step_values(r.progress, grid) for r in rows if r.config == config])
+        q = np.percentile(curves, [25, 50, 75], axis=0, method="inverted_cdf")
+        q[~np.isfinite(q)] = np.nan
+        quartiles[config] = q
+    return grid, quartiles
+
+
 def cost_over_time(records: Sequence[RunRecord], path: Path) -> Path | None:
     """Median and quartiles of the best path length over time, optimizing configurations only.
 
     Statistics are over all runs, an unsolved run counting as infinitely long,
     so each curve is non-increasing and appears once enough runs have a path
-    (the median once half of them do). Returns None if no run is optimizing.
+    (the median once half of them do); a dot marks each median at the end, so
+    a configuration whose cost is known only then (full-budget PRM*) shows too.
+    Returns None if no run is optimizing.
     """
     optimizing = [r for r in records if r.optimizing]
     if not optimizing:
@@ -137,19 +158,16 @@ def cost_over_time(records: Sequence[RunRecord], path: Path) -> Path | None:
     scenarios = _ordered([r.scenario for r in optimizing])
     fig, axes = _panels(len(scenarios), "Best path length before shortcutting: median and IQR over all runs")
     for ax, scenario in zip(axes, scenarios):
-        rows = [r for r in optimizing if r.scenario == scenario]
-        grid = np.linspace(0.0, max(r.time_limit_s for r in rows), 200)
+        grid, quartiles = cost_quartiles([r for r in optimizing if r.scenario == scenario])
         drawn = False
-        for config in _ordered([r.config for r in rows]):
-            curves = np.array([_step_values(r.progress, grid) for r in rows if r.config == config])
-            q = np.percentile(curves, [25, 50, 75], axis=0, method="inverted_cdf")
-            q[~np.isfinite(q)] = np.nan
+        for config, q in quartiles.items():
             (line,) = ax.plot(grid, q[1], label=config)
+            ax.plot(grid[-1:], q[1][-1:], marker="o", color=line.get_color())
             ax.fill_between(grid, q[0], q[2], color=line.get_color(), alpha=0.2)
             drawn = drawn or bool(np.isfinite(q[2]).any())
         if not drawn:
             ax.text(0.5, 0.5, "no solution", transform=ax.transAxes, ha="center", va="center", color="0.4")
-        ax.set_xlim(0.0, grid[-1])
+        ax.set_xlim(0.0, 1.02 * grid[-1])  # room for the end dots
         ax.set_title(scenario, fontsize=10)
         ax.set_xlabel("time (s)")
         ax.set_ylabel("best path length")

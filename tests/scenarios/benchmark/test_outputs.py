@@ -7,13 +7,14 @@ import math
 import sqlite3
 from pathlib import Path
 
+import numpy as np
 import pytest
 from plannerarena.database import load_database
 
 from motionlab import builtin_scenario, run_benchmark
 from motionlab.scenarios.benchmark.experiments import PLANNER_STATUSES, RUN_PROPERTIES
 from motionlab.scenarios.benchmark.file_names import file_stem
-from motionlab.scenarios.benchmark.plots import success_labels
+from motionlab.scenarios.benchmark.plots import cost_quartiles, success_labels
 from motionlab.scenarios.benchmark.record import RunRecord
 from tests.scenarios.benchmark.test_comparison import _summary
 
@@ -127,6 +128,18 @@ def test_report_plots_and_viewer_pages(bench_dir: Path) -> None:
         assert f"]({png})" in report
     assert (bench_dir / "best_empty.html").exists() and not (bench_dir / "best_barrier.html").exists()
     assert "best_empty.html" in report
+
+
+def test_the_cost_curves_reach_a_full_budget_prmstars_only_sample(bench_records: list[RunRecord]) -> None:
+    """PRM* that spends its budget knows its cost only as its solve ends, just past the budget: the curve must get there."""
+    rows = [r for r in bench_records if r.optimizing and r.scenario == "empty"]
+    assert rows and all(len(r.progress) == 1 for r in rows)
+    sampled = [r.progress[0][0] for r in rows]
+    grid, quartiles = cost_quartiles(rows)
+    assert grid[-1] == max(*sampled, *(r.time_limit_s for r in rows))
+    assert list(quartiles) == ["prmstar+shortcut"]
+    median = quartiles["prmstar+shortcut"][1]
+    assert median[-1] in {r.progress[0][1] for r in rows} and np.isnan(median[grid < min(sampled)]).all()
 
 
 def test_report_comparison_is_the_one_derived_from_its_table(bench_dir: Path, bench_records: list[RunRecord]) -> None:
