@@ -18,6 +18,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
+from motionlab.geometry.errors import InputError
 from motionlab.scenarios.benchmark.stats import ConfigSummary
 from motionlab.scenarios.benchmark.record import RunRecord
 
@@ -131,7 +132,14 @@ def cost_quartiles(rows: Sequence[RunRecord], points: int = 200) -> tuple[np.nda
     budget, or its last progress sample when that came later (a full-budget
     PRM*'s only sample is read as its solve ends, a few ms past the budget).
     An unsolved run counts as infinitely long; a quartile that is infinite is NaN.
+
+    Raises
+    ------
+    InputError
+        If ``rows`` is empty.
     """
+    if not rows:
+        raise InputError("rows: expected at least one run record, got none")
     end = max(max(r.time_limit_s for r in rows), max((r.progress[-1][0] for r in rows if r.progress), default=0.0))
     grid = np.linspace(0.0, end, points)
     quartiles = {}
@@ -160,9 +168,10 @@ def cost_over_time(records: Sequence[RunRecord], path: Path) -> Path | None:
     for ax, scenario in zip(axes, scenarios):
         grid, quartiles = cost_quartiles([r for r in optimizing if r.scenario == scenario])
         drawn = False
-        for config, q in quartiles.items():
+        for order, (config, q) in enumerate(quartiles.items()):
             (line,) = ax.plot(grid, q[1], label=config)
-            ax.plot(grid[-1:], q[1][-1:], marker="o", color=line.get_color())
+            ring = max(4, 11 - 3 * order)  # rings of shrinking size, so equal medians all show
+            ax.plot(grid[-1:], q[1][-1:], marker="o", markersize=ring, markerfacecolor="none", color=line.get_color())
             ax.fill_between(grid, q[0], q[2], color=line.get_color(), alpha=0.2)
             drawn = drawn or bool(np.isfinite(q[2]).any())
         if not drawn:

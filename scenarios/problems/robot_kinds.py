@@ -226,9 +226,9 @@ def parse_robot(table: object, extent: float) -> ParsedRobot:
         raise InputError("robot: missing [robot] table")
     if not isinstance(table, Mapping):
         raise InputError(f"robot: expected a [robot] table, got {described(table)}")
-    kind = table.get("kind")
-    if kind is None:
+    if "kind" not in table:
         raise InputError(f"robot.kind: missing (expected one of {', '.join(KINDS)})")
+    kind = table["kind"]
     if not isinstance(kind, str) or kind not in KINDS:
         raise InputError(f"robot.kind: expected one of {', '.join(KINDS)}, got {short_repr(kind)}")
     return KINDS[kind].parse(table, extent)

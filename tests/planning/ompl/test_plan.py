@@ -69,8 +69,9 @@ def test_the_progress_samples_end_at_the_returned_cost_when_the_last_improvement
     """An interval longer than the solve: the best-cost watch reads the first solution only, the solve's end read closes it."""
     result = plan(narrow_passage, "lazyprmstar", time_limit=3.0, options=PlanOptions(progress_interval=60.0))
     assert result.solved and result.progress[0][1] == result.first_solution_cost
+    assert len(result.progress) == 2 and result.progress[1][1] < result.progress[0][1]  # it improved after that read
     assert result.progress[-1][1] == pytest.approx(result.final_cost)
-    assert [t for t, _ in result.progress] == sorted(t for t, _ in result.progress)
+    assert result.progress[0][0] <= result.progress[1][0]
 
 
 def test_length_is_ompl_compound_length(big_circle: Scenario) -> None:

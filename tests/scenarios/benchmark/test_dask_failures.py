@@ -464,9 +464,10 @@ def test_a_run_whose_workers_keep_dying_is_reported_not_dropped(tmp_path: Path) 
 
 
 def busy_planning_process(parents: list[int]) -> psutil.Process:
-    """The planning process (a child of a fork server under one of ``parents``) that is using the CPU now.
+    """The planning process (a child of a fork server under one of ``parents``) using the most CPU now.
 
-    Idle warm processes use none; on a loaded machine a busy one may get a small share of a core.
+    Idle warm processes use none; on a loaded machine a busy one may get a small share of a core, so any
+    process over 10% counts, and the busiest is taken (a spare just forked uses some too).
     """
     while True:
         candidates = [
@@ -479,9 +480,10 @@ def busy_planning_process(parents: list[int]) -> psutil.Process:
         for child in candidates:
             child.cpu_percent()
         time.sleep(0.2)
-        busy = [child for child in candidates if child.is_running() and child.cpu_percent() > 10]
+        load = {child: child.cpu_percent() for child in candidates if child.is_running()}
+        busy = [child for child, percent in load.items() if percent > 10]
         if busy:
-            return busy[0]
+            return max(busy, key=load.__getitem__)
 
 
 @pytest.mark.parametrize("kind", ["local pool", "dask local"])
@@ -607,7 +609,7 @@ def test_a_worker_that_exits_while_sending_its_record_is_a_dead_worker() -> None
 
 
 PAUSE_S = 8.0
-"""How long ``ctrl_z`` stops this process and its descendants: twice the 4 s deadline the tests below set."""
+"""How long ``ctrl_z`` stops this process and its descendants: longer than the 6 s deadline the tests below set."""
 
 
 def ctrl_z() -> None:

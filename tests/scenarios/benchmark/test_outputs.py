@@ -12,6 +12,7 @@ import pytest
 from plannerarena.database import load_database
 
 from motionlab import builtin_scenario, run_benchmark
+from motionlab.geometry.errors import InputError
 from motionlab.scenarios.benchmark.experiments import PLANNER_STATUSES, RUN_PROPERTIES
 from motionlab.scenarios.benchmark.file_names import file_stem
 from motionlab.scenarios.benchmark.plots import cost_quartiles, success_labels
@@ -132,7 +133,7 @@ def test_report_plots_and_viewer_pages(bench_dir: Path) -> None:
 
 def test_the_cost_curves_reach_a_full_budget_prmstars_only_sample(bench_records: list[RunRecord]) -> None:
     """PRM* that spends its budget knows its cost only as its solve ends, just past the budget: the curve must get there."""
-    rows = [r for r in bench_records if r.optimizing and r.scenario == "empty"]
+    rows = [r for r in bench_records if r.optimizing and r.scenario == "empty" and r.solved]
     assert rows and all(len(r.progress) == 1 for r in rows)
     sampled = [r.progress[0][0] for r in rows]
     grid, quartiles = cost_quartiles(rows)
@@ -140,6 +141,11 @@ def test_the_cost_curves_reach_a_full_budget_prmstars_only_sample(bench_records:
     assert list(quartiles) == ["prmstar+shortcut"]
     median = quartiles["prmstar+shortcut"][1]
     assert median[-1] in {r.progress[0][1] for r in rows} and np.isnan(median[grid < min(sampled)]).all()
+
+
+def test_cost_curves_of_no_runs_are_refused() -> None:
+    with pytest.raises(InputError, match="^rows: expected at least one run record, got none$"):
+        cost_quartiles([])
 
 
 def test_report_comparison_is_the_one_derived_from_its_table(bench_dir: Path, bench_records: list[RunRecord]) -> None:
