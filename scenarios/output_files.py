@@ -1,12 +1,14 @@
 """Checks of the files a run will write, made before any work: anything but a regular file at one of their names is refused.
 
 The command line (``motionlab.scenarios.cli.conventions``) and the library entry points that write a
-directory (``motionlab.scenarios.benchmark.api.run_benchmark``) share them, so a directory or a FIFO at
+directory (``motionlab.scenarios.benchmark.api.run_benchmark``,
+``motionlab.scenarios.gripper.surface_files.export_surface``) share them, so a directory or a FIFO at
 an output name fails up front, not after the work.
 """
 
 from __future__ import annotations
 
+import os
 import stat
 from collections.abc import Iterable
 from pathlib import Path
@@ -55,3 +57,37 @@ def checked_outputs(directory: Path, names: Iterable[str], option: str) -> Path:
                 raise InputError(f"{directory / parent} exists and is not a directory", field=option)
         checked_regular(path, option)
     return directory
+
+
+def checked_directory(path: Path, option: str) -> Path:
+    """``path`` if it is a directory that exists or can be created, and can be written; nothing is left created.
+
+    A missing directory is probed by creating each of its missing components in turn (so a name too long
+    for the file system is found too) and removing them again.
+
+    Raises
+    ------
+    InputError
+        Naming ``option`` if ``path`` (or the nearest existing ancestor) is not
+        a directory, or the process may not write there.
+    """
+    if path.exists() and not path.is_dir():
+        raise InputError(f"{path} exists and is not a directory", field=option)
+    target = path.absolute()
+    existing = next(p for p in (target, *target.parents) if p.exists())
+    if not existing.is_dir():
+        raise InputError(f"cannot create {path}: {existing} is not a directory", field=option)
+    if not os.access(existing, os.W_OK | os.X_OK):
+        raise InputError(f"cannot write to {path}: {existing} is not writable", field=option)
+    made: list[Path] = []
+    try:  # e.g. /proc is "writable" to root, yet nothing can be made in it: try, and undo
+        for part in target.relative_to(existing).parts:
+            made.append((made[-1] if made else existing) / part)
+            made[-1].mkdir()
+    except OSError as error:
+        made.pop()  # the one that failed was not made
+        raise InputError(f"cannot create {path}: {error.strerror or error}", field=option) from None
+    finally:
+        for directory in reversed(made):
+            directory.rmdir()
+    return path

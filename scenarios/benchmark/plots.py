@@ -156,7 +156,7 @@ def cost_over_time(records: Sequence[RunRecord], path: Path) -> Path | None:
 
     Statistics are over all runs, an unsolved run counting as infinitely long,
     so each curve is non-increasing and appears once enough runs have a path
-    (the median once half of them do); a dot marks each median at the end, so
+    (the median once half of them do); a ring marks each median at the end, so
     a configuration whose cost is known only then (full-budget PRM*) shows too.
     Returns None if no run is optimizing.
     """
@@ -176,7 +176,7 @@ def cost_over_time(records: Sequence[RunRecord], path: Path) -> Path | None:
             drawn = drawn or bool(np.isfinite(q[2]).any())
         if not drawn:
             ax.text(0.5, 0.5, "no solution", transform=ax.transAxes, ha="center", va="center", color="0.4")
-        ax.set_xlim(0.0, 1.02 * grid[-1])  # room for the end dots
+        ax.set_xlim(0.0, 1.02 * grid[-1])  # room for the end rings
         ax.set_title(scenario, fontsize=10)
         ax.set_xlabel("time (s)")
         ax.set_ylabel("best path length")

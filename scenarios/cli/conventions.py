@@ -34,7 +34,6 @@ from __future__ import annotations
 import argparse
 import json
 import logging
-import os
 import re
 import sys
 import time
@@ -45,7 +44,7 @@ from typing import TYPE_CHECKING, Any
 
 from motionlab import __version__
 from motionlab.geometry.errors import InputError
-from motionlab.scenarios.output_files import checked_outputs, checked_regular
+from motionlab.scenarios.output_files import checked_directory, checked_outputs, checked_regular
 
 if TYPE_CHECKING:
     from tqdm import tqdm
@@ -170,40 +169,6 @@ def files_directory(args: argparse.Namespace, names: Iterable[str]) -> Path:
     there (``checked_directory``, ``checked_outputs``) but not yet created."""
     directory = checked_directory(DEFAULT_OUT_ROOT / args.command if args.out is None else args.out, "--out")
     return checked_outputs(directory, names, "--out")
-
-
-def checked_directory(path: Path, option: str) -> Path:
-    """``path`` if it is a directory that exists or can be created, and can be written; nothing is left created.
-
-    A missing directory is probed by creating each of its missing components in turn (so a name too long
-    for the file system is found too) and removing them again.
-
-    Raises
-    ------
-    InputError
-        Naming ``option`` if ``path`` (or the nearest existing ancestor) is not
-        a directory, or the process may not write there.
-    """
-    if path.exists() and not path.is_dir():
-        raise InputError(f"{path} exists and is not a directory", field=option)
-    target = path.absolute()
-    existing = next(p for p in (target, *target.parents) if p.exists())
-    if not existing.is_dir():
-        raise InputError(f"cannot create {path}: {existing} is not a directory", field=option)
-    if not os.access(existing, os.W_OK | os.X_OK):
-        raise InputError(f"cannot write to {path}: {existing} is not writable", field=option)
-    made: list[Path] = []
-    try:  # e.g. /proc is "writable" to root, yet nothing can be made in it: try, and undo
-        for part in target.relative_to(existing).parts:
-            made.append((made[-1] if made else existing) / part)
-            made[-1].mkdir()
-    except OSError as error:
-        made.pop()  # the one that failed was not made
-        raise InputError(f"cannot create {path}: {error.strerror or error}", field=option) from None
-    finally:
-        for directory in reversed(made):
-            directory.rmdir()
-    return path
 
 
 def checked_file(path: Path, option: str) -> Path:

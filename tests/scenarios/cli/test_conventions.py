@@ -21,7 +21,8 @@ import pytest
 
 from motionlab.scenarios.cli import COMMANDS, main
 from motionlab.geometry.errors import InputError
-from motionlab.scenarios.cli.conventions import checked_directory, created
+from motionlab.scenarios.cli.conventions import created
+from motionlab.scenarios.output_files import checked_directory
 from motionlab.scenarios.gripper.env import DATA_DIR
 
 VERSION = importlib.metadata.version("motionlab")

@@ -46,12 +46,15 @@ def test_export_names_the_wrong_argument(tmp_path: Path, arguments: dict[str, ob
         export_surface(**call)  # type: ignore[arg-type]
 
 
-@pytest.mark.parametrize("kind", ["file directory", "fifo target", "directory target"])
+@pytest.mark.parametrize("kind", ["file directory", "file parent", "fifo target", "directory target"])
 def test_export_refuses_what_it_cannot_write_before_writing_anything(tmp_path: Path, kind: str) -> None:
     """A FIFO named free.glb blocked the GLB write until a reader came, after free.stl was written."""
     directory = tmp_path / "out"
     if kind == "file directory":
         directory.write_text("")
+    elif kind == "file parent":
+        (tmp_path / "file").write_text("")
+        directory = tmp_path / "file" / "out"
     else:
         directory.mkdir()
         target = directory / "free.glb"
